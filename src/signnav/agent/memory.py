@@ -1,0 +1,109 @@
+"""What the agent has seen: occupancy, cell kinds and labels, folded in from observations."""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from signnav.world.cells import Cell
+from signnav.world.grid import Label, reach_mask, room_matches
+
+__all__ = ["UNKNOWN", "AgentMemory", "Snapshot"]
+
+UNKNOWN = -1
+
+
+@dataclass(frozen=True, slots=True)
+class Snapshot:
+    """What the agent knows when it asks a question. Treat the arrays as read-only.
+
+    Attributes:
+        occupancy: (rows, cols) ``int8``: -1 unknown, 0 free, 1 occupied.
+        kinds: (rows, cols) ``int8``: -1 unknown, else a ``CellKind`` value.
+        labels: Seen room ids and signs keyed by cell.
+        explored: (rows, cols) ``bool``: cells the agent has seen.
+        visited: (rows, cols) ``bool``: cells the agent has stood on.
+        position: The agent's cell.
+    """
+
+    occupancy: NDArray[np.int8]
+    kinds: NDArray[np.int8]
+    labels: Mapping[Cell, Label]
+    explored: NDArray[np.bool_]
+    visited: NDArray[np.bool_]
+    position: Cell
+
+    @property
+    def shape(self) -> tuple[int, int]:
+        return (int(self.occupancy.shape[0]), int(self.occupancy.shape[1]))
+
+    def goal_cells(self, goal: str) -> list[Cell]:
+        """Seen cells whose room id matches ``goal``."""
+        return [c for c, lab in self.labels.items() if lab.room and room_matches(lab.room, goal)]
+
+
+class AgentMemory:
+    """Seen grids of one episode, the agent's only picture of the world."""
+
+    def __init__(self, shape: tuple[int, int]) -> None:
+        self.shape = shape
+        self.occupancy = np.full(shape, UNKNOWN, dtype=np.int8)
+        self.kinds = np.full(shape, UNKNOWN, dtype=np.int8)
+        self.visited = np.zeros(shape, dtype=bool)
+        self.labels: dict[Cell, Label] = {}
+        self.position: Cell = (0, 0)
+        #: Increases each time a label not seen before comes into view.
+        self.labels_version = 0
+
+    @property
+    def explored(self) -> NDArray[np.bool_]:
+        result: NDArray[np.bool_] = self.occupancy != UNKNOWN
+        return result
+
+    def update(self, obs: Mapping[str, object]) -> bool:
+        """Fold one observation in; return whether it showed a label not seen before."""
+        pos = np.asarray(obs["position"], dtype=np.int64)
+        occ = np.asarray(obs["occupancy"], dtype=np.int8)
+        kinds = np.asarray(obs["kinds"], dtype=np.int8)
+        k = occ.shape[0]
+        h = k // 2
+        r0, c0 = int(pos[0]) - h, int(pos[1]) - h
+        rows, cols = self.shape
+        # Clip the window to the map.
+        wr0, wc0 = max(0, -r0), max(0, -c0)
+        wr1, wc1 = min(k, rows - r0), min(k, cols - c0)
+        seen = occ[wr0:wr1, wc0:wc1] != UNKNOWN
+        dst = (slice(r0 + wr0, r0 + wr1), slice(c0 + wc0, c0 + wc1))
+        self.occupancy[dst][seen] = occ[wr0:wr1, wc0:wc1][seen]
+        self.kinds[dst][seen] = kinds[wr0:wr1, wc0:wc1][seen]
+        self.position = (int(pos[0]), int(pos[1]))
+        self.visited[self.position] = True
+        new = False
+        labels = obs.get("labels", ())
+        assert isinstance(labels, tuple | list)
+        for item in labels:
+            cell = (int(item["cell"][0]), int(item["cell"][1]))
+            if cell not in self.labels:
+                self.labels[cell] = Label(room=item["room"] or None, sign=item["sign"] or None)
+                new = True
+        if new:
+            self.labels_version += 1
+        return new
+
+    def snapshot(self) -> Snapshot:
+        return Snapshot(
+            occupancy=self.occupancy,
+            kinds=self.kinds,
+            labels=self.labels,
+            explored=self.explored,
+            visited=self.visited,
+            position=self.position,
+        )
+
+    def goal_mask(self, goal: str) -> NDArray[np.bool_]:
+        """Cells that reach a seen goal label, as far as the agent knows (unknown counts as free)."""
+        cells = [c for c, lab in self.labels.items() if lab.room and room_matches(lab.room, goal)]
+        return reach_mask(self.occupancy != 1, cells) & (self.occupancy != 1)

@@ -1,0 +1,47 @@
+"""The package's exceptions. Every message says what is wrong and how to fix it.
+
+The CLI turns any :class:`SignnavError` into one line on stderr and exit status 2.
+"""
+
+from __future__ import annotations
+
+__all__ = [
+    "ConfigError",
+    "EpisodeFormatError",
+    "GoalError",
+    "MapFormatError",
+    "ReasonerError",
+    "SignnavError",
+    "UnknownNameError",
+]
+
+
+class SignnavError(Exception):
+    """Base class of every error signnav raises on purpose."""
+
+
+class ConfigError(SignnavError, ValueError):
+    """A parameter or option has a value signnav cannot use."""
+
+
+class MapFormatError(SignnavError, ValueError):
+    """A map file is not valid ``signnav-map/1`` (or a map import failed)."""
+
+
+class EpisodeFormatError(SignnavError, ValueError):
+    """An episodes file is not valid ``signnav-episodes/1``."""
+
+
+class GoalError(SignnavError, ValueError):
+    """A command names no room id, or a room the map does not have."""
+
+
+class UnknownNameError(SignnavError, KeyError):
+    """A registry was asked for a name it does not know."""
+
+    def __str__(self) -> str:  # KeyError would repr() the message
+        return str(self.args[0]) if self.args else ""
+
+
+class ReasonerError(SignnavError, RuntimeError):
+    """A reasoning backend could not give a valid answer."""

@@ -1,0 +1,133 @@
+"""Breadth-first search on a 4-connected grid, vectorised as a wavefront.
+
+Each wave expands every cell of the current front at once with numpy, so the cost is
+(number of waves) x (a few array operations). Searching for the nearest target stops at
+the first wave that touches one, which makes "nearest frontier by path length" cheap
+when it is close, as it usually is.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from signnav.world.cells import Cell
+
+__all__ = ["BfsResult", "bfs", "bfs_distances", "nearest_path", "shortest_length"]
+
+_NEIGHBOURS = ((-1, 0), (1, 0), (0, -1), (0, 1))
+
+
+@dataclass(frozen=True, slots=True)
+class BfsResult:
+    """Distances from the sources (``-1`` where not reached) of a breadth-first search."""
+
+    dist: NDArray[np.int32]
+    reached: Cell | None  # the nearest target, if targets were given and one was reached
+
+    def path_to(self, cell: Cell) -> list[Cell]:
+        """A shortest path from a source to ``cell`` (inclusive); empty if not reached.
+
+        Walks back along strictly decreasing distances, trying neighbours in the fixed
+        order up, down, left, right, so the path is deterministic.
+        """
+        dist = self.dist
+        d = int(dist[cell])
+        if d < 0:
+            return []
+        rows, cols = dist.shape
+        out = [cell]
+        r, c = cell
+        while d > 0:
+            for dr, dc in _NEIGHBOURS:
+                nr, nc = r + dr, c + dc
+                if 0 <= nr < rows and 0 <= nc < cols and dist[nr, nc] == d - 1:
+                    r, c = nr, nc
+                    break
+            d -= 1
+            out.append((r, c))
+        out.reverse()
+        return out
+
+
+def bfs(
+    passable: NDArray[np.bool_],
+    sources: Iterable[Cell],
+    *,
+    targets: NDArray[np.bool_] | None = None,
+) -> BfsResult:
+    """Breadth-first search from ``sources`` over ``passable`` cells (4-connected).
+
+    Sources are searched from even when they are not passable themselves (an agent
+    standing in a cell the map calls occupied can still leave it).
+
+    Args:
+        passable: Boolean grid, ``True`` where a path may go.
+        sources: Start cells (distance 0).
+        targets: Optional boolean grid; the search stops at the first wave that reaches
+            a target, and ``reached`` is that target (the lowest row-major index among
+            the equally near ones, so the answer is deterministic). Distances are then
+            only filled up to that wave.
+    """
+    rows, cols = passable.shape
+    pc = cols + 2
+    open_ = np.zeros((rows + 2, pc), dtype=bool)
+    open_[1:-1, 1:-1] = passable
+    open_flat = open_.ravel()
+    dist = np.full(open_.size, -1, dtype=np.int32)
+    tgt = None
+    if targets is not None:
+        padded = np.zeros_like(open_)
+        padded[1:-1, 1:-1] = targets
+        tgt = padded.ravel()
+
+    front = np.unique(np.array([(r + 1) * pc + (c + 1) for r, c in sources], dtype=np.int64))
+    dist[front] = 0
+    open_flat[front] = False
+    offsets = np.array([-pc, -1, 1, pc], dtype=np.int64)
+    reached: Cell | None = None
+    d = 0
+    while front.size:
+        if tgt is not None and tgt[front].any():
+            r, c = divmod(int(front[tgt[front]].min()), pc)
+            reached = (r - 1, c - 1)
+            break
+        d += 1
+        cand = (front[:, None] + offsets).ravel()
+        cand = np.unique(cand[open_flat[cand]])
+        open_flat[cand] = False
+        dist[cand] = d
+        front = cand
+    out = np.ascontiguousarray(dist.reshape(rows + 2, pc)[1:-1, 1:-1])
+    return BfsResult(dist=out, reached=reached)
+
+
+def bfs_distances(passable: NDArray[np.bool_], sources: Iterable[Cell]) -> NDArray[np.int32]:
+    """Path length from the nearest source to every cell; ``-1`` where unreachable."""
+    return bfs(passable, sources).dist
+
+
+def nearest_path(
+    passable: NDArray[np.bool_], start: Cell, targets: NDArray[np.bool_]
+) -> list[Cell] | None:
+    """Shortest path from ``start`` to the nearest ``targets`` cell, or ``None``."""
+    result = bfs(passable, [start], targets=targets)
+    if result.reached is None:
+        return None
+    return result.path_to(result.reached)
+
+
+def shortest_length(
+    passable: NDArray[np.bool_], start: Cell, targets: NDArray[np.bool_]
+) -> int | None:
+    """Length in steps of the shortest path from ``start`` to any target, or ``None``.
+
+    This is the one definition of the shortest length L that every metric uses.
+    """
+    result = bfs(passable, [start], targets=targets)
+    if result.reached is None:
+        return None
+    return int(result.dist[result.reached])

@@ -1,0 +1,54 @@
+"""Explicit registries: ``register(name)`` and ``make(name, ...)``, no hidden globals."""
+
+from __future__ import annotations
+
+import difflib
+from collections.abc import Callable, Iterator
+from typing import Generic, TypeVar
+
+from signnav.errors import UnknownNameError
+
+__all__ = ["Registry", "closest"]
+
+F = TypeVar("F", bound=Callable[..., object])
+
+
+def closest(name: str, candidates: list[str], n: int = 3) -> list[str]:
+    """The candidates closest to ``name`` (for "did you mean" messages)."""
+    return difflib.get_close_matches(name, candidates, n=n, cutoff=0.0)
+
+
+class Registry(Generic[F]):
+    """A named table of factories of one kind (policies, reasoners, environments)."""
+
+    def __init__(self, kind: str) -> None:
+        self.kind = kind
+        self._entries: dict[str, F] = {}
+
+    def register(self, name: str) -> Callable[[F], F]:
+        """Decorator registering ``factory`` under ``name``; a name is registered once."""
+
+        def deco(factory: F) -> F:
+            if name in self._entries:
+                raise ValueError(f"{self.kind} {name!r} is already registered")
+            self._entries[name] = factory
+            return factory
+
+        return deco
+
+    def get(self, name: str) -> F:
+        """The factory registered as ``name``; an unknown name lists the valid ones."""
+        try:
+            return self._entries[name]
+        except KeyError:
+            valid = ", ".join(sorted(self._entries))
+            raise UnknownNameError(f"unknown {self.kind} {name!r}; choose one of: {valid}") from None
+
+    def names(self) -> list[str]:
+        return sorted(self._entries)
+
+    def __contains__(self, name: object) -> bool:
+        return name in self._entries
+
+    def __iter__(self) -> Iterator[str]:
+        return iter(self.names())

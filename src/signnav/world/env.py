@@ -1,0 +1,222 @@
+"""``NavEnv``: the grid world as a Gymnasium environment.
+
+Observation (a dict):
+    ``occupancy``  (k, k) int8: -1 not in view, 0 free, 1 occupied;
+    ``kinds``      (k, k) int8: -1 not in view, else a ``CellKind`` value;
+    ``position``   (2,) int64: the agent's (row, col);
+    ``labels``     the labels in view: a tuple of ``{"cell", "room", "sign"}`` ("" when absent);
+    ``goal``       the command text ("Go to room 621").
+
+Reward -1 a step and 0 on the step that reaches the goal; ``terminated`` at the goal,
+``truncated`` at the horizon. A move into an occupied cell leaves the agent in place and
+still counts as a step.
+"""
+
+from __future__ import annotations
+
+import string
+from typing import Any, SupportsFloat
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+from numpy.typing import NDArray
+
+from signnav.errors import ConfigError, GoalError
+from signnav.reasoning.goals import extract_goal
+from signnav.registry import closest
+from signnav.world.cells import DELTAS, Action, Cell
+from signnav.world.grid import GridMap
+from signnav.world.observation import check_view, visible_window
+
+__all__ = ["DEFAULT_HORIZON", "DEFAULT_VIEW", "NavEnv", "Observation"]
+
+DEFAULT_VIEW = 3
+DEFAULT_HORIZON = 500
+_OUTSIDE = -2  # padding value for cells beyond the map edge
+
+Observation = dict[str, Any]
+
+
+def _parse_cell(value: object, what: str) -> Cell:
+    try:
+        seq = list(value)  # type: ignore[call-overload]
+        if len(seq) != 2:
+            raise ValueError
+        return (int(seq[0]), int(seq[1]))
+    except (TypeError, ValueError):
+        raise ConfigError(f"{what} must be a (row, col) pair (got {value!r})") from None
+
+
+class NavEnv(gym.Env[Observation, np.int64]):
+    """Navigate a partially observed building to a goal room.
+
+    Args:
+        grid_map: The ground-truth map.
+        goal: The goal room id, or a command naming it ("Go to room 621").
+        start: Start cell; default the map's ``defaults.start``, else a seeded random free cell.
+        view: Window size k (odd); default the map's, else 3.
+        horizon: Step limit T; default the map's, else 500.
+        render_mode: ``"ansi"`` for a text picture, or ``None``.
+    """
+
+X
+
+    def __init__(
+        self,
+        grid_map: GridMap,
+        *,
+        goal: str | None = None,
+        start: Cell | None = None,
+        view: int | None = None,
+        horizon: int | None = None,
+        render_mode: str | None = None,
+    ) -> None:
+        self.map = grid_map
+        self.view = check_view(view if view is not None else grid_map.defaults.view or DEFAULT_VIEW)
+        self.horizon = horizon if horizon is not None else grid_map.defaults.horizon or DEFAULT_HORIZON
+        if isinstance(self.horizon, bool) or not isinstance(self.horizon, int) or self.horizon < 1:
+            raise ConfigError(f"horizon must be a whole number >= 1 (got {self.horizon!r})")
+        if render_mode not in (None, "ansi"):
+            raise ConfigError(f"render_mode must be 'ansi' or None (got {render_mode!r})")
+        self.render_mode = render_mode
+        self._default_start = start if start is not None else grid_map.defaults.start
+        rooms = sorted(grid_map.rooms)
+        self._default_command = goal if goal is not None else f"Go to room {rooms[0]}" if rooms \
+            else None
+
+        k = self.view
+        h = k // 2
+        rows, cols = grid_map.shape
+        self._padded = np.full((rows + 2 * h, cols + 2 * h), _OUTSIDE, dtype=np.int8)
+        self._padded[h:h + rows, h:h + cols] = grid_map.kinds
+        self._padded_labels = np.full(self._padded.shape, -1, dtype=np.int32)
+        self._padded_labels[h:h + rows, h:h + cols] = grid_map.label_index
+        self._label_items = [
+            {"room": lab.room or "", "sign": lab.sign or ""} for lab in grid_map.labels.values()
+        ]
+        self._label_cells = grid_map.label_cells
+
+        texts = [t for lab in grid_map.labels.values() for t in (lab.room, lab.sign) if t]
+        charset = set(string.printable) | {ch for t in texts for ch in t}
+        if self._default_command:
+            charset |= set(self._default_command)
+        self._charset = "".join(sorted(charset))
+        max_len = max([len(t) for t in texts] + [256])
+        text = spaces.Text(max_length=max_len, min_length=0, charset=self._charset)
+        self.observation_space = spaces.Dict({
+            "occupancy": spaces.Box(-1, 1, shape=(k, k), dtype=np.int8),
+            "kinds": spaces.Box(-1, 2, shape=(k, k), dtype=np.int8),
+            "position": spaces.Box(0, max(rows, cols) - 1, shape=(2,), dtype=np.int64),
+            "labels": spaces.Sequence(spaces.Dict({
+                "cell": spaces.Box(0, max(rows, cols) - 1, shape=(2,), dtype=np.int64),
+                "room": text,
+                "sign": text,
+            }), stack=False),
+            "goal": text,
+        })
+        self.action_space = spaces.Discrete(len(Action))
+
+        self.position: Cell = (0, 0)
+        self.goal = ""
+        self.command = ""
+        self.steps = 0
+        self._goal_mask: NDArray[np.bool_] = np.zeros(grid_map.shape, dtype=bool)
+
+    # -- gymnasium API --------------------------------------------------------------------
+    def reset(
+        self, *, seed: int | None = None, options: dict[str, Any] | None = None
+    ) -> tuple[Observation, dict[str, Any]]:
+        super().reset(seed=seed)
+        options = dict(options or {})
+        unknown = set(options) - {"start", "goal"}
+        if unknown:
+            raise ConfigError(f"unknown reset option(s) {sorted(unknown)}; use 'start' and 'goal'")
+        command = options.get("goal", self._default_command)
+        if command is None:
+            raise GoalError(f"map {self.map.name!r} has no rooms to go to")
+        self.command = str(command)
+        self.goal = self._resolve_goal(self.command)
+        self._goal_mask = self.map.goal_mask(self.goal)
+        if not set(self.command) <= set(self._charset):
+            self._charset = "".join(sorted(set(self._charset) | set(self.command)))
+            for sp in (self.observation_space["goal"],):
+                sp.character_set = frozenset(self._charset)  # type: ignore[attr-defined]
+
+        start = options.get("start", self._default_start)
+        if start is None:
+            free = np.argwhere(self.map.free & ~self._goal_mask)
+            if not len(free):
+                raise ConfigError(f"map {self.map.name!r} has no free cell to start on")
+            r, c = free[int(self.np_random.integers(len(free)))]
+            start = (int(r), int(c))
+        self.position = _parse_cell(start, "start")
+        if not self.map.is_free(self.position):
+            raise ConfigError(f"start {list(self.position)} is not a free cell of map "
+                              f"{self.map.name!r}")
+        self.steps = 0
+        return self._observe(), self._info()
+
+    def step(self, action: np.int64 | int) -> tuple[Observation, SupportsFloat, bool, bool,
+                                                   dict[str, Any]]:
+        a = int(action)
+        if not 0 <= a < len(Action):
+            raise ConfigError(f"action must be 0-3 (up, down, left, right), got {action!r}")
+        r, c = self.position
+        nr, nc = r + int(DELTAS[a, 0]), c + int(DELTAS[a, 1])
+        if self.map.is_free((nr, nc)):
+            self.position = (nr, nc)
+        self.steps += 1
+        terminated = bool(self._goal_mask[self.position])
+        truncated = not terminated and self.steps >= self.horizon
+        reward = 0.0 if terminated else -1.0
+        return self._observe(), reward, terminated, truncated, self._info()
+
+    def render(self) -> str | None:  # type: ignore[override]
+        if self.render_mode != "ansi":
+            return None
+        chars = np.array(list(".#D"))[self.map.kinds]
+        chars[self._goal_mask] = "G"
+        chars[self.position] = "@"
+        return "\n".join("".join(row) for row in chars)
+
+    # -- helpers --------------------------------------------------------------------------
+    @property
+    def at_goal(self) -> bool:
+        return bool(self._goal_mask[self.position])
+
+    @property
+    def goal_mask(self) -> NDArray[np.bool_]:
+        return self._goal_mask
+
+    def _resolve_goal(self, command: str) -> str:
+        goal = extract_goal(command)
+        if not self.map.has_room(goal):
+            near = ", ".join(closest(goal, sorted(self.map.rooms))) or "none"
+            raise GoalError(f"map {self.map.name!r} has no room {goal!r}; closest ids: {near}")
+        return goal
+
+    def _observe(self) -> Observation:
+        k = self.view
+        r, c = self.position
+        window = self._padded[r:r + k, c:c + k]
+        inside = window != _OUTSIDE
+        visible = visible_window(window > 0, inside)
+        kinds = np.where(visible, window, -1).astype(np.int8)
+        occupancy = np.where(visible, (window > 0).astype(np.int8), -1).astype(np.int8)
+        idx = self._padded_labels[r:r + k, c:c + k][visible]
+        labels = tuple(
+            {"cell": np.array(self._label_cells[i], dtype=np.int64), **self._label_items[i]}
+            for i in np.sort(idx[idx >= 0])
+        )
+        return {
+            "occupancy": occupancy,
+            "kinds": kinds,
+            "position": np.array(self.position, dtype=np.int64),
+            "labels": labels,
+            "goal": self.command,
+        }
+
+    def _info(self) -> dict[str, Any]:
+        return {"position": self.position, "steps": self.steps, "goal": self.goal,
+                "success": self.at_goal}

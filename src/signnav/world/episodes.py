@@ -1,0 +1,138 @@
+"""Episodes and the ``signnav-episodes/1`` file format (YAML, or JSON lines).
+
+YAML::
+
+    format: signnav-episodes/1
+    map: small-h-shape          # optional: the map the episodes belong to
+    episodes:
+      - {start: [1, 1], goal: "103", command: "Go to room 103"}
+
+JSON lines: one episode object a line, ``{"start": [1, 1], "goal": "103", "command": "..."}``.
+Optional per-episode keys: ``view``, ``horizon``, ``seed``.
+"""
+
+from __future__ import annotations
+
+import json
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Annotated, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, ValidationError
+
+from signnav.errors import EpisodeFormatError
+from signnav.world.cells import Cell
+from signnav.world.yamlio import YamlDoc, describe_validation_error
+
+__all__ = ["FORMAT", "Episode", "EpisodeSet", "load_episodes", "save_episodes"]
+
+FORMAT = "signnav-episodes/1"
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class Episode:
+    """One navigation task: start cell, goal room id and the command text."""
+
+    start: Cell
+    goal: str
+    command: str
+    view: int | None = None
+    horizon: int | None = None
+    seed: int | None = None
+
+    def to_dict(self) -> dict[str, object]:
+        d = {k: v for k, v in asdict(self).items() if v is not None}
+        d["start"] = list(self.start)
+        return d
+
+
+@dataclass(frozen=True, slots=True)
+class EpisodeSet:
+    episodes: list[Episode] = field(default_factory=list)
+    map: str | None = None
+
+    def __len__(self) -> int:
+        return len(self.episodes)
+
+    def __getitem__(self, i: int) -> Episode:
+        return self.episodes[i]
+
+
+CellPair = Annotated[list[StrictInt], Field(min_length=2, max_length=2)]
+
+
+class _EpisodeModel(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    start: CellPair
+    goal: StrictStr
+    command: StrictStr
+    view: StrictInt | None = None
+    horizon: StrictInt | None = None
+    seed: StrictInt | None = None
+
+
+class _SetModel(BaseModel):
+    model_config = ConfigDict(extra="forbid")
+    format: Literal["signnav-episodes/1"]
+    map: StrictStr | None = None
+    episodes: list[_EpisodeModel]
+
+
+def _episode(m: _EpisodeModel) -> Episode:
+    return Episode(start=(m.start[0], m.start[1]), goal=m.goal, command=m.command,
+                   view=m.view, horizon=m.horizon, seed=m.seed)
+
+
+def load_episodes(path: str | Path) -> EpisodeSet:
+    """Load an episodes file: ``.jsonl`` as JSON lines, anything else as YAML."""
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise EpisodeFormatError(f"{p}: cannot read episodes file ({exc.strerror or exc})") from None
+    if p.suffix == ".jsonl":
+        episodes = []
+        for n, line in enumerate(text.splitlines(), start=1):
+            if not line.strip():
+                continue
+            try:
+                episodes.append(_episode(_EpisodeModel.model_validate(json.loads(line))))
+            except json.JSONDecodeError as exc:
+                raise EpisodeFormatError(f"{p}:{n}: not a JSON object ({exc.msg})") from None
+            except ValidationError as exc:
+                _, msg = describe_validation_error(exc)
+                raise EpisodeFormatError(f"{p}:{n}: {msg}") from None
+        return EpisodeSet(episodes)
+    try:
+        doc = YamlDoc(text, str(p))
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        raise EpisodeFormatError(f"{p}:{mark.line + 1 if mark else 1}: invalid YAML") from None
+    if not isinstance(doc.data, dict) or doc.data.get("format") != FORMAT:
+        raise EpisodeFormatError(f"{p}:1: an episodes file starts with 'format: {FORMAT}'")
+    try:
+        model = _SetModel.model_validate(doc.data)
+    except ValidationError as exc:
+        loc, msg = describe_validation_error(exc)
+        raise EpisodeFormatError(f"{p}:{doc.line_of(loc)}: {msg}") from None
+    return EpisodeSet([_episode(e) for e in model.episodes], map=model.map)
+
+
+def save_episodes(episodes: EpisodeSet, path: str | Path) -> None:
+    """Write ``episodes``: JSON lines for ``.jsonl``, else YAML."""
+    p = Path(path)
+    if p.suffix == ".jsonl":
+        p.write_text("".join(json.dumps(e.to_dict(), ensure_ascii=False) + "\n"
+                             for e in episodes.episodes), encoding="utf-8")
+        return
+    lines = [f"format: {FORMAT}"]
+    if episodes.map is not None:
+        lines.append(f"map: {json.dumps(episodes.map)}")
+    lines.append("episodes:" if episodes.episodes else "episodes: []")
+    for e in episodes.episodes:
+        d = e.to_dict()
+        parts = [f"{k}: {json.dumps(v, ensure_ascii=False).replace(',', ', ') if k == 'start' else json.dumps(v, ensure_ascii=False)}"
+                 for k, v in d.items()]
+        lines.append("  - {" + ", ".join(parts) + "}")
+    p.write_text("\n".join(lines) + "\n", encoding="utf-8")

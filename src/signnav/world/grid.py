@@ -1,0 +1,174 @@
+"""The ground-truth world model: a grid of cell kinds plus labels on cells."""
+
+from __future__ import annotations
+
+import re
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from functools import cached_property
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from signnav.world.cells import DELTAS, Cell, CellKind
+
+__all__ = ["GridMap", "Label", "MapDefaults", "normalise_room", "room_matches"]
+
+
+@dataclass(frozen=True, slots=True)
+class Label:
+    """Text on a cell: a room id, a sign, or both. Signs may hang on walls."""
+
+    room: str | None = None
+    sign: str | None = None
+
+    def __post_init__(self) -> None:
+        if self.room is None and self.sign is None:
+            raise ValueError("a label needs a room, a sign, or both")
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class MapDefaults:
+    """Per-map defaults for episodes on it."""
+
+    view: int | None = None
+    horizon: int | None = None
+    start: Cell | None = None
+
+
+_SPACE = re.compile(r"\s+")
+
+
+def normalise_room(room: str) -> str:
+    """Canonical form of a room id for comparison: upper case, no spaces."""
+    return _SPACE.sub("", room).upper()
+
+
+def room_matches(label: str, goal: str) -> bool:
+    """Whether the room id ``label`` names the goal room ``goal``.
+
+    Matching ignores case and spaces. A prefixed label matches the bare number:
+    ``45-621`` matches the goals ``45-621`` and ``621`` (the paper's Spot building
+    labels room 621 as 45-621), but ``621`` does not match ``45-621``.
+    """
+    lab, g = normalise_room(label), normalise_room(goal)
+    return lab == g or lab.endswith("-" + g)
+
+
+@dataclass(frozen=True, eq=False)
+class GridMap:
+    """A building floor: cell kinds, labels keyed by cell, defaults and free metadata.
+
+    Attributes:
+        name: Human-readable name.
+        kinds: ``int8`` array of :class:`CellKind` values, shape (rows, cols).
+        labels: Room ids and sign text keyed by ``(row, col)``.
+        defaults: Episode defaults (view, horizon, start).
+        meta: Free-form metadata, kept on save (e.g. a ROS metric frame).
+    """
+
+    name: str
+    kinds: NDArray[np.int8]
+    labels: Mapping[Cell, Label] = field(default_factory=dict)
+    defaults: MapDefaults = field(default_factory=MapDefaults)
+    meta: Mapping[str, Any] = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        kinds = np.asarray(self.kinds, dtype=np.int8)
+        if kinds.ndim != 2 or kinds.size == 0:
+            raise ValueError("a map needs a non-empty 2-D grid")
+        if not np.isin(kinds, [k.value for k in CellKind]).all():
+            raise ValueError("cell kinds must be CellKind values")
+        kinds.setflags(write=False)
+        object.__setattr__(self, "kinds", kinds)
+        object.__setattr__(self, "labels", dict(sorted(self.labels.items())))
+        for cell in self.labels:
+            if not self.in_bounds(cell):
+                raise ValueError(f"label at {list(cell)} is outside the {self.shape} grid")
+
+    # -- geometry -------------------------------------------------------------------------
+    @property
+    def shape(self) -> tuple[int, int]:
+        return (int(self.kinds.shape[0]), int(self.kinds.shape[1]))
+
+    def in_bounds(self, cell: Cell) -> bool:
+        return 0 <= cell[0] < self.kinds.shape[0] and 0 <= cell[1] < self.kinds.shape[1]
+
+    @cached_property
+    def occupied(self) -> NDArray[np.bool_]:
+        """``True`` where the cell is a wall or a door."""
+        occ = self.kinds != CellKind.FREE
+        occ.setflags(write=False)
+        return occ
+
+    @cached_property
+    def free(self) -> NDArray[np.bool_]:
+        free = ~self.occupied
+        free.setflags(write=False)
+        return free
+
+    def is_free(self, cell: Cell) -> bool:
+        return self.in_bounds(cell) and bool(self.free[cell])
+
+    # -- semantics ------------------------------------------------------------------------
+    @cached_property
+    def label_index(self) -> NDArray[np.int32]:
+        """Index into :attr:`label_cells` of the label on each cell, ``-1`` where none."""
+        index = np.full(self.shape, -1, dtype=np.int32)
+        for i, cell in enumerate(self.labels):
+            index[cell] = i
+        index.setflags(write=False)
+        return index
+
+    @cached_property
+    def label_cells(self) -> tuple[Cell, ...]:
+        return tuple(self.labels)
+
+    @cached_property
+    def rooms(self) -> dict[str, tuple[Cell, ...]]:
+        """Every room id and the cells that carry it (real buildings repeat ids)."""
+        out: dict[str, list[Cell]] = {}
+        for cell, label in self.labels.items():
+            if label.room is not None:
+                out.setdefault(label.room, []).append(cell)
+        return {room: tuple(cells) for room, cells in out.items()}
+
+    @cached_property
+    def signs(self) -> dict[Cell, str]:
+        return {c: lab.sign for c, lab in self.labels.items() if lab.sign}
+
+    def room_cells(self, goal: str) -> list[Cell]:
+        """Cells whose room id matches ``goal`` (see :func:`room_matches`)."""
+        return [
+            cell
+            for room, cells in self.rooms.items()
+            if room_matches(room, goal)
+            for cell in cells
+        ]
+
+    def goal_mask(self, goal: str) -> NDArray[np.bool_]:
+        """Cells an agent may stand on to have reached room ``goal``.
+
+        A label on a free cell is reached by standing on it; a label on an occupied
+        cell (a door, or a wall plaque) by standing on a free cell 4-adjacent to it.
+        """
+        return reach_mask(self.free, self.room_cells(goal))
+
+    def has_room(self, goal: str) -> bool:
+        return bool(self.room_cells(goal))
+
+
+def reach_mask(free: NDArray[np.bool_], cells: list[Cell]) -> NDArray[np.bool_]:
+    """Free cells that reach any of ``cells``: the cell itself if free, else its free 4-neighbours."""
+    mask = np.zeros(free.shape, dtype=bool)
+    rows, cols = free.shape
+    for r, c in cells:
+        if free[r, c]:
+            mask[r, c] = True
+            continue
+        for dr, dc in DELTAS:
+            nr, nc = r + int(dr), c + int(dc)
+            if 0 <= nr < rows and 0 <= nc < cols and free[nr, nc]:
+                mask[nr, nc] = True
+    return mask

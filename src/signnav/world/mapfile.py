@@ -1,0 +1,200 @@
+"""The ``signnav-map/1`` file format (YAML). See docs/map-format.md.
+
+Loading then saving gives the same map. Every error names the file, the line and
+what to change.
+"""
+
+from __future__ import annotations
+
+import json
+from pathlib import Path
+from typing import Annotated, Any, Literal
+
+import numpy as np
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, ValidationError
+
+from signnav.errors import MapFormatError
+from signnav.world.cells import Cell, CellKind
+from signnav.world.grid import GridMap, Label, MapDefaults
+from signnav.world.yamlio import YamlDoc, describe_validation_error
+
+__all__ = ["DEFAULT_LEGEND", "FORMAT", "dumps_map", "load_map", "loads_map", "save_map"]
+
+FORMAT = "signnav-map/1"
+
+KindName = Literal["wall", "free", "door"]
+DEFAULT_LEGEND: dict[str, KindName] = {"#": "wall", ".": "free", "D": "door"}
+_KIND_OF: dict[KindName, CellKind] = {
+    "wall": CellKind.WALL,
+    "free": CellKind.FREE,
+    "door": CellKind.DOOR,
+}
+_CHAR_OF: dict[CellKind, str] = {CellKind.WALL: "#", CellKind.FREE: ".", CellKind.DOOR: "D"}
+
+CellPair = Annotated[list[StrictInt], Field(min_length=2, max_length=2)]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class _LabelModel(_Strict):
+    cell: CellPair
+    room: StrictStr | None = None
+    sign: StrictStr | None = None
+
+
+class _DefaultsModel(_Strict):
+    view: StrictInt | None = None
+    horizon: StrictInt | None = None
+    start: CellPair | None = None
+
+
+class _MapModel(_Strict):
+    format: Literal["signnav-map/1"]
+    name: StrictStr
+    grid: StrictStr
+    legend: dict[StrictStr, KindName] | None = None
+    labels: list[_LabelModel] = []
+    defaults: _DefaultsModel = _DefaultsModel()
+    meta: dict[str, Any] = {}
+
+
+def load_map(path: str | Path) -> GridMap:
+    """Load a ``signnav-map/1`` file."""
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise MapFormatError(f"{p}: cannot read map file ({exc.strerror or exc})") from None
+    return loads_map(text, source=str(p))
+
+
+def loads_map(text: str, *, source: str = "<string>") -> GridMap:
+    """Parse ``signnav-map/1`` text; ``source`` names it in error messages."""
+    try:
+        doc = YamlDoc(text, source)
+    except yaml.YAMLError as exc:
+        mark = getattr(exc, "problem_mark", None)
+        line = mark.line + 1 if mark is not None else 1
+        problem = getattr(exc, "problem", None) or "invalid YAML"
+        raise MapFormatError(f"{source}:{line}: {problem}; fix the YAML syntax") from None
+
+    def fail(loc: tuple[int | str, ...], message: str, line: int | None = None) -> MapFormatError:
+        return MapFormatError(f"{source}:{line or doc.line_of(loc)}: {message}")
+
+    if not isinstance(doc.data, dict):
+        raise fail((), f"a map file is a YAML mapping starting with 'format: {FORMAT}'")
+    if doc.data.get("format") != FORMAT:
+        raise fail(("format",), f"format must be {FORMAT!r} (got {doc.data.get('format')!r})")
+    try:
+        model = _MapModel.model_validate(doc.data)
+    except ValidationError as exc:
+        loc, message = describe_validation_error(exc)
+        raise fail(loc, message) from None
+
+    legend = dict(DEFAULT_LEGEND)
+    if model.legend:
+        for char in model.legend:
+            if len(char) != 1:
+                raise fail(("legend", char), f"legend key {char!r} must be one character")
+        legend.update(model.legend)
+
+    # A block scalar ("grid: |") starts its first row on the line after the key.
+    grid_line = doc.line_of(("grid",)) + (1 if doc.is_block_scalar(("grid",)) else 0)
+    rows = model.grid.split("\n")
+    if rows and rows[-1] == "":
+        rows.pop()
+    if not rows or all(not r for r in rows):
+        raise fail(("grid",), "grid is empty; give one line of cells a row")
+    width = len(rows[0])
+    lut = {c: _KIND_OF[k] for c, k in legend.items()}
+    kinds = np.empty((len(rows), width), dtype=np.int8)
+    for r, row in enumerate(rows):
+        if len(row) != width:
+            raise fail((), f"grid row {r} has {len(row)} cells but row 0 has {width}; "
+                       "every row needs the same length", line=grid_line + r)
+        for c, char in enumerate(row):
+            kind = lut.get(char)
+            if kind is None:
+                known = ", ".join(repr(k) for k in legend)
+                raise fail((), f"grid row {r}, col {c}: character {char!r} is not in the legend "
+                           f"({known}); add it to 'legend' or use a known one",
+                           line=grid_line + r)
+            kinds[r, c] = kind
+
+    labels: dict[Cell, Label] = {}
+    for i, lab in enumerate(model.labels):
+        cell = (lab.cell[0], lab.cell[1])
+        if not (0 <= cell[0] < kinds.shape[0] and 0 <= cell[1] < kinds.shape[1]):
+            raise fail(("labels", i), f"label cell {list(cell)} is outside the grid "
+                       f"({kinds.shape[0]} rows x {kinds.shape[1]} cols); use zero-based [row, col]")
+        if lab.room is None and lab.sign is None:
+            raise fail(("labels", i), "a label needs 'room', 'sign', or both")
+        if lab.room is not None and not lab.room.strip():
+            raise fail(("labels", i), "room id is empty; give the room's number, e.g. \"101\"")
+        if cell in labels:
+            raise fail(("labels", i), f"cell {list(cell)} already has a label; "
+                       "merge them into one label with 'room' and 'sign'")
+        labels[cell] = Label(room=lab.room, sign=lab.sign)
+
+    d = model.defaults
+    if d.view is not None and (d.view < 1 or d.view % 2 == 0):
+        raise fail(("defaults", "view"), f"defaults.view must be an odd number >= 1 (got {d.view})")
+    if d.horizon is not None and d.horizon < 1:
+        raise fail(("defaults", "horizon"), f"defaults.horizon must be >= 1 (got {d.horizon})")
+    start: Cell | None = None
+    if d.start is not None:
+        start = (d.start[0], d.start[1])
+        if not (0 <= start[0] < kinds.shape[0] and 0 <= start[1] < kinds.shape[1]):
+            raise fail(("defaults", "start"), f"defaults.start {list(start)} is outside the grid")
+        if kinds[start] != CellKind.FREE:
+            raise fail(("defaults", "start"), f"defaults.start {list(start)} is not a free cell")
+    return GridMap(
+        name=model.name,
+        kinds=kinds,
+        labels=labels,
+        defaults=MapDefaults(view=d.view, horizon=d.horizon, start=start),
+        meta=model.meta,
+    )
+
+
+def _q(text: str) -> str:
+    return json.dumps(text, ensure_ascii=False)
+
+
+def dumps_map(grid_map: GridMap) -> str:
+    """The canonical ``signnav-map/1`` text of ``grid_map``."""
+    chars = np.array([_CHAR_OF[CellKind(k)] for k in range(len(CellKind))])
+    lines = [f"format: {FORMAT}", f"name: {_q(grid_map.name)}", "grid: |"]
+    lines += ["  " + "".join(row) for row in chars[grid_map.kinds]]
+    lines.append('legend: {"#": wall, ".": free, "D": door}')
+    if grid_map.labels:
+        lines.append("labels:")
+        for (r, c), lab in grid_map.labels.items():
+            parts = [f"cell: [{r}, {c}]"]
+            if lab.room is not None:
+                parts.append(f"room: {_q(lab.room)}")
+            if lab.sign is not None:
+                parts.append(f"sign: {_q(lab.sign)}")
+            lines.append("  - {" + ", ".join(parts) + "}")
+    d = grid_map.defaults
+    dparts = []
+    if d.view is not None:
+        dparts.append(f"view: {d.view}")
+    if d.horizon is not None:
+        dparts.append(f"horizon: {d.horizon}")
+    if d.start is not None:
+        dparts.append(f"start: [{d.start[0]}, {d.start[1]}]")
+    if dparts:
+        lines.append("defaults: {" + ", ".join(dparts) + "}")
+    if grid_map.meta:
+        lines.append("meta: " + json.dumps(dict(grid_map.meta), ensure_ascii=False, sort_keys=True,
+                                           default=str))
+    return "\n".join(lines) + "\n"
+
+
+def save_map(grid_map: GridMap, path: str | Path) -> None:
+    """Write ``grid_map`` as a ``signnav-map/1`` file."""
+    Path(path).write_text(dumps_map(grid_map), encoding="utf-8")

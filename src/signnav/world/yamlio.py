@@ -1,0 +1,64 @@
+"""YAML reading with line numbers, so file errors can say where they are."""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import yaml
+from pydantic import ValidationError
+
+__all__ = ["YamlDoc", "describe_validation_error"]
+
+
+class YamlDoc:
+    """A parsed YAML document together with its node tree (for line numbers)."""
+
+    def __init__(self, text: str, source: str) -> None:
+        self.source = source
+        self.node = yaml.compose(text, Loader=yaml.SafeLoader)
+        self.data: Any = yaml.safe_load(text) if self.node is not None else None
+
+    def is_block_scalar(self, loc: Sequence[int | str]) -> bool:
+        """Whether the value at ``loc`` is a literal or folded block scalar."""
+        node = self.node
+        for part in loc:
+            if not isinstance(node, yaml.MappingNode):
+                return False
+            node = next((v for k, v in node.value if k.value == str(part)), None)
+        return isinstance(node, yaml.ScalarNode) and node.style in ("|", ">")
+
+    def line_of(self, loc: Sequence[int | str]) -> int:
+        """1-based line of the node at ``loc`` (keys and indices), or of its nearest parent."""
+        node = self.node
+        if node is None:
+            return 1
+        for part in loc:
+            child = None
+            if isinstance(node, yaml.MappingNode):
+                for key, value in node.value:
+                    if key.value == str(part):
+                        child = value if part != loc[-1] else key
+                        break
+            elif isinstance(node, yaml.SequenceNode) and isinstance(part, int):
+                if 0 <= part < len(node.value):
+                    child = node.value[part]
+            if child is None:
+                break
+            node = child
+        return int(node.start_mark.line) + 1
+
+
+def describe_validation_error(exc: ValidationError) -> tuple[tuple[int | str, ...], str]:
+    """The location and a readable message of the first error in ``exc``."""
+    err = exc.errors()[0]
+    loc = tuple(p for p in err["loc"] if isinstance(p, int | str))
+    what = ".".join(str(p) for p in loc) or "document"
+    kind = err["type"]
+    if kind == "extra_forbidden":
+        return loc, f"unknown key {loc[-1]!r}; remove it or fix its spelling"
+    if kind == "missing":
+        return loc, f"missing required key {what!r}"
+    if kind in {"string_type"}:
+        return loc, f"{what} must be a string; quote it, e.g. \"{err.get('input')}\""
+    return loc, f"{what}: {err['msg']}"
