@@ -1,0 +1,15 @@
+"""Navigation policies behind one interface, in the :data:`POLICIES` registry."""
+
+from signnav.policies import frontier, oracle  # noqa: F401  (register the built-ins)
+from signnav.policies.base import (
+    POLICIES,
+    MemoryPolicy,
+    Policy,
+    PolicySetup,
+    PolicyStats,
+    Task,
+    make_policy,
+)
+
+__all__ = ["POLICIES", "MemoryPolicy", "Policy", "PolicySetup", "PolicyStats", "Task",
+           "make_policy"]

@@ -60,7 +60,7 @@ class NavEnv(gym.Env[Observation, np.int64]):
         render_mode: ``"ansi"`` for a text picture, or ``None``.
     """
 
-X
+    metadata = {"render_modes": ["ansi"], "render_fps": 4}  # noqa: RUF012
 
     def __init__(
         self,

@@ -1,0 +1,60 @@
+"""The ``signnav`` command line: a thin layer over the library.
+
+Each command lives in its own module and attaches itself to :data:`signnav.cli.app.app`.
+Every user error is one line on stderr and exit status 2, never a traceback.
+"""
+
+from __future__ import annotations
+
+import importlib
+import sys
+
+import click
+
+from signnav.cli.app import app
+from signnav.errors import SignnavError
+
+__all__ = ["app", "main"]
+
+# Modules that define commands; importing one registers its commands.
+_COMMAND_MODULES = (
+    "signnav.cli.run",
+    "signnav.cli.maps",
+)
+
+
+def _load_commands() -> None:
+    for name in _COMMAND_MODULES:
+        importlib.import_module(name)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """Entry point of the ``signnav`` script; returns the exit status."""
+    _load_commands()
+    args = sys.argv[1:] if argv is None else argv
+    try:
+        result = app(args=args, prog_name="signnav", standalone_mode=False)
+    except click.exceptions.NoArgsIsHelpError:
+        return 0
+    except click.UsageError as exc:
+        print(f"signnav: error: {exc.format_message()}", file=sys.stderr)
+        return 2
+    except click.exceptions.Exit as exc:
+        return int(exc.exit_code)
+    except click.exceptions.Abort:
+        print("signnav: interrupted", file=sys.stderr)
+        return 130
+    except click.ClickException as exc:
+        print(f"signnav: error: {exc.format_message()}", file=sys.stderr)
+        return 2
+    except SignnavError as exc:
+        print(f"signnav: error: {exc}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("signnav: interrupted", file=sys.stderr)
+        return 130
+    return int(result) if isinstance(result, int) else 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,103 @@
+"""The evaluation loop: reset, act, step, record. It only resets, acts and measures."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Mapping
+from typing import TYPE_CHECKING, Any
+
+from signnav.evaluation.metrics import EndReason, EpisodeRecord, spl
+from signnav.planning.bfs import shortest_length
+from signnav.policies.base import Policy, PolicySetup, Task, make_policy
+from signnav.world.env import NavEnv
+from signnav.world.episodes import Episode
+from signnav.world.grid import GridMap
+
+if TYPE_CHECKING:
+    from signnav.reasoning.base import Reasoner
+
+__all__ = ["run_episode"]
+
+
+def run_episode(
+    grid_map: GridMap,
+    episode: Episode,
+    *,
+    method: str | Policy = "frontier",
+    reasoner: Reasoner | None = None,
+    options: Mapping[str, Any] | None = None,
+    view: int | None = None,
+    horizon: int | None = None,
+    seed: int | None = None,
+    env_name: str | None = None,
+    index: int = 0,
+    keep_path: bool = True,
+) -> EpisodeRecord:
+    """Run one episode of ``method`` and measure it.
+
+    View and horizon come from the arguments, else the episode, else the map's defaults.
+    The seed comes from the argument, else the episode, else ``index``.
+    """
+    view = view if view is not None else episode.view
+    horizon = horizon if horizon is not None else episode.horizon
+    seed = seed if seed is not None else episode.seed if episode.seed is not None else index
+    env = NavEnv(grid_map, view=view, horizon=horizon)
+    obs, info = env.reset(seed=seed, options={"start": episode.start, "goal": episode.command})
+    if isinstance(method, str):
+        name = method
+        policy = make_policy(method, PolicySetup(reasoner=reasoner, ground_truth=grid_map,
+                                                 options=dict(options or {})))
+    else:
+        name = type(method).__name__
+        policy = method
+    task = Task(goal=env.goal, command=env.command, shape=grid_map.shape, view=env.view,
+                horizon=env.horizon, seed=seed)
+    start = env.position
+    shortest = shortest_length(grid_map.free, start, env.goal_mask)
+    path = [start]
+    reason: EndReason
+    decide_s = 0.0
+    if shortest is None:
+        reason = "unreachable"
+    elif env.at_goal:
+        reason = "reached"
+    else:
+        policy.reset(task)
+        while True:
+            t0 = time.perf_counter()
+            action = policy.act(obs)
+            decide_s += time.perf_counter() - t0
+            if action is None:
+                reason = "exhausted"
+                break
+            obs, _, terminated, truncated, info = env.step(action)
+            path.append(env.position)
+            if terminated:
+                reason = "reached"
+                break
+            if truncated:
+                reason = "horizon"
+                break
+    success = reason == "reached"
+    steps = env.steps
+    stats = policy.stats
+    return EpisodeRecord(
+        env=env_name or grid_map.name,
+        method=name,
+        episode=index,
+        seed=seed,
+        start=start,
+        goal=env.goal,
+        success=success,
+        steps=steps,
+        shortest=shortest,
+        spl=spl(success, shortest, steps),
+        reason=reason,
+        path=path if keep_path else [],
+        llm=getattr(reasoner, "name", "") if reasoner is not None else "",
+        llm_calls=stats.llm_calls,
+        llm_failures=stats.llm_failures,
+        fallback_steps=stats.fallback_steps,
+        ms_per_step=1000.0 * decide_s / steps if steps else 0.0,
+        extra=dict(stats.extra),
+    )

@@ -1,0 +1,176 @@
+"""The policy interface, the policy registry, and the shared memory-keeping base class."""
+
+from __future__ import annotations
+
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
+
+import numpy as np
+from numpy.typing import NDArray
+
+from signnav.agent.memory import AgentMemory
+from signnav.planning.bfs import nearest_path
+from signnav.registry import Registry
+from signnav.world.cells import Action, Cell, action_between
+from signnav.world.env import Observation
+from signnav.world.grid import GridMap
+
+if TYPE_CHECKING:
+    from signnav.reasoning.base import Reasoner
+
+__all__ = [
+    "POLICIES",
+    "MemoryPolicy",
+    "Policy",
+    "PolicySetup",
+    "PolicyStats",
+    "Task",
+    "make_policy",
+]
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class Task:
+    """What a policy is told at the start of an episode."""
+
+    goal: str  # the room id
+    command: str  # the instruction text
+    shape: tuple[int, int]  # the map's size (the seen grids have it)
+    view: int
+    horizon: int
+    seed: int = 0
+
+
+@dataclass(slots=True)
+class PolicyStats:
+    """Counters a policy keeps for the episode record."""
+
+    llm_calls: int = 0
+    llm_failures: int = 0
+    fallback_steps: int = 0  # steps decided by frontier exploration instead of the reasoner
+    extra: dict[str, Any] = field(default_factory=dict)
+
+
+@runtime_checkable
+class Policy(Protocol):
+    """A navigation policy: ``reset`` once an episode, then ``act`` each step.
+
+    ``act`` returns the next action, or ``None`` when the policy has nothing left to do
+    (the map is explored and the goal was not found).
+    """
+
+    stats: PolicyStats
+
+    def reset(self, task: Task) -> None: ...
+
+    def act(self, obs: Observation) -> Action | None: ...
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class PolicySetup:
+    """Everything a policy factory may use.
+
+    ``ground_truth`` is only for privileged policies (``oracle``); every other policy
+    knows the world only through its observations.
+    """
+
+    reasoner: Reasoner | None = None
+    ground_truth: GridMap | None = None
+    options: Mapping[str, Any] = field(default_factory=dict)
+
+
+PolicyFactory = Callable[[PolicySetup], Policy]
+POLICIES: Registry[PolicyFactory] = Registry("method")
+
+
+def make_policy(name: str, setup: PolicySetup | None = None) -> Policy:
+    """Build the policy registered as ``name``."""
+    return POLICIES.get(name)(setup or PolicySetup())
+
+
+def first_action(path: list[Cell]) -> Action | None:
+    """The action taking the first step of ``path`` (``None`` for a path of one cell)."""
+    if len(path) < 2:
+        return None
+    return action_between(path[0], path[1])
+
+
+class MemoryPolicy:
+    """Base for policies that fold observations into :class:`AgentMemory`.
+
+    It also handles the endgame every method shares (Algorithm 1, line 6): once the
+    goal's label has been seen, follow a shortest path to it through the seen grid,
+    treating unknown cells as traversable and re-planning when a planned cell turns out
+    to be occupied. Subclasses implement :meth:`explore`.
+    """
+
+    def __init__(self) -> None:
+        self.stats = PolicyStats()
+        self.task: Task | None = None
+        self.memory = AgentMemory((1, 1))
+        self._goal_path: list[Cell] = []
+        self._goal_version = -1
+        self._goal_mask: NDArray[np.bool_] | None = None
+
+    def reset(self, task: Task) -> None:
+        self.task = task
+        self.memory = AgentMemory(task.shape)
+        self.stats = PolicyStats()
+        self._goal_path = []
+        self._goal_version = -1
+        self._goal_mask = None
+
+    def act(self, obs: Observation) -> Action | None:
+        assert self.task is not None, "call reset() before act()"
+        self.memory.update(obs)
+        action = self._toward_goal()
+        if action is not None:
+            return action
+        return self.explore(obs)
+
+    def explore(self, obs: Observation) -> Action | None:
+        """Choose a step when the goal has not been seen yet."""
+        raise NotImplementedError
+
+    # -- shared helpers -------------------------------------------------------------------
+    @property
+    def passable_known(self) -> NDArray[np.bool_]:
+        """Known free cells."""
+        result: NDArray[np.bool_] = self.memory.occupancy == 0
+        return result
+
+    @property
+    def passable_optimistic(self) -> NDArray[np.bool_]:
+        """Cells not known to be occupied (unknown counts as traversable)."""
+        result: NDArray[np.bool_] = self.memory.occupancy != 1
+        return result
+
+    def follow(self, path: list[Cell]) -> list[Cell]:
+        """``path`` advanced to the agent's cell, or ``[]`` if the agent has left it."""
+        pos = self.memory.position
+        if len(path) > 1 and path[1] == pos:
+            return path[1:]
+        if path and path[0] == pos:
+            return path
+        return []
+
+    def blocked(self, path: list[Cell]) -> bool:
+        """Whether a cell of ``path`` is now known to be occupied."""
+        occ = self.memory.occupancy
+        return any(occ[c] == 1 for c in path[1:])
+
+    def _toward_goal(self) -> Action | None:
+        assert self.task is not None
+        version = self.memory.labels_version
+        if version != self._goal_version:
+            self._goal_version = version
+            self._goal_mask = self.memory.goal_mask(self.task.goal)
+            self._goal_path = []
+        if self._goal_mask is None or not self._goal_mask.any():
+            return None
+        self._goal_path = self.follow(self._goal_path)
+        if not self._goal_path or self.blocked(self._goal_path):
+            found = nearest_path(self.passable_optimistic, self.memory.position, self._goal_mask)
+            self._goal_path = found or []
+        return first_action(self._goal_path)

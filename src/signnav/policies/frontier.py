@@ -1,0 +1,99 @@
+"""Frontier exploration (Yamauchi 1997), the paper's Frontier Exploration baseline.
+
+``frontier`` goes to the nearest frontier by path length through known free space;
+``frontier-sampled`` follows the paper's wording: it samples one frontier (seeded) and
+advances along an A* path to it. Both commit to their target until it stops being a
+frontier (known free cells never change, so the planned path stays valid), and both
+head straight for the goal once its label is seen.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from signnav.planning.astar import astar
+from signnav.planning.bfs import nearest_path
+from signnav.planning.frontier import frontier_cells
+from signnav.policies.base import POLICIES, MemoryPolicy, PolicySetup, Task, first_action
+from signnav.world.cells import Action, Cell
+from signnav.world.env import Observation
+
+__all__ = ["FrontierPolicy", "SampledFrontierPolicy", "nearest_frontier_path"]
+
+
+def nearest_frontier_path(policy: MemoryPolicy) -> list[Cell] | None:
+    """Path through known free space to the nearest frontier cell, or ``None``."""
+    frontiers = frontier_cells(policy.memory.occupancy)
+    if not frontiers.any():
+        return None
+    return nearest_path(policy.passable_known, policy.memory.position, frontiers)
+
+
+class FrontierPolicy(MemoryPolicy):
+    """Go to the nearest frontier; re-select when it is no longer a frontier."""
+
+    def __init__(self) -> None:
+        super().__init__()
+        self._path: list[Cell] = []
+
+    def reset(self, task: Task) -> None:
+        super().reset(task)
+        self._path = []
+
+    def _target_alive(self) -> bool:
+        if not self._path:
+            return False
+        r, c = self._path[-1]
+        occ = self.memory.occupancy
+        rows, cols = occ.shape
+        return any(0 <= r + dr < rows and 0 <= c + dc < cols and occ[r + dr, c + dc] == -1
+                   for dr, dc in ((-1, 0), (1, 0), (0, -1), (0, 1)))
+
+    def explore(self, obs: Observation) -> Action | None:
+        self._path = self.follow(self._path)
+        if len(self._path) < 2 or not self._target_alive():
+            self._path = nearest_frontier_path(self) or []
+            if len(self._path) == 1:
+                # Standing on a frontier that will not resolve from here: move on.
+                frontiers = frontier_cells(self.memory.occupancy)
+                frontiers[self.memory.position] = False
+                self._path = (nearest_path(self.passable_known, self.memory.position, frontiers)
+                              if frontiers.any() else None) or []
+        return first_action(self._path)
+
+
+class SampledFrontierPolicy(FrontierPolicy):
+    """Sample one frontier cell (seeded) and advance along an A* path to it."""
+
+    def reset(self, task: Task) -> None:
+        super().reset(task)
+        self._rng = np.random.default_rng(task.seed)
+
+    def explore(self, obs: Observation) -> Action | None:
+        self._path = self.follow(self._path)
+        if len(self._path) >= 2 and self._target_alive():
+            return first_action(self._path)
+        frontiers = frontier_cells(self.memory.occupancy)
+        frontiers[self.memory.position] = False
+        cells = np.argwhere(frontiers)
+        passable = self.passable_known
+        while len(cells):
+            i = int(self._rng.integers(len(cells)))
+            target = (int(cells[i, 0]), int(cells[i, 1]))
+            path = astar(passable, self.memory.position, target)
+            if path is not None and len(path) >= 2:
+                self._path = path
+                return first_action(path)
+            cells = np.delete(cells, i, axis=0)
+        self._path = []
+        return None
+
+
+@POLICIES.register("frontier")
+def _make_frontier(setup: PolicySetup) -> FrontierPolicy:
+    return FrontierPolicy()
+
+
+@POLICIES.register("frontier-sampled")
+def _make_sampled(setup: PolicySetup) -> SampledFrontierPolicy:
+    return SampledFrontierPolicy()

@@ -1,0 +1,48 @@
+"""The oracle: shortest paths on the true map. The upper bound, SPL 1 by construction."""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from signnav.errors import ConfigError
+from signnav.planning.bfs import bfs_distances
+from signnav.policies.base import POLICIES, PolicySetup, PolicyStats, Task
+from signnav.world.cells import DELTAS, Action
+from signnav.world.env import Observation
+from signnav.world.grid import GridMap
+
+__all__ = ["OraclePolicy"]
+
+
+class OraclePolicy:
+    """Descends the true distance-to-goal field (one multi-source BFS an episode)."""
+
+    def __init__(self, world: GridMap) -> None:
+        self.world = world
+        self.stats = PolicyStats()
+        self._dist: NDArray[np.int32] = np.zeros((1, 1), dtype=np.int32)
+
+    def reset(self, task: Task) -> None:
+        self.stats = PolicyStats()
+        goals = np.argwhere(self.world.goal_mask(task.goal))
+        self._dist = bfs_distances(self.world.free, [(int(r), int(c)) for r, c in goals])
+
+    def act(self, obs: Observation) -> Action | None:
+        r, c = (int(v) for v in obs["position"])
+        d = self._dist[r, c]
+        if d <= 0:
+            return None
+        rows, cols = self._dist.shape
+        for action in Action:
+            nr, nc = r + int(DELTAS[action, 0]), c + int(DELTAS[action, 1])
+            if 0 <= nr < rows and 0 <= nc < cols and self._dist[nr, nc] == d - 1:
+                return action
+        return None
+
+
+@POLICIES.register("oracle")
+def _make_oracle(setup: PolicySetup) -> OraclePolicy:
+    if setup.ground_truth is None:
+        raise ConfigError("the oracle needs the true map (PolicySetup.ground_truth)")
+    return OraclePolicy(setup.ground_truth)
