@@ -1,2 +1,67 @@
-"""signnav: semantic robot navigation that reads room numbers and signs."""
+"""signnav: semantic robot navigation that reads room numbers and signs.
+
+The public API is what ``__all__`` lists; everything else is private.
+"""
+
+from __future__ import annotations
+
+from signnav.agent.memory import AgentMemory, Snapshot
+from signnav.errors import (
+    ConfigError,
+    EpisodeFormatError,
+    GoalError,
+    MapFormatError,
+    ReasonerError,
+    SignnavError,
+    UnknownNameError,
+)
+from signnav.evaluation.metrics import Aggregate, EpisodeRecord, aggregate, spl
+from signnav.evaluation.runner import run_episode
+from signnav.policies import POLICIES, Policy, PolicySetup, Task, make_policy
+from signnav.registry import Registry
+from signnav.world.cells import Action, CellKind
+from signnav.world.env import NavEnv
+from signnav.world.episodes import Episode, EpisodeSet, load_episodes, save_episodes
+from signnav.world.grid import GridMap, Label, MapDefaults, room_matches
+from signnav.world.mapfile import dumps_map, load_map, loads_map, save_map
+
 __version__ = "0.1.0"
+
+__all__ = [
+    "POLICIES",
+    "Action",
+    "AgentMemory",
+    "Aggregate",
+    "CellKind",
+    "ConfigError",
+    "Episode",
+    "EpisodeFormatError",
+    "EpisodeRecord",
+    "EpisodeSet",
+    "GoalError",
+    "GridMap",
+    "Label",
+    "MapDefaults",
+    "MapFormatError",
+    "NavEnv",
+    "Policy",
+    "PolicySetup",
+    "ReasonerError",
+    "Registry",
+    "SignnavError",
+    "Snapshot",
+    "Task",
+    "UnknownNameError",
+    "__version__",
+    "aggregate",
+    "dumps_map",
+    "load_episodes",
+    "load_map",
+    "loads_map",
+    "make_policy",
+    "room_matches",
+    "run_episode",
+    "save_episodes",
+    "save_map",
+    "spl",
+]

@@ -42,7 +42,9 @@ class Registry(Generic[F]):
             return self._entries[name]
         except KeyError:
             valid = ", ".join(sorted(self._entries))
-            raise UnknownNameError(f"unknown {self.kind} {name!r}; choose one of: {valid}") from None
+            raise UnknownNameError(
+                f"unknown {self.kind} {name!r}; choose one of: {valid}"
+            ) from None
 
     def names(self) -> list[str]:
         return sorted(self._entries)

@@ -2,8 +2,9 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass
+from typing import Any, cast
 
 import numpy as np
 from numpy.typing import NDArray
@@ -82,8 +83,7 @@ class AgentMemory:
         self.position = (int(pos[0]), int(pos[1]))
         self.visited[self.position] = True
         new = False
-        labels = obs.get("labels", ())
-        assert isinstance(labels, tuple | list)
+        labels = cast("Sequence[Mapping[str, Any]]", obs.get("labels", ()))
         for item in labels:
             cell = (int(item["cell"][0]), int(item["cell"][1]))
             if cell not in self.labels:
@@ -104,6 +104,7 @@ class AgentMemory:
         )
 
     def goal_mask(self, goal: str) -> NDArray[np.bool_]:
-        """Cells that reach a seen goal label, as far as the agent knows (unknown counts as free)."""
+        """Cells that reach a seen goal label as far as the agent knows (unknown counts as free)."""
         cells = [c for c, lab in self.labels.items() if lab.room and room_matches(lab.room, goal)]
-        return reach_mask(self.occupancy != 1, cells) & (self.occupancy != 1)
+        mask: NDArray[np.bool_] = reach_mask(self.occupancy != 1, cells)
+        return mask

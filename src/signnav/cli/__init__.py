@@ -9,7 +9,8 @@ from __future__ import annotations
 import importlib
 import sys
 
-import click
+import typer
+from typer._click import exceptions as cx  # typer 0.29 vendors click here
 
 from signnav.cli.app import app
 from signnav.errors import SignnavError
@@ -34,17 +35,17 @@ def main(argv: list[str] | None = None) -> int:
     args = sys.argv[1:] if argv is None else argv
     try:
         result = app(args=args, prog_name="signnav", standalone_mode=False)
-    except click.exceptions.NoArgsIsHelpError:
+    except cx.NoArgsIsHelpError:
         return 0
-    except click.UsageError as exc:
+    except cx.UsageError as exc:
         print(f"signnav: error: {exc.format_message()}", file=sys.stderr)
         return 2
-    except click.exceptions.Exit as exc:
+    except typer.Exit as exc:
         return int(exc.exit_code)
-    except click.exceptions.Abort:
+    except typer.Abort:
         print("signnav: interrupted", file=sys.stderr)
         return 130
-    except click.ClickException as exc:
+    except cx.ClickException as exc:
         print(f"signnav: error: {exc.format_message()}", file=sys.stderr)
         return 2
     except SignnavError as exc:

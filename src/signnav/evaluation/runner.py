@@ -42,7 +42,7 @@ def run_episode(
     horizon = horizon if horizon is not None else episode.horizon
     seed = seed if seed is not None else episode.seed if episode.seed is not None else index
     env = NavEnv(grid_map, view=view, horizon=horizon)
-    obs, info = env.reset(seed=seed, options={"start": episode.start, "goal": episode.command})
+    obs, _ = env.reset(seed=seed, options={"start": episode.start, "goal": episode.command})
     if isinstance(method, str):
         name = method
         policy = make_policy(method, PolicySetup(reasoner=reasoner, ground_truth=grid_map,
@@ -70,7 +70,7 @@ def run_episode(
             if action is None:
                 reason = "exhausted"
                 break
-            obs, _, terminated, truncated, info = env.step(action)
+            obs, _, terminated, truncated, _info = env.step(action)
             path.append(env.position)
             if terminated:
                 reason = "reached"

@@ -12,7 +12,7 @@ from numpy.typing import NDArray
 from signnav.agent.memory import AgentMemory
 from signnav.planning.bfs import nearest_path
 from signnav.registry import Registry
-from signnav.world.cells import Action, Cell, action_between
+from signnav.world.cells import ACTION_DELTAS, Action, Cell, action_between
 from signnav.world.env import Observation
 from signnav.world.grid import GridMap
 
@@ -27,6 +27,8 @@ __all__ = [
     "PolicyStats",
     "Task",
     "make_policy",
+    "needs_reasoner",
+    "register_reasoning_policy",
 ]
 
 
@@ -84,6 +86,21 @@ PolicyFactory = Callable[[PolicySetup], Policy]
 POLICIES: Registry[PolicyFactory] = Registry("method")
 
 
+_NEEDS_REASONER: set[str] = set()
+
+
+def register_reasoning_policy(name: str) -> Callable[[PolicyFactory], PolicyFactory]:
+    """Register a policy that asks a reasoner (the runner supplies ``rules`` if none given)."""
+    _NEEDS_REASONER.add(name)
+    return POLICIES.register(name)
+
+
+def needs_reasoner(name: str) -> bool:
+    """Whether the policy registered as ``name`` asks a reasoner."""
+    POLICIES.get(name)
+    return name in _NEEDS_REASONER
+
+
 def make_policy(name: str, setup: PolicySetup | None = None) -> Policy:
     """Build the policy registered as ``name``."""
     return POLICIES.get(name)(setup or PolicySetup())
@@ -112,6 +129,7 @@ class MemoryPolicy:
         self._goal_path: list[Cell] = []
         self._goal_version = -1
         self._goal_mask: NDArray[np.bool_] | None = None
+        self._last_action: Action | None = None
 
     def reset(self, task: Task) -> None:
         self.task = task
@@ -120,14 +138,36 @@ class MemoryPolicy:
         self._goal_path = []
         self._goal_version = -1
         self._goal_mask = None
+        self._last_action = None
 
     def act(self, obs: Observation) -> Action | None:
         assert self.task is not None, "call reset() before act()"
+        before = self.memory.position
         self.memory.update(obs)
+        if self._last_action is not None and self.memory.position == before:
+            # The move bumped into something: with a tiny view that is the only way to
+            # learn that the cell is occupied.
+            dr, dc = ACTION_DELTAS[self._last_action]
+            cell = (before[0] + dr, before[1] + dc)
+            rows, cols = self.memory.shape
+            if 0 <= cell[0] < rows and 0 <= cell[1] < cols and self.memory.occupancy[cell] == -1:
+                self.memory.occupancy[cell] = 1
         action = self._toward_goal()
-        if action is not None:
-            return action
-        return self.explore(obs)
+        if action is None:
+            action = self.explore(obs)
+        self._last_action = action
+        return action
+
+    def step_into_unknown(self) -> Action | None:
+        """A move from the agent's cell into an unknown 4-neighbour (for tiny views)."""
+        r, c = self.memory.position
+        rows, cols = self.memory.shape
+        for action in Action:
+            dr, dc = ACTION_DELTAS[action]
+            if 0 <= r + dr < rows and 0 <= c + dc < cols and \
+                    self.memory.occupancy[r + dr, c + dc] == -1:
+                return action
+        return None
 
     def explore(self, obs: Observation) -> Action | None:
         """Choose a step when the goal has not been seen yet."""

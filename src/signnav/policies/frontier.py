@@ -54,11 +54,10 @@ class FrontierPolicy(MemoryPolicy):
         if len(self._path) < 2 or not self._target_alive():
             self._path = nearest_frontier_path(self) or []
             if len(self._path) == 1:
-                # Standing on a frontier that will not resolve from here: move on.
-                frontiers = frontier_cells(self.memory.occupancy)
-                frontiers[self.memory.position] = False
-                self._path = (nearest_path(self.passable_known, self.memory.position, frontiers)
-                              if frontiers.any() else None) or []
+                # Standing on a frontier (only possible with a 1 x 1 view): step into
+                # the unknown next to it.
+                self._path = []
+                return self.step_into_unknown()
         return first_action(self._path)
 
 
@@ -74,7 +73,8 @@ class SampledFrontierPolicy(FrontierPolicy):
         if len(self._path) >= 2 and self._target_alive():
             return first_action(self._path)
         frontiers = frontier_cells(self.memory.occupancy)
-        frontiers[self.memory.position] = False
+        if frontiers[self.memory.position]:
+            return self.step_into_unknown()
         cells = np.argwhere(frontiers)
         passable = self.passable_known
         while len(cells):

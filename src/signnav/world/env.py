@@ -74,7 +74,8 @@ class NavEnv(gym.Env[Observation, np.int64]):
     ) -> None:
         self.map = grid_map
         self.view = check_view(view if view is not None else grid_map.defaults.view or DEFAULT_VIEW)
-        self.horizon = horizon if horizon is not None else grid_map.defaults.horizon or DEFAULT_HORIZON
+        self.horizon = (horizon if horizon is not None
+                        else grid_map.defaults.horizon or DEFAULT_HORIZON)
         if isinstance(self.horizon, bool) or not isinstance(self.horizon, int) or self.horizon < 1:
             raise ConfigError(f"horizon must be a whole number >= 1 (got {self.horizon!r})")
         if render_mode not in (None, "ansi"):
@@ -102,9 +103,21 @@ class NavEnv(gym.Env[Observation, np.int64]):
         if self._default_command:
             charset |= set(self._default_command)
         self._charset = "".join(sorted(charset))
-        max_len = max([len(t) for t in texts] + [256])
-        text = spaces.Text(max_length=max_len, min_length=0, charset=self._charset)
-        self.observation_space = spaces.Dict({
+        self._max_text = max([len(t) for t in texts] + [256])
+        self.observation_space = self._make_space()
+        self.action_space = spaces.Discrete(len(Action))
+
+        self.position: Cell = (0, 0)
+        self.goal = ""
+        self.command = ""
+        self.steps = 0
+        self._goal_mask: NDArray[np.bool_] = np.zeros(grid_map.shape, dtype=bool)
+
+    def _make_space(self) -> spaces.Dict:
+        k = self.view
+        rows, cols = self.map.shape
+        text = spaces.Text(max_length=self._max_text, min_length=0, charset=self._charset)
+        return spaces.Dict({
             "occupancy": spaces.Box(-1, 1, shape=(k, k), dtype=np.int8),
             "kinds": spaces.Box(-1, 2, shape=(k, k), dtype=np.int8),
             "position": spaces.Box(0, max(rows, cols) - 1, shape=(2,), dtype=np.int64),
@@ -115,13 +128,6 @@ class NavEnv(gym.Env[Observation, np.int64]):
             }), stack=False),
             "goal": text,
         })
-        self.action_space = spaces.Discrete(len(Action))
-
-        self.position: Cell = (0, 0)
-        self.goal = ""
-        self.command = ""
-        self.steps = 0
-        self._goal_mask: NDArray[np.bool_] = np.zeros(grid_map.shape, dtype=bool)
 
     # -- gymnasium API --------------------------------------------------------------------
     def reset(
@@ -138,10 +144,10 @@ class NavEnv(gym.Env[Observation, np.int64]):
         self.command = str(command)
         self.goal = self._resolve_goal(self.command)
         self._goal_mask = self.map.goal_mask(self.goal)
-        if not set(self.command) <= set(self._charset):
+        if not set(self.command) <= set(self._charset) or len(self.command) > self._max_text:
             self._charset = "".join(sorted(set(self._charset) | set(self.command)))
-            for sp in (self.observation_space["goal"],):
-                sp.character_set = frozenset(self._charset)  # type: ignore[attr-defined]
+            self._max_text = max(self._max_text, len(self.command))
+            self.observation_space = self._make_space()
 
         start = options.get("start", self._default_start)
         if start is None:
@@ -172,7 +178,7 @@ class NavEnv(gym.Env[Observation, np.int64]):
         reward = 0.0 if terminated else -1.0
         return self._observe(), reward, terminated, truncated, self._info()
 
-    def render(self) -> str | None:  # type: ignore[override]
+    def render(self) -> str | None:
         if self.render_mode != "ansi":
             return None
         chars = np.array(list(".#D"))[self.map.kinds]

@@ -90,7 +90,9 @@ def load_episodes(path: str | Path) -> EpisodeSet:
     try:
         text = p.read_text(encoding="utf-8")
     except OSError as exc:
-        raise EpisodeFormatError(f"{p}: cannot read episodes file ({exc.strerror or exc})") from None
+        raise EpisodeFormatError(
+            f"{p}: cannot read episodes file ({exc.strerror or exc})"
+        ) from None
     if p.suffix == ".jsonl":
         episodes = []
         for n, line in enumerate(text.splitlines(), start=1):
@@ -131,8 +133,9 @@ def save_episodes(episodes: EpisodeSet, path: str | Path) -> None:
         lines.append(f"map: {json.dumps(episodes.map)}")
     lines.append("episodes:" if episodes.episodes else "episodes: []")
     for e in episodes.episodes:
-        d = e.to_dict()
-        parts = [f"{k}: {json.dumps(v, ensure_ascii=False).replace(',', ', ') if k == 'start' else json.dumps(v, ensure_ascii=False)}"
-                 for k, v in d.items()]
+        parts = []
+        for k, v in e.to_dict().items():
+            text = json.dumps(v, ensure_ascii=False)
+            parts.append(f"{k}: {text.replace(',', ', ') if k == 'start' else text}")
         lines.append("  - {" + ", ".join(parts) + "}")
     p.write_text("\n".join(lines) + "\n", encoding="utf-8")

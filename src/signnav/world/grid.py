@@ -93,12 +93,13 @@ class GridMap:
         return (int(self.kinds.shape[0]), int(self.kinds.shape[1]))
 
     def in_bounds(self, cell: Cell) -> bool:
-        return 0 <= cell[0] < self.kinds.shape[0] and 0 <= cell[1] < self.kinds.shape[1]
+        rows, cols = self.shape
+        return 0 <= cell[0] < rows and 0 <= cell[1] < cols
 
     @cached_property
     def occupied(self) -> NDArray[np.bool_]:
         """``True`` where the cell is a wall or a door."""
-        occ = self.kinds != CellKind.FREE
+        occ: NDArray[np.bool_] = self.kinds != CellKind.FREE
         occ.setflags(write=False)
         return occ
 
@@ -160,7 +161,7 @@ class GridMap:
 
 
 def reach_mask(free: NDArray[np.bool_], cells: list[Cell]) -> NDArray[np.bool_]:
-    """Free cells that reach any of ``cells``: the cell itself if free, else its free 4-neighbours."""
+    """Free cells that reach any of ``cells``: the cell if free, else its free 4-neighbours."""
     mask = np.zeros(free.shape, dtype=bool)
     rows, cols = free.shape
     for r, c in cells:

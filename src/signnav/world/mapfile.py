@@ -129,7 +129,8 @@ def loads_map(text: str, *, source: str = "<string>") -> GridMap:
         cell = (lab.cell[0], lab.cell[1])
         if not (0 <= cell[0] < kinds.shape[0] and 0 <= cell[1] < kinds.shape[1]):
             raise fail(("labels", i), f"label cell {list(cell)} is outside the grid "
-                       f"({kinds.shape[0]} rows x {kinds.shape[1]} cols); use zero-based [row, col]")
+                       f"({kinds.shape[0]} rows x {kinds.shape[1]} cols); "
+                       "use zero-based [row, col]")
         if lab.room is None and lab.sign is None:
             raise fail(("labels", i), "a label needs 'room', 'sign', or both")
         if lab.room is not None and not lab.room.strip():

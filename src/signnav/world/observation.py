@@ -79,7 +79,9 @@ def ray_table(view: int) -> RayTable:
     return RayTable(view=k, between=between)
 
 
-def visible_window(occupied_window: NDArray[np.bool_], inside: NDArray[np.bool_]) -> NDArray[np.bool_]:
+def visible_window(
+    occupied_window: NDArray[np.bool_], inside: NDArray[np.bool_]
+) -> NDArray[np.bool_]:
     """Which cells of a window centred on the agent are in line of sight.
 
     Args:

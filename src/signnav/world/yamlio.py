@@ -40,9 +40,9 @@ class YamlDoc:
                     if key.value == str(part):
                         child = value if part != loc[-1] else key
                         break
-            elif isinstance(node, yaml.SequenceNode) and isinstance(part, int):
-                if 0 <= part < len(node.value):
-                    child = node.value[part]
+            elif isinstance(node, yaml.SequenceNode) and isinstance(part, int) \
+                    and 0 <= part < len(node.value):
+                child = node.value[part]
             if child is None:
                 break
             node = child

@@ -1,0 +1,83 @@
+"""``signnav run``: one episode, summarised (or as one JSON object with ``--json``)."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import typer
+from rich.console import Console
+
+from signnav.cli.app import app
+from signnav.cli.common import emit_json, parse_cell, resolve_map
+from signnav.errors import ConfigError
+from signnav.evaluation.runner import run_episode
+from signnav.policies import POLICIES
+from signnav.world.episodes import Episode
+
+
+@app.command()
+def run(
+    map_path: Annotated[str | None, typer.Option("--map", help="A signnav-map/1 file.")] = None,
+    env: Annotated[str | None, typer.Option("--env", help="A built-in environment.")] = None,
+    episode: Annotated[int | None, typer.Option(
+        "--episode", help="Index of a shipped episode of --env.")] = None,
+    goal: Annotated[str | None, typer.Option(
+        "--goal", help='The command, e.g. "Go to room 621".')] = None,
+    start: Annotated[str | None, typer.Option("--start", help="Start cell ROW,COL.")] = None,
+    method: Annotated[str, typer.Option("--method", help="Navigation method.")] = "frontier",
+    llm: Annotated[str, typer.Option("--llm", help="Reasoning backend.")] = "rules",
+    view: Annotated[int | None, typer.Option("--view", help="Window size k (odd).")] = None,
+    horizon: Annotated[int | None, typer.Option("--horizon", help="Step limit T.")] = None,
+    seed: Annotated[int | None, typer.Option("--seed", help="Random seed.")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+) -> None:
+    """Run one navigation episode and print how it went."""
+    POLICIES.get(method)  # an unknown method fails before any work
+    name, grid_map = resolve_map(map_path, env)
+    index = 0
+    if episode is not None:
+        if env is None:
+            raise ConfigError("--episode needs --env NAME (the shipped episodes of a built-in)")
+        from signnav.buildings.catalog import load_env_episodes
+
+        episodes = load_env_episodes(env)
+        if not 0 <= episode < len(episodes):
+            raise ConfigError(f"--episode must be 0-{len(episodes) - 1} for {env}, got {episode}")
+        ep = episodes[episode]
+        index = episode
+        if goal is not None or start is not None:
+            ep = Episode(start=parse_cell(start) if start else ep.start,
+                         goal=ep.goal, command=goal or ep.command, view=ep.view,
+                         horizon=ep.horizon, seed=ep.seed)
+    else:
+        if goal is None:
+            raise ConfigError('give --goal "Go to room N" (or --env NAME --episode I)')
+        cell = parse_cell(start) if start else grid_map.defaults.start
+        if cell is None:
+            raise ConfigError(f"map {name!r} has no default start; give --start ROW,COL")
+        ep = Episode(start=cell, goal="", command=goal)
+    reasoner = _reasoner(llm, method)
+    record = run_episode(grid_map, ep, method=method, reasoner=reasoner, view=view,
+                         horizon=horizon, seed=seed, env_name=name, index=index)
+    if as_json:
+        emit_json(record.to_dict())
+        return
+    console = Console(soft_wrap=True)
+    verdict = "[green]reached[/]" if record.success else f"[red]failed ({record.reason})[/]"
+    console.print(
+        f"{record.method} on {name}: {verdict} room {record.goal} in {record.steps} steps "
+        f"(shortest {record.shortest}), SPL {record.spl:.2f}"
+        + (f", {record.llm_calls} questions to {record.llm}" if record.llm_calls else "")
+        + f", {record.ms_per_step:.2f} ms/step"
+    )
+
+
+def _reasoner(llm: str, method: str) -> object | None:
+    """The reasoning backend for methods that ask one (``None`` for the others)."""
+    from signnav.policies.base import needs_reasoner
+
+    if not needs_reasoner(method):
+        return None
+    from signnav.reasoning import make_reasoner
+
+    return make_reasoner(llm)
