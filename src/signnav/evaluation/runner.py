@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING, Any
 
 from signnav.evaluation.metrics import EndReason, EpisodeRecord, spl
 from signnav.planning.bfs import shortest_length
-from signnav.policies.base import Policy, PolicySetup, Task, make_policy
+from signnav.policies.base import Policy, PolicySetup, Task, make_policy, needs_reasoner
 from signnav.world.env import NavEnv
 from signnav.world.episodes import Episode
 from signnav.world.grid import GridMap
@@ -45,6 +45,10 @@ def run_episode(
     obs, _ = env.reset(seed=seed, options={"start": episode.start, "goal": episode.command})
     if isinstance(method, str):
         name = method
+        if reasoner is None and needs_reasoner(method):
+            from signnav.reasoning import make_reasoner
+
+            reasoner = make_reasoner("rules")
         policy = make_policy(method, PolicySetup(reasoner=reasoner, ground_truth=grid_map,
                                                  options=dict(options or {})))
     else:
@@ -55,6 +59,7 @@ def run_episode(
     start = env.position
     shortest = shortest_length(grid_map.free, start, env.goal_mask)
     path = [start]
+    usage0 = _usage(reasoner)
     reason: EndReason
     decide_s = 0.0
     if shortest is None:
@@ -81,6 +86,10 @@ def run_episode(
     success = reason == "reached"
     steps = env.steps
     stats = policy.stats
+    extra = dict(stats.extra)
+    usage1 = _usage(reasoner)
+    if usage1:
+        extra["usage"] = {k: usage1[k] - usage0.get(k, 0) for k in usage1}
     return EpisodeRecord(
         env=env_name or grid_map.name,
         method=name,
@@ -99,5 +108,15 @@ def run_episode(
         llm_failures=stats.llm_failures,
         fallback_steps=stats.fallback_steps,
         ms_per_step=1000.0 * decide_s / steps if steps else 0.0,
-        extra=dict(stats.extra),
+        extra=extra,
     )
+
+
+def _usage(reasoner: Reasoner | None) -> dict[str, float]:
+    """The backend's cumulative counters (calls, tokens, latency), if it keeps them."""
+    usage = getattr(reasoner, "usage", None)
+    if usage is None:
+        return {}
+    fields = ("calls", "failures", "cache_hits", "prompt_tokens", "completion_tokens",
+              "latency_s")
+    return {f: getattr(usage, f) for f in fields if hasattr(usage, f)}

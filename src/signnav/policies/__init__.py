@@ -1,6 +1,11 @@
 """Navigation policies behind one interface, in the :data:`POLICIES` registry."""
 
-from signnav.policies import frontier, oracle  # noqa: F401  (register the built-ins)
+from signnav.policies import (  # noqa: F401  (register the built-ins)
+    confidence,
+    frontier,
+    llm_only,
+    oracle,
+)
 from signnav.policies.base import (
     POLICIES,
     MemoryPolicy,

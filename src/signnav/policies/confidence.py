@@ -1,0 +1,194 @@
+"""``ours``: the paper's confidence-grid method (Algorithm 1, Section IV).
+
+Each step: fold the observation in; if the goal's label is seen, go there (A*); else ask
+the reasoner for a region, decay the confidence grid (``C <- alpha * C``), add 1 to every
+cell of the predicted region relative to the agent, reset explored cells to 0, take the
+centroid of the argmax cells as the subgoal (snapped to a reachable cell when it falls
+in a wall), fall back to the nearest frontier when the subgoal is the agent's own cell,
+plan with A* on the seen grid (unknown cells traversable) and take the first step.
+
+Query policies (:data:`QueryPolicy`):
+
+* ``every-step``: ask at every step, as in the paper;
+* ``on-new-information`` (default): ask again only when the seen labels changed or the
+  current subgoal was reached or became unreachable; in between, the last answer is
+  reused in the confidence update.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+from numpy.typing import NDArray
+
+from signnav.errors import ConfigError, ReasonerError
+from signnav.planning.astar import astar
+from signnav.policies.base import (
+    MemoryPolicy,
+    PolicySetup,
+    Task,
+    first_action,
+    register_reasoning_policy,
+)
+from signnav.policies.frontier import FrontierPolicy
+from signnav.reasoning.base import Reasoner, Region, RegionPrediction
+from signnav.world.cells import Action, Cell
+from signnav.world.env import Observation
+
+__all__ = ["ConfidenceConfig", "ConfidenceGridPolicy", "QueryPolicy", "add_region"]
+
+QueryPolicy = Literal["every-step", "on-new-information"]
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class ConfidenceConfig:
+    """Options of the paper's method.
+
+    Attributes:
+        alpha: Exponential decay of the confidence grid each update, in (0, 1).
+        steps_per_query: Ask at most once every this many steps (the authors'
+            simulation moved 3 cells a query; Algorithm 1 asks every step).
+        query: When to ask the reasoner (see module docstring).
+    """
+
+    alpha: float = 0.9
+    steps_per_query: int = 1
+    query: QueryPolicy = "on-new-information"
+
+    def __post_init__(self) -> None:
+        if not 0.0 < self.alpha < 1.0:
+            raise ConfigError(f"alpha must be in (0, 1), got {self.alpha}")
+        if self.steps_per_query < 1:
+            raise ConfigError(f"steps_per_query must be >= 1, got {self.steps_per_query}")
+        if self.query not in ("every-step", "on-new-information"):
+            raise ConfigError(f"query must be 'every-step' or 'on-new-information', "
+                              f"got {self.query!r}")
+
+
+def add_region(conf: NDArray[np.float64], region: Region, position: Cell) -> None:
+    """Add 1 to every cell of ``region`` relative to ``position`` (in place)."""
+    r, c = position
+    if region == "up":
+        conf[:r, :] += 1.0
+    elif region == "down":
+        conf[r + 1:, :] += 1.0
+    elif region == "left":
+        conf[:, :c] += 1.0
+    else:
+        conf[:, c + 1:] += 1.0
+
+
+class ConfidenceGridPolicy(FrontierPolicy):
+    """The paper's method; frontier exploration is its fallback."""
+
+    def __init__(self, reasoner: Reasoner, config: ConfidenceConfig) -> None:
+        super().__init__()
+        self.reasoner = reasoner
+        self.config = config
+        self.conf = np.zeros((1, 1))
+        self._answer: RegionPrediction | None = None
+        self._asked_version = -1
+        self._since_query = 0
+        self._subgoal: Cell | None = None
+        self._plan: list[Cell] = []
+
+    def reset(self, task: Task) -> None:
+        super().reset(task)
+        self.conf = np.zeros(task.shape, dtype=np.float64)
+        self._answer = None
+        self._asked_version = -1
+        self._since_query = 0
+        self._subgoal = None
+        self._plan = []
+
+    # -- Algorithm 1 ----------------------------------------------------------------------
+    def explore(self, obs: Observation) -> Action | None:
+        answer = self._region()
+        if answer is None:  # the reasoner failed: frontier exploration for this step
+            self.stats.fallback_steps += 1
+            self._subgoal = None
+            return super().explore(obs)
+        self.conf *= self.config.alpha
+        add_region(self.conf, answer.region, self.memory.position)
+        self.conf[self.memory.explored] = 0.0
+        subgoal = self._centroid_subgoal()
+        if subgoal is None or subgoal == self.memory.position:
+            self.stats.fallback_steps += 1
+            self._subgoal = None
+            return super().explore(obs)
+        path = self._plan_to(subgoal)
+        if path is None or len(path) < 2:
+            self.stats.fallback_steps += 1
+            self._subgoal = None
+            return super().explore(obs)
+        self._subgoal = subgoal
+        self._plan = path
+        return first_action(path)
+
+    def _needs_question(self) -> bool:
+        if self._answer is None or self.config.query == "every-step":
+            return self._since_query >= self.config.steps_per_query or self._answer is None
+        if self._since_query < self.config.steps_per_query:
+            return False
+        if self.memory.labels_version != self._asked_version:
+            return True
+        # The subgoal was reached, or can no longer be reached.
+        return self._subgoal is None or self._subgoal == self.memory.position
+
+    def _region(self) -> RegionPrediction | None:
+        self._since_query += 1
+        if not self._needs_question():
+            return self._answer
+        self._since_query = 0
+        self._asked_version = self.memory.labels_version
+        self.stats.llm_calls += 1
+        try:
+            assert self.task is not None
+            self._answer = self.reasoner.predict_region(self.memory.snapshot(), self.task.goal)
+        except ReasonerError:
+            self.stats.llm_failures += 1
+            self._answer = None
+        return self._answer
+
+    def _centroid_subgoal(self) -> Cell | None:
+        conf = self.conf
+        peak = conf.max()
+        if peak <= 0.0:
+            return None
+        rows, cols = np.nonzero(conf == peak)
+        target = (int(round(float(rows.mean()))), int(round(float(cols.mean()))))
+        if self.memory.occupancy[target] != 1:
+            return target
+        # The centroid fell in a wall: snap to the nearest argmax cell that is not one.
+        open_ = self.memory.occupancy[rows, cols] != 1
+        if not open_.any():
+            return None
+        rows, cols = rows[open_], cols[open_]
+        i = int(np.argmin((rows - target[0]) ** 2 + (cols - target[1]) ** 2))
+        return (int(rows[i]), int(cols[i]))
+
+    def _plan_to(self, subgoal: Cell) -> list[Cell] | None:
+        """A* on the seen grid, unknown cells traversable; re-planned every step."""
+        if subgoal == self._subgoal:
+            path = self.follow(self._plan)
+            if len(path) >= 2 and not self.blocked(path):
+                return path
+        return astar(self.passable_optimistic, self.memory.position, subgoal)
+
+
+def confidence_config(setup: PolicySetup) -> ConfidenceConfig:
+    known = {"alpha", "steps_per_query", "query"}
+    unknown = set(setup.options) - known
+    if unknown:
+        raise ConfigError(f"unknown option(s) for 'ours': {sorted(unknown)}; "
+                          f"valid: {sorted(known)}")
+    return ConfidenceConfig(**dict(setup.options))
+
+
+@register_reasoning_policy("ours")
+def _make_ours(setup: PolicySetup) -> ConfidenceGridPolicy:
+    if setup.reasoner is None:
+        raise ConfigError("'ours' needs a reasoner (for example make_reasoner('rules'))")
+    return ConfidenceGridPolicy(setup.reasoner, confidence_config(setup))

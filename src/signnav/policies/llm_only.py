@@ -1,0 +1,63 @@
+"""``llm-only``: the paper's LLM Only baseline.
+
+The reasoner picks every next action from the goal, the agent's position and the seen
+grids; there is no planner, so a move into a wall is a wasted step, as in the paper. A
+step whose answer is invalid (after the backend's retries) is taken by frontier
+exploration instead, and counted.
+"""
+
+from __future__ import annotations
+
+from signnav.errors import ConfigError, ReasonerError
+from signnav.policies.base import PolicySetup, Task, register_reasoning_policy
+from signnav.policies.frontier import FrontierPolicy
+from signnav.reasoning.base import HistoryItem, Reasoner
+from signnav.world.cells import Action
+from signnav.world.env import Observation
+
+__all__ = ["LLMOnlyPolicy"]
+
+
+class LLMOnlyPolicy(FrontierPolicy):
+    """Ask for the next action every step; keep a short history of past steps."""
+
+    def __init__(self, reasoner: Reasoner, *, history: int = 10) -> None:
+        super().__init__()
+        self.reasoner = reasoner
+        self.history_size = history
+        self.history: list[HistoryItem] = []
+
+    def reset(self, task: Task) -> None:
+        super().reset(task)
+        self.history = []
+
+    def act(self, obs: Observation) -> Action | None:
+        assert self.task is not None, "call reset() before act()"
+        self.memory.update(obs)
+        self.stats.llm_calls += 1
+        try:
+            choice = self.reasoner.choose_action(
+                self.memory.snapshot(), self.task.goal, self.history[-self.history_size:]
+            )
+        except ReasonerError:
+            self.stats.llm_failures += 1
+            self.stats.fallback_steps += 1
+            return self.explore(obs)
+        self.history.append(HistoryItem(position=self.memory.position, action=choice.action,
+                                        reasoning=choice.reasoning))
+        return choice.action
+
+
+def _options(setup: PolicySetup, known: set[str], name: str) -> dict[str, int]:
+    unknown = set(setup.options) - known
+    if unknown:
+        raise ConfigError(f"unknown option(s) for {name!r}: {sorted(unknown)}; "
+                          f"valid: {sorted(known)}")
+    return {k: int(v) for k, v in setup.options.items()}
+
+
+@register_reasoning_policy("llm-only")
+def _make_llm_only(setup: PolicySetup) -> LLMOnlyPolicy:
+    if setup.reasoner is None:
+        raise ConfigError("'llm-only' needs a reasoner")
+    return LLMOnlyPolicy(setup.reasoner, **_options(setup, {"history"}, "llm-only"))
