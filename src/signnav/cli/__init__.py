@@ -21,6 +21,7 @@ __all__ = ["app", "main"]
 _COMMAND_MODULES = (
     "signnav.cli.run",
     "signnav.cli.maps",
+    "signnav.cli.bench",
 )
 
 

@@ -1,0 +1,176 @@
+"""``signnav bench`` (run a benchmark, resumably) and ``signnav bench-report`` (merge shards)."""
+
+from __future__ import annotations
+
+import json
+import sys
+import time
+from typing import Annotated, Any
+
+import typer
+from rich.console import Console
+from rich.progress import (
+    BarColumn,
+    MofNCompleteColumn,
+    Progress,
+    TaskID,
+    TextColumn,
+    TimeElapsedColumn,
+    TimeRemainingColumn,
+)
+
+from signnav.cli.app import app
+from signnav.errors import ConfigError
+from signnav.evaluation.bench import (
+    RESULTS_FILE,
+    SUMMARY_FILE,
+    TABLE_MD_FILE,
+    TABLE_TEX_FILE,
+    report,
+    run_bench,
+)
+from signnav.evaluation.executors import EXECUTORS, JobConfig, make_executor
+from signnav.evaluation.metrics import EpisodeRecord
+from signnav.evaluation.suite import parse_shard, resolve_env, suite_envs
+from signnav.evaluation.tables import METHOD_TITLES, table_markdown
+from signnav.policies import POLICIES
+
+
+def _methods(text: str | None) -> list[str]:
+    if text is None:  # every registered method, the paper's first
+        known = [m for m in METHOD_TITLES if m in POLICIES]
+        return known + [m for m in POLICIES.names() if m not in known]
+    methods = [m.strip() for m in text.split(",") if m.strip()]
+    if not methods:
+        raise ConfigError(f"--methods must list methods, e.g. frontier,ours; got {text!r}")
+    for m in methods:
+        POLICIES.get(m)
+    return methods
+
+
+def _llm_config(options: list[str] | None) -> dict[str, Any]:
+    config: dict[str, Any] = {}
+    for item in options or []:
+        key, sep, value = item.partition("=")
+        if not sep or not key.strip():
+            raise ConfigError(f"--llm-option must be KEY=VALUE, got {item!r}")
+        try:
+            config[key.strip()] = json.loads(value)
+        except ValueError:
+            config[key.strip()] = value
+    return config
+
+
+class _Bar:
+    """A progress bar that draws only when an episode finishes.
+
+    No refresh thread: the process pool forks its workers after the bar exists, and
+    forking a process that runs threads is unsafe.
+    """
+
+    def __init__(self, console: Console, enabled: bool) -> None:
+        self.progress = Progress(
+            TextColumn("[bold]bench[/]"), BarColumn(), MofNCompleteColumn(),
+            TimeElapsedColumn(), TextColumn("eta"), TimeRemainingColumn(),
+            TextColumn("{task.description}"), console=console, auto_refresh=False,
+            disable=not enabled, transient=False)
+        self.task: TaskID | None = None
+        self.started = False
+
+    def start(self, jobs: int, skipped: int) -> None:
+        self.progress.start()
+        self.started = True
+        self.task = self.progress.add_task("", total=jobs, completed=skipped)
+        self.progress.refresh()
+
+    def advance(self, record: EpisodeRecord) -> None:
+        assert self.task is not None
+        mark = "ok" if record.success else record.reason
+        self.progress.update(self.task, advance=1,
+                             description=f"{record.env} {record.method} #{record.episode} {mark}")
+        self.progress.refresh()
+
+    def stop(self) -> None:
+        if self.started:
+            self.progress.stop()
+
+
+@app.command()
+def bench(
+    out: Annotated[str, typer.Option("--out", help="Output folder (rerun it to resume).")],
+    suite: Annotated[str | None, typer.Option(
+        "--suite", help="A named suite of environments (paper: the paper's seven).")] = None,
+    env: Annotated[list[str] | None, typer.Option(
+        "--env", help="An environment (built-in name or map file); repeat for several.")] = None,
+    methods: Annotated[str | None, typer.Option(
+        "--methods", help="Comma-separated methods (default: every registered one).")] = None,
+    llm: Annotated[str, typer.Option("--llm", help="Reasoning backend.")] = "rules",
+    llm_option: Annotated[list[str] | None, typer.Option(
+        "--llm-option", help="KEY=VALUE for the reasoning backend; repeatable.")] = None,
+    episodes: Annotated[int | None, typer.Option(
+        "--episodes", help="At most N episodes per environment (default: all).")] = None,
+    workers: Annotated[int | None, typer.Option(
+        "--workers", help="Parallel workers (default: the CPU count).")] = None,
+    executor: Annotated[str, typer.Option(
+        "--executor", help=f"Where jobs run: {' or '.join(EXECUTORS)}.")] = "process",
+    ray_address: Annotated[str | None, typer.Option(
+        "--ray-address", help="Address of a running Ray cluster (default: start one).")] = None,
+    shard: Annotated[str, typer.Option(
+        "--shard", help="Run only shard I of N (every N-th job), e.g. 2/4.")] = "1/1",
+    no_paths: Annotated[bool, typer.Option(
+        "--no-paths", help="Leave the paths out of results.jsonl.")] = False,
+    quiet: Annotated[bool, typer.Option("--quiet", help="No progress bar, no table.")] = False,
+) -> None:
+    """Run every (environment, method, episode), resumably, and write the paper's Table I."""
+    if executor not in EXECUTORS:
+        raise ConfigError(f"--executor must be one of {', '.join(EXECUTORS)}, got {executor!r}")
+    if ray_address is not None and executor != "ray":
+        raise ConfigError("--ray-address needs --executor ray")
+    method_list = _methods(methods)
+    shard_of = parse_shard(shard)
+    if env:
+        if suite is not None:
+            raise ConfigError("give --suite or --env, not both")
+        envs = [resolve_env(e) for e in env]
+    else:
+        envs = suite_envs(suite or "paper")
+    config = JobConfig(llm=llm, llm_config=_llm_config(llm_option), keep_path=not no_paths)
+    runner = make_executor(executor, workers=workers, ray_address=ray_address)
+    console = Console(stderr=True)
+    bar = _Bar(console, enabled=not quiet)
+    t0 = time.perf_counter()
+    try:
+        outcome = run_bench(out, envs=envs, methods=method_list, episodes=episodes,
+                            shard=shard_of, config=config, executor=runner,
+                            on_start=bar.start, on_record=bar.advance)
+    finally:
+        bar.stop()
+    elapsed = time.perf_counter() - t0
+    for note in outcome.dropped:
+        console.print(f"signnav: warning: {note}", markup=False, highlight=False)
+    if not quiet:
+        sys.stdout.write(table_markdown(outcome.summary))
+    console.print(
+        f"ran {outcome.ran} episodes ({outcome.skipped} of {outcome.jobs} were done already) "
+        f"in {elapsed:.1f} s; wrote {out}/{{{RESULTS_FILE}, {SUMMARY_FILE}, {TABLE_MD_FILE}, "
+        f"{TABLE_TEX_FILE}}}", markup=False, highlight=False)
+
+
+@app.command("bench-report")
+def bench_report(
+    folders: Annotated[list[str], typer.Argument(help="signnav bench --out folders (shards).")],
+    out: Annotated[str | None, typer.Option(
+        "--out", help="Where to write the merged reports (default: the first folder).")] = None,
+    quiet: Annotated[bool, typer.Option("--quiet", help="Do not print the table.")] = False,
+) -> None:
+    """Rebuild summary.json, table.md and table.tex from the results of one or more folders."""
+    summary, notes = report(folders, out)
+    console = Console(stderr=True)
+    for note in notes:
+        console.print(f"signnav: warning: {note}", markup=False, highlight=False)
+    if not quiet:
+        sys.stdout.write(table_markdown(summary))
+    episodes = sum(r.stats.episodes for r in summary.overall)
+    console.print(f"{episodes} episodes from {len(folders)} folder(s); wrote "
+                  f"{out or folders[0]}/{{{SUMMARY_FILE}, {TABLE_MD_FILE}, {TABLE_TEX_FILE}}}",
+                  markup=False, highlight=False)

@@ -1,0 +1,192 @@
+"""Where benchmark jobs run: in this process, in a process pool, or on a Ray cluster.
+
+Every executor runs the same pure job function (:func:`run_job`), so the records are the
+same whichever one runs them; only ``ms_per_step`` (a wall-clock measure) differs. Each
+worker process loads a map once (:func:`signnav.evaluation.suite.load_spec` caches it)
+and builds a fresh reasoner for every job that needs one.
+"""
+
+from __future__ import annotations
+
+import math
+import multiprocessing
+import os
+import signal
+from collections.abc import Iterator, Mapping, Sequence
+from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from dataclasses import dataclass, field
+from typing import Any, Literal, Protocol
+
+from signnav.errors import ConfigError
+from signnav.evaluation.metrics import EpisodeRecord
+from signnav.evaluation.runner import run_episode
+from signnav.evaluation.suite import Job, load_spec
+from signnav.policies.base import needs_reasoner
+
+__all__ = [
+    "EXECUTORS",
+    "Executor",
+    "ExecutorName",
+    "JobConfig",
+    "ProcessExecutor",
+    "RayExecutor",
+    "SerialExecutor",
+    "default_workers",
+    "make_executor",
+    "run_job",
+    "run_jobs",
+]
+
+ExecutorName = Literal["process", "ray"]
+EXECUTORS: tuple[ExecutorName, ...] = ("process", "ray")
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class JobConfig:
+    """What every job of a benchmark shares: the reasoning backend and record options."""
+
+    llm: str = "rules"
+    llm_config: Mapping[str, Any] = field(default_factory=dict)
+    keep_path: bool = True
+
+
+def run_job(job: Job, config: JobConfig) -> EpisodeRecord:
+    """Run one job; a pure function of its arguments (up to ``ms_per_step``)."""
+    grid_map, episodes = load_spec(job.env)
+    reasoner = None
+    if needs_reasoner(job.method):
+        from signnav.reasoning import make_reasoner
+
+        reasoner = make_reasoner(config.llm, **dict(config.llm_config))
+    return run_episode(grid_map, episodes[job.episode], method=job.method, reasoner=reasoner,
+                       env_name=job.env.name, index=job.episode, keep_path=config.keep_path)
+
+
+def run_jobs(jobs: Sequence[Job], config: JobConfig) -> list[EpisodeRecord]:
+    """Run jobs one after another (a chunk, for executors that ship several at once)."""
+    return [run_job(job, config) for job in jobs]
+
+
+def default_workers() -> int:
+    """The CPUs this process may use."""
+    try:
+        return len(os.sched_getaffinity(0))
+    except AttributeError:  # pragma: no cover - not on Linux
+        return os.cpu_count() or 1
+
+
+class Executor(Protocol):
+    """Runs jobs and yields each record as soon as it is finished, in any order."""
+
+    def run(self, jobs: Sequence[Job], config: JobConfig) -> Iterator[EpisodeRecord]: ...
+
+
+class SerialExecutor:
+    """Runs the jobs in this process, in order (``--workers 1``)."""
+
+    def run(self, jobs: Sequence[Job], config: JobConfig) -> Iterator[EpisodeRecord]:
+        for job in jobs:
+            yield run_job(job, config)
+
+
+def _ignore_sigint() -> None:
+    # Ctrl-C is the parent's to handle: it stops handing out jobs and lets the workers
+    # finish the episode they are on instead of dying with a traceback each.
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+class ProcessExecutor:
+    """A local process pool; one job per task, so a finished episode comes back at once.
+
+    On Linux the workers are forked, so they start with whatever maps the parent has
+    already loaded (planning the jobs loads each one) and need no import time.
+    """
+
+    def __init__(self, workers: int, *, start_method: str | None = None) -> None:
+        if workers < 1:
+            raise ConfigError(f"--workers must be at least 1, got {workers}")
+        self.workers = workers
+        if start_method is None:
+            methods = multiprocessing.get_all_start_methods()
+            start_method = "fork" if "fork" in methods else methods[0]
+        self.start_method = start_method
+
+    def run(self, jobs: Sequence[Job], config: JobConfig) -> Iterator[EpisodeRecord]:
+        if not jobs:
+            return
+        context = multiprocessing.get_context(self.start_method)
+        pool = ProcessPoolExecutor(max_workers=min(self.workers, len(jobs)), mp_context=context,
+                                   initializer=_ignore_sigint)
+        try:
+            # Submit everything before the caller starts any thread (a progress bar):
+            # forking a process that runs threads is unsafe.
+            pending: set[Future[EpisodeRecord]] = {pool.submit(run_job, job, config)
+                                                   for job in jobs}
+            while pending:
+                done, pending = wait(pending, return_when=FIRST_COMPLETED)
+                for future in done:
+                    yield future.result()
+        finally:
+            pool.shutdown(wait=True, cancel_futures=True)
+
+
+class RayExecutor:
+    """Runs chunks of jobs as Ray tasks, on the cluster at ``address`` or a local one.
+
+    Ray is the optional extra ``signnav[ray]``. The cluster's workers must be able to
+    import signnav (install it there, or start the cluster from this environment).
+    """
+
+    def __init__(self, workers: int | None = None, *, address: str | None = None,
+                 chunk_size: int | None = None) -> None:
+        if workers is not None and workers < 1:
+            raise ConfigError(f"--workers must be at least 1, got {workers}")
+        self.workers = workers
+        self.address = address
+        self.chunk_size = chunk_size
+
+    def run(self, jobs: Sequence[Job], config: JobConfig) -> Iterator[EpisodeRecord]:
+        if not jobs:
+            return
+        try:
+            import ray
+        except ImportError:
+            raise ConfigError("--executor ray needs Ray: pip install 'signnav[ray]'") from None
+        if not ray.is_initialized():
+            if self.address is not None:
+                ray.init(address=self.address, log_to_driver=False)
+            else:
+                ray.init(num_cpus=self.workers or default_workers(), log_to_driver=False,
+                         include_dashboard=False)
+        slots = self.workers or max(1, int(ray.cluster_resources().get("CPU", 1)))
+        # Ray's per-task cost is far above a pool's, so ship a few jobs a task: about four
+        # tasks a CPU keeps every CPU busy to the end without many round trips.
+        size = self.chunk_size or max(1, min(16, math.ceil(len(jobs) / (4 * slots))))
+        remote = ray.remote(num_cpus=1)(run_jobs)
+        refs = [remote.remote(list(jobs[i : i + size]), config)
+                for i in range(0, len(jobs), size)]
+        try:
+            while refs:
+                done, refs = ray.wait(refs, num_returns=1)
+                records: list[EpisodeRecord] = ray.get(done[0])
+                yield from records
+        finally:
+            for ref in refs:
+                ray.cancel(ref)
+
+
+
+def make_executor(name: str, *, workers: int | None = None,
+                  ray_address: str | None = None) -> Executor:
+    """The executor called ``name`` (``process`` or ``ray``).
+
+    ``process`` with one worker runs in this process (no pool to start).
+    """
+    if name == "process":
+        n = workers if workers is not None else default_workers()
+        if n < 1:
+            raise ConfigError(f"--workers must be at least 1, got {n}")
+        return SerialExecutor() if n == 1 else ProcessExecutor(n)
+    if name == "ray":
+        return RayExecutor(workers, address=ray_address)
+    raise ConfigError(f"unknown executor {name!r}; choose one of: {', '.join(EXECUTORS)}")
