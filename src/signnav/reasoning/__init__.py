@@ -1,0 +1,41 @@
+"""The reasoning layer: where the goal probably is, which way to move, which room is meant.
+
+Backends (see :data:`REASONERS`): ``rules`` (embedded, offline, the default),
+``openai`` (any OpenAI-compatible chat-completions server) and ``llamacpp`` (a local
+GGUF model in-process; the optional ``llama`` extra).
+"""
+
+from signnav.reasoning.base import (
+    REASONERS,
+    REGIONS,
+    ActionChoice,
+    Evidence,
+    HistoryItem,
+    Reasoner,
+    Region,
+    RegionPrediction,
+    Usage,
+    make_reasoner,
+)
+from signnav.reasoning.describe import describe_observation, summarize_history
+from signnav.reasoning.goals import extract_goal
+from signnav.reasoning.rules import RulesReasoner
+
+# CHAT_PLACEHOLDER
+
+__all__ = [
+    "REASONERS",
+    "REGIONS",
+    "ActionChoice",
+    "Evidence",
+    "HistoryItem",
+    "Reasoner",
+    "Region",
+    "RegionPrediction",
+    "RulesReasoner",
+    "Usage",
+    "describe_observation",
+    "extract_goal",
+    "make_reasoner",
+    "summarize_history",
+]

@@ -1,4 +1,9 @@
-"""Goal extraction: the room id named by a command ("Go to Room 621" -> "621")."""
+"""Goal extraction: the room id named by a command ("Go to Room 621" -> "621").
+
+Handles "Go to Room 621", "find room 641L please", "take me to 45-621", "navigate to
+office 600B", "Room 12.", "go to room #621", "room number 621", en/em dashes in ids
+("45–621"). An id after a word such as "room" wins over a bare number elsewhere.
+"""
 
 from __future__ import annotations
 
@@ -6,23 +11,34 @@ import re
 
 from signnav.errors import GoalError
 
-__all__ = ["extract_goal"]
+__all__ = ["GOAL_ID", "extract_goal", "is_room_id"]
 
-# A room id: digits with optional building/floor prefixes ("45-621") and a letter suffix
-# ("641A"), or the id after a word such as "room" / "office".
+_DASHES = str.maketrans({"\u2013": "-", "\u2014": "-", "\u2012": "-", "\u2212": "-",
+                         "\u2010": "-", "\u2011": "-"})
+# A room id: digits with optional building/floor prefixes ("45-621", "B-12") and a
+# letter suffix ("641A").
+_ID = r"(?:[A-Za-z]{1,3}-?)?\d+(?:-\d+)*[A-Za-z]?"
+GOAL_ID = re.compile(r"^" + _ID + r"$")
+_WORDS = r"(?:room|office|suite|lab|laboratory|classroom|rm\.?|number|no\.?|nr\.?)"
 _AFTER_WORD = re.compile(
-    r"\b(?:room|office|suite|lab|rm\.?|number|no\.?)\s*#?\s*([A-Za-z]?\d[\w-]*)", re.IGNORECASE
+    r"\b" + _WORDS + r"(?:\s+(?:number|no\.?|nr\.?))?\s*[#:]?\s*(" + _ID + r")(?![\w-])",
+    re.IGNORECASE,
 )
-_BARE = re.compile(r"(?<![\w-])(\d+(?:-\d+)*[A-Za-z]?|[A-Za-z]\d+[A-Za-z]?)(?![\w-])")
+_BARE = re.compile(r"(?<![\w-])(" + _ID + r")(?![\w-])")
+
+
+def is_room_id(text: str) -> bool:
+    """Whether ``text`` has the shape of a room id (as a model's answer must)."""
+    return bool(GOAL_ID.match(text.strip().translate(_DASHES)))
 
 
 def extract_goal(command: str) -> str:
-    """The room id in ``command``; a :class:`GoalError` when it names none."""
-    text = command.strip()
+    """The room id in ``command`` (upper case); a :class:`GoalError` when it names none."""
+    text = command.strip().translate(_DASHES)
     m = _AFTER_WORD.search(text)
-    if m:
-        return m.group(1).rstrip("-").upper()
-    m = _BARE.search(text)
-    if m:
+    if m is None:
+        m = next((b for b in _BARE.finditer(text) if any(ch.isdigit() for ch in b.group(1))),
+                 None)
+    if m is not None:
         return m.group(1).upper()
     raise GoalError(f"no room id in the command {command!r}; say which room, e.g. 'Go to room 621'")

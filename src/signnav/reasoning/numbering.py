@@ -1,0 +1,317 @@
+"""Room ids and the numbering pattern of the rooms seen so far.
+
+A room id is ``[prefix-]number[suffix]``: ``621``, ``641A`` (a letter suffix sits in
+its number's place), ``45-621`` (a building prefix), ``B12``. The pattern is a robust
+local linear fit of the id's number against the label's (row, col), with a separate
+offset for odd and even numbers when the two sit on opposite sides of a corridor.
+Extrapolating the fit to the goal's number estimates where the goal is.
+"""
+
+from __future__ import annotations
+
+import itertools
+import re
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+from numpy.typing import NDArray
+
+from signnav.world.grid import normalise_room
+
+__all__ = ["NumberingFit", "RoomId", "fit_numbering", "parse_room"]
+
+_ROOM = re.compile(
+    r"^(?:(?P<lp>[A-Z]{1,3})-?|(?P<dp>\d+(?:-\d+)*)-)?(?P<number>\d+)(?P<suffix>[A-Z]?)$"
+)
+
+
+@dataclass(frozen=True, slots=True)
+class RoomId:
+    """A parsed room id; ``number`` is ``None`` when the id has no number ("Lobby")."""
+
+    text: str
+    prefix: str
+    number: int | None
+    suffix: str
+
+    @property
+    def key(self) -> float:
+        """A sortable position along the numbering: 641A -> 641.04, 641 -> 641.0."""
+        if self.number is None:
+            return float("nan")
+        return self.number + ((ord(self.suffix) - 64) / 27 if self.suffix else 0.0)
+
+    @property
+    def odd(self) -> bool:
+        return bool(self.number is not None and self.number % 2)
+
+    def matches(self, other: RoomId) -> bool:
+        """Same room: same number and suffix, and the same prefix where both have one."""
+        if self.number is None or other.number is None:
+            return self.text == other.text
+        return (self.number == other.number and self.suffix == other.suffix
+                and (not self.prefix or not other.prefix or self.prefix == other.prefix))
+
+
+@lru_cache(maxsize=16384)
+def parse_room(text: str) -> RoomId:
+    """Parse a room id; cached per text."""
+    t = normalise_room(text).replace("\u2013", "-").replace("\u2014", "-")
+    m = _ROOM.match(t)
+    if m is None:
+        return RoomId(t, "", None, "")
+    prefix = m.group("lp") or m.group("dp") or ""
+    return RoomId(t, prefix, int(m.group("number")), m.group("suffix"))
+
+
+@dataclass(frozen=True, slots=True)
+class NumberingFit:
+    """A local numbering model and where it puts the goal.
+
+    Attributes:
+        target: Estimated (row, col) of the goal (floats, unclipped).
+        step: Displacement agent -> goal along the numbering trend (rows, cols).
+        gradient: d(number)/d(row), d(number)/d(col).
+        parity_axis: 0 or 1 when odd and even numbers sit on opposite sides along that
+            axis, else ``None``; ``odd_side`` is the mean coordinate of odd ids on it.
+        r2: Fraction of the numbers' variance the fit explains.
+        n: How many labels the fit used.
+    """
+
+    target: tuple[float, float]
+    step: tuple[float, float]
+    gradient: tuple[float, float]
+    parity_axis: int | None
+    odd_side: float
+    even_side: float
+    r2: float
+    n: int
+
+    def describe(self) -> str:
+        """The pattern in words, e.g. "numbers increase to the right; odd numbers up"."""
+        gr, gc = self.gradient
+        parts = []
+        if abs(gc) >= abs(gr):
+            parts.append("numbers increase to the " + ("right" if gc > 0 else "left"))
+            if abs(gr) > 0.3 * abs(gc):
+                parts.append("and " + ("downward" if gr > 0 else "upward"))
+        else:
+            parts.append("numbers increase " + ("downward" if gr > 0 else "upward"))
+            if abs(gc) > 0.3 * abs(gr):
+                parts.append("and to the " + ("right" if gc > 0 else "left"))
+        text = " ".join(parts)
+        if self.parity_axis is not None:
+            if self.parity_axis == 0:
+                odd = "up" if self.odd_side < self.even_side else "down"
+                even = "down" if odd == "up" else "up"
+            else:
+                odd = "left" if self.odd_side < self.even_side else "right"
+                even = "right" if odd == "left" else "left"
+            text += f"; odd numbers on the {odd} side, even on the {even} side"
+        return text
+
+
+_LOCAL = 12  # labels the local fit uses
+
+
+def fit_numbering(
+    cells: NDArray[np.float64],
+    keys: NDArray[np.float64],
+    odd: NDArray[np.bool_],
+    agent: tuple[int, int],
+    goal: RoomId,
+    occupancy: NDArray[np.int8] | None = None,
+) -> NumberingFit | None:
+    """Fit the numbering of the labels nearest ``agent`` and extrapolate to ``goal``.
+
+    First along a wall line: labels sharing a row (or a column, within one cell) form a
+    series, as doors along a corridor do (two labels with known free cells between them
+    face each other across a corridor and are not one series); the series whose numbers
+    are closest to the goal's (and of the goal's parity, when a series holds one parity)
+    is extrapolated.
+    With no such series the numbers are fitted as a plane over (row, col).
+
+    Args:
+        cells: (m, 2) label cells.
+        keys: (m,) :attr:`RoomId.key` of each label.
+        odd: (m,) whether each label's number is odd.
+        agent: The agent's cell.
+        goal: The goal id (must have a number).
+        occupancy: The seen occupancy (-1/0/1), to tell walls from corridors.
+
+    Returns ``None`` when the labels show no usable trend.
+    """
+    if goal.number is None or len(keys) < 2:
+        return None
+    a = np.asarray(agent, dtype=np.float64)
+    if len(keys) > _LOCAL:
+        d = np.abs(cells - a).sum(axis=1)
+        idx = np.argpartition(d, _LOCAL - 1)[:_LOCAL]
+        cells, keys, odd = cells[idx], keys[idx], odd[idx]
+    line = _fit_lines(cells, keys, odd, a, goal, occupancy)
+    if line is not None:
+        return line
+    fit = _fit(cells, keys, odd, a, goal)
+    if fit is None:
+        return None
+    # One trimming pass: drop labels far off the trend (e.g. a 617 among 600A-600C).
+    resid, model = fit
+    scale = max(2.0, 3.0 * float(np.median(np.abs(resid))))
+    keep = np.abs(resid) <= scale
+    if keep.sum() >= 3 and not keep.all():
+        refit = _fit(cells[keep], keys[keep], odd[keep], a, goal)
+        if refit is not None:
+            model = refit[1]
+    return model
+
+
+def _groups(coord: NDArray[np.float64]) -> list[NDArray[np.intp]]:
+    """Indices of labels whose ``coord`` values chain within one cell of each other."""
+    order = np.argsort(coord, kind="stable")
+    out: list[NDArray[np.intp]] = []
+    start = 0
+    for i in range(1, len(order) + 1):
+        if i == len(order) or coord[order[i]] - coord[order[i - 1]] > 1.0:
+            if i - start >= 2:
+                out.append(order[start:i])
+            start = i
+    return out
+
+
+def _wall_runs(
+    idx: NDArray[np.intp],
+    cells: NDArray[np.float64],
+    along: int,
+    perp: int,
+    occupancy: NDArray[np.int8],
+) -> list[NDArray[np.intp]]:
+    """Split a line of labels where known free cells lie between neighbours."""
+    order = idx[np.argsort(cells[idx, along], kind="stable")]
+    runs: list[list[int]] = [[int(order[0])]]
+    for prev, cur in itertools.pairwise(order):
+        lo, hi = int(cells[prev, along]) + 1, int(cells[cur, along])
+        fixed = int(cells[prev, perp])
+        between = occupancy[fixed, lo:hi] if perp == 0 else occupancy[lo:hi, fixed]
+        if (between == 0).any():
+            runs.append([])
+        runs[-1].append(int(cur))
+    return [np.array(r, dtype=np.intp) for r in runs if len(r) >= 2]
+
+
+def _fit_lines(
+    cells: NDArray[np.float64],
+    keys: NDArray[np.float64],
+    odd: NDArray[np.bool_],
+    agent: NDArray[np.float64],
+    goal: RoomId,
+    occupancy: NDArray[np.int8] | None,
+) -> NumberingFit | None:
+    best: tuple[float, NumberingFit] | None = None
+    g = goal.key
+    for perp in (0, 1):  # perp 0: labels share a row, the series runs along columns
+        along = 1 - perp
+        groups = _groups(cells[:, perp])
+        if occupancy is not None:
+            groups = [run for idx in groups
+                      for run in _wall_runs(idx, cells, along, perp, occupancy)]
+        for idx in groups:
+            t, k = cells[idx, along], keys[idx]
+            if np.ptp(t) < 1.0 or np.ptp(k) == 0:
+                continue
+            slope, icpt = np.polyfit(t, k, 1)
+            resid = k - (slope * t + icpt)
+            var = float(((k - k.mean()) ** 2).sum())
+            r2 = 1.0 - float((resid**2).sum()) / var if var > 0 else 0.0
+            if abs(slope) < 1e-9 or r2 < 0.5:
+                continue
+            gap = max(0.0, float(k.min()) - g, g - float(k.max()))
+            one_parity = bool(odd[idx].all() or not odd[idx].any())
+            if one_parity and bool(odd[idx][0]) != goal.odd and not goal.suffix:
+                gap += 1.5  # the other side of the corridor
+            if occupancy is None and not one_parity and len(idx) == 2:
+                # An odd and an even label in line are usually two doors facing each
+                # other across a corridor, not a series along a wall.
+                gap += 50.0
+            cost = gap + 0.01 * float(np.abs(cells[idx, perp] - agent[perp]).mean())
+            t_goal = (g - icpt) / slope
+            step = np.zeros(2)
+            step[along] = t_goal - agent[along]
+            target = np.zeros(2)
+            target[along] = t_goal
+            target[perp] = float(cells[idx, perp].mean())
+            grad = np.zeros(2)
+            grad[along] = slope
+            fit = NumberingFit(
+                target=(float(target[0]), float(target[1])),
+                step=(float(step[0]), float(step[1])),
+                gradient=(float(grad[0]), float(grad[1])),
+                parity_axis=None, odd_side=0.0, even_side=0.0, r2=r2, n=len(idx))
+            if best is None or cost < best[0]:
+                best = (cost, fit)
+    return None if best is None else best[1]
+
+
+def _fit(
+    cells: NDArray[np.float64],
+    keys: NDArray[np.float64],
+    odd: NDArray[np.bool_],
+    agent: NDArray[np.float64],
+    goal: RoomId,
+) -> tuple[NDArray[np.float64], NumberingFit] | None:
+    m = len(keys)
+    # Two labels off one wall line are usually doors facing across a corridor: no trend.
+    if m < 3 or np.ptp(keys) == 0:
+        return None
+    mean = cells.mean(axis=0)
+    x = cells - mean
+    use_parity = int(odd.sum()) >= 1 and int((~odd).sum()) >= 1 and m >= 4
+    parity_axis: int | None = None
+    sides = (0.0, 0.0)
+    if use_parity:
+        # An axis on which odd and even labels separate cleanly is the corridor's width:
+        # parity, not the trend, explains it.
+        for ax in (0, 1):
+            o, e = cells[odd, ax], cells[~odd, ax]
+            if o.max() < e.min() or e.max() < o.min():
+                spread = max(np.ptp(o), np.ptp(e))
+                if abs(o.mean() - e.mean()) > spread:
+                    parity_axis = ax
+                    sides = (float(o.mean()), float(e.mean()))
+    columns = [np.ones(m)]
+    axes: list[int] = []
+    for ax in (0, 1):
+        if ax != parity_axis and np.ptp(cells[:, ax]) >= 1.0:
+            columns.append(x[:, ax])
+            axes.append(ax)
+    if not axes:
+        return None
+    if use_parity:
+        columns.append(odd.astype(np.float64))
+    design = np.stack(columns, axis=1)
+    coef, *_ = np.linalg.lstsq(design, keys, rcond=None)
+    resid = keys - design @ coef
+    grad = np.zeros(2)
+    for i, ax in enumerate(axes):
+        grad[ax] = coef[1 + i]
+    norm2 = float(grad @ grad)
+    var = float(((keys - keys.mean()) ** 2).sum())
+    r2 = 1.0 - float((resid**2).sum()) / var if var > 0 else 0.0
+    if norm2 < 1e-9 or r2 < 0.3:
+        return None
+    parity_coef = float(coef[-1]) if use_parity else 0.0
+    at_agent = float(coef[0] + grad @ (agent - mean) + (parity_coef if goal.odd else 0.0))
+    step = (goal.key - at_agent) * grad / norm2
+    target = agent + step
+    if parity_axis is not None:
+        target[parity_axis] = sides[0] if goal.odd else sides[1]
+    return resid, NumberingFit(
+        target=(float(target[0]), float(target[1])),
+        step=(float(step[0]), float(step[1])),
+        gradient=(float(grad[0]), float(grad[1])),
+        parity_axis=parity_axis,
+        odd_side=sides[0],
+        even_side=sides[1],
+        r2=r2,
+        n=m,
+    )

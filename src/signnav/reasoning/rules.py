@@ -1,0 +1,267 @@
+"""``rules``: the embedded, deterministic, offline reasoner (the default backend).
+
+Evidence in order of strength:
+
+1. the goal's own label is in view: its direction;
+2. a sign that names the goal (a range, a list or the id, with a direction): the
+   nearest such sign's direction;
+3. the numbering of the rooms seen so far (see :mod:`signnav.reasoning.numbering`):
+   the direction of the extrapolated goal cell, along the axis it moves most;
+4. nothing: toward the largest unexplored region that has a frontier.
+
+Per-label work (parsing signs and ids) is cached; the label-derived arrays are rebuilt
+only when the set of seen labels changed, so a question costs tens of microseconds
+plus a few whole-grid numpy operations for the fallback.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from signnav.agent.memory import Snapshot
+from signnav.errors import ConfigError
+from signnav.planning.bfs import nearest_path
+from signnav.planning.frontier import frontier_cells
+from signnav.reasoning.base import (
+    REASONERS,
+    REGION_ACTION,
+    ActionChoice,
+    HistoryItem,
+    Region,
+    RegionPrediction,
+    Usage,
+)
+from signnav.reasoning.goals import extract_goal
+from signnav.reasoning.numbering import RoomId, fit_numbering, parse_room
+from signnav.reasoning.signs import sign_direction_for
+from signnav.world.cells import ACTION_DELTAS, Action, Cell, action_between
+from signnav.world.grid import reach_mask
+
+__all__ = ["RulesReasoner", "region_of"]
+
+_STEP: dict[Region, Cell] = {"up": (-1, 0), "down": (1, 0), "left": (0, -1), "right": (0, 1)}
+
+
+def region_of(dr: float, dc: float) -> Region:
+    """The region of a displacement: the axis that moves more (ties go to columns)."""
+    if abs(dc) >= abs(dr):
+        return "right" if dc > 0 else "left"
+    return "down" if dr > 0 else "up"
+
+
+@dataclass(frozen=True, slots=True)
+class _Seen:
+    """What the seen labels say about one goal; rebuilt when the labels change."""
+
+    goal_cells: tuple[Cell, ...]
+    signs: tuple[tuple[Cell, Region, str], ...]  # signs naming the goal: cell, direction, text
+    cells: NDArray[np.float64]  # numbered labels usable for the pattern
+    keys: NDArray[np.float64]
+    odd: NDArray[np.bool_]
+
+
+def _index(labels: Snapshot, goal: RoomId) -> _Seen:
+    goal_cells: list[Cell] = []
+    signs: list[tuple[Cell, Region, str]] = []
+    numbered: list[tuple[Cell, RoomId]] = []
+    for cell, label in labels.labels.items():
+        if label.room:
+            room = parse_room(label.room)
+            if room.matches(goal):
+                goal_cells.append(cell)
+            if room.number is not None:
+                numbered.append((cell, room))
+        if label.sign:
+            direction = sign_direction_for(label.sign, goal)
+            if direction is not None:
+                signs.append((cell, direction, label.sign))
+    # Same family as the goal: compatible prefix and as many digits (3-digit rooms).
+    width = len(str(goal.number)) if goal.number is not None else 0
+    family = [(c, r) for c, r in numbered
+              if (not goal.prefix or not r.prefix or r.prefix == goal.prefix)
+              and len(str(r.number)) == width]
+    if len(family) < 2:
+        family = numbered
+    return _Seen(
+        goal_cells=tuple(goal_cells),
+        signs=tuple(signs),
+        cells=np.array([c for c, _ in family], dtype=np.float64).reshape(-1, 2),
+        keys=np.array([r.key for _, r in family], dtype=np.float64),
+        odd=np.array([r.odd for _, r in family], dtype=bool),
+    )
+
+
+class RulesReasoner:
+    """Deterministic reasoning from signs, numbering and the explored area."""
+
+    name = "rules"
+
+    def __init__(self) -> None:
+        self.usage = Usage()
+        self._key: tuple[int, int, str] | None = None
+        self._seen: _Seen | None = None
+
+    # -- the three questions ---------------------------------------------------------------
+    def predict_region(self, snapshot: Snapshot, goal: str) -> RegionPrediction:
+        self.usage.calls += 1
+        g = parse_room(goal)
+        seen = self._seen_for(snapshot, g)
+        pr, pc = snapshot.position
+
+        if seen.goal_cells:
+            cell = min(seen.goal_cells, key=lambda c: abs(c[0] - pr) + abs(c[1] - pc))
+            return RegionPrediction(
+                region=region_of(cell[0] - pr, cell[1] - pc),
+                reasoning=f"room {goal} is in view at {list(cell)}",
+                pattern="", target=cell, evidence="sign")
+
+        fit = fit_numbering(seen.cells, seen.keys, seen.odd, (pr, pc), g, snapshot.occupancy) \
+            if g.number is not None else None
+        pattern = fit.describe() if fit is not None else ""
+
+        if seen.signs:
+            cell, direction, text = min(
+                seen.signs, key=lambda s: abs(s[0][0] - pr) + abs(s[0][1] - pc))
+            target = self._ray_end(snapshot, cell, direction)
+            if fit is not None:
+                t = _clip(fit.target, snapshot.shape)
+                if region_of(t[0] - pr, t[1] - pc) == direction:
+                    target = t
+            return RegionPrediction(
+                region=direction,
+                reasoning=f"the sign at {list(cell)} ({_quote(text)}) sends room {goal} "
+                          f"{_words(direction)}",
+                pattern=pattern, target=target, evidence="sign")
+
+        if fit is not None:
+            dr, dc = fit.step
+            if max(abs(dr), abs(dc)) < 1.0:
+                dr, dc = fit.target[0] - pr, fit.target[1] - pc
+            region = region_of(dr, dc)
+            target = _clip(fit.target, snapshot.shape)
+            return RegionPrediction(
+                region=region,
+                reasoning=f"from {fit.n} room numbers seen nearby, {pattern}; room {goal} "
+                          f"should be near {list(target)}, {_words(region)}",
+                pattern=pattern, target=target, evidence="pattern")
+
+        region, why = self._explore_region(snapshot)
+        return RegionPrediction(region=region, reasoning=why, pattern="", evidence="none")
+
+    def choose_action(
+        self, snapshot: Snapshot, goal: str, history: Sequence[HistoryItem]
+    ) -> ActionChoice:
+        """The first step toward the predicted region (toward the goal once it is seen)."""
+        pred = self.predict_region(snapshot, goal)
+        occ = snapshot.occupancy
+        pos = snapshot.position
+        rows, cols = snapshot.shape
+        path: list[Cell] | None = None
+        goal_cells = snapshot.goal_cells(goal)
+        if goal_cells:
+            # Unknown cells count as open on the way to a seen goal, as in the policies.
+            path = nearest_path(occ != 1, pos, reach_mask(occ != 1, goal_cells))
+            if path is not None and len(path) >= 2:
+                return ActionChoice(action_between(path[0], path[1]), pred.reasoning)
+        targets = frontier_cells(occ)
+        rr, cc = np.ogrid[:rows, :cols]
+        half = {"up": rr < pos[0], "down": rr > pos[0],
+                "left": cc < pos[1], "right": cc > pos[1]}[pred.region]
+        in_region = targets & half
+        if in_region.any():
+            path = nearest_path(occ == 0, pos, in_region)
+        if path is None and targets.any():
+            path = nearest_path(occ == 0, pos, targets)
+        if path is not None and len(path) >= 2:
+            return ActionChoice(action_between(path[0], path[1]),
+                                f"{pred.reasoning}; heading {_words(pred.region)}")
+        # No frontier to head for: step the region's way if it is open, else any open way.
+        order = [REGION_ACTION[pred.region], *Action]
+        for action in order:
+            d = ACTION_DELTAS[action]
+            nr, nc = pos[0] + d[0], pos[1] + d[1]
+            if 0 <= nr < rows and 0 <= nc < cols and occ[nr, nc] != 1:
+                return ActionChoice(action, f"{pred.reasoning}; stepping {action.name.lower()}")
+        return ActionChoice(REGION_ACTION[pred.region], pred.reasoning)
+
+    def extract_goal(self, command: str) -> str:
+        return extract_goal(command)
+
+    # -- helpers ---------------------------------------------------------------------------
+    def _seen_for(self, snapshot: Snapshot, goal: RoomId) -> _Seen:
+        # Labels only grow during an episode, so (dict identity, size, goal) names the set.
+        key = (id(snapshot.labels), len(snapshot.labels), goal.text)
+        if key != self._key or self._seen is None:
+            self._seen = _index(snapshot, goal)
+            self._key = key
+        return self._seen
+
+    def _ray_end(self, snapshot: Snapshot, start: Cell, direction: Region) -> Cell:
+        """The last cell before a known wall going ``direction`` from ``start`` (unknown
+        cells count as open), or the map edge."""
+        occ = snapshot.occupancy
+        dr, dc = _STEP[direction]
+        r, c = start
+        rows, cols = snapshot.shape
+        # Step off the sign's own (wall) cell first.
+        while 0 <= r + dr < rows and 0 <= c + dc < cols:
+            nr, nc = r + dr, c + dc
+            if occ[nr, nc] == 1 and (nr, nc) != start and occ[r, c] != 1:
+                break
+            r, c = nr, nc
+        return (r, c)
+
+    def _explore_region(self, snapshot: Snapshot) -> tuple[Region, str]:
+        occ = snapshot.occupancy
+        rows, cols = snapshot.shape
+        pr, pc = snapshot.position
+        unknown = occ == -1
+        frontier = frontier_cells(occ)
+        dr = np.arange(rows)[:, None] - pr
+        dc = np.arange(cols)[None, :] - pc
+        adr, adc = np.abs(dr), np.abs(dc)
+        cones: dict[Region, NDArray[np.bool_]] = {
+            "left": (dc < 0) & (adc >= adr),
+            "right": (dc > 0) & (adc >= adr),
+            "up": (dr < 0) & (adr > adc),
+            "down": (dr > 0) & (adr > adc),
+        }
+        best: Region = "up"
+        best_score = -1
+        for region, cone in cones.items():
+            if not (frontier & cone).any():
+                continue
+            score = int(np.count_nonzero(unknown & cone))
+            if score > best_score:
+                best, best_score = region, score
+        if best_score < 0:
+            return "up", "no signs or room numbers name the goal and no frontier is left"
+        return best, (f"no sign or numbering says where room is; {_words(best)} has the "
+                      f"largest unexplored region with a frontier ({best_score} cells)")
+
+
+
+def _clip(point: tuple[float, float], shape: tuple[int, int]) -> Cell:
+    return (int(min(max(round(point[0]), 0), shape[0] - 1)),
+            int(min(max(round(point[1]), 0), shape[1] - 1)))
+
+
+def _words(region: Region) -> str:
+    return {"left": "to the left", "right": "to the right", "up": "upward",
+            "down": "downward"}[region]
+
+
+def _quote(text: str, limit: int = 80) -> str:
+    t = " ".join(text.split())
+    return repr(t if len(t) <= limit else t[: limit - 3] + "...")
+
+
+@REASONERS.register("rules")
+def _make_rules(**config: object) -> RulesReasoner:
+    if config:
+        raise ConfigError(f"the rules reasoner takes no options (got {sorted(config)})")
+    return RulesReasoner()

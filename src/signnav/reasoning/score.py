@@ -1,0 +1,179 @@
+"""Score a reasoner on a reasoning test set: hand-made partial views with the true region.
+
+A test set is a folder of ``signnav-map/1`` files whose ``meta.cases`` list the views::
+
+    meta:
+      cases:
+        - {"id": "a", "at": [2, 3], "goal": "109", "view": 7, "answer": "right",
+           "category": "pattern", "walked": [[2, 1], [2, 3]], "note": "..."}
+
+``category`` is ``sign`` (a sign in view decides), ``pattern`` (the numbering seen
+decides) or ``ambiguous`` (nothing seen decides; scored but reported apart). ``goal``
+may be a room id or a command. Run ``python -m signnav.reasoning.score DIR`` or
+``signnav reasoning score DIR``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+from collections.abc import Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Literal
+
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from signnav.agent.memory import Snapshot
+from signnav.errors import ConfigError, ReasonerError, SignnavError
+from signnav.reasoning.base import Reasoner, Region
+from signnav.reasoning.goals import extract_goal
+from signnav.reasoning.views import reveal, walk
+from signnav.world.mapfile import load_map
+
+__all__ = ["Case", "CaseResult", "ScoreReport", "load_cases", "main", "score"]
+
+Category = Literal["sign", "pattern", "ambiguous"]
+
+
+class _CaseModel(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+    id: str
+    at: list[int] = Field(min_length=2, max_length=2)
+    goal: str
+    view: int = 5
+    answer: Region
+    category: Category
+    walked: list[list[int]] = []
+    note: str = ""
+
+
+@dataclass(frozen=True, slots=True)
+class Case:
+    """One partial view with its true answer."""
+
+    name: str  # "<file stem>/<id>"
+    snapshot: Snapshot
+    goal: str  # the room id
+    answer: Region
+    category: Category
+    note: str
+
+
+@dataclass(frozen=True, slots=True)
+class CaseResult:
+    case: str
+    category: Category
+    answer: Region
+    predicted: Region | None  # None: the backend failed
+    reasoning: str
+
+
+@dataclass(frozen=True, slots=True)
+class ScoreReport:
+    results: tuple[CaseResult, ...]
+
+    def accuracy(self, categories: Sequence[Category]) -> tuple[int, int]:
+        chosen = [r for r in self.results if r.category in categories]
+        return sum(r.predicted == r.answer for r in chosen), len(chosen)
+
+    def summary(self) -> dict[str, object]:
+        out: dict[str, object] = {}
+        cats: tuple[Category, ...] = ("sign", "pattern", "ambiguous")
+        for cat in cats:
+            ok, n = self.accuracy([cat])
+            out[cat] = {"correct": ok, "cases": n}
+        ok, n = self.accuracy(["sign", "pattern"])
+        out["determined"] = {"correct": ok, "cases": n, "accuracy": ok / n if n else 0.0}
+        return out
+
+
+def load_cases(folder: str | Path) -> list[Case]:
+    """Every case of every ``*.yaml`` map in ``folder`` (sorted by file name)."""
+    root = Path(folder)
+    files = sorted(root.glob("*.yaml")) if root.is_dir() else [root]
+    if not files:
+        raise ConfigError(f"{root}: no *.yaml reasoning cases found")
+    cases: list[Case] = []
+    for path in files:
+        grid_map = load_map(path)
+        raw = grid_map.meta.get("cases")
+        if not isinstance(raw, list) or not raw:
+            raise ConfigError(f"{path}: meta.cases must list the views to score")
+        for i, item in enumerate(raw):
+            try:
+                c = _CaseModel.model_validate(item)
+            except ValidationError as exc:
+                err = exc.errors()[0]
+                loc = ".".join(str(x) for x in err["loc"])
+                raise ConfigError(f"{path}: meta.cases[{i}].{loc}: {err['msg']}") from None
+            at = (c.at[0], c.at[1])
+            walked = walk([(w[0], w[1]) for w in c.walked]) if c.walked else []
+            snapshot = reveal(grid_map, at, view=c.view, walked=walked)
+            cases.append(Case(name=f"{path.stem}/{c.id}", snapshot=snapshot,
+                              goal=extract_goal(c.goal) if " " in c.goal else c.goal,
+                              answer=c.answer, category=c.category, note=c.note))
+    return cases
+
+
+def score(reasoner: Reasoner, cases: Sequence[Case]) -> ScoreReport:
+    """Ask ``reasoner`` every case; a backend failure counts as a wrong answer."""
+    results = []
+    for case in cases:
+        try:
+            pred = reasoner.predict_region(case.snapshot, case.goal)
+            predicted: Region | None = pred.region
+            why = pred.reasoning
+        except ReasonerError as exc:
+            predicted, why = None, f"backend failed: {exc}"
+        results.append(CaseResult(case.name, case.category, case.answer, predicted, why))
+    return ScoreReport(tuple(results))
+
+
+def format_report(report: ScoreReport, *, verbose: bool = False) -> str:
+    lines = []
+    for r in report.results:
+        if verbose or (r.predicted != r.answer and r.category != "ambiguous"):
+            mark = "ok  " if r.predicted == r.answer else "MISS"
+            lines.append(f"{mark} {r.case:<28} {r.category:<9} want {r.answer:<5} got "
+                         f"{r.predicted or 'error':<5}  {r.reasoning}")
+    s = report.summary()
+    for cat in ("sign", "pattern", "ambiguous"):
+        d = s[cat]
+        assert isinstance(d, dict)
+        lines.append(f"{cat:<10} {d['correct']}/{d['cases']}")
+    det = s["determined"]
+    assert isinstance(det, dict)
+    lines.append(f"determined {det['correct']}/{det['cases']} = {100 * det['accuracy']:.1f}%")
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> int:
+    """``python -m signnav.reasoning.score DIR [--llm NAME] [--json] [-v]``."""
+    from signnav.reasoning.base import make_reasoner
+
+    parser = argparse.ArgumentParser(prog="python -m signnav.reasoning.score",
+                                     description="Score a reasoner on a reasoning test set.")
+    parser.add_argument("folder")
+    parser.add_argument("--llm", default="rules")
+    parser.add_argument("--json", action="store_true")
+    parser.add_argument("-v", "--verbose", action="store_true")
+    args = parser.parse_args(argv)
+    try:
+        report = score(make_reasoner(args.llm), load_cases(args.folder))
+    except SignnavError as exc:
+        print(f"signnav: error: {exc}", file=sys.stderr)
+        return 2
+    if args.json:
+        print(json.dumps({"summary": report.summary(),
+                          "results": [r.__dict__ if hasattr(r, "__dict__") else
+                                      {k: getattr(r, k) for k in r.__slots__}
+                                      for r in report.results]}, indent=2))
+    else:
+        print(format_report(report, verbose=args.verbose))
+    return 0
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())
