@@ -1,0 +1,73 @@
+"""The checks every generated (or imported) building passes.
+
+* every labelled room is reachable from the start (the lobby);
+* every sign tells the truth: each direction it gives for a room is a first step that
+  shortens the path to that room, and every room it names exists.
+"""
+
+from __future__ import annotations
+
+from signnav.buildings.signs import RoomDistances, expand_tokens, parse_sign, shortening_directions
+from signnav.errors import SignnavError
+from signnav.planning.bfs import bfs_distances
+from signnav.world.cells import Cell
+from signnav.world.grid import GridMap, reach_mask
+
+__all__ = ["BuildingCheckError", "check_building", "check_reachable", "check_signs"]
+
+
+class BuildingCheckError(SignnavError, ValueError):
+    """A building failed its reachability or truthful-sign checks."""
+
+
+def check_reachable(grid_map: GridMap, start: Cell | None = None) -> list[str]:
+    """Problems with reachability from ``start`` (default the map's start)."""
+    start = start if start is not None else grid_map.defaults.start
+    if start is None:
+        return ["the map has no start cell to check reachability from"]
+    if not grid_map.is_free(start):
+        return [f"start {list(start)} is not a free cell"]
+    reached = bfs_distances(grid_map.free, [start]) >= 0
+    problems = []
+    for room, cells in grid_map.rooms.items():
+        if not (reach_mask(grid_map.free, list(cells)) & reached).any():
+            problems.append(f"room {room} at {list(cells[0])} cannot be reached from {list(start)}")
+    for cell in grid_map.signs:
+        if not reached[cell]:
+            problems.append(f"sign at {list(cell)} cannot be reached from {list(start)}")
+    return problems
+
+
+def check_signs(grid_map: GridMap, distances: RoomDistances | None = None) -> list[str]:
+    """Problems with the signs: unreadable, naming missing rooms, or pointing wrongly."""
+    problems = []
+    rooms = grid_map.rooms
+    distances = distances or RoomDistances(grid_map.free, rooms)
+    for cell, text in grid_map.signs.items():
+        where = f"sign at {list(cell)}"
+        if not grid_map.is_free(cell):
+            problems.append(f"{where} is on an occupied cell; put signs on free cells")
+            continue
+        clauses = parse_sign(text)
+        if not clauses:
+            problems.append(f"{where} gives no direction: {text!r}")
+            continue
+        for cl in clauses:
+            listed = expand_tokens(cl.tokens, rooms)
+            if not listed:
+                problems.append(f"{where} names rooms the map lacks: {cl.tokens}")
+            for room in listed:
+                field = distances(room)
+                if cl.direction not in shortening_directions(field, cell):
+                    problems.append(f"{where} sends room {room} {cl.direction}, which does "
+                                    f"not shorten the path ({field[cell]:g} steps from here)")
+    return problems
+
+
+def check_building(grid_map: GridMap) -> None:
+    """Raise :class:`BuildingCheckError` listing every problem, if there are any."""
+    problems = check_reachable(grid_map) + check_signs(grid_map)
+    if problems:
+        more = f" (and {len(problems) - 5} more)" if len(problems) > 5 else ""
+        raise BuildingCheckError(f"map {grid_map.name!r} fails its checks: "
+                                 + "; ".join(problems[:5]) + more)

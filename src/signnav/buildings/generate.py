@@ -1,0 +1,98 @@
+"""The building generator: recipe -> map + episodes, checked.
+
+Pipeline: layout plan -> corridors and rooms carved -> rooms numbered -> optional scan
+noise -> signs written at the lobby and at a ``density`` share of the junctions (so some
+stretches have none) -> checks (reachability, truthful signs) -> episodes drawn.
+Each step takes its own ``np.random.Generator`` spawned from the recipe's seed, so a
+change to one step's draws leaves the others alone.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from signnav.buildings.checks import check_building
+from signnav.buildings.episodes import draw_episodes
+from signnav.buildings.floor import carve
+from signnav.buildings.layouts import LAYOUTS, Plan
+from signnav.buildings.noise import apply_noise
+from signnav.buildings.numbering import number_rooms
+from signnav.buildings.recipe import Recipe
+from signnav.buildings.signs import RoomDistances, compose_sign
+from signnav.errors import ConfigError
+from signnav.world.cells import Cell, CellKind
+from signnav.world.episodes import EpisodeSet
+from signnav.world.grid import GridMap, Label, MapDefaults
+
+__all__ = ["GENERATOR_VERSION", "Building", "generate", "generate_map"]
+
+GENERATOR_VERSION = 1
+
+
+@dataclass(frozen=True, slots=True)
+class Building:
+    map: GridMap
+    episodes: EpisodeSet
+    plan: Plan
+
+
+def _plan(recipe: Recipe) -> Plan:
+    fn = LAYOUTS.get(recipe.layout.kind)
+    try:
+        plan = fn(recipe.size, **recipe.layout.params)
+    except TypeError as exc:
+        raise ConfigError(f"recipe {recipe.name!r}: bad layout params ({exc})") from None
+    return plan
+
+
+def generate_map(recipe: Recipe) -> tuple[GridMap, Plan]:
+    """The checked map of ``recipe`` and the plan it was carved from."""
+    rng_rooms, rng_noise, rng_signs = np.random.default_rng(recipe.seed).spawn(3)
+    plan = _plan(recipe)
+    kinds, slots = carve(plan, recipe.rooms.style(), rng_rooms)
+    ids = number_rooms(plan, slots, [b.block() for b in recipe.numbering])
+    # doors no block names are plain wall
+    for slot in slots:
+        if slot.door not in ids:
+            kinds[slot.door] = CellKind.WALL
+    rooms = {rid: [cell] for cell, rid in ids.items()}
+    sites: list[Cell] = [plan.lobby, *plan.sign_sites]
+    if recipe.noise is not None:
+        kinds = apply_noise(kinds, recipe.noise.model(), rng_noise,
+                            protect=[*sites, *plan.starts], rooms=rooms, start=plan.lobby)
+    free = kinds == CellKind.FREE
+    labels: dict[Cell, Label] = {cell: Label(room=rid) for cell, rid in ids.items()}
+    distances = RoomDistances(free, rooms)
+    keep = rng_signs.random(len(plan.sign_sites)) < recipe.signs.density
+    for i, cell in enumerate(sites):
+        if i > 0 and not keep[i - 1]:
+            continue
+        header = recipe.signs.lobby_header if i == 0 else ""
+        text = compose_sign(distances, cell, style=recipe.signs.style, header=header)
+        if text:
+            labels[cell] = Label(sign=text)
+    meta = {
+        "title": recipe.title,
+        "group": recipe.group,
+        "generator": {"recipe": recipe.name, "seed": recipe.seed, "version": GENERATOR_VERSION},
+        "landmarks": {"elevators": list(plan.lobby)},
+    }
+    grid_map = GridMap(
+        name=recipe.name, kinds=kinds, labels=labels,
+        defaults=MapDefaults(view=recipe.defaults.view, horizon=recipe.defaults.horizon,
+                             start=plan.lobby),
+        meta=meta,
+    )
+    check_building(grid_map)
+    return grid_map, plan
+
+
+def generate(recipe: Recipe) -> Building:
+    """Generate, check and draw the episodes of ``recipe``."""
+    grid_map, plan = generate_map(recipe)
+    spec = recipe.episodes
+    episodes = draw_episodes(grid_map, plan, count=spec.count, seed=spec.seed,
+                             min_fraction=spec.min_fraction)
+    return Building(map=grid_map, episodes=episodes, plan=plan)

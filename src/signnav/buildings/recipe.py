@@ -1,0 +1,128 @@
+"""Recipes: the recorded inputs a built-in building is generated from (``signnav-recipe/1``).
+
+A recipe file names a layout and its parameters, room sizes, numbering blocks, signage,
+optional scan noise, the map's episode defaults and how its episodes are drawn, and the
+seed. Rebuilding a recipe gives the shipped map and episodes bit for bit.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from signnav.buildings.floor import RoomStyle
+from signnav.buildings.noise import NoiseModel
+from signnav.buildings.numbering import Anomaly, NumberingBlock, Scheme
+from signnav.buildings.signs import SignStyle
+from signnav.errors import ConfigError
+from signnav.world.yamlio import YamlDoc, describe_validation_error
+
+__all__ = ["FORMAT", "Recipe", "load_recipe", "loads_recipe"]
+
+FORMAT = "signnav-recipe/1"
+Group = Literal["small", "large", "noisy"]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class LayoutSpec(_Strict):
+    kind: str
+    params: dict[str, Any] = {}
+
+
+class RoomSpec(_Strict):
+    depth: int = Field(ge=0)
+    min_depth: int = Field(ge=0)
+    width: tuple[int, int]
+
+    def style(self) -> RoomStyle:
+        return RoomStyle(depth=self.depth, min_depth=self.min_depth, width=self.width)
+
+
+class AnomalySpec(_Strict):
+    index: int = Field(ge=0)
+    id: str
+
+
+class BlockSpec(_Strict):
+    wings: list[str]
+    scheme: Scheme
+    start: int
+    prefix: str = ""
+    anomalies: list[AnomalySpec] = []
+
+    def block(self) -> NumberingBlock:
+        return NumberingBlock(wings=tuple(self.wings), scheme=self.scheme, start=self.start,
+                              prefix=self.prefix,
+                              anomalies=tuple(Anomaly(index=a.index, id=a.id)
+                                              for a in self.anomalies))
+
+
+class SignSpec(_Strict):
+    density: float = Field(ge=0.0, le=1.0)
+    style: SignStyle = "words"
+    lobby_header: str = "Elevators."
+
+
+class NoiseSpec(_Strict):
+    ragged: float = 0.08
+    speckle: float = 0.004
+    blobs: int = 40
+    blob_size: tuple[int, int] = (2, 6)
+    gaps: int = 12
+    narrow: float = 0.3
+
+    def model(self) -> NoiseModel:
+        return NoiseModel(ragged=self.ragged, speckle=self.speckle, blobs=self.blobs,
+                          blob_size=self.blob_size, gaps=self.gaps, narrow=self.narrow)
+
+
+class DefaultsSpec(_Strict):
+    view: int
+    horizon: int
+
+
+class EpisodeSpec(_Strict):
+    count: int = 10
+    seed: int
+    min_fraction: float = Field(default=0.25, ge=0.0, le=1.0)
+
+
+class Recipe(_Strict):
+    """A validated recipe."""
+
+    format: Literal["signnav-recipe/1"]
+    name: str
+    title: str
+    group: Group
+    size: tuple[int, int]
+    seed: int
+    layout: LayoutSpec
+    rooms: RoomSpec
+    numbering: list[BlockSpec]
+    signs: SignSpec
+    noise: NoiseSpec | None = None
+    defaults: DefaultsSpec
+    episodes: EpisodeSpec
+
+
+def loads_recipe(text: str, *, source: str = "<string>") -> Recipe:
+    try:
+        doc = YamlDoc(text, source)
+    except yaml.YAMLError:
+        raise ConfigError(f"{source}: invalid YAML") from None
+    try:
+        return Recipe.model_validate(doc.data)
+    except ValidationError as exc:
+        loc, msg = describe_validation_error(exc)
+        raise ConfigError(f"{source}:{doc.line_of(loc)}: {msg}") from None
+
+
+def load_recipe(path: str | Path) -> Recipe:
+    p = Path(path)
+    return loads_recipe(p.read_text(encoding="utf-8"), source=str(p))

@@ -1,0 +1,73 @@
+"""Map pictures in the paper's Fig. 2 style: walls black, free white, doors brown,
+signs as blue dots, room ids as text. Uses matplotlib's Agg backend (no display)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+
+from signnav.world.cells import CellKind
+from signnav.world.grid import GridMap
+
+__all__ = ["COLOURS", "map_image", "render_map"]
+
+#: RGB of each cell kind.
+COLOURS: dict[CellKind, tuple[int, int, int]] = {
+    CellKind.FREE: (255, 255, 255),
+    CellKind.WALL: (0, 0, 0),
+    CellKind.DOOR: (139, 90, 43),
+}
+SIGN_COLOUR = "#1f5fd6"
+
+
+def map_image(grid_map: GridMap) -> NDArray[np.uint8]:
+    """(rows, cols, 3) RGB picture of the cell kinds, one pixel a cell."""
+    lut = np.zeros((len(CellKind), 3), dtype=np.uint8)
+    for kind, rgb in COLOURS.items():
+        lut[kind] = rgb
+    out: NDArray[np.uint8] = lut[grid_map.kinds]
+    return out
+
+
+def render_map(grid_map: GridMap, out: str | Path, *, labels: bool = True,
+               cell_inches: float | None = None, dpi: int = 100, title: str | None = None) -> Path:
+    """Write a PNG of ``grid_map`` to ``out`` and return its path."""
+    import matplotlib
+
+    matplotlib.use("Agg", force=False)
+    from matplotlib import pyplot as plt
+
+    rows, cols = grid_map.shape
+    if cell_inches is None:
+        cell_inches = 0.5 if max(rows, cols) <= 20 else 0.09
+    fig_w, fig_h = max(3.0, cols * cell_inches), max(3.0, rows * cell_inches) + 0.4
+    fig, ax = plt.subplots(figsize=(fig_w, fig_h), dpi=dpi)
+    try:
+        ax.imshow(map_image(grid_map), interpolation="nearest")
+        ax.set_xticks([])
+        ax.set_yticks([])
+        signs = np.array(list(grid_map.signs), dtype=float).reshape(-1, 2)
+        if len(signs):
+            size = 120.0 if max(rows, cols) <= 20 else 28.0
+            ax.scatter(signs[:, 1], signs[:, 0], s=size, c=SIGN_COLOUR, marker="o",
+                       edgecolors="white", linewidths=0.5, zorder=3)
+        if labels:
+            font = 9.0 if max(rows, cols) <= 20 else 4.2
+            for (r, c), lab in grid_map.labels.items():
+                if lab.room is None:
+                    continue
+                ax.text(c, r, lab.room, fontsize=font, ha="center", va="center",
+                        color="#b0101a", zorder=4,
+                        bbox={"boxstyle": "round,pad=0.1", "fc": "white", "ec": "none",
+                              "alpha": 0.75})
+        ax.set_title(title if title is not None else
+                     f"{grid_map.meta.get('title', grid_map.name)} ({rows} x {cols})",
+                     fontsize=10)
+        fig.tight_layout()
+        path = Path(out)
+        fig.savefig(path, dpi=dpi)
+    finally:
+        plt.close(fig)
+    return path
