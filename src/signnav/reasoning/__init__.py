@@ -5,6 +5,7 @@ Backends (see :data:`REASONERS`): ``rules`` (embedded, offline, the default),
 GGUF model in-process; the optional ``llama`` extra).
 """
 
+from signnav.reasoning import chat as _chat  # noqa: F401  (registers openai, llamacpp)
 from signnav.reasoning.base import (
     REASONERS,
     REGIONS,
@@ -20,8 +21,6 @@ from signnav.reasoning.base import (
 from signnav.reasoning.describe import describe_observation, summarize_history
 from signnav.reasoning.goals import extract_goal
 from signnav.reasoning.rules import RulesReasoner
-
-# CHAT_PLACEHOLDER
 
 __all__ = [
     "REASONERS",

@@ -126,7 +126,7 @@ class RulesReasoner:
         if seen.signs:
             cell, direction, text = min(
                 seen.signs, key=lambda s: abs(s[0][0] - pr) + abs(s[0][1] - pc))
-            target = self._ray_end(snapshot, cell, direction)
+            target = self._ray_end(snapshot, (pr, pc), direction)
             if fit is not None:
                 t = _clip(fit.target, snapshot.shape)
                 if region_of(t[0] - pr, t[1] - pc) == direction:
@@ -207,12 +207,8 @@ class RulesReasoner:
         dr, dc = _STEP[direction]
         r, c = start
         rows, cols = snapshot.shape
-        # Step off the sign's own (wall) cell first.
-        while 0 <= r + dr < rows and 0 <= c + dc < cols:
-            nr, nc = r + dr, c + dc
-            if occ[nr, nc] == 1 and (nr, nc) != start and occ[r, c] != 1:
-                break
-            r, c = nr, nc
+        while 0 <= r + dr < rows and 0 <= c + dc < cols and occ[r + dr, c + dc] != 1:
+            r, c = r + dr, c + dc
         return (r, c)
 
     def _explore_region(self, snapshot: Snapshot) -> tuple[Region, str]:

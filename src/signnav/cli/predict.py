@@ -1,0 +1,106 @@
+"""``signnav predict``: ask a reasoning backend where the goal is from a partial view."""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Any
+
+import typer
+
+from signnav.cli.app import app
+from signnav.cli.common import emit_json, parse_cell, resolve_map
+from signnav.errors import ConfigError
+
+_BACKEND_HELP = "Reasoning backend: rules (offline default), openai or llamacpp."
+
+
+def reasoner_options(
+    base_url: str | None, model: str | None, api_key: str | None, no_cache: bool,
+    llm_options: list[str] | None,
+) -> dict[str, Any]:
+    """Backend keyword options from the common flags (KEY=VALUE for the rest)."""
+    opts: dict[str, Any] = {}
+    for item in llm_options or []:
+        key, sep, value = item.partition("=")
+        if not sep or not key:
+            raise ConfigError(f"--llm-option must be KEY=VALUE, got {item!r}")
+        opts[key.strip().replace("-", "_")] = _value(value.strip())
+    if base_url:
+        opts["base_url"] = base_url
+    if model:
+        opts["model"] = model
+    if api_key:
+        opts["api_key"] = api_key
+    if no_cache:
+        opts["cache"] = False
+    return opts
+
+
+def _value(text: str) -> Any:
+    for cast in (int, float):
+        try:
+            return cast(text)
+        except ValueError:
+            pass
+    return {"true": True, "false": False}.get(text.lower(), text)
+
+
+@app.command()
+def predict(
+    at: Annotated[str, typer.Option("--at", help="The agent's cell, ROW,COL.")],
+    goal: Annotated[str, typer.Option("--goal", help="Goal room id or command ('621').")],
+    map_path: Annotated[str | None, typer.Option("--map", help="A signnav-map/1 file.")] = None,
+    env: Annotated[str | None, typer.Option("--env", help="A built-in environment.")] = None,
+    view: Annotated[int | None, typer.Option("--view", help="Window size k (odd).")] = None,
+    seen: Annotated[Path | None, typer.Option(
+        "--seen", help="Text mask of cells already seen: one line a row, '?' unseen.")] = None,
+    llm: Annotated[str, typer.Option("--llm", help=_BACKEND_HELP)] = "rules",
+    base_url: Annotated[str | None, typer.Option("--base-url", help="openai: server URL.")] = None,
+    model: Annotated[str | None, typer.Option("--model", help="Model name.")] = None,
+    api_key: Annotated[str | None, typer.Option(
+        "--api-key", help="openai: API key (prefer the OPENAI_API_KEY variable).")] = None,
+    no_cache: Annotated[bool, typer.Option("--no-cache", help="Do not use the response cache.")]
+    = False,
+    llm_option: Annotated[list[str] | None, typer.Option(
+        "--llm-option", help="KEY=VALUE for the backend; repeatable.")] = None,
+    show_prompt: Annotated[bool, typer.Option(
+        "--show-prompt", help="Print the prompt a model backend would get.")] = False,
+    as_json: Annotated[bool, typer.Option("--json", help="Print a JSON object.")] = False,
+) -> None:
+    """Reveal the map as the agent would see it from --at, and ask where --goal is."""
+    from signnav.reasoning import make_reasoner
+    from signnav.reasoning.goals import extract_goal
+    from signnav.reasoning.prompts import region_messages
+    from signnav.reasoning.views import parse_seen_mask, reveal
+
+    name, grid_map = resolve_map(map_path, env)
+    cell = parse_cell(at, "--at")
+    k = view if view is not None else grid_map.defaults.view or 5
+    mask = None
+    if seen is not None:
+        try:
+            text = seen.read_text(encoding="utf-8")
+        except OSError as exc:
+            raise ConfigError(f"{seen}: cannot read the seen file ({exc.strerror})") from None
+        mask = parse_seen_mask(text, grid_map.shape, source=str(seen))
+    snapshot = reveal(grid_map, cell, view=k, seen=mask)
+    room = extract_goal(goal)
+    reasoner = make_reasoner(llm, **reasoner_options(base_url, model, api_key, no_cache,
+                                                     llm_option))
+    if show_prompt:
+        for message in region_messages(snapshot, room):
+            typer.echo(f"--- {message['role']} ---\n{message['content']}", err=as_json)
+    pred = reasoner.predict_region(snapshot, room)
+    if as_json:
+        emit_json({"map": name, "at": list(cell), "goal": room, "view": k,
+                   "backend": reasoner.name, "region": pred.region,
+                   "reasoning": pred.reasoning, "pattern": pred.pattern,
+                   "target": list(pred.target) if pred.target is not None else None,
+                   "evidence": pred.evidence})
+        return
+    typer.echo(f"room {room} is probably {pred.region} of {list(cell)} ({reasoner.name})")
+    typer.echo(f"  reasoning: {pred.reasoning}")
+    if pred.pattern:
+        typer.echo(f"  pattern:   {pred.pattern}")
+    if pred.target is not None:
+        typer.echo(f"  estimate:  {list(pred.target)} (from {pred.evidence})")

@@ -1,0 +1,229 @@
+"""Shared machinery of the model backends: prompts, cache, retries, validation.
+
+A :class:`ChatReasoner` turns each question into chat messages (see
+:mod:`signnav.reasoning.prompts`), asks :meth:`ChatReasoner._complete` (one request to
+the model, implemented by each backend), parses and validates the JSON answer, and
+records calls, tokens and latency in :attr:`usage`. Transient failures (timeouts, 429,
+5xx, a server that is down) are retried with exponential backoff, at most
+``max_retries`` times; an answer that is not valid JSON of the right schema is asked
+again at most ``max_invalid`` times. Then :class:`~signnav.errors.ReasonerError`:
+never a hang, never another exception.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any, Literal, TypeVar
+
+from signnav.agent.memory import Snapshot
+from signnav.errors import ReasonerError
+from signnav.reasoning.base import (
+    ActionChoice,
+    HistoryItem,
+    RegionPrediction,
+    Usage,
+)
+from signnav.reasoning.cache import ResponseCache, default_cache_dir
+from signnav.reasoning.goals import extract_goal
+from signnav.reasoning.prompts import (
+    Messages,
+    action_messages,
+    goal_messages,
+    navgpt_messages,
+    region_messages,
+)
+from signnav.reasoning.schema import (
+    ActionAnswer,
+    AnswerError,
+    GoalAnswer,
+    RegionAnswer,
+    parse_answer,
+)
+from signnav.world.cells import Action
+
+__all__ = ["ActionStyle", "ChatConfig", "ChatReasoner", "Completion", "PermanentError",
+           "TransientError"]
+
+ActionStyle = Literal["llm_only", "navgpt"]
+_ACTIONS = {"up": Action.UP, "down": Action.DOWN, "left": Action.LEFT, "right": Action.RIGHT}
+A = TypeVar("A", RegionAnswer, ActionAnswer, GoalAnswer)
+
+
+class TransientError(Exception):
+    """A failure worth retrying (timeout, 429, 5xx, connection refused)."""
+
+
+class PermanentError(Exception):
+    """A failure retrying cannot fix (bad key, unknown model, bad request)."""
+
+
+@dataclass(frozen=True, slots=True)
+class Completion:
+    text: str
+    prompt_tokens: int = 0
+    completion_tokens: int = 0
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class ChatConfig:
+    """Options every model backend shares.
+
+    Attributes:
+        model: Model name sent to the server / shown in records.
+        timeout_s: Per-request timeout.
+        max_retries: Retries of a transient failure (so at most 1 + this many requests).
+        max_invalid: Re-asks after an answer that is not valid JSON of the schema.
+        backoff_s: First backoff; doubles each retry, capped at ``backoff_max_s``.
+        cache: Keep responses on disk (``cache_dir``, default ~/.cache/signnav/responses).
+        max_side: Largest side of the seen-grid crop in prompts.
+        max_labels: Most labels listed in prompts (signs first, then the nearest rooms).
+        action_style: Prompt ``choose_action`` uses by default: LLM-only or NavGPT.
+        view: Window size the NavGPT prompt describes.
+        temperature, max_tokens: Sampling options.
+    """
+
+    model: str
+    timeout_s: float = 30.0
+    max_retries: int = 3
+    max_invalid: int = 1
+    backoff_s: float = 0.5
+    backoff_max_s: float = 8.0
+    cache: bool = True
+    cache_dir: str | None = None
+    max_side: int = 48
+    max_labels: int = 60
+    action_style: ActionStyle = "llm_only"
+    view: int = 3
+    temperature: float = 0.0
+    max_tokens: int = 256
+
+
+class ChatReasoner:
+    """Base of the model backends; subclasses implement :meth:`_complete`."""
+
+    backend = "chat"
+
+    def __init__(self, config: ChatConfig, *, sleep: Callable[[float], None] = time.sleep) -> None:
+        self.config = config
+        self.name = f"{self.backend}:{config.model}"
+        self.usage = Usage()
+        self._sleep = sleep
+        self._cache = ResponseCache(Path(config.cache_dir) if config.cache_dir
+                                    else default_cache_dir()) if config.cache else None
+
+    # -- the backend hook -----------------------------------------------------------------
+    def _complete(self, messages: Messages, schema: dict[str, Any], schema_name: str) -> \
+            Completion:
+        raise NotImplementedError
+
+    def _cache_identity(self) -> dict[str, Any]:
+        """What besides the messages selects the answer (no credentials)."""
+        return {"backend": self.backend, "model": self.config.model,
+                "temperature": self.config.temperature, "max_tokens": self.config.max_tokens}
+
+    # -- the questions --------------------------------------------------------------------
+    def predict_region(self, snapshot: Snapshot, goal: str) -> RegionPrediction:
+        messages = region_messages(snapshot, goal, max_side=self.config.max_side,
+                                   max_labels=self.config.max_labels)
+        answer = self._ask(messages, RegionAnswer)
+        return RegionPrediction(region=answer.region, reasoning=answer.reasoning,
+                                pattern=answer.pattern)
+
+    def choose_action(
+        self,
+        snapshot: Snapshot,
+        goal: str,
+        history: Sequence[HistoryItem],
+        *,
+        style: ActionStyle | None = None,
+        view: int | None = None,
+    ) -> ActionChoice:
+        """The next move. ``style`` picks the prompt: ``llm_only`` (seen grids) or
+        ``navgpt`` (observation text and history summary); default from the config."""
+        if (style or self.config.action_style) == "navgpt":
+            messages = navgpt_messages(snapshot, goal, history, view=view or self.config.view)
+        else:
+            messages = action_messages(snapshot, goal, max_side=self.config.max_side,
+                                       max_labels=self.config.max_labels)
+        answer = self._ask(messages, ActionAnswer)
+        return ActionChoice(action=_ACTIONS[answer.action], reasoning=answer.reasoning)
+
+    def extract_goal(self, command: str) -> str:
+        """The model's reading of the command; the rules parser when the model fails."""
+        try:
+            return self._ask(goal_messages(command), GoalAnswer).goal
+        except ReasonerError:
+            return extract_goal(command)
+
+    # -- machinery ------------------------------------------------------------------------
+    def _ask(self, messages: Messages, model: type[A]) -> A:
+        schema = model.model_json_schema()
+        request = {**self._cache_identity(), "messages": messages, "schema": schema}
+        self.usage.calls += 1
+        if self._cache is not None:
+            hit = self._cache.get(request)
+            if hit is not None:
+                try:
+                    answer = parse_answer(str(hit.get("text", "")), model)
+                except AnswerError:
+                    pass
+                else:
+                    self.usage.cache_hits += 1
+                    return answer
+        problem = ""
+        invalid = 0
+        while True:
+            completion = self._request(messages, schema, model.__name__)
+            try:
+                answer = parse_answer(completion.text, model)
+            except AnswerError as exc:
+                problem = str(exc)
+                invalid += 1
+                if invalid > self.config.max_invalid:
+                    self.usage.failures += 1
+                    raise ReasonerError(f"{self.name}: no valid answer after {invalid} "
+                                        f"tries: {problem}") from None
+                continue
+            if self._cache is not None:
+                self._cache.put(request, {"text": completion.text,
+                                          "prompt_tokens": completion.prompt_tokens,
+                                          "completion_tokens": completion.completion_tokens})
+            return answer
+
+    def _request(self, messages: Messages, schema: dict[str, Any], name: str) -> Completion:
+        """One completion with bounded retries of transient failures."""
+        delay = self.config.backoff_s
+        attempt = 0
+        while True:
+            start = time.perf_counter()
+            try:
+                completion = self._complete(messages, schema, name)
+            except TransientError as exc:
+                self.usage.latency_s += time.perf_counter() - start
+                if attempt >= self.config.max_retries:
+                    self.usage.failures += 1
+                    raise ReasonerError(f"{self.name}: gave up after {attempt + 1} "
+                                        f"requests: {exc}") from None
+                attempt += 1
+                self._sleep(min(delay, self.config.backoff_max_s))
+                delay *= 2
+                continue
+            except PermanentError as exc:
+                self.usage.latency_s += time.perf_counter() - start
+                self.usage.failures += 1
+                raise ReasonerError(f"{self.name}: {exc}") from None
+            self.usage.latency_s += time.perf_counter() - start
+            self.usage.prompt_tokens += completion.prompt_tokens
+            self.usage.completion_tokens += completion.completion_tokens
+            return completion
+
+
+def _register() -> None:
+    # The backends register themselves on import; neither imports its SDK until used.
+    from signnav.reasoning import llamacpp, openai_compat  # noqa: F401
+
+
+_register()

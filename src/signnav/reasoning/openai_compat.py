@@ -1,0 +1,190 @@
+"""``openai``: any OpenAI-compatible chat-completions server, via the official SDK.
+
+OpenAI, Azure OpenAI, and local servers (vLLM, llama.cpp's server, Ollama's OpenAI
+endpoint, LM Studio). Settings come from keyword arguments (the CLI's flags) or the
+environment:
+
+====================  ==============================================================
+option                environment (first one set wins)
+====================  ==============================================================
+``base_url``          ``SIGNNAV_OPENAI_BASE_URL``, ``OPENAI_BASE_URL``
+``api_key``           ``SIGNNAV_OPENAI_API_KEY``, ``OPENAI_API_KEY``
+                      (``AZURE_OPENAI_API_KEY`` with Azure)
+``model``             ``SIGNNAV_OPENAI_MODEL``, ``OPENAI_MODEL`` (default gpt-4o-mini)
+``azure_endpoint``    ``AZURE_OPENAI_ENDPOINT`` (then ``model`` is the deployment)
+``api_version``       ``OPENAI_API_VERSION`` (Azure only; default 2024-10-21)
+====================  ==============================================================
+
+The key is kept out of ``repr``, error messages, logs and the response cache. Answers
+are structured with a JSON-schema ``response_format`` where the server accepts it
+(``response_format="auto"`` falls back to ``json_object``, then to plain text, when the
+server rejects it), then parsed and validated either way.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Callable
+from typing import Any, Literal
+
+from signnav.errors import ConfigError
+from signnav.reasoning.base import REASONERS
+from signnav.reasoning.chat import (
+    ChatConfig,
+    ChatReasoner,
+    Completion,
+    PermanentError,
+    TransientError,
+)
+from signnav.reasoning.prompts import Messages
+
+__all__ = ["OpenAIReasoner"]
+
+ResponseFormat = Literal["auto", "json_schema", "json_object", "text"]
+_FORMATS: tuple[ResponseFormat, ...] = ("json_schema", "json_object", "text")
+_NO_KEY = "sk-no-key-needed"  # local servers ignore the key but the SDK wants one
+
+
+def _env(*names: str) -> str | None:
+    for name in names:
+        value = os.environ.get(name)
+        if value:
+            return value
+    return None
+
+
+class OpenAIReasoner(ChatReasoner):
+    """A reasoner backed by an OpenAI-compatible chat-completions endpoint."""
+
+    backend = "openai"
+
+    def __init__(
+        self,
+        config: ChatConfig,
+        *,
+        api_key: str,
+        base_url: str | None = None,
+        azure_endpoint: str | None = None,
+        api_version: str | None = None,
+        response_format: ResponseFormat = "auto",
+        sleep: Callable[[float], None] | None = None,
+    ) -> None:
+        super().__init__(config, **({"sleep": sleep} if sleep is not None else {}))
+        self.__key = api_key
+        self.base_url = base_url
+        self.azure_endpoint = azure_endpoint
+        self.api_version = api_version
+        self.response_format = response_format
+        self._format: ResponseFormat = "json_schema" if response_format == "auto" \
+            else response_format
+        self._client: Any = None
+
+    def __repr__(self) -> str:
+        where = self.azure_endpoint or self.base_url or "api.openai.com"
+        return f"OpenAIReasoner(model={self.config.model!r}, endpoint={where!r})"
+
+    def _cache_identity(self) -> dict[str, Any]:
+        return {**super()._cache_identity(), "endpoint": self.azure_endpoint or self.base_url}
+
+    def _redact(self, text: str) -> str:
+        return text.replace(self.__key, "***") if self.__key else text
+
+    def _sdk(self) -> Any:
+        if self._client is None:
+            try:
+                import openai
+            except ImportError:
+                raise PermanentError("the openai package is not installed; "
+                                     "pip install 'signnav[openai]'") from None
+            if self.azure_endpoint:
+                self._client = openai.AzureOpenAI(
+                    api_key=self.__key, azure_endpoint=self.azure_endpoint,
+                    api_version=self.api_version or "2024-10-21", max_retries=0,
+                    timeout=self.config.timeout_s)
+            else:
+                self._client = openai.OpenAI(api_key=self.__key, base_url=self.base_url,
+                                             max_retries=0, timeout=self.config.timeout_s)
+        return self._client
+
+    def _complete(self, messages: Messages, schema: dict[str, Any], schema_name: str) -> \
+            Completion:
+        import openai
+
+        client = self._sdk()
+        while True:
+            kwargs: dict[str, Any] = {
+                "model": self.config.model, "messages": messages,
+                "temperature": self.config.temperature, "max_tokens": self.config.max_tokens,
+                "timeout": self.config.timeout_s,
+            }
+            if self._format == "json_schema":
+                kwargs["response_format"] = {"type": "json_schema", "json_schema": {
+                    "name": schema_name, "schema": schema, "strict": False}}
+            elif self._format == "json_object":
+                kwargs["response_format"] = {"type": "json_object"}
+            try:
+                response = client.chat.completions.create(**kwargs)
+            except openai.APITimeoutError:
+                raise TransientError(f"timed out after {self.config.timeout_s:g} s") from None
+            except openai.APIConnectionError as exc:
+                raise TransientError(f"cannot reach the server "
+                                     f"({self._redact(str(exc))})") from None
+            except openai.APIStatusError as exc:
+                status = exc.status_code
+                detail = self._redact(str(exc))[:200]
+                if status in (408, 409, 429) or status >= 500:
+                    raise TransientError(f"HTTP {status}: {detail}") from None
+                if status in (400, 422) and self.response_format == "auto" \
+                        and self._format != "text":
+                    # The server rejects this response_format: try a plainer one.
+                    self._format = _FORMATS[_FORMATS.index(self._format) + 1]
+                    continue
+                raise PermanentError(f"HTTP {status}: {detail}") from None
+            except openai.OpenAIError as exc:
+                # e.g. a 200 whose body is not a chat completion
+                return Completion(text=f"(unusable response: {self._redact(str(exc))[:120]})")
+            return _completion(response)
+
+
+def _completion(response: Any) -> Completion:
+    try:
+        text = response.choices[0].message.content or ""
+    except (AttributeError, IndexError, TypeError):
+        text = ""
+    usage = getattr(response, "usage", None)
+    prompt = getattr(usage, "prompt_tokens", 0) or 0
+    completion = getattr(usage, "completion_tokens", 0) or 0
+    return Completion(text=str(text), prompt_tokens=int(prompt), completion_tokens=int(completion))
+
+
+_CHAT_FIELDS = set(ChatConfig.__dataclass_fields__)
+
+
+@REASONERS.register("openai")
+def _make_openai(**options: Any) -> OpenAIReasoner:
+    opts = dict(options)
+    base_url = opts.pop("base_url", None) or _env("SIGNNAV_OPENAI_BASE_URL", "OPENAI_BASE_URL")
+    azure = opts.pop("azure_endpoint", None) or _env("AZURE_OPENAI_ENDPOINT")
+    api_version = opts.pop("api_version", None) or _env("OPENAI_API_VERSION")
+    names = ("SIGNNAV_OPENAI_API_KEY", "AZURE_OPENAI_API_KEY", "OPENAI_API_KEY") if azure \
+        else ("SIGNNAV_OPENAI_API_KEY", "OPENAI_API_KEY")
+    api_key = opts.pop("api_key", None) or _env(*names)
+    if not api_key:
+        if base_url is None or azure:
+            raise ConfigError("the openai reasoner needs an API key: set OPENAI_API_KEY "
+                              "(AZURE_OPENAI_API_KEY for Azure), or give --base-url for a "
+                              "local server")
+        api_key = _NO_KEY
+    fmt = opts.pop("response_format", "auto")
+    if fmt not in ("auto", *_FORMATS):
+        raise ConfigError(f"response_format must be auto, json_schema, json_object or text "
+                          f"(got {fmt!r})")
+    sleep = opts.pop("sleep", None)
+    opts.setdefault("model", _env("SIGNNAV_OPENAI_MODEL", "OPENAI_MODEL") or "gpt-4o-mini")
+    unknown = set(opts) - _CHAT_FIELDS
+    if unknown:
+        raise ConfigError(f"unknown openai reasoner option(s) {sorted(unknown)}; known: "
+                          f"{sorted(_CHAT_FIELDS | {'base_url', 'api_key', 'azure_endpoint'})}")
+    return OpenAIReasoner(ChatConfig(**opts), api_key=api_key, base_url=base_url,
+                          azure_endpoint=azure, api_version=api_version,
+                          response_format=fmt, sleep=sleep)
