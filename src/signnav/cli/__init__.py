@@ -22,6 +22,7 @@ _COMMAND_MODULES = (
     "signnav.cli.run",
     "signnav.cli.maps",
     "signnav.cli.bench",
+    "signnav.cli.reasoning",  # also registers signnav.cli.predict
 )
 
 
