@@ -248,9 +248,9 @@ def office(shape: tuple[int, int], *, ring: list[int], width: int, cross: bool =
         ]
         sites += [(_mid(top, w), _mid(mid_c, w)), (_mid(bottom, w), _mid(mid_c, w)),
                   (_mid(mid_r, w), _mid(left, w)), (_mid(mid_r, w), _mid(right, w))]
-        if lobby_half[0] or lobby_half[1]:
-            areas = (Rect(mid_r - lobby_half[0], mid_r + w + lobby_half[0],
-                          mid_c - lobby_half[1], mid_c + w + lobby_half[1]),)
+        # the crossing itself (no segment covers it), widened into a lobby if asked
+        areas = (Rect(mid_r - lobby_half[0], mid_r + w + lobby_half[0],
+                      mid_c - lobby_half[1], mid_c + w + lobby_half[1]),)
     else:
         lobby = sites[0]
     return Plan(shape, tuple(segs), areas, lobby, tuple(s for s in sites if s != lobby),

@@ -23,6 +23,8 @@ _COMMAND_MODULES = (
     "signnav.cli.maps",
     "signnav.cli.bench",
     "signnav.cli.reasoning",  # also registers signnav.cli.predict
+    "signnav.cli.envs",
+    "signnav.cli.render",
 )
 
 

@@ -1,0 +1,162 @@
+"""Floor-plan images (PNG/JPEG) to grids, as the paper's authors turned scans into maps.
+
+Dark pixels (grey value below ``threshold``; transparent pixels count as white) are
+occupied. The image is cropped to the bounding box of its occupied pixels, then
+block-downsampled by an integer ``factor``: a block with any occupied pixel is
+occupied. Room and sign labels, and door cells, come from a YAML sidecar
+(``signnav-floorplan/1``)::
+
+    format: signnav-floorplan/1
+    name: third floor
+    threshold: 128          # optional, overrides the argument
+    factor: 4               # optional, overrides the argument
+    labels:
+      - {pixel: [412, 96], room: "301"}    # [x, y] in the original image
+      - {cell: [10, 4], sign: "Rooms 301-309 to the left."}   # [row, col] in the grid
+    doors:
+      - {pixel: [412, 96]}                 # this cell is a door (occupied)
+    defaults: {view: 31, horizon: 2000, start: [40, 12]}
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Annotated, Literal
+
+import numpy as np
+import yaml
+from numpy.typing import NDArray
+from PIL import Image
+from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, ValidationError
+
+from signnav.errors import MapFormatError
+from signnav.world.cells import Cell, CellKind
+from signnav.world.grid import GridMap, Label, MapDefaults
+from signnav.world.yamlio import YamlDoc, describe_validation_error
+
+__all__ = ["FORMAT", "image_occupancy", "load_floorplan"]
+
+FORMAT = "signnav-floorplan/1"
+Pair = Annotated[list[StrictInt], Field(min_length=2, max_length=2)]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class _Where(_Strict):
+    pixel: Pair | None = None
+    cell: Pair | None = None
+
+
+class _LabelModel(_Where):
+    room: StrictStr | None = None
+    sign: StrictStr | None = None
+
+
+class _Defaults(_Strict):
+    view: StrictInt | None = None
+    horizon: StrictInt | None = None
+    start: Pair | None = None
+
+
+class _Sidecar(_Strict):
+    format: Literal["signnav-floorplan/1"]
+    name: StrictStr | None = None
+    threshold: StrictInt | None = Field(default=None, ge=1, le=255)
+    factor: StrictInt | None = Field(default=None, ge=1)
+    labels: list[_LabelModel] = []
+    doors: list[_Where] = []
+    defaults: _Defaults = _Defaults()
+
+
+def image_occupancy(path: str | Path, threshold: int = 128) -> NDArray[np.bool_]:
+    """``True`` where the image's pixel is dark (grey value < ``threshold``)."""
+    try:
+        with Image.open(path) as img:
+            rgba = np.asarray(img.convert("RGBA"), dtype=np.float64)
+    except OSError as exc:
+        raise MapFormatError(f"{path}: cannot read floor-plan image ({exc})") from None
+    grey = rgba[..., :3].mean(axis=-1)
+    alpha = rgba[..., 3] / 255.0
+    grey = grey * alpha + 255.0 * (1.0 - alpha)
+    result: NDArray[np.bool_] = grey < threshold
+    return result
+
+
+def load_floorplan(image: str | Path, *, sidecar: str | Path | None = None,
+                   threshold: int = 128, factor: int = 1, name: str | None = None) -> GridMap:
+    """A grid from a floor-plan image and (optionally) its YAML sidecar."""
+    side = _read_sidecar(Path(sidecar)) if sidecar is not None else None
+    src = str(sidecar) if sidecar is not None else str(image)
+    if side is not None:
+        threshold = side.threshold or threshold
+        factor = side.factor or factor
+    if factor < 1:
+        raise MapFormatError(f"{src}: factor must be a whole number >= 1 (got {factor})")
+    occ = image_occupancy(image, threshold)
+    if not occ.any():
+        raise MapFormatError(f"{image}: no pixel is darker than threshold {threshold}; "
+                             "raise the threshold or check the image")
+    ys, xs = np.nonzero(occ)
+    top, left = int(ys.min()), int(xs.min())
+    occ = occ[top:int(ys.max()) + 1, left:int(xs.max()) + 1]
+    h, w = occ.shape
+    rows, cols = -(-h // factor), -(-w // factor)
+    padded = np.zeros((rows * factor, cols * factor), dtype=bool)
+    padded[:h, :w] = occ
+    blocks = padded.reshape(rows, factor, cols, factor).any(axis=(1, 3))
+    kinds = np.where(blocks, CellKind.WALL, CellKind.FREE).astype(np.int8)
+
+    def to_cell(where: _Where, what: str) -> Cell:
+        if (where.pixel is None) == (where.cell is None):
+            raise MapFormatError(f"{src}: {what} needs exactly one of 'pixel: [x, y]' or "
+                                 "'cell: [row, col]'")
+        if where.pixel is not None:
+            x, y = where.pixel
+            cell = ((y - top) // factor, (x - left) // factor)
+        else:
+            assert where.cell is not None
+            cell = (where.cell[0], where.cell[1])
+        if not (0 <= cell[0] < rows and 0 <= cell[1] < cols):
+            raise MapFormatError(f"{src}: {what} at {list(cell)} is outside the {rows} x {cols} "
+                                 "grid (after cropping to the drawing)")
+        return cell
+
+    labels: dict[Cell, Label] = {}
+    defaults = MapDefaults()
+    if side is not None:
+        for i, door in enumerate(side.doors):
+            kinds[to_cell(door, f"door {i}")] = CellKind.DOOR
+        for i, lab in enumerate(side.labels):
+            if lab.room is None and lab.sign is None:
+                raise MapFormatError(f"{src}: label {i} needs 'room', 'sign', or both")
+            cell = to_cell(lab, f"label {i}")
+            old = labels.get(cell)
+            room = lab.room if lab.room is not None else old.room if old else None
+            sign = lab.sign if lab.sign is not None else old.sign if old else None
+            labels[cell] = Label(room=room, sign=sign)
+        dd = side.defaults
+        start = (dd.start[0], dd.start[1]) if dd.start is not None else None
+        defaults = MapDefaults(view=dd.view, horizon=dd.horizon, start=start)
+    meta = {"floorplan": {"image": Path(image).name, "threshold": threshold, "factor": factor,
+                          "crop": [top, left]}}
+    title = name or (side.name if side is not None and side.name else Path(image).stem)
+    return GridMap(name=title, kinds=kinds, labels=labels, defaults=defaults, meta=meta)
+
+
+def _read_sidecar(path: Path) -> _Sidecar:
+    try:
+        text = path.read_text(encoding="utf-8")
+        doc = YamlDoc(text, str(path))
+    except OSError as exc:
+        raise MapFormatError(f"{path}: cannot read sidecar ({exc.strerror or exc})") from None
+    except yaml.YAMLError:
+        raise MapFormatError(f"{path}: invalid YAML") from None
+    if not isinstance(doc.data, dict) or doc.data.get("format") != FORMAT:
+        raise MapFormatError(f"{path}:1: a floor-plan sidecar starts with 'format: {FORMAT}'")
+    try:
+        return _Sidecar.model_validate(doc.data)
+    except ValidationError as exc:
+        loc, msg = describe_validation_error(exc)
+        raise MapFormatError(f"{path}:{doc.line_of(loc)}: {msg}") from None
