@@ -36,7 +36,7 @@ PAPER_SIZES = {
 
 
 def test_names_in_paper_order() -> None:
-    assert ENV_NAMES == tuple(PAPER_SIZES)
+    assert tuple(PAPER_SIZES) == ENV_NAMES
     assert [i.name for i in list_envs()] == list(ENV_NAMES)
 
 
