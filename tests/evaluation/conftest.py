@@ -72,6 +72,7 @@ def fake_catalog(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> list[str]:
     folder.mkdir()
     paths = {"small-x": write_building(folder, "small-x", width=9, episodes=3),
              "noisy-y": write_building(folder, "noisy-y", width=15, episodes=2)}
+    import signnav.buildings  # the real package first: its __init__ imports the catalog
     from signnav.world.episodes import load_episodes
     from signnav.world.mapfile import load_map
 
@@ -83,8 +84,6 @@ def fake_catalog(monkeypatch: pytest.MonkeyPatch, tmp_path: Path) -> list[str]:
     mod.load_env_episodes = (  # type: ignore[attr-defined]
         lambda name: load_episodes(paths[name].with_name(f"{name}.episodes.yaml")))
     monkeypatch.setitem(sys.modules, "signnav.buildings.catalog", mod)
-    import signnav.buildings
-
     monkeypatch.setattr(signnav.buildings, "catalog", mod, raising=False)
     from signnav.evaluation.suite import load_spec
 

@@ -110,6 +110,20 @@ def test_bench_report_of_a_folder_without_results(capsys: pytest.CaptureFixture[
     assert code == 2 and "no results.jsonl here" in err
 
 
+def children(pid: int) -> list[int]:
+    path = Path(f"/proc/{pid}/task/{pid}/children")
+    return [int(p) for p in path.read_text().split()] if path.exists() else []
+
+
+def alive(pid: int) -> bool:
+    """Running (a zombie waiting for a reaper counts as gone)."""
+    try:
+        stat = Path(f"/proc/{pid}/stat").read_text()
+    except OSError:
+        return False
+    return stat.rpartition(")")[2].split()[0] != "Z"
+
+
 def test_kill_9_loses_nothing_that_finished(buildings: list[EnvSpec], tmp_path: Path) -> None:
     """Kill the whole benchmark (pool included) mid-run; the rerun completes it exactly."""
     big = write_building(tmp_path, "long", width=161, episodes=8)
@@ -122,13 +136,21 @@ def test_kill_9_loses_nothing_that_finished(buildings: list[EnvSpec], tmp_path: 
                             stderr=subprocess.DEVNULL)
     results = out / RESULTS_FILE
     deadline = time.monotonic() + 60
+    workers: list[int] = []
     try:
         while time.monotonic() < deadline and proc.poll() is None:
             if results.exists() and results.read_bytes().count(b"\n") >= 3:
                 break
             time.sleep(0.01)
+        workers = children(proc.pid)
+        proc.kill()  # the parent alone: its pool's workers must notice and go
+        proc.wait()
+        deadline = time.monotonic() + 10
+        while time.monotonic() < deadline and any(alive(w) for w in workers):
+            time.sleep(0.05)
+        assert not any(alive(w) for w in workers), "orphaned pool workers kept running"
     finally:
-        if proc.poll() is None:
+        if any(alive(w) for w in [proc.pid, *workers]):
             os.killpg(proc.pid, signal.SIGKILL)
         proc.wait()
     finished = read_results(results).records

@@ -41,12 +41,15 @@ def test_markdown_table() -> None:
     lines = md.splitlines()
     assert lines[0] == ("| Group | Env. | Frontier Exploration SPL | Frontier Exploration SR "
                         "| Ours SPL | Ours SR | Oracle SPL | Oracle SR |")
-    assert lines[2] == ("| Small | H-Shape | 0.75 ± 0.25 | **1.00 ± 0.00** | **1.00 ± 0.00** "
+    # SR ties at 1.00 for every contender: nothing stands out, nothing is bold
+    assert lines[2] == ("| Small | H-Shape | 0.75 ± 0.25 | 1.00 ± 0.00 | **1.00 ± 0.00** "
+                        "| 1.00 ± 0.00 | – | – |")
+    assert lines[3] == ("|  | Plaza | 0.00 ± 0.00 | 0.00 ± 0.00 | **0.25 ± 0.00** "
                         "| **1.00 ± 0.00** | – | – |")
     assert lines[4].startswith("|  | **Overall** | 0.50 ± 0.41 |")
     # the oracle sees the map: shown, never the bold best
-    assert lines[5] == ("| Noisy | Polycam | **0.40 ± 0.00** | **1.00 ± 0.00** | 0.20 ± 0.00 "
-                        "| **1.00 ± 0.00** | 1.00 ± 0.00 | 1.00 ± 0.00 |")
+    assert lines[5] == ("| Noisy | Polycam | **0.40 ± 0.00** | 1.00 ± 0.00 | 0.20 ± 0.00 "
+                        "| 1.00 ± 0.00 | 1.00 ± 0.00 | 1.00 ± 0.00 |")
     assert lines[7].startswith("| All | **Overall** |")
     assert len(lines) == 8
 
@@ -56,7 +59,7 @@ def test_latex_table() -> None:
     assert "\\begin{tabular}{llcccccc}" in tex
     assert "\\multicolumn{2}{c}{Frontier Exploration} & \\multicolumn{2}{c}{Ours}" in tex
     assert "\\cmidrule(lr){3-4}\\cmidrule(lr){5-6}" in tex
-    assert ("\\multirow{3}{*}{Small} & H-Shape & 0.75 $\\pm$ 0.25 & "
+    assert ("\\multirow{3}{*}{Small} & H-Shape & 0.75 $\\pm$ 0.25 & 1.00 $\\pm$ 0.00 & "
             "\\textbf{1.00 $\\pm$ 0.00}") in tex
     assert " & \\textbf{Overall} & " in tex and tex.count("\\midrule") == 3
 

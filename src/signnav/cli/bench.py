@@ -136,7 +136,7 @@ def bench(
         envs = suite_envs(suite or "paper")
     config = JobConfig(llm=llm, llm_config=_llm_config(llm_option), keep_path=not no_paths)
     runner = make_executor(executor, workers=workers, ray_address=ray_address)
-    console = Console(stderr=True)
+    console = Console(stderr=True, soft_wrap=True)
     bar = _Bar(console, enabled=not quiet)
     t0 = time.perf_counter()
     try:
@@ -165,7 +165,7 @@ def bench_report(
 ) -> None:
     """Rebuild summary.json, table.md and table.tex from the results of one or more folders."""
     summary, notes = report(folders, out)
-    console = Console(stderr=True)
+    console = Console(stderr=True, soft_wrap=True)
     for note in notes:
         console.print(f"signnav: warning: {note}", markup=False, highlight=False)
     if not quiet:

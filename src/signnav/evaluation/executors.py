@@ -12,6 +12,8 @@ import math
 import multiprocessing
 import os
 import signal
+import threading
+import time
 from collections.abc import Iterator, Mapping, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from dataclasses import dataclass, field
@@ -32,6 +34,7 @@ __all__ = [
     "RayExecutor",
     "SerialExecutor",
     "default_workers",
+    "largest_first",
     "make_executor",
     "run_job",
     "run_jobs",
@@ -67,6 +70,19 @@ def run_jobs(jobs: Sequence[Job], config: JobConfig) -> list[EpisodeRecord]:
     return [run_job(job, config) for job in jobs]
 
 
+def largest_first(jobs: Sequence[Job]) -> list[Job]:
+    """Jobs on the largest maps first (stable), so no long episode starts last.
+
+    Episode cost grows with the map, and a pool finishes soonest when its longest jobs
+    start first; the order of the records never matters (they are keyed, not ranked).
+    """
+    def area(job: Job) -> int:
+        rows, cols = load_spec(job.env)[0].shape
+        return rows * cols
+
+    return sorted(jobs, key=lambda j: -area(j))
+
+
 def default_workers() -> int:
     """The CPUs this process may use."""
     try:
@@ -89,10 +105,19 @@ class SerialExecutor:
             yield run_job(job, config)
 
 
-def _ignore_sigint() -> None:
+def _init_worker(parent: int) -> None:
     # Ctrl-C is the parent's to handle: it stops handing out jobs and lets the workers
     # finish the episode they are on instead of dying with a traceback each.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    # A parent killed with SIGKILL cannot shut the pool down; without this, its workers
+    # would wait for jobs forever.
+    threading.Thread(target=_exit_with_parent, args=(parent,), daemon=True).start()
+
+
+def _exit_with_parent(parent: int) -> None:
+    while os.getppid() == parent:
+        time.sleep(0.5)
+    os._exit(1)
 
 
 class ProcessExecutor:
@@ -116,12 +141,12 @@ class ProcessExecutor:
             return
         context = multiprocessing.get_context(self.start_method)
         pool = ProcessPoolExecutor(max_workers=min(self.workers, len(jobs)), mp_context=context,
-                                   initializer=_ignore_sigint)
+                                   initializer=_init_worker, initargs=(os.getpid(),))
         try:
             # Submit everything before the caller starts any thread (a progress bar):
             # forking a process that runs threads is unsafe.
             pending: set[Future[EpisodeRecord]] = {pool.submit(run_job, job, config)
-                                                   for job in jobs}
+                                                   for job in largest_first(jobs)}
             while pending:
                 done, pending = wait(pending, return_when=FIRST_COMPLETED)
                 for future in done:
@@ -163,8 +188,9 @@ class RayExecutor:
         # tasks a CPU keeps every CPU busy to the end without many round trips.
         size = self.chunk_size or max(1, min(16, math.ceil(len(jobs) / (4 * slots))))
         remote = ray.remote(num_cpus=1)(run_jobs)
-        refs = [remote.remote(list(jobs[i : i + size]), config)
-                for i in range(0, len(jobs), size)]
+        ordered = largest_first(jobs)
+        refs = [remote.remote(ordered[i : i + size], config)
+                for i in range(0, len(ordered), size)]
         try:
             while refs:
                 done, refs = ray.wait(refs, num_returns=1)

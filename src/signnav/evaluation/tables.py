@@ -145,10 +145,10 @@ def _lines(summary: Summary) -> list[list[_Line]]:
 
 
 def _best(line: _Line, methods: list[str], attr: str) -> set[int]:
-    """Columns holding the row's best value (2 d.p., ties all bold) among unprivileged methods."""
+    """Columns holding the row's best value (2 d.p.; ties all bold) among unprivileged methods."""
     values = {i: round(getattr(c.stats, attr), 2) for i, c in enumerate(line.cells)
               if c is not None and methods[i] not in PRIVILEGED}
-    if len(values) < 2:
+    if len(set(values.values())) < 2:  # one contender, or all tie: nothing stands out
         return set()
     top = max(values.values())
     return {i for i, v in values.items() if v == top}

@@ -1,0 +1,80 @@
+"""``--executor ray`` on a local 2-CPU Ray: the same records as the process pool."""
+
+from __future__ import annotations
+
+import importlib.util
+from collections.abc import Iterator
+from pathlib import Path
+
+import pytest
+
+from signnav.evaluation.bench import RESULTS_FILE, read_results, run_bench
+from signnav.evaluation.executors import RayExecutor
+from signnav.evaluation.suite import EnvSpec
+
+from .conftest import comparable
+from .test_bench import METHODS
+
+pytestmark = [
+    pytest.mark.slow,
+    pytest.mark.skipif(importlib.util.find_spec("ray") is None,
+                       reason="ray is not installed (pip install -e '.[ray]')"),
+]
+
+
+@pytest.fixture(scope="module")
+def local_ray() -> Iterator[None]:
+    import ray
+
+    ray.init(num_cpus=2, include_dashboard=False, log_to_driver=False)
+    try:
+        yield
+    finally:
+        ray.shutdown()
+
+
+def test_ray_gives_the_same_records(local_ray: None, buildings: list[EnvSpec],
+                                    tmp_path: Path) -> None:
+    run_bench(tmp_path / "serial", envs=buildings, methods=METHODS)
+    outcome = run_bench(tmp_path / "ray", envs=buildings, methods=METHODS,
+                        executor=RayExecutor(2))
+    serial = read_results(tmp_path / "serial" / RESULTS_FILE).records
+    assert outcome.ran == len(serial)
+    assert comparable(read_results(tmp_path / "ray" / RESULTS_FILE).records) == comparable(serial)
+    # a sharded Ray run into the same folder skips what is done and adds nothing twice
+    again = run_bench(tmp_path / "ray", envs=buildings, methods=METHODS, shard=(1, 2),
+                      executor=RayExecutor(2, chunk_size=1))
+    assert again.ran == 0
+
+
+def test_ray_cli(local_ray: None, buildings: list[EnvSpec], tmp_path: Path) -> None:
+    from signnav.cli import main
+
+    argv = ["bench", *[a for b in buildings for a in ("--env", str(b.map_path))],
+            "--methods", "frontier,oracle", "--executor", "ray", "--quiet"]
+    # Ray is already up in this process: the command uses it rather than starting one
+    assert main([*argv, "--out", str(tmp_path / "ray")]) == 0
+    assert main([*argv[:-3], "--workers", "1", "--quiet", "--out", str(tmp_path / "one")]) == 0
+    assert comparable(read_results(tmp_path / "ray" / RESULTS_FILE).records) == comparable(
+        read_results(tmp_path / "one" / RESULTS_FILE).records)
+
+
+def test_ray_address_joins_a_running_cluster(local_ray: None, buildings: list[EnvSpec],
+                                             tmp_path: Path) -> None:
+    """A second driver (a fresh ``signnav bench`` process) joins the cluster by address."""
+    import subprocess
+    import sys
+
+    import ray
+
+    address = ray.get_runtime_context().gcs_address
+    code = "import sys; from signnav.cli import main; sys.exit(main(sys.argv[1:]))"
+    argv = ["bench", *[a for b in buildings for a in ("--env", str(b.map_path))],
+            "--methods", "frontier,oracle", "--executor", "ray", "--ray-address", address,
+            "--quiet", "--out", str(tmp_path / "joined")]
+    done = subprocess.run([sys.executable, "-c", code, *argv], capture_output=True, text=True,
+                          timeout=120, check=False)
+    assert done.returncode == 0, done.stderr
+    run_bench(tmp_path / "serial", envs=buildings, methods=["frontier", "oracle"])
+    assert comparable(read_results(tmp_path / "joined" / RESULTS_FILE).records) == comparable(
+        read_results(tmp_path / "serial" / RESULTS_FILE).records)
