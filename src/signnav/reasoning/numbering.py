@@ -166,89 +166,108 @@ def fit_numbering(
     return model
 
 
-def _groups(coord: NDArray[np.float64]) -> list[NDArray[np.intp]]:
+# The line fits below run on at most _LOCAL labels: plain Python floats are several times
+# faster than numpy calls on arrays that small.
+
+
+def _groups(coord: list[float]) -> list[list[int]]:
     """Indices of labels whose ``coord`` values chain within one cell of each other."""
-    order = np.argsort(coord, kind="stable")
-    out: list[NDArray[np.intp]] = []
-    start = 0
-    for i in range(1, len(order) + 1):
-        if i == len(order) or coord[order[i]] - coord[order[i - 1]] > 1.0:
-            if i - start >= 2:
-                out.append(order[start:i])
-            start = i
+    order = sorted(range(len(coord)), key=coord.__getitem__)
+    out: list[list[int]] = []
+    run = [order[0]] if order else []
+    for prev, cur in itertools.pairwise(order):
+        if coord[cur] - coord[prev] > 1.0:
+            if len(run) >= 2:
+                out.append(run)
+            run = []
+        run.append(cur)
+    if len(run) >= 2:
+        out.append(run)
     return out
 
 
 def _wall_runs(
-    idx: NDArray[np.intp],
-    cells: NDArray[np.float64],
+    idx: list[int],
+    cells: list[tuple[float, float]],
     along: int,
     perp: int,
     occupancy: NDArray[np.int8],
-) -> list[NDArray[np.intp]]:
+) -> list[list[int]]:
     """Split a line of labels where known free cells lie between neighbours."""
-    order = idx[np.argsort(cells[idx, along], kind="stable")]
-    runs: list[list[int]] = [[int(order[0])]]
+    order = sorted(idx, key=lambda i: cells[i][along])
+    runs: list[list[int]] = [[order[0]]]
     for prev, cur in itertools.pairwise(order):
-        lo, hi = int(cells[prev, along]) + 1, int(cells[cur, along])
-        fixed = int(cells[prev, perp])
-        between = occupancy[fixed, lo:hi] if perp == 0 else occupancy[lo:hi, fixed]
-        if (between == 0).any():
-            runs.append([])
-        runs[-1].append(int(cur))
-    return [np.array(r, dtype=np.intp) for r in runs if len(r) >= 2]
+        lo, hi = int(cells[prev][along]) + 1, int(cells[cur][along])
+        if hi > lo:
+            fixed = int(cells[prev][perp])
+            between = occupancy[fixed, lo:hi] if perp == 0 else occupancy[lo:hi, fixed]
+            if (between == 0).any():
+                runs.append([])
+        runs[-1].append(cur)
+    return [r for r in runs if len(r) >= 2]
 
 
 def _fit_lines(
-    cells: NDArray[np.float64],
-    keys: NDArray[np.float64],
-    odd: NDArray[np.bool_],
+    cells_a: NDArray[np.float64],
+    keys_a: NDArray[np.float64],
+    odd_a: NDArray[np.bool_],
     agent: NDArray[np.float64],
     goal: RoomId,
     occupancy: NDArray[np.int8] | None,
 ) -> NumberingFit | None:
+    cells = [(float(r), float(c)) for r, c in cells_a]
+    keys = [float(k) for k in keys_a]
+    odd = [bool(o) for o in odd_a]
+    agent_rc = (float(agent[0]), float(agent[1]))
     best: tuple[float, NumberingFit] | None = None
     g = goal.key
     for perp in (0, 1):  # perp 0: labels share a row, the series runs along columns
         along = 1 - perp
-        groups = _groups(cells[:, perp])
+        groups = _groups([c[perp] for c in cells])
         if occupancy is not None:
             groups = [run for idx in groups
                       for run in _wall_runs(idx, cells, along, perp, occupancy)]
         for idx in groups:
-            t, k = cells[idx, along], keys[idx]
-            if np.ptp(t) < 1.0 or np.ptp(k) == 0:
+            t = [cells[i][along] for i in idx]
+            k = [keys[i] for i in idx]
+            n = len(idx)
+            if max(t) - min(t) < 1.0 or max(k) == min(k):
                 continue
-            slope, icpt = np.polyfit(t, k, 1)
-            resid = k - (slope * t + icpt)
-            var = float(((k - k.mean()) ** 2).sum())
-            r2 = 1.0 - float((resid**2).sum()) / var if var > 0 else 0.0
+            tm, km = sum(t) / n, sum(k) / n
+            stt = sum((x - tm) ** 2 for x in t)
+            stk = sum((x - tm) * (y - km) for x, y in zip(t, k, strict=True))
+            skk = sum((y - km) ** 2 for y in k)
+            slope = stk / stt
+            icpt = km - slope * tm
+            sse = sum((y - km - slope * (x - tm)) ** 2 for x, y in zip(t, k, strict=True))
+            r2 = 1.0 - sse / skk if skk > 0 else 0.0
             if abs(slope) < 1e-9 or r2 < 0.5:
                 continue
-            gap = max(0.0, float(k.min()) - g, g - float(k.max()))
-            one_parity = bool(odd[idx].all() or not odd[idx].any())
-            if one_parity and bool(odd[idx][0]) != goal.odd and not goal.suffix:
+            gap = max(0.0, min(k) - g, g - max(k))
+            parities = {odd[i] for i in idx}
+            one_parity = len(parities) == 1
+            if one_parity and odd[idx[0]] != goal.odd and not goal.suffix:
                 gap += 1.5  # the other side of the corridor
-            if occupancy is None and not one_parity and len(idx) == 2:
+            if occupancy is None and not one_parity and n == 2:
                 # An odd and an even label in line are usually two doors facing each
                 # other across a corridor, not a series along a wall.
                 gap += 50.0
-            cost = gap + 0.01 * float(np.abs(cells[idx, perp] - agent[perp]).mean())
+            line_at = sum(cells[i][perp] for i in idx) / n
+            cost = gap + 0.01 * abs(line_at - agent_rc[perp])
+            if best is not None and cost >= best[0]:
+                continue
             t_goal = (g - icpt) / slope
-            step = np.zeros(2)
-            step[along] = t_goal - agent[along]
-            target = np.zeros(2)
+            step = [0.0, 0.0]
+            step[along] = t_goal - agent_rc[along]
+            target = [0.0, 0.0]
             target[along] = t_goal
-            target[perp] = float(cells[idx, perp].mean())
-            grad = np.zeros(2)
+            target[perp] = line_at
+            grad = [0.0, 0.0]
             grad[along] = slope
-            fit = NumberingFit(
-                target=(float(target[0]), float(target[1])),
-                step=(float(step[0]), float(step[1])),
-                gradient=(float(grad[0]), float(grad[1])),
-                parity_axis=None, odd_side=0.0, even_side=0.0, r2=r2, n=len(idx))
-            if best is None or cost < best[0]:
-                best = (cost, fit)
+            best = (cost, NumberingFit(
+                target=(target[0], target[1]), step=(step[0], step[1]),
+                gradient=(grad[0], grad[1]), parity_axis=None, odd_side=0.0,
+                even_side=0.0, r2=r2, n=n))
     return None if best is None else best[1]
 
 

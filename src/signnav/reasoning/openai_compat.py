@@ -45,6 +45,20 @@ _FORMATS: tuple[ResponseFormat, ...] = ("json_schema", "json_object", "text")
 _NO_KEY = "sk-no-key-needed"  # local servers ignore the key but the SDK wants one
 
 
+class _Secret:
+    """A string that does not show itself in repr, str or vars()."""
+
+    __slots__ = ("value",)
+
+    def __init__(self, value: str) -> None:
+        self.value = value
+
+    def __repr__(self) -> str:
+        return "<secret>"
+
+    __str__ = __repr__
+
+
 def _env(*names: str) -> str | None:
     for name in names:
         value = os.environ.get(name)
@@ -70,7 +84,7 @@ class OpenAIReasoner(ChatReasoner):
         sleep: Callable[[float], None] | None = None,
     ) -> None:
         super().__init__(config, **({"sleep": sleep} if sleep is not None else {}))
-        self.__key = api_key
+        self.__key = _Secret(api_key)
         self.base_url = base_url
         self.azure_endpoint = azure_endpoint
         self.api_version = api_version
@@ -87,7 +101,8 @@ class OpenAIReasoner(ChatReasoner):
         return {**super()._cache_identity(), "endpoint": self.azure_endpoint or self.base_url}
 
     def _redact(self, text: str) -> str:
-        return text.replace(self.__key, "***") if self.__key else text
+        key = self.__key.value
+        return text.replace(key, "***") if key else text
 
     def _sdk(self) -> Any:
         if self._client is None:
@@ -98,11 +113,11 @@ class OpenAIReasoner(ChatReasoner):
                                      "pip install 'signnav[openai]'") from None
             if self.azure_endpoint:
                 self._client = openai.AzureOpenAI(
-                    api_key=self.__key, azure_endpoint=self.azure_endpoint,
+                    api_key=self.__key.value, azure_endpoint=self.azure_endpoint,
                     api_version=self.api_version or "2024-10-21", max_retries=0,
                     timeout=self.config.timeout_s)
             else:
-                self._client = openai.OpenAI(api_key=self.__key, base_url=self.base_url,
+                self._client = openai.OpenAI(api_key=self.__key.value, base_url=self.base_url,
                                              max_retries=0, timeout=self.config.timeout_s)
         return self._client
 
@@ -140,8 +155,9 @@ class OpenAIReasoner(ChatReasoner):
                     self._format = _FORMATS[_FORMATS.index(self._format) + 1]
                     continue
                 raise PermanentError(f"HTTP {status}: {detail}") from None
-            except openai.OpenAIError as exc:
-                # e.g. a 200 whose body is not a chat completion
+            except (openai.OpenAIError, ValueError, TypeError, KeyError) as exc:
+                # A 200 whose body is not a chat completion (HTML, bad JSON): an invalid
+                # answer, asked again like any other.
                 return Completion(text=f"(unusable response: {self._redact(str(exc))[:120]})")
             return _completion(response)
 

@@ -212,34 +212,45 @@ class RulesReasoner:
         return (r, c)
 
     def _explore_region(self, snapshot: Snapshot) -> tuple[Region, str]:
+        """The cone (left/right/up/down, split along the diagonals) holding the most
+        unknown cells, among the cones with a frontier cell."""
         occ = snapshot.occupancy
         rows, cols = snapshot.shape
         pr, pc = snapshot.position
         unknown = occ == -1
-        frontier = frontier_cells(occ)
-        dr = np.arange(rows)[:, None] - pr
-        dc = np.arange(cols)[None, :] - pc
-        adr, adc = np.abs(dr), np.abs(dc)
-        cones: dict[Region, NDArray[np.bool_]] = {
-            "left": (dc < 0) & (adc >= adr),
-            "right": (dc > 0) & (adc >= adr),
-            "up": (dr < 0) & (adr > adc),
-            "down": (dr > 0) & (adr > adc),
+        # Prefix sums make each cone one lookup a row (or column), not a full-grid mask.
+        by_row = np.cumsum(unknown, axis=1, dtype=np.int32)
+        by_col = np.cumsum(unknown, axis=0, dtype=np.int32)
+        r_idx, c_idx = np.arange(rows), np.arange(cols)
+        adr, adc = np.abs(r_idx - pr), np.abs(c_idx - pc)
+        left_end = pc - adr  # left cone: columns <= pc - |dr|, one row at a time
+        right_start = pc + np.maximum(adr, 1)
+        up_end = pr - adc - 1  # up cone: rows <= pr - |dc| - 1, one column at a time
+        down_start = pr + adc + 1
+        row_total, col_total = by_row[:, -1], by_col[-1, :]
+        ok = (left_end >= 0) & (left_end < pc)
+        left = int(by_row[r_idx[ok], left_end[ok]].sum())
+        ok = right_start < cols
+        right = int((row_total[ok] - by_row[r_idx[ok], right_start[ok] - 1]).sum())
+        ok = up_end >= 0
+        up = int(by_col[up_end[ok], c_idx[ok]].sum())
+        ok = down_start < rows
+        down = int((col_total[ok] - by_col[down_start[ok] - 1, c_idx[ok]]).sum())
+        scores: dict[Region, int] = {"left": left, "right": right, "up": up, "down": down}
+        fr, fc = np.nonzero(frontier_cells(occ))
+        dr, dc = fr - pr, fc - pc
+        has = {
+            "left": bool(((dc < 0) & (-dc >= np.abs(dr))).any()),
+            "right": bool(((dc > 0) & (dc >= np.abs(dr))).any()),
+            "up": bool(((dr < 0) & (-dr > np.abs(dc))).any()),
+            "down": bool(((dr > 0) & (dr > np.abs(dc))).any()),
         }
-        best: Region = "up"
-        best_score = -1
-        for region, cone in cones.items():
-            if not (frontier & cone).any():
-                continue
-            score = int(np.count_nonzero(unknown & cone))
-            if score > best_score:
-                best, best_score = region, score
-        if best_score < 0:
+        candidates = [reg for reg in scores if has[reg]]
+        if not candidates:
             return "up", "no signs or room numbers name the goal and no frontier is left"
-        return best, (f"no sign or numbering says where room is; {_words(best)} has the "
-                      f"largest unexplored region with a frontier ({best_score} cells)")
-
-
+        best = max(candidates, key=lambda reg: scores[reg])
+        return best, (f"no sign or numbering says where the room is; {_words(best)} has the "
+                      f"largest unexplored region with a frontier ({scores[best]} cells)")
 
 def _clip(point: tuple[float, float], shape: tuple[int, int]) -> Cell:
     return (int(min(max(round(point[0]), 0), shape[0] - 1)),
