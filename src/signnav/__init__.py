@@ -27,6 +27,12 @@ from signnav.world.mapfile import dumps_map, load_map, loads_map, save_map
 
 __version__ = "0.1.0"
 
+# Make the built-in environments available as gymnasium ids (signnav/SmallHShape-v0, ...).
+# This registers entry-point strings only; no map is loaded until gymnasium.make().
+from signnav.buildings.registration import register_envs as _register_envs  # noqa: E402
+
+_register_envs()
+
 __all__ = [
     "POLICIES",
     "Action",

@@ -4,7 +4,9 @@ from signnav.policies import (  # noqa: F401  (register the built-ins)
     confidence,
     frontier,
     llm_only,
+    navgpt,
     oracle,
+    signnav_method,
 )
 from signnav.policies.base import (
     POLICIES,

@@ -50,6 +50,10 @@ class FrontierPolicy(MemoryPolicy):
                    for dr, dc in ((-1, 0), (1, 0), (0, -1), (0, 1)))
 
     def explore(self, obs: Observation) -> Action | None:
+        return self.explore_frontier()
+
+    def explore_frontier(self) -> Action | None:
+        """One step of nearest-frontier exploration (methods built on this fall back to it)."""
         self._path = self.follow(self._path)
         if len(self._path) < 2 or not self._target_alive():
             self._path = nearest_frontier_path(self) or []

@@ -37,7 +37,8 @@ class LLMOnlyPolicy(FrontierPolicy):
         self.stats.llm_calls += 1
         try:
             choice = self.reasoner.choose_action(
-                self.memory.snapshot(), self.task.goal, self.history[-self.history_size:]
+                self.memory.snapshot(), self.task.goal, self.history[-self.history_size:],
+                style="llm_only", view=self.task.view,
             )
         except ReasonerError:
             self.stats.llm_failures += 1
