@@ -42,8 +42,9 @@ def test_structured_answer_round_trip(server: FakeServer, tmp_path: Path,
     req = server.requests[0]
     assert req["model"] == "test-model"
     assert req["response_format"]["type"] == "json_schema"
-    assert req["response_format"]["json_schema"]["schema"]["properties"]["region"]["enum"] == [
-        "left", "right", "up", "down"]
+    sent = req["response_format"]["json_schema"]["schema"]
+    assert sent["properties"]["region"]["enum"] == ["left", "right", "up", "down"]
+    assert sent["required"] == ["reasoning", "pattern", "region"]
     assert server.headers[0]["authorization"] == f"Bearer {KEY}"
     assert (r.usage.calls, r.usage.prompt_tokens, r.usage.completion_tokens) == (1, 11, 7)
     assert r.usage.latency_s > 0

@@ -160,7 +160,7 @@ class ChatReasoner:
 
     # -- machinery ------------------------------------------------------------------------
     def _ask(self, messages: Messages, model: type[A]) -> A:
-        schema = model.model_json_schema()
+        schema = model.wire_schema()
         request = {**self._cache_identity(), "messages": messages, "schema": schema}
         self.usage.calls += 1
         if self._cache is not None:

@@ -136,7 +136,9 @@ class OpenAIReasoner(ChatReasoner):
                 kwargs["response_format"] = {"type": "json_schema", "json_schema": {
                     "name": schema_name, "schema": schema, "strict": False}}
             elif self._format == "json_object":
-                kwargs["response_format"] = {"type": "json_object"}
+                # "schema" is llama.cpp's extension (a grammar from the schema); servers
+                # that refuse it send us on to plain text.
+                kwargs["response_format"] = {"type": "json_object", "schema": schema}
             try:
                 response = client.chat.completions.create(**kwargs)
             except openai.APITimeoutError:
@@ -147,13 +149,15 @@ class OpenAIReasoner(ChatReasoner):
             except openai.APIStatusError as exc:
                 status = exc.status_code
                 detail = self._redact(str(exc))[:200]
-                if status in (408, 409, 429) or status >= 500:
-                    raise TransientError(f"HTTP {status}: {detail}") from None
-                if status in (400, 422) and self.response_format == "auto" \
-                        and self._format != "text":
-                    # The server rejects this response_format: try a plainer one.
+                if self.response_format == "auto" and self._format != "text" and (
+                        status in (400, 422)
+                        or (status == 500 and "response_format" in str(exc))):
+                    # The server rejects this response_format (llama.cpp's server says
+                    # so with a 500): try a plainer one, and remember it.
                     self._format = _FORMATS[_FORMATS.index(self._format) + 1]
                     continue
+                if status in (408, 409, 429) or status >= 500:
+                    raise TransientError(f"HTTP {status}: {detail}") from None
                 raise PermanentError(f"HTTP {status}: {detail}") from None
             except (openai.OpenAIError, ValueError, TypeError, KeyError) as exc:
                 # A 200 whose body is not a chat completion (HTML, bad JSON): an invalid

@@ -26,23 +26,49 @@ def _lower(value: object) -> object:
     return value.strip().lower() if isinstance(value, str) else value
 
 
+def _short(limit: int) -> Any:
+    def clip(value: object) -> object:
+        return value[:limit] if isinstance(value, str) else value
+    return clip
+
+
+_DIRECTIONS = ["left", "right", "up", "down"]
+
+
 class RegionAnswer(_Answer):
-    reasoning: str = Field(default="", max_length=4000)
-    pattern: str = Field(default="", max_length=1000)
+    reasoning: str = ""
+    pattern: str = ""
     region: Literal["left", "right", "up", "down"]
 
     _norm = field_validator("region", mode="before")(_lower)
+    _clip_r = field_validator("reasoning", mode="before")(_short(2000))
+    _clip_p = field_validator("pattern", mode="before")(_short(500))
+
+    @staticmethod
+    def wire_schema() -> dict[str, Any]:
+        return _object({"reasoning": {"type": "string"}, "pattern": {"type": "string"},
+                        "region": {"type": "string", "enum": _DIRECTIONS}})
 
 
 class ActionAnswer(_Answer):
-    reasoning: str = Field(default="", max_length=4000)
+    reasoning: str = ""
     action: Literal["up", "down", "left", "right"]
 
     _norm = field_validator("action", mode="before")(_lower)
+    _clip_r = field_validator("reasoning", mode="before")(_short(2000))
+
+    @staticmethod
+    def wire_schema() -> dict[str, Any]:
+        return _object({"reasoning": {"type": "string"},
+                        "action": {"type": "string", "enum": ["up", "down", "left", "right"]}})
 
 
 class GoalAnswer(_Answer):
     goal: str = Field(min_length=1, max_length=32)
+
+    @staticmethod
+    def wire_schema() -> dict[str, Any]:
+        return _object({"goal": {"type": "string"}})
 
     @field_validator("goal")
     @classmethod
@@ -50,6 +76,14 @@ class GoalAnswer(_Answer):
         if not is_room_id(value):
             raise ValueError(f"{value!r} is not a room id")
         return value.strip().upper()
+
+
+def _object(properties: dict[str, Any]) -> dict[str, Any]:
+    # The schema sent to servers: every key required, in answer order (reasoning
+    # before the decision), and no length limits, which blow up llama.cpp's grammar
+    # compiler; lengths are enforced when the answer is validated.
+    return {"type": "object", "properties": properties, "required": list(properties),
+            "additionalProperties": False}
 
 
 A = TypeVar("A", bound=_Answer)
