@@ -25,20 +25,14 @@ from signnav.evaluation.executors import (
 )
 from signnav.evaluation.metrics import EpisodeRecord
 from signnav.evaluation.suite import EnvSpec, Job, load_spec, make_jobs
+from signnav.policies import POLICIES
 
 from .conftest import comparable
 
-
-def _methods() -> list[str]:
-    """The offline methods, and every registered one that asks a reasoner (with rules)."""
-    from signnav.policies import POLICIES
-    from signnav.policies.base import needs_reasoner
-
-    asking = [m for m in POLICIES.names() if needs_reasoner(m)]
-    return ["frontier", "frontier-sampled", "oracle", *asking]
-
-
-METHODS = _methods()
+# Offline methods, one with randomness, and the reasoning methods of the paper suite
+# (a fresh ``rules`` reasoner a job); every registered method is checked separately.
+METHODS = ["frontier", "frontier-sampled", "oracle",
+           *[m for m in ("ours", "signnav") if m in POLICIES]]
 
 
 class Interrupted:
@@ -182,3 +176,14 @@ def test_make_executor() -> None:
         make_executor("dask")
     with pytest.raises(ConfigError, match="at least 1"):
         make_executor("process", workers=0)
+
+
+@pytest.mark.parametrize("method", POLICIES.names())
+def test_every_registered_method_gives_the_same_records_in_a_pool(
+        buildings: list[EnvSpec], tmp_path: Path, method: str) -> None:
+    serial = run_bench(tmp_path / "serial", envs=buildings[:2], methods=[method], episodes=2)
+    pooled = run_bench(tmp_path / "pool", envs=buildings[:2], methods=[method], episodes=2,
+                       executor=ProcessExecutor(2))
+    assert serial.ran == pooled.ran == 4
+    assert comparable(read_results(tmp_path / "serial" / RESULTS_FILE).records) == comparable(
+        read_results(tmp_path / "pool" / RESULTS_FILE).records)

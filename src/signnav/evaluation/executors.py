@@ -19,7 +19,7 @@ from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wai
 from dataclasses import dataclass, field
 from typing import Any, Literal, Protocol
 
-from signnav.errors import ConfigError
+from signnav.errors import ConfigError, SignnavError
 from signnav.evaluation.metrics import EpisodeRecord
 from signnav.evaluation.runner import run_episode
 from signnav.evaluation.suite import Job, load_spec
@@ -54,15 +54,26 @@ class JobConfig:
 
 
 def run_job(job: Job, config: JobConfig) -> EpisodeRecord:
-    """Run one job; a pure function of its arguments (up to ``ms_per_step``)."""
+    """Run one job; a pure function of its arguments (up to ``ms_per_step``).
+
+    A policy or backend failing with anything but a :class:`SignnavError` (a bug) is
+    re-raised as a ``RuntimeError`` naming the job, the original as its cause.
+    """
     grid_map, episodes = load_spec(job.env)
     reasoner = None
     if needs_reasoner(job.method):
         from signnav.reasoning import make_reasoner
 
         reasoner = make_reasoner(config.llm, **dict(config.llm_config))
-    return run_episode(grid_map, episodes[job.episode], method=job.method, reasoner=reasoner,
-                       env_name=job.env.name, index=job.episode, keep_path=config.keep_path)
+    try:
+        return run_episode(grid_map, episodes[job.episode], method=job.method,
+                           reasoner=reasoner, env_name=job.env.name, index=job.episode,
+                           keep_path=config.keep_path)
+    except SignnavError:
+        raise
+    except Exception as exc:
+        raise RuntimeError(f"{job.method} on {job.env.name} episode {job.episode} failed: "
+                           f"{type(exc).__name__}: {exc}") from exc
 
 
 def run_jobs(jobs: Sequence[Job], config: JobConfig) -> list[EpisodeRecord]:
