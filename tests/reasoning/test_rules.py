@@ -247,3 +247,9 @@ def test_label_index_is_rebuilt_only_when_labels_change() -> None:
     memory.labels[(0, 0)] = Label(sign="1201-1299 ->")
     pred = r.predict_region(memory.snapshot(), "1233")
     assert r._seen is not first and pred.region == "right" and pred.evidence == "sign"
+
+
+def test_choose_action_accepts_the_prompt_style() -> None:
+    snap = view_of("spot-45", (15, 20))
+    choice = RulesReasoner().choose_action(snap, "621", [], style="navgpt", view=5)
+    assert choice.action is Action.UP

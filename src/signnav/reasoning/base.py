@@ -25,6 +25,7 @@ __all__ = [
     "REASONERS",
     "REGIONS",
     "ActionChoice",
+    "ActionStyle",
     "Evidence",
     "HistoryItem",
     "Reasoner",
@@ -37,6 +38,10 @@ __all__ = [
 Region = Literal["left", "right", "up", "down"]
 REGIONS: tuple[Region, ...] = ("left", "right", "up", "down")
 Evidence = Literal["sign", "pattern", "none"]
+#: Which prompt a model backend's ``choose_action`` uses: the LLM-only baseline's (the
+#: seen grids) or NavGPT's (a text description of the current observation and a bounded
+#: history summary). Backends without prompts ignore it.
+ActionStyle = Literal["llm_only", "navgpt"]
 
 #: The action that moves into each region (map frame: up = decreasing row).
 REGION_ACTION: dict[Region, Action] = {
@@ -112,7 +117,13 @@ class Reasoner(Protocol):
     def predict_region(self, snapshot: Snapshot, goal: str) -> RegionPrediction: ...
 
     def choose_action(
-        self, snapshot: Snapshot, goal: str, history: Sequence[HistoryItem]
+        self,
+        snapshot: Snapshot,
+        goal: str,
+        history: Sequence[HistoryItem],
+        *,
+        style: ActionStyle | None = None,
+        view: int | None = None,
     ) -> ActionChoice: ...
 
     def extract_goal(self, command: str) -> str: ...

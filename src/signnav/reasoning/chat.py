@@ -16,12 +16,13 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, Literal, TypeVar
+from typing import Any, TypeVar
 
 from signnav.agent.memory import Snapshot
 from signnav.errors import ReasonerError
 from signnav.reasoning.base import (
     ActionChoice,
+    ActionStyle,
     HistoryItem,
     RegionPrediction,
     Usage,
@@ -44,10 +45,9 @@ from signnav.reasoning.schema import (
 )
 from signnav.world.cells import Action
 
-__all__ = ["ActionStyle", "ChatConfig", "ChatReasoner", "Completion", "PermanentError",
+__all__ = ["ChatConfig", "ChatReasoner", "Completion", "PermanentError",
            "TransientError"]
 
-ActionStyle = Literal["llm_only", "navgpt"]
 _ACTIONS = {"up": Action.UP, "down": Action.DOWN, "left": Action.LEFT, "right": Action.RIGHT}
 A = TypeVar("A", RegionAnswer, ActionAnswer, GoalAnswer)
 

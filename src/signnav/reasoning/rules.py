@@ -30,6 +30,7 @@ from signnav.reasoning.base import (
     REASONERS,
     REGION_ACTION,
     ActionChoice,
+    ActionStyle,
     HistoryItem,
     Region,
     RegionPrediction,
@@ -153,9 +154,18 @@ class RulesReasoner:
         return RegionPrediction(region=region, reasoning=why, pattern="", evidence="none")
 
     def choose_action(
-        self, snapshot: Snapshot, goal: str, history: Sequence[HistoryItem]
+        self,
+        snapshot: Snapshot,
+        goal: str,
+        history: Sequence[HistoryItem],
+        *,
+        style: ActionStyle | None = None,
+        view: int | None = None,
     ) -> ActionChoice:
-        """The first step toward the predicted region (toward the goal once it is seen)."""
+        """The first step toward the predicted region (toward the goal once it is seen).
+
+        ``style`` and ``view`` select a model backend's prompt; rules has none.
+        """
         pred = self.predict_region(snapshot, goal)
         occ = snapshot.occupancy
         pos = snapshot.position
