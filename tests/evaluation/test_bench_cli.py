@@ -161,3 +161,31 @@ def test_kill_9_loses_nothing_that_finished(buildings: list[EnvSpec], tmp_path: 
     clean = read_results(tmp_path / "clean" / RESULTS_FILE).records
     assert comparable(resumed) == comparable(clean)
     assert comparable(finished) == comparable(resumed[: len(finished)])
+
+
+def test_ctrl_c_keeps_what_finished_and_says_how_to_go_on(tmp_path: Path) -> None:
+    big = write_building(tmp_path, "long", width=161, episodes=8)
+    argv = ["bench", "--env", str(big), "--methods", "frontier,frontier-sampled,oracle",
+            "--workers", "2", "--out", str(tmp_path / "out")]
+    code = "import sys; from signnav.cli import main; sys.exit(main(sys.argv[1:]))"
+    proc = subprocess.Popen([sys.executable, "-c", code, *argv], start_new_session=True,
+                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    results = tmp_path / "out" / RESULTS_FILE
+    deadline = time.monotonic() + 60
+    try:
+        while time.monotonic() < deadline and proc.poll() is None:
+            if results.exists() and results.read_bytes().count(b"\n") >= 2:
+                break
+            time.sleep(0.01)
+        proc.send_signal(signal.SIGINT)
+        _, err = proc.communicate(timeout=60)
+    finally:
+        if proc.poll() is None:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait()
+    kept = len(read_results(results).records)
+    if kept < 24:  # it was still running when interrupted
+        assert proc.returncode == 130, err
+        assert "interrupted;" in err and "rerun the same command" in err
+    assert main([*argv, "--quiet"]) == 0
+    assert len(read_results(results).records) == 24

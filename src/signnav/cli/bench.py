@@ -76,6 +76,7 @@ class _Bar:
             disable=not enabled, transient=False)
         self.task: TaskID | None = None
         self.started = False
+        self.done = 0  # episodes finished by this run
 
     def start(self, jobs: int, skipped: int) -> None:
         self.progress.start()
@@ -85,6 +86,7 @@ class _Bar:
 
     def advance(self, record: EpisodeRecord) -> None:
         assert self.task is not None
+        self.done += 1
         mark = "ok" if record.success else record.reason
         self.progress.update(self.task, advance=1,
                              description=f"{record.env} {record.method} #{record.episode} {mark}")
@@ -92,6 +94,7 @@ class _Bar:
 
     def stop(self) -> None:
         if self.started:
+            self.started = False
             self.progress.stop()
 
 
@@ -143,6 +146,12 @@ def bench(
         outcome = run_bench(out, envs=envs, methods=method_list, episodes=episodes,
                             shard=shard_of, config=config, executor=runner,
                             on_start=bar.start, on_record=bar.advance)
+    except KeyboardInterrupt:
+        bar.stop()
+        console.print(f"signnav: interrupted; {bar.done} new episodes are kept in "
+                      f"{out}/{RESULTS_FILE}: rerun the same command to go on",
+                      markup=False, highlight=False)
+        raise
     finally:
         bar.stop()
     elapsed = time.perf_counter() - t0
