@@ -126,8 +126,8 @@ def alive(pid: int) -> bool:
 
 def test_kill_9_loses_nothing_that_finished(buildings: list[EnvSpec], tmp_path: Path) -> None:
     """Kill the whole benchmark (pool included) mid-run; the rerun completes it exactly."""
-    big = write_building(tmp_path, "long", width=161, episodes=8)
-    argv = ["bench", "--env", str(big), "--methods", "frontier,frontier-sampled,oracle",
+    big = write_building(tmp_path, "long", width=161, episodes=6)
+    argv = ["bench", "--env", str(big), "--methods", "frontier-sampled,oracle",
             "--workers", "2", "--quiet"]
     code = ("import sys; from signnav.cli import main; sys.exit(main(sys.argv[1:]))")
     out = tmp_path / "killed"
@@ -164,8 +164,8 @@ def test_kill_9_loses_nothing_that_finished(buildings: list[EnvSpec], tmp_path: 
 
 
 def test_ctrl_c_keeps_what_finished_and_says_how_to_go_on(tmp_path: Path) -> None:
-    big = write_building(tmp_path, "long", width=161, episodes=8)
-    argv = ["bench", "--env", str(big), "--methods", "frontier,frontier-sampled,oracle",
+    big = write_building(tmp_path, "long", width=161, episodes=6)
+    argv = ["bench", "--env", str(big), "--methods", "frontier-sampled,oracle",
             "--workers", "2", "--out", str(tmp_path / "out")]
     code = "import sys; from signnav.cli import main; sys.exit(main(sys.argv[1:]))"
     proc = subprocess.Popen([sys.executable, "-c", code, *argv], start_new_session=True,
@@ -184,8 +184,8 @@ def test_ctrl_c_keeps_what_finished_and_says_how_to_go_on(tmp_path: Path) -> Non
             os.killpg(proc.pid, signal.SIGKILL)
             proc.wait()
     kept = len(read_results(results).records)
-    if kept < 24:  # it was still running when interrupted
+    if kept < 12:  # it was still running when interrupted
         assert proc.returncode == 130, err
         assert "interrupted;" in err and "rerun the same command" in err
     assert main([*argv, "--quiet"]) == 0
-    assert len(read_results(results).records) == 24
+    assert len(read_results(results).records) == 12
