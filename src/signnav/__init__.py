@@ -29,7 +29,7 @@ __version__ = "0.1.0"
 
 # Make the built-in environments available as gymnasium ids (signnav/SmallHShape-v0, ...).
 # This registers entry-point strings only; no map is loaded until gymnasium.make().
-from signnav.buildings.registration import register_envs as _register_envs  # noqa: E402
+from signnav.buildings.registration import register_envs as _register_envs
 
 _register_envs()
 

@@ -12,6 +12,7 @@ from signnav.cli.common import emit_json, parse_cell, resolve_map
 from signnav.errors import ConfigError
 from signnav.evaluation.runner import run_episode
 from signnav.policies import POLICIES
+from signnav.reasoning.base import Reasoner
 from signnav.world.episodes import Episode
 
 
@@ -72,7 +73,7 @@ def run(
     )
 
 
-def _reasoner(llm: str, method: str) -> object | None:
+def _reasoner(llm: str, method: str) -> Reasoner | None:
     """The reasoning backend for methods that ask one (``None`` for the others)."""
     from signnav.policies.base import needs_reasoner
 

@@ -26,7 +26,6 @@ from numpy.typing import NDArray
 from signnav.errors import ConfigError, ReasonerError
 from signnav.planning.astar import astar
 from signnav.policies.base import (
-    MemoryPolicy,
     PolicySetup,
     Task,
     first_action,
@@ -158,7 +157,7 @@ class ConfidenceGridPolicy(FrontierPolicy):
         if peak <= 0.0:
             return None
         rows, cols = np.nonzero(conf == peak)
-        target = (int(round(float(rows.mean()))), int(round(float(cols.mean()))))
+        target = (round(float(rows.mean())), round(float(cols.mean())))
         if self.memory.occupancy[target] != 1:
             return target
         # The centroid fell in a wall: snap to the nearest argmax cell that is not one.
