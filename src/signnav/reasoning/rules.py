@@ -124,19 +124,24 @@ class RulesReasoner:
             if g.number is not None else None
         pattern = fit.describe() if fit is not None else ""
 
-        if seen.signs:
+        # A sign puts the goal in the half-plane beyond it in its direction. Once the
+        # agent is well past the sign that way, the sign no longer says which way to go.
+        live = [sg for sg in seen.signs if _beyond(sg[0], sg[1], (pr, pc)) <= _STALE]
+        if live:
             cell, direction, text = min(
-                seen.signs, key=lambda s: abs(s[0][0] - pr) + abs(s[0][1] - pc))
-            target = self._ray_end(snapshot, (pr, pc), direction)
+                live, key=lambda s: abs(s[0][0] - pr) + abs(s[0][1] - pc))
+            why = f"the sign at {list(cell)} ({_quote(text)}) sends room {goal} " \
+                  f"{_words(direction)}"
             if fit is not None:
                 t = _clip(fit.target, snapshot.shape)
-                if region_of(t[0] - pr, t[1] - pc) == direction:
-                    target = t
+                if _beyond(cell, direction, t) > 0:
+                    # The numbering agrees with the sign: it places the goal more exactly.
+                    return RegionPrediction(
+                        region=direction, reasoning=f"{why}; the numbering puts it near "
+                        f"{list(t)}", pattern=pattern, target=t, evidence="sign")
             return RegionPrediction(
-                region=direction,
-                reasoning=f"the sign at {list(cell)} ({_quote(text)}) sends room {goal} "
-                          f"{_words(direction)}",
-                pattern=pattern, target=target, evidence="sign")
+                region=direction, reasoning=why, pattern=pattern,
+                target=self._ray_end(snapshot, (pr, pc), direction), evidence="sign")
 
         if fit is not None:
             dr, dc = fit.step
@@ -261,6 +266,15 @@ class RulesReasoner:
         best = max(candidates, key=lambda reg: scores[reg])
         return best, (f"no sign or numbering says where the room is; {_words(best)} has the "
                       f"largest unexplored region with a frontier ({scores[best]} cells)")
+
+_STALE = 40  # cells past a sign (in its direction) after which it is stale
+
+
+def _beyond(sign: Cell, direction: Region, cell: tuple[float, float]) -> float:
+    """How far ``cell`` lies past ``sign`` in ``direction`` (negative: before it)."""
+    dr, dc = _STEP[direction]
+    return (cell[0] - sign[0]) * dr + (cell[1] - sign[1]) * dc
+
 
 def _clip(point: tuple[float, float], shape: tuple[int, int]) -> Cell:
     return (int(min(max(round(point[0]), 0), shape[0] - 1)),
