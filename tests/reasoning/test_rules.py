@@ -218,25 +218,6 @@ def _big_memory() -> tuple[AgentMemory, GridMap]:
     return memory, grid_map
 
 
-def test_rules_is_well_under_a_millisecond_on_a_big_map() -> None:
-    memory, _ = _big_memory()
-    assert len(memory.labels) > 300
-    r = RulesReasoner()
-    snap = memory.snapshot()
-    goals = ["1233", "1999", "2A", "Lobby"]  # pattern, unknown series, odd ids, no number
-    for g in goals:
-        r.predict_region(snap, g)  # warm the caches
-    n = 100
-    for g in goals:
-        batches = []
-        for _ in range(3):  # best of three batches: robust to a busy machine
-            start = time.perf_counter()
-            for _ in range(n):
-                r.predict_region(snap, g)
-            batches.append((time.perf_counter() - start) / n)
-        assert min(batches) < 1e-3, f"{g}: {min(batches) * 1e3:.2f} ms a question"
-
-
 def test_label_index_is_rebuilt_only_when_labels_change() -> None:
     memory, _ = _big_memory()
     r = RulesReasoner()

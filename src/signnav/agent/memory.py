@@ -28,6 +28,7 @@ class Snapshot:
         explored: (rows, cols) ``bool``: cells the agent has seen.
         visited: (rows, cols) ``bool``: cells the agent has stood on.
         position: The agent's cell.
+        view: The agent's window size k, when known (0 before the first observation).
     """
 
     occupancy: NDArray[np.int8]
@@ -36,6 +37,7 @@ class Snapshot:
     explored: NDArray[np.bool_]
     visited: NDArray[np.bool_]
     position: Cell
+    view: int = 0
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -58,6 +60,8 @@ class AgentMemory:
         self.position: Cell = (0, 0)
         #: Increases each time a label not seen before comes into view.
         self.labels_version = 0
+        #: The window size k of the observations folded in.
+        self.view = 0
 
     @property
     def explored(self) -> NDArray[np.bool_]:
@@ -70,6 +74,7 @@ class AgentMemory:
         occ = np.asarray(obs["occupancy"], dtype=np.int8)
         kinds = np.asarray(obs["kinds"], dtype=np.int8)
         k = occ.shape[0]
+        self.view = k
         h = k // 2
         r0, c0 = int(pos[0]) - h, int(pos[1]) - h
         rows, cols = self.shape
@@ -101,6 +106,7 @@ class AgentMemory:
             explored=self.explored,
             visited=self.visited,
             position=self.position,
+            view=self.view,
         )
 
     def goal_mask(self, goal: str) -> NDArray[np.bool_]:

@@ -25,8 +25,6 @@ import numpy as np
 
 from signnav.errors import ConfigError, ReasonerError
 from signnav.planning.astar import astar
-from signnav.planning.bfs import nearest_path
-from signnav.planning.frontier import frontier_cells
 from signnav.policies.base import PolicySetup, Task, first_action, register_reasoning_policy
 from signnav.policies.frontier import FrontierPolicy
 from signnav.reasoning.base import Reasoner, RegionPrediction
@@ -66,17 +64,24 @@ class SignnavPolicy(FrontierPolicy):
 
     def explore(self, obs: Observation) -> Action | None:
         answer = self._ask()
-        estimate = answer.target if answer is not None and answer.evidence != "none" else None
-        if estimate is not None and estimate not in self._spent:
-            action = self._toward(estimate)
+        target = answer.frontier if answer is not None else None
+        if target is not None and target not in self._spent:
+            action = self._toward(target)
             if action is not None:
                 return action
-            # The estimate was reached without seeing the goal, or cannot be reached:
-            # never head for it again, and ask once more with what is known now.
-            self._spent.add(estimate)
+            # Reached without seeing the goal, or cannot be reached: never head for it
+            # again, and ask once more with what is known now.
+            self._spent.add(target)
             self._stale = True
+            answer = self._ask()
+            target = answer.frontier if answer is not None else None
+            if target is not None and target not in self._spent:
+                action = self._toward(target)
+                if action is not None:
+                    return action
+                self._spent.add(target)
         self.stats.fallback_steps += 1
-        return self._explore_side(answer)
+        return self.explore_frontier()
 
     # -- asking ---------------------------------------------------------------------------
     def _ask(self) -> RegionPrediction | None:
@@ -125,34 +130,14 @@ class SignnavPolicy(FrontierPolicy):
             if len(path) >= 2 and not self.blocked(path):
                 self._plan = path
                 return first_action(path)
-        path_or_none = astar(self.passable_optimistic, self.memory.position, target)
+        path_or_none = astar(self.passable_known, self.memory.position, target) \
+            if self.memory.occupancy[target] == 0 else \
+            astar(self.passable_optimistic, self.memory.position, target)
         if path_or_none is None or len(path_or_none) < 2:
             self._target, self._plan = None, []
             return None
         self._target, self._plan = target, path_or_none
         return first_action(path_or_none)
-
-    # -- exploring ------------------------------------------------------------------------
-    def _explore_side(self, answer: RegionPrediction | None) -> Action | None:
-        if answer is not None:
-            frontiers = frontier_cells(self.memory.occupancy)
-            r, c = self.memory.position
-            side = np.zeros_like(frontiers)
-            if answer.region == "up":
-                side[:r] = True
-            elif answer.region == "down":
-                side[r + 1:] = True
-            elif answer.region == "left":
-                side[:, :c] = True
-            else:
-                side[:, c + 1:] = True
-            frontiers &= side
-            if frontiers.any():
-                path = nearest_path(self.passable_known, self.memory.position, frontiers)
-                if path is not None and len(path) >= 2:
-                    self._path = path
-                    return first_action(path)
-        return super().explore_frontier()
 
 
 @register_reasoning_policy("signnav")

@@ -64,6 +64,9 @@ class RegionPrediction:
             can place it; ``None`` otherwise. Model backends leave it ``None``.
         evidence: Where ``target``/``region`` came from: a sign (or the goal's own label),
             the numbering pattern, or nothing (exploration heuristic).
+        frontier: The frontier cell most worth heading for next (the most belief about
+            the goal's place in sight of it per step to reach it); ``None`` when the
+            backend does not say. Model backends leave it ``None``.
     """
 
     region: Region
@@ -71,6 +74,7 @@ class RegionPrediction:
     pattern: str
     target: Cell | None = None
     evidence: Evidence = "none"
+    frontier: Cell | None = None
 
 
 @dataclass(frozen=True, slots=True)

@@ -36,6 +36,7 @@ from signnav.reasoning.base import (
     RegionPrediction,
     Usage,
 )
+from signnav.reasoning.belief import best_frontier, cone_masses, goal_belief
 from signnav.reasoning.goals import extract_goal
 from signnav.reasoning.numbering import RoomId, fit_numbering, parse_room
 from signnav.reasoning.signs import sign_direction_for
@@ -123,40 +124,46 @@ class RulesReasoner:
         fit = fit_numbering(seen.cells, seen.keys, seen.odd, (pr, pc), g, snapshot.occupancy) \
             if g.number is not None else None
         pattern = fit.describe() if fit is not None else ""
-
-        # A sign puts the goal in the half-plane beyond it in its direction. Once the
-        # agent is well past the sign that way, the sign no longer says which way to go.
+        # Where to look next: the frontier with the most belief in sight per step.
+        signs = [(cell, direction) for cell, direction, _ in seen.signs]
+        belief = goal_belief(snapshot.occupancy, signs,
+                             fit.target if fit is not None else None)
+        target = best_frontier(snapshot.occupancy, belief, (pr, pc), snapshot.view or 3)
+        if target is None:
+            region, why = self._explore_region(snapshot)
+            return RegionPrediction(region=region, reasoning=why, pattern=pattern,
+                                    evidence="none")
+        # Which side the goal is on, and where: the nearest sign that names it (until
+        # the agent is well past it), refined by the numbering when the two agree; else
+        # the numbering; else the largest unexplored region.
         live = [sg for sg in seen.signs if _beyond(sg[0], sg[1], (pr, pc)) <= _STALE]
         if live:
             cell, direction, text = min(
                 live, key=lambda s: abs(s[0][0] - pr) + abs(s[0][1] - pc))
             why = f"the sign at {list(cell)} ({_quote(text)}) sends room {goal} " \
                   f"{_words(direction)}"
+            estimate = self._ray_end(snapshot, (pr, pc), direction)
             if fit is not None:
                 t = _clip(fit.target, snapshot.shape)
                 if _beyond(cell, direction, t) > 0:
-                    # The numbering agrees with the sign: it places the goal more exactly.
-                    return RegionPrediction(
-                        region=direction, reasoning=f"{why}; the numbering puts it near "
-                        f"{list(t)}", pattern=pattern, target=t, evidence="sign")
-            return RegionPrediction(
-                region=direction, reasoning=why, pattern=pattern,
-                target=self._ray_end(snapshot, (pr, pc), direction), evidence="sign")
-
+                    why += f"; the numbering puts it near {list(t)}"
+                    estimate = t
+            return RegionPrediction(region=direction, reasoning=why, pattern=pattern,
+                                    target=estimate, evidence="sign", frontier=target)
         if fit is not None:
             dr, dc = fit.step
             if max(abs(dr), abs(dc)) < 1.0:
                 dr, dc = fit.target[0] - pr, fit.target[1] - pc
             region = region_of(dr, dc)
-            target = _clip(fit.target, snapshot.shape)
+            estimate = _clip(fit.target, snapshot.shape)
             return RegionPrediction(
                 region=region,
                 reasoning=f"from {fit.n} room numbers seen nearby, {pattern}; room {goal} "
-                          f"should be near {list(target)}, {_words(region)}",
-                pattern=pattern, target=target, evidence="pattern")
-
+                          f"should be near {list(estimate)}, {_words(region)}",
+                pattern=pattern, target=estimate, evidence="pattern", frontier=target)
         region, why = self._explore_region(snapshot)
-        return RegionPrediction(region=region, reasoning=why, pattern="", evidence="none")
+        return RegionPrediction(region=region, reasoning=why, pattern="", evidence="none",
+                                frontier=target)
 
     def choose_action(
         self,
@@ -230,28 +237,8 @@ class RulesReasoner:
         """The cone (left/right/up/down, split along the diagonals) holding the most
         unknown cells, among the cones with a frontier cell."""
         occ = snapshot.occupancy
-        rows, cols = snapshot.shape
+        scores = cone_masses((occ == -1).astype(np.float64), snapshot.position)
         pr, pc = snapshot.position
-        unknown = occ == -1
-        # Prefix sums make each cone one lookup a row (or column), not a full-grid mask.
-        by_row = np.cumsum(unknown, axis=1, dtype=np.int32)
-        by_col = np.cumsum(unknown, axis=0, dtype=np.int32)
-        r_idx, c_idx = np.arange(rows), np.arange(cols)
-        adr, adc = np.abs(r_idx - pr), np.abs(c_idx - pc)
-        left_end = pc - adr  # left cone: columns <= pc - |dr|, one row at a time
-        right_start = pc + np.maximum(adr, 1)
-        up_end = pr - adc - 1  # up cone: rows <= pr - |dc| - 1, one column at a time
-        down_start = pr + adc + 1
-        row_total, col_total = by_row[:, -1], by_col[-1, :]
-        ok = (left_end >= 0) & (left_end < pc)
-        left = int(by_row[r_idx[ok], left_end[ok]].sum())
-        ok = right_start < cols
-        right = int((row_total[ok] - by_row[r_idx[ok], right_start[ok] - 1]).sum())
-        ok = up_end >= 0
-        up = int(by_col[up_end[ok], c_idx[ok]].sum())
-        ok = down_start < rows
-        down = int((col_total[ok] - by_col[down_start[ok] - 1, c_idx[ok]]).sum())
-        scores: dict[Region, int] = {"left": left, "right": right, "up": up, "down": down}
         fr, fc = np.nonzero(frontier_cells(occ))
         dr, dc = fr - pr, fc - pc
         has = {
@@ -265,7 +252,7 @@ class RulesReasoner:
             return "up", "no signs or room numbers name the goal and no frontier is left"
         best = max(candidates, key=lambda reg: scores[reg])
         return best, (f"no sign or numbering says where the room is; {_words(best)} has the "
-                      f"largest unexplored region with a frontier ({scores[best]} cells)")
+                      f"largest unexplored region with a frontier ({scores[best]:.0f} cells)")
 
 _STALE = 40  # cells past a sign (in its direction) after which it is stale
 

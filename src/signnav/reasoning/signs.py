@@ -94,9 +94,11 @@ def _spec(text: str) -> RoomSpec | None:
     m = _RANGE_PARTS.match(text.strip())
     if m:
         a, b = parse_room(m.group(1)), parse_room(m.group(2))
-        # "45-621" is a prefixed id, not a range: a range joins ids of the same width.
+        # "45-621" and "4-108" are prefixed ids (a short building/floor number before a
+        # room number of three or more digits); "6-11" and "601-620" are ranges.
         if a.number is not None and b.number is not None and a.number < b.number and (
-            len(str(a.number)) == len(str(b.number)) or "-" not in text or " " in text
+            not (len(str(a.number)) < len(str(b.number)) and len(str(b.number)) >= 3)
+            or "-" not in text or " " in text
         ):
             return RoomSpec(a, b)
         if (a.number is not None and a.number == b.number and a.suffix and b.suffix

@@ -1,0 +1,122 @@
+"""Where the goal can be: a belief over unknown cells, and the frontier worth heading for.
+
+The goal's label has not been seen, so it is on an unknown cell. Each sign that names the
+goal says the way to it starts in one direction from the sign; a truthful sign puts the
+goal (almost always) in the half-plane beyond it, so cells on the wrong side keep only a
+small likelihood. The numbering pattern, when there is one, adds a broad bump around
+where it puts the goal. Everything is separable by rows and columns, so the belief costs
+a few whole-grid operations.
+
+The frontier worth heading for is the one with the most belief within sight of it per
+step it costs to get there (Manhattan distance, a lower bound on the path).
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+
+import numpy as np
+from numpy.typing import NDArray
+
+from signnav.planning.frontier import frontier_cells
+from signnav.reasoning.base import Region
+from signnav.world.cells import Cell
+
+__all__ = ["SIGN_OUTSIDE", "best_frontier", "cone_masses", "goal_belief"]
+
+#: Likelihood of a cell on the wrong side of a sign that names the goal.
+SIGN_OUTSIDE = 0.02
+#: Floor of the numbering bump: the pattern is a hint, never a wall.
+PATTERN_FLOOR = 0.35
+
+
+def goal_belief(
+    occupancy: NDArray[np.int8],
+    signs: Sequence[tuple[Cell, Region]],
+    pattern_target: tuple[float, float] | None = None,
+) -> NDArray[np.float64]:
+    """Unnormalised belief that the goal's label is on each cell (0 on known cells)."""
+    rows, cols = occupancy.shape
+    rr = np.arange(rows, dtype=np.float64)
+    cc = np.arange(cols, dtype=np.float64)
+    row_f = np.ones(rows)
+    col_f = np.ones(cols)
+    for (sr, sc), d in signs:
+        if d == "up":
+            row_f *= np.where(rr < sr, 1.0, SIGN_OUTSIDE)
+        elif d == "down":
+            row_f *= np.where(rr > sr, 1.0, SIGN_OUTSIDE)
+        elif d == "left":
+            col_f *= np.where(cc < sc, 1.0, SIGN_OUTSIDE)
+        else:
+            col_f *= np.where(cc > sc, 1.0, SIGN_OUTSIDE)
+    belief = (occupancy == -1) * (row_f[:, None] * col_f[None, :])
+    if pattern_target is not None:
+        sigma = max(3.0, 0.08 * (rows + cols))
+        g_r = np.exp(-((rr - pattern_target[0]) ** 2) / (2 * sigma**2))
+        g_c = np.exp(-((cc - pattern_target[1]) ** 2) / (2 * sigma**2))
+        belief = belief * (PATTERN_FLOOR + g_r[:, None] * g_c[None, :])
+    result: NDArray[np.float64] = belief
+    return result
+
+
+def best_frontier(
+    occupancy: NDArray[np.int8],
+    belief: NDArray[np.float64],
+    position: Cell,
+    view: int,
+) -> Cell | None:
+    """The frontier cell with the most belief in sight per step of travel, or ``None``."""
+    frontier = frontier_cells(occupancy)
+    frontier[position] = False
+    fr, fc = np.nonzero(frontier)
+    if not len(fr):
+        return None
+    radius = max(2, view // 2)
+    # Sum the belief in blocks first (a window of radius r is about r / 3 blocks wide),
+    # then take box sums on the block grid with an integral image: a few small arrays.
+    block = max(1, radius // 3)
+    rows, cols = belief.shape
+    br, bc = -(-rows // block), -(-cols // block)
+    padded = np.zeros((br * block, bc * block))
+    padded[:rows, :cols] = belief
+    coarse = padded.reshape(br, block, bc, block).sum(axis=(1, 3))
+    ii = np.zeros((br + 1, bc + 1))
+    ii[1:, 1:] = coarse.cumsum(0).cumsum(1)
+    k = -(-radius // block)
+    fbr, fbc = fr // block, fc // block
+    r0, r1 = np.clip(fbr - k, 0, br), np.clip(fbr + k + 1, 0, br)
+    c0, c1 = np.clip(fbc - k, 0, bc), np.clip(fbc + k + 1, 0, bc)
+    mass = ii[r1, c1] - ii[r0, c1] - ii[r1, c0] + ii[r0, c0]
+    if not (mass > 0).any():
+        return None
+    cost = np.abs(fr - position[0]) + np.abs(fc - position[1]) + radius
+    score = mass / cost
+    i = int(np.argmax(score))
+    return (int(fr[i]), int(fc[i]))
+
+
+def cone_masses(weights: NDArray[np.float64], position: Cell) -> dict[Region, float]:
+    """Total ``weights`` in each of the four cones around ``position`` (split along the
+    diagonals; ties on a diagonal go to left/right), using prefix sums along rows and
+    columns instead of whole-grid masks."""
+    rows, cols = weights.shape
+    pr, pc = position
+    by_row = np.cumsum(weights, axis=1)
+    by_col = np.cumsum(weights, axis=0)
+    r_idx, c_idx = np.arange(rows), np.arange(cols)
+    adr, adc = np.abs(r_idx - pr), np.abs(c_idx - pc)
+    left_end = pc - adr  # left cone: columns <= pc - |dr|, one row at a time
+    right_start = pc + np.maximum(adr, 1)
+    up_end = pr - adc - 1  # up cone: rows <= pr - |dc| - 1, one column at a time
+    down_start = pr + adc + 1
+    row_total, col_total = by_row[:, -1], by_col[-1, :]
+    ok = (left_end >= 0) & (left_end < pc)
+    left = float(by_row[r_idx[ok], left_end[ok]].sum())
+    ok = right_start < cols
+    right = float((row_total[ok] - by_row[r_idx[ok], right_start[ok] - 1]).sum())
+    ok = up_end >= 0
+    up = float(by_col[up_end[ok], c_idx[ok]].sum())
+    ok = down_start < rows
+    down = float((col_total[ok] - by_col[down_start[ok] - 1, c_idx[ok]]).sum())
+    return {"left": left, "right": right, "up": up, "down": down}
