@@ -60,6 +60,9 @@ class AgentMemory:
         self.position: Cell = (0, 0)
         #: Increases each time a label not seen before comes into view.
         self.labels_version = 0
+        #: How many signs and how many room labels have been seen.
+        self.signs_seen = 0
+        self.rooms_seen = 0
         #: The window size k of the observations folded in.
         self.view = 0
 
@@ -92,7 +95,10 @@ class AgentMemory:
         for item in labels:
             cell = (int(item["cell"][0]), int(item["cell"][1]))
             if cell not in self.labels:
-                self.labels[cell] = Label(room=item["room"] or None, sign=item["sign"] or None)
+                label = Label(room=item["room"] or None, sign=item["sign"] or None)
+                self.labels[cell] = label
+                self.signs_seen += label.sign is not None
+                self.rooms_seen += label.room is not None
                 new = True
         if new:
             self.labels_version += 1

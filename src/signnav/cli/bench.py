@@ -34,6 +34,7 @@ from signnav.evaluation.metrics import EpisodeRecord
 from signnav.evaluation.suite import parse_shard, resolve_env, suite_envs
 from signnav.evaluation.tables import METHOD_TITLES, table_markdown
 from signnav.policies import POLICIES
+from signnav.policies.base import split_method
 
 
 def _methods(text: str | None) -> list[str]:
@@ -44,7 +45,7 @@ def _methods(text: str | None) -> list[str]:
     if not methods:
         raise ConfigError(f"--methods must list methods, e.g. frontier,ours; got {text!r}")
     for m in methods:
-        POLICIES.get(m)
+        split_method(m)
     return methods
 
 

@@ -11,7 +11,7 @@ from signnav.cli.app import app
 from signnav.cli.common import emit_json, parse_cell, resolve_map
 from signnav.errors import ConfigError
 from signnav.evaluation.runner import run_episode
-from signnav.policies import POLICIES
+from signnav.policies.base import split_method
 from signnav.reasoning.base import Reasoner
 from signnav.world.episodes import Episode
 
@@ -33,7 +33,7 @@ def run(
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
     """Run one navigation episode and print how it went."""
-    POLICIES.get(method)  # an unknown method fails before any work
+    split_method(method)  # an unknown method or a bad option fails before any work
     name, grid_map = resolve_map(map_path, env)
     index = 0
     if episode is not None:

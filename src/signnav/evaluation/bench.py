@@ -25,7 +25,7 @@ from signnav.evaluation.executors import Executor, JobConfig, SerialExecutor
 from signnav.evaluation.metrics import EpisodeRecord
 from signnav.evaluation.suite import EnvSpec, Job, JobKey, make_jobs, shard_jobs
 from signnav.evaluation.tables import Summary, summarise, table_latex, table_markdown
-from signnav.policies import POLICIES
+from signnav.policies.base import split_method
 
 __all__ = [
     "MANIFEST_FILE",
@@ -210,7 +210,7 @@ def run_bench(
     if not methods:
         raise ConfigError("nothing to benchmark: give --methods")
     for m in methods:
-        POLICIES.get(m)  # an unknown method fails before any work
+        split_method(m)  # an unknown method or option fails before any work
     folder = Path(out)
     folder.mkdir(parents=True, exist_ok=True)
     wanted = Manifest(envs=list(envs), methods=list(methods), llm=config.llm,

@@ -163,7 +163,9 @@ def _cell(row: SummaryRow | None, which: str, pm: str) -> str:
 
 
 def _title(method: str) -> str:
-    return METHOD_TITLES.get(method, method)
+    name, _, options = method.partition(":")
+    title = METHOD_TITLES.get(name, name)
+    return f"{title} ({options.replace(':', ', ')})" if options else title
 
 
 def table_markdown(summary: Summary) -> str:

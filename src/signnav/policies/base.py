@@ -10,6 +10,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from signnav.agent.memory import AgentMemory
+from signnav.errors import ConfigError
 from signnav.planning.bfs import nearest_path
 from signnav.registry import Registry
 from signnav.world.cells import ACTION_DELTAS, Action, Cell, action_between
@@ -29,6 +30,7 @@ __all__ = [
     "make_policy",
     "needs_reasoner",
     "register_reasoning_policy",
+    "split_method",
 ]
 
 
@@ -95,15 +97,45 @@ def register_reasoning_policy(name: str) -> Callable[[PolicyFactory], PolicyFact
     return POLICIES.register(name)
 
 
-def needs_reasoner(name: str) -> bool:
-    """Whether the policy registered as ``name`` asks a reasoner."""
+def split_method(spec: str) -> tuple[str, dict[str, Any]]:
+    """A method spec ``NAME[:KEY=VALUE]...`` as (name, options).
+
+    ``ours:query=every-step:alpha=0.8`` is ``("ours", {"query": "every-step", "alpha":
+    0.8})``; values that read as numbers become numbers. The name must be registered.
+    """
+    name, *parts = spec.split(":")
+    options: dict[str, Any] = {}
+    for part in parts:
+        key, sep, value = part.partition("=")
+        if not sep or not key:
+            raise ConfigError(f"method option must be KEY=VALUE, got {part!r} in {spec!r}")
+        options[key] = _number(value)
     POLICIES.get(name)
-    return name in _NEEDS_REASONER
+    return name, options
+
+
+def _number(text: str) -> Any:
+    for kind in (int, float):
+        try:
+            return kind(text)
+        except ValueError:
+            pass
+    return text
+
+
+def needs_reasoner(spec: str) -> bool:
+    """Whether the policy a method spec names asks a reasoner."""
+    return split_method(spec)[0] in _NEEDS_REASONER
 
 
 def make_policy(name: str, setup: PolicySetup | None = None) -> Policy:
-    """Build the policy registered as ``name``."""
-    return POLICIES.get(name)(setup or PolicySetup())
+    """Build the policy a method spec names (``ours``, ``ours:query=every-step``)."""
+    base, options = split_method(name)
+    setup = setup or PolicySetup()
+    if options:
+        setup = PolicySetup(reasoner=setup.reasoner, ground_truth=setup.ground_truth,
+                            options={**setup.options, **options})
+    return POLICIES.get(base)(setup)
 
 
 def first_action(path: list[Cell]) -> Action | None:

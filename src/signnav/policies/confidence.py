@@ -10,9 +10,11 @@ plan with A* on the seen grid (unknown cells traversable) and take the first ste
 Query policies (:data:`QueryPolicy`):
 
 * ``every-step``: ask at every step, as in the paper;
-* ``on-new-information`` (default): ask again only when the seen labels changed or the
-  current subgoal was reached or became unreachable; in between, the last answer is
-  reused in the confidence update.
+* ``on-new-information`` (default): ask again only when the seen labels changed (a new
+  sign, or ``new_rooms`` new room numbers since the last question) or the current
+  subgoal was reached or became unreachable; in between, the last answer is reused in
+  the confidence update. On the seven buildings this asks about 13 times less often
+  than ``every-step`` for the same SPL (``benchmarks/README.md``).
 """
 
 from __future__ import annotations
@@ -50,15 +52,20 @@ class ConfidenceConfig:
         steps_per_query: Ask at most once every this many steps (the authors'
             simulation moved 3 cells a query; Algorithm 1 asks every step).
         query: When to ask the reasoner (see module docstring).
+        new_rooms: With ``on-new-information``, this many room numbers not seen at the
+            last question count as new information (any new sign always does).
     """
 
     alpha: float = 0.9
     steps_per_query: int = 1
     query: QueryPolicy = "on-new-information"
+    new_rooms: int = 8
 
     def __post_init__(self) -> None:
         if not 0.0 < self.alpha < 1.0:
             raise ConfigError(f"alpha must be in (0, 1), got {self.alpha}")
+        if self.new_rooms < 1:
+            raise ConfigError(f"new_rooms must be >= 1, got {self.new_rooms}")
         if self.steps_per_query < 1:
             raise ConfigError(f"steps_per_query must be >= 1, got {self.steps_per_query}")
         if self.query not in ("every-step", "on-new-information"):
@@ -91,6 +98,9 @@ class ConfidenceGridPolicy(FrontierPolicy):
         self._asked_version = -1
         self._since_query = 0
         self._subgoal: Cell | None = None
+        self._unreachable = False
+        self._asked_signs = -1
+        self._asked_rooms = 0
         self._plan: list[Cell] = []
 
     def reset(self, task: Task) -> None:
@@ -98,8 +108,11 @@ class ConfidenceGridPolicy(FrontierPolicy):
         self.conf = np.zeros(task.shape, dtype=np.float64)
         self._answer = None
         self._asked_version = -1
+        self._asked_signs = -1
+        self._asked_rooms = 0
         self._since_query = 0
         self._subgoal = None
+        self._unreachable = False
         self._plan = []
 
     # -- Algorithm 1 ----------------------------------------------------------------------
@@ -118,6 +131,8 @@ class ConfidenceGridPolicy(FrontierPolicy):
             self._subgoal = None
             return super().explore(obs)
         path = self._plan_to(subgoal)
+        # "Became unreachable": the last step had a plan, this one cannot make one.
+        self._unreachable = path is None and self._subgoal is not None
         if path is None or len(path) < 2:
             self.stats.fallback_steps += 1
             self._subgoal = None
@@ -131,10 +146,14 @@ class ConfidenceGridPolicy(FrontierPolicy):
             return self._since_query >= self.config.steps_per_query or self._answer is None
         if self._since_query < self.config.steps_per_query:
             return False
-        if self.memory.labels_version != self._asked_version:
+        mem = self.memory
+        # New information: a sign not seen before, or a batch of new room numbers (one
+        # new door at a time rarely changes the answer; a batch may show a pattern).
+        if mem.signs_seen != self._asked_signs or \
+                mem.rooms_seen >= self._asked_rooms + self.config.new_rooms:
             return True
         # The subgoal was reached, or can no longer be reached.
-        return self._subgoal is None or self._subgoal == self.memory.position
+        return self._unreachable or self._subgoal == mem.position
 
     def _region(self) -> RegionPrediction | None:
         self._since_query += 1
@@ -142,6 +161,8 @@ class ConfidenceGridPolicy(FrontierPolicy):
             return self._answer
         self._since_query = 0
         self._asked_version = self.memory.labels_version
+        self._asked_signs = self.memory.signs_seen
+        self._asked_rooms = self.memory.rooms_seen
         self.stats.llm_calls += 1
         try:
             assert self.task is not None
@@ -178,7 +199,7 @@ class ConfidenceGridPolicy(FrontierPolicy):
 
 
 def confidence_config(setup: PolicySetup) -> ConfidenceConfig:
-    known = {"alpha", "steps_per_query", "query"}
+    known = {"alpha", "steps_per_query", "query", "new_rooms"}
     unknown = set(setup.options) - known
     if unknown:
         raise ConfigError(f"unknown option(s) for 'ours': {sorted(unknown)}; "

@@ -137,6 +137,10 @@ class RulesReasoner:
         # the agent is well past it), refined by the numbering when the two agree; else
         # the numbering; else the largest unexplored region.
         live = [sg for sg in seen.signs if _beyond(sg[0], sg[1], (pr, pc)) <= _STALE]
+        # A sign that points at another sign naming the goal is superseded by it: the
+        # one further along the way is the more specific.
+        live = [sg for sg in live
+                if not any(_beyond(sg[0], sg[1], other[0]) > 0 for other in live)] or live
         if live:
             cell, direction, text = min(
                 live, key=lambda s: abs(s[0][0] - pr) + abs(s[0][1] - pc))
