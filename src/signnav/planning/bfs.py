@@ -58,6 +58,7 @@ def bfs(
     sources: Iterable[Cell],
     *,
     targets: NDArray[np.bool_] | None = None,
+    max_dist: int | None = None,
 ) -> BfsResult:
     """Breadth-first search from ``sources`` over ``passable`` cells (4-connected).
 
@@ -71,6 +72,7 @@ def bfs(
             a target, and ``reached`` is that target (the lowest row-major index among
             the equally near ones, so the answer is deterministic). Distances are then
             only filled up to that wave.
+        max_dist: Optional bound: cells farther than this stay at ``-1``.
     """
     rows, cols = passable.shape
     pc = cols + 2
@@ -90,7 +92,7 @@ def bfs(
     offsets = np.array([-pc, -1, 1, pc], dtype=np.int64)
     reached: Cell | None = None
     d = 0
-    while front.size:
+    while front.size and (max_dist is None or d < max_dist):
         if tgt is not None and tgt[front].any():
             r, c = divmod(int(front[tgt[front]].min()), pc)
             reached = (r - 1, c - 1)

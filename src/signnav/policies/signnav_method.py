@@ -25,6 +25,7 @@ import numpy as np
 
 from signnav.errors import ConfigError, ReasonerError
 from signnav.planning.astar import astar
+from signnav.planning.bfs import bfs
 from signnav.policies.base import PolicySetup, Task, first_action, register_reasoning_policy
 from signnav.policies.frontier import FrontierPolicy
 from signnav.reasoning.base import Reasoner, RegionPrediction
@@ -51,6 +52,8 @@ class SignnavPolicy(FrontierPolicy):
         self._plan: list[Cell] = []
         self._spent: set[Cell] = set()
         self._asks_this_version = 0
+        self._ranked_for: RegionPrediction | None = None
+        self._choice: Cell | None = None
 
     def reset(self, task: Task) -> None:
         super().reset(task)
@@ -61,10 +64,12 @@ class SignnavPolicy(FrontierPolicy):
         self._plan = []
         self._spent = set()
         self._asks_this_version = 0
+        self._ranked_for = None
+        self._choice = None
 
     def explore(self, obs: Observation) -> Action | None:
         answer = self._ask()
-        target = answer.frontier if answer is not None else None
+        target = self._pick(answer)
         if target is not None and target not in self._spent:
             action = self._toward(target)
             if action is not None:
@@ -74,7 +79,7 @@ class SignnavPolicy(FrontierPolicy):
             self._spent.add(target)
             self._stale = True
             answer = self._ask()
-            target = answer.frontier if answer is not None else None
+            target = self._pick(answer)
             if target is not None and target not in self._spent:
                 action = self._toward(target)
                 if action is not None:
@@ -82,6 +87,29 @@ class SignnavPolicy(FrontierPolicy):
                 self._spent.add(target)
         self.stats.fallback_steps += 1
         return self.explore_frontier()
+
+    def _pick(self, answer: RegionPrediction | None) -> Cell | None:
+        """The frontier to head for: the reasoner's candidates re-ranked by the length of
+        the path to them through known free space (walls make the reasoner's Manhattan
+        ranking optimistic); its single ``frontier`` when it gives no candidates."""
+        if answer is None:
+            return None
+        if answer is not self._ranked_for:
+            self._ranked_for = answer
+            self._choice = answer.frontier
+            cands = [(c, m) for c, m in answer.candidates if c not in self._spent]
+            if len(cands) > 1:
+                assert self.task is not None
+                radius = max(2, self.task.view // 2)
+                pos = self.memory.position
+                far = max(abs(c[0] - pos[0]) + abs(c[1] - pos[1]) for c, _ in cands)
+                dist = bfs(self.passable_known, [pos], max_dist=int(1.5 * far) + 2).dist
+                best = -1.0
+                for cell, mass in cands:
+                    d = float(dist[cell]) if dist[cell] >= 0 else 3.0 * far
+                    if mass / (d + radius) > best:
+                        best, self._choice = mass / (d + radius), cell
+        return self._choice
 
     # -- asking ---------------------------------------------------------------------------
     def _ask(self) -> RegionPrediction | None:

@@ -67,6 +67,9 @@ class RegionPrediction:
         frontier: The frontier cell most worth heading for next (the most belief about
             the goal's place in sight of it per step to reach it); ``None`` when the
             backend does not say. Model backends leave it ``None``.
+        candidates: More frontier cells worth heading for, best first, each with the
+            belief mass in sight of it (``frontier`` is the first); a planner may re-rank
+            them by the true path length. Empty when the backend does not say.
     """
 
     region: Region
@@ -75,6 +78,7 @@ class RegionPrediction:
     target: Cell | None = None
     evidence: Evidence = "none"
     frontier: Cell | None = None
+    candidates: tuple[tuple[Cell, float], ...] = ()
 
 
 @dataclass(frozen=True, slots=True)

@@ -1,14 +1,16 @@
-"""Where the goal can be: a belief over unknown cells, and the frontier worth heading for.
+"""Where the goal can be: a belief over unknown cells, and the frontiers worth heading for.
 
 The goal's label has not been seen, so it is on an unknown cell. Each sign that names the
 goal says the way to it starts in one direction from the sign; a truthful sign puts the
 goal (almost always) in the half-plane beyond it, so cells on the wrong side keep only a
 small likelihood. The numbering pattern, when there is one, adds a broad bump around
-where it puts the goal. Everything is separable by rows and columns, so the belief costs
-a few whole-grid operations.
+where it puts the goal. Every factor but "unknown" is separable by rows and columns.
 
-The frontier worth heading for is the one with the most belief within sight of it per
-step it costs to get there (Manhattan distance, a lower bound on the path).
+The frontiers worth heading for are the ones with the most belief within sight of them
+per step it costs to get there (Manhattan distance, a lower bound on the path). The
+belief is summed in blocks about a third of the view radius wide, so a question costs a
+single whole-grid pass (counting unknown cells a block) plus work on the small block
+grid.
 """
 
 from __future__ import annotations
@@ -22,12 +24,53 @@ from signnav.planning.frontier import frontier_cells
 from signnav.reasoning.base import Region
 from signnav.world.cells import Cell
 
-__all__ = ["SIGN_OUTSIDE", "best_frontier", "cone_masses", "goal_belief"]
+__all__ = ["PATTERN_FLOOR", "SIGN_OUTSIDE", "cone_masses", "goal_belief", "rank_frontiers"]
 
 #: Likelihood of a cell on the wrong side of a sign that names the goal.
 SIGN_OUTSIDE = 0.02
 #: Floor of the numbering bump: the pattern is a hint, never a wall.
 PATTERN_FLOOR = 0.35
+
+
+def _factors(
+    rr: NDArray[np.float64],
+    cc: NDArray[np.float64],
+    shape: tuple[int, int],
+    signs: Sequence[tuple[Cell, Region]],
+    pattern_target: tuple[float, float] | None,
+) -> tuple[NDArray[np.float64], NDArray[np.float64],
+           tuple[NDArray[np.float64], NDArray[np.float64]] | None]:
+    """Row and column likelihoods of the signs, and the pattern bump's two factors."""
+    row_f = np.ones(len(rr))
+    col_f = np.ones(len(cc))
+    for (sr, sc), d in signs:
+        if d == "up":
+            row_f *= np.where(rr < sr, 1.0, SIGN_OUTSIDE)
+        elif d == "down":
+            row_f *= np.where(rr > sr, 1.0, SIGN_OUTSIDE)
+        elif d == "left":
+            col_f *= np.where(cc < sc, 1.0, SIGN_OUTSIDE)
+        else:
+            col_f *= np.where(cc > sc, 1.0, SIGN_OUTSIDE)
+    if pattern_target is None:
+        return row_f, col_f, None
+    sigma = max(3.0, 0.08 * (shape[0] + shape[1]))
+    g_r = np.exp(-((rr - pattern_target[0]) ** 2) / (2 * sigma**2))
+    g_c = np.exp(-((cc - pattern_target[1]) ** 2) / (2 * sigma**2))
+    return row_f, col_f, (g_r, g_c)
+
+
+def _combine(
+    unknown: NDArray[np.float64],
+    factors: tuple[NDArray[np.float64], NDArray[np.float64],
+                   tuple[NDArray[np.float64], NDArray[np.float64]] | None],
+) -> NDArray[np.float64]:
+    row_f, col_f, bump = factors
+    belief = unknown * (row_f[:, None] * col_f[None, :])
+    if bump is not None:
+        belief = belief * (PATTERN_FLOOR + bump[0][:, None] * bump[1][None, :])
+    result: NDArray[np.float64] = belief
+    return result
 
 
 def goal_belief(
@@ -39,61 +82,55 @@ def goal_belief(
     rows, cols = occupancy.shape
     rr = np.arange(rows, dtype=np.float64)
     cc = np.arange(cols, dtype=np.float64)
-    row_f = np.ones(rows)
-    col_f = np.ones(cols)
-    for (sr, sc), d in signs:
-        if d == "up":
-            row_f *= np.where(rr < sr, 1.0, SIGN_OUTSIDE)
-        elif d == "down":
-            row_f *= np.where(rr > sr, 1.0, SIGN_OUTSIDE)
-        elif d == "left":
-            col_f *= np.where(cc < sc, 1.0, SIGN_OUTSIDE)
-        else:
-            col_f *= np.where(cc > sc, 1.0, SIGN_OUTSIDE)
-    belief = (occupancy == -1) * (row_f[:, None] * col_f[None, :])
-    if pattern_target is not None:
-        sigma = max(3.0, 0.08 * (rows + cols))
-        g_r = np.exp(-((rr - pattern_target[0]) ** 2) / (2 * sigma**2))
-        g_c = np.exp(-((cc - pattern_target[1]) ** 2) / (2 * sigma**2))
-        belief = belief * (PATTERN_FLOOR + g_r[:, None] * g_c[None, :])
-    result: NDArray[np.float64] = belief
-    return result
+    unknown = (occupancy == -1).astype(np.float64)
+    return _combine(unknown, _factors(rr, cc, occupancy.shape, signs, pattern_target))
 
 
-def best_frontier(
+def rank_frontiers(
     occupancy: NDArray[np.int8],
-    belief: NDArray[np.float64],
+    signs: Sequence[tuple[Cell, Region]],
+    pattern_target: tuple[float, float] | None,
     position: Cell,
     view: int,
-) -> Cell | None:
-    """The frontier cell with the most belief in sight per step of travel, or ``None``."""
+    count: int = 32,
+) -> list[tuple[Cell, float]]:
+    """The ``count`` frontier cells with the most belief in sight of them per step of
+    travel, best first, each with that belief mass; empty when no frontier sees any."""
     frontier = frontier_cells(occupancy)
     frontier[position] = False
     fr, fc = np.nonzero(frontier)
     if not len(fr):
-        return None
+        return []
     radius = max(2, view // 2)
-    # Sum the belief in blocks first (a window of radius r is about r / 3 blocks wide),
-    # then take box sums on the block grid with an integral image: a few small arrays.
+    # Belief a block: unknown cells counted a block, times the factors at the block's
+    # centre (a window of radius r is about r / 3 blocks wide).
     block = max(1, radius // 3)
-    rows, cols = belief.shape
+    rows, cols = occupancy.shape
     br, bc = -(-rows // block), -(-cols // block)
-    padded = np.zeros((br * block, bc * block))
-    padded[:rows, :cols] = belief
-    coarse = padded.reshape(br, block, bc, block).sum(axis=(1, 3))
+    padded = np.zeros((br * block, bc * block), dtype=np.int32)
+    padded[:rows, :cols] = occupancy == -1
+    unknown = padded.reshape(br, block, bc, block).sum(axis=(1, 3)).astype(np.float64)
+    centre = (block - 1) / 2.0
+    rr = np.arange(br, dtype=np.float64) * block + centre
+    cc = np.arange(bc, dtype=np.float64) * block + centre
+    coarse = _combine(unknown, _factors(rr, cc, occupancy.shape, signs, pattern_target))
     ii = np.zeros((br + 1, bc + 1))
-    ii[1:, 1:] = coarse.cumsum(0).cumsum(1)
+    ii[1:, 1:] = coarse.cumsum(0).cumsum(1)  # integral image: box sums in four lookups
     k = -(-radius // block)
     fbr, fbc = fr // block, fc // block
     r0, r1 = np.clip(fbr - k, 0, br), np.clip(fbr + k + 1, 0, br)
     c0, c1 = np.clip(fbc - k, 0, bc), np.clip(fbc + k + 1, 0, bc)
     mass = ii[r1, c1] - ii[r0, c1] - ii[r1, c0] + ii[r0, c0]
-    if not (mass > 0).any():
-        return None
-    cost = np.abs(fr - position[0]) + np.abs(fc - position[1]) + radius
-    score = mass / cost
-    i = int(np.argmax(score))
-    return (int(fr[i]), int(fc[i]))
+    # Rank by belief per step of travel; Manhattan distance is the travel's lower
+    # bound (a planner can re-rank the best few by path length, see signnav's method).
+    manhattan = np.abs(fr - position[0]) + np.abs(fc - position[1])
+    score = mass / (manhattan + radius)
+    if len(score) > count:
+        part = np.argpartition(-score, count - 1)[:count]
+        top = part[np.argsort(-score[part], kind="stable")]
+    else:
+        top = np.argsort(-score, kind="stable")
+    return [((int(fr[i]), int(fc[i])), float(mass[i])) for i in top if mass[i] > 0]
 
 
 def cone_masses(weights: NDArray[np.float64], position: Cell) -> dict[Region, float]:

@@ -36,7 +36,7 @@ from signnav.reasoning.base import (
     RegionPrediction,
     Usage,
 )
-from signnav.reasoning.belief import best_frontier, cone_masses, goal_belief
+from signnav.reasoning.belief import cone_masses, rank_frontiers
 from signnav.reasoning.goals import extract_goal
 from signnav.reasoning.numbering import RoomId, fit_numbering, parse_room
 from signnav.reasoning.signs import sign_direction_for
@@ -126,9 +126,11 @@ class RulesReasoner:
         pattern = fit.describe() if fit is not None else ""
         # Where to look next: the frontier with the most belief in sight per step.
         signs = [(cell, direction) for cell, direction, _ in seen.signs]
-        belief = goal_belief(snapshot.occupancy, signs,
-                             fit.target if fit is not None else None)
-        target = best_frontier(snapshot.occupancy, belief, (pr, pc), snapshot.view or 3)
+        ranked = rank_frontiers(snapshot.occupancy, signs,
+                                fit.target if fit is not None else None, (pr, pc),
+                                snapshot.view or 3)
+        target = ranked[0][0] if ranked else None
+        candidates = tuple(ranked)
         if target is None:
             region, why = self._explore_region(snapshot)
             return RegionPrediction(region=region, reasoning=why, pattern=pattern,
@@ -153,7 +155,8 @@ class RulesReasoner:
                     why += f"; the numbering puts it near {list(t)}"
                     estimate = t
             return RegionPrediction(region=direction, reasoning=why, pattern=pattern,
-                                    target=estimate, evidence="sign", frontier=target)
+                                    target=estimate, evidence="sign", frontier=target,
+                                    candidates=candidates)
         if fit is not None:
             dr, dc = fit.step
             if max(abs(dr), abs(dc)) < 1.0:
@@ -164,10 +167,11 @@ class RulesReasoner:
                 region=region,
                 reasoning=f"from {fit.n} room numbers seen nearby, {pattern}; room {goal} "
                           f"should be near {list(estimate)}, {_words(region)}",
-                pattern=pattern, target=estimate, evidence="pattern", frontier=target)
+                pattern=pattern, target=estimate, evidence="pattern", frontier=target,
+                candidates=candidates)
         region, why = self._explore_region(snapshot)
         return RegionPrediction(region=region, reasoning=why, pattern="", evidence="none",
-                                frontier=target)
+                                frontier=target, candidates=candidates)
 
     def choose_action(
         self,
