@@ -73,3 +73,18 @@ def test_bad_map_file_error_has_line(capsys: pytest.CaptureFixture[str], tmp_pat
     bad.write_text("format: signnav-map/1\nname: x\ngrid: |\n  ###\n  #.\n")
     code, _, err = run(capsys, "map", "check", str(bad))
     assert code == 2 and f"{bad}:5: grid row 1 has 2 cells" in err
+
+
+def test_run_builtin_episode_with_picture(capsys: pytest.CaptureFixture[str],
+                                          tmp_path: Path) -> None:
+    out = tmp_path / "ep.png"
+    code, text, err = run(capsys, "run", "--env", "small-h-shape", "--episode", "0",
+                          "--method", "signnav", "--picture", str(out))
+    assert code == 0, err
+    assert "signnav on small-h-shape: reached room" in text
+    assert out.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+
+
+def test_run_episode_index_out_of_range(capsys: pytest.CaptureFixture[str]) -> None:
+    code, _, err = run(capsys, "run", "--env", "small-h-shape", "--episode", "10")
+    assert code == 2 and "--episode must be 0-9" in err

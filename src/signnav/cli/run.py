@@ -31,6 +31,8 @@ def run(
     horizon: Annotated[int | None, typer.Option("--horizon", help="Step limit T.")] = None,
     seed: Annotated[int | None, typer.Option("--seed", help="Random seed.")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+    picture: Annotated[str | None, typer.Option(
+        "--picture", help="Also draw the map and the path taken to this PNG.")] = None,
 ) -> None:
     """Run one navigation episode and print how it went."""
     split_method(method)  # an unknown method or a bad option fails before any work
@@ -60,6 +62,13 @@ def run(
     reasoner = _reasoner(llm, method)
     record = run_episode(grid_map, ep, method=method, reasoner=reasoner, view=view,
                          horizon=horizon, seed=seed, env_name=name, index=index)
+    if picture is not None:
+        from signnav.visualisation.episode import render_episode
+
+        render_episode(grid_map, record.path, picture, goal=record.goal,
+                       title=f"{record.method} on {name}: room {record.goal}, "
+                             f"{record.steps} steps (shortest {record.shortest}), "
+                             f"SPL {record.spl:.2f}")
     if as_json:
         emit_json(record.to_dict())
         return
