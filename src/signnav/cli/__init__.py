@@ -22,7 +22,8 @@ _COMMAND_MODULES = (
     "signnav.cli.run",
     "signnav.cli.maps",
     "signnav.cli.bench",
-    "signnav.cli.reasoning",  # also registers signnav.cli.predict
+    "signnav.cli.predict",
+    "signnav.cli.reasoning",
     "signnav.cli.envs",
     "signnav.cli.render",
 )

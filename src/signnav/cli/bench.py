@@ -2,10 +2,9 @@
 
 from __future__ import annotations
 
-import json
 import sys
 import time
-from typing import Annotated, Any
+from typing import Annotated
 
 import typer
 from rich.console import Console
@@ -20,6 +19,7 @@ from rich.progress import (
 )
 
 from signnav.cli.app import app
+from signnav.cli.common import reasoner_options
 from signnav.errors import ConfigError
 from signnav.evaluation.bench import (
     RESULTS_FILE,
@@ -47,19 +47,6 @@ def _methods(text: str | None) -> list[str]:
     for m in methods:
         split_method(m)
     return methods
-
-
-def _llm_config(options: list[str] | None) -> dict[str, Any]:
-    config: dict[str, Any] = {}
-    for item in options or []:
-        key, sep, value = item.partition("=")
-        if not sep or not key.strip():
-            raise ConfigError(f"--llm-option must be KEY=VALUE, got {item!r}")
-        try:
-            config[key.strip()] = json.loads(value)
-        except ValueError:
-            config[key.strip()] = value
-    return config
 
 
 class _Bar:
@@ -138,7 +125,8 @@ def bench(
         envs = [resolve_env(e) for e in env]
     else:
         envs = suite_envs(suite or "paper")
-    config = JobConfig(llm=llm, llm_config=_llm_config(llm_option), keep_path=not no_paths)
+    config = JobConfig(llm=llm, llm_config=reasoner_options(None, None, None, False, llm_option),
+                       keep_path=not no_paths)
     runner = make_executor(executor, workers=workers, ray_address=ray_address)
     console = Console(stderr=True, soft_wrap=True)
     bar = _Bar(console, enabled=not quiet)

@@ -12,7 +12,7 @@ from signnav.world.cells import Cell
 from signnav.world.grid import GridMap
 from signnav.world.mapfile import load_map
 
-__all__ = ["emit_json", "parse_cell", "resolve_map"]
+__all__ = ["emit_json", "parse_cell", "reasoner_options", "resolve_map"]
 
 
 def parse_cell(text: str, what: str = "--start") -> Cell:
@@ -48,3 +48,34 @@ def resolve_map(map_path: str | None, env: str | None) -> tuple[str, GridMap]:
 def emit_json(obj: Any) -> None:
     """One JSON document on stdout."""
     sys.stdout.write(json.dumps(obj, ensure_ascii=False) + "\n")
+
+
+def reasoner_options(
+    base_url: str | None, model: str | None, api_key: str | None, no_cache: bool,
+    llm_options: list[str] | None,
+) -> dict[str, Any]:
+    """Backend keyword options from the common flags (KEY=VALUE for the rest)."""
+    opts: dict[str, Any] = {}
+    for item in llm_options or []:
+        key, sep, value = item.partition("=")
+        if not sep or not key:
+            raise ConfigError(f"--llm-option must be KEY=VALUE, got {item!r}")
+        opts[key.strip().replace("-", "_")] = _value(value.strip())
+    if base_url:
+        opts["base_url"] = base_url
+    if model:
+        opts["model"] = model
+    if api_key:
+        opts["api_key"] = api_key
+    if no_cache:
+        opts["cache"] = False
+    return opts
+
+
+def _value(text: str) -> Any:
+    for cast in (int, float):
+        try:
+            return cast(text)
+        except ValueError:
+            pass
+    return {"true": True, "false": False}.get(text.lower(), text)

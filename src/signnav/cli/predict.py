@@ -3,46 +3,15 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Any
+from typing import Annotated
 
 import typer
 
 from signnav.cli.app import app
-from signnav.cli.common import emit_json, parse_cell, resolve_map
+from signnav.cli.common import emit_json, parse_cell, reasoner_options, resolve_map
 from signnav.errors import ConfigError
 
 _BACKEND_HELP = "Reasoning backend: rules (offline default), openai or llamacpp."
-
-
-def reasoner_options(
-    base_url: str | None, model: str | None, api_key: str | None, no_cache: bool,
-    llm_options: list[str] | None,
-) -> dict[str, Any]:
-    """Backend keyword options from the common flags (KEY=VALUE for the rest)."""
-    opts: dict[str, Any] = {}
-    for item in llm_options or []:
-        key, sep, value = item.partition("=")
-        if not sep or not key:
-            raise ConfigError(f"--llm-option must be KEY=VALUE, got {item!r}")
-        opts[key.strip().replace("-", "_")] = _value(value.strip())
-    if base_url:
-        opts["base_url"] = base_url
-    if model:
-        opts["model"] = model
-    if api_key:
-        opts["api_key"] = api_key
-    if no_cache:
-        opts["cache"] = False
-    return opts
-
-
-def _value(text: str) -> Any:
-    for cast in (int, float):
-        try:
-            return cast(text)
-        except ValueError:
-            pass
-    return {"true": True, "false": False}.get(text.lower(), text)
 
 
 @app.command()

@@ -8,8 +8,7 @@ from typing import Annotated
 import typer
 
 from signnav.cli.app import app
-from signnav.cli.common import emit_json
-from signnav.cli.predict import reasoner_options
+from signnav.cli.common import emit_json, reasoner_options
 
 reasoning_app = typer.Typer(help="Evaluate the reasoning backends.", no_args_is_help=True)
 app.add_typer(reasoning_app, name="reasoning")

@@ -2,13 +2,13 @@
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Any
 
 import typer
 from rich.console import Console
 
 from signnav.cli.app import app
-from signnav.cli.common import emit_json, parse_cell, resolve_map
+from signnav.cli.common import emit_json, parse_cell, reasoner_options, resolve_map
 from signnav.errors import ConfigError
 from signnav.evaluation.runner import run_episode
 from signnav.policies.base import split_method
@@ -26,7 +26,13 @@ def run(
         "--goal", help='The command, e.g. "Go to room 621".')] = None,
     start: Annotated[str | None, typer.Option("--start", help="Start cell ROW,COL.")] = None,
     method: Annotated[str, typer.Option("--method", help="Navigation method.")] = "frontier",
-    llm: Annotated[str, typer.Option("--llm", help="Reasoning backend.")] = "rules",
+    llm: Annotated[str, typer.Option(
+        "--llm", help="Reasoning backend: rules (offline default), openai or llamacpp.")] = "rules",
+    base_url: Annotated[str | None, typer.Option(
+        "--base-url", help="openai: server URL (or OPENAI_BASE_URL).")] = None,
+    model: Annotated[str | None, typer.Option("--model", help="Model name.")] = None,
+    llm_option: Annotated[list[str] | None, typer.Option(
+        "--llm-option", help="KEY=VALUE for the backend; repeatable.")] = None,
     view: Annotated[int | None, typer.Option("--view", help="Window size k (odd).")] = None,
     horizon: Annotated[int | None, typer.Option("--horizon", help="Step limit T.")] = None,
     seed: Annotated[int | None, typer.Option("--seed", help="Random seed.")] = None,
@@ -59,7 +65,8 @@ def run(
         if cell is None:
             raise ConfigError(f"map {name!r} has no default start; give --start ROW,COL")
         ep = Episode(start=cell, goal="", command=goal)
-    reasoner = _reasoner(llm, method)
+    reasoner = _reasoner(llm, method,
+                         reasoner_options(base_url, model, None, False, llm_option))
     record = run_episode(grid_map, ep, method=method, reasoner=reasoner, view=view,
                          horizon=horizon, seed=seed, env_name=name, index=index)
     if picture is not None:
@@ -82,7 +89,7 @@ def run(
     )
 
 
-def _reasoner(llm: str, method: str) -> Reasoner | None:
+def _reasoner(llm: str, method: str, options: dict[str, Any]) -> Reasoner | None:
     """The reasoning backend for methods that ask one (``None`` for the others)."""
     from signnav.policies.base import needs_reasoner
 
@@ -90,4 +97,4 @@ def _reasoner(llm: str, method: str) -> Reasoner | None:
         return None
     from signnav.reasoning import make_reasoner
 
-    return make_reasoner(llm)
+    return make_reasoner(llm, **options)
