@@ -19,6 +19,7 @@ Query policies (:data:`QueryPolicy`):
 
 from __future__ import annotations
 
+from collections import deque
 from dataclasses import dataclass
 from typing import Literal
 
@@ -102,6 +103,9 @@ class ConfidenceGridPolicy(FrontierPolicy):
         self._asked_signs = -1
         self._asked_rooms = 0
         self._plan: list[Cell] = []
+        self._recent: deque[Cell] = deque(maxlen=12)
+        self._escape = False
+        self._escape_started = False
 
     def reset(self, task: Task) -> None:
         super().reset(task)
@@ -114,9 +118,25 @@ class ConfidenceGridPolicy(FrontierPolicy):
         self._subgoal = None
         self._unreachable = False
         self._plan = []
+        self._recent.clear()
+        self._escape = False
+        self._escape_started = False
 
     # -- Algorithm 1 ----------------------------------------------------------------------
     def explore(self, obs: Observation) -> Action | None:
+        self._recent.append(self.memory.position)
+        if self._escape or self._stuck():
+            # Answers that flip as the agent steps back and forth can hold the centroid
+            # between two cells for ever; a frontier excursion breaks the loop (and keeps
+            # the method complete). It ends when that frontier is reached.
+            action = super().explore(obs)
+            self._escape = len(self._path) > 2
+            self.stats.fallback_steps += 1
+            self.stats.extra["escapes"] = self.stats.extra.get("escapes", 0) + (
+                0 if self._escape_started else 1)
+            self._escape_started = self._escape
+            self._recent.clear()
+            return action
         answer = self._region()
         if answer is None:  # the reasoner failed: frontier exploration for this step
             self.stats.fallback_steps += 1
@@ -140,6 +160,10 @@ class ConfidenceGridPolicy(FrontierPolicy):
         self._subgoal = subgoal
         self._plan = path
         return first_action(path)
+
+    def _stuck(self) -> bool:
+        """Whether the last steps went back and forth over a couple of cells."""
+        return len(self._recent) == self._recent.maxlen and len(set(self._recent)) <= 3
 
     def _needs_question(self) -> bool:
         if self._answer is None or self.config.query == "every-step":

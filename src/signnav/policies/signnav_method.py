@@ -68,23 +68,17 @@ class SignnavPolicy(FrontierPolicy):
         self._choice = None
 
     def explore(self, obs: Observation) -> Action | None:
-        answer = self._ask()
-        target = self._pick(answer)
-        if target is not None and target not in self._spent:
+        for attempt in range(2):
+            if attempt:
+                self._stale = True  # ask once more with what is known now
+            target = self._pick(self._ask())
+            if target is None or target in self._spent:
+                break
             action = self._toward(target)
             if action is not None:
                 return action
-            # Reached without seeing the goal, or cannot be reached: never head for it
-            # again, and ask once more with what is known now.
+            # Reached without seeing the goal, or cannot be reached: never again.
             self._spent.add(target)
-            self._stale = True
-            answer = self._ask()
-            target = self._pick(answer)
-            if target is not None and target not in self._spent:
-                action = self._toward(target)
-                if action is not None:
-                    return action
-                self._spent.add(target)
         self.stats.fallback_steps += 1
         return self.explore_frontier()
 
