@@ -65,6 +65,22 @@ class WrongReasoner(FailingReasoner):
         return ActionChoice(action=Action.UP, reasoning="into the wall")
 
 
+class FlippingReasoner(FailingReasoner):
+    """Answers "right" on even columns and "left" on odd ones: holds an agent in place."""
+
+    def predict_region(self, snapshot: Snapshot, goal: str) -> RegionPrediction:
+        region = "right" if snapshot.position[1] % 2 == 0 else "left"
+        return RegionPrediction(region=region, reasoning="flip", pattern="")
+
+
+def test_flipping_answers_cannot_trap_the_paper_method() -> None:
+    rec = run_episode(CORRIDOR, Episode(start=(1, 4), goal="9", command="9"),
+                      method="ours:query=every-step", reasoner=FlippingReasoner(), view=1,
+                      horizon=500)
+    assert rec.success
+    assert rec.extra.get("escapes", 0) >= 1
+
+
 def test_add_region_is_the_half_plane_relative_to_the_agent() -> None:
     conf = np.zeros((3, 4))
     add_region(conf, "left", (1, 2))
