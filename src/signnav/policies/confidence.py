@@ -13,8 +13,8 @@ Query policies (:data:`QueryPolicy`):
 * ``on-new-information`` (default): ask again only when the seen labels changed (a new
   sign, or ``new_rooms`` new room numbers since the last question) or the current
   subgoal was reached or became unreachable; in between, the last answer is reused in
-  the confidence update. On the seven buildings this asks about 13 times less often
-  than ``every-step`` for the same SPL (``benchmarks/README.md``).
+  the confidence update. On the seven buildings this asks about 30 times less often
+  than ``every-step`` for the same SPL (docs/methods.md).
 """
 
 from __future__ import annotations
