@@ -4,13 +4,23 @@ from __future__ import annotations
 
 import difflib
 from collections.abc import Callable, Iterator
-from typing import Generic, TypeVar
+from typing import Any, Generic, TypeVar
 
 from signnav.errors import UnknownNameError
 
-__all__ = ["Registry", "closest"]
+__all__ = ["Registry", "closest", "parse_value"]
 
 F = TypeVar("F", bound=Callable[..., object])
+
+
+def parse_value(text: str) -> Any:
+    """An option value from text: an int, a float, true/false, else the string itself."""
+    for cast in (int, float):
+        try:
+            return cast(text)
+        except ValueError:
+            pass
+    return {"true": True, "false": False}.get(text.lower(), text)
 
 
 def closest(name: str, candidates: list[str], n: int = 3) -> list[str]:

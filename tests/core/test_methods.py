@@ -27,7 +27,7 @@ from signnav.world.mapfile import load_map
 # A corridor with rooms 1..9 along its top wall, numbered left to right, and a sign.
 CORRIDOR = GridMap(
     name="numbered corridor",
-    kinds=np.array([[1] * 21] + [[1] + [0] * 19 + [1]] + [[1] * 21], dtype=np.int8),
+    kinds=np.array([[1] * 21, [1] + [0] * 19 + [1], [1] * 21], dtype=np.int8),
     labels={(0, 2 * i): Label(room=str(i)) for i in range(1, 10)}
     | {(2, 10): Label(sign="Rooms 1-4 left; Rooms 6-9 right")},
 )
@@ -98,7 +98,7 @@ def test_confidence_config_rejects_bad_values(bad: dict[str, object]) -> None:
 
 
 def test_unknown_option_is_a_clear_error() -> None:
-    with pytest.raises(ConfigError, match="unknown option.*'gamma'"):
+    with pytest.raises(ConfigError, match=r"unknown option.*gamma"):
         make_policy("ours:gamma=2", PolicySetup(reasoner=make_reasoner("rules")))
 
 

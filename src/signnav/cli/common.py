@@ -8,6 +8,7 @@ from pathlib import Path
 from typing import Any
 
 from signnav.errors import ConfigError, MapFormatError
+from signnav.registry import parse_value
 from signnav.world.cells import Cell
 from signnav.world.grid import GridMap
 from signnav.world.mapfile import load_map
@@ -60,7 +61,7 @@ def reasoner_options(
         key, sep, value = item.partition("=")
         if not sep or not key:
             raise ConfigError(f"--llm-option must be KEY=VALUE, got {item!r}")
-        opts[key.strip().replace("-", "_")] = _value(value.strip())
+        opts[key.strip().replace("-", "_")] = parse_value(value.strip())
     if base_url:
         opts["base_url"] = base_url
     if model:
@@ -70,12 +71,3 @@ def reasoner_options(
     if no_cache:
         opts["cache"] = False
     return opts
-
-
-def _value(text: str) -> Any:
-    for cast in (int, float):
-        try:
-            return cast(text)
-        except ValueError:
-            pass
-    return {"true": True, "false": False}.get(text.lower(), text)

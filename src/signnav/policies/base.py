@@ -12,7 +12,7 @@ from numpy.typing import NDArray
 from signnav.agent.memory import AgentMemory
 from signnav.errors import ConfigError
 from signnav.planning.bfs import nearest_path
-from signnav.registry import Registry
+from signnav.registry import Registry, parse_value
 from signnav.world.cells import ACTION_DELTAS, Action, Cell, action_between
 from signnav.world.env import Observation
 from signnav.world.grid import GridMap
@@ -109,18 +109,9 @@ def split_method(spec: str) -> tuple[str, dict[str, Any]]:
         key, sep, value = part.partition("=")
         if not sep or not key:
             raise ConfigError(f"method option must be KEY=VALUE, got {part!r} in {spec!r}")
-        options[key] = _number(value)
+        options[key] = parse_value(value)
     POLICIES.get(name)
     return name, options
-
-
-def _number(text: str) -> Any:
-    for kind in (int, float):
-        try:
-            return kind(text)
-        except ValueError:
-            pass
-    return text
 
 
 def needs_reasoner(spec: str) -> bool:
