@@ -8,10 +8,11 @@ exploration instead, and counted.
 
 from __future__ import annotations
 
+from signnav.agent.memory import Snapshot
 from signnav.errors import ConfigError, ReasonerError
 from signnav.policies.base import PolicySetup, Task, register_reasoning_policy
 from signnav.policies.frontier import FrontierPolicy
-from signnav.reasoning.base import HistoryItem, Reasoner
+from signnav.reasoning.base import ActionStyle, HistoryItem, Reasoner
 from signnav.world.cells import Action
 from signnav.world.env import Observation
 
@@ -20,6 +21,9 @@ __all__ = ["LLMOnlyPolicy"]
 
 class LLMOnlyPolicy(FrontierPolicy):
     """Ask for the next action every step; keep a short history of past steps."""
+
+    #: The prompt style a model backend uses for ``choose_action``.
+    style: ActionStyle = "llm_only"
 
     def __init__(self, reasoner: Reasoner, *, history: int = 10) -> None:
         super().__init__()
@@ -37,8 +41,8 @@ class LLMOnlyPolicy(FrontierPolicy):
         self.stats.llm_calls += 1
         try:
             choice = self.reasoner.choose_action(
-                self.memory.snapshot(), self.task.goal, self.history[-self.history_size:],
-                style="llm_only", view=self.task.view,
+                self.question(obs), self.task.goal, self.history[-self.history_size:],
+                style=self.style, view=self.task.view,
             )
         except ReasonerError:
             self.stats.llm_failures += 1
@@ -48,8 +52,14 @@ class LLMOnlyPolicy(FrontierPolicy):
                                         reasoning=choice.reasoning))
         return choice.action
 
+    def question(self, obs: Observation) -> Snapshot:
+        """What the reasoner is shown: everything seen so far."""
+        return self.memory.snapshot()
 
-def _options(setup: PolicySetup, known: set[str], name: str) -> dict[str, int]:
+
+def history_options(setup: PolicySetup, name: str) -> dict[str, int]:
+    """The ``history`` option of the action-asking baselines, checked."""
+    known = {"history"}
     unknown = set(setup.options) - known
     if unknown:
         raise ConfigError(f"unknown option(s) for {name!r}: {sorted(unknown)}; "
@@ -61,4 +71,4 @@ def _options(setup: PolicySetup, known: set[str], name: str) -> dict[str, int]:
 def _make_llm_only(setup: PolicySetup) -> LLMOnlyPolicy:
     if setup.reasoner is None:
         raise ConfigError("'llm-only' needs a reasoner")
-    return LLMOnlyPolicy(setup.reasoner, **_options(setup, {"history"}, "llm-only"))
+    return LLMOnlyPolicy(setup.reasoner, **history_options(setup, "llm-only"))
