@@ -188,3 +188,47 @@ def test_belief_follows_signs() -> None:
     occ[1:4, 2:7] = 0  # a known room around the sign; frontiers on both sides
     ranked = rank_frontiers(occ, [((2, 4), "left")], None, (2, 4), view=3)
     assert ranked and ranked[0][0][1] < 4
+
+
+def test_rooms_of_another_block_push_the_search_elsewhere() -> None:
+    occ = np.full((5, 40), -1, dtype=np.int8)
+    occ[1:4, 15:25] = 0  # a known stretch of corridor in the middle
+    plain = goal_belief(occ, [])
+    assert plain[2, 5] == plain[2, 34] == 1.0
+    # Rooms 110-118 were seen on the right: a goal 207 is probably on the left.
+    belief = goal_belief(occ, [], elsewhere=[(0, 30), (0, 33), (0, 36)], radius=5)
+    assert belief[2, 34] < 0.5 < belief[2, 5]
+    ranked = rank_frontiers(occ, [], None, (2, 20), view=11,
+                            elsewhere=[(0, 30), (0, 33), (0, 36)])
+    assert ranked[0][0][1] < 20
+
+
+def test_rules_looks_away_from_other_blocks_until_a_sign_speaks(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    import signnav.reasoning.rules as rules_module
+    from signnav.agent.memory import AgentMemory
+    from signnav.world.env import NavEnv
+
+    seen: list[object] = []
+    real = rules_module.rank_frontiers
+
+    def spy(*args: object, **kwargs: object) -> object:
+        seen.append(kwargs["elsewhere"])
+        return real(*args, **kwargs)  # type: ignore[arg-type]
+
+    monkeypatch.setattr(rules_module, "rank_frontiers", spy)
+    kinds = np.ones((5, 41), dtype=np.int8)
+    kinds[1:4, 1:40] = 0
+    labels: dict[tuple[int, int], Label] = {
+        (0, 13 + 3 * i): Label(room=str(110 + i)) for i in range(5)}
+    wing = GridMap(name="wing", kinds=kinds, labels=labels)
+    signed = GridMap(name="wing", kinds=kinds, labels={**labels, (4, 12): Label(
+        sign="Rooms 201-210 to the left")})
+    for grid_map, goal, expect in [(wing, "207", {(0, 13), (0, 16)}), (wing, "112", set()),
+                                   (signed, "207", set())]:
+        env = NavEnv(grid_map, goal="110", view=11)
+        obs, _ = env.reset(options={"start": (2, 12)})
+        memory = AgentMemory(grid_map.shape)
+        memory.update(obs)
+        make_reasoner("rules").predict_region(memory.snapshot(), goal)
+        assert set(seen[-1]) == expect, goal  # type: ignore[call-overload]

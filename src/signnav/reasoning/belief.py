@@ -4,7 +4,10 @@ The goal's label has not been seen, so it is on an unknown cell. Each sign that 
 goal says the way to it starts in one direction from the sign; a truthful sign puts the
 goal (almost always) in the half-plane beyond it, so cells on the wrong side keep only a
 small likelihood. The numbering pattern, when there is one, adds a broad bump around
-where it puts the goal. Every factor but "unknown" is separable by rows and columns.
+where it puts the goal. Rooms numbered in another block than the goal (a 7xx room when the
+goal is 800C: buildings number wings and floors by blocks) say the goal is probably not
+near them, and lower the belief around them. Every factor but "unknown" and that last one
+is separable by rows and columns.
 
 The frontiers worth heading for are the ones with the most belief within sight of them
 per step it costs to get there (Manhattan distance, a lower bound on the path). The
@@ -24,12 +27,22 @@ from signnav.planning.frontier import frontier_cells
 from signnav.reasoning.base import Region
 from signnav.world.cells import Cell
 
-__all__ = ["PATTERN_FLOOR", "SIGN_OUTSIDE", "cone_masses", "goal_belief", "rank_frontiers"]
+__all__ = [
+    "OTHER_BLOCK",
+    "PATTERN_FLOOR",
+    "SIGN_OUTSIDE",
+    "cone_masses",
+    "goal_belief",
+    "rank_frontiers",
+]
 
 #: Likelihood of a cell on the wrong side of a sign that names the goal.
 SIGN_OUTSIDE = 0.02
 #: Floor of the numbering bump: the pattern is a hint, never a wall.
 PATTERN_FLOOR = 0.35
+#: How much a room of another numbering block lowers the belief right next to it (the
+#: effect fades over about the view radius).
+OTHER_BLOCK = 0.8
 
 
 def _factors(
@@ -73,17 +86,43 @@ def _combine(
     return result
 
 
+def _elsewhere(
+    belief: NDArray[np.float64],
+    rr: NDArray[np.float64],
+    cc: NDArray[np.float64],
+    cells: Sequence[Cell],
+    radius: float,
+) -> NDArray[np.float64]:
+    """``belief`` lowered around each of ``cells`` (rooms of another numbering block)."""
+    if not len(cells):
+        return belief
+    pts = np.asarray(cells, dtype=np.float64)
+    s2 = 2.0 * radius**2
+    near_r = np.exp(-((rr[None, :] - pts[:, 0:1]) ** 2) / s2)  # (n, rows)
+    near_c = np.exp(-((cc[None, :] - pts[:, 1:2]) ** 2) / s2)  # (n, cols)
+    factor = np.prod(1.0 - OTHER_BLOCK * near_r[:, :, None] * near_c[:, None, :], axis=0)
+    result: NDArray[np.float64] = belief * factor
+    return result
+
+
 def goal_belief(
     occupancy: NDArray[np.int8],
     signs: Sequence[tuple[Cell, Region]],
     pattern_target: tuple[float, float] | None = None,
+    elsewhere: Sequence[Cell] = (),
+    radius: float = 15.0,
 ) -> NDArray[np.float64]:
-    """Unnormalised belief that the goal's label is on each cell (0 on known cells)."""
+    """Unnormalised belief that the goal's label is on each cell (0 on known cells).
+
+    ``elsewhere``: cells of rooms numbered in another block than the goal; the belief
+    drops near them over about ``radius`` cells.
+    """
     rows, cols = occupancy.shape
     rr = np.arange(rows, dtype=np.float64)
     cc = np.arange(cols, dtype=np.float64)
     unknown = (occupancy == -1).astype(np.float64)
-    return _combine(unknown, _factors(rr, cc, occupancy.shape, signs, pattern_target))
+    belief = _combine(unknown, _factors(rr, cc, occupancy.shape, signs, pattern_target))
+    return _elsewhere(belief, rr, cc, elsewhere, radius)
 
 
 def rank_frontiers(
@@ -93,9 +132,11 @@ def rank_frontiers(
     position: Cell,
     view: int,
     count: int = 32,
+    elsewhere: Sequence[Cell] = (),
 ) -> list[tuple[Cell, float]]:
     """The ``count`` frontier cells with the most belief in sight of them per step of
-    travel, best first, each with that belief mass; empty when no frontier sees any."""
+    travel, best first, each with that belief mass; empty when no frontier sees any.
+    The belief is :func:`goal_belief`'s, with the view radius as ``radius``."""
     frontier = frontier_cells(occupancy)
     frontier[position] = False
     fr, fc = np.nonzero(frontier)
@@ -114,6 +155,7 @@ def rank_frontiers(
     rr = np.arange(br, dtype=np.float64) * block + centre
     cc = np.arange(bc, dtype=np.float64) * block + centre
     coarse = _combine(unknown, _factors(rr, cc, occupancy.shape, signs, pattern_target))
+    coarse = _elsewhere(coarse, rr, cc, elsewhere, float(radius))
     ii = np.zeros((br + 1, bc + 1))
     ii[1:, 1:] = coarse.cumsum(0).cumsum(1)  # integral image: box sums in four lookups
     k = -(-radius // block)

@@ -64,6 +64,7 @@ class _Seen:
     cells: NDArray[np.float64]  # numbered labels usable for the pattern
     keys: NDArray[np.float64]
     odd: NDArray[np.bool_]
+    other_block: tuple[Cell, ...]  # rooms numbered in another hundred than the goal
 
 
 def _index(labels: Snapshot, goal: RoomId) -> _Seen:
@@ -88,12 +89,18 @@ def _index(labels: Snapshot, goal: RoomId) -> _Seen:
               and len(str(r.number)) == width]
     if len(family) < 2:
         family = numbered
+    # Buildings number wings and floors in blocks (1xx, 2xx; 700s, 800s): a room of
+    # another block than a goal of 100 or more is a sign the goal is not near it.
+    block = goal.number // 100 if goal.number is not None and goal.number >= 100 else None
+    other = [c for c, r in numbered
+             if block is not None and r.number is not None and r.number // 100 != block]
     return _Seen(
         goal_cells=tuple(goal_cells),
         signs=tuple(signs),
         cells=np.array([c for c, _ in family], dtype=np.float64).reshape(-1, 2),
         keys=np.array([r.key for _, r in family], dtype=np.float64),
         odd=np.array([r.odd for _, r in family], dtype=bool),
+        other_block=tuple(other),
     )
 
 
@@ -126,9 +133,12 @@ class RulesReasoner:
         pattern = fit.describe() if fit is not None else ""
         # Where to look next: the frontier with the most belief in sight per step.
         signs = [(cell, direction) for cell, direction, _ in seen.signs]
+        # Signs say more than numbering blocks: the rooms of other blocks only steer
+        # while no sign names the goal (a corridor of 6xx rooms may be the way to 720).
+        elsewhere = () if seen.signs else seen.other_block
         ranked = rank_frontiers(snapshot.occupancy, signs,
                                 fit.target if fit is not None else None, (pr, pc),
-                                snapshot.view or 3)
+                                snapshot.view or 3, elsewhere=elsewhere)
         target = ranked[0][0] if ranked else None
         candidates = tuple(ranked)
         if target is None:
