@@ -17,6 +17,11 @@ __all__ = ["UNKNOWN", "AgentMemory", "Snapshot"]
 UNKNOWN = -1
 
 
+def goal_cells(labels: Mapping[Cell, Label], goal: str) -> list[Cell]:
+    """Cells of ``labels`` whose room id matches ``goal`` (see :func:`room_matches`)."""
+    return [c for c, lab in labels.items() if lab.room and room_matches(lab.room, goal)]
+
+
 @dataclass(frozen=True, slots=True)
 class Snapshot:
     """What the agent knows when it asks a question. Treat the arrays as read-only.
@@ -45,7 +50,7 @@ class Snapshot:
 
     def goal_cells(self, goal: str) -> list[Cell]:
         """Seen cells whose room id matches ``goal``."""
-        return [c for c, lab in self.labels.items() if lab.room and room_matches(lab.room, goal)]
+        return goal_cells(self.labels, goal)
 
 
 class AgentMemory:
@@ -117,6 +122,5 @@ class AgentMemory:
 
     def goal_mask(self, goal: str) -> NDArray[np.bool_]:
         """Cells that reach a seen goal label as far as the agent knows (unknown counts as free)."""
-        cells = [c for c, lab in self.labels.items() if lab.room and room_matches(lab.room, goal)]
-        mask: NDArray[np.bool_] = reach_mask(self.occupancy != 1, cells)
+        mask: NDArray[np.bool_] = reach_mask(self.occupancy != 1, goal_cells(self.labels, goal))
         return mask

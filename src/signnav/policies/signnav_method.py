@@ -2,26 +2,24 @@
 
 The paper steers toward the centroid of a half-plane ("the goal is to the left"), which
 throws away what a sign or a numbering pattern says about *where along* that side the
-goal is. signnav asks the reasoner for a place instead of a side:
+goal is. signnav keeps a belief over where the goal can be (see
+:mod:`signnav.reasoning.belief` and docs/methods.md) and heads for the place worth
+seeing next:
 
 1. Once the goal's label is seen, go there (A*, unknown cells traversable), as every
    method does.
-2. When the reasoner can place the goal (a sign naming it, or the room numbering seen so
-   far), head for that estimate with A* through the seen grid, unknown cells
-   traversable, re-planning when a planned cell turns out to be occupied. The goal label
-   usually comes into view on the way.
-3. When nothing places the goal, explore: the nearest frontier on the side the reasoner
-   points to, else the nearest frontier anywhere (so, like the paper's method, it
-   inherits the completeness of frontier exploration on a connected map).
+2. Otherwise head for the frontier the reasoner ranks best (the most belief about the
+   goal's place in sight of it per step), after re-ranking its candidates by the length
+   of the path to them through known free space.
+3. A frontier once reached (or unreachable) is never chosen again; when the reasoner has
+   nothing left to offer, explore the nearest frontier. So, like the paper's method, it
+   inherits the completeness of frontier exploration on a connected map.
 
-It asks the reasoner again only when something new was seen (a label), when the estimate
-was reached or seen to be wrong, or when the plan to it failed; on the paper's buildings
-that is a few questions per hundred steps.
+It asks the reasoner again when a label not seen before comes into view, or (a bounded
+number of times per set of seen labels) when its frontier was used up.
 """
 
 from __future__ import annotations
-
-import numpy as np
 
 from signnav.errors import ConfigError, ReasonerError
 from signnav.planning.astar import astar
@@ -127,34 +125,18 @@ class SignnavPolicy(FrontierPolicy):
         return self._answer
 
     # -- heading for an estimate ----------------------------------------------------------
-    def _snap(self, target: Cell) -> Cell | None:
-        """``target``, or the nearest cell to it not known to be occupied."""
-        occ = self.memory.occupancy
-        if occ[target] != 1:
-            return target
-        rows, cols = occ.shape
-        for radius in range(1, max(rows, cols)):
-            r0, r1 = max(0, target[0] - radius), min(rows, target[0] + radius + 1)
-            c0, c1 = max(0, target[1] - radius), min(cols, target[1] + radius + 1)
-            open_ = np.argwhere(occ[r0:r1, c0:c1] != 1)
-            if len(open_):
-                d = (open_[:, 0] + r0 - target[0]) ** 2 + (open_[:, 1] + c0 - target[1]) ** 2
-                i = int(np.argmin(d))
-                return (int(open_[i, 0]) + r0, int(open_[i, 1]) + c0)
-        return None
-
-    def _toward(self, estimate: Cell) -> Action | None:
-        target = self._snap(estimate)
-        if target is None or target == self.memory.position:
+    def _toward(self, target: Cell) -> Action | None:
+        """A step along a path through known free space to the frontier ``target``
+        (``None`` when it is reached, unreachable, or not a known free cell). Known free
+        cells never change, so a planned path stays valid until it is walked."""
+        if target == self.memory.position or self.memory.occupancy[target] != 0:
             return None
         if target == self._target:
             path = self.follow(self._plan)
-            if len(path) >= 2 and not self.blocked(path):
+            if len(path) >= 2:
                 self._plan = path
                 return first_action(path)
-        path_or_none = astar(self.passable_known, self.memory.position, target) \
-            if self.memory.occupancy[target] == 0 else \
-            astar(self.passable_optimistic, self.memory.position, target)
+        path_or_none = astar(self.passable_known, self.memory.position, target)
         if path_or_none is None or len(path_or_none) < 2:
             self._target, self._plan = None, []
             return None
