@@ -60,7 +60,7 @@ def generate_map(recipe: Recipe) -> tuple[GridMap, Plan]:
     rooms = {rid: [cell] for cell, rid in ids.items()}
     sites: list[Cell] = [plan.lobby, *plan.sign_sites]
     if recipe.noise is not None:
-        kinds = apply_noise(kinds, recipe.noise.model(), rng_noise,
+        kinds = apply_noise(kinds, recipe.noise, rng_noise,
                             protect=[*sites, *plan.starts], rooms=rooms, start=plan.lobby)
     free = kinds == CellKind.FREE
     labels: dict[Cell, Label] = {cell: Label(room=rid) for cell, rid in ids.items()}

@@ -69,19 +69,6 @@ class SignSpec(_Strict):
     lobby_header: str = "Elevators."
 
 
-class NoiseSpec(_Strict):
-    ragged: float = 0.08
-    speckle: float = 0.004
-    blobs: int = 40
-    blob_size: tuple[int, int] = (2, 6)
-    gaps: int = 12
-    narrow: float = 0.3
-
-    def model(self) -> NoiseModel:
-        return NoiseModel(ragged=self.ragged, speckle=self.speckle, blobs=self.blobs,
-                          blob_size=self.blob_size, gaps=self.gaps, narrow=self.narrow)
-
-
 class DefaultsSpec(_Strict):
     view: int
     horizon: int
@@ -106,7 +93,7 @@ class Recipe(_Strict):
     rooms: RoomSpec
     numbering: list[BlockSpec]
     signs: SignSpec
-    noise: NoiseSpec | None = None
+    noise: NoiseModel | None = None  # validated as is: unknown keys are errors
     defaults: DefaultsSpec
     episodes: EpisodeSpec
 
