@@ -41,6 +41,7 @@ from signnav.reasoning.base import (
     RegionPrediction,
     Usage,
 )
+from signnav.reasoning.goals import extract_goal
 from signnav.reasoning.rules import region_of
 from signnav.world.grid import GridMap
 
@@ -90,7 +91,7 @@ class OracleRegion:
         raise NotImplementedError("the oracle only answers the region question")
 
     def extract_goal(self, command: str) -> str:
-        return str(make_reasoner("rules").extract_goal(command))
+        return extract_goal(command)
 
 
 def run_env(job: tuple[str, str, str]) -> tuple[str, str, str, list[float], int, int]:
