@@ -11,6 +11,7 @@ from numpy.typing import NDArray
 
 from signnav.agent.memory import AgentMemory
 from signnav.errors import ConfigError
+from signnav.options import check_options
 from signnav.planning.bfs import nearest_path
 from signnav.registry import Registry, parse_value
 from signnav.world.cells import ACTION_DELTAS, Action, Cell, action_between
@@ -28,6 +29,7 @@ __all__ = [
     "PolicyStats",
     "Task",
     "make_policy",
+    "method_options",
     "needs_reasoner",
     "register_reasoning_policy",
     "split_method",
@@ -89,6 +91,13 @@ POLICIES: Registry[PolicyFactory] = Registry("method")
 
 
 _NEEDS_REASONER: set[str] = set()
+_OPTION_TYPES: dict[str, type] = {}
+
+
+def method_options(name: str, config_cls: type) -> None:
+    """Declare the options dataclass of method ``name``: :func:`split_method` then checks
+    a spec's options against it (names and types) before any work starts."""
+    _OPTION_TYPES[name] = config_cls
 
 
 def register_reasoning_policy(name: str) -> Callable[[PolicyFactory], PolicyFactory]:
@@ -111,6 +120,8 @@ def split_method(spec: str) -> tuple[str, dict[str, Any]]:
             raise ConfigError(f"method option must be KEY=VALUE, got {part!r} in {spec!r}")
         options[key] = parse_value(value)
     POLICIES.get(name)
+    if name in _OPTION_TYPES:
+        options = check_options(_OPTION_TYPES[name], options, f"method {name!r}")
     return name, options
 
 

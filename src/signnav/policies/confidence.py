@@ -27,11 +27,13 @@ import numpy as np
 from numpy.typing import NDArray
 
 from signnav.errors import ConfigError, ReasonerError
+from signnav.options import build_config
 from signnav.planning.astar import astar
 from signnav.policies.base import (
     PolicySetup,
     Task,
     first_action,
+    method_options,
     register_reasoning_policy,
 )
 from signnav.policies.frontier import FrontierPolicy
@@ -223,12 +225,7 @@ class ConfidenceGridPolicy(FrontierPolicy):
 
 
 def confidence_config(setup: PolicySetup) -> ConfidenceConfig:
-    known = {"alpha", "steps_per_query", "query", "new_rooms"}
-    unknown = set(setup.options) - known
-    if unknown:
-        raise ConfigError(f"unknown option(s) for 'ours': {sorted(unknown)}; "
-                          f"valid: {sorted(known)}")
-    return ConfidenceConfig(**dict(setup.options))
+    return build_config(ConfidenceConfig, setup.options, "method 'ours'")
 
 
 @register_reasoning_policy("ours")
@@ -236,3 +233,6 @@ def _make_ours(setup: PolicySetup) -> ConfidenceGridPolicy:
     if setup.reasoner is None:
         raise ConfigError("'ours' needs a reasoner (for example make_reasoner('rules'))")
     return ConfidenceGridPolicy(setup.reasoner, confidence_config(setup))
+
+
+method_options("ours", ConfidenceConfig)

@@ -9,16 +9,31 @@ head straight for the goal once its label is seen.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
+from signnav.options import build_config
 from signnav.planning.astar import astar
 from signnav.planning.bfs import nearest_path
 from signnav.planning.frontier import frontier_cells
-from signnav.policies.base import POLICIES, MemoryPolicy, PolicySetup, Task, first_action
+from signnav.policies.base import (
+    POLICIES,
+    MemoryPolicy,
+    PolicySetup,
+    Task,
+    first_action,
+    method_options,
+)
 from signnav.world.cells import Action, Cell
 from signnav.world.env import Observation
 
-__all__ = ["FrontierPolicy", "SampledFrontierPolicy", "nearest_frontier_path"]
+__all__ = ["FrontierConfig", "FrontierPolicy", "SampledFrontierPolicy", "nearest_frontier_path"]
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class FrontierConfig:
+    """``frontier`` and ``frontier-sampled`` take no options."""
 
 
 def nearest_frontier_path(policy: MemoryPolicy) -> list[Cell] | None:
@@ -95,9 +110,15 @@ class SampledFrontierPolicy(FrontierPolicy):
 
 @POLICIES.register("frontier")
 def _make_frontier(setup: PolicySetup) -> FrontierPolicy:
+    build_config(FrontierConfig, setup.options, "method 'frontier'")
     return FrontierPolicy()
 
 
 @POLICIES.register("frontier-sampled")
 def _make_sampled(setup: PolicySetup) -> SampledFrontierPolicy:
+    build_config(FrontierConfig, setup.options, "method 'frontier-sampled'")
     return SampledFrontierPolicy()
+
+
+method_options("frontier", FrontierConfig)
+method_options("frontier-sampled", FrontierConfig)

@@ -8,15 +8,34 @@ exploration instead, and counted.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 from signnav.agent.memory import Snapshot
 from signnav.errors import ConfigError, ReasonerError
-from signnav.policies.base import PolicySetup, Task, register_reasoning_policy
+from signnav.options import build_config
+from signnav.policies.base import PolicySetup, Task, method_options, register_reasoning_policy
 from signnav.policies.frontier import FrontierPolicy
 from signnav.reasoning.base import ActionStyle, HistoryItem, Reasoner
 from signnav.world.cells import Action
 from signnav.world.env import Observation
 
-__all__ = ["LLMOnlyPolicy"]
+__all__ = ["HistoryConfig", "LLMOnlyPolicy"]
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class HistoryConfig:
+    """Options of the action-asking baselines.
+
+    Attributes:
+        history: Past steps shown to the model each question (``llm-only`` 10,
+            ``navgpt`` 50 when not given).
+    """
+
+    history: int | None = None
+
+    def __post_init__(self) -> None:
+        if self.history is not None and self.history < 0:
+            raise ConfigError(f"history must be >= 0, got {self.history}")
 
 
 class LLMOnlyPolicy(FrontierPolicy):
@@ -59,12 +78,8 @@ class LLMOnlyPolicy(FrontierPolicy):
 
 def history_options(setup: PolicySetup, name: str) -> dict[str, int]:
     """The ``history`` option of the action-asking baselines, checked."""
-    known = {"history"}
-    unknown = set(setup.options) - known
-    if unknown:
-        raise ConfigError(f"unknown option(s) for {name!r}: {sorted(unknown)}; "
-                          f"valid: {sorted(known)}")
-    return {k: int(v) for k, v in setup.options.items()}
+    config = build_config(HistoryConfig, setup.options, f"method {name!r}")
+    return {} if config.history is None else {"history": config.history}
 
 
 @register_reasoning_policy("llm-only")
@@ -72,3 +87,6 @@ def _make_llm_only(setup: PolicySetup) -> LLMOnlyPolicy:
     if setup.reasoner is None:
         raise ConfigError("'llm-only' needs a reasoner")
     return LLMOnlyPolicy(setup.reasoner, **history_options(setup, "llm-only"))
+
+
+method_options("llm-only", HistoryConfig)

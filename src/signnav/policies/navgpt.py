@@ -13,8 +13,8 @@ from __future__ import annotations
 
 from signnav.agent.memory import AgentMemory, Snapshot
 from signnav.errors import ConfigError
-from signnav.policies.base import PolicySetup, register_reasoning_policy
-from signnav.policies.llm_only import LLMOnlyPolicy, history_options
+from signnav.policies.base import PolicySetup, method_options, register_reasoning_policy
+from signnav.policies.llm_only import HistoryConfig, LLMOnlyPolicy, history_options
 from signnav.reasoning.base import ActionStyle, Reasoner
 from signnav.world.env import Observation
 
@@ -42,3 +42,6 @@ def _make_navgpt(setup: PolicySetup) -> NavGPTPolicy:
     if setup.reasoner is None:
         raise ConfigError("'navgpt' needs a reasoner")
     return NavGPTPolicy(setup.reasoner, **history_options(setup, "navgpt"))
+
+
+method_options("navgpt", HistoryConfig)

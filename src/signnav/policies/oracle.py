@@ -2,17 +2,25 @@
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 from numpy.typing import NDArray
 
 from signnav.errors import ConfigError
+from signnav.options import build_config
 from signnav.planning.bfs import bfs_distances
-from signnav.policies.base import POLICIES, PolicySetup, PolicyStats, Task
+from signnav.policies.base import POLICIES, PolicySetup, PolicyStats, Task, method_options
 from signnav.world.cells import DELTAS, Action
 from signnav.world.env import Observation
 from signnav.world.grid import GridMap
 
-__all__ = ["OraclePolicy"]
+__all__ = ["OracleConfig", "OraclePolicy"]
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class OracleConfig:
+    """The oracle takes no options."""
 
 
 class OraclePolicy:
@@ -43,6 +51,10 @@ class OraclePolicy:
 
 @POLICIES.register("oracle")
 def _make_oracle(setup: PolicySetup) -> OraclePolicy:
+    build_config(OracleConfig, setup.options, "method 'oracle'")
     if setup.ground_truth is None:
         raise ConfigError("the oracle needs the true map (PolicySetup.ground_truth)")
     return OraclePolicy(setup.ground_truth)
+
+
+method_options("oracle", OracleConfig)

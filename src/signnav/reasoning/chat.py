@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import Any, TypeVar
 
 from signnav.agent.memory import Snapshot
-from signnav.errors import ReasonerError
+from signnav.errors import ConfigError, ReasonerError
 from signnav.reasoning.base import (
     ActionChoice,
     ActionStyle,
@@ -99,6 +99,24 @@ class ChatConfig:
     view: int = 3
     temperature: float = 0.0
     max_tokens: int = 256
+
+    def __post_init__(self) -> None:
+        if not self.model.strip():
+            raise ConfigError("model must not be empty")
+        positive = {"timeout_s": self.timeout_s, "max_side": self.max_side,
+                    "max_tokens": self.max_tokens, "view": self.view}
+        for name, value in positive.items():
+            if not value > 0:
+                raise ConfigError(f"option {name!r} must be > 0, got {value!r}")
+        at_least_zero = {"max_retries": self.max_retries, "max_invalid": self.max_invalid,
+                         "backoff_s": self.backoff_s, "backoff_max_s": self.backoff_max_s,
+                         "max_labels": self.max_labels, "temperature": self.temperature}
+        for name, value in at_least_zero.items():
+            if not value >= 0:
+                raise ConfigError(f"option {name!r} must be >= 0, got {value!r}")
+        if self.action_style not in ("llm_only", "navgpt"):
+            raise ConfigError(f"option 'action_style' must be llm_only or navgpt, "
+                              f"got {self.action_style!r}")
 
 
 class ChatReasoner:

@@ -25,9 +25,11 @@ from __future__ import annotations
 
 import os
 from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any, Literal
 
 from signnav.errors import ConfigError
+from signnav.options import build_config, option_names
 from signnav.reasoning.base import REASONERS
 from signnav.reasoning.chat import (
     ChatConfig,
@@ -38,7 +40,7 @@ from signnav.reasoning.chat import (
 )
 from signnav.reasoning.prompts import Messages
 
-__all__ = ["OpenAIReasoner"]
+__all__ = ["OpenAIOptions", "OpenAIReasoner"]
 
 ResponseFormat = Literal["auto", "json_schema", "json_object", "text"]
 _FORMATS: tuple[ResponseFormat, ...] = ("json_schema", "json_object", "text")
@@ -177,34 +179,40 @@ def _completion(response: Any) -> Completion:
     return Completion(text=str(text), prompt_tokens=int(prompt), completion_tokens=int(completion))
 
 
-_CHAT_FIELDS = set(ChatConfig.__dataclass_fields__)
+@dataclass(frozen=True, slots=True, kw_only=True)
+class OpenAIOptions:
+    """The ``openai`` backend's own options (the rest are :class:`ChatConfig`'s)."""
+
+    base_url: str | None = None
+    api_key: str | None = None
+    azure_endpoint: str | None = None
+    api_version: str | None = None
+    response_format: ResponseFormat = "auto"
+
+
+_OWN = option_names(OpenAIOptions)
+_WHAT = "the openai backend"
 
 
 @REASONERS.register("openai")
 def _make_openai(**options: Any) -> OpenAIReasoner:
     opts = dict(options)
-    base_url = opts.pop("base_url", None) or _env("SIGNNAV_OPENAI_BASE_URL", "OPENAI_BASE_URL")
-    azure = opts.pop("azure_endpoint", None) or _env("AZURE_OPENAI_ENDPOINT")
-    api_version = opts.pop("api_version", None) or _env("OPENAI_API_VERSION")
+    sleep = opts.pop("sleep", None)  # tests inject a clock
+    own = build_config(OpenAIOptions, {k: opts.pop(k) for k in _OWN if k in opts}, _WHAT)
+    base_url = own.base_url or _env("SIGNNAV_OPENAI_BASE_URL", "OPENAI_BASE_URL")
+    azure = own.azure_endpoint or _env("AZURE_OPENAI_ENDPOINT")
+    api_version = own.api_version or _env("OPENAI_API_VERSION")
     names = ("SIGNNAV_OPENAI_API_KEY", "AZURE_OPENAI_API_KEY", "OPENAI_API_KEY") if azure \
         else ("SIGNNAV_OPENAI_API_KEY", "OPENAI_API_KEY")
-    api_key = opts.pop("api_key", None) or _env(*names)
+    api_key = own.api_key or _env(*names)
     if not api_key:
         if base_url is None or azure:
             raise ConfigError("the openai reasoner needs an API key: set OPENAI_API_KEY "
                               "(AZURE_OPENAI_API_KEY for Azure), or give --base-url for a "
                               "local server")
         api_key = _NO_KEY
-    fmt = opts.pop("response_format", "auto")
-    if fmt not in ("auto", *_FORMATS):
-        raise ConfigError(f"response_format must be auto, json_schema, json_object or text "
-                          f"(got {fmt!r})")
-    sleep = opts.pop("sleep", None)
     opts.setdefault("model", _env("SIGNNAV_OPENAI_MODEL", "OPENAI_MODEL") or "gpt-4o-mini")
-    unknown = set(opts) - _CHAT_FIELDS
-    if unknown:
-        raise ConfigError(f"unknown openai reasoner option(s) {sorted(unknown)}; known: "
-                          f"{sorted(_CHAT_FIELDS | {'base_url', 'api_key', 'azure_endpoint'})}")
-    return OpenAIReasoner(ChatConfig(**opts), api_key=api_key, base_url=base_url,
+    config = build_config(ChatConfig, opts, _WHAT, also=_OWN)
+    return OpenAIReasoner(config, api_key=api_key, base_url=base_url,
                           azure_endpoint=azure, api_version=api_version,
-                          response_format=fmt, sleep=sleep)
+                          response_format=own.response_format, sleep=sleep)
