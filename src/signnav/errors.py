@@ -10,9 +10,11 @@ __all__ = [
     "EpisodeFormatError",
     "GoalError",
     "MapFormatError",
+    "OutputError",
     "ReasonerError",
     "SignnavError",
     "UnknownNameError",
+    "WorkerError",
 ]
 
 
@@ -45,3 +47,11 @@ class UnknownNameError(SignnavError, KeyError):
 
 class ReasonerError(SignnavError, RuntimeError):
     """A reasoning backend could not give a valid answer."""
+
+
+class OutputError(SignnavError, OSError):
+    """An output file or folder cannot be created or written (a full disk, say)."""
+
+
+class WorkerError(SignnavError, RuntimeError):
+    """A worker process died (killed, out of memory) before finishing its job."""

@@ -13,19 +13,28 @@ An output folder holds:
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
-from collections.abc import Callable, Iterable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
-from signnav.errors import ConfigError
+from signnav.errors import ConfigError, OutputError, SignnavError
 from signnav.evaluation.executors import Executor, JobConfig, SerialExecutor
 from signnav.evaluation.metrics import EpisodeRecord
-from signnav.evaluation.suite import EnvSpec, Job, JobKey, make_jobs, shard_jobs
+from signnav.evaluation.suite import (
+    EnvSpec,
+    Job,
+    JobKey,
+    episode_fingerprints,
+    make_jobs,
+    shard_jobs,
+)
 from signnav.evaluation.tables import Summary, summarise, table_latex, table_markdown
 from signnav.policies.base import split_method
+from signnav.secrets import public_options
 
 __all__ = [
     "MANIFEST_FILE",
@@ -49,6 +58,29 @@ SUMMARY_FILE = "summary.json"
 TABLE_MD_FILE = "table.md"
 TABLE_TEX_FILE = "table.tex"
 MANIFEST_FORMAT = "signnav-bench/1"
+FINGERPRINT_KEY = "fingerprint"  # in a results line, beside the record's fields
+
+Fingerprints = Mapping[tuple[str, int], str]  # (env, episode) -> fingerprint
+
+
+def fingerprints(*env_lists: Iterable[EnvSpec], strict: bool = True
+                 ) -> dict[tuple[str, int], str]:
+    """The fingerprint of every episode of the environments given, as they are now.
+
+    With ``strict=False`` an environment that cannot be loaded any more (a moved map
+    file, read by ``bench-report``) is left out, so its records are not checked.
+    """
+    out: dict[tuple[str, int], str] = {}
+    for envs in env_lists:
+        for env in envs:
+            try:
+                fps = episode_fingerprints(env)
+            except SignnavError:
+                if strict:
+                    raise
+                continue
+            out.update(((env.name, i), fp) for i, fp in enumerate(fps))
+    return out
 
 
 # -- results.jsonl ----------------------------------------------------------------------
@@ -58,22 +90,34 @@ class ResultsRead:
 
     records: list[EpisodeRecord]
     dropped: list[str] = field(default_factory=list)  # what was skipped, for people
+    stale: int = 0  # records of an episode whose map or episode has changed since
 
     @property
     def keys(self) -> set[JobKey]:
         return {(r.env, r.method, r.episode) for r in self.records}
 
 
-def read_results(path: Path, *, repair: bool = False) -> ResultsRead:
+def read_results(path: Path, *, repair: bool = False,
+                 fingerprints: Fingerprints | None = None) -> ResultsRead:
     """Read ``results.jsonl``.
 
     A malformed *last* line (a write cut short by a kill) is skipped and reported, and
     with ``repair`` cut from the file so the next append starts on a line of its own.
     A malformed line anywhere else is corruption and raises :class:`ConfigError`.
+
+    With ``fingerprints`` ((env, episode) -> fingerprint of the map and the episode as
+    they are now), a record made from another version of its map or episode is stale:
+    skipped (and counted), so that its episode is run again. An environment missing
+    from ``fingerprints`` is not checked.
     """
     if not path.exists():
         return ResultsRead([])
-    data = path.read_bytes()
+    try:
+        data = path.read_bytes()
+    except OSError as exc:
+        raise OutputError(f"{path}: cannot read ({exc.strerror or exc})") from None
+    known_envs = {env for env, _ in fingerprints} if fingerprints else set()
+    stale: dict[str, int] = {}
     lines = data.split(b"\n")
     # After the last "\n" comes either nothing or a line whose write was cut short.
     records: list[EpisodeRecord] = []
@@ -86,17 +130,25 @@ def read_results(path: Path, *, repair: bool = False) -> ResultsRead:
         if not raw.strip():
             continue
         try:
-            record = EpisodeRecord.from_dict(json.loads(raw))
+            line = json.loads(raw)
+            if not isinstance(line, dict):
+                raise ValueError("not a JSON object")
+            fingerprint = line.pop(FINGERPRINT_KEY, None)
+            record = EpisodeRecord.from_dict(line)
         except (ValueError, TypeError, KeyError) as exc:
             if not last:
-                raise ConfigError(f"{path}:{n}: not an episode record ({exc}); remove the "
-                                  "line or use another --out") from None
+                raise ConfigError(f"{path}:{n}: not an episode record ({_problem(exc)}); "
+                                  "remove the line or use another --out") from None
             dropped.append(f"{path}:{n}: skipped a truncated last line ({len(raw)} bytes)")
             if repair:
                 with path.open("r+b") as fh:
                     fh.truncate(start)
             continue
         key = (record.env, record.method, record.episode)
+        if fingerprints and record.env in known_envs and fingerprint is not None \
+                and fingerprints.get((record.env, record.episode)) != fingerprint:
+            stale[record.env] = stale.get(record.env, 0) + 1
+            continue
         if key in seen:
             dropped.append(f"{path}:{n}: skipped a second record of {key}")
             continue
@@ -105,16 +157,33 @@ def read_results(path: Path, *, repair: bool = False) -> ResultsRead:
     if repair and data and not data.endswith(b"\n") and not dropped:
         with path.open("ab") as fh:  # a whole record lacking its newline
             fh.write(b"\n")
-    return ResultsRead(records, dropped)
+    for env, count in stale.items():
+        dropped.append(f"{path}: {count} record(s) of {env!r} were made from another "
+                       "version of its map or episodes; they are ignored (and run again)")
+    return ResultsRead(records, dropped, stale=sum(stale.values()))
 
 
-def append_record(fd: int, record: EpisodeRecord) -> None:
+def _problem(exc: Exception) -> str:
+    """What is wrong with a results line, in words."""
+    if isinstance(exc, KeyError):
+        return f"missing key {exc.args[0]!r}" if exc.args else "a key is missing"
+    if isinstance(exc, json.JSONDecodeError):
+        return f"not JSON: {exc.msg}"
+    text = str(exc)
+    return text if len(text) <= 120 else text[:117] + "..."
+
+
+def append_record(fd: int, record: EpisodeRecord, fingerprint: str | None = None) -> None:
     """Append one record as one line with a single ``write`` on an ``O_APPEND`` file.
 
     One write per line means lines from concurrent shards never interleave, and the
     line is in the operating system's hands (it survives a kill -9) when this returns.
+    ``fingerprint`` (of the map and episode the record was made from) goes into the line.
     """
-    line = (json.dumps(record.to_dict(), ensure_ascii=False, allow_nan=False) + "\n")
+    d = record.to_dict()
+    if fingerprint is not None:
+        d[FINGERPRINT_KEY] = fingerprint
+    line = (json.dumps(d, ensure_ascii=False, allow_nan=False) + "\n")
     data = line.encode("utf-8")
     while data:
         written = os.write(fd, data)
@@ -131,12 +200,16 @@ class Manifest:
     llm: str
     llm_config: dict[str, Any] = field(default_factory=dict)
 
-    def merge(self, other: Manifest, *, where: str) -> Manifest:
-        """Both manifests' environments and methods (ours first); the reasoner must agree."""
+    def merge(self, other: Manifest, *, where: str, other_where: str = "this run uses"
+              ) -> Manifest:
+        """Both manifests' environments and methods (ours first); the reasoner must agree.
+
+        A mismatch says ``"{where} holds results with --llm A; {other_where} --llm B"``.
+        """
         if (self.llm, self.llm_config) != (other.llm, other.llm_config):
             raise ConfigError(
-                f"{where} holds results with --llm {self.llm} {self.llm_config or ''}, not "
-                f"--llm {other.llm} {other.llm_config or ''}; use another --out".replace("  ", " "))
+                f"{where} holds results with {_llm_words(self)}; {other_where} "
+                f"{_llm_words(other)}; use another --out")
         names = {e.name: e for e in self.envs}
         for env in other.envs:
             if env.name in names and names[env.name] != env:
@@ -145,6 +218,11 @@ class Manifest:
         envs = self.envs + [e for e in other.envs if e.name not in names]
         methods = self.methods + [m for m in other.methods if m not in self.methods]
         return Manifest(envs=envs, methods=methods, llm=self.llm, llm_config=self.llm_config)
+
+    def with_llm(self, other: Manifest) -> Manifest:
+        """This manifest's environments and methods with ``other``'s reasoner."""
+        return Manifest(envs=self.envs, methods=self.methods, llm=other.llm,
+                        llm_config=other.llm_config)
 
     def to_dict(self) -> dict[str, Any]:
         return {"format": MANIFEST_FORMAT, "llm": self.llm, "llm_config": self.llm_config,
@@ -161,7 +239,7 @@ class Manifest:
                 raise ValueError(f"format is not {MANIFEST_FORMAT}")
             return cls(envs=[EnvSpec.from_dict(e) for e in d["envs"]],
                        methods=[str(m) for m in d["methods"]], llm=str(d["llm"]),
-                       llm_config=dict(d.get("llm_config") or {}))
+                       llm_config=public_options(dict(d.get("llm_config") or {})))
         except (ValueError, KeyError, TypeError, AttributeError) as exc:
             raise ConfigError(f"{path}: not a signnav bench manifest ({exc})") from None
 
@@ -169,10 +247,30 @@ class Manifest:
         _write_atomic(folder / MANIFEST_FILE, json.dumps(self.to_dict(), indent=2) + "\n")
 
 
+def _llm_words(manifest: Manifest) -> str:
+    options = " ".join(f"--llm-option {k}={v}" for k, v in sorted(manifest.llm_config.items()))
+    return f"--llm {manifest.llm}" + (f" {options}" if options else "")
+
+
 def _write_atomic(path: Path, text: str) -> None:
     tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    tmp.write_text(text, encoding="utf-8")
-    os.replace(tmp, path)
+    try:
+        tmp.write_text(text, encoding="utf-8")
+        os.replace(tmp, path)
+    except OSError as exc:
+        with contextlib.suppress(OSError):
+            tmp.unlink()
+        raise OutputError(f"{path}: cannot write ({exc.strerror or exc})") from None
+
+
+def _make_folder(folder: Path) -> None:
+    if folder.exists() and not folder.is_dir():
+        raise OutputError(f"--out {folder} is a file, not a folder; give a folder")
+    try:
+        folder.mkdir(parents=True, exist_ok=True)
+    except OSError as exc:
+        raise OutputError(f"--out {folder}: cannot create the folder "
+                          f"({exc.strerror or exc})") from None
 
 
 # -- running ----------------------------------------------------------------------------
@@ -212,30 +310,43 @@ def run_bench(
     for m in methods:
         split_method(m)  # an unknown method or option fails before any work
     folder = Path(out)
-    folder.mkdir(parents=True, exist_ok=True)
+    _make_folder(folder)
     wanted = Manifest(envs=list(envs), methods=list(methods), llm=config.llm,
-                      llm_config=dict(config.llm_config))
-    existing = Manifest.read(folder)
-    manifest = existing.merge(wanted, where=str(folder)) if existing else wanted
+                      llm_config=public_options(config.llm_config))
     jobs = shard_jobs(make_jobs(list(envs), list(methods), episodes), *shard)
+    existing = Manifest.read(folder)
     results = folder / RESULTS_FILE
-    before = read_results(results, repair=True)
+    current = fingerprints(envs)
+    before = read_results(results, repair=True,
+                          fingerprints={**fingerprints(existing.envs if existing else [],
+                                                       strict=False), **current})
+    if existing is not None and not before.records:
+        existing = existing.with_llm(wanted)  # nothing recorded yet ties the reasoner
+    manifest = existing.merge(wanted, where=str(folder)) if existing else wanted
     manifest.write(folder)
     done = before.keys
     todo = [j for j in jobs if j.key not in done]
     if on_start is not None:
         on_start(len(jobs), len(jobs) - len(todo))
     ran = 0
-    fd = os.open(results, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+    try:
+        fd = os.open(results, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+    except OSError as exc:
+        raise OutputError(f"{results}: cannot open ({exc.strerror or exc})") from None
     try:
         for record in _checked(executor.run(todo, config), todo):
-            append_record(fd, record)
+            try:
+                append_record(fd, record, current.get((record.env, record.episode)))
+            except OSError as exc:
+                raise OutputError(
+                    f"{results}: cannot write ({exc.strerror or exc}); the {ran} episode(s) "
+                    "finished before are kept: make room and rerun the same command") from None
             ran += 1
             if on_record is not None:
                 on_record(record)
     finally:
         os.close(fd)
-    after = read_results(results)
+    after = read_results(results, fingerprints=fingerprints(manifest.envs, strict=False))
     summary = summarise(after.records, manifest.envs, manifest.methods)
     write_reports(folder, summary)
     return BenchOutcome(jobs=len(jobs), skipped=len(jobs) - len(todo), ran=ran,
@@ -285,9 +396,10 @@ def report(folders: Iterable[str | Path], out: str | Path | None = None,
             raise ConfigError(f"{d}: no {RESULTS_FILE} here (is it a signnav bench --out?)")
         m = Manifest.read(d)
         if m is not None:
-            manifest = manifest.merge(m, where=f"{d} (vs the folders before it)") \
-                if manifest else m
-        read = read_results(results)
+            manifest = manifest.merge(m, where=f"the folder(s) before {d}",
+                                      other_where=f"{d} holds") if manifest else m
+        read = read_results(results, fingerprints=fingerprints(m.envs if m else [],
+                                                               strict=False))
         notes += read.dropped
         for r in read.records:
             key = (r.env, r.method, r.episode)
@@ -298,7 +410,7 @@ def report(folders: Iterable[str | Path], out: str | Path | None = None,
     methods = manifest.methods if manifest else []
     summary = summarise(records, envs, methods)
     target = Path(out) if out is not None else dirs[0]
-    target.mkdir(parents=True, exist_ok=True)
+    _make_folder(target)
     if manifest is not None and target not in dirs:
         manifest.write(target)
     write_reports(target, summary)

@@ -7,6 +7,8 @@ job, starting at the I-th) is the same set whatever machine computes it.
 
 from __future__ import annotations
 
+import hashlib
+import json
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -15,7 +17,7 @@ from typing import Any
 from signnav.errors import ConfigError
 from signnav.world.episodes import EpisodeSet, load_episodes
 from signnav.world.grid import GridMap
-from signnav.world.mapfile import load_map
+from signnav.world.mapfile import dumps_map, load_map
 
 __all__ = [
     "GROUPS",
@@ -26,6 +28,7 @@ __all__ = [
     "JobKey",
     "builtin_env",
     "env_title",
+    "episode_fingerprints",
     "file_env",
     "load_spec",
     "make_jobs",
@@ -168,6 +171,22 @@ def load_spec(spec: EnvSpec) -> tuple[GridMap, EpisodeSet]:
         return load_env(spec.name), load_env_episodes(spec.name)
     assert spec.episodes_path is not None
     return load_map(spec.map_path), load_episodes(spec.episodes_path)
+
+
+def episode_fingerprints(spec: EnvSpec) -> tuple[str, ...]:
+    """A fingerprint of each episode of ``spec`` together with its map, as they are now.
+
+    A benchmark keys its records by it: a record made before the map or the episode was
+    edited no longer counts, and the episode is run again.
+    """
+    grid_map, episodes = load_spec(spec)
+    base = hashlib.sha256(dumps_map(grid_map).encode("utf-8"))
+    out = []
+    for episode in episodes.episodes:
+        h = base.copy()
+        h.update(json.dumps(episode.to_dict(), sort_keys=True, ensure_ascii=False).encode())
+        out.append(h.hexdigest()[:16])
+    return tuple(out)
 
 
 def make_jobs(envs: list[EnvSpec], methods: list[str], episodes: int | None = None) -> list[Job]:

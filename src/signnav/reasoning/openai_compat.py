@@ -39,6 +39,7 @@ from signnav.reasoning.chat import (
     TransientError,
 )
 from signnav.reasoning.prompts import Messages
+from signnav.secrets import MASK, redact_url, url_secrets
 
 __all__ = ["OpenAIOptions", "OpenAIReasoner"]
 
@@ -87,6 +88,11 @@ class OpenAIReasoner(ChatReasoner):
     ) -> None:
         super().__init__(config, **({"sleep": sleep} if sleep is not None else {}))
         self.__key = _Secret(api_key)
+        # The key, and any credentials inside the URLs, are cut from whatever this
+        # backend passes on: messages, answers (a server may echo them), the cache.
+        self.__secrets = [_Secret(v) for v in sorted(
+            {api_key, *url_secrets(base_url), *url_secrets(azure_endpoint)} - {"", _NO_KEY},
+            key=len, reverse=True)]
         self.base_url = base_url
         self.azure_endpoint = azure_endpoint
         self.api_version = api_version
@@ -96,15 +102,18 @@ class OpenAIReasoner(ChatReasoner):
         self._client: Any = None
 
     def __repr__(self) -> str:
-        where = self.azure_endpoint or self.base_url or "api.openai.com"
+        where = redact_url(self.azure_endpoint or self.base_url or "api.openai.com")
         return f"OpenAIReasoner(model={self.config.model!r}, endpoint={where!r})"
 
     def _cache_identity(self) -> dict[str, Any]:
-        return {**super()._cache_identity(), "endpoint": self.azure_endpoint or self.base_url}
+        endpoint = self.azure_endpoint or self.base_url
+        return {**super()._cache_identity(),
+                "endpoint": redact_url(endpoint) if endpoint else endpoint}
 
     def _redact(self, text: str) -> str:
-        key = self.__key.value
-        return text.replace(key, "***") if key else text
+        for secret in self.__secrets:
+            text = text.replace(secret.value, MASK)
+        return text
 
     def _sdk(self) -> Any:
         if self._client is None:
@@ -165,7 +174,12 @@ class OpenAIReasoner(ChatReasoner):
                 # A 200 whose body is not a chat completion (HTML, bad JSON): an invalid
                 # answer, asked again like any other.
                 return Completion(text=f"(unusable response: {self._redact(str(exc))[:120]})")
-            return _completion(response)
+            completion = _completion(response)
+            redacted = self._redact(completion.text)
+            if redacted != completion.text:
+                completion = Completion(text=redacted, prompt_tokens=completion.prompt_tokens,
+                                        completion_tokens=completion.completion_tokens)
+            return completion
 
 
 def _completion(response: Any) -> Completion:
