@@ -205,7 +205,7 @@ def test_extract_goal_with_model_and_fallback(server: FakeServer, tmp_path: Path
 def test_config_errors() -> None:
     with pytest.raises(ConfigError, match="API key"):
         make_reasoner("openai", api_key=None, base_url=None)
-    with pytest.raises(ConfigError, match="unknown option .bogus. for the openai backend"):
+    with pytest.raises(ConfigError, match="unknown option 'bogus' for the openai backend"):
         make_reasoner("openai", base_url="http://127.0.0.1:9/v1", bogus=1)
     with pytest.raises(ConfigError, match="response_format"):
         make_reasoner("openai", base_url="http://127.0.0.1:9/v1", response_format="yaml")

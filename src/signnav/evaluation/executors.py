@@ -8,6 +8,7 @@ and builds a fresh reasoner for every job that needs one.
 
 from __future__ import annotations
 
+import contextlib
 import math
 import multiprocessing
 import os
@@ -16,10 +17,11 @@ import threading
 import time
 from collections.abc import Iterator, Mapping, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
+from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
 from typing import Any, Literal, Protocol
 
-from signnav.errors import ConfigError, SignnavError
+from signnav.errors import ConfigError, SignnavError, WorkerError
 from signnav.evaluation.metrics import EpisodeRecord
 from signnav.evaluation.runner import run_episode
 from signnav.evaluation.suite import Job, load_spec
@@ -148,22 +150,68 @@ class ProcessExecutor:
         self.start_method = start_method
 
     def run(self, jobs: Sequence[Job], config: JobConfig) -> Iterator[EpisodeRecord]:
+        """Yield records as they finish.
+
+        The first Ctrl-C cancels the jobs not started, lets the workers finish the
+        episodes they are on and yields those records too (so they are kept), then
+        raises ``KeyboardInterrupt``. A second Ctrl-C kills the workers at once. A worker
+        that dies (SIGKILL, the OOM killer) is a :class:`WorkerError`.
+        """
         if not jobs:
             return
         context = multiprocessing.get_context(self.start_method)
         pool = ProcessPoolExecutor(max_workers=min(self.workers, len(jobs)), mp_context=context,
                                    initializer=_init_worker, initargs=(os.getpid(),))
+        clean = False
         try:
             # Submit everything before the caller starts any thread (a progress bar):
             # forking a process that runs threads is unsafe.
             pending: set[Future[EpisodeRecord]] = {pool.submit(run_job, job, config)
                                                    for job in largest_first(jobs)}
-            while pending:
-                done, pending = wait(pending, return_when=FIRST_COMPLETED)
-                for future in done:
-                    yield future.result()
+            try:
+                while pending:
+                    done, pending = wait(pending, return_when=FIRST_COMPLETED)
+                    for future in done:
+                        yield _result(future)
+            except KeyboardInterrupt:
+                for future in pending:
+                    future.cancel()  # the queued ones; those running cannot be
+                running = {f for f in pending if not f.cancelled()}
+                while running:  # a second Ctrl-C lands in the finally below
+                    done, running = wait(running, return_when=FIRST_COMPLETED)
+                    for future in done:
+                        if not future.cancelled() and future.exception() is None:
+                            yield future.result()
+                clean = True
+                raise
+            clean = True
         finally:
-            pool.shutdown(wait=True, cancel_futures=True)
+            if clean:
+                pool.shutdown(wait=True, cancel_futures=True)
+            else:
+                _kill(pool)
+
+
+def _result(future: Future[EpisodeRecord]) -> EpisodeRecord:
+    try:
+        return future.result()
+    except BrokenProcessPool:
+        raise WorkerError("a worker process died before finishing its episode (killed, or "
+                          "out of memory?); the episodes finished before are kept: rerun "
+                          "the same command to go on (with fewer --workers if memory is "
+                          "short)") from None
+
+
+def _kill(pool: ProcessPoolExecutor) -> None:
+    """Stop a pool now: kill its workers, then shut it down without waiting."""
+    processes = dict(getattr(pool, "_processes", None) or {})
+    for process in processes.values():
+        with contextlib.suppress(Exception):
+            process.kill()
+    pool.shutdown(wait=False, cancel_futures=True)
+    for process in processes.values():
+        with contextlib.suppress(Exception):
+            process.join(timeout=5)
 
 
 class RayExecutor:
