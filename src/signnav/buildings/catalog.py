@@ -21,6 +21,7 @@ from signnav.world.env import NavEnv
 from signnav.world.episodes import EpisodeSet, load_episodes
 from signnav.world.grid import GridMap
 from signnav.world.mapfile import loads_map
+from signnav.world.yamlio import read_text, safe_load
 
 __all__ = [
     "ENV_NAMES",
@@ -106,8 +107,8 @@ def _is_nav2_yaml(path: Path) -> bool:
     if path.suffix not in (".yaml", ".yml"):
         return False
     try:
-        data = yaml.safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, yaml.YAMLError):
+        data = safe_load(path.read_text(encoding="utf-8"))
+    except (OSError, ValueError, yaml.YAMLError):
         return False
     return isinstance(data, dict) and "image" in data and "resolution" in data
 
@@ -127,11 +128,7 @@ def resolve_map(name_or_path: str) -> tuple[str, GridMap]:
 
         m = load_nav2(path)
         return m.name, m
-    try:
-        text = path.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise MapFormatError(f"{path}: cannot read map file ({exc.strerror or exc})") from None
-    m = loads_map(text, source=str(path))
+    m = loads_map(read_text(path, "map file", MapFormatError), source=str(path))
     return m.name, m
 
 

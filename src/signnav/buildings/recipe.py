@@ -18,7 +18,7 @@ from signnav.buildings.noise import NoiseModel
 from signnav.buildings.numbering import Anomaly, NumberingBlock, Scheme
 from signnav.buildings.signs import SignStyle
 from signnav.errors import ConfigError
-from signnav.world.yamlio import YamlDoc, describe_validation_error
+from signnav.world.yamlio import YamlDoc, describe_validation_error, read_text
 
 __all__ = ["FORMAT", "Recipe", "load_recipe", "loads_recipe"]
 
@@ -112,4 +112,4 @@ def loads_recipe(text: str, *, source: str = "<string>") -> Recipe:
 
 def load_recipe(path: str | Path) -> Recipe:
     p = Path(path)
-    return loads_recipe(p.read_text(encoding="utf-8"), source=str(p))
+    return loads_recipe(read_text(p, "recipe", ConfigError), source=str(p))

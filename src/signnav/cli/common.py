@@ -4,20 +4,28 @@ from __future__ import annotations
 
 import json
 import sys
+from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from signnav.errors import ConfigError, MapFormatError
+from signnav.errors import ConfigError, MapFormatError, OutputError
 from signnav.registry import parse_value
 from signnav.world.cells import Cell
 from signnav.world.grid import GridMap
 from signnav.world.mapfile import load_map
 
-__all__ = ["emit_json", "parse_cell", "reasoner_options", "resolve_map"]
+__all__ = ["PICTURE_SUFFIXES", "check_picture", "draw_picture", "emit_json", "parse_cell",
+           "reasoner_options", "resolve_map"]
+
+#: The picture types ``--out``/``--picture`` may name (what matplotlib writes here).
+PICTURE_SUFFIXES = (".png", ".jpg", ".jpeg", ".pdf", ".svg", ".svgz", ".tif", ".tiff",
+                    ".webp", ".gif", ".eps", ".ps")
 
 
 def parse_cell(text: str, what: str = "--start") -> Cell:
     """``"R,C"`` as a cell; a one-line error otherwise."""
+    if not text.strip():
+        raise ConfigError(f"{what} must be ROW,COL (e.g. 3,4), got an empty value")
     parts = text.replace(" ", "").split(",")
     try:
         if len(parts) != 2:
@@ -36,14 +44,51 @@ def resolve_map(map_path: str | None, env: str | None) -> tuple[str, GridMap]:
 
         return env, load_env(env)
     assert map_path is not None
-    if not Path(map_path).exists():
-        try:
-            from signnav.buildings.catalog import resolve_map as resolve_builtin
-        except ImportError:
+    try:
+        from signnav.buildings.catalog import resolve_map as resolve_any
+    except ImportError:  # no catalog: signnav-map/1 files only
+        if not Path(map_path).exists():
             raise MapFormatError(f"{map_path}: no such map file") from None
-        return resolve_builtin(map_path)
-    grid_map = load_map(map_path)
-    return grid_map.name, grid_map
+        grid_map = load_map(map_path)
+        return grid_map.name, grid_map
+    # A built-in name, a signnav-map/1 file or a nav2 map.yaml, as everywhere else.
+    return resolve_any(map_path)
+
+
+def check_picture(flag: str, out: str) -> Path:
+    """``out`` as a picture path (a known type, not a folder), or a one-line error."""
+    path = Path(out)
+    if path.is_dir():
+        raise ConfigError(f"{flag} {out} is a folder; give a file name such as map.png")
+    if path.suffix.lower() not in PICTURE_SUFFIXES:
+        raise ConfigError(f"{flag} {out}: unknown picture type {path.suffix or '(none)'!r}; "
+                          f"use one of {', '.join(PICTURE_SUFFIXES)}")
+    return path
+
+
+def draw_picture(flag: str, out: str, draw: Callable[[Path], Path]) -> Path:
+    """Run ``draw(path)`` to write the picture ``out`` named by ``flag``; one-line errors.
+
+    The type must be one of :data:`PICTURE_SUFFIXES`; a missing folder is created. A
+    picture drawn smaller than asked (a huge map) is said on stderr in one line.
+    """
+    import warnings
+
+    from signnav.visualisation.render import PictureScaled
+
+    path = check_picture(flag, out)
+    try:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always", PictureScaled)
+            written = draw(path)
+    except OSError as exc:
+        raise OutputError(f"{flag} {out}: cannot write the picture "
+                          f"({exc.strerror or exc})") from None
+    for w in caught:
+        if issubclass(w.category, PictureScaled):
+            print(f"signnav: note: {w.message}", file=sys.stderr)
+    return written
 
 
 def emit_json(obj: Any) -> None:

@@ -10,6 +10,7 @@ import typer
 from signnav.cli.app import app
 from signnav.cli.common import emit_json, parse_cell, reasoner_options, resolve_map
 from signnav.errors import ConfigError
+from signnav.world.yamlio import read_text
 
 _BACKEND_HELP = "Reasoning backend: rules (offline default), openai or llamacpp."
 
@@ -47,10 +48,7 @@ def predict(
     k = view if view is not None else grid_map.defaults.view or 5
     mask = None
     if seen is not None:
-        try:
-            text = seen.read_text(encoding="utf-8")
-        except OSError as exc:
-            raise ConfigError(f"{seen}: cannot read the seen file ({exc.strerror})") from None
+        text = read_text(seen, "the seen file", ConfigError)
         mask = parse_seen_mask(text, grid_map.shape, source=str(seen))
     snapshot = reveal(grid_map, cell, view=k, seen=mask)
     room = extract_goal(goal)

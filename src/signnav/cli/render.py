@@ -9,6 +9,7 @@ from rich.console import Console
 
 from signnav.buildings.catalog import resolve_map
 from signnav.cli.app import map_app
+from signnav.cli.common import check_picture, draw_picture
 from signnav.visualisation.render import render_map
 
 
@@ -21,6 +22,8 @@ def render(
     dpi: Annotated[int, typer.Option(help="Resolution of the PNG.", min=20, max=600)] = 100,
 ) -> None:
     """Render a map: walls black, free white, doors brown, signs blue, room ids as text."""
+    check_picture("--out", out)
     name, grid_map = resolve_map(source)
-    path = render_map(grid_map, out, labels=not no_labels, dpi=dpi)
+    path = draw_picture("--out", out, lambda p: render_map(grid_map, p, labels=not no_labels,
+                                                           dpi=dpi))
     Console().print(f"wrote {path} ({name}, {grid_map.shape[0]} x {grid_map.shape[1]})")

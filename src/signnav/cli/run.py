@@ -8,7 +8,14 @@ import typer
 from rich.console import Console
 
 from signnav.cli.app import app
-from signnav.cli.common import emit_json, parse_cell, reasoner_options, resolve_map
+from signnav.cli.common import (
+    check_picture,
+    draw_picture,
+    emit_json,
+    parse_cell,
+    reasoner_options,
+    resolve_map,
+)
 from signnav.errors import ConfigError
 from signnav.evaluation.runner import run_episode
 from signnav.policies.base import split_method
@@ -42,6 +49,8 @@ def run(
 ) -> None:
     """Run one navigation episode and print how it went."""
     split_method(method)  # an unknown method or a bad option fails before any work
+    if picture is not None:
+        check_picture("--picture", picture)
     name, grid_map = resolve_map(map_path, env)
     index = 0
     if episode is not None:
@@ -55,13 +64,13 @@ def run(
         ep = episodes[episode]
         index = episode
         if goal is not None or start is not None:
-            ep = Episode(start=parse_cell(start) if start else ep.start,
+            ep = Episode(start=parse_cell(start) if start is not None else ep.start,
                          goal=ep.goal, command=goal or ep.command, view=ep.view,
                          horizon=ep.horizon, seed=ep.seed)
     else:
         if goal is None:
             raise ConfigError('give --goal "Go to room N" (or --env NAME --episode I)')
-        cell = parse_cell(start) if start else grid_map.defaults.start
+        cell = parse_cell(start) if start is not None else grid_map.defaults.start
         if cell is None:
             raise ConfigError(f"map {name!r} has no default start; give --start ROW,COL")
         ep = Episode(start=cell, goal="", command=goal)
@@ -72,10 +81,10 @@ def run(
     if picture is not None:
         from signnav.visualisation.episode import render_episode
 
-        render_episode(grid_map, record.path, picture, goal=record.goal,
-                       title=f"{record.method} on {name}: room {record.goal}, "
-                             f"{record.steps} steps (shortest {record.shortest}), "
-                             f"SPL {record.spl:.2f}")
+        title = (f"{record.method} on {name}: room {record.goal}, {record.steps} steps "
+                 f"(shortest {record.shortest}), SPL {record.spl:.2f}")
+        draw_picture("--picture", picture, lambda p: render_episode(
+            grid_map, record.path, p, goal=record.goal, title=title))
     if as_json:
         emit_json(record.to_dict())
         return

@@ -7,7 +7,7 @@ from pathlib import Path
 
 import numpy as np
 
-from signnav.visualisation.render import SIGN_COLOUR, map_image
+from signnav.visualisation.render import SIGN_COLOUR, figure_inches, map_image
 from signnav.world.cells import Cell
 from signnav.world.grid import GridMap
 
@@ -31,8 +31,7 @@ def render_episode(
 
     rows, cols = grid_map.shape
     scale = 0.5 if max(rows, cols) <= 20 else 0.06
-    fig, ax = plt.subplots(figsize=(max(3.0, cols * scale), max(3.0, rows * scale) + 0.4),
-                           dpi=dpi)
+    fig, ax = plt.subplots(figsize=figure_inches(rows, cols, scale, dpi), dpi=dpi)
     try:
         image = map_image(grid_map).copy()
         if goal is not None:

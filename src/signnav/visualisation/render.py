@@ -3,6 +3,8 @@ signs as blue dots, room ids as text. Uses matplotlib's Agg backend (no display)
 
 from __future__ import annotations
 
+import math
+import warnings
 from pathlib import Path
 
 import numpy as np
@@ -11,7 +13,33 @@ from numpy.typing import NDArray
 from signnav.world.cells import CellKind
 from signnav.world.grid import GridMap
 
-__all__ = ["COLOURS", "map_image", "render_map"]
+__all__ = ["COLOURS", "MAX_PIXELS", "PictureScaled", "figure_inches", "map_image", "render_map"]
+
+#: The largest picture drawn, in pixels (4000 x 4000): a larger map is drawn smaller.
+MAX_PIXELS = 16_000_000
+
+
+class PictureScaled(UserWarning):
+    """A picture was drawn smaller than asked, to stay within :data:`MAX_PIXELS`."""
+
+
+def figure_inches(rows: int, cols: int, cell_inches: float, dpi: int,
+                  max_pixels: int = MAX_PIXELS) -> tuple[float, float]:
+    """Figure width and height for a map of ``rows`` x ``cols`` cells.
+
+    A figure whose pixels would exceed ``max_pixels`` is scaled down to fit, with a
+    :class:`PictureScaled` warning saying so.
+    """
+    w, h = max(3.0, cols * cell_inches), max(3.0, rows * cell_inches) + 0.4
+    pixels = w * h * dpi * dpi
+    if pixels > max_pixels:
+        scale = math.sqrt(max_pixels / pixels)
+        warnings.warn(PictureScaled(
+            f"a {rows} x {cols} map at {dpi} dpi would be a {w * dpi:.0f} x {h * dpi:.0f} "
+            f"pixel picture; drawn at {w * dpi * scale:.0f} x {h * dpi * scale:.0f} "
+            "(lower --dpi to choose the size)"), stacklevel=3)
+        w, h = w * scale, h * scale
+    return w, h
 
 #: RGB of each cell kind.
 COLOURS: dict[CellKind, tuple[int, int, int]] = {
@@ -42,7 +70,7 @@ def render_map(grid_map: GridMap, out: str | Path, *, labels: bool = True,
     rows, cols = grid_map.shape
     if cell_inches is None:
         cell_inches = 0.5 if max(rows, cols) <= 20 else 0.09
-    fig_w, fig_h = max(3.0, cols * cell_inches), max(3.0, rows * cell_inches) + 0.4
+    fig_w, fig_h = figure_inches(rows, cols, cell_inches, dpi)
     fig, ax = plt.subplots(figsize=(fig_w, fig_h), dpi=dpi)
     try:
         ax.imshow(map_image(grid_map), interpolation="nearest")

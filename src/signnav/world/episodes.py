@@ -23,7 +23,7 @@ from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, Validat
 
 from signnav.errors import EpisodeFormatError
 from signnav.world.cells import Cell
-from signnav.world.yamlio import YamlDoc, describe_validation_error
+from signnav.world.yamlio import YamlDoc, describe_validation_error, read_text
 
 __all__ = ["FORMAT", "Episode", "EpisodeSet", "load_episodes", "save_episodes"]
 
@@ -87,12 +87,7 @@ def _episode(m: _EpisodeModel) -> Episode:
 def load_episodes(path: str | Path) -> EpisodeSet:
     """Load an episodes file: ``.jsonl`` as JSON lines, anything else as YAML."""
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise EpisodeFormatError(
-            f"{p}: cannot read episodes file ({exc.strerror or exc})"
-        ) from None
+    text = read_text(p, "episodes file", EpisodeFormatError)
     if p.suffix == ".jsonl":
         episodes = []
         for n, line in enumerate(text.splitlines(), start=1):

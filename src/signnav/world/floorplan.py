@@ -32,7 +32,7 @@ from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, Validat
 from signnav.errors import MapFormatError
 from signnav.world.cells import Cell, CellKind
 from signnav.world.grid import GridMap, Label, MapDefaults
-from signnav.world.yamlio import YamlDoc, describe_validation_error
+from signnav.world.yamlio import YamlDoc, describe_validation_error, read_text
 
 __all__ = ["FORMAT", "image_occupancy", "load_floorplan"]
 
@@ -147,10 +147,7 @@ def load_floorplan(image: str | Path, *, sidecar: str | Path | None = None,
 
 def _read_sidecar(path: Path) -> _Sidecar:
     try:
-        text = path.read_text(encoding="utf-8")
-        doc = YamlDoc(text, str(path))
-    except OSError as exc:
-        raise MapFormatError(f"{path}: cannot read sidecar ({exc.strerror or exc})") from None
+        doc = YamlDoc(read_text(path, "sidecar", MapFormatError), str(path))
     except yaml.YAMLError:
         raise MapFormatError(f"{path}: invalid YAML") from None
     if not isinstance(doc.data, dict) or doc.data.get("format") != FORMAT:

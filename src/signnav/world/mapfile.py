@@ -17,7 +17,7 @@ from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, Validat
 from signnav.errors import MapFormatError
 from signnav.world.cells import Cell, CellKind
 from signnav.world.grid import GridMap, Label, MapDefaults
-from signnav.world.yamlio import YamlDoc, describe_validation_error
+from signnav.world.yamlio import YamlDoc, describe_validation_error, read_text
 
 __all__ = ["DEFAULT_LEGEND", "FORMAT", "dumps_map", "load_map", "loads_map", "save_map"]
 
@@ -64,11 +64,7 @@ class _MapModel(_Strict):
 def load_map(path: str | Path) -> GridMap:
     """Load a ``signnav-map/1`` file."""
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise MapFormatError(f"{p}: cannot read map file ({exc.strerror or exc})") from None
-    return loads_map(text, source=str(p))
+    return loads_map(read_text(p, "map file", MapFormatError), source=str(p))
 
 
 def loads_map(text: str, *, source: str = "<string>") -> GridMap:
@@ -109,20 +105,26 @@ def loads_map(text: str, *, source: str = "<string>") -> GridMap:
     if not rows or all(not r for r in rows):
         raise fail(("grid",), "grid is empty; give one line of cells a row")
     width = len(rows[0])
-    lut = {c: _KIND_OF[k] for c, k in legend.items()}
-    kinds = np.empty((len(rows), width), dtype=np.int8)
     for r, row in enumerate(rows):
         if len(row) != width:
             raise fail((), f"grid row {r} has {len(row)} cells but row 0 has {width}; "
                        "every row needs the same length", line=grid_line + r)
-        for c, char in enumerate(row):
-            kind = lut.get(char)
-            if kind is None:
-                known = ", ".join(repr(k) for k in legend)
-                raise fail((), f"grid row {r}, col {c}: character {char!r} is not in the legend "
-                           f"({known}); add it to 'legend' or use a known one",
-                           line=grid_line + r)
-            kinds[r, c] = kind
+    # One code point a cell, decoded and looked up as arrays (a map may have millions).
+    codes = np.frombuffer("".join(rows).encode("utf-32-le"), dtype="<u4")
+    chars = np.array([ord(c) for c in legend], dtype=np.uint32)
+    values = np.array([_KIND_OF[k] for k in legend.values()], dtype=np.int8)
+    order = np.argsort(chars)
+    chars, values = chars[order], values[order]
+    at = np.minimum(np.searchsorted(chars, codes), len(chars) - 1)
+    known_cell = chars[at] == codes
+    if not known_cell.all():
+        first = int(np.argmin(known_cell))
+        r, c = divmod(first, width)
+        known = ", ".join(repr(k) for k in legend)
+        raise fail((), f"grid row {r}, col {c}: character {chr(int(codes[first]))!r} is not in "
+                   f"the legend ({known}); add it to 'legend' or use a known one",
+                   line=grid_line + r)
+    kinds = values[at].reshape(len(rows), width)
 
     labels: dict[Cell, Label] = {}
     for i, lab in enumerate(model.labels):

@@ -29,6 +29,7 @@ from PIL import Image
 from signnav.errors import MapFormatError
 from signnav.world.cells import Cell, CellKind
 from signnav.world.grid import GridMap
+from signnav.world.yamlio import read_text, safe_load
 
 __all__ = ["cell_to_world", "load_nav2", "nav2_unknown_mask", "save_nav2", "world_to_cell"]
 
@@ -60,9 +61,7 @@ def load_nav2(path: str | Path) -> GridMap:
     """Load a nav2 ``map.yaml`` and its image as a :class:`GridMap`."""
     p = Path(path)
     try:
-        data = yaml.safe_load(p.read_text(encoding="utf-8"))
-    except OSError as exc:
-        raise MapFormatError(f"{p}: cannot read map yaml ({exc.strerror or exc})") from None
+        data = safe_load(read_text(p, "map yaml", MapFormatError))
     except yaml.YAMLError:
         raise MapFormatError(f"{p}: invalid YAML") from None
     if not isinstance(data, dict) or "image" not in data:

@@ -3,12 +3,47 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
+from pathlib import Path
 from typing import Any
 
 import yaml
 from pydantic import ValidationError
 
-__all__ = ["YamlDoc", "describe_validation_error"]
+from signnav.errors import SignnavError
+
+__all__ = ["YamlDoc", "describe_validation_error", "read_text", "safe_load"]
+
+
+def read_text(path: str | Path, what: str, error: type[SignnavError]) -> str:
+    """The UTF-8 text of ``path``; a one-line ``error`` when it cannot be read or is not
+    UTF-8 (naming the first bad byte), or is a folder."""
+    p = Path(path)
+    try:
+        data = p.read_bytes()
+    except OSError as exc:
+        raise error(f"{p}: cannot read {what} ({exc.strerror or exc})") from None
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data.count(b"\n", 0, exc.start) + 1
+        raise error(f"{p}:{line}: {what} is not UTF-8 text (byte {data[exc.start]:#04x} at "
+                    f"offset {exc.start}); save it as UTF-8") from None
+
+
+_LOADER: Any = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+class _TooDeep(yaml.YAMLError):
+    problem = "the YAML is nested too deeply"
+    problem_mark = None
+
+
+def safe_load(text: str) -> Any:
+    """``yaml.safe_load``, with YAML nested too deeply for Python a ``yaml.YAMLError``."""
+    try:
+        return yaml.safe_load(text)
+    except RecursionError:
+        raise _TooDeep("the YAML is nested too deeply") from None
 
 
 class YamlDoc:
@@ -16,8 +51,14 @@ class YamlDoc:
 
     def __init__(self, text: str, source: str) -> None:
         self.source = source
-        self.node = yaml.compose(text, Loader=yaml.SafeLoader)
-        self.data: Any = yaml.safe_load(text) if self.node is not None else None
+        try:
+            # Parse once (with libyaml where installed: a map may be megabytes), then
+            # build the data from the same node tree.
+            self.node = yaml.compose(text, Loader=_LOADER)
+            self.data: Any = yaml.constructor.SafeConstructor().construct_document(self.node) \
+                if self.node is not None else None
+        except RecursionError:
+            raise _TooDeep("the YAML is nested too deeply") from None
 
     def is_block_scalar(self, loc: Sequence[int | str]) -> bool:
         """Whether the value at ``loc`` is a literal or folded block scalar."""
