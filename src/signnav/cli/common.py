@@ -14,8 +14,8 @@ from signnav.world.cells import Cell
 from signnav.world.grid import GridMap
 from signnav.world.mapfile import load_map
 
-__all__ = ["PICTURE_SUFFIXES", "check_picture", "draw_picture", "emit_json", "parse_cell",
-           "reasoner_options", "resolve_map"]
+__all__ = ["PICTURE_SUFFIXES", "check_picture", "draw_picture", "emit_json", "note_view",
+           "parse_cell", "reasoner_options", "resolve_map"]
 
 #: The picture types ``--out``/``--picture`` may name (what matplotlib writes here).
 PICTURE_SUFFIXES = (".png", ".jpg", ".jpeg", ".pdf", ".svg", ".svgz", ".tif", ".tiff",
@@ -64,6 +64,19 @@ def check_picture(flag: str, out: str) -> Path:
         raise ConfigError(f"{flag} {out}: unknown picture type {path.suffix or '(none)'!r}; "
                           f"use one of {', '.join(PICTURE_SUFFIXES)}")
     return path
+
+
+def note_view(view: int | None, grid_map: GridMap, flag: str = "--view") -> None:
+    """Say on stderr, in one line, when ``view`` is cut to the map's size."""
+    if view is None:
+        return
+    from signnav.world.observation import fit_view
+
+    k = fit_view(view, grid_map.shape)
+    if k != view:
+        rows, cols = grid_map.shape
+        print(f"signnav: note: {flag} {view} is simulated as {k}: a {k} x {k} window already "
+              f"sees all of the {rows} x {cols} map", file=sys.stderr)
 
 
 def draw_picture(flag: str, out: str, draw: Callable[[Path], Path]) -> Path:

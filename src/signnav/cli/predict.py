@@ -8,7 +8,7 @@ from typing import Annotated
 import typer
 
 from signnav.cli.app import app
-from signnav.cli.common import emit_json, parse_cell, reasoner_options, resolve_map
+from signnav.cli.common import emit_json, note_view, parse_cell, reasoner_options, resolve_map
 from signnav.errors import ConfigError
 from signnav.world.yamlio import read_text
 
@@ -46,6 +46,7 @@ def predict(
     name, grid_map = resolve_map(map_path, env)
     cell = parse_cell(at, "--at")
     k = view if view is not None else grid_map.defaults.view or 5
+    note_view(view, grid_map)
     mask = None
     if seen is not None:
         text = read_text(seen, "the seen file", ConfigError)

@@ -12,6 +12,7 @@ from signnav.cli.common import (
     check_picture,
     draw_picture,
     emit_json,
+    note_view,
     parse_cell,
     reasoner_options,
     resolve_map,
@@ -52,6 +53,7 @@ def run(
     if picture is not None:
         check_picture("--picture", picture)
     name, grid_map = resolve_map(map_path, env)
+    note_view(view, grid_map)
     index = 0
     if episode is not None:
         if env is None:

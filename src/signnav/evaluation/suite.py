@@ -14,7 +14,7 @@ from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
-from signnav.errors import ConfigError
+from signnav.errors import ConfigError, EpisodeFormatError, GoalError
 from signnav.world.episodes import EpisodeSet, load_episodes
 from signnav.world.grid import GridMap
 from signnav.world.mapfile import dumps_map, load_map
@@ -27,6 +27,7 @@ __all__ = [
     "Job",
     "JobKey",
     "builtin_env",
+    "check_episodes",
     "env_title",
     "episode_fingerprints",
     "file_env",
@@ -164,13 +165,51 @@ def suite_envs(suite: str) -> list[EnvSpec]:
 
 @lru_cache(maxsize=32)
 def load_spec(spec: EnvSpec) -> tuple[GridMap, EpisodeSet]:
-    """The map and episodes of ``spec``, loaded once per process."""
+    """The map and episodes of ``spec``, loaded once per process and checked together."""
     if spec.map_path is None:
         from signnav.buildings.catalog import load_env, load_env_episodes
 
-        return load_env(spec.name), load_env_episodes(spec.name)
-    assert spec.episodes_path is not None
-    return load_map(spec.map_path), load_episodes(spec.episodes_path)
+        grid_map, episodes = load_env(spec.name), load_env_episodes(spec.name)
+    else:
+        assert spec.episodes_path is not None
+        grid_map, episodes = load_map(spec.map_path), load_episodes(spec.episodes_path)
+    check_episodes(grid_map, episodes)
+    return grid_map, episodes
+
+
+def check_episodes(grid_map: GridMap, episodes: EpisodeSet) -> None:
+    """Every episode fits ``grid_map``: its start is a free cell, its command names its
+    goal, and the map has that room. Errors name the episodes file and line."""
+    from signnav.reasoning.goals import extract_goal
+
+    rows, cols = grid_map.shape
+    for i, ep in enumerate(episodes.episodes):
+        where = episodes.where(i)
+        r, c = ep.start
+        if not (0 <= r < rows and 0 <= c < cols):
+            raise EpisodeFormatError(f"{where}: start {list(ep.start)} is outside the "
+                                     f"{rows} x {cols} map {grid_map.name!r}")
+        if not grid_map.free[r, c]:
+            raise EpisodeFormatError(f"{where}: start {list(ep.start)} is not a free cell "
+                                     f"of {grid_map.name!r}")
+        try:
+            named = extract_goal(ep.command)
+        except GoalError:
+            raise EpisodeFormatError(f"{where}: the command {_clip(ep.command)} names no "
+                                     "room id") from None
+        goal = ep.goal.strip().upper()
+        if goal and named != goal:
+            raise EpisodeFormatError(f"{where}: goal {_clip(ep.goal)} but the command "
+                                     f"{_clip(ep.command)} names room {_clip(named)}; make "
+                                     "them agree")
+        if not grid_map.has_room(named):
+            raise EpisodeFormatError(f"{where}: map {grid_map.name!r} has no room "
+                                     f"{_clip(named)}")
+
+
+def _clip(text: str, n: int = 60) -> str:
+    shown = repr(text)
+    return shown if len(shown) <= n else shown[: n - 4] + "...'"
 
 
 def episode_fingerprints(spec: EnvSpec) -> tuple[str, ...]:

@@ -54,12 +54,15 @@ class RoomId:
                 and (not self.prefix or not other.prefix or self.prefix == other.prefix))
 
 
+_MAX_DIGITS = 15  # a float holds every whole number this long exactly
+
+
 @lru_cache(maxsize=16384)
 def parse_room(text: str) -> RoomId:
     """Parse a room id; cached per text."""
     t = normalise_room(text).replace("\u2013", "-").replace("\u2014", "-")
     m = _ROOM.match(t)
-    if m is None:
+    if m is None or len(m.group("number")) > _MAX_DIGITS:  # no number to reason with
         return RoomId(t, "", None, "")
     prefix = m.group("lp") or m.group("dp") or ""
     return RoomId(t, prefix, int(m.group("number")), m.group("suffix"))

@@ -17,7 +17,7 @@ from signnav.agent.memory import AgentMemory, Snapshot
 from signnav.errors import ConfigError
 from signnav.world.cells import Cell
 from signnav.world.grid import GridMap
-from signnav.world.observation import check_view, visible_window
+from signnav.world.observation import fit_view, visible_window
 
 __all__ = ["parse_seen_mask", "reveal", "walk"]
 
@@ -77,7 +77,7 @@ def reveal(
         walked: Cells it stood on before, each revealing its window.
         seen: Extra cells it knows (e.g. from a ``--seen`` file), with their labels.
     """
-    k = check_view(view)
+    k = fit_view(view, grid_map.shape)
     if not grid_map.is_free(at):
         raise ConfigError(f"cell {list(at)} is not a free cell of map {grid_map.name!r}")
     memory = AgentMemory(grid_map.shape)

@@ -27,7 +27,7 @@ from signnav.reasoning.goals import extract_goal
 from signnav.registry import closest
 from signnav.world.cells import DELTAS, Action, Cell
 from signnav.world.grid import GridMap
-from signnav.world.observation import check_view, visible_window
+from signnav.world.observation import check_view, fit_view, visible_window
 
 __all__ = ["DEFAULT_HORIZON", "DEFAULT_VIEW", "NavEnv", "Observation"]
 
@@ -73,7 +73,9 @@ class NavEnv(gym.Env[Observation, np.int64]):
         render_mode: str | None = None,
     ) -> None:
         self.map = grid_map
-        self.view = check_view(view if view is not None else grid_map.defaults.view or DEFAULT_VIEW)
+        self.view = fit_view(check_view(view if view is not None
+                                        else grid_map.defaults.view or DEFAULT_VIEW),
+                             grid_map.shape)
         self.horizon = (horizon if horizon is not None
                         else grid_map.defaults.horizon or DEFAULT_HORIZON)
         if isinstance(self.horizon, bool) or not isinstance(self.horizon, int) or self.horizon < 1:

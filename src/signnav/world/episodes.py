@@ -49,8 +49,19 @@ class Episode:
 
 @dataclass(frozen=True, slots=True)
 class EpisodeSet:
+    """Episodes; ``source`` and ``lines`` (1-based, one an episode) say where each was
+    read from, so that later checks can name the file and the line."""
+
     episodes: list[Episode] = field(default_factory=list)
     map: str | None = None
+    source: str = ""
+    lines: tuple[int, ...] = ()
+
+    def where(self, i: int) -> str:
+        """``file:line`` of episode ``i`` (``episode i`` when not read from a file)."""
+        if self.source and i < len(self.lines):
+            return f"{self.source}:{self.lines[i]}"
+        return f"{self.source or '<episodes>'}: episode {i}"
 
     def __len__(self) -> int:
         return len(self.episodes)
@@ -90,17 +101,21 @@ def load_episodes(path: str | Path) -> EpisodeSet:
     text = read_text(p, "episodes file", EpisodeFormatError)
     if p.suffix == ".jsonl":
         episodes = []
+        lines: list[int] = []
         for n, line in enumerate(text.splitlines(), start=1):
             if not line.strip():
                 continue
             try:
                 episodes.append(_episode(_EpisodeModel.model_validate(json.loads(line))))
+                lines.append(n)
             except json.JSONDecodeError as exc:
                 raise EpisodeFormatError(f"{p}:{n}: not a JSON object ({exc.msg})") from None
             except ValidationError as exc:
                 _, msg = describe_validation_error(exc)
                 raise EpisodeFormatError(f"{p}:{n}: {msg}") from None
-        return EpisodeSet(episodes)
+            except RecursionError:
+                raise EpisodeFormatError(f"{p}:{n}: nested too deeply") from None
+        return EpisodeSet(episodes, source=str(p), lines=tuple(lines))
     try:
         doc = YamlDoc(text, str(p))
     except yaml.YAMLError as exc:
@@ -113,7 +128,9 @@ def load_episodes(path: str | Path) -> EpisodeSet:
     except ValidationError as exc:
         loc, msg = describe_validation_error(exc)
         raise EpisodeFormatError(f"{p}:{doc.line_of(loc)}: {msg}") from None
-    return EpisodeSet([_episode(e) for e in model.episodes], map=model.map)
+    return EpisodeSet([_episode(e) for e in model.episodes], map=model.map, source=str(p),
+                      lines=tuple(doc.line_of(("episodes", i))
+                                  for i in range(len(model.episodes))))
 
 
 def save_episodes(episodes: EpisodeSet, path: str | Path) -> None:

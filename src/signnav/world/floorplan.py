@@ -26,13 +26,12 @@ from typing import Annotated, Literal
 import numpy as np
 import yaml
 from numpy.typing import NDArray
-from PIL import Image
 from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, ValidationError
 
 from signnav.errors import MapFormatError
 from signnav.world.cells import Cell, CellKind
 from signnav.world.grid import GridMap, Label, MapDefaults
-from signnav.world.yamlio import YamlDoc, describe_validation_error, read_text
+from signnav.world.yamlio import YamlDoc, describe_validation_error, open_image, read_text
 
 __all__ = ["FORMAT", "image_occupancy", "load_floorplan"]
 
@@ -72,11 +71,8 @@ class _Sidecar(_Strict):
 
 def image_occupancy(path: str | Path, threshold: int = 128) -> NDArray[np.bool_]:
     """``True`` where the image's pixel is dark (grey value < ``threshold``)."""
-    try:
-        with Image.open(path) as img:
-            rgba = np.asarray(img.convert("RGBA"), dtype=np.float64)
-    except OSError as exc:
-        raise MapFormatError(f"{path}: cannot read floor-plan image ({exc})") from None
+    with open_image(path) as img:
+        rgba = np.asarray(img.convert("RGBA"), dtype=np.float64)
     grey = rgba[..., :3].mean(axis=-1)
     alpha = rgba[..., 3] / 255.0
     grey = grey * alpha + 255.0 * (1.0 - alpha)

@@ -19,9 +19,12 @@ from signnav.world.cells import Cell, CellKind
 from signnav.world.grid import GridMap, Label, MapDefaults
 from signnav.world.yamlio import YamlDoc, describe_validation_error, read_text
 
-__all__ = ["DEFAULT_LEGEND", "FORMAT", "dumps_map", "load_map", "loads_map", "save_map"]
+__all__ = ["DEFAULT_LEGEND", "FORMAT", "MAX_ROOM_ID", "MAX_SIGN", "dumps_map", "load_map",
+           "loads_map", "save_map"]
 
 FORMAT = "signnav-map/1"
+MAX_ROOM_ID = 32  # characters of a room id (what a model's goal answer may hold, too)
+MAX_SIGN = 500  # characters of a sign's text
 
 KindName = Literal["wall", "free", "door"]
 DEFAULT_LEGEND: dict[str, KindName] = {"#": "wall", ".": "free", "D": "door"}
@@ -137,6 +140,12 @@ def loads_map(text: str, *, source: str = "<string>") -> GridMap:
             raise fail(("labels", i), "a label needs 'room', 'sign', or both")
         if lab.room is not None and not lab.room.strip():
             raise fail(("labels", i), "room id is empty; give the room's number, e.g. \"101\"")
+        if lab.room is not None and len(lab.room) > MAX_ROOM_ID:
+            raise fail(("labels", i), f"room id is {len(lab.room)} characters long; a room id "
+                       f"has at most {MAX_ROOM_ID}")
+        if lab.sign is not None and len(lab.sign) > MAX_SIGN:
+            raise fail(("labels", i), f"sign text is {len(lab.sign)} characters long; a sign "
+                       f"has at most {MAX_SIGN}")
         if cell in labels:
             raise fail(("labels", i), f"cell {list(cell)} already has a label; "
                        "merge them into one label with 'room' and 'sign'")

@@ -29,7 +29,7 @@ from PIL import Image
 from signnav.errors import MapFormatError
 from signnav.world.cells import Cell, CellKind
 from signnav.world.grid import GridMap
-from signnav.world.yamlio import read_text, safe_load
+from signnav.world.yamlio import open_image, read_text, safe_load
 
 __all__ = ["cell_to_world", "load_nav2", "nav2_unknown_mask", "save_nav2", "world_to_cell"]
 
@@ -37,10 +37,16 @@ Mode = Literal["trinary", "scale", "raw"]
 _FREE, _OCC, _UNKNOWN = 254, 0, 205  # what map_saver writes in trinary mode
 
 
+def _short(value: object) -> str:
+    text = repr(value)
+    return text if len(text) <= 60 else text[:57] + "..."
+
+
 def _number(data: dict[str, Any], key: str, path: Path, default: float | None = None) -> float:
     value = data.get(key, default)
-    if isinstance(value, bool) or not isinstance(value, int | float):
-        raise MapFormatError(f"{path}: '{key}' must be a number (got {value!r})")
+    if isinstance(value, bool) or not isinstance(value, int | float) \
+            or not math.isfinite(value):
+        raise MapFormatError(f"{path}: '{key}' must be a number (got {_short(value)})")
     return float(value)
 
 
@@ -67,13 +73,25 @@ def load_nav2(path: str | Path) -> GridMap:
     if not isinstance(data, dict) or "image" not in data:
         raise MapFormatError(f"{p}: a nav2 map yaml needs 'image', 'resolution' and 'origin'")
     resolution = _number(data, "resolution", p)
+    if not resolution > 0:
+        raise MapFormatError(f"{p}: 'resolution' (metres a cell) must be > 0 (got {resolution:g})")
     origin = data.get("origin")
     if not (isinstance(origin, list) and len(origin) == 3
-            and all(isinstance(v, int | float) for v in origin)):
-        raise MapFormatError(f"{p}: 'origin' must be [x, y, yaw] (got {origin!r})")
-    negate = int(_number(data, "negate", p, 0))
+            and all(isinstance(v, int | float) and not isinstance(v, bool)
+                    and math.isfinite(v) for v in origin)):
+        raise MapFormatError(f"{p}: 'origin' must be [x, y, yaw] (got {_short(origin)})")
+    raw_negate = data.get("negate", 0)
+    if raw_negate not in (0, 1) or isinstance(raw_negate, float):
+        raise MapFormatError(f"{p}: 'negate' must be 0 or 1 (got {_short(raw_negate)})")
+    negate = int(raw_negate)
     occ_t = _number(data, "occupied_thresh", p, 0.65)
     free_t = _number(data, "free_thresh", p, 0.196)
+    for key, t in (("occupied_thresh", occ_t), ("free_thresh", free_t)):
+        if not 0.0 <= t <= 1.0:
+            raise MapFormatError(f"{p}: '{key}' must be between 0 and 1 (got {t:g})")
+    if not free_t < occ_t:
+        raise MapFormatError(f"{p}: 'free_thresh' ({free_t:g}) must be below "
+                             f"'occupied_thresh' ({occ_t:g})")
     mode = data.get("mode", "trinary")
     if mode not in ("trinary", "scale", "raw"):
         raise MapFormatError(f"{p}: mode must be trinary, scale or raw (got {mode!r})")
@@ -81,11 +99,11 @@ def load_nav2(path: str | Path) -> GridMap:
     if not image_path.is_absolute():
         image_path = p.parent / image_path
     try:
-        with Image.open(image_path) as img:
+        with open_image(image_path) as img:
             pixels = np.asarray(img.convert("RGBA" if img.mode in ("RGBA", "LA", "P")
                                             else img.mode if img.mode in ("L", "RGB") else "L"))
-    except OSError as exc:
-        raise MapFormatError(f"{p}: cannot read map image {image_path} ({exc})") from None
+    except MapFormatError as exc:
+        raise MapFormatError(f"{p}: {exc}") from None
     value = pixels[..., :3].mean(axis=-1) if pixels.ndim == 3 else pixels.astype(np.float64)
     if mode == "raw":
         occupied = (value > occ_t * 100) & (value <= 100)

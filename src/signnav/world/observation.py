@@ -16,7 +16,11 @@ from numpy.typing import NDArray
 from signnav.errors import ConfigError
 from signnav.world.cells import Cell
 
-__all__ = ["RayTable", "bresenham", "check_view", "ray_table", "visible_window"]
+__all__ = ["MAX_VIEW", "RayTable", "bresenham", "check_view", "fit_view", "ray_table",
+           "visible_window"]
+
+#: The largest window simulated: its ray table (k^3 entries) stays about 100 MB.
+MAX_VIEW = 241
 
 
 def check_view(view: object) -> int:
@@ -26,6 +30,21 @@ def check_view(view: object) -> int:
         raise ConfigError(f"view must be an odd whole number >= 1 (got {view!r}); "
                           "the window is centred on the agent")
     return int(view)
+
+
+def fit_view(view: int, shape: tuple[int, int]) -> int:
+    """The window actually simulated for ``view`` on a map of ``shape``.
+
+    A window of ``2 * max(rows, cols) - 1`` cells already sees the whole map from any
+    cell, so a larger one sees nothing more: it is cut to that size (same observations,
+    far less work). A window still larger than :data:`MAX_VIEW` is a
+    :class:`ConfigError`.
+    """
+    k = min(check_view(view), 2 * max(shape) - 1)
+    if k > MAX_VIEW:
+        raise ConfigError(f"view {view} is too large to simulate on a {shape[0]} x {shape[1]} "
+                          f"map; at most {MAX_VIEW}")
+    return k
 
 
 def bresenham(r0: int, c0: int, r1: int, c1: int) -> list[Cell]:

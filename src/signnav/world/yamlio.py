@@ -11,7 +11,11 @@ from pydantic import ValidationError
 
 from signnav.errors import SignnavError
 
-__all__ = ["YamlDoc", "describe_validation_error", "read_text", "safe_load"]
+__all__ = ["MAX_IMAGE_PIXELS", "YamlDoc", "describe_validation_error", "open_image",
+           "read_text", "safe_load"]
+
+#: The largest map image read (pixels; 6000 x 6000): each pixel becomes at least a cell.
+MAX_IMAGE_PIXELS = 36_000_000
 
 
 def read_text(path: str | Path, what: str, error: type[SignnavError]) -> str:
@@ -31,6 +35,49 @@ def read_text(path: str | Path, what: str, error: type[SignnavError]) -> str:
 
 
 _LOADER: Any = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+def open_image(path: str | Path) -> Any:
+    """``PIL.Image.open(path)`` for a map image: one-line :class:`MapFormatError` for a
+    file that is missing, no image, broken, or larger than :data:`MAX_IMAGE_PIXELS`."""
+    from PIL import Image
+
+    from signnav.errors import MapFormatError
+
+    try:
+        img = Image.open(path)
+    except Image.DecompressionBombError:
+        raise MapFormatError(f"map image {path} has far too many pixels (a decompression "
+                             f"bomb?); signnav reads at most {MAX_IMAGE_PIXELS}") from None
+    except (OSError, ValueError, SyntaxError, EOFError) as exc:
+        raise MapFormatError(f"cannot read map image {path} ({exc})") from None
+    w, h = img.size
+    if w * h > MAX_IMAGE_PIXELS:
+        img.close()
+        raise MapFormatError(f"map image {path} is {w} x {h} pixels; signnav reads at most "
+                             f"{MAX_IMAGE_PIXELS} (scale it down first)")
+    if w * h == 0:
+        img.close()
+        raise MapFormatError(f"map image {path} is empty ({w} x {h} pixels)")
+    return _Checked(img, path)
+
+
+class _Checked:
+    """A context manager over an opened image whose decoding errors are one line."""
+
+    def __init__(self, img: Any, path: str | Path) -> None:
+        self.img, self.path = img, path
+
+    def __enter__(self) -> Any:
+        return self.img
+
+    def __exit__(self, kind: Any, exc: Any, tb: Any) -> None:
+        from signnav.errors import MapFormatError
+
+        self.img.close()
+        if exc is not None and isinstance(exc, OSError | ValueError | SyntaxError | EOFError) \
+                and not isinstance(exc, SignnavError):
+            raise MapFormatError(f"cannot read map image {self.path} ({exc})") from None
 
 
 class _TooDeep(yaml.YAMLError):
