@@ -29,6 +29,17 @@ _COMMAND_MODULES = (
 )
 
 
+_LONGEST = 600  # characters of an error message shown (a 100 KB command is not echoed)
+
+
+def _error(message: str) -> None:
+    """A user error as one line on stderr, however long or many-lined its message."""
+    line = " ".join(message.split())
+    if len(line) > _LONGEST:
+        line = f"{line[:_LONGEST - 100]} ... {line[-60:]} ({len(line)} characters in all)"
+    print(f"signnav: error: {line}", file=sys.stderr)
+
+
 def _load_commands() -> None:
     for name in _COMMAND_MODULES:
         importlib.import_module(name)
@@ -43,7 +54,7 @@ def main(argv: list[str] | None = None) -> int:
     except cx.NoArgsIsHelpError:
         return 0
     except cx.UsageError as exc:
-        print(f"signnav: error: {exc.format_message()}", file=sys.stderr)
+        _error(exc.format_message())
         return 2
     except typer.Exit as exc:
         return int(exc.exit_code)
@@ -51,10 +62,10 @@ def main(argv: list[str] | None = None) -> int:
         print("signnav: interrupted", file=sys.stderr)
         return 130
     except cx.ClickException as exc:
-        print(f"signnav: error: {exc.format_message()}", file=sys.stderr)
+        _error(exc.format_message())
         return 2
     except SignnavError as exc:
-        print(f"signnav: error: {exc}", file=sys.stderr)
+        _error(str(exc))
         return 2
     except KeyboardInterrupt:
         print("signnav: interrupted", file=sys.stderr)

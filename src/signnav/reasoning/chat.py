@@ -62,9 +62,13 @@ class PermanentError(Exception):
 
 @dataclass(frozen=True, slots=True)
 class Completion:
+    """One answer of a model; ``problem`` says why a reply holds no answer at all (a
+    body that is no chat completion), and is what the user is told."""
+
     text: str
     prompt_tokens: int = 0
     completion_tokens: int = 0
+    problem: str = ""
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -196,6 +200,10 @@ class ChatReasoner:
         while True:
             completion = self._request(messages, schema, model.__name__)
             try:
+                if completion.problem:
+                    raise AnswerError(completion.problem)
+                if not completion.text.strip():
+                    raise AnswerError("the model's answer is empty")
                 answer = parse_answer(completion.text, model)
             except AnswerError as exc:
                 problem = str(exc)

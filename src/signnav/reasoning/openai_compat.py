@@ -173,20 +173,25 @@ class OpenAIReasoner(ChatReasoner):
             except (openai.OpenAIError, ValueError, TypeError, KeyError) as exc:
                 # A 200 whose body is not a chat completion (HTML, bad JSON): an invalid
                 # answer, asked again like any other.
-                return Completion(text=f"(unusable response: {self._redact(str(exc))[:120]})")
-            completion = _completion(response)
-            redacted = self._redact(completion.text)
-            if redacted != completion.text:
-                completion = Completion(text=redacted, prompt_tokens=completion.prompt_tokens,
-                                        completion_tokens=completion.completion_tokens)
+                return Completion(text="", problem="the server's reply is not a chat "
+                                  f"completion ({self._redact(str(exc))[:120]})")
+            completion = _completion(response, self._redact)
+            text, problem = self._redact(completion.text), self._redact(completion.problem)
+            if (text, problem) != (completion.text, completion.problem):
+                completion = Completion(text=text, prompt_tokens=completion.prompt_tokens,
+                                        completion_tokens=completion.completion_tokens,
+                                        problem=problem)
             return completion
 
 
-def _completion(response: Any) -> Completion:
+def _completion(response: Any, redact: Callable[[str], str]) -> Completion:
     try:
         text = response.choices[0].message.content or ""
-    except (AttributeError, IndexError, TypeError):
-        text = ""
+    except (AttributeError, IndexError, KeyError, TypeError):
+        shown = redact(" ".join(str(response).split()))
+        shown = shown if len(shown) <= 120 else shown[:117] + "..."
+        return Completion(text="", problem="the server's reply is not a chat completion "
+                          f"(no choices[0].message.content in {shown!r})")
     usage = getattr(response, "usage", None)
     prompt = getattr(usage, "prompt_tokens", 0) or 0
     completion = getattr(usage, "completion_tokens", 0) or 0
