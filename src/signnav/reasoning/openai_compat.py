@@ -46,6 +46,7 @@ __all__ = ["OpenAIOptions", "OpenAIReasoner"]
 ResponseFormat = Literal["auto", "json_schema", "json_object", "text"]
 _FORMATS: tuple[ResponseFormat, ...] = ("json_schema", "json_object", "text")
 _NO_KEY = "sk-no-key-needed"  # local servers ignore the key but the SDK wants one
+_KEY_VARIABLES = ("SIGNNAV_OPENAI_API_KEY", "OPENAI_API_KEY", "AZURE_OPENAI_API_KEY")
 
 
 class _Secret:
@@ -88,11 +89,13 @@ class OpenAIReasoner(ChatReasoner):
     ) -> None:
         super().__init__(config, **({"sleep": sleep} if sleep is not None else {}))
         self.__key = _Secret(api_key)
-        # The key, and any credentials inside the URLs, are cut from whatever this
-        # backend passes on: messages, answers (a server may echo them), the cache.
+        # The key, any credentials inside the URLs and the keys in the environment are
+        # cut from whatever this backend passes on: messages, answers (a server may echo
+        # them), the cache.
+        known = {os.environ.get(name, "") for name in _KEY_VARIABLES}
         self.__secrets = [_Secret(v) for v in sorted(
-            {api_key, *url_secrets(base_url), *url_secrets(azure_endpoint)} - {"", _NO_KEY},
-            key=len, reverse=True)]
+            {api_key, *url_secrets(base_url), *url_secrets(azure_endpoint), *known}
+            - {"", _NO_KEY}, key=len, reverse=True)]
         self.base_url = base_url
         self.azure_endpoint = azure_endpoint
         self.api_version = api_version
