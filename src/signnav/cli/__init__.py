@@ -67,6 +67,9 @@ def main(argv: list[str] | None = None) -> int:
     except SignnavError as exc:
         _error(str(exc))
         return 2
+    except OSError as exc:  # a file or folder named on the command line that the OS refuses
+        _error(f"{exc.filename}: {exc.strerror}" if exc.filename and exc.strerror else str(exc))
+        return 2
     except KeyboardInterrupt:
         print("signnav: interrupted", file=sys.stderr)
         return 130

@@ -43,7 +43,7 @@ def run(
         "--llm-option", help="KEY=VALUE for the backend; repeatable.")] = None,
     view: Annotated[int | None, typer.Option("--view", help="Window size k (odd).")] = None,
     horizon: Annotated[int | None, typer.Option("--horizon", help="Step limit T.")] = None,
-    seed: Annotated[int | None, typer.Option("--seed", help="Random seed.")] = None,
+    seed: Annotated[int | None, typer.Option("--seed", help="Random seed.", min=0)] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
     picture: Annotated[str | None, typer.Option(
         "--picture", help="Also draw the map and the path taken to this PNG.")] = None,

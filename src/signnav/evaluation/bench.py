@@ -33,7 +33,7 @@ from signnav.evaluation.suite import (
     shard_jobs,
 )
 from signnav.evaluation.tables import Summary, summarise, table_latex, table_markdown
-from signnav.policies.base import split_method
+from signnav.policies.base import needs_reasoner, split_method
 from signnav.secrets import public_options
 
 __all__ = [
@@ -309,6 +309,10 @@ def run_bench(
         raise ConfigError("nothing to benchmark: give --methods")
     for m in methods:
         split_method(m)  # an unknown method or option fails before any work
+    if any(needs_reasoner(m) for m in methods):  # so does a bad backend or option
+        from signnav.reasoning import make_reasoner
+
+        make_reasoner(config.llm, **dict(config.llm_config))
     folder = Path(out)
     _make_folder(folder)
     wanted = Manifest(envs=list(envs), methods=list(methods), llm=config.llm,
