@@ -8,11 +8,11 @@ import typer
 from rich.console import Console
 from rich.text import Text
 
+from signnav.buildings.catalog import resolve_map
 from signnav.cli.app import map_app
 from signnav.cli.common import emit_json
 from signnav.world.cells import CellKind
 from signnav.world.grid import GridMap
-from signnav.world.mapfile import load_map
 
 _STYLE = {CellKind.FREE: ("·", "grey50"), CellKind.WALL: ("█", "white"),
           CellKind.DOOR: ("▒", "dark_orange3")}
@@ -34,11 +34,11 @@ def summary(grid_map: GridMap) -> dict[str, object]:
 
 @map_app.command("check")
 def check(
-    path: Annotated[str, typer.Argument(help="A signnav-map/1 file.")],
+    path: Annotated[str, typer.Argument(help="A signnav-map/1 file or a nav2 map.yaml.")],
     as_json: Annotated[bool, typer.Option("--json", help="Print a JSON summary.")] = False,
 ) -> None:
     """Validate a map file (errors name the line and what to change)."""
-    grid_map = load_map(path)
+    _, grid_map = resolve_map(path)
     info = summary(grid_map)
     if as_json:
         emit_json({"ok": True, **info})
@@ -63,9 +63,10 @@ def draw(grid_map: GridMap) -> Text:
 
 
 @map_app.command("show")
-def show(path: Annotated[str, typer.Argument(help="A signnav-map/1 file.")]) -> None:
+def show(path: Annotated[str, typer.Argument(
+        help="A signnav-map/1 file or a nav2 map.yaml.")]) -> None:
     """Draw a map in the terminal, then list its labels."""
-    grid_map = load_map(path)
+    _, grid_map = resolve_map(path)
     console = Console()
     console.print(f"[bold]{grid_map.name}[/] ({grid_map.shape[0]} x {grid_map.shape[1]})")
     console.print(draw(grid_map), end="")

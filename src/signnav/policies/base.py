@@ -11,7 +11,7 @@ from numpy.typing import NDArray
 
 from signnav.agent.memory import AgentMemory
 from signnav.errors import ConfigError
-from signnav.options import check_options
+from signnav.options import build_config, check_options
 from signnav.planning.bfs import nearest_path
 from signnav.registry import Registry, parse_value
 from signnav.world.cells import ACTION_DELTAS, Action, Cell, action_between
@@ -120,7 +120,8 @@ def split_method(spec: str) -> tuple[str, dict[str, Any]]:
             raise ConfigError(f"method option must be KEY=VALUE, got {part!r} in {spec!r}")
         options[key] = parse_value(value)
     POLICIES.get(name)
-    if name in _OPTION_TYPES:
+    if name in _OPTION_TYPES:  # names, types and ranges, before any work
+        build_config(_OPTION_TYPES[name], options, f"method {name!r}")
         options = check_options(_OPTION_TYPES[name], options, f"method {name!r}")
     return name, options
 
