@@ -15,10 +15,10 @@ from signnav.errors import ConfigError, ReasonerError
 from signnav.evaluation.runner import run_episode
 from signnav.policies import POLICIES, PolicySetup, make_policy
 from signnav.policies.base import needs_reasoner, split_method
+from signnav.policies.belief import SIGN_OUTSIDE, Evidence, HalfPlane, goal_belief, rank_frontiers
 from signnav.policies.confidence import ConfidenceConfig, add_region
 from signnav.reasoning import make_reasoner
 from signnav.reasoning.base import ActionChoice, HistoryItem, RegionPrediction, Usage
-from signnav.reasoning.belief import goal_belief, rank_frontiers
 from signnav.world.cells import Action
 from signnav.world.episodes import Episode
 from signnav.world.grid import GridMap, Label
@@ -58,7 +58,7 @@ class WrongReasoner(FailingReasoner):
 
     def predict_region(self, snapshot: Snapshot, goal: str) -> RegionPrediction:
         return RegionPrediction(region="left", reasoning="wrong", pattern="", target=(0, 0),
-                                evidence="sign", frontier=None)
+                                evidence="sign")
 
     def choose_action(self, snapshot: Snapshot, goal: str, history: Sequence[HistoryItem],
                       *, style: str | None = None, view: int | None = None) -> ActionChoice:
@@ -127,7 +127,7 @@ def test_every_step_asks_every_step_and_the_default_asks_less() -> None:
     assert default.spl == every.spl
 
 
-@pytest.mark.parametrize("method", ["ours", "signnav", "llm-only", "navgpt"])
+@pytest.mark.parametrize("method", ["ours", "signnav:rules=false", "llm-only", "navgpt"])
 def test_failed_answers_fall_back_to_frontier_and_are_counted(method: str) -> None:
     rec = run_episode(CORRIDOR, EPISODE, method=method, reasoner=FailingReasoner(), view=3,
                       horizon=500)
@@ -136,7 +136,16 @@ def test_failed_answers_fall_back_to_frontier_and_are_counted(method: str) -> No
     assert rec.fallback_steps > 0
 
 
-@pytest.mark.parametrize("method", ["ours", "signnav"])
+def test_signnav_reads_the_signs_itself_when_the_model_fails() -> None:
+    # The embedded reader still reads "Rooms 6-9 right": no step falls back, and the
+    # agent walks straight to room 9.
+    rec = run_episode(CORRIDOR, EPISODE, method="signnav", reasoner=FailingReasoner(), view=3,
+                      horizon=500)
+    assert rec.success and rec.llm_failures == rec.llm_calls > 0
+    assert rec.extra["readings"] >= 1 and rec.spl == 1.0
+
+
+@pytest.mark.parametrize("method", ["ours", "signnav", "signnav:rules=false"])
 def test_wrong_answers_cannot_stop_the_method_finishing(method: str) -> None:
     rec = run_episode(CORRIDOR, EPISODE, method=method, reasoner=WrongReasoner(), view=3,
                       horizon=500)
@@ -183,40 +192,31 @@ def test_every_method_runs_and_is_reproducible(method: str, corridor_path: Path)
 
 def test_belief_follows_signs() -> None:
     occ = np.full((5, 9), -1, dtype=np.int8)
-    belief = goal_belief(occ, [((2, 4), "left")])
+    left = Evidence(planes=(HalfPlane((2, 4), "left", SIGN_OUTSIDE),))
+    belief = goal_belief(occ, left)
     assert belief[2, 0] == 1.0 and belief[2, 8] == pytest.approx(0.02)
     occ[1:4, 2:7] = 0  # a known room around the sign; frontiers on both sides
-    ranked = rank_frontiers(occ, [((2, 4), "left")], None, (2, 4), view=3)
+    ranked = rank_frontiers(occ, left, (2, 4), view=3)
     assert ranked and ranked[0][0][1] < 4
 
 
 def test_rooms_of_another_block_push_the_search_elsewhere() -> None:
     occ = np.full((5, 40), -1, dtype=np.int8)
     occ[1:4, 15:25] = 0  # a known stretch of corridor in the middle
-    plain = goal_belief(occ, [])
+    plain = goal_belief(occ)
     assert plain[2, 5] == plain[2, 34] == 1.0
     # Rooms 110-118 were seen on the right: a goal 207 is probably on the left.
-    belief = goal_belief(occ, [], elsewhere=[(0, 30), (0, 33), (0, 36)], radius=5)
+    other = Evidence(elsewhere=((0, 30), (0, 33), (0, 36)))
+    belief = goal_belief(occ, other, radius=5)
     assert belief[2, 34] < 0.5 < belief[2, 5]
-    ranked = rank_frontiers(occ, [], None, (2, 20), view=11,
-                            elsewhere=[(0, 30), (0, 33), (0, 36)])
+    ranked = rank_frontiers(occ, other, (2, 20), view=11)
     assert ranked[0][0][1] < 20
 
 
-def test_rules_looks_away_from_other_blocks_until_a_sign_speaks(
-        monkeypatch: pytest.MonkeyPatch) -> None:
-    import signnav.reasoning.rules as rules_module
+def test_rules_reports_other_blocks_until_a_sign_speaks() -> None:
     from signnav.agent.memory import AgentMemory
     from signnav.world.env import NavEnv
 
-    seen: list[object] = []
-    real = rules_module.rank_frontiers
-
-    def spy(*args: object, **kwargs: object) -> object:
-        seen.append(kwargs["elsewhere"])
-        return real(*args, **kwargs)  # type: ignore[arg-type]
-
-    monkeypatch.setattr(rules_module, "rank_frontiers", spy)
     kinds = np.ones((5, 41), dtype=np.int8)
     kinds[1:4, 1:40] = 0
     labels: dict[tuple[int, int], Label] = {
@@ -230,5 +230,5 @@ def test_rules_looks_away_from_other_blocks_until_a_sign_speaks(
         obs, _ = env.reset(options={"start": (2, 12)})
         memory = AgentMemory(grid_map.shape)
         memory.update(obs)
-        make_reasoner("rules").predict_region(memory.snapshot(), goal)
-        assert set(seen[-1]) == expect, goal  # type: ignore[call-overload]
+        pred = make_reasoner("rules").predict_region(memory.snapshot(), goal)
+        assert set(pred.elsewhere) == expect, goal

@@ -54,6 +54,10 @@ def run_episode(
     else:
         name = type(method).__name__
         policy = method
+    from signnav.reasoning.base import GroundTruthReasoner
+
+    if isinstance(reasoner, GroundTruthReasoner):
+        reasoner.attach(grid_map, env.goal, seed)  # a measuring device reads the true map
     task = Task(goal=env.goal, command=env.command, shape=grid_map.shape, view=env.view,
                 horizon=env.horizon, seed=seed)
     start = env.position

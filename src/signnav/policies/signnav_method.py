@@ -2,74 +2,153 @@
 
 The paper steers toward the centroid of a half-plane ("the goal is to the left"), which
 throws away what a sign or a numbering pattern says about *where along* that side the
-goal is. signnav keeps a belief over where the goal can be (see
-:mod:`signnav.reasoning.belief` and docs/methods.md) and heads for the place worth
-seeing next:
+goal is. signnav keeps a belief over where the goal can be (:mod:`signnav.policies.belief`
+and docs/methods.md), built from the evidence of any backend, and heads for the place
+worth seeing next:
 
 1. Once the goal's label is seen, go there (A*, unknown cells traversable), as every
    method does.
-2. Otherwise head for the frontier the reasoner ranks best (the most belief about the
-   goal's place in sight of it per step), after re-ranking its candidates by the length
-   of the path to them through known free space.
-3. A frontier once reached (or unreachable) is never chosen again; when the reasoner has
-   nothing left to offer, explore the nearest frontier. So, like the paper's method, it
-   inherits the completeness of frontier exploration on a connected map.
+2. Otherwise head for the frontier with the most belief in sight of it per step of
+   travel (re-ranked by the length of the path to it through known free space).
+3. A frontier once reached (or unreachable) is never chosen again; when nothing is left
+   to head for, explore the nearest frontier. So, like the paper's method, it inherits
+   the completeness of frontier exploration on a connected map.
 
-It asks the reasoner again when a label not seen before comes into view, or (a bounded
-number of times per set of seen labels) when its frontier was used up.
+It asks the backend only when something new is seen (a sign, or a batch of room numbers
+not seen at the last question) or its aim is used up, at most ``max_questions`` times an
+episode. With a model backend, each question's snapshot is also read by the embedded
+rules reader (signs and numbering) and the two are fused: the model's region becomes a
+soft half-plane, its target a bump; ``rules=false`` uses the model's answers alone.
 """
 
 from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
 
 from signnav.errors import ConfigError, ReasonerError
 from signnav.planning.astar import astar
 from signnav.planning.bfs import bfs
 from signnav.policies.base import PolicySetup, Task, first_action, register_reasoning_policy
+from signnav.policies.belief import (
+    EMPTY,
+    Evidence,
+    goal_belief,
+    model_evidence,
+    rank_frontiers,
+    reading_evidence,
+)
 from signnav.policies.frontier import FrontierPolicy
 from signnav.reasoning.base import Reasoner, RegionPrediction
+from signnav.reasoning.rules import RulesReasoner
 from signnav.world.cells import Action, Cell
 from signnav.world.env import Observation
 
-__all__ = ["SignnavPolicy"]
+__all__ = ["SignnavConfig", "SignnavPolicy"]
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class SignnavConfig:
+    """Options of signnav's method.
+
+    Attributes:
+        rules: Fuse the embedded rules reading of each question's snapshot with a model
+            backend's answer (default). ``False`` uses the backend's answers alone, to
+            measure a model. With the rules backend the two are the same reading.
+        trust: Prior probability that a model backend's region answer is right. With
+            ``rules``, it is updated during the episode by how often the model agrees
+            with the signs the embedded reader has read.
+        new_rooms: This many room numbers not seen at the last question count as new
+            information (a new sign always does).
+        max_questions: Questions to the backend per episode, at most.
+    """
+
+    rules: bool = True
+    trust: float = 0.6
+    new_rooms: int = 4
+    max_questions: int = 24
+
+    def __post_init__(self) -> None:
+        if not 0.0 < self.trust <= 1.0:
+            raise ConfigError(f"trust must be in (0, 1], got {self.trust}")
+        if self.new_rooms < 1:
+            raise ConfigError(f"new_rooms must be >= 1, got {self.new_rooms}")
+        if self.max_questions < 1:
+            raise ConfigError(f"max_questions must be >= 1, got {self.max_questions}")
 
 
 class SignnavPolicy(FrontierPolicy):
-    """Go to where the reasoner places the goal; explore the side it points to otherwise."""
+    """Head for the frontier with the most belief about the goal's place in sight per step."""
 
-    #: Questions allowed per set of seen labels: bounds the re-asking when estimates are
-    #: used up, so exploration always resumes (and the method stays complete).
-    max_asks_per_version = 3
+    #: Re-rankings allowed per set of seen labels when aims are used up: bounds the
+    #: re-planning, so exploration always resumes (and the method stays complete).
+    max_ranks_per_version = 3
 
-    def __init__(self, reasoner: Reasoner) -> None:
+    def __init__(self, reasoner: Reasoner, config: SignnavConfig | None = None) -> None:
         super().__init__()
         self.reasoner = reasoner
+        self.config = config or SignnavConfig()
+        # The backend is itself the rules reader: its answers are readings.
+        self._backend_reads = isinstance(reasoner, RulesReasoner)
+        self._reader = RulesReasoner() if self.config.rules else None
+        self._init_episode()
+
+    def _init_episode(self) -> None:
+        self._reading: Evidence = EMPTY
+        self._model: Evidence = EMPTY
         self._answer: RegionPrediction | None = None
-        self._asked_version = -1
+        self._last_reading: RegionPrediction | None = None
+        self._asked_signs = -1
+        self._asked_rooms = 0
+        self._questions = 0
+        self._agree = 0
+        self._checked = 0
         self._stale = True
+        self._ranked_version = -1
+        self._ranks_this_version = 0
+        self._candidates: list[tuple[Cell, float]] = []
+        self._choice: Cell | None = None
         self._target: Cell | None = None
         self._plan: list[Cell] = []
         self._spent: set[Cell] = set()
-        self._asks_this_version = 0
-        self._ranked_for: RegionPrediction | None = None
-        self._choice: Cell | None = None
 
     def reset(self, task: Task) -> None:
         super().reset(task)
-        self._answer = None
-        self._asked_version = -1
-        self._stale = True
-        self._target = None
-        self._plan = []
-        self._spent = set()
-        self._asks_this_version = 0
-        self._ranked_for = None
-        self._choice = None
+        self._init_episode()
 
+    # -- what the method believes ---------------------------------------------------------
+    @property
+    def evidence(self) -> Evidence:
+        """Everything the belief is built from now."""
+        return self._reading + self._model
+
+    def belief(self) -> NDArray[np.float64]:
+        """The belief over the goal's cell (unnormalised; 0 on known cells)."""
+        assert self.task is not None
+        return goal_belief(self.memory.occupancy, self.evidence,
+                           radius=float(max(2, self.task.view // 2)))
+
+    @property
+    def subgoal(self) -> Cell | None:
+        """The frontier the method heads for."""
+        return self._target
+
+    @property
+    def trust(self) -> float:
+        """The current trust in the backend's region answers (the prior, updated by how
+        often they agreed with signs the embedded reader read)."""
+        prior = self.config.trust
+        n0 = 2.0  # the prior counts as two answers
+        return (prior * n0 + self._agree) / (n0 + self._checked)
+
+    # -- the step -------------------------------------------------------------------------
     def explore(self, obs: Observation) -> Action | None:
         for attempt in range(2):
             if attempt:
-                self._stale = True  # ask once more with what is known now
-            target = self._pick(self._ask())
+                self._stale = True  # re-rank once more with what is known now
+            target = self._pick()
             if target is None or target in self._spent:
                 break
             action = self._toward(target)
@@ -80,51 +159,96 @@ class SignnavPolicy(FrontierPolicy):
         self.stats.fallback_steps += 1
         return self.explore_frontier()
 
-    def _pick(self, answer: RegionPrediction | None) -> Cell | None:
-        """The frontier to head for: the reasoner's candidates re-ranked by the length of
-        the path to them through known free space (walls make the reasoner's Manhattan
-        ranking optimistic); its single ``frontier`` when it gives no candidates."""
-        if answer is None:
+    def _pick(self) -> Cell | None:
+        """The frontier to head for; re-ranked when labels changed or (a bounded number
+        of times per set of labels) when the last one was used up."""
+        version = self.memory.labels_version
+        if version != self._ranked_version:
+            self._ranks_this_version = 0
+        elif not self._stale or self._ranks_this_version >= self.max_ranks_per_version:
+            return self._choice
+        new_labels = version != self._ranked_version
+        self._ranked_version = version
+        self._ranks_this_version += 1
+        self._stale = False
+        if new_labels and self._reader is not None:
+            self._read()
+        if self._needs_question():
+            self._ask()
+        if self._reader is None and self._answer is None:
+            # No reading of its own and no valid answer yet: frontier exploration.
+            self._choice = None
             return None
-        if answer is not self._ranked_for:
-            self._ranked_for = answer
-            self._choice = answer.frontier
-            cands = [(c, m) for c, m in answer.candidates if c not in self._spent]
-            if len(cands) > 1:
-                assert self.task is not None
-                radius = max(2, self.task.view // 2)
-                pos = self.memory.position
-                far = max(abs(c[0] - pos[0]) + abs(c[1] - pos[1]) for c, _ in cands)
-                dist = bfs(self.passable_known, [pos], max_dist=int(1.5 * far) + 2).dist
-                best = -1.0
-                for cell, mass in cands:
-                    d = float(dist[cell]) if dist[cell] >= 0 else 3.0 * far
-                    if mass / (d + radius) > best:
-                        best, self._choice = mass / (d + radius), cell
+        self._rank()
         return self._choice
 
-    # -- asking ---------------------------------------------------------------------------
-    def _ask(self) -> RegionPrediction | None:
-        """The reasoner's answer: asked again when labels changed, or (a bounded number of
-        times per set of labels) when the last estimate was used up."""
-        version = self.memory.labels_version
-        if version != self._asked_version:
-            self._asks_this_version = 0
-        elif not self._stale or self._asks_this_version >= self.max_asks_per_version:
-            return self._answer
+    # -- reading and asking ---------------------------------------------------------------
+    def _read(self) -> None:
+        """signnav's own reading of the signs and room numbers it has seen (the embedded
+        rules reader: microseconds, no model), redone whenever a new label is seen."""
+        assert self._reader is not None and self.task is not None
+        reading = self._reader.predict_region(self.memory.snapshot(), self.task.goal)
+        self._reading = reading_evidence(reading)
+        self._last_reading = reading
+        self.stats.extra["readings"] = self.stats.extra.get("readings", 0) + 1
+
+    def _needs_question(self) -> bool:
+        """Ask the backend only when something new is seen: the first time, a new sign,
+        or a batch of room numbers not seen at the last question; at most
+        ``max_questions`` times an episode."""
+        if self._questions >= self.config.max_questions:
+            return False
+        mem = self.memory
+        return (self._asked_signs < 0 or mem.signs_seen > self._asked_signs
+                or mem.rooms_seen >= self._asked_rooms + self.config.new_rooms)
+
+    def _ask(self) -> None:
         assert self.task is not None
-        self._asked_version = version
-        self._asks_this_version += 1
-        self._stale = False
+        mem = self.memory
+        self._asked_signs, self._asked_rooms = mem.signs_seen, mem.rooms_seen
+        self._questions += 1
         self.stats.llm_calls += 1
         try:
-            self._answer = self.reasoner.predict_region(self.memory.snapshot(), self.task.goal)
+            answer = self.reasoner.predict_region(mem.snapshot(), self.task.goal)
         except ReasonerError:
             self.stats.llm_failures += 1
-            self._answer = None
-        return self._answer
+            return
+        self._answer = answer
+        if self._backend_reads:
+            # The backend is a rules reader: its answer is a reading (the same one the
+            # embedded reader made of this snapshot, when that is on).
+            if self._reader is None:
+                self._reading = reading_evidence(answer)
+            return
+        reading = self._last_reading if self._reader is not None else None
+        if reading is not None and reading.evidence == "sign":
+            # The signs say which way: how often the model agrees calibrates its trust.
+            self._checked += 1
+            self._agree += answer.region == reading.region
+        self._model = self._model + model_evidence(answer, mem.position, self.trust)
 
-    # -- heading for an estimate ----------------------------------------------------------
+    # -- heading for the best frontier ----------------------------------------------------
+    def _rank(self) -> None:
+        """The best frontiers by belief in sight per step, re-ranked by the length of the
+        path to them through known free space (walls make Manhattan distance optimistic
+        in a building)."""
+        assert self.task is not None
+        ranked = rank_frontiers(self.memory.occupancy, self.evidence, self.memory.position,
+                                self.task.view or 3)
+        cands = [(c, m) for c, m in ranked if c not in self._spent]
+        self._candidates = cands
+        self._choice = cands[0][0] if cands else None
+        if len(cands) > 1:
+            radius = max(2, self.task.view // 2)
+            pos = self.memory.position
+            far = max(abs(c[0] - pos[0]) + abs(c[1] - pos[1]) for c, _ in cands)
+            dist = bfs(self.passable_known, [pos], max_dist=int(1.5 * far) + 2).dist
+            best = -1.0
+            for cell, mass in cands:
+                d = float(dist[cell]) if dist[cell] >= 0 else 3.0 * far
+                if mass / (d + radius) > best:
+                    best, self._choice = mass / (d + radius), cell
+
     def _toward(self, target: Cell) -> Action | None:
         """A step along a path through known free space to the frontier ``target``
         (``None`` when it is reached, unreachable, or not a known free cell). Known free
@@ -144,10 +268,17 @@ class SignnavPolicy(FrontierPolicy):
         return first_action(path_or_none)
 
 
+def signnav_config(setup: PolicySetup) -> SignnavConfig:
+    known = set(SignnavConfig.__dataclass_fields__)
+    unknown = set(setup.options) - known
+    if unknown:
+        raise ConfigError(f"unknown option(s) for 'signnav': {sorted(unknown)}; "
+                          f"valid: {sorted(known)}")
+    return SignnavConfig(**dict(setup.options))
+
+
 @register_reasoning_policy("signnav")
 def _make_signnav(setup: PolicySetup) -> SignnavPolicy:
     if setup.reasoner is None:
         raise ConfigError("'signnav' needs a reasoner")
-    if setup.options:
-        raise ConfigError(f"'signnav' takes no options (got {sorted(setup.options)})")
-    return SignnavPolicy(setup.reasoner)
+    return SignnavPolicy(setup.reasoner, signnav_config(setup))

@@ -1,21 +1,30 @@
 """The reasoning layer: where the goal probably is, which way to move, which room is meant.
 
 Backends (see :data:`REASONERS`): ``rules`` (embedded, offline, the default),
-``openai`` (any OpenAI-compatible chat-completions server) and ``llamacpp`` (a local
-GGUF model in-process; the optional ``llama`` extra).
+``openai`` (any OpenAI-compatible chat-completions server), ``llamacpp`` (a local
+GGUF model in-process; the optional ``llama`` extra) and ``simulated`` (a measuring
+device of known accuracy that reads the true map; never a default). Each registers
+itself when imported here; none imports its SDK until used.
 """
 
-from signnav.reasoning import chat as _chat  # noqa: F401  (registers openai, llamacpp)
+from signnav.reasoning import (  # noqa: F401  (register the backends)
+    llamacpp,
+    openai_compat,
+    rules,
+    simulated,
+)
 from signnav.reasoning.base import (
     REASONERS,
     REGIONS,
     ActionChoice,
     ActionStyle,
     Evidence,
+    GroundTruthReasoner,
     HistoryItem,
     Reasoner,
     Region,
     RegionPrediction,
+    SignReading,
     Usage,
     make_reasoner,
 )
@@ -29,11 +38,13 @@ __all__ = [
     "ActionChoice",
     "ActionStyle",
     "Evidence",
+    "GroundTruthReasoner",
     "HistoryItem",
     "Reasoner",
     "Region",
     "RegionPrediction",
     "RulesReasoner",
+    "SignReading",
     "Usage",
     "describe_observation",
     "extract_goal",

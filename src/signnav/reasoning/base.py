@@ -18,8 +18,10 @@ from dataclasses import dataclass
 from typing import Any, Literal, Protocol, runtime_checkable
 
 from signnav.agent.memory import Snapshot
-from signnav.registry import Registry
+from signnav.errors import ConfigError
+from signnav.registry import Registry, parse_value
 from signnav.world.cells import Action, Cell
+from signnav.world.grid import GridMap
 
 __all__ = [
     "REASONERS",
@@ -27,12 +29,15 @@ __all__ = [
     "ActionChoice",
     "ActionStyle",
     "Evidence",
+    "GroundTruthReasoner",
     "HistoryItem",
     "Reasoner",
     "Region",
     "RegionPrediction",
+    "SignReading",
     "Usage",
     "make_reasoner",
+    "split_spec",
 ]
 
 Region = Literal["left", "right", "up", "down"]
@@ -53,23 +58,45 @@ REGION_ACTION: dict[Region, Action] = {
 
 
 @dataclass(frozen=True, slots=True)
+class SignReading:
+    """What one sign says about the goal: the way to it starts ``direction`` from the sign.
+
+    Attributes:
+        cell: Where the sign is.
+        direction: The way the sign sends the goal (map frame).
+        then: For a compound clause ("right northward"), the general heading beyond the
+            first leg; ``None`` otherwise.
+        rooms: The sign's text that named the goal (for people reading the record).
+    """
+
+    cell: Cell
+    direction: Region
+    then: Region | None = None
+    rooms: str = ""
+
+
+@dataclass(frozen=True, slots=True)
 class RegionPrediction:
-    """Where the goal probably lies, relative to the agent.
+    """A reasoner's answer: where the goal probably lies, and the evidence for it.
+
+    Only evidence crosses the reasoner boundary; what to do with it (a confidence grid,
+    a belief over the goal's cell, which frontier to head for) is the policy's business.
 
     Attributes:
         region: ``left`` = smaller column than the agent, ``up`` = smaller row, etc.
         reasoning: Short text saying why.
         pattern: The numbering pattern inferred ("numbers increase to the right"), or "".
         target: Best estimate of the goal's cell (clipped to the grid) when the backend
-            can place it; ``None`` otherwise. Model backends leave it ``None``.
+            can place it; ``None`` otherwise.
         evidence: Where ``target``/``region`` came from: a sign (or the goal's own label),
             the numbering pattern, or nothing (exploration heuristic).
-        frontier: The frontier cell most worth heading for next (the most belief about
-            the goal's place in sight of it per step to reach it); ``None`` when the
-            backend does not say. Model backends leave it ``None``.
-        candidates: More frontier cells worth heading for, best first, each with the
-            belief mass in sight of it (``frontier`` is the first); a planner may re-rank
-            them by the true path length. Empty when the backend does not say.
+        signs: The signs that name the goal and what each says (the rules backend fills
+            it; a model backend leaves it empty).
+        pattern_target: Where the numbering pattern puts the goal (row, col; unclipped),
+            when there is a pattern.
+        elsewhere: Cells of rooms numbered in another block than the goal (the goal is
+            probably not near them).
+        confidence: How sure the backend is of ``region``, in (0, 1], when it says.
     """
 
     region: Region
@@ -77,8 +104,10 @@ class RegionPrediction:
     pattern: str
     target: Cell | None = None
     evidence: Evidence = "none"
-    frontier: Cell | None = None
-    candidates: tuple[tuple[Cell, float], ...] = ()
+    signs: tuple[SignReading, ...] = ()
+    pattern_target: tuple[float, float] | None = None
+    elsewhere: tuple[Cell, ...] = ()
+    confidence: float | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -141,13 +170,40 @@ ReasonerFactory = Callable[..., Reasoner]
 REASONERS: Registry[ReasonerFactory] = Registry("reasoner")
 
 
-def make_reasoner(name: str, **config: Any) -> Reasoner:
-    """Build the backend registered as ``name`` ("rules", "openai", "llamacpp").
+@runtime_checkable
+class GroundTruthReasoner(Protocol):
+    """A measuring device, not a reasoner a robot could have: it reads the true map.
 
-    Keyword arguments go to the backend's config; an unknown one is a
-    :class:`~signnav.errors.ConfigError`. No backend touches the network here.
+    The evaluation loop calls :meth:`attach` before an episode's first question (the
+    ``simulated`` backend answers from the true map with a chosen accuracy).
+    """
+
+    def attach(self, grid_map: GridMap, goal: str, seed: int) -> None: ...
+
+
+def split_spec(spec: str) -> tuple[str, dict[str, Any]]:
+    """A backend spec ``NAME[:KEY=VALUE]...`` as (name, options), as for methods:
+    ``simulated:accuracy=0.7:seed=3`` is ``("simulated", {"accuracy": 0.7, "seed": 3})``."""
+    name, *parts = spec.split(":")
+    options: dict[str, Any] = {}
+    for part in parts:
+        key, sep, value = part.partition("=")
+        if not sep or not key:
+            raise ConfigError(f"backend option must be KEY=VALUE, got {part!r} in {spec!r}")
+        options[key.strip().replace("-", "_")] = parse_value(value.strip())
+    return name, options
+
+
+def make_reasoner(name: str, **config: Any) -> Reasoner:
+    """Build the backend a spec names ("rules", "openai", "llamacpp",
+    "simulated:accuracy=0.7").
+
+    Options in the spec and keyword arguments go to the backend's config (keyword
+    arguments win); an unknown one is a :class:`~signnav.errors.ConfigError`. No backend
+    touches the network here.
     """
     # Importing the package registers the built-in backends.
     import signnav.reasoning  # noqa: F401
 
-    return REASONERS.get(name)(**config)
+    base, options = split_spec(name)
+    return REASONERS.get(base)(**{**options, **config})

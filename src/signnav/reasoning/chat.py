@@ -129,8 +129,12 @@ class ChatReasoner:
         messages = region_messages(snapshot, goal, max_side=self.config.max_side,
                                    max_labels=self.config.max_labels)
         answer = self._ask(messages, RegionAnswer)
+        target = answer.target
+        rows, cols = snapshot.shape
+        if target is not None and not (0 <= target[0] < rows and 0 <= target[1] < cols):
+            target = None  # off the map: no estimate
         return RegionPrediction(region=answer.region, reasoning=answer.reasoning,
-                                pattern=answer.pattern)
+                                pattern=answer.pattern, target=target)
 
     def choose_action(
         self,
@@ -219,11 +223,3 @@ class ChatReasoner:
             self.usage.prompt_tokens += completion.prompt_tokens
             self.usage.completion_tokens += completion.completion_tokens
             return completion
-
-
-def _register() -> None:
-    # The backends register themselves on import; neither imports its SDK until used.
-    from signnav.reasoning import llamacpp, openai_compat  # noqa: F401
-
-
-_register()

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -34,9 +35,9 @@ from signnav.reasoning.base import (
     HistoryItem,
     Region,
     RegionPrediction,
+    SignReading,
     Usage,
 )
-from signnav.reasoning.belief import cone_masses, rank_frontiers
 from signnav.reasoning.goals import extract_goal
 from signnav.reasoning.numbering import RoomId, fit_numbering, parse_room
 from signnav.reasoning.signs import sign_direction_for
@@ -131,20 +132,14 @@ class RulesReasoner:
         fit = fit_numbering(seen.cells, seen.keys, seen.odd, (pr, pc), g, snapshot.occupancy) \
             if g.number is not None else None
         pattern = fit.describe() if fit is not None else ""
-        # Where to look next: the frontier with the most belief in sight per step.
-        signs = [(cell, direction) for cell, direction, _ in seen.signs]
-        # Signs say more than numbering blocks: the rooms of other blocks only steer
-        # while no sign names the goal (a corridor of 6xx rooms may be the way to 720).
+        readings = tuple(SignReading(cell=cell, direction=direction, rooms=text)
+                         for cell, direction, text in seen.signs)
+        pattern_target = fit.target if fit is not None else None
+        # Signs say more than numbering blocks: the rooms of other blocks only count while
+        # no sign names the goal (a corridor of 6xx rooms may be the way to 720).
         elsewhere = () if seen.signs else seen.other_block
-        ranked = rank_frontiers(snapshot.occupancy, signs,
-                                fit.target if fit is not None else None, (pr, pc),
-                                snapshot.view or 3, elsewhere=elsewhere)
-        target = ranked[0][0] if ranked else None
-        candidates = tuple(ranked)
-        if target is None:
-            region, why = self._explore_region(snapshot)
-            return RegionPrediction(region=region, reasoning=why, pattern=pattern,
-                                    evidence="none")
+        evidence: dict[str, Any] = {"signs": readings, "pattern_target": pattern_target,
+                                    "elsewhere": elsewhere}
         # Which side the goal is on, and where: the nearest sign that names it (until
         # the agent is well past it), refined by the numbering when the two agree; else
         # the numbering; else the largest unexplored region.
@@ -165,8 +160,7 @@ class RulesReasoner:
                     why += f"; the numbering puts it near {list(t)}"
                     estimate = t
             return RegionPrediction(region=direction, reasoning=why, pattern=pattern,
-                                    target=estimate, evidence="sign", frontier=target,
-                                    candidates=candidates)
+                                    target=estimate, evidence="sign", **evidence)
         if fit is not None:
             dr, dc = fit.step
             if max(abs(dr), abs(dc)) < 1.0:
@@ -177,11 +171,10 @@ class RulesReasoner:
                 region=region,
                 reasoning=f"from {fit.n} room numbers seen nearby, {pattern}; room {goal} "
                           f"should be near {list(estimate)}, {_words(region)}",
-                pattern=pattern, target=estimate, evidence="pattern", frontier=target,
-                candidates=candidates)
+                pattern=pattern, target=estimate, evidence="pattern", **evidence)
         region, why = self._explore_region(snapshot)
         return RegionPrediction(region=region, reasoning=why, pattern="", evidence="none",
-                                frontier=target, candidates=candidates)
+                                **evidence)
 
     def choose_action(
         self,
@@ -255,7 +248,7 @@ class RulesReasoner:
         """The cone (left/right/up/down, split along the diagonals) holding the most
         unknown cells, among the cones with a frontier cell."""
         occ = snapshot.occupancy
-        scores = cone_masses((occ == -1).astype(np.float64), snapshot.position)
+        scores = _cone_masses((occ == -1).astype(np.float64), snapshot.position)
         pr, pc = snapshot.position
         fr, fc = np.nonzero(frontier_cells(occ))
         dr, dc = fr - pr, fc - pc
@@ -271,6 +264,32 @@ class RulesReasoner:
         best = max(candidates, key=lambda reg: scores[reg])
         return best, (f"no sign or numbering says where the room is; {_words(best)} has the "
                       f"largest unexplored region with a frontier ({scores[best]:.0f} cells)")
+
+def _cone_masses(weights: NDArray[np.float64], position: Cell) -> dict[Region, float]:
+    """Total ``weights`` in each of the four cones around ``position`` (split along the
+    diagonals; ties on a diagonal go to left/right), using prefix sums along rows and
+    columns instead of whole-grid masks."""
+    rows, cols = weights.shape
+    pr, pc = position
+    by_row = np.cumsum(weights, axis=1)
+    by_col = np.cumsum(weights, axis=0)
+    r_idx, c_idx = np.arange(rows), np.arange(cols)
+    adr, adc = np.abs(r_idx - pr), np.abs(c_idx - pc)
+    left_end = pc - adr  # left cone: columns <= pc - |dr|, one row at a time
+    right_start = pc + np.maximum(adr, 1)
+    up_end = pr - adc - 1  # up cone: rows <= pr - |dc| - 1, one column at a time
+    down_start = pr + adc + 1
+    row_total, col_total = by_row[:, -1], by_col[-1, :]
+    ok = (left_end >= 0) & (left_end < pc)
+    left = float(by_row[r_idx[ok], left_end[ok]].sum())
+    ok = right_start < cols
+    right = float((row_total[ok] - by_row[r_idx[ok], right_start[ok] - 1]).sum())
+    ok = up_end >= 0
+    up = float(by_col[up_end[ok], c_idx[ok]].sum())
+    ok = down_start < rows
+    down = float((col_total[ok] - by_col[down_start[ok] - 1, c_idx[ok]]).sum())
+    return {"left": left, "right": right, "up": up, "down": down}
+
 
 _STALE = 40  # cells past a sign (in its direction) after which it is stale
 

@@ -35,19 +35,35 @@ def _short(limit: int) -> Any:
 _DIRECTIONS = ["left", "right", "up", "down"]
 
 
+def _cell_or_none(value: object) -> object:
+    """An optional ``[row, col]`` estimate: anything else is dropped, not an error (the
+    region is the answer; a target is extra evidence)."""
+    if (isinstance(value, list | tuple) and len(value) == 2
+            and all(isinstance(v, int | float) and not isinstance(v, bool) for v in value)
+            and all(0 <= v < 1_000_000 for v in value)):
+        return (int(value[0]), int(value[1]))
+    return None
+
+
 class RegionAnswer(_Answer):
     reasoning: str = ""
     pattern: str = ""
     region: Literal["left", "right", "up", "down"]
+    target: tuple[int, int] | None = None
 
     _norm = field_validator("region", mode="before")(_lower)
     _clip_r = field_validator("reasoning", mode="before")(_short(2000))
     _clip_p = field_validator("pattern", mode="before")(_short(500))
+    _cell = field_validator("target", mode="before")(_cell_or_none)
 
     @staticmethod
     def wire_schema() -> dict[str, Any]:
-        return _object({"reasoning": {"type": "string"}, "pattern": {"type": "string"},
-                        "region": {"type": "string", "enum": _DIRECTIONS}})
+        schema = _object({"reasoning": {"type": "string"}, "pattern": {"type": "string"},
+                          "region": {"type": "string", "enum": _DIRECTIONS}})
+        # Optional: the model's estimate of the goal's cell, [row, col].
+        schema["properties"]["target"] = {"type": "array", "items": {"type": "integer"},
+                                          "minItems": 2, "maxItems": 2}
+        return schema
 
 
 class ActionAnswer(_Answer):

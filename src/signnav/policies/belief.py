@@ -1,0 +1,243 @@
+"""Where the goal can be: a belief over unknown cells built from any reasoner's evidence,
+and the frontiers worth heading for.
+
+The goal's label has not been seen, so it is on an unknown cell. The belief multiplies
+soft factors, each from one piece of evidence a reasoner gave:
+
+* a **half-plane**: a sign that names the goal says the way to it starts in one direction
+  from the sign, so cells on the wrong side keep only a small likelihood (a truthful sign
+  is almost never wrong). A model's answer "left" is a half-plane through the agent's
+  cell at the time of the question, softer the less the model is trusted. A compound
+  clause ("right northward") is two half-planes: the first leg and the heading beyond.
+* a **bump**: where the numbering pattern (or a model's target estimate) puts the goal;
+  a broad Gaussian over a floor, since a pattern is a hint, never a wall.
+* **elsewhere**: rooms numbered in another block than the goal (a 7xx room when the goal
+  is 800C: buildings number wings and floors by blocks) lower the belief around them.
+
+Half-planes and bumps are separable by rows and columns, so the belief is cheap. The
+frontiers worth heading for are the ones with the most belief within sight of them per
+step it costs to get there. The belief is summed in blocks about a third of the view
+radius wide, so ranking costs a single whole-grid pass (counting unknown cells a block)
+plus work on the small block grid.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+
+import numpy as np
+from numpy.typing import NDArray
+
+from signnav.planning.frontier import frontier_cells
+from signnav.reasoning.base import Region, RegionPrediction
+from signnav.world.cells import Cell
+
+__all__ = [
+    "OTHER_BLOCK",
+    "PATTERN_FLOOR",
+    "SIGN_OUTSIDE",
+    "THEN_OUTSIDE",
+    "Bump",
+    "Evidence",
+    "HalfPlane",
+    "goal_belief",
+    "model_evidence",
+    "model_outside",
+    "rank_frontiers",
+    "reading_evidence",
+]
+
+#: Likelihood of a cell on the wrong side of a sign that names the goal.
+SIGN_OUTSIDE = 0.02
+#: Likelihood of a cell on the wrong side of a compound clause's second heading ("right
+#: northward": north of the sign): the corridor may bend, so it is softer.
+THEN_OUTSIDE = 0.15
+#: Floor of the numbering bump: the pattern is a hint, never a wall.
+PATTERN_FLOOR = 0.35
+#: How much a room of another numbering block lowers the belief right next to it (the
+#: effect fades over about the view radius).
+OTHER_BLOCK = 0.8
+
+
+@dataclass(frozen=True, slots=True)
+class HalfPlane:
+    """Cells beyond ``cell`` in ``direction`` keep their belief; the others are scaled by
+    ``outside``."""
+
+    cell: Cell
+    direction: Region
+    outside: float
+
+
+@dataclass(frozen=True, slots=True)
+class Bump:
+    """A broad Gaussian around ``centre`` (row, col) over a floor."""
+
+    centre: tuple[float, float]
+    floor: float = PATTERN_FLOOR
+
+
+@dataclass(frozen=True, slots=True)
+class Evidence:
+    """The factors of a belief."""
+
+    planes: tuple[HalfPlane, ...] = ()
+    bumps: tuple[Bump, ...] = ()
+    elsewhere: tuple[Cell, ...] = ()
+
+    def __add__(self, other: Evidence) -> Evidence:
+        return Evidence(self.planes + other.planes, self.bumps + other.bumps,
+                        self.elsewhere + other.elsewhere)
+
+
+EMPTY = Evidence()
+
+
+def model_outside(trust: float) -> float:
+    """The wrong-side likelihood of a region answer from a backend right with probability
+    ``trust``: a wrong answer is one of the three other regions, so the likelihood ratio
+    of "not in the region" to "in it" is ``(1 - trust) / (3 trust)``. An answer at chance
+    (``trust`` 0.25) changes nothing."""
+    t = min(max(trust, 1e-6), 1.0)
+    return float(min(1.0, max(SIGN_OUTSIDE, (1.0 - t) / (3.0 * t))))
+
+
+def reading_evidence(answer: RegionPrediction) -> Evidence:
+    """The evidence of a reading of signs and numbering (the rules backend's answer)."""
+    planes: list[HalfPlane] = []
+    for sign in answer.signs:
+        planes.append(HalfPlane(sign.cell, sign.direction, SIGN_OUTSIDE))
+        if sign.then is not None and sign.then != sign.direction:
+            planes.append(HalfPlane(sign.cell, sign.then, THEN_OUTSIDE))
+    bumps = (Bump(answer.pattern_target),) if answer.pattern_target is not None else ()
+    return Evidence(tuple(planes), bumps, tuple(answer.elsewhere))
+
+
+def model_evidence(answer: RegionPrediction, position: Cell, trust: float) -> Evidence:
+    """The evidence of a model's answer asked at ``position``: its region as a soft
+    half-plane through that cell, its target (when it gives one) as a bump, and any
+    sign readings or pattern it reports, as for a reading."""
+    if answer.confidence is not None:  # a backend's own confidence never raises trust
+        trust = min(trust, answer.confidence)
+    own = reading_evidence(answer)
+    plane = HalfPlane(position, answer.region, model_outside(trust))
+    bumps = own.bumps
+    if answer.target is not None and answer.pattern_target is None:
+        bumps += (Bump((float(answer.target[0]), float(answer.target[1]))),)
+    return Evidence((plane, *own.planes), bumps, own.elsewhere)
+
+
+def _factors(
+    rr: NDArray[np.float64], cc: NDArray[np.float64], evidence: Evidence,
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """Row and column likelihoods of the half-planes."""
+    row_f = np.ones(len(rr))
+    col_f = np.ones(len(cc))
+    for p in evidence.planes:
+        if p.outside >= 1.0:
+            continue
+        sr, sc = p.cell
+        if p.direction == "up":
+            row_f *= np.where(rr < sr, 1.0, p.outside)
+        elif p.direction == "down":
+            row_f *= np.where(rr > sr, 1.0, p.outside)
+        elif p.direction == "left":
+            col_f *= np.where(cc < sc, 1.0, p.outside)
+        else:
+            col_f *= np.where(cc > sc, 1.0, p.outside)
+    return row_f, col_f
+
+
+def _combine(unknown: NDArray[np.float64], rr: NDArray[np.float64], cc: NDArray[np.float64],
+             shape: tuple[int, int], evidence: Evidence) -> NDArray[np.float64]:
+    row_f, col_f = _factors(rr, cc, evidence)
+    belief: NDArray[np.float64] = unknown * (row_f[:, None] * col_f[None, :])
+    if evidence.bumps:
+        sigma = max(3.0, 0.08 * (shape[0] + shape[1]))
+        for b in evidence.bumps:
+            g_r = np.exp(-((rr - b.centre[0]) ** 2) / (2 * sigma**2))
+            g_c = np.exp(-((cc - b.centre[1]) ** 2) / (2 * sigma**2))
+            belief = belief * (b.floor + g_r[:, None] * g_c[None, :])
+    return belief
+
+
+def _elsewhere(
+    belief: NDArray[np.float64],
+    rr: NDArray[np.float64],
+    cc: NDArray[np.float64],
+    cells: Sequence[Cell],
+    radius: float,
+) -> NDArray[np.float64]:
+    """``belief`` lowered around each of ``cells`` (rooms of another numbering block)."""
+    if not len(cells):
+        return belief
+    pts = np.asarray(cells, dtype=np.float64)
+    s2 = 2.0 * radius**2
+    near_r = np.exp(-((rr[None, :] - pts[:, 0:1]) ** 2) / s2)  # (n, rows)
+    near_c = np.exp(-((cc[None, :] - pts[:, 1:2]) ** 2) / s2)  # (n, cols)
+    factor = np.prod(1.0 - OTHER_BLOCK * near_r[:, :, None] * near_c[:, None, :], axis=0)
+    result: NDArray[np.float64] = belief * factor
+    return result
+
+
+def goal_belief(occupancy: NDArray[np.int8], evidence: Evidence = EMPTY,
+                radius: float = 15.0) -> NDArray[np.float64]:
+    """Unnormalised belief that the goal's label is on each cell (0 on known cells).
+
+    ``radius``: how far the lowering around rooms of another block reaches.
+    """
+    rows, cols = occupancy.shape
+    rr = np.arange(rows, dtype=np.float64)
+    cc = np.arange(cols, dtype=np.float64)
+    unknown = (occupancy == -1).astype(np.float64)
+    belief = _combine(unknown, rr, cc, occupancy.shape, evidence)
+    return _elsewhere(belief, rr, cc, evidence.elsewhere, radius)
+
+
+def rank_frontiers(
+    occupancy: NDArray[np.int8],
+    evidence: Evidence,
+    position: Cell,
+    view: int,
+    count: int = 32,
+) -> list[tuple[Cell, float]]:
+    """The ``count`` frontier cells with the most belief in sight of them per step of
+    travel, best first, each with that belief mass; empty when no frontier sees any.
+    The belief is :func:`goal_belief`'s, with the view radius as ``radius``."""
+    frontier = frontier_cells(occupancy)
+    frontier[position] = False
+    fr, fc = np.nonzero(frontier)
+    if not len(fr):
+        return []
+    radius = max(2, view // 2)
+    # Belief a block: unknown cells counted a block, times the factors at the block's
+    # centre (a window of radius r is about r / 3 blocks wide).
+    block = max(1, radius // 3)
+    rows, cols = occupancy.shape
+    br, bc = -(-rows // block), -(-cols // block)
+    padded = np.zeros((br * block, bc * block), dtype=np.int32)
+    padded[:rows, :cols] = occupancy == -1
+    unknown = padded.reshape(br, block, bc, block).sum(axis=(1, 3)).astype(np.float64)
+    centre = (block - 1) / 2.0
+    rr = np.arange(br, dtype=np.float64) * block + centre
+    cc = np.arange(bc, dtype=np.float64) * block + centre
+    coarse = _combine(unknown, rr, cc, occupancy.shape, evidence)
+    coarse = _elsewhere(coarse, rr, cc, evidence.elsewhere, float(radius))
+    ii = np.zeros((br + 1, bc + 1))
+    ii[1:, 1:] = coarse.cumsum(0).cumsum(1)  # integral image: box sums in four lookups
+    k = -(-radius // block)
+    fbr, fbc = fr // block, fc // block
+    r0, r1 = np.clip(fbr - k, 0, br), np.clip(fbr + k + 1, 0, br)
+    c0, c1 = np.clip(fbc - k, 0, bc), np.clip(fbc + k + 1, 0, bc)
+    mass = ii[r1, c1] - ii[r0, c1] - ii[r1, c0] + ii[r0, c0]
+    # Rank by belief per step of travel; Manhattan distance is the travel's lower
+    # bound (the policy re-ranks the best few by path length).
+    manhattan = np.abs(fr - position[0]) + np.abs(fc - position[1])
+    score = mass / (manhattan + radius)
+    if len(score) > count:
+        part = np.argpartition(-score, count - 1)[:count]
+        top = part[np.argsort(-score[part], kind="stable")]
+    else:
+        top = np.argsort(-score, kind="stable")
+    return [((int(fr[i]), int(fc[i])), float(mass[i])) for i in top if mass[i] > 0]
