@@ -6,9 +6,11 @@ soft factors, each from one piece of evidence a reasoner gave:
 
 * a **half-plane**: a sign that names the goal says the way to it starts in one direction
   from the sign, so cells on the wrong side keep only a small likelihood (a truthful sign
-  is almost never wrong). A model's answer "left" is a half-plane through the agent's
-  cell at the time of the question, softer the less the model is trusted. A compound
-  clause ("right northward") is two half-planes: the first leg and the heading beyond.
+  is almost never wrong). A compound clause ("right northward") is two half-planes: the
+  first leg and the heading beyond.
+* a **cone**: a model's answer "left" is the left quarter of the plane (split along the
+  diagonals) from the agent's cell at the time of the question; cells outside keep a
+  likelihood that is higher the less the model is trusted (:func:`model_outside`).
 * a **bump**: where the numbering pattern (or a model's target estimate) puts the goal;
   a broad Gaussian over a floor, since a pattern is a hint, never a wall.
 * **elsewhere**: rooms numbered in another block than the goal (a 7xx room when the goal
@@ -39,6 +41,7 @@ __all__ = [
     "SIGN_OUTSIDE",
     "THEN_OUTSIDE",
     "Bump",
+    "Cone",
     "Evidence",
     "HalfPlane",
     "goal_belief",
@@ -71,6 +74,17 @@ class HalfPlane:
 
 
 @dataclass(frozen=True, slots=True)
+class Cone:
+    """A model's region answer asked at ``cell``: cells in the ``direction`` cone (the
+    four answers split the plane along the diagonals, the way a 4-way answer does)
+    keep their belief; the others are scaled by ``outside``."""
+
+    cell: Cell
+    direction: Region
+    outside: float
+
+
+@dataclass(frozen=True, slots=True)
 class Bump:
     """A broad Gaussian around ``centre`` (row, col) over a floor."""
 
@@ -85,10 +99,11 @@ class Evidence:
     planes: tuple[HalfPlane, ...] = ()
     bumps: tuple[Bump, ...] = ()
     elsewhere: tuple[Cell, ...] = ()
+    cones: tuple[Cone, ...] = ()
 
     def __add__(self, other: Evidence) -> Evidence:
         return Evidence(self.planes + other.planes, self.bumps + other.bumps,
-                        self.elsewhere + other.elsewhere)
+                        self.elsewhere + other.elsewhere, self.cones + other.cones)
 
 
 EMPTY = Evidence()
@@ -115,17 +130,20 @@ def reading_evidence(answer: RegionPrediction) -> Evidence:
 
 
 def model_evidence(answer: RegionPrediction, position: Cell, trust: float) -> Evidence:
-    """The evidence of a model's answer asked at ``position``: its region as a soft
-    half-plane through that cell, its target (when it gives one) as a bump, and any
-    sign readings or pattern it reports, as for a reading."""
+    """The evidence of a model's answer asked at ``position``: its region as a soft cone
+    from that cell (the four answers split the plane along the diagonals, and
+    :func:`model_outside` is the likelihood ratio of exactly that split; on the seven
+    buildings with simulated answers a cone and a half-plane score within noise of
+    each other), its target (when it gives one) as a bump, and any sign readings or
+    pattern it reports, as for a reading."""
     if answer.confidence is not None:  # a backend's own confidence never raises trust
         trust = min(trust, answer.confidence)
     own = reading_evidence(answer)
-    plane = HalfPlane(position, answer.region, model_outside(trust))
+    outside = model_outside(trust)
     bumps = own.bumps
     if answer.target is not None and answer.pattern_target is None:
         bumps += (Bump((float(answer.target[0]), float(answer.target[1]))),)
-    return Evidence((plane, *own.planes), bumps, own.elsewhere)
+    return Evidence(own.planes, bumps, own.elsewhere, (Cone(position, answer.region, outside),))
 
 
 def _factors(
@@ -153,6 +171,16 @@ def _combine(unknown: NDArray[np.float64], rr: NDArray[np.float64], cc: NDArray[
              shape: tuple[int, int], evidence: Evidence) -> NDArray[np.float64]:
     row_f, col_f = _factors(rr, cc, evidence)
     belief: NDArray[np.float64] = unknown * (row_f[:, None] * col_f[None, :])
+    for cone in evidence.cones:
+        if cone.outside >= 1.0:
+            continue
+        dr = rr[:, None] - cone.cell[0]
+        dc = cc[None, :] - cone.cell[1]
+        inside = {"left": (dc < 0) & (-dc >= np.abs(dr)),
+                  "right": (dc > 0) & (dc >= np.abs(dr)),
+                  "up": (dr < 0) & (-dr > np.abs(dc)),
+                  "down": (dr > 0) & (dr > np.abs(dc))}[cone.direction]
+        belief = belief * np.where(inside, 1.0, cone.outside)
     if evidence.bumps:
         sigma = max(3.0, 0.08 * (shape[0] + shape[1]))
         for b in evidence.bumps:

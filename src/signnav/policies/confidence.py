@@ -55,18 +55,23 @@ class ConfidenceConfig:
         query: When to ask the reasoner (see module docstring).
         new_rooms: With ``on-new-information``, this many room numbers not seen at the
             last question count as new information (any new sign always does).
+        max_questions: With ``on-new-information``, questions per episode at most; then
+            the last answer is reused (``every-step`` asks every step, as the paper).
     """
 
     alpha: float = 0.9
     steps_per_query: int = 1
     query: QueryPolicy = "on-new-information"
     new_rooms: int = 8
+    max_questions: int = 64
 
     def __post_init__(self) -> None:
         if not 0.0 < self.alpha < 1.0:
             raise ConfigError(f"alpha must be in (0, 1), got {self.alpha}")
         if self.new_rooms < 1:
             raise ConfigError(f"new_rooms must be >= 1, got {self.new_rooms}")
+        if self.max_questions < 1:
+            raise ConfigError(f"max_questions must be >= 1, got {self.max_questions}")
         if self.steps_per_query < 1:
             raise ConfigError(f"steps_per_query must be >= 1, got {self.steps_per_query}")
         if self.query not in ("every-step", "on-new-information"):
@@ -168,7 +173,8 @@ class ConfidenceGridPolicy(FrontierPolicy):
     def _needs_question(self) -> bool:
         if self._answer is None or self.config.query == "every-step":
             return self._since_query >= self.config.steps_per_query or self._answer is None
-        if self._since_query < self.config.steps_per_query:
+        if self._since_query < self.config.steps_per_query or \
+                self.stats.llm_calls >= self.config.max_questions:
             return False
         mem = self.memory
         # New information: a sign not seen before, or a batch of new room numbers (one
@@ -223,7 +229,7 @@ class ConfidenceGridPolicy(FrontierPolicy):
 
 
 def confidence_config(setup: PolicySetup) -> ConfidenceConfig:
-    known = {"alpha", "steps_per_query", "query", "new_rooms"}
+    known = {"alpha", "steps_per_query", "query", "new_rooms", "max_questions"}
     unknown = set(setup.options) - known
     if unknown:
         raise ConfigError(f"unknown option(s) for 'ours': {sorted(unknown)}; "

@@ -66,7 +66,7 @@ class SignnavConfig:
     """
 
     rules: bool = True
-    trust: float = 0.6
+    trust: float = 0.4
     new_rooms: int = 4
     max_questions: int = 24
 
@@ -199,6 +199,8 @@ class SignnavPolicy(FrontierPolicy):
         if self._questions >= self.config.max_questions:
             return False
         mem = self.memory
+        # Asking again when the aim is used up (as `ours` does) scored no better with
+        # simulated answers on the seven buildings and cost twice the questions.
         return (self._asked_signs < 0 or mem.signs_seen > self._asked_signs
                 or mem.rooms_seen >= self._asked_rooms + self.config.new_rooms)
 
