@@ -1,0 +1,121 @@
+"""How each method uses answers of a known quality: the simulated model at accuracy P.
+
+Runs ``ours``, ``signnav:rules=false`` (the model's answers alone) and ``signnav`` (the
+model fused with signnav's own reading of signs and numbering) with
+``--llm simulated:accuracy=P`` for P in 0.25 (chance: one of four regions), 0.5, 0.7,
+0.9 and 1.0, plus ``frontier`` and ``signnav`` with ``rules`` as references, and writes
+a Markdown table and a plot. The simulated model is a measuring device that reads the
+true map (signnav.reasoning.simulated); no robot has one.
+
+    .venv/bin/python benchmarks/answer_quality.py                       # the seven
+    .venv/bin/python benchmarks/answer_quality.py --suite generalisation --split test
+"""
+
+from __future__ import annotations
+
+import argparse
+import inspect
+import statistics
+import time
+from concurrent.futures import ProcessPoolExecutor
+from pathlib import Path
+
+from signnav.evaluation.runner import run_episode
+from signnav.evaluation.suite import EnvSpec, load_spec, suite_envs
+from signnav.reasoning import make_reasoner
+
+ACCURACIES = (0.25, 0.5, 0.7, 0.9, 1.0)
+MODEL_METHODS = ("ours", "signnav:rules=false", "signnav")
+REFERENCES = (("frontier", "rules"), ("signnav", "rules"))
+
+
+def run_env(job: tuple[EnvSpec, str, str]) -> tuple[str, str, str, list[float], int, int]:
+    spec, method, llm = job
+    grid_map, episodes = load_spec(spec)
+    spls: list[float] = []
+    calls = steps = 0
+    for i, episode in enumerate(episodes.episodes):
+        rec = run_episode(grid_map, episode, method=method, reasoner=make_reasoner(llm),
+                          env_name=spec.name, index=i, keep_path=False)
+        spls.append(rec.spl)
+        calls += rec.llm_calls
+        steps += rec.steps
+    return spec.name, method, llm, spls, calls, steps
+
+
+def envs_of(suite: str, split: str | None) -> list[EnvSpec]:
+    if split is None:
+        return suite_envs(suite)
+    if "split" not in inspect.signature(suite_envs).parameters:
+        raise SystemExit(f"suite {suite!r} has no splits")
+    return suite_envs(suite, split=split)  # type: ignore[call-arg]
+
+
+def main() -> None:
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--suite", default="paper")
+    parser.add_argument("--split", default=None)
+    parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--out", default="docs/answer-quality",
+                        help="writes OUT.md and OUT.png")
+    args = parser.parse_args()
+    envs = envs_of(args.suite, args.split)
+    combos = [(m, f"simulated:accuracy={p}") for p in ACCURACIES for m in MODEL_METHODS]
+    combos += list(REFERENCES)
+    jobs = [(e, m, llm) for m, llm in combos for e in envs]
+    t0 = time.perf_counter()
+    with ProcessPoolExecutor(args.workers) as pool:
+        results = list(pool.map(run_env, jobs))
+    wall = time.perf_counter() - t0
+
+    def cell(method: str, llm: str) -> tuple[float, float]:
+        rows = [r for r in results if r[1] == method and r[2] == llm]
+        spls = [s for r in rows for s in r[3]]
+        return statistics.fmean(spls), sum(r[4] for r in rows) / max(1, sum(r[5] for r in rows))
+
+    title = args.suite + (f" ({args.split} split)" if args.split else "")
+    n = sum(len(r[3]) for r in results if r[1] == "frontier")
+    lines = [f"Answer quality on the {title} suite: {len(envs)} buildings, {n} episodes, "
+             f"SPL (questions per step). Command: `.venv/bin/python "
+             f"benchmarks/answer_quality.py --suite {args.suite}"
+             + (f" --split {args.split}" if args.split else "") + f"` ({wall:.0f} s).", "",
+             "| method | " + " | ".join(f"P = {p:g}" for p in ACCURACIES) + " |",
+             "|---|" + "---:|" * len(ACCURACIES)]
+    for m in MODEL_METHODS:
+        cells = [cell(m, f"simulated:accuracy={p}") for p in ACCURACIES]
+        lines.append(f"| `{m}` | " + " | ".join(f"{s:.3f} ({q:.3f})" for s, q in cells) + " |")
+    for m, llm in REFERENCES:
+        s, q = cell(m, llm)
+        lines.append(f"| `{m}` with `{llm}` (reference) | " +
+                     " | ".join([f"{s:.3f} ({q:.3f})"] * len(ACCURACIES)) + " |")
+    table = "\n".join(lines)
+    print(table)
+    out = Path(args.out)
+    out.parent.mkdir(parents=True, exist_ok=True)
+    out.with_suffix(".md").write_text(table + "\n", encoding="utf-8")
+
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, ax = plt.subplots(figsize=(6, 4), dpi=120)
+    for m in MODEL_METHODS:
+        ax.plot(ACCURACIES, [cell(m, f"simulated:accuracy={p}")[0] for p in ACCURACIES],
+                marker="o", label=m)
+    for m, llm in REFERENCES:
+        ax.axhline(cell(m, llm)[0], linestyle="--", linewidth=1, color="grey")
+        ax.annotate(f"{m} ({llm})", (ACCURACIES[0], cell(m, llm)[0]), fontsize=7,
+                    xytext=(0, 2), textcoords="offset points")
+    ax.set_xlabel("accuracy P of the simulated model's region answers")
+    ax.set_ylabel("SPL")
+    ax.set_title(f"Answer quality ({title})")
+    ax.set_ylim(0, 1)
+    ax.legend(fontsize=8, loc="lower right")
+    fig.tight_layout()
+    fig.savefig(out.with_suffix(".png"))
+    print(f"wrote {out.with_suffix('.md')} and {out.with_suffix('.png')}")
+
+
+if __name__ == "__main__":
+    main()
