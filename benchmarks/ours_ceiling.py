@@ -41,8 +41,8 @@ from signnav.reasoning.base import (
     RegionPrediction,
     Usage,
 )
-from signnav.reasoning.goals import extract_goal
 from signnav.reasoning.rules import region_of
+from signnav.text.goals import extract_goal
 from signnav.world.grid import GridMap
 
 REASONERS = ("rules", "oracle-line", "oracle-specific")

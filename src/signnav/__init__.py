@@ -19,10 +19,11 @@ from signnav.evaluation.metrics import Aggregate, EpisodeRecord, aggregate, spl
 from signnav.evaluation.runner import run_episode
 from signnav.policies import POLICIES, Policy, PolicySetup, Task, make_policy
 from signnav.registry import Registry
+from signnav.text.rooms import room_matches
 from signnav.world.cells import Action, CellKind
 from signnav.world.env import NavEnv
 from signnav.world.episodes import Episode, EpisodeSet, load_episodes, save_episodes
-from signnav.world.grid import GridMap, Label, MapDefaults, room_matches
+from signnav.world.grid import GridMap, Label, MapDefaults
 from signnav.world.mapfile import dumps_map, load_map, loads_map, save_map
 
 __version__ = "0.1.0"

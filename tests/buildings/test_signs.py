@@ -5,42 +5,41 @@ from __future__ import annotations
 import numpy as np
 
 from signnav.buildings.checks import check_reachable, check_signs
-from signnav.buildings.signs import (
-    Clause,
-    RoomDistances,
-    compose_sign,
-    expand_tokens,
-    format_rooms,
-    parse_sign,
-    room_key,
-)
+from signnav.buildings.signs import RoomDistances, compose_sign
+from signnav.text.rooms import room_key
+from signnav.text.signs import format_rooms, parse_sign, rooms_named
 from signnav.world.cells import CellKind
 from signnav.world.grid import GridMap, Label, MapDefaults
 from signnav.world.mapfile import loads_map
 
 
+def _named(text: str, rooms: list[str]) -> list[list[str]]:
+    return [rooms_named(c, rooms) for c in parse_sign(text)]
+
+
 def test_parses_the_papers_spot_signs() -> None:
     text = ("Rooms 607-609, 611-615, 621 to the right; "
             "Rooms 631-633, 641, 646 to the left.")
-    assert parse_sign(text) == [
-        Clause((("607", "609"), ("611", "615"), "621"), "right"),
-        Clause((("631", "633"), "641", "646"), "left"),
-    ]
+    rooms = ["607", "608", "609", "610", "611", "615", "621", "631", "633", "641", "646"]
+    assert [c.direction for c in parse_sign(text)] == ["right", "left"]
+    assert _named(text, rooms) == [["607", "608", "609", "611", "615", "621"],
+                                   ["631", "633", "641", "646"]]
     assert parse_sign("Rooms 607-609, 611-615, 621, 631-633, 644-646 upwards.")[0].direction == "up"
     assert [c.direction for c in parse_sign("Rooms 1-7 down. Rooms 8-13 up.")] == ["down", "up"]
 
 
 def test_parses_arrows_and_suffixes_and_skips_headers() -> None:
-    clauses = parse_sign("Elevators. <- 101-115 | 600A-600C, 641L -> | v 7 | ^ 9")
-    assert [c.direction for c in clauses] == ["left", "right", "down", "up"]
-    assert clauses[1].tokens == (("600A", "600C"), "641L")
+    text = "Elevators. <- 101-115 | 600A-600C, 641L -> | v 7 | ^ 9"
+    assert [c.direction for c in parse_sign(text)] == ["left", "right", "down", "up"]
+    assert _named(text, ["600A", "600B", "600C", "641L", "7"])[1] == \
+        ["600A", "600B", "600C", "641L"]
 
 
-def test_ranges_expand_by_number_and_suffix() -> None:
+def test_ranges_name_rooms_by_number_and_suffix() -> None:
     rooms = ["600A", "600B", "617", "600C", "601", "45-621", "622"]
-    assert expand_tokens([("600A", "600C")], rooms) == ["600A", "600B", "600C"]
-    assert expand_tokens([("601", "621")], rooms) == ["617", "601", "45-621"]
-    assert expand_tokens(["621"], rooms) == ["45-621"]
+    assert _named("600A-600C ->", rooms) == [["600A", "600B", "600C"]]
+    assert _named("601-621 ->", rooms) == [["617", "601", "45-621"]]
+    assert _named("621 ->", rooms) == [["45-621"]]
     assert room_key("45-641L") == (641, "L")
 
 
@@ -49,9 +48,10 @@ def test_format_rooms_makes_ranges_within_families() -> None:
     group = ["600A", "600B", "600C", "601", "602", "603", "701", "702", "703"]
     assert format_rooms(group, all_rooms) == "600A-600C, 601-603, 701-703"
     assert format_rooms(["601", "603"], all_rooms) == "601, 603"
+    # a suite range would also name room 600 (the suite), so its rooms are listed
+    assert format_rooms(group, [*all_rooms, "600"]) == "600A, 600B, 600C, 601-603, 701-703"
     text = format_rooms(group, all_rooms)
-    tokens = [tuple(t.split("-")) if "-" in t else t for t in text.split(", ")]
-    assert sorted(expand_tokens(tokens, all_rooms)) == sorted(group)  # type: ignore[arg-type]
+    assert sorted(_named(text + " ->", all_rooms)[0]) == sorted(group)
 
 
 CORRIDOR = """\

@@ -10,16 +10,21 @@ import pytest
 from signnav.agent.memory import AgentMemory, Snapshot
 from signnav.errors import ConfigError, GoalError
 from signnav.reasoning import REASONERS, Reasoner, RulesReasoner, make_reasoner
-from signnav.reasoning.goals import extract_goal
-from signnav.reasoning.numbering import parse_room
 from signnav.reasoning.score import load_cases, score
-from signnav.reasoning.signs import parse_sign, sign_direction_for
 from signnav.reasoning.views import reveal
+from signnav.text.goals import extract_goal
+from signnav.text.rooms import parse_room
+from signnav.text.signs import clause_for, parse_sign
 from signnav.world.cells import Action
 from signnav.world.grid import GridMap, Label
 from signnav.world.mapfile import load_map
 
 DATA = Path(__file__).resolve().parents[1] / "data" / "reasoning"
+
+
+def sign_direction_for(text: str, goal: str) -> str | None:
+    clause = clause_for(text, parse_room(goal))
+    return None if clause is None else clause.direction
 
 
 # -- goal extraction -------------------------------------------------------------------
@@ -73,7 +78,7 @@ def test_room_ids() -> None:
     ("Rooms 641A\u2013641L \u2193", "641", "down"),
 ])
 def test_sign_directions(text: str, goal: str, direction: str) -> None:
-    assert sign_direction_for(text, parse_room(goal)) == direction
+    assert sign_direction_for(text, goal) == direction
 
 
 @pytest.mark.parametrize("text", [
@@ -81,14 +86,14 @@ def test_sign_directions(text: str, goal: str, direction: str) -> None:
     "Exit", "Rooms 600-699 on this floor", "",
 ])
 def test_signs_without_rooms_and_direction_say_nothing(text: str) -> None:
-    assert sign_direction_for(text, parse_room("621")) is None
+    assert sign_direction_for(text, "621") is None
 
 
 def test_sign_not_naming_goal() -> None:
-    assert sign_direction_for("601-610 ->", parse_room("621")) is None
-    assert sign_direction_for("45-621 ->", parse_room("621")) == "right"
+    assert sign_direction_for("601-610 ->", "621") is None
+    assert sign_direction_for("45-621 ->", "621") == "right"
     # "45-621" is a prefixed id, not the range 45..621
-    assert sign_direction_for("45-621 ->", parse_room("100")) is None
+    assert sign_direction_for("45-621 ->", "100") is None
 
 
 def test_sign_parse_is_cached() -> None:

@@ -9,8 +9,9 @@ from typing import Any, cast
 import numpy as np
 from numpy.typing import NDArray
 
+from signnav.text.rooms import room_matches
 from signnav.world.cells import Cell
-from signnav.world.grid import Label, reach_mask, room_matches
+from signnav.world.grid import Label, reach_mask
 
 __all__ = ["UNKNOWN", "AgentMemory", "Snapshot"]
 

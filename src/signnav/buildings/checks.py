@@ -2,14 +2,20 @@
 
 * every labelled room is reachable from the start (the lobby);
 * every sign tells the truth: each direction it gives for a room is a first step that
-  shortens the path to that room, and every room it names exists.
+  shortens the path to that room, a clause's ``then`` heading is the side of the sign
+  the room lies on, and every room it names exists.
 """
 
 from __future__ import annotations
 
-from signnav.buildings.signs import RoomDistances, expand_tokens, parse_sign, shortening_directions
+from collections.abc import Sequence
+
+import numpy as np
+
+from signnav.buildings.signs import RoomDistances, shortening_directions
 from signnav.errors import SignnavError
 from signnav.planning.bfs import bfs_distances
+from signnav.text.signs import SignClause, parse_sign, rooms_named
 from signnav.world.cells import Cell
 from signnav.world.grid import GridMap, reach_mask
 
@@ -53,15 +59,31 @@ def check_signs(grid_map: GridMap, distances: RoomDistances | None = None) -> li
             problems.append(f"{where} gives no direction: {text!r}")
             continue
         for cl in clauses:
-            listed = expand_tokens(cl.tokens, rooms)
+            listed = rooms_named(cl, rooms)
             if not listed:
-                problems.append(f"{where} names rooms the map lacks: {cl.tokens}")
+                problems.append(f"{where} names rooms the map lacks: "
+                                f"{', '.join(spec.text for spec in cl.rooms)}")
             for room in listed:
                 field = distances(room)
-                if cl.direction not in shortening_directions(field, cell):
+                good = shortening_directions(field, cell)
+                if cl.direction == "ahead" and good:
+                    continue  # which way is ahead depends on the reader's side
+                if cl.direction not in good:
                     problems.append(f"{where} sends room {room} {cl.direction}, which does "
                                     f"not shorten the path ({field[cell]:g} steps from here)")
+                if not _lies(cl, cell, rooms[room]):
+                    problems.append(f"{where} says room {room} lies {cl.then}, which it "
+                                    f"does not")
     return problems
+
+
+def _lies(clause: SignClause, sign: Cell, cells: Sequence[Cell]) -> bool:
+    """Whether a room at ``cells`` lies on the ``then`` side of the sign (if any)."""
+    if clause.then is None:
+        return True
+    axis = 0 if clause.then in ("up", "down") else 1
+    offset = float(np.mean([c[axis] for c in cells])) - sign[axis]
+    return offset < 0 if clause.then in ("up", "left") else offset > 0
 
 
 def check_building(grid_map: GridMap) -> None:

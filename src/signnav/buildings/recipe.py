@@ -16,8 +16,8 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from signnav.buildings.floor import RoomStyle
 from signnav.buildings.noise import NoiseModel
 from signnav.buildings.numbering import Anomaly, NumberingBlock, Scheme
-from signnav.buildings.signs import SignStyle
 from signnav.errors import ConfigError
+from signnav.text.signs import SignStyle
 from signnav.world.yamlio import YamlDoc, describe_validation_error
 
 __all__ = ["FORMAT", "Recipe", "load_recipe", "loads_recipe"]

@@ -1,4 +1,4 @@
-"""Directional signs: writing them truthfully, and reading them back.
+"""Directional signs: writing them truthfully at a cell of a building.
 
 A sign is text on a free cell, made of clauses, each a list of rooms and a direction in
 the map frame (up = towards row 0)::
@@ -7,152 +7,41 @@ the map frame (up = towards row 0)::
     Rooms 1-7 down. Rooms 8-13 up.
     <- 101-115 | 116-130 ->
 
-A range ``a-b`` means every room of the map whose bare id (the part after any ``45-``
-prefix) sorts between ``a`` and ``b`` by (number, letter suffix): ``600A-600C`` is 600A,
-600B, 600C. Signs name rooms by bare id, as real signs drop the floor prefix.
+The words, ranges and styles are the text layer's (:mod:`signnav.text.signs`), which
+also reads them back; this module decides what a sign at a cell truthfully says.
+Signs name rooms by bare id, as real signs drop the floor prefix.
 """
 
 from __future__ import annotations
 
-import re
-from collections.abc import Iterable, Mapping, Sequence
-from dataclasses import dataclass
-from typing import Literal
+from collections.abc import Mapping, Sequence
 
 import numpy as np
 from numpy.typing import NDArray
 from scipy.sparse import csr_matrix
 from scipy.sparse.csgraph import shortest_path
 
+from signnav.text.rooms import bare_id, room_key
+from signnav.text.signs import (
+    Direction,
+    SignStyle,
+    compose_clause,
+    compose_sign_text,
+    format_rooms,
+    prefix_rooms,
+)
 from signnav.world.cells import Cell
 from signnav.world.grid import reach_mask
 
 __all__ = [
     "DIRECTIONS",
-    "Clause",
-    "Direction",
     "RoomDistances",
-    "SignStyle",
-    "bare_id",
     "compose_sign",
-    "expand_tokens",
-    "format_rooms",
-    "parse_sign",
-    "room_key",
     "shortening_directions",
 ]
 
-Direction = Literal["up", "down", "left", "right"]
-SignStyle = Literal["words", "short", "arrows"]
 DIRECTIONS: dict[Direction, Cell] = {"up": (-1, 0), "down": (1, 0), "left": (0, -1),
                                      "right": (0, 1)}
-
-_ID = re.compile(r"^(?:.*-)?(\d+)([A-Za-z]*)$")
-_TOKEN = re.compile(r"(?<![\w-])(\d+[A-Z]?)(?:\s*(?:-|–|to)\s*(\d+[A-Z]?))?(?![\w])")
-_DIR_PATTERNS: tuple[tuple[Direction, re.Pattern[str]], ...] = (
-    ("left", re.compile(r"\bleft\b|<-|←", re.IGNORECASE)),
-    ("right", re.compile(r"\bright\b|->|→", re.IGNORECASE)),
-    ("up", re.compile(r"\bup(?:wards?)?\b|\^|↑", re.IGNORECASE)),
-    ("down", re.compile(r"\bdown(?:wards?)?\b|(?<![A-Za-z])v(?![A-Za-z])|↓", re.IGNORECASE)),
-)
-_CLAUSE_SPLIT = re.compile(r"[;.|\n]")
-
-
-@dataclass(frozen=True, slots=True)
-class Clause:
-    """One clause of a sign: room tokens (ids or ``(first, last)`` ranges) and a direction."""
-
-    tokens: tuple[str | tuple[str, str], ...]
-    direction: Direction
-
-
-def bare_id(room: str) -> str:
-    """The room id without a floor/building prefix: ``45-621`` -> ``621``."""
-    return room.rsplit("-", 1)[-1].strip().upper()
-
-
-def room_key(room: str) -> tuple[int, str]:
-    """Sort key of a room id: (number, suffix) of its bare id; non-numeric ids sort last."""
-    m = _ID.match(room.strip())
-    if not m:
-        return (1 << 30, room)
-    return (int(m.group(1)), m.group(2).upper())
-
-
-def parse_sign(text: str) -> list[Clause]:
-    """The clauses of a sign that give a direction for some rooms (others are skipped)."""
-    clauses = []
-    for part in _CLAUSE_SPLIT.split(text):
-        found = [(m.start(), d) for d, pat in _DIR_PATTERNS for m in pat.finditer(part)]
-        if not found:
-            continue
-        direction = min(found)[1]
-        tokens: list[str | tuple[str, str]] = []
-        for m in _TOKEN.finditer(part):
-            tokens.append((m.group(1), m.group(2)) if m.group(2) else m.group(1))
-        if tokens:
-            clauses.append(Clause(tuple(tokens), direction))
-    return clauses
-
-
-def expand_tokens(tokens: Iterable[str | tuple[str, str]], rooms: Iterable[str]) -> list[str]:
-    """The map room ids the tokens name (ranges by :func:`room_key` of bare ids)."""
-    rooms = list(rooms)
-    out: list[str] = []
-    for tok in tokens:
-        if isinstance(tok, tuple):
-            lo, hi = room_key(tok[0]), room_key(tok[1])
-            out += [r for r in rooms if lo <= room_key(bare_id(r)) <= hi]
-        else:
-            out += [r for r in rooms if bare_id(r) == tok.upper()]
-    return out
-
-
-def format_rooms(group: Sequence[str], all_rooms: Sequence[str], *, min_run: int = 3) -> str:
-    """``group`` as a compact list: runs of ``min_run`` or more rooms that are consecutive
-    among ``all_rooms`` (in :func:`room_key` order) and of one family (a hundred block, or
-    one suite) become ranges."""
-    order = sorted({bare_id(r) for r in all_rooms}, key=room_key)
-    members = {bare_id(r) for r in group}
-    parts: list[str] = []
-    run: list[str] = []
-
-    def flush() -> None:
-        if len(run) >= min_run:
-            parts.append(f"{run[0]}-{run[-1]}")
-        else:
-            parts.extend(run)
-        run.clear()
-
-    for rid in order:
-        if rid not in members:
-            flush()
-            continue
-        if run and _family(run[-1]) != _family(rid):
-            flush()
-        run.append(rid)
-    flush()
-    return ", ".join(parts)
-
-
-def _family(room: str) -> tuple[int, str]:
-    """Ranges stay within a family: plain numbers of one hundred, or one suite's letters."""
-    number, suffix = room_key(room)
-    return (number, "suite") if suffix else (number // 100, "")
-
-
-_WORDS: dict[Direction, str] = {"up": "upwards", "down": "downwards", "left": "to the left",
-                                "right": "to the right"}
-
-
-def _clause_text(rooms: str, d: Direction, style: SignStyle) -> str:
-    noun = "Rooms" if "," in rooms or "-" in rooms else "Room"
-    if style == "words":
-        return f"{noun} {rooms} {_WORDS[d]}"
-    if style == "short":
-        return f"{noun} {rooms} {d}."
-    return {"left": f"<- {rooms}", "right": f"{rooms} ->", "up": f"^ {rooms}",
-            "down": f"v {rooms}"}[d]
 
 
 class RoomDistances:
@@ -164,7 +53,7 @@ class RoomDistances:
 
     def __init__(self, free: NDArray[np.bool_], rooms: Mapping[str, Sequence[Cell]]) -> None:
         self.free = free
-        self._rooms = rooms
+        self.rooms = rooms
         self._fields: dict[str, NDArray[np.float64]] = {}
         _rows, _cols = free.shape
         index = np.full(free.shape, -1, dtype=np.int64)
@@ -182,7 +71,7 @@ class RoomDistances:
     def __call__(self, room: str) -> NDArray[np.float64]:
         field = self._fields.get(room)
         if field is None:
-            mask = reach_mask(self.free, list(self._rooms[room]))
+            mask = reach_mask(self.free, list(self.rooms[room]))
             src = self._index[mask]
             field = np.full(self.free.shape, np.inf)
             if len(src):
@@ -226,9 +115,12 @@ def compose_sign(distances: RoomDistances, cell: Cell, *, style: SignStyle,
 
     Each room goes under the shortening direction that keeps shortening the path for
     the most steps in a straight line (the corridor to take, not a step across a lobby).
+    Style ``compound`` adds the heading across that direction in which every room of the
+    group lies (see :func:`then_heading`); style ``prefix`` names a leading-digit block
+    whose rooms all go one way as "Rooms that start with 6" (see :func:`prefix_blocks`).
     """
     groups: dict[Direction, list[str]] = {d: [] for d in DIRECTIONS}
-    rooms = list(distances._rooms)
+    rooms = list(distances.rooms)
     for room in rooms:
         field = distances(room)
         if not np.isfinite(field[cell]) or field[cell] == 0:
@@ -236,12 +128,45 @@ def compose_sign(distances: RoomDistances, cell: Cell, *, style: SignStyle,
         good = shortening_directions(field, cell)
         if good:
             groups[max(good, key=lambda d: _straight_run(field, cell, d))].append(room)
-    clauses = [_clause_text(format_rooms(g, rooms), d, style)
-               for d, g in sorted(groups.items(), key=lambda kv: min(
-                   (room_key(bare_id(r)) for r in kv[1]), default=(1 << 31, "")))
-               if g]
+    ordered = sorted(((d, g) for d, g in groups.items() if g),
+                     key=lambda kv: min(room_key(bare_id(r)) for r in kv[1]))
+    clauses: list[str] = []
+    for d, group in ordered:
+        if style == "prefix":
+            blocks, group = prefix_blocks(group, rooms)
+            clauses += [compose_clause(prefix_rooms(b), d, style) for b in blocks]
+            if not group:
+                continue
+        then = then_heading(distances, cell, group, d) if style == "compound" else None
+        clauses.append(compose_clause(format_rooms(group, rooms), d, style, then=then))
     if not clauses:
         return None
-    joiner = {"words": "; ", "short": " ", "arrows": " | "}[style]
-    body = joiner.join(clauses) + ("." if style == "words" else "")
-    return f"{header} {body}".strip() if header else body
+    return compose_sign_text(clauses, style, header=header)
+
+
+def prefix_blocks(group: Sequence[str], all_rooms: Sequence[str]) -> tuple[list[str], list[str]]:
+    """The leading digits whose rooms (two or more, among ``all_rooms``) all lie in
+    ``group``, and the rooms of ``group`` left over."""
+    members = set(group)
+    blocks: list[str] = []
+    for digit in sorted({bare_id(r)[0] for r in group if bare_id(r)[:1].isdigit()}):
+        block = [r for r in all_rooms if bare_id(r).startswith(digit)]
+        if len(block) >= 2 and members.issuperset(block):
+            blocks.append(digit)
+    rest = [r for r in group if bare_id(r)[:1] not in blocks]
+    return blocks, rest
+
+
+def then_heading(distances: RoomDistances, cell: Cell, group: Sequence[str],
+                 direction: Direction) -> Direction | None:
+    """The direction across ``direction`` in which every room of ``group`` lies from
+    ``cell`` (by the mean of its labelled cells), or ``None`` when some lie level with
+    the sign or on the other side."""
+    axis = 1 if direction in ("up", "down") else 0
+    offsets = np.array([np.mean([c[axis] for c in distances.rooms[r]]) - cell[axis]
+                        for r in group])
+    if len(offsets) and (offsets > 0).all():
+        return "right" if axis == 1 else "down"
+    if len(offsets) and (offsets < 0).all():
+        return "left" if axis == 1 else "up"
+    return None

@@ -38,9 +38,9 @@ def predict(
 ) -> None:
     """Reveal the map as the agent would see it from --at, and ask where --goal is."""
     from signnav.reasoning import make_reasoner
-    from signnav.reasoning.goals import extract_goal
     from signnav.reasoning.prompts import region_messages
     from signnav.reasoning.views import parse_seen_mask, reveal
+    from signnav.text.goals import extract_goal
 
     name, grid_map = resolve_map(map_path, env)
     cell = parse_cell(at, "--at")

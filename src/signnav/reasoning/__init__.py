@@ -20,8 +20,8 @@ from signnav.reasoning.base import (
     make_reasoner,
 )
 from signnav.reasoning.describe import describe_observation, summarize_history
-from signnav.reasoning.goals import extract_goal
 from signnav.reasoning.rules import RulesReasoner
+from signnav.text.goals import extract_goal
 
 __all__ = [
     "REASONERS",

@@ -28,7 +28,6 @@ from signnav.reasoning.base import (
     Usage,
 )
 from signnav.reasoning.cache import ResponseCache, default_cache_dir
-from signnav.reasoning.goals import extract_goal
 from signnav.reasoning.prompts import (
     Messages,
     action_messages,
@@ -43,6 +42,7 @@ from signnav.reasoning.schema import (
     RegionAnswer,
     parse_answer,
 )
+from signnav.text.goals import extract_goal
 from signnav.world.cells import Action
 
 __all__ = ["ChatConfig", "ChatReasoner", "Completion", "PermanentError",

@@ -1,7 +1,6 @@
-"""Room ids and the numbering pattern of the rooms seen so far.
+"""The numbering pattern of the rooms seen so far.
 
-A room id is ``[prefix-]number[suffix]``: ``621``, ``641A`` (a letter suffix sits in
-its number's place), ``45-621`` (a building prefix), ``B12``. The pattern is a robust
+Room ids are parsed by :mod:`signnav.text.rooms`. The pattern is a robust
 local linear fit of the id's number against the label's (row, col), with a separate
 offset for odd and even numbers when the two sit on opposite sides of a corridor.
 Extrapolating the fit to the goal's number estimates where the goal is.
@@ -10,59 +9,14 @@ Extrapolating the fit to the goal's number estimates where the goal is.
 from __future__ import annotations
 
 import itertools
-import re
 from dataclasses import dataclass
-from functools import lru_cache
 
 import numpy as np
 from numpy.typing import NDArray
 
-from signnav.world.grid import normalise_room
+from signnav.text.rooms import RoomId
 
-__all__ = ["NumberingFit", "RoomId", "fit_numbering", "parse_room"]
-
-_ROOM = re.compile(
-    r"^(?:(?P<lp>[A-Z]{1,3})-?|(?P<dp>\d+(?:-\d+)*)-)?(?P<number>\d+)(?P<suffix>[A-Z]?)$"
-)
-
-
-@dataclass(frozen=True, slots=True)
-class RoomId:
-    """A parsed room id; ``number`` is ``None`` when the id has no number ("Lobby")."""
-
-    text: str
-    prefix: str
-    number: int | None
-    suffix: str
-
-    @property
-    def key(self) -> float:
-        """A sortable position along the numbering: 641A -> 641.04, 641 -> 641.0."""
-        if self.number is None:
-            return float("nan")
-        return self.number + ((ord(self.suffix) - 64) / 27 if self.suffix else 0.0)
-
-    @property
-    def odd(self) -> bool:
-        return bool(self.number is not None and self.number % 2)
-
-    def matches(self, other: RoomId) -> bool:
-        """Same room: same number and suffix, and the same prefix where both have one."""
-        if self.number is None or other.number is None:
-            return self.text == other.text
-        return (self.number == other.number and self.suffix == other.suffix
-                and (not self.prefix or not other.prefix or self.prefix == other.prefix))
-
-
-@lru_cache(maxsize=16384)
-def parse_room(text: str) -> RoomId:
-    """Parse a room id; cached per text."""
-    t = normalise_room(text).replace("\u2013", "-").replace("\u2014", "-")
-    m = _ROOM.match(t)
-    if m is None:
-        return RoomId(t, "", None, "")
-    prefix = m.group("lp") or m.group("dp") or ""
-    return RoomId(t, prefix, int(m.group("number")), m.group("suffix"))
+__all__ = ["NumberingFit", "fit_numbering"]
 
 
 @dataclass(frozen=True, slots=True)

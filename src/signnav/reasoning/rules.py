@@ -37,9 +37,11 @@ from signnav.reasoning.base import (
     Usage,
 )
 from signnav.reasoning.belief import cone_masses, rank_frontiers
-from signnav.reasoning.goals import extract_goal
-from signnav.reasoning.numbering import RoomId, fit_numbering, parse_room
-from signnav.reasoning.signs import sign_direction_for
+from signnav.reasoning.numbering import fit_numbering
+from signnav.reasoning.signs import resolve_ahead
+from signnav.text.goals import extract_goal
+from signnav.text.rooms import RoomId, parse_room
+from signnav.text.signs import clause_for
 from signnav.world.cells import ACTION_DELTAS, Action, Cell, action_between
 from signnav.world.grid import reach_mask
 
@@ -67,7 +69,9 @@ class _Seen:
     other_block: tuple[Cell, ...]  # rooms numbered in another hundred than the goal
 
 
-def _index(labels: Snapshot, goal: RoomId) -> _Seen:
+def _index(labels: Snapshot, goal: RoomId, ahead: dict[Cell, Region]) -> _Seen:
+    """What ``labels`` say about ``goal``; ``ahead`` remembers, per sign cell, the way a
+    "straight ahead" sign pointed when first read (it must not turn round once passed)."""
     goal_cells: list[Cell] = []
     signs: list[tuple[Cell, Region, str]] = []
     numbered: list[tuple[Cell, RoomId]] = []
@@ -78,10 +82,13 @@ def _index(labels: Snapshot, goal: RoomId) -> _Seen:
                 goal_cells.append(cell)
             if room.number is not None:
                 numbered.append((cell, room))
-        if label.sign:
-            direction = sign_direction_for(label.sign, goal)
-            if direction is not None:
-                signs.append((cell, direction, label.sign))
+        if label.sign and (clause := clause_for(label.sign, goal)) is not None:
+            if clause.direction == "ahead":
+                if cell not in ahead:
+                    ahead[cell] = resolve_ahead(cell, labels.position, labels.occupancy)
+                signs.append((cell, ahead[cell], label.sign))
+            else:
+                signs.append((cell, clause.direction, label.sign))
     # Same family as the goal: compatible prefix and as many digits (3-digit rooms).
     width = len(str(goal.number)) if goal.number is not None else 0
     family = [(c, r) for c, r in numbered
@@ -113,6 +120,7 @@ class RulesReasoner:
         self.usage = Usage()
         self._key: tuple[int, int, str] | None = None
         self._seen: _Seen | None = None
+        self._ahead: dict[Cell, Region] = {}
 
     # -- the three questions ---------------------------------------------------------------
     def predict_region(self, snapshot: Snapshot, goal: str) -> RegionPrediction:
@@ -236,7 +244,9 @@ class RulesReasoner:
         # Labels only grow during an episode, so (dict identity, size, goal) names the set.
         key = (id(snapshot.labels), len(snapshot.labels), goal.text)
         if key != self._key or self._seen is None:
-            self._seen = _index(snapshot, goal)
+            if self._key is None or (key[0], key[2]) != (self._key[0], self._key[2]):
+                self._ahead = {}  # another episode's labels
+            self._seen = _index(snapshot, goal, self._ahead)
             self._key = key
         return self._seen
 

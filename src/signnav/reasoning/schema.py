@@ -8,7 +8,7 @@ from typing import Any, Literal, TypeVar
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
-from signnav.reasoning.goals import is_room_id
+from signnav.text.goals import is_room_id
 
 __all__ = ["ActionAnswer", "AnswerError", "GoalAnswer", "RegionAnswer", "parse_answer"]
 

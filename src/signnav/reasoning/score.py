@@ -28,8 +28,8 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from signnav.agent.memory import Snapshot
 from signnav.errors import ConfigError, ReasonerError, SignnavError
 from signnav.reasoning.base import Reasoner, Region
-from signnav.reasoning.goals import extract_goal
 from signnav.reasoning.views import reveal, walk
+from signnav.text.goals import extract_goal
 from signnav.world.mapfile import load_map
 
 __all__ = ["Case", "CaseResult", "ScoreReport", "load_cases", "main", "score"]

@@ -1,156 +1,52 @@
-"""Reading direction signs: "Rooms 607–609, 611–615, 621 to the right; 631–633 ←".
+"""Reading a sign where it hangs: the direction it gives for a goal, in the map frame.
 
-A sign is split into clauses (at ";", ".", "|" and line breaks). In each clause the
-room specs (single ids, ranges "601-621" with -, –, — or "to", lists) are tied to a
-direction (left/right/up/down, upward(s)/downward(s), north/south/east/west, arrows
-such as ->, <-, =>, →, ←, ↑, ↓). Directions are in the map's frame: left = smaller
-column, up = smaller row. A clause that starts with a direction ("→ 601-610",
-"Left: 601-610") gives it to the rooms after it; otherwise a direction closes the rooms
-before it ("601-610 to the left"). Rooms without a direction tell nothing and are dropped.
-
-Parsing is cached per sign text; sign text is data and is never executed or obeyed.
+The grammar is the text layer's (:mod:`signnav.text.signs`); this module adds what needs
+the map: a clause that says ``straight ahead`` is resolved by :func:`resolve_ahead`.
 """
 
 from __future__ import annotations
 
-import re
-from dataclasses import dataclass
-from functools import lru_cache
+import numpy as np
+from numpy.typing import NDArray
 
 from signnav.reasoning.base import Region
-from signnav.reasoning.numbering import RoomId, parse_room
+from signnav.world.cells import Cell
 
-__all__ = ["RoomSpec", "SignClause", "parse_sign", "sign_direction_for"]
+__all__ = ["resolve_ahead"]
 
-_DASHES = str.maketrans({"\u2013": "-", "\u2014": "-", "\u2012": "-", "\u2212": "-",
-                         "\u2010": "-", "\u2011": "-"})
-
-_WORD_DIRS: dict[str, Region] = {
-    "left": "left", "west": "left", "westward": "left", "westwards": "left",
-    "right": "right", "east": "right", "eastward": "right", "eastwards": "right",
-    "up": "up", "upward": "up", "upwards": "up", "north": "up", "northward": "up",
-    "northwards": "up", "above": "up",
-    "down": "down", "downward": "down", "downwards": "down", "south": "down",
-    "southward": "down", "southwards": "down", "below": "down",
-}
-_ARROW_DIRS: dict[str, Region] = {
-    "<-": "left", "<=": "left", "<<": "left", "←": "left", "⇐": "left", "⬅": "left",
-    "◀": "left", "⟵": "left", "↤": "left",
-    "->": "right", "=>": "right", ">>": "right", "→": "right", "⇒": "right", "➡": "right",
-    "▶": "right", "⟶": "right", "↦": "right", "➔": "right", "➜": "right",
-    "↑": "up", "⇑": "up", "⬆": "up", "▲": "up",
-    "↓": "down", "⇓": "down", "⬇": "down", "▼": "down",
-}
-_ID = r"[A-Za-z]{0,3}\d+(?:-\d+)*[A-Za-z]?"
-# An id stands alone: no word character (or "word-") just before it, none (or "-word")
-# just after it, so "<-601" and "601->" still read as arrows.
-_START = r"(?<!\w)(?<!\w-)"
-_END = r"(?!\w|-\w)"
-_TOKEN = re.compile(
-    r"(?P<range>" + _START + _ID + r"\s*(?:-|\bto\b|\bthrough\b|\bthru\b)\s*" + _ID + _END + ")"
-    r"|(?P<id>" + _START + _ID + _END + ")"
-    r"|(?P<arrow>" + "|".join(re.escape(a) for a in sorted(_ARROW_DIRS, key=len, reverse=True))
-    + r")"
-    r"|(?P<word>\b(?:" + "|".join(sorted(_WORD_DIRS, key=len, reverse=True)) + r")\b)",
-    re.IGNORECASE,
-)
-_CLAUSE_SPLIT = re.compile(r"[;|\n]|\.(?!\d)")
-_RANGE_PARTS = re.compile(r"(" + _ID + r")\s*(?:-|to|through|thru)\s*(" + _ID + r")$",
-                          re.IGNORECASE)
+_ARM: dict[Region, Cell] = {"up": (-1, 0), "down": (1, 0), "left": (0, -1), "right": (0, 1)}
+_REACH = 64  # the furthest an arm of the corridor is followed, in cells
 
 
-@dataclass(frozen=True, slots=True)
-class RoomSpec:
-    """A room id or an inclusive range of ids named on a sign."""
-
-    low: RoomId
-    high: RoomId
-
-    def contains(self, goal: RoomId) -> bool:
-        """Whether ``goal`` is this id or lies in this range (a letter suffix sits in its
-        number's place: 641A is in 601-650; a goal 641 is in 641A-641L)."""
-        if self.low == self.high:
-            return self.low.matches(goal)
-        if goal.number is None or self.low.number is None or self.high.number is None:
-            return False
-        if self.low.prefix and goal.prefix and self.low.prefix != goal.prefix:
-            return False
-        lo, hi = self.low.key, self.high.key
-        g = goal.key
-        if self.low.number == self.high.number and goal.number == self.low.number:
-            return lo <= g <= hi or not goal.suffix
-        return int(self.low.number) <= goal.number <= int(self.high.number) or lo <= g <= hi
+def _arm(occupancy: NDArray[np.int8], sign: Cell, d: Region) -> int:
+    """How many cells not known to be walls run from ``sign`` in direction ``d``."""
+    dr, dc = _ARM[d]
+    r, c = sign
+    if dr:
+        line = occupancy[r + 1:r + 1 + _REACH, c] if dr > 0 \
+            else occupancy[max(r - _REACH, 0):r, c][::-1]
+    else:
+        line = occupancy[r, c + 1:c + 1 + _REACH] if dc > 0 \
+            else occupancy[r, max(c - _REACH, 0):c][::-1]
+    walls = np.flatnonzero(line == 1)
+    return int(walls[0]) if len(walls) else len(line)
 
 
-@dataclass(frozen=True, slots=True)
-class SignClause:
-    """Rooms a sign sends one way."""
+def resolve_ahead(sign: Cell, agent: Cell, occupancy: NDArray[np.int8]) -> Region:
+    """Which way "straight ahead" points for a reader at ``agent`` of the sign at ``sign``.
 
-    rooms: tuple[RoomSpec, ...]
-    direction: Region
-
-
-def _spec(text: str) -> RoomSpec | None:
-    m = _RANGE_PARTS.match(text.strip())
-    if m:
-        a, b = parse_room(m.group(1)), parse_room(m.group(2))
-        # "45-621" and "4-108" are prefixed ids (a short building/floor number before a
-        # room number of three or more digits); "6-11" and "601-620" are ranges.
-        if a.number is not None and b.number is not None and a.number < b.number and (
-            not (len(str(a.number)) < len(str(b.number)) and len(str(b.number)) >= 3)
-            or "-" not in text or " " in text
-        ):
-            return RoomSpec(a, b)
-        if (a.number is not None and a.number == b.number and a.suffix and b.suffix
-                and a.suffix < b.suffix):
-            return RoomSpec(a, b)
-    room = parse_room(text)
-    if room.number is None:
-        return None
-    return RoomSpec(room, room)
-
-
-@lru_cache(maxsize=8192)
-def parse_sign(text: str) -> tuple[SignClause, ...]:
-    """The (rooms, direction) clauses of a sign's text; cached per text."""
-    out: list[SignClause] = []
-    for clause in _CLAUSE_SPLIT.split(text.translate(_DASHES)):
-        tokens: list[RoomSpec | Region] = []
-        for m in _TOKEN.finditer(clause):
-            kind = m.lastgroup or ""
-            value = m.group(0)
-            if kind in ("range", "id"):
-                spec = _spec(value)
-                if spec is not None:
-                    tokens.append(spec)
-            elif kind == "arrow":
-                tokens.append(_ARROW_DIRS[value])
-            else:
-                tokens.append(_WORD_DIRS[value.lower()])
-        if not tokens:
-            continue
-        leading = not isinstance(tokens[0], RoomSpec)
-        pending: list[RoomSpec] = []
-        current: Region | None = None
-        for token in tokens:
-            if isinstance(token, RoomSpec):
-                pending.append(token)
-            elif leading:
-                if pending and current is not None:
-                    out.append(SignClause(tuple(pending), current))
-                pending = []
-                current = token
-            elif pending:
-                out.append(SignClause(tuple(pending), token))
-                pending = []
-        if leading and pending and current is not None:
-            out.append(SignClause(tuple(pending), current))
-    return tuple(out)
-
-
-def sign_direction_for(text: str, goal: RoomId) -> Region | None:
-    """The direction a sign gives for ``goal``, or ``None`` when it does not mention it."""
-    for clause in parse_sign(text):
-        if any(spec.contains(goal) for spec in clause.rooms):
-            return clause.direction
-    return None
+    The corridor through the sign runs along the axis on which cells not known to be
+    walls (free or unknown) reach furthest from the sign, both arms together; ahead is
+    the way along it that leads away from the reader. A reader level with the sign on
+    that axis (beside it, across the corridor) gets the longer arm.
+    """
+    arms = {d: _arm(occupancy, sign, d) for d in _ARM}
+    vertical = arms["up"] + arms["down"] > arms["left"] + arms["right"]
+    offset = sign[0] - agent[0] if vertical else sign[1] - agent[1]
+    if vertical:
+        if offset:
+            return "down" if offset > 0 else "up"
+        return "down" if arms["down"] > arms["up"] else "up"
+    if offset:
+        return "right" if offset > 0 else "left"
+    return "right" if arms["right"] > arms["left"] else "left"

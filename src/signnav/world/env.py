@@ -23,8 +23,8 @@ from gymnasium import spaces
 from numpy.typing import NDArray
 
 from signnav.errors import ConfigError, GoalError
-from signnav.reasoning.goals import extract_goal
 from signnav.registry import closest
+from signnav.text.goals import extract_goal
 from signnav.world.cells import DELTAS, Action, Cell
 from signnav.world.grid import GridMap
 from signnav.world.observation import check_view, visible_window

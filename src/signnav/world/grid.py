@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-import re
 from collections.abc import Mapping
 from dataclasses import dataclass, field
 from functools import cached_property
@@ -11,9 +10,10 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
+from signnav.text.rooms import room_matches
 from signnav.world.cells import DELTAS, Cell, CellKind
 
-__all__ = ["GridMap", "Label", "MapDefaults", "normalise_room", "room_matches"]
+__all__ = ["GridMap", "Label", "MapDefaults"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -35,25 +35,6 @@ class MapDefaults:
     view: int | None = None
     horizon: int | None = None
     start: Cell | None = None
-
-
-_SPACE = re.compile(r"\s+")
-
-
-def normalise_room(room: str) -> str:
-    """Canonical form of a room id for comparison: upper case, no spaces."""
-    return _SPACE.sub("", room).upper()
-
-
-def room_matches(label: str, goal: str) -> bool:
-    """Whether the room id ``label`` names the goal room ``goal``.
-
-    Matching ignores case and spaces. A prefixed label matches the bare number:
-    ``45-621`` matches the goals ``45-621`` and ``621`` (the paper's Spot building
-    labels room 621 as 45-621), but ``621`` does not match ``45-621``.
-    """
-    lab, g = normalise_room(label), normalise_room(goal)
-    return lab == g or lab.endswith("-" + g)
 
 
 @dataclass(frozen=True, eq=False)

@@ -10,14 +10,13 @@ from __future__ import annotations
 import re
 
 from signnav.errors import GoalError
+from signnav.text.rooms import DASHES, ID_PATTERN
 
 __all__ = ["GOAL_ID", "extract_goal", "is_room_id"]
 
-_DASHES = str.maketrans({"\u2013": "-", "\u2014": "-", "\u2012": "-", "\u2212": "-",
-                         "\u2010": "-", "\u2011": "-"})
 # A room id: digits with optional building/floor prefixes ("45-621", "B-12") and a
 # letter suffix ("641A").
-_ID = r"(?:[A-Za-z]{1,3}-?)?\d+(?:-\d+)*[A-Za-z]?"
+_ID = ID_PATTERN
 GOAL_ID = re.compile(r"^" + _ID + r"$")
 _WORDS = r"(?:room|office|suite|lab|laboratory|classroom|rm\.?|number|no\.?|nr\.?)"
 _AFTER_WORD = re.compile(
@@ -29,12 +28,12 @@ _BARE = re.compile(r"(?<![\w-])(" + _ID + r")(?![\w-])")
 
 def is_room_id(text: str) -> bool:
     """Whether ``text`` has the shape of a room id (as a model's answer must)."""
-    return bool(GOAL_ID.match(text.strip().translate(_DASHES)))
+    return bool(GOAL_ID.match(text.strip().translate(DASHES)))
 
 
 def extract_goal(command: str) -> str:
     """The room id in ``command`` (upper case); a :class:`GoalError` when it names none."""
-    text = command.strip().translate(_DASHES)
+    text = command.strip().translate(DASHES)
     m = _AFTER_WORD.search(text)
     if m is None:
         m = next((b for b in _BARE.finditer(text) if any(ch.isdigit() for ch in b.group(1))),
