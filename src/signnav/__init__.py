@@ -5,7 +5,22 @@ The public API is what ``__all__`` lists; everything else is private.
 
 from __future__ import annotations
 
-from signnav.agent.memory import AgentMemory, Snapshot
+import importlib
+from typing import TYPE_CHECKING, Any
+
+if TYPE_CHECKING:
+    from signnav.agent.memory import AgentMemory, Snapshot
+    from signnav.evaluation.metrics import Aggregate, EpisodeRecord, aggregate, spl
+    from signnav.evaluation.runner import run_episode
+    from signnav.policies import POLICIES, Policy, PolicySetup, Task, make_policy
+    from signnav.registry import Registry
+    from signnav.text.rooms import room_matches
+    from signnav.world.cells import Action, CellKind
+    from signnav.world.env import NavEnv
+    from signnav.world.episodes import Episode, EpisodeSet, load_episodes, save_episodes
+    from signnav.world.grid import GridMap, Label, MapDefaults
+    from signnav.world.mapfile import dumps_map, load_map, loads_map, save_map
+
 from signnav.errors import (
     ConfigError,
     EpisodeFormatError,
@@ -15,22 +30,42 @@ from signnav.errors import (
     SignnavError,
     UnknownNameError,
 )
-from signnav.evaluation.metrics import Aggregate, EpisodeRecord, aggregate, spl
-from signnav.evaluation.runner import run_episode
-from signnav.policies import POLICIES, Policy, PolicySetup, Task, make_policy
-from signnav.registry import Registry
-from signnav.text.rooms import room_matches
-from signnav.world.cells import Action, CellKind
-from signnav.world.env import NavEnv
-from signnav.world.episodes import Episode, EpisodeSet, load_episodes, save_episodes
-from signnav.world.grid import GridMap, Label, MapDefaults
-from signnav.world.mapfile import dumps_map, load_map, loads_map, save_map
 
 __version__ = "0.1.0"
 
+# The public names load their module on first use, so that importing one part (a map,
+# an env) does not load every policy and reasoning backend.
+_LAZY: dict[str, str] = {
+    **dict.fromkeys(["AgentMemory", "Snapshot"], "signnav.agent.memory"),
+    **dict.fromkeys(["Aggregate", "EpisodeRecord", "aggregate", "spl"],
+                    "signnav.evaluation.metrics"),
+    "run_episode": "signnav.evaluation.runner",
+    **dict.fromkeys(["POLICIES", "Policy", "PolicySetup", "Task", "make_policy"],
+                    "signnav.policies"),
+    "Registry": "signnav.registry",
+    "room_matches": "signnav.text.rooms",
+    **dict.fromkeys(["Action", "CellKind"], "signnav.world.cells"),
+    "NavEnv": "signnav.world.env",
+    **dict.fromkeys(["Episode", "EpisodeSet", "load_episodes", "save_episodes"],
+                    "signnav.world.episodes"),
+    **dict.fromkeys(["GridMap", "Label", "MapDefaults"], "signnav.world.grid"),
+    **dict.fromkeys(["dumps_map", "load_map", "loads_map", "save_map"],
+                    "signnav.world.mapfile"),
+}
+
+
+def __getattr__(name: str) -> Any:
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module 'signnav' has no attribute {name!r}")
+    value = getattr(importlib.import_module(module), name)
+    globals()[name] = value
+    return value
+
+
 # Make the built-in environments available as gymnasium ids (signnav/SmallHShape-v0, ...).
 # This registers entry-point strings only; no map is loaded until gymnasium.make().
-from signnav.buildings.registration import register_envs as _register_envs
+from signnav.buildings.registration import register_envs as _register_envs  # noqa: E402
 
 _register_envs()
 

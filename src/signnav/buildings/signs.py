@@ -37,7 +37,11 @@ __all__ = [
     "DIRECTIONS",
     "RoomDistances",
     "compose_sign",
+    "prefix_blocks",
     "shortening_directions",
+    "sign_groups",
+    "then_heading",
+    "write_sign",
 ]
 
 DIRECTIONS: dict[Direction, Cell] = {"up": (-1, 0), "down": (1, 0), "left": (0, -1),
@@ -111,34 +115,53 @@ def _straight_run(field: NDArray[np.float64], cell: Cell, d: Direction) -> int:
 
 def compose_sign(distances: RoomDistances, cell: Cell, *, style: SignStyle,
                  header: str = "") -> str | None:
-    """A truthful sign at ``cell`` naming every reachable room not already here.
+    """A truthful sign at ``cell`` naming every reachable room not already here (see
+    :func:`sign_groups`), written by :func:`write_sign`; style ``compound`` adds each
+    group's :func:`then_heading`."""
+    groups = sign_groups(distances, cell)
+    thens = {d: then_heading(distances, cell, g, d) for d, g in groups.items() if g} \
+        if style == "compound" else None
+    return write_sign(groups, list(distances.rooms), style, thens=thens, header=header)
 
-    Each room goes under the shortening direction that keeps shortening the path for
-    the most steps in a straight line (the corridor to take, not a step across a lobby).
-    Style ``compound`` adds the heading across that direction in which every room of the
-    group lies (see :func:`then_heading`); style ``prefix`` names a leading-digit block
-    whose rooms all go one way as "Rooms that start with 6" (see :func:`prefix_blocks`).
+
+def sign_groups(distances: RoomDistances, cell: Cell) -> dict[Direction, list[str]]:
+    """The rooms a sign at ``cell`` sends each way.
+
+    Each reachable room not already here goes under the shortening direction that keeps
+    shortening the path for the most steps in a straight line (the corridor to take,
+    not a step across a lobby).
     """
     groups: dict[Direction, list[str]] = {d: [] for d in DIRECTIONS}
-    rooms = list(distances.rooms)
-    for room in rooms:
+    for room in distances.rooms:
         field = distances(room)
         if not np.isfinite(field[cell]) or field[cell] == 0:
             continue
         good = shortening_directions(field, cell)
         if good:
             groups[max(good, key=lambda d: _straight_run(field, cell, d))].append(room)
+    return groups
+
+
+def write_sign(groups: Mapping[Direction, Sequence[str]], all_rooms: Sequence[str],
+               style: SignStyle, *, thens: Mapping[Direction, Direction | None] | None = None,
+               header: str = "") -> str | None:
+    """The text of a sign sending each group of rooms its way, groups in numbering order
+    (``None`` when every group is empty). ``all_rooms`` are the map's, for ranges and
+    prefixes: style ``prefix`` names a leading-digit block whose rooms all go one way as
+    "Rooms that start with 6" (see :func:`prefix_blocks`); ``thens`` gives style
+    ``compound`` the heading across each direction."""
     ordered = sorted(((d, g) for d, g in groups.items() if g),
                      key=lambda kv: min(room_key(bare_id(r)) for r in kv[1]))
     clauses: list[str] = []
     for d, group in ordered:
+        rest = list(group)
         if style == "prefix":
-            blocks, group = prefix_blocks(group, rooms)
+            blocks, rest = prefix_blocks(group, all_rooms)
             clauses += [compose_clause(prefix_rooms(b), d, style) for b in blocks]
-            if not group:
+            if not rest:
                 continue
-        then = then_heading(distances, cell, group, d) if style == "compound" else None
-        clauses.append(compose_clause(format_rooms(group, rooms), d, style, then=then))
+        then = thens.get(d) if thens is not None and style == "compound" else None
+        clauses.append(compose_clause(format_rooms(rest, all_rooms), d, style, then=then))
     if not clauses:
         return None
     return compose_sign_text(clauses, style, header=header)
