@@ -23,6 +23,7 @@ from scipy.sparse.csgraph import shortest_path
 
 from signnav.text.rooms import bare_id, room_key
 from signnav.text.signs import (
+    STEPS,
     Direction,
     SignStyle,
     compose_clause,
@@ -44,8 +45,7 @@ __all__ = [
     "write_sign",
 ]
 
-DIRECTIONS: dict[Direction, Cell] = {"up": (-1, 0), "down": (1, 0), "left": (0, -1),
-                                     "right": (0, 1)}
+DIRECTIONS: dict[Direction, Cell] = STEPS
 
 
 class RoomDistances:

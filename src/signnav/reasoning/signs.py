@@ -10,17 +10,17 @@ import numpy as np
 from numpy.typing import NDArray
 
 from signnav.reasoning.base import Region
+from signnav.text.signs import STEPS
 from signnav.world.cells import Cell
 
 __all__ = ["resolve_ahead"]
 
-_ARM: dict[Region, Cell] = {"up": (-1, 0), "down": (1, 0), "left": (0, -1), "right": (0, 1)}
 _REACH = 64  # the furthest an arm of the corridor is followed, in cells
 
 
 def _arm(occupancy: NDArray[np.int8], sign: Cell, d: Region) -> int:
     """How many cells not known to be walls run from ``sign`` in direction ``d``."""
-    dr, dc = _ARM[d]
+    dr, dc = STEPS[d]
     r, c = sign
     if dr:
         line = occupancy[r + 1:r + 1 + _REACH, c] if dr > 0 \
@@ -40,7 +40,7 @@ def resolve_ahead(sign: Cell, agent: Cell, occupancy: NDArray[np.int8]) -> Regio
     the way along it that leads away from the reader. A reader level with the sign on
     that axis (beside it, across the corridor) gets the longer arm.
     """
-    arms = {d: _arm(occupancy, sign, d) for d in _ARM}
+    arms = {d: _arm(occupancy, sign, d) for d in STEPS}
     vertical = arms["up"] + arms["down"] > arms["left"] + arms["right"]
     offset = sign[0] - agent[0] if vertical else sign[1] - agent[1]
     if vertical:

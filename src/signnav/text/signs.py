@@ -41,6 +41,7 @@ from signnav.text.rooms import DASHES, ID_PATTERN, RoomId, bare_id, parse_room, 
 __all__ = [
     "DIRECTIONS",
     "SIGN_STYLES",
+    "STEPS",
     "Direction",
     "Heading",
     "RoomSpec",
@@ -59,6 +60,9 @@ Direction = Literal["up", "down", "left", "right"]
 Heading = Literal["up", "down", "left", "right", "ahead"]
 SignStyle = Literal["words", "short", "arrows", "compass", "unicode", "compound", "prefix"]
 DIRECTIONS: tuple[Direction, ...] = get_args(Direction)
+#: One step each way in the map frame, (d_row, d_col): up is towards row 0.
+STEPS: dict[Direction, tuple[int, int]] = {"up": (-1, 0), "down": (1, 0), "left": (0, -1),
+                                           "right": (0, 1)}
 SIGN_STYLES: tuple[SignStyle, ...] = get_args(SignStyle)
 
 # -- reading ---------------------------------------------------------------------------------
