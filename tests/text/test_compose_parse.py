@@ -8,10 +8,18 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from signnav.buildings.catalog import ENV_NAMES, load_env
+from signnav.buildings.checks import check_signs
 from signnav.buildings.recipe import load_recipe
-from signnav.buildings.signs import RoomDistances, prefix_blocks, sign_groups, write_sign
+from signnav.buildings.signs import (
+    RoomDistances,
+    compose_sign,
+    prefix_blocks,
+    sign_groups,
+    write_sign,
+)
 from signnav.text.rooms import parse_room
 from signnav.text.signs import DIRECTIONS, SIGN_STYLES, Direction, clause_for, parse_sign
+from signnav.world.grid import GridMap, Label
 
 _ACROSS: dict[Direction, tuple[Direction, Direction]] = {
     "up": ("left", "right"), "down": ("left", "right"),
@@ -86,3 +94,21 @@ def test_every_shipped_clause_gives_the_generators_direction(name: str) -> None:
 def _recipe(name: str) -> str:
     from importlib.resources import files
     return str(files("signnav.data") / "envs" / "recipes" / f"{name}.yaml")
+
+
+@pytest.mark.parametrize("name", ENV_NAMES)
+def test_every_style_writes_truthful_signs_that_read_back(name: str) -> None:
+    m = load_env(name)
+    distances = RoomDistances(m.free, m.rooms)
+    rooms = {c: lab for c, lab in m.labels.items() if lab.room}
+    for style in SIGN_STYLES:
+        labels = dict(rooms)
+        for cell in m.signs:
+            text = compose_sign(distances, cell, style=style)
+            assert text is not None
+            labels[cell] = Label(sign=text)
+            for way, group in sign_groups(distances, cell).items():
+                for room in group:
+                    clause = clause_for(text, parse_room(room))
+                    assert clause is not None and clause.direction == way, (style, text)
+        assert check_signs(GridMap(name, m.kinds, labels, m.defaults), distances) == [], style
