@@ -32,7 +32,7 @@ from signnav.reasoning.base import (
     RegionPrediction,
     Usage,
 )
-from signnav.reasoning.goals import extract_goal
+from signnav.text.goals import extract_goal
 from signnav.reasoning.rules import region_of
 from signnav.world.cells import Cell
 from signnav.world.grid import GridMap
