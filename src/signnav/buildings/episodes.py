@@ -30,7 +30,9 @@ def diameter(free: np.ndarray, start: Cell) -> int:
 
 
 def draw_episodes(grid_map: GridMap, plan: Plan, *, count: int, seed: int,
-                  min_fraction: float) -> EpisodeSet:
+                  min_fraction: float, corridor: np.ndarray | None = None) -> EpisodeSet:
+    """``count`` episodes; corridor starts are drawn from ``corridor`` (default: the cells
+    of the plan's segments), as an annotated floor plan has no segments."""
     rng = np.random.default_rng(seed)
     free = grid_map.free
     start0 = plan.lobby
@@ -38,11 +40,12 @@ def draw_episodes(grid_map: GridMap, plan: Plan, *, count: int, seed: int,
     diam = diameter(free, start0)
     view = grid_map.defaults.view or 3
     min_len = max(min_fraction * diam, view // 2 + 2)
-    corridor = np.zeros(free.shape, dtype=bool)
-    for seg in plan.segments:
-        r = seg.rect
-        corridor[r.r0:r.r1, r.c0:r.c1] = True
-    corridor &= free & reach
+    if corridor is None:
+        corridor = np.zeros(free.shape, dtype=bool)
+        for seg in plan.segments:
+            r = seg.rect
+            corridor[r.r0:r.r1, r.c0:r.c1] = True
+    corridor = corridor & free & reach
     corridor_cells = [(int(r), int(c)) for r, c in np.argwhere(corridor)]
     landmarks = [c for c in (start0, *plan.sign_sites, *plan.starts) if free[c] and reach[c]]
     rooms = sorted(grid_map.rooms)

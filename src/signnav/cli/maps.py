@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, cast
 
 import typer
 from rich.console import Console
@@ -72,3 +72,46 @@ def show(path: Annotated[str, typer.Argument(help="A signnav-map/1 file.")]) -> 
     for (r, c), lab in grid_map.labels.items():
         parts = [f"room {lab.room}" if lab.room else "", f"sign {lab.sign!r}" if lab.sign else ""]
         console.print(f"  [{r}, {c}] " + "; ".join(p for p in parts if p))
+
+
+@map_app.command("annotate")
+def annotate(
+    plan: Annotated[str, typer.Argument(help="A floor-plan image (PNG) or a nav2 map.yaml.")],
+    out: Annotated[str, typer.Option("--out", help="The signnav-map/1 file to write; "
+                                     "its episodes go beside it as NAME.episodes.yaml.")],
+    numbering: Annotated[str, typer.Option(
+        "--numbering", help="sequential, odd-even or wings (a hundred per wing).")] = "odd-even",
+    seed: Annotated[int, typer.Option("--seed", help="Seed of the signs and episodes.")] = 0,
+    episodes: Annotated[int, typer.Option("--episodes", help="Episodes to draw.")] = 10,
+    start: Annotated[int, typer.Option("--start", help="First room number.")] = 101,
+    prefix: Annotated[str, typer.Option("--prefix", help='Room id prefix, e.g. "45-".')] = "",
+    pixel: Annotated[float, typer.Option(
+        "--pixel", help="Metres a pixel of an image plan (nav2 maps give their own).")] = 0.05,
+) -> None:
+    """Place rooms, doors, numbers, signs and episodes on the walls of a floor plan."""
+    from pathlib import Path
+
+    from signnav.buildings.annotate import NUMBERINGS, AnnotateOptions, Numbering, annotate_file
+    from signnav.errors import ConfigError
+    from signnav.world.episodes import save_episodes
+    from signnav.world.mapfile import save_map
+
+    if numbering not in NUMBERINGS:
+        raise ConfigError(f"--numbering must be one of {', '.join(NUMBERINGS)}, "
+                          f"got {numbering!r}")
+    options = AnnotateOptions(numbering=cast(Numbering, numbering), seed=seed,
+                              episodes=episodes, start=start, prefix=prefix)
+    target = Path(out)
+    if target.suffix not in (".yaml", ".yml"):
+        raise ConfigError(f"--out must be a .yaml file, got {out!r}")
+    building = annotate_file(plan, options, name=target.name.removesuffix(target.suffix),
+                             pixel_m=pixel)
+    target.parent.mkdir(parents=True, exist_ok=True)
+    save_map(building.map, target)
+    ep_path = target.with_name(target.name.removesuffix(target.suffix) + ".episodes.yaml")
+    save_episodes(building.episodes, ep_path)
+    info = summary(building.map)
+    Console(stderr=True).print(
+        f"wrote {target} ({info['rows']} x {info['cols']}, {info['rooms']} rooms, "
+        f"{info['signs']} signs) and {ep_path} ({len(building.episodes)} episodes)",
+        markup=False, highlight=False)

@@ -13,7 +13,7 @@ from signnav.errors import ConfigError
 from signnav.evaluation.runner import run_episode
 from signnav.policies.base import split_method
 from signnav.reasoning.base import Reasoner
-from signnav.world.episodes import Episode
+from signnav.world.episodes import Episode, EpisodeSet, load_episodes
 
 
 @app.command()
@@ -45,13 +45,10 @@ def run(
     name, grid_map = resolve_map(map_path, env)
     index = 0
     if episode is not None:
-        if env is None:
-            raise ConfigError("--episode needs --env NAME (the shipped episodes of a built-in)")
-        from signnav.buildings.catalog import load_env_episodes
-
-        episodes = load_env_episodes(env)
+        episodes = _episodes(env, map_path)
         if not 0 <= episode < len(episodes):
-            raise ConfigError(f"--episode must be 0-{len(episodes) - 1} for {env}, got {episode}")
+            raise ConfigError(f"--episode must be 0-{len(episodes) - 1} for {name}, "
+                              f"got {episode}")
         ep = episodes[episode]
         index = episode
         if goal is not None or start is not None:
@@ -87,6 +84,20 @@ def run(
         + (f", {record.llm_calls} questions to {record.llm}" if record.llm_calls else "")
         + f", {record.ms_per_step:.2f} ms/step"
     )
+
+
+def _episodes(env: str | None, map_path: str | None) -> EpisodeSet:
+    """The shipped episodes of ``--env``, or those beside ``--map`` (NAME.episodes.yaml)."""
+    if env is not None:
+        from signnav.buildings.catalog import load_env_episodes
+
+        return load_env_episodes(env)
+    assert map_path is not None
+    from signnav.evaluation.suite import file_env
+
+    spec = file_env(map_path)
+    assert spec.episodes_path is not None
+    return load_episodes(spec.episodes_path)
 
 
 def _reasoner(llm: str, method: str, options: dict[str, Any]) -> Reasoner | None:
