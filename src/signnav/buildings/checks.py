@@ -39,7 +39,12 @@ def check_reachable(grid_map: GridMap, start: Cell | None = None) -> list[str]:
 
 
 def check_signs(grid_map: GridMap, distances: RoomDistances | None = None) -> list[str]:
-    """Problems with the signs: unreadable, naming missing rooms, or pointing wrongly."""
+    """Problems with the signs: unreadable, naming missing rooms, or pointing wrongly.
+
+    The deliberately stale signs a map lists in ``meta["misleading_signs"]`` must parse
+    and name existing rooms, and must point wrongly for at least one room.
+    """
+    misleading = {(int(r), int(c)) for r, c in grid_map.meta.get("misleading_signs", [])}
     problems = []
     rooms = grid_map.rooms
     distances = distances or RoomDistances(grid_map.free, rooms)
@@ -52,6 +57,7 @@ def check_signs(grid_map: GridMap, distances: RoomDistances | None = None) -> li
         if not clauses:
             problems.append(f"{where} gives no direction: {text!r}")
             continue
+        wrong = []
         for cl in clauses:
             listed = expand_tokens(cl.tokens, rooms)
             if not listed:
@@ -59,8 +65,12 @@ def check_signs(grid_map: GridMap, distances: RoomDistances | None = None) -> li
             for room in listed:
                 field = distances(room)
                 if cl.direction not in shortening_directions(field, cell):
-                    problems.append(f"{where} sends room {room} {cl.direction}, which does "
-                                    f"not shorten the path ({field[cell]:g} steps from here)")
+                    wrong.append(f"{where} sends room {room} {cl.direction}, which does "
+                                 f"not shorten the path ({field[cell]:g} steps from here)")
+        if cell not in misleading:
+            problems += wrong
+        elif not wrong:
+            problems.append(f"{where} is listed as misleading but is right for every room")
     return problems
 
 

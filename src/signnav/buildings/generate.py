@@ -20,7 +20,13 @@ from signnav.buildings.layouts import LAYOUTS, Plan
 from signnav.buildings.noise import apply_noise
 from signnav.buildings.numbering import number_rooms
 from signnav.buildings.recipe import Recipe
-from signnav.buildings.signs import RoomDistances, compose_sign
+from signnav.buildings.signs import (
+    RoomDistances,
+    compose_sign,
+    expand_tokens,
+    parse_sign,
+    shortening_directions,
+)
 from signnav.errors import ConfigError
 from signnav.world.cells import Cell, CellKind
 from signnav.world.episodes import EpisodeSet
@@ -73,12 +79,17 @@ def generate_map(recipe: Recipe) -> tuple[GridMap, Plan]:
         text = compose_sign(distances, cell, style=recipe.signs.style, header=header)
         if text:
             labels[cell] = Label(sign=text)
-    meta = {
+    misleading: list[Cell] = []
+    if recipe.signs.misleading > 0:
+        misleading = _stale_signs(labels, sites, distances, recipe, list(rooms))
+    meta: dict[str, object] = {
         "title": recipe.title,
         "group": recipe.group,
         "generator": {"recipe": recipe.name, "seed": recipe.seed, "version": GENERATOR_VERSION},
         "landmarks": {"elevators": list(plan.lobby)},
     }
+    if misleading:
+        meta["misleading_signs"] = [list(c) for c in misleading]
     grid_map = GridMap(
         name=recipe.name, kinds=kinds, labels=labels,
         defaults=MapDefaults(view=recipe.defaults.view, horizon=recipe.defaults.horizon,
@@ -87,6 +98,34 @@ def generate_map(recipe: Recipe) -> tuple[GridMap, Plan]:
     )
     check_building(grid_map)
     return grid_map, plan
+
+
+def _stale_signs(labels: dict[Cell, Label], sites: list[Cell], distances: RoomDistances,
+                 recipe: Recipe, rooms: list[str]) -> list[Cell]:
+    """Make a ``misleading`` share of the junction signs stale: each shows the sign of
+    another site that sends some rooms a way that does not shorten the path from here."""
+    rng = np.random.default_rng([recipe.seed, 7])
+    signed = [c for c in sites[1:] if c in labels]
+    chosen = [c for c in signed if rng.random() < recipe.signs.misleading]
+    out: list[Cell] = []
+    for cell in chosen:
+        others = [c for c in sites[1:] if c != cell]
+        for k in rng.permutation(len(others)):
+            text = compose_sign(distances, others[int(k)], style=recipe.signs.style)
+            if text and _misleads(text, cell, distances, rooms):
+                labels[cell] = Label(sign=text)
+                out.append(cell)
+                break
+    return out
+
+
+def _misleads(text: str, cell: Cell, distances: RoomDistances, rooms: list[str]) -> bool:
+    """Whether ``text`` at ``cell`` sends some room a way that does not shorten its path."""
+    for clause in parse_sign(text):
+        for room in expand_tokens(clause.tokens, rooms):
+            if clause.direction not in shortening_directions(distances(room), cell):
+                return True
+    return False
 
 
 def generate(recipe: Recipe) -> Building:

@@ -255,3 +255,68 @@ def office(shape: tuple[int, int], *, ring: list[int], width: int, cross: bool =
         lobby = sites[0]
     return Plan(shape, tuple(segs), areas, lobby, tuple(s for s in sites if s != lobby),
                 tuple(sites))
+
+
+@LAYOUTS.register("u")
+def u_shape(shape: tuple[int, int], *, west: int, east: int, bar: int, width: int,
+            margin: int = 1) -> Plan:
+    """A U: two north-south wings joined by a bar along their feet, lobby mid-bar.
+
+    Walking order: down the west wing, east along the bar, up the east wing, so numbers
+    run round the U.
+    """
+    top = margin
+    segs = (
+        Segment("west", "S", _v(west, top, bar, width)),
+        Segment("bar", "E", _h(bar, west, east + width, width)),
+        Segment("east", "N", _v(east, top, bar, width)),
+    )
+    jw, je = (_mid(bar, width), _mid(west, width)), (_mid(bar, width), _mid(east, width))
+    lobby = (_mid(bar, width), (west + east + width) // 2)
+    starts = (jw, je, (top, _mid(west, width)), (top, _mid(east, width)))
+    return Plan(shape, segs, (), lobby, (jw, je), starts)
+
+
+@LAYOUTS.register("courtyard")
+def courtyard(shape: tuple[int, int], *, ring: list[int], width: int,
+              spurs: list[str] | None = None, margin: int = 1) -> Plan:
+    """A corridor round an open atrium (courtyard): rooms line the outer side only, the
+    atrium inside is open floor; ``spurs`` (``N``, ``S``, ``E``, ``W``) add a corridor from
+    the middle of that side out to the edge. ``ring`` = top, bottom, left, right.
+    Numbered clockwise from the top-left corner, then the spurs in the order given.
+    """
+    rows, cols = shape
+    top, bottom, left, right = ring
+    w = width
+    segs = [
+        Segment("ring", "E", _h(top, left, right + w, w), "left"),
+        Segment("ring", "S", _v(right, top + w, bottom, w), "left"),
+        Segment("ring", "W", _h(bottom, left, right + w, w), "left"),
+        Segment("ring", "N", _v(left, top + w, bottom, w), "left"),
+    ]
+    atrium = Rect(top + w, bottom, left + w, right)
+    mid_r, mid_c = (top + bottom) // 2, (left + right) // 2
+    sites: list[Cell] = [(_mid(top, w), _mid(left, w)), (_mid(top, w), _mid(right, w)),
+                         (_mid(bottom, w), _mid(right, w)), (_mid(bottom, w), _mid(left, w))]
+    starts: list[Cell] = list(sites)
+    for side in spurs or []:
+        if side == "N":
+            segs.append(Segment("spur-n", "N", _v(mid_c, margin, top, w)))
+            sites.append((_mid(top, w), _mid(mid_c, w)))
+            starts.append((margin, _mid(mid_c, w)))
+        elif side == "S":
+            segs.append(Segment("spur-s", "S", _v(mid_c, bottom + w, rows - margin, w)))
+            sites.append((_mid(bottom, w), _mid(mid_c, w)))
+            starts.append((rows - margin - 1, _mid(mid_c, w)))
+        elif side == "E":
+            segs.append(Segment("spur-e", "E", _h(mid_r, right + w, cols - margin, w)))
+            sites.append((_mid(mid_r, w), _mid(right, w)))
+            starts.append((_mid(mid_r, w), cols - margin - 1))
+        elif side == "W":
+            segs.append(Segment("spur-w", "W", _h(mid_r, margin, left, w)))
+            sites.append((_mid(mid_r, w), _mid(left, w)))
+            starts.append((_mid(mid_r, w), margin))
+        else:
+            raise TypeError(f"spurs take N, S, E or W, not {side!r}")
+    lobby = atrium.centre
+    return Plan(shape, tuple(segs), (atrium,), lobby, tuple(sites), tuple(starts))

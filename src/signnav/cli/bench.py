@@ -90,7 +90,9 @@ class _Bar:
 def bench(
     out: Annotated[str, typer.Option("--out", help="Output folder (rerun it to resume).")],
     suite: Annotated[str | None, typer.Option(
-        "--suite", help="A named suite of environments (paper: the paper's seven).")] = None,
+        "--suite", help="A named suite: paper (the paper's seven) or generalisation.")] = None,
+    split: Annotated[str | None, typer.Option(
+        "--split", help="generalisation suite: tune or test (default: both).")] = None,
     env: Annotated[list[str] | None, typer.Option(
         "--env", help="An environment (built-in name or map file); repeat for several.")] = None,
     methods: Annotated[str | None, typer.Option(
@@ -122,9 +124,11 @@ def bench(
     if env:
         if suite is not None:
             raise ConfigError("give --suite or --env, not both")
+        if split is not None:
+            raise ConfigError("--split needs --suite generalisation")
         envs = [resolve_env(e) for e in env]
     else:
-        envs = suite_envs(suite or "paper")
+        envs = suite_envs(suite or "paper", split)
     config = JobConfig(llm=llm, llm_config=reasoner_options(None, None, None, False, llm_option),
                        keep_path=not no_paths)
     runner = make_executor(executor, workers=workers, ray_address=ray_address)

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Annotated, cast
+from typing import Annotated
 
 import typer
 from rich.console import Console
@@ -91,7 +91,7 @@ def annotate(
     """Place rooms, doors, numbers, signs and episodes on the walls of a floor plan."""
     from pathlib import Path
 
-    from signnav.buildings.annotate import NUMBERINGS, AnnotateOptions, Numbering, annotate_file
+    from signnav.buildings.annotate import NUMBERINGS, AnnotateOptions, annotate_file
     from signnav.errors import ConfigError
     from signnav.world.episodes import save_episodes
     from signnav.world.mapfile import save_map
@@ -99,7 +99,7 @@ def annotate(
     if numbering not in NUMBERINGS:
         raise ConfigError(f"--numbering must be one of {', '.join(NUMBERINGS)}, "
                           f"got {numbering!r}")
-    options = AnnotateOptions(numbering=cast(Numbering, numbering), seed=seed,
+    options = AnnotateOptions(numbering=numbering, seed=seed,
                               episodes=episodes, start=start, prefix=prefix)
     target = Path(out)
     if target.suffix not in (".yaml", ".yml"):

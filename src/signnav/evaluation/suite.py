@@ -27,6 +27,8 @@ __all__ = [
     "builtin_env",
     "env_title",
     "file_env",
+    "group_order",
+    "group_title",
     "load_spec",
     "make_jobs",
     "parse_shard",
@@ -39,7 +41,7 @@ GROUPS = ("small", "large", "noisy", "other")
 GROUP_TITLES = {"small": "Small", "large": "Large", "noisy": "Noisy", "other": "Other"}
 # The suites ``--suite`` knows; each is a tuple of built-in environment names (resolved
 # lazily, so the catalog is only imported when a suite is asked for).
-SUITES = ("paper",)
+SUITES = ("paper", "generalisation")
 
 JobKey = tuple[str, str, int]  # (env, method, episode)
 
@@ -81,6 +83,19 @@ class Job:
     @property
     def key(self) -> JobKey:
         return (self.env.name, self.method, self.episode)
+
+
+def group_order(envs: list[EnvSpec]) -> list[str]:
+    """The groups of ``envs``: the built-in ones in :data:`GROUPS` order, then any other
+    (a generalisation family) in the order its first environment comes."""
+    seen = [e.group for e in envs]
+    known = [g for g in GROUPS if g in seen]
+    return known + list(dict.fromkeys(g for g in seen if g not in GROUPS))
+
+
+def group_title(group: str) -> str:
+    """``large`` -> ``Large``; ``double-loaded`` -> ``Double-loaded``."""
+    return GROUP_TITLES.get(group) or group[:1].upper() + group[1:]
 
 
 def env_title(name: str, group: str) -> str:
@@ -150,13 +165,26 @@ def resolve_env(text: str) -> EnvSpec:
     return builtin_env(text)
 
 
-def suite_envs(suite: str) -> list[EnvSpec]:
-    """The environments of a named suite (``paper``: the paper's seven)."""
-    if suite != "paper":
+def suite_envs(suite: str, split: str | None = None) -> list[EnvSpec]:
+    """The environments of a named suite: ``paper`` (the paper's seven), or
+    ``generalisation`` (its ``tune`` or ``test`` split, or both; group = family)."""
+    if suite not in SUITES:
         raise ConfigError(f"unknown suite {suite!r}; choose one of: {', '.join(SUITES)}")
-    from signnav.buildings.catalog import ENV_NAMES
+    if split is not None and suite != "generalisation":
+        raise ConfigError("--split needs --suite generalisation")
+    if suite == "paper":
+        from signnav.buildings.catalog import ENV_NAMES
 
-    return [builtin_env(name) for name in ENV_NAMES]
+        return [builtin_env(name) for name in ENV_NAMES]
+    from signnav.buildings.generalisation import SPLITS, entries, suite_dir
+
+    if split is not None and split not in SPLITS:
+        raise ConfigError(f"--split must be one of {', '.join(SPLITS)}, got {split!r}")
+    root = suite_dir()
+    return [EnvSpec(name=e.name, group=e.family, title=env_title(e.name, e.family),
+                    map_path=str(root / f"{e.name}.map.yaml"),
+                    episodes_path=str(root / f"{e.name}.episodes.yaml"))
+            for e in entries() if split is None or e.split == split]
 
 
 @lru_cache(maxsize=32)

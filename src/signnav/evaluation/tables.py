@@ -13,7 +13,7 @@ from dataclasses import dataclass, replace
 from typing import Any
 
 from signnav.evaluation.metrics import Aggregate, EpisodeRecord, aggregate
-from signnav.evaluation.suite import GROUP_TITLES, GROUPS, EnvSpec, env_title
+from signnav.evaluation.suite import EnvSpec, env_title, group_order, group_title
 
 __all__ = [
     "METHOD_TITLES",
@@ -99,7 +99,7 @@ def summarise(records: Iterable[EpisodeRecord], envs: Sequence[EnvSpec],
     rows = [SummaryRow(env=e.name, group=e.group, method=m, stats=aggregate(by_key[e.name, m]))
             for e in env_list for m in method_list if (e.name, m) in by_key]
     groups = []
-    for group in GROUPS:
+    for group in group_order(env_list):
         members = [e.name for e in env_list if e.group == group]
         for m in method_list:
             pooled = [r for name in members for r in by_key.get((name, m), [])]
@@ -128,7 +128,7 @@ class _Line:
 def _lines(summary: Summary) -> list[list[_Line]]:
     """The table body as blocks, one per group, then an "All" block when groups differ."""
     blocks = []
-    for group in GROUPS:
+    for group in group_order(summary.envs):
         envs = [e for e in summary.envs if e.group == group]
         if not envs:
             continue
@@ -136,7 +136,7 @@ def _lines(summary: Summary) -> list[list[_Line]]:
                        [summary.row(e.name, m) for m in summary.methods]) for e in envs]
         block.append(_Line("", "Overall", True,
                            [summary.group_row(group, m) for m in summary.methods]))
-        blocks.append([replace(block[0], group=GROUP_TITLES[group]), *block[1:]])
+        blocks.append([replace(block[0], group=group_title(group)), *block[1:]])
     if len(blocks) > 1:
         by_method = {r.method: r for r in summary.overall}
         blocks.append([_Line("All", "Overall", True,

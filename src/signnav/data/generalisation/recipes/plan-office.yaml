@@ -1,0 +1,7 @@
+format: signnav-annotate/1
+name: plan-office
+title: Drawn office plan
+plan: plans/office-plan.png
+seed: 12003
+numbering: "odd-even"
+start: 201

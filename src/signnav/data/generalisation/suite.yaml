@@ -1,0 +1,53 @@
+# The generalisation suite: families unlike the seven built-ins. The split below was
+# fixed once, before any tuning: tune on `tune` (and the seven), report `test`.
+format: signnav-suite/1
+name: generalisation
+buildings:
+  - {name: ring-compact, family: ring, split: tune}
+  - {name: ring-wide, family: ring, split: test}
+  - {name: ring-sequential, family: ring, split: test}
+  - {name: ring-tall, family: ring, split: tune}
+  - {name: corridor-long, family: double-loaded, split: tune}
+  - {name: corridor-medium, family: double-loaded, split: test}
+  - {name: hallways-two, family: double-loaded, split: test}
+  - {name: hallways-three, family: double-loaded, split: tune}
+  - {name: wings-three, family: wings, split: tune}
+  - {name: wings-four, family: wings, split: test}
+  - {name: wings-tee, family: wings, split: tune}
+  - {name: wings-two, family: wings, split: test}
+  - {name: atrium-square, family: courtyard, split: tune}
+  - {name: atrium-spurs, family: courtyard, split: test}
+  - {name: atrium-wide, family: courtyard, split: test}
+  - {name: atrium-small, family: courtyard, split: tune}
+  - {name: shape-u, family: shapes, split: tune}
+  - {name: shape-l, family: shapes, split: test}
+  - {name: shape-t, family: shapes, split: test}
+  - {name: shape-h, family: shapes, split: tune}
+  - {name: four-h, family: four-digit, split: tune}
+  - {name: four-ring, family: four-digit, split: test}
+  - {name: four-u, family: four-digit, split: test}
+  - {name: four-corridor, family: four-digit, split: tune}
+  - {name: suites-h, family: suites, split: tune}
+  - {name: suites-comb, family: suites, split: test}
+  - {name: suites-hallways, family: suites, split: tune}
+  - {name: suites-atrium, family: suites, split: test}
+  - {name: jumps-h, family: jumps, split: tune}
+  - {name: restart-comb, family: jumps, split: test}
+  - {name: jumps-hallways, family: jumps, split: test}
+  - {name: restart-u, family: jumps, split: tune}
+  - {name: sparse-comb, family: sparse-signs, split: tune}
+  - {name: sparse-ring, family: sparse-signs, split: test}
+  - {name: sparse-hallways, family: sparse-signs, split: test}
+  - {name: sparse-l, family: sparse-signs, split: tune}
+  - {name: stale-comb, family: misleading, split: tune}
+  - {name: stale-ring, family: misleading, split: test}
+  - {name: stale-h, family: misleading, split: test}
+  - {name: stale-hallways, family: misleading, split: tune}
+  - {name: scan-atrium, family: scan-noise, split: tune}
+  - {name: scan-ring, family: scan-noise, split: test}
+  - {name: scan-u, family: scan-noise, split: test}
+  - {name: scan-comb, family: scan-noise, split: tune}
+  - {name: willow-odd-even, family: imported, split: tune}
+  - {name: willow-wings, family: imported, split: test}
+  - {name: plan-office, family: imported, split: test}
+  - {name: plan-wings, family: imported, split: tune}
