@@ -43,8 +43,9 @@ from signnav.buildings.floor import RoomSlot
 from signnav.buildings.generate import GENERATOR_VERSION, Building
 from signnav.buildings.layouts import Plan, Rect, Segment
 from signnav.buildings.numbering import NumberingBlock, number_rooms
-from signnav.buildings.signs import RoomDistances, SignStyle, compose_sign
+from signnav.buildings.signs import RoomDistances, compose_sign
 from signnav.errors import ConfigError, MapFormatError
+from signnav.text.signs import SignStyle
 from signnav.world.cells import Cell, CellKind
 from signnav.world.floorplan import image_occupancy
 from signnav.world.grid import GridMap, Label, MapDefaults

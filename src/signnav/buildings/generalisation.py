@@ -26,8 +26,8 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from signnav.buildings.annotate import AnnotateOptions, Numbering, annotate_file
 from signnav.buildings.generate import Building, generate
 from signnav.buildings.recipe import loads_recipe
-from signnav.buildings.signs import SignStyle
 from signnav.errors import ConfigError
+from signnav.text.signs import SignStyle
 from signnav.world.episodes import save_episodes
 from signnav.world.mapfile import save_map
 from signnav.world.yamlio import YamlDoc, describe_validation_error

@@ -20,14 +20,9 @@ from signnav.buildings.layouts import LAYOUTS, Plan
 from signnav.buildings.noise import apply_noise
 from signnav.buildings.numbering import number_rooms
 from signnav.buildings.recipe import Recipe
-from signnav.buildings.signs import (
-    RoomDistances,
-    compose_sign,
-    expand_tokens,
-    parse_sign,
-    shortening_directions,
-)
+from signnav.buildings.signs import RoomDistances, compose_sign, shortening_directions
 from signnav.errors import ConfigError
+from signnav.text.signs import parse_sign, rooms_named
 from signnav.world.cells import Cell, CellKind
 from signnav.world.episodes import EpisodeSet
 from signnav.world.grid import GridMap, Label, MapDefaults
@@ -122,7 +117,7 @@ def _stale_signs(labels: dict[Cell, Label], sites: list[Cell], distances: RoomDi
 def _misleads(text: str, cell: Cell, distances: RoomDistances, rooms: list[str]) -> bool:
     """Whether ``text`` at ``cell`` sends some room a way that does not shorten its path."""
     for clause in parse_sign(text):
-        for room in expand_tokens(clause.tokens, rooms):
+        for room in rooms_named(clause, rooms):
             if clause.direction not in shortening_directions(distances(room), cell):
                 return True
     return False

@@ -70,22 +70,22 @@ labels:
   - {cell: [11, 40], room: "9"}
   - {cell: [11, 46], room: "11"}
   - {cell: [11, 52], room: "13"}
-  - {cell: [13, 13], sign: "Rooms 1-25 to the right; Rooms 27-45 downwards."}
-  - {cell: [13, 55], sign: "Rooms 1-13, 33-45 to the left; Rooms 15-31 downwards."}
+  - {cell: [13, 13], sign: "1-25 → | ↓ 27-45"}
+  - {cell: [13, 55], sign: "← 1-13, 33-45 | ↓ 15-31"}
   - {cell: [17, 11], room: "45"}
   - {cell: [17, 57], room: "15"}
   - {cell: [22, 11], room: "43"}
   - {cell: [23, 57], room: "17"}
   - {cell: [27, 11], room: "41"}
-  - {cell: [29, 34], sign: "Elevators. Rooms 1, 35-45 to the left; Rooms 3-11 upwards; Rooms 13-23 to the right; Rooms 25-33 downwards."}
+  - {cell: [29, 34], sign: "Elevators. ← 1, 35-45 | ↑ 3-11 | 13-23 → | ↓ 25-33"}
   - {cell: [30, 57], room: "19"}
   - {cell: [33, 11], room: "39"}
   - {cell: [36, 57], room: "21"}
   - {cell: [39, 11], room: "37"}
   - {cell: [41, 57], room: "23"}
-  - {cell: [45, 13], sign: "Rooms 1-11, 37-45 upwards; Rooms 13-33 to the right; Room 35 downwards."}
-  - {cell: [45, 34], sign: "Rooms 1-17, 43, 45 upwards; Rooms 19-29 to the right; Rooms 31-41 to the left."}
-  - {cell: [45, 55], sign: "Rooms 1, 3, 25-45 to the left; Rooms 5-23 upwards."}
+  - {cell: [45, 13], sign: "↑ 1-11, 37-45 | 13-33 → | ↓ 35"}
+  - {cell: [45, 34], sign: "↑ 1-17, 43, 45 | 19-29 → | ← 31-41"}
+  - {cell: [45, 55], sign: "← 1, 3, 25-45 | ↑ 5-23"}
   - {cell: [47, 14], room: "35"}
   - {cell: [47, 20], room: "33"}
   - {cell: [47, 26], room: "31"}

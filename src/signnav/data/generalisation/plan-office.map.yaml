@@ -159,9 +159,9 @@ labels:
   - {cell: [18, 160], room: "207"}
   - {cell: [18, 176], room: "209"}
   - {cell: [18, 193], room: "211"}
-  - {cell: [21, 204], sign: "Rooms 201-211, 249-269 to the left; Rooms 213-247 downwards."}
-  - {cell: [22, 22], sign: "Rooms 201-227, 261-269 to the right; Rooms 229-259 downwards."}
-  - {cell: [23, 104], sign: "Rooms 201-235 to the right; Rooms 236-269 to the left."}
+  - {cell: [21, 204], sign: "Rooms 201-211, 249-269 westwards; Rooms 213-247 south."}
+  - {cell: [22, 22], sign: "Rooms 201-227, 261-269 east; Rooms 229-259 south."}
+  - {cell: [23, 104], sign: "Rooms 201-235 east; Rooms 236-269 westwards."}
   - {cell: [26, 52], room: "264"}
   - {cell: [26, 71], room: "266"}
   - {cell: [26, 88], room: "268"}
@@ -182,8 +182,8 @@ labels:
   - {cell: [71, 26], room: "254"}
   - {cell: [71, 201], room: "220"}
   - {cell: [71, 209], room: "219"}
-  - {cell: [72, 77], sign: "Elevators. Rooms 201-234 to the right; Rooms 235-269 upwards."}
-  - {cell: [72, 103], sign: "Rooms 201-269 upwards."}
+  - {cell: [72, 77], sign: "Elevators. Rooms 201-234 east; Rooms 235-269 northward."}
+  - {cell: [72, 103], sign: "Rooms 201-269 northward."}
   - {cell: [82, 18], room: "253"}
   - {cell: [86, 209], room: "221"}
   - {cell: [90, 26], room: "252"}
@@ -202,8 +202,8 @@ labels:
   - {cell: [118, 139], room: "234"}
   - {cell: [118, 157], room: "232"}
   - {cell: [118, 174], room: "230"}
-  - {cell: [120, 21], sign: "Rooms 201-211, 249-269 upwards; Rooms 213-247 to the right."}
-  - {cell: [121, 204], sign: "Rooms 201-225, 261-269 upwards; Room 227 downwards; Rooms 229-259 to the left."}
+  - {cell: [120, 21], sign: "Rooms 201-211, 249-269 northward; Rooms 213-247 east."}
+  - {cell: [121, 204], sign: "Rooms 201-225, 261-269 northward; Room 227 south; Rooms 229-259 westwards."}
   - {cell: [126, 28], room: "247"}
   - {cell: [126, 48], room: "245"}
   - {cell: [126, 68], room: "243"}

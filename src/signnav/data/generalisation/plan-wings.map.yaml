@@ -158,9 +158,9 @@ labels:
   - {cell: [56, 141], room: "5"}
   - {cell: [56, 155], room: "7"}
   - {cell: [56, 212], room: "9"}
-  - {cell: [60, 43], sign: "Elevators. Rooms 1-42 to the right; Rooms 43-50 downwards; Rooms 51-58 upwards; Rooms 59-62 to the left."}
+  - {cell: [60, 43], sign: "Elevators. Rooms that start with 1 to the right; Rooms that start with 2 to the right; Rooms that start with 3 to the right; Rooms 4-9, 40-42 to the right; Rooms 43-50 downwards; Rooms 51-58 upwards; Rooms 59-62 to the left."}
   - {cell: [60, 114], sign: "Rooms 1-4, 43-62 to the left; Rooms 5-26 to the right; Rooms 27-34 upwards; Rooms 35-42 downwards."}
-  - {cell: [60, 186], sign: "Rooms 1-8, 27-62 to the left; Rooms 9, 10 to the right; Rooms 11-18 downwards; Rooms 19-26 upwards."}
+  - {cell: [60, 186], sign: "Rooms that start with 3 to the left; Rooms that start with 4 to the left; Rooms that start with 5 to the left; Rooms that start with 6 to the left; Rooms 1, 2, 7, 8, 27-29 to the left; Rooms 9, 10 to the right; Rooms 11-18 downwards; Rooms 19-26 upwards."}
   - {cell: [64, 7], room: "61"}
   - {cell: [64, 18], room: "59"}
   - {cell: [64, 70], room: "2"}

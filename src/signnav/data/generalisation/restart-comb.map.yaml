@@ -218,7 +218,7 @@ labels:
   - {cell: [39, 86], room: "315"}
   - {cell: [39, 96], room: "317"}
   - {cell: [39, 107], room: "319"}
-  - {cell: [41, 59], sign: "Rooms 1-27, 102-122, 201-220 downwards; Rooms 29-34 upwards; Rooms 302-309 to the left; Rooms 311-320 to the right."}
+  - {cell: [41, 59], sign: "Rooms that start with 1 downwards; Rooms 2-9, 20-27, 201-220 downwards; Rooms 29-34 upwards; Rooms 302-309 to the left; Rooms 311-320 to the right."}
   - {cell: [44, 4], room: "309"}
   - {cell: [44, 12], room: "307"}
   - {cell: [44, 21], room: "305"}
@@ -292,6 +292,6 @@ labels:
   - {cell: [181, 57], room: "3"}
   - {cell: [189, 62], room: "2"}
   - {cell: [190, 57], room: "1"}
-  - {cell: [198, 59], sign: "Elevators. Rooms 1-34, 102-122, 201-220, 302-320 upwards."}
+  - {cell: [198, 59], sign: "Elevators. Rooms that start with 1 upwards; Rooms that start with 2 upwards; Rooms that start with 3 upwards; Rooms 4-9 upwards."}
 defaults: {view: 31, horizon: 2000, start: [198, 59]}
 meta: {"family": "jumps", "generator": {"recipe": "restart-comb", "seed": 8002, "version": 1}, "group": "large", "landmarks": {"elevators": [198, 59]}, "split": "test", "suite": "generalisation", "title": "Restart Comb"}

@@ -131,7 +131,7 @@ labels:
   - {cell: [39, 205], room: "157"}
   - {cell: [39, 214], room: "159"}
   - {cell: [40, 15], room: "110"}
-  - {cell: [41, 17], sign: "Elevators. Rooms 101-110 upwards; Rooms 112-118, 202-222 downwards; Rooms 120-159, 224-248 to the right."}
+  - {cell: [41, 17], sign: "Elevators. ↑ 101-110 | ↓ 112-118, 202-222 | 120-159, 224-248 →"}
   - {cell: [44, 37], room: "120"}
   - {cell: [44, 45], room: "122"}
   - {cell: [44, 55], room: "124"}
@@ -177,7 +177,7 @@ labels:
   - {cell: [79, 185], room: "237"}
   - {cell: [79, 199], room: "241"}
   - {cell: [79, 210], room: "243"}
-  - {cell: [81, 191], sign: "Rooms 101-139, 202-238, 246 to the left; Rooms 140-159, 248 upwards; Rooms 240-244 to the right."}
+  - {cell: [81, 191], sign: "← 101-139, 202-238, 246 | ↑ 140-159, 248 | 240-244 →"}
   - {cell: [84, 23], room: "202"}
   - {cell: [84, 32], room: "204"}
   - {cell: [84, 40], room: "206"}

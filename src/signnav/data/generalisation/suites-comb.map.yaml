@@ -213,22 +213,22 @@ labels:
   - {cell: [36, 62], room: "332"}
   - {cell: [44, 57], room: "331"}
   - {cell: [45, 62], room: "330"}
-  - {cell: [49, 5], room: "340H"}
-  - {cell: [49, 14], room: "340F"}
-  - {cell: [49, 23], room: "340D"}
-  - {cell: [49, 33], room: "340B"}
-  - {cell: [49, 79], room: "350A"}
-  - {cell: [49, 89], room: "350C"}
-  - {cell: [49, 99], room: "350E"}
-  - {cell: [49, 109], room: "350G"}
-  - {cell: [54, 5], room: "340G"}
-  - {cell: [54, 15], room: "340E"}
-  - {cell: [54, 25], room: "340C"}
-  - {cell: [54, 34], room: "340A"}
-  - {cell: [54, 81], room: "350B"}
-  - {cell: [54, 90], room: "350D"}
-  - {cell: [54, 99], room: "350F"}
-  - {cell: [54, 109], room: "350H"}
+  - {cell: [49, 5], room: "410H"}
+  - {cell: [49, 14], room: "410F"}
+  - {cell: [49, 23], room: "410D"}
+  - {cell: [49, 33], room: "410B"}
+  - {cell: [49, 79], room: "420A"}
+  - {cell: [49, 89], room: "420C"}
+  - {cell: [49, 99], room: "420E"}
+  - {cell: [49, 109], room: "420G"}
+  - {cell: [54, 5], room: "410G"}
+  - {cell: [54, 15], room: "410E"}
+  - {cell: [54, 25], room: "410C"}
+  - {cell: [54, 34], room: "410A"}
+  - {cell: [54, 81], room: "420B"}
+  - {cell: [54, 90], room: "420D"}
+  - {cell: [54, 99], room: "420F"}
+  - {cell: [54, 109], room: "420H"}
   - {cell: [58, 57], room: "327"}
   - {cell: [58, 62], room: "328"}
   - {cell: [67, 57], room: "325"}
@@ -242,26 +242,26 @@ labels:
   - {cell: [103, 62], room: "318"}
   - {cell: [106, 57], room: "317"}
   - {cell: [113, 62], room: "316"}
-  - {cell: [119, 5], room: "360J"}
-  - {cell: [119, 14], room: "360H"}
-  - {cell: [119, 22], room: "360F"}
-  - {cell: [119, 31], room: "360D"}
-  - {cell: [119, 40], room: "360B"}
-  - {cell: [119, 51], room: "360A"}
-  - {cell: [119, 81], room: "370B"}
-  - {cell: [119, 91], room: "370D"}
-  - {cell: [119, 102], room: "370F"}
-  - {cell: [119, 112], room: "370H"}
-  - {cell: [121, 59], sign: "Rooms 301-315 downwards; Rooms 316-340, 340A-340H, 350A-350H upwards; Rooms 360A-360J to the left; Rooms 370A-370I to the right."}
-  - {cell: [124, 5], room: "360I"}
-  - {cell: [124, 16], room: "360G"}
-  - {cell: [124, 27], room: "360E"}
-  - {cell: [124, 38], room: "360C"}
-  - {cell: [124, 79], room: "370A"}
-  - {cell: [124, 88], room: "370C"}
-  - {cell: [124, 97], room: "370E"}
-  - {cell: [124, 106], room: "370G"}
-  - {cell: [124, 114], room: "370I"}
+  - {cell: [119, 5], room: "430J"}
+  - {cell: [119, 14], room: "430H"}
+  - {cell: [119, 22], room: "430F"}
+  - {cell: [119, 31], room: "430D"}
+  - {cell: [119, 40], room: "430B"}
+  - {cell: [119, 51], room: "430A"}
+  - {cell: [119, 81], room: "440B"}
+  - {cell: [119, 91], room: "440D"}
+  - {cell: [119, 102], room: "440F"}
+  - {cell: [119, 112], room: "440H"}
+  - {cell: [121, 59], sign: "Rooms 301-315 down; Rooms 316-340, 410A-410H, 420A-420H up; Rooms 430A-430J left; Rooms 440A-440I right."}
+  - {cell: [124, 5], room: "430I"}
+  - {cell: [124, 16], room: "430G"}
+  - {cell: [124, 27], room: "430E"}
+  - {cell: [124, 38], room: "430C"}
+  - {cell: [124, 79], room: "440A"}
+  - {cell: [124, 88], room: "440C"}
+  - {cell: [124, 97], room: "440E"}
+  - {cell: [124, 106], room: "440G"}
+  - {cell: [124, 114], room: "440I"}
   - {cell: [128, 57], room: "315"}
   - {cell: [130, 62], room: "314"}
   - {cell: [136, 57], room: "313"}
@@ -277,6 +277,6 @@ labels:
   - {cell: [183, 57], room: "303"}
   - {cell: [191, 62], room: "302"}
   - {cell: [194, 57], room: "301"}
-  - {cell: [198, 59], sign: "Elevators. Rooms 301-340, 340A-340H, 350A-350H, 360A-360J, 370A-370I upwards."}
+  - {cell: [198, 59], sign: "Elevators. Rooms 301-340, 410A-410H, 420A-420H, 430A-430J, 440A-440I up."}
 defaults: {view: 31, horizon: 2000, start: [198, 59]}
 meta: {"family": "suites", "generator": {"recipe": "suites-comb", "seed": 7002, "version": 1}, "group": "large", "landmarks": {"elevators": [198, 59]}, "split": "test", "suite": "generalisation", "title": "Suites Comb"}

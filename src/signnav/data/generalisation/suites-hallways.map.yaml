@@ -114,8 +114,8 @@ labels:
   - {cell: [19, 171], room: "539"}
   - {cell: [19, 181], room: "541"}
   - {cell: [19, 192], room: "543"}
-  - {cell: [21, 61], sign: "Rooms 501-513 to the left; Rooms 515-544, 632-643, 690A, 690B to the right; Rooms 601-631, 680A, 680B downwards."}
-  - {cell: [21, 141], sign: "Rooms 501-531, 601-614, 680A, 680B to the left; Rooms 533-544 to the right; Rooms 616-643, 690A, 690B downwards."}
+  - {cell: [21, 61], sign: "← 501-513 | 515-544, 632-643, 690A, 690B → | ↓ 601-631, 680A, 680B"}
+  - {cell: [21, 141], sign: "← 501-531, 601-614, 680A, 680B | 533-544 → | ↓ 616-643, 690A, 690B"}
   - {cell: [24, 5], room: "502"}
   - {cell: [24, 15], room: "504"}
   - {cell: [24, 25], room: "506"}
@@ -159,7 +159,7 @@ labels:
   - {cell: [65, 175], room: "639"}
   - {cell: [65, 184], room: "641"}
   - {cell: [65, 193], room: "643"}
-  - {cell: [67, 61], sign: "Elevators. Rooms 501-531, 680A, 680B upwards; Rooms 533-544, 616-643, 690A, 690B to the right; Rooms 601-613 to the left; Room 614 downwards."}
+  - {cell: [67, 61], sign: "Elevators. ↑ 501-531, 680A, 680B | 533-544, 616-643, 690A, 690B → | ← 601-613 | ↓ 614"}
   - {cell: [70, 5], room: "602"}
   - {cell: [70, 14], room: "604"}
   - {cell: [70, 23], room: "606"}

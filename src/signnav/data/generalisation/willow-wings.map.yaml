@@ -155,27 +155,27 @@ grid: |
   ###########################################################.######..#########################################################################
 legend: {"#": wall, ".": free, "D": door}
 labels:
-  - {cell: [13, 43], sign: "Rooms 102, 104, 109-122, 202-215, 402-407 to the right; Rooms 105-108, 302-307 downwards."}
+  - {cell: [13, 43], sign: "Rooms 102, 104, 109-122, 202-215, 402-407 right southward; Rooms 105-108, 302-307 down westward."}
   - {cell: [15, 79], room: "3-203"}
-  - {cell: [18, 74], sign: "Rooms 102, 119-122, 203-215, 402-407 to the right; Rooms 104, 105, 109-118, 202, 302-307 downwards; Rooms 106, 108 to the left."}
+  - {cell: [18, 74], sign: "Rooms 102, 119-122, 203-215, 402-407 right; Rooms 104, 105, 109-118, 202, 302-307 down westward; Rooms 106, 108 left southward."}
   - {cell: [21, 100], room: "3-215"}
-  - {cell: [22, 35], sign: "Rooms 102-106, 109-122, 302-307, 402-407 downwards; Rooms 108, 202-215 to the right."}
+  - {cell: [22, 35], sign: "Rooms 102-106, 109-122, 302-307, 402-407 down; Rooms 108, 202-215 right."}
   - {cell: [24, 41], room: "3-108"}
   - {cell: [26, 112], room: "3-210"}
   - {cell: [27, 65], room: "3-202"}
-  - {cell: [31, 57], sign: "Rooms 102-105, 109-122, 302-307, 402-407 downwards; Rooms 106, 108, 202-215 upwards."}
-  - {cell: [34, 33], sign: "Rooms 102-106, 109-122, 302-307, 402-407 downwards; Rooms 108, 202-215 upwards."}
+  - {cell: [31, 57], sign: "Rooms 102-105, 109-122, 302-307, 402-407 down; Rooms 106, 108, 202-215 up."}
+  - {cell: [34, 33], sign: "Rooms 102-106, 109-122, 302-307, 402-407 down; Rooms 108, 202-215 up eastward."}
   - {cell: [34, 97], room: "3-209"}
   - {cell: [41, 132], room: "3-214"}
-  - {cell: [43, 29], sign: "Rooms 102-106, 109-122, 302-307, 402-407 downwards; Rooms 108, 202-215 upwards."}
-  - {cell: [44, 101], sign: "Rooms 102-105, 109-122, 204-207, 302-307, 402-407 downwards; Rooms 106, 108, 202, 203, 209, 210, 215 upwards; Rooms 212, 214 to the right."}
+  - {cell: [43, 29], sign: "Rooms 102-106, 109-122, 302-307, 402-407 down; Rooms 108, 202-215 up eastward."}
+  - {cell: [44, 101], sign: "Rooms 102-105, 109-122, 204-207, 302-307, 402-407 down; Rooms 106, 108, 202, 203, 209, 210, 215 up; Rooms 212, 214 right."}
   - {cell: [45, 33], room: "3-106"}
   - {cell: [46, 129], room: "3-212"}
   - {cell: [58, 108], room: "3-206"}
-  - {cell: [59, 22], sign: "Rooms 102-105, 109-122, 204-207, 302-307, 402-407 downwards; Rooms 106, 108, 202, 203, 209-215 upwards."}
+  - {cell: [59, 22], sign: "Rooms 102-105, 109-122, 204-207, 302-307, 402-407 down; Rooms 106, 108, 202, 203, 209-215 up eastward."}
   - {cell: [62, 94], room: "3-207"}
   - {cell: [66, 103], room: "3-204"}
-  - {cell: [73, 19], sign: "Rooms 102-105, 109-122, 202-215, 402-407 to the right; Rooms 106, 108 upwards; Rooms 302-307 downwards."}
+  - {cell: [73, 19], sign: "Rooms 102-105, 109-122, 202-215, 402-407 right; Rooms 106, 108 up eastward; Rooms 302-307 down."}
   - {cell: [74, 30], room: "3-105"}
   - {cell: [78, 14], room: "3-302"}
   - {cell: [83, 49], room: "3-104"}
@@ -184,23 +184,23 @@ labels:
   - {cell: [87, 106], room: "3-405"}
   - {cell: [88, 21], room: "3-307"}
   - {cell: [88, 59], room: "3-115"}
-  - {cell: [90, 15], sign: "Rooms 102-122, 202-215, 302, 303, 307, 402-407 upwards; Room 305 downwards."}
+  - {cell: [90, 15], sign: "Rooms 102-122, 202-215, 302, 303, 307, 402-407 up; Room 305 down eastward."}
   - {cell: [90, 39], room: "3-118"}
   - {cell: [90, 67], room: "3-117"}
   - {cell: [93, 109], room: "3-402"}
-  - {cell: [95, 3], sign: "Rooms 102-122, 202-215, 302-307, 402-407 to the right."}
+  - {cell: [95, 3], sign: "Rooms 102-122, 202-215, 302-307, 402-407 right."}
   - {cell: [98, 16], room: "3-305"}
   - {cell: [98, 34], room: "3-110"}
-  - {cell: [99, 62], sign: "Rooms 102, 119-122, 407 to the right; Rooms 104-115, 118, 202, 203, 302-307 to the left; Rooms 117, 204-215, 402-405 upwards."}
+  - {cell: [99, 62], sign: "Rooms 102, 119-122, 407 right southward; Rooms 104-115, 118, 202, 203, 302-307 left; Rooms 117, 204-215, 402-405 up eastward."}
   - {cell: [100, 92], room: "3-407"}
-  - {cell: [101, 38], sign: "Rooms 102-108, 115-122, 202-215, 302-307, 402-407 to the right; Rooms 109, 111, 113 downwards; Room 110 to the left."}
+  - {cell: [101, 38], sign: "Rooms 102-108, 115-122, 202-215, 302-307, 402-407 right; Rooms 109, 111, 113 down eastward; Room 110 left northward."}
   - {cell: [105, 91], room: "3-102"}
   - {cell: [111, 55], room: "3-111"}
-  - {cell: [112, 96], sign: "Rooms 102-118, 121, 122, 202-215, 302-307, 407 to the left; Room 119 downwards; Rooms 402-405 to the right."}
+  - {cell: [112, 96], sign: "Rooms 102-118, 121, 122, 202-215, 302-307, 407 left; Room 119 down westward; Rooms 402-405 right northward."}
   - {cell: [113, 58], room: "3-113"}
   - {cell: [114, 49], room: "3-109"}
-  - {cell: [120, 94], sign: "Rooms 102-118, 202-215, 302-307, 402-407 upwards; Rooms 119-122 downwards."}
-  - {cell: [125, 73], sign: "Elevators. Rooms 102-118, 202-215, 302-307, 402-407 upwards; Rooms 119-122 downwards."}
+  - {cell: [120, 94], sign: "Rooms 102-118, 202-215, 302-307, 402-407 up; Rooms 119-122 down westward."}
+  - {cell: [125, 73], sign: "Elevators. Rooms 102-118, 202-215, 302-307, 402-407 up; Rooms 119-122 down."}
   - {cell: [137, 81], room: "3-119"}
   - {cell: [148, 68], room: "3-122"}
   - {cell: [148, 75], room: "3-121"}

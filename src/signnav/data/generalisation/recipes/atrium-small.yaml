@@ -11,6 +11,6 @@ rooms: {depth: 8, min_depth: 4, width: [4, 6]}
 numbering:
   - {wings: ["ring"], scheme: "odd-even", start: 1}
   - {wings: ["spur-s"], scheme: "odd-even", start: 51}
-signs: {density: 1.0, style: "words"}
+signs: {density: 1.0, style: "unicode"}
 defaults: {view: 15, horizon: 1000}
 episodes: {count: 5, seed: 4, min_fraction: 0.25}

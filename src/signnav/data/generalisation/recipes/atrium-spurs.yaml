@@ -14,6 +14,6 @@ numbering:
   - {wings: ["spur-s"], scheme: "odd-even", start: 301}
   - {wings: ["spur-e"], scheme: "odd-even", start: 401}
   - {wings: ["spur-w"], scheme: "odd-even", start: 501}
-signs: {density: 0.9, style: "words"}
+signs: {density: 0.9, style: "compass"}
 defaults: {view: 31, horizon: 2000}
 episodes: {count: 5, seed: 2, min_fraction: 0.25}

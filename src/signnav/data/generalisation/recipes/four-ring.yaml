@@ -10,6 +10,6 @@ layout:
 rooms: {depth: 12, min_depth: 6, width: [7, 10]}
 numbering:
   - {wings: ["ring"], scheme: "sequential", start: 1001}
-signs: {density: 0.8, style: "words"}
+signs: {density: 0.8, style: "prefix"}
 defaults: {view: 31, horizon: 2000}
 episodes: {count: 5, seed: 2, min_fraction: 0.25}

@@ -10,6 +10,6 @@ layout:
 rooms: {depth: 14, min_depth: 6, width: [6, 9]}
 numbering:
   - {wings: ["west", "bar", "east"], scheme: "odd-even", start: 3001}
-signs: {density: 0.9, style: "words"}
+signs: {density: 0.9, style: "compass"}
 defaults: {view: 31, horizon: 2000}
 episodes: {count: 5, seed: 3, min_fraction: 0.25}

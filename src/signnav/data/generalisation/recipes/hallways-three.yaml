@@ -13,6 +13,6 @@ numbering:
   - {wings: ["rail2"], scheme: "odd-even", start: 201}
   - {wings: ["rail3"], scheme: "odd-even", start: 301}
   - {wings: ["rung1", "rung2"], scheme: "odd-even", start: 401}
-signs: {density: 0.8, style: "words"}
+signs: {density: 0.8, style: "compound"}
 defaults: {view: 31, horizon: 2000}
 episodes: {count: 5, seed: 4, min_fraction: 0.25}

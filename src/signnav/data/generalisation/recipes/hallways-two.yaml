@@ -12,6 +12,6 @@ numbering:
   - {wings: ["rail1"], scheme: "odd-even", start: 101}
   - {wings: ["rail2"], scheme: "odd-even", start: 201}
   - {wings: ["rung1", "rung2", "rung3"], scheme: "odd-even", start: 301}
-signs: {density: 0.8, style: "words"}
+signs: {density: 0.8, style: "unicode"}
 defaults: {view: 31, horizon: 2000}
 episodes: {count: 5, seed: 3, min_fraction: 0.25}

@@ -5,3 +5,4 @@ plan: plans/office-plan.png
 seed: 12003
 numbering: "odd-even"
 start: 201
+signs: {density: 1.0, style: "compass"}

@@ -5,3 +5,4 @@ plan: plans/wings-plan.png
 seed: 12004
 numbering: "sequential"
 start: 1
+signs: {density: 1.0, style: "prefix"}

@@ -13,6 +13,6 @@ numbering:
   - {wings: ["branch1-west", "branch1-east"], scheme: "odd-even", start: 301}
   - {wings: ["branch2-west", "branch2-east"], scheme: "odd-even", start: 101}
   - {wings: ["branch3-west", "branch3-east"], scheme: "odd-even", start: 201}
-signs: {density: 0.8, style: "words"}
+signs: {density: 0.8, style: "prefix"}
 defaults: {view: 31, horizon: 2000}
 episodes: {count: 5, seed: 2, min_fraction: 0.25}

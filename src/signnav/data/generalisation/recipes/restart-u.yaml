@@ -12,6 +12,6 @@ numbering:
   - {wings: ["west"], scheme: "odd-even", start: 11}
   - {wings: ["bar"], scheme: "odd-even", start: 201}
   - {wings: ["east"], scheme: "odd-even", start: 61}
-signs: {density: 0.9, style: "words"}
+signs: {density: 0.9, style: "short"}
 defaults: {view: 31, horizon: 2000}
 episodes: {count: 5, seed: 4, min_fraction: 0.25}

@@ -10,6 +10,6 @@ layout:
 rooms: {depth: 10, min_depth: 5, width: [6, 9]}
 numbering:
   - {wings: ["ring"], scheme: "sequential", start: 1}
-signs: {density: 0.9, style: "words"}
+signs: {density: 0.9, style: "compass"}
 defaults: {view: 31, horizon: 2000}
 episodes: {count: 5, seed: 3, min_fraction: 0.25}

@@ -10,7 +10,7 @@ layout:
 rooms: {depth: 12, min_depth: 6, width: [7, 10]}
 numbering:
   - {wings: ["ring"], scheme: "odd-even", start: 601, prefix: "45-"}
-signs: {density: 0.8, style: "words"}
+signs: {density: 0.8, style: "compound"}
 noise: {ragged: 0.08, speckle: 0.004, blobs: 40, blob_size: [2, 5], gaps: 12, narrow: 0.3}
 defaults: {view: 31, horizon: 4000}
 episodes: {count: 5, seed: 2, min_fraction: 0.25}

@@ -10,6 +10,6 @@ layout:
 rooms: {depth: 13, min_depth: 6, width: [7, 10]}
 numbering:
   - {wings: ["wing", "arm1"], scheme: "odd-even", start: 101}
-signs: {density: 0.9, style: "words"}
+signs: {density: 0.9, style: "compound"}
 defaults: {view: 31, horizon: 2000}
 episodes: {count: 5, seed: 2, min_fraction: 0.25}

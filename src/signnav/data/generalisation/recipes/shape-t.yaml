@@ -10,6 +10,6 @@ layout:
 rooms: {depth: 14, min_depth: 6, width: [7, 10]}
 numbering:
   - {wings: ["main", "branch1-west", "branch1-east"], scheme: "odd-even", start: 101}
-signs: {density: 0.9, style: "words"}
+signs: {density: 0.9, style: "prefix"}
 defaults: {view: 31, horizon: 2000}
 episodes: {count: 5, seed: 3, min_fraction: 0.25}

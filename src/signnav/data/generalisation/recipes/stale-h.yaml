@@ -12,6 +12,6 @@ numbering:
   - {wings: ["west"], scheme: "odd-even", start: 101}
   - {wings: ["bar"], scheme: "odd-even", start: 201}
   - {wings: ["east"], scheme: "odd-even", start: 301}
-signs: {density: 1.0, style: "words", misleading: 0.5}
+signs: {density: 1.0, style: "compass", misleading: 0.5}
 defaults: {view: 31, horizon: 2000}
 episodes: {count: 5, seed: 3, min_fraction: 0.25}

@@ -13,6 +13,6 @@ numbering:
   - {wings: ["rail2"], scheme: "odd-even", start: 201}
   - {wings: ["rail3"], scheme: "odd-even", start: 301}
   - {wings: ["rung1", "rung2", "rung3"], scheme: "odd-even", start: 401}
-signs: {density: 1.0, style: "words", misleading: 0.3}
+signs: {density: 1.0, style: "short", misleading: 0.3}
 defaults: {view: 31, horizon: 2000}
 episodes: {count: 5, seed: 4, min_fraction: 0.25}

@@ -12,6 +12,6 @@ numbering:
   - {wings: ["ring"], scheme: "odd-even", start: 401}
   - {wings: ["spur-n"], scheme: "suite", start: 450}
   - {wings: ["spur-s"], scheme: "suite", start: 460}
-signs: {density: 0.9, style: "words"}
+signs: {density: 0.9, style: "compass"}
 defaults: {view: 31, horizon: 2000}
 episodes: {count: 5, seed: 4, min_fraction: 0.25}

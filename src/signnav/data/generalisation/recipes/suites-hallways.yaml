@@ -13,6 +13,6 @@ numbering:
   - {wings: ["rail2"], scheme: "odd-even", start: 601}
   - {wings: ["rung1"], scheme: "suite", start: 680}
   - {wings: ["rung2"], scheme: "suite", start: 690}
-signs: {density: 0.8, style: "words"}
+signs: {density: 0.8, style: "unicode"}
 defaults: {view: 31, horizon: 2000}
 episodes: {count: 5, seed: 3, min_fraction: 0.25}

@@ -6,3 +6,4 @@ seed: 12002
 numbering: "wings"
 start: 1
 prefix: "3-"
+signs: {density: 1.0, style: "compound"}

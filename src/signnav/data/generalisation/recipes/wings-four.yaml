@@ -14,6 +14,6 @@ numbering:
   - {wings: ["branch2-west", "branch2-east"], scheme: "odd-even", start: 301, prefix: "7-"}
   - {wings: ["branch3-west", "branch3-east"], scheme: "odd-even", start: 401, prefix: "7-"}
   - {wings: ["branch4-west", "branch4-east"], scheme: "odd-even", start: 501, prefix: "7-"}
-signs: {density: 0.8, style: "words"}
+signs: {density: 0.8, style: "compound"}
 defaults: {view: 31, horizon: 2000}
 episodes: {count: 5, seed: 2, min_fraction: 0.25}

@@ -12,6 +12,6 @@ numbering:
   - {wings: ["main"], scheme: "odd-even", start: 101, prefix: "2-"}
   - {wings: ["branch1-west"], scheme: "odd-even", start: 201, prefix: "2-"}
   - {wings: ["branch1-east"], scheme: "odd-even", start: 301, prefix: "2-"}
-signs: {density: 0.9, style: "words"}
+signs: {density: 0.9, style: "prefix"}
 defaults: {view: 31, horizon: 2000}
 episodes: {count: 5, seed: 3, min_fraction: 0.25}

@@ -12,6 +12,6 @@ numbering:
   - {wings: ["main"], scheme: "sequential", start: 1, prefix: "B-"}
   - {wings: ["branch1-west", "branch1-east"], scheme: "odd-even", start: 101, prefix: "B-"}
   - {wings: ["branch2-west", "branch2-east"], scheme: "odd-even", start: 201, prefix: "B-"}
-signs: {density: 0.8, style: "words"}
+signs: {density: 0.8, style: "compass"}
 defaults: {view: 31, horizon: 2000}
 episodes: {count: 5, seed: 4, min_fraction: 0.25}
