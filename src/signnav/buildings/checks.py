@@ -45,7 +45,12 @@ def check_reachable(grid_map: GridMap, start: Cell | None = None) -> list[str]:
 
 
 def check_signs(grid_map: GridMap, distances: RoomDistances | None = None) -> list[str]:
-    """Problems with the signs: unreadable, naming missing rooms, or pointing wrongly."""
+    """Problems with the signs: unreadable, naming missing rooms, or pointing wrongly.
+
+    The deliberately stale signs a map lists in ``meta["misleading_signs"]`` must parse
+    and name existing rooms, and must point wrongly for at least one room.
+    """
+    misleading = {(int(r), int(c)) for r, c in grid_map.meta.get("misleading_signs", [])}
     problems = []
     rooms = grid_map.rooms
     distances = distances or RoomDistances(grid_map.free, rooms)
@@ -58,6 +63,7 @@ def check_signs(grid_map: GridMap, distances: RoomDistances | None = None) -> li
         if not clauses:
             problems.append(f"{where} gives no direction: {text!r}")
             continue
+        wrong = []
         for cl in clauses:
             listed = rooms_named(cl, rooms)
             if not listed:
@@ -69,11 +75,15 @@ def check_signs(grid_map: GridMap, distances: RoomDistances | None = None) -> li
                 if cl.direction == "ahead" and good:
                     continue  # which way is ahead depends on the reader's side
                 if cl.direction not in good:
-                    problems.append(f"{where} sends room {room} {cl.direction}, which does "
-                                    f"not shorten the path ({field[cell]:g} steps from here)")
+                    wrong.append(f"{where} sends room {room} {cl.direction}, which does "
+                                 f"not shorten the path ({field[cell]:g} steps from here)")
                 if not _lies(cl, cell, rooms[room]):
-                    problems.append(f"{where} says room {room} lies {cl.then}, which it "
-                                    f"does not")
+                    wrong.append(f"{where} says room {room} lies {cl.then}, which it "
+                                 f"does not")
+        if cell not in misleading:
+            problems += wrong
+        elif not wrong:
+            problems.append(f"{where} is listed as misleading but is right for every room")
     return problems
 
 
