@@ -32,8 +32,8 @@ from signnav.reasoning.base import (
     RegionPrediction,
     Usage,
 )
-from signnav.text.goals import extract_goal
 from signnav.reasoning.rules import region_of
+from signnav.text.goals import extract_goal
 from signnav.world.cells import Cell
 from signnav.world.grid import GridMap
 
