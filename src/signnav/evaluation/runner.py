@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import time
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING, Any
 
 from signnav.evaluation.metrics import EndReason, EpisodeRecord, spl
 from signnav.planning.bfs import shortest_length
 from signnav.policies.base import Policy, PolicySetup, Task, make_policy, needs_reasoner
+from signnav.world.cells import Action
 from signnav.world.env import NavEnv
 from signnav.world.episodes import Episode
 from signnav.world.grid import GridMap
@@ -16,7 +17,11 @@ from signnav.world.grid import GridMap
 if TYPE_CHECKING:
     from signnav.reasoning.base import Reasoner
 
-__all__ = ["run_episode"]
+__all__ = ["Observer", "run_episode"]
+
+#: Called after each decision with the steps taken before it, the policy and its action
+#: (``None`` when the policy gave up); for pictures. Its time is not counted per step.
+Observer = Callable[[int, Policy, Action | None], None]
 
 
 def run_episode(
@@ -32,6 +37,7 @@ def run_episode(
     env_name: str | None = None,
     index: int = 0,
     keep_path: bool = True,
+    observer: Observer | None = None,
 ) -> EpisodeRecord:
     """Run one episode of ``method`` and measure it.
 
@@ -72,6 +78,8 @@ def run_episode(
             t0 = time.perf_counter()
             action = policy.act(obs)
             decide_s += time.perf_counter() - t0
+            if observer is not None:
+                observer(env.steps, policy, action)
             if action is None:
                 reason = "exhausted"
                 break

@@ -22,6 +22,8 @@ if TYPE_CHECKING:
 
 __all__ = [
     "POLICIES",
+    "BeliefView",
+    "Believes",
     "MemoryPolicy",
     "Policy",
     "PolicySetup",
@@ -82,6 +84,40 @@ class PolicySetup:
     reasoner: Reasoner | None = None
     ground_truth: GridMap | None = None
     options: Mapping[str, Any] = field(default_factory=dict)
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class BeliefView:
+    """What a policy believes at its last decision, for pictures and people (read-only).
+
+    Attributes:
+        kind: What ``grid`` holds: ``"confidence"`` (the paper's confidence grid),
+            ``"goal belief"`` (belief over the goal's cell), or ``"none"``.
+        grid: A map-shaped read-only array of that belief, or ``None``.
+        subgoal: Where the last decision headed: the subgoal, the chosen frontier, or the
+            seen goal; ``None`` when it headed nowhere in particular.
+        answer: The reasoner's last answer as a short caption ("region=left
+            pattern=..."), or "" when the policy asks none.
+    """
+
+    kind: str = "none"
+    grid: NDArray[np.float64] | None = None
+    subgoal: Cell | None = None
+    answer: str = ""
+
+
+@runtime_checkable
+class Believes(Protocol):
+    """A policy that can say what it believes (optional: pictures work without it)."""
+
+    def belief_view(self) -> BeliefView | None: ...
+
+
+def read_only(grid: NDArray[np.float64]) -> NDArray[np.float64]:
+    """A read-only view of ``grid`` (the policy keeps writing the original)."""
+    view = grid.view()
+    view.flags.writeable = False
+    return view
 
 
 PolicyFactory = Callable[[PolicySetup], Policy]
@@ -153,6 +189,8 @@ class MemoryPolicy:
         self._goal_version = -1
         self._goal_mask: NDArray[np.bool_] | None = None
         self._last_action: Action | None = None
+        self._endgame = False  # the last decision headed for the seen goal
+        self.decisions = 0  # calls of act() this episode
 
     def reset(self, task: Task) -> None:
         self.task = task
@@ -162,9 +200,12 @@ class MemoryPolicy:
         self._goal_version = -1
         self._goal_mask = None
         self._last_action = None
+        self._endgame = False
+        self.decisions = 0
 
     def act(self, obs: Observation) -> Action | None:
         assert self.task is not None, "call reset() before act()"
+        self.decisions += 1
         before = self.memory.position
         self.memory.update(obs)
         if self._last_action is not None and self.memory.position == before:
@@ -176,6 +217,7 @@ class MemoryPolicy:
             if 0 <= cell[0] < rows and 0 <= cell[1] < cols and self.memory.occupancy[cell] == -1:
                 self.memory.occupancy[cell] = 1
         action = self._toward_goal()
+        self._endgame = action is not None
         if action is None:
             action = self.explore(obs)
         self._last_action = action
@@ -197,6 +239,11 @@ class MemoryPolicy:
         raise NotImplementedError
 
     # -- shared helpers -------------------------------------------------------------------
+    @property
+    def goal_target(self) -> Cell | None:
+        """The seen goal cell the last decision headed for (``None`` while exploring)."""
+        return self._goal_path[-1] if self._endgame and self._goal_path else None
+
     @property
     def passable_known(self) -> NDArray[np.bool_]:
         """Known free cells."""

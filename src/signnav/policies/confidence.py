@@ -29,9 +29,11 @@ from numpy.typing import NDArray
 from signnav.errors import ConfigError, ReasonerError
 from signnav.planning.astar import astar
 from signnav.policies.base import (
+    BeliefView,
     PolicySetup,
     Task,
     first_action,
+    read_only,
     register_reasoning_policy,
 )
 from signnav.policies.frontier import FrontierPolicy
@@ -121,6 +123,18 @@ class ConfidenceGridPolicy(FrontierPolicy):
         self._recent.clear()
         self._escape = False
         self._escape_started = False
+
+    def belief_view(self) -> BeliefView | None:
+        """The confidence grid C, the subgoal (its argmax centroid, or the frontier or
+        seen goal the last step headed for instead) and the last answer."""
+        subgoal = self.heading()
+        if subgoal is None and not self._endgame and self._frontier_at != self.decisions:
+            subgoal = self._subgoal
+        answer = self._answer
+        caption = "" if answer is None else \
+            f"region={answer.region}" + (f" pattern={answer.pattern}" if answer.pattern else "")
+        return BeliefView(kind="confidence", grid=read_only(self.conf), subgoal=subgoal,
+                          answer=caption)
 
     # -- Algorithm 1 ----------------------------------------------------------------------
     def explore(self, obs: Observation) -> Action | None:

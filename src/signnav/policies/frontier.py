@@ -14,7 +14,14 @@ import numpy as np
 from signnav.planning.astar import astar
 from signnav.planning.bfs import nearest_path
 from signnav.planning.frontier import frontier_cells
-from signnav.policies.base import POLICIES, MemoryPolicy, PolicySetup, Task, first_action
+from signnav.policies.base import (
+    POLICIES,
+    BeliefView,
+    MemoryPolicy,
+    PolicySetup,
+    Task,
+    first_action,
+)
 from signnav.world.cells import Action, Cell
 from signnav.world.env import Observation
 
@@ -35,10 +42,23 @@ class FrontierPolicy(MemoryPolicy):
     def __init__(self) -> None:
         super().__init__()
         self._path: list[Cell] = []
+        self._frontier_at = -1  # the decision that last took a frontier step
 
     def reset(self, task: Task) -> None:
         super().reset(task)
         self._path = []
+        self._frontier_at = -1
+
+    def belief_view(self) -> BeliefView | None:
+        """No belief grid; the subgoal is the seen goal or the frontier being explored."""
+        return BeliefView(kind="none", subgoal=self.heading())
+
+    def heading(self) -> Cell | None:
+        """Where the last decision headed if it was the endgame or a frontier step."""
+        target = self.goal_target
+        if target is None and self._frontier_at == self.decisions and self._path:
+            target = self._path[-1]
+        return target
 
     def _target_alive(self) -> bool:
         if not self._path:
@@ -54,6 +74,7 @@ class FrontierPolicy(MemoryPolicy):
 
     def explore_frontier(self) -> Action | None:
         """One step of nearest-frontier exploration (methods built on this fall back to it)."""
+        self._frontier_at = self.decisions
         self._path = self.follow(self._path)
         if len(self._path) < 2 or not self._target_alive():
             self._path = nearest_frontier_path(self) or []
@@ -73,6 +94,7 @@ class SampledFrontierPolicy(FrontierPolicy):
         self._rng = np.random.default_rng(task.seed)
 
     def explore(self, obs: Observation) -> Action | None:
+        self._frontier_at = self.decisions
         self._path = self.follow(self._path)
         if len(self._path) >= 2 and self._target_alive():
             return first_action(self._path)

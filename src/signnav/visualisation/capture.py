@@ -1,0 +1,267 @@
+"""What the agent knew and believed at each step of an episode, recorded for pictures.
+
+:class:`EpisodeCapture` is an observer for :func:`signnav.evaluation.runner.run_episode`.
+After each decision it records, in bounded memory, what the policy's memory holds (as
+sparse changes of the seen grids and the labels seen so far), the number of questions
+asked, and what the policy believes through the :class:`~signnav.policies.base.Believes`
+interface (a policy without ``belief_view`` is drawn without a belief). Belief grids are
+map-sized and change everywhere each step, so only some are kept: every ``stride``-th
+(the stride doubles whenever more than ``max_frames`` are held), the steps asked for, the
+question steps, and the last one. :meth:`EpisodeCapture.frames` rebuilds full frames.
+
+Step ``n`` (1-based) is the state after the agent's ``n``-th decision: what it knew and
+believed when it made it, and the path including that move.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Iterable, Mapping, Sequence
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from signnav.agent.memory import AgentMemory
+from signnav.errors import ConfigError
+from signnav.policies.base import Believes, Policy
+from signnav.world.cells import Action, Cell
+from signnav.world.grid import Label
+
+if TYPE_CHECKING:
+    from signnav.evaluation.metrics import EpisodeRecord
+    from signnav.reasoning.base import Reasoner
+    from signnav.world.episodes import Episode
+    from signnav.world.grid import GridMap
+
+__all__ = ["EpisodeCapture", "Frame", "capture_episode", "even_steps", "parse_steps"]
+
+
+@dataclass(frozen=True, slots=True)
+class Frame:
+    """Everything drawn for one step of an episode (arrays are the frame's own copies).
+
+    Attributes:
+        step: The decision this frame shows (1-based).
+        occupancy: Seen occupancy, -1 unknown, 0 free, 1 occupied.
+        kinds: Seen cell kinds, -1 unknown, else a ``CellKind`` value.
+        labels: Room ids and signs seen so far, keyed by cell.
+        path: The cells the agent stood on, its move of this step included.
+        kind: The belief's kind (``"confidence"``, ``"goal belief"``, ``"none"``).
+        grid: The belief grid, or ``None`` for a method without one.
+        subgoal: Where the decision headed, or ``None``.
+        answer: The reasoner's last answer as a caption, or "".
+        asked: Whether the policy asked its reasoner at this step.
+        questions: Questions asked up to and including this step.
+    """
+
+    step: int
+    occupancy: NDArray[np.int8]
+    kinds: NDArray[np.int8]
+    labels: Mapping[Cell, Label]
+    path: list[Cell]
+    kind: str
+    grid: NDArray[np.float32] | None
+    subgoal: Cell | None
+    answer: str
+    asked: bool
+    questions: int
+
+    @property
+    def position(self) -> Cell:
+        return self.path[-1]
+
+
+@dataclass(frozen=True, slots=True)
+class _Step:
+    """The small per-step facts (kept for every step)."""
+
+    changed: NDArray[np.intp]  # flat indices of seen-grid cells that changed
+    occupancy: NDArray[np.int8]  # their new values
+    kinds: NDArray[np.int8]
+    labels: int  # labels seen so far
+    kind: str
+    subgoal: Cell | None
+    answer: str
+    asked: bool
+    questions: int
+
+
+class EpisodeCapture:
+    """An observer recording what the agent knew and believed (see the module docstring).
+
+    Args:
+        max_frames: Bound on the stride-kept (and on the question-step) belief grids.
+        keep: Steps whose belief grid is always kept (``--at-steps``).
+    """
+
+    def __init__(self, *, max_frames: int = 120, keep: Iterable[int] = ()) -> None:
+        if max_frames < 2:
+            raise ConfigError(f"max_frames must be at least 2, got {max_frames}")
+        self.max_frames = max_frames
+        self.keep = frozenset(keep)
+        self.stride = 1
+        self._steps: list[_Step] = []
+        self._labels: list[tuple[Cell, Label]] = []
+        self._occ: NDArray[np.int8] | None = None
+        self._kinds: NDArray[np.int8] | None = None
+        self._strided: dict[int, NDArray[np.float32]] = {}
+        self._asked: dict[int, NDArray[np.float32]] = {}
+        self._kept: dict[int, NDArray[np.float32]] = {}
+        self._last: tuple[int, NDArray[np.float32]] | None = None
+        self._calls = 0
+        self.has_belief = False
+
+    @property
+    def steps(self) -> int:
+        """Decisions recorded."""
+        return len(self._steps)
+
+    def __call__(self, moves: int, policy: Policy, action: Action | None) -> None:
+        memory = getattr(policy, "memory", None)
+        if not isinstance(memory, AgentMemory):
+            raise ConfigError(f"{type(policy).__name__} keeps no seen grid to draw; "
+                              "choose a method that explores (not oracle)")
+        n = len(self._steps) + 1
+        if self._occ is None or self._kinds is None:
+            self._occ = np.full(memory.shape, -1, dtype=np.int8)
+            self._kinds = np.full(memory.shape, -1, dtype=np.int8)
+        changed = np.flatnonzero((memory.occupancy != self._occ) | (memory.kinds != self._kinds))
+        occ_new = memory.occupancy.ravel()[changed].copy()
+        kinds_new = memory.kinds.ravel()[changed].copy()
+        self._occ.ravel()[changed] = occ_new
+        self._kinds.ravel()[changed] = kinds_new
+        if len(memory.labels) > len(self._labels):
+            self._labels.extend(list(memory.labels.items())[len(self._labels):])
+        calls = policy.stats.llm_calls
+        asked, self._calls = calls > self._calls, calls
+        view = policy.belief_view() if isinstance(policy, Believes) else None
+        grid = None if view is None or view.grid is None else \
+            np.asarray(view.grid, dtype=np.float32)
+        self._steps.append(_Step(
+            changed=changed, occupancy=occ_new, kinds=kinds_new, labels=len(self._labels),
+            kind=view.kind if view is not None else "none",
+            subgoal=view.subgoal if view is not None else None,
+            answer=view.answer if view is not None else "", asked=asked, questions=calls))
+        if grid is None:
+            return
+        self.has_belief = True
+        grid = grid.copy()
+        self._last = (n, grid)
+        if n in self.keep:
+            self._kept[n] = grid
+        if asked:
+            self._asked[n] = grid
+            if len(self._asked) > self.max_frames:  # thin evenly: every other one goes
+                self._asked = dict(list(self._asked.items())[::2])
+        if n % self.stride == 0:
+            self._strided[n] = grid
+            if len(self._strided) > self.max_frames:
+                self.stride *= 2
+                self._strided = {k: v for k, v in self._strided.items()
+                                 if k % self.stride == 0}
+
+    # -- reading back ---------------------------------------------------------------------
+    def available(self) -> list[int]:
+        """Steps a full frame can be built for."""
+        if not self.has_belief:
+            return list(range(1, len(self._steps) + 1))
+        return sorted(self._grids())
+
+    def question_steps(self) -> list[int]:
+        return [i + 1 for i, s in enumerate(self._steps) if s.asked]
+
+    def _grids(self) -> dict[int, NDArray[np.float32]]:
+        grids = {**self._strided, **self._asked, **self._kept}
+        if self._last is not None:
+            grids[self._last[0]] = self._last[1]
+        return grids
+
+    def select(self, max_frames: int) -> list[int]:
+        """At most ``max_frames`` steps for an animation: the last, the question steps
+        (evenly thinned if they alone are too many), the rest evenly spaced."""
+        avail = self.available()
+        if not avail:
+            return []
+        last = avail[-1]
+        asked = set(self.question_steps()) & set(avail)
+        chosen = set(_thin(sorted(asked - {last}), max_frames - 1)) | {last}
+        rest = [s for s in avail if s not in chosen]
+        chosen |= set(_thin(rest, max_frames - len(chosen)))
+        return sorted(chosen)
+
+    def frames(self, path: Sequence[Cell], steps: Iterable[int]) -> list[Frame]:
+        """Full frames of ``steps`` (each must be available); ``path`` is the episode's."""
+        wanted = sorted(set(steps))
+        grids = self._grids()
+        total = len(self._steps)
+        for n in wanted:
+            if not 1 <= n <= total:
+                raise ConfigError(f"step {n} is not in the episode (steps 1-{total})")
+            if self.has_belief and n not in grids:
+                raise ConfigError(f"step {n} was not kept; ask for it before the episode runs")
+        if not wanted:
+            return []
+        shape = self._occ.shape if self._occ is not None else (1, 1)
+        occ = np.full(shape, -1, dtype=np.int8)
+        kinds = np.full(shape, -1, dtype=np.int8)
+        out: list[Frame] = []
+        done = 0
+        for n in wanted:
+            for s in self._steps[done:n]:
+                occ.ravel()[s.changed] = s.occupancy
+                kinds.ravel()[s.changed] = s.kinds
+            done = n
+            s = self._steps[n - 1]
+            out.append(Frame(
+                step=n, occupancy=occ.copy(), kinds=kinds.copy(),
+                labels=dict(self._labels[:s.labels]),
+                path=list(path[:min(n, len(path) - 1) + 1]), kind=s.kind,
+                grid=grids.get(n), subgoal=s.subgoal, answer=s.answer, asked=s.asked,
+                questions=s.questions))
+        return out
+
+
+def _thin(items: Sequence[int], count: int) -> list[int]:
+    """``count`` items of ``items`` evenly spread (the last one included), or all of them."""
+    if count <= 0:
+        return []
+    if len(items) <= count:
+        return list(items)
+    idx = np.unique(np.round(np.linspace(len(items) - 1, 0, count)).astype(int))
+    return [items[int(i)] for i in idx]
+
+
+def even_steps(available: Sequence[int], count: int) -> list[int]:
+    """About ``count`` evenly spaced steps of ``available``, the first and last included."""
+    return sorted(set(_thin(list(available), count)) | ({available[0]} if available else set()))
+
+
+def parse_steps(text: str) -> list[int]:
+    """``"1,10,27"`` as sorted distinct steps; a one-line error otherwise."""
+    try:
+        steps = sorted({int(part) for part in text.split(",") if part.strip()})
+    except ValueError:
+        raise ConfigError(f"--at-steps must be step numbers such as 1,10,27, got {text!r}") from None
+    if not steps or steps[0] < 1:
+        raise ConfigError(f"--at-steps must be step numbers >= 1, such as 1,10,27, got {text!r}")
+    return steps
+
+
+def capture_episode(
+    grid_map: GridMap,
+    episode: Episode,
+    *,
+    method: str = "frontier",
+    reasoner: Reasoner | None = None,
+    max_frames: int = 120,
+    keep: Iterable[int] = (),
+    **run_options: Any,
+) -> tuple[EpisodeRecord, EpisodeCapture]:
+    """Run one episode (see :func:`~signnav.evaluation.runner.run_episode`) and record it."""
+    from signnav.evaluation.runner import run_episode
+
+    capture = EpisodeCapture(max_frames=max_frames, keep=keep)
+    record = run_episode(grid_map, episode, method=method, reasoner=reasoner,
+                         observer=capture, keep_path=True, **run_options)
+    return record, capture
