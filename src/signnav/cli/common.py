@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import os
 import sys
 from pathlib import Path
 from typing import Any
@@ -13,7 +14,7 @@ from signnav.world.cells import Cell
 from signnav.world.grid import GridMap
 from signnav.world.mapfile import load_map
 
-__all__ = ["emit_json", "parse_cell", "reasoner_options", "resolve_map"]
+__all__ = ["emit_json", "parse_cell", "reasoner_options", "resolve_map", "writable_path"]
 
 
 def parse_cell(text: str, what: str = "--start") -> Cell:
@@ -71,3 +72,16 @@ def reasoner_options(
     if no_cache:
         opts["cache"] = False
     return opts
+
+
+def writable_path(text: str, what: str) -> Path:
+    """``text`` as a file path that can be written (checked before any work is done)."""
+    path = Path(text)
+    parent = path.parent if str(path.parent) else Path(".")
+    if path.is_dir():
+        raise ConfigError(f"{what} {text}: is a folder; give a file name")
+    if not parent.is_dir():
+        raise ConfigError(f"{what} {text}: no folder {str(parent)!r} to write into")
+    if not os.access(parent, os.W_OK) or (path.exists() and not os.access(path, os.W_OK)):
+        raise ConfigError(f"{what} {text}: not writable (permission denied)")
+    return path

@@ -8,11 +8,18 @@ import typer
 from rich.console import Console
 
 from signnav.cli.app import app
-from signnav.cli.common import emit_json, parse_cell, reasoner_options, resolve_map
+from signnav.cli.common import (
+    emit_json,
+    parse_cell,
+    reasoner_options,
+    resolve_map,
+    writable_path,
+)
 from signnav.errors import ConfigError
 from signnav.evaluation.runner import run_episode
-from signnav.policies.base import split_method
+from signnav.policies.base import Policy, split_method
 from signnav.reasoning.base import Reasoner
+from signnav.world.cells import Action
 from signnav.world.episodes import Episode
 
 
@@ -39,9 +46,28 @@ def run(
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
     picture: Annotated[str | None, typer.Option(
         "--picture", help="Also draw the map and the path taken to this PNG.")] = None,
+    figure: Annotated[str | None, typer.Option(
+        "--figure", help="Also draw what the agent saw and believed at some steps (PNG).")] = None,
+    at_steps: Annotated[str | None, typer.Option(
+        "--at-steps", help="Steps for --figure, e.g. 1,10,27 (default: 3 evenly spaced "
+                           "and the last).")] = None,
+    animation: Annotated[str | None, typer.Option(
+        "--animation", help="Also animate the episode (.gif, or .mp4 with imageio-ffmpeg).")
+    ] = None,
+    frames: Annotated[int, typer.Option(
+        "--frames", help="At most this many animation frames.")] = 120,
+    watch: Annotated[bool, typer.Option(
+        "--watch", help="Redraw what the agent knows in the terminal as it moves.")] = False,
+    watch_delay: Annotated[float, typer.Option(
+        "--watch-delay", help="Seconds between --watch redraws.")] = 0.05,
 ) -> None:
     """Run one navigation episode and print how it went."""
     split_method(method)  # an unknown method or a bad option fails before any work
+    keep = _picture_options(figure, at_steps, animation, frames)
+    for flag, value in (("--picture", picture), ("--figure", figure),
+                        ("--animation", animation)):
+        if value is not None:
+            writable_path(value, flag)
     name, grid_map = resolve_map(map_path, env)
     index = 0
     if episode is not None:
@@ -67,8 +93,24 @@ def run(
         ep = Episode(start=cell, goal="", command=goal)
     reasoner = _reasoner(llm, method,
                          reasoner_options(base_url, model, None, False, llm_option))
-    record = run_episode(grid_map, ep, method=method, reasoner=reasoner, view=view,
-                         horizon=horizon, seed=seed, env_name=name, index=index)
+    capture = None
+    if figure is not None or animation is not None:
+        from signnav.visualisation.capture import EpisodeCapture
+
+        capture = EpisodeCapture(max_frames=frames, keep=keep)
+    console = Console(soft_wrap=True)
+    with _watcher(console, watch and not as_json, f"{method} on {name}", watch_delay) as view_:
+        observers = [o for o in (capture, view_) if o is not None]
+
+        def observe(moves: int, policy: Policy, action: Action | None) -> None:
+            for o in observers:
+                o(moves, policy, action)
+
+        record = run_episode(grid_map, ep, method=method, reasoner=reasoner, view=view,
+                             horizon=horizon, seed=seed, env_name=name, index=index,
+                             observer=observe if observers else None)
+    if capture is not None:
+        _draw(capture, record, name, figure, keep, animation, frames)
     if picture is not None:
         from signnav.visualisation.episode import render_episode
 
@@ -79,7 +121,6 @@ def run(
     if as_json:
         emit_json(record.to_dict())
         return
-    console = Console(soft_wrap=True)
     verdict = "[green]reached[/]" if record.success else f"[red]failed ({record.reason})[/]"
     console.print(
         f"{record.method} on {name}: {verdict} room {record.goal} in {record.steps} steps "
@@ -87,6 +128,69 @@ def run(
         + (f", {record.llm_calls} questions to {record.llm}" if record.llm_calls else "")
         + f", {record.ms_per_step:.2f} ms/step"
     )
+
+
+def _picture_options(figure: str | None, at_steps: str | None, animation: str | None,
+                     frames: int) -> list[int]:
+    """The steps --at-steps names (checked before the episode runs)."""
+    if at_steps is not None and figure is None:
+        raise ConfigError("--at-steps needs --figure FILE.png")
+    if frames < 2:
+        raise ConfigError(f"--frames must be at least 2, got {frames}")
+    if animation is not None:
+        from signnav.visualisation.animation import check_animation_path
+
+        check_animation_path(animation)
+    if at_steps is None:
+        return []
+    from signnav.visualisation.capture import parse_steps
+
+    return parse_steps(at_steps)
+
+
+class _NoWatch:
+    def __enter__(self) -> None:
+        return None
+
+    def __exit__(self, *exc: object) -> None:
+        return None
+
+
+def _watcher(console: Console, enabled: bool, title: str, delay: float) -> Any:
+    """A terminal view to use as an observer (``None`` inside when not watching)."""
+    if not enabled:
+        return _NoWatch()
+    if delay < 0:
+        raise ConfigError(f"--watch-delay must be >= 0, got {delay}")
+    from signnav.visualisation.terminal import TerminalView
+
+    return TerminalView(console, title=title, delay=delay)
+
+
+def _draw(capture: Any, record: Any, name: str, figure: str | None, keep: list[int],
+          animation: str | None, frames: int) -> None:
+    """Write the --figure and --animation of a captured episode."""
+    from signnav.visualisation.capture import even_steps
+
+    title = (f"{record.method} on {name}: room {record.goal}, {record.steps} steps "
+             f"(shortest {record.shortest}), SPL {record.spl:.2f}")
+    try:
+        if figure is not None:
+            from signnav.visualisation.figure import render_frames_figure
+
+            if keep and keep[-1] > capture.steps:
+                raise ConfigError(f"--at-steps {keep[-1]} is past the episode's last step "
+                                  f"({capture.steps})")
+            steps = keep or even_steps(capture.available(), 4)
+            render_frames_figure(capture.frames(record.path, steps), figure, title=title,
+                                 goal=record.goal)
+        if animation is not None:
+            from signnav.visualisation.animation import render_animation
+
+            render_animation(capture.frames(record.path, capture.select(frames)), animation,
+                             total=capture.steps, title=f"{record.method} on {name}")
+    except OSError as exc:
+        raise ConfigError(f"cannot write a picture: {exc.strerror or exc}") from None
 
 
 def _reasoner(llm: str, method: str, options: dict[str, Any]) -> Reasoner | None:

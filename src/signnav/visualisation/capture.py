@@ -242,9 +242,11 @@ def parse_steps(text: str) -> list[int]:
     try:
         steps = sorted({int(part) for part in text.split(",") if part.strip()})
     except ValueError:
-        raise ConfigError(f"--at-steps must be step numbers such as 1,10,27, got {text!r}") from None
+        raise ConfigError(f"--at-steps must be step numbers such as 1,10,27, "
+                          f"got {text!r}") from None
     if not steps or steps[0] < 1:
-        raise ConfigError(f"--at-steps must be step numbers >= 1, such as 1,10,27, got {text!r}")
+        raise ConfigError(f"--at-steps must be step numbers >= 1, such as 1,10,27, "
+                          f"got {text!r}")
     return steps
 
 

@@ -26,7 +26,7 @@ _SMALL = 40  # maps up to this many cells a side get their text drawn in full
 
 
 def _hex(rgb: tuple[int, int, int]) -> str:
-    return "#%02x%02x%02x" % rgb
+    return "#{:02x}{:02x}{:02x}".format(*rgb)
 
 
 def render_frames_figure(frames: Sequence[Frame], out: str | Path, *, title: str = "",
