@@ -1,9 +1,10 @@
 """Episode animations: the seen grid and the belief at each kept step, as a GIF or MP4.
 
-Frames are drawn with numpy (:mod:`signnav.visualisation.raster`) and captioned with
-Pillow, so a long episode takes seconds; :meth:`EpisodeCapture.select` bounds the frame
-count. GIFs are written with ``imageio`` (the ``pictures`` extra), MP4s also need
-``imageio-ffmpeg``.
+Frames are drawn with numpy as indices into one fixed palette
+(:mod:`signnav.visualisation.raster`) and captioned with Pillow, so a GIF needs no colour
+quantisation and a long episode takes seconds; :meth:`EpisodeCapture.select` bounds the
+frame count. GIFs need only Pillow; MP4s need ``imageio`` and ``imageio-ffmpeg`` (the
+``pictures`` extra).
 """
 
 from __future__ import annotations
@@ -17,7 +18,16 @@ from numpy.typing import NDArray
 
 from signnav.errors import ConfigError
 from signnav.visualisation.capture import Frame
-from signnav.visualisation.raster import belief_rgb, colormap_lut, seen_rgb
+from signnav.visualisation.raster import (
+    CAPTION,
+    NOTE,
+    PALETTE,
+    TEXT,
+    WHITE,
+    belief_index,
+    rgb,
+    seen_index,
+)
 
 __all__ = ["ANIMATION_SUFFIXES", "check_animation_path", "compose_frame", "render_animation"]
 
@@ -34,15 +44,12 @@ def check_animation_path(out: str | Path) -> Path:
     if suffix not in ANIMATION_SUFFIXES:
         raise ConfigError(f"--animation must end in {' or '.join(ANIMATION_SUFFIXES)}, "
                           f"got {str(out)!r}")
-    try:
-        import imageio  # noqa: F401
-    except ImportError:
-        raise ConfigError("animations need imageio: pip install 'signnav[pictures]'") from None
     if suffix == ".mp4":
         try:
+            import imageio  # noqa: F401
             import imageio_ffmpeg  # noqa: F401
         except ImportError:
-            raise ConfigError("MP4 animations need imageio-ffmpeg: pip install "
+            raise ConfigError("MP4 animations need imageio and imageio-ffmpeg: pip install "
                               "'signnav[pictures]' (or write a .gif)") from None
     return path
 
@@ -54,38 +61,40 @@ def _scale(shape: tuple[int, int], side_by_side: bool, target: int) -> int:
 
 
 def compose_frame(frame: Frame, *, total: int, title: str, scale: int, side_by_side: bool,
-                  belief: bool, lut: NDArray[np.uint8]) -> NDArray[np.uint8]:
-    """One animation frame: a caption over the seen grid and the belief."""
+                  belief: bool) -> NDArray[np.uint8]:
+    """One animation frame as palette indices: a caption over the seen grid and the belief."""
     from PIL import Image, ImageDraw, ImageFont
 
-    seen = seen_rgb(frame, scale)
+    seen = seen_index(frame, scale)
     panels = [seen]
     if belief:
         grid = frame.grid if frame.grid is not None else np.zeros(frame.occupancy.shape)
-        panels.append(belief_rgb(grid, scale, lut=lut))
-    h, w = seen.shape[:2]
-    if side_by_side:
-        body = np.full((h, w * len(panels) + _GAP * (len(panels) - 1), 3), 255, np.uint8)
-        for i, p in enumerate(panels):
-            body[:, i * (w + _GAP):i * (w + _GAP) + w] = p
-    else:
-        body = np.full((h * len(panels) + _GAP * (len(panels) - 1), w, 3), 255, np.uint8)
-        for i, p in enumerate(panels):
-            body[i * (h + _GAP):i * (h + _GAP) + h] = p
-    width = max(body.shape[1], 320)
-    canvas = Image.new("RGB", (width, body.shape[0] + _CAPTION_H), "white")
-    canvas.paste(Image.fromarray(body), (0, _CAPTION_H))
-    draw = ImageDraw.Draw(canvas)
+        panels.append(belief_index(grid, scale))
+    h, w = seen.shape
+    n = len(panels)
+    width = max(w * n + _GAP * (n - 1) if side_by_side else w, 320)
+    height = (h if side_by_side else h * n + _GAP * (n - 1)) + _CAPTION_H
+    canvas = np.full((height, width), WHITE, dtype=np.uint8)
+    for i, p in enumerate(panels):
+        if side_by_side:
+            canvas[_CAPTION_H:, i * (w + _GAP):i * (w + _GAP) + w] = p
+        else:
+            top = _CAPTION_H + i * (h + _GAP)
+            canvas[top:top + h, :w] = p
+    image = Image.fromarray(canvas, mode="L")
+    draw = ImageDraw.Draw(image)
+    draw.fontmode = "1"  # no anti-aliasing: the text stays in palette colours
     font = ImageFont.load_default(size=11)
-    peak = f", peak {float(frame.grid.max()):.2f}" if frame.grid is not None else ""
+    peak = f", belief peak {float(frame.grid.max()):.2f}" if frame.grid is not None else ""
     head = f"{title}  step {frame.step}/{total}, {frame.questions} questions{peak}"
-    ask = "asked: " if frame.asked else "last answer: "
-    line2 = textwrap.shorten(ask + frame.answer, width=max(20, width // 6)) if frame.answer \
-        else ""
-    draw.text((4, 2), textwrap.shorten(head, width=max(20, width // 6)), fill=(0, 0, 0),
-              font=font)
-    draw.text((4, 17), line2, fill=(200, 0, 120) if frame.asked else (60, 60, 60), font=font)
-    return np.asarray(canvas)
+    chars = max(20, width // 6)
+    draw.text((4, 2), textwrap.shorten(head, width=chars), fill=TEXT, font=font)
+    if frame.answer:
+        line = ("asked: " if frame.asked else "last answer: ") + frame.answer
+        draw.text((4, 17), textwrap.shorten(line, width=chars),
+                  fill=CAPTION if frame.asked else NOTE, font=font)
+    out: NDArray[np.uint8] = np.asarray(image)
+    return out
 
 
 def render_animation(frames: Sequence[Frame], out: str | Path, *, total: int,
@@ -98,24 +107,37 @@ def render_animation(frames: Sequence[Frame], out: str | Path, *, total: int,
     path = check_animation_path(out)
     if not frames:
         raise ConfigError("the episode has no steps to animate")
-    import imageio.v3 as iio
-
     shape = frames[0].occupancy.shape
     side_by_side = shape[0] > shape[1]
     belief = any(f.grid is not None for f in frames)
     scale = _scale(shape, side_by_side, target_px)
-    lut = colormap_lut()
     images = [compose_frame(f, total=total, title=title, scale=scale,
-                            side_by_side=side_by_side, belief=belief, lut=lut) for f in frames]
-    hold = max(1, round(fps))  # the last frame stays up about a second
-    images += [images[-1]] * hold
+                            side_by_side=side_by_side, belief=belief) for f in frames]
     if path.suffix.lower() == ".gif":
-        iio.imwrite(path, np.stack(images), extension=".gif", duration=1000.0 / fps, loop=0)
+        _write_gif(path, images, fps)
     else:
-        stack = np.stack([_even(im) for im in images])
+        import imageio.v3 as iio
+
+        hold = max(1, round(fps))  # the last frame stays up about a second
+        stack = np.stack([_even(rgb(im)) for im in [*images, *[images[-1]] * hold]])
         iio.imwrite(path, stack, extension=".mp4", plugin="FFMPEG", fps=fps,
                     codec="libx264", macro_block_size=1, pixelformat="yuv420p")
     return path
+
+
+def _write_gif(path: Path, images: list[NDArray[np.uint8]], fps: float) -> None:
+    from PIL import Image
+
+    palette = PALETTE.ravel().tolist()
+    pics = []
+    for im in images:
+        pic = Image.fromarray(im, mode="L").convert("P")
+        pic.putpalette(palette)
+        pics.append(pic)
+    durations = [round(1000.0 / fps)] * len(pics)
+    durations[-1] = max(1000, durations[-1])  # hold the last frame
+    pics[0].save(path, format="GIF", save_all=True, append_images=pics[1:],
+                 duration=durations, loop=0, optimize=False, disposal=1)
 
 
 def _even(image: NDArray[np.uint8]) -> NDArray[np.uint8]:

@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from signnav.visualisation.capture import Frame
-from signnav.visualisation.raster import AGENT, PATH, SUBGOAL, seen_rgb
+from signnav.visualisation.raster import AGENT, PALETTE, PATH, SUBGOAL, seen_rgb
 
 __all__ = ["BELIEF_TITLES", "render_frames_figure"]
 
@@ -25,8 +25,10 @@ BELIEF_TITLES = {"confidence": "confidence grid", "goal belief": "belief over th
 _SMALL = 40  # maps up to this many cells a side get their text drawn in full
 
 
-def _hex(rgb: tuple[int, int, int]) -> str:
-    return "#{:02x}{:02x}{:02x}".format(*rgb)
+def _hex(slot: int) -> str:
+    """The palette colour of ``slot`` as ``#rrggbb`` (the same colours as animations)."""
+    r, g, b = (int(v) for v in PALETTE[slot])
+    return f"#{r:02x}{g:02x}{b:02x}"
 
 
 def render_frames_figure(frames: Sequence[Frame], out: str | Path, *, title: str = "",

@@ -1,8 +1,10 @@
 """Frames as pixels with numpy alone (fast enough for animations of long episodes).
 
-The seen grid: walls black, free white, unknown grey, doors brown, signs blue, room ids
-red, the path so far orange, the agent green, the subgoal magenta. The belief: a heat map
-through a matplotlib colour map's lookup table, unknown-free scaling to the frame's peak.
+Pictures are drawn as indices into one fixed 256-colour :data:`PALETTE`, so a GIF needs
+no colour quantisation: the seen grid (walls black, free white, unknown grey, doors
+brown, signs blue, room ids red, the path so far orange, the agent green, the subgoal
+magenta) and the belief as a heat map (0 at the bottom of the colour map, the frame's
+peak at its top).
 """
 
 from __future__ import annotations
@@ -14,28 +16,41 @@ from signnav.visualisation.capture import Frame
 from signnav.visualisation.render import COLOURS
 from signnav.world.cells import CellKind
 
-__all__ = ["AGENT", "PATH", "ROOM", "SIGN", "SUBGOAL", "UNKNOWN_GREY", "belief_rgb",
-           "colormap_lut", "seen_rgb", "upscale"]
+__all__ = ["AGENT", "BELIEF_CMAP", "CAPTION", "PALETTE", "PATH", "ROOM", "SIGN", "SUBGOAL",
+           "TEXT", "WHITE", "belief_index", "rgb", "seen_index", "seen_rgb", "upscale"]
 
-UNKNOWN_GREY = (150, 150, 150)
-SIGN = (31, 95, 214)
-ROOM = (200, 16, 26)
-PATH = (255, 140, 0)
-AGENT = (0, 170, 60)
-SUBGOAL = (220, 0, 220)
 BELIEF_CMAP = "viridis"
+UNKNOWN_GREY = (150, 150, 150)
+# Palette slots: 0-3 seen cell kinds (by kind + 1), then marks and text, then the map.
+SIGN, ROOM, PATH, AGENT, SUBGOAL, TEXT, WHITE, CAPTION, NOTE = range(4, 13)
+_MARKS = {SIGN: (31, 95, 214), ROOM: (200, 16, 26), PATH: (255, 140, 0), AGENT: (0, 170, 60),
+          SUBGOAL: (220, 0, 220), TEXT: (0, 0, 0), WHITE: (255, 255, 255),
+          CAPTION: (200, 0, 120), NOTE: (70, 70, 70)}
+_BELIEF0, _LEVELS = 16, 240
 
 
-def _lut() -> NDArray[np.uint8]:
-    """Colour of each seen kind, indexed by kind + 1 (so unknown = -1 is row 0)."""
-    lut = np.zeros((len(CellKind) + 1, 3), dtype=np.uint8)
-    lut[0] = UNKNOWN_GREY
-    for kind, rgb in COLOURS.items():
-        lut[int(kind) + 1] = rgb
-    return lut
+def _palette() -> NDArray[np.uint8]:
+    from matplotlib import colormaps
+
+    pal = np.zeros((256, 3), dtype=np.uint8)
+    pal[0] = UNKNOWN_GREY
+    for kind, colour in COLOURS.items():
+        pal[int(kind) + 1] = colour
+    for slot, colour in _MARKS.items():
+        pal[slot] = colour
+    rgba = colormaps[BELIEF_CMAP](np.linspace(0.0, 1.0, _LEVELS))
+    pal[_BELIEF0:_BELIEF0 + _LEVELS] = (rgba[:, :3] * 255.0 + 0.5).astype(np.uint8)
+    return pal
 
 
-_KIND_LUT = _lut()
+#: The 256 colours every raster picture indexes.
+PALETTE = _palette()
+
+
+def rgb(index: NDArray[np.uint8]) -> NDArray[np.uint8]:
+    """An index picture in RGB."""
+    out: NDArray[np.uint8] = PALETTE[index]
+    return out
 
 
 def upscale(image: NDArray[np.uint8], scale: int) -> NDArray[np.uint8]:
@@ -46,12 +61,12 @@ def upscale(image: NDArray[np.uint8], scale: int) -> NDArray[np.uint8]:
     return out
 
 
-def seen_rgb(frame: Frame, scale: int = 1, *, marks: bool = True) -> NDArray[np.uint8]:
-    """(rows * scale, cols * scale, 3) picture of what the agent had seen at ``frame``;
-    with ``marks``, also its path, labels, agent and subgoal."""
+def seen_index(frame: Frame, scale: int = 1, *, marks: bool = True) -> NDArray[np.uint8]:
+    """(rows * scale, cols * scale) palette picture of what the agent had seen at
+    ``frame``; with ``marks``, also its path, labels, agent and subgoal."""
     kinds = frame.kinds.astype(np.int64)
     kinds[(frame.occupancy == 1) & (kinds < 0)] = int(CellKind.WALL)  # learnt by bumping
-    base = _KIND_LUT[np.clip(kinds + 1, 0, len(_KIND_LUT) - 1)]
+    base = np.clip(kinds + 1, 0, len(CellKind)).astype(np.uint8)
     if not marks:
         return upscale(base, scale)
     if frame.path:
@@ -61,34 +76,27 @@ def seen_rgb(frame: Frame, scale: int = 1, *, marks: bool = True) -> NDArray[np.
         base[cell] = SIGN if label.sign is not None else ROOM
     img = upscale(base, scale)
     if frame.subgoal is not None:
-        _mark(img, frame.subgoal, scale, SUBGOAL, grow=1)
-    _mark(img, frame.position, scale, AGENT, grow=1)
+        _mark(img, frame.subgoal, scale, SUBGOAL)
+    _mark(img, frame.position, scale, AGENT)
     return img
 
 
-def _mark(img: NDArray[np.uint8], cell: tuple[int, int], scale: int,
-          rgb: tuple[int, int, int], grow: int) -> None:
-    """A block one cell (plus ``grow`` pixels each side, at least a cell) around ``cell``."""
-    pad = max(grow, scale // 2)
+def seen_rgb(frame: Frame, scale: int = 1, *, marks: bool = True) -> NDArray[np.uint8]:
+    """:func:`seen_index` in RGB."""
+    return rgb(seen_index(frame, scale, marks=marks))
+
+
+def _mark(img: NDArray[np.uint8], cell: tuple[int, int], scale: int, slot: int) -> None:
+    """A block around ``cell``, a cell and at least two pixels each side bigger."""
+    pad = max(2, scale)
     r0, c0 = cell[0] * scale - pad, cell[1] * scale - pad
     r1, c1 = (cell[0] + 1) * scale + pad, (cell[1] + 1) * scale + pad
-    img[max(0, r0):max(0, r1), max(0, c0):max(0, c1)] = rgb
+    img[max(0, r0):max(0, r1), max(0, c0):max(0, c1)] = slot
 
 
-def colormap_lut(name: str = BELIEF_CMAP) -> NDArray[np.uint8]:
-    """(256, 3) RGB of a matplotlib colour map."""
-    from matplotlib import colormaps
-
-    rgba = colormaps[name](np.linspace(0.0, 1.0, 256))
-    lut: NDArray[np.uint8] = (rgba[:, :3] * 255.0 + 0.5).astype(np.uint8)
-    return lut
-
-
-def belief_rgb(grid: NDArray[np.floating], scale: int = 1, *, vmax: float | None = None,
-               lut: NDArray[np.uint8] | None = None) -> NDArray[np.uint8]:
-    """The belief grid as a heat map, 0 at the colour map's bottom, ``vmax`` at its top."""
-    top = float(grid.max()) if vmax is None else vmax
+def belief_index(grid: NDArray[np.floating], scale: int = 1) -> NDArray[np.uint8]:
+    """The belief grid as a palette heat map scaled to its own peak."""
+    top = float(grid.max())
     norm = grid / top if top > 0 else np.zeros_like(grid)
-    index = np.clip(norm * 255.0 + 0.5, 0, 255).astype(np.uint8)
-    table = colormap_lut() if lut is None else lut
-    return upscale(table[index], scale)
+    index = (_BELIEF0 + np.clip(norm * (_LEVELS - 1) + 0.5, 0, _LEVELS - 1)).astype(np.uint8)
+    return upscale(index, scale)
