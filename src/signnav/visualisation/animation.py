@@ -57,7 +57,7 @@ def check_animation_path(out: str | Path) -> Path:
 def _scale(shape: tuple[int, int], side_by_side: bool, target: int) -> int:
     rows, cols = shape
     long_cells = max(rows, 2 * cols) if side_by_side else max(2 * rows, cols)
-    return int(np.clip(target // max(long_cells, 1), 1, 12))
+    return int(np.clip(target // max(long_cells, 1), 1, 24))
 
 
 def compose_frame(frame: Frame, *, total: int, title: str, scale: int, side_by_side: bool,

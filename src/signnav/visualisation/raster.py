@@ -87,8 +87,8 @@ def seen_rgb(frame: Frame, scale: int = 1, *, marks: bool = True) -> NDArray[np.
 
 
 def _mark(img: NDArray[np.uint8], cell: tuple[int, int], scale: int, slot: int) -> None:
-    """A block around ``cell``, a cell and at least two pixels each side bigger."""
-    pad = max(2, scale)
+    """The cell's block, grown to at least about 6 pixels a side on small scales."""
+    pad = max(0, 3 - scale // 2)
     r0, c0 = cell[0] * scale - pad, cell[1] * scale - pad
     r1, c1 = (cell[0] + 1) * scale + pad, (cell[1] + 1) * scale + pad
     img[max(0, r0):max(0, r1), max(0, c0):max(0, c1)] = slot
