@@ -25,10 +25,11 @@ def report(
         "--frames", help="At most this many frames per replay animation.")] = 48,
 ) -> None:
     """Write a self-contained HTML report: Table I, plots, replays, settings, versions."""
-    from signnav.visualisation.report import write_report
+    from signnav.visualisation.report import load_bench, write_report
 
     if frames < 2:
         raise ConfigError(f"--frames must be at least 2, got {frames}")
+    load_bench(folder)  # a folder it cannot report on fails before anything is written
     target = writable_path(out or str(Path(folder) / "report.html"), "--out")
     t0 = time.perf_counter()
     try:
