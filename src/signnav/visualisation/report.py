@@ -244,7 +244,8 @@ def build_report(folder: str | Path, *, replays: bool = True, max_frames: int = 
                 "methods": bench.methods,
                 "envs": [s.to_dict() for s in bench.specs.values()]}
     parts += [
-        "<h2>Settings</h2>", f"<pre>{html.escape(json.dumps(settings, indent=2))}</pre>",
+        "<h2>Settings</h2>",
+        f"<pre>{html.escape(json.dumps(settings, indent=2), quote=False)}</pre>",
         "<h2>Software</h2>", "<table class='t1'><tbody>",
         *(f"<tr><td>{html.escape(k)}</td><td>{html.escape(v)}</td></tr>"
           for k, v in _versions().items()),
