@@ -13,6 +13,15 @@ if [ -f scripts/install_llama.sh ]; then
     bash scripts/install_llama.sh .venv
 fi
 
+# The real-browser test of `signnav report` needs Chromium: Debian's package, installed
+# here when this runs as root with apt (elsewhere that test skips and says why).
+if ! command -v chromium >/dev/null 2>&1 && [ "$(id -u)" = 0 ] && \
+        command -v apt-get >/dev/null 2>&1; then
+    echo "== installing chromium (for the report's browser test)"
+    (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium) \
+        >/dev/null 2>&1 || echo "warning: could not install chromium; its test will skip"
+fi
+
 echo "== ruff"
 .venv/bin/ruff check src tests benchmarks
 echo "== mypy (strict)"
