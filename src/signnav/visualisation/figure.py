@@ -46,15 +46,20 @@ def render_frames_figure(frames: Sequence[Frame], out: str | Path, *, title: str
     window = crop_window(frames)
     r0, r1, c0, c1 = window
     small = max(r1 - r0, c1 - c0) <= _SMALL
-    panel_w = 3.2 if small else 5.0
+    # Panels about 5 inches wide, or narrower so that none is over 6 inches tall.
+    panel_w = 3.2 if small else min(5.0, 6.0 * (c1 - c0) / (r1 - r0),
+                                    6.0 * cols / rows if belief else 5.0)
     seen_h = panel_w * (r1 - r0) / (c1 - c0)
     belief_h = panel_w * rows / cols if belief else 0.0
     n = len(frames)
     nrows = 2 if belief else 1
+    width, height = panel_w * n * 1.12 + 0.4, seen_h + belief_h + 0.45 * nrows + 1.0
     fig, axes = plt.subplots(
-        nrows, n, squeeze=False, dpi=dpi,
-        figsize=(panel_w * n + 0.9, seen_h + belief_h + 1.6),
+        nrows, n, squeeze=False, dpi=dpi, figsize=(width, height),
         gridspec_kw={"height_ratios": [seen_h, belief_h] if belief else [seen_h]})
+    # A fixed layout (tight_layout would draw the whole figure once more to measure it).
+    fig.subplots_adjust(left=0.2 / width, right=1.0 - 0.2 / width, bottom=0.55 / height,
+                        top=1.0 - 0.6 / height, wspace=0.12, hspace=0.45 * nrows / height * 2)
     try:
         # Room ids about as wide as a cell, readable or left out.
         font = float(np.clip(72.0 * panel_w / (c1 - c0) * 1.8, 3.5, 7.0))
@@ -69,7 +74,6 @@ def render_frames_figure(frames: Sequence[Frame], out: str | Path, *, title: str
                  "signs: blue dots; room ids: red; unknown: grey"
                  + ("; the white box is the seen panel's window" if window != (0, rows, 0, cols)
                     else ""), ha="center", va="bottom", fontsize=6.5, color="#444444")
-        fig.tight_layout(rect=(0.0, 0.02, 1.0, 1.0))
         path = Path(out)
         fig.savefig(path, dpi=dpi)
     finally:
