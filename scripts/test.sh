@@ -7,10 +7,19 @@ cd "$(dirname "$0")/.."
 PY="${PYTHON:-python3}"
 [ -x .venv/bin/python ] || "$PY" -m venv .venv
 .venv/bin/python -m pip install -q --disable-pip-version-check --upgrade pip
-.venv/bin/python -m pip install -q --disable-pip-version-check -e '.[test,ray]'
+.venv/bin/python -m pip install -q --disable-pip-version-check -e '.[test,ray,pictures]'
 # The real llama.cpp server for the integration test (reuses a built wheel when cached).
 if [ -f scripts/install_llama.sh ]; then
     bash scripts/install_llama.sh .venv
+fi
+
+# The real-browser test of `signnav report` needs Chromium: Debian's package, installed
+# here when this runs as root with apt (elsewhere that test skips and says why).
+if ! command -v chromium >/dev/null 2>&1 && [ "$(id -u)" = 0 ] && \
+        command -v apt-get >/dev/null 2>&1; then
+    echo "== installing chromium (for the report's browser test)"
+    (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium) \
+        >/dev/null 2>&1 || echo "warning: could not install chromium; its test will skip"
 fi
 
 echo "== ruff"
