@@ -35,6 +35,7 @@ from signnav.evaluation.suite import parse_shard, resolve_env, suite_envs
 from signnav.evaluation.tables import METHOD_TITLES, table_markdown
 from signnav.policies import POLICIES
 from signnav.policies.base import split_method
+from signnav.world.observation import parse_sensor
 
 
 def _methods(text: str | None) -> list[str]:
@@ -98,6 +99,9 @@ def bench(
     llm: Annotated[str, typer.Option("--llm", help="Reasoning backend.")] = "rules",
     llm_option: Annotated[list[str] | None, typer.Option(
         "--llm-option", help="KEY=VALUE for the reasoning backend; repeatable.")] = None,
+    sensor: Annotated[str, typer.Option(
+        "--sensor", help="window (the whole k x k window) or cone:fov=DEG:range=CELLS.")
+    ] = "window",
     episodes: Annotated[int | None, typer.Option(
         "--episodes", help="At most N episodes per environment (default: all).")] = None,
     workers: Annotated[int | None, typer.Option(
@@ -126,7 +130,7 @@ def bench(
     else:
         envs = suite_envs(suite or "paper")
     config = JobConfig(llm=llm, llm_config=reasoner_options(None, None, None, False, llm_option),
-                       keep_path=not no_paths)
+                       keep_path=not no_paths, sensor=str(parse_sensor(sensor)))
     runner = make_executor(executor, workers=workers, ray_address=ray_address)
     console = Console(stderr=True, soft_wrap=True)
     bar = _Bar(console, enabled=not quiet)

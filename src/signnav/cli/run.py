@@ -14,6 +14,7 @@ from signnav.evaluation.runner import run_episode
 from signnav.policies.base import split_method
 from signnav.reasoning.base import Reasoner
 from signnav.world.episodes import Episode
+from signnav.world.observation import parse_sensor
 
 
 @app.command()
@@ -35,6 +36,9 @@ def run(
         "--llm-option", help="KEY=VALUE for the backend; repeatable.")] = None,
     view: Annotated[int | None, typer.Option("--view", help="Window size k (odd).")] = None,
     horizon: Annotated[int | None, typer.Option("--horizon", help="Step limit T.")] = None,
+    sensor: Annotated[str, typer.Option(
+        "--sensor", help="window (the whole k x k window) or cone:fov=DEG:range=CELLS.")
+    ] = "window",
     seed: Annotated[int | None, typer.Option("--seed", help="Random seed.")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
     picture: Annotated[str | None, typer.Option(
@@ -42,6 +46,7 @@ def run(
 ) -> None:
     """Run one navigation episode and print how it went."""
     split_method(method)  # an unknown method or a bad option fails before any work
+    sensor_spec = parse_sensor(sensor)
     name, grid_map = resolve_map(map_path, env)
     index = 0
     if episode is not None:
@@ -68,7 +73,8 @@ def run(
     reasoner = _reasoner(llm, method,
                          reasoner_options(base_url, model, None, False, llm_option))
     record = run_episode(grid_map, ep, method=method, reasoner=reasoner, view=view,
-                         horizon=horizon, seed=seed, env_name=name, index=index)
+                         horizon=horizon, seed=seed, env_name=name, index=index,
+                         sensor=sensor_spec)
     if picture is not None:
         from signnav.visualisation.episode import render_episode
 

@@ -5,8 +5,8 @@ An output folder holds:
 * ``results.jsonl``: one :class:`EpisodeRecord` a line, appended (one ``write`` call, so
   shards may share the file) as each episode finishes. A rerun skips the episodes
   already there, so an interrupted run loses nothing that finished.
-* ``bench.json``: what the folder is a benchmark of (environments, methods, reasoner),
-  merged over reruns, so that summaries keep one order whatever finished first.
+* ``bench.json``: what the folder is a benchmark of (environments, methods, reasoner,
+  sensor model), merged over reruns, so that summaries keep one order whatever finished first.
 * ``summary.json``, ``table.md``, ``table.tex``: rebuilt from the results after every
   run, or by :func:`report` (``signnav bench-report``) from one or several folders.
 """
@@ -26,6 +26,7 @@ from signnav.evaluation.metrics import EpisodeRecord
 from signnav.evaluation.suite import EnvSpec, Job, JobKey, make_jobs, shard_jobs
 from signnav.evaluation.tables import Summary, summarise, table_latex, table_markdown
 from signnav.policies.base import split_method
+from signnav.world.observation import parse_sensor
 
 __all__ = [
     "MANIFEST_FILE",
@@ -130,13 +131,18 @@ class Manifest:
     methods: list[str]
     llm: str
     llm_config: dict[str, Any] = field(default_factory=dict)
+    sensor: str = "window"  # a manifest written before sensors existed is a window one
 
     def merge(self, other: Manifest, *, where: str) -> Manifest:
-        """Both manifests' environments and methods (ours first); the reasoner must agree."""
+        """Both manifests' environments and methods (ours first); the reasoner and the
+        sensor must agree."""
         if (self.llm, self.llm_config) != (other.llm, other.llm_config):
             raise ConfigError(
                 f"{where} holds results with --llm {self.llm} {self.llm_config or ''}, not "
                 f"--llm {other.llm} {other.llm_config or ''}; use another --out".replace("  ", " "))
+        if self.sensor != other.sensor:
+            raise ConfigError(f"{where} holds results with --sensor {self.sensor}, not "
+                              f"--sensor {other.sensor}; use another --out")
         names = {e.name: e for e in self.envs}
         for env in other.envs:
             if env.name in names and names[env.name] != env:
@@ -144,11 +150,13 @@ class Manifest:
                                   "from another source; use another --out")
         envs = self.envs + [e for e in other.envs if e.name not in names]
         methods = self.methods + [m for m in other.methods if m not in self.methods]
-        return Manifest(envs=envs, methods=methods, llm=self.llm, llm_config=self.llm_config)
+        return Manifest(envs=envs, methods=methods, llm=self.llm, llm_config=self.llm_config,
+                        sensor=self.sensor)
 
     def to_dict(self) -> dict[str, Any]:
         return {"format": MANIFEST_FORMAT, "llm": self.llm, "llm_config": self.llm_config,
-                "methods": self.methods, "envs": [e.to_dict() for e in self.envs]}
+                "sensor": self.sensor, "methods": self.methods,
+                "envs": [e.to_dict() for e in self.envs]}
 
     @classmethod
     def read(cls, folder: Path) -> Manifest | None:
@@ -161,7 +169,8 @@ class Manifest:
                 raise ValueError(f"format is not {MANIFEST_FORMAT}")
             return cls(envs=[EnvSpec.from_dict(e) for e in d["envs"]],
                        methods=[str(m) for m in d["methods"]], llm=str(d["llm"]),
-                       llm_config=dict(d.get("llm_config") or {}))
+                       llm_config=dict(d.get("llm_config") or {}),
+                       sensor=str(d.get("sensor", "window")))
         except (ValueError, KeyError, TypeError, AttributeError) as exc:
             raise ConfigError(f"{path}: not a signnav bench manifest ({exc})") from None
 
@@ -213,8 +222,9 @@ def run_bench(
         split_method(m)  # an unknown method or option fails before any work
     folder = Path(out)
     folder.mkdir(parents=True, exist_ok=True)
+    sensor = str(parse_sensor(config.sensor))  # a bad spec fails before any work
     wanted = Manifest(envs=list(envs), methods=list(methods), llm=config.llm,
-                      llm_config=dict(config.llm_config))
+                      llm_config=dict(config.llm_config), sensor=sensor)
     existing = Manifest.read(folder)
     manifest = existing.merge(wanted, where=str(folder)) if existing else wanted
     jobs = shard_jobs(make_jobs(list(envs), list(methods), episodes), *shard)

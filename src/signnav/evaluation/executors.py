@@ -46,11 +46,13 @@ EXECUTORS: tuple[ExecutorName, ...] = ("process", "ray")
 
 @dataclass(frozen=True, slots=True, kw_only=True)
 class JobConfig:
-    """What every job of a benchmark shares: the reasoning backend and record options."""
+    """What every job of a benchmark shares: the reasoning backend, the sensor model and
+    record options."""
 
     llm: str = "rules"
     llm_config: Mapping[str, Any] = field(default_factory=dict)
     keep_path: bool = True
+    sensor: str = "window"
 
 
 def run_job(job: Job, config: JobConfig) -> EpisodeRecord:
@@ -68,7 +70,7 @@ def run_job(job: Job, config: JobConfig) -> EpisodeRecord:
     try:
         return run_episode(grid_map, episodes[job.episode], method=job.method,
                            reasoner=reasoner, env_name=job.env.name, index=job.episode,
-                           keep_path=config.keep_path)
+                           keep_path=config.keep_path, sensor=config.sensor)
     except SignnavError:
         raise
     except Exception as exc:

@@ -12,6 +12,7 @@ from signnav.policies.base import Policy, PolicySetup, Task, make_policy, needs_
 from signnav.world.env import NavEnv
 from signnav.world.episodes import Episode
 from signnav.world.grid import GridMap
+from signnav.world.observation import SensorSpec
 
 if TYPE_CHECKING:
     from signnav.reasoning.base import Reasoner
@@ -32,16 +33,18 @@ def run_episode(
     env_name: str | None = None,
     index: int = 0,
     keep_path: bool = True,
+    sensor: str | SensorSpec | None = None,
 ) -> EpisodeRecord:
     """Run one episode of ``method`` and measure it.
 
     View and horizon come from the arguments, else the episode, else the map's defaults.
-    The seed comes from the argument, else the episode, else ``index``.
+    The seed comes from the argument, else the episode, else ``index``. ``sensor`` is the
+    sensor model (default ``window``; see :mod:`signnav.world.observation`).
     """
     view = view if view is not None else episode.view
     horizon = horizon if horizon is not None else episode.horizon
     seed = seed if seed is not None else episode.seed if episode.seed is not None else index
-    env = NavEnv(grid_map, view=view, horizon=horizon)
+    env = NavEnv(grid_map, view=view, horizon=horizon, sensor=sensor)
     obs, _ = env.reset(seed=seed, options={"start": episode.start, "goal": episode.command})
     if isinstance(method, str):
         name = method

@@ -10,6 +10,13 @@ Observation (a dict):
 Reward -1 a step and 0 on the step that reaches the goal; ``terminated`` at the goal,
 ``truncated`` at the horizon. A move into an occupied cell leaves the agent in place and
 still counts as a step.
+
+The agent's heading is the direction of its last move (or turn); it starts as the
+``heading`` reset option, else up. With the default ``window`` sensor it changes nothing.
+With a directional sensor (``cone:...``, see :mod:`signnav.world.observation`) the agent
+sees only what lies ahead, and an action in a direction other than the heading turns the
+agent in place to face it, costing a step (any turn, 90 or 180 degrees, is one step);
+the same action again then moves.
 """
 
 from __future__ import annotations
@@ -27,13 +34,12 @@ from signnav.reasoning.goals import extract_goal
 from signnav.registry import closest
 from signnav.world.cells import DELTAS, Action, Cell
 from signnav.world.grid import GridMap
-from signnav.world.observation import check_view, visible_window
+from signnav.world.observation import GridSensor, SensorSpec, check_view
 
 __all__ = ["DEFAULT_HORIZON", "DEFAULT_VIEW", "NavEnv", "Observation"]
 
 DEFAULT_VIEW = 3
 DEFAULT_HORIZON = 500
-_OUTSIDE = -2  # padding value for cells beyond the map edge
 
 Observation = dict[str, Any]
 
@@ -58,6 +64,7 @@ class NavEnv(gym.Env[Observation, np.int64]):
         view: Window size k (odd); default the map's, else 3.
         horizon: Step limit T; default the map's, else 500.
         render_mode: ``"ansi"`` for a text picture, or ``None``.
+        sensor: ``"window"`` (default), ``"cone:fov=120:range=15"`` or a ``SensorSpec``.
     """
 
     metadata = {"render_modes": ["ansi"], "render_fps": 4}  # noqa: RUF012
@@ -71,6 +78,7 @@ class NavEnv(gym.Env[Observation, np.int64]):
         view: int | None = None,
         horizon: int | None = None,
         render_mode: str | None = None,
+        sensor: str | SensorSpec | None = None,
     ) -> None:
         self.map = grid_map
         self.view = check_view(view if view is not None else grid_map.defaults.view or DEFAULT_VIEW)
@@ -86,17 +94,7 @@ class NavEnv(gym.Env[Observation, np.int64]):
         self._default_command = goal if goal is not None else f"Go to room {rooms[0]}" if rooms \
             else None
 
-        k = self.view
-        h = k // 2
-        rows, cols = grid_map.shape
-        self._padded = np.full((rows + 2 * h, cols + 2 * h), _OUTSIDE, dtype=np.int8)
-        self._padded[h:h + rows, h:h + cols] = grid_map.kinds
-        self._padded_labels = np.full(self._padded.shape, -1, dtype=np.int32)
-        self._padded_labels[h:h + rows, h:h + cols] = grid_map.label_index
-        self._label_items = [
-            {"room": lab.room or "", "sign": lab.sign or ""} for lab in grid_map.labels.values()
-        ]
-        self._label_cells = grid_map.label_cells
+        self.sensor = GridSensor(grid_map, view=self.view, sensor=sensor)
 
         texts = [t for lab in grid_map.labels.values() for t in (lab.room, lab.sign) if t]
         charset = set(string.printable) | {ch for t in texts for ch in t}
@@ -108,6 +106,7 @@ class NavEnv(gym.Env[Observation, np.int64]):
         self.action_space = spaces.Discrete(len(Action))
 
         self.position: Cell = (0, 0)
+        self.heading = Action.UP
         self.goal = ""
         self.command = ""
         self.steps = 0
@@ -135,9 +134,11 @@ class NavEnv(gym.Env[Observation, np.int64]):
     ) -> tuple[Observation, dict[str, Any]]:
         super().reset(seed=seed)
         options = dict(options or {})
-        unknown = set(options) - {"start", "goal"}
+        unknown = set(options) - {"start", "goal", "heading"}
         if unknown:
-            raise ConfigError(f"unknown reset option(s) {sorted(unknown)}; use 'start' and 'goal'")
+            raise ConfigError(f"unknown reset option(s) {sorted(unknown)}; use 'start', 'goal' "
+                              "and 'heading'")
+        self.heading = _parse_heading(options.get("heading", Action.UP))
         command = options.get("goal", self._default_command)
         if command is None:
             raise GoalError(f"map {self.map.name!r} has no rooms to go to")
@@ -170,8 +171,12 @@ class NavEnv(gym.Env[Observation, np.int64]):
             raise ConfigError(f"action must be 0-3 (up, down, left, right), got {action!r}")
         r, c = self.position
         nr, nc = r + int(DELTAS[a, 0]), c + int(DELTAS[a, 1])
-        if self.map.is_free((nr, nc)):
-            self.position = (nr, nc)
+        if self.sensor.spec.directional and a != self.heading:
+            self.heading = Action(a)  # turn in place: a step, no move
+        else:
+            self.heading = Action(a)
+            if self.map.is_free((nr, nc)):
+                self.position = (nr, nc)
         self.steps += 1
         terminated = bool(self._goal_mask[self.position])
         truncated = not terminated and self.steps >= self.horizon
@@ -203,26 +208,23 @@ class NavEnv(gym.Env[Observation, np.int64]):
         return goal
 
     def _observe(self) -> Observation:
-        k = self.view
-        r, c = self.position
-        window = self._padded[r:r + k, c:c + k]
-        inside = window != _OUTSIDE
-        visible = visible_window(window > 0, inside)
-        kinds = np.where(visible, window, -1).astype(np.int8)
-        occupancy = np.where(visible, (window > 0).astype(np.int8), -1).astype(np.int8)
-        idx = self._padded_labels[r:r + k, c:c + k][visible]
-        labels = tuple(
-            {"cell": np.array(self._label_cells[i], dtype=np.int64), **self._label_items[i]}
-            for i in np.sort(idx[idx >= 0])
-        )
-        return {
-            "occupancy": occupancy,
-            "kinds": kinds,
-            "position": np.array(self.position, dtype=np.int64),
-            "labels": labels,
-            "goal": self.command,
-        }
+        obs = self.sensor.observe(self.position, self.heading)
+        obs["goal"] = self.command
+        return obs
 
     def _info(self) -> dict[str, Any]:
         return {"position": self.position, "steps": self.steps, "goal": self.goal,
-                "success": self.at_goal}
+                "success": self.at_goal, "heading": self.heading.name.lower()}
+
+
+def _parse_heading(value: object) -> Action:
+    """A heading as an :class:`Action`: the action itself, its index, or its name."""
+    if isinstance(value, str):
+        try:
+            return Action[value.strip().upper()]
+        except KeyError:
+            pass
+    elif isinstance(value, int | np.integer) and not isinstance(value, bool) \
+            and 0 <= int(value) < len(Action):
+        return Action(int(value))
+    raise ConfigError(f"heading must be up, down, left or right (got {value!r})")

@@ -3,20 +3,45 @@
 A cell of the window is seen when no occupied cell lies strictly between the agent and
 it on the Bresenham line from the agent; occupied cells themselves are seen, so walls,
 doors and the text on them are read.
+
+Two sensor models (:class:`SensorSpec`, ``--sensor``):
+
+* ``window`` (the paper, the default): every cell of the window in line of sight;
+* ``cone:fov=DEG:range=CELLS``: a forward-facing sensor. Of the window it sees only the
+  cells within ``range`` cells (centre to centre) whose bearing from the agent is within
+  ``fov / 2`` of the agent's heading, in line of sight, plus the agent's own cell. The
+  heading is one of the four grid directions (an :class:`~signnav.world.cells.Action`).
+  The cone masks are precomputed per (view, fov, range, heading), like the ray tables.
 """
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import lru_cache
+from typing import Any, Literal
 
 import numpy as np
 from numpy.typing import NDArray
 
 from signnav.errors import ConfigError
-from signnav.world.cells import Cell
+from signnav.world.cells import DELTAS, Action, Cell
+from signnav.world.grid import GridMap
 
-__all__ = ["RayTable", "bresenham", "check_view", "ray_table", "visible_window"]
+__all__ = [
+    "OUTSIDE",
+    "GridSensor",
+    "RayTable",
+    "SensorSpec",
+    "bresenham",
+    "check_view",
+    "cone_mask",
+    "parse_sensor",
+    "ray_table",
+    "visible_window",
+]
+
+OUTSIDE = -2  # padding value for cells beyond the map edge
 
 
 def check_view(view: object) -> int:
@@ -80,13 +105,16 @@ def ray_table(view: int) -> RayTable:
 
 
 def visible_window(
-    occupied_window: NDArray[np.bool_], inside: NDArray[np.bool_]
+    occupied_window: NDArray[np.bool_], inside: NDArray[np.bool_],
+    cone: NDArray[np.bool_] | None = None,
 ) -> NDArray[np.bool_]:
     """Which cells of a window centred on the agent are in line of sight.
 
     Args:
         occupied_window: (k, k) occupancy around the agent (cells outside the map: any value).
         inside: (k, k) mask of window cells that lie inside the map.
+        cone: (k, k) mask of the cells a directional sensor covers (:func:`cone_mask`);
+            ``None`` for the whole window.
     """
     k = occupied_window.shape[0]
     table = ray_table(k)
@@ -94,4 +122,143 @@ def visible_window(
     flat[:-1] = occupied_window.ravel()
     blocked = flat[table.between].any(axis=1)
     visible: NDArray[np.bool_] = (~blocked).reshape(k, k) & inside
+    if cone is not None:
+        visible &= cone
     return visible
+
+
+# -- sensor models ----------------------------------------------------------------------
+SensorKind = Literal["window", "cone"]
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class SensorSpec:
+    """What the agent sees of its window: all of it, or a forward-facing cone.
+
+    ``fov`` (degrees, full angle) and ``range`` (cells) only matter for ``cone``.
+    ``str(spec)`` is the canonical text (``window``, ``cone:fov=120:range=15``).
+    """
+
+    kind: SensorKind = "window"
+    fov: float = 120.0
+    range: float = 15.0
+
+    @property
+    def directional(self) -> bool:
+        """Whether what is seen depends on the heading (and turning costs a step)."""
+        return self.kind == "cone"
+
+    def __str__(self) -> str:
+        if self.kind == "window":
+            return "window"
+        return f"cone:fov={self.fov:g}:range={self.range:g}"
+
+
+_CONE_KEYS = ("fov", "range")
+
+
+def parse_sensor(spec: str | SensorSpec | None) -> SensorSpec:
+    """A sensor spec (``window``, ``cone``, ``cone:fov=120:range=15``) as a :class:`SensorSpec`."""
+    if spec is None:
+        return SensorSpec()
+    if isinstance(spec, SensorSpec):
+        return spec
+    name, *parts = str(spec).strip().split(":")
+    if name == "window" and not parts:
+        return SensorSpec()
+    if name != "cone":
+        raise ConfigError(f"sensor must be 'window' or 'cone[:fov=DEG][:range=CELLS]', "
+                          f"got {spec!r}")
+    values: dict[str, Any] = {}
+    for part in parts:
+        key, sep, value = part.partition("=")
+        if not sep or key not in _CONE_KEYS or key in values:
+            raise ConfigError(f"cone sensor options are fov=DEG and range=CELLS, once each "
+                              f"(got {part!r} in {spec!r})")
+        try:
+            number = float(value)
+        except ValueError:
+            raise ConfigError(f"sensor option {key} must be a number, got {value!r}") from None
+        values[key] = number
+    fov, rng = values.get("fov", 120.0), values.get("range", 15.0)
+    if not (0 < fov <= 360) or not math.isfinite(fov):
+        raise ConfigError(f"sensor fov must be in (0, 360] degrees, got {fov:g}")
+    if not (rng >= 1) or not math.isfinite(rng):
+        raise ConfigError(f"sensor range must be at least 1 cell, got {rng:g}")
+    return SensorSpec(kind="cone", fov=fov, range=rng)
+
+
+@lru_cache(maxsize=64)
+def cone_mask(view: int, fov: float, range_: float, heading: int) -> NDArray[np.bool_]:
+    """(k, k) cells of the window a cone sensor facing ``heading`` covers (read-only).
+
+    A cell is covered when its centre is at most ``range_`` cells from the agent's and
+    its bearing is within ``fov / 2`` degrees of the heading; the agent's cell always is.
+    """
+    k = check_view(view)
+    h = k // 2
+    dr, dc = np.mgrid[-h:h + 1, -h:h + 1]
+    hr, hc = (int(v) for v in DELTAS[int(Action(heading))])
+    dist = np.hypot(dr, dc)
+    cos = np.divide(dr * hr + dc * hc, dist, out=np.ones_like(dist), where=dist > 0)
+    half = math.radians(fov / 2.0)
+    mask: NDArray[np.bool_] = (dist <= range_ + 1e-9) & (cos >= math.cos(half) - 1e-9)
+    mask[h, h] = True
+    mask.setflags(write=False)
+    return mask
+
+
+class GridSensor:
+    """Observations of a map around any cell: the simulator's and the robot loop's eyes.
+
+    Args:
+        grid_map: The ground-truth (or annotated) map.
+        view: Window size k (odd).
+        sensor: The sensor model; a directional one needs ``view >= 3``.
+    """
+
+    def __init__(self, grid_map: GridMap, *, view: int,
+                 sensor: str | SensorSpec | None = None) -> None:
+        self.map = grid_map
+        self.view = check_view(view)
+        self.spec = parse_sensor(sensor)
+        if self.spec.directional and self.view < 3:
+            raise ConfigError(f"the {self.spec} sensor needs view >= 3 (got {self.view}): "
+                              "after a turn the agent must see the cell ahead")
+        k = self.view
+        h = k // 2
+        rows, cols = grid_map.shape
+        self._padded = np.full((rows + 2 * h, cols + 2 * h), OUTSIDE, dtype=np.int8)
+        self._padded[h:h + rows, h:h + cols] = grid_map.kinds
+        self._padded_labels = np.full(self._padded.shape, -1, dtype=np.int32)
+        self._padded_labels[h:h + rows, h:h + cols] = grid_map.label_index
+        self._label_items = [
+            {"room": lab.room or "", "sign": lab.sign or ""} for lab in grid_map.labels.values()
+        ]
+        self._label_cells = grid_map.label_cells
+
+    def observe(self, position: Cell, heading: Action | int = Action.UP) -> dict[str, Any]:
+        """``occupancy``, ``kinds``, ``position`` and ``labels`` seen from ``position``.
+
+        ``heading`` only matters for a directional sensor.
+        """
+        k = self.view
+        r, c = position
+        window = self._padded[r:r + k, c:c + k]
+        inside = window != OUTSIDE
+        cone = cone_mask(k, self.spec.fov, self.spec.range, int(heading)) \
+            if self.spec.directional else None
+        visible = visible_window(window > 0, inside, cone)
+        kinds = np.where(visible, window, -1).astype(np.int8)
+        occupancy = np.where(visible, (window > 0).astype(np.int8), -1).astype(np.int8)
+        idx = self._padded_labels[r:r + k, c:c + k][visible]
+        labels = tuple(
+            {"cell": np.array(self._label_cells[i], dtype=np.int64), **self._label_items[i]}
+            for i in np.sort(idx[idx >= 0])
+        )
+        return {
+            "occupancy": occupancy,
+            "kinds": kinds,
+            "position": np.array(position, dtype=np.int64),
+            "labels": labels,
+        }
