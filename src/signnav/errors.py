@@ -11,6 +11,7 @@ __all__ = [
     "GoalError",
     "MapFormatError",
     "ReasonerError",
+    "RobotError",
     "SignnavError",
     "UnknownNameError",
 ]
@@ -45,3 +46,7 @@ class UnknownNameError(SignnavError, KeyError):
 
 class ReasonerError(SignnavError, RuntimeError):
     """A reasoning backend could not give a valid answer."""
+
+
+class RobotError(SignnavError, RuntimeError):
+    """A robot or its bridge failed: unreachable, E-stopped, lost, or a fault mid-move."""

@@ -26,6 +26,7 @@ _COMMAND_MODULES = (
     "signnav.cli.reasoning",
     "signnav.cli.envs",
     "signnav.cli.render",
+    "signnav.cli.deploy",
 )
 
 

@@ -36,7 +36,7 @@ from signnav.world.cells import DELTAS, Action, Cell
 from signnav.world.grid import GridMap
 from signnav.world.observation import GridSensor, SensorSpec, check_view
 
-__all__ = ["DEFAULT_HORIZON", "DEFAULT_VIEW", "NavEnv", "Observation"]
+__all__ = ["DEFAULT_HORIZON", "DEFAULT_VIEW", "NavEnv", "Observation", "resolve_goal"]
 
 DEFAULT_VIEW = 3
 DEFAULT_HORIZON = 500
@@ -201,11 +201,7 @@ class NavEnv(gym.Env[Observation, np.int64]):
         return self._goal_mask
 
     def _resolve_goal(self, command: str) -> str:
-        goal = extract_goal(command)
-        if not self.map.has_room(goal):
-            near = ", ".join(closest(goal, sorted(self.map.rooms))) or "none"
-            raise GoalError(f"map {self.map.name!r} has no room {goal!r}; closest ids: {near}")
-        return goal
+        return resolve_goal(self.map, command)
 
     def _observe(self) -> Observation:
         obs = self.sensor.observe(self.position, self.heading)
@@ -215,6 +211,15 @@ class NavEnv(gym.Env[Observation, np.int64]):
     def _info(self) -> dict[str, Any]:
         return {"position": self.position, "steps": self.steps, "goal": self.goal,
                 "success": self.at_goal, "heading": self.heading.name.lower()}
+
+
+def resolve_goal(grid_map: GridMap, command: str) -> str:
+    """The room id ``command`` names, checked to be a room of ``grid_map``."""
+    goal = extract_goal(command)
+    if not grid_map.has_room(goal):
+        near = ", ".join(closest(goal, sorted(grid_map.rooms))) or "none"
+        raise GoalError(f"map {grid_map.name!r} has no room {goal!r}; closest ids: {near}")
+    return goal
 
 
 def _parse_heading(value: object) -> Action:

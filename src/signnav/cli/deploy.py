@@ -1,0 +1,84 @@
+"""``signnav deploy``: drive a robot (simulated, Spot, or ROS 2 via rosbridge) to a room."""
+
+from __future__ import annotations
+
+from typing import Annotated
+
+import typer
+from rich.console import Console
+
+from signnav.cli.app import app
+from signnav.cli.common import emit_json, parse_cell
+from signnav.errors import ConfigError
+
+
+@app.command()
+def deploy(
+    config: Annotated[str, typer.Option("--config", help="A signnav-robot/1 config file.")],
+    goal: Annotated[str | None, typer.Option(
+        "--goal", help='The command, e.g. "Go to room 621".')] = None,
+    robot: Annotated[str, typer.Option("--robot", help="sim, spot or ros2.")] = "sim",
+    episode: Annotated[int | None, typer.Option(
+        "--episode", help="Start and goal of a shipped episode of the config's built-in map.")
+    ] = None,
+    start: Annotated[str | None, typer.Option(
+        "--start", help="Calibration cell ROW,COL (where the robot stands now).")] = None,
+    facing: Annotated[str | None, typer.Option(
+        "--facing", help="up, down, left, right, or a yaw in degrees (map frame).")] = None,
+    method: Annotated[str | None, typer.Option("--method", help="Override policy.method.")
+                      ] = None,
+    sensor: Annotated[str | None, typer.Option("--sensor", help="Override policy.sensor.")
+                      ] = None,
+    log: Annotated[str | None, typer.Option("--log", help="JSON-lines log (else the config's).")
+                   ] = None,
+    save_calibration: Annotated[str | None, typer.Option(
+        "--save-calibration", help="Write the calibration taken at the start to this file.")
+    ] = None,
+    picture: Annotated[str | None, typer.Option(
+        "--picture", help="Draw the map and the cells visited to this PNG.")] = None,
+    as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
+) -> None:
+    """Deploy a navigation policy on a robot, cell by cell, until it reaches the room."""
+    from signnav.robot.config import ROBOTS, load_config
+    from signnav.robot.session import run_deployment
+
+    if robot not in ROBOTS:
+        raise ConfigError(f"--robot must be one of {', '.join(ROBOTS)}, got {robot!r}")
+    cfg = load_config(config)
+    cell = parse_cell(start) if start else None
+    command = goal
+    if episode is not None:
+        from signnav.buildings.catalog import ENV_NAMES, load_env_episodes
+
+        if cfg.spec.map not in ENV_NAMES:
+            raise ConfigError("--episode needs a config whose map is a built-in environment")
+        episodes = load_env_episodes(cfg.spec.map)
+        if not 0 <= episode < len(episodes):
+            raise ConfigError(f"--episode must be 0-{len(episodes) - 1} for {cfg.spec.map}, "
+                              f"got {episode}")
+        cell = cell or episodes[episode].start
+        command = command or episodes[episode].command
+    if command is None:
+        raise ConfigError('give --goal "Go to room N" (or --episode I)')
+    yaw: str | float | None = facing
+    if facing is not None:
+        try:
+            yaw = float(facing)
+        except ValueError:
+            yaw = facing
+    result = run_deployment(cfg, robot, command, cell=cell, facing=yaw, log_path=log,
+                            save_calibration=save_calibration, method=method, sensor=sensor)
+    if picture is not None:
+        from signnav.visualisation.episode import render_episode
+
+        render_episode(cfg.map, result.path, picture, goal=result.goal,
+                       title=f"deploy {robot} on {cfg.map_name}: room {result.goal}, "
+                             f"{result.reason}, {result.moves} moves")
+    if as_json:
+        emit_json({"robot": robot, "map": cfg.map_name, **result.to_dict()})
+        return
+    verdict = "[green]reached[/]" if result.success else f"[red]stopped ({result.reason})[/]"
+    Console(soft_wrap=True).print(
+        f"deploy {robot} on {cfg.map_name}: {verdict} room {result.goal} after {result.steps} "
+        f"steps ({result.moves} waypoints sent, {result.failed_moves} not reached, "
+        f"{result.refused} refused) in {result.elapsed_s:.1f} s")

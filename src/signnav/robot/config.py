@@ -1,0 +1,226 @@
+"""``signnav-robot/1``: the deployment config file behind ``signnav deploy`` (docs/robot.md).
+
+It names the map and anchors it to the world (frame), says how the robot is calibrated,
+which policy drives it, the speed and step limits, and how to reach each kind of robot.
+Credentials are never in the file: it names the environment variables that hold them.
+Paths in it are relative to the file.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+from typing import Any, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError
+
+from signnav.errors import ConfigError, MapFormatError, SignnavError
+from signnav.robot.calibration import Calibration
+from signnav.robot.frame import GridFrame, Pose2D
+from signnav.robot.loop import DeployLimits
+from signnav.robot.sim import SimFaults
+from signnav.world.cells import Cell
+from signnav.world.grid import GridMap
+from signnav.world.observation import parse_sensor
+from signnav.world.yamlio import YamlDoc, describe_validation_error
+
+__all__ = ["FORMAT", "ROBOTS", "DeployConfig", "load_config", "loads_config"]
+
+FORMAT = "signnav-robot/1"
+ROBOTS = ("sim", "spot", "ros2")
+RobotKind = Literal["sim", "spot", "ros2"]
+
+
+class _Strict(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class FrameSpec(_Strict):
+    resolution: float | None = Field(default=None, gt=0)  # metres a cell
+    origin: tuple[float, float] | None = None  # lower-left corner of the grid, metres
+    heading_deg: float | None = None  # direction of the grid's column axis
+
+
+class CalibrationSpec(_Strict):
+    cell: tuple[int, int] | None = None  # where the robot stands at the start
+    facing: str | float = "right"  # a grid direction or a yaw in degrees (map frame)
+    file: str | None = None  # a saved calibration (signnav-calibration/1)
+    identity: bool = False  # the robot's pose is already in the map frame (nav2 + AMCL)
+
+
+class PolicySpec(_Strict):
+    method: str = "ours"
+    llm: str = "rules"
+    llm_options: dict[str, Any] = {}
+    sensor: str = "window"
+    view: int | None = None
+
+
+class LimitsSpec(_Strict):
+    max_step_m: float | None = Field(default=None, gt=0)
+    relocalise_m: float | None = Field(default=None, gt=0)
+    move_timeout_s: float = Field(default=30.0, gt=0)
+    timeout_s: float = Field(default=1800.0, gt=0)
+    max_steps: int | None = Field(default=None, ge=1)
+    max_failed_moves: int = Field(default=5, ge=1)
+
+
+class SimSpec(_Strict):
+    seed: int = 0
+    speed_mps: float = Field(default=0.5, gt=0)
+    odom_start: tuple[float, float, float] = (0.0, 0.0, 0.0)  # x, y, yaw in degrees
+    drift_m: float = Field(default=0.0, ge=0)
+    yaw_drift_deg: float = Field(default=0.0, ge=0)
+    noise_m: float = Field(default=0.0, ge=0)
+    fail: float = Field(default=0.0, ge=0, lt=1)
+    partial: float = Field(default=0.0, ge=0, lt=1)
+    fault_after: int | None = Field(default=None, ge=1)
+
+    def faults(self) -> SimFaults:
+        return SimFaults(drift_m=self.drift_m, yaw_drift_rad=math.radians(self.yaw_drift_deg),
+                         noise_m=self.noise_m, fail=self.fail, partial=self.partial,
+                         fault_after=self.fault_after)
+
+    def start(self) -> Pose2D:
+        x, y, yaw = self.odom_start
+        return Pose2D(x, y, math.radians(yaw))
+
+
+class SpotSpec(_Strict):
+    hostname: str | None = None  # the robot's address; else $SPOT_HOSTNAME
+    username_env: str = "BOSDYN_CLIENT_USERNAME"
+    password_env: str = "BOSDYN_CLIENT_PASSWORD"
+    client_name: str = "signnav"
+    max_speed_mps: float = Field(default=0.5, gt=0)
+    max_turn_rad_s: float = Field(default=0.8, gt=0)
+    settle_timeout_s: float = Field(default=10.0, gt=0)
+
+
+class Ros2Spec(_Strict):
+    host: str = "localhost"
+    port: int = Field(default=9090, ge=1, le=65535)
+    action: str = "/navigate_to_pose"
+    action_type: str = "nav2_msgs/action/NavigateToPose"
+    pose_source: Literal["amcl", "tf"] = "amcl"
+    pose_topic: str = "/amcl_pose"
+    tf_topic: str = "/tf"
+    map_frame: str = "map"
+    base_frame: str = "base_link"
+    connect_timeout_s: float = Field(default=5.0, gt=0)
+
+
+class RobotsSpec(_Strict):
+    sim: SimSpec = SimSpec()
+    spot: SpotSpec = SpotSpec()
+    ros2: Ros2Spec = Ros2Spec()
+
+
+class ConfigFile(_Strict):
+    format: Literal["signnav-robot/1"] = "signnav-robot/1"
+    map: str
+    frame: FrameSpec = FrameSpec()
+    calibration: CalibrationSpec = CalibrationSpec()
+    policy: PolicySpec = PolicySpec()
+    limits: LimitsSpec = LimitsSpec()
+    log: str | None = None
+    robot: RobotsSpec = RobotsSpec()
+
+
+class DeployConfig:
+    """A checked config: the map and its frame loaded, paths resolved."""
+
+    def __init__(self, spec: ConfigFile, *, base: Path, source: str) -> None:
+        self.spec = spec
+        self.base = base
+        self.source = source
+        self.map_name, self.map = _load_map(spec.map, base, source)
+        f = spec.frame
+        try:
+            self.frame = GridFrame.from_map(
+                self.map, resolution=f.resolution, origin=f.origin,
+                heading=math.radians(f.heading_deg) if f.heading_deg is not None else None)
+        except ConfigError as exc:
+            raise ConfigError(f"{source}: frame: {exc}") from None
+        parse_sensor(spec.policy.sensor)
+        from signnav.policies.base import split_method
+
+        split_method(spec.policy.method)
+        self.limits = DeployLimits(**spec.limits.model_dump())
+        self.log = str(base / spec.log) if spec.log else None
+        cal = spec.calibration
+        if cal.file is not None and cal.identity:
+            raise ConfigError(f"{source}: calibration: give file or identity, not both")
+        if cal.file is None and not cal.identity and cal.cell is None:
+            raise ConfigError(f"{source}: calibration needs cell: [row, col] (where the robot "
+                              "stands at the start), file: or identity: true")
+        self.saved: Calibration | None = None
+        if cal.file is not None:
+            self.saved = Calibration.load(base / cal.file)
+        elif cal.identity:
+            self.saved = Calibration.identity()
+        if cal.cell is not None:
+            self.check_cell(cal.cell, "calibration cell")
+
+    @property
+    def cell(self) -> Cell | None:
+        cell = self.spec.calibration.cell
+        if cell is None and self.saved is not None:
+            cell = self.saved.cell
+        return (int(cell[0]), int(cell[1])) if cell is not None else None
+
+    def check_cell(self, cell: Cell | tuple[int, int], what: str) -> Cell:
+        """``cell`` if it is a free cell of the map, else a one-line error."""
+        c = (int(cell[0]), int(cell[1]))
+        if not self.map.in_bounds(c):
+            raise ConfigError(f"{self.source}: {what} {list(c)} is outside the "
+                              f"{self.map.shape[0]} x {self.map.shape[1]} map {self.map_name!r}")
+        if not self.map.free[c]:
+            raise ConfigError(f"{self.source}: {what} {list(c)} is a wall or door of map "
+                              f"{self.map_name!r}; the robot must stand on a free cell")
+        return c
+
+    def public(self) -> dict[str, Any]:
+        """The config as logged: no secrets are in it (credentials live in the environment)."""
+        return self.spec.model_dump(mode="json")
+
+
+def _load_map(name: str, base: Path, source: str) -> tuple[str, GridMap]:
+    from signnav.buildings.catalog import ENV_NAMES, resolve_map
+
+    if name in ENV_NAMES:
+        return resolve_map(name)
+    path = base / name
+    if not path.exists():
+        raise MapFormatError(f"{source}: map {name!r} is neither a built-in environment nor "
+                             f"a file ({path} does not exist)")
+    try:
+        return resolve_map(str(path))
+    except SignnavError as exc:
+        raise MapFormatError(f"{source}: map: {exc}") from None
+
+
+def loads_config(text: str, *, source: str = "<string>", base: Path | None = None
+                 ) -> DeployConfig:
+    try:
+        doc = YamlDoc(text, source)
+    except yaml.YAMLError:
+        raise ConfigError(f"{source}: invalid YAML") from None
+    if not isinstance(doc.data, dict):
+        raise ConfigError(f"{source}: a {FORMAT} config is a mapping with at least 'map'")
+    try:
+        spec = ConfigFile.model_validate(doc.data)
+    except ValidationError as exc:
+        loc, msg = describe_validation_error(exc)
+        raise ConfigError(f"{source}:{doc.line_of(loc)}: {msg}") from None
+    return DeployConfig(spec, base=base or Path.cwd(), source=source)
+
+
+def load_config(path: str | Path) -> DeployConfig:
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except OSError as exc:
+        raise ConfigError(f"{p}: cannot read the robot config ({exc.strerror or exc})") \
+            from None
+    return loads_config(text, source=str(p), base=p.parent)

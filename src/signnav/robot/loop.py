@@ -1,0 +1,298 @@
+"""The deployment loop: the simulator's policies driving a real (or simulated) robot.
+
+Each step (Section V-C of the paper): read the robot's odometry pose, take it to the
+grid through the calibration and re-localise to the nearest free cell of the map; stop
+if that cell reaches the goal; build the observation around it with the simulator's own
+sensor code (:class:`~signnav.world.observation.GridSensor`); let the policy act; turn
+the action into the next waypoint (the neighbouring cell's centre, with the yaw of the
+move) and send it. With a directional sensor an action away from the heading is a turn
+in place (the same cell, the new yaw), as in the simulator.
+
+A waypoint that is not a free cell of the map, or lies farther than ``max_step_m`` from
+the robot, is refused and not sent; the robot stays, and the policy learns that the
+move did not happen (as a move into a wall in the simulator). The robot is stopped when
+the loop ends, whatever ends it: the goal, the step limit, the timeout, too many failed
+moves, Ctrl-C or any exception. Every pose, command and outcome is one JSON line of the
+log; :func:`replay_path` reads the cells back for the episode figures.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+import time
+from collections.abc import Callable, Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import IO, TYPE_CHECKING, Any, Literal
+
+from signnav.errors import ConfigError, RobotError
+from signnav.policies.base import PolicySetup, Task, make_policy, needs_reasoner
+from signnav.robot.base import Robot
+from signnav.robot.calibration import Calibration
+from signnav.robot.frame import GridFrame, Pose2D
+from signnav.world.cells import ACTION_DELTAS, Action, Cell
+from signnav.world.env import DEFAULT_HORIZON, DEFAULT_VIEW, resolve_goal
+from signnav.world.grid import GridMap
+from signnav.world.observation import GridSensor, SensorSpec
+
+if TYPE_CHECKING:
+    from signnav.reasoning.base import Reasoner
+
+__all__ = ["DeployLimits", "DeployLog", "DeployResult", "StopReason", "deploy", "replay_path"]
+
+StopReason = Literal["reached", "exhausted", "steps", "timeout", "failed-moves"]
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class DeployLimits:
+    """Speed and step limits. Distances in metres, times in seconds.
+
+    ``max_step_m`` and ``relocalise_m`` default to 1.5 and 0.75 cells of the frame.
+    ``max_steps`` defaults to the map's horizon.
+    """
+
+    max_step_m: float | None = None
+    relocalise_m: float | None = None
+    move_timeout_s: float = 30.0
+    timeout_s: float = 1800.0
+    max_steps: int | None = None
+    max_failed_moves: int = 5
+
+    def __post_init__(self) -> None:
+        for name in ("max_step_m", "relocalise_m", "move_timeout_s", "timeout_s"):
+            value = getattr(self, name)
+            if value is not None and not (value > 0 and math.isfinite(value)):
+                raise ConfigError(f"limits.{name} must be > 0 (got {value!r})")
+        if self.max_steps is not None and self.max_steps < 1:
+            raise ConfigError(f"limits.max_steps must be >= 1 (got {self.max_steps})")
+        if self.max_failed_moves < 1:
+            raise ConfigError(f"limits.max_failed_moves must be >= 1 (got "
+                              f"{self.max_failed_moves})")
+
+
+class DeployLog:
+    """JSON lines, one an event, each with the clock's ``t``, written as they happen."""
+
+    def __init__(self, path: str | Path | None = None, *, stream: IO[str] | None = None,
+                 clock: Callable[[], float] = time.monotonic) -> None:
+        self.events: list[dict[str, Any]] = []
+        self._fh: IO[str] | None = stream
+        self._own = False
+        if path is not None:
+            try:
+                self._fh = Path(path).open("a", encoding="utf-8")
+            except OSError as exc:
+                raise ConfigError(f"{path}: cannot write the log ({exc.strerror or exc})") \
+                    from None
+            self._own = True
+        self.clock = clock
+
+    def write(self, event: str, **fields: Any) -> None:
+        record = {"t": round(self.clock(), 4), "event": event, **fields}
+        self.events.append(record)
+        if self._fh is not None:
+            self._fh.write(json.dumps(record, ensure_ascii=False) + "\n")
+            self._fh.flush()
+
+    def close(self) -> None:
+        if self._own and self._fh is not None:
+            self._fh.close()
+            self._fh = None
+
+
+@dataclass(slots=True, kw_only=True)
+class DeployResult:
+    """How a deployment went."""
+
+    goal: str
+    reason: StopReason
+    steps: int  # decisions taken (moves, turns and refused waypoints)
+    path: list[Cell]  # the re-localised cell before each decision, and the last one
+    moves: int = 0  # waypoints sent
+    failed_moves: int = 0  # sent waypoints not reached
+    refused: int = 0  # waypoints refused
+    elapsed_s: float = 0.0
+    extra: dict[str, Any] = field(default_factory=dict)
+
+    @property
+    def success(self) -> bool:
+        return self.reason == "reached"
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"goal": self.goal, "success": self.success, "reason": self.reason,
+                "steps": self.steps, "moves": self.moves, "failed_moves": self.failed_moves,
+                "refused": self.refused, "elapsed_s": round(self.elapsed_s, 3),
+                "path": [list(c) for c in self.path], **self.extra}
+
+
+def deploy(
+    robot: Robot,
+    grid_map: GridMap,
+    command: str,
+    *,
+    frame: GridFrame,
+    calibration: Calibration,
+    method: str = "ours",
+    reasoner: Reasoner | None = None,
+    options: Mapping[str, Any] | None = None,
+    sensor: str | SensorSpec | None = None,
+    view: int | None = None,
+    limits: DeployLimits | None = None,
+    log: DeployLog | None = None,
+    clock: Callable[[], float] = time.monotonic,
+    seed: int = 0,
+) -> DeployResult:
+    """Drive ``robot`` to the room ``command`` names with ``method``; stop it at the end.
+
+    The robot must already be ready (inside ``with robot:``). Raises :class:`RobotError`
+    for a fault (re-raised after the robot is stopped), ``KeyboardInterrupt`` likewise.
+    """
+    limits = limits or DeployLimits()
+    log = log or DeployLog(clock=clock)
+    if frame.rows != grid_map.shape[0] or frame.cols != grid_map.shape[1]:
+        raise ConfigError(f"the frame is {frame.rows} x {frame.cols} cells but map "
+                          f"{grid_map.name!r} is {grid_map.shape[0]} x {grid_map.shape[1]}")
+    goal = resolve_goal(grid_map, command)
+    goal_mask = grid_map.goal_mask(goal)
+    k = view if view is not None else grid_map.defaults.view or DEFAULT_VIEW
+    eyes = GridSensor(grid_map, view=k, sensor=sensor)
+    max_steps = limits.max_steps or grid_map.defaults.horizon or DEFAULT_HORIZON
+    max_step_m = limits.max_step_m or 1.5 * frame.resolution
+    relocalise_m = limits.relocalise_m or 0.75 * frame.resolution
+    if reasoner is None and needs_reasoner(method):
+        from signnav.reasoning import make_reasoner
+
+        reasoner = make_reasoner("rules")
+    policy = make_policy(method, PolicySetup(reasoner=reasoner, ground_truth=grid_map,
+                                             options=dict(options or {})))
+
+    t0 = clock()
+    deadline = t0 + limits.timeout_s
+    result = DeployResult(goal=goal, reason="steps", steps=0, path=[])
+    log.write("start", robot=robot.name, map=grid_map.name, goal=goal, command=command,
+              method=method, sensor=str(eyes.spec), view=k, frame=frame.to_dict(),
+              calibration=calibration.to_dict(), max_steps=max_steps, max_step_m=max_step_m,
+              timeout_s=limits.timeout_s)
+    why = "finished"
+    try:
+        cell, here = _localise(robot, frame, calibration, grid_map, relocalise_m, log)
+        policy.reset(Task(goal=goal, command=command, shape=grid_map.shape, view=k,
+                          horizon=max_steps, seed=seed))
+        failed_in_a_row = 0
+        while True:
+            result.path.append(cell)
+            if goal_mask[cell]:
+                result.reason = "reached"
+                break
+            if result.steps >= max_steps:
+                result.reason = "steps"
+                break
+            if clock() >= deadline:
+                result.reason = "timeout"
+                break
+            heading = frame.direction_of(here.yaw)
+            obs = eyes.observe(cell, heading)
+            obs["goal"] = command
+            action = policy.act(obs)
+            result.steps += 1
+            if action is None:
+                result.reason = "exhausted"
+                break
+            action = Action(action)
+            turn = eyes.spec.directional and action != heading
+            dr, dc = ACTION_DELTAS[action]
+            target = cell if turn else (cell[0] + dr, cell[1] + dc)
+            waypoint = frame.cell_pose(target, action)
+            refusal = _refusal(grid_map, target, waypoint, here, max_step_m)
+            if refusal:
+                result.refused += 1
+                log.write("refused", step=result.steps, action=action.name.lower(),
+                          cell=list(target), why=refusal)
+            else:
+                odom_goal = calibration.to_odom(waypoint)
+                log.write("command", step=result.steps, action=action.name.lower(),
+                          turn=turn, cell=list(target), grid=waypoint.to_list(),
+                          odom=odom_goal.to_list())
+                timeout = min(limits.move_timeout_s, max(deadline - clock(), 1e-3))
+                result.moves += 1
+                outcome = robot.go_to(odom_goal, timeout)
+                log.write("moved", step=result.steps, reached=outcome.reached,
+                          detail=outcome.detail)
+                if outcome.reached:
+                    failed_in_a_row = 0
+                else:
+                    result.failed_moves += 1
+                    failed_in_a_row += 1
+                    if failed_in_a_row >= limits.max_failed_moves:
+                        cell, here = _localise(robot, frame, calibration, grid_map,
+                                               relocalise_m, log)
+                        result.path.append(cell)
+                        result.reason = "failed-moves"
+                        break
+            cell, here = _localise(robot, frame, calibration, grid_map, relocalise_m, log)
+    except KeyboardInterrupt:
+        why = "interrupted"
+        raise
+    except BaseException as exc:
+        why = f"{type(exc).__name__}: {exc}"
+        raise
+    finally:
+        try:
+            robot.stop()
+        finally:
+            result.elapsed_s = clock() - t0
+            log.write("stop", why=why)
+            if why == "finished":
+                log.write("end", **result.to_dict())
+    return result
+
+
+def _localise(robot: Robot, frame: GridFrame, calibration: Calibration, grid_map: GridMap,
+              limit_m: float, log: DeployLog) -> tuple[Cell, Pose2D]:
+    """The robot's nearest free cell and its pose in the grid's map frame."""
+    odom = robot.pose()
+    here = calibration.to_grid(odom)
+    cell, off = frame.nearest_free(grid_map.free, here.x, here.y)
+    log.write("pose", odom=odom.to_list(), grid=here.to_list(), cell=list(cell),
+              offset_m=round(off, 4))
+    if off > limit_m:
+        raise RobotError(f"robot is lost: it is {off:.2f} m from the nearest free cell "
+                         f"{list(cell)} (limit {limit_m:.2f} m); re-calibrate")
+    return cell, here
+
+
+def _refusal(grid_map: GridMap, target: Cell, waypoint: Pose2D, here: Pose2D,
+             max_step_m: float) -> str:
+    """Why the waypoint must not be sent ("" when it may)."""
+    if not grid_map.in_bounds(target):
+        return "outside the map"
+    if not grid_map.free[target]:
+        return "not a free cell of the map"
+    far = waypoint.distance(here)
+    if far > max_step_m:
+        return f"{far:.2f} m away, farther than max_step_m {max_step_m:.2f}"
+    return ""
+
+
+def replay_path(log_path: str | Path) -> list[Cell]:
+    """The cells a logged deployment visited, from its ``pose`` events, in order.
+
+    Repeated cells (a turn, a refused or failed move) appear once a decision, as in the
+    episode records of the simulator.
+    """
+    cells: list[Cell] = []
+    try:
+        lines = Path(log_path).read_text(encoding="utf-8").splitlines()
+    except OSError as exc:
+        raise ConfigError(f"{log_path}: cannot read the log ({exc.strerror or exc})") from None
+    for n, line in enumerate(lines, start=1):
+        try:
+            event = json.loads(line)
+        except ValueError:
+            raise ConfigError(f"{log_path}:{n}: not a JSON line") from None
+        if event.get("event") == "start":
+            cells = []
+        elif event.get("event") == "pose":
+            cells.append((int(event["cell"][0]), int(event["cell"][1])))
+    return cells

@@ -1,0 +1,106 @@
+"""One deployment from a config: make the robot, calibrate it, run the loop, log it all."""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable
+from pathlib import Path
+
+from signnav.errors import ConfigError
+from signnav.robot.base import Robot
+from signnav.robot.calibration import Calibration
+from signnav.robot.config import ROBOTS, DeployConfig
+from signnav.robot.loop import DeployLog, DeployResult, deploy
+from signnav.robot.sim import SimClock, SimulatedRobot
+from signnav.world.cells import Cell
+from signnav.world.env import resolve_goal
+
+__all__ = ["make_robot", "run_deployment"]
+
+
+def make_robot(config: DeployConfig, kind: str, *, cell: Cell | None = None
+               ) -> tuple[Robot, Callable[[], float]]:
+    """The robot ``kind`` of the config, and the clock the loop should read."""
+    if kind not in ROBOTS:
+        raise ConfigError(f"unknown robot {kind!r}; use one of {', '.join(ROBOTS)}")
+    if kind == "sim":
+        spec = config.spec.robot.sim
+        start = spec.start()
+        if config.saved is not None:  # stand the simulated robot where the file says
+            if cell is None:
+                raise ConfigError(f"{config.source}: the simulated robot needs a start cell: "
+                                  "give calibration.cell or --start")
+            facing = config.spec.calibration.facing if config.saved.facing is None \
+                else config.saved.facing
+            from signnav.robot.calibration import facing_yaw
+            from signnav.robot.frame import Pose2D
+
+            x, y = config.frame.cell_centre(cell)
+            start = config.saved.to_odom(Pose2D(x, y, facing_yaw(config.frame, facing)))
+        clock = SimClock()
+        return SimulatedRobot(start, faults=spec.faults(), seed=spec.seed,
+                              speed_mps=spec.speed_mps, clock=clock), clock
+    if kind == "spot":
+        from signnav.robot.spot import SpotRobot
+
+        return SpotRobot.from_spec(config.spec.robot.spot), time.monotonic
+    from signnav.robot.ros2 import Ros2Robot
+
+    return Ros2Robot.from_spec(config.spec.robot.ros2), time.monotonic
+
+
+def run_deployment(
+    config: DeployConfig,
+    kind: str,
+    command: str,
+    *,
+    cell: Cell | None = None,
+    facing: str | float | None = None,
+    robot: Robot | None = None,
+    clock: Callable[[], float] | None = None,
+    log_path: str | Path | None = None,
+    save_calibration: str | Path | None = None,
+    method: str | None = None,
+    sensor: str | None = None,
+) -> DeployResult:
+    """Deploy ``kind`` (or the given ``robot``) to the room ``command`` names.
+
+    ``cell`` and ``facing`` override the config's calibration stance (``cell`` must be a
+    free cell). Everything is checked before the robot is touched.
+    """
+    resolve_goal(config.map, command)
+    start = config.check_cell(cell, "start cell") if cell is not None else config.cell
+    if start is None and config.saved is None:
+        raise ConfigError(f"{config.source}: give calibration.cell or --start")
+    facing = facing if facing is not None else config.spec.calibration.facing
+    policy = config.spec.policy
+    method = method or policy.method
+    reasoner = None
+    from signnav.policies.base import needs_reasoner
+
+    if needs_reasoner(method):
+        from signnav.reasoning import make_reasoner
+
+        reasoner = make_reasoner(policy.llm, **policy.llm_options)
+    if robot is None:
+        robot, default_clock = make_robot(config, kind, cell=start)
+        clock = clock or default_clock
+    clock = clock or time.monotonic
+    log = DeployLog(log_path or config.log, clock=clock)
+    try:
+        with robot:
+            if config.saved is not None:
+                calibration = config.saved
+            else:
+                assert start is not None
+                calibration = Calibration.from_stance(config.frame, start, facing,
+                                                      robot.pose())
+            if save_calibration is not None:
+                calibration.save(save_calibration)
+            log.write("config", robot=kind, config=config.public())
+            return deploy(robot, config.map, command, frame=config.frame,
+                          calibration=calibration, method=method, reasoner=reasoner,
+                          sensor=sensor or policy.sensor, view=policy.view,
+                          limits=config.limits, log=log, clock=clock)
+    finally:
+        log.close()
