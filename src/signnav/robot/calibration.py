@@ -39,7 +39,7 @@ def facing_yaw(frame: GridFrame, facing: str | float) -> float:
 class Calibration:
     """``odom_T_grid``, and where it was taken (``cell``, ``facing``) for the record."""
 
-    odom_T_grid: Pose2D  # noqa: N815 - the transform's usual name
+    odom_T_grid: Pose2D
     cell: Cell | None = None
     facing: str | float | None = None
 
@@ -50,14 +50,14 @@ class Calibration:
 
     @classmethod
     def from_stance(cls, frame: GridFrame, cell: Cell, facing: str | float,
-                    odom_T_body: Pose2D) -> Calibration:  # noqa: N803
+                    odom_T_body: Pose2D) -> Calibration:
         """Calibrate from the robot standing at ``cell``, facing ``facing``, whose
         odometry reads ``odom_T_body``."""
         if not frame.contains(cell):
             raise ConfigError(f"calibration cell {list(cell)} is outside the "
                               f"{frame.rows} x {frame.cols} grid")
         x, y = frame.cell_centre(cell)
-        grid_T_body = Pose2D(x, y, facing_yaw(frame, facing))  # noqa: N806
+        grid_T_body = Pose2D(x, y, facing_yaw(frame, facing))
         return cls(odom_T_grid=odom_T_body * grid_T_body.inverse(), cell=cell, facing=facing)
 
     def to_odom(self, grid_pose: Pose2D) -> Pose2D:

@@ -105,7 +105,7 @@ class GridFrame:
             raise ConfigError(f"map {grid_map.name!r} has no metric frame: give the frame's "
                               "resolution (metres a cell), origin and heading")
         res = float(resolution if resolution is not None else meta["resolution"])
-        mo = list(meta.get("origin", [0.0, 0.0, 0.0])) + [0.0, 0.0, 0.0]
+        mo = [*meta.get("origin", [0.0, 0.0, 0.0]), 0.0, 0.0, 0.0]
         x0, y0 = origin if origin is not None else (float(mo[0]), float(mo[1]))
         yaw = heading if heading is not None else float(mo[2])
         rows, cols = grid_map.shape

@@ -81,7 +81,7 @@ class DeployLog:
         self._own = False
         if path is not None:
             try:
-                self._fh = Path(path).open("a", encoding="utf-8")
+                self._fh = Path(path).open("a", encoding="utf-8")  # noqa: SIM115 - closed by close()
             except OSError as exc:
                 raise ConfigError(f"{path}: cannot write the log ({exc.strerror or exc})") \
                     from None
