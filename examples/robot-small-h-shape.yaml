@@ -25,8 +25,8 @@ robot:
     seed: 0
     speed_mps: 0.5
     odom_start: [3.0, -2.0, 30.0]   # its odometry pose at the start: x, y, yaw (degrees)
-    drift_m: 0.01               # odometry random walk, metres per sqrt(metre)
-    yaw_drift_deg: 0.2          # degrees per sqrt(metre)
+    drift_m: 0.005              # odometry random walk, metres per sqrt(metre)
+    yaw_drift_deg: 0.02         # degrees per sqrt(metre)
     noise_m: 0.05               # where a move settles around its goal (std)
     fail: 0.05                  # probability a move fails outright
     partial: 0.05               # probability a move stops part way

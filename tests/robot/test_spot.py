@@ -93,7 +93,8 @@ def test_settled_reads_trajectory_feedback() -> None:
     assert settled(feedback()) == (False, "")
     assert settled(feedback(traj=TRAJ.STATUS_AT_GOAL)) == (False, "")  # still moving
     assert settled(feedback(traj=TRAJ.STATUS_AT_GOAL, body=TRAJ.BODY_STATUS_SETTLED)) == (True, "")
-    done, why = settled(feedback(status=basic_command_pb2.RobotCommandFeedbackStatus.STATUS_COMMAND_OVERRIDDEN))
+    overridden = basic_command_pb2.RobotCommandFeedbackStatus.STATUS_COMMAND_OVERRIDDEN
+    done, why = settled(feedback(status=overridden))
     assert done and "STATUS_COMMAND_OVERRIDDEN" in why
 
 
@@ -246,8 +247,8 @@ def test_estop_refuses_to_start(creds: None) -> None:
 def test_credentials_only_from_the_environment(monkeypatch: pytest.MonkeyPatch) -> None:
     monkeypatch.delenv("BOSDYN_CLIENT_USERNAME", raising=False)
     monkeypatch.delenv("BOSDYN_CLIENT_PASSWORD", raising=False)
-    with pytest.raises(ConfigError, match=r"\$BOSDYN_CLIENT_USERNAME and \$BOSDYN_CLIENT_PASSWORD"), \
-            spot(FakeSpot()):
+    needle = r"\$BOSDYN_CLIENT_USERNAME and \$BOSDYN_CLIENT_PASSWORD"
+    with pytest.raises(ConfigError, match=needle), spot(FakeSpot()):
         pass
 
 

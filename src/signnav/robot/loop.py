@@ -27,7 +27,7 @@ from pathlib import Path
 from typing import IO, TYPE_CHECKING, Any, Literal
 
 from signnav.errors import ConfigError, RobotError
-from signnav.policies.base import PolicySetup, Task, make_policy, needs_reasoner
+from signnav.policies.base import Policy, PolicySetup, Task, make_policy, needs_reasoner
 from signnav.robot.base import Robot
 from signnav.robot.calibration import Calibration
 from signnav.robot.frame import GridFrame, Pose2D
@@ -133,7 +133,7 @@ def deploy(
     *,
     frame: GridFrame,
     calibration: Calibration,
-    method: str = "ours",
+    method: str | Policy = "ours",
     reasoner: Reasoner | None = None,
     options: Mapping[str, Any] | None = None,
     sensor: str | SensorSpec | None = None,
@@ -143,7 +143,8 @@ def deploy(
     clock: Callable[[], float] = time.monotonic,
     seed: int = 0,
 ) -> DeployResult:
-    """Drive ``robot`` to the room ``command`` names with ``method``; stop it at the end.
+    """Drive ``robot`` to the room ``command`` names with ``method`` (a registered method
+    spec, or a :class:`Policy`); stop it at the end.
 
     The robot must already be ready (inside ``with robot:``). Raises :class:`RobotError`
     for a fault (re-raised after the robot is stopped), ``KeyboardInterrupt`` likewise.
@@ -160,18 +161,22 @@ def deploy(
     max_steps = limits.max_steps or grid_map.defaults.horizon or DEFAULT_HORIZON
     max_step_m = limits.max_step_m or 1.5 * frame.resolution
     relocalise_m = limits.relocalise_m or 0.75 * frame.resolution
-    if reasoner is None and needs_reasoner(method):
-        from signnav.reasoning import make_reasoner
+    if isinstance(method, str):
+        name = method
+        if reasoner is None and needs_reasoner(method):
+            from signnav.reasoning import make_reasoner
 
-        reasoner = make_reasoner("rules")
-    policy = make_policy(method, PolicySetup(reasoner=reasoner, ground_truth=grid_map,
-                                             options=dict(options or {})))
+            reasoner = make_reasoner("rules")
+        policy = make_policy(method, PolicySetup(reasoner=reasoner, ground_truth=grid_map,
+                                                 options=dict(options or {})))
+    else:
+        name, policy = type(method).__name__, method
 
     t0 = clock()
     deadline = t0 + limits.timeout_s
     result = DeployResult(goal=goal, reason="steps", steps=0, path=[])
     log.write("start", robot=robot.name, map=grid_map.name, goal=goal, command=command,
-              method=method, sensor=str(eyes.spec), view=k, frame=frame.to_dict(),
+              method=name, sensor=str(eyes.spec), view=k, frame=frame.to_dict(),
               calibration=calibration.to_dict(), max_steps=max_steps, max_step_m=max_step_m,
               timeout_s=limits.timeout_s)
     why = "finished"

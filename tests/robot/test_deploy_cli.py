@@ -1,0 +1,122 @@
+"""``signnav deploy`` through its argv: the example config, episodes, one-line errors."""
+
+from __future__ import annotations
+
+import json
+import shutil
+from pathlib import Path
+
+import pytest
+
+from signnav.buildings.catalog import load_env_episodes
+from signnav.cli import main
+from signnav.robot.config import load_config
+
+EXAMPLE = Path(__file__).parents[2] / "examples" / "robot-small-h-shape.yaml"
+
+
+def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
+    code = main(list(argv))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
+@pytest.fixture
+def example(tmp_path: Path) -> Path:
+    """The shipped example, copied so its log lands in tmp_path."""
+    return Path(shutil.copy(EXAMPLE, tmp_path / "robot.yaml"))
+
+
+def test_the_example_config_is_valid() -> None:
+    cfg = load_config(EXAMPLE)
+    assert cfg.map_name == "small-h-shape" and cfg.cell == (5, 3)
+    assert cfg.frame.resolution == 1.0
+
+
+def test_deploy_sim_reaches_the_room(capsys: pytest.CaptureFixture[str], example: Path) -> None:
+    code, out, err = run(capsys, "deploy", "--config", str(example), "--goal", "Go to room 10",
+                         "--robot", "sim", "--json")
+    assert code == 0, err
+    obj = json.loads(out)
+    assert obj["success"] and obj["robot"] == "sim" and obj["path"][0] == [5, 3]
+    log = example.parent / "deploy-small-h-shape.jsonl"
+    events = [json.loads(x) for x in log.read_text().splitlines()]
+    assert events[0]["event"] == "config" and events[-1]["event"] == "end"
+
+
+@pytest.mark.parametrize("env", ["small-h-shape", "small-plaza"])
+def test_every_shipped_episode_through_the_cli(capsys: pytest.CaptureFixture[str],
+                                               example: Path, env: str) -> None:
+    example.write_text(example.read_text().replace("map: small-h-shape", f"map: {env}"))
+    for i in range(len(load_env_episodes(env))):
+        code, out, err = run(capsys, "deploy", "--config", str(example), "--episode", str(i),
+                             "--robot", "sim", "--log", str(example.parent / f"{i}.jsonl"))
+        assert code == 0, err
+        assert f"deploy sim on {env}: reached room" in out, out
+
+
+def test_save_calibration_and_picture(capsys: pytest.CaptureFixture[str], example: Path) -> None:
+    cal, png = example.parent / "cal.json", example.parent / "run.png"
+    code, out, err = run(capsys, "deploy", "--config", str(example), "--goal", "Go to room 2",
+                         "--save-calibration", str(cal), "--picture", str(png),
+                         "--method", "frontier", "--sensor", "cone:fov=120:range=15")
+    assert code == 0, err
+    assert json.loads(cal.read_text())["cell"] == [5, 3]
+    assert png.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    # the saved calibration can be used instead of standing at a cell
+    text = example.read_text().replace("  cell: [5, 3]", "  file: cal.json")
+    example.write_text(text)
+    code, out, err = run(capsys, "deploy", "--config", str(example), "--goal", "Go to room 2")
+    assert code == 0, err
+
+
+@pytest.mark.parametrize(
+    ("edit", "argv", "needle"),
+    [
+        (("map: small-h-shape", "map: nowhere.yaml"), [], "map 'nowhere.yaml' is neither"),
+        (None, ["--robot", "roomba"], "--robot must be one of sim, spot, ros2"),
+        (("cell: [5, 3]", "cell: [0, 0]"), [], "calibration cell [0, 0] is a wall or door"),
+        (("cell: [5, 3]", "cell: [50, 3]"), [], "calibration cell [50, 3] is outside"),
+        (None, ["--start", "0,0"], "start cell [0, 0] is a wall or door"),
+        (("format: signnav-robot/1", "format: signnav-robot/1\nspeed: 3"), [],
+         "unknown key 'speed'"),
+        (("resolution: 1.0", "resolution: -1.0"), [], "frame.resolution"),
+        (("method: ours", "method: teleport"), [], "unknown method 'teleport'"),
+        (("sensor: window", "sensor: radar"), [], "sensor must be 'window'"),
+        (None, ["--goal", "Go to room 999"], "no room '999'"),
+        (None, ["--episode", "99"], "--episode must be 0-9"),
+        (("hostname: 192.168.80.3", "port: 1"), ["--robot", "spot"], "unknown key 'port'"),
+    ],
+)
+def test_bad_configs_are_one_line_exit_2(capsys: pytest.CaptureFixture[str], example: Path,
+                                         edit: tuple[str, str] | None, argv: list[str],
+                                         needle: str) -> None:
+    if edit is not None:
+        text = example.read_text()
+        assert edit[0] in text
+        example.write_text(text.replace(edit[0], edit[1], 1))
+    args = ["deploy", "--config", str(example), *argv]
+    if "--goal" not in argv and "--episode" not in argv:
+        args += ["--goal", "Go to room 10"]
+    code, out, err = run(capsys, *args)
+    assert code == 2, (out, err)
+    assert err.startswith("signnav: error: ") and err.count("\n") == 1, err
+    assert needle in err, err
+    assert "Traceback" not in out + err
+
+
+def test_missing_config_file(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    code, _, err = run(capsys, "deploy", "--config", str(tmp_path / "none.yaml"), "--goal", "1")
+    assert code == 2 and "cannot read the robot config" in err and err.count("\n") == 1
+
+
+def test_spot_without_credentials_is_one_line(capsys: pytest.CaptureFixture[str],
+                                              example: Path,
+                                              monkeypatch: pytest.MonkeyPatch) -> None:
+    pytest.importorskip("bosdyn.client")
+    monkeypatch.delenv("BOSDYN_CLIENT_USERNAME", raising=False)
+    monkeypatch.delenv("BOSDYN_CLIENT_PASSWORD", raising=False)
+    code, _, err = run(capsys, "deploy", "--config", str(example), "--goal", "Go to room 10",
+                       "--robot", "spot")
+    assert code == 2 and "set the Spot credentials in $BOSDYN_CLIENT_USERNAME" in err
+    assert err.count("\n") == 1
