@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 PY="${PYTHON:-python3}"
 [ -x .venv/bin/python ] || "$PY" -m venv .venv
 .venv/bin/python -m pip install -q --disable-pip-version-check --upgrade pip
-.venv/bin/python -m pip install -q --disable-pip-version-check -e '.[test,ray]'
+.venv/bin/python -m pip install -q --disable-pip-version-check -e '.[test,ray,spot,ros]'
 # The real llama.cpp server for the integration test (reuses a built wheel when cached).
 if [ -f scripts/install_llama.sh ]; then
     bash scripts/install_llama.sh .venv

@@ -11,6 +11,7 @@ a free port of 127.0.0.1 only, and stops by itself after ``lifetime_s`` at the l
 from __future__ import annotations
 
 import asyncio
+import contextlib
 import json
 import math
 import threading
@@ -68,10 +69,8 @@ class FakeRosbridge:
         async with serve(self._handle, "127.0.0.1", 0) as server:
             self.port = next(iter(server.sockets)).getsockname()[1]
             self._ready.set()
-            try:
+            with contextlib.suppress(TimeoutError):  # the lifetime is up: stop by itself
                 await asyncio.wait_for(self._stop.wait(), self.lifetime_s)
-            except TimeoutError:
-                pass
 
     def ops(self, op: str) -> list[dict[str, Any]]:
         return [m for m in self.received if m.get("op") == op]

@@ -57,8 +57,8 @@ def test_every_shipped_episode_through_the_cli(capsys: pytest.CaptureFixture[str
 
 def test_save_calibration_and_picture(capsys: pytest.CaptureFixture[str], example: Path) -> None:
     cal, png = example.parent / "cal.json", example.parent / "run.png"
-    code, out, err = run(capsys, "deploy", "--config", str(example), "--goal", "Go to room 2",
-                         "--save-calibration", str(cal), "--picture", str(png),
+    code, _, err = run(capsys, "deploy", "--config", str(example), "--goal", "Go to room 2",
+                       "--save-calibration", str(cal), "--picture", str(png),
                          "--method", "frontier", "--sensor", "cone:fov=120:range=15")
     assert code == 0, err
     assert json.loads(cal.read_text())["cell"] == [5, 3]
@@ -66,7 +66,7 @@ def test_save_calibration_and_picture(capsys: pytest.CaptureFixture[str], exampl
     # the saved calibration can be used instead of standing at a cell
     text = example.read_text().replace("  cell: [5, 3]", "  file: cal.json")
     example.write_text(text)
-    code, out, err = run(capsys, "deploy", "--config", str(example), "--goal", "Go to room 2")
+    code, _, err = run(capsys, "deploy", "--config", str(example), "--goal", "Go to room 2")
     assert code == 0, err
 
 

@@ -90,7 +90,7 @@ def _free_port() -> int:
 
 
 def test_an_unreachable_bridge_is_a_robot_error() -> None:
-    with pytest.raises(RobotError, match="cannot reach rosbridge at ws://127.0.0.1:"), \
+    with pytest.raises(RobotError, match=r"cannot reach rosbridge at ws://127\.0\.0\.1:"), \
             Ros2Robot("127.0.0.1", _free_port(), connect_timeout_s=0.5):
         pass
 

@@ -11,6 +11,7 @@ map imported with ``signnav map import`` needs the identity calibration.
 
 from __future__ import annotations
 
+import contextlib
 import math
 import threading
 from types import TracebackType
@@ -217,10 +218,9 @@ class Ros2Robot:
             self._client.cancel_goal(goal_id)
 
     def stop(self) -> None:
-        try:
+        # Stopping must never raise; the connection may be gone.
+        with contextlib.suppress(Exception):
             self._cancel()
-        except Exception:  # stopping must never raise; the connection may be gone
-            pass
 
 
 def _status(result: Any) -> int | None:
