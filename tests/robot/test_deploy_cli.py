@@ -120,3 +120,34 @@ def test_spot_without_credentials_is_one_line(capsys: pytest.CaptureFixture[str]
                        "--robot", "spot")
     assert code == 2 and "set the Spot credentials in $BOSDYN_CLIENT_USERNAME" in err
     assert err.count("\n") == 1
+
+
+def test_ctrl_c_stops_the_robot_and_exits_130(capsys: pytest.CaptureFixture[str],
+                                              example: Path,
+                                              monkeypatch: pytest.MonkeyPatch) -> None:
+    import signal
+
+    from signnav.robot.sim import SimulatedRobot
+
+    real_go_to = SimulatedRobot.go_to
+    stops: list[int] = []
+
+    def go_to(self: SimulatedRobot, pose: object, timeout: float) -> object:
+        if self.moves == 2:
+            signal.raise_signal(signal.SIGINT)
+        return real_go_to(self, pose, timeout)  # type: ignore[arg-type]
+
+    real_stop = SimulatedRobot.stop
+
+    def stop(self: SimulatedRobot) -> None:
+        stops.append(self.moves)
+        real_stop(self)
+
+    monkeypatch.setattr(SimulatedRobot, "go_to", go_to)
+    monkeypatch.setattr(SimulatedRobot, "stop", stop)
+    code, _, err = run(capsys, "deploy", "--config", str(example), "--goal", "Go to room 10")
+    assert code == 130, err
+    assert stops and stops[0] == 2  # stopped during the third move, which never ran
+    events = [json.loads(x) for x in (example.parent / "deploy-small-h-shape.jsonl")
+              .read_text().splitlines()]
+    assert events[-1]["event"] == "stop" and events[-1]["why"] == "interrupted"
