@@ -34,6 +34,8 @@ def deploy(
     save_calibration: Annotated[str | None, typer.Option(
         "--save-calibration", help="Write the calibration taken at the start to this file.")
     ] = None,
+    seed: Annotated[int | None, typer.Option(
+        "--seed", help="Seed of the simulated robot's faults (else robot.sim.seed).")] = None,
     picture: Annotated[str | None, typer.Option(
         "--picture", help="Draw the map and the cells visited to this PNG.")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
@@ -67,7 +69,8 @@ def deploy(
         except ValueError:
             yaw = facing
     result = run_deployment(cfg, robot, command, cell=cell, facing=yaw, log_path=log,
-                            save_calibration=save_calibration, method=method, sensor=sensor)
+                            save_calibration=save_calibration, method=method, sensor=sensor,
+                            seed=seed)
     if picture is not None:
         from signnav.visualisation.episode import render_episode
 

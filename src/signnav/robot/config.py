@@ -159,8 +159,6 @@ class DeployConfig:
             self.saved = Calibration.load(base / cal.file)
         elif cal.identity:
             self.saved = Calibration.identity()
-        if cal.cell is not None:
-            self.check_cell(cal.cell, "calibration cell")
 
     @property
     def cell(self) -> Cell | None:

@@ -18,9 +18,11 @@ from signnav.world.env import resolve_goal
 __all__ = ["make_robot", "run_deployment"]
 
 
-def make_robot(config: DeployConfig, kind: str, *, cell: Cell | None = None
-               ) -> tuple[Robot, Callable[[], float]]:
-    """The robot ``kind`` of the config, and the clock the loop should read."""
+def make_robot(config: DeployConfig, kind: str, *, cell: Cell | None = None,
+               seed: int | None = None) -> tuple[Robot, Callable[[], float]]:
+    """The robot ``kind`` of the config, and the clock the loop should read.
+
+    ``seed`` overrides ``robot.sim.seed`` (the simulated robot's faults)."""
     if kind not in ROBOTS:
         raise ConfigError(f"unknown robot {kind!r}; use one of {', '.join(ROBOTS)}")
     if kind == "sim":
@@ -38,7 +40,8 @@ def make_robot(config: DeployConfig, kind: str, *, cell: Cell | None = None
             x, y = config.frame.cell_centre(cell)
             start = config.saved.to_odom(Pose2D(x, y, facing_yaw(config.frame, facing)))
         clock = SimClock()
-        return SimulatedRobot(start, faults=spec.faults(), seed=spec.seed,
+        return SimulatedRobot(start, faults=spec.faults(),
+                              seed=spec.seed if seed is None else seed,
                               speed_mps=spec.speed_mps, clock=clock), clock
     if kind == "spot":
         from signnav.robot.spot import SpotRobot
@@ -62,16 +65,23 @@ def run_deployment(
     save_calibration: str | Path | None = None,
     method: str | None = None,
     sensor: str | None = None,
+    seed: int | None = None,
 ) -> DeployResult:
     """Deploy ``kind`` (or the given ``robot``) to the room ``command`` names.
 
     ``cell`` and ``facing`` override the config's calibration stance (``cell`` must be a
-    free cell). Everything is checked before the robot is touched.
+    free cell), ``seed`` the simulated robot's. Everything is checked before the robot is
+    touched.
     """
     resolve_goal(config.map, command)
-    start = config.check_cell(cell, "start cell") if cell is not None else config.cell
-    if start is None and config.saved is None:
+    if cell is not None:
+        start: Cell | None = config.check_cell(cell, "start cell")
+    elif config.cell is not None:
+        start = config.check_cell(config.cell, "calibration cell")
+    elif config.saved is None:
         raise ConfigError(f"{config.source}: give calibration.cell or --start")
+    else:
+        start = None
     facing = facing if facing is not None else config.spec.calibration.facing
     policy = config.spec.policy
     method = method or policy.method
@@ -83,7 +93,7 @@ def run_deployment(
 
         reasoner = make_reasoner(policy.llm, **policy.llm_options)
     if robot is None:
-        robot, default_clock = make_robot(config, kind, cell=start)
+        robot, default_clock = make_robot(config, kind, cell=start, seed=seed)
         clock = clock or default_clock
     clock = clock or time.monotonic
     log = DeployLog(log_path or config.log, clock=clock)
