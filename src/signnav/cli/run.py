@@ -21,6 +21,7 @@ from signnav.policies.base import Policy, split_method
 from signnav.reasoning.base import Reasoner
 from signnav.world.cells import Action
 from signnav.world.episodes import Episode, EpisodeSet, load_episodes
+from signnav.world.observation import parse_sensor
 
 
 @app.command()
@@ -42,6 +43,9 @@ def run(
         "--llm-option", help="KEY=VALUE for the backend; repeatable.")] = None,
     view: Annotated[int | None, typer.Option("--view", help="Window size k (odd).")] = None,
     horizon: Annotated[int | None, typer.Option("--horizon", help="Step limit T.")] = None,
+    sensor: Annotated[str, typer.Option(
+        "--sensor", help="window (the whole k x k window) or cone:fov=DEG:range=CELLS.")
+    ] = "window",
     seed: Annotated[int | None, typer.Option("--seed", help="Random seed.")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
     picture: Annotated[str | None, typer.Option(
@@ -68,6 +72,7 @@ def run(
                         ("--animation", animation)):
         if value is not None:
             writable_path(value, flag)
+    sensor_spec = parse_sensor(sensor)
     name, grid_map = resolve_map(map_path, env)
     index = 0
     if episode is not None:
@@ -105,7 +110,8 @@ def run(
 
         record = run_episode(grid_map, ep, method=method, reasoner=reasoner, view=view,
                              horizon=horizon, seed=seed, env_name=name, index=index,
-                             observer=observe if observers else None)
+                             observer=observe if observers else None,
+                             sensor=sensor_spec)
     if capture is not None:
         _draw(capture, record, name, figure, keep, animation, frames)
     if picture is not None:
