@@ -12,6 +12,7 @@ __all__ = [
     "MapFormatError",
     "OutputError",
     "ReasonerError",
+    "RobotError",
     "SignnavError",
     "UnknownNameError",
     "WorkerError",
@@ -47,6 +48,10 @@ class UnknownNameError(SignnavError, KeyError):
 
 class ReasonerError(SignnavError, RuntimeError):
     """A reasoning backend could not give a valid answer."""
+
+
+class RobotError(SignnavError, RuntimeError):
+    """A robot or its bridge failed: unreachable, E-stopped, lost, or a fault mid-move."""
 
 
 class OutputError(SignnavError, OSError):

@@ -22,7 +22,7 @@ from signnav.options import build_config
 from signnav.policies import make_policy
 from signnav.policies.base import split_method
 from signnav.reasoning import make_reasoner
-from signnav.reasoning.numbering import parse_room
+from signnav.text.rooms import parse_room
 from signnav.world.env import NavEnv
 from signnav.world.episodes import Episode, EpisodeSet, load_episodes
 from signnav.world.mapfile import load_map, loads_map

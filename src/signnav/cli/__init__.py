@@ -26,6 +26,8 @@ _COMMAND_MODULES = (
     "signnav.cli.reasoning",
     "signnav.cli.envs",
     "signnav.cli.render",
+    "signnav.cli.report",
+    "signnav.cli.deploy",
 )
 
 

@@ -3,20 +3,26 @@
 from __future__ import annotations
 
 import time
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING, Any
 
 from signnav.evaluation.metrics import EndReason, EpisodeRecord, spl
 from signnav.planning.bfs import shortest_length
 from signnav.policies.base import Policy, PolicySetup, Task, make_policy, needs_reasoner
+from signnav.world.cells import Action
 from signnav.world.env import NavEnv
 from signnav.world.episodes import Episode
 from signnav.world.grid import GridMap
+from signnav.world.observation import SensorSpec
 
 if TYPE_CHECKING:
     from signnav.reasoning.base import Reasoner
 
-__all__ = ["run_episode"]
+__all__ = ["Observer", "run_episode"]
+
+#: Called after each decision with the steps taken before it, the policy and its action
+#: (``None`` when the policy gave up); for pictures. Its time is not counted per step.
+Observer = Callable[[int, Policy, Action | None], None]
 
 
 def run_episode(
@@ -32,16 +38,19 @@ def run_episode(
     env_name: str | None = None,
     index: int = 0,
     keep_path: bool = True,
+    observer: Observer | None = None,
+    sensor: str | SensorSpec | None = None,
 ) -> EpisodeRecord:
     """Run one episode of ``method`` and measure it.
 
     View and horizon come from the arguments, else the episode, else the map's defaults.
-    The seed comes from the argument, else the episode, else ``index``.
+    The seed comes from the argument, else the episode, else ``index``. ``sensor`` is the
+    sensor model (default ``window``; see :mod:`signnav.world.observation`).
     """
     view = view if view is not None else episode.view
     horizon = horizon if horizon is not None else episode.horizon
     seed = seed if seed is not None else episode.seed if episode.seed is not None else index
-    env = NavEnv(grid_map, view=view, horizon=horizon)
+    env = NavEnv(grid_map, view=view, horizon=horizon, sensor=sensor)
     obs, _ = env.reset(seed=seed, options={"start": episode.start, "goal": episode.command})
     if isinstance(method, str):
         name = method
@@ -54,6 +63,10 @@ def run_episode(
     else:
         name = type(method).__name__
         policy = method
+    from signnav.reasoning.base import GroundTruthReasoner
+
+    if isinstance(reasoner, GroundTruthReasoner):
+        reasoner.attach(grid_map, env.goal, seed)  # a measuring device reads the true map
     task = Task(goal=env.goal, command=env.command, shape=grid_map.shape, view=env.view,
                 horizon=env.horizon, seed=seed)
     start = env.position
@@ -72,6 +85,8 @@ def run_episode(
             t0 = time.perf_counter()
             action = policy.act(obs)
             decide_s += time.perf_counter() - t0
+            if observer is not None:
+                observer(env.steps, policy, action)
             if action is None:
                 reason = "exhausted"
                 break

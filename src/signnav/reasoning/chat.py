@@ -28,7 +28,6 @@ from signnav.reasoning.base import (
     Usage,
 )
 from signnav.reasoning.cache import ResponseCache, default_cache_dir
-from signnav.reasoning.goals import extract_goal
 from signnav.reasoning.prompts import (
     Messages,
     action_messages,
@@ -43,6 +42,7 @@ from signnav.reasoning.schema import (
     RegionAnswer,
     parse_answer,
 )
+from signnav.text.goals import extract_goal
 from signnav.world.cells import Action
 
 __all__ = ["ChatConfig", "ChatReasoner", "Completion", "PermanentError",
@@ -151,8 +151,12 @@ class ChatReasoner:
         messages = region_messages(snapshot, goal, max_side=self.config.max_side,
                                    max_labels=self.config.max_labels)
         answer = self._ask(messages, RegionAnswer)
+        target = answer.target
+        rows, cols = snapshot.shape
+        if target is not None and not (0 <= target[0] < rows and 0 <= target[1] < cols):
+            target = None  # off the map: no estimate
         return RegionPrediction(region=answer.region, reasoning=answer.reasoning,
-                                pattern=answer.pattern)
+                                pattern=answer.pattern, target=target)
 
     def choose_action(
         self,
@@ -245,11 +249,3 @@ class ChatReasoner:
             self.usage.prompt_tokens += completion.prompt_tokens
             self.usage.completion_tokens += completion.completion_tokens
             return completion
-
-
-def _register() -> None:
-    # The backends register themselves on import; neither imports its SDK until used.
-    from signnav.reasoning import llamacpp, openai_compat  # noqa: F401
-
-
-_register()
