@@ -20,6 +20,7 @@ from signnav.cli.app import app
 
 DATA = Path(__file__).resolve().parents[1] / "data"
 MAP = DATA / "maps" / "corridor.yaml"
+ROBOT = Path(__file__).resolve().parents[2] / "examples" / "robot-small-h-shape.yaml"
 
 MISSING = "@missing"
 FOLDER = "@folder"
@@ -31,7 +32,9 @@ BAD_VALUES = ("", "abc", "-1", "0", "99999999999999999999", "nan", "1,2,3", "x" 
 #: is wanted) or a file that is not UTF-8 must be refused.
 INPUT_PATHS = {("run", "map_path"), ("predict", "map_path"), ("predict", "seen"),
                ("bench", "env"), ("bench-report", "folders"), ("map check", "path"),
-               ("map show", "path"), ("map render", "source"), ("reasoning score", "folder")}
+               ("map show", "path"), ("map render", "source"), ("reasoning score", "folder"),
+               ("report", "folder"), ("bench-plots", "folder"), ("deploy", "config"),
+               ("map annotate", "plan")}
 
 
 @dataclass
@@ -74,6 +77,15 @@ def base(root: Path) -> dict[str, Invocation]:
         "map render": Invocation(["map", "render"], {"source": str(MAP)},
                                  {"--out": [str(root / "map.png")], "--dpi": ["20"]}),
         "reasoning score": Invocation(["reasoning", "score"], {"folder": str(root / "cases")}),
+        "report": Invocation(["report"], {"folder": str(root / "done")},
+                             {"--out": [str(root / "report.html")], "--frames": ["2"]}),
+        "bench-plots": Invocation(["bench-plots"], {"folder": str(root / "done")},
+                                  {"--out": [str(root)]}),
+        "deploy": Invocation(["deploy"], options={"--config": [str(root / "robot.yaml")],
+                                                  "--goal": ["Go to room 10"]}),
+        "map annotate": Invocation(["map", "annotate"], {"plan": str(root / "plan.yaml")},
+                                   {"--out": [str(root / "annotated.yaml")],
+                                    "--episodes": ["2"]}),
     }
 
 
@@ -112,6 +124,9 @@ def root(tmp_path_factory: pytest.TempPathFactory) -> Path:
         '  - {start: [1, 1], goal: "103", command: "Go to room 103"}\n', encoding="utf-8")
     (root / "cases").mkdir()
     shutil.copy(DATA / "reasoning" / "corridor-odd-even.yaml", root / "cases")
+    shutil.copy(ROBOT, root / "robot.yaml")
+    shutil.copy(DATA / "nav2" / "tb3_sandbox.yaml", root / "plan.yaml")
+    shutil.copy(DATA / "nav2" / "tb3_sandbox.pgm", root / "tb3_sandbox.pgm")
     (root / "not-utf8.yaml").write_bytes(b"format: signnav-map/1\nname: \xff\xfe\x00bad\n")
     assert main(["bench", "--env", str(root / "b" / "corridor.yaml"), "--methods", "frontier",
                  "--workers", "1", "--quiet", "--out", str(root / "done")]) == 0

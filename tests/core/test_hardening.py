@@ -155,13 +155,15 @@ def test_output_paths_are_checked(tmp_path: Path, capsys: pytest.CaptureFixture[
         (["map", "render", str(MAP), "--out", str(tmp_path / "x.bmpx")], "unknown picture type"),
         (["map", "render", str(MAP), "--out", str(tmp_path)], "is a folder"),
         ([*run, "--picture", str(tmp_path / "x.nope")], "unknown picture type"),
-        ([*run, "--picture", str(a_file / "x.png")], "cannot write the picture"),
+        ([*run, "--picture", str(a_file / "x.png")], "no folder"),
+        ([*run, "--picture", str(tmp_path / "missing" / "x.png")], "no folder"),
+        (["map", "render", str(MAP), "--out", str(tmp_path / "missing" / "x.png")], "no folder"),
     ]
     for argv, needle in cases:
         assert needle in one_error(*cli(capsys, *argv)[::2])
-    code, _, err = cli(capsys, *run, "--picture", str(tmp_path / "new" / "deeper" / "x.png"))
+    code, _, err = cli(capsys, *run, "--picture", str(tmp_path / "x.png"))
     assert code == 0, err
-    assert (tmp_path / "new" / "deeper" / "x.png").stat().st_size > 0
+    assert (tmp_path / "x.png").stat().st_size > 0
 
 
 # -- 6. sizes -----------------------------------------------------------------------------

@@ -142,7 +142,8 @@ def test_a_bench_folder_keeps_one_sensor(tmp_path: Path) -> None:
     again = run_bench(tmp_path, envs=envs, methods=["frontier"], episodes=2, config=cone,
                       executor=SerialExecutor())
     assert again.ran == 0 and again.skipped == 2
-    with pytest.raises(ConfigError, match="--sensor cone:fov=120:range=15, not --sensor window"):
+    with pytest.raises(ConfigError,
+                       match="--sensor cone:fov=120:range=15; this run uses --sensor window"):
         run_bench(tmp_path, envs=envs, methods=["frontier"], episodes=2,
                   config=JobConfig(), executor=SerialExecutor())
 

@@ -82,6 +82,7 @@ def test_keys_never_reach_files_cache_pictures_or_output(
     # A rerun with another key resumes (the key is no part of what a folder benchmarks).
     assert cli(*bench, "--llm-option", "api_key=sk-another-key") == 0
     # 2. run with a picture: the key from the environment.
+    (tmp_path / "pic").mkdir()
     server.script(*echoing(400, KEY_ENV))
     assert cli("run", "--map", str(building), "--goal", "Go to room 103", "--method", "ours",
                "--llm", "openai", "--base-url", server.url, *common,

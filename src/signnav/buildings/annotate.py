@@ -254,6 +254,8 @@ def _rooms_and_hub(labels: NDArray[np.int32], max_room: int) -> tuple[set[int], 
     areas = np.bincount(labels.ravel())
     adj = _adjacency(labels)
     hub = {r for r in adj if areas[r] > max_room}
+    if not adj:  # no region at all: no rooms (the caller says so)
+        return set(), set()
     if not hub:
         hub = {max(adj, key=lambda r: (areas[r], -r))}
     while True:

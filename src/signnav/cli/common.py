@@ -64,7 +64,7 @@ def check_picture(flag: str, out: str) -> Path:
     if path.suffix.lower() not in PICTURE_SUFFIXES:
         raise ConfigError(f"{flag} {out}: unknown picture type {path.suffix or '(none)'!r}; "
                           f"use one of {', '.join(PICTURE_SUFFIXES)}")
-    return path
+    return writable_path(out, flag)
 
 
 def note_view(view: int | None, grid_map: GridMap, flag: str = "--view") -> None:
@@ -83,7 +83,7 @@ def note_view(view: int | None, grid_map: GridMap, flag: str = "--view") -> None
 def draw_picture(flag: str, out: str, draw: Callable[[Path], Path]) -> Path:
     """Run ``draw(path)`` to write the picture ``out`` named by ``flag``; one-line errors.
 
-    The type must be one of :data:`PICTURE_SUFFIXES`; a missing folder is created. A
+    The type must be one of :data:`PICTURE_SUFFIXES` and the folder must exist. A
     picture drawn smaller than asked (a huge map) is said on stderr in one line.
     """
     import warnings
@@ -92,7 +92,6 @@ def draw_picture(flag: str, out: str, draw: Callable[[Path], Path]) -> Path:
 
     path = check_picture(flag, out)
     try:
-        path.parent.mkdir(parents=True, exist_ok=True)
         with warnings.catch_warnings(record=True) as caught:
             warnings.simplefilter("always", PictureScaled)
             written = draw(path)

@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
+import math
 from typing import Annotated
 
 import typer
 from rich.console import Console
 
 from signnav.cli.app import app
-from signnav.cli.common import emit_json, parse_cell
+from signnav.cli.common import check_picture, draw_picture, emit_json, parse_cell
 from signnav.errors import ConfigError
 
 
@@ -35,7 +36,8 @@ def deploy(
         "--save-calibration", help="Write the calibration taken at the start to this file.")
     ] = None,
     seed: Annotated[int | None, typer.Option(
-        "--seed", help="Seed of the simulated robot's faults (else robot.sim.seed).")] = None,
+        "--seed", help="Seed of the simulated robot's faults (else robot.sim.seed).",
+        min=0)] = None,
     picture: Annotated[str | None, typer.Option(
         "--picture", help="Draw the map and the cells visited to this PNG.")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
@@ -46,8 +48,10 @@ def deploy(
 
     if robot not in ROBOTS:
         raise ConfigError(f"--robot must be one of {', '.join(ROBOTS)}, got {robot!r}")
+    if picture is not None:
+        check_picture("--picture", picture)
     cfg = load_config(config)
-    cell = parse_cell(start) if start else None
+    cell = parse_cell(start) if start is not None else None
     command = goal
     if episode is not None:
         from signnav.buildings.catalog import ENV_NAMES, load_env_episodes
@@ -68,15 +72,19 @@ def deploy(
             yaw = float(facing)
         except ValueError:
             yaw = facing
+        if isinstance(yaw, float) and not math.isfinite(yaw):
+            raise ConfigError(f"--facing must be up, down, left, right or a yaw in degrees, "
+                              f"got {facing!r}")
     result = run_deployment(cfg, robot, command, cell=cell, facing=yaw, log_path=log,
                             save_calibration=save_calibration, method=method, sensor=sensor,
                             seed=seed)
     if picture is not None:
         from signnav.visualisation.episode import render_episode
 
-        render_episode(cfg.map, result.path, picture, goal=result.goal,
-                       title=f"deploy {robot} on {cfg.map_name}: room {result.goal}, "
-                             f"{result.reason}, {result.moves} moves")
+        title = (f"deploy {robot} on {cfg.map_name}: room {result.goal}, {result.reason}, "
+                 f"{result.moves} moves")
+        draw_picture("--picture", picture, lambda p: render_episode(
+            cfg.map, result.path, p, goal=result.goal, title=title))
     if as_json:
         emit_json({"robot": robot, "map": cfg.map_name, **result.to_dict()})
         return

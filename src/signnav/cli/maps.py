@@ -82,8 +82,10 @@ def annotate(
                                      "its episodes go beside it as NAME.episodes.yaml.")],
     numbering: Annotated[str, typer.Option(
         "--numbering", help="sequential, odd-even or wings (a hundred per wing).")] = "odd-even",
-    seed: Annotated[int, typer.Option("--seed", help="Seed of the signs and episodes.")] = 0,
-    episodes: Annotated[int, typer.Option("--episodes", help="Episodes to draw.")] = 10,
+    seed: Annotated[int, typer.Option("--seed", help="Seed of the signs and episodes.",
+                                      min=0)] = 0,
+    episodes: Annotated[int, typer.Option("--episodes", help="Episodes to draw.",
+                                          max=10_000)] = 10,
     start: Annotated[int, typer.Option("--start", help="First room number.")] = 101,
     prefix: Annotated[str, typer.Option("--prefix", help='Room id prefix, e.g. "45-".')] = "",
     pixel: Annotated[float, typer.Option(

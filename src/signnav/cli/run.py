@@ -71,8 +71,9 @@ def run(
     """Run one navigation episode and print how it went."""
     split_method(method)  # an unknown method or a bad option fails before any work
     keep = _picture_options(figure, at_steps, animation, frames)
-    if picture is not None:
-        check_picture("--picture", picture)
+    for flag, value in (("--picture", picture), ("--figure", figure)):
+        if value is not None:
+            check_picture(flag, value)
     for flag, value in (("--picture", picture), ("--figure", figure),
                         ("--animation", animation)):
         if value is not None:

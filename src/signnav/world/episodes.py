@@ -115,6 +115,9 @@ def load_episodes(path: str | Path) -> EpisodeSet:
                 raise EpisodeFormatError(f"{p}:{n}: {msg}") from None
             except RecursionError:
                 raise EpisodeFormatError(f"{p}:{n}: nested too deeply") from None
+            except ValueError as exc:  # e.g. an integer of 5000 digits
+                raise EpisodeFormatError(f"{p}:{n}: a value cannot be read "
+                                         f"({str(exc)[:120]})") from None
         return EpisodeSet(episodes, source=str(p), lines=tuple(lines))
     try:
         doc = YamlDoc(text, str(p))

@@ -85,12 +85,23 @@ class _TooDeep(yaml.YAMLError):
     problem_mark = None
 
 
+class _Unreadable(yaml.YAMLError):
+    problem_mark = None
+
+    @property
+    def problem(self) -> str:
+        return str(self.args[0]) if self.args else "a value cannot be read"
+
+
 def safe_load(text: str) -> Any:
-    """``yaml.safe_load``, with YAML nested too deeply for Python a ``yaml.YAMLError``."""
+    """``yaml.safe_load``, with YAML Python cannot hold (nested too deeply, a number of
+    thousands of digits) a ``yaml.YAMLError``."""
     try:
         return yaml.safe_load(text)
     except RecursionError:
         raise _TooDeep("the YAML is nested too deeply") from None
+    except (ValueError, OverflowError) as exc:
+        raise _Unreadable(f"a value cannot be read ({exc})"[:200]) from None
 
 
 class YamlDoc:
@@ -106,6 +117,8 @@ class YamlDoc:
                 if self.node is not None else None
         except RecursionError:
             raise _TooDeep("the YAML is nested too deeply") from None
+        except (ValueError, OverflowError) as exc:  # e.g. an integer of 5000 digits
+            raise _Unreadable(f"a value cannot be read ({exc})"[:200]) from None
 
     def is_block_scalar(self, loc: Sequence[int | str]) -> bool:
         """Whether the value at ``loc`` is a literal or folded block scalar."""
