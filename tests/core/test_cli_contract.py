@@ -134,10 +134,13 @@ def root(tmp_path_factory: pytest.TempPathFactory) -> Path:
 
 
 def resolve(value: str, root: Path, scratch: Path) -> str:
+    """A marker as a path of its own for this test (a command may write to it)."""
     folder = scratch / "empty-folder"
     folder.mkdir(exist_ok=True)
+    latin = scratch / "not-utf8.yaml"
+    latin.write_bytes((root / "not-utf8.yaml").read_bytes())
     return {MISSING: str(scratch / "no-such-file.yaml"), FOLDER: str(folder),
-            NOT_UTF8: str(root / "not-utf8.yaml")}.get(value, value)
+            NOT_UTF8: str(latin)}.get(value, value)
 
 
 def call(argv: list[str], capsys: pytest.CaptureFixture[str]) -> tuple[int, str]:
