@@ -23,7 +23,7 @@ from signnav.robot.sim import SimFaults
 from signnav.world.cells import Cell
 from signnav.world.grid import GridMap
 from signnav.world.observation import parse_sensor
-from signnav.world.yamlio import YamlDoc, describe_validation_error
+from signnav.world.yamlio import YamlDoc, describe_validation_error, read_text
 
 __all__ = ["FORMAT", "ROBOTS", "DeployConfig", "load_config", "loads_config"]
 
@@ -216,9 +216,5 @@ def loads_config(text: str, *, source: str = "<string>", base: Path | None = Non
 
 def load_config(path: str | Path) -> DeployConfig:
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise ConfigError(f"{p}: cannot read the robot config ({exc.strerror or exc})") \
-            from None
+    text = read_text(p, "the robot config", ConfigError)
     return loads_config(text, source=str(p), base=p.parent)
