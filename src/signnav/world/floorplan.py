@@ -98,6 +98,7 @@ def load_floorplan(image: str | Path, *, sidecar: str | Path | None = None,
     top, left = int(ys.min()), int(xs.min())
     occ = occ[top:int(ys.max()) + 1, left:int(xs.max()) + 1]
     h, w = occ.shape
+    factor = min(factor, max(h, w))  # a block the size of the drawing already covers it
     rows, cols = -(-h // factor), -(-w // factor)
     padded = np.zeros((rows * factor, cols * factor), dtype=bool)
     padded[:h, :w] = occ

@@ -7,6 +7,7 @@ what to change.
 from __future__ import annotations
 
 import json
+import re
 from pathlib import Path
 from typing import Annotated, Any, Literal
 
@@ -172,8 +173,18 @@ def loads_map(text: str, *, source: str = "<string>") -> GridMap:
     )
 
 
+# What YAML takes unescaped in a double-quoted scalar (its printable set, less the
+# characters it reads as line breaks); JSON's \uXXXX escapes are YAML escapes too.
+_UNPRINTABLE = re.compile("[^\t\n\r\x20-\x7e\xa0-\u2027\u202a-\ud7ff\ue000-\ufffd"
+                          "\U00010000-\U0010ffff]")
+
+
+def _yaml_safe(json_text: str) -> str:
+    return _UNPRINTABLE.sub(lambda m: f"\\u{ord(m.group()):04x}", json_text)
+
+
 def _q(text: str) -> str:
-    return json.dumps(text, ensure_ascii=False)
+    return _yaml_safe(json.dumps(text, ensure_ascii=False))
 
 
 def dumps_map(grid_map: GridMap) -> str:
@@ -202,8 +213,8 @@ def dumps_map(grid_map: GridMap) -> str:
     if dparts:
         lines.append("defaults: {" + ", ".join(dparts) + "}")
     if grid_map.meta:
-        lines.append("meta: " + json.dumps(dict(grid_map.meta), ensure_ascii=False, sort_keys=True,
-                                           default=str))
+        lines.append("meta: " + _yaml_safe(json.dumps(dict(grid_map.meta), ensure_ascii=False,
+                                                      sort_keys=True, default=str)))
     return "\n".join(lines) + "\n"
 
 
