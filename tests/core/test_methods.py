@@ -15,7 +15,14 @@ from signnav.errors import ConfigError, ReasonerError
 from signnav.evaluation.runner import run_episode
 from signnav.policies import POLICIES, PolicySetup, make_policy
 from signnav.policies.base import needs_reasoner, split_method
-from signnav.policies.belief import SIGN_OUTSIDE, Evidence, HalfPlane, goal_belief, rank_frontiers
+from signnav.policies.belief import (
+    SIGN_OUTSIDE,
+    Evidence,
+    HalfPlane,
+    goal_belief,
+    rank_frontiers,
+    reading_evidence,
+)
 from signnav.policies.confidence import ConfidenceConfig, add_region
 from signnav.reasoning import make_reasoner
 from signnav.reasoning.base import ActionChoice, HistoryItem, RegionPrediction, Usage
@@ -197,7 +204,7 @@ def test_belief_follows_signs() -> None:
     assert belief[2, 0] == 1.0 and belief[2, 8] == pytest.approx(0.02)
     occ[1:4, 2:7] = 0  # a known room around the sign; frontiers on both sides
     ranked = rank_frontiers(occ, left, (2, 4), view=3)
-    assert ranked and ranked[0][0][1] < 4
+    assert ranked and ranked[0].cell[1] < 4
 
 
 def test_rooms_of_another_block_push_the_search_elsewhere() -> None:
@@ -210,10 +217,22 @@ def test_rooms_of_another_block_push_the_search_elsewhere() -> None:
     belief = goal_belief(occ, other, radius=5)
     assert belief[2, 34] < 0.5 < belief[2, 5]
     ranked = rank_frontiers(occ, other, (2, 20), view=11)
-    assert ranked[0][0][1] < 20
+    assert ranked[0].cell[1] < 20
 
 
-def test_rules_reports_other_blocks_until_a_sign_speaks() -> None:
+def test_a_frontier_toward_the_belief_beats_one_away_from_it() -> None:
+    # A long corridor, known in the middle; the sign says the goal is left. Both ends are
+    # frontiers with the same view; the left one is nearer the belief's bulk.
+    occ = np.full((3, 60), -1, dtype=np.int8)
+    occ[:, 20:40] = 0
+    left = Evidence(planes=(HalfPlane((1, 30), "left", SIGN_OUTSIDE),))
+    ranked = {c.cell: c for c in rank_frontiers(occ, left, (1, 30), view=5)}
+    west = [c for cell, c in ranked.items() if cell[1] == 20]
+    east = [c for cell, c in ranked.items() if cell[1] == 39]
+    assert west and (not east or west[0].beyond < east[0].beyond)
+
+
+def test_rules_reports_other_blocks_and_whether_a_sign_tells_them_apart() -> None:
     from signnav.agent.memory import AgentMemory
     from signnav.world.env import NavEnv
 
@@ -224,11 +243,24 @@ def test_rules_reports_other_blocks_until_a_sign_speaks() -> None:
     wing = GridMap(name="wing", kinds=kinds, labels=labels)
     signed = GridMap(name="wing", kinds=kinds, labels={**labels, (4, 12): Label(
         sign="Rooms 201-210 to the left")})
+    mixed = GridMap(name="wing", kinds=kinds, labels={**labels, (4, 12): Label(
+        sign="Rooms 110-114, 201-210 to the left")})
     for grid_map, goal, expect in [(wing, "207", {(0, 13), (0, 16)}), (wing, "112", set()),
-                                   (signed, "207", set())]:
+                                   (signed, "207", {(0, 13), (0, 16)})]:
         env = NavEnv(grid_map, goal="110", view=11)
         obs, _ = env.reset(options={"start": (2, 12)})
         memory = AgentMemory(grid_map.shape)
         memory.update(obs)
         pred = make_reasoner("rules").predict_region(memory.snapshot(), goal)
         assert set(pred.elsewhere) == expect, goal
+        # A sign that names the goal's block alone outweighs the blocks seen.
+        if grid_map is signed:
+            assert pred.signs and not pred.signs[0].other_blocks
+            assert reading_evidence(pred).elsewhere_weight == 0.0
+    env = NavEnv(mixed, goal="110", view=11)
+    obs, _ = env.reset(options={"start": (2, 12)})
+    memory = AgentMemory(mixed.shape)
+    memory.update(obs)
+    pred = make_reasoner("rules").predict_region(memory.snapshot(), "207")
+    assert pred.signs and pred.signs[0].other_blocks
+    assert 0.0 < reading_evidence(pred).elsewhere_weight

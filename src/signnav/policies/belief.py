@@ -41,6 +41,7 @@ __all__ = [
     "SIGN_OUTSIDE",
     "THEN_OUTSIDE",
     "Bump",
+    "Candidate",
     "Cone",
     "Evidence",
     "HalfPlane",
@@ -61,6 +62,9 @@ PATTERN_FLOOR = 0.35
 #: How much a room of another numbering block lowers the belief right next to it (the
 #: effect fades over about the view radius).
 OTHER_BLOCK = 0.8
+#: The same while the signs that name the goal also send other blocks its way: they do
+#: not tell the blocks apart, the rooms seen do, but the way may pass other blocks.
+OTHER_BLOCK_MIXED = 0.6
 
 
 @dataclass(frozen=True, slots=True)
@@ -100,10 +104,13 @@ class Evidence:
     bumps: tuple[Bump, ...] = ()
     elsewhere: tuple[Cell, ...] = ()
     cones: tuple[Cone, ...] = ()
+    #: How much each room of ``elsewhere`` lowers the belief right next to it.
+    elsewhere_weight: float = 0.8
 
     def __add__(self, other: Evidence) -> Evidence:
+        weight = self.elsewhere_weight if self.elsewhere else other.elsewhere_weight
         return Evidence(self.planes + other.planes, self.bumps + other.bumps,
-                        self.elsewhere + other.elsewhere, self.cones + other.cones)
+                        self.elsewhere + other.elsewhere, self.cones + other.cones, weight)
 
 
 EMPTY = Evidence()
@@ -126,7 +133,17 @@ def reading_evidence(answer: RegionPrediction) -> Evidence:
         if sign.then is not None and sign.then != sign.direction:
             planes.append(HalfPlane(sign.cell, sign.then, THEN_OUTSIDE))
     bumps = (Bump(answer.pattern_target),) if answer.pattern_target is not None else ()
-    return Evidence(tuple(planes), bumps, tuple(answer.elsewhere))
+    # Signs say more than numbering blocks: while a sign names the goal's block alone,
+    # rooms of other blocks do not count (a corridor of 6xx rooms may be the way to
+    # 720, and the sign knows); a sign that sends several blocks the same way does not
+    # tell them apart, and then the blocks seen do.
+    if not answer.signs:
+        weight = OTHER_BLOCK
+    elif any(s.other_blocks for s in answer.signs):
+        weight = OTHER_BLOCK_MIXED
+    else:
+        weight = 0.0
+    return Evidence(tuple(planes), bumps, tuple(answer.elsewhere), elsewhere_weight=weight)
 
 
 def model_evidence(answer: RegionPrediction, position: Cell, trust: float) -> Evidence:
@@ -143,7 +160,8 @@ def model_evidence(answer: RegionPrediction, position: Cell, trust: float) -> Ev
     bumps = own.bumps
     if answer.target is not None and answer.pattern_target is None:
         bumps += (Bump((float(answer.target[0]), float(answer.target[1]))),)
-    return Evidence(own.planes, bumps, own.elsewhere, (Cone(position, answer.region, outside),))
+    return Evidence(own.planes, bumps, own.elsewhere, (Cone(position, answer.region, outside),),
+                    own.elsewhere_weight)
 
 
 def _factors(
@@ -196,6 +214,7 @@ def _elsewhere(
     cc: NDArray[np.float64],
     cells: Sequence[Cell],
     radius: float,
+    weight: float = OTHER_BLOCK,
 ) -> NDArray[np.float64]:
     """``belief`` lowered around each of ``cells`` (rooms of another numbering block)."""
     if not len(cells):
@@ -204,7 +223,7 @@ def _elsewhere(
     s2 = 2.0 * radius**2
     near_r = np.exp(-((rr[None, :] - pts[:, 0:1]) ** 2) / s2)  # (n, rows)
     near_c = np.exp(-((cc[None, :] - pts[:, 1:2]) ** 2) / s2)  # (n, cols)
-    factor = np.prod(1.0 - OTHER_BLOCK * near_r[:, :, None] * near_c[:, None, :], axis=0)
+    factor = np.prod(1.0 - weight * near_r[:, :, None] * near_c[:, None, :], axis=0)
     result: NDArray[np.float64] = belief * factor
     return result
 
@@ -220,7 +239,17 @@ def goal_belief(occupancy: NDArray[np.int8], evidence: Evidence = EMPTY,
     cc = np.arange(cols, dtype=np.float64)
     unknown = (occupancy == -1).astype(np.float64)
     belief = _combine(unknown, rr, cc, occupancy.shape, evidence)
-    return _elsewhere(belief, rr, cc, evidence.elsewhere, radius)
+    return _elsewhere(belief, rr, cc, evidence.elsewhere, radius, evidence.elsewhere_weight)
+
+
+@dataclass(frozen=True, slots=True)
+class Candidate:
+    """A frontier cell worth heading for: the belief in sight of it, and the expected
+    distance (rows + columns) from it to the goal under the belief."""
+
+    cell: Cell
+    mass: float
+    beyond: float
 
 
 def rank_frontiers(
@@ -229,10 +258,10 @@ def rank_frontiers(
     position: Cell,
     view: int,
     count: int = 32,
-) -> list[tuple[Cell, float]]:
+) -> list[Candidate]:
     """The ``count`` frontier cells with the most belief in sight of them per step of
-    travel, best first, each with that belief mass; empty when no frontier sees any.
-    The belief is :func:`goal_belief`'s, with the view radius as ``radius``."""
+    travel, best first; empty when no frontier sees any. The belief is
+    :func:`goal_belief`'s, with the view radius as ``radius``."""
     frontier = frontier_cells(occupancy)
     frontier[position] = False
     fr, fc = np.nonzero(frontier)
@@ -251,7 +280,8 @@ def rank_frontiers(
     rr = np.arange(br, dtype=np.float64) * block + centre
     cc = np.arange(bc, dtype=np.float64) * block + centre
     coarse = _combine(unknown, rr, cc, occupancy.shape, evidence)
-    coarse = _elsewhere(coarse, rr, cc, evidence.elsewhere, float(radius))
+    coarse = _elsewhere(coarse, rr, cc, evidence.elsewhere, float(radius),
+                        evidence.elsewhere_weight)
     ii = np.zeros((br + 1, bc + 1))
     ii[1:, 1:] = coarse.cumsum(0).cumsum(1)  # integral image: box sums in four lookups
     k = -(-radius // block)
@@ -268,4 +298,15 @@ def rank_frontiers(
         top = part[np.argsort(-score[part], kind="stable")]
     else:
         top = np.argsort(-score, kind="stable")
-    return [((int(fr[i]), int(fc[i])), float(mass[i])) for i in top if mass[i] > 0]
+    top = np.asarray([i for i in top if mass[i] > 0], dtype=np.int64)
+    # The expected distance (rows + cols) from each candidate to the goal's cell under
+    # the belief, from the belief's row and column marginals.
+    total = coarse.sum()
+    if total > 0 and len(top):
+        e_r = np.abs(fr[top][:, None] - rr[None, :]) @ (coarse.sum(axis=1) / total)
+        e_c = np.abs(fc[top][:, None] - cc[None, :]) @ (coarse.sum(axis=0) / total)
+        beyond = e_r + e_c
+    else:
+        beyond = np.zeros(len(top))
+    return [Candidate((int(fr[i]), int(fc[i])), float(mass[i]), float(b))
+            for i, b in zip(top, beyond, strict=True)]

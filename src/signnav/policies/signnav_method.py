@@ -53,7 +53,11 @@ from signnav.reasoning.rules import RulesReasoner
 from signnav.world.cells import Action, Cell
 from signnav.world.env import Observation
 
-__all__ = ["SignnavConfig", "SignnavPolicy"]
+__all__ = ["BEYOND_WEIGHT", "SignnavConfig", "SignnavPolicy"]
+
+#: How much the expected distance from a frontier to the goal counts against it, in
+#: steps of travel per step of expected distance.
+BEYOND_WEIGHT = 0.5
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -256,19 +260,20 @@ class SignnavPolicy(FrontierPolicy):
         assert self.task is not None
         ranked = rank_frontiers(self.memory.occupancy, self.evidence, self.memory.position,
                                 self.task.view or 3)
-        cands = [(c, m) for c, m in ranked if c not in self._spent]
-        self._candidates = cands
-        self._choice = cands[0][0] if cands else None
+        cands = [c for c in ranked if c.cell not in self._spent]
+        self._candidates = [(c.cell, c.mass) for c in cands]
+        self._choice = cands[0].cell if cands else None
         if len(cands) > 1:
             radius = max(2, self.task.view // 2)
             pos = self.memory.position
-            far = max(abs(c[0] - pos[0]) + abs(c[1] - pos[1]) for c, _ in cands)
+            far = max(abs(c.cell[0] - pos[0]) + abs(c.cell[1] - pos[1]) for c in cands)
             dist = bfs(self.passable_known, [pos], max_dist=int(1.5 * far) + 2).dist
             best = -1.0
-            for cell, mass in cands:
-                d = float(dist[cell]) if dist[cell] >= 0 else 3.0 * far
-                if mass / (d + radius) > best:
-                    best, self._choice = mass / (d + radius), cell
+            for c in cands:
+                d = float(dist[c.cell]) if dist[c.cell] >= 0 else 3.0 * far
+                score = c.mass / (d + radius + BEYOND_WEIGHT * c.beyond)
+                if score > best:
+                    best, self._choice = score, c.cell
 
     def _toward(self, target: Cell) -> Action | None:
         """A step along a path through known free space to the frontier ``target``

@@ -67,12 +67,16 @@ class SignReading:
         then: For a compound clause ("right northward"), the general heading beyond the
             first leg; ``None`` otherwise.
         rooms: The sign's text that named the goal (for people reading the record).
+        other_blocks: The clause sends rooms of other numbering blocks than the goal's
+            the same way ("Rooms 102-137, 202-221 upwards"), so it does not tell the
+            goal's block from theirs.
     """
 
     cell: Cell
     direction: Region
     then: Region | None = None
     rooms: str = ""
+    other_blocks: bool = False
 
 
 @dataclass(frozen=True, slots=True)

@@ -42,7 +42,7 @@ from signnav.reasoning.numbering import fit_numbering
 from signnav.reasoning.signs import resolve_ahead
 from signnav.text.goals import extract_goal
 from signnav.text.rooms import RoomId, parse_room
-from signnav.text.signs import clause_for
+from signnav.text.signs import SignClause, clause_for
 from signnav.world.cells import ACTION_DELTAS, Action, Cell, action_between
 from signnav.world.grid import reach_mask
 
@@ -69,6 +69,7 @@ class _Seen:
     odd: NDArray[np.bool_]
     other_block: tuple[Cell, ...]  # rooms numbered in another hundred than the goal
     thens: dict[Cell, Region]  # compound clauses: the heading beyond the first leg
+    mixed: frozenset[Cell]  # signs whose clause also sends other blocks the same way
 
 
 def _index(labels: Snapshot, goal: RoomId, ahead: dict[Cell, Region]) -> _Seen:
@@ -77,6 +78,7 @@ def _index(labels: Snapshot, goal: RoomId, ahead: dict[Cell, Region]) -> _Seen:
     goal_cells: list[Cell] = []
     signs: list[tuple[Cell, Region, str]] = []
     thens: dict[Cell, Region] = {}
+    mixed: set[Cell] = set()
     numbered: list[tuple[Cell, RoomId]] = []
     for cell, label in labels.labels.items():
         if label.room:
@@ -94,16 +96,18 @@ def _index(labels: Snapshot, goal: RoomId, ahead: dict[Cell, Region]) -> _Seen:
                 signs.append((cell, clause.direction, label.sign))
             if clause.then is not None:
                 thens[cell] = clause.then
+            if _mixes_blocks(clause, goal):
+                mixed.add(cell)
     # Same family as the goal: compatible prefix and as many digits (3-digit rooms).
     width = len(str(goal.number)) if goal.number is not None else 0
     family = [(c, r) for c, r in numbered
               if (not goal.prefix or not r.prefix or r.prefix == goal.prefix)
               and len(str(r.number)) == width]
-    if len(family) < 2:
-        family = numbered
     # Buildings number wings and floors in blocks (1xx, 2xx; 700s, 800s): a room of
     # another block than a goal of 100 or more is a sign the goal is not near it.
     block = goal.number // 100 if goal.number is not None and goal.number >= 100 else None
+    if len(family) < 2:
+        family = numbered
     other = [c for c, r in numbered
              if block is not None and r.number is not None and r.number // 100 != block]
     return _Seen(
@@ -114,7 +118,23 @@ def _index(labels: Snapshot, goal: RoomId, ahead: dict[Cell, Region]) -> _Seen:
         odd=np.array([r.odd for _, r in family], dtype=bool),
         other_block=tuple(other),
         thens=thens,
+        mixed=frozenset(mixed),
     )
+
+
+def _mixes_blocks(clause: SignClause, goal: RoomId) -> bool:
+    """Whether ``clause`` also names rooms outside the goal's numbering block (its
+    hundred, for a goal numbered 100 or more)."""
+    if goal.number is None or goal.number < 100:
+        return False
+    block = goal.number // 100
+    for spec in clause.rooms:
+        if spec.prefix:
+            continue
+        for end in (spec.low, spec.high):
+            if end.number is not None and end.number // 100 != block:
+                return True
+    return False
 
 
 class RulesReasoner:
@@ -146,12 +166,11 @@ class RulesReasoner:
             if g.number is not None else None
         pattern = fit.describe() if fit is not None else ""
         readings = tuple(SignReading(cell=cell, direction=direction,
-                                     then=seen.thens.get(cell), rooms=text)
+                                     then=seen.thens.get(cell), rooms=text,
+                                     other_blocks=cell in seen.mixed)
                          for cell, direction, text in seen.signs)
         pattern_target = fit.target if fit is not None else None
-        # Signs say more than numbering blocks: the rooms of other blocks only count while
-        # no sign names the goal (a corridor of 6xx rooms may be the way to 720).
-        elsewhere = () if seen.signs else seen.other_block
+        elsewhere = seen.other_block
         evidence: dict[str, Any] = {"signs": readings, "pattern_target": pattern_target,
                                     "elsewhere": elsewhere}
         # Which side the goal is on, and where: the nearest sign that names it (until
