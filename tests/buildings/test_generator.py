@@ -19,6 +19,9 @@ LAYOUT_PARAMS = {
     "l": {"size": [60, 90], "params": {"wing": 10, "arms": [40], "width": 3, "connectors": []}},
     "t": {"size": [80, 60], "params": {"main": 28, "branches": [30], "width": 3}},
     "office": {"size": [60, 90], "params": {"ring": [10, 46, 10, 76], "width": 3}},
+    "u": {"size": [60, 70], "params": {"west": 10, "east": 56, "bar": 46, "width": 3}},
+    "courtyard": {"size": [70, 70], "params": {"ring": [12, 54, 12, 54], "width": 3,
+                                                "spurs": ["S"]}},
 }
 
 
@@ -36,7 +39,7 @@ layout: {{kind: {kind}, params: {spec['params']}}}
 rooms: {{depth: 8, min_depth: 4, width: [4, 6]}}
 numbering:
   - {{wings: [main, west, bar, east, rail1, rail2, north, plaza-n, plaza-e, plaza-s, plaza-w,
-              south, wing, arm1, ring, branch1-west, branch1-east], scheme: {scheme},
+              south, wing, arm1, ring, branch1-west, branch1-east, spur-s], scheme: {scheme},
      start: 101}}
 signs: {{density: 1.0, style: words}}
 {noise_line}defaults: {{view: 15, horizon: 2000}}

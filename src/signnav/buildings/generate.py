@@ -97,11 +97,13 @@ def generate_map(recipe: Recipe) -> tuple[GridMap, Plan]:
 
 def _stale_signs(labels: dict[Cell, Label], sites: list[Cell], distances: RoomDistances,
                  recipe: Recipe, rooms: list[str]) -> list[Cell]:
-    """Make a ``misleading`` share of the junction signs stale: each shows the sign of
-    another site that sends some rooms a way that does not shorten the path from here."""
+    """Make a ``misleading`` share (at least one) of the junction signs stale: each shows
+    the sign of another site that sends some rooms a way that does not shorten the path
+    from here."""
     rng = np.random.default_rng([recipe.seed, 7])
     signed = [c for c in sites[1:] if c in labels]
-    chosen = [c for c in signed if rng.random() < recipe.signs.misleading]
+    count = min(len(signed), max(1, round(recipe.signs.misleading * len(signed))))
+    chosen = [signed[int(i)] for i in sorted(rng.choice(len(signed), size=count, replace=False))]
     out: list[Cell] = []
     for cell in chosen:
         others = [c for c in sites[1:] if c != cell]

@@ -67,8 +67,8 @@ class SignSpec(_Strict):
     density: float = Field(ge=0.0, le=1.0)
     style: SignStyle = "words"
     lobby_header: str = "Elevators."
-    # share of junction signs that are stale: a sign from another junction, wrong here
-    # for some rooms (recorded in the map's meta as ``misleading_signs``)
+    # share of junction signs (at least one when > 0) that are stale: a sign from another
+    # junction, wrong here for some rooms (recorded in the map's meta: misleading_signs)
     misleading: float = Field(default=0.0, ge=0.0, le=1.0)
 
 

@@ -158,11 +158,25 @@ def resolve_env(text: str) -> EnvSpec:
     except ImportError:  # the catalog is not installed
         raise ConfigError(f"unknown environment {text!r} (no built-in catalog; "
                           "give a map file with its .episodes.yaml beside it)") from None
-    if text not in ENV_NAMES:
-        valid = ", ".join(ENV_NAMES)
-        raise ConfigError(f"unknown environment {text!r}; choose one of: {valid} "
-                          "(or give a map file)")
-    return builtin_env(text)
+    if text in ENV_NAMES:
+        return builtin_env(text)
+    from signnav.buildings.generalisation import entries
+
+    found = [e for e in entries() if e.name == text]
+    if found:
+        return _generalisation_env(found[0].name, found[0].family)
+    valid = ", ".join(ENV_NAMES)
+    raise ConfigError(f"unknown environment {text!r}; choose one of: {valid} (or a building "
+                      "of the generalisation suite, or a map file)")
+
+
+def _generalisation_env(name: str, family: str) -> EnvSpec:
+    from signnav.buildings.generalisation import suite_dir
+
+    root = suite_dir()
+    return EnvSpec(name=name, group=family, title=env_title(name, family),
+                   map_path=str(root / f"{name}.map.yaml"),
+                   episodes_path=str(root / f"{name}.episodes.yaml"))
 
 
 def suite_envs(suite: str, split: str | None = None) -> list[EnvSpec]:
@@ -176,14 +190,11 @@ def suite_envs(suite: str, split: str | None = None) -> list[EnvSpec]:
         from signnav.buildings.catalog import ENV_NAMES
 
         return [builtin_env(name) for name in ENV_NAMES]
-    from signnav.buildings.generalisation import SPLITS, entries, suite_dir
+    from signnav.buildings.generalisation import SPLITS, entries
 
     if split is not None and split not in SPLITS:
         raise ConfigError(f"--split must be one of {', '.join(SPLITS)}, got {split!r}")
-    root = suite_dir()
-    return [EnvSpec(name=e.name, group=e.family, title=env_title(e.name, e.family),
-                    map_path=str(root / f"{e.name}.map.yaml"),
-                    episodes_path=str(root / f"{e.name}.episodes.yaml"))
+    return [_generalisation_env(e.name, e.family)
             for e in entries() if split is None or e.split == split]
 
 

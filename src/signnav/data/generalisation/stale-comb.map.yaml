@@ -276,7 +276,7 @@ labels:
   - {cell: [159, 92], room: "415"}
   - {cell: [159, 102], room: "417"}
   - {cell: [159, 111], room: "419"}
-  - {cell: [161, 59], sign: "Rooms 101-106 downwards; Rooms 108-136, 202-219, 302-321 upwards; Rooms 402-410 to the left; Rooms 412-419 to the right."}
+  - {cell: [161, 59], sign: "Rooms 101-128, 302-321, 402-419 downwards; Rooms 129-136 upwards; Rooms 202-209 to the left; Rooms 211-219 to the right."}
   - {cell: [164, 5], room: "409"}
   - {cell: [164, 14], room: "407"}
   - {cell: [164, 24], room: "405"}
@@ -293,4 +293,4 @@ labels:
   - {cell: [190, 57], room: "101"}
   - {cell: [198, 59], sign: "Elevators. Rooms 101-136, 202-219, 302-321, 402-419 upwards."}
 defaults: {view: 31, horizon: 2000, start: [198, 59]}
-meta: {"family": "misleading", "generator": {"recipe": "stale-comb", "seed": 10001, "version": 1}, "group": "large", "landmarks": {"elevators": [198, 59]}, "split": "tune", "suite": "generalisation", "title": "Stale Comb"}
+meta: {"family": "misleading", "generator": {"recipe": "stale-comb", "seed": 10001, "version": 1}, "group": "large", "landmarks": {"elevators": [198, 59]}, "misleading_signs": [[161, 59]], "split": "tune", "suite": "generalisation", "title": "Stale Comb"}

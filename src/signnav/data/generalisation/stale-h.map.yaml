@@ -156,7 +156,7 @@ labels:
   - {cell: [57, 98], room: "213"}
   - {cell: [59, 25], sign: "Rooms 101-112 northward; Rooms 114-125 south; Rooms 201-214, 302-328 east."}
   - {cell: [59, 70], sign: "Elevators. Rooms 101-125, 201-206 westwards; Room 207 northward; Rooms 208-214, 302-328 east."}
-  - {cell: [59, 113], sign: "Rooms 101-125, 201-214 westwards; Rooms 302-315 northward; Rooms 317-328 south."}
+  - {cell: [59, 113], sign: "Rooms 101-112 northward; Rooms 114-125 south; Rooms 201-214, 302-328 east."}
   - {cell: [62, 46], room: "202"}
   - {cell: [62, 56], room: "204"}
   - {cell: [62, 67], room: "206"}
@@ -188,4 +188,4 @@ labels:
   - {cell: [115, 28], room: "125"}
   - {cell: [115, 111], room: "328"}
 defaults: {view: 31, horizon: 2000, start: [59, 70]}
-meta: {"family": "misleading", "generator": {"recipe": "stale-h", "seed": 10003, "version": 1}, "group": "large", "landmarks": {"elevators": [59, 70]}, "split": "test", "suite": "generalisation", "title": "Stale H"}
+meta: {"family": "misleading", "generator": {"recipe": "stale-h", "seed": 10003, "version": 1}, "group": "large", "landmarks": {"elevators": [59, 70]}, "misleading_signs": [[59, 113]], "split": "test", "suite": "generalisation", "title": "Stale H"}

@@ -163,7 +163,7 @@ labels:
   - {cell: [15, 168], room: "135"}
   - {cell: [17, 31], sign: "Rooms 101-105 left. Room 107 up. Rooms 108-136, 220-237, 332-337, 411-426 right. Rooms 201-218, 301-330, 402-410 down."}
   - {cell: [17, 91], sign: "Rooms 101-117, 201-206, 402-410 left. Room 119 up. Rooms 120-136, 233-237, 418-426 right. Rooms 207-232, 301-337, 411-416 down."}
-  - {cell: [17, 151], sign: "Rooms 101-105 left. Room 107 up. Rooms 108-136, 220-237, 332-337, 411-426 right. Rooms 201-218, 301-330, 402-410 down."}
+  - {cell: [17, 151], sign: "Rooms 101-129, 201-218, 301-306, 402-416 left. Room 131 up. Rooms 133-136 right. Rooms 220-237, 308-337, 418-426 down."}
   - {cell: [20, 6], room: "102"}
   - {cell: [20, 16], room: "104"}
   - {cell: [20, 38], room: "108"}
@@ -206,7 +206,7 @@ labels:
   - {cell: [61, 175], room: "237"}
   - {cell: [63, 31], sign: "Rooms 101-117, 402-406 up. Rooms 119-136, 207-237, 320-337, 411-426 right. Rooms 201-206 left. Rooms 301-318, 407-410 down."}
   - {cell: [63, 91], sign: "Elevators. Rooms 101-107, 201-218, 301-306, 402-410 left. Rooms 108-129, 411, 412 up. Rooms 131-136, 220-237, 332-337, 418-426 right. Rooms 308-330, 413-416 down."}
-  - {cell: [63, 151], sign: "Rooms 101-117, 402-406 up. Rooms 119-136, 207-237, 320-337, 411-426 right. Rooms 201-206 left. Rooms 301-318, 407-410 down."}
+  - {cell: [63, 151], sign: "Rooms 101-119, 201-232, 301-320, 402-416 left. Rooms 120-136, 418-421 up. Rooms 233-237 right. Rooms 321-337, 423-426 down."}
   - {cell: [66, 5], room: "202"}
   - {cell: [66, 14], room: "204"}
   - {cell: [66, 23], room: "206"}
@@ -247,8 +247,8 @@ labels:
   - {cell: [107, 137], room: "329"}
   - {cell: [107, 160], room: "333"}
   - {cell: [107, 171], room: "337"}
-  - {cell: [109, 31], sign: "Rooms 101-129, 201-218, 402-410 up. Rooms 131-136, 220-237, 308-337, 411-426 right. Rooms 301-306 left."}
-  - {cell: [109, 91], sign: "Rooms 101-136, 207-232, 411-416 up. Rooms 201-206, 301-318, 402-410 left. Rooms 233-237, 321-337, 418-426 right. Room 320 down."}
+  - {cell: [109, 31], sign: "Rooms 101-117, 402-406 up. Rooms 119-136, 207-237, 320-337, 411-426 right. Rooms 201-206 left. Rooms 301-318, 407-410 down."}
+  - {cell: [109, 91], sign: "Rooms 101-107, 201-218, 301-330, 402-416 left. Rooms 108-136, 220-237, 418-426 up. Room 332 down. Rooms 333-337 right."}
   - {cell: [109, 151], sign: "Rooms 101-107, 201-218, 301-330, 402-416 left. Rooms 108-136, 220-237, 418-426 up. Room 332 down. Rooms 333-337 right."}
   - {cell: [112, 6], room: "302"}
   - {cell: [112, 17], room: "304"}
@@ -269,4 +269,4 @@ labels:
   - {cell: [112, 160], room: "334"}
   - {cell: [112, 168], room: "336"}
 defaults: {view: 31, horizon: 2000, start: [63, 91]}
-meta: {"family": "misleading", "generator": {"recipe": "stale-hallways", "seed": 10004, "version": 1}, "group": "large", "landmarks": {"elevators": [63, 91]}, "misleading_signs": [[17, 151], [63, 151]], "split": "tune", "suite": "generalisation", "title": "Stale Hallways"}
+meta: {"family": "misleading", "generator": {"recipe": "stale-hallways", "seed": 10004, "version": 1}, "group": "large", "landmarks": {"elevators": [63, 91]}, "misleading_signs": [[109, 31], [109, 91]], "split": "tune", "suite": "generalisation", "title": "Stale Hallways"}

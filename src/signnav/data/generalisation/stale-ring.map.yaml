@@ -132,7 +132,7 @@ labels:
   - {cell: [13, 167], room: "133"}
   - {cell: [13, 177], room: "135"}
   - {cell: [15, 15], sign: "Elevators. Rooms 101-151 right; Rooms 153-198, 200-203 down."}
-  - {cell: [15, 183], sign: "Rooms 101-136, 189-198, 200-203 left; Rooms 137-187 down."}
+  - {cell: [15, 183], sign: "Rooms 101-136, 189-198, 200-203 up; Rooms 137-187 right."}
   - {cell: [18, 22], room: "102"}
   - {cell: [18, 30], room: "104"}
   - {cell: [18, 40], room: "106"}
@@ -192,8 +192,8 @@ labels:
   - {cell: [91, 155], room: "158"}
   - {cell: [91, 163], room: "156"}
   - {cell: [91, 171], room: "154"}
-  - {cell: [93, 15], sign: "Rooms 101, 153-198, 200-203 left; Rooms 102-151 up."}
-  - {cell: [93, 183], sign: "Rooms 101, 153-198, 200-203 left; Rooms 102-151 up."}
+  - {cell: [93, 15], sign: "Rooms 101-136, 189-198, 200-203 up; Rooms 137-187 right."}
+  - {cell: [93, 183], sign: "Rooms 101-136, 189-198, 200-203 left; Rooms 137-187 down."}
   - {cell: [96, 18], room: "187"}
   - {cell: [96, 28], room: "185"}
   - {cell: [96, 37], room: "183"}
@@ -213,4 +213,4 @@ labels:
   - {cell: [96, 170], room: "155"}
   - {cell: [96, 180], room: "153"}
 defaults: {view: 31, horizon: 2000, start: [15, 15]}
-meta: {"family": "misleading", "generator": {"recipe": "stale-ring", "seed": 10002, "version": 1}, "group": "large", "landmarks": {"elevators": [15, 15]}, "misleading_signs": [[93, 15]], "split": "test", "suite": "generalisation", "title": "Stale Ring"}
+meta: {"family": "misleading", "generator": {"recipe": "stale-ring", "seed": 10002, "version": 1}, "group": "large", "landmarks": {"elevators": [15, 15]}, "misleading_signs": [[15, 183], [93, 183]], "split": "test", "suite": "generalisation", "title": "Stale Ring"}
