@@ -130,3 +130,10 @@ def test_cli_annotate_errors_are_one_line(tmp_path: Path, capsys: pytest.Capture
     _, err = capsys.readouterr()
     assert code == 2
     assert needle in err and err.count("\n") == 1 and "Traceback" not in err
+
+
+def test_run_episode_of_a_map_without_episodes_is_one_line(
+        corridor_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    code = main(["run", "--map", str(corridor_path), "--episode", "0"])
+    _, err = capsys.readouterr()
+    assert code == 2 and "needs the map's episodes beside it" in err and err.count("\n") == 1

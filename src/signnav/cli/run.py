@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from pathlib import Path
 from typing import Annotated, Any
 
 import typer
@@ -88,16 +89,19 @@ def run(
 
 def _episodes(env: str | None, map_path: str | None) -> EpisodeSet:
     """The shipped episodes of ``--env``, or those beside ``--map`` (NAME.episodes.yaml)."""
-    if env is not None:
+    if env is not None or (map_path is not None and not Path(map_path).exists()):
         from signnav.buildings.catalog import load_env_episodes
 
-        return load_env_episodes(env)
+        return load_env_episodes(env or str(map_path))
     assert map_path is not None
-    from signnav.evaluation.suite import file_env
-
-    spec = file_env(map_path)
-    assert spec.episodes_path is not None
-    return load_episodes(spec.episodes_path)
+    path = Path(map_path)
+    stem = path.name.removesuffix(path.suffix)
+    for suffix in (".episodes.yaml", ".episodes.yml", ".episodes.jsonl"):
+        candidate = path.with_name(stem + suffix)
+        if candidate.is_file():
+            return load_episodes(candidate)
+    raise ConfigError(f"{path}: --episode needs the map's episodes beside it, as "
+                      f"{stem}.episodes.yaml (signnav map annotate writes them)")
 
 
 def _reasoner(llm: str, method: str, options: dict[str, Any]) -> Reasoner | None:
