@@ -81,5 +81,6 @@ def draw_episodes(grid_map: GridMap, plan: Plan, *, count: int, seed: int,
         episodes.append(Episode(start=start, goal=said, command=command))
     if len(episodes) < count:
         raise ConfigError(f"map {grid_map.name!r}: only {len(episodes)} of {count} episodes "
-                          f"have a goal at least {min_len:.0f} steps away; lower min_fraction")
+                          f"have a goal at least {min_len:.0f} steps away (each a room of "
+                          "its own); lower min_fraction or draw fewer episodes")
     return EpisodeSet(episodes, map=grid_map.name)

@@ -85,6 +85,9 @@ def annotate(
     episodes: Annotated[int, typer.Option("--episodes", help="Episodes to draw.")] = 10,
     start: Annotated[int, typer.Option("--start", help="First room number.")] = 101,
     prefix: Annotated[str, typer.Option("--prefix", help='Room id prefix, e.g. "45-".')] = "",
+    min_fraction: Annotated[float, typer.Option(
+        "--min-fraction", help="Goals at least this share of the floor's diameter away.")
+    ] = 0.25,
     pixel: Annotated[float, typer.Option(
         "--pixel", help="Metres a pixel of an image plan (nav2 maps give their own).")] = 0.05,
 ) -> None:
@@ -100,7 +103,8 @@ def annotate(
         raise ConfigError(f"--numbering must be one of {', '.join(NUMBERINGS)}, "
                           f"got {numbering!r}")
     options = AnnotateOptions(numbering=numbering, seed=seed,
-                              episodes=episodes, start=start, prefix=prefix)
+                              episodes=episodes, start=start, prefix=prefix,
+                              min_fraction=min_fraction)
     target = Path(out)
     if target.suffix not in (".yaml", ".yml"):
         raise ConfigError(f"--out must be a .yaml file, got {out!r}")
