@@ -40,10 +40,10 @@ from scipy import ndimage
 from signnav.buildings.checks import check_building
 from signnav.buildings.episodes import draw_episodes
 from signnav.buildings.floor import RoomSlot
-from signnav.buildings.generate import GENERATOR_VERSION, Building
+from signnav.buildings.generate import GENERATOR_VERSION, Building, place_signs
 from signnav.buildings.layouts import Plan, Rect, Segment
 from signnav.buildings.numbering import NumberingBlock, number_rooms
-from signnav.buildings.signs import RoomDistances, compose_sign
+from signnav.buildings.signs import RoomDistances
 from signnav.errors import ConfigError, MapFormatError
 from signnav.text.signs import SignStyle
 from signnav.world.cells import Cell, CellKind
@@ -330,13 +330,20 @@ def _wings(room_branch: dict[int, int], parent: dict[int, int], max_wings: int =
         wing[victim] = root(parent[victim])
 
 
-def annotate(source: PlanSource, options: AnnotateOptions, *, name: str | None = None
-             ) -> Building:
-    """The plan in ``source`` as a checked building with rooms, signs and episodes."""
-    o = options
-    if o.episodes < 1:
-        raise ConfigError(f"--episodes must be at least 1, got {o.episodes}")
-    title = name or source.name
+@dataclass(frozen=True, slots=True)
+class _Grid:
+    """The downsampled plan: free cells, their regions, and where it sits in the plan."""
+
+    free: NDArray[np.bool_]
+    labels: NDArray[np.int32]
+    factor: int
+    top: int
+    left: int
+
+
+def _regions(source: PlanSource, o: AnnotateOptions) -> tuple[NDArray[np.bool_],
+                                                              NDArray[np.int32]]:
+    """(the floor, its regions) at the plan's resolution (steps 1 and 2)."""
     # laser rays through open doors (and slivers of a drawing) thinner than 0.4 m go
     free_px = ndimage.binary_opening(source.free, _disc(max(1, round(0.2 / source.pixel_m))))
     free_px = _largest(free_px)
@@ -345,39 +352,41 @@ def annotate(source: PlanSource, options: AnnotateOptions, *, name: str | None =
     radius = max(1, round(0.6 * o.door_width / source.pixel_m))
     seeds, _n = ndimage.label(ndimage.binary_erosion(free_px, _disc(radius)), _CROSS)
     sizes = np.bincount(seeds.ravel())
-    min_seed = max(4, round(0.05 / source.pixel_m ** 2))
-    seeds[sizes[seeds] < min_seed] = 0
-    regions = _grow(seeds.astype(np.int32), free_px)
+    seeds[sizes[seeds] < max(4, round(0.05 / source.pixel_m ** 2))] = 0
+    return free_px, _grow(seeds.astype(np.int32), free_px)
 
-    # crop to the free space (a margin of one block), then downsample
-    f = _factor(free_px.shape, o.max_cells)
+
+def _downsample(source: PlanSource, free_px: NDArray[np.bool_], regions: NDArray[np.int32],
+                max_cells: int) -> _Grid:
+    """The floor cropped to itself (a block of margin) and downsampled (step 3)."""
+    f = _factor(free_px.shape, max_cells)
     ys, xs = np.nonzero(free_px)
     top, left = max(0, int(ys.min()) - f), max(0, int(xs.min()) - f)
     bottom, right = int(ys.max()) + f + 1, int(xs.max()) + f + 1
     crop = (slice(top, bottom), slice(left, right))
-    f = _factor((bottom - top, right - left), o.max_cells)
-    cell_m = source.pixel_m * f
+    f = _factor((bottom - top, right - left), max_cells)
     free = (_blocks(free_px[crop], f) >= 0.5) & (_blocks(source.wall[crop], f) == 0)
     free = _largest(free)
     labels = np.where(free, _block_labels(regions[crop], f), 0).astype(np.int32)
     if (free & (labels == 0)).any():  # blocks whose free pixels lost their seed
         labels = _grow(labels, free)
-    max_room = max(2, round(o.max_room_m2 / cell_m ** 2))
-    room_labels, hub_labels = _rooms_and_hub(labels, max_room)
-    if not room_labels:
-        raise MapFormatError(f"{source.source}: no rooms found (no small region opens onto "
-                             f"the corridors through a door about {o.door_width:g} m wide)")
+    return _Grid(free=free, labels=labels, factor=f, top=top, left=left)
 
+
+def _seal_rooms(grid: _Grid, rooms: set[int], hub_labels: set[int]
+                ) -> tuple[NDArray[np.int8], NDArray[np.bool_], dict[Cell, Cell]]:
+    """(cell kinds, the corridors, door -> the corridor cell in front of it) (step 4):
+    every room walled off but for one door in the middle of its opening."""
+    free, labels = grid.free, grid.labels
     kinds = np.where(free, CellKind.FREE, CellKind.WALL).astype(np.int8)
     hub = free & np.isin(labels, sorted(hub_labels))
     near_hub = ndimage.binary_dilation(hub, _CROSS) & ~hub
     doors: list[Cell] = []
-    for r in sorted(room_labels):
+    for r in sorted(rooms):
         room = labels == r
         opening = np.argwhere(near_hub & room)
         if not len(opening):
             continue
-        # the room is walled off from everything but its own cells, then given a door
         rim = room & ndimage.binary_dilation(free & ~room, _CROSS)
         kinds[rim] = CellKind.WALL
         centre = opening.mean(axis=0)
@@ -391,14 +400,14 @@ def annotate(source: PlanSource, options: AnnotateOptions, *, name: str | None =
     for d in doors:
         if d not in front:
             kinds[d] = CellKind.WALL
-    doors = [d for d in doors if d in front]
-    if not doors:
-        raise MapFormatError(f"{source.source}: no rooms found that open onto the corridors")
+    return kinds, corridor, front
 
-    # the corridors' skeleton, walked from the lobby
+
+def _number(corridor: NDArray[np.bool_], front: dict[Cell, Cell], o: AnnotateOptions,
+            cell_m: float) -> tuple[Plan, dict[Cell, str]]:
+    """The plan (lobby, sign sites, starts, one segment a wing) and the room ids (step 5)."""
     clearance = ndimage.distance_transform_edt(corridor)
-    skel = _thin(corridor)
-    skel = _prune(skel, max(2, round(1.5 / cell_m)))
+    skel = _prune(_thin(corridor), max(2, round(1.5 / cell_m)))
     skel_cells = np.argwhere(skel)
     best = skel_cells[int(clearance[skel].argmax())]
     lobby = (int(best[0]), int(best[1]))
@@ -406,7 +415,8 @@ def annotate(source: PlanSource, options: AnnotateOptions, *, name: str | None =
     ids = np.where(skel, np.arange(skel.size).reshape(skel.shape) + 1, 0).astype(np.int32)
     nearest = _grow(ids, corridor) - 1
 
-    slots: list[RoomSlot] = []
+    doors = list(front)
+    places: list[tuple[Literal["left", "right"], int]] = []
     room_branch: dict[int, int] = {}
     for k, d in enumerate(doors):
         at = divmod(int(nearest[front[d]]), skel.shape[1])
@@ -414,58 +424,71 @@ def annotate(source: PlanSource, options: AnnotateOptions, *, name: str | None =
             at = (int(skel_cells[0][0]), int(skel_cells[0][1]))
         hr, hc = heading[at]
         vr, vc = d[0] - at[0], d[1] - at[1]
-        side: Literal["left", "right"] = "left" if hr * vc - hc * vr > 0 else "right"
-        slots.append(RoomSlot(door=d, segment=0, side=side, order=int(order[at])))
+        places.append(("left" if hr * vc - hc * vr > 0 else "right", int(order[at])))
         room_branch[k] = int(branch[at])
     parent = _branch_parents(skel, order, branch)
     wing_of = _wings(room_branch, parent) if o.numbering == "wings" else \
         {b: 0 for b in set(room_branch.values()) | set(parent)}
     wing_ids = sorted(set(wing_of.values()),
-                      key=lambda w: min((s.order for k, s in enumerate(slots)
+                      key=lambda w: min((places[k][1] for k in range(len(doors))
                                          if wing_of[room_branch[k]] == w), default=1 << 30))
     seg_of = {w: i for i, w in enumerate(wing_ids)}
-    rows, cols = kinds.shape
+    rows, cols = corridor.shape
     everywhere = Rect(0, rows, 0, cols)
     segments = tuple(Segment(f"wing{i + 1}", "E", everywhere) for i in range(len(wing_ids)))
-    slots = [RoomSlot(door=s.door, segment=seg_of[wing_of[room_branch[k]]], side=s.side,
-                      order=s.order) for k, s in enumerate(slots)]
-    scheme: Literal["sequential", "odd-even"] = \
-        "sequential" if o.numbering == "sequential" else "odd-even"
+    slots = [RoomSlot(door=d, segment=seg_of[wing_of[room_branch[k]]], side=places[k][0],
+                      order=places[k][1]) for k, d in enumerate(doors)]
     if o.numbering == "wings":
         blocks = [NumberingBlock(wings=(seg.wing,), scheme="odd-even",
                                  start=(i + 1) * 100 + o.start % 100, prefix=o.prefix)
                   for i, seg in enumerate(segments)]
     else:
-        blocks = [NumberingBlock(wings=tuple(s.wing for s in segments), scheme=scheme,
-                                 start=o.start, prefix=o.prefix)]
-
+        blocks = [NumberingBlock(wings=tuple(s.wing for s in segments),
+                                 scheme="sequential" if o.numbering == "sequential"
+                                 else "odd-even", start=o.start, prefix=o.prefix)]
     junctions = skel & (_neighbours8(skel) >= 3)
     sites = _sites(junctions, lobby, spacing=max(3, round(2.0 / cell_m)))
     ends = [(int(r), int(c)) for r, c in np.argwhere(skel & (_neighbours8(skel) == 1))]
     plan = Plan((rows, cols), segments, (), lobby, tuple(sites), tuple([*sites, *ends]))
-    room_ids = number_rooms(plan, slots, blocks)
-    labels_out: dict[Cell, Label] = {cell: Label(room=rid) for cell, rid in room_ids.items()}
+    return plan, number_rooms(plan, slots, blocks)
+
+
+def annotate(source: PlanSource, options: AnnotateOptions, *, name: str | None = None
+             ) -> Building:
+    """The plan in ``source`` as a checked building with rooms, signs and episodes."""
+    o = options
+    if o.episodes < 1:
+        raise ConfigError(f"--episodes must be at least 1, got {o.episodes}")
+    title = name or source.name
+    free_px, regions = _regions(source, o)
+    grid = _downsample(source, free_px, regions, o.max_cells)
+    cell_m = source.pixel_m * grid.factor
+    rooms, hub = _rooms_and_hub(grid.labels, max(2, round(o.max_room_m2 / cell_m ** 2)))
+    if not rooms:
+        raise MapFormatError(f"{source.source}: no rooms found (no small region opens onto "
+                             f"the corridors through a door about {o.door_width:g} m wide)")
+    kinds, corridor, front = _seal_rooms(grid, rooms, hub)
+    if not front:
+        raise MapFormatError(f"{source.source}: no rooms found that open onto the corridors")
+    plan, room_ids = _number(corridor, front, o, cell_m)
+
+    labels: dict[Cell, Label] = {cell: Label(room=rid) for cell, rid in room_ids.items()}
     distances = RoomDistances(kinds == CellKind.FREE, {rid: [c] for c, rid in room_ids.items()})
-    rng = np.random.default_rng(o.seed)
-    keep = rng.random(len(sites)) < o.sign_density
-    for i, cell in enumerate([lobby, *sites]):
-        if i > 0 and not keep[i - 1]:
-            continue
-        text = compose_sign(distances, cell, style=o.sign_style,
-                            header="Elevators." if i == 0 else "")
-        if text:
-            labels_out[cell] = Label(sign=text)
+    keep = np.random.default_rng(o.seed).random(len(plan.sign_sites)) < o.sign_density
+    labels |= place_signs(distances, plan.lobby, plan.sign_sites, keep, style=o.sign_style,
+                          header="Elevators.")
     meta: dict[str, Any] = {
         "title": title,
         "group": "large",
         "generator": {"annotate": source.source, "seed": o.seed, "version": GENERATOR_VERSION,
-                      "numbering": o.numbering, "factor": f},
-        "landmarks": {"elevators": list(lobby)},
+                      "numbering": o.numbering, "factor": grid.factor},
+        "landmarks": {"elevators": list(plan.lobby)},
     }
     if source.frame is not None:
-        meta["frame"] = _cropped_frame(source, top, left, rows * f, f)
-    grid_map = GridMap(name=title, kinds=kinds, labels=labels_out,
-                       defaults=MapDefaults(view=o.view, horizon=o.horizon, start=lobby),
+        meta["frame"] = _cropped_frame(source, grid.top, grid.left,
+                                       kinds.shape[0] * grid.factor, grid.factor)
+    grid_map = GridMap(name=title, kinds=kinds, labels=labels,
+                       defaults=MapDefaults(view=o.view, horizon=o.horizon, start=plan.lobby),
                        meta=meta)
     check_building(grid_map)
     episodes = draw_episodes(grid_map, plan, count=o.episodes, seed=o.seed,

@@ -9,9 +9,11 @@ change to one step's draws leaves the others alone.
 
 from __future__ import annotations
 
+from collections.abc import Sequence
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import NDArray
 
 from signnav.buildings.checks import check_building
 from signnav.buildings.episodes import draw_episodes
@@ -22,12 +24,12 @@ from signnav.buildings.numbering import number_rooms
 from signnav.buildings.recipe import Recipe
 from signnav.buildings.signs import RoomDistances, compose_sign, shortening_directions
 from signnav.errors import ConfigError
-from signnav.text.signs import parse_sign, rooms_named
+from signnav.text.signs import SignStyle, parse_sign, rooms_named
 from signnav.world.cells import Cell, CellKind
 from signnav.world.episodes import EpisodeSet
 from signnav.world.grid import GridMap, Label, MapDefaults
 
-__all__ = ["GENERATOR_VERSION", "Building", "generate", "generate_map"]
+__all__ = ["GENERATOR_VERSION", "Building", "generate", "generate_map", "place_signs"]
 
 GENERATOR_VERSION = 1
 
@@ -67,13 +69,8 @@ def generate_map(recipe: Recipe) -> tuple[GridMap, Plan]:
     labels: dict[Cell, Label] = {cell: Label(room=rid) for cell, rid in ids.items()}
     distances = RoomDistances(free, rooms)
     keep = rng_signs.random(len(plan.sign_sites)) < recipe.signs.density
-    for i, cell in enumerate(sites):
-        if i > 0 and not keep[i - 1]:
-            continue
-        header = recipe.signs.lobby_header if i == 0 else ""
-        text = compose_sign(distances, cell, style=recipe.signs.style, header=header)
-        if text:
-            labels[cell] = Label(sign=text)
+    labels |= place_signs(distances, plan.lobby, plan.sign_sites, keep,
+                          style=recipe.signs.style, header=recipe.signs.lobby_header)
     misleading: list[Cell] = []
     if recipe.signs.misleading > 0:
         misleading = _stale_signs(labels, sites, distances, recipe, list(rooms))
@@ -93,6 +90,20 @@ def generate_map(recipe: Recipe) -> tuple[GridMap, Plan]:
     )
     check_building(grid_map)
     return grid_map, plan
+
+
+def place_signs(distances: RoomDistances, lobby: Cell, sites: Sequence[Cell],
+                keep: NDArray[np.bool_], *, style: SignStyle, header: str
+                ) -> dict[Cell, Label]:
+    """Truthful signs at the lobby (opening with ``header``) and at the ``sites`` kept."""
+    out: dict[Cell, Label] = {}
+    for i, cell in enumerate([lobby, *sites]):
+        if i > 0 and not keep[i - 1]:
+            continue
+        text = compose_sign(distances, cell, style=style, header=header if i == 0 else "")
+        if text:
+            out[cell] = Label(sign=text)
+    return out
 
 
 def _stale_signs(labels: dict[Cell, Label], sites: list[Cell], distances: RoomDistances,
