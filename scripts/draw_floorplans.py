@@ -16,27 +16,20 @@ WALL = 4
 DOOR = 18
 
 
-def room_row(d: ImageDraw.ImageDraw, x0: int, x1: int, y0: int, y1: int, width: int,
-             door_y: int) -> None:
-    """Rooms side by side in x0..x1 (y0..y1), each with a door gap in the wall at door_y."""
-    x = x0
-    while x + width // 2 <= x1:
-        xe = min(x + width, x1)
-        d.rectangle([x, y0, xe, y1], fill=255, outline=0, width=WALL)
-        mid = (x + xe) // 2
-        d.rectangle([mid - DOOR // 2, door_y - WALL, mid + DOOR // 2, door_y + WALL], fill=255)
-        x = xe
-
-
-def room_col(d: ImageDraw.ImageDraw, y0: int, y1: int, x0: int, x1: int, height: int,
-             door_x: int) -> None:
-    y = y0
-    while y + height // 2 <= y1:
-        ye = min(y + height, y1)
-        d.rectangle([x0, y, x1, ye], fill=255, outline=0, width=WALL)
-        mid = (y + ye) // 2
-        d.rectangle([door_x - WALL, mid - DOOR // 2, door_x + WALL, mid + DOOR // 2], fill=255)
-        y = ye
+def rooms(d: ImageDraw.ImageDraw, a0: int, a1: int, b0: int, b1: int, size: int, door: int,
+          *, vertical: bool = False) -> None:
+    """Rooms side by side from ``a0`` to ``a1`` (each ``size`` long), ``b0..b1`` deep, each
+    with a door gap in its wall at ``door``; along x, or along y when ``vertical``."""
+    a = a0
+    while a + size // 2 <= a1:
+        ae = min(a + size, a1)
+        mid = (a + ae) // 2
+        box, gap = [a, b0, ae, b1], [mid - DOOR // 2, door - WALL, mid + DOOR // 2, door + WALL]
+        if vertical:
+            box, gap = [box[1], box[0], box[3], box[2]], [gap[1], gap[0], gap[3], gap[2]]
+        d.rectangle(box, fill=255, outline=0, width=WALL)
+        d.rectangle(gap, fill=255)
+        a = ae
 
 
 def office() -> Image.Image:
@@ -47,15 +40,15 @@ def office() -> Image.Image:
     for box in ([20, 20, 130, 130], [1270, 20, 1380, 130], [20, 770, 130, 880],
                 [1270, 770, 1380, 880]):
         d.rectangle(box, fill=0)
-    room_row(d, 130, 1270, 20, 130, 100, 130)     # outer band, top
-    room_row(d, 130, 1270, 770, 880, 120, 770)    # outer band, bottom
-    room_col(d, 130, 770, 20, 130, 110, 130)      # outer band, left
-    room_col(d, 130, 770, 1270, 1380, 90, 1270)   # outer band, right
-    room_row(d, 280, 600, 170, 280, 110, 170)     # inner band, top (west of the hall door)
-    room_row(d, 680, 1120, 170, 280, 110, 170)    # inner band, top (east)
-    room_row(d, 280, 1120, 620, 730, 105, 730)    # inner band, bottom
-    room_col(d, 170, 730, 170, 280, 112, 170)     # inner band, left
-    room_col(d, 170, 730, 1120, 1230, 112, 1230)  # inner band, right
+    rooms(d, 130, 1270, 20, 130, 100, 130)     # outer band, top
+    rooms(d, 130, 1270, 770, 880, 120, 770)    # outer band, bottom
+    rooms(d, 130, 770, 20, 130, 110, 130, vertical=True)      # outer band, left
+    rooms(d, 130, 770, 1270, 1380, 90, 1270, vertical=True)   # outer band, right
+    rooms(d, 280, 600, 170, 280, 110, 170)     # inner band, top (west of the hall door)
+    rooms(d, 680, 1120, 170, 280, 110, 170)    # inner band, top (east)
+    rooms(d, 280, 1120, 620, 730, 105, 730)    # inner band, bottom
+    rooms(d, 170, 730, 170, 280, 112, 170, vertical=True)     # inner band, left
+    rooms(d, 170, 730, 1120, 1230, 112, 1230, vertical=True)  # inner band, right
     d.rectangle([280, 280, 1120, 620], outline=0, width=WALL)  # the hall ...
     d.rectangle([600, 170, 680, 284], fill=255)                # ... opens north
     d.line([600, 170, 600, 280], fill=0, width=WALL)
@@ -75,14 +68,14 @@ def wings() -> Image.Image:
         d.rectangle([wx, 24, wx + 40, 876], fill=255)
     for wx in wings_x:  # rooms both sides of each wing, above and below the main corridor
         for y0, y1 in ((20, main0), (main1, 880)):
-            room_col(d, y0, y1, wx - 120, wx, 95, wx)
-            room_col(d, y0, y1, wx + 40, wx + 160, 95, wx + 40)
+            rooms(d, y0, y1, wx - 120, wx, 95, wx, vertical=True)
+            rooms(d, y0, y1, wx + 40, wx + 160, 95, wx + 40, vertical=True)
     edges = [20, *[x for wx in wings_x for x in (wx - 120, wx + 160)], 1580]
     for a, b in zip(edges[::2], edges[1::2], strict=True):  # rooms along the main corridor
         if b - a < 80:
             continue
-        room_row(d, a, b, main0 - 130, main0, 100, main0)
-        room_row(d, a, b, main1, main1 + 130, 100, main1)
+        rooms(d, a, b, main0 - 130, main0, 100, main0)
+        rooms(d, a, b, main1, main1 + 130, 100, main1)
     return img
 
 
