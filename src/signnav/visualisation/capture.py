@@ -7,7 +7,8 @@ asked, and what the policy believes through the :class:`~signnav.policies.base.B
 interface (a policy without ``belief_view`` is drawn without a belief). Belief grids are
 map-sized and change everywhere each step, so only some are kept: every ``stride``-th
 (the stride doubles whenever more than ``max_frames`` are held), the steps asked for, the
-question steps (evenly thinned past ``max_frames``), the first and the last. :meth:`EpisodeCapture.frames` rebuilds full frames.
+question steps (evenly thinned past ``max_frames``), the first and the last.
+:meth:`EpisodeCapture.frames` rebuilds full frames.
 
 Step ``n`` (1-based) is the state after the agent's ``n``-th decision: what it knew and
 believed when it made it, and the path including that move.
