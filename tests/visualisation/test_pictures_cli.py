@@ -12,6 +12,7 @@ from PIL import Image
 
 from signnav.cli import main
 
+EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 OFFICES = ["run", "--env", "large-offices", "--episode", "0", "--method", "ours"]
 
 
@@ -106,6 +107,8 @@ def _copy_bench(bench_dir: Path, tmp_path: Path) -> Path:
         ([*OFFICES, "--figure", "{tmp}"], "is a folder"),
         (["run", "--env", "small-plaza", "--episode", "0", "--method", "oracle", "--figure",
           "{tmp}/f.png"], "keeps no seen grid"),
+        (["run", "--map", "examples/corridor.yaml", "--goal", "103", "--start", "1,4",
+          "--figure", "{tmp}/f.png"], "the episode took no steps (reached): nothing to draw"),
         (["report", "{tmp}/missing"], "no such folder"),
         (["report", "{tmp}"], "no results.jsonl here"),
         (["bench-plots", "{tmp}"], "no results.jsonl here"),
@@ -116,7 +119,8 @@ def _copy_bench(bench_dir: Path, tmp_path: Path) -> Path:
 def test_user_errors_are_one_line_exit_2(capsys: pytest.CaptureFixture[str], tmp_path: Path,
                                          bench_dir: Path, argv: list[str], needle: str) -> None:
     (tmp_path / "file.txt").write_text("x")
-    args = [a.replace("{tmp}", str(tmp_path)).replace("{bench}", str(bench_dir)) for a in argv]
+    args = [a.replace("{tmp}", str(tmp_path)).replace("{bench}", str(bench_dir))
+            .replace("examples/", str(EXAMPLES) + "/") for a in argv]
     code, out, err = run(capsys, *args)
     assert code == 2, err
     assert err.startswith("signnav: error: ") and err.count("\n") == 1, err

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Annotated, Any
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 from rich.console import Console
@@ -21,6 +21,10 @@ from signnav.policies.base import Policy, split_method
 from signnav.reasoning.base import Reasoner
 from signnav.world.cells import Action
 from signnav.world.episodes import Episode
+
+if TYPE_CHECKING:
+    from signnav.evaluation.metrics import EpisodeRecord
+    from signnav.visualisation.capture import EpisodeCapture
 
 
 @app.command()
@@ -167,11 +171,13 @@ def _watcher(console: Console, enabled: bool, title: str, delay: float) -> Any:
     return TerminalView(console, title=title, delay=delay)
 
 
-def _draw(capture: Any, record: Any, name: str, figure: str | None, keep: list[int],
-          animation: str | None, frames: int) -> None:
+def _draw(capture: EpisodeCapture, record: EpisodeRecord, name: str, figure: str | None,
+          keep: list[int], animation: str | None, frames: int) -> None:
     """Write the --figure and --animation of a captured episode."""
     from signnav.visualisation.capture import even_steps
 
+    if capture.steps == 0:
+        raise ConfigError(f"the episode took no steps ({record.reason}): nothing to draw")
     title = (f"{record.method} on {name}: room {record.goal}, {record.steps} steps "
              f"(shortest {record.shortest}), SPL {record.spl:.2f}")
     try:

@@ -137,6 +137,9 @@ def replay_episode(bench: BenchFolder, record: EpisodeRecord, *, label: str = ""
     note = "replay matches the record" if same else (
         f"replay differs from the record: {again.steps} steps "
         f"({'reached' if again.success else again.reason}) against {record.steps}")
+    if capture.steps == 0:  # started at the goal, or it cannot be reached
+        return Replay(label=label, record=record, gif=b"", matches=same,
+                      note=note + "; no steps to show")
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "replay.gif"
         render_animation(capture.frames(again.path, capture.select(max_frames)), out,
@@ -272,14 +275,14 @@ def _replay_sections(bench: BenchFolder, summary: Summary, *, max_frames: int,
                 rp = replay_episode(bench, rec, label=label, max_frames=max_frames,
                                     target_px=target_px)
                 title = METHOD_TITLES.get(method.partition(":")[0], method)
+                image = (f"<img alt='replay of {html.escape(method)} episode {rec.episode}' "
+                         f"src='{_data_uri(rp.gif, 'image/gif')}'>" if rp.gif else "")
                 parts.append(
                     "<div class='card'>"
                     f"<p><b>{html.escape(title)}</b>, {label}: episode {rec.episode}, "
                     f"SPL {rec.spl:.2f}, {rec.steps} steps (shortest {rec.shortest}), "
                     f"{rec.llm_calls} questions, "
-                    f"{'reached' if rec.success else html.escape(rec.reason)}</p>"
-                    f"<img alt='replay of {html.escape(method)} episode {rec.episode}' "
-                    f"src='{_data_uri(rp.gif, 'image/gif')}'>"
+                    f"{'reached' if rec.success else html.escape(rec.reason)}</p>{image}"
                     f"<p class='{'' if rp.matches else 'bad'}'>{html.escape(rp.note)}</p>"
                     "</div>")
         parts.append("</div>")
