@@ -76,3 +76,18 @@ def test_load_bench_reads_what_the_bench_wrote(bench_dir: Path) -> None:
     bench = load_bench(bench_dir)
     assert bench.methods == ["frontier", "ours", "signnav"] and bench.llm == "rules"
     assert set(bench.specs) == {"small-h-shape", "small-plaza"} and len(bench.records) == 18
+
+
+def test_a_replay_that_does_not_match_its_record_says_so(bench_dir: Path) -> None:
+    from dataclasses import replace
+
+    from signnav.visualisation.report import replay_episode
+
+    bench = load_bench(bench_dir)
+    record = next(r for r in bench.records if r.method == "ours")
+    same = replay_episode(bench, record, max_frames=5)
+    assert same.matches and same.gif.startswith(b"GIF8")
+    other = replay_episode(bench, replace(record, steps=record.steps + 3, path=[]),
+                           max_frames=5)
+    assert not other.matches
+    assert f"{record.steps} steps (reached) against {record.steps + 3}" in other.note
