@@ -16,8 +16,8 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError
 from signnav.buildings.floor import RoomStyle
 from signnav.buildings.noise import NoiseModel
 from signnav.buildings.numbering import Anomaly, NumberingBlock, Scheme
-from signnav.buildings.signs import SignStyle
 from signnav.errors import ConfigError
+from signnav.text.signs import SignStyle
 from signnav.world.yamlio import YamlDoc, describe_validation_error
 
 __all__ = ["FORMAT", "Recipe", "load_recipe", "loads_recipe"]
@@ -67,6 +67,9 @@ class SignSpec(_Strict):
     density: float = Field(ge=0.0, le=1.0)
     style: SignStyle = "words"
     lobby_header: str = "Elevators."
+    # share of junction signs that are stale: a sign from another junction, wrong here
+    # for some rooms (recorded in the map's meta as ``misleading_signs``)
+    misleading: float = Field(default=0.0, ge=0.0, le=1.0)
 
 
 class DefaultsSpec(_Strict):

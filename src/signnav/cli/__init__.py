@@ -27,6 +27,7 @@ _COMMAND_MODULES = (
     "signnav.cli.envs",
     "signnav.cli.render",
     "signnav.cli.report",
+    "signnav.cli.deploy",
 )
 
 

@@ -20,7 +20,8 @@ from signnav.evaluation.runner import run_episode
 from signnav.policies.base import Policy, split_method
 from signnav.reasoning.base import Reasoner
 from signnav.world.cells import Action
-from signnav.world.episodes import Episode
+from signnav.world.episodes import Episode, EpisodeSet, load_episodes
+from signnav.world.observation import parse_sensor
 
 if TYPE_CHECKING:
     from signnav.evaluation.metrics import EpisodeRecord
@@ -46,6 +47,9 @@ def run(
         "--llm-option", help="KEY=VALUE for the backend; repeatable.")] = None,
     view: Annotated[int | None, typer.Option("--view", help="Window size k (odd).")] = None,
     horizon: Annotated[int | None, typer.Option("--horizon", help="Step limit T.")] = None,
+    sensor: Annotated[str, typer.Option(
+        "--sensor", help="window (the whole k x k window) or cone:fov=DEG:range=CELLS.")
+    ] = "window",
     seed: Annotated[int | None, typer.Option("--seed", help="Random seed.")] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
     picture: Annotated[str | None, typer.Option(
@@ -72,16 +76,14 @@ def run(
                         ("--animation", animation)):
         if value is not None:
             writable_path(value, flag)
+    sensor_spec = parse_sensor(sensor)
     name, grid_map = resolve_map(map_path, env)
     index = 0
     if episode is not None:
-        if env is None:
-            raise ConfigError("--episode needs --env NAME (the shipped episodes of a built-in)")
-        from signnav.buildings.catalog import load_env_episodes
-
-        episodes = load_env_episodes(env)
+        episodes = _episodes(env, map_path)
         if not 0 <= episode < len(episodes):
-            raise ConfigError(f"--episode must be 0-{len(episodes) - 1} for {env}, got {episode}")
+            raise ConfigError(f"--episode must be 0-{len(episodes) - 1} for {name}, "
+                              f"got {episode}")
         ep = episodes[episode]
         index = episode
         if goal is not None or start is not None:
@@ -112,7 +114,8 @@ def run(
 
         record = run_episode(grid_map, ep, method=method, reasoner=reasoner, view=view,
                              horizon=horizon, seed=seed, env_name=name, index=index,
-                             observer=observe if observers else None)
+                             observer=observe if observers else None,
+                             sensor=sensor_spec)
     if capture is not None:
         _draw(capture, record, name, figure, keep, animation, frames)
     if picture is not None:
@@ -132,6 +135,20 @@ def run(
         + (f", {record.llm_calls} questions to {record.llm}" if record.llm_calls else "")
         + f", {record.ms_per_step:.2f} ms/step"
     )
+
+
+def _episodes(env: str | None, map_path: str | None) -> EpisodeSet:
+    """The shipped episodes of ``--env``, or those beside ``--map`` (NAME.episodes.yaml)."""
+    if env is not None:
+        from signnav.buildings.catalog import load_env_episodes
+
+        return load_env_episodes(env)
+    assert map_path is not None
+    from signnav.evaluation.suite import file_env
+
+    spec = file_env(map_path)
+    assert spec.episodes_path is not None
+    return load_episodes(spec.episodes_path)
 
 
 def _picture_options(figure: str | None, at_steps: str | None, animation: str | None,

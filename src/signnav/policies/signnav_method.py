@@ -31,7 +31,14 @@ from numpy.typing import NDArray
 from signnav.errors import ConfigError, ReasonerError
 from signnav.planning.astar import astar
 from signnav.planning.bfs import bfs
-from signnav.policies.base import PolicySetup, Task, first_action, register_reasoning_policy
+from signnav.policies.base import (
+    BeliefView,
+    PolicySetup,
+    Task,
+    first_action,
+    read_only,
+    register_reasoning_policy,
+)
 from signnav.policies.belief import (
     EMPTY,
     Evidence,
@@ -134,6 +141,18 @@ class SignnavPolicy(FrontierPolicy):
     def subgoal(self) -> Cell | None:
         """The frontier the method heads for."""
         return self._target
+
+    def belief_view(self) -> BeliefView | None:
+        """The belief over the goal's cell, the frontier the last step headed for (or the
+        seen goal) and the backend's last answer."""
+        subgoal = self.heading()
+        if subgoal is None and not self._endgame and self._frontier_at != self.decisions:
+            subgoal = self._target
+        answer = self._answer
+        caption = "" if answer is None else \
+            f"region={answer.region}" + (f" pattern={answer.pattern}" if answer.pattern else "")
+        return BeliefView(kind="goal belief", grid=read_only(self.belief()), subgoal=subgoal,
+                          answer=caption)
 
     @property
     def trust(self) -> float:

@@ -38,9 +38,11 @@ from signnav.reasoning.base import (
     SignReading,
     Usage,
 )
-from signnav.reasoning.goals import extract_goal
-from signnav.reasoning.numbering import RoomId, fit_numbering, parse_room
-from signnav.reasoning.signs import sign_direction_for
+from signnav.reasoning.numbering import fit_numbering
+from signnav.reasoning.signs import resolve_ahead
+from signnav.text.goals import extract_goal
+from signnav.text.rooms import RoomId, parse_room
+from signnav.text.signs import clause_for
 from signnav.world.cells import ACTION_DELTAS, Action, Cell, action_between
 from signnav.world.grid import reach_mask
 
@@ -66,11 +68,15 @@ class _Seen:
     keys: NDArray[np.float64]
     odd: NDArray[np.bool_]
     other_block: tuple[Cell, ...]  # rooms numbered in another hundred than the goal
+    thens: dict[Cell, Region]  # compound clauses: the heading beyond the first leg
 
 
-def _index(labels: Snapshot, goal: RoomId) -> _Seen:
+def _index(labels: Snapshot, goal: RoomId, ahead: dict[Cell, Region]) -> _Seen:
+    """What ``labels`` say about ``goal``; ``ahead`` remembers, per sign cell, the way a
+    "straight ahead" sign pointed when first read (it must not turn round once passed)."""
     goal_cells: list[Cell] = []
     signs: list[tuple[Cell, Region, str]] = []
+    thens: dict[Cell, Region] = {}
     numbered: list[tuple[Cell, RoomId]] = []
     for cell, label in labels.labels.items():
         if label.room:
@@ -79,10 +85,15 @@ def _index(labels: Snapshot, goal: RoomId) -> _Seen:
                 goal_cells.append(cell)
             if room.number is not None:
                 numbered.append((cell, room))
-        if label.sign:
-            direction = sign_direction_for(label.sign, goal)
-            if direction is not None:
-                signs.append((cell, direction, label.sign))
+        if label.sign and (clause := clause_for(label.sign, goal)) is not None:
+            if clause.direction == "ahead":
+                if cell not in ahead:
+                    ahead[cell] = resolve_ahead(cell, labels.position, labels.occupancy)
+                signs.append((cell, ahead[cell], label.sign))
+            else:
+                signs.append((cell, clause.direction, label.sign))
+            if clause.then is not None:
+                thens[cell] = clause.then
     # Same family as the goal: compatible prefix and as many digits (3-digit rooms).
     width = len(str(goal.number)) if goal.number is not None else 0
     family = [(c, r) for c, r in numbered
@@ -102,6 +113,7 @@ def _index(labels: Snapshot, goal: RoomId) -> _Seen:
         keys=np.array([r.key for _, r in family], dtype=np.float64),
         odd=np.array([r.odd for _, r in family], dtype=bool),
         other_block=tuple(other),
+        thens=thens,
     )
 
 
@@ -114,6 +126,7 @@ class RulesReasoner:
         self.usage = Usage()
         self._key: tuple[int, int, str] | None = None
         self._seen: _Seen | None = None
+        self._ahead: dict[Cell, Region] = {}
 
     # -- the three questions ---------------------------------------------------------------
     def predict_region(self, snapshot: Snapshot, goal: str) -> RegionPrediction:
@@ -132,7 +145,8 @@ class RulesReasoner:
         fit = fit_numbering(seen.cells, seen.keys, seen.odd, (pr, pc), g, snapshot.occupancy) \
             if g.number is not None else None
         pattern = fit.describe() if fit is not None else ""
-        readings = tuple(SignReading(cell=cell, direction=direction, rooms=text)
+        readings = tuple(SignReading(cell=cell, direction=direction,
+                                     then=seen.thens.get(cell), rooms=text)
                          for cell, direction, text in seen.signs)
         pattern_target = fit.target if fit is not None else None
         # Signs say more than numbering blocks: the rooms of other blocks only count while
@@ -229,7 +243,9 @@ class RulesReasoner:
         # Labels only grow during an episode, so (dict identity, size, goal) names the set.
         key = (id(snapshot.labels), len(snapshot.labels), goal.text)
         if key != self._key or self._seen is None:
-            self._seen = _index(snapshot, goal)
+            if self._key is None or (key[0], key[2]) != (self._key[0], self._key[2]):
+                self._ahead = {}  # another episode's labels
+            self._seen = _index(snapshot, goal, self._ahead)
             self._key = key
         return self._seen
 
