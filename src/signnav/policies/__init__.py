@@ -10,6 +10,8 @@ from signnav.policies import (  # noqa: F401  (register the built-ins)
 )
 from signnav.policies.base import (
     POLICIES,
+    BeliefView,
+    Believes,
     MemoryPolicy,
     Policy,
     PolicySetup,
@@ -18,5 +20,5 @@ from signnav.policies.base import (
     make_policy,
 )
 
-__all__ = ["POLICIES", "MemoryPolicy", "Policy", "PolicySetup", "PolicyStats", "Task",
-           "make_policy"]
+__all__ = ["POLICIES", "BeliefView", "Believes", "MemoryPolicy", "Policy", "PolicySetup",
+           "PolicyStats", "Task", "make_policy"]
