@@ -61,7 +61,7 @@ def render_frames_figure(frames: Sequence[Frame], out: str | Path, *, title: str
     fig.subplots_adjust(left=0.2 / width, right=1.0 - 0.2 / width, bottom=0.55 / height,
                         top=1.0 - 0.6 / height, wspace=0.12, hspace=0.45 * nrows / height * 2)
     try:
-        # Room ids about as wide as a cell, readable or left out.
+        # Room ids sized to the cells, within a readable range.
         font = float(np.clip(72.0 * panel_w / (c1 - c0) * 1.8, 3.5, 7.0))
         for j, frame in enumerate(frames):
             _seen_panel(axes[0][j], frame, window=window, small=small, font=font, goal=goal)
