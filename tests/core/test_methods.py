@@ -263,4 +263,4 @@ def test_rules_reports_other_blocks_and_whether_a_sign_tells_them_apart() -> Non
     memory.update(obs)
     pred = make_reasoner("rules").predict_region(memory.snapshot(), "207")
     assert pred.signs and pred.signs[0].other_blocks
-    assert 0.0 < reading_evidence(pred).elsewhere_weight
+    assert reading_evidence(pred).elsewhere_weight > 0.0
