@@ -68,21 +68,23 @@ class SignnavConfig:
         rules: Fuse the embedded rules reading of each question's snapshot with a model
             backend's answer (default). ``False`` uses the backend's answers alone, to
             measure a model. With the rules backend the two are the same reading.
-        trust: Prior probability that a model backend's region answer is right. With
-            ``rules``, it is updated during the episode by how often the model agrees
-            with the signs the embedded reader has read.
+        trust: Prior probability that a model backend's region answer is right; default
+            0.4 with ``rules=false`` and 0.3 fused with the reader (a model reads the same
+            signs the reader has read, so its answer is not independent evidence: it is
+            discounted). Fused, it is updated during the episode by how often the model
+            agrees with the signs the reader has read.
         new_rooms: This many room numbers not seen at the last question count as new
             information (a new sign always does).
         max_questions: Questions to the backend per episode, at most.
     """
 
     rules: bool = True
-    trust: float = 0.4
+    trust: float | None = None
     new_rooms: int = 4
     max_questions: int = 24
 
     def __post_init__(self) -> None:
-        if not 0.0 < self.trust <= 1.0:
+        if self.trust is not None and not 0.0 < self.trust <= 1.0:
             raise ConfigError(f"trust must be in (0, 1], got {self.trust}")
         if self.new_rooms < 1:
             raise ConfigError(f"new_rooms must be >= 1, got {self.new_rooms}")
@@ -163,6 +165,8 @@ class SignnavPolicy(FrontierPolicy):
         """The current trust in the backend's region answers (the prior, updated by how
         often they agreed with signs the embedded reader read)."""
         prior = self.config.trust
+        if prior is None:
+            prior = 0.3 if self._reader is not None else 0.4
         n0 = 2.0  # the prior counts as two answers
         return (prior * n0 + self._agree) / (n0 + self._checked)
 
