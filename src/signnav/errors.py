@@ -10,10 +10,12 @@ __all__ = [
     "EpisodeFormatError",
     "GoalError",
     "MapFormatError",
+    "OutputError",
     "ReasonerError",
     "RobotError",
     "SignnavError",
     "UnknownNameError",
+    "WorkerError",
 ]
 
 
@@ -50,3 +52,11 @@ class ReasonerError(SignnavError, RuntimeError):
 
 class RobotError(SignnavError, RuntimeError):
     """A robot or its bridge failed: unreachable, E-stopped, lost, or a fault mid-move."""
+
+
+class OutputError(SignnavError, OSError):
+    """An output file or folder cannot be created or written (a full disk, say)."""
+
+
+class WorkerError(SignnavError, RuntimeError):
+    """A worker process died (killed, out of memory) before finishing its job."""

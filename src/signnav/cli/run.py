@@ -10,7 +10,10 @@ from rich.console import Console
 
 from signnav.cli.app import app
 from signnav.cli.common import (
+    check_picture,
+    draw_picture,
     emit_json,
+    note_view,
     parse_cell,
     reasoner_options,
     resolve_map,
@@ -51,7 +54,7 @@ def run(
     sensor: Annotated[str, typer.Option(
         "--sensor", help="window (the whole k x k window) or cone:fov=DEG:range=CELLS.")
     ] = "window",
-    seed: Annotated[int | None, typer.Option("--seed", help="Random seed.")] = None,
+    seed: Annotated[int | None, typer.Option("--seed", help="Random seed.", min=0)] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
     picture: Annotated[str | None, typer.Option(
         "--picture", help="Also draw the map and the path taken to this PNG.")] = None,
@@ -73,12 +76,15 @@ def run(
     """Run one navigation episode and print how it went."""
     split_method(method)  # an unknown method or a bad option fails before any work
     keep = _picture_options(figure, at_steps, animation, frames)
+    if picture is not None:
+        check_picture("--picture", picture)
     for flag, value in (("--picture", picture), ("--figure", figure),
                         ("--animation", animation)):
         if value is not None:
             writable_path(value, flag)
     sensor_spec = parse_sensor(sensor)
     name, grid_map = resolve_map(map_path, env)
+    note_view(view, grid_map)
     index = 0
     if episode is not None:
         episodes = _episodes(env, map_path)
@@ -88,13 +94,13 @@ def run(
         ep = episodes[episode]
         index = episode
         if goal is not None or start is not None:
-            ep = Episode(start=parse_cell(start) if start else ep.start,
+            ep = Episode(start=parse_cell(start) if start is not None else ep.start,
                          goal=ep.goal, command=goal or ep.command, view=ep.view,
                          horizon=ep.horizon, seed=ep.seed)
     else:
         if goal is None:
             raise ConfigError('give --goal "Go to room N" (or --env NAME --episode I)')
-        cell = parse_cell(start) if start else grid_map.defaults.start
+        cell = parse_cell(start) if start is not None else grid_map.defaults.start
         if cell is None:
             raise ConfigError(f"map {name!r} has no default start; give --start ROW,COL")
         ep = Episode(start=cell, goal="", command=goal)
@@ -122,10 +128,10 @@ def run(
     if picture is not None:
         from signnav.visualisation.episode import render_episode
 
-        render_episode(grid_map, record.path, picture, goal=record.goal,
-                       title=f"{record.method} on {name}: room {record.goal}, "
-                             f"{record.steps} steps (shortest {record.shortest}), "
-                             f"SPL {record.spl:.2f}")
+        title = (f"{record.method} on {name}: room {record.goal}, {record.steps} steps "
+                 f"(shortest {record.shortest}), SPL {record.spl:.2f}")
+        draw_picture("--picture", picture, lambda p: render_episode(
+            grid_map, record.path, p, goal=record.goal, title=title))
     if as_json:
         emit_json(record.to_dict())
         return

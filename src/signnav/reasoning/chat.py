@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import Any, TypeVar
 
 from signnav.agent.memory import Snapshot
-from signnav.errors import ReasonerError
+from signnav.errors import ConfigError, ReasonerError
 from signnav.reasoning.base import (
     ActionChoice,
     ActionStyle,
@@ -62,9 +62,13 @@ class PermanentError(Exception):
 
 @dataclass(frozen=True, slots=True)
 class Completion:
+    """One answer of a model; ``problem`` says why a reply holds no answer at all (a
+    body that is no chat completion), and is what the user is told."""
+
     text: str
     prompt_tokens: int = 0
     completion_tokens: int = 0
+    problem: str = ""
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -99,6 +103,24 @@ class ChatConfig:
     view: int = 3
     temperature: float = 0.0
     max_tokens: int = 256
+
+    def __post_init__(self) -> None:
+        if not self.model.strip():
+            raise ConfigError("model must not be empty")
+        positive = {"timeout_s": self.timeout_s, "max_side": self.max_side,
+                    "max_tokens": self.max_tokens, "view": self.view}
+        for name, value in positive.items():
+            if not value > 0:
+                raise ConfigError(f"option {name!r} must be > 0, got {value!r}")
+        at_least_zero = {"max_retries": self.max_retries, "max_invalid": self.max_invalid,
+                         "backoff_s": self.backoff_s, "backoff_max_s": self.backoff_max_s,
+                         "max_labels": self.max_labels, "temperature": self.temperature}
+        for name, value in at_least_zero.items():
+            if not value >= 0:
+                raise ConfigError(f"option {name!r} must be >= 0, got {value!r}")
+        if self.action_style not in ("llm_only", "navgpt"):
+            raise ConfigError(f"option 'action_style' must be llm_only or navgpt, "
+                              f"got {self.action_style!r}")
 
 
 class ChatReasoner:
@@ -182,6 +204,10 @@ class ChatReasoner:
         while True:
             completion = self._request(messages, schema, model.__name__)
             try:
+                if completion.problem:
+                    raise AnswerError(completion.problem)
+                if not completion.text.strip():
+                    raise AnswerError("the model's answer is empty")
                 answer = parse_answer(completion.text, model)
             except AnswerError as exc:
                 problem = str(exc)

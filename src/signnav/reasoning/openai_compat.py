@@ -25,9 +25,11 @@ from __future__ import annotations
 
 import os
 from collections.abc import Callable
+from dataclasses import dataclass
 from typing import Any, Literal
 
 from signnav.errors import ConfigError
+from signnav.options import build_config, option_names
 from signnav.reasoning.base import REASONERS
 from signnav.reasoning.chat import (
     ChatConfig,
@@ -37,12 +39,14 @@ from signnav.reasoning.chat import (
     TransientError,
 )
 from signnav.reasoning.prompts import Messages
+from signnav.secrets import MASK, redact_url, url_secrets
 
-__all__ = ["OpenAIReasoner"]
+__all__ = ["OpenAIOptions", "OpenAIReasoner"]
 
 ResponseFormat = Literal["auto", "json_schema", "json_object", "text"]
 _FORMATS: tuple[ResponseFormat, ...] = ("json_schema", "json_object", "text")
 _NO_KEY = "sk-no-key-needed"  # local servers ignore the key but the SDK wants one
+_KEY_VARIABLES = ("SIGNNAV_OPENAI_API_KEY", "OPENAI_API_KEY", "AZURE_OPENAI_API_KEY")
 
 
 class _Secret:
@@ -85,6 +89,13 @@ class OpenAIReasoner(ChatReasoner):
     ) -> None:
         super().__init__(config, **({"sleep": sleep} if sleep is not None else {}))
         self.__key = _Secret(api_key)
+        # The key, any credentials inside the URLs and the keys in the environment are
+        # cut from whatever this backend passes on: messages, answers (a server may echo
+        # them), the cache.
+        known = {os.environ.get(name, "") for name in _KEY_VARIABLES}
+        self.__secrets = [_Secret(v) for v in sorted(
+            {api_key, *url_secrets(base_url), *url_secrets(azure_endpoint), *known}
+            - {"", _NO_KEY}, key=len, reverse=True)]
         self.base_url = base_url
         self.azure_endpoint = azure_endpoint
         self.api_version = api_version
@@ -94,15 +105,18 @@ class OpenAIReasoner(ChatReasoner):
         self._client: Any = None
 
     def __repr__(self) -> str:
-        where = self.azure_endpoint or self.base_url or "api.openai.com"
+        where = redact_url(self.azure_endpoint or self.base_url or "api.openai.com")
         return f"OpenAIReasoner(model={self.config.model!r}, endpoint={where!r})"
 
     def _cache_identity(self) -> dict[str, Any]:
-        return {**super()._cache_identity(), "endpoint": self.azure_endpoint or self.base_url}
+        endpoint = self.azure_endpoint or self.base_url
+        return {**super()._cache_identity(),
+                "endpoint": redact_url(endpoint) if endpoint else endpoint}
 
     def _redact(self, text: str) -> str:
-        key = self.__key.value
-        return text.replace(key, "***") if key else text
+        for secret in self.__secrets:
+            text = text.replace(secret.value, MASK)
+        return text
 
     def _sdk(self) -> Any:
         if self._client is None:
@@ -162,49 +176,65 @@ class OpenAIReasoner(ChatReasoner):
             except (openai.OpenAIError, ValueError, TypeError, KeyError) as exc:
                 # A 200 whose body is not a chat completion (HTML, bad JSON): an invalid
                 # answer, asked again like any other.
-                return Completion(text=f"(unusable response: {self._redact(str(exc))[:120]})")
-            return _completion(response)
+                return Completion(text="", problem="the server's reply is not a chat "
+                                  f"completion ({self._redact(str(exc))[:120]})")
+            completion = _completion(response, self._redact)
+            text, problem = self._redact(completion.text), self._redact(completion.problem)
+            if (text, problem) != (completion.text, completion.problem):
+                completion = Completion(text=text, prompt_tokens=completion.prompt_tokens,
+                                        completion_tokens=completion.completion_tokens,
+                                        problem=problem)
+            return completion
 
 
-def _completion(response: Any) -> Completion:
+def _completion(response: Any, redact: Callable[[str], str]) -> Completion:
     try:
         text = response.choices[0].message.content or ""
-    except (AttributeError, IndexError, TypeError):
-        text = ""
+    except (AttributeError, IndexError, KeyError, TypeError):
+        shown = redact(" ".join(str(response).split()))
+        shown = shown if len(shown) <= 120 else shown[:117] + "..."
+        return Completion(text="", problem="the server's reply is not a chat completion "
+                          f"(no choices[0].message.content in {shown!r})")
     usage = getattr(response, "usage", None)
     prompt = getattr(usage, "prompt_tokens", 0) or 0
     completion = getattr(usage, "completion_tokens", 0) or 0
     return Completion(text=str(text), prompt_tokens=int(prompt), completion_tokens=int(completion))
 
 
-_CHAT_FIELDS = set(ChatConfig.__dataclass_fields__)
+@dataclass(frozen=True, slots=True, kw_only=True)
+class OpenAIOptions:
+    """The ``openai`` backend's own options (the rest are :class:`ChatConfig`'s)."""
+
+    base_url: str | None = None
+    api_key: str | None = None
+    azure_endpoint: str | None = None
+    api_version: str | None = None
+    response_format: ResponseFormat = "auto"
+
+
+_OWN = option_names(OpenAIOptions)
+_WHAT = "the openai backend"
 
 
 @REASONERS.register("openai")
 def _make_openai(**options: Any) -> OpenAIReasoner:
     opts = dict(options)
-    base_url = opts.pop("base_url", None) or _env("SIGNNAV_OPENAI_BASE_URL", "OPENAI_BASE_URL")
-    azure = opts.pop("azure_endpoint", None) or _env("AZURE_OPENAI_ENDPOINT")
-    api_version = opts.pop("api_version", None) or _env("OPENAI_API_VERSION")
+    sleep = opts.pop("sleep", None)  # tests inject a clock
+    own = build_config(OpenAIOptions, {k: opts.pop(k) for k in _OWN if k in opts}, _WHAT)
+    base_url = own.base_url or _env("SIGNNAV_OPENAI_BASE_URL", "OPENAI_BASE_URL")
+    azure = own.azure_endpoint or _env("AZURE_OPENAI_ENDPOINT")
+    api_version = own.api_version or _env("OPENAI_API_VERSION")
     names = ("SIGNNAV_OPENAI_API_KEY", "AZURE_OPENAI_API_KEY", "OPENAI_API_KEY") if azure \
         else ("SIGNNAV_OPENAI_API_KEY", "OPENAI_API_KEY")
-    api_key = opts.pop("api_key", None) or _env(*names)
+    api_key = own.api_key or _env(*names)
     if not api_key:
         if base_url is None or azure:
             raise ConfigError("the openai reasoner needs an API key: set OPENAI_API_KEY "
                               "(AZURE_OPENAI_API_KEY for Azure), or give --base-url for a "
                               "local server")
         api_key = _NO_KEY
-    fmt = opts.pop("response_format", "auto")
-    if fmt not in ("auto", *_FORMATS):
-        raise ConfigError(f"response_format must be auto, json_schema, json_object or text "
-                          f"(got {fmt!r})")
-    sleep = opts.pop("sleep", None)
     opts.setdefault("model", _env("SIGNNAV_OPENAI_MODEL", "OPENAI_MODEL") or "gpt-4o-mini")
-    unknown = set(opts) - _CHAT_FIELDS
-    if unknown:
-        raise ConfigError(f"unknown openai reasoner option(s) {sorted(unknown)}; known: "
-                          f"{sorted(_CHAT_FIELDS | {'base_url', 'api_key', 'azure_endpoint'})}")
-    return OpenAIReasoner(ChatConfig(**opts), api_key=api_key, base_url=base_url,
+    config = build_config(ChatConfig, opts, _WHAT, also=_OWN)
+    return OpenAIReasoner(config, api_key=api_key, base_url=base_url,
                           azure_endpoint=azure, api_version=api_version,
-                          response_format=fmt, sleep=sleep)
+                          response_format=own.response_format, sleep=sleep)

@@ -90,7 +90,7 @@ def parse_room(text: str) -> RoomId:
     """Parse a room id; cached per text."""
     t = normalise_room(text)
     m = _ROOM.match(t)
-    if m is None:
+    if m is None or len(m.group("number")) > 15:  # longer: no number a float holds exactly
         return RoomId(t, "", None, "")
     prefix = m.group("lp") or m.group("dp") or ""
     return RoomId(t, prefix, int(m.group("number")), m.group("suffix"))

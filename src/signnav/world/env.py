@@ -34,7 +34,7 @@ from signnav.registry import closest
 from signnav.text.goals import extract_goal
 from signnav.world.cells import DELTAS, Action, Cell
 from signnav.world.grid import GridMap
-from signnav.world.observation import GridSensor, SensorSpec, check_view
+from signnav.world.observation import GridSensor, SensorSpec, check_view, fit_view
 
 __all__ = ["DEFAULT_HORIZON", "DEFAULT_VIEW", "NavEnv", "Observation", "resolve_goal"]
 
@@ -81,7 +81,9 @@ class NavEnv(gym.Env[Observation, np.int64]):
         sensor: str | SensorSpec | None = None,
     ) -> None:
         self.map = grid_map
-        self.view = check_view(view if view is not None else grid_map.defaults.view or DEFAULT_VIEW)
+        self.view = fit_view(check_view(view if view is not None
+                                        else grid_map.defaults.view or DEFAULT_VIEW),
+                             grid_map.shape)
         self.horizon = (horizon if horizon is not None
                         else grid_map.defaults.horizon or DEFAULT_HORIZON)
         if isinstance(self.horizon, bool) or not isinstance(self.horizon, int) or self.horizon < 1:

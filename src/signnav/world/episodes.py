@@ -23,7 +23,7 @@ from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, Validat
 
 from signnav.errors import EpisodeFormatError
 from signnav.world.cells import Cell
-from signnav.world.yamlio import YamlDoc, describe_validation_error
+from signnav.world.yamlio import YamlDoc, describe_validation_error, read_text
 
 __all__ = ["FORMAT", "Episode", "EpisodeSet", "load_episodes", "save_episodes"]
 
@@ -49,8 +49,19 @@ class Episode:
 
 @dataclass(frozen=True, slots=True)
 class EpisodeSet:
+    """Episodes; ``source`` and ``lines`` (1-based, one an episode) say where each was
+    read from, so that later checks can name the file and the line."""
+
     episodes: list[Episode] = field(default_factory=list)
     map: str | None = None
+    source: str = ""
+    lines: tuple[int, ...] = ()
+
+    def where(self, i: int) -> str:
+        """``file:line`` of episode ``i`` (``episode i`` when not read from a file)."""
+        if self.source and i < len(self.lines):
+            return f"{self.source}:{self.lines[i]}"
+        return f"{self.source or '<episodes>'}: episode {i}"
 
     def __len__(self) -> int:
         return len(self.episodes)
@@ -87,25 +98,24 @@ def _episode(m: _EpisodeModel) -> Episode:
 def load_episodes(path: str | Path) -> EpisodeSet:
     """Load an episodes file: ``.jsonl`` as JSON lines, anything else as YAML."""
     p = Path(path)
-    try:
-        text = p.read_text(encoding="utf-8")
-    except OSError as exc:
-        raise EpisodeFormatError(
-            f"{p}: cannot read episodes file ({exc.strerror or exc})"
-        ) from None
+    text = read_text(p, "episodes file", EpisodeFormatError)
     if p.suffix == ".jsonl":
         episodes = []
+        lines: list[int] = []
         for n, line in enumerate(text.splitlines(), start=1):
             if not line.strip():
                 continue
             try:
                 episodes.append(_episode(_EpisodeModel.model_validate(json.loads(line))))
+                lines.append(n)
             except json.JSONDecodeError as exc:
                 raise EpisodeFormatError(f"{p}:{n}: not a JSON object ({exc.msg})") from None
             except ValidationError as exc:
                 _, msg = describe_validation_error(exc)
                 raise EpisodeFormatError(f"{p}:{n}: {msg}") from None
-        return EpisodeSet(episodes)
+            except RecursionError:
+                raise EpisodeFormatError(f"{p}:{n}: nested too deeply") from None
+        return EpisodeSet(episodes, source=str(p), lines=tuple(lines))
     try:
         doc = YamlDoc(text, str(p))
     except yaml.YAMLError as exc:
@@ -118,7 +128,9 @@ def load_episodes(path: str | Path) -> EpisodeSet:
     except ValidationError as exc:
         loc, msg = describe_validation_error(exc)
         raise EpisodeFormatError(f"{p}:{doc.line_of(loc)}: {msg}") from None
-    return EpisodeSet([_episode(e) for e in model.episodes], map=model.map)
+    return EpisodeSet([_episode(e) for e in model.episodes], map=model.map, source=str(p),
+                      lines=tuple(doc.line_of(("episodes", i))
+                                  for i in range(len(model.episodes))))
 
 
 def save_episodes(episodes: EpisodeSet, path: str | Path) -> None:

@@ -3,12 +3,94 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
+from pathlib import Path
 from typing import Any
 
 import yaml
 from pydantic import ValidationError
 
-__all__ = ["YamlDoc", "describe_validation_error"]
+from signnav.errors import SignnavError
+
+__all__ = ["MAX_IMAGE_PIXELS", "YamlDoc", "describe_validation_error", "open_image",
+           "read_text", "safe_load"]
+
+#: The largest map image read (pixels; 6000 x 6000): each pixel becomes at least a cell.
+MAX_IMAGE_PIXELS = 36_000_000
+
+
+def read_text(path: str | Path, what: str, error: type[SignnavError]) -> str:
+    """The UTF-8 text of ``path``; a one-line ``error`` when it cannot be read or is not
+    UTF-8 (naming the first bad byte), or is a folder."""
+    p = Path(path)
+    try:
+        data = p.read_bytes()
+    except OSError as exc:
+        raise error(f"{p}: cannot read {what} ({exc.strerror or exc})") from None
+    try:
+        return data.decode("utf-8")
+    except UnicodeDecodeError as exc:
+        line = data.count(b"\n", 0, exc.start) + 1
+        raise error(f"{p}:{line}: {what} is not UTF-8 text (byte {data[exc.start]:#04x} at "
+                    f"offset {exc.start}); save it as UTF-8") from None
+
+
+_LOADER: Any = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
+
+
+def open_image(path: str | Path) -> Any:
+    """``PIL.Image.open(path)`` for a map image: one-line :class:`MapFormatError` for a
+    file that is missing, no image, broken, or larger than :data:`MAX_IMAGE_PIXELS`."""
+    from PIL import Image
+
+    from signnav.errors import MapFormatError
+
+    try:
+        img = Image.open(path)
+    except Image.DecompressionBombError:
+        raise MapFormatError(f"map image {path} has far too many pixels (a decompression "
+                             f"bomb?); signnav reads at most {MAX_IMAGE_PIXELS}") from None
+    except (OSError, ValueError, SyntaxError, EOFError) as exc:
+        raise MapFormatError(f"cannot read map image {path} ({exc})") from None
+    w, h = img.size
+    if w * h > MAX_IMAGE_PIXELS:
+        img.close()
+        raise MapFormatError(f"map image {path} is {w} x {h} pixels; signnav reads at most "
+                             f"{MAX_IMAGE_PIXELS} (scale it down first)")
+    if w * h == 0:
+        img.close()
+        raise MapFormatError(f"map image {path} is empty ({w} x {h} pixels)")
+    return _Checked(img, path)
+
+
+class _Checked:
+    """A context manager over an opened image whose decoding errors are one line."""
+
+    def __init__(self, img: Any, path: str | Path) -> None:
+        self.img, self.path = img, path
+
+    def __enter__(self) -> Any:
+        return self.img
+
+    def __exit__(self, kind: Any, exc: Any, tb: Any) -> None:
+        from signnav.errors import MapFormatError
+
+        self.img.close()
+        if exc is not None and isinstance(exc, OSError | ValueError | SyntaxError | EOFError) \
+                and not isinstance(exc, SignnavError):
+            raise MapFormatError(f"cannot read map image {self.path} ({exc})") from None
+
+
+class _TooDeep(yaml.YAMLError):
+    problem = "the YAML is nested too deeply"
+    problem_mark = None
+
+
+def safe_load(text: str) -> Any:
+    """``yaml.safe_load``, with YAML nested too deeply for Python a ``yaml.YAMLError``."""
+    try:
+        return yaml.safe_load(text)
+    except RecursionError:
+        raise _TooDeep("the YAML is nested too deeply") from None
 
 
 class YamlDoc:
@@ -16,8 +98,14 @@ class YamlDoc:
 
     def __init__(self, text: str, source: str) -> None:
         self.source = source
-        self.node = yaml.compose(text, Loader=yaml.SafeLoader)
-        self.data: Any = yaml.safe_load(text) if self.node is not None else None
+        try:
+            # Parse once (with libyaml where installed: a map may be megabytes), then
+            # build the data from the same node tree.
+            self.node = yaml.compose(text, Loader=_LOADER)
+            self.data: Any = yaml.constructor.SafeConstructor().construct_document(self.node) \
+                if self.node is not None else None
+        except RecursionError:
+            raise _TooDeep("the YAML is nested too deeply") from None
 
     def is_block_scalar(self, loc: Sequence[int | str]) -> bool:
         """Whether the value at ``loc`` is a literal or folded block scalar."""
