@@ -29,6 +29,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from signnav.errors import ConfigError, ReasonerError
+from signnav.options import build_config
 from signnav.planning.astar import astar
 from signnav.planning.bfs import bfs
 from signnav.policies.base import (
@@ -299,12 +300,7 @@ class SignnavPolicy(FrontierPolicy):
 
 
 def signnav_config(setup: PolicySetup) -> SignnavConfig:
-    known = set(SignnavConfig.__dataclass_fields__)
-    unknown = set(setup.options) - known
-    if unknown:
-        raise ConfigError(f"unknown option(s) for 'signnav': {sorted(unknown)}; "
-                          f"valid: {sorted(known)}")
-    return SignnavConfig(**dict(setup.options))
+    return build_config(SignnavConfig, setup.options, "method 'signnav'")
 
 
 @register_reasoning_policy("signnav")

@@ -16,12 +16,13 @@ from __future__ import annotations
 
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass, fields
+from dataclasses import dataclass
 
 import numpy as np
 
 from signnav.agent.memory import Snapshot
 from signnav.errors import ConfigError, ReasonerError
+from signnav.options import build_config
 from signnav.reasoning.base import (
     REASONERS,
     REGION_ACTION,
@@ -127,12 +128,4 @@ class SimulatedReasoner:
 
 @REASONERS.register("simulated")
 def _make_simulated(**config: object) -> SimulatedReasoner:
-    known = {f.name for f in fields(SimulatedConfig)}
-    unknown = set(config) - known
-    if unknown:
-        raise ConfigError(f"unknown option(s) for the simulated backend: {sorted(unknown)}; "
-                          f"valid: {sorted(known)}")
-    try:
-        return SimulatedReasoner(SimulatedConfig(**config))  # type: ignore[arg-type]
-    except TypeError as exc:
-        raise ConfigError(f"simulated: {exc}") from None
+    return SimulatedReasoner(build_config(SimulatedConfig, config, "the simulated backend"))
