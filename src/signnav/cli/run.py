@@ -151,14 +151,17 @@ def _episodes(env: str | None, map_path: str | None) -> EpisodeSet:
 
         return load_env_episodes(env or str(map_path))
     assert map_path is not None
-    path = Path(map_path)
-    stem = path.name.removesuffix(path.suffix)
-    for suffix in (".episodes.yaml", ".episodes.yml", ".episodes.jsonl"):
-        candidate = path.with_name(stem + suffix)
-        if candidate.is_file():
-            return load_episodes(candidate)
-    raise ConfigError(f"{path}: --episode needs the map's episodes beside it, as "
-                      f"{stem}.episodes.yaml (signnav map annotate writes them)")
+    from signnav.evaluation.suite import file_env
+
+    try:
+        spec = file_env(map_path)
+    except ConfigError:
+        path = Path(map_path)
+        stem = path.name.removesuffix(path.suffix)
+        raise ConfigError(f"{path}: --episode needs the map's episodes beside it, as "
+                          f"{stem}.episodes.yaml (signnav map annotate writes them)") from None
+    assert spec.episodes_path is not None
+    return load_episodes(spec.episodes_path)
 
 
 def _picture_options(figure: str | None, at_steps: str | None, animation: str | None,

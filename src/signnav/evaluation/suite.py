@@ -131,11 +131,13 @@ def file_env(map_path: str | Path, episodes_path: str | Path | None = None, *,
         raise ConfigError(f"{mp}: no such map file")
     if episodes_path is None:
         stem = mp.name.removesuffix(mp.suffix)
-        for suffix in (".episodes.yaml", ".episodes.yml", ".episodes.jsonl"):
-            candidate = mp.with_name(stem + suffix)
-            if candidate.is_file():
-                episodes_path = candidate
-                break
+        # NAME.yaml or NAME.map.yaml (as the shipped buildings are named) -> NAME.episodes.*
+        stems = [stem] + ([stem.removesuffix(".map")] if stem.endswith(".map") else [])
+        found = [mp.with_name(s + suffix) for s in stems
+                 for suffix in (".episodes.yaml", ".episodes.yml", ".episodes.jsonl")
+                 if mp.with_name(s + suffix).is_file()]
+        if found:
+            episodes_path = found[0]
         else:
             raise ConfigError(f"{mp}: benchmarking a map file needs its episodes beside it, "
                               f"as {stem}.episodes.yaml")
