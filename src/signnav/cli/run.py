@@ -2,7 +2,8 @@
 
 from __future__ import annotations
 
-from typing import Annotated, Any
+from pathlib import Path
+from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
 from rich.console import Console
@@ -25,6 +26,10 @@ from signnav.reasoning.base import Reasoner
 from signnav.world.cells import Action
 from signnav.world.episodes import Episode, EpisodeSet, load_episodes
 from signnav.world.observation import parse_sensor
+
+if TYPE_CHECKING:
+    from signnav.evaluation.metrics import EpisodeRecord
+    from signnav.visualisation.capture import EpisodeCapture
 
 
 @app.command()
@@ -142,14 +147,20 @@ def run(
 
 def _episodes(env: str | None, map_path: str | None) -> EpisodeSet:
     """The shipped episodes of ``--env``, or those beside ``--map`` (NAME.episodes.yaml)."""
-    if env is not None:
+    if env is not None or (map_path is not None and not Path(map_path).exists()):
         from signnav.buildings.catalog import load_env_episodes
 
-        return load_env_episodes(env)
+        return load_env_episodes(env or str(map_path))
     assert map_path is not None
     from signnav.evaluation.suite import file_env
 
-    spec = file_env(map_path)
+    try:
+        spec = file_env(map_path)
+    except ConfigError:
+        path = Path(map_path)
+        stem = path.name.removesuffix(path.suffix)
+        raise ConfigError(f"{path}: --episode needs the map's episodes beside it, as "
+                          f"{stem}.episodes.yaml (signnav map annotate writes them)") from None
     assert spec.episodes_path is not None
     return load_episodes(spec.episodes_path)
 
@@ -191,11 +202,13 @@ def _watcher(console: Console, enabled: bool, title: str, delay: float) -> Any:
     return TerminalView(console, title=title, delay=delay)
 
 
-def _draw(capture: Any, record: Any, name: str, figure: str | None, keep: list[int],
-          animation: str | None, frames: int) -> None:
+def _draw(capture: EpisodeCapture, record: EpisodeRecord, name: str, figure: str | None,
+          keep: list[int], animation: str | None, frames: int) -> None:
     """Write the --figure and --animation of a captured episode."""
     from signnav.visualisation.capture import even_steps
 
+    if capture.steps == 0:
+        raise ConfigError(f"the episode took no steps ({record.reason}): nothing to draw")
     title = (f"{record.method} on {name}: room {record.goal}, {record.steps} steps "
              f"(shortest {record.shortest}), SPL {record.spl:.2f}")
     try:

@@ -29,6 +29,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from signnav.errors import ConfigError, ReasonerError
+from signnav.options import build_config
 from signnav.planning.astar import astar
 from signnav.planning.bfs import bfs
 from signnav.policies.base import (
@@ -53,7 +54,11 @@ from signnav.reasoning.rules import RulesReasoner
 from signnav.world.cells import Action, Cell
 from signnav.world.env import Observation
 
-__all__ = ["SignnavConfig", "SignnavPolicy"]
+__all__ = ["BEYOND_WEIGHT", "SignnavConfig", "SignnavPolicy"]
+
+#: How much the expected distance from a frontier to the goal counts against it, in
+#: steps of travel per step of expected distance.
+BEYOND_WEIGHT = 0.5
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -64,21 +69,23 @@ class SignnavConfig:
         rules: Fuse the embedded rules reading of each question's snapshot with a model
             backend's answer (default). ``False`` uses the backend's answers alone, to
             measure a model. With the rules backend the two are the same reading.
-        trust: Prior probability that a model backend's region answer is right. With
-            ``rules``, it is updated during the episode by how often the model agrees
-            with the signs the embedded reader has read.
+        trust: Prior probability that a model backend's region answer is right; default
+            0.4 with ``rules=false`` and 0.3 fused with the reader (a model reads the same
+            signs the reader has read, so its answer is not independent evidence: it is
+            discounted). Fused, it is updated during the episode by how often the model
+            agrees with the signs the reader has read.
         new_rooms: This many room numbers not seen at the last question count as new
             information (a new sign always does).
         max_questions: Questions to the backend per episode, at most.
     """
 
     rules: bool = True
-    trust: float = 0.4
+    trust: float | None = None
     new_rooms: int = 4
     max_questions: int = 24
 
     def __post_init__(self) -> None:
-        if not 0.0 < self.trust <= 1.0:
+        if self.trust is not None and not 0.0 < self.trust <= 1.0:
             raise ConfigError(f"trust must be in (0, 1], got {self.trust}")
         if self.new_rooms < 1:
             raise ConfigError(f"new_rooms must be >= 1, got {self.new_rooms}")
@@ -159,6 +166,8 @@ class SignnavPolicy(FrontierPolicy):
         """The current trust in the backend's region answers (the prior, updated by how
         often they agreed with signs the embedded reader read)."""
         prior = self.config.trust
+        if prior is None:
+            prior = 0.3 if self._reader is not None else 0.4
         n0 = 2.0  # the prior counts as two answers
         return (prior * n0 + self._agree) / (n0 + self._checked)
 
@@ -256,19 +265,20 @@ class SignnavPolicy(FrontierPolicy):
         assert self.task is not None
         ranked = rank_frontiers(self.memory.occupancy, self.evidence, self.memory.position,
                                 self.task.view or 3)
-        cands = [(c, m) for c, m in ranked if c not in self._spent]
-        self._candidates = cands
-        self._choice = cands[0][0] if cands else None
+        cands = [c for c in ranked if c.cell not in self._spent]
+        self._candidates = [(c.cell, c.mass) for c in cands]
+        self._choice = cands[0].cell if cands else None
         if len(cands) > 1:
             radius = max(2, self.task.view // 2)
             pos = self.memory.position
-            far = max(abs(c[0] - pos[0]) + abs(c[1] - pos[1]) for c, _ in cands)
+            far = max(abs(c.cell[0] - pos[0]) + abs(c.cell[1] - pos[1]) for c in cands)
             dist = bfs(self.passable_known, [pos], max_dist=int(1.5 * far) + 2).dist
             best = -1.0
-            for cell, mass in cands:
-                d = float(dist[cell]) if dist[cell] >= 0 else 3.0 * far
-                if mass / (d + radius) > best:
-                    best, self._choice = mass / (d + radius), cell
+            for c in cands:
+                d = float(dist[c.cell]) if dist[c.cell] >= 0 else 3.0 * far
+                score = c.mass / (d + radius + BEYOND_WEIGHT * c.beyond)
+                if score > best:
+                    best, self._choice = score, c.cell
 
     def _toward(self, target: Cell) -> Action | None:
         """A step along a path through known free space to the frontier ``target``
@@ -290,12 +300,7 @@ class SignnavPolicy(FrontierPolicy):
 
 
 def signnav_config(setup: PolicySetup) -> SignnavConfig:
-    known = set(SignnavConfig.__dataclass_fields__)
-    unknown = set(setup.options) - known
-    if unknown:
-        raise ConfigError(f"unknown option(s) for 'signnav': {sorted(unknown)}; "
-                          f"valid: {sorted(known)}")
-    return SignnavConfig(**dict(setup.options))
+    return build_config(SignnavConfig, setup.options, "method 'signnav'")
 
 
 @register_reasoning_policy("signnav")
