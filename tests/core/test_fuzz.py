@@ -287,13 +287,12 @@ option_value = st.one_of(st.sampled_from(["abc", "", "nan", "inf", "-1", "0", "1
                          st.text(max_size=10), st.integers(-10**6, 10**6).map(str))
 method_spec = st.builds(
     lambda name, opts: ":".join([name, *opts]),
-    # (signnav joins once its factory uses build_config: see test_hardening.py)
     st.sampled_from(["frontier", "frontier-sampled", "oracle", "ours", "navgpt", "llm-only",
-                     "nope", ""]),
+                     "signnav", "nope", ""]),
     st.lists(st.one_of(
         st.builds(lambda k, v: f"{k}={v}", st.sampled_from(
             ["alpha", "query", "steps_per_query", "new_rooms", "history", "max_questions",
-             "x", ""]), option_value),
+             "trust", "rules", "x", ""]), option_value),
         st.text(max_size=8)), max_size=3))
 
 

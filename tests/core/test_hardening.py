@@ -117,9 +117,6 @@ def test_every_method_checks_its_options(spec: str, needle: str) -> None:
         make_policy(spec)
 
 
-@pytest.mark.xfail(strict=True, raises=TypeError,
-                   reason="policies/signnav_method.py (the lead's) switches to build_config "
-                          "when merging; then drop this mark and add signnav to test_fuzz")
 def test_signnav_options_are_checked() -> None:
     with pytest.raises(ConfigError, match="option 'trust' of method 'signnav' must be"):
         make_policy("signnav:trust=abc", _setup())

@@ -71,7 +71,7 @@ class _Sidecar(_Strict):
 
 def image_occupancy(path: str | Path, threshold: int = 128) -> NDArray[np.bool_]:
     """``True`` where the image's pixel is dark (grey value < ``threshold``)."""
-    with open_image(path) as img:
+    with open_image(path, "floor-plan image") as img:
         rgba = np.asarray(img.convert("RGBA"), dtype=np.float64)
     grey = rgba[..., :3].mean(axis=-1)
     alpha = rgba[..., 3] / 255.0

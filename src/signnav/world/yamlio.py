@@ -37,7 +37,7 @@ def read_text(path: str | Path, what: str, error: type[SignnavError]) -> str:
 _LOADER: Any = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
-def open_image(path: str | Path) -> Any:
+def open_image(path: str | Path, what: str = "map image") -> Any:
     """``PIL.Image.open(path)`` for a map image: one-line :class:`MapFormatError` for a
     file that is missing, no image, broken, or larger than :data:`MAX_IMAGE_PIXELS`."""
     from PIL import Image
@@ -47,26 +47,26 @@ def open_image(path: str | Path) -> Any:
     try:
         img = Image.open(path)
     except Image.DecompressionBombError:
-        raise MapFormatError(f"map image {path} has far too many pixels (a decompression "
+        raise MapFormatError(f"{path}: {what} has far too many pixels (a decompression "
                              f"bomb?); signnav reads at most {MAX_IMAGE_PIXELS}") from None
     except (OSError, ValueError, SyntaxError, EOFError) as exc:
-        raise MapFormatError(f"cannot read map image {path} ({exc})") from None
+        raise MapFormatError(f"{path}: cannot read {what} ({exc})") from None
     w, h = img.size
     if w * h > MAX_IMAGE_PIXELS:
         img.close()
-        raise MapFormatError(f"map image {path} is {w} x {h} pixels; signnav reads at most "
+        raise MapFormatError(f"{path}: {what} is {w} x {h} pixels; signnav reads at most "
                              f"{MAX_IMAGE_PIXELS} (scale it down first)")
     if w * h == 0:
         img.close()
-        raise MapFormatError(f"map image {path} is empty ({w} x {h} pixels)")
-    return _Checked(img, path)
+        raise MapFormatError(f"{path}: {what} is empty ({w} x {h} pixels)")
+    return _Checked(img, path, what)
 
 
 class _Checked:
     """A context manager over an opened image whose decoding errors are one line."""
 
-    def __init__(self, img: Any, path: str | Path) -> None:
-        self.img, self.path = img, path
+    def __init__(self, img: Any, path: str | Path, what: str) -> None:
+        self.img, self.path, self.what = img, path, what
 
     def __enter__(self) -> Any:
         return self.img
@@ -77,7 +77,7 @@ class _Checked:
         self.img.close()
         if exc is not None and isinstance(exc, OSError | ValueError | SyntaxError | EOFError) \
                 and not isinstance(exc, SignnavError):
-            raise MapFormatError(f"cannot read map image {self.path} ({exc})") from None
+            raise MapFormatError(f"{self.path}: cannot read {self.what} ({exc})") from None
 
 
 class _TooDeep(yaml.YAMLError):
@@ -150,16 +150,23 @@ class YamlDoc:
         return int(node.start_mark.line) + 1
 
 
+def _key(part: int | str) -> str:
+    """A location part as text on one line (a key holding a line break is quoted)."""
+    text = str(part)
+    return text if text.isprintable() else repr(text)
+
+
 def describe_validation_error(exc: ValidationError) -> tuple[tuple[int | str, ...], str]:
     """The location and a readable message of the first error in ``exc``."""
     err = exc.errors()[0]
     loc = tuple(p for p in err["loc"] if isinstance(p, int | str))
-    what = ".".join(str(p) for p in loc) or "document"
+    what = ".".join(_key(p) for p in loc) or "document"
     kind = err["type"]
     if kind == "extra_forbidden":
         return loc, f"unknown key {loc[-1]!r}; remove it or fix its spelling"
     if kind == "missing":
         return loc, f"missing required key {what!r}"
     if kind in {"string_type"}:
-        return loc, f"{what} must be a string; quote it, e.g. \"{err.get('input')}\""
-    return loc, f"{what}: {err['msg']}"
+        shown = " ".join(str(err.get("input")).split())[:60]
+        return loc, f"{what} must be a string; quote it, e.g. \"{shown}\""
+    return loc, f"{what}: {' '.join(str(err['msg']).split())}"
