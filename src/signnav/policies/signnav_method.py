@@ -37,6 +37,7 @@ from signnav.policies.base import (
     PolicySetup,
     Task,
     first_action,
+    method_options,
     read_only,
     register_reasoning_policy,
 )
@@ -301,6 +302,9 @@ class SignnavPolicy(FrontierPolicy):
 
 def signnav_config(setup: PolicySetup) -> SignnavConfig:
     return build_config(SignnavConfig, setup.options, "method 'signnav'")
+
+
+method_options("signnav", SignnavConfig)
 
 
 @register_reasoning_policy("signnav")
