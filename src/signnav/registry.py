@@ -8,7 +8,7 @@ from typing import Any, Generic, TypeVar
 
 from signnav.errors import UnknownNameError
 
-__all__ = ["Registry", "closest", "parse_value"]
+__all__ = ["Registry", "closest", "parse_value", "split_spec"]
 
 F = TypeVar("F", bound=Callable[..., object])
 
@@ -21,6 +21,23 @@ def parse_value(text: str) -> Any:
         except ValueError:
             pass
     return {"true": True, "false": False}.get(text.lower(), text)
+
+
+def split_spec(spec: str, what: str = "option") -> tuple[str, dict[str, Any]]:
+    """A spec ``NAME[:KEY=VALUE]...`` as (name, options), for methods and backends alike:
+    ``ours:query=every-step:alpha=0.8`` is ``("ours", {"query": "every-step", "alpha":
+    0.8})``. Values that read as numbers or booleans become them (:func:`parse_value`);
+    dashes in keys read as underscores."""
+    from signnav.errors import ConfigError
+
+    name, *parts = spec.split(":")
+    options: dict[str, Any] = {}
+    for part in parts:
+        key, sep, value = part.partition("=")
+        if not sep or not key.strip():
+            raise ConfigError(f"{what} must be KEY=VALUE, got {part!r} in {spec!r}")
+        options[key.strip().replace("-", "_")] = parse_value(value.strip())
+    return name, options
 
 
 def closest(name: str, candidates: list[str], n: int = 3) -> list[str]:

@@ -8,7 +8,7 @@ from typing import TYPE_CHECKING, Any
 
 from signnav.evaluation.metrics import EndReason, EpisodeRecord, spl
 from signnav.planning.bfs import shortest_length
-from signnav.policies.base import Policy, PolicySetup, Task, make_policy, needs_reasoner
+from signnav.policies.base import Policy, Task, build_policy
 from signnav.world.cells import Action
 from signnav.world.env import NavEnv
 from signnav.world.episodes import Episode
@@ -52,17 +52,8 @@ def run_episode(
     seed = seed if seed is not None else episode.seed if episode.seed is not None else index
     env = NavEnv(grid_map, view=view, horizon=horizon, sensor=sensor)
     obs, _ = env.reset(seed=seed, options={"start": episode.start, "goal": episode.command})
-    if isinstance(method, str):
-        name = method
-        if reasoner is None and needs_reasoner(method):
-            from signnav.reasoning import make_reasoner
-
-            reasoner = make_reasoner("rules")
-        policy = make_policy(method, PolicySetup(reasoner=reasoner, ground_truth=grid_map,
-                                                 options=dict(options or {})))
-    else:
-        name = type(method).__name__
-        policy = method
+    name, policy, reasoner = build_policy(method, reasoner=reasoner, ground_truth=grid_map,
+                                          options=options)
     from signnav.reasoning.base import GroundTruthReasoner
 
     if isinstance(reasoner, GroundTruthReasoner):

@@ -10,10 +10,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from signnav.agent.memory import AgentMemory
-from signnav.errors import ConfigError
 from signnav.options import build_config, check_options
 from signnav.planning.bfs import nearest_path
-from signnav.registry import Registry, parse_value
+from signnav.registry import Registry, split_spec
 from signnav.world.cells import ACTION_DELTAS, Action, Cell, action_between
 from signnav.world.env import Observation
 from signnav.world.grid import GridMap
@@ -30,6 +29,7 @@ __all__ = [
     "PolicySetup",
     "PolicyStats",
     "Task",
+    "build_policy",
     "make_policy",
     "method_options",
     "needs_reasoner",
@@ -148,18 +148,28 @@ def split_method(spec: str) -> tuple[str, dict[str, Any]]:
     ``ours:query=every-step:alpha=0.8`` is ``("ours", {"query": "every-step", "alpha":
     0.8})``; values that read as numbers become numbers. The name must be registered.
     """
-    name, *parts = spec.split(":")
-    options: dict[str, Any] = {}
-    for part in parts:
-        key, sep, value = part.partition("=")
-        if not sep or not key:
-            raise ConfigError(f"method option must be KEY=VALUE, got {part!r} in {spec!r}")
-        options[key] = parse_value(value)
+    name, options = split_spec(spec, "method option")
     POLICIES.get(name)
     if name in _OPTION_TYPES:  # names, types and ranges, before any work
         build_config(_OPTION_TYPES[name], options, f"method {name!r}")
         options = check_options(_OPTION_TYPES[name], options, f"method {name!r}")
     return name, options
+
+
+def build_policy(method: str | Policy, *, reasoner: Reasoner | None,
+                 ground_truth: GridMap | None,
+                 options: Mapping[str, Any] | None = None) -> tuple[str, Policy, Reasoner | None]:
+    """The policy a method spec names (or ``method`` itself), its name for records, and
+    the reasoner it asks: ``rules`` when the method needs one and none is given."""
+    if not isinstance(method, str):
+        return type(method).__name__, method, reasoner
+    if reasoner is None and needs_reasoner(method):
+        from signnav.reasoning import make_reasoner
+
+        reasoner = make_reasoner("rules")
+    policy = make_policy(method, PolicySetup(reasoner=reasoner, ground_truth=ground_truth,
+                                             options=dict(options or {})))
+    return method, policy, reasoner
 
 
 def needs_reasoner(spec: str) -> bool:

@@ -18,8 +18,8 @@ from dataclasses import dataclass
 from typing import Any, Literal, Protocol, runtime_checkable
 
 from signnav.agent.memory import Snapshot
-from signnav.errors import ConfigError
-from signnav.registry import Registry, parse_value
+from signnav.registry import Registry
+from signnav.registry import split_spec as _split
 from signnav.world.cells import Action, Cell
 from signnav.world.grid import GridMap
 
@@ -188,14 +188,7 @@ class GroundTruthReasoner(Protocol):
 def split_spec(spec: str) -> tuple[str, dict[str, Any]]:
     """A backend spec ``NAME[:KEY=VALUE]...`` as (name, options), as for methods:
     ``simulated:accuracy=0.7:seed=3`` is ``("simulated", {"accuracy": 0.7, "seed": 3})``."""
-    name, *parts = spec.split(":")
-    options: dict[str, Any] = {}
-    for part in parts:
-        key, sep, value = part.partition("=")
-        if not sep or not key:
-            raise ConfigError(f"backend option must be KEY=VALUE, got {part!r} in {spec!r}")
-        options[key.strip().replace("-", "_")] = parse_value(value.strip())
-    return name, options
+    return _split(spec, "backend option")
 
 
 def make_reasoner(name: str, **config: Any) -> Reasoner:

@@ -27,7 +27,7 @@ from pathlib import Path
 from typing import IO, TYPE_CHECKING, Any, Literal
 
 from signnav.errors import ConfigError, RobotError
-from signnav.policies.base import Policy, PolicySetup, Task, make_policy, needs_reasoner
+from signnav.policies.base import Policy, Task, build_policy
 from signnav.robot.base import Robot
 from signnav.robot.calibration import Calibration
 from signnav.robot.frame import GridFrame, Pose2D
@@ -161,16 +161,8 @@ def deploy(
     max_steps = limits.max_steps or grid_map.defaults.horizon or DEFAULT_HORIZON
     max_step_m = limits.max_step_m or 1.5 * frame.resolution
     relocalise_m = limits.relocalise_m or 0.75 * frame.resolution
-    if isinstance(method, str):
-        name = method
-        if reasoner is None and needs_reasoner(method):
-            from signnav.reasoning import make_reasoner
-
-            reasoner = make_reasoner("rules")
-        policy = make_policy(method, PolicySetup(reasoner=reasoner, ground_truth=grid_map,
-                                                 options=dict(options or {})))
-    else:
-        name, policy = type(method).__name__, method
+    name, policy, reasoner = build_policy(method, reasoner=reasoner, ground_truth=grid_map,
+                                          options=options)
 
     t0 = clock()
     deadline = t0 + limits.timeout_s
