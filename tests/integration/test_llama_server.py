@@ -142,3 +142,19 @@ def test_llamacpp_backend_in_process(view: Snapshot) -> None:
     else:
         assert pred.region in REGIONS
     assert r.usage.completion_tokens > 0
+
+
+def test_signnav_runs_an_episode_with_the_model(llama_server: str, tmp_path: Path) -> None:
+    # signnav with a real model backend: the model is asked (a few times at most), its
+    # answers are fused with signnav's own reading of the signs, and the goal is reached.
+    from signnav.buildings.catalog import load_env, load_env_episodes
+    from signnav.evaluation.runner import run_episode
+
+    r = make_reasoner("openai", base_url=llama_server, model="smollm2", cache=True,
+                      cache_dir=str(tmp_path), timeout_s=120, max_tokens=160, max_invalid=1)
+    grid_map = load_env("small-hallways")
+    episode = load_env_episodes("small-hallways")[0]
+    rec = run_episode(grid_map, episode, method="signnav:max_questions=3", reasoner=r)
+    assert rec.success and 1 <= rec.llm_calls <= 3
+    assert rec.llm.startswith("openai:") and r.usage.calls >= rec.llm_calls - rec.llm_failures
+    assert rec.extra["readings"] >= 1
