@@ -78,7 +78,9 @@ def main() -> None:
     lines = [f"Answer quality on the {title} suite: {len(envs)} buildings, {n} episodes, "
              f"SPL (questions per step). Command: `.venv/bin/python "
              f"benchmarks/answer_quality.py --suite {args.suite}"
-             + (f" --split {args.split}" if args.split else "") + f"` ({wall:.0f} s).", "",
+             + (f" --split {args.split}" if args.split else "")
+             + (f" --out {args.out}" if args.out != "docs/answer-quality" else "")
+             + f"` ({wall:.0f} s).", "",
              "| method | " + " | ".join(f"P = {p:g}" for p in ACCURACIES) + " |",
              "|---|" + "---:|" * len(ACCURACIES)]
     for m in MODEL_METHODS:
