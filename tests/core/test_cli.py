@@ -88,3 +88,17 @@ def test_run_builtin_episode_with_picture(capsys: pytest.CaptureFixture[str],
 def test_run_episode_index_out_of_range(capsys: pytest.CaptureFixture[str]) -> None:
     code, _, err = run(capsys, "run", "--env", "small-h-shape", "--episode", "10")
     assert code == 2 and "--episode must be 0-9" in err
+
+
+def test_envs_lists_the_generalisation_suite(capsys: pytest.CaptureFixture[str]) -> None:
+    assert main(["envs", "--suite", "generalisation", "--json"]) == 0
+    rows = json.loads(capsys.readouterr().out)
+    assert len(rows) >= 40
+    families = {r["family"] for r in rows}
+    for family in families:
+        splits = [r["split"] for r in rows if r["family"] == family]
+        assert splits.count("tune") == splits.count("test") > 0, family
+    assert all(r["rows"] > 0 and r["rooms"] > 0 for r in rows)
+    assert main(["envs", "--suite", "nope"]) == 2
+    err = capsys.readouterr().err
+    assert "unknown suite" in err and err.count("\n") == 1

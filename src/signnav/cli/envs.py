@@ -17,8 +17,13 @@ from signnav.cli.common import emit_json
 @app.command("envs")
 def envs(
     as_json: Annotated[bool, typer.Option("--json", help="Print a JSON list.")] = False,
+    suite: Annotated[str | None, typer.Option(
+        "--suite", help="List a suite's buildings instead: generalisation.")] = None,
 ) -> None:
-    """List the built-in environments (the paper's seven buildings)."""
+    """List the built-in environments (the paper's seven buildings), or a suite's."""
+    if suite is not None and suite != "paper":
+        _suite(suite, as_json)
+        return
     infos = list_envs()
     if as_json:
         emit_json([i.to_dict() for i in infos])
@@ -31,3 +36,41 @@ def envs(
         table.add_row(i.name, i.group, str(i.rows), str(i.cols), str(i.rooms), str(i.signs),
                       str(i.view), str(i.horizon))
     Console().print(table)
+
+
+def _suite(suite: str, as_json: bool) -> None:
+    """The buildings of a suite with their family and split."""
+    from signnav.buildings.generalisation import entries
+    from signnav.evaluation.suite import suite_envs
+
+    specs = suite_envs(suite)  # checks the name
+    split = {e.name: e.split for e in entries()}
+    rows = []
+    for spec in specs:
+        info = env_info_of(spec.map_path)
+        rows.append({"name": spec.name, "family": spec.group,
+                     "split": split.get(spec.name, ""), **info})
+    if as_json:
+        emit_json(rows)
+        return
+    table = Table(box=box.SIMPLE_HEAD)
+    for col in ("name", "family", "split", "rows", "cols", "rooms", "signs"):
+        table.add_column(col, no_wrap=True,
+                         justify="left" if col in ("name", "family", "split") else "right")
+    for r in rows:
+        table.add_row(*(str(r[c]) for c in ("name", "family", "split", "rows", "cols",
+                                            "rooms", "signs")))
+    Console().print(table)
+
+
+def env_info_of(map_path: str | None) -> dict[str, int]:
+    """Size, rooms and signs of a map file."""
+    from signnav.world.mapfile import load_map
+
+    if map_path is None:
+        return {"rows": 0, "cols": 0, "rooms": 0, "signs": 0}
+    grid_map = load_map(map_path)
+    labels = grid_map.labels.values()
+    return {"rows": grid_map.shape[0], "cols": grid_map.shape[1],
+            "rooms": sum(1 for lab in labels if lab.room),
+            "signs": sum(1 for lab in labels if lab.sign)}
