@@ -211,9 +211,13 @@ def _kill(pool: ProcessPoolExecutor) -> None:
         with contextlib.suppress(Exception):
             process.kill()
     pool.shutdown(wait=False, cancel_futures=True)
+    # The pool's own manager thread reaps the killed workers too; a join that loses that
+    # race returns before the exit is recorded, so wait (bounded) until it is.
+    deadline = time.monotonic() + 5.0
     for process in processes.values():
         with contextlib.suppress(Exception):
-            process.join(timeout=5)
+            while process.exitcode is None and time.monotonic() < deadline:
+                process.join(timeout=0.05)
 
 
 class RayExecutor:
