@@ -14,7 +14,6 @@ true map (signnav.reasoning.simulated); no robot has one.
 from __future__ import annotations
 
 import argparse
-import inspect
 import statistics
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -43,14 +42,6 @@ def run_env(job: tuple[EnvSpec, str, str]) -> tuple[str, str, str, list[float], 
     return spec.name, method, llm, spls, calls, steps
 
 
-def envs_of(suite: str, split: str | None) -> list[EnvSpec]:
-    if split is None:
-        return suite_envs(suite)
-    if "split" not in inspect.signature(suite_envs).parameters:
-        raise SystemExit(f"suite {suite!r} has no splits")
-    return suite_envs(suite, split=split)  # type: ignore[call-arg]
-
-
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--suite", default="paper")
@@ -59,7 +50,7 @@ def main() -> None:
     parser.add_argument("--out", default="docs/answer-quality",
                         help="writes OUT.md and OUT.png")
     args = parser.parse_args()
-    envs = envs_of(args.suite, args.split)
+    envs = suite_envs(args.suite, split=args.split)
     combos = [(m, f"simulated:accuracy={p}") for p in ACCURACIES for m in MODEL_METHODS]
     combos += list(REFERENCES)
     jobs = [(e, m, llm) for m, llm in combos for e in envs]

@@ -39,17 +39,18 @@ def envs(
 
 
 def _suite(suite: str, as_json: bool) -> None:
-    """The buildings of a suite with their family and split."""
+    """The buildings of a suite with their family and split (rooms and signs counted as
+    for the built-in environments)."""
     from signnav.buildings.generalisation import entries
-    from signnav.evaluation.suite import suite_envs
+    from signnav.evaluation.suite import load_spec, suite_envs
 
-    specs = suite_envs(suite)  # checks the name
     split = {e.name: e.split for e in entries()}
     rows = []
-    for spec in specs:
-        info = env_info_of(spec.map_path)
-        rows.append({"name": spec.name, "family": spec.group,
-                     "split": split.get(spec.name, ""), **info})
+    for spec in suite_envs(suite):  # checks the name
+        m = load_spec(spec)[0]
+        rows.append({"name": spec.name, "family": spec.group, "split": split.get(spec.name, ""),
+                     "rows": m.shape[0], "cols": m.shape[1], "rooms": len(m.rooms),
+                     "signs": len(m.signs)})
     if as_json:
         emit_json(rows)
         return
@@ -61,16 +62,3 @@ def _suite(suite: str, as_json: bool) -> None:
         table.add_row(*(str(r[c]) for c in ("name", "family", "split", "rows", "cols",
                                             "rooms", "signs")))
     Console().print(table)
-
-
-def env_info_of(map_path: str | None) -> dict[str, int]:
-    """Size, rooms and signs of a map file."""
-    from signnav.world.mapfile import load_map
-
-    if map_path is None:
-        return {"rows": 0, "cols": 0, "rooms": 0, "signs": 0}
-    grid_map = load_map(map_path)
-    labels = grid_map.labels.values()
-    return {"rows": grid_map.shape[0], "cols": grid_map.shape[1],
-            "rooms": sum(1 for lab in labels if lab.room),
-            "signs": sum(1 for lab in labels if lab.sign)}

@@ -9,6 +9,7 @@ from typing import TYPE_CHECKING, Any
 from signnav.evaluation.metrics import EndReason, EpisodeRecord, spl
 from signnav.planning.bfs import shortest_length
 from signnav.policies.base import Policy, Task, build_policy
+from signnav.reasoning.base import GroundTruthReasoner
 from signnav.world.cells import Action
 from signnav.world.env import NavEnv
 from signnav.world.episodes import Episode
@@ -54,8 +55,6 @@ def run_episode(
     obs, _ = env.reset(seed=seed, options={"start": episode.start, "goal": episode.command})
     name, policy, reasoner = build_policy(method, reasoner=reasoner, ground_truth=grid_map,
                                           options=options)
-    from signnav.reasoning.base import GroundTruthReasoner
-
     if isinstance(reasoner, GroundTruthReasoner):
         reasoner.attach(grid_map, env.goal, seed)  # a measuring device reads the true map
     task = Task(goal=env.goal, command=env.command, shape=grid_map.shape, view=env.view,

@@ -36,6 +36,7 @@ from signnav.reasoning.base import Region, RegionPrediction
 from signnav.world.cells import Cell
 
 __all__ = [
+    "EMPTY",
     "OTHER_BLOCK",
     "PATTERN_FLOOR",
     "SIGN_OUTSIDE",

@@ -123,7 +123,6 @@ class SignnavPolicy(FrontierPolicy):
         self._stale = True
         self._ranked_version = -1
         self._ranks_this_version = 0
-        self._candidates: list[tuple[Cell, float]] = []
         self._choice: Cell | None = None
         self._target: Cell | None = None
         self._plan: list[Cell] = []
@@ -267,7 +266,6 @@ class SignnavPolicy(FrontierPolicy):
         ranked = rank_frontiers(self.memory.occupancy, self.evidence, self.memory.position,
                                 self.task.view or 3)
         cands = [c for c in ranked if c.cell not in self._spent]
-        self._candidates = [(c.cell, c.mass) for c in cands]
         self._choice = cands[0].cell if cands else None
         if len(cands) > 1:
             radius = max(2, self.task.view // 2)

@@ -18,8 +18,7 @@ from dataclasses import dataclass
 from typing import Any, Literal, Protocol, runtime_checkable
 
 from signnav.agent.memory import Snapshot
-from signnav.registry import Registry
-from signnav.registry import split_spec as _split
+from signnav.registry import Registry, split_spec
 from signnav.world.cells import Action, Cell
 from signnav.world.grid import GridMap
 
@@ -37,7 +36,6 @@ __all__ = [
     "SignReading",
     "Usage",
     "make_reasoner",
-    "split_spec",
 ]
 
 Region = Literal["left", "right", "up", "down"]
@@ -185,12 +183,6 @@ class GroundTruthReasoner(Protocol):
     def attach(self, grid_map: GridMap, goal: str, seed: int) -> None: ...
 
 
-def split_spec(spec: str) -> tuple[str, dict[str, Any]]:
-    """A backend spec ``NAME[:KEY=VALUE]...`` as (name, options), as for methods:
-    ``simulated:accuracy=0.7:seed=3`` is ``("simulated", {"accuracy": 0.7, "seed": 3})``."""
-    return _split(spec, "backend option")
-
-
 def make_reasoner(name: str, **config: Any) -> Reasoner:
     """Build the backend a spec names ("rules", "openai", "llamacpp",
     "simulated:accuracy=0.7").
@@ -202,5 +194,5 @@ def make_reasoner(name: str, **config: Any) -> Reasoner:
     # Importing the package registers the built-in backends.
     import signnav.reasoning  # noqa: F401
 
-    base, options = split_spec(name)
+    base, options = split_spec(name, "backend option")
     return REASONERS.get(base)(**{**options, **config})

@@ -18,7 +18,6 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
-from typing import Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -63,22 +62,21 @@ class _Seen:
     """What the seen labels say about one goal; rebuilt when the labels change."""
 
     goal_cells: tuple[Cell, ...]
-    signs: tuple[tuple[Cell, Region, str], ...]  # signs naming the goal: cell, direction, text
+    signs: tuple[SignReading, ...]  # the signs naming the goal, and what each says
     cells: NDArray[np.float64]  # numbered labels usable for the pattern
     keys: NDArray[np.float64]
     odd: NDArray[np.bool_]
     other_block: tuple[Cell, ...]  # rooms numbered in another hundred than the goal
-    thens: dict[Cell, Region]  # compound clauses: the heading beyond the first leg
-    mixed: frozenset[Cell]  # signs whose clause also sends other blocks the same way
 
 
 def _index(labels: Snapshot, goal: RoomId, ahead: dict[Cell, Region]) -> _Seen:
     """What ``labels`` say about ``goal``; ``ahead`` remembers, per sign cell, the way a
     "straight ahead" sign pointed when first read (it must not turn round once passed)."""
     goal_cells: list[Cell] = []
-    signs: list[tuple[Cell, Region, str]] = []
-    thens: dict[Cell, Region] = {}
-    mixed: set[Cell] = set()
+    # Buildings number wings and floors in blocks (1xx, 2xx; 700s, 800s): a room of
+    # another block than a goal of 100 or more is a sign the goal is not near it.
+    block = goal.number // 100 if goal.number is not None and goal.number >= 100 else None
+    signs: list[SignReading] = []
     numbered: list[tuple[Cell, RoomId]] = []
     for cell, label in labels.labels.items():
         if label.room:
@@ -91,21 +89,17 @@ def _index(labels: Snapshot, goal: RoomId, ahead: dict[Cell, Region]) -> _Seen:
             if clause.direction == "ahead":
                 if cell not in ahead:
                     ahead[cell] = resolve_ahead(cell, labels.position, labels.occupancy)
-                signs.append((cell, ahead[cell], label.sign))
+                direction = ahead[cell]
             else:
-                signs.append((cell, clause.direction, label.sign))
-            if clause.then is not None:
-                thens[cell] = clause.then
-            if _mixes_blocks(clause, goal):
-                mixed.add(cell)
+                direction = clause.direction
+            signs.append(SignReading(cell=cell, direction=direction, then=clause.then,
+                                     rooms=label.sign,
+                                     other_blocks=_mixes_blocks(clause, block)))
     # Same family as the goal: compatible prefix and as many digits (3-digit rooms).
     width = len(str(goal.number)) if goal.number is not None else 0
     family = [(c, r) for c, r in numbered
               if (not goal.prefix or not r.prefix or r.prefix == goal.prefix)
               and len(str(r.number)) == width]
-    # Buildings number wings and floors in blocks (1xx, 2xx; 700s, 800s): a room of
-    # another block than a goal of 100 or more is a sign the goal is not near it.
-    block = goal.number // 100 if goal.number is not None and goal.number >= 100 else None
     if len(family) < 2:
         family = numbered
     other = [c for c, r in numbered
@@ -117,17 +111,14 @@ def _index(labels: Snapshot, goal: RoomId, ahead: dict[Cell, Region]) -> _Seen:
         keys=np.array([r.key for _, r in family], dtype=np.float64),
         odd=np.array([r.odd for _, r in family], dtype=bool),
         other_block=tuple(other),
-        thens=thens,
-        mixed=frozenset(mixed),
     )
 
 
-def _mixes_blocks(clause: SignClause, goal: RoomId) -> bool:
-    """Whether ``clause`` also names rooms outside the goal's numbering block (its
-    hundred, for a goal numbered 100 or more)."""
-    if goal.number is None or goal.number < 100:
+def _mixes_blocks(clause: SignClause, block: int | None) -> bool:
+    """Whether ``clause`` also names rooms outside the goal's numbering ``block`` (its
+    hundred, for a goal numbered 100 or more; ``None`` otherwise)."""
+    if block is None:
         return False
-    block = goal.number // 100
     for spec in clause.rooms:
         if spec.prefix:
             continue
@@ -165,26 +156,20 @@ class RulesReasoner:
         fit = fit_numbering(seen.cells, seen.keys, seen.odd, (pr, pc), g, snapshot.occupancy) \
             if g.number is not None else None
         pattern = fit.describe() if fit is not None else ""
-        readings = tuple(SignReading(cell=cell, direction=direction,
-                                     then=seen.thens.get(cell), rooms=text,
-                                     other_blocks=cell in seen.mixed)
-                         for cell, direction, text in seen.signs)
         pattern_target = fit.target if fit is not None else None
-        elsewhere = seen.other_block
-        evidence: dict[str, Any] = {"signs": readings, "pattern_target": pattern_target,
-                                    "elsewhere": elsewhere}
         # Which side the goal is on, and where: the nearest sign that names it (until
         # the agent is well past it), refined by the numbering when the two agree; else
         # the numbering; else the largest unexplored region.
-        live = [sg for sg in seen.signs if _beyond(sg[0], sg[1], (pr, pc)) <= _STALE]
+        live = [sg for sg in seen.signs if _beyond(sg.cell, sg.direction, (pr, pc)) <= _STALE]
         # A sign that points at another sign naming the goal is superseded by it: the
         # one further along the way is the more specific.
         live = [sg for sg in live
-                if not any(_beyond(sg[0], sg[1], other[0]) > 0 for other in live)] or live
+                if not any(_beyond(sg.cell, sg.direction, other.cell) > 0 for other in live)] \
+            or live
         if live:
-            cell, direction, text = min(
-                live, key=lambda s: abs(s[0][0] - pr) + abs(s[0][1] - pc))
-            why = f"the sign at {list(cell)} ({_quote(text)}) sends room {goal} " \
+            nearest = min(live, key=lambda s: abs(s.cell[0] - pr) + abs(s.cell[1] - pc))
+            cell, direction = nearest.cell, nearest.direction
+            why = f"the sign at {list(cell)} ({_quote(nearest.rooms)}) sends room {goal} " \
                   f"{_words(direction)}"
             estimate = self._ray_end(snapshot, (pr, pc), direction)
             if fit is not None:
@@ -193,7 +178,8 @@ class RulesReasoner:
                     why += f"; the numbering puts it near {list(t)}"
                     estimate = t
             return RegionPrediction(region=direction, reasoning=why, pattern=pattern,
-                                    target=estimate, evidence="sign", **evidence)
+                                    target=estimate, evidence="sign", signs=seen.signs,
+                                    pattern_target=pattern_target, elsewhere=seen.other_block)
         if fit is not None:
             dr, dc = fit.step
             if max(abs(dr), abs(dc)) < 1.0:
@@ -204,10 +190,12 @@ class RulesReasoner:
                 region=region,
                 reasoning=f"from {fit.n} room numbers seen nearby, {pattern}; room {goal} "
                           f"should be near {list(estimate)}, {_words(region)}",
-                pattern=pattern, target=estimate, evidence="pattern", **evidence)
+                pattern=pattern, target=estimate, evidence="pattern", signs=seen.signs,
+                pattern_target=pattern_target, elsewhere=seen.other_block)
         region, why = self._explore_region(snapshot)
         return RegionPrediction(region=region, reasoning=why, pattern="", evidence="none",
-                                **evidence)
+                                signs=seen.signs, pattern_target=pattern_target,
+                                elsewhere=seen.other_block)
 
     def choose_action(
         self,
