@@ -9,6 +9,11 @@ true map (signnav.reasoning.simulated); no robot has one.
 
     .venv/bin/python benchmarks/answer_quality.py                       # the seven
     .venv/bin/python benchmarks/answer_quality.py --suite generalisation --split test
+
+Each P is run with ``--seeds`` seeds of the simulated answers (default 5) and the table
+gives the mean over them: which answers come out wrong is random, and on the seven one
+seed's SPL at P = 0.5 moves by +-0.06 from seed to seed, more than the differences
+between methods; the spread of the per-seed means is printed beside each mean.
 """
 
 from __future__ import annotations
@@ -47,11 +52,15 @@ def main() -> None:
     parser.add_argument("--suite", default="paper")
     parser.add_argument("--split", default=None)
     parser.add_argument("--workers", type=int, default=2)
+    parser.add_argument("--seeds", type=int, default=5,
+                        help="seeds of the simulated answers per accuracy (mean reported)")
     parser.add_argument("--out", default="docs/answer-quality",
                         help="writes OUT.md and OUT.png")
     args = parser.parse_args()
     envs = suite_envs(args.suite, split=args.split)
-    combos = [(m, f"simulated:accuracy={p}") for p in ACCURACIES for m in MODEL_METHODS]
+    seeds = range(args.seeds)
+    combos = [(m, f"simulated:accuracy={p}:seed={s}") for p in ACCURACIES
+              for m in MODEL_METHODS for s in seeds]
     combos += list(REFERENCES)
     jobs = [(e, m, llm) for m, llm in combos for e in envs]
     t0 = time.perf_counter()
@@ -59,26 +68,37 @@ def main() -> None:
         results = list(pool.map(run_env, jobs))
     wall = time.perf_counter() - t0
 
-    def cell(method: str, llm: str) -> tuple[float, float]:
-        rows = [r for r in results if r[1] == method and r[2] == llm]
-        spls = [s for r in rows for s in r[3]]
-        return statistics.fmean(spls), sum(r[4] for r in rows) / max(1, sum(r[5] for r in rows))
+    def cell(method: str, llm: str) -> tuple[float, float, float]:
+        """Mean SPL over the seeds, its spread (std of the per-seed means; 0 for one
+        seed or a reference), and questions per step."""
+        llms = [f"{llm}:seed={s}" for s in seeds] if llm.startswith("simulated") else [llm]
+        means = []
+        for name in llms:
+            spls = [s for r in results if r[1] == method and r[2] == name for s in r[3]]
+            means.append(statistics.fmean(spls))
+        rows = [r for r in results if r[1] == method and r[2] in llms]
+        spread = statistics.pstdev(means) if len(means) > 1 else 0.0
+        return (statistics.fmean(means), spread,
+                sum(r[4] for r in rows) / max(1, sum(r[5] for r in rows)))
 
     title = args.suite + (f" ({args.split} split)" if args.split else "")
     n = sum(len(r[3]) for r in results if r[1] == "frontier")
     lines = [f"Answer quality on the {title} suite: {len(envs)} buildings, {n} episodes, "
-             f"SPL (questions per step). Command: `.venv/bin/python "
+             f"SPL as the mean over {args.seeds} seeds of the simulated answers, +- the "
+             f"spread of the per-seed means (questions per step). Command: `.venv/bin/python "
              f"benchmarks/answer_quality.py --suite {args.suite}"
              + (f" --split {args.split}" if args.split else "")
+             + (f" --seeds {args.seeds}" if args.seeds != 5 else "")
              + (f" --out {args.out}" if args.out != "docs/answer-quality" else "")
              + f"` ({wall:.0f} s).", "",
              "| method | " + " | ".join(f"P = {p:g}" for p in ACCURACIES) + " |",
              "|---|" + "---:|" * len(ACCURACIES)]
     for m in MODEL_METHODS:
         cells = [cell(m, f"simulated:accuracy={p}") for p in ACCURACIES]
-        lines.append(f"| `{m}` | " + " | ".join(f"{s:.3f} ({q:.3f})" for s, q in cells) + " |")
+        lines.append(f"| `{m}` | " + " | ".join(f"{s:.3f} +- {d:.3f} ({q:.3f})"
+                                                for s, d, q in cells) + " |")
     for m, llm in REFERENCES:
-        s, q = cell(m, llm)
+        s, _, q = cell(m, llm)
         lines.append(f"| `{m}` with `{llm}` (reference) | " +
                      " | ".join([f"{s:.3f} ({q:.3f})"] * len(ACCURACIES)) + " |")
     table = "\n".join(lines)

@@ -17,15 +17,23 @@ from signnav.policies import POLICIES, PolicySetup, make_policy
 from signnav.policies.base import needs_reasoner, split_method
 from signnav.policies.belief import (
     SIGN_OUTSIDE,
+    SUPERSEDED_OUTSIDE,
     Evidence,
     HalfPlane,
     goal_belief,
     rank_frontiers,
     reading_evidence,
+    superseded,
 )
 from signnav.policies.confidence import ConfidenceConfig, add_region
 from signnav.reasoning import make_reasoner
-from signnav.reasoning.base import ActionChoice, HistoryItem, RegionPrediction, Usage
+from signnav.reasoning.base import (
+    ActionChoice,
+    HistoryItem,
+    RegionPrediction,
+    SignReading,
+    Usage,
+)
 from signnav.world.cells import Action
 from signnav.world.episodes import Episode
 from signnav.world.grid import GridMap, Label
@@ -205,6 +213,27 @@ def test_belief_follows_signs() -> None:
     occ[1:4, 2:7] = 0  # a known room around the sign; frontiers on both sides
     ranked = rank_frontiers(occ, left, (2, 4), view=3)
     assert ranked and ranked[0].cell[1] < 4
+
+
+def test_a_later_sign_on_the_way_supersedes_the_first() -> None:
+    # A hall's sign says "up" (its only exit); at the top a second sign names the goal
+    # and says "left": the way starts up, but the goal may be anywhere left, even
+    # below the hall. A sign sending the goal straight back keeps the first (between).
+    hall = SignReading((20, 10), "up")
+    top = SignReading((2, 10), "left")
+    back = SignReading((2, 10), "down")
+    aside = SignReading((20, 2), "up")  # not on the first sign's way
+    assert superseded([hall, top]) == [True, False]
+    assert superseded([hall, back]) == [False, False]
+    assert superseded([hall, aside]) == [False, False]
+    pred = RegionPrediction(region="up", reasoning="", pattern="", signs=(hall, top))
+    planes = reading_evidence(pred).planes
+    assert [(p.direction, p.outside) for p in planes] == [("up", SUPERSEDED_OUTSIDE),
+                                                           ("left", SIGN_OUTSIDE)]
+    occ = np.full((30, 20), -1, dtype=np.int8)
+    belief = goal_belief(occ, reading_evidence(pred))
+    assert belief[25, 5] == pytest.approx(SUPERSEDED_OUTSIDE)  # below the hall, left
+    assert belief[25, 15] < belief[25, 5]
 
 
 def test_rooms_of_another_block_push_the_search_elsewhere() -> None:

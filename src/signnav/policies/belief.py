@@ -32,7 +32,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from signnav.planning.frontier import frontier_cells
-from signnav.reasoning.base import Region, RegionPrediction
+from signnav.reasoning.base import Region, RegionPrediction, SignReading
 from signnav.world.cells import Cell
 
 __all__ = [
@@ -40,6 +40,7 @@ __all__ = [
     "OTHER_BLOCK",
     "PATTERN_FLOOR",
     "SIGN_OUTSIDE",
+    "SUPERSEDED_OUTSIDE",
     "THEN_OUTSIDE",
     "Bump",
     "Candidate",
@@ -51,6 +52,7 @@ __all__ = [
     "model_outside",
     "rank_frontiers",
     "reading_evidence",
+    "superseded",
 ]
 
 #: Likelihood of a cell on the wrong side of a sign that names the goal.
@@ -58,6 +60,9 @@ SIGN_OUTSIDE = 0.02
 #: Likelihood of a cell on the wrong side of a compound clause's second heading ("right
 #: northward": north of the sign): the corridor may bend, so it is softer.
 THEN_OUTSIDE = 0.15
+#: The same for a sign that a later sign on its way supersedes (:func:`superseded`):
+#: the way started there, but where it goes the later sign says.
+SUPERSEDED_OUTSIDE = 0.1
 #: Floor of the numbering bump: the pattern is a hint, never a wall.
 PATTERN_FLOOR = 0.35
 #: How much a room of another numbering block lowers the belief right next to it (the
@@ -126,11 +131,40 @@ def model_outside(trust: float) -> float:
     return float(min(1.0, max(SIGN_OUTSIDE, (1.0 - t) / (3.0 * t))))
 
 
+_OPPOSITE: dict[Region, Region] = {"up": "down", "down": "up", "left": "right", "right": "left"}
+
+
+def _beyond(a: SignReading, b: SignReading) -> bool:
+    """Whether sign ``b`` lies on the way ``a`` sends the goal: beyond ``a`` in its
+    direction (by more than a cell)."""
+    (ar, ac), (br, bc) = a.cell, b.cell
+    return {"up": br < ar - 1, "down": br > ar + 1,
+            "left": bc < ac - 1, "right": bc > ac + 1}[a.direction]
+
+
+def superseded(signs: Sequence[SignReading]) -> list[bool]:
+    """Which signs a later sign on the same way supersedes.
+
+    A sign says where the way to the goal *starts*, not which side of the sign the goal
+    is on: a hall's only exit may point up to a goal below it, round a block. A sign
+    that also names the goal and lies beyond sign ``a`` in ``a``'s direction is the
+    next sign on that way and says where it goes from there, so ``a``'s side of the
+    plane is only a soft hint (:data:`SUPERSEDED_OUTSIDE`). A sign that sends the goal
+    straight back toward ``a`` leaves ``a`` standing: the goal is between the two."""
+    return [any(b is not a and _beyond(a, b) and b.direction != _OPPOSITE[a.direction]
+                for b in signs) for a in signs]
+
+
 def reading_evidence(answer: RegionPrediction) -> Evidence:
-    """The evidence of a reading of signs and numbering (the rules backend's answer)."""
+    """The evidence of a reading of signs and numbering (the rules backend's answer).
+    A sign that a later one on its way supersedes (:func:`superseded`) keeps a soft
+    half-plane and loses its compound heading."""
     planes: list[HalfPlane] = []
-    for sign in answer.signs:
-        planes.append(HalfPlane(sign.cell, sign.direction, SIGN_OUTSIDE))
+    for sign, done in zip(answer.signs, superseded(answer.signs), strict=True):
+        planes.append(HalfPlane(sign.cell, sign.direction,
+                                SUPERSEDED_OUTSIDE if done else SIGN_OUTSIDE))
+        if done:
+            continue
         if sign.then is not None and sign.then != sign.direction:
             planes.append(HalfPlane(sign.cell, sign.then, THEN_OUTSIDE))
     bumps = (Bump(answer.pattern_target),) if answer.pattern_target is not None else ()
