@@ -41,6 +41,7 @@ __all__ = [
     "PATTERN_FLOOR",
     "SIGN_OUTSIDE",
     "SUPERSEDED_OUTSIDE",
+    "SUPERSEDED_REGAIN",
     "THEN_OUTSIDE",
     "Bump",
     "Candidate",
@@ -63,6 +64,9 @@ THEN_OUTSIDE = 0.15
 #: The same for a sign that a later sign on its way supersedes (:func:`superseded`):
 #: the way started there, but where it goes the later sign says.
 SUPERSEDED_OUTSIDE = 0.1
+#: Over what fraction of the grid's rows + columns a superseded sign's wrong side
+#: regains belief with the distance across the sign's direction (:class:`HalfPlane`).
+SUPERSEDED_REGAIN = 0.45
 #: Floor of the numbering bump: the pattern is a hint, never a wall.
 PATTERN_FLOOR = 0.35
 #: How much a room of another numbering block lowers the belief right next to it (the
@@ -81,6 +85,10 @@ class HalfPlane:
     cell: Cell
     direction: Region
     outside: float
+    #: When set, cells on the wrong side regain belief with their distance across the
+    #: sign's direction, over this fraction of the grid's rows + columns: a way that
+    #: starts there can come back round a block, the more easily the farther aside.
+    regain: float | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -162,7 +170,8 @@ def reading_evidence(answer: RegionPrediction) -> Evidence:
     planes: list[HalfPlane] = []
     for sign, done in zip(answer.signs, superseded(answer.signs), strict=True):
         planes.append(HalfPlane(sign.cell, sign.direction,
-                                SUPERSEDED_OUTSIDE if done else SIGN_OUTSIDE))
+                                SUPERSEDED_OUTSIDE if done else SIGN_OUTSIDE,
+                                SUPERSEDED_REGAIN if done else None))
         if done:
             continue
         if sign.then is not None and sign.then != sign.direction:
@@ -206,7 +215,7 @@ def _factors(
     row_f = np.ones(len(rr))
     col_f = np.ones(len(cc))
     for p in evidence.planes:
-        if p.outside >= 1.0:
+        if p.outside >= 1.0 or p.regain is not None:
             continue
         sr, sc = p.cell
         if p.direction == "up":
@@ -224,6 +233,21 @@ def _combine(unknown: NDArray[np.float64], rr: NDArray[np.float64], cc: NDArray[
              shape: tuple[int, int], evidence: Evidence) -> NDArray[np.float64]:
     row_f, col_f = _factors(rr, cc, evidence)
     belief: NDArray[np.float64] = unknown * (row_f[:, None] * col_f[None, :])
+    for p in evidence.planes:  # the half-planes that regain belief aside: not separable
+        if p.regain is None or p.outside >= 1.0:
+            continue
+        sr, sc = p.cell
+        length = max(1.0, p.regain * (shape[0] + shape[1]))
+        if p.direction in ("up", "down"):
+            wrong = (rr >= sr) if p.direction == "up" else (rr <= sr)
+            regain = 1.0 - np.exp(-np.abs(cc - sc) / length)
+            out = p.outside + (1.0 - p.outside) * regain
+            belief = belief * np.where(wrong[:, None], out[None, :], 1.0)
+        else:
+            wrong = (cc >= sc) if p.direction == "left" else (cc <= sc)
+            regain = 1.0 - np.exp(-np.abs(rr - sr) / length)
+            out = p.outside + (1.0 - p.outside) * regain
+            belief = belief * np.where(wrong[None, :], out[:, None], 1.0)
     for cone in evidence.cones:
         if cone.outside >= 1.0:
             continue

@@ -97,10 +97,6 @@ class SignnavConfig:
 class SignnavPolicy(FrontierPolicy):
     """Head for the frontier with the most belief about the goal's place in sight per step."""
 
-    #: Re-rankings allowed per set of seen labels when aims are used up: bounds the
-    #: re-planning, so exploration always resumes (and the method stays complete).
-    max_ranks_per_version = 3
-
     def __init__(self, reasoner: Reasoner, config: SignnavConfig | None = None) -> None:
         super().__init__()
         self.reasoner = reasoner
@@ -122,7 +118,6 @@ class SignnavPolicy(FrontierPolicy):
         self._checked = 0
         self._stale = True
         self._ranked_version = -1
-        self._ranks_this_version = 0
         self._choice: Cell | None = None
         self._target: Cell | None = None
         self._plan: list[Cell] = []
@@ -188,16 +183,17 @@ class SignnavPolicy(FrontierPolicy):
         return self.explore_frontier()
 
     def _pick(self) -> Cell | None:
-        """The frontier to head for; re-ranked when labels changed or (a bounded number
-        of times per set of labels) when the last one was used up."""
+        """The frontier to head for; re-ranked when labels changed or the last one was
+        used up. Each aim used up was reached (which sees unknown cells next to it) or
+        found unreachable (and is never chosen again), so re-ranking cannot go on for
+        ever: the method stays complete, as frontier exploration is. (An earlier bound
+        of 3 re-rankings per set of seen labels left it exploring a large hall with no
+        labels as the nearest frontier for hundreds of steps.)"""
         version = self.memory.labels_version
-        if version != self._ranked_version:
-            self._ranks_this_version = 0
-        elif not self._stale or self._ranks_this_version >= self.max_ranks_per_version:
-            return self._choice
         new_labels = version != self._ranked_version
+        if not new_labels and not self._stale:
+            return self._choice
         self._ranked_version = version
-        self._ranks_this_version += 1
         self._stale = False
         if new_labels and self._reader is not None:
             self._read()
