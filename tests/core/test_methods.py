@@ -18,6 +18,7 @@ from signnav.policies.base import needs_reasoner, split_method
 from signnav.policies.belief import (
     SIGN_OUTSIDE,
     SUPERSEDED_OUTSIDE,
+    SUPERSEDED_REGAIN,
     Evidence,
     HalfPlane,
     goal_belief,
@@ -228,12 +229,34 @@ def test_a_later_sign_on_the_way_supersedes_the_first() -> None:
     assert superseded([hall, aside]) == [False, False]
     pred = RegionPrediction(region="up", reasoning="", pattern="", signs=(hall, top))
     planes = reading_evidence(pred).planes
-    assert [(p.direction, p.outside) for p in planes] == [("up", SUPERSEDED_OUTSIDE),
-                                                           ("left", SIGN_OUTSIDE)]
+    assert [(p.direction, p.outside, p.regain) for p in planes] == [
+        ("up", SUPERSEDED_OUTSIDE, SUPERSEDED_REGAIN), ("left", SIGN_OUTSIDE, None)]
     occ = np.full((30, 20), -1, dtype=np.int8)
     belief = goal_belief(occ, reading_evidence(pred))
-    assert belief[25, 5] == pytest.approx(SUPERSEDED_OUTSIDE)  # below the hall, left
-    assert belief[25, 15] < belief[25, 5]
+    # Below the hall, on the left: the superseded sign's wrong side, which regains
+    # belief the farther it is aside from the sign (a way round a block).
+    length = SUPERSEDED_REGAIN * (30 + 20)
+    assert belief[25, 9] == pytest.approx(
+        SUPERSEDED_OUTSIDE + (1 - SUPERSEDED_OUTSIDE) * (1 - np.exp(-1 / length)))
+    assert SUPERSEDED_OUTSIDE < belief[25, 9] < belief[25, 5] < belief[25, 0] < belief[5, 5]
+    assert belief[5, 5] == 1.0
+    assert belief[25, 15] < belief[25, 5]  # the later sign's wrong side
+
+
+def test_a_large_hall_without_labels_is_searched_by_belief_not_by_nearest_frontier() -> None:
+    # A 40 x 40 hall with no labels but a sign at the start: its only exit is up at the
+    # top right, the goal beyond it. Every aim used up in the hall is re-ranked (none
+    # is left to nearest-frontier exploration).
+    kinds = np.ones((52, 44), dtype=np.int8)
+    kinds[11:51, 2:42] = 0  # the hall
+    kinds[1:11, 38] = 0  # the exit corridor, up from the hall's top right
+    kinds[1, 20:38] = 0  # and left along the top
+    labels = {(0, 20): Label(room="9"), (50, 22): Label(sign="Room 9 up")}
+    hall = GridMap(name="hall", kinds=kinds, labels=labels)
+    rec = run_episode(hall, Episode(start=(49, 22), goal="9", command="Go to room 9"),
+                      method="signnav", view=7, horizon=2000)
+    assert rec.success
+    assert rec.fallback_steps == 0
 
 
 def test_rooms_of_another_block_push_the_search_elsewhere() -> None:
