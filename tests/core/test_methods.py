@@ -16,6 +16,7 @@ from signnav.evaluation.runner import run_episode
 from signnav.policies import POLICIES, PolicySetup, make_policy
 from signnav.policies.base import needs_reasoner, split_method
 from signnav.policies.belief import (
+    NEAREST_FLOOR,
     SIGN_OUTSIDE,
     SUPERSEDED_OUTSIDE,
     SUPERSEDED_REGAIN,
@@ -257,6 +258,18 @@ def test_a_large_hall_without_labels_is_searched_by_belief_not_by_nearest_fronti
                       method="signnav", view=7, horizon=2000)
     assert rec.success
     assert rec.fallback_steps == 0
+
+
+def test_the_belief_gathers_round_the_room_numbered_nearest_the_goal() -> None:
+    # Room 6061 was seen at (10, 30); the goal 6069 is probably within about 12 cells.
+    pred = RegionPrediction(region="up", reasoning="", pattern="",
+                            nearest_room=((10, 30), 12.0))
+    bumps = reading_evidence(pred).bumps
+    assert [(b.centre, b.floor, b.sigma) for b in bumps] == [((10.0, 30.0), NEAREST_FLOOR,
+                                                              15.0)]
+    belief = goal_belief(np.full((40, 60), -1, dtype=np.int8), reading_evidence(pred))
+    assert belief[10, 30] == pytest.approx(1 + NEAREST_FLOOR)
+    assert belief[10, 30] > belief[10, 45] > belief[35, 5] > NEAREST_FLOOR - 1e-9
 
 
 def test_rooms_of_another_block_push_the_search_elsewhere() -> None:

@@ -238,3 +238,17 @@ def test_choose_action_accepts_the_prompt_style() -> None:
     snap = view_of("spot-45", (15, 20))
     choice = RulesReasoner().choose_action(snap, "621", [], style="navgpt", view=5)
     assert choice.action is Action.UP
+
+
+def test_the_room_numbered_nearest_the_goal_and_how_far_the_goal_is_from_it() -> None:
+    # From (2, 3) rooms 101-104 are in view; 104 is nearest 109 in number. The pattern
+    # along the bottom wall shows 2 cells a number (102 at column 2, 104 at column 6), so
+    # 109 is about 5 x 2 = 10 cells from 104 (it is at (1, 18): 12 columns on).
+    pred = RulesReasoner().predict_region(view_of("corridor-odd-even", (2, 3), 7), "109")
+    assert pred.nearest_room is not None
+    cell, far = pred.nearest_room
+    assert cell == (4, 6)
+    assert far == pytest.approx(10.0)
+    # Without a number, nothing is nearest.
+    assert RulesReasoner().predict_region(
+        view_of("corridor-odd-even", (2, 3), 7), "Lab").nearest_room is None

@@ -12,7 +12,9 @@ soft factors, each from one piece of evidence a reasoner gave:
   diagonals) from the agent's cell at the time of the question; cells outside keep a
   likelihood that is higher the less the model is trusted (:func:`model_outside`).
 * a **bump**: where the numbering pattern (or a model's target estimate) puts the goal;
-  a broad Gaussian over a floor, since a pattern is a hint, never a wall.
+  a broad Gaussian over a floor, since a pattern is a hint, never a wall; and one round
+  the seen room whose number is nearest the goal's, as wide as the goal is probably far
+  from it (rooms with near numbers are near each other).
 * **elsewhere**: rooms numbered in another block than the goal (a 7xx room when the goal
   is 800C: buildings number wings and floors by blocks) lower the belief around them.
 
@@ -37,6 +39,7 @@ from signnav.world.cells import Cell
 
 __all__ = [
     "EMPTY",
+    "NEAREST_FLOOR",
     "OTHER_BLOCK",
     "PATTERN_FLOOR",
     "SIGN_OUTSIDE",
@@ -69,6 +72,9 @@ SUPERSEDED_OUTSIDE = 0.1
 SUPERSEDED_REGAIN = 0.45
 #: Floor of the numbering bump: the pattern is a hint, never a wall.
 PATTERN_FLOOR = 0.35
+#: Floor of the bump around the seen room whose number is nearest the goal's (as wide
+#: as the goal is probably far from it): a weaker hint than the pattern.
+NEAREST_FLOOR = 0.6
 #: How much a room of another numbering block lowers the belief right next to it (the
 #: effect fades over about the view radius).
 OTHER_BLOCK = 0.8
@@ -108,6 +114,8 @@ class Bump:
 
     centre: tuple[float, float]
     floor: float = PATTERN_FLOOR
+    #: Spread (cells); ``None``: broad, 8% of the grid's rows + columns.
+    sigma: float | None = None
 
 
 @dataclass(frozen=True, slots=True)
@@ -176,7 +184,11 @@ def reading_evidence(answer: RegionPrediction) -> Evidence:
             continue
         if sign.then is not None and sign.then != sign.direction:
             planes.append(HalfPlane(sign.cell, sign.then, THEN_OUTSIDE))
-    bumps = (Bump(answer.pattern_target),) if answer.pattern_target is not None else ()
+    bumps: tuple[Bump, ...] = \
+        (Bump(answer.pattern_target),) if answer.pattern_target is not None else ()
+    if answer.nearest_room is not None:
+        (nr, nc), far = answer.nearest_room
+        bumps += (Bump((float(nr), float(nc)), NEAREST_FLOOR, 3.0 + far),)
     # Signs say more than numbering blocks: while a sign names the goal's block alone,
     # rooms of other blocks do not count (a corridor of 6xx rooms may be the way to
     # 720, and the sign knows); a sign that sends several blocks the same way does not
@@ -259,8 +271,9 @@ def _combine(unknown: NDArray[np.float64], rr: NDArray[np.float64], cc: NDArray[
                   "down": (dr > 0) & (dr > np.abs(dc))}[cone.direction]
         belief = belief * np.where(inside, 1.0, cone.outside)
     if evidence.bumps:
-        sigma = max(3.0, 0.08 * (shape[0] + shape[1]))
+        broad = max(3.0, 0.08 * (shape[0] + shape[1]))
         for b in evidence.bumps:
+            sigma = broad if b.sigma is None else b.sigma
             g_r = np.exp(-((rr - b.centre[0]) ** 2) / (2 * sigma**2))
             g_c = np.exp(-((cc - b.centre[1]) ** 2) / (2 * sigma**2))
             belief = belief * (b.floor + g_r[:, None] * g_c[None, :])

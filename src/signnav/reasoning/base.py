@@ -96,6 +96,10 @@ class RegionPrediction:
             it; a model backend leaves it empty).
         pattern_target: Where the numbering pattern puts the goal (row, col; unclipped),
             when there is a pattern.
+        nearest_room: The label cell of the seen room whose number is nearest the goal's,
+            and how far from it the goal probably is (cells: the numbers between the
+            two times the cells a number the pattern shows). Rooms with near numbers are
+            near each other in any numbering.
         elsewhere: Cells of rooms numbered in another block than the goal (the goal is
             probably not near them).
         confidence: How sure the backend is of ``region``, in (0, 1], when it says.
@@ -108,6 +112,7 @@ class RegionPrediction:
     evidence: Evidence = "none"
     signs: tuple[SignReading, ...] = ()
     pattern_target: tuple[float, float] | None = None
+    nearest_room: tuple[Cell, float] | None = None
     elsewhere: tuple[Cell, ...] = ()
     confidence: float | None = None
 

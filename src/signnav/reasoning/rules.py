@@ -37,7 +37,7 @@ from signnav.reasoning.base import (
     SignReading,
     Usage,
 )
-from signnav.reasoning.numbering import fit_numbering
+from signnav.reasoning.numbering import NumberingFit, fit_numbering
 from signnav.reasoning.signs import resolve_ahead
 from signnav.text.goals import extract_goal
 from signnav.text.rooms import RoomId, parse_room
@@ -128,6 +128,28 @@ def _mixes_blocks(clause: SignClause, block: int | None) -> bool:
     return False
 
 
+#: Cells a room number when the pattern does not say: doors about three cells apart,
+#: odd and even numbers on facing walls.
+_PITCH = 1.5
+
+
+def _nearest_room(seen: _Seen, goal: RoomId, fit: NumberingFit | None
+                  ) -> tuple[Cell, float] | None:
+    """The label cell of the seen room whose number is nearest the goal's, and how far
+    from it the goal probably is: the numbers between them times the cells a number
+    (from the pattern's slope when there is one)."""
+    if goal.number is None or not len(seen.keys):
+        return None
+    k = int(np.abs(seen.keys - goal.key).argmin())
+    pitch = _PITCH
+    if fit is not None:
+        slope = float(np.hypot(*fit.gradient))  # numbers a cell
+        if slope > 0:
+            pitch = min(4.0, max(0.5, 1.0 / slope))
+    cell = (int(seen.cells[k][0]), int(seen.cells[k][1]))
+    return cell, float(abs(seen.keys[k] - goal.key)) * pitch
+
+
 class RulesReasoner:
     """Deterministic reasoning from signs, numbering and the explored area."""
 
@@ -157,6 +179,7 @@ class RulesReasoner:
             if g.number is not None else None
         pattern = fit.describe() if fit is not None else ""
         pattern_target = fit.target if fit is not None else None
+        near_room = _nearest_room(seen, g, fit)
         # Which side the goal is on, and where: the nearest sign that names it (until
         # the agent is well past it), refined by the numbering when the two agree; else
         # the numbering; else the largest unexplored region.
@@ -179,7 +202,8 @@ class RulesReasoner:
                     estimate = t
             return RegionPrediction(region=direction, reasoning=why, pattern=pattern,
                                     target=estimate, evidence="sign", signs=seen.signs,
-                                    pattern_target=pattern_target, elsewhere=seen.other_block)
+                                    pattern_target=pattern_target, nearest_room=near_room,
+                                    elsewhere=seen.other_block)
         if fit is not None:
             dr, dc = fit.step
             if max(abs(dr), abs(dc)) < 1.0:
@@ -191,11 +215,12 @@ class RulesReasoner:
                 reasoning=f"from {fit.n} room numbers seen nearby, {pattern}; room {goal} "
                           f"should be near {list(estimate)}, {_words(region)}",
                 pattern=pattern, target=estimate, evidence="pattern", signs=seen.signs,
-                pattern_target=pattern_target, elsewhere=seen.other_block)
+                pattern_target=pattern_target, nearest_room=near_room,
+                                    elsewhere=seen.other_block)
         region, why = self._explore_region(snapshot)
         return RegionPrediction(region=region, reasoning=why, pattern="", evidence="none",
                                 signs=seen.signs, pattern_target=pattern_target,
-                                elsewhere=seen.other_block)
+                                nearest_room=near_room, elsewhere=seen.other_block)
 
     def choose_action(
         self,
