@@ -17,6 +17,7 @@ from concurrent.futures import ProcessPoolExecutor
 
 from signnav.buildings.annotate import AnnotateOptions, Numbering, annotate_file
 from signnav.buildings.generalisation import suite_dir
+from signnav.buildings.generate import Building
 from signnav.evaluation.runner import run_episode
 from signnav.reasoning import make_reasoner
 from signnav.text.signs import SignStyle
@@ -32,15 +33,21 @@ PLANS: tuple[tuple[str, str, Numbering, int, str, SignStyle, int], ...] = (
 )
 
 
-def run(job: tuple[int, str, str]) -> tuple[str, str, list[float], list[bool]]:
-    index, method, llm = job
+def building(index: int) -> Building:
+    """The annotated plan ``PLANS[index]`` with its 8 episodes."""
     name, plan, numbering, start, prefix, style, seed = PLANS[index]
     options = AnnotateOptions(numbering=numbering, start=start, prefix=prefix, seed=seed,
                               episodes=8, sign_style=style)
-    building = annotate_file(suite_dir() / "plans" / plan, options, name=name)
+    return annotate_file(suite_dir() / "plans" / plan, options, name=name)
+
+
+def run(job: tuple[int, str, str]) -> tuple[str, str, list[float], list[bool]]:
+    index, method, llm = job
+    name = PLANS[index][0]
+    plan = building(index)
     spls, wins = [], []
-    for i, episode in enumerate(building.episodes.episodes):
-        rec = run_episode(building.map, episode, method=method, reasoner=make_reasoner(llm),
+    for i, episode in enumerate(plan.episodes.episodes):
+        rec = run_episode(plan.map, episode, method=method, reasoner=make_reasoner(llm),
                           env_name=name, index=i, keep_path=False)
         spls.append(rec.spl)
         wins.append(rec.success)
