@@ -71,10 +71,12 @@ class SignnavConfig:
             backend's answer (default). ``False`` uses the backend's answers alone, to
             measure a model. With the rules backend the two are the same reading.
         trust: Prior probability that a model backend's region answer is right; default
-            0.4 with ``rules=false`` and 0.3 fused with the reader (a model reads the same
-            signs the reader has read, so its answer is not independent evidence: it is
-            discounted). Fused, it is updated during the episode by how often the model
-            agrees with the signs the reader has read.
+            1/3 with ``rules=false`` (barely better than chance, 1/4, until shown
+            otherwise: a useless model then costs little and a good one still leads) and
+            0.3 fused with the reader (a model reads the same signs the reader has read,
+            so its answer is not independent evidence: it is discounted). Fused, it is
+            updated during the episode by how often the model agrees with the signs the
+            reader has read; with ``rules=false`` nothing checks it.
         new_rooms: This many room numbers not seen at the last question count as new
             information (a new sign always does).
         max_questions: Questions to the backend per episode, at most.
@@ -162,7 +164,7 @@ class SignnavPolicy(FrontierPolicy):
         often they agreed with signs the embedded reader read)."""
         prior = self.config.trust
         if prior is None:
-            prior = 0.3 if self._reader is not None else 0.4
+            prior = 0.3 if self._reader is not None else 1.0 / 3.0
         n0 = 2.0  # the prior counts as two answers
         return (prior * n0 + self._agree) / (n0 + self._checked)
 
