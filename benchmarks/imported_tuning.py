@@ -21,6 +21,8 @@ from signnav.buildings.generate import Building
 from signnav.evaluation.runner import run_episode
 from signnav.reasoning import make_reasoner
 from signnav.text.signs import SignStyle
+from signnav.world.episodes import EpisodeSet
+from signnav.world.grid import GridMap
 
 #: name, plan (in the suite's plans/), numbering, first number, prefix, sign style, seed.
 PLANS: tuple[tuple[str, str, Numbering, int, str, SignStyle, int], ...] = (
@@ -41,25 +43,35 @@ def building(index: int) -> Building:
     return annotate_file(suite_dir() / "plans" / plan, options, name=name)
 
 
-def run(job: tuple[int, str, str]) -> tuple[str, str, list[float], list[bool]]:
-    index, method, llm = job
-    name = PLANS[index][0]
-    plan = building(index)
+def score(grid_map: GridMap, episodes: EpisodeSet, method: str, llm: str
+          ) -> tuple[list[float], list[bool]]:
+    """SPL and success of ``method`` on each of ``episodes``."""
     spls, wins = [], []
-    for i, episode in enumerate(plan.episodes.episodes):
-        rec = run_episode(plan.map, episode, method=method, reasoner=make_reasoner(llm),
-                          env_name=name, index=i, keep_path=False)
+    for i, episode in enumerate(episodes.episodes):
+        rec = run_episode(grid_map, episode, method=method, reasoner=make_reasoner(llm),
+                          env_name=grid_map.name, index=i, keep_path=False)
         spls.append(rec.spl)
         wins.append(rec.success)
-    return name, method, spls, wins
+    return spls, wins
 
 
-def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+def arguments(doc: str) -> argparse.Namespace:
+    """--methods, --llm and --workers."""
+    parser = argparse.ArgumentParser(description=doc.splitlines()[0])
     parser.add_argument("--methods", default="frontier,ours,signnav")
     parser.add_argument("--llm", default="rules")
     parser.add_argument("--workers", type=int, default=2)
-    args = parser.parse_args()
+    return parser.parse_args()
+
+
+def run(job: tuple[int, str, str]) -> tuple[str, str, list[float], list[bool]]:
+    index, method, llm = job
+    plan = building(index)
+    return (PLANS[index][0], method, *score(plan.map, plan.episodes, method, llm))
+
+
+def main() -> None:
+    args = arguments(__doc__)
     methods = args.methods.split(",")
     jobs = [(i, m, args.llm) for m in methods for i in range(len(PLANS))]
     with ProcessPoolExecutor(args.workers) as pool:

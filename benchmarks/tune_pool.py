@@ -13,7 +13,6 @@ it, with the shipped sets, to tell a gain from noise before looking at `test`.
 
 from __future__ import annotations
 
-import argparse
 import statistics
 import sys
 from concurrent.futures import ProcessPoolExecutor
@@ -23,15 +22,13 @@ from pathlib import Path
 import numpy as np
 
 from signnav.buildings.episodes import diameter
-from signnav.evaluation.runner import run_episode
 from signnav.evaluation.suite import load_spec, suite_envs
 from signnav.planning.bfs import bfs
-from signnav.reasoning import make_reasoner
 from signnav.world.episodes import Episode, EpisodeSet
 from signnav.world.grid import GridMap
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
-from imported_tuning import PLANS, building
+from imported_tuning import PLANS, arguments, building, score
 
 EPISODES = 15
 SEED = 5000
@@ -98,21 +95,11 @@ def pool_building(key: str) -> tuple[GridMap, EpisodeSet]:
 def run(job: tuple[str, str, str]) -> tuple[str, str, list[float], list[bool]]:
     key, method, llm = job
     grid_map, episodes = pool_building(key)
-    spls, wins = [], []
-    for i, episode in enumerate(episodes.episodes):
-        rec = run_episode(grid_map, episode, method=method, reasoner=make_reasoner(llm),
-                          env_name=grid_map.name, index=i, keep_path=False)
-        spls.append(rec.spl)
-        wins.append(rec.success)
-    return key, method, spls, wins
+    return (key, method, *score(grid_map, episodes, method, llm))
 
 
 def main() -> None:
-    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--methods", default="frontier,ours,signnav")
-    parser.add_argument("--llm", default="rules")
-    parser.add_argument("--workers", type=int, default=2)
-    args = parser.parse_args()
+    args = arguments(__doc__)
     methods = args.methods.split(",")
     groups = dict(buildings())
     jobs = [(key, m, args.llm) for m in methods for key in groups]
