@@ -248,18 +248,15 @@ def _combine(unknown: NDArray[np.float64], rr: NDArray[np.float64], cc: NDArray[
     for p in evidence.planes:  # the half-planes that regain belief aside: not separable
         if p.regain is None or p.outside >= 1.0:
             continue
-        sr, sc = p.cell
         length = max(1.0, p.regain * (shape[0] + shape[1]))
-        if p.direction in ("up", "down"):
-            wrong = (rr >= sr) if p.direction == "up" else (rr <= sr)
-            regain = 1.0 - np.exp(-np.abs(cc - sc) / length)
-            out = p.outside + (1.0 - p.outside) * regain
-            belief = belief * np.where(wrong[:, None], out[None, :], 1.0)
-        else:
-            wrong = (cc >= sc) if p.direction == "left" else (cc <= sc)
-            regain = 1.0 - np.exp(-np.abs(rr - sr) / length)
-            out = p.outside + (1.0 - p.outside) * regain
-            belief = belief * np.where(wrong[None, :], out[:, None], 1.0)
+        vertical = p.direction in ("up", "down")
+        # ``along``: the sign's direction's axis; ``aside``: the other one.
+        (along, at), (aside, off) = ((rr, p.cell[0]), (cc, p.cell[1])) if vertical else \
+            ((cc, p.cell[1]), (rr, p.cell[0]))
+        wrong = along >= at if p.direction in ("up", "left") else along <= at
+        out = p.outside + (1.0 - p.outside) * (1.0 - np.exp(-np.abs(aside - off) / length))
+        factor = np.where(wrong[:, None], out[None, :], 1.0)
+        belief = belief * (factor if vertical else factor.T)
     for cone in evidence.cones:
         if cone.outside >= 1.0:
             continue

@@ -35,7 +35,6 @@ from signnav.policies.base import (
     Task,
     first_action,
     method_options,
-    read_only,
     register_reasoning_policy,
 )
 from signnav.policies.frontier import FrontierPolicy
@@ -134,14 +133,7 @@ class ConfidenceGridPolicy(FrontierPolicy):
     def belief_view(self) -> BeliefView | None:
         """The confidence grid C, the subgoal (its argmax centroid, or the frontier or
         seen goal the last step headed for instead) and the last answer."""
-        subgoal = self.heading()
-        if subgoal is None and not self._endgame and self._frontier_at != self.decisions:
-            subgoal = self._subgoal
-        answer = self._answer
-        caption = "" if answer is None else \
-            f"region={answer.region}" + (f" pattern={answer.pattern}" if answer.pattern else "")
-        return BeliefView(kind="confidence", grid=read_only(self.conf), subgoal=subgoal,
-                          answer=caption)
+        return self.grid_view("confidence", self.conf, self._subgoal, self._answer)
 
     # -- Algorithm 1 ----------------------------------------------------------------------
     def explore(self, obs: Observation) -> Action | None:

@@ -12,6 +12,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import NDArray
 
 from signnav.options import build_config
 from signnav.planning.astar import astar
@@ -25,7 +26,9 @@ from signnav.policies.base import (
     Task,
     first_action,
     method_options,
+    read_only,
 )
+from signnav.reasoning.base import RegionPrediction
 from signnav.world.cells import Action, Cell
 from signnav.world.env import Observation
 
@@ -61,6 +64,18 @@ class FrontierPolicy(MemoryPolicy):
     def belief_view(self) -> BeliefView | None:
         """No belief grid; the subgoal is the seen goal or the frontier being explored."""
         return BeliefView(kind="none", subgoal=self.heading())
+
+    def grid_view(self, kind: str, grid: NDArray[np.float64], aim: Cell | None,
+                  answer: RegionPrediction | None) -> BeliefView:
+        """A view of a method's belief ``grid``: the subgoal is where the last step headed
+        (the seen goal or a frontier step) or else the method's own ``aim``; the caption is
+        the backend's last ``answer``."""
+        subgoal = self.heading()
+        if subgoal is None and not self._endgame and self._frontier_at != self.decisions:
+            subgoal = aim
+        caption = "" if answer is None else \
+            f"region={answer.region}" + (f" pattern={answer.pattern}" if answer.pattern else "")
+        return BeliefView(kind=kind, grid=read_only(grid), subgoal=subgoal, answer=caption)
 
     def heading(self) -> Cell | None:
         """Where the last decision headed if it was the endgame or a frontier step."""

@@ -38,7 +38,6 @@ from signnav.policies.base import (
     Task,
     first_action,
     method_options,
-    read_only,
     register_reasoning_policy,
 )
 from signnav.policies.belief import (
@@ -149,14 +148,7 @@ class SignnavPolicy(FrontierPolicy):
     def belief_view(self) -> BeliefView | None:
         """The belief over the goal's cell, the frontier the last step headed for (or the
         seen goal) and the backend's last answer."""
-        subgoal = self.heading()
-        if subgoal is None and not self._endgame and self._frontier_at != self.decisions:
-            subgoal = self._target
-        answer = self._answer
-        caption = "" if answer is None else \
-            f"region={answer.region}" + (f" pattern={answer.pattern}" if answer.pattern else "")
-        return BeliefView(kind="goal belief", grid=read_only(self.belief()), subgoal=subgoal,
-                          answer=caption)
+        return self.grid_view("goal belief", self.belief(), self._target, self._answer)
 
     @property
     def trust(self) -> float:
