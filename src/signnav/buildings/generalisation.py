@@ -21,7 +21,7 @@ from pathlib import Path
 from typing import Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field
 
 from signnav.buildings.annotate import AnnotateOptions, Numbering, annotate_file
 from signnav.buildings.generate import Building, generate
@@ -30,7 +30,7 @@ from signnav.errors import ConfigError
 from signnav.text.signs import SignStyle
 from signnav.world.episodes import save_episodes
 from signnav.world.mapfile import save_map
-from signnav.world.yamlio import YamlDoc, describe_validation_error
+from signnav.world.yamlio import YamlDoc
 
 __all__ = ["SPLITS", "SuiteEntry", "build_entry", "entries", "rebuild", "suite_dir"]
 
@@ -97,12 +97,7 @@ def entries(root: Path | None = None) -> tuple[SuiteEntry, ...]:
     """The suite's buildings, in the order of ``suite.yaml``."""
     path = (root or suite_dir()) / "suite.yaml"
     doc = _read(path)
-    try:
-        suite = _Suite.model_validate(doc.data)
-    except ValidationError as exc:
-        loc, msg = describe_validation_error(exc)
-        raise ConfigError(f"{path}:{doc.line_of(loc)}: {msg}") from None
-    return tuple(suite.buildings)
+    return tuple(doc.validate(_Suite, ConfigError).buildings)
 
 
 def build_entry(entry: SuiteEntry, root: Path | None = None) -> Building:
@@ -112,11 +107,7 @@ def build_entry(entry: SuiteEntry, root: Path | None = None) -> Building:
     doc = _read(path)
     fmt = doc.data.get("format") if isinstance(doc.data, dict) else None
     if fmt == "signnav-annotate/1":
-        try:
-            spec = AnnotateSpec.model_validate(doc.data)
-        except ValidationError as exc:
-            loc, msg = describe_validation_error(exc)
-            raise ConfigError(f"{path}:{doc.line_of(loc)}: {msg}") from None
+        spec = doc.validate(AnnotateSpec, ConfigError)
         options = AnnotateOptions(numbering=spec.numbering, start=spec.start,
                                   prefix=spec.prefix, seed=spec.seed, episodes=spec.episodes,
                                   sign_density=spec.signs.density, sign_style=spec.signs.style,

@@ -11,14 +11,14 @@ from pathlib import Path
 from typing import Any, Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field
 
 from signnav.buildings.floor import RoomStyle
 from signnav.buildings.noise import NoiseModel
 from signnav.buildings.numbering import Anomaly, NumberingBlock, Scheme
 from signnav.errors import ConfigError
 from signnav.text.signs import SignStyle
-from signnav.world.yamlio import YamlDoc, describe_validation_error, read_text
+from signnav.world.yamlio import YamlDoc, read_text
 
 __all__ = ["FORMAT", "Recipe", "load_recipe", "loads_recipe"]
 
@@ -106,11 +106,7 @@ def loads_recipe(text: str, *, source: str = "<string>") -> Recipe:
         doc = YamlDoc(text, source)
     except yaml.YAMLError:
         raise ConfigError(f"{source}: invalid YAML") from None
-    try:
-        return Recipe.model_validate(doc.data)
-    except ValidationError as exc:
-        loc, msg = describe_validation_error(exc)
-        raise ConfigError(f"{source}:{doc.line_of(loc)}: {msg}") from None
+    return doc.validate(Recipe, ConfigError)
 
 
 def load_recipe(path: str | Path) -> Recipe:

@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any, Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError
+from pydantic import BaseModel, ConfigDict, Field
 
 from signnav.errors import ConfigError, MapFormatError, SignnavError
 from signnav.robot.calibration import Calibration
@@ -23,7 +23,7 @@ from signnav.robot.sim import SimFaults
 from signnav.world.cells import Cell
 from signnav.world.grid import GridMap
 from signnav.world.observation import parse_sensor
-from signnav.world.yamlio import YamlDoc, describe_validation_error, read_text
+from signnav.world.yamlio import YamlDoc, read_text
 
 __all__ = ["FORMAT", "ROBOTS", "DeployConfig", "load_config", "loads_config"]
 
@@ -206,11 +206,7 @@ def loads_config(text: str, *, source: str = "<string>", base: Path | None = Non
         raise ConfigError(f"{source}: invalid YAML") from None
     if not isinstance(doc.data, dict):
         raise ConfigError(f"{source}: a {FORMAT} config is a mapping with at least 'map'")
-    try:
-        spec = ConfigFile.model_validate(doc.data)
-    except ValidationError as exc:
-        loc, msg = describe_validation_error(exc)
-        raise ConfigError(f"{source}:{doc.line_of(loc)}: {msg}") from None
+    spec = doc.validate(ConfigFile, ConfigError)
     return DeployConfig(spec, base=base or Path.cwd(), source=source)
 
 

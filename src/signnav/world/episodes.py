@@ -126,11 +126,7 @@ def load_episodes(path: str | Path) -> EpisodeSet:
         raise EpisodeFormatError(f"{p}:{mark.line + 1 if mark else 1}: invalid YAML") from None
     if not isinstance(doc.data, dict) or doc.data.get("format") != FORMAT:
         raise EpisodeFormatError(f"{p}:1: an episodes file starts with 'format: {FORMAT}'")
-    try:
-        model = _SetModel.model_validate(doc.data)
-    except ValidationError as exc:
-        loc, msg = describe_validation_error(exc)
-        raise EpisodeFormatError(f"{p}:{doc.line_of(loc)}: {msg}") from None
+    model = doc.validate(_SetModel, EpisodeFormatError)
     return EpisodeSet([_episode(e) for e in model.episodes], map=model.map, source=str(p),
                       lines=tuple(doc.line_of(("episodes", i))
                                   for i in range(len(model.episodes))))

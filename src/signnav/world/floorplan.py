@@ -26,12 +26,12 @@ from typing import Annotated, Literal
 import numpy as np
 import yaml
 from numpy.typing import NDArray
-from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, ValidationError
+from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr
 
 from signnav.errors import MapFormatError
 from signnav.world.cells import Cell, CellKind
 from signnav.world.grid import GridMap, Label, MapDefaults
-from signnav.world.yamlio import YamlDoc, describe_validation_error, open_image, read_text
+from signnav.world.yamlio import YamlDoc, open_image, read_text
 
 __all__ = ["FORMAT", "image_occupancy", "load_floorplan"]
 
@@ -149,8 +149,4 @@ def _read_sidecar(path: Path) -> _Sidecar:
         raise MapFormatError(f"{path}: invalid YAML") from None
     if not isinstance(doc.data, dict) or doc.data.get("format") != FORMAT:
         raise MapFormatError(f"{path}:1: a floor-plan sidecar starts with 'format: {FORMAT}'")
-    try:
-        return _Sidecar.model_validate(doc.data)
-    except ValidationError as exc:
-        loc, msg = describe_validation_error(exc)
-        raise MapFormatError(f"{path}:{doc.line_of(loc)}: {msg}") from None
+    return doc.validate(_Sidecar, MapFormatError)

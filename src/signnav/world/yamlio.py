@@ -4,15 +4,17 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
+from typing import Any, TypeVar
 
 import yaml
-from pydantic import ValidationError
+from pydantic import BaseModel, ValidationError
 
 from signnav.errors import SignnavError
 
 __all__ = ["MAX_IMAGE_PIXELS", "YamlDoc", "describe_validation_error", "open_image",
            "read_text", "safe_load"]
+
+_Model = TypeVar("_Model", bound=BaseModel)
 
 #: The largest map image read (pixels; 6000 x 6000): each pixel becomes at least a cell.
 MAX_IMAGE_PIXELS = 36_000_000
@@ -128,6 +130,15 @@ class YamlDoc:
                 return False
             node = next((v for k, v in node.value if k.value == str(part)), None)
         return isinstance(node, yaml.ScalarNode) and node.style in ("|", ">")
+
+    def validate(self, model: type[_Model], error: type[SignnavError]) -> _Model:
+        """The document as ``model``, or ``error`` saying ``SOURCE:LINE: what is wrong``
+        (the line of the first offending key)."""
+        try:
+            return model.model_validate(self.data)
+        except ValidationError as exc:
+            loc, msg = describe_validation_error(exc)
+            raise error(f"{self.source}:{self.line_of(loc)}: {msg}") from None
 
     def line_of(self, loc: Sequence[int | str]) -> int:
         """1-based line of the node at ``loc`` (keys and indices), or of its nearest parent."""
