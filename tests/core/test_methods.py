@@ -9,13 +9,15 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from numpy.typing import NDArray
 
 from signnav.agent.memory import Snapshot
 from signnav.errors import ConfigError, ReasonerError
 from signnav.evaluation.runner import run_episode
 from signnav.policies import POLICIES, PolicySetup, make_policy
-from signnav.policies.base import needs_reasoner, split_method
+from signnav.policies.base import Task, needs_reasoner, split_method
 from signnav.policies.belief import (
+    EMPTY,
     NEAREST_FLOOR,
     SIGN_OUTSIDE,
     SUPERSEDED_OUTSIDE,
@@ -28,6 +30,7 @@ from signnav.policies.belief import (
     superseded,
 )
 from signnav.policies.confidence import ConfidenceConfig, add_region
+from signnav.policies.signnav_method import SignnavPolicy
 from signnav.reasoning import make_reasoner
 from signnav.reasoning.base import (
     ActionChoice,
@@ -258,6 +261,52 @@ def test_a_large_hall_without_labels_is_searched_by_belief_not_by_nearest_fronti
                       method="signnav", view=7, horizon=2000)
     assert rec.success
     assert rec.fallback_steps == 0
+
+
+def _open_field() -> NDArray[np.int8]:
+    """A known strip (rows 0-2) on top of a 60-wide unknown field: 60 frontier cells."""
+    occ = np.full((30, 60), -1, dtype=np.int8)
+    occ[0:3, :] = 0
+    return occ
+
+
+def test_spent_frontier_cells_are_left_out_before_the_best_are_taken() -> None:
+    occ = _open_field()
+    first = rank_frontiers(occ, EMPTY, (1, 30), view=5, count=8)
+    spent = {c.cell for c in first}
+    again = rank_frontiers(occ, EMPTY, (1, 30), view=5, count=8, exclude=spent)
+    assert len(again) == 8 and not spent & {c.cell for c in again}
+
+
+def test_signnav_does_not_fall_back_while_unspent_frontiers_are_left() -> None:
+    # The 32 best frontier cells are spent (reached, or found unreachable); the method
+    # still heads for one of the others instead of exploring nearest-first.
+    policy = SignnavPolicy(make_reasoner("rules"))
+    policy.reset(Task(goal="9", command="Go to room 9", shape=(30, 60), view=5, horizon=100))
+    policy.memory.occupancy[:] = _open_field()
+    policy.memory.position = (1, 30)
+    top = rank_frontiers(policy.memory.occupancy, EMPTY, (1, 30), view=5)
+    assert len(top) == 32
+    policy._spent.update(c.cell for c in top)
+    policy._rank()
+    assert policy._choice is not None and policy._choice not in policy._spent
+
+
+def test_a_frontier_cell_no_known_path_reaches_is_not_chosen_over_one_that_is() -> None:
+    # A cell seen through a gap (known free, cut off from the agent by unknown cells)
+    # borders more unknown than the reachable end of the corridor, but heading for it
+    # would fail: the reachable one is chosen.
+    occ = np.full((21, 40), -1, dtype=np.int8)
+    occ[5:16, :] = 1  # known walls round the corridor
+    occ[10, 0:12] = 0  # the corridor the agent is in, open at its right end
+    occ[10, 12:15] = -1
+    occ[2, 20] = 0  # an isolated free cell in the unknown above, seen through a gap
+    policy = SignnavPolicy(make_reasoner("rules"))
+    policy.reset(Task(goal="9", command="Go to room 9", shape=occ.shape, view=11, horizon=100))
+    policy.memory.occupancy[:] = occ
+    policy.memory.position = (10, 2)
+    policy._rank()
+    assert policy._choice == (10, 11)
 
 
 def test_the_belief_gathers_round_the_room_numbered_nearest_the_goal() -> None:

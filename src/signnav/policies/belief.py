@@ -27,7 +27,7 @@ plus work on the small block grid.
 
 from __future__ import annotations
 
-from collections.abc import Sequence
+from collections.abc import Collection, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -327,12 +327,16 @@ def rank_frontiers(
     position: Cell,
     view: int,
     count: int = 32,
+    exclude: Collection[Cell] = (),
 ) -> list[Candidate]:
     """The ``count`` frontier cells with the most belief in sight of them per step of
     travel, best first; empty when no frontier sees any. The belief is
-    :func:`goal_belief`'s, with the view radius as ``radius``."""
+    :func:`goal_belief`'s, with the view radius as ``radius``. Cells in ``exclude``
+    (aims already used up) are left out before the best are taken."""
     frontier = frontier_cells(occupancy)
     frontier[position] = False
+    for cell in exclude:
+        frontier[cell] = False
     fr, fc = np.nonzero(frontier)
     if not len(fr):
         return []

@@ -173,6 +173,10 @@ class SignnavPolicy(FrontierPolicy):
                 return action
             # Reached without seeing the goal, or cannot be reached: never again.
             self._spent.add(target)
+        # Nothing to head for this step: explore the nearest frontier, and rank again
+        # next step (an earlier version kept the spent aim until new labels were seen,
+        # and explored nearest-first for hundreds of steps on scanned maps).
+        self._stale = True
         self.stats.fallback_steps += 1
         return self.explore_frontier()
 
@@ -254,8 +258,8 @@ class SignnavPolicy(FrontierPolicy):
         in a building)."""
         assert self.task is not None
         ranked = rank_frontiers(self.memory.occupancy, self.evidence, self.memory.position,
-                                self.task.view or 3)
-        cands = [c for c in ranked if c.cell not in self._spent]
+                                self.task.view or 3, exclude=self._spent)
+        cands = list(ranked)
         self._choice = cands[0].cell if cands else None
         if len(cands) > 1:
             radius = max(2, self.task.view // 2)
@@ -263,6 +267,11 @@ class SignnavPolicy(FrontierPolicy):
             far = max(abs(c.cell[0] - pos[0]) + abs(c.cell[1] - pos[1]) for c in cands)
             dist = bfs(self.passable_known, [pos], max_dist=int(1.5 * far) + 2).dist
             best = -1.0
+            # A frontier cell no known free path reaches (seen through a gap in a
+            # scanned wall) is a last resort: heading for it fails and spends it.
+            if any(dist[c.cell] >= 0 for c in cands):
+                cands = [c for c in cands if dist[c.cell] >= 0]
+                self._choice = cands[0].cell
             for c in cands:
                 d = float(dist[c.cell]) if dist[c.cell] >= 0 else 3.0 * far
                 score = c.mass / (d + radius + BEYOND_WEIGHT * c.beyond)
