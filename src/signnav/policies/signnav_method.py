@@ -257,9 +257,8 @@ class SignnavPolicy(FrontierPolicy):
         path to them through known free space (walls make Manhattan distance optimistic
         in a building)."""
         assert self.task is not None
-        ranked = rank_frontiers(self.memory.occupancy, self.evidence, self.memory.position,
-                                self.task.view or 3, exclude=self._spent)
-        cands = list(ranked)
+        cands = rank_frontiers(self.memory.occupancy, self.evidence, self.memory.position,
+                               self.task.view or 3, exclude=self._spent)
         self._choice = cands[0].cell if cands else None
         if len(cands) > 1:
             radius = max(2, self.task.view // 2)
@@ -267,11 +266,11 @@ class SignnavPolicy(FrontierPolicy):
             far = max(abs(c.cell[0] - pos[0]) + abs(c.cell[1] - pos[1]) for c in cands)
             dist = bfs(self.passable_known, [pos], max_dist=int(1.5 * far) + 2).dist
             best = -1.0
-            # A frontier cell no known free path reaches (seen through a gap in a
-            # scanned wall) is a last resort: heading for it fails and spends it.
+            # A frontier cell the bounded search through known free space does not
+            # reach (often one seen through a gap in a scanned wall) is a last resort:
+            # heading for one no path reaches fails and spends it.
             if any(dist[c.cell] >= 0 for c in cands):
                 cands = [c for c in cands if dist[c.cell] >= 0]
-                self._choice = cands[0].cell
             for c in cands:
                 d = float(dist[c.cell]) if dist[c.cell] >= 0 else 3.0 * far
                 score = c.mass / (d + radius + BEYOND_WEIGHT * c.beyond)
