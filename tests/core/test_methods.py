@@ -24,7 +24,6 @@ from signnav.policies.belief import (
     SUPERSEDED_REGAIN,
     Evidence,
     HalfPlane,
-    _lead,
     goal_belief,
     rank_frontiers,
     reading_evidence,
@@ -345,36 +344,6 @@ def test_a_frontier_toward_the_belief_beats_one_away_from_it() -> None:
     west = [c for cell, c in ranked.items() if cell[1] == 20]
     east = [c for cell, c in ranked.items() if cell[1] == 39]
     assert west and (not east or west[0].beyond < east[0].beyond)
-
-
-def test_a_corridor_end_that_leads_to_more_unknown_is_worth_more(
-        monkeypatch: pytest.MonkeyPatch) -> None:
-    # A walled corridor known in the middle, the agent half way: the two ends see the
-    # same unknown cells, but the left one leads on to 50 unknown columns, the right one
-    # to 19 (the grid's edge). With no evidence the bigger region is the better first
-    # search; the belief in sight alone cannot tell the ends apart.
-    occ = np.full((21, 80), -1, dtype=np.int8)
-    occ[10, 50:61] = 0
-    occ[(9, 11), 49:62] = 1
-    ranked = {c.cell: c for c in rank_frontiers(occ, EMPTY, (10, 55), view=11)}
-    assert set(ranked) == {(10, 50), (10, 60)}
-    assert ranked[(10, 50)].mass > 1.15 * ranked[(10, 60)].mass
-    monkeypatch.setattr("signnav.policies.belief.LEAD_WEIGHT", 0.0)
-    ranked = {c.cell: c for c in rank_frontiers(occ, EMPTY, (10, 55), view=11)}
-    assert ranked[(10, 50)].mass == ranked[(10, 60)].mass
-
-
-def test_an_opening_shares_what_it_leads_to_among_its_cells() -> None:
-    # On a block grid of uniform belief, a one-block opening on the left and a five-block
-    # arc on the right each lead to about half of it: each block of the arc gets a fifth.
-    coarse = np.ones((21, 20))
-    fbr = np.array([10, 8, 9, 10, 11, 12])
-    fbc = np.array([0, 19, 19, 19, 19, 19])
-    lead = _lead(coarse, fbr, fbc, fade=1e9)
-    assert lead[0] == pytest.approx(lead[1:].sum() * 10 / 11, rel=0.15)
-    assert np.allclose(lead[1:], lead[1]) and lead[0] > 3 * lead[1]
-    # Fading: far blocks count less, so the same openings lead to less.
-    assert _lead(coarse, fbr, fbc, fade=3.0)[0] < lead[0]
 
 
 def test_rules_reports_other_blocks_and_whether_a_sign_tells_them_apart() -> None:

@@ -19,11 +19,10 @@ soft factors, each from one piece of evidence a reasoner gave:
   is 800C: buildings number wings and floors by blocks) lower the belief around them.
 
 Half-planes and bumps are separable by rows and columns, so the belief is cheap. The
-frontiers worth heading for are the ones with the most belief within sight of them, and
-beyond them (the belief of the unknown nearer to their opening than to any other, shared
-among the opening's cells), per step it costs to get there. The belief is summed in
-blocks about a third of the view radius wide, so ranking costs a single whole-grid pass
-(counting unknown cells a block) plus work on the small block grid.
+frontiers worth heading for are the ones with the most belief within sight of them per
+step it costs to get there. The belief is summed in blocks about a third of the view
+radius wide, so ranking costs a single whole-grid pass (counting unknown cells a block)
+plus work on the small block grid.
 """
 
 from __future__ import annotations
@@ -33,7 +32,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy import ndimage
 
 from signnav.planning.frontier import frontier_cells
 from signnav.reasoning.base import Region, RegionPrediction, SignReading
@@ -41,8 +39,6 @@ from signnav.world.cells import Cell
 
 __all__ = [
     "EMPTY",
-    "LEAD_FADE",
-    "LEAD_WEIGHT",
     "NEAREST_FLOOR",
     "OTHER_BLOCK",
     "PATTERN_FLOOR",
@@ -85,12 +81,6 @@ OTHER_BLOCK = 0.8
 #: The same while the signs that name the goal also send other blocks its way: they do
 #: not tell the blocks apart, the rooms seen do, but the way may pass other blocks.
 OTHER_BLOCK_MIXED = 0.6
-#: How much the belief a frontier leads to counts beside the belief in sight of it
-#: (:func:`rank_frontiers`): as much.
-LEAD_WEIGHT = 1.0
-#: Over how many view radii the belief a frontier leads to fades with its distance from
-#: the frontier.
-LEAD_FADE = 3.0
 
 
 @dataclass(frozen=True, slots=True)
@@ -331,31 +321,6 @@ class Candidate:
     beyond: float
 
 
-def _lead(coarse: NDArray[np.float64], fbr: NDArray[np.intp], fbc: NDArray[np.intp],
-          fade: float) -> NDArray[np.float64]:
-    """The belief each frontier cell leads to, on the block grid: every block goes to the
-    opening (8-connected blocks holding frontier cells) nearest it, fading with the
-    distance over ``fade`` blocks, and an opening's belief is shared among its blocks.
-
-    With no evidence the bigger of two unknown regions is the better one to search first
-    (the walk back is then paid with the smaller probability), which the belief in sight
-    of a frontier does not see: two ends of a corridor, or the arms of a junction, look
-    alike until the agent is in them. Shared among its blocks, an opening onto a large
-    open floor (a long arc of frontier) is worth no more at each cell than the narrow
-    mouth of a corridor leading to as much."""
-    openings = np.zeros(coarse.shape, dtype=bool)
-    openings[fbr, fbc] = True
-    label, count = ndimage.label(openings, structure=np.ones((3, 3), dtype=bool))
-    dist, (ir, ic) = ndimage.distance_transform_edt(~openings, return_indices=True)
-    owner = label[ir, ic]
-    weight = coarse * np.exp(-dist / max(1.0, fade))
-    lead = np.bincount(owner.ravel(), weights=weight.ravel(), minlength=count + 1)
-    size = np.bincount(label.ravel(), minlength=count + 1)
-    share = lead / np.maximum(size, 1)
-    result: NDArray[np.float64] = share[label[fbr, fbc]]
-    return result
-
-
 def rank_frontiers(
     occupancy: NDArray[np.int8],
     evidence: Evidence,
@@ -364,10 +329,10 @@ def rank_frontiers(
     count: int = 32,
     exclude: Collection[Cell] = (),
 ) -> list[Candidate]:
-    """The ``count`` frontier cells with the most belief in sight of them and beyond them
-    (:func:`_lead`) per step of travel, best first; empty when no frontier sees any. The
-    belief is :func:`goal_belief`'s, with the view radius as ``radius``. Cells in
-    ``exclude`` (aims already used up) are left out before the best are taken."""
+    """The ``count`` frontier cells with the most belief in sight of them per step of
+    travel, best first; empty when no frontier sees any. The belief is
+    :func:`goal_belief`'s, with the view radius as ``radius``. Cells in ``exclude``
+    (aims already used up) are left out before the best are taken."""
     frontier = frontier_cells(occupancy)
     frontier[position] = False
     for cell in exclude:
@@ -397,7 +362,6 @@ def rank_frontiers(
     r0, r1 = np.clip(fbr - k, 0, br), np.clip(fbr + k + 1, 0, br)
     c0, c1 = np.clip(fbc - k, 0, bc), np.clip(fbc + k + 1, 0, bc)
     mass = ii[r1, c1] - ii[r0, c1] - ii[r1, c0] + ii[r0, c0]
-    mass = mass + LEAD_WEIGHT * _lead(coarse, fbr, fbc, LEAD_FADE * radius / block)
     # Rank by belief per step of travel; Manhattan distance is the travel's lower
     # bound (the policy re-ranks the best few by path length).
     manhattan = np.abs(fr - position[0]) + np.abs(fc - position[1])
