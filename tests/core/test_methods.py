@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Sequence
 from pathlib import Path
 
@@ -22,9 +23,13 @@ from signnav.policies.belief import (
     SIGN_OUTSIDE,
     SUPERSEDED_OUTSIDE,
     SUPERSEDED_REGAIN,
+    WAY_FLOOR,
+    WAY_SPREAD,
     Evidence,
     HalfPlane,
+    Way,
     goal_belief,
+    model_evidence,
     rank_frontiers,
     reading_evidence,
     superseded,
@@ -235,8 +240,10 @@ def test_a_later_sign_on_the_way_supersedes_the_first() -> None:
     planes = reading_evidence(pred).planes
     assert [(p.direction, p.outside, p.regain) for p in planes] == [
         ("up", SUPERSEDED_OUTSIDE, SUPERSEDED_REGAIN), ("left", SIGN_OUTSIDE, None)]
+    # The later sign's way goes on along its line; the superseded one's does not.
+    assert reading_evidence(pred).ways == (Way((2, 10), "left"),)
     occ = np.full((30, 20), -1, dtype=np.int8)
-    belief = goal_belief(occ, reading_evidence(pred))
+    belief = goal_belief(occ, dataclasses.replace(reading_evidence(pred), ways=()))
     # Below the hall, on the left: the superseded sign's wrong side, which regains
     # belief the farther it is aside from the sign (a way round a block).
     length = SUPERSEDED_REGAIN * (30 + 20)
@@ -245,6 +252,38 @@ def test_a_later_sign_on_the_way_supersedes_the_first() -> None:
     assert SUPERSEDED_OUTSIDE < belief[25, 9] < belief[25, 5] < belief[25, 0] < belief[5, 5]
     assert belief[5, 5] == 1.0
     assert belief[25, 15] < belief[25, 5]  # the later sign's wrong side
+
+
+def test_a_signs_way_runs_along_its_line() -> None:
+    # "Room 9 up" at (20, 10): the way starts up the sign's column and more often goes on
+    # than turns, so the belief above the sign is highest near its column.
+    pred = RegionPrediction(region="up", reasoning="", pattern="",
+                            signs=(SignReading((20, 10), "up"),))
+    evidence = reading_evidence(pred)
+    assert evidence.ways == (Way((20, 10), "up"),)
+    belief = goal_belief(np.full((30, 40), -1, dtype=np.int8), evidence, radius=8)
+    assert belief[5, 10] == pytest.approx(1 + WAY_FLOOR)
+    assert belief[5, 10] > belief[5, 10 + int(WAY_SPREAD * 8)] > belief[5, 30]
+    assert belief[5, 30] == pytest.approx(WAY_FLOOR, rel=1e-3)  # far aside: the floor
+    assert belief[25, 10] == pytest.approx((1 + WAY_FLOOR) * SIGN_OUTSIDE)  # wrong side
+    # Each sign's way counts once, whether the reading or a model reported it.
+    assert model_evidence(pred, (20, 20), trust=0.5).ways == evidence.ways
+
+
+def test_of_two_frontiers_as_far_the_one_on_the_signs_line_is_taken() -> None:
+    # A corridor along row 20 with two openings up, at columns 10 and 30; the sign at
+    # (20, 10) says up. From (20, 22) the opening at 30 is nearer, and without the way
+    # it would be taken first; the way makes the sign's own opening worth more.
+    occ = np.full((31, 41), -1, dtype=np.int8)
+    occ[19, :] = occ[21, :] = 1
+    occ[20, :] = 0
+    occ[19, 10] = occ[19, 30] = 0
+    pred = RegionPrediction(region="up", reasoning="", pattern="",
+                            signs=(SignReading((20, 10), "up"),))
+    evidence = reading_evidence(pred)
+    assert rank_frontiers(occ, evidence, (20, 22), view=11)[0].cell == (19, 10)
+    plain = dataclasses.replace(evidence, ways=())
+    assert rank_frontiers(occ, plain, (20, 22), view=11)[0].cell == (19, 30)
 
 
 def test_a_large_hall_without_labels_is_searched_by_belief_not_by_nearest_frontier() -> None:

@@ -11,6 +11,10 @@ soft factors, each from one piece of evidence a reasoner gave:
 * a **cone**: a model's answer "left" is the left quarter of the plane (split along the
   diagonals) from the agent's cell at the time of the question; cells outside keep a
   likelihood that is higher the less the model is trusted (:func:`model_outside`).
+* a **way**: a sign's way starts along the sign's line and more often goes on than
+  turns, so cells near the line through the sign in its direction (its row for "left" or
+  "right", its column for "up" or "down") gain belief over a floor (a corridor's worth
+  across: half the view radius).
 * a **bump**: where the numbering pattern (or a model's target estimate) puts the goal;
   a broad Gaussian over a floor, since a pattern is a hint, never a wall; and one round
   the seen room whose number is nearest the goal's, as wide as the goal is probably far
@@ -18,7 +22,7 @@ soft factors, each from one piece of evidence a reasoner gave:
 * **elsewhere**: rooms numbered in another block than the goal (a 7xx room when the goal
   is 800C: buildings number wings and floors by blocks) lower the belief around them.
 
-Half-planes and bumps are separable by rows and columns, so the belief is cheap. The
+Half-planes, ways and bumps are separable by rows and columns, so the belief is cheap. The
 frontiers worth heading for are the ones with the most belief within sight of them per
 step it costs to get there. The belief is summed in blocks about a third of the view
 radius wide, so ranking costs a single whole-grid pass (counting unknown cells a block)
@@ -46,11 +50,14 @@ __all__ = [
     "SUPERSEDED_OUTSIDE",
     "SUPERSEDED_REGAIN",
     "THEN_OUTSIDE",
+    "WAY_FLOOR",
+    "WAY_SPREAD",
     "Bump",
     "Candidate",
     "Cone",
     "Evidence",
     "HalfPlane",
+    "Way",
     "goal_belief",
     "model_evidence",
     "model_outside",
@@ -70,6 +77,12 @@ SUPERSEDED_OUTSIDE = 0.1
 #: Over what fraction of the grid's rows + columns a superseded sign's wrong side
 #: regains belief with the distance across the sign's direction (:class:`HalfPlane`).
 SUPERSEDED_REGAIN = 0.45
+#: Floor of a sign's way (:class:`Way`): cells far aside from the sign's line keep this
+#: much against 1 + this on the line. The way may turn at the next junction.
+WAY_FLOOR = 0.5
+#: Spread of a sign's way across its line, as a fraction of the view radius: about a
+#: corridor and the doors on both sides of it.
+WAY_SPREAD = 0.5
 #: Floor of the numbering bump: the pattern is a hint, never a wall.
 PATTERN_FLOOR = 0.35
 #: Floor of the bump around the seen room whose number is nearest the goal's (as wide
@@ -95,6 +108,16 @@ class HalfPlane:
     #: sign's direction, over this fraction of the grid's rows + columns: a way that
     #: starts there can come back round a block, the more easily the farther aside.
     regain: float | None = None
+
+
+@dataclass(frozen=True, slots=True)
+class Way:
+    """The line through ``cell`` in ``direction``: a sign's way starts along it, and
+    cells near it (across the line, over :data:`WAY_SPREAD` of the view radius) gain
+    belief over :data:`WAY_FLOOR`."""
+
+    cell: Cell
+    direction: Region
 
 
 @dataclass(frozen=True, slots=True)
@@ -128,11 +151,13 @@ class Evidence:
     cones: tuple[Cone, ...] = ()
     #: How much each room of ``elsewhere`` lowers the belief right next to it.
     elsewhere_weight: float = 0.8
+    ways: tuple[Way, ...] = ()
 
     def __add__(self, other: Evidence) -> Evidence:
         weight = self.elsewhere_weight if self.elsewhere else other.elsewhere_weight
         return Evidence(self.planes + other.planes, self.bumps + other.bumps,
-                        self.elsewhere + other.elsewhere, self.cones + other.cones, weight)
+                        self.elsewhere + other.elsewhere, self.cones + other.cones, weight,
+                        self.ways + other.ways)
 
 
 EMPTY = Evidence()
@@ -173,15 +198,18 @@ def superseded(signs: Sequence[SignReading]) -> list[bool]:
 
 def reading_evidence(answer: RegionPrediction) -> Evidence:
     """The evidence of a reading of signs and numbering (the rules backend's answer).
-    A sign that a later one on its way supersedes (:func:`superseded`) keeps a soft
-    half-plane and loses its compound heading."""
+    Each sign's way (:class:`Way`) goes along its line. A sign that a later one on its
+    way supersedes (:func:`superseded`) keeps a soft half-plane and loses its compound
+    heading and its way: the later sign says where the way goes on."""
     planes: list[HalfPlane] = []
+    ways: list[Way] = []
     for sign, done in zip(answer.signs, superseded(answer.signs), strict=True):
         planes.append(HalfPlane(sign.cell, sign.direction,
                                 SUPERSEDED_OUTSIDE if done else SIGN_OUTSIDE,
                                 SUPERSEDED_REGAIN if done else None))
         if done:
             continue
+        ways.append(Way(sign.cell, sign.direction))
         if sign.then is not None and sign.then != sign.direction:
             planes.append(HalfPlane(sign.cell, sign.then, THEN_OUTSIDE))
     bumps: tuple[Bump, ...] = \
@@ -199,7 +227,8 @@ def reading_evidence(answer: RegionPrediction) -> Evidence:
         weight = OTHER_BLOCK_MIXED
     else:
         weight = 0.0
-    return Evidence(tuple(planes), bumps, tuple(answer.elsewhere), elsewhere_weight=weight)
+    return Evidence(tuple(planes), bumps, tuple(answer.elsewhere), elsewhere_weight=weight,
+                    ways=tuple(ways))
 
 
 def model_evidence(answer: RegionPrediction, position: Cell, trust: float) -> Evidence:
@@ -217,15 +246,21 @@ def model_evidence(answer: RegionPrediction, position: Cell, trust: float) -> Ev
     if answer.target is not None and answer.pattern_target is None:
         bumps += (Bump((float(answer.target[0]), float(answer.target[1]))),)
     return Evidence(own.planes, bumps, own.elsewhere, (Cone(position, answer.region, outside),),
-                    own.elsewhere_weight)
+                    own.elsewhere_weight, own.ways)
 
 
 def _factors(
-    rr: NDArray[np.float64], cc: NDArray[np.float64], evidence: Evidence,
+    rr: NDArray[np.float64], cc: NDArray[np.float64], evidence: Evidence, radius: float,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Row and column likelihoods of the half-planes."""
+    """Row and column likelihoods of the half-planes and the ways."""
     row_f = np.ones(len(rr))
     col_f = np.ones(len(cc))
+    s2 = 2.0 * max(1.0, WAY_SPREAD * radius) ** 2
+    for w in evidence.ways:
+        if w.direction in ("up", "down"):
+            col_f = col_f * (WAY_FLOOR + np.exp(-((cc - w.cell[1]) ** 2) / s2))
+        else:
+            row_f = row_f * (WAY_FLOOR + np.exp(-((rr - w.cell[0]) ** 2) / s2))
     for p in evidence.planes:
         if p.outside >= 1.0 or p.regain is not None:
             continue
@@ -242,8 +277,8 @@ def _factors(
 
 
 def _combine(unknown: NDArray[np.float64], rr: NDArray[np.float64], cc: NDArray[np.float64],
-             shape: tuple[int, int], evidence: Evidence) -> NDArray[np.float64]:
-    row_f, col_f = _factors(rr, cc, evidence)
+             shape: tuple[int, int], evidence: Evidence, radius: float) -> NDArray[np.float64]:
+    row_f, col_f = _factors(rr, cc, evidence, radius)
     belief: NDArray[np.float64] = unknown * (row_f[:, None] * col_f[None, :])
     for p in evidence.planes:  # the half-planes that regain belief aside: not separable
         if p.regain is None or p.outside >= 1.0:
@@ -301,13 +336,14 @@ def goal_belief(occupancy: NDArray[np.int8], evidence: Evidence = EMPTY,
                 radius: float = 15.0) -> NDArray[np.float64]:
     """Unnormalised belief that the goal's label is on each cell (0 on known cells).
 
-    ``radius``: how far the lowering around rooms of another block reaches.
+    ``radius``: the view radius: how far the lowering around rooms of another block
+    reaches, and (times :data:`WAY_SPREAD`) how wide a sign's way is.
     """
     rows, cols = occupancy.shape
     rr = np.arange(rows, dtype=np.float64)
     cc = np.arange(cols, dtype=np.float64)
     unknown = (occupancy == -1).astype(np.float64)
-    belief = _combine(unknown, rr, cc, occupancy.shape, evidence)
+    belief = _combine(unknown, rr, cc, occupancy.shape, evidence, radius)
     return _elsewhere(belief, rr, cc, evidence.elsewhere, radius, evidence.elsewhere_weight)
 
 
@@ -352,7 +388,7 @@ def rank_frontiers(
     centre = (block - 1) / 2.0
     rr = np.arange(br, dtype=np.float64) * block + centre
     cc = np.arange(bc, dtype=np.float64) * block + centre
-    coarse = _combine(unknown, rr, cc, occupancy.shape, evidence)
+    coarse = _combine(unknown, rr, cc, occupancy.shape, evidence, float(radius))
     coarse = _elsewhere(coarse, rr, cc, evidence.elsewhere, float(radius),
                         evidence.elsewhere_weight)
     ii = np.zeros((br + 1, bc + 1))
