@@ -20,6 +20,7 @@ from signnav.policies.base import Task, needs_reasoner, split_method
 from signnav.policies.belief import (
     EMPTY,
     NEAREST_FLOOR,
+    OTHER_BLOCK_MIXED,
     SIGN_OUTSIDE,
     SUPERSEDED_OUTSIDE,
     SUPERSEDED_REGAIN,
@@ -371,6 +372,22 @@ def test_rooms_of_another_block_push_the_search_elsewhere() -> None:
     assert belief[2, 34] < 0.5 < belief[2, 5]
     ranked = rank_frontiers(occ, other, (2, 20), view=11)
     assert ranked[0].cell[1] < 20
+
+
+def test_rooms_of_one_other_block_are_one_piece_of_evidence() -> None:
+    # A sign says the goal is left; eight rooms of another block line the corridor on
+    # the way (the sign also sends their block left). Multiplied as independent
+    # evidence they pushed the belief beside them below the sign's wrong side; each
+    # cell is lowered by its nearest room, never more than one room's weight.
+    occ = np.full((5, 60), -1, dtype=np.int8)
+    rooms = tuple((0, c) for c in range(14, 30, 2))
+    evidence = Evidence(planes=(HalfPlane((2, 30), "left", SIGN_OUTSIDE),), elsewhere=rooms,
+                        elsewhere_weight=OTHER_BLOCK_MIXED)
+    belief = goal_belief(occ, evidence, radius=8)
+    assert belief[2, 22] >= 1.0 - OTHER_BLOCK_MIXED - 1e-9
+    assert belief[2, 22] > 10 * belief[2, 40]  # the sign's side beats its wrong side
+    one = goal_belief(occ, dataclasses.replace(evidence, elsewhere=((0, 22),)), radius=8)
+    assert belief[2, 22] == pytest.approx(one[2, 22])  # the nearest room alone counts
 
 
 def test_a_frontier_toward_the_belief_beats_one_away_from_it() -> None:

@@ -20,7 +20,8 @@ soft factors, each from one piece of evidence a reasoner gave:
   the seen room whose number is nearest the goal's, as wide as the goal is probably far
   from it (rooms with near numbers are near each other).
 * **elsewhere**: rooms numbered in another block than the goal (a 7xx room when the goal
-  is 800C: buildings number wings and floors by blocks) lower the belief around them.
+  is 800C: buildings number wings and floors by blocks) lower the belief around them, each
+  cell by the nearest such room (they are one piece of evidence, not many).
 
 Half-planes, ways and bumps are separable by rows and columns, so the belief is cheap. The
 frontiers worth heading for are the ones with the most belief within sight of them per
@@ -320,14 +321,18 @@ def _elsewhere(
     radius: float,
     weight: float = OTHER_BLOCK,
 ) -> NDArray[np.float64]:
-    """``belief`` lowered around each of ``cells`` (rooms of another numbering block)."""
+    """``belief`` lowered around ``cells`` (rooms of another numbering block), each cell
+    by the room nearest it: the rooms of one block say one thing (this part of the
+    building is that block's), so they are not multiplied as independent evidence (ten
+    rooms along a corridor then pushed the belief beside them below even a sign's wrong
+    side, and far out to both sides of the corridor)."""
     if not len(cells):
         return belief
     pts = np.asarray(cells, dtype=np.float64)
     s2 = 2.0 * radius**2
     near_r = np.exp(-((rr[None, :] - pts[:, 0:1]) ** 2) / s2)  # (n, rows)
     near_c = np.exp(-((cc[None, :] - pts[:, 1:2]) ** 2) / s2)  # (n, cols)
-    factor = np.prod(1.0 - weight * near_r[:, :, None] * near_c[:, None, :], axis=0)
+    factor = 1.0 - weight * np.max(near_r[:, :, None] * near_c[:, None, :], axis=0)
     result: NDArray[np.float64] = belief * factor
     return result
 
