@@ -267,7 +267,7 @@ def test_a_signs_way_runs_along_its_line() -> None:
     assert belief[5, 10] > belief[5, 10 + int(WAY_SPREAD * 8)] > belief[5, 30]
     assert belief[5, 30] == pytest.approx(WAY_FLOOR, rel=1e-3)  # far aside: the floor
     assert belief[25, 10] == pytest.approx((1 + WAY_FLOOR) * SIGN_OUTSIDE)  # wrong side
-    # Each sign's way counts once, whether the reading or a model reported it.
+    # A model's answer that reports the sign carries the same way as a reading of it.
     assert model_evidence(pred, (20, 20), trust=0.5).ways == evidence.ways
 
 
