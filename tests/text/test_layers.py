@@ -1,4 +1,5 @@
-"""Layers point one way: the text layer is a leaf and the world knows nothing above it."""
+"""Layers point one way: the text layer is a leaf (it may use only the errors and the shared
+vocabulary) and the world knows nothing above it."""
 
 from __future__ import annotations
 
@@ -34,5 +35,6 @@ def test_text_layer_imports_only_errors() -> None:
                 [node.module or ""] if isinstance(node, ast.ImportFrom) else []
             for name in names:
                 if name.startswith("signnav"):
-                    assert name == "signnav.errors" or name.startswith("signnav.text"), \
+                    assert name in ("signnav.errors", "signnav.vocabulary") or \
+                        name.startswith("signnav.text"), \
                         f"{path.name} imports {name}"
