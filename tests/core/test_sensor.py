@@ -12,7 +12,7 @@ from signnav.cli import main
 from signnav.errors import ConfigError
 from signnav.evaluation.bench import run_bench
 from signnav.evaluation.executors import JobConfig, SerialExecutor
-from signnav.evaluation.runner import run_episode
+from signnav.evaluation.runner import EpisodeSettings, run_episode
 from signnav.evaluation.suite import builtin_env
 from signnav.world.cells import Action
 from signnav.world.env import NavEnv
@@ -135,7 +135,7 @@ def test_every_paper_method_still_reaches_the_goal_with_a_cone(method: str) -> N
 
 def test_a_bench_folder_keeps_one_sensor(tmp_path: Path) -> None:
     envs = [builtin_env("small-h-shape")]
-    cone = JobConfig(sensor="cone:fov=120:range=15")
+    cone = JobConfig(settings=EpisodeSettings(sensor="cone:fov=120:range=15"))
     first = run_bench(tmp_path, envs=envs, methods=["frontier"], episodes=2, config=cone,
                       executor=SerialExecutor())
     assert first.ran == 2

@@ -10,9 +10,14 @@ from pathlib import Path
 import pytest
 from PIL import Image
 
-from signnav.evaluation.bench import RESULTS_FILE, read_results
+from signnav.evaluation.bench import MANIFEST_FILE, RESULTS_FILE, read_results, run_bench
+from signnav.evaluation.executors import JobConfig
 from signnav.evaluation.metrics import EpisodeRecord
+from signnav.evaluation.runner import EpisodeSettings
+from signnav.evaluation.suite import builtin_env
 from signnav.visualisation.report import build_report, load_bench, pick_episodes
+
+NOTE = re.compile(r"<p class='(?:bad)?'>(replay [^<]*|not replayed[^<]*)</p>")
 
 IMG = re.compile(r"<img alt='([^']*)' src='data:(image/\w+);base64,([A-Za-z0-9+/=]+)'>")
 
@@ -42,7 +47,7 @@ def test_table_and_settings_come_from_the_folder(page: str, bench_dir: Path) -> 
     first_row = table.splitlines()[2].split("|")[3].strip()  # Frontier SPL of H-Shape
     assert first_row.replace("**", "") in page
     assert "Table I" in page and "git commit" in page and "numpy" in page
-    assert '"llm": "rules"' in page
+    assert "<th>llm</th><td><code>rules</code>" in page
 
 
 def test_replays_best_median_worst_of_each_reasoning_method(page: str,
@@ -91,3 +96,50 @@ def test_a_replay_that_does_not_match_its_record_says_so(bench_dir: Path) -> Non
                            max_frames=5)
     assert not other.matches
     assert f"{record.steps} steps (reached) against {record.steps + 3}" in other.note
+
+
+# The issue's target: a bench with a non-default sensor, window, method option and
+# reasoner options replays with every one of them.
+SETTINGS = EpisodeSettings(sensor="cone:fov=120:range=15", view=9, horizon=300)
+METHODS = ["ours:alpha=0.8", "signnav"]
+
+
+@pytest.fixture(scope="module")
+def settings_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
+    folder = tmp_path_factory.mktemp("settings")
+    run_bench(folder, envs=[builtin_env("small-h-shape"), builtin_env("small-plaza")],
+              methods=METHODS, episodes=3,
+              config=JobConfig(llm="simulated:accuracy=0.7", llm_config={"seed": 4},
+                               settings=SETTINGS))
+    return folder
+
+
+def test_every_replay_matches_with_the_benchs_own_settings(settings_dir: Path) -> None:
+    page = build_report(settings_dir, max_frames=4)
+    notes = NOTE.findall(page)
+    records = read_results(settings_dir / RESULTS_FILE).records
+    expected = sum(len(pick_episodes([r for r in records if r.env == env and r.method == m]))
+                   for env in ("small-h-shape", "small-plaza") for m in METHODS)
+    assert len(notes) == expected >= 8
+    assert [n for n in notes if not n.startswith("replay matches the record")] == []
+    assert all("answered from the record" in n for n in notes)
+    # The Settings list every one of them.
+    for shown in ("<th>sensor</th><td><code>cone:fov=120:range=15</code>",
+                  "<th>view</th><td><code>9</code>", "<th>horizon</th><td><code>300</code>",
+                  "simulated:accuracy=0.7", '"seed": 4', "ours:alpha=0.8"):
+        assert shown in page, shown
+
+
+def test_a_replay_with_other_settings_than_the_records_is_caught(settings_dir: Path,
+                                                                tmp_path: Path) -> None:
+    """The check can fail: the same records replayed with a window sensor differ."""
+    import json
+    import shutil
+
+    folder = tmp_path / "edited"
+    shutil.copytree(settings_dir, folder)
+    manifest = json.loads((folder / MANIFEST_FILE).read_text(encoding="utf-8"))
+    manifest["sensor"] = "window"
+    (folder / MANIFEST_FILE).write_text(json.dumps(manifest), encoding="utf-8")
+    notes = NOTE.findall(build_report(folder, max_frames=4))
+    assert notes and sum(not n.startswith("replay matches") for n in notes) >= len(notes) // 2

@@ -31,11 +31,11 @@ from signnav.evaluation.bench import (
 )
 from signnav.evaluation.executors import EXECUTORS, JobConfig, make_executor
 from signnav.evaluation.metrics import EpisodeRecord
+from signnav.evaluation.runner import EpisodeSettings
 from signnav.evaluation.suite import parse_shard, resolve_env, suite_envs
 from signnav.evaluation.tables import METHOD_TITLES, table_markdown
 from signnav.policies import POLICIES
 from signnav.policies.base import split_method
-from signnav.world.observation import parse_sensor
 
 
 def _methods(text: str | None) -> list[str]:
@@ -104,6 +104,12 @@ def bench(
     sensor: Annotated[str, typer.Option(
         "--sensor", help="window (the whole k x k window) or cone:fov=DEG:range=CELLS.")
     ] = "window",
+    view: Annotated[int | None, typer.Option(
+        "--view", help="Window size k (odd) of every episode (default: each episode's).")
+    ] = None,
+    horizon: Annotated[int | None, typer.Option(
+        "--horizon", help="Step limit T of every episode (default: each episode's).")
+    ] = None,
     episodes: Annotated[int | None, typer.Option(
         "--episodes", help="At most N episodes per environment (default: all).")] = None,
     workers: Annotated[int | None, typer.Option(
@@ -115,7 +121,9 @@ def bench(
     shard: Annotated[str, typer.Option(
         "--shard", help="Run only shard I of N (every N-th job), e.g. 2/4.")] = "1/1",
     no_paths: Annotated[bool, typer.Option(
-        "--no-paths", help="Leave the paths out of results.jsonl.")] = False,
+        "--no-paths", help="Leave the paths and the answers each question got out of "
+                           "results.jsonl (a report then cannot replay model answers).")
+    ] = False,
     quiet: Annotated[bool, typer.Option("--quiet", help="No progress bar, no table.")] = False,
 ) -> None:
     """Run every (environment, method, episode), resumably, and write the paper's Table I."""
@@ -134,7 +142,8 @@ def bench(
     else:
         envs = suite_envs(suite or "paper", split)
     config = JobConfig(llm=llm, llm_config=reasoner_options(None, None, None, False, llm_option),
-                       keep_path=not no_paths, sensor=str(parse_sensor(sensor)))
+                       keep_path=not no_paths,
+                       settings=EpisodeSettings(view=view, horizon=horizon, sensor=sensor))
     runner = make_executor(executor, workers=workers, ray_address=ray_address)
     console = Console(stderr=True, soft_wrap=True)
     bar = _Bar(console, enabled=not quiet)

@@ -3,15 +3,19 @@
 from __future__ import annotations
 
 import time
+from collections.abc import Callable
 from pathlib import Path
-from typing import Annotated
+from typing import TYPE_CHECKING, Annotated
 
 import typer
 from rich.console import Console
 
 from signnav.cli.app import app
-from signnav.cli.common import writable_path
+from signnav.cli.common import reasoner_options, writable_path
 from signnav.errors import ConfigError
+
+if TYPE_CHECKING:
+    from signnav.reasoning.base import Reasoner
 
 
 @app.command("report")
@@ -23,22 +27,68 @@ def report(
         "--no-replays", help="Leave out the replay animations (faster).")] = False,
     frames: Annotated[int, typer.Option(
         "--frames", help="At most this many frames per replay animation.")] = 48,
+    requery: Annotated[bool, typer.Option(
+        "--requery", help="Replay by asking a backend again (the one --llm and its options "
+                          "on this command line name) instead of from the recorded "
+                          "answers.")] = False,
+    llm: Annotated[str | None, typer.Option(
+        "--llm", help="With --requery: the backend to ask (default: the folder's kind of "
+                      "backend, with none of the folder's options).")] = None,
+    base_url: Annotated[str | None, typer.Option(
+        "--base-url", help="With --requery: openai server URL (or OPENAI_BASE_URL).")] = None,
+    model: Annotated[str | None, typer.Option(
+        "--model", help="With --requery: model name.")] = None,
+    llm_option: Annotated[list[str] | None, typer.Option(
+        "--llm-option", help="With --requery: KEY=VALUE for the backend; repeatable.")
+    ] = None,
 ) -> None:
-    """Write a self-contained HTML report: Table I, plots, replays, settings, versions."""
+    """Write a self-contained HTML report: Table I, plots, replays, settings, versions.
+
+    Replays answer every question from the answers the benchmark recorded: the report
+    asks no model and sends nothing anywhere unless --requery is given.
+    """
     from signnav.visualisation.report import load_bench, write_report
 
     if frames < 2:
         raise ConfigError(f"--frames must be at least 2, got {frames}")
-    load_bench(folder)  # a folder it cannot report on fails before anything is written
+    asked = [flag for flag, value in (("--llm", llm), ("--base-url", base_url),
+                                      ("--model", model), ("--llm-option", llm_option))
+             if value]
+    if asked and not requery:
+        raise ConfigError(f"{asked[0]} needs --requery (without it the replays use the "
+                          "recorded answers and ask no backend)")
+    if requery and no_replays:
+        raise ConfigError("--requery needs the replays; leave out --no-replays")
+    bench = load_bench(folder)  # a folder it cannot report on fails before anything is written
+    factory = _requery_backend(llm, bench.llm, base_url, model, llm_option) \
+        if requery else None
     target = writable_path(out or str(Path(folder) / "report.html"), "--out")
     t0 = time.perf_counter()
     try:
-        write_report(folder, target, replays=not no_replays, max_frames=frames)
+        write_report(folder, target, replays=not no_replays, max_frames=frames,
+                     requery=factory)
     except OSError as exc:
         raise ConfigError(f"--out {target}: cannot write it ({exc.strerror or exc})") from None
     Console(stderr=True, soft_wrap=True).print(
         f"wrote {target} ({target.stat().st_size / 1e6:.2f} MB) in "
         f"{time.perf_counter() - t0:.1f} s", markup=False, highlight=False)
+
+
+def _requery_backend(llm: str | None, folder_llm: str, base_url: str | None,
+                     model: str | None, llm_option: list[str] | None) -> Callable[[], Reasoner]:
+    """The backend ``--requery`` asks: built from this command line and the environment
+    only (``--llm`` as given, else the folder's kind of backend, ``openai`` say). None of
+    the folder's options is used: a base URL read from a folder someone else wrote would
+    send them your key."""
+    # sec (issue 28) may land one helper that builds the user's own backend for every
+    # command; this is the seam it replaces.
+    from signnav.reasoning import make_reasoner
+    from signnav.registry import split_spec
+
+    options = reasoner_options(base_url, model, None, False, llm_option)
+    spec = llm if llm is not None else split_spec(folder_llm, "backend option")[0]
+    make_reasoner(spec, **options)  # a bad backend or option fails before any work
+    return lambda: make_reasoner(spec, **options)
 
 
 @app.command("bench-plots")

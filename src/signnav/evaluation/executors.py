@@ -23,7 +23,7 @@ from typing import Any, Literal, Protocol
 
 from signnav.errors import ConfigError, SignnavError, WorkerError
 from signnav.evaluation.metrics import EpisodeRecord
-from signnav.evaluation.runner import run_episode
+from signnav.evaluation.runner import EpisodeSettings, run_episode
 from signnav.evaluation.suite import Job, load_spec
 from signnav.policies.base import needs_reasoner
 
@@ -48,13 +48,14 @@ EXECUTORS: tuple[ExecutorName, ...] = ("process", "ray")
 
 @dataclass(frozen=True, slots=True, kw_only=True)
 class JobConfig:
-    """What every job of a benchmark shares: the reasoning backend, the sensor model and
-    record options."""
+    """What every job of a benchmark shares: the reasoning backend, the episode settings
+    (window, step limit, sensor model) and record options. ``keep_path`` keeps each
+    episode's path and the answers its questions got (what a report replays from)."""
 
     llm: str = "rules"
     llm_config: Mapping[str, Any] = field(default_factory=dict)
     keep_path: bool = True
-    sensor: str = "window"
+    settings: EpisodeSettings = field(default_factory=EpisodeSettings)
 
 
 def run_job(job: Job, config: JobConfig) -> EpisodeRecord:
@@ -72,7 +73,8 @@ def run_job(job: Job, config: JobConfig) -> EpisodeRecord:
     try:
         return run_episode(grid_map, episodes[job.episode], method=job.method,
                            reasoner=reasoner, env_name=job.env.name, index=job.episode,
-                           keep_path=config.keep_path, sensor=config.sensor)
+                           keep_path=config.keep_path, keep_answers=config.keep_path,
+                           **config.settings.kwargs())
     except SignnavError:
         raise
     except Exception as exc:

@@ -57,6 +57,8 @@ class EpisodeRecord:
     fallback_steps: int = 0
     ms_per_step: float = 0.0
     extra: dict[str, Any] = field(default_factory=dict)
+    #: What each question got (a :mod:`signnav.reasoning.tape` tape), for replays.
+    answers: dict[str, Any] = field(default_factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
         d = asdict(self)

@@ -4,22 +4,74 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Mapping
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
+from signnav.errors import ConfigError
 from signnav.evaluation.metrics import EndReason, EpisodeRecord, spl
 from signnav.planning.bfs import shortest_length
-from signnav.policies.base import Policy, Task, build_policy
+from signnav.policies.base import Policy, Task, build_policy, needs_reasoner
 from signnav.reasoning.base import GroundTruthReasoner
+from signnav.reasoning.tape import AnswerTape
 from signnav.world.cells import Action
 from signnav.world.env import NavEnv
 from signnav.world.episodes import Episode
 from signnav.world.grid import GridMap
-from signnav.world.observation import SensorSpec
+from signnav.world.observation import SensorSpec, check_view, parse_sensor
 
 if TYPE_CHECKING:
     from signnav.reasoning.base import Reasoner
 
-__all__ = ["Observer", "run_episode"]
+__all__ = ["EpisodeSettings", "Observer", "run_episode"]
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class EpisodeSettings:
+    """What changes an episode besides its map, its start and goal, the method (whose
+    options are in its spec) and the reasoner: the window, the step limit and the sensor
+    model. A benchmark runs every job with one of these, records it in ``bench.json``,
+    and a report replays with it; a setting added here reaches all three.
+
+    ``view`` and ``horizon`` of ``None`` are the episode's own (else the map's).
+    """
+
+    view: int | None = None
+    horizon: int | None = None
+    sensor: str = "window"
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "sensor", str(parse_sensor(self.sensor)))
+        if self.view is not None:
+            check_view(self.view)
+        if self.horizon is not None and self.horizon < 1:
+            raise ConfigError(f"--horizon must be at least 1, got {self.horizon}")
+
+    def kwargs(self) -> dict[str, Any]:
+        """Keyword arguments of :func:`run_episode`."""
+        return {"view": self.view, "horizon": self.horizon, "sensor": self.sensor}
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"sensor": self.sensor, "view": self.view, "horizon": self.horizon}
+
+    @classmethod
+    def from_dict(cls, d: Mapping[str, Any]) -> EpisodeSettings:
+        """Read back :meth:`to_dict` (a folder written before a setting existed has its
+        default)."""
+        view, horizon = d.get("view"), d.get("horizon")
+        return cls(view=None if view is None else int(view),
+                   horizon=None if horizon is None else int(horizon),
+                   sensor=str(d.get("sensor", "window")))
+
+    def flags(self, other: EpisodeSettings | None = None) -> str:
+        """These settings as command-line flags (only those differing from ``other``)."""
+        words = []
+        for key, value in self.to_dict().items():
+            if other is not None and other.to_dict()[key] == value:
+                continue
+            shown = "(the episode's own)" if value is None else str(value)
+            words.append(f"--{key} {shown}")
+        return " ".join(words)
+
 
 #: Called after each decision with the steps taken before it, the policy and its action
 #: (``None`` when the policy gave up); for pictures. Its time is not counted per step.
@@ -41,18 +93,29 @@ def run_episode(
     keep_path: bool = True,
     observer: Observer | None = None,
     sensor: str | SensorSpec | None = None,
+    keep_answers: bool = True,
 ) -> EpisodeRecord:
     """Run one episode of ``method`` and measure it.
 
     View and horizon come from the arguments, else the episode, else the map's defaults.
     The seed comes from the argument, else the episode, else ``index``. ``sensor`` is the
-    sensor model (default ``window``; see :mod:`signnav.world.observation`).
+    sensor model (default ``window``; see :mod:`signnav.world.observation`). With
+    ``keep_answers`` the record holds what every question got
+    (:class:`~signnav.reasoning.tape.AnswerTape`), so the episode can be replayed
+    without asking anyone again.
     """
     view = view if view is not None else episode.view
     horizon = horizon if horizon is not None else episode.horizon
     seed = seed if seed is not None else episode.seed if episode.seed is not None else index
     env = NavEnv(grid_map, view=view, horizon=horizon, sensor=sensor)
     obs, _ = env.reset(seed=seed, options={"start": episode.start, "goal": episode.command})
+    tape: AnswerTape | None = None
+    if keep_answers and isinstance(method, str) and needs_reasoner(method):
+        if reasoner is None:
+            from signnav.reasoning import make_reasoner
+
+            reasoner = make_reasoner("rules")
+        reasoner = tape = AnswerTape(reasoner)
     name, policy, reasoner = build_policy(method, reasoner=reasoner, ground_truth=grid_map,
                                           options=options)
     if isinstance(reasoner, GroundTruthReasoner):
@@ -114,6 +177,7 @@ def run_episode(
         fallback_steps=stats.fallback_steps,
         ms_per_step=1000.0 * decide_s / steps if steps else 0.0,
         extra=extra,
+        answers=tape.to_json() if tape is not None else {},
     )
 
 

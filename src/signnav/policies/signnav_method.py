@@ -49,7 +49,7 @@ from signnav.policies.belief import (
     reading_evidence,
 )
 from signnav.policies.frontier import FrontierPolicy
-from signnav.reasoning.base import Reasoner, RegionPrediction
+from signnav.reasoning.base import Reasoner, RegionPrediction, answers_are_readings
 from signnav.reasoning.rules import RulesReasoner
 from signnav.world.cells import Action, Cell
 from signnav.world.env import Observation
@@ -103,7 +103,7 @@ class SignnavPolicy(FrontierPolicy):
         self.reasoner = reasoner
         self.config = config or SignnavConfig()
         # The backend is itself the rules reader: its answers are readings.
-        self._backend_reads = isinstance(reasoner, RulesReasoner)
+        self._backend_reads = answers_are_readings(reasoner)
         self._reader = RulesReasoner() if self.config.rules else None
         self._init_episode()
 

@@ -23,6 +23,7 @@ from signnav.world.cells import Action, Cell
 from signnav.world.grid import GridMap
 
 __all__ = [
+    "OFFLINE_BACKENDS",
     "REASONERS",
     "REGIONS",
     "ActionChoice",
@@ -35,6 +36,7 @@ __all__ = [
     "RegionPrediction",
     "SignReading",
     "Usage",
+    "answers_are_readings",
     "make_reasoner",
 ]
 
@@ -175,6 +177,9 @@ class Reasoner(Protocol):
 
 ReasonerFactory = Callable[..., Reasoner]
 REASONERS: Registry[ReasonerFactory] = Registry("reasoner")
+#: Backends that ask no model: their answers are computed here from what they are given
+#: and nothing is sent anywhere, so asking them again costs nothing and repeats them.
+OFFLINE_BACKENDS = frozenset({"rules", "simulated"})
 
 
 @runtime_checkable
@@ -186,6 +191,13 @@ class GroundTruthReasoner(Protocol):
     """
 
     def attach(self, grid_map: GridMap, goal: str, seed: int) -> None: ...
+
+
+def answers_are_readings(reasoner: object) -> bool:
+    """Whether a backend's answers are the embedded rules reader's readings of the signs
+    and numbers in view (a backend says so with ``answers_are_readings = True``; a
+    recording or a replay of one says what the backend it records said)."""
+    return bool(getattr(reasoner, "answers_are_readings", False))
 
 
 def make_reasoner(name: str, **config: Any) -> Reasoner:

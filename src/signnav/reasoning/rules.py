@@ -154,6 +154,7 @@ class RulesReasoner:
     """Deterministic reasoning from signs, numbering and the explored area."""
 
     name = "rules"
+    answers_are_readings = True  # see signnav.reasoning.base.answers_are_readings
 
     def __init__(self) -> None:
         self.usage = Usage()

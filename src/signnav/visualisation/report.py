@@ -5,9 +5,14 @@ animation of the best, median and worst episode (by SPL) of each environment for
 method that asks a reasoner, the run's settings, the package versions and the git commit.
 Images are inlined as ``data:`` URIs: the page loads nothing from anywhere.
 
-Replays re-run the recorded episodes (same map, episode, seed and reasoner), so they
-show the same result; a replay that does not match its record (a non-deterministic model
-server, a changed method) says so under its animation.
+Replays re-run the recorded episodes with everything the folder recorded: the map, the
+episode and its seed, the method with its options, the episode settings of
+``bench.json`` (sensor, window, step limit) and, for the questions, the answers each
+one got then (:mod:`signnav.reasoning.tape`). So a replay asks no model and sends
+nothing anywhere, and shows what happened in the benchmark. Only ``requery`` (``signnav
+report --requery``) asks a backend again: one the user builds, never one configured by
+the folder. A replay that does not match its record (a changed method or map, a model
+asked again that now answers otherwise) says so under its animation.
 """
 
 from __future__ import annotations
@@ -19,6 +24,7 @@ import json
 import platform
 import subprocess
 import tempfile
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from importlib import metadata
 from pathlib import Path
@@ -26,12 +32,21 @@ from pathlib import Path
 from signnav.errors import ConfigError, SignnavError
 from signnav.evaluation.bench import MANIFEST_FILE, RESULTS_FILE, Manifest, read_results
 from signnav.evaluation.metrics import EpisodeRecord
+from signnav.evaluation.runner import EpisodeSettings
 from signnav.evaluation.suite import EnvSpec, builtin_env, load_spec
 from signnav.evaluation.tables import METHOD_TITLES, Summary, summarise, table_markdown
 from signnav.policies.base import needs_reasoner
+from signnav.reasoning.base import OFFLINE_BACKENDS, Reasoner
+from signnav.reasoning.tape import ReplayReasoner, TapeMismatch, tape_questions
+from signnav.registry import split_spec
+from signnav.words import count
 
-__all__ = ["BenchFolder", "Replay", "build_report", "load_bench", "pick_episodes",
-           "replay_episode", "write_report"]
+#: Builds the backend ``--requery`` asks (from the user's own settings), once a replay.
+Requery = Callable[[], Reasoner]
+
+__all__ = ["BenchFolder", "Replay", "Requery", "bench_settings", "build_report", "load_bench",
+           "pick_episodes", "replay_differences", "replay_episode", "replay_reasoner",
+           "write_report"]
 
 _PACKAGES = ("signnav", "numpy", "scipy", "matplotlib", "pillow", "pyastar2d", "pydantic",
              "typer", "rich", "gymnasium", "openai", "imageio", "imageio-ffmpeg")
@@ -47,6 +62,7 @@ class BenchFolder:
     methods: list[str]
     llm: str
     llm_config: dict[str, object] = field(default_factory=dict)
+    settings: EpisodeSettings = field(default_factory=EpisodeSettings)
 
     def summary(self) -> Summary:
         return summarise(self.records, list(self.specs.values()), self.methods)
@@ -88,7 +104,8 @@ def load_bench(folder: str | Path) -> BenchFolder:
     llm = manifest.llm if manifest else next((r.llm for r in read.records if r.llm), "rules")
     config = dict(manifest.llm_config) if manifest else {}
     return BenchFolder(folder=path, records=read.records, specs=specs, methods=methods,
-                       llm=llm, llm_config=config)
+                       llm=llm, llm_config=config,
+                       settings=manifest.settings if manifest else EpisodeSettings())
 
 
 def pick_episodes(records: list[EpisodeRecord]) -> list[tuple[str, EpisodeRecord]]:
@@ -114,10 +131,34 @@ class Replay:
     note: str
 
 
+def replay_reasoner(bench: BenchFolder, record: EpisodeRecord,
+                    requery: Requery | None = None) -> tuple[Reasoner | None, str]:
+    """The backend a replay of ``record`` asks, and how it answers, in words.
+
+    ``None`` (with the reason) when the replay cannot be made without asking a model:
+    the record holds no answers and its backend is a model.
+    """
+    if requery is not None:
+        backend = requery()
+        return backend, f"asked {backend.name} again (--requery)"
+    if record.answers:
+        return ReplayReasoner(record.answers), (
+            "answered from the record "
+            f"({count(tape_questions(record.answers), 'recorded answer')})")
+    base = split_spec(bench.llm, "backend option")[0]
+    if base in OFFLINE_BACKENDS:  # computed here, nothing sent: as good as a record
+        from signnav.reasoning import make_reasoner
+
+        return make_reasoner(bench.llm, **bench.llm_config), f"asked {base} again (offline)"
+    return None, (f"not replayed: the record holds no answers (an older signnav wrote it) "
+                  f"and {base} is a model; give --requery to ask your own {base} again")
+
+
 def replay_episode(bench: BenchFolder, record: EpisodeRecord, *, label: str = "",
-                   max_frames: int = 48, target_px: int = 420) -> Replay:
-    """Re-run ``record``'s episode with a capture and animate it as a GIF."""
-    from signnav.reasoning import make_reasoner
+                   max_frames: int = 48, target_px: int = 420,
+                   requery: Requery | None = None) -> Replay:
+    """Re-run ``record``'s episode with a capture and animate it as a GIF (see the
+    module docstring for what it is re-run with)."""
     from signnav.visualisation.animation import render_animation
     from signnav.visualisation.capture import capture_episode
 
@@ -126,19 +167,27 @@ def replay_episode(bench: BenchFolder, record: EpisodeRecord, *, label: str = ""
     if not 0 <= record.episode < len(episodes):
         raise ConfigError(f"{bench.folder / RESULTS_FILE}: {record.env} has no episode "
                           f"{record.episode} (it has {len(episodes)})")
-    reasoner = make_reasoner(bench.llm, **bench.llm_config) \
-        if needs_reasoner(record.method) else None
-    again, capture = capture_episode(grid_map, episodes[record.episode], method=record.method,
-                                     reasoner=reasoner, max_frames=max_frames,
-                                     env_name=record.env, index=record.episode,
-                                     seed=record.seed)
-    same = (again.success, again.steps) == (record.success, record.steps) and \
-        (not record.path or again.path == record.path)
-    note = "replay matches the record" if same else (
-        f"replay differs from the record: {again.steps} steps "
-        f"({'reached' if again.success else again.reason}) against {record.steps}")
+    reasoner, how = (None, "") if not needs_reasoner(record.method) else \
+        replay_reasoner(bench, record, requery)
+    if reasoner is None and how:
+        return Replay(label=label, record=record, gif=b"", matches=False, note=how)
+    try:
+        again, capture = capture_episode(
+            grid_map, episodes[record.episode], method=record.method, reasoner=reasoner,
+            max_frames=max_frames, env_name=record.env, index=record.episode,
+            seed=record.seed, keep_answers=False, **bench.settings.kwargs())
+    except TapeMismatch as exc:
+        return Replay(label=label, record=record, gif=b"", matches=False,
+                      note=f"replay differs from the record: {exc}")
+    problems = replay_differences(record, again)
+    if isinstance(reasoner, ReplayReasoner) and reasoner.left:
+        problems.append(f"{reasoner.left} recorded answers were not asked for")
+    note = ("replay matches the record" if not problems else
+            "replay differs from the record: " + "; ".join(problems))
+    if how:
+        note += f"; {how}"
     if capture.steps == 0:  # started at the goal, or it cannot be reached
-        return Replay(label=label, record=record, gif=b"", matches=same,
+        return Replay(label=label, record=record, gif=b"", matches=not problems,
                       note=note + "; no steps to show")
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "replay.gif"
@@ -146,7 +195,22 @@ def replay_episode(bench: BenchFolder, record: EpisodeRecord, *, label: str = ""
                          total=capture.steps, target_px=target_px,
                          title=f"{record.method} #{record.episode}")
         gif = out.read_bytes()
-    return Replay(label=label, record=record, gif=gif, matches=same, note=note)
+    return Replay(label=label, record=record, gif=gif, matches=not problems, note=note)
+
+
+def replay_differences(record: EpisodeRecord, again: EpisodeRecord) -> list[str]:
+    """What a replay ``again`` did otherwise than its ``record``, in words."""
+    out = []
+    if (again.success, again.steps) != (record.success, record.steps):
+        out.append(f"{again.steps} steps ({'reached' if again.success else again.reason}) "
+                   f"against {record.steps} ({'reached' if record.success else record.reason})")
+    elif record.path and again.path != record.path:
+        n = next(i for i, (a, b) in enumerate(zip(again.path, record.path, strict=False))
+                 if a != b)
+        out.append(f"the path leaves the recorded one at step {n}")
+    if again.llm_calls != record.llm_calls:
+        out.append(f"{again.llm_calls} questions against {record.llm_calls}")
+    return out
 
 
 # -- the page ---------------------------------------------------------------------------
@@ -209,11 +273,15 @@ img{max-width:100%}
 .card{border:1px solid #ddd;border-radius:6px;padding:8px;background:#fafafa;max-width:440px}
 .card p{margin:.3em 0;font-size:.85em}.bad{color:#b00}
 pre{background:#f4f4f4;padding:8px;font-size:.8em;overflow-x:auto}
+.wide{overflow-x:auto}
+table.settings th{text-align:left;vertical-align:top}
+table.settings td{text-align:left}
+table.settings code{white-space:pre-wrap;word-break:break-word}
 """
 
 
 def build_report(folder: str | Path, *, replays: bool = True, max_frames: int = 48,
-                 target_px: int = 420) -> str:
+                 target_px: int = 420, requery: Requery | None = None) -> str:
     """The HTML page of a benchmark folder (see the module docstring)."""
     from signnav.visualisation.bench_plots import PLOTS, bench_plots
 
@@ -222,15 +290,19 @@ def build_report(folder: str | Path, *, replays: bool = True, max_frames: int = 
     plots = bench_plots(summary, bench.records)
     parts = [
         "<!DOCTYPE html><html lang='en'><head><meta charset='utf-8'>",
+        "<meta name='viewport' content='width=device-width, initial-scale=1'>",
         f"<title>signnav benchmark: {html.escape(str(bench.folder))}</title>",
         f"<style>{_CSS}</style></head><body>",
         f"<h1>signnav benchmark report: {html.escape(bench.folder.name or str(bench.folder))}"
         "</h1>",
-        f"<p>{len(bench.records)} episodes of {len(summary.methods)} methods on "
-        f"{len(summary.envs)} environments, reasoner <code>{html.escape(bench.llm)}</code>. "
-        "SPL is success weighted by path length (Anderson et al. 2018); mean ± population "
-        "standard deviation over episodes.</p>",
-        "<h2>Table I: SPL and success rate</h2>", _md_table_html(table_markdown(summary)),
+        f"<p>{count(len(bench.records), 'episode')} of {count(len(summary.methods), 'method')} "
+        f"on {count(len(summary.envs), 'environment')}, reasoner "
+        f"<code>{html.escape(bench.llm)}</code>. SPL is success weighted by path length "
+        "(Anderson et al. 2018). Table I gives the mean ± population standard deviation "
+        "over episodes, as the paper does; the plots give the mean with its 95% confidence "
+        "interval.</p>",
+        "<h2>Table I: SPL and success rate</h2>",
+        f"<div class='wide'>{_md_table_html(table_markdown(summary))}</div>",
         "<h2>Plots</h2>",
     ]
     for stem, data in plots.items():
@@ -238,30 +310,59 @@ def build_report(folder: str | Path, *, replays: bool = True, max_frames: int = 
                      f"src='{_data_uri(data, 'image/png')}'></p>")
     if replays:
         parts.append("<h2>Replays</h2><p>The best, median and worst episode (by SPL) of each "
-                     "environment for each method that asks a reasoner, re-run from the "
-                     "records. Top or left: what the agent had seen (unknown grey, walls "
-                     "black, doors brown, signs blue, room ids red, path orange, agent green, "
-                     "subgoal magenta); bottom or right: its belief (yellow high).</p>")
-        parts += _replay_sections(bench, summary, max_frames=max_frames, target_px=target_px)
-    settings = {"folder": str(bench.folder), "llm": bench.llm, "llm_config": bench.llm_config,
-                "methods": bench.methods,
-                "envs": [s.to_dict() for s in bench.specs.values()]}
-    parts += [
-        "<h2>Settings</h2>",
-        f"<pre>{html.escape(json.dumps(settings, indent=2), quote=False)}</pre>",
-        "<h2>Software</h2>", "<table class='t1'><tbody>",
-        *(f"<tr><td>{html.escape(k)}</td><td>{html.escape(v)}</td></tr>"
-          for k, v in _versions().items()),
-        f"<tr><td>git commit</td><td>{html.escape(_git_commit())}</td></tr>",
-        f"<tr><td>platform</td><td>{html.escape(platform.platform())}</td></tr>",
-        f"<tr><td>written</td><td>{dt.datetime.now(dt.UTC):%Y-%m-%d %H:%M UTC}</td></tr>",
-        "</tbody></table></body></html>",
-    ]
+                     "environment for each method that asks a reasoner, re-run with the "
+                     "settings below and " + ("a backend asked again (--requery)"
+                                              if requery is not None else
+                                              "the answers each question got in the "
+                                              "benchmark (no model is asked)") +
+                     ". Top or left: what the agent had seen (unknown grey, walls black, "
+                     "doors brown, signs blue, room ids red, path orange, agent green, "
+                     "subgoal magenta); bottom or right: its belief, the probability that the "
+                     "goal is in each cell on one scale across the replay (yellow high).</p>")
+        parts += _replay_sections(bench, summary, max_frames=max_frames, target_px=target_px,
+                                  requery=requery)
+    parts += ["<h2>Settings</h2>", _settings_table(bench, requery is not None),
+              "<h2>Software</h2>", "<table class='t1'><tbody>",
+              *(f"<tr><td>{html.escape(k)}</td><td>{html.escape(v)}</td></tr>"
+                for k, v in _versions().items()),
+              f"<tr><td>git commit</td><td>{html.escape(_git_commit())}</td></tr>",
+              f"<tr><td>platform</td><td>{html.escape(platform.platform())}</td></tr>",
+              f"<tr><td>written</td><td>{dt.datetime.now(dt.UTC):%Y-%m-%d %H:%M UTC}</td></tr>",
+              "</tbody></table></body></html>"]
     return "\n".join(parts) + "\n"
 
 
+def bench_settings(bench: BenchFolder, requery: bool = False) -> dict[str, object]:
+    """Everything a replay is made with, as the report's Settings list it."""
+    episodes: dict[str, int] = {}
+    for r in bench.records:
+        episodes[r.env] = max(episodes.get(r.env, 0), r.episode + 1)
+    return {
+        "folder": str(bench.folder),
+        "llm": bench.llm,
+        "llm_config": bench.llm_config,
+        **bench.settings.to_dict(),
+        "methods": bench.methods,
+        "envs": [{**s.to_dict(), "episodes": episodes.get(s.name, 0)}
+                 for s in bench.specs.values()],
+        "replays": ("asked the backend of this command line again (--requery)" if requery
+                    else "answered from the answers recorded in results.jsonl"),
+    }
+
+
+def _settings_table(bench: BenchFolder, requery: bool) -> str:
+    rows = []
+    for key, value in bench_settings(bench, requery).items():
+        shown = value if isinstance(value, str) else json.dumps(value, indent=1)
+        if key in ("view", "horizon") and value is None:
+            shown = "each episode's own"
+        rows.append(f"<tr><th>{html.escape(key)}</th><td><code>"
+                    f"{html.escape(str(shown), quote=False)}</code></td></tr>")
+    return "<table class='t1 settings'><tbody>" + "".join(rows) + "</tbody></table>"
+
+
 def _replay_sections(bench: BenchFolder, summary: Summary, *, max_frames: int,
-                     target_px: int) -> list[str]:
+                     target_px: int, requery: Requery | None) -> list[str]:
     parts: list[str] = []
     reasoning = [m for m in summary.methods if needs_reasoner(m)]
     if not reasoning:
@@ -273,7 +374,7 @@ def _replay_sections(bench: BenchFolder, summary: Summary, *, max_frames: int,
             recs = [r for r in bench.records if r.env == env.name and r.method == method]
             for label, rec in pick_episodes(recs):
                 rp = replay_episode(bench, rec, label=label, max_frames=max_frames,
-                                    target_px=target_px)
+                                    target_px=target_px, requery=requery)
                 title = METHOD_TITLES.get(method.partition(":")[0], method)
                 image = (f"<img alt='replay of {html.escape(method)} episode {rec.episode}' "
                          f"src='{_data_uri(rp.gif, 'image/gif')}'>" if rp.gif else "")
@@ -281,7 +382,7 @@ def _replay_sections(bench: BenchFolder, summary: Summary, *, max_frames: int,
                     "<div class='card'>"
                     f"<p><b>{html.escape(title)}</b>, {label}: episode {rec.episode}, "
                     f"SPL {rec.spl:.2f}, {rec.steps} steps (shortest {rec.shortest}), "
-                    f"{rec.llm_calls} questions, "
+                    f"{count(rec.llm_calls, 'question')}, "
                     f"{'reached' if rec.success else html.escape(rec.reason)}</p>{image}"
                     f"<p class='{'' if rp.matches else 'bad'}'>{html.escape(rp.note)}</p>"
                     "</div>")
@@ -290,9 +391,11 @@ def _replay_sections(bench: BenchFolder, summary: Summary, *, max_frames: int,
 
 
 def write_report(folder: str | Path, out: str | Path, *, replays: bool = True,
-                 max_frames: int = 48, target_px: int = 420) -> Path:
+                 max_frames: int = 48, target_px: int = 420,
+                 requery: Requery | None = None) -> Path:
     """Write :func:`build_report` of ``folder`` to ``out``."""
-    text = build_report(folder, replays=replays, max_frames=max_frames, target_px=target_px)
+    text = build_report(folder, replays=replays, max_frames=max_frames, target_px=target_px,
+                        requery=requery)
     path = Path(out)
     path.write_text(text, encoding="utf-8")
     return path
