@@ -10,7 +10,7 @@ calibration:                    # the robot stands here, facing this way, when d
   cell: [5, 3]                  # row, col (row 0 at the top); must be a free cell
   facing: right                 # up, down, left, right, or a yaw in degrees (map frame)
 policy:
-  method: ours                  # any registered method (signnav methods lists them)
+  method: signnav               # any registered method (signnav methods lists them)
   llm: rules                    # any reasoner (rules, openai, llamacpp)
   sensor: window                # or cone:fov=120:range=15
 limits:
@@ -19,7 +19,8 @@ limits:
   move_timeout_s: 30            # per waypoint
   timeout_s: 1800               # the whole deployment
   max_failed_moves: 5           # in a row, then stop
-log: deploy-small-h-shape.jsonl # JSON lines, relative to this file (--log overrides)
+# log: FILE                    # JSON lines, relative to this file; without it deploy
+                                # appends to deploy-MAP.jsonl where it runs (--log overrides)
 robot:
   sim:                          # --robot sim: a kinematic robot with seeded faults
     seed: 0

@@ -21,7 +21,7 @@ def test_run_json(capsys: pytest.CaptureFixture[str], corridor_path: Path) -> No
                          "--start", "1,7", "--json")
     assert code == 0, err
     obj = json.loads(out)
-    assert obj["success"] is True and obj["method"] == "frontier" and obj["reason"] == "reached"
+    assert obj["success"] is True and obj["method"] == "signnav" and obj["reason"] == "reached"
     assert obj["steps"] == obj["shortest"] == 3 and obj["spl"] == 1.0
     assert obj["path"][0] == [1, 7] and obj["path"][-1] == [1, 4]
 
@@ -102,3 +102,20 @@ def test_envs_lists_the_generalisation_suite(capsys: pytest.CaptureFixture[str])
     assert main(["envs", "--suite", "nope"]) == 2
     err = capsys.readouterr().err
     assert "unknown suite" in err and err.count("\n") == 1
+
+
+def test_one_default_method_everywhere(capsys: pytest.CaptureFixture[str],
+                                       corridor_path: Path) -> None:
+    import inspect
+
+    from signnav.evaluation.runner import run_episode
+    from signnav.policies import DEFAULT_METHOD
+    from signnav.robot.config import PolicySpec
+    from signnav.visualisation.capture import capture_episode
+
+    assert DEFAULT_METHOD == "signnav"
+    assert PolicySpec().method == DEFAULT_METHOD  # deploy, and a robot config without one
+    for fn in (run_episode, capture_episode):
+        assert inspect.signature(fn).parameters["method"].default == DEFAULT_METHOD
+    code, out, err = run(capsys, "run", "--map", str(corridor_path), "--goal", "103", "--json")
+    assert code == 0 and json.loads(out)["method"] == DEFAULT_METHOD, err

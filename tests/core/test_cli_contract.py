@@ -8,6 +8,7 @@ covered once it has a working invocation in :data:`BASE` (a test fails until it 
 
 from __future__ import annotations
 
+import re
 import shutil
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -220,3 +221,58 @@ def test_unknown_names_are_one_line_and_exit_2(argv: list[str], tmp_path: Path,
     code, err = call(argv, capsys)
     check_error(code, err, " ".join(argv))
     assert code == 2
+
+
+def writers(root: Path, out: Path) -> dict[str, tuple[list[str], list[Path]]]:
+    """A command line of every command (and picture option) that writes files, and the
+    files it writes."""
+    run = ["run", "--map", str(MAP), "--goal", "Go to room 103"]
+    bench = ["--env", str(root / "b" / "corridor.yaml"), "--methods", "frontier,ours",
+             "--workers", "1", "--quiet"]
+    tables = ["summary.json", "table.md", "table.tex"]
+    return {
+        "run --picture": ([*run, "--picture", str(out / "p.png")], [out / "p.png"]),
+        "run --figure": ([*run, "--figure", str(out / "f.png")], [out / "f.png"]),
+        "run --animation": ([*run, "--animation", str(out / "a.gif")], [out / "a.gif"]),
+        "map render": (["map", "render", str(MAP), "--out", str(out / "m.png"), "--dpi", "20"],
+                       [out / "m.png"]),
+        "map annotate": (["map", "annotate", str(root / "plan.yaml"), "--out",
+                          str(out / "a.yaml"), "--episodes", "2"],
+                         [out / "a.yaml", out / "a.episodes.yaml"]),
+        "bench": (["bench", *bench, "--out", str(out / "b")],
+                  [out / "b" / name for name in ("results.jsonl", *tables)]),
+        "bench-report": (["bench-report", str(root / "done"), "--out", str(out / "m")],
+                         [out / "m" / name for name in tables]),
+        "report": (["report", str(root / "done"), "--out", str(out / "r.html")],
+                   [out / "r.html"]),
+        "bench-plots": (["bench-plots", str(root / "done"), "--out", str(out)],
+                        [out / "spl_sr.png", out / "steps.png", out / "questions.png"]),
+        "deploy": (["deploy", "--config", str(root / "robot.yaml"), "--goal", "Go to room 10",
+                    "--picture", str(out / "d.png"), "--save-calibration",
+                    str(out / "cal.json")],
+                   [Path("deploy-small-h-shape.jsonl"), out / "d.png", out / "cal.json"]),
+        "deploy --log": (["deploy", "--config", str(root / "robot.yaml"), "--goal",
+                          "Go to room 10", "--log", str(out / "log.jsonl")],
+                         [out / "log.jsonl"]),
+    }
+
+
+WRITERS = sorted(writers(Path("r"), Path("o")))
+
+
+@pytest.mark.parametrize("name", WRITERS)
+def test_every_command_that_writes_says_what_it_wrote(
+        name: str, root: Path, tmp_path: Path, capsys: pytest.CaptureFixture[str],
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(tmp_path)
+    argv, files = writers(root, tmp_path / "out")[name]
+    (tmp_path / "out").mkdir()
+    capsys.readouterr()
+    assert main(argv) == 0
+    printed = "\n".join(capsys.readouterr())
+    # Each on one line (never wrapped): "wrote A (...) and B", "...; wrote A, B, C".
+    said = {token for line in printed.splitlines() if "wrote " in line
+            for token in re.split(r"[\s,()]+", line.partition("wrote ")[2])}
+    for path in files:
+        assert path.is_file(), path
+        assert str(path) in said, f"{name} wrote {path} without saying so: {printed[-600:]}"

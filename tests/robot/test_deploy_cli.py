@@ -22,8 +22,9 @@ def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
 
 
 @pytest.fixture
-def example(tmp_path: Path) -> Path:
-    """The shipped example, copied so its log lands in tmp_path."""
+def example(tmp_path: Path, monkeypatch: pytest.MonkeyPatch) -> Path:
+    """The shipped example, copied, and deploy run in tmp_path (where its log lands)."""
+    monkeypatch.chdir(tmp_path)
     return Path(shutil.copy(EXAMPLE, tmp_path / "robot.yaml"))
 
 
@@ -39,7 +40,8 @@ def test_deploy_sim_reaches_the_room(capsys: pytest.CaptureFixture[str], example
     assert code == 0, err
     obj = json.loads(out)
     assert obj["success"] and obj["robot"] == "sim" and obj["path"][0] == [5, 3]
-    log = example.parent / "deploy-small-h-shape.jsonl"
+    log = Path("deploy-small-h-shape.jsonl")  # where deploy runs, and it says so
+    assert err.splitlines() == [f"wrote {log} (the deployment's log, JSON lines)"]
     events = [json.loads(x) for x in log.read_text().splitlines()]
     assert events[0]["event"] == "config" and events[-1]["event"] == "end"
 
@@ -81,7 +83,7 @@ def test_save_calibration_and_picture(capsys: pytest.CaptureFixture[str], exampl
         (("format: signnav-robot/1", "format: signnav-robot/1\nspeed: 3"), [],
          "unknown key 'speed'"),
         (("resolution: 1.0", "resolution: -1.0"), [], "frame.resolution"),
-        (("method: ours", "method: teleport"), [], "unknown method 'teleport'"),
+        (("method: signnav", "method: teleport"), [], "unknown method 'teleport'"),
         (("sensor: window", "sensor: radar"), [], "sensor must be 'window'"),
         (None, ["--goal", "Go to room 999"], "no room '999'"),
         (None, ["--episode", "99"], "--episode must be 0-9"),
@@ -151,3 +153,25 @@ def test_ctrl_c_stops_the_robot_and_exits_130(capsys: pytest.CaptureFixture[str]
     events = [json.loads(x) for x in (example.parent / "deploy-small-h-shape.jsonl")
               .read_text().splitlines()]
     assert events[-1]["event"] == "stop" and events[-1]["why"] == "interrupted"
+
+
+def test_a_map_files_episodes_as_run_reads_them(capsys: pytest.CaptureFixture[str],
+                                                example: Path) -> None:
+    """--episode takes a map file's NAME.episodes.yaml, as signnav run --map does."""
+    from evaluation.conftest import write_building
+
+    building = write_building(example.parent, "tiny", width=11, episodes=3)
+    text = example.read_text().replace("map: small-h-shape", f"map: {building.name}")
+    example.write_text(text.replace("cell: [5, 3]", "cell: [2, 1]"))
+    for i in range(3):
+        code, out, err = run(capsys, "deploy", "--config", str(example), "--episode", str(i),
+                             "--robot", "sim", "--json")
+        assert code == 0, err
+        ran = run(capsys, "run", "--map", str(building), "--episode", str(i), "--json")
+        assert ran[0] == 0, ran[2]
+        assert json.loads(out)["goal"] == json.loads(ran[1])["goal"]
+    (example.parent / "tiny.episodes.yaml").unlink()
+    code, _, err = run(capsys, "deploy", "--config", str(example), "--episode", "0")
+    assert code == 2 and err.strip().endswith(
+        "--episode needs the map's episodes beside it, as tiny.episodes.yaml "
+        "(signnav map annotate writes them)")

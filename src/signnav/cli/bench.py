@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import sys
 import time
+from pathlib import Path
 from typing import Annotated
 
 import typer
@@ -36,6 +37,7 @@ from signnav.evaluation.suite import parse_shard, resolve_env, suite_envs
 from signnav.evaluation.tables import METHOD_TITLES, table_markdown
 from signnav.policies import POLICIES
 from signnav.policies.base import split_method
+from signnav.words import count
 
 
 def _methods(text: str | None) -> list[str]:
@@ -154,7 +156,7 @@ def bench(
                             on_start=bar.start, on_record=bar.advance)
     except KeyboardInterrupt:
         bar.stop()
-        console.print(f"signnav: interrupted; {bar.done} new episodes are kept in "
+        console.print(f"signnav: interrupted; {count(bar.done, 'new episode')} kept in "
                       f"{out}/{RESULTS_FILE}: rerun the same command to go on",
                       markup=False, highlight=False)
         raise
@@ -166,9 +168,15 @@ def bench(
     if not quiet:
         sys.stdout.write(table_markdown(outcome.summary))
     console.print(
-        f"ran {outcome.ran} episodes ({outcome.skipped} of {outcome.jobs} were done already) "
-        f"in {elapsed:.1f} s; wrote {out}/{{{RESULTS_FILE}, {SUMMARY_FILE}, {TABLE_MD_FILE}, "
-        f"{TABLE_TEX_FILE}}}", markup=False, highlight=False)
+        f"ran {count(outcome.ran, 'episode')} ({outcome.skipped} of {outcome.jobs} were done "
+        f"already) in {elapsed:.1f} s; wrote {_files(out, RESULTS_FILE, SUMMARY_FILE)}",
+        markup=False, highlight=False)
+
+
+def _files(folder: str, *first: str) -> str:
+    """The files a bench command wrote into ``folder``, each as a path."""
+    return ", ".join(str(Path(folder) / name)
+                     for name in (*first, TABLE_MD_FILE, TABLE_TEX_FILE))
 
 
 @app.command("bench-report")
@@ -186,6 +194,5 @@ def bench_report(
     if not quiet:
         sys.stdout.write(table_markdown(summary))
     episodes = sum(r.stats.episodes for r in summary.overall)
-    console.print(f"{episodes} episodes from {len(folders)} folder(s); wrote "
-                  f"{out or folders[0]}/{{{SUMMARY_FILE}, {TABLE_MD_FILE}, {TABLE_TEX_FILE}}}",
-                  markup=False, highlight=False)
+    console.print(f"{count(episodes, 'episode')} from {count(len(folders), 'folder')}; wrote "
+                  f"{_files(out or folders[0], SUMMARY_FILE)}", markup=False, highlight=False)

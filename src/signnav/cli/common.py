@@ -12,11 +12,13 @@ from typing import Any
 from signnav.errors import ConfigError, MapFormatError, OutputError
 from signnav.registry import parse_value
 from signnav.world.cells import Cell
+from signnav.world.episodes import EpisodeSet, load_episodes
 from signnav.world.grid import GridMap
 from signnav.world.mapfile import load_map
 
-__all__ = ["PICTURE_SUFFIXES", "check_picture", "draw_picture", "emit_json", "note_view",
-           "parse_cell", "reasoner_options", "resolve_map", "writable_path"]
+__all__ = ["PICTURE_SUFFIXES", "check_picture", "draw_picture", "emit_json", "map_episodes",
+           "note_view", "note_wrote", "parse_cell", "reasoner_options", "resolve_map",
+           "writable_path"]
 
 #: The picture types ``--out``/``--picture`` may name (what matplotlib writes here).
 PICTURE_SUFFIXES = (".png", ".jpg", ".jpeg", ".pdf", ".svg", ".svgz", ".tif", ".tiff",
@@ -102,6 +104,33 @@ def draw_picture(flag: str, out: str, draw: Callable[[Path], Path]) -> Path:
         if issubclass(w.category, PictureScaled):
             print(f"signnav: note: {w.message}", file=sys.stderr)
     return written
+
+
+def note_wrote(path: str | Path, detail: str = "") -> None:
+    """Say on stderr, in one line, that a file was written (stdout stays for --json)."""
+    print(f"wrote {path}" + (f" ({detail})" if detail else ""), file=sys.stderr)
+
+
+def map_episodes(env: str | None, map_path: str | Path | None,
+                 flag: str = "--episode") -> EpisodeSet:
+    """The shipped episodes of a built-in environment, or those beside a map file
+    (``NAME.episodes.yaml``, as ``signnav map annotate`` writes them)."""
+    if env is not None or (map_path is not None and not Path(map_path).exists()):
+        from signnav.buildings.catalog import load_env_episodes
+
+        return load_env_episodes(env or str(map_path))
+    assert map_path is not None
+    from signnav.evaluation.suite import file_env
+
+    try:
+        spec = file_env(map_path)
+    except ConfigError:
+        path = Path(map_path)
+        stem = path.name.removesuffix(path.suffix)
+        raise ConfigError(f"{path}: {flag} needs the map's episodes beside it, as "
+                          f"{stem}.episodes.yaml (signnav map annotate writes them)") from None
+    assert spec.episodes_path is not None
+    return load_episodes(spec.episodes_path)
 
 
 def emit_json(obj: Any) -> None:

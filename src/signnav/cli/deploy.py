@@ -9,8 +9,16 @@ import typer
 from rich.console import Console
 
 from signnav.cli.app import app
-from signnav.cli.common import check_picture, draw_picture, emit_json, parse_cell
-from signnav.errors import ConfigError
+from signnav.cli.common import (
+    check_picture,
+    draw_picture,
+    emit_json,
+    map_episodes,
+    note_wrote,
+    parse_cell,
+    writable_path,
+)
+from signnav.errors import ConfigError, SignnavError
 
 
 @app.command()
@@ -20,18 +28,20 @@ def deploy(
         "--goal", help='The command, e.g. "Go to room 621".')] = None,
     robot: Annotated[str, typer.Option("--robot", help="sim, spot or ros2.")] = "sim",
     episode: Annotated[int | None, typer.Option(
-        "--episode", help="Start and goal of a shipped episode of the config's built-in map.")
+        "--episode", help="Start and goal of an episode of the config's map (a built-in "
+                          "environment's, or those in NAME.episodes.yaml beside a map file).")
     ] = None,
     start: Annotated[str | None, typer.Option(
         "--start", help="Calibration cell ROW,COL (where the robot stands now).")] = None,
     facing: Annotated[str | None, typer.Option(
         "--facing", help="up, down, left, right, or a yaw in degrees (map frame).")] = None,
-    method: Annotated[str | None, typer.Option("--method", help="Override policy.method.")
-                      ] = None,
+    method: Annotated[str | None, typer.Option(
+        "--method", help="Override policy.method (default: signnav).")] = None,
     sensor: Annotated[str | None, typer.Option("--sensor", help="Override policy.sensor.")
                       ] = None,
-    log: Annotated[str | None, typer.Option("--log", help="JSON-lines log (else the config's).")
-                   ] = None,
+    log: Annotated[str | None, typer.Option(
+        "--log", help="JSON-lines log to append to (else the config's log:, else "
+                      "deploy-MAP.jsonl where deploy runs).")] = None,
     save_calibration: Annotated[str | None, typer.Option(
         "--save-calibration", help="Write the calibration taken at the start to this file.")
     ] = None,
@@ -50,15 +60,19 @@ def deploy(
         raise ConfigError(f"--robot must be one of {', '.join(ROBOTS)}, got {robot!r}")
     if picture is not None:
         check_picture("--picture", picture)
+    if save_calibration is not None:
+        writable_path(save_calibration, "--save-calibration")
     cfg = load_config(config)
+    log_path = writable_path(log or cfg.log or f"deploy-{_file_stem(cfg.map_name)}.jsonl",
+                             "--log")
     cell = parse_cell(start) if start is not None else None
     command = goal
     if episode is not None:
-        from signnav.buildings.catalog import ENV_NAMES, load_env_episodes
+        from signnav.buildings.catalog import ENV_NAMES
 
-        if cfg.spec.map not in ENV_NAMES:
-            raise ConfigError("--episode needs a config whose map is a built-in environment")
-        episodes = load_env_episodes(cfg.spec.map)
+        built_in = cfg.spec.map in ENV_NAMES
+        episodes = map_episodes(cfg.spec.map if built_in else None,
+                                None if built_in else cfg.base / cfg.spec.map)
         if not 0 <= episode < len(episodes):
             raise ConfigError(f"--episode must be 0-{len(episodes) - 1} for {cfg.spec.map}, "
                               f"got {episode}")
@@ -75,16 +89,24 @@ def deploy(
         if isinstance(yaw, float) and not math.isfinite(yaw):
             raise ConfigError(f"--facing must be up, down, left, right or a yaw in degrees, "
                               f"got {facing!r}")
-    result = run_deployment(cfg, robot, command, cell=cell, facing=yaw, log_path=log,
-                            save_calibration=save_calibration, method=method, sensor=sensor,
-                            seed=seed)
+    try:
+        result = run_deployment(cfg, robot, command, cell=cell, facing=yaw,
+                                log_path=log_path, save_calibration=save_calibration,
+                                method=method, sensor=sensor, seed=seed)
+    except SignnavError as exc:
+        if log_path.is_file():  # the log says what happened up to the failure
+            exc.args = (f"{exc} (the log: {log_path})", *exc.args[1:])
+        raise
+    note_wrote(log_path, "the deployment's log, JSON lines")
+    if save_calibration is not None:
+        note_wrote(save_calibration, "the calibration taken at the start")
     if picture is not None:
         from signnav.visualisation.episode import render_episode
 
         title = (f"deploy {robot} on {cfg.map_name}: room {result.goal}, {result.reason}, "
                  f"{result.moves} moves")
-        draw_picture("--picture", picture, lambda p: render_episode(
-            cfg.map, result.path, p, goal=result.goal, title=title))
+        note_wrote(draw_picture("--picture", picture, lambda p: render_episode(
+            cfg.map, result.path, p, goal=result.goal, title=title)))
     if as_json:
         emit_json({"robot": robot, "map": cfg.map_name, **result.to_dict()})
         return
@@ -93,3 +115,9 @@ def deploy(
         f"deploy {robot} on {cfg.map_name}: {verdict} room {result.goal} after {result.steps} "
         f"steps ({result.moves} waypoints sent, {result.failed_moves} not reached, "
         f"{result.refused} refused) in {result.elapsed_s:.1f} s")
+
+
+def _file_stem(name: str) -> str:
+    """A map's name as part of a file name (a path's last part, without odd characters)."""
+    stem = name.replace("\\", "/").rsplit("/", 1)[-1].removesuffix(".yaml")
+    return "".join(ch if ch.isalnum() or ch in "-_." else "-" for ch in stem) or "map"

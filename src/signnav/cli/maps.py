@@ -11,6 +11,7 @@ from rich.text import Text
 from signnav.buildings.catalog import resolve_map
 from signnav.cli.app import map_app
 from signnav.cli.common import emit_json
+from signnav.words import count
 from signnav.world.cells import CellKind
 from signnav.world.grid import GridMap
 
@@ -117,8 +118,8 @@ def annotate(
     save_map(building.map, target)
     ep_path = target.with_name(target.name.removesuffix(target.suffix) + ".episodes.yaml")
     save_episodes(building.episodes, ep_path)
-    info = summary(building.map)
-    Console(stderr=True).print(
-        f"wrote {target} ({info['rows']} x {info['cols']}, {info['rooms']} rooms, "
-        f"{info['signs']} signs) and {ep_path} ({len(building.episodes)} episodes)",
-        markup=False, highlight=False)
+    rows, cols = building.map.shape
+    Console(stderr=True, soft_wrap=True).print(
+        f"wrote {target} ({rows} x {cols}, {count(len(building.map.rooms), 'room')}, "
+        f"{count(len(building.map.signs), 'sign')}) and {ep_path} "
+        f"({count(len(building.episodes), 'episode')})", markup=False, highlight=False)

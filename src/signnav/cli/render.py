@@ -5,11 +5,10 @@ from __future__ import annotations
 from typing import Annotated
 
 import typer
-from rich.console import Console
 
 from signnav.buildings.catalog import resolve_map
 from signnav.cli.app import map_app
-from signnav.cli.common import check_picture, draw_picture
+from signnav.cli.common import check_picture, draw_picture, note_wrote
 from signnav.visualisation.render import render_map
 
 
@@ -26,4 +25,4 @@ def render(
     name, grid_map = resolve_map(source)
     path = draw_picture("--out", out, lambda p: render_map(grid_map, p, labels=not no_labels,
                                                            dpi=dpi))
-    Console().print(f"wrote {path} ({name}, {grid_map.shape[0]} x {grid_map.shape[1]})")
+    note_wrote(path, f"{name}, {grid_map.shape[0]} x {grid_map.shape[1]}")

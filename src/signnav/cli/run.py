@@ -2,7 +2,6 @@
 
 from __future__ import annotations
 
-from pathlib import Path
 from typing import TYPE_CHECKING, Annotated, Any
 
 import typer
@@ -13,7 +12,9 @@ from signnav.cli.common import (
     check_picture,
     draw_picture,
     emit_json,
+    map_episodes,
     note_view,
+    note_wrote,
     parse_cell,
     reasoner_options,
     resolve_map,
@@ -21,10 +22,10 @@ from signnav.cli.common import (
 )
 from signnav.errors import ConfigError
 from signnav.evaluation.runner import run_episode
-from signnav.policies.base import Policy, split_method
+from signnav.policies.base import DEFAULT_METHOD, Policy, split_method
 from signnav.reasoning.base import Reasoner
 from signnav.world.cells import Action
-from signnav.world.episodes import Episode, EpisodeSet, load_episodes
+from signnav.world.episodes import Episode
 from signnav.world.observation import parse_sensor
 
 if TYPE_CHECKING:
@@ -41,7 +42,9 @@ def run(
     goal: Annotated[str | None, typer.Option(
         "--goal", help='The command, e.g. "Go to room 621".')] = None,
     start: Annotated[str | None, typer.Option("--start", help="Start cell ROW,COL.")] = None,
-    method: Annotated[str, typer.Option("--method", help="Navigation method.")] = "frontier",
+    method: Annotated[str, typer.Option(
+        "--method", help="Navigation method, NAME[:KEY=VALUE]... (default: signnav).")
+    ] = DEFAULT_METHOD,
     llm: Annotated[str, typer.Option(
         "--llm", help="Reasoning backend: rules (offline default), openai or llamacpp.")] = "rules",
     base_url: Annotated[str | None, typer.Option(
@@ -88,7 +91,7 @@ def run(
     note_view(view, grid_map)
     index = 0
     if episode is not None:
-        episodes = _episodes(env, map_path)
+        episodes = map_episodes(env, map_path)
         if not 0 <= episode < len(episodes):
             raise ConfigError(f"--episode must be 0-{len(episodes) - 1} for {name}, "
                               f"got {episode}")
@@ -131,8 +134,8 @@ def run(
 
         title = (f"{record.method} on {name}: room {record.goal}, {record.steps} steps "
                  f"(shortest {record.shortest}), SPL {record.spl:.2f}")
-        draw_picture("--picture", picture, lambda p: render_episode(
-            grid_map, record.path, p, goal=record.goal, title=title))
+        note_wrote(draw_picture("--picture", picture, lambda p: render_episode(
+            grid_map, record.path, p, goal=record.goal, title=title)))
     if as_json:
         emit_json(record.to_dict())
         return
@@ -143,26 +146,6 @@ def run(
         + (f", {record.llm_calls} questions to {record.llm}" if record.llm_calls else "")
         + f", {record.ms_per_step:.2f} ms/step"
     )
-
-
-def _episodes(env: str | None, map_path: str | None) -> EpisodeSet:
-    """The shipped episodes of ``--env``, or those beside ``--map`` (NAME.episodes.yaml)."""
-    if env is not None or (map_path is not None and not Path(map_path).exists()):
-        from signnav.buildings.catalog import load_env_episodes
-
-        return load_env_episodes(env or str(map_path))
-    assert map_path is not None
-    from signnav.evaluation.suite import file_env
-
-    try:
-        spec = file_env(map_path)
-    except ConfigError:
-        path = Path(map_path)
-        stem = path.name.removesuffix(path.suffix)
-        raise ConfigError(f"{path}: --episode needs the map's episodes beside it, as "
-                          f"{stem}.episodes.yaml (signnav map annotate writes them)") from None
-    assert spec.episodes_path is not None
-    return load_episodes(spec.episodes_path)
 
 
 def _picture_options(figure: str | None, at_steps: str | None, animation: str | None,
@@ -219,13 +202,16 @@ def _draw(capture: EpisodeCapture, record: EpisodeRecord, name: str, figure: str
                 raise ConfigError(f"--at-steps {keep[-1]} is past the episode's last step "
                                   f"({capture.steps})")
             steps = keep or even_steps(capture.available(), 4)
-            render_frames_figure(capture.frames(record.path, steps), figure, title=title,
-                                 goal=record.goal)
+            note_wrote(render_frames_figure(capture.frames(record.path, steps), figure,
+                                            title=title, goal=record.goal),
+                       "steps " + ", ".join(map(str, steps)))
         if animation is not None:
             from signnav.visualisation.animation import render_animation
 
-            render_animation(capture.frames(record.path, capture.select(frames)), animation,
-                             total=capture.steps, title=f"{record.method} on {name}")
+            shown = capture.select(frames)
+            note_wrote(render_animation(capture.frames(record.path, shown), animation,
+                                        total=capture.steps, title=f"{record.method} on {name}"),
+                       f"{len(shown)} frames of {capture.steps} steps")
     except OSError as exc:
         raise ConfigError(f"cannot write a picture: {exc.strerror or exc}") from None
 

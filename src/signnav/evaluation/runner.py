@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING, Any
 from signnav.errors import ConfigError
 from signnav.evaluation.metrics import EndReason, EpisodeRecord, spl
 from signnav.planning.bfs import shortest_length
-from signnav.policies.base import Policy, Task, build_policy, needs_reasoner
+from signnav.policies.base import DEFAULT_METHOD, Policy, Task, build_policy, needs_reasoner
 from signnav.reasoning.base import GroundTruthReasoner
 from signnav.reasoning.tape import AnswerTape
 from signnav.world.cells import Action
@@ -82,7 +82,7 @@ def run_episode(
     grid_map: GridMap,
     episode: Episode,
     *,
-    method: str | Policy = "frontier",
+    method: str | Policy = DEFAULT_METHOD,
     reasoner: Reasoner | None = None,
     options: Mapping[str, Any] | None = None,
     view: int | None = None,

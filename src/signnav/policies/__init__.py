@@ -9,6 +9,7 @@ from signnav.policies import (  # noqa: F401  (register the built-ins)
     signnav_method,
 )
 from signnav.policies.base import (
+    DEFAULT_METHOD,
     POLICIES,
     BeliefView,
     Believes,
@@ -20,5 +21,5 @@ from signnav.policies.base import (
     make_policy,
 )
 
-__all__ = ["POLICIES", "BeliefView", "Believes", "MemoryPolicy", "Policy", "PolicySetup",
-           "PolicyStats", "Task", "make_policy"]
+__all__ = ["DEFAULT_METHOD", "POLICIES", "BeliefView", "Believes", "MemoryPolicy", "Policy",
+           "PolicySetup", "PolicyStats", "Task", "make_policy"]

@@ -16,6 +16,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field
 
 from signnav.errors import ConfigError, MapFormatError, SignnavError
+from signnav.policies.base import DEFAULT_METHOD
 from signnav.robot.calibration import Calibration
 from signnav.robot.frame import GridFrame, Pose2D
 from signnav.robot.loop import DeployLimits
@@ -50,7 +51,7 @@ class CalibrationSpec(_Strict):
 
 
 class PolicySpec(_Strict):
-    method: str = "ours"
+    method: str = DEFAULT_METHOD
     llm: str = "rules"
     llm_options: dict[str, Any] = {}
     sensor: str = "window"

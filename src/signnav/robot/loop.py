@@ -72,28 +72,37 @@ class DeployLimits:
 
 
 class DeployLog:
-    """JSON lines, one an event, each with the clock's ``t``, written as they happen."""
+    """JSON lines, one an event, each with the clock's ``t``, written as they happen.
+
+    A log file is created at the first event, so a deployment that fails before it
+    starts (an unreachable robot) leaves none behind.
+    """
 
     def __init__(self, path: str | Path | None = None, *, stream: IO[str] | None = None,
                  clock: Callable[[], float] = time.monotonic) -> None:
         self.events: list[dict[str, Any]] = []
         self._fh: IO[str] | None = stream
+        self._path = Path(path) if path is not None else None
         self._own = False
-        if path is not None:
-            try:
-                self._fh = Path(path).open("a", encoding="utf-8")  # noqa: SIM115 - closed by close()
-            except OSError as exc:
-                raise ConfigError(f"{path}: cannot write the log ({exc.strerror or exc})") \
-                    from None
-            self._own = True
         self.clock = clock
+
+    def _open(self) -> IO[str] | None:
+        if self._fh is None and self._path is not None and not self._own:
+            try:
+                self._fh = self._path.open("a", encoding="utf-8")  # closed by close()
+            except OSError as exc:
+                raise ConfigError(f"{self._path}: cannot write the log "
+                                  f"({exc.strerror or exc})") from None
+            self._own = True
+        return self._fh
 
     def write(self, event: str, **fields: Any) -> None:
         record = {"t": round(self.clock(), 4), "event": event, **fields}
         self.events.append(record)
-        if self._fh is not None:
-            self._fh.write(json.dumps(record, ensure_ascii=False) + "\n")
-            self._fh.flush()
+        fh = self._open()
+        if fh is not None:
+            fh.write(json.dumps(record, ensure_ascii=False) + "\n")
+            fh.flush()
 
     def close(self) -> None:
         if self._own and self._fh is not None:

@@ -25,7 +25,7 @@ from numpy.typing import NDArray
 
 from signnav.agent.memory import AgentMemory
 from signnav.errors import ConfigError
-from signnav.policies.base import Believes, Policy
+from signnav.policies.base import DEFAULT_METHOD, Believes, Policy
 from signnav.world.cells import Action, Cell
 from signnav.world.grid import Label
 
@@ -255,7 +255,7 @@ def capture_episode(
     grid_map: GridMap,
     episode: Episode,
     *,
-    method: str = "frontier",
+    method: str = DEFAULT_METHOD,
     reasoner: Reasoner | None = None,
     max_frames: int = 120,
     keep: Iterable[int] = (),
