@@ -126,6 +126,30 @@ def test_invalid_answers_are_asked_again_then_fail(
     assert r.usage.failures == 1
 
 
+def test_an_invalid_answer_is_cached_as_invalid_with_its_reason(
+        server: FakeServer, tmp_path: Path, spot_view: Snapshot) -> None:
+    """A rerun does not ask again what got no valid answer (a 6-minute episode with a
+    small local model took 3 m 44 s again before); a transient failure is not cached."""
+    cache = tmp_path / "cache"
+    server.script(*[Reply(body=chat_body("no JSON here"))] * 2)
+    first = make(server, tmp_path, cache=True, cache_dir=str(cache), max_invalid=1)
+    with pytest.raises(ReasonerError, match="no valid answer after 2 tries") as asked:
+        first.predict_region(spot_view, "621")
+    assert len(server.requests) == 2
+    again = make(server, tmp_path, cache=True, cache_dir=str(cache), max_invalid=1)
+    with pytest.raises(ReasonerError, match="cached from an earlier run") as cached:
+        again.predict_region(spot_view, "621")  # nothing scripted: from the cache
+    assert len(server.requests) == 2
+    assert str(asked.value).split(": ", 1)[1] in str(cached.value)  # with the reason
+    assert (again.usage.calls, again.usage.cache_hits, again.usage.failures) == (1, 1, 1)
+    # A server that is down is not an answer: nothing is cached, the next run asks.
+    server.script(Reply(status=503, body={"error": "busy"}), Reply(body=chat_body(GOOD)))
+    down = make(server, tmp_path, cache=True, cache_dir=str(cache), max_retries=0)
+    with pytest.raises(ReasonerError, match="gave up"):
+        down.predict_region(spot_view, "622")
+    assert down.predict_region(spot_view, "622").region == "up"
+
+
 def test_malformed_http_body(server: FakeServer, tmp_path: Path, spot_view: Snapshot) -> None:
     server.script(Reply(body="<html>oops</html>"), Reply(body={"unexpected": True}))
     with pytest.raises(ReasonerError):

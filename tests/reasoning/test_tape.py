@@ -3,23 +3,13 @@
 from __future__ import annotations
 
 import json
-from collections.abc import Sequence
 
 import pytest
 
-from signnav.agent.memory import Snapshot
 from signnav.buildings.catalog import load_env, load_env_episodes
-from signnav.errors import ReasonerError
 from signnav.evaluation.runner import run_episode
 from signnav.reasoning import make_reasoner
-from signnav.reasoning.base import (
-    ActionChoice,
-    ActionStyle,
-    HistoryItem,
-    RegionPrediction,
-    SignReading,
-    Usage,
-)
+from signnav.reasoning.base import Reasoner, RegionPrediction, SignReading
 from signnav.reasoning.tape import (
     ReplayReasoner,
     TapeMismatch,
@@ -73,33 +63,10 @@ def test_a_tape_replayed_on_another_episode_is_refused() -> None:
         ReplayReasoner({})
 
 
-class Flaky:
-    """A backend that fails every other question (a fake for this unit test)."""
-
-    name = "flaky"
-
-    def __init__(self) -> None:
-        self.usage = Usage()
-        self.inner = make_reasoner("rules")
-
-    def predict_region(self, snapshot: Snapshot, goal: str) -> RegionPrediction:
-        self.usage.calls += 1
-        if self.usage.calls % 2 == 0:
-            raise ReasonerError("flaky: no valid answer after 2 tries: not JSON")
-        return self.inner.predict_region(snapshot, goal)
-
-    def choose_action(self, snapshot: Snapshot, goal: str, history: Sequence[HistoryItem],
-                      *, style: ActionStyle | None = None,
-                      view: int | None = None) -> ActionChoice:
-        raise NotImplementedError
-
-    def extract_goal(self, command: str) -> str:
-        return self.inner.extract_goal(command)
-
-
-def test_failed_answers_are_recorded_with_their_reason_and_replayed_as_failures() -> None:
+def test_failed_answers_are_recorded_with_their_reason_and_replayed_as_failures(
+        flaky: type[Reasoner]) -> None:
     grid_map, episode = load_env("small-plaza"), load_env_episodes("small-plaza")[3]
-    record = run_episode(grid_map, episode, method="ours:query=every-step", reasoner=Flaky(),
+    record = run_episode(grid_map, episode, method="ours:query=every-step", reasoner=flaky(),
                          index=3)
     errors = [a for a in record.answers["asked"] if "error" in a]
     assert errors and record.llm_failures == len(errors)

@@ -9,6 +9,7 @@ from rich.console import Console
 from signnav.buildings.catalog import load_env, load_env_episodes
 from signnav.evaluation.runner import run_episode
 from signnav.policies.base import Policy
+from signnav.reasoning.base import Reasoner
 from signnav.visualisation.terminal import TerminalView, seen_text
 from signnav.world.cells import Action
 
@@ -64,4 +65,27 @@ def test_terminal_view_prints_questions_plainly_elsewhere() -> None:
         record = run_episode(load_env("small-plaza"), load_env_episodes("small-plaza")[3],
                              method="ours", observer=view)
     lines = buf.getvalue().splitlines()
-    assert len(lines) == record.llm_calls and all("asked the reasoner" in ln for ln in lines)
+    assert len(lines) == record.llm_calls and all(": asked: region=" in ln for ln in lines)
+
+
+def test_a_failed_answer_and_its_fallback_are_marked(flaky: type[Reasoner]) -> None:
+    """--watch says when an answer failed, why, and that frontier exploration took the
+    step; a capture (the animation, the figure) keeps the same note."""
+    from signnav.visualisation.capture import capture_episode
+
+    buf = io.StringIO()
+    with TerminalView(Console(file=buf, force_terminal=False, width=200), delay=0) as view:
+        record = run_episode(load_env("small-plaza"), load_env_episodes("small-plaza")[3],
+                             method="ours:query=every-step", reasoner=flaky(), observer=view)
+    lines = buf.getvalue().splitlines()
+    failed = [ln for ln in lines if "NO VALID ANSWER" in ln]
+    assert len(failed) == record.llm_failures > 0 and len(lines) == record.llm_calls
+    assert all(f"({flaky.REASON}); frontier exploration this step" in ln  # type: ignore[attr-defined]
+               for ln in failed)
+    _, capture = capture_episode(load_env("small-plaza"), load_env_episodes("small-plaza")[3],
+                                 method="ours:query=every-step", reasoner=flaky())
+    frames = capture.frames(record.path, capture.available())
+    marked = [f for f in frames if f.failure]
+    assert marked and all(f.fallback and "NO VALID ANSWER" in f.note for f in marked)
+    assert all("moved" in f.note for f in frames if f.asked and not f.failure
+               and f.moved is not None)

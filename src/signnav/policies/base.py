@@ -59,6 +59,12 @@ class PolicyStats:
     llm_failures: int = 0
     fallback_steps: int = 0  # steps decided by frontier exploration instead of the reasoner
     extra: dict[str, Any] = field(default_factory=dict)
+    last_failure: str = ""  # why the last failed question failed, for pictures and people
+
+    def failed(self, error: Exception) -> None:
+        """Count a question that got no valid answer, and keep why."""
+        self.llm_failures += 1
+        self.last_failure = str(error)
 
 
 @runtime_checkable

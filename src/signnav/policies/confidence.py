@@ -205,8 +205,8 @@ class ConfidenceGridPolicy(FrontierPolicy):
         try:
             assert self.task is not None
             self._answer = self.reasoner.predict_region(self.memory.snapshot(), self.task.goal)
-        except ReasonerError:
-            self.stats.llm_failures += 1
+        except ReasonerError as exc:
+            self.stats.failed(exc)
             self._answer = None
         return self._answer
 

@@ -73,8 +73,7 @@ class FrontierPolicy(MemoryPolicy):
         subgoal = self.heading()
         if subgoal is None and not self._endgame and self._frontier_at != self.decisions:
             subgoal = aim
-        caption = "" if answer is None else \
-            f"region={answer.region}" + (f" pattern={answer.pattern}" if answer.pattern else "")
+        caption = "" if answer is None else answer_caption(answer)
         return BeliefView(kind=kind, grid=read_only(grid), subgoal=subgoal, answer=caption)
 
     def heading(self) -> Cell | None:
@@ -153,3 +152,17 @@ def _make_sampled(setup: PolicySetup) -> SampledFrontierPolicy:
 
 method_options("frontier", FrontierConfig)
 method_options("frontier-sampled", FrontierConfig)
+
+
+#: What an answer's evidence is, in words (a model's answers give none: only reasons).
+EVIDENCE_WORDS = {"sign": "from a sign", "pattern": "from the numbering",
+                  "none": "no evidence given"}
+
+
+def answer_caption(answer: RegionPrediction) -> str:
+    """A region answer as a caption: the region, what it rests on, and why in brief."""
+    why = " ".join((answer.reasoning or answer.pattern).split())
+    if len(why) > 90:
+        why = why[:87] + "..."
+    return (f"region={answer.region} ({EVIDENCE_WORDS.get(answer.evidence, answer.evidence)})"
+            + (f": {why}" if why else ""))

@@ -63,8 +63,8 @@ class LLMOnlyPolicy(FrontierPolicy):
                 self.question(obs), self.task.goal, self.history[-self.history_size:],
                 style=self.style, view=self.task.view,
             )
-        except ReasonerError:
-            self.stats.llm_failures += 1
+        except ReasonerError as exc:
+            self.stats.failed(exc)
             self.stats.fallback_steps += 1
             return self.explore(obs)
         self.history.append(HistoryItem(position=self.memory.position, action=choice.action,

@@ -234,8 +234,8 @@ class SignnavPolicy(FrontierPolicy):
         self.stats.llm_calls += 1
         try:
             answer = self.reasoner.predict_region(mem.snapshot(), self.task.goal)
-        except ReasonerError:
-            self.stats.llm_failures += 1
+        except ReasonerError as exc:
+            self.stats.failed(exc)
             return
         self._answer = answer
         if self._backend_reads:

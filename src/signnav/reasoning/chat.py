@@ -191,6 +191,14 @@ class ChatReasoner:
         self.usage.calls += 1
         if self._cache is not None:
             hit = self._cache.get(request)
+            if hit is not None and isinstance(hit.get("invalid"), str):
+                # Asked before and no valid answer came: asking again costs the same and
+                # (at temperature 0) gets the same. Delete the cache or give cache=false
+                # to ask anew.
+                self.usage.cache_hits += 1
+                self.usage.failures += 1
+                raise ReasonerError(f"{self.name}: {hit['invalid']} (cached from an "
+                                    "earlier run)")
             if hit is not None:
                 try:
                     answer = parse_answer(str(hit.get("text", "")), model)
@@ -214,8 +222,10 @@ class ChatReasoner:
                 invalid += 1
                 if invalid > self.config.max_invalid:
                     self.usage.failures += 1
-                    raise ReasonerError(f"{self.name}: no valid answer after {invalid} "
-                                        f"tries: {problem}") from None
+                    reason = f"no valid answer after {invalid} tries: {problem}"
+                    if self._cache is not None:  # a rerun gets the same verdict, free
+                        self._cache.put(request, {"invalid": reason})
+                    raise ReasonerError(f"{self.name}: {reason}") from None
                 continue
             if self._cache is not None:
                 self._cache.put(request, {"text": completion.text,

@@ -22,6 +22,7 @@ from signnav.visualisation.raster import (
     CAPTION,
     NOTE,
     PALETTE,
+    ROOM,
     TEXT,
     WHITE,
     belief_index,
@@ -89,10 +90,12 @@ def compose_frame(frame: Frame, *, total: int, title: str, scale: int, side_by_s
     head = f"{title}  step {frame.step}/{total}, {frame.questions} questions{peak}"
     chars = max(20, width // 6)
     draw.text((4, 2), textwrap.shorten(head, width=chars), fill=TEXT, font=font)
-    if frame.answer:
-        line = ("asked: " if frame.asked else "last answer: ") + frame.answer
+    note = frame.note
+    if note or frame.answer:  # a failed answer and a fallback step in red
+        line = note or "last answer: " + frame.answer
         draw.text((4, 17), textwrap.shorten(line, width=chars),
-                  fill=CAPTION if frame.asked else NOTE, font=font)
+                  fill=ROOM if frame.failure or frame.fallback else
+                  CAPTION if note else NOTE, font=font)
     out: NDArray[np.uint8] = np.asarray(image)
     return out
 

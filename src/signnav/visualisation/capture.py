@@ -35,7 +35,8 @@ if TYPE_CHECKING:
     from signnav.world.episodes import Episode
     from signnav.world.grid import GridMap
 
-__all__ = ["EpisodeCapture", "Frame", "capture_episode", "even_steps", "parse_steps"]
+__all__ = ["EpisodeCapture", "Frame", "belief_change", "capture_episode", "even_steps",
+           "normalised", "parse_steps", "step_note"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -54,6 +55,13 @@ class Frame:
         answer: The reasoner's last answer as a caption, or "".
         asked: Whether the policy asked its reasoner at this step.
         questions: Questions asked up to and including this step.
+        failure: Why this step's question got no valid answer, or "" (it got one, or
+            none was asked).
+        fallback: Whether this step was decided by frontier exploration instead of the
+            reasoner (its answer failed, or the method escaped a loop).
+        moved: How much of the belief this step's answer moved (total variation between
+            the normalised beliefs before and after, in [0, 1]), or ``None`` when no
+            question was asked or the method keeps no belief grid.
     """
 
     step: int
@@ -67,10 +75,19 @@ class Frame:
     answer: str
     asked: bool
     questions: int
+    failure: str = ""
+    fallback: bool = False
+    moved: float | None = None
 
     @property
     def position(self) -> Cell:
         return self.path[-1]
+
+    @property
+    def note(self) -> str:
+        """What this step's question got (:func:`step_note`)."""
+        return step_note(asked=self.asked, answer=self.answer, failure=self.failure,
+                         fallback=self.fallback, moved=self.moved)
 
 
 @dataclass(frozen=True, slots=True)
@@ -86,6 +103,9 @@ class _Step:
     answer: str
     asked: bool
     questions: int
+    failure: str
+    fallback: bool
+    moved: float | None
 
 
 class EpisodeCapture:
@@ -111,6 +131,8 @@ class EpisodeCapture:
         self._kept: dict[int, NDArray[np.float32]] = {}
         self._last: tuple[int, NDArray[np.float32]] | None = None
         self._calls = 0
+        self._failures = 0
+        self._fallbacks = 0
         self.has_belief = False
 
     @property
@@ -134,16 +156,23 @@ class EpisodeCapture:
         self._kinds.ravel()[changed] = kinds_new
         if len(memory.labels) > len(self._labels):
             self._labels.extend(list(memory.labels.items())[len(self._labels):])
-        calls = policy.stats.llm_calls
+        stats = policy.stats
+        calls = stats.llm_calls
         asked, self._calls = calls > self._calls, calls
+        failed, self._failures = stats.llm_failures > self._failures, stats.llm_failures
+        fallback, self._fallbacks = stats.fallback_steps > self._fallbacks, stats.fallback_steps
         view = policy.belief_view() if isinstance(policy, Believes) else None
         grid = None if view is None or view.grid is None else \
             np.asarray(view.grid, dtype=np.float32)
+        moved = None
+        if asked and grid is not None and self._last is not None and self._last[0] == n - 1:
+            moved = belief_change(self._last[1], grid)
         self._steps.append(_Step(
             changed=changed, occupancy=occ_new, kinds=kinds_new, labels=len(self._labels),
             kind=view.kind if view is not None else "none",
             subgoal=view.subgoal if view is not None else None,
-            answer=view.answer if view is not None else "", asked=asked, questions=calls))
+            answer=view.answer if view is not None else "", asked=asked, questions=calls,
+            failure=stats.last_failure if failed else "", fallback=fallback, moved=moved))
         if grid is None:
             return
         self.has_belief = True
@@ -219,8 +248,41 @@ class EpisodeCapture:
                 labels=dict(self._labels[:s.labels]),
                 path=list(path[:min(n, len(path) - 1) + 1]), kind=s.kind,
                 grid=grids.get(n), subgoal=s.subgoal, answer=s.answer, asked=s.asked,
-                questions=s.questions))
+                questions=s.questions, failure=s.failure, fallback=s.fallback,
+                moved=s.moved))
         return out
+
+
+def step_note(*, asked: bool, answer: str, failure: str = "", fallback: bool = False,
+              moved: float | None = None) -> str:
+    """What a step's question got, in words, for every picture and the terminal: the
+    answer (and how much of the belief the step moved), a failed answer with its reason,
+    and a step frontier exploration decided instead of the reasoner. "" for a step that
+    asked nothing and fell back to nothing."""
+    if asked and failure:
+        return f"asked: NO VALID ANSWER ({failure}); frontier exploration this step"
+    parts = []
+    if asked:
+        parts.append(f"asked: {answer}" if answer else "asked")
+        if moved is not None:
+            parts.append(f"the step moved {100 * moved:.0f}% of the belief")
+    if fallback:
+        parts.append("frontier exploration this step (fallback)")
+    return "; ".join(parts)
+
+
+def normalised(grid: NDArray[np.floating]) -> NDArray[np.float64]:
+    """A belief grid as a probability over cells (sums to 1; all zero stays zero)."""
+    g = np.clip(np.asarray(grid, dtype=np.float64), 0.0, None)
+    total = float(g.sum())
+    out: NDArray[np.float64] = g / total if total > 0 else g
+    return out
+
+
+def belief_change(before: NDArray[np.floating], after: NDArray[np.floating]) -> float:
+    """How much of the belief moved: the total variation distance between the two grids
+    as probabilities over cells (0: unchanged, 1: moved entirely elsewhere)."""
+    return float(0.5 * np.abs(normalised(after) - normalised(before)).sum())
 
 
 def _thin(items: Sequence[int], count: int) -> list[int]:

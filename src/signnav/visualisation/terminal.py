@@ -5,7 +5,8 @@ On a terminal it redraws (rich ``Live``) a window of the seen grid around the ag
 walls ``#``, free ``.``, doors ``+``, signs ``S``, room ids ``r``, unknown cells blank or,
 for a method with a belief grid, shaded by that belief; the agent ``@``, its subgoal
 ``X``, its path in orange. When the output is not a terminal it prints one plain line per
-question instead.
+question instead. A question that got no valid answer says so, with the reason, and a
+step frontier exploration decided instead of the reasoner is marked as a fallback.
 """
 
 from __future__ import annotations
@@ -18,6 +19,8 @@ from numpy.typing import NDArray
 
 from signnav.agent.memory import AgentMemory
 from signnav.policies.base import Believes, Policy
+from signnav.visualisation.capture import step_note
+from signnav.words import count
 from signnav.world.cells import Action, Cell, CellKind
 
 if TYPE_CHECKING:
@@ -84,6 +87,8 @@ class TerminalView:
         self.live: Live | None = None
         self._path: set[Cell] = set()
         self._calls = 0
+        self._failures = 0
+        self._fallbacks = 0
 
     @property
     def interactive(self) -> bool:
@@ -105,25 +110,32 @@ class TerminalView:
     def __call__(self, moves: int, policy: Policy, action: Action | None) -> None:
         memory = getattr(policy, "memory", None)
         view = policy.belief_view() if isinstance(policy, Believes) else None
-        calls = policy.stats.llm_calls
-        asked, self._calls = calls > self._calls, calls
-        answer = view.answer if view is not None else ""
+        stats = policy.stats
+        asked, self._calls = stats.llm_calls > self._calls, stats.llm_calls
+        failed, self._failures = stats.llm_failures > self._failures, stats.llm_failures
+        fallback, self._fallbacks = stats.fallback_steps > self._fallbacks, stats.fallback_steps
+        calls = stats.llm_calls
+        note = step_note(asked=asked, answer=view.answer if view is not None else "",
+                         failure=stats.last_failure if failed else "", fallback=fallback)
         if self.live is None:
-            if asked:
-                self.console.print(f"step {moves + 1}: asked the reasoner"
-                                   + (f": {answer}" if answer else ""),
-                                   markup=False, highlight=False)
+            if asked or failed:
+                self.console.print(f"step {moves + 1}: {note}", markup=False, highlight=False,
+                                   soft_wrap=True)
             return
         if not isinstance(memory, AgentMemory):
             return
         from rich.panel import Panel
+        from rich.text import Text
 
         self._path.add(memory.position)
         size = self.console.size
         body = seen_text(memory, belief=None if view is None else view.grid,
                          subgoal=None if view is None else view.subgoal, path=self._path,
                          rows=max(5, size.height - 6), cols=max(10, size.width - 4))
-        caption = f"step {moves + 1}, {calls} questions" + (f" | {answer}" if answer else "")
-        self.live.update(Panel(body, title=self.title, subtitle=caption), refresh=True)
+        caption = f"step {moves + 1}, {count(calls, 'question')}" + (f" | {note}" if note
+                                                                      else "")
+        # Text, not markup: an answer's "[...]" is shown as written.
+        self.live.update(Panel(body, title=Text(self.title), subtitle=Text(caption)),
+                         refresh=True)
         if self.delay > 0:
             time.sleep(self.delay)
