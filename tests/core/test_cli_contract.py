@@ -246,7 +246,7 @@ def writers(root: Path, out: Path) -> dict[str, tuple[list[str], list[Path]]]:
         "report": (["report", str(root / "done"), "--out", str(out / "r.html")],
                    [out / "r.html"]),
         "bench-plots": (["bench-plots", str(root / "done"), "--out", str(out)],
-                        [out / "spl_sr.png", out / "steps.png", out / "questions.png"]),
+                        [out / "spl_sr.png", out / "steps.png"]),  # frontier asks nothing
         "deploy": (["deploy", "--config", str(root / "robot.yaml"), "--goal", "Go to room 10",
                     "--picture", str(out / "d.png"), "--save-calibration",
                     str(out / "cal.json")],

@@ -12,7 +12,11 @@ from collections.abc import Iterable, Sequence
 from dataclasses import asdict, dataclass, field
 from typing import Any, Literal
 
-__all__ = ["Aggregate", "EndReason", "EpisodeRecord", "aggregate", "mean_std", "spl"]
+__all__ = ["Aggregate", "EndReason", "EpisodeRecord", "aggregate", "bootstrap_ci", "mean_std",
+           "spl", "wilson_ci"]
+
+#: z of a two-sided 95% interval.
+Z95 = 1.959963984540054
 
 EndReason = Literal["reached", "horizon", "unreachable", "exhausted"]
 
@@ -33,6 +37,42 @@ def mean_std(values: Sequence[float]) -> tuple[float, float]:
     m = sum(values) / len(values)
     var = sum((v - m) ** 2 for v in values) / len(values)
     return (m, math.sqrt(var))
+
+
+def wilson_ci(successes: int, n: int, z: float = Z95) -> tuple[float, float]:
+    """The Wilson score interval of a success rate (95% by default), inside [0, 1].
+
+    Unlike the normal approximation it stays in [0, 1] and is not empty at 0/n or n/n
+    (Wilson 1927; Brown, Cai and DasGupta 2001 recommend it for small n).
+    """
+    if n <= 0:
+        return (math.nan, math.nan)
+    p = successes / n
+    denom = 1.0 + z * z / n
+    centre = (p + z * z / (2 * n)) / denom
+    half = z * math.sqrt(p * (1.0 - p) / n + z * z / (4 * n * n)) / denom
+    # At 0/n and n/n the bound is exactly 0 or 1 (not 1 - 1e-16).
+    lo = 0.0 if successes <= 0 else max(0.0, centre - half)
+    hi = 1.0 if successes >= n else min(1.0, centre + half)
+    return (lo, hi)
+
+
+def bootstrap_ci(values: Sequence[float], *, level: float = 0.95, resamples: int = 4000,
+                 seed: int = 0, low: float = 0.0, high: float = 1.0) -> tuple[float, float]:
+    """A percentile bootstrap interval of the mean of ``values``, clipped to
+    [``low``, ``high``] (SPL is in [0, 1]). Seeded: the same values give the same interval.
+    """
+    import numpy as np
+
+    x = np.asarray(values, dtype=np.float64)
+    if not len(x):
+        return (math.nan, math.nan)
+    if len(x) == 1 or float(x.min()) == float(x.max()):
+        return (float(x[0]), float(x[0]))
+    rng = np.random.default_rng(seed)
+    means = x[rng.integers(0, len(x), size=(resamples, len(x)))].mean(axis=1)
+    lo, hi = np.quantile(means, [(1 - level) / 2, (1 + level) / 2])
+    return (float(np.clip(lo, low, high)), float(np.clip(hi, low, high)))
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
