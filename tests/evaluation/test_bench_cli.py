@@ -72,7 +72,7 @@ def test_shards_then_bench_report(capsys: pytest.CaptureFixture[str],
     code, stdout, err = run(capsys, "bench-report", str(tmp_path / "s1"), str(tmp_path / "s2"),
                             "--out", str(tmp_path / "merged"))
     assert code == 0, err
-    assert "22 episodes from 2 folder(s)" in err
+    assert "22 episodes from 2 folders" in err
     assert (tmp_path / "merged" / "table.md").read_text() == stdout
     merged = json.loads((tmp_path / "merged" / "summary.json").read_text())
     whole = json.loads((tmp_path / "whole" / "summary.json").read_text())

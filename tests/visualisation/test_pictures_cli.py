@@ -70,7 +70,7 @@ def test_watch_prints_plain_lines_when_not_a_terminal(capsys: pytest.CaptureFixt
                          "ours", "--watch", "--watch-delay", "0")
     assert code == 0, err
     lines = out.splitlines()
-    assert lines[0].startswith("step 1: asked the reasoner: region=")
+    assert lines[0].startswith("step 1: asked: region=")
     assert "\x1b[" not in out and lines[-1].startswith("ours on small-plaza: reached")
 
 

@@ -10,14 +10,11 @@ from pathlib import Path
 import pytest
 from PIL import Image
 
-from signnav.evaluation.bench import MANIFEST_FILE, RESULTS_FILE, read_results, run_bench
-from signnav.evaluation.executors import JobConfig
+from signnav.evaluation.bench import MANIFEST_FILE, RESULTS_FILE, read_results
 from signnav.evaluation.metrics import EpisodeRecord
-from signnav.evaluation.runner import EpisodeSettings
-from signnav.evaluation.suite import builtin_env
 from signnav.visualisation.report import build_report, load_bench, pick_episodes
 
-NOTE = re.compile(r"<p class='(?:bad)?'>(replay [^<]*|not replayed[^<]*)</p>")
+NOTE = re.compile(r"<p class='note(?: bad)?'>(replay [^<]*|not replayed[^<]*)</p>")
 
 IMG = re.compile(r"<img alt='([^']*)' src='data:(image/\w+);base64,([A-Za-z0-9+/=]+)'>")
 
@@ -99,19 +96,8 @@ def test_a_replay_that_does_not_match_its_record_says_so(bench_dir: Path) -> Non
 
 
 # The issue's target: a bench with a non-default sensor, window, method option and
-# reasoner options replays with every one of them.
-SETTINGS = EpisodeSettings(sensor="cone:fov=120:range=15", view=9, horizon=300)
+# reasoner options replays with every one of them (settings_dir, in conftest.py).
 METHODS = ["ours:alpha=0.8", "signnav"]
-
-
-@pytest.fixture(scope="module")
-def settings_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
-    folder = tmp_path_factory.mktemp("settings")
-    run_bench(folder, envs=[builtin_env("small-h-shape"), builtin_env("small-plaza")],
-              methods=METHODS, episodes=3,
-              config=JobConfig(llm="simulated:accuracy=0.7", llm_config={"seed": 4},
-                               settings=SETTINGS))
-    return folder
 
 
 def test_every_replay_matches_with_the_benchs_own_settings(settings_dir: Path) -> None:

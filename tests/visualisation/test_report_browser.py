@@ -1,5 +1,7 @@
-"""The report in a real browser (headless Chromium): every image decodes, the console
-shows no errors, and a screenshot shows a page.
+"""The report in a real browser (headless Chromium): every image decodes and has an alt
+text, every replay matches its record, no element is wider than its container, the
+console shows no errors, and a screenshot shows a page. The screenshot is kept under
+``runs/ci/`` (``$SIGNNAV_ARTEFACTS`` to choose), where CI keeps it as an artefact.
 
 scripts/test.sh installs Debian's ``chromium`` when it runs as root with apt; elsewhere
 this test skips and says why.
@@ -8,6 +10,7 @@ this test skips and says why.
 from __future__ import annotations
 
 import json
+import os
 import re
 import shutil
 import subprocess
@@ -38,9 +41,23 @@ window.addEventListener("load", function () {
   var imgs = Array.prototype.slice.call(document.images);
   var bad = imgs.filter(function (i) { return !(i.complete && i.naturalWidth > 0); })
                 .map(function (i) { return i.alt; });
+  var noalt = imgs.filter(function (i) { return !(i.alt && i.alt.trim()); }).length;
+  var wide = [];
+  Array.prototype.forEach.call(document.querySelectorAll("body *"), function (el) {
+    var parent = el.parentElement;
+    if (!parent || el.id === "signnav-probe") { return; }
+    var r = el.getBoundingClientRect(), p = parent.getBoundingClientRect();
+    if (r.width > 0 && (r.right > p.right + 1 || r.left < p.left - 1 ||
+                        el.scrollWidth > el.clientWidth + 1)) {
+      wide.push(el.tagName + ": " + (el.textContent || el.alt || "").slice(0, 50));
+    }
+  });
+  var notes = Array.prototype.map.call(document.querySelectorAll(".card .note"),
+                                       function (p) { return p.textContent; });
   var pre = document.createElement("pre");
   pre.id = "signnav-probe";
-  pre.textContent = JSON.stringify({images: imgs.length, bad: bad, errors: window.__errors});
+  pre.textContent = JSON.stringify({images: imgs.length, bad: bad, noalt: noalt, wide: wide,
+                                    notes: notes, errors: window.__errors});
   document.body.appendChild(pre);
 });
 </script>"""
@@ -77,12 +94,26 @@ def _console_errors(stderr: str) -> list[str]:
     return [ln for ln in stderr.splitlines() if "CONSOLE" in ln]
 
 
-def test_report_in_a_real_browser(bench_dir: Path, tmp_path: Path) -> None:
-    page = write_report(bench_dir, tmp_path / "report.html", max_frames=10)
+def artefacts() -> Path:
+    """Where CI keeps what a test leaves for people to look at: ``runs/ci/`` of the
+    checkout (or ``$SIGNNAV_ARTEFACTS``)."""
+    folder = Path(os.environ.get("SIGNNAV_ARTEFACTS")
+                  or Path(__file__).resolve().parents[2] / "runs" / "ci")
+    folder.mkdir(parents=True, exist_ok=True)
+    return folder
+
+
+def test_report_in_a_real_browser(settings_dir: Path, tmp_path: Path) -> None:
+    """The report of issue 27's bench (a cone sensor, a 9 x 9 window, ours:alpha=0.8 and
+    signnav, a simulated reasoner of accuracy 0.7)."""
+    page = write_report(settings_dir, tmp_path / "report.html", max_frames=10)
     expected = page.read_text(encoding="utf-8").count("<img")
     found, stderr = _probe(page, tmp_path)
-    assert found == {"images": expected, "bad": [], "errors": []}
-    shot = tmp_path / "shot.png"
+    notes = found.pop("notes")
+    assert found == {"images": expected, "bad": [], "noalt": 0, "wide": [], "errors": []}
+    assert notes and all(n.startswith("replay matches the record") for n in notes), notes
+    shot = artefacts() / "report-browser.png"
+    shot.unlink(missing_ok=True)
     done = _browse(page, tmp_path / "profile-shot", f"--screenshot={shot}",
                    "--window-size=1280,2400")
     assert shot.is_file(), done.stderr[-2000:]
@@ -94,12 +125,21 @@ def test_report_in_a_real_browser(bench_dir: Path, tmp_path: Path) -> None:
 
 
 def test_the_probe_sees_broken_images_and_errors(tmp_path: Path) -> None:
-    """The check can fail: a page with a broken image and a script error is caught."""
+    """The check can fail: a broken image, one without alt text, an element wider than
+    its box, a replay that differs and a script error are all caught."""
     page = tmp_path / "broken.html"
     page.write_text("<!DOCTYPE html><html><head><title>x</title></head><body>"
                     "<img alt='broken' src='data:image/png;base64,AAAA'>"
+                    "<div style='width:100px'><p style='width:300px'>too wide</p></div>"
+                    "<div class='card'><p class='note bad'>replay differs from the record"
+                    "</p></div>"
                     "<script>console.error('boom')</script></body></html>", encoding="utf-8")
     found, stderr = _probe(page, tmp_path)
     assert found["images"] == 1 and found["bad"] == ["broken"]
+    assert "P: too wide" in found["wide"]  # type: ignore[operator]
+    assert found["notes"] == ["replay differs from the record"]
     assert "boom" in found["errors"]  # type: ignore[operator]
     assert any("boom" in ln for ln in _console_errors(stderr))
+    page.write_text("<!DOCTYPE html><html><head></head><body><img src='data:image/gif;base64,"
+                    "R0lGODlhAQABAAAAACw='></body></html>", encoding="utf-8")
+    assert _probe(page, tmp_path)[0]["noalt"] == 1

@@ -154,15 +154,17 @@ method_options("frontier", FrontierConfig)
 method_options("frontier-sampled", FrontierConfig)
 
 
-#: What an answer's evidence is, in words (a model's answers give none: only reasons).
-EVIDENCE_WORDS = {"sign": "from a sign", "pattern": "from the numbering",
-                  "none": "no evidence given"}
-
-
 def answer_caption(answer: RegionPrediction) -> str:
-    """A region answer as a caption: the region, what it rests on, and why in brief."""
-    why = " ".join((answer.reasoning or answer.pattern).split())
+    """A region answer as a caption: the region and what it rests on (a sign, the
+    numbering and its pattern), or, for an answer that gives no evidence (a model's, an
+    exploring guess), its reason in brief."""
+    head = f"region={answer.region}"
+    if answer.evidence == "sign":
+        return f"{head} (from a sign)"
+    if answer.evidence == "pattern":
+        return f"{head} (from the numbering" + (f": {answer.pattern})" if answer.pattern
+                                                 else ")")
+    why = " ".join(answer.reasoning.split())
     if len(why) > 90:
         why = why[:87] + "..."
-    return (f"region={answer.region} ({EVIDENCE_WORDS.get(answer.evidence, answer.evidence)})"
-            + (f": {why}" if why else ""))
+    return f"{head} (no evidence given" + (f"; {why})" if why else ")")

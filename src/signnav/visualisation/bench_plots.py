@@ -55,14 +55,18 @@ def _title(method: str) -> str:
 
 def method_colour(method: str, methods: Sequence[str]) -> tuple[float, float, float, float]:
     """The colour of ``method`` in every plot: the paper's methods keep theirs whatever
-    else is benchmarked; others take the next free colours in their order."""
+    else is benchmarked (a method with options takes its method's, unless that method
+    is benchmarked too); others take the next free colours in their order."""
     from matplotlib import colormaps
 
     palette = colormaps["tab10"]
     known = list(METHOD_TITLES)
-    if method in known:
-        return tuple(palette(known.index(method) % 10))  # type: ignore[return-value]
-    others = [m for m in methods if m not in known]
+    base = method.partition(":")[0]
+    first = next((m for m in methods if m.partition(":")[0] == base), method)
+    if base in known and first == method:
+        return tuple(palette(known.index(base) % 10))  # type: ignore[return-value]
+    others = [m for m in methods if m.partition(":")[0] not in known or
+              m != next(x for x in methods if x.partition(":")[0] == m.partition(":")[0])]
     slot = len(known) + (others.index(method) if method in others else 0)
     return tuple(palette(slot % 10))  # type: ignore[return-value]
 
@@ -159,10 +163,10 @@ def _bars(ax: Axes, positions: list[tuple[str, list[str]]], methods: Sequence[st
 def _legend(fig: Figure, ax: Axes, where: str = "outside lower center",
             ncol: int = 4) -> None:
     """The legend of ``ax``, outside every axes (constrained layout makes room)."""
-    handles, labels = ax.get_legend_handles_labels()
+    handles, _ = ax.get_legend_handles_labels()
     if handles:
-        fig.legend(handles, labels, loc=where, ncol=min(len(labels), ncol), fontsize=8,
-                   frameon=False)
+        fig.legend(handles=handles, loc=where,  # type: ignore[call-overload]
+                   ncol=min(len(handles), ncol), fontsize=8, frameon=False)
 
 
 def bench_plots(summary: Summary, records: Sequence[EpisodeRecord], *,
@@ -234,8 +238,8 @@ def bench_plots(summary: Summary, records: Sequence[EpisodeRecord], *,
                 axis.set_major_formatter(LogFormatter(labelOnlyBase=False,
                                                       minor_thresholds=(2, 0.5)))
         else:
-            xlim = (0.0, max(xs + [1.0]) * 1.06)
-            ylim = (0.0, max(ys + [1.0]) * 1.06)
+            xlim = (0.0, max([*xs, 1.0]) * 1.06)
+            ylim = (0.0, max([*ys, 1.0]) * 1.06)
         lo, hi = min(xlim[0], ylim[0]), max(xlim[1], ylim[1])
         ax.plot([lo, hi], [lo, hi], color="#888888", linewidth=0.9, linestyle="--",
                 label="steps = shortest (SPL 1)", zorder=2)

@@ -1,11 +1,15 @@
-"""The paper's Fig. 3 for any episode: at each chosen step, the agent's seen grid above
-its belief as a heat map with a colour bar (matplotlib, Agg backend, no display).
+"""The paper's Fig. 3 for any episode: at each chosen step, what the agent had seen above
+what it believed (matplotlib, Agg backend, constrained layout, no display).
 
-The top row fuses the seen occupancy and semantic grids: walls black, free white, unknown
-grey, doors brown, signs as blue dots (their text too on small maps), room ids in red,
-the path so far, the agent and its current subgoal or frontier. The bottom row is what
-the method believes: the confidence grid for ``ours``, the belief over the goal's cell
-for ``signnav``; a method without a belief gets the top row only.
+Both rows show the same part of the map: all of it, or (early in an episode on a large
+map) the window holding everything seen, walked and aimed at in the figure's steps, with
+the share of the belief that lies outside it said. The top row is the seen grid in the
+grammar of :mod:`signnav.visualisation.style` (room ids, numbered signs, the path, the
+agent above its subgoal) with what the step's question got underneath; the bottom row
+is the belief as a probability over cells (the confidence grid of ``ours``, the belief
+over the goal's cell of ``signnav``, each normalised to sum 1) on one logarithmic scale
+for the whole figure, with its colour bar. A method without a belief gets the top row
+only. The key below gives the signs' text; the legend every colour and mark.
 """
 
 from __future__ import annotations
@@ -13,27 +17,57 @@ from __future__ import annotations
 import textwrap
 from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 
-from signnav.visualisation.capture import Frame
-from signnav.visualisation.raster import AGENT, PALETTE, PATH, SUBGOAL, seen_rgb
+from signnav.visualisation.capture import Frame, normalised
+from signnav.visualisation.raster import seen_rgb
+from signnav.visualisation.style import (
+    BELIEF_CMAP,
+    BELIEF_LABELS,
+    belief_norm,
+    draw_marks,
+    draw_room_ids,
+    draw_signs,
+    id_font,
+    key_text,
+    legend_handles,
+    sign_key,
+)
 
-__all__ = ["BELIEF_TITLES", "render_frames_figure"]
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from matplotlib.colors import Normalize
+    from matplotlib.figure import Figure
+    from matplotlib.image import AxesImage
+
+__all__ = ["BELIEF_TITLES", "crop_window", "frames_figure", "render_frames_figure"]
 
 BELIEF_TITLES = {"confidence": "confidence grid", "goal belief": "belief over the goal's cell"}
-_SMALL = 40  # maps up to this many cells a side get their text drawn in full
-
-
-def _hex(slot: int) -> str:
-    """The palette colour of ``slot`` as ``#rrggbb`` (the same colours as animations)."""
-    r, g, b = (int(v) for v in PALETTE[slot])
-    return f"#{r:02x}{g:02x}{b:02x}"
+#: The widest a figure is drawn (inches): at a README's width (about 830 px) its legend
+#: and the room ids of a small building stay about 10 px high.
+MAX_WIDTH_IN = 11.0
+_PANEL_MAX_H = 4.2  # inches
 
 
 def render_frames_figure(frames: Sequence[Frame], out: str | Path, *, title: str = "",
                          goal: str | None = None, dpi: int = 150) -> Path:
-    """Write the figure of ``frames`` (one column each) to ``out`` (PNG) and return it."""
+    """Write the figure of ``frames`` (one column each) to ``out`` and return its path."""
+    from matplotlib import pyplot as plt
+
+    fig = frames_figure(frames, title=title, goal=goal, dpi=dpi)
+    try:
+        path = Path(out)
+        fig.savefig(path, dpi=dpi)
+    finally:
+        plt.close(fig)
+    return path
+
+
+def frames_figure(frames: Sequence[Frame], *, title: str = "", goal: str | None = None,
+                  dpi: int = 150) -> Figure:
+    """The figure of ``frames`` (the caller closes it)."""
     import matplotlib
 
     matplotlib.use("Agg", force=False)
@@ -41,44 +75,70 @@ def render_frames_figure(frames: Sequence[Frame], out: str | Path, *, title: str
 
     if not frames:
         raise ValueError("no frames to draw")
-    rows, cols = frames[0].occupancy.shape
-    belief = any(f.grid is not None for f in frames)
+    grids = [f.grid for f in frames if f.grid is not None]
+    belief = bool(grids)
     window = crop_window(frames)
     r0, r1, c0, c1 = window
-    small = max(r1 - r0, c1 - c0) <= _SMALL
-    # Panels about 5 inches wide, or narrower so that none is over 6 inches tall.
-    panel_w = 3.2 if small else min(5.0, 6.0 * (c1 - c0) / (r1 - r0),
-                                    6.0 * cols / rows if belief else 5.0)
-    seen_h = panel_w * (r1 - r0) / (c1 - c0)
-    belief_h = panel_w * rows / cols if belief else 0.0
     n = len(frames)
-    nrows = 2 if belief else 1
-    width, height = panel_w * n * 1.12 + 0.4, seen_h + belief_h + 0.45 * nrows + 1.0
-    fig, axes = plt.subplots(
-        nrows, n, squeeze=False, dpi=dpi, figsize=(width, height),
-        gridspec_kw={"height_ratios": [seen_h, belief_h] if belief else [seen_h]})
-    # A fixed layout (tight_layout would draw the whole figure once more to measure it).
-    fig.subplots_adjust(left=0.2 / width, right=1.0 - 0.2 / width, bottom=0.55 / height,
-                        top=1.0 - 0.6 / height, wspace=0.12, hspace=0.45 * nrows / height * 2)
+    panel_w = min(3.4, (MAX_WIDTH_IN - (1.0 if belief else 0.2)) / n)
+    panel_h = panel_w * (r1 - r0) / (c1 - c0)
+    if panel_h > _PANEL_MAX_H:
+        panel_w, panel_h = panel_w * _PANEL_MAX_H / panel_h, _PANEL_MAX_H
+    cell_pt = 72.0 * panel_w / (c1 - c0)
+    font = id_font(cell_pt)
+    signs = sign_key(max(frames, key=lambda f: f.step).labels)
+    key = key_text(signs, width=int(14 * panel_w * n))
+    key_h = 0.14 * (key.count("\n") + 1) + 0.05 if signs else 0.0
+    heights = [panel_h] + ([panel_h] if belief else []) + ([key_h] if signs else [])
+    # Room for the title, the step titles, the captions under the panels, the belief
+    # row's titles and the legend (constrained layout places them in it).
+    captions = max(len(_caption(f, panel_w)) for f in frames)
+    extra = 0.5 + 0.3 + 0.13 * captions + 0.1 + (0.3 if belief else 0.0) + 0.45
+    fig = plt.figure(figsize=(panel_w * n + (1.0 if belief else 0.2), sum(heights) + extra),
+                     dpi=dpi, layout="constrained")
+    grid = fig.add_gridspec(len(heights), n, height_ratios=heights)
     try:
-        # Room ids sized to the cells, within a readable range.
-        font = float(np.clip(72.0 * panel_w / (c1 - c0) * 1.8, 3.5, 7.0))
+        norm = belief_norm(grids) if belief else None
+        ids = (0, 0)
+        belief_axes: list[Axes] = []
+        image: AxesImage | None = None
         for j, frame in enumerate(frames):
-            _seen_panel(axes[0][j], frame, window=window, small=small, font=font, goal=goal)
+            ax = fig.add_subplot(grid[0, j])
+            drawn = _seen_panel(ax, frame, window=window, font=font, cell_pt=cell_pt,
+                                panel_w=panel_w, goal=goal, signs=signs)
+            ids = drawn  # the legend counts the last panel's (it has seen the most)
+            if j == 0:
+                ax.set_ylabel("what it had seen", fontsize=9)
             if belief:
-                _belief_panel(fig, axes[1][j], frame,
-                              window=None if window == (0, rows, 0, cols) else window)
+                bax = fig.add_subplot(grid[1, j])
+                belief_axes.append(bax)
+                assert norm is not None
+                image = _belief_panel(bax, frame, window=window, norm=norm,
+                                      cell_pt=cell_pt) or image
+                if j == 0:
+                    kind = next(f.kind for f in frames if f.grid is not None)
+                    bax.set_ylabel(f"what it believed:\n{BELIEF_TITLES.get(kind, kind)}",
+                                   fontsize=9)
+        if image is not None:
+            kind = next(f.kind for f in frames if f.grid is not None)
+            bar = fig.colorbar(image, ax=belief_axes, shrink=0.9, pad=0.01, aspect=25)
+            bar.set_label(BELIEF_LABELS.get(kind, f"{kind}, normalised, log scale"),
+                          fontsize=8)
+            bar.ax.tick_params(labelsize=7)
+        if signs:
+            kax = fig.add_subplot(grid[-1, :])
+            kax.set_axis_off()
+            kax.text(0.0, 1.0, "Signs: " + key, transform=kax.transAxes, ha="left", va="top",
+                     fontsize=8, family="DejaVu Sans", parse_math=False, wrap=False)
+        fig.legend(handles=legend_handles(ids=ids if ids[1] else None, signs=bool(signs)),
+                   loc="outside lower center", ncol=5, fontsize=9, frameon=False,
+                   handlelength=1.4, columnspacing=1.2)
         if title:
-            fig.suptitle(title, fontsize=10)
-        fig.text(0.5, 0.005, "agent: green dot; subgoal or frontier: magenta X; path: orange; "
-                 "signs: blue dots; room ids: red; unknown: grey"
-                 + ("; the white box is the seen panel's window" if window != (0, rows, 0, cols)
-                    else ""), ha="center", va="bottom", fontsize=6.5, color="#444444")
-        path = Path(out)
-        fig.savefig(path, dpi=dpi)
-    finally:
+            fig.suptitle(textwrap.fill(title, int(11 * fig.get_figwidth())), fontsize=11)
+    except BaseException:
         plt.close(fig)
-    return path
+        raise
+    return fig
 
 
 def crop_window(frames: Sequence[Frame], margin: int = 6) -> tuple[int, int, int, int]:
@@ -99,78 +159,58 @@ def crop_window(frames: Sequence[Frame], margin: int = 6) -> tuple[int, int, int
     return (int(r0), int(r1), int(c0), int(c1))
 
 
-def _seen_panel(ax: object, frame: Frame, *, window: tuple[int, int, int, int], small: bool,
-                font: float, goal: str | None) -> None:
-    from matplotlib.axes import Axes
-
-    assert isinstance(ax, Axes)
+def _frame_axes(ax: Axes, window: tuple[int, int, int, int]) -> None:
     r0, r1, c0, c1 = window
-    # The path and the marks are drawn as artists here; the raster gives the cells only.
-    cells = seen_rgb(frame, marks=False)[r0:r1, c0:c1]
-    ax.imshow(cells, interpolation="nearest", extent=(c0 - 0.5, c1 - 0.5, r1 - 0.5, r0 - 0.5))
-    pts = np.asarray(frame.path, dtype=float)
-    ax.plot(pts[:, 1], pts[:, 0], color=_hex(PATH), linewidth=1.4 if small else 1.0,
-            zorder=3)
-    signs = [(c, lab.sign) for c, lab in frame.labels.items() if lab.sign is not None]
-    rooms = [(c, lab.room) for c, lab in frame.labels.items() if lab.room is not None]
-    if signs:
-        s = np.asarray([c for c, _ in signs], dtype=float)
-        ax.scatter(s[:, 1], s[:, 0], s=60 if small else 14, c="#1f5fd6", edgecolors="white",
-                   linewidths=0.5, zorder=4)
-        if small:
-            for (r, c), text in signs:
-                ax.text(c, r - 0.6, textwrap.shorten(str(text), 40), fontsize=4.5,
-                        ha="center", va="bottom", color="#1f5fd6", zorder=6,
-                        bbox={"boxstyle": "round,pad=0.1", "fc": "white", "ec": "none",
-                              "alpha": 0.8})
-    for (r, c), room in rooms:
-        if not (r0 <= r < r1 and c0 <= c < c1):
-            continue
-        is_goal = goal is not None and str(room) == goal
-        ax.text(c, r, str(room), fontsize=font * (1.4 if is_goal else 1.0),
-                ha="center", va="center", color="#b0101a", zorder=5,
-                fontweight="bold" if is_goal else "normal",
-                bbox={"boxstyle": "round,pad=0.08", "fc": "white", "ec": "none",
-                      "alpha": 0.85})
-    r, c = frame.position
-    ax.scatter([c], [r], s=70 if small else 30, c=_hex(AGENT), edgecolors="black",
-               linewidths=0.6, zorder=7, label="agent")
-    if frame.subgoal is not None:
-        ax.scatter([frame.subgoal[1]], [frame.subgoal[0]], s=90 if small else 45,
-                   marker="X", c=_hex(SUBGOAL), edgecolors="white", linewidths=0.5,
-                   zorder=7, label="subgoal")
-    ask = " (asked)" if frame.asked else ""
-    ax.set_title(f"Step {frame.step}{ask}", fontsize=9)
-    if frame.answer:
-        ax.set_xlabel(textwrap.fill(frame.answer, 60), fontsize=6)
+    ax.set_xlim(c0 - 0.5, c1 - 0.5)
+    ax.set_ylim(r1 - 0.5, r0 - 0.5)
     ax.set_xticks([])
     ax.set_yticks([])
 
 
-def _belief_panel(fig: object, ax: object, frame: Frame,
-                  window: tuple[int, int, int, int] | None) -> None:
-    from matplotlib.axes import Axes
-    from matplotlib.figure import Figure
+def _seen_panel(ax: Axes, frame: Frame, *, window: tuple[int, int, int, int], font: float,
+                cell_pt: float, panel_w: float, goal: str | None,
+                signs: Sequence[tuple[int, tuple[int, int], str]]) -> tuple[int, int]:
+    r0, r1, c0, c1 = window
+    ax.imshow(seen_rgb(frame, marks=False)[r0:r1, c0:c1], interpolation="nearest",
+              extent=(c0 - 0.5, c1 - 0.5, r1 - 0.5, r0 - 0.5))
+    seen = set(frame.labels)
+    draw_signs(ax, [s for s in signs if s[1] in seen], cell_pt=cell_pt)
+    rooms = [(c, str(lab.room)) for c, lab in frame.labels.items()
+             if lab.room is not None and r0 <= c[0] < r1 and c0 <= c[1] < c1]
+    drawn = draw_room_ids(ax, rooms, font=font, cell_pt=cell_pt, goal=goal,
+                          near=frame.position)
+    draw_marks(ax, path=frame.path, agent=frame.position, subgoal=frame.subgoal,
+               cell_pt=cell_pt)
+    _frame_axes(ax, window)
+    ax.set_title(f"Step {frame.step}" + (" (asked)" if frame.asked else ""), fontsize=10)
+    lines = _caption(frame, panel_w)
+    if lines:
+        ax.set_xlabel("\n".join(lines), fontsize=7, parse_math=False,
+                      color="#b0101a" if frame.failure or frame.fallback else "#333333")
+    return drawn
 
-    assert isinstance(ax, Axes) and isinstance(fig, Figure)
-    ax.set_xticks([])
-    ax.set_yticks([])
+
+def _caption(frame: Frame, panel_w: float) -> list[str]:
+    """What the step's question got (or the last answer), wrapped to the panel's width
+    (7-point text: about 17 characters an inch), at most four lines."""
+    note = frame.note or (f"last answer: {frame.answer}" if frame.answer else "")
+    return textwrap.wrap(note, max(24, int(17 * panel_w)), max_lines=4, placeholder=" ...")
+
+
+def _belief_panel(ax: Axes, frame: Frame, *, window: tuple[int, int, int, int],
+                  norm: Normalize, cell_pt: float) -> AxesImage | None:
+    r0, r1, c0, c1 = window
+    _frame_axes(ax, window)
     if frame.grid is None:
         ax.set_axis_off()
-        return
-    image = ax.imshow(frame.grid, cmap="viridis", interpolation="nearest", vmin=0.0,
-                      vmax=max(float(frame.grid.max()), 1e-9))
-    r, c = frame.position
-    ax.scatter([c], [r], s=22, c=_hex(AGENT), edgecolors="white", linewidths=0.5, zorder=3)
-    if frame.subgoal is not None:
-        ax.scatter([frame.subgoal[1]], [frame.subgoal[0]], s=30, marker="X",
-                   c=_hex(SUBGOAL), edgecolors="white", linewidths=0.4, zorder=3)
-    if window is not None:
-        from matplotlib.patches import Rectangle
-
-        r0, r1, c0, c1 = window
-        ax.add_patch(Rectangle((c0 - 0.5, r0 - 0.5), c1 - c0, r1 - r0, fill=False,
-                               edgecolor="white", linewidth=0.8, linestyle="--", zorder=4))
-    ax.set_title(BELIEF_TITLES.get(frame.kind, frame.kind), fontsize=8)
-    bar = fig.colorbar(image, ax=ax, fraction=0.046, pad=0.02)
-    bar.ax.tick_params(labelsize=6)
+        return None
+    p = normalised(frame.grid)
+    image = ax.imshow(np.maximum(p[r0:r1, c0:c1], norm.vmin or 0.0), cmap=BELIEF_CMAP,
+                      norm=norm, interpolation="nearest",
+                      extent=(c0 - 0.5, c1 - 0.5, r1 - 0.5, r0 - 0.5))
+    draw_marks(ax, path=[], agent=frame.position, subgoal=frame.subgoal, cell_pt=cell_pt)
+    outside = 1.0 - float(p[r0:r1, c0:c1].sum())
+    rows, cols = p.shape
+    if (r0, r1, c0, c1) != (0, rows, 0, cols):
+        ax.set_title(f"{100 * outside:.0f}% of it lies outside this view", fontsize=8)
+    return image

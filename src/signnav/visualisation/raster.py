@@ -3,8 +3,8 @@
 Pictures are drawn as indices into one fixed 256-colour :data:`PALETTE`, so a GIF needs
 no colour quantisation: the seen grid (walls black, free white, unknown grey, doors
 brown, signs blue, room ids red, the path so far orange, the agent green, the subgoal
-magenta) and the belief as a heat map (0 at the bottom of the colour map, the frame's
-peak at its top).
+magenta) and the belief as a heat map of the probability over cells on a log scale
+(one scale for a whole animation: :func:`belief_scale`).
 """
 
 from __future__ import annotations
@@ -13,19 +13,20 @@ import numpy as np
 from numpy.typing import NDArray
 
 from signnav.visualisation.capture import Frame
-from signnav.visualisation.render import COLOURS
+from signnav.visualisation.style import BELIEF_CMAP, COLOURS, MARKS, UNKNOWN
 from signnav.world.cells import CellKind
 
-__all__ = ["AGENT", "BELIEF_CMAP", "CAPTION", "PALETTE", "PATH", "ROOM", "SIGN", "SUBGOAL",
-           "TEXT", "WHITE", "belief_index", "rgb", "seen_index", "seen_rgb", "upscale"]
+__all__ = ["AGENT", "BELIEF_CMAP", "CAPTION", "GOAL", "PALETTE", "PATH", "ROOM", "SIGN",
+           "SUBGOAL", "TEXT", "WHITE", "belief_bar", "belief_index", "belief_level",
+           "belief_scale", "rgb", "seen_index", "seen_rgb", "upscale"]
 
-BELIEF_CMAP = "viridis"
-UNKNOWN_GREY = (150, 150, 150)
+UNKNOWN_GREY = UNKNOWN
 # Palette slots: 0-3 seen cell kinds (by kind + 1), then marks and text, then the map.
-SIGN, ROOM, PATH, AGENT, SUBGOAL, TEXT, WHITE, CAPTION, NOTE = range(4, 13)
-_MARKS = {SIGN: (31, 95, 214), ROOM: (200, 16, 26), PATH: (255, 140, 0), AGENT: (0, 170, 60),
-          SUBGOAL: (220, 0, 220), TEXT: (0, 0, 0), WHITE: (255, 255, 255),
-          CAPTION: (200, 0, 120), NOTE: (70, 70, 70)}
+SIGN, ROOM, PATH, AGENT, SUBGOAL, TEXT, WHITE, CAPTION, NOTE, GOAL = range(4, 14)
+_MARKS = {SIGN: MARKS["sign"], ROOM: MARKS["room"], PATH: MARKS["path"],
+          AGENT: MARKS["agent"], SUBGOAL: MARKS["subgoal"], TEXT: (0, 0, 0),
+          WHITE: (255, 255, 255), CAPTION: (120, 0, 90), NOTE: (70, 70, 70),
+          GOAL: MARKS["goal"]}
 _BELIEF0, _LEVELS = 16, 240
 
 
@@ -75,8 +76,8 @@ def seen_index(frame: Frame, scale: int = 1, *, marks: bool = True) -> NDArray[n
     for cell, label in frame.labels.items():
         base[cell] = SIGN if label.sign is not None else ROOM
     img = upscale(base, scale)
-    if frame.subgoal is not None:
-        _mark(img, frame.subgoal, scale, SUBGOAL)
+    if frame.subgoal is not None:  # a size larger: it rings the agent standing on it
+        _mark(img, frame.subgoal, scale, SUBGOAL, grow=1 + max(1, scale // 3))
     _mark(img, frame.position, scale, AGENT)
     return img
 
@@ -86,17 +87,50 @@ def seen_rgb(frame: Frame, scale: int = 1, *, marks: bool = True) -> NDArray[np.
     return rgb(seen_index(frame, scale, marks=marks))
 
 
-def _mark(img: NDArray[np.uint8], cell: tuple[int, int], scale: int, slot: int) -> None:
-    """The cell's block, grown to at least about 6 pixels a side on small scales."""
-    pad = max(0, 3 - scale // 2)
+def _mark(img: NDArray[np.uint8], cell: tuple[int, int], scale: int, slot: int,
+          grow: int = 0) -> None:
+    """The cell's block, grown to at least about 6 pixels a side on small scales (and by
+    ``grow`` pixels more each way)."""
+    pad = max(0, 3 - scale // 2) + grow
     r0, c0 = cell[0] * scale - pad, cell[1] * scale - pad
     r1, c1 = (cell[0] + 1) * scale + pad, (cell[1] + 1) * scale + pad
     img[max(0, r0):max(0, r1), max(0, c0):max(0, c1)] = slot
 
 
-def belief_index(grid: NDArray[np.floating], scale: int = 1) -> NDArray[np.uint8]:
-    """The belief grid as a palette heat map scaled to its own peak."""
-    top = float(grid.max())
-    norm = grid / top if top > 0 else np.zeros_like(grid)
-    index = (_BELIEF0 + np.clip(norm * (_LEVELS - 1) + 0.5, 0, _LEVELS - 1)).astype(np.uint8)
+def belief_scale(grids: list[NDArray[np.floating]]) -> tuple[float, float]:
+    """One logarithmic scale (low, high) for the beliefs of an animation: each grid as a
+    probability over cells, from the highest any cell gets down
+    :data:`~signnav.visualisation.style.BELIEF_DECADES` decades."""
+    from signnav.visualisation.capture import normalised
+    from signnav.visualisation.style import BELIEF_DECADES
+
+    peak = max((float(normalised(g).max()) for g in grids), default=0.0)
+    peak = peak if peak > 0 else 1.0
+    return (peak * 10 ** -BELIEF_DECADES, peak)
+
+
+def belief_level(values: NDArray[np.floating], scale: tuple[float, float]) -> NDArray[np.float64]:
+    """Probabilities on the log ``scale`` as 0..1 (below its low end: 0)."""
+    low, high = scale
+    v = np.maximum(np.asarray(values, dtype=np.float64), low)
+    out: NDArray[np.float64] = np.clip(np.log10(v / low) / np.log10(high / low), 0.0, 1.0)
+    return out
+
+
+def belief_index(grid: NDArray[np.floating], scale: int = 1, *,
+                 levels: tuple[float, float] | None = None) -> NDArray[np.uint8]:
+    """The belief grid, normalised to a probability over cells, as a palette heat map
+    on the log scale ``levels`` (:func:`belief_scale`; default: this grid's own)."""
+    from signnav.visualisation.capture import normalised
+
+    p = normalised(grid)
+    level = belief_level(p, levels or belief_scale([grid]))
+    index = (_BELIEF0 + np.clip(level * (_LEVELS - 1) + 0.5, 0, _LEVELS - 1)).astype(np.uint8)
     return upscale(index, scale)
+
+
+def belief_bar(width: int, height: int) -> NDArray[np.uint8]:
+    """A horizontal colour bar of the belief palette, low on the left."""
+    row = (_BELIEF0 + np.round(np.linspace(0, _LEVELS - 1, max(width, 1)))).astype(np.uint8)
+    out: NDArray[np.uint8] = np.repeat(row[None, :], height, axis=0)
+    return out

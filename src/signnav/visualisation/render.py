@@ -1,19 +1,29 @@
-"""Map pictures in the paper's Fig. 2 style: walls black, free white, doors brown,
-signs as blue dots, room ids as text. Uses matplotlib's Agg backend (no display)."""
+"""Map pictures in the paper's Fig. 2 style (walls black, free white, doors brown, signs
+as numbered blue dots with their text in a key, room ids as red text), alone or with a
+path walked over them, in the grammar of :mod:`signnav.visualisation.style`. Uses
+matplotlib's Agg backend (no display)."""
 
 from __future__ import annotations
 
 import math
+import textwrap
 import warnings
+from collections.abc import Sequence
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
 
-from signnav.world.cells import CellKind
+from signnav.visualisation.style import COLOURS, MARKS, hex_colour
+from signnav.world.cells import Cell, CellKind
 from signnav.world.grid import GridMap
 
-__all__ = ["COLOURS", "MAX_PIXELS", "PictureScaled", "figure_inches", "map_image", "render_map"]
+if TYPE_CHECKING:
+    from matplotlib.figure import Figure
+
+__all__ = ["COLOURS", "MAX_PIXELS", "PictureScaled", "build_map_figure", "figure_inches",
+           "map_figure", "map_image", "render_map"]
 
 #: The largest picture drawn, in pixels (4000 x 4000): a larger map is drawn smaller.
 MAX_PIXELS = 16_000_000
@@ -41,13 +51,7 @@ def figure_inches(rows: int, cols: int, cell_inches: float, dpi: int,
         w, h = w * scale, h * scale
     return w, h
 
-#: RGB of each cell kind.
-COLOURS: dict[CellKind, tuple[int, int, int]] = {
-    CellKind.FREE: (255, 255, 255),
-    CellKind.WALL: (0, 0, 0),
-    CellKind.DOOR: (139, 90, 43),
-}
-SIGN_COLOUR = "#1f5fd6"
+SIGN_COLOUR = hex_colour(MARKS["sign"])
 
 
 def map_image(grid_map: GridMap) -> NDArray[np.uint8]:
@@ -61,41 +65,96 @@ def map_image(grid_map: GridMap) -> NDArray[np.uint8]:
 
 def render_map(grid_map: GridMap, out: str | Path, *, labels: bool = True,
                cell_inches: float | None = None, dpi: int = 100, title: str | None = None) -> Path:
-    """Write a PNG of ``grid_map`` to ``out`` and return its path."""
+    """Write a picture of ``grid_map`` to ``out`` and return its path."""
+    rows, cols = grid_map.shape
+    return map_figure(grid_map, out, labels=labels, cell_inches=cell_inches, dpi=dpi,
+                      title=title if title is not None else
+                      f"{grid_map.meta.get('title', grid_map.name)} ({rows} x {cols})")
+
+
+def map_figure(grid_map: GridMap, out: str | Path, *, labels: bool = True,
+               cell_inches: float | None = None, dpi: int = 100, title: str = "",
+               path: Sequence[Cell] = (), goal: str | None = None) -> Path:
+    """Write :func:`build_map_figure` to ``out`` and return its path."""
+    from matplotlib import pyplot as plt
+
+    fig = build_map_figure(grid_map, labels=labels, cell_inches=cell_inches, dpi=dpi,
+                           title=title, path=path, goal=goal)
+    try:
+        target = Path(out)
+        fig.savefig(target, dpi=dpi)
+    finally:
+        plt.close(fig)
+    return target
+
+
+def build_map_figure(grid_map: GridMap, *, labels: bool = True,
+                     cell_inches: float | None = None, dpi: int = 100, title: str = "",
+                     path: Sequence[Cell] = (), goal: str | None = None) -> Figure:
+    """The map in the picture grammar of :mod:`signnav.visualisation.style`, with a path
+    walked over it (start, path, where it ended) and the goal room in gold when given;
+    the signs' key and the legend below it (the caller closes it)."""
     import matplotlib
 
     matplotlib.use("Agg", force=False)
     from matplotlib import pyplot as plt
 
+    from signnav.visualisation.style import (
+        draw_marks,
+        draw_room_ids,
+        draw_signs,
+        id_font,
+        key_text,
+        legend_handles,
+        sign_key,
+    )
+
     rows, cols = grid_map.shape
-    if cell_inches is None:
-        cell_inches = 0.5 if max(rows, cols) <= 20 else 0.09
+    if cell_inches is None:  # small maps large enough to read; large ones at 0.09"
+        cell_inches = min(0.5, 6.0 / max(rows, cols)) if max(rows, cols) <= 40 else 0.09
     fig_w, fig_h = figure_inches(rows, cols, cell_inches, dpi)
-    fig, ax = plt.subplots(figsize=(fig_w, fig_h), dpi=dpi)
+    cell_pt = 72.0 * fig_w / max(cols, 1)
+    signs = sign_key(grid_map.labels)
+    width = max(fig_w, 4.5)
+    key = key_text(signs, width=int(15 * width)) if signs else ""
+    key_h = 0.14 * (key.count("\n") + 1) + 0.05 if signs else 0.0
+    fig = plt.figure(figsize=(width, fig_h + key_h + 1.3), dpi=dpi, layout="constrained")
+    grid = fig.add_gridspec(2 if signs else 1, 1,
+                            height_ratios=[fig_h, key_h] if signs else [fig_h])
     try:
-        ax.imshow(map_image(grid_map), interpolation="nearest")
+        ax = fig.add_subplot(grid[0, 0])
+        image = map_image(grid_map).copy()
+        if goal is not None:
+            image[grid_map.goal_mask(goal) & grid_map.free] = MARKS["goal"]
+        ax.imshow(image, interpolation="nearest")
         ax.set_xticks([])
         ax.set_yticks([])
-        signs = np.array(list(grid_map.signs), dtype=float).reshape(-1, 2)
-        if len(signs):
-            size = 120.0 if max(rows, cols) <= 20 else 28.0
-            ax.scatter(signs[:, 1], signs[:, 0], s=size, c=SIGN_COLOUR, marker="o",
-                       edgecolors="white", linewidths=0.5, zorder=3)
+        draw_signs(ax, signs, cell_pt=cell_pt)
+        ids = None
         if labels:
-            font = 9.0 if max(rows, cols) <= 20 else 4.2
-            for (r, c), lab in grid_map.labels.items():
-                if lab.room is None:
-                    continue
-                ax.text(c, r, lab.room, fontsize=font, ha="center", va="center",
-                        color="#b0101a", zorder=4,
-                        bbox={"boxstyle": "round,pad=0.1", "fc": "white", "ec": "none",
-                              "alpha": 0.75})
-        ax.set_title(title if title is not None else
-                     f"{grid_map.meta.get('title', grid_map.name)} ({rows} x {cols})",
-                     fontsize=10)
-        fig.tight_layout()
-        path = Path(out)
-        fig.savefig(path, dpi=dpi)
-    finally:
+            rooms = [(c, str(lab.room)) for c, lab in grid_map.labels.items()
+                     if lab.room is not None]
+            ids = draw_room_ids(ax, rooms, font=id_font(cell_pt), cell_pt=cell_pt, goal=goal,
+                                near=path[-1] if path else None)
+        if path:
+            draw_marks(ax, path=path, agent=path[-1], subgoal=None, cell_pt=cell_pt,
+                       start=path[0])
+        if signs:
+            kax = fig.add_subplot(grid[1, 0])
+            kax.set_axis_off()
+            kax.text(0.0, 1.0, "Signs: " + key, transform=kax.transAxes, ha="left",
+                     va="top", fontsize=8, parse_math=False)
+        handles = legend_handles(unknown=False, subgoal=False, start=bool(path),
+                                 goal_cells=goal is not None, ids=ids, signs=bool(signs),
+                                 goal=goal is not None)
+        if not path:  # a map alone: no path, no agent
+            handles = [h for h in handles if h.get_label() not in ("path", "agent")]
+        fig.legend(handles=handles, loc="outside lower center",
+                   ncol=max(2, min(len(handles), int(width / 1.6))), fontsize=8,
+                   frameon=False, handlelength=1.4, columnspacing=1.0)
+        if title:
+            fig.suptitle(textwrap.fill(title, max(30, int(12 * width))), fontsize=10)
+    except BaseException:
         plt.close(fig)
-    return path
+        raise
+    return fig

@@ -384,7 +384,8 @@ def _replay_sections(bench: BenchFolder, summary: Summary, *, max_frames: int,
                     f"SPL {rec.spl:.2f}, {rec.steps} steps (shortest {rec.shortest}), "
                     f"{count(rec.llm_calls, 'question')}, "
                     f"{'reached' if rec.success else html.escape(rec.reason)}</p>{image}"
-                    f"<p class='{'' if rp.matches else 'bad'}'>{html.escape(rp.note)}</p>"
+                    f"<p class='note{'' if rp.matches else ' bad'}'>"
+                    f"{html.escape(rp.note)}</p>"
                     "</div>")
         parts.append("</div>")
     return parts
