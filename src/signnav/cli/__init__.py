@@ -14,6 +14,7 @@ from typer._click import exceptions as cx  # typer 0.29 vendors click here
 
 from signnav.cli.app import app
 from signnav.errors import SignnavError
+from signnav.safe_text import safe_text
 
 __all__ = ["app", "main"]
 
@@ -36,7 +37,7 @@ _LONGEST = 600  # characters of an error message shown (a 100 KB command is not 
 
 def _error(message: str) -> None:
     """A user error as one line on stderr, however long or many-lined its message."""
-    line = " ".join(message.split())
+    line = safe_text(" ".join(message.split()))
     if len(line) > _LONGEST:
         line = f"{line[:_LONGEST - 100]} ... {line[-60:]} ({len(line)} characters in all)"
     print(f"signnav: error: {line}", file=sys.stderr)

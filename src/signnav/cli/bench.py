@@ -35,6 +35,7 @@ from signnav.evaluation.suite import parse_shard, resolve_env, suite_envs
 from signnav.evaluation.tables import METHOD_TITLES, table_markdown
 from signnav.policies import POLICIES
 from signnav.policies.base import split_method
+from signnav.safe_text import safe_markup, safe_text
 from signnav.world.observation import parse_sensor
 
 
@@ -78,7 +79,8 @@ class _Bar:
         self.done += 1
         mark = "ok" if record.success else record.reason
         self.progress.update(self.task, advance=1,
-                             description=f"{record.env} {record.method} #{record.episode} {mark}")
+                             description=safe_markup(f"{record.env} {record.method} "
+                                                     f"#{record.episode} {mark}"))
         self.progress.refresh()
 
     def stop(self) -> None:
@@ -146,20 +148,20 @@ def bench(
     except KeyboardInterrupt:
         bar.stop()
         console.print(f"signnav: interrupted; {bar.done} new episodes are kept in "
-                      f"{out}/{RESULTS_FILE}: rerun the same command to go on",
+                      f"{safe_text(out)}/{RESULTS_FILE}: rerun the same command to go on",
                       markup=False, highlight=False)
         raise
     finally:
         bar.stop()
     elapsed = time.perf_counter() - t0
     for note in outcome.dropped:
-        console.print(f"signnav: warning: {note}", markup=False, highlight=False)
+        console.print(f"signnav: warning: {safe_text(note)}", markup=False, highlight=False)
     if not quiet:
-        sys.stdout.write(table_markdown(outcome.summary))
+        sys.stdout.write(safe_text(table_markdown(outcome.summary), lines=True))
     console.print(
         f"ran {outcome.ran} episodes ({outcome.skipped} of {outcome.jobs} were done already) "
-        f"in {elapsed:.1f} s; wrote {out}/{{{RESULTS_FILE}, {SUMMARY_FILE}, {TABLE_MD_FILE}, "
-        f"{TABLE_TEX_FILE}}}", markup=False, highlight=False)
+        f"in {elapsed:.1f} s; wrote {safe_text(out)}/{{{RESULTS_FILE}, {SUMMARY_FILE}, "
+        f"{TABLE_MD_FILE}, {TABLE_TEX_FILE}}}", markup=False, highlight=False)
 
 
 @app.command("bench-report")
@@ -173,10 +175,11 @@ def bench_report(
     summary, notes = report(folders, out)
     console = Console(stderr=True, soft_wrap=True)
     for note in notes:
-        console.print(f"signnav: warning: {note}", markup=False, highlight=False)
+        console.print(f"signnav: warning: {safe_text(note)}", markup=False, highlight=False)
     if not quiet:
-        sys.stdout.write(table_markdown(summary))
+        sys.stdout.write(safe_text(table_markdown(summary), lines=True))
     episodes = sum(r.stats.episodes for r in summary.overall)
     console.print(f"{episodes} episodes from {len(folders)} folder(s); wrote "
-                  f"{out or folders[0]}/{{{SUMMARY_FILE}, {TABLE_MD_FILE}, {TABLE_TEX_FILE}}}",
+                  f"{safe_text(out or folders[0])}/{{{SUMMARY_FILE}, {TABLE_MD_FILE}, "
+                  f"{TABLE_TEX_FILE}}}",
                   markup=False, highlight=False)

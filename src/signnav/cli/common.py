@@ -11,6 +11,7 @@ from typing import Any
 
 from signnav.errors import ConfigError, MapFormatError, OutputError
 from signnav.registry import parse_value
+from signnav.safe_text import safe_json, safe_text
 from signnav.world.cells import Cell
 from signnav.world.grid import GridMap
 from signnav.world.mapfile import load_map
@@ -100,13 +101,13 @@ def draw_picture(flag: str, out: str, draw: Callable[[Path], Path]) -> Path:
                           f"({exc.strerror or exc})") from None
     for w in caught:
         if issubclass(w.category, PictureScaled):
-            print(f"signnav: note: {w.message}", file=sys.stderr)
+            print(f"signnav: note: {safe_text(w.message)}", file=sys.stderr)
     return written
 
 
 def emit_json(obj: Any) -> None:
-    """One JSON document on stdout."""
-    sys.stdout.write(json.dumps(obj, ensure_ascii=False) + "\n")
+    """One JSON document on stdout (what a terminal would obey written as ``\\uXXXX``)."""
+    sys.stdout.write(safe_json(json.dumps(obj, ensure_ascii=False)) + "\n")
 
 
 def reasoner_options(

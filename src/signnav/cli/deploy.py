@@ -11,6 +11,7 @@ from rich.console import Console
 from signnav.cli.app import app
 from signnav.cli.common import check_picture, draw_picture, emit_json, parse_cell
 from signnav.errors import ConfigError
+from signnav.safe_text import safe_markup
 
 
 @app.command()
@@ -88,8 +89,10 @@ def deploy(
     if as_json:
         emit_json({"robot": robot, "map": cfg.map_name, **result.to_dict()})
         return
-    verdict = "[green]reached[/]" if result.success else f"[red]stopped ({result.reason})[/]"
+    verdict = ("[green]reached[/]" if result.success
+               else f"[red]stopped ({safe_markup(result.reason)})[/]")
     Console(soft_wrap=True).print(
-        f"deploy {robot} on {cfg.map_name}: {verdict} room {result.goal} after {result.steps} "
+        f"deploy {robot} on {safe_markup(cfg.map_name)}: {verdict} room "
+        f"{safe_markup(result.goal)} after {result.steps} "
         f"steps ({result.moves} waypoints sent, {result.failed_moves} not reached, "
         f"{result.refused} refused) in {result.elapsed_s:.1f} s")

@@ -12,6 +12,7 @@ from rich.table import Table
 from signnav.buildings.catalog import list_envs
 from signnav.cli.app import app
 from signnav.cli.common import emit_json
+from signnav.safe_text import safe_markup
 
 
 @app.command("envs")
@@ -33,8 +34,8 @@ def envs(
     for col in ("group", "rows", "cols", "rooms", "signs", "view", "horizon"):
         table.add_column(col, no_wrap=True, justify="left" if col == "group" else "right")
     for i in infos:
-        table.add_row(i.name, i.group, str(i.rows), str(i.cols), str(i.rooms), str(i.signs),
-                      str(i.view), str(i.horizon))
+        table.add_row(*(safe_markup(v) for v in (i.name, i.group, i.rows, i.cols, i.rooms,
+                                                 i.signs, i.view, i.horizon)))
     Console().print(table)
 
 
@@ -59,6 +60,6 @@ def _suite(suite: str, as_json: bool) -> None:
         table.add_column(col, no_wrap=True,
                          justify="left" if col in ("name", "family", "split") else "right")
     for r in rows:
-        table.add_row(*(str(r[c]) for c in ("name", "family", "split", "rows", "cols",
+        table.add_row(*(safe_markup(r[c]) for c in ("name", "family", "split", "rows", "cols",
                                             "rooms", "signs")))
     Console().print(table)

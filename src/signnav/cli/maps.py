@@ -11,6 +11,7 @@ from rich.text import Text
 from signnav.buildings.catalog import resolve_map
 from signnav.cli.app import map_app
 from signnav.cli.common import emit_json
+from signnav.safe_text import safe_markup, safe_text
 from signnav.world.cells import CellKind
 from signnav.world.grid import GridMap
 
@@ -43,7 +44,8 @@ def check(
     if as_json:
         emit_json({"ok": True, **info})
         return
-    Console().print(f"[green]ok[/] {path}: {info['name']!r}, {info['rows']} x {info['cols']}, "
+    Console().print(f"[green]ok[/] {safe_markup(path)}: {safe_markup(repr(info['name']))}, "
+                    f"{info['rows']} x {info['cols']}, "
                     f"{info['rooms']} rooms, {info['signs']} signs")
 
 
@@ -68,11 +70,13 @@ def show(path: Annotated[str, typer.Argument(
     """Draw a map in the terminal, then list its labels."""
     _, grid_map = resolve_map(path)
     console = Console()
-    console.print(f"[bold]{grid_map.name}[/] ({grid_map.shape[0]} x {grid_map.shape[1]})")
+    console.print(f"[bold]{safe_markup(grid_map.name)}[/] "
+                  f"({grid_map.shape[0]} x {grid_map.shape[1]})")
     console.print(draw(grid_map), end="")
     for (r, c), lab in grid_map.labels.items():
         parts = [f"room {lab.room}" if lab.room else "", f"sign {lab.sign!r}" if lab.sign else ""]
-        console.print(f"  [{r}, {c}] " + "; ".join(p for p in parts if p))
+        console.print(f"  [{r}, {c}] " + safe_text("; ".join(p for p in parts if p)),
+                      markup=False, highlight=False)
 
 
 @map_app.command("annotate")
@@ -119,6 +123,6 @@ def annotate(
     save_episodes(building.episodes, ep_path)
     info = summary(building.map)
     Console(stderr=True).print(
-        f"wrote {target} ({info['rows']} x {info['cols']}, {info['rooms']} rooms, "
-        f"{info['signs']} signs) and {ep_path} ({len(building.episodes)} episodes)",
+        f"wrote {safe_text(target)} ({info['rows']} x {info['cols']}, {info['rooms']} rooms, "
+        f"{info['signs']} signs) and {safe_text(ep_path)} ({len(building.episodes)} episodes)",
         markup=False, highlight=False)

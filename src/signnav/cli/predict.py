@@ -10,6 +10,7 @@ import typer
 from signnav.cli.app import app
 from signnav.cli.common import emit_json, note_view, parse_cell, reasoner_options, resolve_map
 from signnav.errors import ConfigError
+from signnav.safe_text import safe_text
 from signnav.world.yamlio import read_text
 
 _BACKEND_HELP = "Reasoning backend: rules (offline default), openai or llamacpp."
@@ -57,7 +58,8 @@ def predict(
                                                      llm_option))
     if show_prompt:
         for message in region_messages(snapshot, room):
-            typer.echo(f"--- {message['role']} ---\n{message['content']}", err=as_json)
+            typer.echo(safe_text(f"--- {message['role']} ---\n{message['content']}",
+                                 lines=True), err=as_json)
     pred = reasoner.predict_region(snapshot, room)
     if as_json:
         emit_json({"map": name, "at": list(cell), "goal": room, "view": k,
@@ -66,9 +68,11 @@ def predict(
                    "target": list(pred.target) if pred.target is not None else None,
                    "evidence": pred.evidence})
         return
-    typer.echo(f"room {room} is probably {pred.region} of {list(cell)} ({reasoner.name})")
-    typer.echo(f"  reasoning: {pred.reasoning}")
+    lines = [f"room {room} is probably {pred.region} of {list(cell)} ({reasoner.name})",
+             f"  reasoning: {pred.reasoning}"]
     if pred.pattern:
-        typer.echo(f"  pattern:   {pred.pattern}")
+        lines.append(f"  pattern:   {pred.pattern}")
     if pred.target is not None:
-        typer.echo(f"  estimate:  {list(pred.target)} (from {pred.evidence})")
+        lines.append(f"  estimate:  {list(pred.target)} (from {pred.evidence})")
+    for line in lines:  # a model's answer is shown, never obeyed by the terminal
+        typer.echo(safe_text(line))

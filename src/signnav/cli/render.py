@@ -10,6 +10,7 @@ from rich.console import Console
 from signnav.buildings.catalog import resolve_map
 from signnav.cli.app import map_app
 from signnav.cli.common import check_picture, draw_picture
+from signnav.safe_text import safe_text
 from signnav.visualisation.render import render_map
 
 
@@ -26,4 +27,5 @@ def render(
     name, grid_map = resolve_map(source)
     path = draw_picture("--out", out, lambda p: render_map(grid_map, p, labels=not no_labels,
                                                            dpi=dpi))
-    Console().print(f"wrote {path} ({name}, {grid_map.shape[0]} x {grid_map.shape[1]})")
+    Console().print(f"wrote {safe_text(path)} ({safe_text(name)}, "
+                    f"{grid_map.shape[0]} x {grid_map.shape[1]})", markup=False, highlight=False)

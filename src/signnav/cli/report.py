@@ -12,6 +12,7 @@ from rich.console import Console
 from signnav.cli.app import app
 from signnav.cli.common import writable_path
 from signnav.errors import ConfigError
+from signnav.safe_text import safe_text
 
 
 @app.command("report")
@@ -37,7 +38,7 @@ def report(
     except OSError as exc:
         raise ConfigError(f"--out {target}: cannot write it ({exc.strerror or exc})") from None
     Console(stderr=True, soft_wrap=True).print(
-        f"wrote {target} ({target.stat().st_size / 1e6:.2f} MB) in "
+        f"wrote {safe_text(target)} ({target.stat().st_size / 1e6:.2f} MB) in "
         f"{time.perf_counter() - t0:.1f} s", markup=False, highlight=False)
 
 
@@ -59,4 +60,4 @@ def bench_plots(
     except OSError as exc:
         raise ConfigError(f"--out {target}: cannot write there ({exc.strerror or exc})") from None
     Console(stderr=True, soft_wrap=True).print(
-        "wrote " + ", ".join(str(p) for p in paths), markup=False, highlight=False)
+        "wrote " + safe_text(", ".join(str(p) for p in paths)), markup=False, highlight=False)

@@ -23,6 +23,7 @@ from signnav.errors import ConfigError
 from signnav.evaluation.runner import run_episode
 from signnav.policies.base import Policy, split_method
 from signnav.reasoning.base import Reasoner
+from signnav.safe_text import safe_markup
 from signnav.world.cells import Action
 from signnav.world.episodes import Episode, EpisodeSet, load_episodes
 from signnav.world.observation import parse_sensor
@@ -136,11 +137,14 @@ def run(
     if as_json:
         emit_json(record.to_dict())
         return
-    verdict = "[green]reached[/]" if record.success else f"[red]failed ({record.reason})[/]"
+    verdict = ("[green]reached[/]" if record.success
+               else f"[red]failed ({safe_markup(record.reason)})[/]")
     console.print(
-        f"{record.method} on {name}: {verdict} room {record.goal} in {record.steps} steps "
+        f"{safe_markup(record.method)} on {safe_markup(name)}: {verdict} room "
+        f"{safe_markup(record.goal)} in {record.steps} steps "
         f"(shortest {record.shortest}), SPL {record.spl:.2f}"
-        + (f", {record.llm_calls} questions to {record.llm}" if record.llm_calls else "")
+        + (f", {record.llm_calls} questions to {safe_markup(record.llm)}"
+           if record.llm_calls else "")
         + f", {record.ms_per_step:.2f} ms/step"
     )
 

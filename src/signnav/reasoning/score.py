@@ -29,6 +29,7 @@ from signnav.agent.memory import Snapshot
 from signnav.errors import ConfigError, ReasonerError, SignnavError
 from signnav.reasoning.base import Reasoner, Region
 from signnav.reasoning.views import reveal, walk
+from signnav.safe_text import safe_text
 from signnav.text.goals import extract_goal
 from signnav.world.mapfile import load_map
 
@@ -136,8 +137,9 @@ def format_report(report: ScoreReport, *, verbose: bool = False) -> str:
     for r in report.results:
         if verbose or (r.predicted != r.answer and r.category != "ambiguous"):
             mark = "ok  " if r.predicted == r.answer else "MISS"
-            lines.append(f"{mark} {r.case:<28} {r.category:<9} want {r.answer:<5} got "
-                         f"{r.predicted or 'error':<5}  {r.reasoning}")
+            # A case's name and a model's reasoning are shown, never obeyed by the terminal.
+            lines.append(f"{mark} {safe_text(r.case):<28} {r.category:<9} want {r.answer:<5} "
+                         f"got {r.predicted or 'error':<5}  {safe_text(r.reasoning)}")
     s = report.summary()
     for cat in ("sign", "pattern", "ambiguous"):
         d = s[cat]
@@ -163,7 +165,7 @@ def main(argv: list[str] | None = None) -> int:
     try:
         report = score(make_reasoner(args.llm), load_cases(args.folder))
     except SignnavError as exc:
-        print(f"signnav: error: {exc}", file=sys.stderr)
+        print(f"signnav: error: {safe_text(exc)}", file=sys.stderr)
         return 2
     if args.json:
         print(json.dumps({"summary": report.summary(),

@@ -18,6 +18,7 @@ from numpy.typing import NDArray
 
 from signnav.agent.memory import AgentMemory
 from signnav.policies.base import Believes, Policy
+from signnav.safe_text import safe_markup, safe_text
 from signnav.world.cells import Action, Cell, CellKind
 
 if TYPE_CHECKING:
@@ -111,7 +112,7 @@ class TerminalView:
         if self.live is None:
             if asked:
                 self.console.print(f"step {moves + 1}: asked the reasoner"
-                                   + (f": {answer}" if answer else ""),
+                                   + (f": {safe_text(answer)}" if answer else ""),
                                    markup=False, highlight=False)
             return
         if not isinstance(memory, AgentMemory):
@@ -123,7 +124,9 @@ class TerminalView:
         body = seen_text(memory, belief=None if view is None else view.grid,
                          subgoal=None if view is None else view.subgoal, path=self._path,
                          rows=max(5, size.height - 6), cols=max(10, size.width - 4))
-        caption = f"step {moves + 1}, {calls} questions" + (f" | {answer}" if answer else "")
-        self.live.update(Panel(body, title=self.title, subtitle=caption), refresh=True)
+        caption = (f"step {moves + 1}, {calls} questions"
+                   + (f" | {safe_markup(answer)}" if answer else ""))
+        self.live.update(Panel(body, title=safe_markup(self.title), subtitle=caption),
+                         refresh=True)
         if self.delay > 0:
             time.sleep(self.delay)
