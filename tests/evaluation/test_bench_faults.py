@@ -224,10 +224,23 @@ def test_two_writers_in_one_folder(buildings: list[EnvSpec], tmp_path: Path,
     out = tmp_path / "out"
     base = ["bench", *[a for s in buildings for a in ("--env", str(s.map_path))],
             "--methods", "frontier", "--workers", "1", "--quiet", "--out", str(out)]
-    # The same command twice at once, and the two shards of it at once.
+    # The same command twice at once, and the two shards of it at once: one folder has
+    # one writer at a time, so a second started while the first writes is refused in
+    # one line (and run again after it, it completes the folder).
     for extra in ([], ["--shard", "1/2"]), (["--shard", "2/2"], []):
-        procs = [_bench_cli(base + extra[0]), _bench_cli(base + extra[1])]
-        for proc in procs:
+        argvs = [base + extra[0], base + extra[1]]
+        procs = [_bench_cli(argv) for argv in argvs]
+        refused = []
+        for argv, proc in zip(argvs, procs, strict=True):
+            _, err = proc.communicate(timeout=120)
+            assert proc.returncode in (0, 2), err
+            if proc.returncode == 2:
+                assert "is being written by signnav bench (pid" in err, err
+                assert err.count("\n") == 1, err
+                refused.append(argv)
+        assert len(refused) < 2
+        for argv in refused:
+            proc = _bench_cli(argv)
             _, err = proc.communicate(timeout=120)
             assert proc.returncode == 0, err
         lines = whole_lines(out / RESULTS_FILE)  # no line cut or interleaved

@@ -133,8 +133,15 @@ def reasoner_options(
 
 
 def writable_path(text: str, what: str) -> Path:
-    """``text`` as a file path that can be written (checked before any work is done)."""
+    """``text`` as a file path that can be written (checked before any work is done).
+
+    A bench folder's own files (its records, its manifest, the reports rebuilt from
+    them) are refused: only ``signnav bench`` writes those.
+    """
+    from signnav.evaluation.outfolder import refuse_records
+
     path = Path(text)
+    refuse_records(path, what)
     parent = path.parent if str(path.parent) else Path(".")
     if path.is_dir():
         raise ConfigError(f"{what} {text}: is a folder; give a file name")

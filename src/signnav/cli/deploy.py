@@ -52,6 +52,11 @@ def deploy(
     if picture is not None:
         check_picture("--picture", picture)
     cfg = load_config(config)
+    from signnav.evaluation.outfolder import refuse_records
+
+    for flag, path in (("--log", log or cfg.log), ("--save-calibration", save_calibration)):
+        if path is not None:
+            refuse_records(path, flag)
     cell = parse_cell(start) if start is not None else None
     command = goal
     if episode is not None:

@@ -3,17 +3,19 @@
 An output folder holds:
 
 * ``results.jsonl``: one :class:`EpisodeRecord` a line, appended (one ``write`` call, so
-  shards may share the file) as each episode finishes. A rerun skips the episodes
+  a line is never cut by another) as each episode finishes. A rerun skips the episodes
   already there, so an interrupted run loses nothing that finished.
 * ``bench.json``: what the folder is a benchmark of (environments, methods, reasoner,
   sensor model), merged over reruns, so that summaries keep one order whatever finished first.
 * ``summary.json``, ``table.md``, ``table.tex``: rebuilt from the results after every
   run, or by :func:`report` (``signnav bench-report``) from one or several folders.
+
+A folder has one writer at a time (:func:`~signnav.evaluation.outfolder.lock_folder`);
+``bench.json`` and the reports are replaced whole.
 """
 
 from __future__ import annotations
 
-import contextlib
 import json
 import os
 from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
@@ -24,6 +26,7 @@ from typing import Any
 from signnav.errors import ConfigError, OutputError, SignnavError
 from signnav.evaluation.executors import Executor, JobConfig, SerialExecutor
 from signnav.evaluation.metrics import EpisodeRecord
+from signnav.evaluation.outfolder import lock_folder, write_atomic
 from signnav.evaluation.suite import (
     EnvSpec,
     Job,
@@ -252,23 +255,12 @@ class Manifest:
             raise ConfigError(f"{path}: not a signnav bench manifest ({exc})") from None
 
     def write(self, folder: Path) -> None:
-        _write_atomic(folder / MANIFEST_FILE, json.dumps(self.to_dict(), indent=2) + "\n")
+        write_atomic(folder / MANIFEST_FILE, json.dumps(self.to_dict(), indent=2) + "\n")
 
 
 def _llm_words(manifest: Manifest) -> str:
     options = " ".join(f"--llm-option {k}={v}" for k, v in sorted(manifest.llm_config.items()))
     return f"--llm {manifest.llm}" + (f" {options}" if options else "")
-
-
-def _write_atomic(path: Path, text: str) -> None:
-    tmp = path.with_name(f".{path.name}.{os.getpid()}.tmp")
-    try:
-        tmp.write_text(text, encoding="utf-8")
-        os.replace(tmp, path)
-    except OSError as exc:
-        with contextlib.suppress(OSError):
-            tmp.unlink()
-        raise OutputError(f"{path}: cannot write ({exc.strerror or exc})") from None
 
 
 def _make_folder(folder: Path) -> None:
@@ -322,8 +314,28 @@ def run_bench(
 
         make_reasoner(config.llm, **dict(config.llm_config))
     folder = Path(out)
-    _make_folder(folder)
     sensor = str(parse_sensor(config.sensor))  # a bad spec fails before any work
+    _make_folder(folder)
+    with lock_folder(folder, "signnav bench"):  # one writer a folder, the second refused
+        return _run_locked(folder, envs=envs, methods=methods, episodes=episodes,
+                           shard=shard, config=config, executor=executor, sensor=sensor,
+                           on_start=on_start, on_record=on_record)
+
+
+def _run_locked(
+    folder: Path,
+    *,
+    envs: Sequence[EnvSpec],
+    methods: Sequence[str],
+    episodes: int | None,
+    shard: tuple[int, int],
+    config: JobConfig,
+    executor: Executor,
+    sensor: str,
+    on_start: Callable[[int, int], None] | None,
+    on_record: Callable[[EpisodeRecord], None] | None,
+) -> BenchOutcome:
+    """:func:`run_bench` once the folder's writer lock is held."""
     wanted = Manifest(envs=list(envs), methods=list(methods), llm=config.llm,
                       llm_config=public_options(config.llm_config), sensor=sensor)
     jobs = shard_jobs(make_jobs(list(envs), list(methods), episodes), *shard)
@@ -384,9 +396,9 @@ def _checked(records: Iterator[EpisodeRecord], jobs: list[Job]) -> Iterator[Epis
 
 def write_reports(folder: Path, summary: Summary) -> None:
     """``summary.json``, ``table.md`` and ``table.tex`` of ``summary`` in ``folder``."""
-    _write_atomic(folder / SUMMARY_FILE, json.dumps(summary.to_dict(), indent=2) + "\n")
-    _write_atomic(folder / TABLE_MD_FILE, table_markdown(summary))
-    _write_atomic(folder / TABLE_TEX_FILE, table_latex(summary))
+    write_atomic(folder / SUMMARY_FILE, json.dumps(summary.to_dict(), indent=2) + "\n")
+    write_atomic(folder / TABLE_MD_FILE, table_markdown(summary))
+    write_atomic(folder / TABLE_TEX_FILE, table_latex(summary))
 
 
 def report(folders: Iterable[str | Path], out: str | Path | None = None,
@@ -424,7 +436,8 @@ def report(folders: Iterable[str | Path], out: str | Path | None = None,
     summary = summarise(records, envs, methods)
     target = Path(out) if out is not None else dirs[0]
     _make_folder(target)
-    if manifest is not None and target not in dirs:
-        manifest.write(target)
-    write_reports(target, summary)
+    with lock_folder(target, "signnav bench-report"):
+        if manifest is not None and target not in dirs:
+            manifest.write(target)
+        write_reports(target, summary)
     return summary, notes
