@@ -7,7 +7,7 @@ cd "$(dirname "$0")/.."
 PY="${PYTHON:-python3}"
 [ -x .venv/bin/python ] || "$PY" -m venv .venv
 .venv/bin/python -m pip install -q --disable-pip-version-check --upgrade pip
-.venv/bin/python -m pip install -q --disable-pip-version-check -e '.[test,ray,pictures,spot,ros]'
+.venv/bin/python -m pip install -q --disable-pip-version-check -e '.[test,ray,pictures,spot,ros,ocr]'
 # The real llama.cpp server for the integration test (reuses a built wheel when cached).
 if [ -f scripts/install_llama.sh ]; then
     bash scripts/install_llama.sh .venv
@@ -20,6 +20,14 @@ if ! command -v chromium >/dev/null 2>&1 && [ "$(id -u)" = 0 ] && \
     echo "== installing chromium (for the report's browser test)"
     (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq chromium) \
         >/dev/null 2>&1 || echo "warning: could not install chromium; its test will skip"
+fi
+
+# The tesseract OCR engine's tests need Debian's tesseract-ocr (elsewhere they skip).
+if ! command -v tesseract >/dev/null 2>&1 && [ "$(id -u)" = 0 ] && \
+        command -v apt-get >/dev/null 2>&1; then
+    echo "== installing tesseract-ocr (for the tesseract engine's tests)"
+    (apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq \
+        tesseract-ocr) >/dev/null 2>&1 || echo "warning: could not install tesseract-ocr"
 fi
 
 echo "== ruff"

@@ -1,9 +1,17 @@
-"""What the agent has seen: occupancy, cell kinds and labels, folded in from observations."""
+"""What the agent has seen: occupancy, cell kinds and labels, folded in from observations.
+
+A label item may carry a ``confidence`` (0-1, what a camera reader gives; an item without
+one is sure). Readings of one cell are fused over frames: readings that agree add up as
+independent evidence (noisy-or: ``1 - (1 - a)(1 - b)``), readings that disagree compete,
+and the text with the most evidence is the cell's label; its confidence is its evidence
+less the strongest rival's. A label that changes counts as new (the reasoner is asked
+again).
+"""
 
 from __future__ import annotations
 
 from collections.abc import Mapping, Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any, cast
 
 import numpy as np
@@ -35,6 +43,8 @@ class Snapshot:
         visited: (rows, cols) ``bool``: cells the agent has stood on.
         position: The agent's cell.
         view: The agent's window size k, when known (0 before the first observation).
+        confidence: How sure the agent is of each label that was read with doubt (a
+            cell not in it is sure).
     """
 
     occupancy: NDArray[np.int8]
@@ -44,6 +54,7 @@ class Snapshot:
     visited: NDArray[np.bool_]
     position: Cell
     view: int = 0
+    confidence: Mapping[Cell, float] = field(default_factory=dict)
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -71,6 +82,10 @@ class AgentMemory:
         self.rooms_seen = 0
         #: The window size k of the observations folded in.
         self.view = 0
+        #: Fused evidence of each text read with doubt: cell -> (kind, text) -> 0-1.
+        self.evidence: dict[Cell, dict[tuple[str, str], float]] = {}
+        #: The confidence of each label read with doubt.
+        self.confidence: dict[Cell, float] = {}
 
     @property
     def explored(self) -> NDArray[np.bool_]:
@@ -100,15 +115,51 @@ class AgentMemory:
         labels = cast("Sequence[Mapping[str, Any]]", obs.get("labels", ()))
         for item in labels:
             cell = (int(item["cell"][0]), int(item["cell"][1]))
-            if cell not in self.labels:
-                label = Label(room=item["room"] or None, sign=item["sign"] or None)
-                self.labels[cell] = label
-                self.signs_seen += label.sign is not None
-                self.rooms_seen += label.room is not None
-                new = True
+            conf = item.get("confidence")
+            if conf is None or conf >= 1.0:
+                if cell not in self.labels:
+                    self._set(cell, Label(room=item["room"] or None, sign=item["sign"] or None))
+                    new = True
+                continue
+            new |= self._fuse(cell, str(item["room"] or ""), str(item["sign"] or ""),
+                              float(conf))
         if new:
             self.labels_version += 1
         return new
+
+    def _set(self, cell: Cell, label: Label) -> None:
+        old = self.labels.get(cell)
+        self.labels[cell] = label
+        self.signs_seen += label.sign is not None and (old is None or old.sign is None)
+        self.rooms_seen += label.room is not None and (old is None or old.room is None)
+
+    def _fuse(self, cell: Cell, room: str, sign: str, conf: float) -> bool:
+        """Fold one reading of ``cell`` in; whether its label changed."""
+        if cell in self.labels and cell not in self.evidence:
+            return False  # known for sure
+        evidence = self.evidence.setdefault(cell, {})
+        conf = min(max(conf, 0.0), 0.999)
+        for kind, text in (("room", room), ("sign", sign)):
+            if text:
+                old = evidence.get((kind, text), 0.0)
+                evidence[(kind, text)] = 1.0 - (1.0 - old) * (1.0 - conf)
+        best: dict[str, str | None] = {"room": None, "sign": None}
+        sure = 1.0
+        for kind in ("room", "sign"):
+            scores = sorted(((v, t) for (k, t), v in evidence.items() if k == kind),
+                            reverse=True)
+            if scores:
+                best[kind] = scores[0][1]
+                rival = scores[1][0] if len(scores) > 1 else 0.0
+                sure = min(sure, max(0.0, scores[0][0] - rival))
+        if best["room"] is None and best["sign"] is None:
+            return False
+        label = Label(room=best["room"], sign=best["sign"])
+        self.confidence[cell] = sure
+        if self.labels.get(cell) == label:
+            return False
+        self._set(cell, label)
+        return True
 
     def snapshot(self) -> Snapshot:
         return Snapshot(
@@ -119,6 +170,7 @@ class AgentMemory:
             visited=self.visited,
             position=self.position,
             view=self.view,
+            confidence=self.confidence,
         )
 
     def goal_mask(self, goal: str) -> NDArray[np.bool_]:

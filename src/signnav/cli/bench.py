@@ -33,6 +33,7 @@ from signnav.evaluation.executors import EXECUTORS, JobConfig, make_executor
 from signnav.evaluation.metrics import EpisodeRecord
 from signnav.evaluation.suite import parse_shard, resolve_env, suite_envs
 from signnav.evaluation.tables import METHOD_TITLES, table_markdown
+from signnav.perception import parse_perception
 from signnav.policies import POLICIES
 from signnav.policies.base import split_method
 from signnav.safe_text import safe_markup, safe_text
@@ -104,8 +105,13 @@ def bench(
     llm_option: Annotated[list[str] | None, typer.Option(
         "--llm-option", help="KEY=VALUE for the reasoning backend; repeatable.")] = None,
     sensor: Annotated[str, typer.Option(
-        "--sensor", help="window (the whole k x k window) or cone:fov=DEG:range=CELLS.")
+        "--sensor", help="window (the whole k x k window), cone:fov=DEG:range=CELLS, or "
+                         "camera[:fov=DEG][:range=CELLS][:size=WxH][:cameras=N].")
     ] = "window",
+    perception: Annotated[str, typer.Option(
+        "--perception", help="truth (the labels, exact) or ocr[:engine=rapidocr|tesseract] "
+                             "(read from the camera frames; needs --sensor camera).")
+    ] = "truth",
     episodes: Annotated[int | None, typer.Option(
         "--episodes", help="At most N episodes per environment (default: all).")] = None,
     workers: Annotated[int | None, typer.Option(
@@ -136,7 +142,8 @@ def bench(
     else:
         envs = suite_envs(suite or "paper", split)
     config = JobConfig(llm=llm, llm_config=reasoner_options(None, None, None, False, llm_option),
-                       keep_path=not no_paths, sensor=str(parse_sensor(sensor)))
+                       keep_path=not no_paths, sensor=str(parse_sensor(sensor)),
+                       perception=str(parse_perception(perception)))
     runner = make_executor(executor, workers=workers, ray_address=ray_address)
     console = Console(stderr=True, soft_wrap=True)
     bar = _Bar(console, enabled=not quiet)

@@ -21,6 +21,7 @@ from signnav.cli.common import (
 )
 from signnav.errors import ConfigError
 from signnav.evaluation.runner import run_episode
+from signnav.perception import parse_perception
 from signnav.policies.base import Policy, split_method
 from signnav.reasoning.base import Reasoner
 from signnav.safe_text import safe_markup
@@ -53,8 +54,13 @@ def run(
     view: Annotated[int | None, typer.Option("--view", help="Window size k (odd).")] = None,
     horizon: Annotated[int | None, typer.Option("--horizon", help="Step limit T.")] = None,
     sensor: Annotated[str, typer.Option(
-        "--sensor", help="window (the whole k x k window) or cone:fov=DEG:range=CELLS.")
+        "--sensor", help="window (the whole k x k window), cone:fov=DEG:range=CELLS, or "
+                         "camera[:fov=DEG][:range=CELLS][:size=WxH][:cameras=N].")
     ] = "window",
+    perception: Annotated[str, typer.Option(
+        "--perception", help="truth (the labels, exact) or ocr[:engine=rapidocr|tesseract] "
+                             "(read from the camera frames; needs --sensor camera).")
+    ] = "truth",
     seed: Annotated[int | None, typer.Option("--seed", help="Random seed.", min=0)] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
     picture: Annotated[str | None, typer.Option(
@@ -85,6 +91,10 @@ def run(
         if value is not None:
             writable_path(value, flag)
     sensor_spec = parse_sensor(sensor)
+    perception_spec = parse_perception(perception)
+    if perception_spec.kind != "truth" and not sensor_spec.camera:
+        raise ConfigError(f"--perception {perception_spec} reads camera frames: use it with "
+                          f"--sensor camera (got --sensor {sensor_spec})")
     name, grid_map = resolve_map(map_path, env)
     note_view(view, grid_map)
     index = 0
@@ -124,7 +134,7 @@ def run(
         record = run_episode(grid_map, ep, method=method, reasoner=reasoner, view=view,
                              horizon=horizon, seed=seed, env_name=name, index=index,
                              observer=observe if observers else None,
-                             sensor=sensor_spec)
+                             sensor=sensor_spec, perception=perception_spec)
     if capture is not None:
         _draw(capture, record, name, figure, keep, animation, frames)
     if picture is not None:

@@ -36,6 +36,7 @@ from signnav.evaluation.suite import (
     shard_jobs,
 )
 from signnav.evaluation.tables import Summary, summarise, table_latex, table_markdown
+from signnav.perception import make_perception, parse_perception
 from signnav.policies.base import needs_reasoner, split_method
 from signnav.secrets import public_options
 from signnav.world.observation import parse_sensor
@@ -204,6 +205,7 @@ class Manifest:
     llm: str
     llm_config: dict[str, Any] = field(default_factory=dict)
     sensor: str = "window"  # a manifest written before sensors existed is a window one
+    perception: str = "truth"  # likewise, before perception
 
     def merge(self, other: Manifest, *, where: str, other_where: str = "this run uses"
               ) -> Manifest:
@@ -218,6 +220,10 @@ class Manifest:
         if self.sensor != other.sensor:
             raise ConfigError(f"{where} holds results with --sensor {self.sensor}; "
                               f"{other_where} --sensor {other.sensor}; use another --out")
+        if self.perception != other.perception:
+            raise ConfigError(f"{where} holds results with --perception {self.perception}; "
+                              f"{other_where} --perception {other.perception}; "
+                              "use another --out")
         names = {e.name: e for e in self.envs}
         for env in other.envs:
             if env.name in names and names[env.name] != env:
@@ -226,16 +232,18 @@ class Manifest:
         envs = self.envs + [e for e in other.envs if e.name not in names]
         methods = self.methods + [m for m in other.methods if m not in self.methods]
         return Manifest(envs=envs, methods=methods, llm=self.llm, llm_config=self.llm_config,
-                        sensor=self.sensor)
+                        sensor=self.sensor, perception=self.perception)
 
     def with_llm(self, other: Manifest) -> Manifest:
         """This manifest's environments and methods with ``other``'s reasoner and sensor."""
         return Manifest(envs=self.envs, methods=self.methods, llm=other.llm,
-                        llm_config=other.llm_config, sensor=other.sensor)
+                        llm_config=other.llm_config, sensor=other.sensor,
+                        perception=other.perception)
 
     def to_dict(self) -> dict[str, Any]:
         return {"format": MANIFEST_FORMAT, "llm": self.llm, "llm_config": self.llm_config,
-                "sensor": self.sensor, "methods": self.methods,
+                "sensor": self.sensor, "perception": self.perception,
+                "methods": self.methods,
                 "envs": [e.to_dict() for e in self.envs]}
 
     @classmethod
@@ -250,7 +258,8 @@ class Manifest:
             return cls(envs=[EnvSpec.from_dict(e) for e in d["envs"]],
                        methods=[str(m) for m in d["methods"]], llm=str(d["llm"]),
                        llm_config=public_options(dict(d.get("llm_config") or {})),
-                       sensor=str(d.get("sensor", "window")))
+                       sensor=str(d.get("sensor", "window")),
+                       perception=str(d.get("perception", "truth")))
         except (ValueError, KeyError, TypeError, AttributeError) as exc:
             raise ConfigError(f"{path}: not a signnav bench manifest ({exc})") from None
 
@@ -314,12 +323,16 @@ def run_bench(
 
         make_reasoner(config.llm, **dict(config.llm_config))
     folder = Path(out)
-    sensor = str(parse_sensor(config.sensor))  # a bad spec fails before any work
+    sensor_spec = parse_sensor(config.sensor)  # a bad spec fails before any work
+    sensor = str(sensor_spec)
+    perception = str(parse_perception(config.perception))
+    if perception != "truth":
+        make_perception(perception, sensor=sensor_spec)  # needs a camera; loads the engine
     _make_folder(folder)
     with lock_folder(folder, "signnav bench"):  # one writer a folder, the second refused
         return _run_locked(folder, envs=envs, methods=methods, episodes=episodes,
                            shard=shard, config=config, executor=executor, sensor=sensor,
-                           on_start=on_start, on_record=on_record)
+                           perception=perception, on_start=on_start, on_record=on_record)
 
 
 def _run_locked(
@@ -332,12 +345,14 @@ def _run_locked(
     config: JobConfig,
     executor: Executor,
     sensor: str,
+    perception: str,
     on_start: Callable[[int, int], None] | None,
     on_record: Callable[[EpisodeRecord], None] | None,
 ) -> BenchOutcome:
     """:func:`run_bench` once the folder's writer lock is held."""
     wanted = Manifest(envs=list(envs), methods=list(methods), llm=config.llm,
-                      llm_config=public_options(config.llm_config), sensor=sensor)
+                      llm_config=public_options(config.llm_config), sensor=sensor,
+                      perception=perception)
     jobs = shard_jobs(make_jobs(list(envs), list(methods), episodes), *shard)
     existing = Manifest.read(folder)
     results = folder / RESULTS_FILE

@@ -55,6 +55,7 @@ class JobConfig:
     llm_config: Mapping[str, Any] = field(default_factory=dict)
     keep_path: bool = True
     sensor: str = "window"
+    perception: str = "truth"
 
 
 def run_job(job: Job, config: JobConfig) -> EpisodeRecord:
@@ -72,7 +73,8 @@ def run_job(job: Job, config: JobConfig) -> EpisodeRecord:
     try:
         return run_episode(grid_map, episodes[job.episode], method=job.method,
                            reasoner=reasoner, env_name=job.env.name, index=job.episode,
-                           keep_path=config.keep_path, sensor=config.sensor)
+                           keep_path=config.keep_path, sensor=config.sensor,
+                           perception=config.perception)
     except SignnavError:
         raise
     except Exception as exc:

@@ -7,6 +7,7 @@ from collections.abc import Callable, Mapping
 from typing import TYPE_CHECKING, Any
 
 from signnav.evaluation.metrics import EndReason, EpisodeRecord, spl
+from signnav.perception import Perception, PerceptionSpec, make_perception
 from signnav.planning.bfs import shortest_length
 from signnav.policies.base import Policy, Task, build_policy
 from signnav.reasoning.base import GroundTruthReasoner
@@ -41,17 +42,24 @@ def run_episode(
     keep_path: bool = True,
     observer: Observer | None = None,
     sensor: str | SensorSpec | None = None,
+    perception: str | PerceptionSpec | Perception | None = None,
 ) -> EpisodeRecord:
     """Run one episode of ``method`` and measure it.
 
     View and horizon come from the arguments, else the episode, else the map's defaults.
     The seed comes from the argument, else the episode, else ``index``. ``sensor`` is the
-    sensor model (default ``window``; see :mod:`signnav.world.observation`).
+    sensor model (default ``window``; see :mod:`signnav.world.observation`) and
+    ``perception`` what the policy makes of it (``truth``, the default, or ``ocr``, which
+    needs the camera sensor; see :mod:`signnav.perception`).
     """
     view = view if view is not None else episode.view
     horizon = horizon if horizon is not None else episode.horizon
     seed = seed if seed is not None else episode.seed if episode.seed is not None else index
     env = NavEnv(grid_map, view=view, horizon=horizon, sensor=sensor)
+    eyes = perception if perception is not None and not isinstance(
+        perception, str | PerceptionSpec) else make_perception(perception,
+                                                               sensor=env.sensor.spec)
+    eyes.reset(grid_map.shape)
     obs, _ = env.reset(seed=seed, options={"start": episode.start, "goal": episode.command})
     name, policy, reasoner = build_policy(method, reasoner=reasoner, ground_truth=grid_map,
                                           options=options)
@@ -65,6 +73,7 @@ def run_episode(
     usage0 = _usage(reasoner)
     reason: EndReason
     decide_s = 0.0
+    perceive_s = 0.0
     if shortest is None:
         reason = "unreachable"
     elif env.at_goal:
@@ -73,8 +82,11 @@ def run_episode(
         policy.reset(task)
         while True:
             t0 = time.perf_counter()
-            action = policy.act(obs)
-            decide_s += time.perf_counter() - t0
+            seen = eyes.perceive(obs)
+            t1 = time.perf_counter()
+            perceive_s += t1 - t0
+            action = policy.act(seen)
+            decide_s += time.perf_counter() - t1
             if observer is not None:
                 observer(env.steps, policy, action)
             if action is None:
@@ -95,6 +107,9 @@ def run_episode(
     usage1 = _usage(reasoner)
     if usage1:
         extra["usage"] = {k: usage1[k] - usage0.get(k, 0) for k in usage1}
+    if eyes.spec.kind != "truth":
+        extra["perception"] = {"spec": str(eyes.spec), **eyes.stats(),
+                               "ms_per_step": round(1000.0 * perceive_s / max(1, steps), 3)}
     return EpisodeRecord(
         env=env_name or grid_map.name,
         method=name,

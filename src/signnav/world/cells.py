@@ -9,7 +9,7 @@ from enum import IntEnum
 
 import numpy as np
 
-__all__ = ["ACTION_DELTAS", "DELTAS", "Action", "Cell", "CellKind"]
+__all__ = ["ACTION_DELTAS", "DELTAS", "Action", "Cell", "CellKind", "opposite"]
 
 Cell = tuple[int, int]
 
@@ -54,3 +54,8 @@ def action_between(a: Cell, b: Cell) -> Action:
         if d == delta:
             return action
     raise ValueError(f"cells {a} and {b} are not 4-adjacent")
+
+
+def opposite(action: Action | int) -> Action:
+    """The action that undoes ``action`` (up and down, left and right)."""
+    return Action(int(action) ^ 1)

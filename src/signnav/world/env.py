@@ -7,6 +7,10 @@ Observation (a dict):
     ``labels``     the labels in view: a tuple of ``{"cell", "room", "sign"}`` ("" when absent);
     ``goal``       the command text ("Go to room 621").
 
+With the camera sensor (``camera:...``) it also has ``frames``, one
+:class:`~signnav.world.camera.CameraFrame` a camera, and ``labels`` holds the plates the
+cameras show rather than the window's labels.
+
 Reward -1 a step and 0 on the step that reaches the goal; ``terminated`` at the goal,
 ``truncated`` at the horizon. A move into an occupied cell leaves the agent in place and
 still counts as a step.
@@ -118,7 +122,11 @@ class NavEnv(gym.Env[Observation, np.int64]):
         k = self.view
         rows, cols = self.map.shape
         text = spaces.Text(max_length=self._max_text, min_length=0, charset=self._charset)
+        extra: dict[str, spaces.Space[Any]] = {}
+        if self.sensor.spec.camera:
+            extra["frames"] = FramesSpace(self.sensor.spec.cameras)
         return spaces.Dict({
+            **extra,
             "occupancy": spaces.Box(-1, 1, shape=(k, k), dtype=np.int8),
             "kinds": spaces.Box(-1, 2, shape=(k, k), dtype=np.int8),
             "position": spaces.Box(0, max(rows, cols) - 1, shape=(2,), dtype=np.int64),
@@ -213,6 +221,28 @@ class NavEnv(gym.Env[Observation, np.int64]):
     def _info(self) -> dict[str, Any]:
         return {"position": self.position, "steps": self.steps, "goal": self.goal,
                 "success": self.at_goal, "heading": self.heading.name.lower()}
+
+
+class FramesSpace(spaces.Space[tuple[Any, ...]]):
+    """The ``frames`` of a camera observation: one CameraFrame a camera (rendered on
+    demand, so it has no fixed array shape)."""
+
+    def __init__(self, cameras: int) -> None:
+        super().__init__()
+        self.cameras = cameras
+
+    def contains(self, x: Any) -> bool:
+        from signnav.world.camera import CameraFrame
+
+        return isinstance(x, tuple) and len(x) == self.cameras and \
+            all(isinstance(f, CameraFrame) for f in x)
+
+    def sample(self, mask: Any = None, probability: Any = None) -> tuple[Any, ...]:
+        raise NotImplementedError("camera frames are rendered from a map, not sampled")
+
+    @property
+    def is_np_flattenable(self) -> bool:
+        return False
 
 
 def resolve_goal(grid_map: GridMap, command: str) -> str:

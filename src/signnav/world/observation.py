@@ -12,6 +12,12 @@ Two sensor models (:class:`SensorSpec`, ``--sensor``):
   ``fov / 2`` of the agent's heading, in line of sight, plus the agent's own cell. The
   heading is one of the four grid directions (an :class:`~signnav.world.cells.Action`).
   The cone masks are precomputed per (view, fov, range, heading), like the ray tables.
+* ``camera[:fov=DEG][:range=CELLS][:size=WxH][:cameras=N]``: occupancy and cell kinds
+  from the whole window (a robot has a lidar), text only through ``N`` cameras spread
+  round the body (:mod:`signnav.world.camera`). The observation's ``frames`` holds one
+  :class:`~signnav.world.camera.CameraFrame` a camera, and its ``labels`` are the plates
+  some camera shows (what a perfect reader would read: the ``truth`` perception); a
+  reader of the frames (``--perception ocr``) replaces them with what it read.
 """
 
 from __future__ import annotations
@@ -19,7 +25,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 from functools import lru_cache
-from typing import Any, Literal
+from typing import TYPE_CHECKING, Any, Literal
 
 import numpy as np
 from numpy.typing import NDArray
@@ -28,7 +34,12 @@ from signnav.errors import ConfigError
 from signnav.world.cells import DELTAS, Action, Cell
 from signnav.world.grid import GridMap
 
+if TYPE_CHECKING:
+    from signnav.world.camera import CameraRig
+
 __all__ = [
+    "CAMERA_DEFAULTS",
+    "CAMERA_LIMITS",
     "MAX_VIEW",
     "OUTSIDE",
     "GridSensor",
@@ -147,33 +158,95 @@ def visible_window(
 
 
 # -- sensor models ----------------------------------------------------------------------
-SensorKind = Literal["window", "cone"]
+SensorKind = Literal["window", "cone", "camera"]
+
+#: The camera's defaults: four 90-degree cameras round the body (front, right, back,
+#: left, as on a Spot), 640 x 360 each, seeing 16 cells (8 m at 0.5 m a cell).
+CAMERA_DEFAULTS: dict[str, Any] = {"fov": 90.0, "range": 16.0, "size": (640, 360),
+                                   "cameras": 4}
+#: What a camera spec may ask for: a pinhole of 20-170 degrees, 1-64 cells, 64 x 48 to
+#: 1920 x 1080 pixels, 1-8 cameras.
+CAMERA_LIMITS = {"fov": (20.0, 170.0), "range": (1.0, 64.0), "width": (64, 1920),
+                 "height": (48, 1080), "cameras": (1, 8)}
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
 class SensorSpec:
-    """What the agent sees of its window: all of it, or a forward-facing cone.
+    """What the agent sees of its window: all of it, a forward-facing cone, or the
+    window's occupancy with text through cameras.
 
-    ``fov`` (degrees, full angle) and ``range`` (cells) only matter for ``cone``.
-    ``str(spec)`` is the canonical text (``window``, ``cone:fov=120:range=15``).
+    ``fov`` (degrees, full angle) and ``range`` (cells) matter for ``cone`` and
+    ``camera``; ``size`` (width, height in pixels) and ``cameras`` for ``camera``.
+    ``str(spec)`` is the canonical text (``window``, ``cone:fov=120:range=15``,
+    ``camera:fov=90:range=16:size=640x360:cameras=4``).
     """
 
     kind: SensorKind = "window"
     fov: float = 120.0
     range: float = 15.0
+    size: tuple[int, int] = (640, 360)
+    cameras: int = 4
 
     @property
     def directional(self) -> bool:
         """Whether what is seen depends on the heading (and turning costs a step)."""
         return self.kind == "cone"
 
+    @property
+    def camera(self) -> bool:
+        """Whether text comes through cameras."""
+        return self.kind == "camera"
+
     def __str__(self) -> str:
         if self.kind == "window":
             return "window"
+        if self.kind == "camera":
+            return (f"camera:fov={self.fov:g}:range={self.range:g}:"
+                    f"size={self.size[0]}x{self.size[1]}:cameras={self.cameras}")
         return f"cone:fov={self.fov:g}:range={self.range:g}"
 
 
 _CONE_KEYS = ("fov", "range")
+_CAMERA_KEYS = ("fov", "range", "size", "cameras")
+
+
+def _parse_camera(spec: str, parts: list[str]) -> SensorSpec:
+    values: dict[str, Any] = {}
+    for part in parts:
+        key, sep, value = part.partition("=")
+        key = key.strip()
+        if not sep or key not in _CAMERA_KEYS or key in values:
+            raise ConfigError(f"camera sensor options are fov=DEG, range=CELLS, size=WxH and "
+                              f"cameras=N, once each (got {part!r} in {spec!r})")
+        value = value.strip()
+        if key == "size":
+            w, x, h = value.lower().partition("x")
+            if not x or not w.isdigit() or not h.isdigit():
+                raise ConfigError(f"camera size must be WIDTHxHEIGHT in pixels, e.g. 640x360 "
+                                  f"(got {value!r})")
+            values[key] = (int(w), int(h))
+        elif key == "cameras":
+            if not value.isdigit():
+                raise ConfigError(f"camera option cameras must be a whole number, got {value!r}")
+            values[key] = int(value)
+        else:
+            try:
+                values[key] = float(value)
+            except ValueError:
+                raise ConfigError(f"camera option {key} must be a number, got {value!r}") \
+                    from None
+    merged = {**CAMERA_DEFAULTS, **values}
+    checks = (("fov", merged["fov"], "degrees"), ("range", merged["range"], "cells"),
+              ("width", merged["size"][0], "pixels"), ("height", merged["size"][1], "pixels"),
+              ("cameras", merged["cameras"], ""))
+    for name, value, unit in checks:
+        lo, hi = CAMERA_LIMITS[name]
+        if not (isinstance(value, int | float) and math.isfinite(value) and lo <= value <= hi):
+            raise ConfigError(f"camera {name} must be in {lo:g}-{hi:g}{' ' + unit if unit else ''}"
+                              f", got {value:g}")
+    return SensorSpec(kind="camera", fov=float(merged["fov"]), range=float(merged["range"]),
+                      size=(int(merged["size"][0]), int(merged["size"][1])),
+                      cameras=int(merged["cameras"]))
 
 
 def parse_sensor(spec: str | SensorSpec | None) -> SensorSpec:
@@ -183,10 +256,14 @@ def parse_sensor(spec: str | SensorSpec | None) -> SensorSpec:
     if isinstance(spec, SensorSpec):
         return spec
     name, *parts = str(spec).strip().split(":")
+    name = name.strip()
     if name == "window" and not parts:
         return SensorSpec()
+    if name == "camera":
+        return _parse_camera(str(spec), parts)
     if name != "cone":
-        raise ConfigError(f"sensor must be 'window' or 'cone[:fov=DEG][:range=CELLS]', "
+        raise ConfigError(f"sensor must be 'window', 'cone[:fov=DEG][:range=CELLS]' or "
+                          f"'camera[:fov=DEG][:range=CELLS][:size=WxH][:cameras=N]', "
                           f"got {spec!r}")
     values: dict[str, Any] = {}
     for part in parts:
@@ -255,11 +332,18 @@ class GridSensor:
             {"room": lab.room or "", "sign": lab.sign or ""} for lab in grid_map.labels.values()
         ]
         self._label_cells = grid_map.label_cells
+        self.rig: CameraRig | None = None
+        if self.spec.camera:
+            from signnav.world.camera import CameraRig
+
+            self.rig = CameraRig(grid_map, fov=self.spec.fov, range_cells=self.spec.range,
+                                 size=self.spec.size, cameras=self.spec.cameras)
 
     def observe(self, position: Cell, heading: Action | int = Action.UP) -> dict[str, Any]:
-        """``occupancy``, ``kinds``, ``position`` and ``labels`` seen from ``position``.
+        """``occupancy``, ``kinds``, ``position`` and ``labels`` seen from ``position``
+        (and ``frames`` with a camera).
 
-        ``heading`` only matters for a directional sensor.
+        ``heading`` matters for a directional sensor and for the cameras.
         """
         k = self.view
         r, c = position
@@ -270,14 +354,19 @@ class GridSensor:
         visible = visible_window(window > 0, inside, cone)
         kinds = np.where(visible, window, -1).astype(np.int8)
         occupancy = np.where(visible, (window > 0).astype(np.int8), -1).astype(np.int8)
-        idx = self._padded_labels[r:r + k, c:c + k][visible]
-        labels = tuple(
-            {"cell": np.array(self._label_cells[i], dtype=np.int64), **self._label_items[i]}
-            for i in np.sort(idx[idx >= 0])
-        )
-        return {
+        obs: dict[str, Any] = {
             "occupancy": occupancy,
             "kinds": kinds,
             "position": np.array(position, dtype=np.int64),
-            "labels": labels,
         }
+        if self.rig is not None:
+            frames = self.rig.frames(position, heading)
+            obs["frames"] = frames
+            obs["labels"] = self.rig.labels_seen(frames)
+            return obs
+        idx = self._padded_labels[r:r + k, c:c + k][visible]
+        obs["labels"] = tuple(
+            {"cell": np.array(self._label_cells[i], dtype=np.int64), **self._label_items[i]}
+            for i in np.sort(idx[idx >= 0])
+        )
+        return obs

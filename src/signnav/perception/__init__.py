@@ -1,0 +1,153 @@
+"""Perception: what the agent makes of its camera frames (``--perception``).
+
+* ``truth`` (the default): the labels the simulator hands over, exact (with the camera
+  sensor, every plate some camera shows, however far or oblique);
+* ``ocr[:engine=rapidocr|tesseract]``: the frames are read by a real OCR engine
+  (:mod:`signnav.perception.engines`) through :class:`~signnav.perception.reader.PlateReader`,
+  and the labels the agent gets are what was read, each with its confidence, never the
+  ground truth.
+
+A :class:`Perception` sits between the sensor (the simulator or a robot) and the
+policy: ``reset`` once an episode, then ``perceive(obs)`` each step returns the
+observation the policy sees.
+"""
+
+from __future__ import annotations
+
+import logging
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Any, Literal, Protocol
+
+from signnav.agent.memory import AgentMemory
+from signnav.errors import ConfigError
+from signnav.perception.engines import ENGINES, make_engine
+from signnav.perception.reader import PlateReader, Reading
+from signnav.registry import split_spec
+
+__all__ = [
+    "OcrPerception",
+    "Perception",
+    "PerceptionSpec",
+    "TruthPerception",
+    "make_perception",
+    "parse_perception",
+]
+
+LOG = logging.getLogger(__name__)
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class PerceptionSpec:
+    """``truth`` or ``ocr`` with an engine; ``str(spec)`` is its canonical text."""
+
+    kind: Literal["truth", "ocr"] = "truth"
+    engine: str = "rapidocr"
+
+    def __str__(self) -> str:
+        return "truth" if self.kind == "truth" else f"ocr:engine={self.engine}"
+
+
+def parse_perception(spec: str | PerceptionSpec | None) -> PerceptionSpec:
+    """``truth``, ``ocr`` or ``ocr:engine=NAME`` as a :class:`PerceptionSpec`."""
+    if spec is None:
+        return PerceptionSpec()
+    if isinstance(spec, PerceptionSpec):
+        return spec
+    name, options = split_spec(str(spec).strip(), "perception option")
+    if name == "truth" and not options:
+        return PerceptionSpec()
+    if name != "ocr":
+        raise ConfigError(f"perception must be 'truth' or 'ocr[:engine=NAME]', got {spec!r}")
+    unknown = sorted(set(options) - {"engine"})
+    if unknown:
+        raise ConfigError(f"unknown perception option {unknown[0]!r}; ocr takes engine="
+                          f"{'|'.join(ENGINES.names())}")
+    engine = str(options.get("engine", "rapidocr"))
+    ENGINES.get(engine)  # an unknown engine lists the valid ones
+    return PerceptionSpec(kind="ocr", engine=engine)
+
+
+class Perception(Protocol):
+    """Turns what the sensor gives into what the policy sees."""
+
+    spec: PerceptionSpec
+
+    def reset(self, shape: tuple[int, int]) -> None: ...
+
+    def perceive(self, obs: dict[str, Any]) -> dict[str, Any]: ...
+
+    def stats(self) -> dict[str, Any]: ...
+
+
+class TruthPerception:
+    """The simulator's labels as they are."""
+
+    spec = PerceptionSpec()
+
+    def reset(self, shape: tuple[int, int]) -> None:
+        return None
+
+    def perceive(self, obs: dict[str, Any]) -> dict[str, Any]:
+        return obs
+
+    def stats(self) -> dict[str, Any]:
+        return {}
+
+
+class OcrPerception:
+    """Labels read off the camera frames by an OCR engine (see the module docstring).
+
+    A frame the reader cannot use (empty, black, all glare) and a step with no frames
+    are skipped and logged, never an error: a running deployment goes on without them.
+    """
+
+    def __init__(self, spec: PerceptionSpec) -> None:
+        self.spec = spec
+        self.reader = PlateReader(make_engine(spec.engine))
+        self._seen = AgentMemory((1, 1))
+        #: Every reading of the episode, in order (for pictures and the benchmarks).
+        self.readings: list[Reading] = []
+        self.last: list[Reading] = []
+        self.skipped_steps = 0
+
+    def reset(self, shape: tuple[int, int]) -> None:
+        self.reader.reset()
+        self._seen = AgentMemory(shape)
+        self.readings = []
+        self.last = []
+        self.skipped_steps = 0
+
+    def perceive(self, obs: dict[str, Any]) -> dict[str, Any]:
+        out = {k: v for k, v in obs.items() if k != "labels"}
+        out["labels"] = ()
+        self._seen.update(out)
+        frames = obs.get("frames")
+        if not frames:
+            self.skipped_steps += 1
+            LOG.warning("no camera frames this step: nothing read")
+            self.last = []
+            return out
+        skipped = len(self.reader.stats.skipped_frames)
+        self.last = self.reader.read(frames, self._seen.kinds)
+        for why in self.reader.stats.skipped_frames[skipped:]:
+            LOG.warning("skipped a reading: %s", why)
+        self.readings.extend(self.last)
+        out["labels"] = tuple(r.as_label() for r in self.last)
+        return out
+
+    def stats(self) -> dict[str, Any]:
+        return {**self.reader.stats.to_dict(), "skipped_steps": self.skipped_steps,
+                "skipped_frames": len(self.reader.stats.skipped_frames)}
+
+
+def make_perception(spec: str | PerceptionSpec | None, *,
+                    sensor: Mapping[str, Any] | Any = None) -> Perception:
+    """The perception ``spec`` names; ``ocr`` needs frames, so the camera sensor."""
+    parsed = parse_perception(spec)
+    if parsed.kind == "truth":
+        return TruthPerception()
+    if sensor is not None and not getattr(sensor, "camera", False):
+        raise ConfigError(f"--perception {parsed} reads camera frames: use it with "
+                          f"--sensor camera (got --sensor {sensor})")
+    return OcrPerception(parsed)

@@ -1,0 +1,341 @@
+"""From camera frames to text placed in the map: find plates, read them, place them.
+
+Each step, for every frame: the plate candidates of its preview
+(:func:`~signnav.perception.candidates.find_candidates`) are placed in the grid from the
+depth along their bearing (:func:`place`): the occupied cell they hang on, the face of
+it they are on, how far away and how obliquely they are seen. A candidate is read only
+when it could be read and has not been read as well before:
+
+* it is big enough in the picture (:data:`MIN_HEIGHT_PX`) and seen squarely enough
+  (:data:`MAX_ANGLE_DEG`);
+* its plate (cell and face) has not been read yet, or only from farther away or more
+  obliquely (by a whole :data:`DISTANCE_BAND_M` or :data:`ANGLE_BAND_DEG` band), and no
+  reading of it so far was confident (:data:`CONFIDENT`).
+
+The crops of every candidate to read in a step go to the OCR engine as one batch. Each
+plate's lines become one text (:func:`plate_text`), interpreted as a room id or a sign
+(:func:`interpret`); a room id read on a wall is attached to the door beside it, and a
+sign to the free cell in front of it. What comes out is a list of :class:`Reading`,
+each with its confidence; the agent's memory fuses them over frames.
+"""
+
+from __future__ import annotations
+
+import itertools
+import math
+import re
+import time
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+from signnav.perception.candidates import Candidate, find_candidates
+from signnav.perception.engines import OcrEngine, TextLine
+from signnav.text.rooms import DASHES, ID_PATTERN
+from signnav.world.camera import CameraFrame
+from signnav.world.cells import DELTAS, Action, Cell, CellKind, opposite
+from signnav.world.plates import face_along
+
+__all__ = [
+    "ANGLE_BAND_DEG",
+    "CONFIDENT",
+    "DISTANCE_BAND_M",
+    "MAX_ANGLE_DEG",
+    "MIN_HEIGHT_PX",
+    "Placement",
+    "PlateReader",
+    "ReaderStats",
+    "Reading",
+    "interpret",
+    "place",
+    "plate_text",
+]
+
+#: A candidate shorter than this (full-resolution pixels, plate and all) is not read:
+#: its capitals would be under about 7 pixels, below what the recognisers read.
+MIN_HEIGHT_PX = 16.0
+#: A line of text shorter than this (full-resolution pixels) is too small to trust; a
+#: plate with such a line is read again from nearer.
+MIN_LINE_PX = 9.0
+#: Plates seen more obliquely than this (degrees from square) are not read.
+MAX_ANGLE_DEG = 60.0
+#: A plate is read again only from a whole band nearer or squarer than before.
+DISTANCE_BAND_M = 1.0
+ANGLE_BAND_DEG = 15.0
+#: A reading this sure is not improved on.
+CONFIDENT = 0.9
+#: Readings less sure than this are dropped (the engines' own floor is 0.5).
+MIN_CONFIDENCE = 0.5
+
+
+@dataclass(frozen=True, slots=True)
+class Placement:
+    """Where a candidate hangs: the occupied ``cell``, the ``face`` (the direction it
+    looks), the position ``u`` (0-1, left to right) on it, the distance (metres along the
+    ray) and the angle from square (degrees)."""
+
+    cell: Cell
+    face: int
+    u: float
+    distance_m: float
+    angle_deg: float
+
+
+def place(frame: CameraFrame, column: float, depth_m: float) -> Placement | None:
+    """The placement of what full-resolution ``column`` of ``frame`` shows at ``depth_m``
+    (metres along the optical axis); ``None`` for no finite depth."""
+    if not math.isfinite(depth_m) or depth_m <= 0:
+        return None
+    dx, dy = frame.ray(column)
+    t = depth_m / frame.cell_m
+    px, py = frame.x + t * dx, frame.y + t * dy
+    norm = math.hypot(dx, dy)
+    ux, uy = dx / norm, dy / norm
+    cx, cy = math.floor(px + 0.02 * ux), math.floor(py + 0.02 * uy)
+    edges = {Action.LEFT: px - cx, Action.RIGHT: cx + 1 - px, Action.UP: py - cy,
+             Action.DOWN: cy + 1 - py}
+    face = min(edges, key=lambda a: (abs(edges[a]), int(a)))
+    nr, nc = (int(v) for v in DELTAS[face])
+    cos = abs(ux * nc + uy * nr)
+    fx, fy = px - math.floor(px), py - math.floor(py)
+    u = {Action.LEFT: fy, Action.RIGHT: 1 - fy, Action.UP: 1 - fx, Action.DOWN: fx}[face]
+    return Placement(cell=(cy, cx), face=int(face), u=float(min(max(u, 0.0), 1.0)),
+                     distance_m=t * norm * frame.cell_m,
+                     angle_deg=math.degrees(math.acos(min(1.0, cos))))
+
+
+# -- text -------------------------------------------------------------------------------
+_ROOM_WORD = r"(?:room|rm\.?|office|suite|no\.?)"
+_ROOM_PLATE = re.compile(r"^(?:" + _ROOM_WORD + r"\s*[#:.]?\s*)?(" + ID_PATTERN + r")$",
+                         re.IGNORECASE)
+_LOOSE_ID = re.compile(
+    r"^(?:" + _ROOM_WORD + r"\s*[#:.]?\s+)?([A-Za-z0-9]{1,3}-?[A-Za-z0-9]{1,6})$", re.IGNORECASE)
+#: Letters OCR reads for digits, repaired between digits of an id ("6O7" is 607).
+_DIGIT_LOOKALIKES = str.maketrans({"O": "0", "o": "0", "D": "0", "I": "1", "l": "1",
+                                   "i": "1", "|": "1", "S": "5", "s": "5", "B": "8",
+                                   "Z": "2", "z": "2"})
+
+
+def _repair_id(token: str) -> str:
+    """Look-alike letters between digits of ``token`` read as the digits they resemble."""
+    chars = list(token)
+    for i, ch in enumerate(chars):
+        if ch.isdigit():
+            continue
+        left = any(c.isdigit() for c in chars[:i])
+        right = any(c.isdigit() for c in chars[i + 1:])
+        if left and right:
+            chars[i] = ch.translate(_DIGIT_LOOKALIKES)
+    return "".join(chars)
+
+
+def interpret(text: str) -> tuple[str | None, str | None]:
+    """(room id, sign) of a plate's text: a door plate names one room ("607",
+    "Room 607"); anything longer with a number in it is a sign; the rest is nothing."""
+    clean = " ".join(text.translate(DASHES).split())
+    if not clean:
+        return None, None
+    m = _ROOM_PLATE.match(clean)
+    if m is None:
+        loose = _LOOSE_ID.match(clean)
+        if loose is not None:
+            m = _ROOM_PLATE.match(_repair_id(loose.group(1)))
+    if m is not None and any(ch.isdigit() for ch in m.group(1)):
+        return m.group(1).upper(), None
+    if len(clean) >= 6 and any(ch.isdigit() for ch in clean):
+        return None, clean
+    return None, None
+
+
+_CLAUSE_END = re.compile(r"[;.|]$")
+_CLAUSE_START = re.compile(r"^(?:[A-Z]|<|←|→|↑|↓|\^)")
+
+
+def plate_text(lines: Sequence[TextLine]) -> tuple[str, float]:
+    """The lines of one plate as one text, and its confidence (the length-weighted mean
+    of the lines'). A line that ends a clause, or one that starts with a capital or an
+    arrow, starts a new clause: the break becomes "; " (a lost semicolon comes back)."""
+    if not lines:
+        return "", 0.0
+    ordered = sorted(lines, key=lambda t: (t.box[1] + t.box[3], t.box[0]))
+    text = ordered[0].text
+    for prev, line in itertools.pairwise(ordered):
+        if _CLAUSE_END.search(prev.text):
+            text += " " + line.text
+        elif _CLAUSE_START.match(line.text):
+            text += "; " + line.text
+        else:
+            text += " " + line.text
+    weights = np.array([max(1, len(t.text)) for t in ordered], dtype=np.float64)
+    conf = float(np.dot(weights, [t.confidence for t in ordered]) / weights.sum())
+    return text, conf
+
+
+# -- readings ---------------------------------------------------------------------------
+@dataclass(frozen=True, slots=True)
+class Reading:
+    """Text read off one plate in one frame, placed in the grid."""
+
+    cell: Cell  # where the memory keeps it: a door, a wall, or the free cell of a sign
+    room: str | None
+    sign: str | None
+    confidence: float
+    text: str  # as read
+    hung_on: Cell  # the occupied cell the plate was seen on
+    face: int
+    distance_m: float
+    angle_deg: float
+    camera: int
+    box: tuple[int, int, int, int]  # in the camera's full-resolution frame
+
+    def as_label(self) -> dict[str, object]:
+        """The observation item the agent's memory folds in."""
+        return {"cell": np.array(self.cell, dtype=np.int64), "room": self.room or "",
+                "sign": self.sign or "", "confidence": self.confidence}
+
+
+@dataclass(slots=True)
+class ReaderStats:
+    """Counters and timings of a reader (seconds)."""
+
+    frames: int = 0
+    candidates: int = 0
+    reads: int = 0  # crops sent to the engine
+    skipped: int = 0  # candidates not readable (small, oblique) or read as well before
+    readings: int = 0  # reads that gave a room id or a sign
+    find_s: float = 0.0
+    render_s: float = 0.0
+    ocr_s: float = 0.0
+    skipped_frames: list[str] = field(default_factory=list)
+
+    def to_dict(self) -> dict[str, float | int]:
+        return {"frames": self.frames, "candidates": self.candidates, "reads": self.reads,
+                "skipped": self.skipped, "readings": self.readings,
+                "find_s": round(self.find_s, 4), "render_s": round(self.render_s, 4),
+                "ocr_s": round(self.ocr_s, 4)}
+
+
+def _band(placement: Placement) -> tuple[int, int]:
+    return (int(placement.distance_m // DISTANCE_BAND_M),
+            int(placement.angle_deg // ANGLE_BAND_DEG))
+
+
+def frame_problem(frame: CameraFrame) -> str:
+    """Why a frame cannot be read ("" when it can): empty, black, or all glare."""
+    img = frame.preview
+    if img.ndim != 3 or img.size == 0 or frame.width < 8 or frame.height < 8:
+        return "empty frame"
+    mean = float(img.mean())
+    if mean < 6:
+        return "black frame"
+    if mean > 248:
+        return "frame all glare"
+    return ""
+
+
+class PlateReader:
+    """Reads the plates a step's frames show (see the module docstring).
+
+    Args:
+        engine: The OCR engine.
+    """
+
+    def __init__(self, engine: OcrEngine) -> None:
+        self.engine = engine
+        self.stats = ReaderStats()
+        self._best: dict[tuple[Cell, int], tuple[tuple[int, int], float]] = {}
+
+    def reset(self) -> None:
+        """Forget what was read (a new episode)."""
+        self._best = {}
+        self.stats = ReaderStats()
+
+    def read(self, frames: Sequence[CameraFrame], kinds: NDArray[np.int8]) -> list[Reading]:
+        """The readings of one step's ``frames``; ``kinds`` is the agent's seen cell kinds
+        (-1 unknown), used to attach a room id read on a wall to its door."""
+        todo: list[tuple[CameraFrame, Candidate, Placement]] = []
+        keys: set[tuple[Cell, int]] = set()
+        for frame in frames:
+            self.stats.frames += 1
+            problem = frame_problem(frame)
+            if problem:
+                self.stats.skipped_frames.append(f"camera {frame.camera}: {problem}")
+                continue
+            t0 = time.perf_counter()
+            found = find_candidates(frame)
+            self.stats.find_s += time.perf_counter() - t0
+            self.stats.candidates += len(found)
+            for cand in found:
+                col = min(len(frame.depth) - 1, max(0, int(cand.column * frame.scale)))
+                where = place(frame, cand.column, float(frame.depth[col]))
+                if where is None or not self._worth(where, cand) or \
+                        (where.cell, where.face) in keys:
+                    self.stats.skipped += 1
+                    continue
+                keys.add((where.cell, where.face))
+                todo.append((frame, cand, where))
+        if not todo:
+            return []
+        t0 = time.perf_counter()
+        crops = [frame.crop(cand.box) for frame, cand, _ in todo]
+        t1 = time.perf_counter()
+        results = self.engine.read(crops)
+        t2 = time.perf_counter()
+        self.stats.render_s += t1 - t0
+        self.stats.ocr_s += t2 - t1
+        self.stats.reads += len(crops)
+        readings = []
+        for (frame, cand, where), lines in zip(todo, results, strict=True):
+            if any(line.box[3] - line.box[1] < MIN_LINE_PX for line in lines):
+                continue  # too small to trust: read it again from nearer
+            text, conf = plate_text(lines)
+            room, sign = interpret(text)
+            key = (where.cell, where.face)
+            old = self._best.get(key)
+            if (room is None and sign is None) or conf < MIN_CONFIDENCE:
+                self._best[key] = (_band(where), old[1] if old else 0.0)
+                continue
+            self._best[key] = (_band(where), max(conf, old[1] if old else 0.0))
+            cell = _attach(where, room is not None, kinds)
+            readings.append(Reading(cell=cell, room=room, sign=sign, confidence=conf,
+                                    text=text, hung_on=where.cell, face=where.face,
+                                    distance_m=where.distance_m, angle_deg=where.angle_deg,
+                                    camera=frame.camera, box=cand.box))
+        self.stats.readings += len(readings)
+        return readings
+
+    def _worth(self, where: Placement, cand: Candidate) -> bool:
+        """Whether the candidate could be read and has not been read as well already."""
+        if cand.height_px < MIN_HEIGHT_PX or where.angle_deg > MAX_ANGLE_DEG:
+            return False
+        old = self._best.get((where.cell, where.face))
+        if old is None:
+            return True
+        (dist, ang), conf = old
+        new_dist, new_ang = _band(where)
+        if conf >= CONFIDENT:
+            return False
+        return (new_dist < dist and new_ang <= ang) or (new_ang < ang and new_dist <= dist)
+
+
+def _attach(where: Placement, is_room: bool, kinds: NDArray[np.int8]) -> Cell:
+    """The cell a reading belongs to: a room id on a door stays there, one on a wall
+    goes to the door beside it on the same face (the nearer side first); a sign goes
+    to the free cell in front of its face."""
+    r, c = where.cell
+    dr, dc = (int(v) for v in DELTAS[where.face])
+    rows, cols = kinds.shape
+    if not is_room:
+        front = (r + dr, c + dc)
+        return front if 0 <= front[0] < rows and 0 <= front[1] < cols else where.cell
+    if 0 <= r < rows and 0 <= c < cols and kinds[r, c] == CellKind.DOOR:
+        return where.cell
+    along = face_along(where.face)
+    sides = [opposite(along), along] if where.u < 0.5 else [along, opposite(along)]
+    for side in sides:
+        sr, sc = r + int(DELTAS[side, 0]), c + int(DELTAS[side, 1])
+        if 0 <= sr < rows and 0 <= sc < cols and kinds[sr, sc] == CellKind.DOOR:
+            return (sr, sc)
+    return where.cell

@@ -1,0 +1,523 @@
+"""A pinhole camera in the grid world: first-person frames of walls, doors and plates.
+
+The simulator's camera (``--sensor camera``, :class:`CameraRig`) casts one ray a pixel
+column through the grid (a vectorised DDA, Amanatides & Woo 1987, as in the
+ray-casting renderers of the 1990s): walls and doors are the occupied cells, each
+column shows ceiling, the face it hits and floor, and the plates of
+:mod:`signnav.world.plates` are drawn on their faces from their textures. What a real
+camera adds is modelled too, each depending on distance and viewing angle:
+
+* **resolution and blur**: a plate is sampled from the mip level of its texture that
+  its footprint on the pixel calls for (farther and more oblique is coarser), plus a
+  defocus blur that grows away from the focus distance;
+* **exposure**: light falls off with distance; oblique faces get less of it;
+* **glare**: a glossy plate washes out near the angle that reflects the ceiling lights;
+* **noise**: Gaussian sensor noise, stronger where the picture is darker.
+
+A frame is a :class:`CameraFrame`: its pose, intrinsics, a half-resolution preview
+rendered at once with its per-column depth (what a depth camera or a lidar gives), and
+the full-resolution image or any crop of it, rendered when asked (a camera that reads
+out a region of interest). The noise of a frame is seeded by the view itself, so the same
+view always gives the same picture. ``range`` (cells) is how far the camera sees: beyond
+it a column shows nothing. Occupancy still comes from the window (a robot has a lidar);
+only text comes through the camera.
+
+Coordinates: ``x`` is the column and ``y`` the row (continuous, cell centres at ``+0.5``),
+a yaw is the angle of the direction ``(cos, sin)`` in that frame (so 0 is right and
+``pi / 2`` is down the map).
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from functools import cached_property
+from typing import Any
+
+import numpy as np
+from numpy.typing import NDArray
+
+from signnav.world.cells import DELTAS, Action, Cell, CellKind
+from signnav.world.grid import GridMap
+from signnav.world.plates import (
+    DOOR_TOP_M,
+    TEXELS_PER_M,
+    WALL_M,
+    Plate,
+    cell_metres,
+    mount_plates,
+    plate_texture,
+)
+
+__all__ = [
+    "CAMERA_Z_M",
+    "PREVIEW_SCALE",
+    "CameraFrame",
+    "CameraRig",
+    "ImageFrame",
+    "RenderedFrame",
+    "heading_yaw",
+]
+
+#: Height of the camera (metres): a robot's body cameras and a person's chest.
+CAMERA_Z_M = 1.3
+#: The preview is this fraction of the full resolution in each axis.
+PREVIEW_SCALE = 0.5
+#: Where the lens is focused (metres), and how strongly it blurs away from there: the
+#: circle of confusion is ``DEFOCUS * f * |1/d - 1/FOCUS_M|`` pixels for focal ``f`` px.
+FOCUS_M = 2.0
+DEFOCUS = 0.004
+#: The angle (degrees from a face's normal) at which the ceiling lights glare off a
+#: glossy plate, and how wide that band is.
+GLARE_DEG = 30.0
+GLARE_WIDTH_DEG = 7.0
+#: Sensor noise (grey levels, standard deviation): a floor, plus more in the dark.
+NOISE_FLOOR = 2.0
+NOISE_DARK = 7.0
+
+_WALL_RGB = np.array([206, 200, 186], dtype=np.float32)
+_DOOR_RGB = np.array([150, 104, 62], dtype=np.float32)
+_FRAME_RGB = np.array([90, 90, 96], dtype=np.float32)
+_FLOOR_RGB = np.array([120, 116, 108], dtype=np.float32)
+_CEILING_RGB = np.array([228, 228, 224], dtype=np.float32)
+_NOTHING_RGB = np.array([24, 24, 28], dtype=np.float32)
+
+
+def heading_yaw(heading: Action | int) -> float:
+    """The yaw of a grid heading (right is 0, down is ``pi / 2``)."""
+    dr, dc = (int(v) for v in DELTAS[int(Action(heading))])
+    return math.atan2(dr, dc)
+
+
+def _seed(*parts: object) -> int:
+    text = "\x1f".join(str(p) for p in parts)
+    return int.from_bytes(hashlib.sha256(text.encode()).digest()[:8], "big")
+
+
+# -- frames -----------------------------------------------------------------------------
+@dataclass(eq=False, kw_only=True)
+class CameraFrame:
+    """One camera's picture and where it was taken.
+
+    Attributes:
+        camera: The camera's index on the body (0 faces the heading).
+        x, y, yaw: Its pose in grid coordinates (cells; see the module docstring).
+        fov: Horizontal field of view, degrees.
+        width, height: Full resolution, pixels.
+        cell_m: Metres a cell.
+        range_m: How far it sees (metres); depth beyond is ``inf``.
+        preview: (height * s, width * s, 3) uint8 at :data:`PREVIEW_SCALE` ``s``.
+        depth: (width * s,) float32: metres along the optical axis to what each preview
+            column sees (``inf`` for nothing within range).
+    """
+
+    camera: int
+    x: float
+    y: float
+    yaw: float
+    fov: float
+    width: int
+    height: int
+    cell_m: float
+    range_m: float
+    preview: NDArray[np.uint8] = field(repr=False)
+    depth: NDArray[np.float32] = field(repr=False)
+
+    @property
+    def focal(self) -> float:
+        """Focal length in full-resolution pixels."""
+        return float((self.width / 2) / math.tan(math.radians(self.fov) / 2))
+
+    @property
+    def scale(self) -> float:
+        """Preview pixels a full-resolution pixel."""
+        return float(self.preview.shape[1] / self.width)
+
+    def ray(self, column: float) -> tuple[float, float]:
+        """The grid direction through full-resolution ``column`` (not unit: its component
+        along the optical axis is 1, so ``depth * ray`` is the point seen)."""
+        s = (column - self.width / 2) / self.focal
+        fx, fy = math.cos(self.yaw), math.sin(self.yaw)
+        return fx - s * fy, fy + s * fx
+
+    def crop(self, box: tuple[int, int, int, int]) -> NDArray[np.uint8]:
+        """Full-resolution pixels of ``box`` = (x0, y0, x1, y1), clipped to the image."""
+        raise NotImplementedError
+
+    @cached_property
+    def image(self) -> NDArray[np.uint8]:
+        """The full-resolution image (rendered or decoded once)."""
+        return self.crop((0, 0, self.width, self.height))
+
+
+@dataclass(eq=False, kw_only=True)
+class ImageFrame(CameraFrame):
+    """A frame from a real camera: the full image is there already."""
+
+    full: NDArray[np.uint8] = field(repr=False)
+
+    def crop(self, box: tuple[int, int, int, int]) -> NDArray[np.uint8]:
+        x0, y0, x1, y1 = _clip(box, self.width, self.height)
+        return self.full[y0:y1, x0:x1]
+
+    @classmethod
+    def of(cls, image: NDArray[np.uint8], *, depth_m: NDArray[np.floating] | None,
+           camera: int, x: float, y: float, yaw: float, fov: float, cell_m: float,
+           range_m: float) -> ImageFrame:
+        """A frame of ``image`` (H, W, 3 or H, W) with per-column or per-pixel depth."""
+        full = np.asarray(image)
+        if full.ndim == 2:
+            full = np.repeat(full[:, :, None], 3, axis=2)
+        full = full[:, :, :3].astype(np.uint8, copy=False)
+        h, w = full.shape[:2]
+        step = max(1, round(1 / PREVIEW_SCALE))
+        preview = full[::step, ::step].copy()
+        wp = preview.shape[1]
+        column_depth: NDArray[np.floating[Any]]
+        if depth_m is None:
+            column_depth = np.full(w, np.inf, dtype=np.float32)
+        else:
+            d = np.asarray(depth_m, dtype=np.float32)
+            if d.ndim == 2:  # per pixel: the nearest valid depth in each column's middle
+                band = d[d.shape[0] // 3: 2 * d.shape[0] // 3]
+                band = np.where(np.isfinite(band) & (band > 0), band, np.inf)
+                d = band.min(axis=0)
+            column_depth = np.interp(np.linspace(0, len(d) - 1, w), np.arange(len(d)), d) \
+                if len(d) != w else d
+        depth = np.asarray(column_depth[::step][:wp], dtype=np.float32)
+        depth = np.where(depth > range_m, np.inf, depth).astype(np.float32)
+        return cls(camera=camera, x=x, y=y, yaw=yaw, fov=fov, width=w, height=h,
+                   cell_m=cell_m, range_m=range_m, preview=preview, depth=depth, full=full)
+
+
+@dataclass(eq=False, kw_only=True)
+class RenderedFrame(CameraFrame):
+    """A simulated frame: crops are rendered when asked (and the full image once)."""
+
+    rig: CameraRig = field(repr=False)
+    seed: int = 0
+    #: Ground truth for the ``truth`` perception and the metrics, never for a reader:
+    #: the plates any column of this camera sees.
+    plates_seen: tuple[int, ...] = ()
+
+    def crop(self, box: tuple[int, int, int, int]) -> NDArray[np.uint8]:
+        x0, y0, x1, y1 = _clip(box, self.width, self.height)
+        if "image" in self.__dict__:
+            return self.__dict__["image"][y0:y1, x0:x1]  # type: ignore[no-any-return]
+        return self.rig.render(self, 1.0, (x0, y0, x1, y1))
+
+
+def _clip(box: tuple[int, int, int, int], w: int, h: int) -> tuple[int, int, int, int]:
+    x0, y0, x1, y1 = (int(v) for v in box)
+    x0, x1 = max(0, min(x0, w)), max(0, min(x1, w))
+    y0, y1 = max(0, min(y0, h)), max(0, min(y1, h))
+    return x0, y0, max(x0, x1), max(y0, y1)
+
+
+# -- the rig ----------------------------------------------------------------------------
+@dataclass(frozen=True, slots=True)
+class _Hits:
+    depth: NDArray[np.float64]  # metres along the optical axis (inf: nothing)
+    row: NDArray[np.int64]
+    col: NDArray[np.int64]
+    face: NDArray[np.int64]  # the Action the face looks towards (-1: nothing)
+    u: NDArray[np.float64]  # left-to-right position on the face, 0-1
+    cos: NDArray[np.float64]  # cosine between the ray and the face's normal
+
+
+class CameraRig:
+    """The cameras on the simulated body and what they see of ``grid_map``.
+
+    Args:
+        grid_map: The ground-truth map (its labels become plates).
+        fov: Horizontal field of view of each camera, degrees.
+        range_cells: How far a camera sees, in cells.
+        size: (width, height) of a full frame, pixels.
+        cameras: How many cameras, spread evenly round the body, camera 0 facing the
+            heading and the others clockwise on the map.
+        plates: The plates to draw (default :func:`mount_plates` of the map).
+    """
+
+    def __init__(self, grid_map: GridMap, *, fov: float, range_cells: float,
+                 size: tuple[int, int], cameras: int,
+                 plates: Sequence[Plate] | None = None) -> None:
+        self.map = grid_map
+        self.fov = float(fov)
+        self.range_cells = float(range_cells)
+        self.width, self.height = int(size[0]), int(size[1])
+        self.cameras = int(cameras)
+        self.cell_m = cell_metres(grid_map)
+        self.plates = tuple(plates) if plates is not None else mount_plates(grid_map)
+        rows, cols = grid_map.shape
+        self._occupied = grid_map.occupied
+        self._door = grid_map.kinds == CellKind.DOOR
+        self._face_plate = np.full((rows, cols, 4), -1, dtype=np.int32)
+        self._face_offset = np.zeros((rows, cols, 4), dtype=np.int32)
+        for i, plate in enumerate(self.plates):
+            run = math.ceil(plate.u0 + plate.width_m / self.cell_m - 1e-9)
+            for k in range(max(1, run)):
+                (r, c), d = plate.face
+                r += k * int(DELTAS[plate.along, 0])
+                c += k * int(DELTAS[plate.along, 1])
+                if 0 <= r < rows and 0 <= c < cols:
+                    self._face_plate[r, c, d] = i
+                    self._face_offset[r, c, d] = k
+        self._textures = [_mips(plate_texture(p.lines, p.kind, p.style)) for p in self.plates]
+
+    # -- frames --------------------------------------------------------------------------
+    def yaws(self, heading: Action | int) -> list[float]:
+        base = heading_yaw(heading)
+        return [base + 2 * math.pi * i / self.cameras for i in range(self.cameras)]
+
+    def frames(self, position: Cell, heading: Action | int) -> tuple[RenderedFrame, ...]:
+        """One frame a camera, from the centre of ``position`` with the body facing
+        ``heading``: previews and depth rendered, full images on demand."""
+        r, c = position
+        out = []
+        for i, yaw in enumerate(self.yaws(heading)):
+            frame = RenderedFrame(
+                camera=i, x=c + 0.5, y=r + 0.5, yaw=yaw, fov=self.fov, width=self.width,
+                height=self.height, cell_m=self.cell_m,
+                range_m=self.range_cells * self.cell_m,
+                preview=np.zeros((0, 0, 3), dtype=np.uint8),
+                depth=np.zeros(0, dtype=np.float32), rig=self,
+                seed=_seed(self.map.name, r, c, int(heading), i))
+            wp = max(1, round(self.width * PREVIEW_SCALE))
+            hp = max(1, round(self.height * PREVIEW_SCALE))
+            frame.preview, hits = self._render(frame, PREVIEW_SCALE, (0, 0, wp, hp))
+            frame.depth = hits.depth.astype(np.float32)
+            frame.plates_seen = self._plates_seen(frame, hits, PREVIEW_SCALE)
+            out.append(frame)
+        return tuple(out)
+
+    def labels_seen(self, frames: Sequence[RenderedFrame]) -> tuple[dict[str, object], ...]:
+        """The labels of the plates ``frames`` show, as observation items (sorted by cell;
+        a cell with a room plate and a sign gives both in one item)."""
+        items: dict[Cell, dict[str, str]] = {}
+        for frame in frames:
+            for i in frame.plates_seen:
+                plate = self.plates[i]
+                item = items.setdefault(plate.label_cell, {"room": "", "sign": ""})
+                item[plate.kind] = plate.text
+        return tuple({"cell": np.array(cell, dtype=np.int64), **items[cell]}
+                     for cell in sorted(items))
+
+    def _plates_seen(self, frame: CameraFrame, hits: _Hits, scale: float
+                     ) -> tuple[int, ...]:
+        """The plates some column of ``hits`` (of ``frame`` at ``scale``) shows."""
+        ok = np.isfinite(hits.depth)
+        idx = self._face_plate[hits.row[ok], hits.col[ok], hits.face[ok]]
+        seen = set()
+        f = frame.focal
+        for i in np.unique(idx[idx >= 0]):
+            plate = self.plates[int(i)]
+            cols = np.flatnonzero(ok)[idx == i]
+            pu = self._plate_u(hits, cols, plate, self._face_offset[
+                hits.row[cols], hits.col[cols], hits.face[cols]])
+            inside = (pu >= 0) & (pu <= 1)
+            if not inside.any():
+                continue
+            d = hits.depth[cols][inside].min()
+            top = self.height / 2 - f * (plate.z_m + plate.height_m / 2 - CAMERA_Z_M) / d
+            bottom = self.height / 2 - f * (plate.z_m - plate.height_m / 2 - CAMERA_Z_M) / d
+            if bottom > 0 and top < self.height:
+                seen.add(int(i))
+        return tuple(sorted(seen))
+
+    # -- ray casting ---------------------------------------------------------------------
+    def _cast(self, frame: CameraFrame, scale: float, c0: int, c1: int) -> _Hits:
+        """What the columns ``c0..c1`` of ``frame`` at ``scale`` see."""
+        f = frame.focal * scale
+        w = frame.width * scale
+        s = (np.arange(c0, c1, dtype=np.float64) + 0.5 - w / 2) / f
+        fx, fy = math.cos(frame.yaw), math.sin(frame.yaw)
+        dx = fx - s * fy
+        dy = fy + s * fx
+        n = len(s)
+        rows, cols = self._occupied.shape
+        px, py = frame.x, frame.y
+        mx = np.full(n, math.floor(px), dtype=np.int64)
+        my = np.full(n, math.floor(py), dtype=np.int64)
+        with np.errstate(divide="ignore"):
+            ddx = np.where(dx != 0, np.abs(1.0 / dx), np.inf)
+            ddy = np.where(dy != 0, np.abs(1.0 / dy), np.inf)
+        sx = np.where(dx > 0, 1, -1)
+        sy = np.where(dy > 0, 1, -1)
+        side_x = np.where(dx > 0, (mx + 1 - px) * ddx, (px - mx) * ddx)
+        side_y = np.where(dy > 0, (my + 1 - py) * ddy, (py - my) * ddy)
+        t = np.full(n, np.inf)
+        xside = np.zeros(n, dtype=bool)
+        active = np.ones(n, dtype=bool)
+        norm = np.hypot(dx, dy)
+        limit = self.range_cells
+        for _ in range(int(2 * limit + 4)):
+            if not active.any():
+                break
+            step_x = side_x < side_y
+            tt = np.where(step_x, side_x, side_y)
+            far = tt * norm > limit
+            active &= ~far
+            mx = np.where(active & step_x, mx + sx, mx)
+            my = np.where(active & ~step_x, my + sy, my)
+            side_x = np.where(active & step_x, side_x + ddx, side_x)
+            side_y = np.where(active & ~step_x, side_y + ddy, side_y)
+            inside = (mx >= 0) & (mx < cols) & (my >= 0) & (my < rows)
+            blocked = ~inside | self._occupied[np.clip(my, 0, rows - 1), np.clip(mx, 0, cols - 1)]
+            hit = active & blocked
+            t = np.where(hit, tt, t)
+            xside = np.where(hit, step_x, xside)
+            active &= ~blocked
+        found = np.isfinite(t)
+        hx, hy = px + np.where(found, t, 0) * dx, py + np.where(found, t, 0) * dy
+        face = np.where(xside, np.where(sx > 0, int(Action.LEFT), int(Action.RIGHT)),
+                        np.where(sy > 0, int(Action.UP), int(Action.DOWN)))
+        fracx = np.where(found, hx - np.floor(hx), 0.0)
+        fracy = np.where(found, hy - np.floor(hy), 0.0)
+        u = np.select([face == Action.LEFT, face == Action.RIGHT, face == Action.UP],
+                      [fracy, 1 - fracy, 1 - fracx], fracx)
+        inside = (mx >= 0) & (mx < cols) & (my >= 0) & (my < rows) & found
+        cos = np.where(xside, np.abs(dx), np.abs(dy)) / norm
+        return _Hits(depth=np.where(found, t * self.cell_m, np.inf),
+                     row=np.where(inside, my, 0), col=np.where(inside, mx, 0),
+                     face=np.where(inside, face, -1), u=u, cos=cos)
+
+    def _plate_u(self, hits: _Hits, cols: NDArray[np.int64], plate: Plate,
+                 offset: NDArray[np.int32]) -> NDArray[np.float64]:
+        """Left-to-right position (0-1) on ``plate`` of the columns ``cols``."""
+        width_cells = plate.width_m / self.cell_m
+        result: NDArray[np.float64] = (offset + hits.u[cols] - plate.u0) / width_cells
+        return result
+
+    # -- rendering -----------------------------------------------------------------------
+    def render(self, frame: CameraFrame, scale: float, box: tuple[int, int, int, int]
+               ) -> NDArray[np.uint8]:
+        """Pixels ``box`` (x0, y0, x1, y1, at ``scale`` of the full resolution) of
+        ``frame``, as uint8 RGB."""
+        return self._render(frame, scale, box)[0]
+
+    def _render(self, frame: CameraFrame, scale: float, box: tuple[int, int, int, int]
+                ) -> tuple[NDArray[np.uint8], _Hits]:
+        x0, y0, x1, y1 = box
+        hits = self._cast(frame, scale, x0, max(x0, x1))
+        if x1 <= x0 or y1 <= y0:
+            return np.zeros((max(0, y1 - y0), max(0, x1 - x0), 3), dtype=np.uint8), hits
+        f = frame.focal * scale
+        h = frame.height * scale
+        d = hits.depth  # metres
+        found = np.isfinite(d)
+        dd = np.where(found, d, 1e9)
+        ny, nx = y1 - y0, x1 - x0
+        rows = np.arange(y0, y1, dtype=np.float64) + 0.5
+        # Each pixel is drawn from a palette: ceiling and floor colours by row (their
+        # distance, for light fall-off), wall, door and door-frame colours by column.
+        below = rows - h / 2
+        with np.errstate(divide="ignore", invalid="ignore"):
+            floor_d = np.where(below > 0, CAMERA_Z_M * f / below, np.inf)
+            ceil_d = np.where(below < 0, (WALL_M - CAMERA_Z_M) * f / -below, np.inf)
+        light = (1.0 / (1.0 + (dd / 12.0) ** 2)) * (0.72 + 0.28 * hits.cos)
+        door = found & self._door[hits.row, hits.col]
+        edge = door & ((hits.u < 0.07) | (hits.u > 0.93))
+        palette = np.concatenate([
+            _CEILING_RGB[None, :] / (1.0 + (ceil_d[:, None] / 12.0) ** 2),
+            _FLOOR_RGB[None, :] / (1.0 + (floor_d[:, None] / 12.0) ** 2),
+            _WALL_RGB[None, :] * light[:, None],
+            np.where(edge[:, None], _FRAME_RGB[None, :], _DOOR_RGB[None, :]) * light[:, None],
+            _NOTHING_RGB[None, :],
+        ]).astype(np.float32)
+        r_top = h / 2 - f * (WALL_M - CAMERA_Z_M) / dd
+        r_bot = h / 2 + f * CAMERA_Z_M / dd
+        r_door = h / 2 - f * (DOOR_TOP_M + np.where(edge, 0.05, 0.0) - CAMERA_Z_M) / dd
+        ri = np.arange(ny)[:, None]
+        ci = np.arange(nx)[None, :]
+        rr = rows[:, None]
+        idx = np.where(rr < r_top[None, :], ri,
+                       np.where(rr > r_bot[None, :], ny + ri,
+                                np.where(door[None, :] & (rr > r_door[None, :]),
+                                         2 * ny + nx + ci, 2 * ny + ci)))
+        nothing = ~found[None, :] & (np.abs(below)[:, None] < 0.25 * h)
+        idx = np.where(nothing, 2 * ny + 2 * nx, idx)
+        img = palette[idx]
+        z = CAMERA_Z_M + (h / 2 - rr) * dd[None, :] / f
+        self._draw_plates(img, hits, z, light, f, scale, frame)
+        rng = np.random.default_rng([frame_seed(frame), x0, y0, x1, y1, int(scale * 1000)])
+        grey = img[:, :, 1]
+        sigma = NOISE_FLOOR + NOISE_DARK * (1.0 - np.clip(grey * (1 / 200.0), 0, 1))
+        noise = _noise_tile(rng, ny, nx)
+        img += (noise * sigma)[:, :, None]
+        return np.clip(img, 0, 255).astype(np.uint8), hits
+
+    def _draw_plates(self, img: NDArray[np.float32], hits: _Hits, z: NDArray[np.float64],
+                     light: NDArray[np.float64], f: float, scale: float,
+                     frame: CameraFrame) -> None:
+        found = np.isfinite(hits.depth)
+        idx = np.where(found, self._face_plate[hits.row, hits.col, np.maximum(hits.face, 0)],
+                       -1)
+        for i in np.unique(idx[idx >= 0]):
+            plate = self.plates[int(i)]
+            cols = np.flatnonzero(idx == i)
+            offset = self._face_offset[hits.row[cols], hits.col[cols], hits.face[cols]]
+            pu = self._plate_u(hits, cols, plate, offset)
+            zc = z[:, cols]
+            pv = (plate.z_m + plate.height_m / 2 - zc) / plate.height_m
+            on = (pu >= 0)[None, :] & (pu < 1)[None, :] & (pv >= 0) & (pv < 1)
+            if not on.any():
+                continue
+            d = hits.depth[cols]
+            cos = np.maximum(hits.cos[cols], 0.05)
+            footprint = TEXELS_PER_M * d / f / cos  # texels a pixel, across the plate
+            coc = DEFOCUS * f / scale * np.abs(1.0 / d - 1.0 / FOCUS_M)
+            level = np.log2(np.maximum(footprint, 1.0)) + np.log2(1.0 + coc)
+            mips = self._textures[int(i)]
+            level_i = np.clip(np.round(level).astype(np.int64), 0, len(mips) - 1)
+            jj, kk = np.nonzero(on)
+            lev = level_i[kk]
+            rgb = np.empty((len(jj), 3), dtype=np.float32)
+            for L in np.unique(lev):
+                sel = lev == L
+                tex = mips[int(L)]
+                th, tw = tex.shape[:2]
+                ti = np.minimum((pv[jj[sel], kk[sel]] * th).astype(np.int64), th - 1)
+                tj = np.minimum((pu[kk[sel]] * tw).astype(np.int64), tw - 1)
+                rgb[sel] = tex[ti, tj]
+            angle = np.degrees(np.arccos(np.clip(cos, 0, 1)))
+            glare = plate.style.gloss * np.exp(-0.5 * ((angle - GLARE_DEG) / GLARE_WIDTH_DEG) ** 2)
+            shade = light[cols][kk][:, None]
+            g = glare[kk][:, None]
+            img[jj, cols[kk]] = rgb * shade * (1 - g) + 250.0 * g
+
+
+def frame_seed(frame: CameraFrame) -> int:
+    """The noise seed of a frame (0 for frames that are not rendered)."""
+    return int(getattr(frame, "seed", 0)) & 0xFFFFFFFF
+
+
+_NOISE: dict[str, NDArray[np.float32]] = {}
+
+
+def _noise_tile(rng: np.random.Generator, ny: int, nx: int) -> NDArray[np.float32]:
+    """Unit Gaussian noise for an ny x nx region: a window of one fixed tile at a place
+    ``rng`` draws (as fresh as drawing it anew, for the eye and for a reader, and far
+    cheaper)."""
+    tile = _NOISE.get("tile")
+    size = 1024
+    if tile is None:
+        tile = np.random.default_rng(20240607).standard_normal((size, size), dtype=np.float32)
+        _NOISE["tile"] = tile
+    if ny > size or nx > size:
+        return rng.standard_normal((ny, nx), dtype=np.float32)
+    oy = int(rng.integers(0, size - ny + 1))
+    ox = int(rng.integers(0, size - nx + 1))
+    return tile[oy:oy + ny, ox:ox + nx]
+
+
+def _mips(tex: NDArray[np.uint8]) -> list[NDArray[np.float32]]:
+    """The texture and its box-filtered halvings down to a few texels."""
+    levels = [tex.astype(np.float32)]
+    while min(levels[-1].shape[:2]) >= 4 and len(levels) < 8:
+        t = levels[-1]
+        h, w = (t.shape[0] // 2) * 2, (t.shape[1] // 2) * 2
+        t = t[:h, :w]
+        levels.append(0.25 * (t[0::2, 0::2] + t[1::2, 0::2] + t[0::2, 1::2] + t[1::2, 1::2]))
+    return levels

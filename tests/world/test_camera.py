@@ -1,0 +1,92 @@
+"""The camera sensor: its spec, where plates hang, what a frame shows."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from signnav.buildings.catalog import load_env
+from signnav.errors import ConfigError
+from signnav.world.camera import CameraRig
+from signnav.world.cells import Action, CellKind
+from signnav.world.env import NavEnv
+from signnav.world.observation import SensorSpec, parse_sensor
+from signnav.world.plates import building_style, mount_plates
+from tests.perception.conftest import corridor_map
+
+
+@pytest.mark.parametrize(("text", "canonical"), [
+    ("camera", "camera:fov=90:range=16:size=640x360:cameras=4"),
+    ("camera:fov=60:cameras=1", "camera:fov=60:range=16:size=640x360:cameras=1"),
+    ("camera:size=320x240:range=8", "camera:fov=90:range=8:size=320x240:cameras=4"),
+])
+def test_camera_spec_and_its_canonical_text(text: str, canonical: str) -> None:
+    spec = parse_sensor(text)
+    assert spec.camera and not spec.directional
+    assert str(spec) == canonical
+    assert parse_sensor(str(spec)) == spec
+
+
+@pytest.mark.parametrize("bad", ["camera:fov=200", "camera:fov=10", "camera:range=0",
+                                 "camera:size=10x10", "camera:size=640", "camera:cameras=0",
+                                 "camera:cameras=9", "camera:zoom=2", "camera:fov=abc",
+                                 "camera:cameras=1.5", "camera:fov=90:fov=80"])
+def test_camera_specs_out_of_range_are_config_errors(bad: str) -> None:
+    with pytest.raises(ConfigError):
+        parse_sensor(bad)
+
+
+def test_every_room_of_a_building_gets_a_plate_on_its_corridor_side() -> None:
+    m = load_env("large-offices")
+    plates = mount_plates(m)
+    rooms = {p.label_cell for p in plates if p.kind == "room"}
+    assert rooms == {c for c, lab in m.labels.items() if lab.room}
+    faces = [p.face for p in plates]
+    assert len(faces) == len(set(faces))  # one plate a face
+    for p in plates:
+        (r, c), d = p.face
+        assert m.kinds[r, c] != CellKind.FREE
+        front = (r + (d == Action.DOWN) - (d == Action.UP), c + (d == Action.RIGHT)
+                 - (d == Action.LEFT))
+        assert m.free[front]  # the plate looks into a free cell
+
+
+def test_building_styles_differ_between_buildings_and_stay_the_same() -> None:
+    names = ["small-plaza", "large-offices", "noisy-polycam", "a", "b", "c", "d", "e"]
+    styles = [building_style(n) for n in names]
+    assert styles == [building_style(n) for n in names]
+    assert len({s.font for s in styles}) >= 3
+
+
+def test_frames_are_deterministic_and_show_the_plate_ahead() -> None:
+    m = corridor_map()
+    rig = CameraRig(m, fov=90, range_cells=16, size=(320, 180), cameras=4)
+    a = rig.frames((2, 10), Action.RIGHT)
+    b = rig.frames((2, 10), Action.RIGHT)
+    assert len(a) == 4
+    assert all(np.array_equal(x.preview, y.preview) for x, y in zip(a, b, strict=True))
+    assert np.array_equal(a[3].image, b[3].image)
+    assert a[0].preview.shape == (90, 160, 3) and a[0].depth.shape == (160,)
+    # Camera 3 looks up the map (the body faces right), straight at door 103.
+    assert any(item["room"] == "103" for item in rig.labels_seen([a[3]]))
+    # Half a cell (0.25 m) from the cell's centre to the wall's face.
+    assert np.isfinite(a[3].depth).all() and a[3].depth.min() == pytest.approx(0.25, abs=0.02)
+
+
+def test_camera_env_hands_frames_and_the_plates_in_view(corridor_path: object) -> None:
+    env = NavEnv(corridor_map(), goal="Go to room 105", start=(2, 3), sensor="camera")
+    obs, _ = env.reset(seed=0)
+    assert env.observation_space.contains(obs)
+    assert len(obs["frames"]) == 4
+    truth = corridor_map().labels
+    for item in obs["labels"]:
+        cell = (int(item["cell"][0]), int(item["cell"][1]))
+        assert cell in truth
+
+
+def test_text_only_comes_through_the_camera() -> None:
+    # A room right beside the agent but behind a wall is in the window, not in a frame.
+    env = NavEnv(corridor_map(), goal="105", start=(5, 4), sensor="camera:cameras=1")
+    obs, _ = env.reset(seed=0, options={"heading": "right"})
+    cells = {(int(i["cell"][0]), int(i["cell"][1])) for i in obs["labels"]}
+    assert (1, 4) not in cells  # door 101 is above, behind the agent's single camera
