@@ -16,8 +16,8 @@ from tests.perception.conftest import corridor_map
 
 
 @pytest.mark.parametrize(("text", "canonical"), [
-    ("camera", "camera:fov=90:range=16:size=640x360:cameras=4"),
-    ("camera:fov=60:cameras=1", "camera:fov=60:range=16:size=640x360:cameras=1"),
+    ("camera", "camera:fov=90:range=16:size=1280x720:cameras=4"),
+    ("camera:fov=60:cameras=1", "camera:fov=60:range=16:size=1280x720:cameras=1"),
     ("camera:size=320x240:range=8", "camera:fov=90:range=8:size=320x240:cameras=4"),
 ])
 def test_camera_spec_and_its_canonical_text(text: str, canonical: str) -> None:
@@ -66,7 +66,7 @@ def test_frames_are_deterministic_and_show_the_plate_ahead() -> None:
     assert len(a) == 4
     assert all(np.array_equal(x.preview, y.preview) for x, y in zip(a, b, strict=True))
     assert np.array_equal(a[3].image, b[3].image)
-    assert a[0].preview.shape == (90, 160, 3) and a[0].depth.shape == (160,)
+    assert a[0].preview.shape == (180, 320, 3) and a[0].depth.shape == (320,)
     # Camera 3 looks up the map (the body faces right), straight at door 103.
     assert any(item["room"] == "103" for item in rig.labels_seen([a[3]]))
     # Half a cell (0.25 m) from the cell's centre to the wall's face.

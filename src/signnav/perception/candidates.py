@@ -49,6 +49,40 @@ class Candidate:
     height_px: float
 
 
+def _merge(boxes: list[tuple[int, int, int, int]]) -> list[tuple[int, int, int, int]]:
+    """Blobs of one plate joined: the words of a line (side by side, overlapping in
+    height, closer than 1.5 line heights) and the lines of a sign (one above the other,
+    overlapping in width, closer than a line height)."""
+    boxes = sorted(boxes)
+    changed = True
+    while changed and len(boxes) > 1:
+        changed = False
+        out: list[tuple[int, int, int, int]] = []
+        for box in boxes:
+            for i, other in enumerate(out):
+                if _near(box, other):
+                    out[i] = (min(box[0], other[0]), min(box[1], other[1]),
+                              max(box[2], other[2]), max(box[3], other[3]))
+                    changed = True
+                    break
+            else:
+                out.append(box)
+        boxes = out
+    return boxes
+
+
+def _near(a: tuple[int, int, int, int], b: tuple[int, int, int, int]) -> bool:
+    ha, hb = a[3] - a[1], b[3] - b[1]
+    line = max(1, min(ha, hb))
+    v_overlap = min(a[3], b[3]) - max(a[1], b[1])
+    h_overlap = min(a[2], b[2]) - max(a[0], b[0])
+    h_gap = max(a[0], b[0]) - min(a[2], b[2])
+    v_gap = max(a[1], b[1]) - min(a[3], b[3])
+    side_by_side = v_overlap > 0.5 * line and h_gap < 1.5 * line
+    stacked = h_overlap > 0 and v_gap < line
+    return side_by_side or stacked
+
+
 def find_candidates(frame: CameraFrame) -> list[Candidate]:
     """The plate candidates of ``frame``'s preview (full-resolution boxes)."""
     from scipy import ndimage
@@ -74,11 +108,11 @@ def find_candidates(frame: CameraFrame) -> list[Candidate]:
     f = frame.focal * scale
     h = img.shape[0]
     out = []
-    for sl in ndimage.find_objects(labels):
-        if sl is None:
-            continue
-        ys, xs = sl
-        bw, bh = xs.stop - xs.start, ys.stop - ys.start
+    blobs = [(sl[1].start, sl[0].start, sl[1].stop, sl[0].stop)
+             for sl in ndimage.find_objects(labels) if sl is not None]
+    for x0, y0, x1, y1 in _merge(blobs):
+        xs, ys = slice(x0, x1), slice(y0, y1)
+        bw, bh = x1 - x0, y1 - y0
         if bw < 3 or bh < 2:
             continue
         cols = depth[xs]

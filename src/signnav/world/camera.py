@@ -53,7 +53,7 @@ from signnav.world.plates import (
 
 __all__ = [
     "CAMERA_Z_M",
-    "PREVIEW_SCALE",
+    "PREVIEW_WIDTH",
     "CameraFrame",
     "CameraRig",
     "ImageFrame",
@@ -63,8 +63,9 @@ __all__ = [
 
 #: Height of the camera (metres): a robot's body cameras and a person's chest.
 CAMERA_Z_M = 1.3
-#: The preview is this fraction of the full resolution in each axis.
-PREVIEW_SCALE = 0.5
+#: The preview is this many pixels wide (at most the full width), whatever the camera's
+#: resolution: candidates are found there, and only their crops are rendered in full.
+PREVIEW_WIDTH = 320
 #: Where the lens is focused (metres), and how strongly it blurs away from there: the
 #: circle of confusion is ``DEFOCUS * f * |1/d - 1/FOCUS_M|`` pixels for focal ``f`` px.
 FOCUS_M = 2.0
@@ -108,7 +109,8 @@ class CameraFrame:
         width, height: Full resolution, pixels.
         cell_m: Metres a cell.
         range_m: How far it sees (metres); depth beyond is ``inf``.
-        preview: (height * s, width * s, 3) uint8 at :data:`PREVIEW_SCALE` ``s``.
+        preview: (height * s, width * s, 3) uint8 at the preview scale ``s``
+            (:data:`PREVIEW_WIDTH` pixels wide).
         depth: (width * s,) float32: metres along the optical axis to what each preview
             column sees (``inf`` for nothing within range).
     """
@@ -172,7 +174,7 @@ class ImageFrame(CameraFrame):
             full = np.repeat(full[:, :, None], 3, axis=2)
         full = full[:, :, :3].astype(np.uint8, copy=False)
         h, w = full.shape[:2]
-        step = max(1, round(1 / PREVIEW_SCALE))
+        step = max(1, round(w / min(w, PREVIEW_WIDTH)))
         preview = full[::step, ::step].copy()
         wp = preview.shape[1]
         column_depth: NDArray[np.floating[Any]]
@@ -277,20 +279,27 @@ class CameraRig:
         r, c = position
         out = []
         for i, yaw in enumerate(self.yaws(heading)):
-            frame = RenderedFrame(
-                camera=i, x=c + 0.5, y=r + 0.5, yaw=yaw, fov=self.fov, width=self.width,
-                height=self.height, cell_m=self.cell_m,
-                range_m=self.range_cells * self.cell_m,
-                preview=np.zeros((0, 0, 3), dtype=np.uint8),
-                depth=np.zeros(0, dtype=np.float32), rig=self,
-                seed=_seed(self.map.name, r, c, int(heading), i))
-            wp = max(1, round(self.width * PREVIEW_SCALE))
-            hp = max(1, round(self.height * PREVIEW_SCALE))
-            frame.preview, hits = self._render(frame, PREVIEW_SCALE, (0, 0, wp, hp))
-            frame.depth = hits.depth.astype(np.float32)
-            frame.plates_seen = self._plates_seen(frame, hits, PREVIEW_SCALE)
-            out.append(frame)
+            out.append(self.frame_at(c + 0.5, r + 0.5, yaw, camera=i,
+                                     seed=_seed(self.map.name, r, c, int(heading), i)))
         return tuple(out)
+
+    def frame_at(self, x: float, y: float, yaw: float, *, camera: int = 0,
+                 seed: int | None = None) -> RenderedFrame:
+        """One frame from any pose (grid coordinates, yaw in radians): for benchmarks
+        and pictures that place the camera between cell centres."""
+        frame = RenderedFrame(
+            camera=camera, x=x, y=y, yaw=yaw, fov=self.fov, width=self.width,
+            height=self.height, cell_m=self.cell_m, range_m=self.range_cells * self.cell_m,
+            preview=np.zeros((0, 0, 3), dtype=np.uint8), depth=np.zeros(0, dtype=np.float32),
+            rig=self, seed=seed if seed is not None else _seed(
+                self.map.name, round(x, 4), round(y, 4), round(yaw, 4), camera))
+        scale = min(self.width, PREVIEW_WIDTH) / self.width
+        wp = max(1, round(self.width * scale))
+        hp = max(1, round(self.height * scale))
+        frame.preview, hits = self._render(frame, scale, (0, 0, wp, hp))
+        frame.depth = hits.depth.astype(np.float32)
+        frame.plates_seen = self._plates_seen(frame, hits, scale)
+        return frame
 
     def labels_seen(self, frames: Sequence[RenderedFrame]) -> tuple[dict[str, object], ...]:
         """The labels of the plates ``frames`` show, as observation items (sorted by cell;

@@ -161,8 +161,9 @@ def visible_window(
 SensorKind = Literal["window", "cone", "camera"]
 
 #: The camera's defaults: four 90-degree cameras round the body (front, right, back,
-#: left, as on a Spot), 640 x 360 each, seeing 16 cells (8 m at 0.5 m a cell).
-CAMERA_DEFAULTS: dict[str, Any] = {"fov": 90.0, "range": 16.0, "size": (640, 360),
+#: left, as on a Spot), 1280 x 720 each (a 7 cm capital is 11 pixels tall at 4 m, enough
+#: to read; at 640 x 360 plates are read to about 2 m), seeing 16 cells (8 m at 0.5 m).
+CAMERA_DEFAULTS: dict[str, Any] = {"fov": 90.0, "range": 16.0, "size": (1280, 720),
                                    "cameras": 4}
 #: What a camera spec may ask for: a pinhole of 20-170 degrees, 1-64 cells, 64 x 48 to
 #: 1920 x 1080 pixels, 1-8 cameras.
@@ -178,13 +179,13 @@ class SensorSpec:
     ``fov`` (degrees, full angle) and ``range`` (cells) matter for ``cone`` and
     ``camera``; ``size`` (width, height in pixels) and ``cameras`` for ``camera``.
     ``str(spec)`` is the canonical text (``window``, ``cone:fov=120:range=15``,
-    ``camera:fov=90:range=16:size=640x360:cameras=4``).
+    ``camera:fov=90:range=16:size=1280x720:cameras=4``).
     """
 
     kind: SensorKind = "window"
     fov: float = 120.0
     range: float = 15.0
-    size: tuple[int, int] = (640, 360)
+    size: tuple[int, int] = (1280, 720)
     cameras: int = 4
 
     @property

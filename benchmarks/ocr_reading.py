@@ -1,0 +1,231 @@
+"""How well the camera pipeline reads plates: accuracy against distance and angle, per
+font and engine, and what a frame costs.
+
+A plate hangs on a door in a straight wall (the building's style, with its font set in
+turn to each of the fonts of signnav.world.plates); the camera stands ``d`` metres from
+the plate's centre at ``a`` degrees from square, looking at it. Each view is read by the
+product's own pipeline (plate candidates in the preview, crops rendered, the engine's
+detection and batched recognition, signnav.perception.reader), so a plate too small or
+too oblique to be read counts as not read. Scored:
+
+* room plates: the id read exactly, and the reading placed at the plate's door;
+* signs (one clause, "Rooms 601-615 to the right" and the like, in the seven's words):
+  the direction the rules parser finds in the text read equals the one it finds in the
+  true text.
+
+Also timed, per frame: the preview render, candidate finding, the crop render,
+detection plus recognition (a 1280 x 720 camera, the default). Writes a Markdown table,
+a JSON file and a plot (docs/pictures/ocr-accuracy.png).
+
+    .venv/bin/python benchmarks/ocr_reading.py                       # rapidocr
+    .venv/bin/python benchmarks/ocr_reading.py --engines rapidocr,tesseract
+"""
+
+from __future__ import annotations
+
+import argparse
+import dataclasses
+import json
+import math
+import statistics
+import time
+from pathlib import Path
+
+import numpy as np
+
+from signnav.perception.engines import make_engine
+from signnav.perception.reader import PlateReader
+from signnav.text.signs import parse_sign
+from signnav.world.camera import CameraRig
+from signnav.world.cells import CellKind
+from signnav.world.grid import GridMap, Label
+from signnav.world.plates import FONT_FILES, building_style, mount_plates
+
+ROOMS = ("607", "218", "600A", "45-621", "4-102", "1134", "B-12", "333")
+SIGNS = ("Rooms 601-615 to the right", "Rooms 220-241 to the left",
+         "Rooms 101-116 upwards", "Rooms 318-329 downwards", "Room 615 to the right",
+         "Rooms 4-102 to 4-118 to the left")
+DOOR = (2, 20)
+
+
+def wall_map(room: str | None, sign: str | None, name: str) -> GridMap:
+    """A straight corridor wall with the labelled door at :data:`DOOR` (two more doors
+    along it make the corridor side the plate's side)."""
+    kinds = np.full((40, 41), CellKind.WALL, dtype=np.int8)
+    kinds[0:2, :] = CellKind.FREE
+    kinds[0:2, 12] = kinds[0:2, 28] = CellKind.WALL
+    kinds[3:, :] = CellKind.FREE
+    for c in (5, 20, 35):
+        kinds[2, c] = CellKind.DOOR
+    labels = {}
+    if room:
+        labels[DOOR] = Label(room=room)
+    if sign:
+        kinds[2, 19:23] = CellKind.WALL
+        labels[(3, 20)] = Label(sign=sign)
+    return GridMap(name=name, kinds=kinds, labels=labels)
+
+
+def rig_for(room: str | None, sign: str | None, font: str, size: tuple[int, int]
+            ) -> CameraRig:
+    m = wall_map(room, sign, f"bench-{font}")
+    style = dataclasses.replace(building_style(m.name), font=font, gloss=0.25)
+    plates = [dataclasses.replace(p, style=style) for p in mount_plates(m)]
+    return CameraRig(m, fov=90, range_cells=24, size=size, cameras=1, plates=plates)
+
+
+def view(rig: CameraRig, distance_m: float, angle_deg: float) -> tuple[float, float, float]:
+    """The camera pose ``distance_m`` from the plate's centre, ``angle_deg`` off square."""
+    plate = rig.plates[0]
+    (r, c), _ = plate.face
+    along = plate.u0 + plate.width_m / rig.cell_m / 2
+    px, py = c + along, r + 1.0  # the plate's centre on the face (faces look down)
+    d = distance_m / rig.cell_m
+    a = math.radians(angle_deg)
+    x, y = px + d * math.sin(a), py + d * math.cos(a)
+    return x, y, math.atan2(py - y, px - x)
+
+
+def directions(text: str) -> set[str]:
+    return {c.direction for c in parse_sign(text) if c.direction}
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--engines", default="rapidocr")
+    ap.add_argument("--distances", default="1,2,3,4,5")
+    ap.add_argument("--angles", default="0,30,45,60")
+    ap.add_argument("--per-cell", type=int, default=2, help="plates a (font, d, a)")
+    ap.add_argument("--out", default="docs/pictures/ocr-accuracy.png")
+    ap.add_argument("--json", default="benchmarks/results/ocr_reading.json")
+    args = ap.parse_args()
+    distances = [float(v) for v in args.distances.split(",")]
+    angles = [float(v) for v in args.angles.split(",")]
+    fonts = list(FONT_FILES)
+    rows: list[dict[str, object]] = []
+    timing: dict[str, list[float]] = {"preview": [], "find": [], "crop": [], "ocr": []}
+    for engine_name in args.engines.split(","):
+        engine = make_engine(engine_name)
+        for fi, font in enumerate(fonts):
+            for di, dist in enumerate(distances):
+                for ai, ang in enumerate(angles):
+                    for k in range(args.per_cell):
+                        i = (fi + di * 3 + ai * 5 + k * 7)
+                        for kind in ("room", "sign"):
+                            room = ROOMS[i % len(ROOMS)] if kind == "room" else None
+                            sign = SIGNS[i % len(SIGNS)] if kind == "sign" else None
+                            rig = rig_for(room, sign, font, (1280, 720))
+                            x, y, yaw = view(rig, dist, ang)
+                            t0 = time.perf_counter()
+                            frame = rig.frame_at(x, y, yaw)
+                            t1 = time.perf_counter()
+                            reader = PlateReader(engine)
+                            readings = reader.read([frame], rig.map.kinds)
+                            st = reader.stats
+                            timing["preview"].append(t1 - t0)
+                            timing["find"].append(st.find_s)
+                            if st.reads:
+                                timing["crop"].append(st.render_s)
+                                timing["ocr"].append(st.ocr_s)
+                            got = next((r for r in readings if (r.room if room else r.sign)),
+                                       None)
+                            ok = placed = False
+                            text = got.text if got else ""
+                            if room and got is not None:
+                                ok = got.room == room
+                                placed = got.cell == DOOR
+                            elif sign and got is not None:
+                                ok = directions(got.sign or "") == directions(sign)
+                                placed = True
+                            rows.append({"engine": engine_name, "font": font, "kind": kind,
+                                         "distance_m": dist, "angle_deg": ang,
+                                         "truth": room or sign, "read": text,
+                                         "right": ok, "placed": placed,
+                                         "read_any": got is not None})
+    report(rows, timing, distances, angles, fonts, args)
+
+
+def rate(rows: list[dict[str, object]], key: str = "right") -> str:
+    if not rows:
+        return "-"
+    return f"{sum(bool(r[key]) for r in rows) / len(rows):.2f}"
+
+
+def report(rows: list[dict[str, object]], timing: dict[str, list[float]],
+           distances: list[float], angles: list[float], fonts: list[str],
+           args: argparse.Namespace) -> None:
+    engines = sorted({str(r["engine"]) for r in rows})
+    print("## Room ids read exactly (rows: distance m; columns: angle from square)\n")
+    for engine in engines:
+        print(f"### {engine}\n")
+        print("| distance \\ angle | " + " | ".join(f"{a:g} deg" for a in angles) + " |")
+        print("|---" * (len(angles) + 1) + "|")
+        for d in distances:
+            cells = [rate([r for r in rows if r["engine"] == engine and r["kind"] == "room"
+                           and r["distance_m"] == d and r["angle_deg"] == a]) for a in angles]
+            print(f"| {d:g} | " + " | ".join(cells) + " |")
+        print()
+    print("## Within 4 m and 45 degrees, per font\n")
+    print("| engine | font | room id exact | placed at its door | sign direction right |")
+    print("|---|---|---|---|---|")
+    for engine in engines:
+        for font in [*fonts, "all"]:
+            near = [r for r in rows if r["engine"] == engine and float(r["distance_m"]) <= 4
+                    and float(r["angle_deg"]) <= 45 and (font == "all" or r["font"] == font)]
+            rooms = [r for r in near if r["kind"] == "room"]
+            signs = [r for r in near if r["kind"] == "sign"]
+            read = [r for r in rooms if r["read_any"]]
+            print(f"| {engine} | {font} | {rate(rooms)} | {rate(read, 'placed')} | "
+                  f"{rate(signs)} |")
+    print("\n## Milliseconds a frame (median; crop and OCR over frames that read)\n")
+    for key, values in timing.items():
+        if values:
+            print(f"- {key}: {1000 * statistics.median(values):.1f} ms (n={len(values)})")
+    total = [p + f for p, f in zip(timing["preview"], timing["find"], strict=True)]
+    print(f"- a frame that reads nothing new (preview + find): "
+          f"{1000 * statistics.median(total):.1f} ms")
+    if timing["ocr"]:
+        print(f"- a frame that reads one plate (preview + find + crop + OCR): "
+              f"{1000 * (statistics.median(total) + statistics.median(timing['crop']) + statistics.median(timing['ocr'])):.1f} ms")
+    Path(args.json).parent.mkdir(parents=True, exist_ok=True)
+    Path(args.json).write_text(json.dumps({"rows": rows, "timing_s": timing}, indent=1) + "\n")
+    plot(rows, distances, angles, fonts, engines, Path(args.out))
+
+
+def plot(rows: list[dict[str, object]], distances: list[float], angles: list[float],
+         fonts: list[str], engines: list[str], out: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, axes = plt.subplots(len(engines), 2, figsize=(11, 4 * len(engines)), squeeze=False)
+    for e, engine in enumerate(engines):
+        ax = axes[e][0]
+        for font in fonts:
+            ys = [float(rate([r for r in rows if r["engine"] == engine and r["font"] == font
+                              and r["kind"] == "room" and r["distance_m"] == d
+                              and float(r["angle_deg"]) <= 45])) for d in distances]
+            ax.plot(distances, ys, marker="o", label=font)
+        ax.set_xlabel("distance (m), angles 0-45 deg")
+        ax.set_ylabel("room id read exactly")
+        ax.set_ylim(-0.05, 1.05)
+        ax.set_title(f"{engine}: room ids against distance")
+        ax.legend(fontsize=8)
+        ax = axes[e][1]
+        for font in fonts:
+            ys = [float(rate([r for r in rows if r["engine"] == engine and r["font"] == font
+                              and r["kind"] == "room" and r["angle_deg"] == a
+                              and float(r["distance_m"]) <= 4])) for a in angles]
+            ax.plot(angles, ys, marker="o", label=font)
+        ax.set_xlabel("angle from square (deg), distances 1-4 m")
+        ax.set_ylim(-0.05, 1.05)
+        ax.set_title(f"{engine}: room ids against viewing angle")
+    fig.tight_layout()
+    out.parent.mkdir(parents=True, exist_ok=True)
+    fig.savefig(out, dpi=110)
+    print(f"\nwrote {out}")
+
+
+if __name__ == "__main__":
+    main()
