@@ -185,8 +185,10 @@ def report(rows: list[dict[str, object]], timing: dict[str, list[float]],
     print(f"- a frame that reads nothing new (preview + find): "
           f"{1000 * statistics.median(total):.1f} ms")
     if timing["ocr"]:
+        one = statistics.median(total) + statistics.median(timing["crop"]) + \
+            statistics.median(timing["ocr"])
         print(f"- a frame that reads one plate (preview + find + crop + OCR): "
-              f"{1000 * (statistics.median(total) + statistics.median(timing['crop']) + statistics.median(timing['ocr'])):.1f} ms")
+              f"{1000 * one:.1f} ms")
     Path(args.json).parent.mkdir(parents=True, exist_ok=True)
     Path(args.json).write_text(json.dumps({"rows": rows, "timing_s": timing}, indent=1) + "\n")
     plot(rows, distances, angles, fonts, engines, Path(args.out))

@@ -6,6 +6,7 @@ import logging
 
 import numpy as np
 import pytest
+from tests.perception.conftest import corridor_map
 
 from signnav.agent.memory import AgentMemory
 from signnav.errors import ConfigError, SignnavError, UnknownNameError
@@ -16,7 +17,6 @@ from signnav.perception.reader import PlateReader, interpret, plate_text
 from signnav.world.camera import CameraRig, ImageFrame
 from signnav.world.cells import Action
 from signnav.world.episodes import Episode
-from tests.perception.conftest import corridor_map
 
 
 def test_perception_specs() -> None:
@@ -160,6 +160,6 @@ def test_cli_perception_errors_are_one_line(argv: list[str], capsys: pytest.Capt
     from signnav.cli import main
 
     code = main([a.replace("{tmp}", str(tmp_path)) for a in argv])
-    out, err = capsys.readouterr()
+    _, err = capsys.readouterr()
     assert code == 2
     assert len(err.strip().splitlines()) == 1 and "Traceback" not in err

@@ -4,15 +4,15 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
+from tests.perception.conftest import corridor_map
 
 from signnav.buildings.catalog import load_env
 from signnav.errors import ConfigError
 from signnav.world.camera import CameraRig
 from signnav.world.cells import Action, CellKind
 from signnav.world.env import NavEnv
-from signnav.world.observation import SensorSpec, parse_sensor
+from signnav.world.observation import parse_sensor
 from signnav.world.plates import building_style, mount_plates
-from tests.perception.conftest import corridor_map
 
 
 @pytest.mark.parametrize(("text", "canonical"), [
