@@ -15,7 +15,7 @@ import argparse
 import numpy as np
 from PIL import Image, ImageDraw
 
-from signnav.buildings.catalog import resolve_map
+from signnav.buildings.catalog import load_env
 from signnav.perception.candidates import find_candidates
 from signnav.perception.engines import make_engine
 from signnav.perception.reader import PlateReader
@@ -33,7 +33,7 @@ def main() -> None:
     ap.add_argument("--engine", default="rapidocr")
     ap.add_argument("--out", default="docs/pictures/camera-large-offices.png")
     args = ap.parse_args()
-    _, grid_map = resolve_map(None, args.env)
+    grid_map = load_env(args.env)
     spec = parse_sensor(args.sensor)
     rig = CameraRig(grid_map, fov=spec.fov, range_cells=spec.range, size=spec.size,
                     cameras=spec.cameras)

@@ -264,7 +264,9 @@ class PlateReader:
                 self.stats.skipped_frames.append(f"camera {frame.camera}: {problem}")
                 continue
             t0 = time.perf_counter()
-            found = find_candidates(frame)
+            # Largest first: a plate's own blob, not a fragment of its edge, reads it.
+            found = sorted(find_candidates(frame), key=lambda k: -(k.box[2] - k.box[0])
+                           * (k.box[3] - k.box[1]))
             self.stats.find_s += time.perf_counter() - t0
             self.stats.candidates += len(found)
             for cand in found:
