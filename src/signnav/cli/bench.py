@@ -37,6 +37,7 @@ from signnav.evaluation.suite import parse_shard, resolve_env, suite_envs
 from signnav.evaluation.tables import METHOD_TITLES, table_markdown
 from signnav.policies import POLICIES
 from signnav.policies.base import split_method
+from signnav.safe_text import safe_markup, safe_text
 from signnav.words import count
 
 
@@ -80,7 +81,8 @@ class _Bar:
         self.done += 1
         mark = "ok" if record.success else record.reason
         self.progress.update(self.task, advance=1,
-                             description=f"{record.env} {record.method} #{record.episode} {mark}")
+                             description=safe_markup(f"{record.env} {record.method} "
+                                                     f"#{record.episode} {mark}"))
         self.progress.refresh()
 
     def stop(self) -> None:
@@ -104,8 +106,13 @@ def bench(
     llm_option: Annotated[list[str] | None, typer.Option(
         "--llm-option", help="KEY=VALUE for the reasoning backend; repeatable.")] = None,
     sensor: Annotated[str, typer.Option(
-        "--sensor", help="window (the whole k x k window) or cone:fov=DEG:range=CELLS.")
+        "--sensor", help="window (the whole k x k window), cone:fov=DEG:range=CELLS, or "
+                         "camera[:fov=DEG][:range=CELLS][:size=WxH][:cameras=N].")
     ] = "window",
+    perception: Annotated[str, typer.Option(
+        "--perception", help="truth (the labels, exact) or ocr[:engine=rapidocr|tesseract] "
+                             "(read from the camera frames; needs --sensor camera).")
+    ] = "truth",
     view: Annotated[int | None, typer.Option(
         "--view", help="Window size k (odd) of every episode (default: each episode's).")
     ] = None,
@@ -145,7 +152,8 @@ def bench(
         envs = suite_envs(suite or "paper", split)
     config = JobConfig(llm=llm, llm_config=reasoner_options(None, None, None, False, llm_option),
                        keep_path=not no_paths,
-                       settings=EpisodeSettings(view=view, horizon=horizon, sensor=sensor))
+                       settings=EpisodeSettings(view=view, horizon=horizon, sensor=sensor,
+                                                perception=perception))
     runner = make_executor(executor, workers=workers, ray_address=ray_address)
     console = Console(stderr=True, soft_wrap=True)
     bar = _Bar(console, enabled=not quiet)
@@ -157,16 +165,16 @@ def bench(
     except KeyboardInterrupt:
         bar.stop()
         console.print(f"signnav: interrupted; {count(bar.done, 'new episode')} kept in "
-                      f"{out}/{RESULTS_FILE}: rerun the same command to go on",
+                      f"{safe_text(out)}/{RESULTS_FILE}: rerun the same command to go on",
                       markup=False, highlight=False)
         raise
     finally:
         bar.stop()
     elapsed = time.perf_counter() - t0
     for note in outcome.dropped:
-        console.print(f"signnav: warning: {note}", markup=False, highlight=False)
+        console.print(f"signnav: warning: {safe_text(note)}", markup=False, highlight=False)
     if not quiet:
-        sys.stdout.write(table_markdown(outcome.summary))
+        sys.stdout.write(safe_text(table_markdown(outcome.summary), lines=True))
     console.print(
         f"ran {count(outcome.ran, 'episode')} ({outcome.skipped} of {outcome.jobs} were done "
         f"already) in {elapsed:.1f} s; wrote {_files(out, RESULTS_FILE, SUMMARY_FILE)}",
@@ -175,7 +183,7 @@ def bench(
 
 def _files(folder: str, *first: str) -> str:
     """The files a bench command wrote into ``folder``, each as a path."""
-    return ", ".join(str(Path(folder) / name)
+    return ", ".join(safe_text(Path(folder) / name)
                      for name in (*first, TABLE_MD_FILE, TABLE_TEX_FILE))
 
 
@@ -190,9 +198,9 @@ def bench_report(
     summary, notes = report(folders, out)
     console = Console(stderr=True, soft_wrap=True)
     for note in notes:
-        console.print(f"signnav: warning: {note}", markup=False, highlight=False)
+        console.print(f"signnav: warning: {safe_text(note)}", markup=False, highlight=False)
     if not quiet:
-        sys.stdout.write(table_markdown(summary))
+        sys.stdout.write(safe_text(table_markdown(summary), lines=True))
     episodes = sum(r.stats.episodes for r in summary.overall)
     console.print(f"{count(episodes, 'episode')} from {count(len(folders), 'folder')}; wrote "
                   f"{_files(out or folders[0], SUMMARY_FILE)}", markup=False, highlight=False)

@@ -11,6 +11,7 @@ from typing import Any
 
 from signnav.errors import ConfigError, MapFormatError, OutputError
 from signnav.registry import parse_value
+from signnav.safe_text import safe_json, safe_text
 from signnav.world.cells import Cell
 from signnav.world.episodes import EpisodeSet, load_episodes
 from signnav.world.grid import GridMap
@@ -102,13 +103,16 @@ def draw_picture(flag: str, out: str, draw: Callable[[Path], Path]) -> Path:
                           f"({exc.strerror or exc})") from None
     for w in caught:
         if issubclass(w.category, PictureScaled):
-            print(f"signnav: note: {w.message}", file=sys.stderr)
+            print(f"signnav: note: {safe_text(w.message)}", file=sys.stderr)
     return written
 
 
 def note_wrote(path: str | Path, detail: str = "") -> None:
     """Say on stderr, in one line, that a file was written (stdout stays for --json)."""
-    print(f"wrote {path}" + (f" ({detail})" if detail else ""), file=sys.stderr)
+    from signnav.safe_text import safe_text
+
+    print(f"wrote {safe_text(path)}" + (f" ({safe_text(detail)})" if detail else ""),
+          file=sys.stderr)
 
 
 def map_episodes(env: str | None, map_path: str | Path | None,
@@ -134,8 +138,8 @@ def map_episodes(env: str | None, map_path: str | Path | None,
 
 
 def emit_json(obj: Any) -> None:
-    """One JSON document on stdout."""
-    sys.stdout.write(json.dumps(obj, ensure_ascii=False) + "\n")
+    """One JSON document on stdout (what a terminal would obey written as ``\\uXXXX``)."""
+    sys.stdout.write(safe_json(json.dumps(obj, ensure_ascii=False)) + "\n")
 
 
 def reasoner_options(
@@ -161,8 +165,15 @@ def reasoner_options(
 
 
 def writable_path(text: str, what: str) -> Path:
-    """``text`` as a file path that can be written (checked before any work is done)."""
+    """``text`` as a file path that can be written (checked before any work is done).
+
+    A bench folder's own files (its records, its manifest, the reports rebuilt from
+    them) are refused: only ``signnav bench`` writes those.
+    """
+    from signnav.evaluation.outfolder import refuse_records
+
     path = Path(text)
+    refuse_records(path, what)
     parent = path.parent if str(path.parent) else Path(".")
     if path.is_dir():
         raise ConfigError(f"{what} {text}: is a folder; give a file name")

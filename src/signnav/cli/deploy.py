@@ -19,6 +19,7 @@ from signnav.cli.common import (
     writable_path,
 )
 from signnav.errors import ConfigError, SignnavError
+from signnav.safe_text import safe_markup
 
 
 @app.command()
@@ -63,6 +64,11 @@ def deploy(
     if save_calibration is not None:
         writable_path(save_calibration, "--save-calibration")
     cfg = load_config(config)
+    from signnav.evaluation.outfolder import refuse_records
+
+    for flag, path in (("--log", log or cfg.log), ("--save-calibration", save_calibration)):
+        if path is not None:
+            refuse_records(path, flag)
     log_path = writable_path(log or cfg.log or f"deploy-{_file_stem(cfg.map_name)}.jsonl",
                              "--log")
     cell = parse_cell(start) if start is not None else None
@@ -110,9 +116,11 @@ def deploy(
     if as_json:
         emit_json({"robot": robot, "map": cfg.map_name, **result.to_dict()})
         return
-    verdict = "[green]reached[/]" if result.success else f"[red]stopped ({result.reason})[/]"
+    verdict = ("[green]reached[/]" if result.success
+               else f"[red]stopped ({safe_markup(result.reason)})[/]")
     Console(soft_wrap=True).print(
-        f"deploy {robot} on {cfg.map_name}: {verdict} room {result.goal} after {result.steps} "
+        f"deploy {robot} on {safe_markup(cfg.map_name)}: {verdict} room "
+        f"{safe_markup(result.goal)} after {result.steps} "
         f"steps ({result.moves} waypoints sent, {result.failed_moves} not reached, "
         f"{result.refused} refused) in {result.elapsed_s:.1f} s")
 

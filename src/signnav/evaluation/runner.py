@@ -9,6 +9,7 @@ from typing import TYPE_CHECKING, Any
 
 from signnav.errors import ConfigError
 from signnav.evaluation.metrics import EndReason, EpisodeRecord, spl
+from signnav.perception import Perception, PerceptionSpec, make_perception, parse_perception
 from signnav.planning.bfs import shortest_length
 from signnav.policies.base import DEFAULT_METHOD, Policy, Task, build_policy, needs_reasoner
 from signnav.reasoning.base import GroundTruthReasoner
@@ -28,9 +29,10 @@ __all__ = ["EpisodeSettings", "Observer", "run_episode"]
 @dataclass(frozen=True, slots=True, kw_only=True)
 class EpisodeSettings:
     """What changes an episode besides its map, its start and goal, the method (whose
-    options are in its spec) and the reasoner: the window, the step limit and the sensor
-    model. A benchmark runs every job with one of these, records it in ``bench.json``,
-    and a report replays with it; a setting added here reaches all three.
+    options are in its spec) and the reasoner: the window, the step limit, the sensor
+    model and the perception. A benchmark runs every job with one of these, records it
+    in ``bench.json``, and a report replays with it; a setting added here reaches all
+    three.
 
     ``view`` and ``horizon`` of ``None`` are the episode's own (else the map's).
     """
@@ -38,9 +40,11 @@ class EpisodeSettings:
     view: int | None = None
     horizon: int | None = None
     sensor: str = "window"
+    perception: str = "truth"
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "sensor", str(parse_sensor(self.sensor)))
+        object.__setattr__(self, "perception", str(parse_perception(self.perception)))
         if self.view is not None:
             check_view(self.view)
         if self.horizon is not None and self.horizon < 1:
@@ -48,10 +52,12 @@ class EpisodeSettings:
 
     def kwargs(self) -> dict[str, Any]:
         """Keyword arguments of :func:`run_episode`."""
-        return {"view": self.view, "horizon": self.horizon, "sensor": self.sensor}
+        return {"view": self.view, "horizon": self.horizon, "sensor": self.sensor,
+                "perception": self.perception}
 
     def to_dict(self) -> dict[str, Any]:
-        return {"sensor": self.sensor, "view": self.view, "horizon": self.horizon}
+        return {"sensor": self.sensor, "perception": self.perception, "view": self.view,
+                "horizon": self.horizon}
 
     @classmethod
     def from_dict(cls, d: Mapping[str, Any]) -> EpisodeSettings:
@@ -60,7 +66,8 @@ class EpisodeSettings:
         view, horizon = d.get("view"), d.get("horizon")
         return cls(view=None if view is None else int(view),
                    horizon=None if horizon is None else int(horizon),
-                   sensor=str(d.get("sensor", "window")))
+                   sensor=str(d.get("sensor", "window")),
+                   perception=str(d.get("perception", "truth")))
 
     def flags(self, other: EpisodeSettings | None = None) -> str:
         """These settings as command-line flags (only those differing from ``other``)."""
@@ -93,21 +100,27 @@ def run_episode(
     keep_path: bool = True,
     observer: Observer | None = None,
     sensor: str | SensorSpec | None = None,
+    perception: str | PerceptionSpec | Perception | None = None,
     keep_answers: bool = True,
 ) -> EpisodeRecord:
     """Run one episode of ``method`` and measure it.
 
     View and horizon come from the arguments, else the episode, else the map's defaults.
     The seed comes from the argument, else the episode, else ``index``. ``sensor`` is the
-    sensor model (default ``window``; see :mod:`signnav.world.observation`). With
-    ``keep_answers`` the record holds what every question got
-    (:class:`~signnav.reasoning.tape.AnswerTape`), so the episode can be replayed
-    without asking anyone again.
+    sensor model (default ``window``; see :mod:`signnav.world.observation`) and
+    ``perception`` what the policy makes of it (``truth``, the default, or ``ocr``, which
+    needs the camera sensor; see :mod:`signnav.perception`). With ``keep_answers`` the
+    record holds what every question got (:class:`~signnav.reasoning.tape.AnswerTape`),
+    so the episode can be replayed without asking anyone again.
     """
     view = view if view is not None else episode.view
     horizon = horizon if horizon is not None else episode.horizon
     seed = seed if seed is not None else episode.seed if episode.seed is not None else index
     env = NavEnv(grid_map, view=view, horizon=horizon, sensor=sensor)
+    eyes = perception if perception is not None and not isinstance(
+        perception, str | PerceptionSpec) else make_perception(perception,
+                                                               sensor=env.sensor.spec)
+    eyes.reset(grid_map.shape)
     obs, _ = env.reset(seed=seed, options={"start": episode.start, "goal": episode.command})
     tape: AnswerTape | None = None
     if keep_answers and isinstance(method, str) and needs_reasoner(method):
@@ -128,6 +141,7 @@ def run_episode(
     usage0 = _usage(reasoner)
     reason: EndReason
     decide_s = 0.0
+    perceive_s = 0.0
     if shortest is None:
         reason = "unreachable"
     elif env.at_goal:
@@ -136,8 +150,11 @@ def run_episode(
         policy.reset(task)
         while True:
             t0 = time.perf_counter()
-            action = policy.act(obs)
-            decide_s += time.perf_counter() - t0
+            seen = eyes.perceive(obs)
+            t1 = time.perf_counter()
+            perceive_s += t1 - t0
+            action = policy.act(seen)
+            decide_s += time.perf_counter() - t1
             if observer is not None:
                 observer(env.steps, policy, action)
             if action is None:
@@ -158,6 +175,9 @@ def run_episode(
     usage1 = _usage(reasoner)
     if usage1:
         extra["usage"] = {k: usage1[k] - usage0.get(k, 0) for k in usage1}
+    if eyes.spec.kind != "truth":
+        extra["perception"] = {"spec": str(eyes.spec), **eyes.stats(),
+                               "ms_per_step": round(1000.0 * perceive_s / max(1, steps), 3)}
     return EpisodeRecord(
         env=env_name or grid_map.name,
         method=name,

@@ -19,6 +19,7 @@ from numpy.typing import NDArray
 
 from signnav.agent.memory import AgentMemory
 from signnav.policies.base import Believes, Policy
+from signnav.safe_text import safe_text
 from signnav.visualisation.capture import step_note
 from signnav.words import count
 from signnav.world.cells import Action, Cell, CellKind
@@ -118,9 +119,9 @@ class TerminalView:
         note = step_note(asked=asked, answer=view.answer if view is not None else "",
                          failure=stats.last_failure if failed else "", fallback=fallback)
         if self.live is None:
-            if asked or failed:
-                self.console.print(f"step {moves + 1}: {note}", markup=False, highlight=False,
-                                   soft_wrap=True)
+            if asked or failed:  # the answer is a model's text: made safe to print
+                self.console.print(f"step {moves + 1}: {safe_text(note)}", markup=False,
+                                   highlight=False, soft_wrap=True)
             return
         if not isinstance(memory, AgentMemory):
             return
@@ -135,7 +136,8 @@ class TerminalView:
         caption = f"step {moves + 1}, {count(calls, 'question')}" + (f" | {note}" if note
                                                                       else "")
         # Text, not markup: an answer's "[...]" is shown as written.
-        self.live.update(Panel(body, title=Text(self.title), subtitle=Text(caption)),
+        self.live.update(Panel(body, title=Text(safe_text(self.title)),
+                               subtitle=Text(safe_text(caption))),
                          refresh=True)
         if self.delay > 0:
             time.sleep(self.delay)
