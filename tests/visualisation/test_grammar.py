@@ -149,3 +149,18 @@ def test_the_animation_shares_one_scale_and_rings_the_agent(tmp_path: Path) -> N
         # sized to its content: as wide as the two panels, no margin of white
         rows, cols = frames[0].occupancy.shape
         assert im.size[0] <= 2 * cols * (420 // (2 * cols if rows > cols else cols)) + 8
+
+
+def test_animation_captions_wrap_inside_the_frame() -> None:
+    from dataclasses import replace
+
+    from signnav.visualisation.animation import compose_frame
+    from signnav.visualisation.raster import WHITE
+
+    frame = replace(_frames("small-plaza", 3, "ours")[0], asked=True,
+                    failure="openai:m: no valid answer after 2 tries: " + "words " * 40)
+    img = compose_frame(frame, total=4, title="ours on small-plaza", scale=24,
+                        side_by_side=True, belief=True, note_lines=3)
+    head = img[: 14 * 4 + 4]
+    assert (head[:, -3:] == WHITE).all()  # no caption runs off the right edge
+    assert (head[14:, :] != WHITE).any()  # and there is one

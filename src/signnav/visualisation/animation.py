@@ -90,6 +90,7 @@ def _wrap(text: str, width: int, font: Any, max_lines: int = 3) -> list[str]:
     from PIL import Image, ImageDraw
 
     measure = ImageDraw.Draw(Image.new("L", (1, 1)))
+    width = int(width * 0.94)  # un-antialiased text inks a few per cent wider than measured
     lines: list[str] = []
     for word in text.split():
         if lines and measure.textlength(f"{lines[-1]} {word}", font=font) <= width:
@@ -112,7 +113,7 @@ def _legend_rows(width: int, font: Any, belief: bool) -> list[list[tuple[int, st
     rows: list[list[tuple[int, str]]] = [[]]
     used = 4
     for slot, words in _LEGEND:
-        w = 14 + int(measure.textlength(words, font=font)) + 10
+        w = 14 + int(1.06 * measure.textlength(words, font=font)) + 10
         if rows[-1] and used + w > width:
             rows.append([])
             used = 4
@@ -166,10 +167,10 @@ def compose_frame(frame: Frame, *, total: int, title: str, scale: int, side_by_s
         draw.text((3, 1 + _LINE * (i + 1)), line, fill=colour, font=font)
     if belief and levels is not None:
         label = bar_label or f"P(goal in cell), log: {levels[0]:.0e} to {levels[1]:.0e}"
-        if draw.textlength(label, font=font) > width - 4:  # a narrow frame: the range
+        if 1.06 * draw.textlength(label, font=font) > width - 4:  # narrow: the range only
             label = f"log: {levels[0]:.0e} to {levels[1]:.0e}"
         x0 = (w + _GAP) if side_by_side else 0
-        x = max(2, min(x0 + 2, width - 2 - int(draw.textlength(label, font=font))))
+        x = max(2, min(x0 + 2, width - 2 - int(1.06 * draw.textlength(label, font=font))))
         draw.text((x, y + 7), label, fill=NOTE, font=font)
     y = head_h + body_h + bar_h + 2
     for row in legend:
@@ -177,7 +178,7 @@ def compose_frame(frame: Frame, *, total: int, title: str, scale: int, side_by_s
         for slot, words in row:
             draw.rectangle((x, y + 2, x + 9, y + 11), fill=slot, outline=NOTE)
             draw.text((x + 13, y), words, fill=NOTE, font=font)
-            x += 14 + int(draw.textlength(words, font=font)) + 10
+            x += 14 + int(1.06 * draw.textlength(words, font=font)) + 10
         y += _LINE
     out: NDArray[np.uint8] = np.asarray(image)
     return out
