@@ -10,7 +10,7 @@ calibration:                    # the robot stands here, facing this way, when d
   cell: [5, 3]                  # row, col (row 0 at the top); must be a free cell
   facing: right                 # up, down, left, right, or a yaw in degrees (map frame)
 policy:
-  method: signnav               # any registered method (signnav methods lists them)
+  method: signnav               # any registered method (docs/methods.md lists them)
   llm: rules                    # any reasoner (rules, openai, llamacpp)
   sensor: window                # or cone:fov=120:range=15
 limits:
