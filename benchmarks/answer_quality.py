@@ -19,6 +19,7 @@ between methods; the spread of the per-seed means is printed beside each mean.
 from __future__ import annotations
 
 import argparse
+import json
 import statistics
 import time
 from concurrent.futures import ProcessPoolExecutor
@@ -40,7 +41,7 @@ def run_env(job: tuple[EnvSpec, str, str]) -> tuple[str, str, str, list[float], 
     calls = steps = 0
     for i, episode in enumerate(episodes.episodes):
         rec = run_episode(grid_map, episode, method=method, reasoner=make_reasoner(llm),
-                          env_name=spec.name, index=i, keep_path=False)
+                          env_name=spec.name, index=i, keep_path=False, keep_answers=False)
         spls.append(rec.spl)
         calls += rec.llm_calls
         steps += rec.steps
@@ -55,18 +56,33 @@ def main() -> None:
     parser.add_argument("--seeds", type=int, default=5,
                         help="seeds of the simulated answers per accuracy (mean reported)")
     parser.add_argument("--out", default="docs/answer-quality",
-                        help="writes OUT.md and OUT.png")
+                        help="writes OUT.md, OUT.png and OUT.json (the per-episode results)")
+    parser.add_argument("--replot", action="store_true",
+                        help="redraw OUT.md and OUT.png from OUT.json, running nothing")
     args = parser.parse_args()
-    envs = suite_envs(args.suite, split=args.split)
-    seeds = range(args.seeds)
-    combos = [(m, f"simulated:accuracy={p}:seed={s}") for p in ACCURACIES
-              for m in MODEL_METHODS for s in seeds]
-    combos += list(REFERENCES)
-    jobs = [(e, m, llm) for m, llm in combos for e in envs]
-    t0 = time.perf_counter()
-    with ProcessPoolExecutor(args.workers) as pool:
-        results = list(pool.map(run_env, jobs))
-    wall = time.perf_counter() - t0
+    out = Path(args.out)
+    if args.replot:
+        saved = json.loads(out.with_suffix(".json").read_text(encoding="utf-8"))
+        args.suite, args.split, args.seeds = saved["suite"], saved["split"], saved["seeds"]
+        n_envs, wall = saved["envs"], saved["wall_s"]
+        results = [tuple(r) for r in saved["results"]]
+        seeds = range(saved["seeds"])
+    else:
+        envs = suite_envs(args.suite, split=args.split)
+        n_envs = len(envs)
+        seeds = range(args.seeds)
+        combos = [(m, f"simulated:accuracy={p}:seed={s}") for p in ACCURACIES
+                  for m in MODEL_METHODS for s in seeds]
+        combos += list(REFERENCES)
+        jobs = [(e, m, llm) for m, llm in combos for e in envs]
+        t0 = time.perf_counter()
+        with ProcessPoolExecutor(args.workers) as pool:
+            results = list(pool.map(run_env, jobs))
+        wall = time.perf_counter() - t0
+        out.parent.mkdir(parents=True, exist_ok=True)
+        out.with_suffix(".json").write_text(json.dumps(
+            {"suite": args.suite, "split": args.split, "seeds": args.seeds, "envs": n_envs,
+             "wall_s": wall, "results": results}) + "\n", encoding="utf-8")
 
     def cell(method: str, llm: str) -> tuple[float, float, float]:
         """Mean SPL over the seeds, its spread (std of the per-seed means; 0 for one
@@ -83,7 +99,7 @@ def main() -> None:
 
     title = args.suite + (f" ({args.split} split)" if args.split else "")
     n = sum(len(r[3]) for r in results if r[1] == "frontier")
-    lines = [f"Answer quality on the {title} suite: {len(envs)} buildings, {n} episodes, "
+    lines = [f"Answer quality on the {title} suite: {n_envs} buildings, {n} episodes, "
              f"SPL as the mean over {args.seeds} seeds of the simulated answers, +- the "
              f"spread of the per-seed means (questions per step). Command: `.venv/bin/python "
              f"benchmarks/answer_quality.py --suite {args.suite}"
@@ -103,7 +119,6 @@ def main() -> None:
                      " | ".join([f"{s:.3f} ({q:.3f})"] * len(ACCURACIES)) + " |")
     table = "\n".join(lines)
     print(table)
-    out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
     out.with_suffix(".md").write_text(table + "\n", encoding="utf-8")
 
@@ -112,22 +127,29 @@ def main() -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, ax = plt.subplots(figsize=(6, 4), dpi=120)
+    from signnav.visualisation.bench_plots import method_colour
+
+    methods = [*MODEL_METHODS, *(m for m, _ in REFERENCES)]
+    fig, ax = plt.subplots(figsize=(7.5, 4.2), dpi=120, layout="constrained")
     for m in MODEL_METHODS:
-        ax.plot(ACCURACIES, [cell(m, f"simulated:accuracy={p}")[0] for p in ACCURACIES],
-                marker="o", label=m)
-    for m, llm in REFERENCES:
-        ax.axhline(cell(m, llm)[0], linestyle="--", linewidth=1, color="grey")
-        ax.annotate(f"{m} ({llm})", (ACCURACIES[0], cell(m, llm)[0]), fontsize=7,
-                    xytext=(0, 2), textcoords="offset points")
-    ax.set_xlabel("accuracy P of the simulated model's region answers")
-    ax.set_ylabel("SPL")
-    ax.set_title(f"Answer quality ({title})")
+        cells = [cell(m, f"simulated:accuracy={p}") for p in ACCURACIES]
+        ax.errorbar(ACCURACIES, [c[0] for c in cells], yerr=[c[1] for c in cells],
+                    marker="o", capsize=3, color=method_colour(m, methods),
+                    label=f"{m} (a simulated model)")
+    for (m, llm), style in zip(REFERENCES, (":", "--"), strict=True):
+        ax.axhline(cell(m, llm)[0], linestyle=style, linewidth=1.2, color="#666666",
+                   label=f"{m} with {llm} (no model)")
+    ax.set_xlabel("accuracy P of the simulated model's region answers (0.25: chance)")
+    ax.set_ylabel(f"SPL, mean of {len(seeds)} seeds")
+    ax.set_title(f"Answer quality ({title}); bars: the spread of the per-seed means",
+                 fontsize=10)
     ax.set_ylim(0, 1)
-    ax.legend(fontsize=8, loc="lower right")
-    fig.tight_layout()
+    ax.set_xticks(ACCURACIES)
+    ax.grid(alpha=0.3)
+    fig.legend(loc="outside right upper", fontsize=8, frameon=False)
     fig.savefig(out.with_suffix(".png"))
-    print(f"wrote {out.with_suffix('.md')} and {out.with_suffix('.png')}")
+    print(f"wrote {out.with_suffix('.md')}, {out.with_suffix('.png')} and "
+          f"{out.with_suffix('.json')}")
 
 
 if __name__ == "__main__":
