@@ -35,4 +35,7 @@ echo "== ruff"
 echo "== mypy (strict)"
 .venv/bin/mypy
 echo "== pytest (all tests, slow and integration included)"
+# What tests leave for people to look at (the report's screenshot in a real browser) goes
+# to runs/ci/, which CI keeps as its artefacts.
+export SIGNNAV_ARTEFACTS="${SIGNNAV_ARTEFACTS:-$PWD/runs/ci}"
 .venv/bin/python -m pytest -q -p no:cacheprovider "$@"
