@@ -75,3 +75,21 @@ def test_failed_answers_are_recorded_with_their_reason_and_replayed_as_failures(
                         reasoner=ReplayReasoner(record.answers))
     assert (again.path, again.llm_failures, again.fallback_steps) == (
         record.path, record.llm_failures, record.fallback_steps)
+
+
+@pytest.mark.parametrize("edit", [
+    lambda a: a.update(region="north"),
+    lambda a: a.update(target=[10**6, 3]),
+    lambda a: a.update(evidence="a hunch"),
+    lambda a: a.update(elsewhere=[[-1, 0]]),
+    lambda a: a.pop("region"),
+])
+def test_an_edited_tape_is_refused_not_a_crash(edit: object) -> None:
+    """A tape comes from a file: an answer no backend could give is a mismatch."""
+    grid_map, episode = load_env("small-plaza"), load_env_episodes("small-plaza")[3]
+    record = run_episode(grid_map, episode, method="ours:query=every-step", index=3)
+    tape = json.loads(json.dumps(record.answers))
+    edit(tape["asked"][0]["answer"])  # type: ignore[operator]
+    with pytest.raises(TapeMismatch, match="question 1 of the record"):
+        run_episode(grid_map, episode, method="ours:query=every-step", index=3,
+                    reasoner=ReplayReasoner(tape))

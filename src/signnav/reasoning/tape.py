@@ -25,6 +25,7 @@ from typing import Any
 from signnav.agent.memory import Snapshot
 from signnav.errors import ReasonerError, SignnavError
 from signnav.reasoning.base import (
+    REGIONS,
     ActionChoice,
     ActionStyle,
     GroundTruthReasoner,
@@ -85,17 +86,33 @@ def region_json(p: RegionPrediction) -> dict[str, Any]:
     return d
 
 
+_EVIDENCE = ("sign", "pattern", "none")
+
+
+def _region(value: object, *, optional: bool = False) -> Any:
+    if optional and value is None:
+        return None
+    if value not in REGIONS:
+        raise ValueError(f"{value!r} is not a region")
+    return value
+
+
 def region_from_json(d: dict[str, Any]) -> RegionPrediction:
+    """Read back :func:`region_json` (a ``ValueError`` for anything else: a tape comes
+    from a file someone may have edited)."""
+    if d.get("evidence", "none") not in _EVIDENCE:
+        raise ValueError(f"{d.get('evidence')!r} is not an evidence kind")
     pt = d.get("pattern_target")
     near = d.get("nearest_room")
     conf = d.get("confidence")
     return RegionPrediction(
-        region=d["region"], reasoning=str(d.get("reasoning", "")),
+        region=_region(d["region"]), reasoning=str(d.get("reasoning", "")),
         pattern=str(d.get("pattern", "")),
         target=_cell(d["target"]) if d.get("target") is not None else None,
         evidence=d.get("evidence", "none"),
-        signs=tuple(SignReading(cell=_cell(s["cell"]), direction=s["direction"],
-                                then=s.get("then"), rooms=str(s.get("rooms", "")),
+        signs=tuple(SignReading(cell=_cell(s["cell"]), direction=_region(s["direction"]),
+                                then=_region(s.get("then"), optional=True),
+                                rooms=str(s.get("rooms", "")),
                                 other_blocks=bool(s.get("other_blocks", False)))
                     for s in d.get("signs", [])),
         pattern_target=(_unnum(pt[0]), _unnum(pt[1])) if pt is not None else None,
@@ -224,10 +241,17 @@ class ReplayReasoner:
     def predict_region(self, snapshot: Snapshot, goal: str) -> RegionPrediction:
         answer = self._take("region", list(snapshot.position))
         try:
-            return region_from_json(answer)
-        except (KeyError, TypeError, ValueError, IndexError):
+            pred = region_from_json(answer)
+        except (KeyError, TypeError, ValueError, IndexError, OverflowError):
             raise TapeMismatch(f"question {self._next} of the record is not a region "
                                "answer") from None
+        rows, cols = snapshot.shape
+        cells = [*([pred.target] if pred.target else []), *(s.cell for s in pred.signs),
+                 *([pred.nearest_room[0]] if pred.nearest_room else []), *pred.elsewhere]
+        if any(not (0 <= r < rows and 0 <= c < cols) for r, c in cells):
+            raise TapeMismatch(f"question {self._next} of the record names a cell off the "
+                               f"{rows} x {cols} map")
+        return pred
 
     def choose_action(self, snapshot: Snapshot, goal: str, history: Sequence[HistoryItem], *,
                       style: ActionStyle | None = None, view: int | None = None) -> ActionChoice:
@@ -235,7 +259,7 @@ class ReplayReasoner:
         try:
             return ActionChoice(action=Action[str(answer["action"]).upper()],
                                 reasoning=str(answer.get("reasoning", "")))
-        except (KeyError, TypeError):
+        except (KeyError, TypeError, ValueError):
             raise TapeMismatch(f"question {self._next} of the record is not an action "
                                "answer") from None
 

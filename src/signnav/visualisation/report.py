@@ -7,7 +7,7 @@ Images are inlined as ``data:`` URIs: the page loads nothing from anywhere.
 
 Replays re-run the recorded episodes with everything the folder recorded: the map, the
 episode and its seed, the method with its options, the episode settings of
-``bench.json`` (sensor, window, step limit) and, for the questions, the answers each
+``bench.json`` (sensor, perception, window, step limit) and, for the questions, the answers each
 one got then (:mod:`signnav.reasoning.tape`). So a replay asks no model and sends
 nothing anywhere, and shows what happened in the benchmark. Only ``requery`` (``signnav
 report --requery``) asks a backend again: one the user builds, never one configured by
@@ -145,11 +145,14 @@ def replay_reasoner(bench: BenchFolder, record: EpisodeRecord,
         return ReplayReasoner(record.answers), (
             "answered from the record "
             f"({count(tape_questions(record.answers), 'recorded answer')})")
-    base = split_spec(bench.llm, "backend option")[0]
+    base, inline = split_spec(bench.llm, "backend option")
     if base in OFFLINE_BACKENDS:  # computed here, nothing sent: as good as a record
         from signnav.reasoning import make_reasoner
 
-        return make_reasoner(bench.llm, **bench.llm_config), f"asked {base} again (offline)"
+        # A latency changes no answer; one read from a folder could stall the report.
+        options = {k: v for k, v in {**inline, **bench.llm_config}.items()
+                   if k != "latency_ms"}
+        return make_reasoner(base, **options), f"asked {base} again (offline)"
     return None, (f"not replayed: the record holds no answers (an older signnav wrote it) "
                   f"and {base} is a model; give --requery to ask your own {base} again")
 
@@ -181,7 +184,7 @@ def replay_episode(bench: BenchFolder, record: EpisodeRecord, *, label: str = ""
                       note=f"replay differs from the record: {exc}")
     problems = replay_differences(record, again)
     if isinstance(reasoner, ReplayReasoner) and reasoner.left:
-        problems.append(f"{reasoner.left} recorded answers were not asked for")
+        problems.append(f"{count(reasoner.left, 'recorded answer')} not asked for")
     note = ("replay matches the record" if not problems else
             "replay differs from the record: " + "; ".join(problems))
     if how:
