@@ -26,7 +26,7 @@ def draw_plan(path: Path, *, rooms: bool = True) -> Path:
     each with a 0.9 m door gap onto the corridor."""
     img = Image.new("L", (640, 230), 255)
     d = ImageDraw.Draw(img)
-    d.rectangle([10, 10, 630, 220], outline=0, width=6)
+    d.rectangle([34, 10, 546, 220], outline=0, width=6)
     if rooms:
         for i in range(5):
             x0 = 40 + i * 100
@@ -76,7 +76,9 @@ def test_sequential_numbering_runs_along_the_corridor(tmp_path: Path) -> None:
 
 
 def test_a_plan_without_rooms_is_an_error(tmp_path: Path) -> None:
-    with pytest.raises(MapFormatError, match="no rooms found"):
+    with pytest.raises(MapFormatError, match="found 0 rooms"):
+        annotate_file(draw_plan(tmp_path / "box.png", rooms=False), pixel_m=0.05)
+    with pytest.raises(MapFormatError, match="found no doors or corridors to judge the scale"):
         annotate_file(draw_plan(tmp_path / "box.png", rooms=False))
 
 
@@ -121,7 +123,7 @@ def test_cli_annotate_then_run_an_episode(tmp_path: Path,
     (lambda p: p / "missing.png", "no such floor-plan file"),
     (lambda p: (p / "notes.png").write_text("not an image") and p / "notes.png",
      "cannot read floor-plan image"),
-    (lambda p: draw_plan(p / "box.png", rooms=False), "no rooms found"),
+    (lambda p: draw_plan(p / "box.png", rooms=False), "judge the scale from"),
 ])
 def test_cli_annotate_errors_are_one_line(tmp_path: Path, capsys: pytest.CaptureFixture[str],
                                           make: object, needle: str) -> None:

@@ -1,6 +1,8 @@
 """The checks every generated (or imported) building passes.
 
 * every labelled room is reachable from the start (the lobby);
+* (:func:`check_floor`, reported by ``signnav map check``) no free floor that neither
+  the start reaches nor a door opens onto, every room on a door, every door a room's;
 * every sign tells the truth: each direction it gives for a room is a first step that
   shortens the path to that room, a clause's ``then`` heading is the side of the sign
   the room lies on, and every room it names exists.
@@ -9,17 +11,21 @@
 from __future__ import annotations
 
 from collections.abc import Sequence
+from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import NDArray
+from scipy import ndimage
 
 from signnav.buildings.signs import RoomDistances, shortening_directions
 from signnav.errors import SignnavError
 from signnav.planning.bfs import bfs_distances
 from signnav.text.signs import SignClause, parse_sign, rooms_named
-from signnav.world.cells import Cell
+from signnav.world.cells import Cell, CellKind
 from signnav.world.grid import GridMap, reach_mask
 
-__all__ = ["BuildingCheckError", "check_building", "check_reachable", "check_signs"]
+__all__ = ["BuildingCheckError", "FloorReport", "check_building", "check_floor",
+           "check_reachable", "check_signs", "room_floors"]
 
 
 class BuildingCheckError(SignnavError, ValueError):
@@ -103,3 +109,77 @@ def check_building(grid_map: GridMap) -> None:
         more = f" (and {len(problems) - 5} more)" if len(problems) > 5 else ""
         raise BuildingCheckError(f"map {grid_map.name!r} fails its checks: "
                                  + "; ".join(problems[:5]) + more)
+
+
+_CROSS = ndimage.generate_binary_structure(2, 1)
+
+
+def room_floors(grid_map: GridMap, start: Cell | None = None) -> NDArray[np.int32]:
+    """Each cell's room floor: ``k`` (1-based, in the order of ``grid_map.rooms``) on the
+    free cells the start does not reach that a door of room ``k`` opens onto (the room
+    behind its door), 0 elsewhere."""
+    start = start if start is not None else grid_map.defaults.start
+    free = grid_map.free
+    reached = bfs_distances(free, [start]) >= 0 if start is not None and free[start] \
+        else np.zeros(free.shape, dtype=bool)
+    parts, _n = ndimage.label(free & ~reached, _CROSS)
+    out = np.zeros(free.shape, dtype=np.int32)
+    rows, cols = free.shape
+    for k, cells in enumerate(grid_map.rooms.values(), start=1):
+        for r, c in cells:
+            if grid_map.kinds[r, c] != CellKind.DOOR:
+                continue
+            for dr, dc in ((-1, 0), (1, 0), (0, -1), (0, 1)):
+                rr, cc = r + dr, c + dc
+                if 0 <= rr < rows and 0 <= cc < cols and parts[rr, cc] > 0:
+                    out[(parts == parts[rr, cc]) & (out == 0)] = k
+    return out
+
+
+@dataclass(frozen=True, slots=True)
+class FloorReport:
+    """What :func:`check_floor` found: free cells nobody reaches (not the start, not
+    through a door), rooms whose id is on no door, doors that carry no room id."""
+
+    unreachable: int
+    rooms_without_door: tuple[str, ...]
+    doors_without_room: tuple[Cell, ...]
+
+    def problems(self) -> list[str]:
+        out = []
+        if self.unreachable:
+            out.append(f"{self.unreachable} free cells cannot be reached from the start nor "
+                       "through a door (make them wall, or open a way in)")
+        if self.rooms_without_door:
+            shown = ", ".join(self.rooms_without_door[:8])
+            more = f" (and {len(self.rooms_without_door) - 8} more)" \
+                if len(self.rooms_without_door) > 8 else ""
+            out.append(f"{len(self.rooms_without_door)} rooms have no door cell: "
+                       f"{shown}{more}")
+        if self.doors_without_room:
+            shown = ", ".join(str(list(c)) for c in self.doors_without_room[:8])
+            more = f" (and {len(self.doors_without_room) - 8} more)" \
+                if len(self.doors_without_room) > 8 else ""
+            out.append(f"{len(self.doors_without_room)} doors carry no room id: "
+                       f"{shown}{more}")
+        return out
+
+
+def check_floor(grid_map: GridMap, start: Cell | None = None) -> FloorReport:
+    """Unreachable free floor, rooms without a door and doors without a room."""
+    start = start if start is not None else grid_map.defaults.start
+    free = grid_map.free
+    door = grid_map.kinds == CellKind.DOOR
+    if start is None or not free[start]:
+        unreachable = 0  # check_reachable says what is wrong with the start
+    else:
+        reached = bfs_distances(free, [start]) >= 0
+        parts, _n = ndimage.label(free & ~reached, _CROSS)
+        behind = np.unique(parts[ndimage.binary_dilation(door, _CROSS) & (parts > 0)])
+        unreachable = int(((parts > 0) & ~np.isin(parts, behind)).sum())
+    labelled = {c for cells in grid_map.rooms.values() for c in cells}
+    no_door = tuple(room for room, cells in grid_map.rooms.items()
+                    if not any(door[c] for c in cells))
+    no_room = tuple((int(r), int(c)) for r, c in np.argwhere(door)
+                    if (int(r), int(c)) not in labelled)
+    return FloorReport(unreachable, no_door, no_room)

@@ -76,7 +76,7 @@ class AnnotateSpec(_Strict):
     episodes: int = 5
     signs: _SignsSpec = _SignsSpec()
     view: int = 31
-    horizon: int = 2000
+    horizon: int | None = None  # None: 2 a reachable floor cell, >= 2000
 
 
 def suite_dir() -> Path:
@@ -101,7 +101,8 @@ def entries(root: Path | None = None) -> tuple[SuiteEntry, ...]:
 
 
 def build_entry(entry: SuiteEntry, root: Path | None = None) -> Building:
-    """Build ``entry`` from its recorded recipe or annotation (no writing)."""
+    """Build ``entry`` from its recorded recipe or annotation (no writing); ``root`` is
+    the suite's folder (default the generalisation suite's)."""
     base = root or suite_dir()
     path = base / "recipes" / f"{entry.name}.yaml"
     doc = _read(path)
@@ -118,21 +119,29 @@ def build_entry(entry: SuiteEntry, root: Path | None = None) -> Building:
         recipe = loads_recipe(path.read_text(encoding="utf-8"), source=str(path))
         building = generate(recipe)
         title = recipe.title
-    meta = {**building.map.meta, "title": title, "suite": "generalisation",
+    meta = {**building.map.meta, "title": title, "suite": _suite_name(base),
             "family": entry.family, "split": entry.split}
     grid_map = dataclasses.replace(building.map, meta=meta)
     return dataclasses.replace(building, map=grid_map)
 
 
-def rebuild(names: tuple[str, ...] = (), out: Path | None = None) -> list[Path]:
-    """Rebuild the named buildings (default: all) into ``out`` (default: the suite folder)."""
-    out = out or suite_dir()
+def _suite_name(root: Path) -> str:
+    doc = _read(root / "suite.yaml")
+    return doc.validate(_Suite, ConfigError).name
+
+
+def rebuild(names: tuple[str, ...] = (), out: Path | None = None, root: Path | None = None
+            ) -> list[Path]:
+    """Rebuild the named buildings (default: all) of the suite in ``root`` (default the
+    generalisation suite) into ``out`` (default: the suite folder)."""
+    root = root or suite_dir()
+    out = out or root
     out.mkdir(parents=True, exist_ok=True)
     written = []
-    for entry in entries():
+    for entry in entries(root):
         if names and entry.name not in names:
             continue
-        b = build_entry(entry)
+        b = build_entry(entry, root)
         save_map(b.map, out / f"{entry.name}.map.yaml")
         save_episodes(b.episodes, out / f"{entry.name}.episodes.yaml")
         written += [out / f"{entry.name}.map.yaml", out / f"{entry.name}.episodes.yaml"]

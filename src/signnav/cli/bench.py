@@ -94,7 +94,8 @@ class _Bar:
 def bench(
     out: Annotated[str, typer.Option("--out", help="Output folder (rerun it to resume).")],
     suite: Annotated[str | None, typer.Option(
-        "--suite", help="A named suite: paper (the paper's seven) or generalisation.")] = None,
+        "--suite", help="A named suite: paper (the paper's seven), generalisation, or real "
+        "(real SLAM maps, annotated).")] = None,
     split: Annotated[str | None, typer.Option(
         "--split", help="generalisation suite: tune or test (default: both).")] = None,
     env: Annotated[list[str] | None, typer.Option(

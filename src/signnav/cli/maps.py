@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from typing import Annotated
+from typing import Annotated, Any, Literal
 
 import typer
 from rich.console import Console
@@ -12,6 +12,7 @@ from signnav.buildings.catalog import resolve_map
 from signnav.cli.app import map_app
 from signnav.cli.common import emit_json
 from signnav.safe_text import safe_markup, safe_text
+from signnav.text.signs import SIGN_STYLES
 from signnav.world.cells import CellKind
 from signnav.world.grid import GridMap
 
@@ -37,16 +38,31 @@ def summary(grid_map: GridMap) -> dict[str, object]:
 def check(
     path: Annotated[str, typer.Argument(help="A signnav-map/1 file or a nav2 map.yaml.")],
     as_json: Annotated[bool, typer.Option("--json", help="Print a JSON summary.")] = False,
+    strict: Annotated[bool, typer.Option(
+        "--strict", help="Exit with status 1 when a warning is found.")] = False,
 ) -> None:
-    """Validate a map file (errors name the line and what to change)."""
+    """Validate a map file (errors name the line and what to change); warn about free
+    floor nobody can reach, rooms without a door and doors without a room."""
+    from signnav.buildings.checks import check_floor
+
     _, grid_map = resolve_map(path)
     info = summary(grid_map)
+    report = check_floor(grid_map)
+    warnings = report.problems()
+    floor = {"unreachable_free": report.unreachable,
+             "rooms_without_door": list(report.rooms_without_door),
+             "doors_without_room": [list(c) for c in report.doors_without_room]}
     if as_json:
-        emit_json({"ok": True, **info})
-        return
-    Console().print(f"[green]ok[/] {safe_markup(path)}: {safe_markup(repr(info['name']))}, "
-                    f"{info['rows']} x {info['cols']}, "
-                    f"{info['rooms']} rooms, {info['signs']} signs")
+        emit_json({"ok": True, **info, **floor, "warnings": warnings})
+    else:
+        Console().print(f"[green]ok[/] {safe_markup(path)}: {safe_markup(repr(info['name']))}, "
+                        f"{info['rows']} x {info['cols']}, "
+                        f"{info['rooms']} rooms, {info['signs']} signs")
+        for w in warnings:
+            Console(stderr=True).print(f"warning: {safe_text(path)}: {safe_text(w)}",
+                                       markup=False, highlight=False, soft_wrap=True)
+    if strict and warnings:
+        raise typer.Exit(1)
 
 
 def draw(grid_map: GridMap) -> Text:
@@ -95,34 +111,84 @@ def annotate(
     min_fraction: Annotated[float, typer.Option(
         "--min-fraction", help="Goals at least this share of the floor's diameter away.")
     ] = 0.25,
-    pixel: Annotated[float, typer.Option(
-        "--pixel", help="Metres a pixel of an image plan (nav2 maps give their own).")] = 0.05,
+    pixel: Annotated[float | None, typer.Option(
+        "--pixel", help="Metres a pixel of an image plan (default: estimated from its doors "
+        "and corridors; nav2 maps give their own).")] = None,
+    unknown_grey: Annotated[str, typer.Option(
+        "--unknown-grey", help="Grey level (0-255) of unknown space in the image, 'auto' "
+        "(the grey filling the border, if not the floor's) or 'none'.")] = "auto",
+    threshold: Annotated[int, typer.Option(
+        "--threshold", help="Pixels darker than this grey are walls (image plans).",
+        min=1, max=255)] = 128,
+    door_width: Annotated[float | None, typer.Option(
+        "--door-width", help="A door's clear width in metres (default 0.95): narrower "
+        "passages part rooms, and the scale is judged from it.")] = None,
+    max_room: Annotated[float | None, typer.Option(
+        "--max-room", help="The largest room in square metres (default 150); larger "
+        "spaces are halls.")] = None,
+    max_cells: Annotated[int | None, typer.Option(
+        "--max-cells", help="The most cells of the map (default 35000; the plan is "
+        "downsampled to fit).")] = None,
+    sign_density: Annotated[float, typer.Option(
+        "--sign-density", help="Share of the junctions that get a sign (0-1).")] = 1.0,
+    sign_style: Annotated[str, typer.Option(
+        "--sign-style", help="How signs are written: " + ", ".join(SIGN_STYLES) + ".")
+    ] = "words",
+    view: Annotated[int, typer.Option("--view", help="The agent's view (cells).", min=1)] = 31,
+    horizon: Annotated[int | None, typer.Option(
+        "--horizon", help="Steps an episode may take (default: 2 a reachable floor cell, "
+        "enough to explore it all, at least 2000).", min=1)] = None,
 ) -> None:
     """Place rooms, doors, numbers, signs and episodes on the walls of a floor plan."""
     from pathlib import Path
 
-    from signnav.buildings.annotate import NUMBERINGS, AnnotateOptions, annotate_file
+    from signnav.buildings.annotate import AnnotateOptions, annotate_file
     from signnav.errors import ConfigError
     from signnav.world.episodes import save_episodes
     from signnav.world.mapfile import save_map
 
-    if numbering not in NUMBERINGS:
-        raise ConfigError(f"--numbering must be one of {', '.join(NUMBERINGS)}, "
-                          f"got {numbering!r}")
-    options = AnnotateOptions(numbering=numbering, seed=seed,
+    if sign_style not in SIGN_STYLES:
+        raise ConfigError(f"--sign-style must be one of {', '.join(SIGN_STYLES)}, "
+                          f"got {sign_style!r}")
+    grey = _unknown_grey(unknown_grey)
+    sizes = (("door_width", door_width), ("max_room_m2", max_room), ("max_cells", max_cells))
+    given: dict[str, Any] = {k: v for k, v in sizes if v is not None}
+    options = AnnotateOptions(numbering=numbering,  # type: ignore[arg-type]
+                              seed=seed,
                               episodes=episodes, start=start, prefix=prefix,
-                              min_fraction=min_fraction)
+                              min_fraction=min_fraction, sign_density=sign_density,
+                              sign_style=sign_style,
+                              view=view, horizon=horizon, **given)
     target = Path(out)
     if target.suffix not in (".yaml", ".yml"):
         raise ConfigError(f"--out must be a .yaml file, got {out!r}")
     building = annotate_file(plan, options, name=target.name.removesuffix(target.suffix),
-                             pixel_m=pixel)
+                             pixel_m=pixel, threshold=threshold, unknown_grey=grey)
     target.parent.mkdir(parents=True, exist_ok=True)
     save_map(building.map, target)
     ep_path = target.with_name(target.name.removesuffix(target.suffix) + ".episodes.yaml")
     save_episodes(building.episodes, ep_path)
     info = summary(building.map)
-    Console(stderr=True).print(
+    err = Console(stderr=True)
+    for note in building.map.meta["generator"].get("notes", []):
+        err.print(safe_text(note), markup=False, highlight=False, soft_wrap=True)
+    err.print(
         f"wrote {safe_text(target)} ({info['rows']} x {info['cols']}, {info['rooms']} rooms, "
         f"{info['signs']} signs) and {safe_text(ep_path)} ({len(building.episodes)} episodes)",
-        markup=False, highlight=False)
+        markup=False, highlight=False, soft_wrap=True)
+
+
+def _unknown_grey(text: str) -> int | Literal["auto"] | None:
+    from signnav.errors import ConfigError
+
+    if text in ("auto", "none"):
+        return "auto" if text == "auto" else None
+    try:
+        value = int(text)
+    except ValueError:
+        raise ConfigError(f"--unknown-grey must be a grey level 0-255, 'auto' or 'none', "
+                          f"got {text!r}") from None
+    if not 0 <= value <= 255:
+        raise ConfigError(f"--unknown-grey must be a grey level 0-255, 'auto' or 'none', "
+                          f"got {value}")
+    return value

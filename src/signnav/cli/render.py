@@ -21,11 +21,13 @@ def render(
     out: Annotated[str, typer.Option("--out", "-o", help="The PNG to write.")] = "map.png",
     no_labels: Annotated[bool, typer.Option("--no-labels", help="Leave room ids out.")] = False,
     dpi: Annotated[int, typer.Option(help="Resolution of the PNG.", min=20, max=600)] = 100,
+    rooms: Annotated[bool, typer.Option(
+        "--rooms", help="Colour each room's floor behind its door.")] = False,
 ) -> None:
     """Render a map: walls black, free white, doors brown, signs blue, room ids as text."""
     check_picture("--out", out)
     name, grid_map = resolve_map(source)
     path = draw_picture("--out", out, lambda p: render_map(grid_map, p, labels=not no_labels,
-                                                           dpi=dpi))
+                                                           dpi=dpi, rooms=rooms))
     Console().print(f"wrote {safe_text(path)} ({safe_text(name)}, "
                     f"{grid_map.shape[0]} x {grid_map.shape[1]})", markup=False, highlight=False)

@@ -45,7 +45,7 @@ GROUPS = ("small", "large", "noisy", "other")
 GROUP_TITLES = {"small": "Small", "large": "Large", "noisy": "Noisy", "other": "Other"}
 # The suites ``--suite`` knows; each is a tuple of built-in environment names (resolved
 # lazily, so the catalog is only imported when a suite is asked for).
-SUITES = ("paper", "generalisation")
+SUITES = ("paper", "generalisation", "real")
 
 JobKey = tuple[str, str, int]  # (env, method, episode)
 
@@ -176,18 +176,19 @@ def resolve_env(text: str) -> EnvSpec:
                       "of the generalisation suite, or a map file)")
 
 
-def _generalisation_env(name: str, family: str) -> EnvSpec:
+def _generalisation_env(name: str, family: str, root: Path | None = None) -> EnvSpec:
     from signnav.buildings.generalisation import suite_dir
 
-    root = suite_dir()
+    root = root or suite_dir()
     return EnvSpec(name=name, group=family, title=env_title(name, family),
                    map_path=str(root / f"{name}.map.yaml"),
                    episodes_path=str(root / f"{name}.episodes.yaml"))
 
 
 def suite_envs(suite: str, split: str | None = None) -> list[EnvSpec]:
-    """The environments of a named suite: ``paper`` (the paper's seven), or
-    ``generalisation`` (its ``tune`` or ``test`` split, or both; group = family)."""
+    """The environments of a named suite: ``paper`` (the paper's seven),
+    ``generalisation`` (its ``tune`` or ``test`` split, or both; group = family), or
+    ``real`` (real SLAM maps annotated with fixed options)."""
     if suite not in SUITES:
         raise ConfigError(f"unknown suite {suite!r}; choose one of: {', '.join(SUITES)}")
     if split is not None and suite != "generalisation":
@@ -196,6 +197,10 @@ def suite_envs(suite: str, split: str | None = None) -> list[EnvSpec]:
         from signnav.buildings.catalog import ENV_NAMES
 
         return [builtin_env(name) for name in ENV_NAMES]
+    if suite == "real":
+        from signnav.buildings.real import real_dir, real_entries
+
+        return [_generalisation_env(e.name, e.family, real_dir()) for e in real_entries()]
     from signnav.buildings.generalisation import SPLITS, entries
 
     if split is not None and split not in SPLITS:

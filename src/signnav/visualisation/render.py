@@ -13,7 +13,8 @@ from numpy.typing import NDArray
 from signnav.world.cells import CellKind
 from signnav.world.grid import GridMap
 
-__all__ = ["COLOURS", "MAX_PIXELS", "PictureScaled", "figure_inches", "map_image", "render_map"]
+__all__ = ["COLOURS", "MAX_PIXELS", "PictureScaled", "figure_inches", "label_font", "map_image",
+           "render_map"]
 
 #: The largest picture drawn, in pixels (4000 x 4000): a larger map is drawn smaller.
 MAX_PIXELS = 16_000_000
@@ -50,18 +51,47 @@ COLOURS: dict[CellKind, tuple[int, int, int]] = {
 SIGN_COLOUR = "#1f5fd6"
 
 
-def map_image(grid_map: GridMap) -> NDArray[np.uint8]:
-    """(rows, cols, 3) RGB picture of the cell kinds, one pixel a cell."""
+def map_image(grid_map: GridMap, *, rooms: bool = False) -> NDArray[np.uint8]:
+    """(rows, cols, 3) RGB picture of the cell kinds, one pixel a cell; with ``rooms``,
+    each room's floor behind its door in a pale colour of its own."""
     lut = np.zeros((len(CellKind), 3), dtype=np.uint8)
     for kind, rgb in COLOURS.items():
         lut[kind] = rgb
     out: NDArray[np.uint8] = lut[grid_map.kinds]
+    if rooms:
+        from signnav.buildings.checks import room_floors
+
+        floors = room_floors(grid_map)
+        n = int(floors.max())
+        if n:
+            hues = (np.arange(n) * 0.618034) % 1.0
+            palette = np.stack([_pale(h) for h in hues]).astype(np.uint8)
+            has = floors > 0
+            out = out.copy()
+            out[has] = palette[floors[has] - 1]
     return out
 
 
+def _pale(hue: float) -> NDArray[np.float64]:
+    """A pale RGB colour of ``hue`` (0-1), light enough for dark text on it."""
+    import colorsys
+
+    return np.array(colorsys.hsv_to_rgb(hue, 0.35, 0.97)) * 255.0
+
+
+def label_font(rows: int, cols: int, cell_inches: float) -> float:
+    """Font size (points) of room ids: about 1.6 cells high, at least 6 points, so an id
+    stays readable on a large map."""
+    if max(rows, cols) <= 20:
+        return 9.0
+    return max(6.0, 1.6 * cell_inches * 72.0)
+
+
 def render_map(grid_map: GridMap, out: str | Path, *, labels: bool = True,
-               cell_inches: float | None = None, dpi: int = 100, title: str | None = None) -> Path:
-    """Write a PNG of ``grid_map`` to ``out`` and return its path."""
+               cell_inches: float | None = None, dpi: int = 100, title: str | None = None,
+               rooms: bool = False) -> Path:
+    """Write a PNG of ``grid_map`` to ``out`` and return its path (``rooms``: each room's
+    floor coloured)."""
     import matplotlib
 
     matplotlib.use("Agg", force=False)
@@ -73,7 +103,7 @@ def render_map(grid_map: GridMap, out: str | Path, *, labels: bool = True,
     fig_w, fig_h = figure_inches(rows, cols, cell_inches, dpi)
     fig, ax = plt.subplots(figsize=(fig_w, fig_h), dpi=dpi)
     try:
-        ax.imshow(map_image(grid_map), interpolation="nearest")
+        ax.imshow(map_image(grid_map, rooms=rooms), interpolation="nearest")
         ax.set_xticks([])
         ax.set_yticks([])
         signs = np.array(list(grid_map.signs), dtype=float).reshape(-1, 2)
@@ -82,7 +112,7 @@ def render_map(grid_map: GridMap, out: str | Path, *, labels: bool = True,
             ax.scatter(signs[:, 1], signs[:, 0], s=size, c=SIGN_COLOUR, marker="o",
                        edgecolors="white", linewidths=0.5, zorder=3)
         if labels:
-            font = 9.0 if max(rows, cols) <= 20 else 4.2
+            font = label_font(rows, cols, cell_inches)
             for (r, c), lab in grid_map.labels.items():
                 if lab.room is None:
                     continue

@@ -18,6 +18,7 @@ as occupancy percentages (0-100, anything else unknown).
 from __future__ import annotations
 
 import math
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, Literal
 
@@ -31,7 +32,8 @@ from signnav.world.cells import Cell, CellKind
 from signnav.world.grid import GridMap
 from signnav.world.yamlio import open_image, read_text, safe_load
 
-__all__ = ["cell_to_world", "load_nav2", "nav2_unknown_mask", "save_nav2", "world_to_cell"]
+__all__ = ["Nav2Image", "cell_to_world", "load_nav2", "nav2_unknown_mask", "read_nav2", "save_nav2",
+           "world_to_cell"]
 
 Mode = Literal["trinary", "scale", "raw"]
 _FREE, _OCC, _UNKNOWN = 254, 0, 205  # what map_saver writes in trinary mode
@@ -63,8 +65,32 @@ def _unrle(runs: list[list[int]], shape: tuple[int, int]) -> NDArray[np.bool_]:
     return flat.reshape(shape)
 
 
-def load_nav2(path: str | Path) -> GridMap:
-    """Load a nav2 ``map.yaml`` and its image as a :class:`GridMap`."""
+@dataclass(frozen=True, slots=True)
+class Nav2Image:
+    """A nav2 map's image as map_server classifies it, with the yaml's settings.
+
+    ``value`` is each pixel's grey (the mean of its colour channels), ``pixels`` the
+    image as read; ``free``, ``occupied`` and ``unknown`` follow the yaml's thresholds
+    and mode.
+    """
+
+    path: Path
+    image: Path
+    pixels: NDArray[np.uint8]
+    value: NDArray[np.float64]
+    free: NDArray[np.bool_]
+    occupied: NDArray[np.bool_]
+    unknown: NDArray[np.bool_]
+    resolution: float
+    origin: list[float]
+    mode: Mode
+    negate: int
+    occupied_thresh: float
+    free_thresh: float
+
+
+def read_nav2(path: str | Path) -> Nav2Image:
+    """Read a nav2 ``map.yaml`` and classify its image's pixels as map_server does."""
     p = Path(path)
     try:
         data = safe_load(read_text(p, "map yaml", MapFormatError))
@@ -95,6 +121,9 @@ def load_nav2(path: str | Path) -> GridMap:
     mode = data.get("mode", "trinary")
     if mode not in ("trinary", "scale", "raw"):
         raise MapFormatError(f"{p}: mode must be trinary, scale or raw (got {mode!r})")
+    if not isinstance(data["image"], str) or not data["image"].strip():
+        raise MapFormatError(f"{p}: 'image' must name the map's image file "
+                             f"(got {_short(data['image'])})")
     image_path = Path(str(data["image"]))
     if not image_path.is_absolute():
         image_path = p.parent / image_path
@@ -112,20 +141,28 @@ def load_nav2(path: str | Path) -> GridMap:
         occ = value / 255.0 if negate else (255.0 - value) / 255.0
         occupied = occ > occ_t
         free = occ < free_t
-    unknown = ~(occupied | free)
-    canonical = _canonical(free, unknown, negate)
+    return Nav2Image(path=p, image=image_path, pixels=pixels, value=value, free=free,
+                     occupied=occupied, unknown=~(occupied | free), resolution=resolution,
+                     origin=[float(v) for v in origin], mode=mode, negate=negate,
+                     occupied_thresh=occ_t, free_thresh=free_t)
+
+
+def load_nav2(path: str | Path) -> GridMap:
+    """Load a nav2 ``map.yaml`` and its image as a :class:`GridMap`."""
+    n = read_nav2(path)
+    pixels, value, free, unknown = n.pixels, n.value, n.free, n.unknown
+    canonical = _canonical(free, unknown, n.negate)
     odd = (value != canonical) if pixels.ndim == 2 else np.zeros(value.shape, dtype=bool)
     extra = {str(int(v)): _rle(odd & (pixels == v)) for v in np.unique(pixels[odd])} \
         if odd.any() else {}
     kinds = np.where(free, CellKind.FREE, CellKind.WALL).astype(np.int8)
     meta = {
-        "frame": {"resolution": resolution, "origin": [float(v) for v in origin],
-                  "source": "nav2"},
-        "nav2": {"image": image_path.name, "mode": mode, "negate": negate,
-                 "occupied_thresh": occ_t, "free_thresh": free_t, "unknown": _rle(unknown),
-                 "pixels": extra},
+        "frame": {"resolution": n.resolution, "origin": list(n.origin), "source": "nav2"},
+        "nav2": {"image": n.image.name, "mode": n.mode, "negate": n.negate,
+                 "occupied_thresh": n.occupied_thresh, "free_thresh": n.free_thresh,
+                 "unknown": _rle(unknown), "pixels": extra},
     }
-    return GridMap(name=p.stem, kinds=kinds, meta=meta)
+    return GridMap(name=n.path.stem, kinds=kinds, meta=meta)
 
 
 def _canonical(free: NDArray[np.bool_], unknown: NDArray[np.bool_], negate: int

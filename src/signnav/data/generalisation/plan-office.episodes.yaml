@@ -1,8 +1,8 @@
 format: signnav-episodes/1
 map: "plan-office"
 episodes:
-  - {start: [72,  77], goal: "213", command: "Go to room 213"}
-  - {start: [72,  77], goal: "233", command: "Go to room 233"}
-  - {start: [83,  167], goal: "251", command: "Go to room 251"}
-  - {start: [72,  77], goal: "244", command: "Navigate to room 244"}
-  - {start: [22,  22], goal: "230", command: "Take me to room 230"}
+  - {start: [71,  103], goal: "215", command: "Go to room 215"}
+  - {start: [71,  103], goal: "234", command: "Go to room 234"}
+  - {start: [83,  69], goal: "249", command: "Go to room 249"}
+  - {start: [71,  103], goal: "243", command: "Navigate to room 243"}
+  - {start: [21,  204], goal: "255", command: "Take me to room 255"}

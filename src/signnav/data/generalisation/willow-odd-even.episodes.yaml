@@ -1,8 +1,8 @@
 format: signnav-episodes/1
 map: "willow-odd-even"
 episodes:
-  - {start: [125,  73], goal: "142", command: "Navigate to room 142"}
-  - {start: [33,  55], goal: "131", command: "Take me to room 131"}
-  - {start: [75,  48], goal: "123", command: "Go to room 123"}
-  - {start: [125,  73], goal: "137", command: "Take me to room 137"}
-  - {start: [101,  38], goal: "114", command: "Navigate to room 114"}
+  - {start: [121,  75], goal: "134", command: "Navigate to room 134"}
+  - {start: [73,  15], goal: "127", command: "Take me to room 127"}
+  - {start: [72,  32], goal: "125", command: "Go to room 125"}
+  - {start: [121,  75], goal: "132", command: "Take me to room 132"}
+  - {start: [52,  42], goal: "105", command: "Navigate to room 105"}

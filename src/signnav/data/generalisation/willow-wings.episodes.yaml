@@ -1,8 +1,8 @@
 format: signnav-episodes/1
 map: "willow-wings"
 episodes:
-  - {start: [125,  73], goal: "402", command: "Go to room 402"}
-  - {start: [99,  62], goal: "3-214", command: "Navigate to room 3-214"}
-  - {start: [53,  104], goal: "3-303", command: "Go to room 3-303"}
-  - {start: [125,  73], goal: "109", command: "Find room 109"}
-  - {start: [95,  3], goal: "3-118", command: "Take me to room 3-118"}
+  - {start: [121,  75], goal: "414", command: "Go to room 414"}
+  - {start: [7,  42], goal: "3-303", command: "Navigate to room 3-303"}
+  - {start: [52,  98], goal: "3-211", command: "Go to room 3-211"}
+  - {start: [121,  75], goal: "205", command: "Find room 205"}
+  - {start: [43,  27], goal: "3-207", command: "Take me to room 3-207"}
