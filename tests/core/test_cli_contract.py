@@ -85,7 +85,7 @@ def base(root: Path) -> dict[str, Invocation]:
                                                   "--goal": ["Go to room 10"]}),
         "map annotate": Invocation(["map", "annotate"], {"plan": str(root / "plan.yaml")},
                                    {"--out": [str(root / "annotated.yaml")],
-                                    "--episodes": ["2"]}),
+                                    "--episodes": ["1"]}),
     }
 
 
