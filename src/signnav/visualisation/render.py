@@ -54,32 +54,55 @@ def figure_inches(rows: int, cols: int, cell_inches: float, dpi: int,
 SIGN_COLOUR = hex_colour(MARKS["sign"])
 
 
-def map_image(grid_map: GridMap) -> NDArray[np.uint8]:
-    """(rows, cols, 3) RGB picture of the cell kinds, one pixel a cell."""
+def map_image(grid_map: GridMap, *, rooms: bool = False) -> NDArray[np.uint8]:
+    """(rows, cols, 3) RGB picture of the cell kinds, one pixel a cell; with ``rooms``,
+    each room's floor behind its door in a pale colour of its own."""
     lut = np.zeros((len(CellKind), 3), dtype=np.uint8)
     for kind, rgb in COLOURS.items():
         lut[kind] = rgb
     out: NDArray[np.uint8] = lut[grid_map.kinds]
+    if rooms:
+        from signnav.buildings.checks import room_floors
+
+        floors = room_floors(grid_map)
+        n = int(floors.max())
+        if n:
+            hues = (np.arange(n) * 0.618034) % 1.0
+            palette = np.stack([_pale(h) for h in hues]).astype(np.uint8)
+            has = floors > 0
+            out = out.copy()
+            out[has] = palette[floors[has] - 1]
     return out
 
 
+def _pale(hue: float) -> NDArray[np.float64]:
+    """A pale RGB colour of ``hue`` (0-1), light enough for dark text on it."""
+    import colorsys
+
+    return np.array(colorsys.hsv_to_rgb(hue, 0.35, 0.97)) * 255.0
+
+
 def render_map(grid_map: GridMap, out: str | Path, *, labels: bool = True,
-               cell_inches: float | None = None, dpi: int = 100, title: str | None = None) -> Path:
-    """Write a picture of ``grid_map`` to ``out`` and return its path."""
+               cell_inches: float | None = None, dpi: int = 100, title: str | None = None,
+               rooms: bool = False) -> Path:
+    """Write a picture of ``grid_map`` to ``out`` and return its path (``rooms``: each
+    room's floor coloured)."""
     rows, cols = grid_map.shape
     return map_figure(grid_map, out, labels=labels, cell_inches=cell_inches, dpi=dpi,
                       title=title if title is not None else
-                      f"{grid_map.meta.get('title', grid_map.name)} ({rows} x {cols})")
+                      f"{grid_map.meta.get('title', grid_map.name)} ({rows} x {cols})",
+                      rooms=rooms)
 
 
 def map_figure(grid_map: GridMap, out: str | Path, *, labels: bool = True,
                cell_inches: float | None = None, dpi: int = 100, title: str = "",
-               path: Sequence[Cell] = (), goal: str | None = None) -> Path:
+               path: Sequence[Cell] = (), goal: str | None = None,
+               rooms: bool = False) -> Path:
     """Write :func:`build_map_figure` to ``out`` and return its path."""
     from matplotlib import pyplot as plt
 
     fig = build_map_figure(grid_map, labels=labels, cell_inches=cell_inches, dpi=dpi,
-                           title=title, path=path, goal=goal)
+                           title=title, path=path, goal=goal, rooms=rooms)
     try:
         target = Path(out)
         fig.savefig(target, dpi=dpi)
@@ -90,10 +113,12 @@ def map_figure(grid_map: GridMap, out: str | Path, *, labels: bool = True,
 
 def build_map_figure(grid_map: GridMap, *, labels: bool = True,
                      cell_inches: float | None = None, dpi: int = 100, title: str = "",
-                     path: Sequence[Cell] = (), goal: str | None = None) -> Figure:
+                     path: Sequence[Cell] = (), goal: str | None = None,
+                     rooms: bool = False) -> Figure:
     """The map in the picture grammar of :mod:`signnav.visualisation.style`, with a path
-    walked over it (start, path, where it ended) and the goal room in gold when given;
-    the signs' key and the legend below it (the caller closes it)."""
+    walked over it (start, path, where it ended) and the goal room in gold when given
+    (``rooms``: each room's floor in a pale colour of its own); the signs' key and the
+    legend below it (the caller closes it)."""
     import matplotlib
 
     matplotlib.use("Agg", force=False)
@@ -123,7 +148,7 @@ def build_map_figure(grid_map: GridMap, *, labels: bool = True,
                             height_ratios=[fig_h, key_h] if signs else [fig_h])
     try:
         ax = fig.add_subplot(grid[0, 0])
-        image = map_image(grid_map).copy()
+        image = map_image(grid_map, rooms=rooms).copy()
         if goal is not None:
             image[grid_map.goal_mask(goal) & grid_map.free] = MARKS["goal"]
         ax.imshow(image, interpolation="nearest")
@@ -132,10 +157,10 @@ def build_map_figure(grid_map: GridMap, *, labels: bool = True,
         draw_signs(ax, signs, cell_pt=cell_pt)
         ids = None
         if labels:
-            rooms = [(c, str(lab.room)) for c, lab in grid_map.labels.items()
-                     if lab.room is not None]
-            ids = draw_room_ids(ax, rooms, font=id_font(cell_pt), cell_pt=cell_pt, goal=goal,
-                                near=path[-1] if path else None)
+            room_ids = [(c, str(lab.room)) for c, lab in grid_map.labels.items()
+                        if lab.room is not None]
+            ids = draw_room_ids(ax, room_ids, font=id_font(cell_pt), cell_pt=cell_pt,
+                                goal=goal, near=path[-1] if path else None)
         if path:
             draw_marks(ax, path=path, agent=path[-1], subgoal=None, cell_pt=cell_pt,
                        start=path[0])
