@@ -237,7 +237,7 @@ def writers(root: Path, out: Path) -> dict[str, tuple[list[str], list[Path]]]:
         "map render": (["map", "render", str(MAP), "--out", str(out / "m.png"), "--dpi", "20"],
                        [out / "m.png"]),
         "map annotate": (["map", "annotate", str(root / "plan.yaml"), "--out",
-                          str(out / "a.yaml"), "--episodes", "2"],
+                          str(out / "a.yaml"), "--episodes", "1"],
                          [out / "a.yaml", out / "a.episodes.yaml"]),
         "bench": (["bench", *bench, "--out", str(out / "b")],
                   [out / "b" / name for name in ("results.jsonl", *tables)]),
