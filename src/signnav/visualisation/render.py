@@ -105,7 +105,7 @@ def map_figure(grid_map: GridMap, out: str | Path, *, labels: bool = True,
                            title=title, path=path, goal=goal, rooms=rooms)
     try:
         target = Path(out)
-        fig.savefig(target, dpi=dpi)
+        fig.savefig(target, dpi=fig.dpi)  # lowered when the picture would be too large
     finally:
         plt.close(fig)
     return target
@@ -143,7 +143,10 @@ def build_map_figure(grid_map: GridMap, *, labels: bool = True,
     width = max(fig_w, 4.5)
     key = key_text(signs, width=int(15 * width)) if signs else ""
     key_h = 0.14 * (key.count("\n") + 1) + 0.05 if signs else 0.0
-    fig = plt.figure(figsize=(width, fig_h + key_h + 1.3), dpi=dpi, layout="constrained")
+    height = fig_h + key_h + 1.3  # the title, the key and the legend below the map
+    if width * height * dpi * dpi > MAX_PIXELS:  # the map alone fitted: the text does not
+        dpi = max(1, int(dpi * math.sqrt(MAX_PIXELS / (width * height * dpi * dpi))))
+    fig = plt.figure(figsize=(width, height), dpi=dpi, layout="constrained")
     grid = fig.add_gridspec(2 if signs else 1, 1,
                             height_ratios=[fig_h, key_h] if signs else [fig_h])
     try:
