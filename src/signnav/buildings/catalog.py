@@ -7,6 +7,7 @@ recipe and seed they were generated from; ``python -m signnav.buildings rebuild`
 
 from __future__ import annotations
 
+import os
 from dataclasses import asdict, dataclass
 from functools import cache
 from importlib import resources
@@ -19,9 +20,10 @@ from signnav.errors import MapFormatError, UnknownNameError
 from signnav.registry import closest
 from signnav.world.env import NavEnv
 from signnav.world.episodes import EpisodeSet, load_episodes
+from signnav.world.files import read_text
 from signnav.world.grid import GridMap
 from signnav.world.mapfile import loads_map
-from signnav.world.yamlio import read_text, safe_load
+from signnav.world.yamlio import safe_load
 
 __all__ = [
     "ENV_NAMES",
@@ -107,9 +109,9 @@ def _is_nav2_yaml(path: Path) -> bool:
     if path.suffix not in (".yaml", ".yml"):
         return False
     try:
-        data = safe_load(path.read_text(encoding="utf-8"))
-    except (OSError, ValueError, yaml.YAMLError):
-        return False
+        data = safe_load(read_text(path, "map file", MapFormatError))
+    except (MapFormatError, yaml.YAMLError):
+        return False  # read as a signnav-map/1 file, whose reader says what is wrong
     return isinstance(data, dict) and "image" in data and "resolution" in data
 
 
@@ -119,7 +121,7 @@ def resolve_map(name_or_path: str) -> tuple[str, GridMap]:
     if name_or_path in ENV_NAMES:
         return name_or_path, load_env(name_or_path)
     path = Path(name_or_path)
-    if not path.exists():
+    if not os.path.lexists(path):  # (a symlink loop exists, and its reader says so)
         near = ", ".join(closest(name_or_path, list(ENV_NAMES)))
         raise UnknownNameError(f"{name_or_path!r} is neither a built-in environment "
                                f"(closest: {near}) nor an existing map file")

@@ -29,8 +29,9 @@ from signnav.buildings.recipe import loads_recipe
 from signnav.errors import ConfigError
 from signnav.text.signs import SignStyle
 from signnav.world.episodes import save_episodes
+from signnav.world.files import read_text
 from signnav.world.mapfile import save_map
-from signnav.world.yamlio import YamlDoc
+from signnav.world.yamlio import YamlDoc, yaml_problem
 
 __all__ = ["SPLITS", "SuiteEntry", "build_entry", "entries", "rebuild", "suite_dir"]
 
@@ -85,11 +86,9 @@ def suite_dir() -> Path:
 
 def _read(path: Path) -> YamlDoc:
     try:
-        return YamlDoc(path.read_text(encoding="utf-8"), str(path))
-    except OSError as exc:
-        raise ConfigError(f"{path}: cannot read ({exc.strerror or exc})") from None
-    except yaml.YAMLError:
-        raise ConfigError(f"{path}: invalid YAML") from None
+        return YamlDoc(read_text(path, "suite file", ConfigError), str(path))
+    except yaml.YAMLError as exc:
+        raise ConfigError(yaml_problem(exc, path)) from None
 
 
 @cache
@@ -116,7 +115,7 @@ def build_entry(entry: SuiteEntry, root: Path | None = None) -> Building:
         building = annotate_file(base / spec.plan, options, name=spec.name, pixel_m=spec.pixel)
         title = spec.title
     else:
-        recipe = loads_recipe(path.read_text(encoding="utf-8"), source=str(path))
+        recipe = loads_recipe(read_text(path, "recipe", ConfigError), source=str(path))
         building = generate(recipe)
         title = recipe.title
     meta = {**building.map.meta, "title": title, "suite": _suite_name(base),

@@ -18,7 +18,8 @@ from signnav.buildings.noise import NoiseModel
 from signnav.buildings.numbering import Anomaly, NumberingBlock, Scheme
 from signnav.errors import ConfigError
 from signnav.text.signs import SignStyle
-from signnav.world.yamlio import YamlDoc, read_text
+from signnav.world.files import read_text
+from signnav.world.yamlio import YamlDoc, yaml_problem
 
 __all__ = ["FORMAT", "Recipe", "load_recipe", "loads_recipe"]
 
@@ -104,8 +105,8 @@ class Recipe(_Strict):
 def loads_recipe(text: str, *, source: str = "<string>") -> Recipe:
     try:
         doc = YamlDoc(text, source)
-    except yaml.YAMLError:
-        raise ConfigError(f"{source}: invalid YAML") from None
+    except yaml.YAMLError as exc:
+        raise ConfigError(yaml_problem(exc, source)) from None
     return doc.validate(Recipe, ConfigError)
 
 

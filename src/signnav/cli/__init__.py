@@ -8,6 +8,8 @@ from __future__ import annotations
 
 import importlib
 import sys
+import warnings
+from typing import TextIO
 
 import typer
 from typer._click import exceptions as cx  # typer 0.29 vendors click here
@@ -43,6 +45,12 @@ def _error(message: str) -> None:
     print(f"signnav: error: {line}", file=sys.stderr)
 
 
+def _warning(message: Warning | str, category: type[Warning], filename: str, lineno: int,
+             file: TextIO | None = None, line: str | None = None) -> None:
+    """A warning as one line on stderr (Python's default adds the file and source line)."""
+    print(f"signnav: warning: {' '.join(str(message).split())}", file=file or sys.stderr)
+
+
 def _load_commands() -> None:
     for name in _COMMAND_MODULES:
         importlib.import_module(name)
@@ -52,6 +60,12 @@ def main(argv: list[str] | None = None) -> int:
     """Entry point of the ``signnav`` script; returns the exit status."""
     _load_commands()
     args = sys.argv[1:] if argv is None else argv
+    with warnings.catch_warnings():
+        warnings.showwarning = _warning
+        return _main(args)
+
+
+def _main(args: list[str]) -> int:
     try:
         result = app(args=args, prog_name="signnav", standalone_mode=False)
     except cx.NoArgsIsHelpError:

@@ -11,7 +11,7 @@ from signnav.cli.app import app
 from signnav.cli.common import emit_json, note_view, parse_cell, reasoner_options, resolve_map
 from signnav.errors import ConfigError
 from signnav.safe_text import safe_text
-from signnav.world.yamlio import read_text
+from signnav.world.files import read_text
 
 _BACKEND_HELP = "Reasoning backend: rules (offline default), openai or llamacpp."
 

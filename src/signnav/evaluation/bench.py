@@ -39,6 +39,7 @@ from signnav.evaluation.tables import Summary, summarise, table_latex, table_mar
 from signnav.perception import make_perception, parse_perception
 from signnav.policies.base import needs_reasoner, split_method
 from signnav.secrets import public_options
+from signnav.world.files import MAX_RESULTS_BYTES, loads_json, read_bytes, read_text
 from signnav.world.observation import parse_sensor
 
 __all__ = [
@@ -115,12 +116,9 @@ def read_results(path: Path, *, repair: bool = False,
     skipped (and counted), so that its episode is run again. An environment missing
     from ``fingerprints`` is not checked.
     """
-    if not path.exists():
+    if not os.path.lexists(path):
         return ResultsRead([])
-    try:
-        data = path.read_bytes()
-    except OSError as exc:
-        raise OutputError(f"{path}: cannot read ({exc.strerror or exc})") from None
+    data = read_bytes(path, "the results file", ConfigError, max_bytes=MAX_RESULTS_BYTES)
     known_envs = {env for env, _ in fingerprints} if fingerprints else set()
     stale: dict[str, int] = {}
     lines = data.split(b"\n")
@@ -135,12 +133,12 @@ def read_results(path: Path, *, repair: bool = False,
         if not raw.strip():
             continue
         try:
-            line = json.loads(raw)
+            line = loads_json(raw, "the line", _BadLine)
             if not isinstance(line, dict):
                 raise ValueError("not a JSON object")
             fingerprint = line.pop(FINGERPRINT_KEY, None)
             record = EpisodeRecord.from_dict(line)
-        except (ValueError, TypeError, KeyError) as exc:
+        except (_BadLine, ValueError, TypeError, KeyError) as exc:
             if not last:
                 raise ConfigError(f"{path}:{n}: not an episode record ({_problem(exc)}); "
                                   "remove the line or use another --out") from None
@@ -166,6 +164,10 @@ def read_results(path: Path, *, repair: bool = False,
         dropped.append(f"{path}: {count} record(s) of {env!r} were made from another "
                        "version of its map or episodes; they are ignored (and run again)")
     return ResultsRead(records, dropped, stale=sum(stale.values()))
+
+
+class _BadLine(SignnavError):
+    pass
 
 
 def _problem(exc: Exception) -> str:
@@ -249,11 +251,12 @@ class Manifest:
     @classmethod
     def read(cls, folder: Path) -> Manifest | None:
         path = folder / MANIFEST_FILE
-        if not path.exists():
+        if not os.path.lexists(path):
             return None
+        d = loads_json(read_text(path, "bench manifest", ConfigError),
+                       f"{path}: the bench manifest", ConfigError)
         try:
-            d = json.loads(path.read_text(encoding="utf-8"))
-            if d.get("format") != MANIFEST_FORMAT:
+            if not isinstance(d, dict) or d.get("format") != MANIFEST_FORMAT:
                 raise ValueError(f"format is not {MANIFEST_FORMAT}")
             return cls(envs=[EnvSpec.from_dict(e) for e in d["envs"]],
                        methods=[str(m) for m in d["methods"]], llm=str(d["llm"]),
@@ -432,7 +435,7 @@ def report(folders: Iterable[str | Path], out: str | Path | None = None,
     notes: list[str] = []
     for d in dirs:
         results = d / RESULTS_FILE
-        if not results.exists():
+        if not os.path.lexists(results):
             raise ConfigError(f"{d}: no {RESULTS_FILE} here (is it a signnav bench --out?)")
         m = Manifest.read(d)
         if m is not None:

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
 from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
@@ -127,7 +128,9 @@ def file_env(map_path: str | Path, episodes_path: str | Path | None = None, *,
     ``meta: {group: ...}`` names it (``small``, ``large`` or ``noisy``), else ``other``.
     """
     mp = Path(map_path)
-    if not mp.is_file():
+    # A path that is there but no file (a FIFO, a symlink loop) is left to the reader,
+    # whose one line says what it is.
+    if not os.path.lexists(mp):
         raise ConfigError(f"{mp}: no such map file")
     if episodes_path is None:
         stem = mp.name.removesuffix(mp.suffix)
@@ -135,14 +138,14 @@ def file_env(map_path: str | Path, episodes_path: str | Path | None = None, *,
         stems = [stem] + ([stem.removesuffix(".map")] if stem.endswith(".map") else [])
         found = [mp.with_name(s + suffix) for s in stems
                  for suffix in (".episodes.yaml", ".episodes.yml", ".episodes.jsonl")
-                 if mp.with_name(s + suffix).is_file()]
+                 if os.path.lexists(mp.with_name(s + suffix))]
         if found:
             episodes_path = found[0]
         else:
             raise ConfigError(f"{mp}: benchmarking a map file needs its episodes beside it, "
                               f"as {stem}.episodes.yaml")
     ep = Path(episodes_path)
-    if not ep.is_file():
+    if not os.path.lexists(ep):
         raise ConfigError(f"{ep}: no such episodes file")
     if group is None:
         declared = load_map(mp).meta.get("group")
@@ -151,13 +154,13 @@ def file_env(map_path: str | Path, episodes_path: str | Path | None = None, *,
         raise ConfigError(f"group must be one of {', '.join(GROUPS)}, got {group!r}")
     name = name or mp.name.removesuffix(mp.suffix)
     return EnvSpec(name=name, group=group, title=env_title(name, group),
-                   map_path=str(mp.resolve()), episodes_path=str(ep.resolve()))
+                   map_path=os.path.realpath(mp), episodes_path=os.path.realpath(ep))
 
 
 def resolve_env(text: str) -> EnvSpec:
     """``--env`` value: a built-in environment name, or a map file (episodes beside it)."""
     path = Path(text)
-    if path.suffix in (".yaml", ".yml") and path.exists():
+    if path.suffix in (".yaml", ".yml") and os.path.lexists(path):
         return file_env(path)
     try:
         from signnav.buildings.catalog import ENV_NAMES

@@ -4,6 +4,11 @@ A rerun of a benchmark then costs nothing and gives the same answers. One JSON f
 response, named by the SHA-256 of the key; written atomically. The key and the stored
 record hold no credentials: callers pass only the backend name, the model, the
 messages and the request options.
+
+An entry is read like any file from elsewhere (:mod:`signnav.world.files`: a regular
+file of at most 4 MB, JSON nested at most 128 deep): one that is not (a FIFO, a device,
+a folder, broken JSON, a response without text) is ignored with a
+:class:`CacheWarning`, and the next answer replaces it.
 """
 
 from __future__ import annotations
@@ -11,10 +16,22 @@ from __future__ import annotations
 import hashlib
 import json
 import os
+import warnings
 from pathlib import Path
 from typing import Any
 
-__all__ = ["ResponseCache", "default_cache_dir"]
+from signnav.errors import SignnavError
+from signnav.world.files import MAX_CACHE_ENTRY_BYTES, loads_json, read_bytes
+
+__all__ = ["CacheWarning", "ResponseCache", "default_cache_dir"]
+
+
+class CacheWarning(UserWarning):
+    """A response-cache entry could not be used; it is ignored and will be replaced."""
+
+
+class _Corrupt(SignnavError):
+    pass
 
 
 def default_cache_dir() -> Path:
@@ -41,13 +58,23 @@ class ResponseCache:
         return self.directory / key[:2] / f"{key}.json"
 
     def get(self, request: dict[str, Any]) -> dict[str, Any] | None:
+        """The stored response to ``request``; ``None`` when there is none, or when the
+        entry cannot be used (then with a :class:`CacheWarning`)."""
         path = self._path(self.key(request))
-        try:
-            data = json.loads(path.read_text(encoding="utf-8"))
-        except (OSError, ValueError):
+        if not os.path.lexists(path):
             return None
-        response = data.get("response") if isinstance(data, dict) else None
-        return response if isinstance(response, dict) else None
+        try:
+            data = loads_json(read_bytes(path, "response cache entry", _Corrupt,
+                                         max_bytes=MAX_CACHE_ENTRY_BYTES),
+                              f"{path}: response cache entry", _Corrupt)
+            response = data.get("response") if isinstance(data, dict) else None
+            if not (isinstance(response, dict) and isinstance(response.get("text"), str)):
+                raise _Corrupt(f"{path}: response cache entry holds no response text")
+        except _Corrupt as exc:
+            warnings.warn(CacheWarning(f"{exc}; it is ignored and will be replaced"),
+                          stacklevel=2)
+            return None
+        return response
 
     def put(self, request: dict[str, Any], response: dict[str, Any]) -> None:
         path = self._path(self.key(request))

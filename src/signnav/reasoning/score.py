@@ -17,11 +17,12 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import sys
 from collections.abc import Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Literal
+from typing import Annotated, Literal
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError
 
@@ -31,11 +32,16 @@ from signnav.reasoning.base import Reasoner, Region
 from signnav.reasoning.views import reveal, walk
 from signnav.safe_text import safe_text
 from signnav.text.goals import extract_goal
+from signnav.world.files import MAX_CELLS, list_files
 from signnav.world.mapfile import load_map
 
 __all__ = ["Case", "CaseResult", "ScoreReport", "load_cases", "main", "score"]
 
 Category = Literal["sign", "pattern", "ambiguous"]
+#: The most cases a test set may hold, and the most cells all their views may cover
+#: together (each case is a partial view of its whole map, held until it is scored).
+MAX_CASES = 10_000
+MAX_CASE_CELLS = MAX_CELLS
 
 
 class _CaseModel(BaseModel):
@@ -46,7 +52,7 @@ class _CaseModel(BaseModel):
     view: int = 5
     answer: Region
     category: Category
-    walked: list[list[int]] = []
+    walked: list[Annotated[list[int], Field(min_length=2, max_length=2)]] = []
     note: str = ""
 
 
@@ -91,27 +97,52 @@ class ScoreReport:
 
 
 def load_cases(folder: str | Path) -> list[Case]:
-    """Every case of every ``*.yaml`` map in ``folder`` (sorted by file name)."""
+    """Every case of every ``*.yaml`` map in ``folder`` (sorted by file name), or of the
+    one map file ``folder`` names.
+
+    The folder is listed by :func:`~signnav.world.files.list_files` (regular files only,
+    a bounded number of entries, no subfolder entered); a case whose cells lie off its
+    map, or that is not a free cell, is a one-line :class:`ConfigError`.
+    """
     root = Path(folder)
-    files = sorted(root.glob("*.yaml")) if root.is_dir() else [root]
+    if root.is_dir():
+        files = list_files(root, (".yaml",), "reasoning cases", ConfigError)
+    elif os.path.lexists(root):  # a file (its reader says if it is none)
+        files = [root]
+    else:
+        raise ConfigError(f"{root}: no such folder or file of reasoning cases")
     if not files:
         raise ConfigError(f"{root}: no *.yaml reasoning cases found")
     cases: list[Case] = []
+    cells = 0
     for path in files:
         grid_map = load_map(path)
         raw = grid_map.meta.get("cases")
         if not isinstance(raw, list) or not raw:
             raise ConfigError(f"{path}: meta.cases must list the views to score")
         for i, item in enumerate(raw):
+            where = f"{path}: meta.cases[{i}]"
             try:
                 c = _CaseModel.model_validate(item)
             except ValidationError as exc:
                 err = exc.errors()[0]
                 loc = ".".join(str(x) for x in err["loc"])
-                raise ConfigError(f"{path}: meta.cases[{i}].{loc}: {err['msg']}") from None
+                raise ConfigError(f"{where}.{loc}: {err['msg']}") from None
+            cells += grid_map.kinds.size
+            if len(cases) == MAX_CASES or cells > MAX_CASE_CELLS:
+                raise ConfigError(f"{where}: a test set holds at most {MAX_CASES} cases "
+                                  f"and views of {MAX_CASE_CELLS:,} cells in all; split it")
             at = (c.at[0], c.at[1])
-            walked = walk([(w[0], w[1]) for w in c.walked]) if c.walked else []
-            snapshot = reveal(grid_map, at, view=c.view, walked=walked)
+            waypoints = [(w[0], w[1]) for w in c.walked]
+            for what, cell in [("at", at), *(("walked", w) for w in waypoints)]:
+                if not grid_map.in_bounds(cell):
+                    raise ConfigError(f"{where}.{what}: cell {list(cell)} is outside the "
+                                      f"{grid_map.shape[0]} x {grid_map.shape[1]} map")
+            try:
+                walked = walk(waypoints) if waypoints else []
+                snapshot = reveal(grid_map, at, view=c.view, walked=walked)
+            except ConfigError as exc:
+                raise ConfigError(f"{where}: {exc}") from None
             cases.append(Case(name=f"{path.stem}/{c.id}", snapshot=snapshot,
                               goal=extract_goal(c.goal) if " " in c.goal else c.goal,
                               answer=c.answer, category=c.category, note=c.note))

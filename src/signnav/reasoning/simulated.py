@@ -36,6 +36,7 @@ from signnav.reasoning.base import (
 from signnav.reasoning.rules import region_of
 from signnav.text.goals import extract_goal
 from signnav.world.cells import Cell
+from signnav.world.files import check_seed
 from signnav.world.grid import GridMap
 
 __all__ = ["SimulatedConfig", "SimulatedReasoner"]
@@ -65,6 +66,7 @@ class SimulatedConfig:
             raise ConfigError(f"simulated: latency_ms must be >= 0, got {self.latency_ms}")
         if self.target_sigma is not None and self.target_sigma < 0:
             raise ConfigError(f"simulated: target_sigma must be >= 0, got {self.target_sigma}")
+        check_seed(self.seed, "simulated: seed")
 
 
 class SimulatedReasoner:

@@ -95,10 +95,8 @@ class Calibration:
     @classmethod
     def load(cls, path: str | Path) -> Calibration:
         p = Path(path)
-        try:
-            data = json.loads(p.read_text(encoding="utf-8"))
-        except OSError as exc:
-            raise ConfigError(f"{p}: cannot read calibration ({exc.strerror or exc})") from None
-        except ValueError:
-            raise ConfigError(f"{p}: calibration is not JSON") from None
+        from signnav.world.files import loads_json, read_text
+
+        data = loads_json(read_text(p, "calibration", ConfigError), f"{p}: calibration",
+                          ConfigError)
         return cls.from_dict(data, str(p))

@@ -21,9 +21,10 @@ from signnav.robot.frame import GridFrame, Pose2D
 from signnav.robot.loop import DeployLimits
 from signnav.robot.sim import SimFaults
 from signnav.world.cells import Cell
+from signnav.world.files import read_text
 from signnav.world.grid import GridMap
 from signnav.world.observation import parse_sensor
-from signnav.world.yamlio import YamlDoc, read_text
+from signnav.world.yamlio import YamlDoc, yaml_problem
 
 __all__ = ["FORMAT", "ROBOTS", "DeployConfig", "load_config", "loads_config"]
 
@@ -202,8 +203,8 @@ def loads_config(text: str, *, source: str = "<string>", base: Path | None = Non
                  ) -> DeployConfig:
     try:
         doc = YamlDoc(text, source)
-    except yaml.YAMLError:
-        raise ConfigError(f"{source}: invalid YAML") from None
+    except yaml.YAMLError as exc:
+        raise ConfigError(yaml_problem(exc, source)) from None
     if not isinstance(doc.data, dict):
         raise ConfigError(f"{source}: a {FORMAT} config is a mapping with at least 'map'")
     spec = doc.validate(ConfigFile, ConfigError)

@@ -278,18 +278,20 @@ def replay_path(log_path: str | Path) -> list[Cell]:
     Repeated cells (a turn, a refused or failed move) appear once a decision, as in the
     episode records of the simulator.
     """
+    from signnav.world.files import MAX_LOG_BYTES, loads_json, read_text
+
     cells: list[Cell] = []
-    try:
-        lines = Path(log_path).read_text(encoding="utf-8").splitlines()
-    except OSError as exc:
-        raise ConfigError(f"{log_path}: cannot read the log ({exc.strerror or exc})") from None
+    lines = read_text(log_path, "the log", ConfigError, max_bytes=MAX_LOG_BYTES).splitlines()
     for n, line in enumerate(lines, start=1):
-        try:
-            event = json.loads(line)
-        except ValueError:
-            raise ConfigError(f"{log_path}:{n}: not a JSON line") from None
+        event = loads_json(line, f"{log_path}:{n}: the line", ConfigError)
+        if not isinstance(event, dict):
+            raise ConfigError(f"{log_path}:{n}: not a JSON object")
         if event.get("event") == "start":
             cells = []
         elif event.get("event") == "pose":
-            cells.append((int(event["cell"][0]), int(event["cell"][1])))
+            cell = event.get("cell")
+            if not (isinstance(cell, list) and len(cell) == 2
+                    and all(isinstance(v, int) and not isinstance(v, bool) for v in cell)):
+                raise ConfigError(f"{log_path}:{n}: a pose event's cell must be [row, col]")
+            cells.append((cell[0], cell[1]))
     return cells

@@ -16,6 +16,7 @@ import base64
 import datetime as dt
 import html
 import json
+import os
 import platform
 import subprocess
 import tempfile
@@ -29,6 +30,7 @@ from signnav.evaluation.metrics import EpisodeRecord
 from signnav.evaluation.suite import EnvSpec, builtin_env, load_spec
 from signnav.evaluation.tables import METHOD_TITLES, Summary, summarise, table_markdown
 from signnav.policies.base import needs_reasoner
+from signnav.world.files import MAX_RESULTS_BYTES, read_bytes
 
 __all__ = ["BenchFolder", "Replay", "build_report", "load_bench", "pick_episodes",
            "replay_episode", "write_report"]
@@ -60,9 +62,9 @@ def load_bench(folder: str | Path) -> BenchFolder:
     if not path.is_dir():
         raise ConfigError(f"{path}: no such folder (give a signnav bench --out folder)")
     results = path / RESULTS_FILE
-    if not results.is_file():
+    if not os.path.lexists(results):
         raise ConfigError(f"{path}: no {RESULTS_FILE} here (is it a signnav bench --out?)")
-    data = results.read_bytes()
+    data = read_bytes(results, "the results file", ConfigError, max_bytes=MAX_RESULTS_BYTES)
     if data and not data.endswith(b"\n"):
         line = data.count(b"\n") + 1
         raise ConfigError(f"{results}:{line}: truncated line (an interrupted run?); rerun "

@@ -23,11 +23,15 @@ from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, Validat
 
 from signnav.errors import EpisodeFormatError
 from signnav.world.cells import Cell
-from signnav.world.yamlio import YamlDoc, describe_validation_error, read_text
+from signnav.world.files import check_seed, loads_json, read_text
+from signnav.world.yamlio import YamlDoc, describe_validation_error, yaml_problem
 
 __all__ = ["FORMAT", "Episode", "EpisodeSet", "load_episodes", "save_episodes"]
 
 FORMAT = "signnav-episodes/1"
+#: The most episodes one file may hold (the shipped files hold 10; a benchmark reads
+#: every episode's fingerprint before it starts).
+MAX_EPISODES = 100_000
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -90,9 +94,15 @@ class _SetModel(BaseModel):
     episodes: list[_EpisodeModel]
 
 
-def _episode(m: _EpisodeModel) -> Episode:
+def _episode(m: _EpisodeModel, where: str) -> Episode:
+    if m.seed is not None:
+        check_seed(m.seed, f"{where}: seed", EpisodeFormatError)
     return Episode(start=(m.start[0], m.start[1]), goal=m.goal, command=m.command,
                    view=m.view, horizon=m.horizon, seed=m.seed)
+
+
+def _too_many(p: Path) -> EpisodeFormatError:
+    return EpisodeFormatError(f"{p}: more than {MAX_EPISODES} episodes; split the file")
 
 
 def load_episodes(path: str | Path) -> EpisodeSet:
@@ -100,36 +110,35 @@ def load_episodes(path: str | Path) -> EpisodeSet:
     p = Path(path)
     text = read_text(p, "episodes file", EpisodeFormatError)
     if p.suffix == ".jsonl":
-        episodes = []
-        lines: list[int] = []
+        episodes: list[Episode] = []
+        numbers: list[int] = []
         for n, line in enumerate(text.splitlines(), start=1):
             if not line.strip():
                 continue
+            if len(episodes) == MAX_EPISODES:
+                raise _too_many(p)
+            data = loads_json(line, f"{p}:{n}: the line", EpisodeFormatError)
             try:
-                episodes.append(_episode(_EpisodeModel.model_validate(json.loads(line))))
-                lines.append(n)
-            except json.JSONDecodeError as exc:
-                raise EpisodeFormatError(f"{p}:{n}: not a JSON object ({exc.msg})") from None
+                one = _EpisodeModel.model_validate(data)
             except ValidationError as exc:
                 _, msg = describe_validation_error(exc)
                 raise EpisodeFormatError(f"{p}:{n}: {msg}") from None
-            except RecursionError:
-                raise EpisodeFormatError(f"{p}:{n}: nested too deeply") from None
-            except ValueError as exc:  # e.g. an integer of 5000 digits
-                raise EpisodeFormatError(f"{p}:{n}: a value cannot be read "
-                                         f"({str(exc)[:120]})") from None
-        return EpisodeSet(episodes, source=str(p), lines=tuple(lines))
+            episodes.append(_episode(one, f"{p}:{n}"))
+            numbers.append(n)
+        return EpisodeSet(episodes, source=str(p), lines=tuple(numbers))
     try:
         doc = YamlDoc(text, str(p))
     except yaml.YAMLError as exc:
-        mark = getattr(exc, "problem_mark", None)
-        raise EpisodeFormatError(f"{p}:{mark.line + 1 if mark else 1}: invalid YAML") from None
+        raise EpisodeFormatError(yaml_problem(exc, p)) from None
     if not isinstance(doc.data, dict) or doc.data.get("format") != FORMAT:
         raise EpisodeFormatError(f"{p}:1: an episodes file starts with 'format: {FORMAT}'")
+    if isinstance(doc.data.get("episodes"), list) and len(doc.data["episodes"]) > MAX_EPISODES:
+        raise _too_many(p)
     model = doc.validate(_SetModel, EpisodeFormatError)
-    return EpisodeSet([_episode(e) for e in model.episodes], map=model.map, source=str(p),
-                      lines=tuple(doc.line_of(("episodes", i))
-                                  for i in range(len(model.episodes))))
+    lines = tuple(doc.line_of(("episodes", i)) for i in range(len(model.episodes)))
+    return EpisodeSet([_episode(e, f"{p}:{line}") for e, line in zip(model.episodes, lines,
+                                                                       strict=True)],
+                      map=model.map, source=str(p), lines=lines)
 
 
 def save_episodes(episodes: EpisodeSet, path: str | Path) -> None:

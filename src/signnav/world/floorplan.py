@@ -30,13 +30,15 @@ from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr
 
 from signnav.errors import MapFormatError
 from signnav.world.cells import Cell, CellKind
+from signnav.world.files import check_cells, check_number, read_text
 from signnav.world.grid import GridMap, Label, MapDefaults
-from signnav.world.yamlio import YamlDoc, open_image, read_text
+from signnav.world.yamlio import YamlDoc, open_image, yaml_problem
 
 __all__ = ["FORMAT", "image_occupancy", "load_floorplan"]
 
 FORMAT = "signnav-floorplan/1"
 Pair = Annotated[list[StrictInt], Field(min_length=2, max_length=2)]
+_BAND_PIXELS = 1 << 20  # pixels of a plan converted to grey values at once
 
 
 class _Strict(BaseModel):
@@ -70,13 +72,22 @@ class _Sidecar(_Strict):
 
 
 def image_occupancy(path: str | Path, threshold: int = 128) -> NDArray[np.bool_]:
-    """``True`` where the image's pixel is dark (grey value < ``threshold``)."""
+    """``True`` where the image's pixel is dark (grey value < ``threshold``).
+
+    The grey value is the mean of R, G and B over white by the pixel's alpha,
+    ``mean * a / 255 + 255 * (1 - a / 255)``, computed a band of rows at a time so that
+    a large plan costs its RGBA bytes and a bit a pixel, not 50 bytes a pixel at once.
+    """
+    check_number(threshold, "the threshold", MapFormatError, low=1, high=255, integer=True)
     with open_image(path, "floor-plan image") as img:
-        rgba = np.asarray(img.convert("RGBA"), dtype=np.float64)
-    grey = rgba[..., :3].mean(axis=-1)
-    alpha = rgba[..., 3] / 255.0
-    grey = grey * alpha + 255.0 * (1.0 - alpha)
-    result: NDArray[np.bool_] = grey < threshold
+        rgba = np.asarray(img.convert("RGBA"))
+    result: NDArray[np.bool_] = np.empty(rgba.shape[:2], dtype=bool)
+    band = max(1, _BAND_PIXELS // rgba.shape[1])
+    for top in range(0, rgba.shape[0], band):
+        part = rgba[top:top + band].astype(np.float64)
+        grey = part[..., :3].mean(axis=-1)
+        alpha = part[..., 3] / 255.0
+        result[top:top + band] = grey * alpha + 255.0 * (1.0 - alpha) < threshold
     return result
 
 
@@ -100,6 +111,8 @@ def load_floorplan(image: str | Path, *, sidecar: str | Path | None = None,
     h, w = occ.shape
     factor = min(factor, max(h, w))  # a block the size of the drawing already covers it
     rows, cols = -(-h // factor), -(-w // factor)
+    check_cells(rows * factor, cols * factor, f"{src}: the drawing in blocks of {factor}",
+                MapFormatError)
     padded = np.zeros((rows * factor, cols * factor), dtype=bool)
     padded[:h, :w] = occ
     blocks = padded.reshape(rows, factor, cols, factor).any(axis=(1, 3))
@@ -145,8 +158,8 @@ def load_floorplan(image: str | Path, *, sidecar: str | Path | None = None,
 def _read_sidecar(path: Path) -> _Sidecar:
     try:
         doc = YamlDoc(read_text(path, "sidecar", MapFormatError), str(path))
-    except yaml.YAMLError:
-        raise MapFormatError(f"{path}: invalid YAML") from None
+    except yaml.YAMLError as exc:
+        raise MapFormatError(yaml_problem(exc, path)) from None
     if not isinstance(doc.data, dict) or doc.data.get("format") != FORMAT:
         raise MapFormatError(f"{path}:1: a floor-plan sidecar starts with 'format: {FORMAT}'")
     return doc.validate(_Sidecar, MapFormatError)

@@ -17,8 +17,9 @@ from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, Validat
 
 from signnav.errors import MapFormatError
 from signnav.world.cells import Cell, CellKind
+from signnav.world.files import check_cells, read_text
 from signnav.world.grid import GridMap, Label, MapDefaults
-from signnav.world.yamlio import YamlDoc, describe_validation_error, read_text
+from signnav.world.yamlio import YamlDoc, YamlRefused, describe_validation_error
 
 __all__ = ["DEFAULT_LEGEND", "FORMAT", "MAX_ROOM_ID", "MAX_SIGN", "dumps_map", "load_map",
            "loads_map", "save_map"]
@@ -79,7 +80,9 @@ def loads_map(text: str, *, source: str = "<string>") -> GridMap:
         mark = getattr(exc, "problem_mark", None)
         line = mark.line + 1 if mark is not None else 1
         problem = getattr(exc, "problem", None) or "invalid YAML"
-        raise MapFormatError(f"{source}:{line}: {problem}; fix the YAML syntax") from None
+        # A refusal (an alias, a key twice) says its own fix; a syntax error does not.
+        fix = "" if isinstance(exc, YamlRefused) else "; fix the YAML syntax"
+        raise MapFormatError(f"{source}:{line}: {problem}{fix}") from None
 
     def fail(loc: tuple[int | str, ...], message: str, line: int | None = None) -> MapFormatError:
         return MapFormatError(f"{source}:{line or doc.line_of(loc)}: {message}")
@@ -109,6 +112,7 @@ def loads_map(text: str, *, source: str = "<string>") -> GridMap:
     if not rows or all(not r for r in rows):
         raise fail(("grid",), "grid is empty; give one line of cells a row")
     width = len(rows[0])
+    check_cells(len(rows), width, f"{source}: the grid", MapFormatError)
     for r, row in enumerate(rows):
         if len(row) != width:
             raise fail((), f"grid row {r} has {len(row)} cells but row 0 has {width}; "

@@ -29,14 +29,18 @@ from PIL import Image
 
 from signnav.errors import MapFormatError
 from signnav.world.cells import Cell, CellKind
+from signnav.world.files import check_number, read_text
 from signnav.world.grid import GridMap
-from signnav.world.yamlio import open_image, read_text, safe_load
+from signnav.world.yamlio import open_image, safe_load, yaml_problem
 
 __all__ = ["Nav2Image", "cell_to_world", "load_nav2", "nav2_unknown_mask", "read_nav2", "save_nav2",
            "world_to_cell"]
 
 Mode = Literal["trinary", "scale", "raw"]
 _FREE, _OCC, _UNKNOWN = 254, 0, 205  # what map_saver writes in trinary mode
+#: The finest and coarsest cell a nav2 map may declare (metres): 0.1 mm and 1 km. Past
+#: them a size in metres (a door, a robot) is no number of cells a grid can hold.
+MIN_RESOLUTION_M, MAX_RESOLUTION_M = 1e-4, 1e3
 
 
 def _short(value: object) -> str:
@@ -58,8 +62,15 @@ def _rle(mask: NDArray[np.bool_]) -> list[list[int]]:
     return [[int(a), int(b - a)] for a, b in zip(edges[::2], edges[1::2], strict=True)]
 
 
-def _unrle(runs: list[list[int]], shape: tuple[int, int]) -> NDArray[np.bool_]:
+def _unrle(runs: object, shape: tuple[int, int]) -> NDArray[np.bool_]:
+    # The runs come from a map's meta, which anyone may have written.
     flat = np.zeros(shape[0] * shape[1], dtype=bool)
+    if not isinstance(runs, list) or not all(
+            isinstance(run, list) and len(run) == 2
+            and all(isinstance(v, int) and not isinstance(v, bool) and v >= 0 for v in run)
+            for run in runs):
+        raise MapFormatError("meta.nav2: the runs of unknown or grey cells must be "
+                             "[[start, length], ...] of whole numbers >= 0")
     for start, length in runs:
         flat[start:start + length] = True
     return flat.reshape(shape)
@@ -94,13 +105,15 @@ def read_nav2(path: str | Path) -> Nav2Image:
     p = Path(path)
     try:
         data = safe_load(read_text(p, "map yaml", MapFormatError))
-    except yaml.YAMLError:
-        raise MapFormatError(f"{p}: invalid YAML") from None
+    except yaml.YAMLError as exc:
+        raise MapFormatError(yaml_problem(exc, p)) from None
     if not isinstance(data, dict) or "image" not in data:
         raise MapFormatError(f"{p}: a nav2 map yaml needs 'image', 'resolution' and 'origin'")
     resolution = _number(data, "resolution", p)
     if not resolution > 0:
         raise MapFormatError(f"{p}: 'resolution' (metres a cell) must be > 0 (got {resolution:g})")
+    check_number(resolution, f"{p}: 'resolution' (metres a cell)", MapFormatError,
+                 low=MIN_RESOLUTION_M, high=MAX_RESOLUTION_M)
     origin = data.get("origin")
     if not (isinstance(origin, list) and len(origin) == 3
             and all(isinstance(v, int | float) and not isinstance(v, bool)

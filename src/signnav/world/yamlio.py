@@ -1,4 +1,12 @@
-"""YAML reading with line numbers, so file errors can say where they are."""
+"""YAML reading with line numbers, so file errors can say where they are.
+
+Every YAML document signnav reads comes from elsewhere, so it is composed with libyaml
+(no Python objects are built from tags), then checked before any value is built from
+it: an alias (``*name``, which a few bytes can make expand to gigabytes) is refused, as
+is a key given twice in one mapping (YAML would silently keep the last) and nesting
+deeper than :data:`MAX_YAML_DEPTH`. Files themselves are read by
+:mod:`signnav.world.files` (regular files of bounded size only).
+"""
 
 from __future__ import annotations
 
@@ -10,57 +18,53 @@ import yaml
 from pydantic import BaseModel, ValidationError
 
 from signnav.errors import SignnavError
+from signnav.world.files import MAX_CELLS, MAX_IMAGE_BYTES, check_cells, read_bytes, read_text
 
-__all__ = ["MAX_IMAGE_PIXELS", "YamlDoc", "describe_validation_error", "open_image",
-           "read_text", "safe_load"]
+__all__ = ["MAX_IMAGE_PIXELS", "MAX_YAML_DEPTH", "YamlDoc", "YamlRefused",
+           "describe_validation_error", "open_image", "read_text", "safe_load", "yaml_problem"]
 
 _Model = TypeVar("_Model", bound=BaseModel)
 
-#: The largest map image read (pixels; 6000 x 6000): each pixel becomes at least a cell.
-MAX_IMAGE_PIXELS = 36_000_000
-
-
-def read_text(path: str | Path, what: str, error: type[SignnavError]) -> str:
-    """The UTF-8 text of ``path``; a one-line ``error`` when it cannot be read or is not
-    UTF-8 (naming the first bad byte), or is a folder."""
-    p = Path(path)
-    try:
-        data = p.read_bytes()
-    except OSError as exc:
-        raise error(f"{p}: cannot read {what} ({exc.strerror or exc})") from None
-    try:
-        return data.decode("utf-8")
-    except UnicodeDecodeError as exc:
-        line = data.count(b"\n", 0, exc.start) + 1
-        raise error(f"{p}:{line}: {what} is not UTF-8 text (byte {data[exc.start]:#04x} at "
-                    f"offset {exc.start}); save it as UTF-8") from None
+#: The largest map image read (pixels, checked in its header before decoding): each
+#: pixel becomes at least a cell, so it is the grid cap, :data:`~signnav.world.files.MAX_CELLS`.
+MAX_IMAGE_PIXELS = MAX_CELLS
+#: How deeply a YAML document may nest (signnav's own formats nest at most 5 deep; a
+#: map's free-form ``meta`` may nest more).
+MAX_YAML_DEPTH = 128
 
 
 _LOADER: Any = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
 def open_image(path: str | Path, what: str = "map image") -> Any:
-    """``PIL.Image.open(path)`` for a map image: one-line :class:`MapFormatError` for a
-    file that is missing, no image, broken, or larger than :data:`MAX_IMAGE_PIXELS`."""
+    """``PIL.Image.open`` of a map image, header only: a one-line :class:`MapFormatError`
+    for a file that is missing, not a regular file, larger than
+    :data:`~signnav.world.files.MAX_IMAGE_BYTES`, no image, broken, or whose header
+    declares more than :data:`MAX_IMAGE_PIXELS` pixels (checked before any pixel is
+    decoded)."""
+    import io
+
     from PIL import Image
 
     from signnav.errors import MapFormatError
 
+    data = read_bytes(path, what, MapFormatError, max_bytes=MAX_IMAGE_BYTES)
     try:
-        img = Image.open(path)
+        img = Image.open(io.BytesIO(data))
     except Image.DecompressionBombError:
         raise MapFormatError(f"{path}: {what} has far too many pixels (a decompression "
                              f"bomb?); signnav reads at most {MAX_IMAGE_PIXELS}") from None
     except (OSError, ValueError, SyntaxError, EOFError) as exc:
         raise MapFormatError(f"{path}: cannot read {what} ({exc})") from None
     w, h = img.size
+    if w * h == 0:
+        img.close()
+        raise MapFormatError(f"{path}: {what} is empty ({w} x {h} pixels)")
     if w * h > MAX_IMAGE_PIXELS:
         img.close()
         raise MapFormatError(f"{path}: {what} is {w} x {h} pixels; signnav reads at most "
                              f"{MAX_IMAGE_PIXELS} (scale it down first)")
-    if w * h == 0:
-        img.close()
-        raise MapFormatError(f"{path}: {what} is empty ({w} x {h} pixels)")
+    check_cells(h, w, f"{path}: {what}", MapFormatError, max_cells=MAX_IMAGE_PIXELS)
     return _Checked(img, path, what)
 
 
@@ -82,45 +86,107 @@ class _Checked:
             raise MapFormatError(f"{self.path}: cannot read {self.what} ({exc})") from None
 
 
-class _TooDeep(yaml.YAMLError):
-    problem = "the YAML is nested too deeply"
-    problem_mark = None
+class YamlRefused(yaml.YAMLError):
+    """YAML that is valid but that signnav does not read: it says what and where."""
+
+    def __init__(self, problem: str, mark: Any = None) -> None:
+        super().__init__(problem)
+        self.problem = problem
+        self.problem_mark = mark
 
 
-class _Unreadable(yaml.YAMLError):
-    problem_mark = None
+class _TooDeep(YamlRefused):
+    def __init__(self, mark: Any = None) -> None:
+        super().__init__(f"the YAML is nested too deeply (more than {MAX_YAML_DEPTH} levels)",
+                         mark)
 
-    @property
-    def problem(self) -> str:
-        return str(self.args[0]) if self.args else "a value cannot be read"
+
+class _Unreadable(YamlRefused):
+    def __init__(self, detail: str) -> None:
+        super().__init__(f"a value cannot be read ({detail})"[:200])
+
+
+def _check_tree(root: yaml.Node | None) -> None:
+    """Refuse aliases, a key twice in one mapping and nesting deeper than
+    :data:`MAX_YAML_DEPTH`, walking the composed nodes (no value is built yet)."""
+    if root is None:
+        return
+    seen: set[int] = set()
+    stack: list[tuple[yaml.Node, int]] = [(root, 1)]
+    while stack:
+        node, depth = stack.pop()
+        if id(node) in seen:
+            # The composer hands out an anchored node again for each alias of it.
+            raise YamlRefused("an alias (*name) repeats an anchored value; signnav files do "
+                           "not use YAML anchors and aliases: write the value out",
+                           node.start_mark)
+        seen.add(id(node))
+        if depth > MAX_YAML_DEPTH:
+            raise _TooDeep(node.start_mark)
+        if isinstance(node, yaml.MappingNode):
+            keys: dict[tuple[str, str], yaml.Node] = {}
+            for key, value in node.value:
+                if isinstance(key, yaml.ScalarNode):
+                    ident = (key.tag, key.value)
+                    if ident in keys:
+                        raise YamlRefused(f"key {_key(key.value)!r} is given twice in one "
+                                       "mapping; keep one", key.start_mark)
+                    keys[ident] = key
+                stack.append((key, depth + 1))
+                stack.append((value, depth + 1))
+        elif isinstance(node, yaml.SequenceNode):
+            stack.extend((item, depth + 1) for item in node.value)
+
+
+def _compose(text: str) -> yaml.Node | None:
+    """The checked node tree of ``text`` (see :func:`_check_tree`)."""
+    try:
+        # With libyaml where installed: a map may be megabytes.
+        node = yaml.compose(text, Loader=_LOADER)
+    except RecursionError:
+        raise _TooDeep() from None
+    _check_tree(node)
+    return node
+
+
+def _construct(node: yaml.Node | None) -> Any:
+    if node is None:
+        return None
+    try:
+        return yaml.constructor.SafeConstructor().construct_document(node)
+    except RecursionError:  # pragma: no cover - _check_tree bounds the depth
+        raise _TooDeep(node.start_mark) from None
+    except (ValueError, OverflowError) as exc:  # e.g. an integer of 5000 digits
+        raise _Unreadable(str(exc)) from None
+
+
+def yaml_problem(exc: yaml.YAMLError, source: str | Path) -> str:
+    """``SOURCE:LINE: invalid YAML (what)`` of a YAML error, for a one-line message."""
+    mark = getattr(exc, "problem_mark", None)
+    problem = getattr(exc, "problem", None) or "a syntax error"
+    line = f":{mark.line + 1}" if mark is not None else ""
+    return f"{source}{line}: invalid YAML ({' '.join(str(problem).split())})"
 
 
 def safe_load(text: str) -> Any:
-    """``yaml.safe_load``, with YAML Python cannot hold (nested too deeply, a number of
-    thousands of digits) a ``yaml.YAMLError``."""
-    try:
-        return yaml.safe_load(text)
-    except RecursionError:
-        raise _TooDeep("the YAML is nested too deeply") from None
-    except (ValueError, OverflowError) as exc:
-        raise _Unreadable(f"a value cannot be read ({exc})"[:200]) from None
+    """The data of one YAML document, checked as :class:`YamlDoc` checks it (no aliases,
+    no key twice, bounded nesting); anything refused is a ``yaml.YAMLError``."""
+    return _construct(_compose(text))
 
 
 class YamlDoc:
-    """A parsed YAML document together with its node tree (for line numbers)."""
+    """A parsed YAML document together with its node tree (for line numbers).
+
+    Built from text that has passed the checks of this module (no aliases, no key
+    twice, nesting at most :data:`MAX_YAML_DEPTH`); a refusal is a ``yaml.YAMLError``
+    whose ``problem`` says what and whose ``problem_mark`` says where.
+    """
 
     def __init__(self, text: str, source: str) -> None:
         self.source = source
-        try:
-            # Parse once (with libyaml where installed: a map may be megabytes), then
-            # build the data from the same node tree.
-            self.node = yaml.compose(text, Loader=_LOADER)
-            self.data: Any = yaml.constructor.SafeConstructor().construct_document(self.node) \
-                if self.node is not None else None
-        except RecursionError:
-            raise _TooDeep("the YAML is nested too deeply") from None
-        except (ValueError, OverflowError) as exc:  # e.g. an integer of 5000 digits
-            raise _Unreadable(f"a value cannot be read ({exc})"[:200]) from None
+        # Parse once, then build the data from the same node tree.
+        self.node = _compose(text)
+        self.data: Any = _construct(self.node)
 
     def is_block_scalar(self, loc: Sequence[int | str]) -> bool:
         """Whether the value at ``loc`` is a literal or folded block scalar."""
