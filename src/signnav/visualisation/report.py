@@ -21,6 +21,7 @@ import base64
 import datetime as dt
 import html
 import json
+import os
 import platform
 import subprocess
 import tempfile
@@ -40,6 +41,7 @@ from signnav.reasoning.base import OFFLINE_BACKENDS, Reasoner
 from signnav.reasoning.tape import ReplayReasoner, TapeMismatch, tape_questions
 from signnav.registry import split_spec
 from signnav.words import count
+from signnav.world.files import MAX_RESULTS_BYTES, read_bytes
 
 #: Builds the backend ``--requery`` asks (from the user's own settings), once a replay.
 Requery = Callable[[], Reasoner]
@@ -76,9 +78,9 @@ def load_bench(folder: str | Path) -> BenchFolder:
     if not path.is_dir():
         raise ConfigError(f"{path}: no such folder (give a signnav bench --out folder)")
     results = path / RESULTS_FILE
-    if not results.is_file():
+    if not os.path.lexists(results):
         raise ConfigError(f"{path}: no {RESULTS_FILE} here (is it a signnav bench --out?)")
-    data = results.read_bytes()
+    data = read_bytes(results, "the results file", ConfigError, max_bytes=MAX_RESULTS_BYTES)
     if data and not data.endswith(b"\n"):
         line = data.count(b"\n") + 1
         raise ConfigError(f"{results}:{line}: truncated line (an interrupted run?); rerun "
