@@ -140,9 +140,8 @@ def main() -> None:
         ax.axhline(cell(m, llm)[0], linestyle=style, linewidth=1.2, color="#666666",
                    label=f"{m} with {llm} (no model)")
     ax.set_xlabel("accuracy P of the simulated model's region answers (0.25: chance)")
-    ax.set_ylabel(f"SPL, mean of {len(seeds)} seeds")
-    ax.set_title(f"Answer quality ({title}); bars: the spread of the per-seed means",
-                 fontsize=10)
+    ax.set_ylabel(f"SPL, mean of {len(seeds)} seeds (bars: their spread)")
+    ax.set_title(f"Answer quality ({title})", fontsize=10)
     ax.set_ylim(0, 1)
     ax.set_xticks(ACCURACIES)
     ax.grid(alpha=0.3)

@@ -87,3 +87,14 @@ def test_plots_are_pictures_of_a_sane_size(bench_dir: Path) -> None:
     for stem, data in bench_plots(bench.summary(), bench.records).items():
         with Image.open(io.BytesIO(data)) as im:
             assert 600 <= im.size[0] <= 1800 and 300 <= im.size[1] <= 700, (stem, im.size)
+
+
+def test_a_method_keeps_its_colour_and_a_variant_takes_it_when_alone() -> None:
+    from signnav.visualisation.bench_plots import method_colour
+
+    alone = ["ours:alpha=0.8", "signnav"]
+    both = ["ours", "ours:alpha=0.8", "signnav"]
+    assert method_colour("ours:alpha=0.8", alone) == method_colour("ours", both)
+    assert method_colour("ours:alpha=0.8", both) != method_colour("ours", both)
+    assert method_colour("signnav", alone) == method_colour("signnav", both)
+    assert len({method_colour(m, both) for m in both}) == 3

@@ -55,18 +55,30 @@ def _title(method: str) -> str:
 
 def method_colour(method: str, methods: Sequence[str]) -> tuple[float, float, float, float]:
     """The colour of ``method`` in every plot: the paper's methods keep theirs whatever
-    else is benchmarked (a method with options takes its method's, unless that method
-    is benchmarked too); others take the next free colours in their order."""
+    else is benchmarked; a method with options takes its method's when that method is
+    not benchmarked itself (the first such variant does); others take the next free
+    colours in their order."""
     from matplotlib import colormaps
 
     palette = colormaps["tab10"]
     known = list(METHOD_TITLES)
-    base = method.partition(":")[0]
-    first = next((m for m in methods if m.partition(":")[0] == base), method)
-    if base in known and first == method:
+
+    def own(m: str) -> str | None:
+        """The paper's method whose colour ``m`` takes, if any."""
+        base = m.partition(":")[0]
+        if base not in known:
+            return None
+        if m == base:
+            return base
+        if base in methods:
+            return None
+        first = next(x for x in methods if x.partition(":")[0] == base)
+        return base if first == m else None
+
+    base = own(method)
+    if base is not None:
         return tuple(palette(known.index(base) % 10))  # type: ignore[return-value]
-    others = [m for m in methods if m.partition(":")[0] not in known or
-              m != next(x for x in methods if x.partition(":")[0] == m.partition(":")[0])]
+    others = [m for m in dict.fromkeys(methods) if own(m) is None]
     slot = len(known) + (others.index(method) if method in others else 0)
     return tuple(palette(slot % 10))  # type: ignore[return-value]
 
