@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import contextlib
+import importlib.util
 import json
 import os
 import signal
@@ -110,9 +112,10 @@ def test_bench_report_of_a_folder_without_results(capsys: pytest.CaptureFixture[
     assert code == 2 and "no results.jsonl here" in err
 
 
-def children(pid: int) -> list[int]:
-    path = Path(f"/proc/{pid}/task/{pid}/children")
-    return [int(p) for p in path.read_text().split()] if path.exists() else []
+SLOW_LLM = "simulated:accuracy=1:latency_ms=500"  # 1-4 answers an episode of `mid` below
+RAY = pytest.param("ray", marks=[
+    pytest.mark.slow,
+    pytest.mark.skipif(importlib.util.find_spec("ray") is None, reason="ray is not installed")])
 
 
 def alive(pid: int) -> bool:
@@ -124,68 +127,96 @@ def alive(pid: int) -> bool:
     return stat.rpartition(")")[2].split()[0] != "Z"
 
 
-def test_kill_9_loses_nothing_that_finished(buildings: list[EnvSpec], tmp_path: Path) -> None:
-    """Kill the whole benchmark (pool included) mid-run; the rerun completes it exactly."""
-    big = write_building(tmp_path, "long", width=161, episodes=6)
-    argv = ["bench", "--env", str(big), "--methods", "frontier-sampled,oracle",
-            "--workers", "2", "--quiet"]
-    code = ("import sys; from signnav.cli import main; sys.exit(main(sys.argv[1:]))")
-    out = tmp_path / "killed"
-    proc = subprocess.Popen([sys.executable, "-c", code, *argv, "--out", str(out)],
-                            start_new_session=True, stdout=subprocess.DEVNULL,
-                            stderr=subprocess.DEVNULL)
-    results = out / RESULTS_FILE
-    deadline = time.monotonic() + 60
-    workers: list[int] = []
+def run_processes(pid: int) -> set[int]:
+    """``pid``, its descendants, and every process of a session one of them leads (the
+    private Ray cluster's watchdog leads one)."""
+    found, todo = set(), [pid]
+    while todo:
+        p = todo.pop()
+        found.add(p)
+        for task in Path(f"/proc/{p}/task").glob("*"):
+            with contextlib.suppress(OSError):
+                todo += [int(c) for c in (task / "children").read_text().split()
+                         if int(c) not in found]
+    leaders = {p for p in found if alive(p) and os.getsid(p) == p and p != pid}
+    found |= {int(e) for e in os.listdir("/proc") if e.isdigit() and alive(int(e))
+              and _sid(int(e)) in leaders}
+    return found
+
+
+def _sid(pid: int) -> int:
     try:
-        while time.monotonic() < deadline and proc.poll() is None:
-            if results.exists() and results.read_bytes().count(b"\n") >= 3:
-                break
-            time.sleep(0.01)
-        workers = children(proc.pid)
-        proc.kill()  # the parent alone: its pool's workers must notice and go
-        proc.wait()
-        deadline = time.monotonic() + 10
-        while time.monotonic() < deadline and any(alive(w) for w in workers):
-            time.sleep(0.05)
-        assert not any(alive(w) for w in workers), "orphaned pool workers kept running"
-    finally:
-        if any(alive(w) for w in [proc.pid, *workers]):
-            os.killpg(proc.pid, signal.SIGKILL)
-        proc.wait()
-    finished = read_results(results).records
-    assert len(finished) >= 3
-    assert main([*argv, "--out", str(out)]) == 0
-    assert main([*argv, "--out", str(tmp_path / "clean")]) == 0
-    resumed = read_results(results).records
-    clean = read_results(tmp_path / "clean" / RESULTS_FILE).records
-    assert comparable(resumed) == comparable(clean)
-    assert comparable(finished) == comparable(resumed[: len(finished)])
+        return os.getsid(pid)
+    except OSError:
+        return -1
 
 
-def test_ctrl_c_keeps_what_finished_and_says_how_to_go_on(tmp_path: Path) -> None:
-    big = write_building(tmp_path, "long", width=161, episodes=6)
-    argv = ["bench", "--env", str(big), "--methods", "frontier-sampled,oracle",
-            "--workers", "2", "--out", str(tmp_path / "out")]
+@pytest.mark.parametrize("executor", ["process", RAY])
+@pytest.mark.parametrize("how", ["SIGINT", "SIGINT twice", "SIGTERM", "SIGKILL"])
+def test_a_signal_loses_no_finished_record(executor: str, how: str, tmp_path: Path) -> None:
+    """Stop a run mid-way: every record on disk at the signal is still there, whole and
+    once; a first Ctrl-C or SIGTERM lets the running episodes finish; no process of the
+    run (pool workers, the private Ray cluster) outlives it by more than a few seconds;
+    the rerun gives the records of a run never interrupted."""
+    mid = write_building(tmp_path, "mid", width=15, episodes=12)
+    argv = ["bench", "--env", str(mid), "--methods", "ours", "--llm", SLOW_LLM, "--workers", "2"]
+    out = tmp_path / "out"
     code = "import sys; from signnav.cli import main; sys.exit(main(sys.argv[1:]))"
-    proc = subprocess.Popen([sys.executable, "-c", code, *argv], start_new_session=True,
-                            stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
-    results = tmp_path / "out" / RESULTS_FILE
-    deadline = time.monotonic() + 60
+    proc = subprocess.Popen(
+        [sys.executable, "-c", code, *argv, "--executor", executor, "--out", str(out)],
+        start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)
+    results = out / RESULTS_FILE
+    processes: set[int] = set()
     try:
+        deadline = time.monotonic() + 240  # a Ray cluster takes seconds to start
         while time.monotonic() < deadline and proc.poll() is None:
             if results.exists() and results.read_bytes().count(b"\n") >= 2:
                 break
             time.sleep(0.01)
-        proc.send_signal(signal.SIGINT)
-        _, err = proc.communicate(timeout=60)
+        assert proc.poll() is None, "the run ended before the signal"
+        processes = run_processes(proc.pid)
+        on_disk = results.read_bytes()
+        sent = time.monotonic()
+        if how == "SIGKILL":
+            proc.kill()  # the driver alone: what it started must notice and go
+        elif how == "SIGTERM":
+            proc.terminate()
+        else:  # Ctrl-C at a terminal signals the whole foreground process group
+            os.killpg(proc.pid, signal.SIGINT)
+            if how == "SIGINT twice":
+                time.sleep(0.3)
+                os.killpg(proc.pid, signal.SIGINT)
+        _, err = proc.communicate(timeout=120)
+        stopped = time.monotonic() - sent
+        while any(alive(p) for p in processes) and time.monotonic() - sent < 30:
+            time.sleep(0.05)
+        linger = time.monotonic() - sent
     finally:
-        if proc.poll() is None:
-            os.killpg(proc.pid, signal.SIGKILL)
-            proc.wait()
-    kept = len(read_results(results).records)
-    if kept < 12:  # it was still running when interrupted
-        assert proc.returncode == 130, err
-        assert "interrupted;" in err and "rerun the same command" in err
-    assert main([*argv, "--quiet"]) == 0
-    assert len(read_results(results).records) == 12
+        for p in processes | {proc.pid}:
+            if alive(p):
+                with contextlib.suppress(OSError):
+                    os.kill(p, signal.SIGKILL)
+        proc.wait()
+    assert not any(alive(p) for p in processes), f"processes of the run outlived it {linger:.1f} s"
+    assert linger < 10.0
+    after = results.read_bytes()
+    assert after.startswith(on_disk), "a record that had finished was lost or rewritten"
+    assert after.endswith(b"\n")
+    kept = read_results(results).records
+    assert len({(r.env, r.method, r.episode) for r in kept}) == after.count(b"\n") == len(kept)
+    assert "Traceback" not in (err or "")
+    if how == "SIGKILL":
+        assert proc.returncode == -signal.SIGKILL
+    else:
+        assert proc.returncode == (143 if how == "SIGTERM" else 130), err
+        assert "new episodes are kept" in err and "rerun the same command" in err
+    if how in ("SIGINT", "SIGTERM") and len(kept) < 12:
+        assert len(kept) > on_disk.count(b"\n"), "the running episodes were not let finish"
+    if how == "SIGINT twice":
+        assert stopped < 10.0, "a second Ctrl-C must not wait for the running episodes"
+    assert main([*argv, "--quiet", "--out", str(out)]) == 0
+    clean = tmp_path / "clean"
+    assert main([*argv[:-4], "--llm", "simulated:accuracy=1", "--workers", "1", "--quiet",
+                 "--out", str(clean)]) == 0
+    assert comparable(read_results(results).records) == comparable(
+        read_results(clean / RESULTS_FILE).records)

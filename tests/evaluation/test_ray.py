@@ -43,7 +43,7 @@ def test_ray_gives_the_same_records(local_ray: None, buildings: list[EnvSpec],
     assert comparable(read_results(tmp_path / "ray" / RESULTS_FILE).records) == comparable(serial)
     # a sharded Ray run into the same folder skips what is done and adds nothing twice
     again = run_bench(tmp_path / "ray", envs=buildings, methods=METHODS, shard=(1, 2),
-                      executor=RayExecutor(2, chunk_size=1))
+                      executor=RayExecutor(2))
     assert again.ran == 0
 
 

@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
+import contextlib
+import signal
 import sys
+import threading
 import time
+from collections.abc import Iterator
 from typing import Annotated
 
 import typer
@@ -90,6 +94,29 @@ class _Bar:
             self.progress.stop()
 
 
+class _Terminated(KeyboardInterrupt):
+    """A SIGTERM, handled as a Ctrl-C is."""
+
+
+@contextlib.contextmanager
+def _sigterm_as_ctrl_c() -> Iterator[None]:
+    """While this runs, a SIGTERM is a first Ctrl-C: the running episodes finish and are
+    kept; a second signal (SIGTERM or SIGINT) stops at once. A SIGKILL that follows (as
+    SLURM sends after its grace time) loses nothing that finished either."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+
+    def handler(signum: int, frame: object) -> None:
+        raise _Terminated
+
+    previous = signal.signal(signal.SIGTERM, handler)
+    try:
+        yield
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
 @app.command()
 def bench(
     out: Annotated[str, typer.Option("--out", help="Output folder (rerun it to resume).")],
@@ -116,11 +143,13 @@ def bench(
     episodes: Annotated[int | None, typer.Option(
         "--episodes", help="At most N episodes per environment (default: all).")] = None,
     workers: Annotated[int | None, typer.Option(
-        "--workers", help="Parallel workers (default: the CPU count).")] = None,
+        "--workers", help="Parallel workers (default: the CPU count); joining a Ray cluster, "
+        "at most this many jobs in flight (default: its CPUs).")] = None,
     executor: Annotated[str, typer.Option(
         "--executor", help=f"Where jobs run: {' or '.join(EXECUTORS)}.")] = "process",
     ray_address: Annotated[str | None, typer.Option(
-        "--ray-address", help="Address of a running Ray cluster (default: start one).")] = None,
+        "--ray-address", help="HOST:PORT of a running Ray cluster to join (default: "
+        "RAY_ADDRESS, else a private local one).")] = None,
     shard: Annotated[str, typer.Option(
         "--shard", help="Run only shard I of N (every N-th job), e.g. 2/4.")] = "1/1",
     no_paths: Annotated[bool, typer.Option(
@@ -150,14 +179,18 @@ def bench(
     bar = _Bar(console, enabled=not quiet)
     t0 = time.perf_counter()
     try:
-        outcome = run_bench(out, envs=envs, methods=method_list, episodes=episodes,
-                            shard=shard_of, config=config, executor=runner,
-                            on_start=bar.start, on_record=bar.advance)
-    except KeyboardInterrupt:
+        with _sigterm_as_ctrl_c():
+            outcome = run_bench(out, envs=envs, methods=method_list, episodes=episodes,
+                                shard=shard_of, config=config, executor=runner,
+                                on_start=bar.start, on_record=bar.advance)
+    except KeyboardInterrupt as exc:
         bar.stop()
-        console.print(f"signnav: interrupted; {bar.done} new episodes are kept in "
+        what = "terminated" if isinstance(exc, _Terminated) else "interrupted"
+        console.print(f"signnav: {what}; {bar.done} new episodes are kept in "
                       f"{safe_text(out)}/{RESULTS_FILE}: rerun the same command to go on",
                       markup=False, highlight=False)
+        if isinstance(exc, _Terminated):
+            raise typer.Exit(128 + signal.SIGTERM) from None
         raise
     finally:
         bar.stop()

@@ -16,9 +16,11 @@ A folder has one writer at a time (:func:`~signnav.evaluation.outfolder.lock_fol
 
 from __future__ import annotations
 
+import contextlib
+import inspect
 import json
 import os
-from collections.abc import Callable, Iterable, Iterator, Mapping, Sequence
+from collections.abc import Callable, Generator, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -29,7 +31,6 @@ from signnav.evaluation.metrics import EpisodeRecord
 from signnav.evaluation.outfolder import lock_folder, write_atomic
 from signnav.evaluation.suite import (
     EnvSpec,
-    Job,
     JobKey,
     episode_fingerprints,
     make_jobs,
@@ -371,24 +372,35 @@ def _run_locked(
     todo = [j for j in jobs if j.key not in done]
     if on_start is not None:
         on_start(len(jobs), len(jobs) - len(todo))
-    ran = 0
     try:
         fd = os.open(results, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
     except OSError as exc:
         raise OutputError(f"{results}: cannot open ({exc.strerror or exc})") from None
+    asked = {j.key for j in todo}
+    kept: set[JobKey] = set()
+
+    def keep(record: EpisodeRecord) -> None:
+        key = (record.env, record.method, record.episode)
+        if key in kept:  # handed over again after an interrupt: it is on disk
+            return
+        if key not in asked:  # pragma: no cover - an executor bug
+            raise RuntimeError(f"executor returned a record of {key}, not of a job given")
+        try:
+            append_record(fd, record, current.get((record.env, record.episode)))
+        except OSError as exc:
+            raise OutputError(
+                f"{results}: cannot write ({exc.strerror or exc}); the {len(kept)} "
+                "episode(s) finished before are kept: make room and rerun the same "
+                "command") from None
+        kept.add(key)
+        if on_record is not None:
+            on_record(record)
+
     try:
-        for record in _checked(executor.run(todo, config), todo):
-            try:
-                append_record(fd, record, current.get((record.env, record.episode)))
-            except OSError as exc:
-                raise OutputError(
-                    f"{results}: cannot write ({exc.strerror or exc}); the {ran} episode(s) "
-                    "finished before are kept: make room and rerun the same command") from None
-            ran += 1
-            if on_record is not None:
-                on_record(record)
+        _deliver(executor.run(todo, config), keep)
     finally:
         os.close(fd)
+    ran = len(kept)
     after = read_results(results, fingerprints=fingerprints(manifest.envs, strict=False))
     summary = summarise(after.records, manifest.envs, manifest.methods)
     write_reports(folder, summary)
@@ -396,20 +408,50 @@ def _run_locked(
                         summary=summary, dropped=before.dropped + after.dropped)
 
 
-def _checked(records: Iterator[EpisodeRecord], jobs: list[Job]) -> Iterator[EpisodeRecord]:
-    """Records as they come, checked to be records of the jobs handed out."""
-    wanted = {j.key for j in jobs}
+def _deliver(records: Iterator[EpisodeRecord], keep: Callable[[EpisodeRecord], None]
+             ) -> None:
+    """Hand every record the executor yields to ``keep`` (which must be idempotent),
+    wherever a Ctrl-C lands.
+
+    An interrupt that lands here (while a record is kept, say) rather than in the
+    executor's wait is thrown into the executor once the record in hand is kept, so it
+    is handled as if it had landed there: a first Ctrl-C still lets the running episodes
+    finish. The executor then hands over the record it was yielding again.
+    """
+    interrupt: KeyboardInterrupt | None = None
     try:
-        for record in records:
-            key = (record.env, record.method, record.episode)
-            if key not in wanted:  # pragma: no cover - an executor bug
-                raise RuntimeError(f"executor returned a record of {key}, not of a job given")
-            wanted.discard(key)
-            yield record
+        while True:
+            record: EpisodeRecord | None = None
+            try:
+                while True:  # the loop's back edge, where signals land, is in the try
+                    record = None
+                    record = next(records) if interrupt is None else _throw(records, interrupt)
+                    interrupt = None
+                    keep(record)
+            except StopIteration:
+                return
+            except KeyboardInterrupt as exc:
+                if not _suspended(records):
+                    raise  # the executor's own (or it cannot take one): it has stopped
+                if record is not None:
+                    keep(record)  # the interrupt may have come before it was written
+                interrupt = exc
     finally:
         close = getattr(records, "close", None)
         if close is not None:
             close()  # stop the executor now (cancel queued jobs), also on Ctrl-C
+
+
+def _suspended(records: Iterator[EpisodeRecord]) -> bool:
+    """A generator paused at a ``yield`` (one an interrupt can be thrown into)."""
+    return (isinstance(records, Generator)
+            and inspect.getgeneratorstate(records) == inspect.GEN_SUSPENDED)
+
+
+def _throw(records: Iterator[EpisodeRecord], interrupt: KeyboardInterrupt) -> EpisodeRecord:
+    assert isinstance(records, Generator)
+    record: EpisodeRecord = records.throw(interrupt)
+    return record
 
 
 def write_reports(folder: Path, summary: Summary) -> None:

@@ -9,10 +9,12 @@ and builds a fresh reasoner for every job that needs one.
 from __future__ import annotations
 
 import contextlib
-import math
+import itertools
+import logging
 import multiprocessing
 import os
 import signal
+import socket
 import threading
 import time
 from collections.abc import Iterator, Mapping, Sequence
@@ -24,8 +26,10 @@ from typing import Any, Literal, Protocol
 from signnav.errors import ConfigError, SignnavError, WorkerError
 from signnav.evaluation.metrics import EpisodeRecord
 from signnav.evaluation.runner import run_episode
-from signnav.evaluation.suite import Job, load_spec
+from signnav.evaluation.suite import EnvSpec, Job, load_spec
 from signnav.policies.base import needs_reasoner
+from signnav.world.episodes import EpisodeSet
+from signnav.world.grid import GridMap
 
 __all__ = [
     "EXECUTORS",
@@ -39,7 +43,7 @@ __all__ = [
     "largest_first",
     "make_executor",
     "run_job",
-    "run_jobs",
+    "run_loaded_job",
 ]
 
 ExecutorName = Literal["process", "ray"]
@@ -64,7 +68,13 @@ def run_job(job: Job, config: JobConfig) -> EpisodeRecord:
     A policy or backend failing with anything but a :class:`SignnavError` (a bug) is
     re-raised as a ``RuntimeError`` naming the job, the original as its cause.
     """
-    grid_map, episodes = load_spec(job.env)
+    return run_loaded_job(job, load_spec(job.env), config)
+
+
+def run_loaded_job(job: Job, spec: tuple[GridMap, EpisodeSet], config: JobConfig
+                   ) -> EpisodeRecord:
+    """:func:`run_job` on the map and episodes of ``job.env``, already loaded."""
+    grid_map, episodes = spec
     reasoner = None
     if needs_reasoner(job.method):
         from signnav.reasoning import make_reasoner
@@ -80,11 +90,6 @@ def run_job(job: Job, config: JobConfig) -> EpisodeRecord:
     except Exception as exc:
         raise RuntimeError(f"{job.method} on {job.env.name} episode {job.episode} failed: "
                            f"{type(exc).__name__}: {exc}") from exc
-
-
-def run_jobs(jobs: Sequence[Job], config: JobConfig) -> list[EpisodeRecord]:
-    """Run jobs one after another (a chunk, for executors that ship several at once)."""
-    return [run_job(job, config) for job in jobs]
 
 
 def largest_first(jobs: Sequence[Job]) -> list[Job]:
@@ -123,9 +128,12 @@ class SerialExecutor:
 
 
 def _init_worker(parent: int) -> None:
-    # Ctrl-C is the parent's to handle: it stops handing out jobs and lets the workers
-    # finish the episode they are on instead of dying with a traceback each.
+    # Ctrl-C (a SIGINT to the terminal's whole process group) is the parent's to
+    # handle: it stops handing out jobs and lets the workers finish the episode they
+    # are on instead of dying with a traceback each.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    # So is a SIGTERM sent to the whole group (SLURM signals every process of a job).
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)
     # A parent killed with SIGKILL cannot shut the pool down; without this, its workers
     # would wait for jobs forever.
     threading.Thread(target=_exit_with_parent, args=(parent,), daemon=True).start()
@@ -169,23 +177,27 @@ class ProcessExecutor:
         clean = False
         try:
             # Submit everything before the caller starts any thread (a progress bar):
-            # forking a process that runs threads is unsafe.
-            pending: set[Future[EpisodeRecord]] = {pool.submit(run_job, job, config)
-                                                   for job in largest_first(jobs)}
+            # forking a process that runs threads is unsafe. A future stays in ``live``
+            # until its record has been taken (the ``yield`` returned), so an interrupt
+            # thrown in at that ``yield`` hands the record over again, never loses it.
+            live: set[Future[EpisodeRecord]] = {pool.submit(run_job, job, config)
+                                                for job in largest_first(jobs)}
             try:
-                while pending:
-                    done, pending = wait(pending, return_when=FIRST_COMPLETED)
+                while live:
+                    done, _ = wait(live, return_when=FIRST_COMPLETED)
                     for future in done:
                         yield _result(future)
+                        live.discard(future)
             except KeyboardInterrupt:
-                for future in pending:
+                for future in live:
                     future.cancel()  # the queued ones; those running cannot be
-                running = {f for f in pending if not f.cancelled()}
-                while running:  # a second Ctrl-C lands in the finally below
-                    done, running = wait(running, return_when=FIRST_COMPLETED)
+                live = {f for f in live if not f.cancelled()}
+                while live:  # a second Ctrl-C lands in the finally below
+                    done, _ = wait(live, return_when=FIRST_COMPLETED)
                     for future in done:
-                        if not future.cancelled() and future.exception() is None:
+                        if future.exception() is None:
                             yield future.result()
+                        live.discard(future)
                 clean = True
                 raise
             clean = True
@@ -223,50 +235,183 @@ def _kill(pool: ProcessPoolExecutor) -> None:
 
 
 class RayExecutor:
-    """Runs chunks of jobs as Ray tasks, on the cluster at ``address`` or a local one.
+    """Runs jobs as Ray tasks, on the cluster at ``address`` or on a private local one.
 
     Ray is the optional extra ``signnav[ray]``. The cluster's workers must be able to
-    import signnav (install it there, or start the cluster from this environment).
+    import signnav (install it there, or start the cluster from this environment). Each
+    map goes into the object store once (``ray.put``) and every job on it takes a
+    reference, so workers never read map files and nothing is pickled per job.
+
+    ``address`` (else ``RAY_ADDRESS``) joins a running cluster; ``workers`` then bounds
+    the jobs in flight (default: the cluster's CPUs when the run starts). Without an
+    address (or with ``"local"``) a private one-node cluster of ``workers`` CPUs
+    (default: this machine's) is started under a watchdog that stops it with this
+    process, however it ends (:class:`~signnav.evaluation.ray_cluster.LocalRayCluster`).
+    If Ray is already initialised in this process, it is used as it is.
     """
 
-    def __init__(self, workers: int | None = None, *, address: str | None = None,
-                 chunk_size: int | None = None) -> None:
+    def __init__(self, workers: int | None = None, *, address: str | None = None) -> None:
         if workers is not None and workers < 1:
             raise ConfigError(f"--workers must be at least 1, got {workers}")
         self.workers = workers
         self.address = address
-        self.chunk_size = chunk_size
 
     def run(self, jobs: Sequence[Job], config: JobConfig) -> Iterator[EpisodeRecord]:
+        """Yield records as they finish; one job a task, at most ``slots`` in flight.
+
+        Interrupts behave as the process pool's: the first Ctrl-C hands out nothing more,
+        waits for the jobs in flight and yields their records, then raises
+        ``KeyboardInterrupt``; a second one cancels them at once. A task whose worker or
+        node dies is retried by Ray (three times); past that it is a
+        :class:`WorkerError`. A job's own error is raised as it is.
+        """
         if not jobs:
             return
-        try:
-            import ray
-        except ImportError:
-            raise ConfigError("--executor ray needs Ray: pip install 'signnav[ray]'") from None
-        if not ray.is_initialized():
-            if self.address is not None:
-                ray.init(address=self.address, log_to_driver=False)
-            else:
-                ray.init(num_cpus=self.workers or default_workers(), log_to_driver=False,
-                         include_dashboard=False)
-        slots = self.workers or max(1, int(ray.cluster_resources().get("CPU", 1)))
-        # Ray's per-task cost is far above a pool's, so ship a few jobs a task: about four
-        # tasks a CPU keeps every CPU busy to the end without many round trips.
-        size = self.chunk_size or max(1, min(16, math.ceil(len(jobs) / (4 * slots))))
-        remote = ray.remote(num_cpus=1)(run_jobs)
-        ordered = largest_first(jobs)
-        refs = [remote.remote(ordered[i : i + size], config)
-                for i in range(0, len(ordered), size)]
-        try:
-            while refs:
-                done, refs = ray.wait(refs, num_returns=1)
-                records: list[EpisodeRecord] = ray.get(done[0])
-                yield from records
-        finally:
-            for ref in refs:
-                ray.cancel(ref)
+        ray = _import_ray()
+        with self._cluster(ray) as slots:
+            yield from _ray_stream(ray, largest_first(jobs), config, slots)
 
+    @contextlib.contextmanager
+    def _cluster(self, ray: Any) -> Iterator[int]:
+        """Join (or start) the cluster for one run; yields how many jobs may be in flight."""
+        if ray.is_initialized():  # the caller's Ray, used and left as it is
+            yield self.workers or _cluster_cpus(ray)
+            return
+        address, source = self.address, "--ray-address"
+        if address is None and os.environ.get("RAY_ADDRESS"):
+            address, source = os.environ["RAY_ADDRESS"], "RAY_ADDRESS"
+        local = None
+        if address in (None, "local"):
+            from signnav.evaluation.ray_cluster import LocalRayCluster
+
+            local = LocalRayCluster.start(self.workers or default_workers())
+            address, source = local.address, "the local Ray cluster"
+        try:
+            _join(ray, address, source)
+            try:
+                yield self.workers or _cluster_cpus(ray)
+            finally:
+                ray.shutdown()
+        finally:
+            if local is not None:
+                local.stop()
+
+
+def _import_ray() -> Any:
+    try:
+        import ray
+    except ImportError:
+        raise ConfigError("--executor ray needs Ray: pip install 'signnav[ray]'") from None
+    return ray
+
+
+def _cluster_cpus(ray: Any) -> int:
+    return max(1, int(ray.cluster_resources().get("CPU", 1)))
+
+
+JOIN_PROBE_S = 10.0  # how long a cluster's address may take to answer a TCP connect
+
+
+def _join(ray: Any, address: str, source: str) -> None:
+    """``ray.init(address)`` as a driver, each failure one line naming where it came from.
+
+    An address nothing answers at is refused within :data:`JOIN_PROBE_S` (``ray.init``
+    itself retries for minutes). Ray's SIGTERM handler is taken back out: this process
+    decides what a SIGTERM does.
+    """
+    where = address if source.startswith("the ") else f"{source} {address}"
+    host, port = _host_port(address)
+    if host is not None:
+        try:
+            socket.create_connection((host, port), timeout=JOIN_PROBE_S).close()
+        except OSError as exc:
+            raise ConfigError(f"{where}: no Ray cluster answers there "
+                              f"({exc.strerror or exc}); is `ray start --head` running?") \
+                from None
+    main = threading.current_thread() is threading.main_thread()
+    sigterm = signal.getsignal(signal.SIGTERM) if main else None
+    try:
+        ray.init(address=address, log_to_driver=False, logging_level=logging.WARNING)
+    except Exception as exc:
+        first = (str(exc).strip().splitlines() or [""])[0]
+        raise ConfigError(f"{where}: cannot join the Ray cluster ({type(exc).__name__}: "
+                          f"{first})") from None
+    finally:
+        if main:
+            signal.signal(signal.SIGTERM, sigterm)
+
+
+def _host_port(address: str) -> tuple[str | None, int]:
+    """The host and port of a ``HOST:PORT`` address (``(None, 0)`` for ``auto`` and
+    anything Ray must parse itself, such as ``ray://``)."""
+    host, sep, port = address.rpartition(":")
+    if not sep or "://" in address or not port.isdigit():
+        return None, 0
+    return host.strip("[]") or None, int(port)
+
+
+def _ray_stream(ray: Any, jobs: Sequence[Job], config: JobConfig, slots: int
+                ) -> Iterator[EpisodeRecord]:
+    """Yield each record as its task ends, keeping at most ``slots`` tasks in flight.
+
+    A task stays in ``running`` until its record has been taken (the ``yield`` returned),
+    so an interrupt thrown in at that ``yield`` hands the record over again rather than
+    losing it; the consumer writes each job once.
+    """
+    remote = ray.remote(num_cpus=1)(run_loaded_job)
+    config_ref = ray.put(config)
+    maps: dict[EnvSpec, Any] = {}  # env -> object ref of its (map, episodes), put once
+    queue = iter(jobs)
+    running: dict[Any, Job] = {}
+
+    def hand_out() -> None:
+        for job in itertools.islice(queue, max(0, slots - len(running))):
+            if job.env not in maps:
+                maps[job.env] = ray.put(load_spec(job.env))
+            running[remote.remote(job, maps[job.env], config_ref)] = job
+
+    try:
+        try:
+            hand_out()
+            while running:
+                done, _ = ray.wait(list(running), num_returns=1)
+                record = _ray_record(ray, done[0])
+                yield record
+                del running[done[0]]
+                hand_out()
+        except KeyboardInterrupt:
+            while running:  # nothing more is handed out; a second Ctrl-C lands below
+                done, _ = ray.wait(list(running), num_returns=1)
+                try:
+                    record = _ray_record(ray, done[0])
+                except Exception:  # a failed job has no record to keep
+                    del running[done[0]]
+                    continue
+                yield record
+                del running[done[0]]
+            raise
+    finally:
+        for ref in running:
+            with contextlib.suppress(Exception):
+                ray.cancel(ref, force=True)
+
+
+def _ray_record(ray: Any, ref: Any) -> EpisodeRecord:
+    from ray.exceptions import RayError, RayTaskError
+
+    try:
+        record: EpisodeRecord = ray.get(ref)
+    except RayTaskError as exc:  # the job's own error, as the process pool raises it
+        cause = exc.cause
+        if isinstance(cause, Exception):
+            raise cause from None
+        raise
+    except RayError as exc:
+        raise WorkerError(f"a Ray worker or node died before finishing its episode "
+                          f"({type(exc).__name__}), also on Ray's retries; the episodes "
+                          "finished before are kept: rerun the same command to go on") \
+            from None
+    return record
 
 
 def make_executor(name: str, *, workers: int | None = None,
