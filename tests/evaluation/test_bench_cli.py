@@ -106,6 +106,33 @@ def test_user_errors_are_one_line(capsys: pytest.CaptureFixture[str], buildings:
     assert len(err.strip().splitlines()) == 1
 
 
+@pytest.mark.skipif(importlib.util.find_spec("ray") is None, reason="ray is not installed")
+@pytest.mark.parametrize(("address", "variable", "message"), [
+    ("127.0.0.1:1", False, "--ray-address 127.0.0.1:1: no Ray cluster answers there"),
+    ("127.0.0.1:1", True, "RAY_ADDRESS 127.0.0.1:1: no Ray cluster answers there"),
+    ("nonsense", False, "--ray-address nonsense: not a Ray cluster address"),
+    ("http://[::1", True, "RAY_ADDRESS http://[::1: not a Ray cluster address"),
+    ("10.0.0.5:99999", False, "not a Ray cluster address; give HOST:PORT"),
+])
+def test_a_ray_address_that_does_not_work_is_one_line(
+        capsys: pytest.CaptureFixture[str], buildings: list[EnvSpec], tmp_path: Path,
+        monkeypatch: pytest.MonkeyPatch, address: str, variable: bool, message: str) -> None:
+    """Within seconds (``ray.init`` alone retries an address nothing answers at for
+    minutes)."""
+    argv = ["bench", "--out", str(tmp_path / "out"), "--methods", "frontier", "--executor",
+            "ray", *env_args(buildings[:1])]
+    if variable:
+        monkeypatch.setenv("RAY_ADDRESS", address)
+    else:
+        argv += ["--ray-address", address]
+    t0 = time.monotonic()
+    code, _, err = run(capsys, *argv)
+    assert code == 2
+    assert err.startswith("signnav: error: ") and message in err, err
+    assert len(err.strip().splitlines()) == 1
+    assert time.monotonic() - t0 < 30
+
+
 def test_bench_report_of_a_folder_without_results(capsys: pytest.CaptureFixture[str],
                                                   tmp_path: Path) -> None:
     code, _, err = run(capsys, "bench-report", str(tmp_path))

@@ -33,7 +33,13 @@ from signnav.evaluation.bench import (
     report,
     run_bench,
 )
-from signnav.evaluation.executors import EXECUTORS, JobConfig, make_executor
+from signnav.evaluation.executors import (
+    EXECUTORS,
+    JobConfig,
+    check_ray_address,
+    make_executor,
+    resolve_ray_address,
+)
 from signnav.evaluation.metrics import EpisodeRecord
 from signnav.evaluation.suite import parse_shard, resolve_env, suite_envs
 from signnav.evaluation.tables import METHOD_TITLES, table_markdown
@@ -175,6 +181,10 @@ def bench(
                        keep_path=not no_paths, sensor=str(parse_sensor(sensor)),
                        perception=str(parse_perception(perception)))
     runner = make_executor(executor, workers=workers, ray_address=ray_address)
+    if executor == "ray":
+        address, source = resolve_ray_address(ray_address)
+        if address is not None:  # before the progress bar: a wrong one is one line
+            check_ray_address(address, source)
     console = Console(stderr=True, soft_wrap=True)
     bar = _Bar(console, enabled=not quiet)
     t0 = time.perf_counter()

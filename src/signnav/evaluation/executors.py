@@ -1,9 +1,13 @@
 """Where benchmark jobs run: in this process, in a process pool, or on a Ray cluster.
 
-Every executor runs the same pure job function (:func:`run_job`), so the records are the
-same whichever one runs them; only ``ms_per_step`` (a wall-clock measure) differs. Each
-worker process loads a map once (:func:`signnav.evaluation.suite.load_spec` caches it)
-and builds a fresh reasoner for every job that needs one.
+Every executor runs the same pure job function (:func:`run_loaded_job`), so the records
+are the same whichever one runs them; only ``ms_per_step`` (a wall-clock measure)
+differs. A pool worker loads a map once (:func:`signnav.evaluation.suite.load_spec`
+caches it); a Ray worker takes it from the object store, where the driver put it once.
+Every job that needs one builds a fresh reasoner.
+
+Each executor yields a record as soon as its job is done, one job at a time, so that an
+interrupt or a killed driver loses no finished record (see :meth:`ProcessExecutor.run`).
 """
 
 from __future__ import annotations
@@ -39,9 +43,11 @@ __all__ = [
     "ProcessExecutor",
     "RayExecutor",
     "SerialExecutor",
+    "check_ray_address",
     "default_workers",
     "largest_first",
     "make_executor",
+    "resolve_ray_address",
     "run_job",
     "run_loaded_job",
 ]
@@ -277,11 +283,9 @@ class RayExecutor:
         if ray.is_initialized():  # the caller's Ray, used and left as it is
             yield self.workers or _cluster_cpus(ray)
             return
-        address, source = self.address, "--ray-address"
-        if address is None and os.environ.get("RAY_ADDRESS"):
-            address, source = os.environ["RAY_ADDRESS"], "RAY_ADDRESS"
+        address, source = resolve_ray_address(self.address)
         local = None
-        if address in (None, "local"):
+        if address is None:
             from signnav.evaluation.ray_cluster import LocalRayCluster
 
             local = LocalRayCluster.start(self.workers or default_workers())
@@ -312,22 +316,43 @@ def _cluster_cpus(ray: Any) -> int:
 JOIN_PROBE_S = 10.0  # how long a cluster's address may take to answer a TCP connect
 
 
+def resolve_ray_address(address: str | None = None) -> tuple[str | None, str]:
+    """The cluster to join, and where it was given: ``address`` (``--ray-address``),
+    else ``RAY_ADDRESS``; ``(None, ...)`` means a private local cluster (also for
+    ``"local"``)."""
+    if address is None and os.environ.get("RAY_ADDRESS"):
+        address, source = os.environ["RAY_ADDRESS"], "RAY_ADDRESS"
+    else:
+        source = "--ray-address"
+    return (None if address in (None, "local") else address), source
+
+
+def check_ray_address(address: str, source: str = "--ray-address") -> None:
+    """Refuse, in one line and within :data:`JOIN_PROBE_S`, an address that is not
+    ``HOST:PORT`` (or ``auto``, or ``ray://HOST:PORT``) or that nothing answers at
+    (``ray.init`` alone retries one for minutes)."""
+    if address == "auto":
+        return
+    where = address if source.startswith("the ") else f"{source} {address}"
+    host, sep, port = address.removeprefix("ray://").rpartition(":")
+    host = host.removeprefix("[").removesuffix("]")
+    if not sep or not host or not port.isdigit() or "/" in host or not 0 < int(port) < 65536:
+        raise ConfigError(f"{where}: not a Ray cluster address; give HOST:PORT (the head "
+                          "node's, e.g. 10.0.0.5:6379), or leave it out for a local cluster")
+    try:
+        socket.create_connection((host, int(port)), timeout=JOIN_PROBE_S).close()
+    except OSError as exc:
+        raise ConfigError(f"{where}: no Ray cluster answers there ({exc.strerror or exc}); "
+                          "is `ray start --head` running there?") from None
+
+
 def _join(ray: Any, address: str, source: str) -> None:
     """``ray.init(address)`` as a driver, each failure one line naming where it came from.
 
-    An address nothing answers at is refused within :data:`JOIN_PROBE_S` (``ray.init``
-    itself retries for minutes). Ray's SIGTERM handler is taken back out: this process
-    decides what a SIGTERM does.
+    Ray's SIGTERM handler is taken back out: this process decides what a SIGTERM does.
     """
+    check_ray_address(address, source)
     where = address if source.startswith("the ") else f"{source} {address}"
-    host, port = _host_port(address)
-    if host is not None:
-        try:
-            socket.create_connection((host, port), timeout=JOIN_PROBE_S).close()
-        except OSError as exc:
-            raise ConfigError(f"{where}: no Ray cluster answers there "
-                              f"({exc.strerror or exc}); is `ray start --head` running?") \
-                from None
     main = threading.current_thread() is threading.main_thread()
     sigterm = signal.getsignal(signal.SIGTERM) if main else None
     try:
@@ -339,15 +364,6 @@ def _join(ray: Any, address: str, source: str) -> None:
     finally:
         if main:
             signal.signal(signal.SIGTERM, sigterm)
-
-
-def _host_port(address: str) -> tuple[str | None, int]:
-    """The host and port of a ``HOST:PORT`` address (``(None, 0)`` for ``auto`` and
-    anything Ray must parse itself, such as ``ray://``)."""
-    host, sep, port = address.rpartition(":")
-    if not sep or "://" in address or not port.isdigit():
-        return None, 0
-    return host.strip("[]") or None, int(port)
 
 
 def _ray_stream(ray: Any, jobs: Sequence[Job], config: JobConfig, slots: int

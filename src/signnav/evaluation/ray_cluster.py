@@ -33,7 +33,13 @@ from pathlib import Path
 
 from signnav.errors import ConfigError
 
-__all__ = ["LocalRayCluster", "ray_start_command", "session_processes"]
+__all__ = [
+    "LocalRayCluster",
+    "ensure_auth_token",
+    "free_port_args",
+    "ray_start_command",
+    "session_processes",
+]
 
 START_TIMEOUT_S = 180.0  # a loaded 2-core machine takes 5-11 s; a cold one far longer
 _POLL_S = 0.1  # how often the watchdog looks for a gone driver
@@ -46,6 +52,20 @@ def ray_start_command(*args: str) -> list[str]:
     script = Path(sys.executable).with_name("ray")
     head = [str(script)] if script.exists() else [sys.executable, "-m", "ray.scripts.scripts"]
     return [*head, "start", *args]
+
+
+def free_port_args(*, head: bool) -> list[str]:
+    """``ray start`` options that put every port of a node on a free one.
+
+    Ray's defaults are fixed (52365 for the agent, 10001 for the client server, ...) and
+    clash between two nodes, or two clusters, on one machine.
+    """
+    args = ["--dashboard-agent-listen-port", "0", "--dashboard-agent-grpc-port", "0",
+            "--metrics-export-port", "0", "--runtime-env-agent-port", "0"]
+    if head:  # the client server's port may not be 0
+        args += ["--port", "0", "--dashboard-port", "0",
+                 "--ray-client-server-port", str(_free_port())]
+    return args
 
 
 def _free_port() -> int:
@@ -62,7 +82,7 @@ def _short_temp_dir() -> str:
     return tempfile.mkdtemp(prefix="signnav-ray-", dir=base)
 
 
-def _ensure_token() -> None:
+def ensure_auth_token() -> None:
     """Make the authentication token ``ray.init()`` makes for a cluster of its own.
 
     Ray 2.5x and later refuse ``ray start`` without one when token authentication is on
@@ -88,7 +108,7 @@ class LocalRayCluster:
     @classmethod
     def start(cls, num_cpus: int, *, timeout: float = START_TIMEOUT_S) -> LocalRayCluster:
         """Start a head node with ``num_cpus`` CPUs; wait until it takes drivers."""
-        _ensure_token()
+        ensure_auth_token()
         temp_dir = _short_temp_dir()
         env = {k: v for k, v in os.environ.items() if k != "RAY_ADDRESS"}
         watchdog = subprocess.Popen(
@@ -219,10 +239,7 @@ def _watch(num_cpus: int, temp_dir: str) -> int:
     log = Path(temp_dir) / _LOG
     command = ray_start_command(
         "--head", "--num-cpus", str(num_cpus), "--temp-dir", temp_dir,
-        "--include-dashboard", "false", "--disable-usage-stats",
-        "--port", "0", "--dashboard-port", "0", "--dashboard-agent-listen-port", "0",
-        "--dashboard-agent-grpc-port", "0", "--metrics-export-port", "0",
-        "--runtime-env-agent-port", "0", "--ray-client-server-port", str(_free_port()))
+        "--include-dashboard", "false", "--disable-usage-stats", *free_port_args(head=True))
     with log.open("wb") as out:
         starter = subprocess.Popen(command, stdin=subprocess.DEVNULL, stdout=out,
                                    stderr=subprocess.STDOUT)
