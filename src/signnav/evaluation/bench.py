@@ -16,7 +16,6 @@ A folder has one writer at a time (:func:`~signnav.evaluation.outfolder.lock_fol
 
 from __future__ import annotations
 
-import contextlib
 import inspect
 import json
 import os
