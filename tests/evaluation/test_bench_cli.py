@@ -188,7 +188,10 @@ def test_a_signal_loses_no_finished_record(executor: str, how: str, tmp_path: Pa
     mid = write_building(tmp_path, "mid", width=15, episodes=12)
     argv = ["bench", "--env", str(mid), "--methods", "ours", "--llm", SLOW_LLM, "--workers", "2"]
     out = tmp_path / "out"
-    code = "import sys; from signnav.cli import main; sys.exit(main(sys.argv[1:]))"
+    # Ctrl-C raises KeyboardInterrupt in the child even where pytest was started with
+    # SIGINT ignored (a shell's background job), which the child would inherit.
+    code = ("import signal, sys; signal.signal(signal.SIGINT, signal.default_int_handler); "
+            "from signnav.cli import main; sys.exit(main(sys.argv[1:]))")
     proc = subprocess.Popen(
         [sys.executable, "-c", code, *argv, "--executor", executor, "--out", str(out)],
         start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.PIPE, text=True)

@@ -114,6 +114,34 @@ def test_one_ctrl_c_keeps_the_episodes_that_were_running(
     assert comparable(read_results(out / RESULTS_FILE).records) == reference
 
 
+def test_a_ctrl_c_while_a_record_is_written_is_handled_as_one_in_the_wait(
+        buildings: list[EnvSpec], tmp_path: Path, reference: list[dict[str, object]],
+        slow_jobs: dict[str, Any]) -> None:
+    """An interrupt that lands outside the executor's wait (here: in the progress
+    callback, as a Ctrl-C arriving there would) still lets the running episodes finish,
+    and the record in hand is written once."""
+    slow_jobs["seconds"] = 1.0
+    out = tmp_path / "out"
+    seen: list[EpisodeRecord] = []
+
+    def on_record(record: EpisodeRecord) -> None:
+        seen.append(record)
+        if len(seen) == 1:
+            raise KeyboardInterrupt
+
+    with pytest.raises(KeyboardInterrupt):
+        run_bench(out, envs=buildings, methods=["frontier"], executor=ProcessExecutor(2),
+                  on_record=on_record)
+    kept = read_results(out / RESULTS_FILE).records
+    assert set(keys(kept)) == started_keys()  # the one in hand and all that were running
+    assert 2 <= len(kept) < 11
+    assert len(whole_lines(out / RESULTS_FILE)) == len(kept)  # none written twice
+    assert not multiprocessing.active_children()
+    _SLOW["seconds"] = 0.0
+    run_bench(out, envs=buildings, methods=["frontier"])
+    assert comparable(read_results(out / RESULTS_FILE).records) == reference
+
+
 def test_two_ctrl_c_stop_at_once(buildings: list[EnvSpec], tmp_path: Path,
                                  reference: list[dict[str, object]],
                                  slow_jobs: dict[str, Any]) -> None:

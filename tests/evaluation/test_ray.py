@@ -1,8 +1,12 @@
-"""``--executor ray`` on a local 2-CPU Ray: the same records as the process pool."""
+"""``--executor ray`` on a local 2-CPU Ray (``ray.init()`` in this process, which the
+executor then uses): the same records as the process pool; and a private local cluster
+that fails to start. (Signals: test_bench_cli.py; a two-node cluster: test_ray_cluster.py.)"""
 
 from __future__ import annotations
 
 import importlib.util
+import os
+import tempfile
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -78,3 +82,30 @@ def test_ray_address_joins_a_running_cluster(local_ray: None, buildings: list[En
     run_bench(tmp_path / "serial", envs=buildings, methods=["frontier", "oracle"])
     assert comparable(read_results(tmp_path / "joined" / RESULTS_FILE).records) == comparable(
         read_results(tmp_path / "serial" / RESULTS_FILE).records)
+
+
+def test_a_local_cluster_that_cannot_start_is_one_line_and_leaves_nothing() -> None:
+    """``ray start`` fails after it has started some of its processes; the watchdog
+    takes those down too, and says why in one line."""
+    from signnav.errors import ConfigError
+    from signnav.evaluation.ray_cluster import LocalRayCluster
+
+    before = set(os.listdir(tempfile.gettempdir()))
+    with pytest.raises(ConfigError) as info:
+        LocalRayCluster.start(-1)  # no executor asks for this; ray start refuses it late
+    message = str(info.value)
+    assert "\n" not in message and "cannot start a local Ray cluster" in message
+    assert "nonnegative" in message  # Ray's own reason
+    assert not [p for p in os.listdir("/proc") if p.isdigit() and _runs_in(int(p), before)]
+    assert not {d for d in set(os.listdir(tempfile.gettempdir())) - before
+                if d.startswith("signnav-ray-")}
+
+
+def _runs_in(pid: int, before: set[str]) -> bool:
+    """A live process whose command line names a signnav-ray-* folder made since."""
+    try:
+        args = Path(f"/proc/{pid}/cmdline").read_bytes().decode(errors="replace")
+    except OSError:
+        return False
+    return any(part.startswith("signnav-ray-") and part not in before
+               for part in args.replace("\0", "/").split("/"))

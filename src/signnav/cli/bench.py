@@ -100,25 +100,27 @@ class _Bar:
             self.progress.stop()
 
 
-class _Terminated(KeyboardInterrupt):
-    """A SIGTERM, handled as a Ctrl-C is."""
-
-
 @contextlib.contextmanager
-def _sigterm_as_ctrl_c() -> Iterator[None]:
+def _sigterm_as_ctrl_c() -> Iterator[list[int]]:
     """While this runs, a SIGTERM is a first Ctrl-C: the running episodes finish and are
     kept; a second signal (SIGTERM or SIGINT) stops at once. A SIGKILL that follows (as
-    SLURM sends after its grace time) loses nothing that finished either."""
+    SLURM sends after its grace time) loses nothing that finished either.
+
+    Yields the SIGTERMs received (a list of them): the ``KeyboardInterrupt`` raised may
+    reach the caller as a new one (Ray converts those raised while it waits).
+    """
+    received: list[int] = []
     if threading.current_thread() is not threading.main_thread():
-        yield
+        yield received
         return
 
     def handler(signum: int, frame: object) -> None:
-        raise _Terminated
+        received.append(signum)
+        raise KeyboardInterrupt
 
     previous = signal.signal(signal.SIGTERM, handler)
     try:
-        yield
+        yield received
     finally:
         signal.signal(signal.SIGTERM, previous)
 
@@ -188,18 +190,19 @@ def bench(
     console = Console(stderr=True, soft_wrap=True)
     bar = _Bar(console, enabled=not quiet)
     t0 = time.perf_counter()
+    terminated: list[int] = []
     try:
-        with _sigterm_as_ctrl_c():
+        with _sigterm_as_ctrl_c() as terminated:
             outcome = run_bench(out, envs=envs, methods=method_list, episodes=episodes,
                                 shard=shard_of, config=config, executor=runner,
                                 on_start=bar.start, on_record=bar.advance)
-    except KeyboardInterrupt as exc:
+    except KeyboardInterrupt:
         bar.stop()
-        what = "terminated" if isinstance(exc, _Terminated) else "interrupted"
+        what = "terminated" if terminated else "interrupted"
         console.print(f"signnav: {what}; {bar.done} new episodes are kept in "
                       f"{safe_text(out)}/{RESULTS_FILE}: rerun the same command to go on",
                       markup=False, highlight=False)
-        if isinstance(exc, _Terminated):
+        if terminated:
             raise typer.Exit(128 + signal.SIGTERM) from None
         raise
     finally:

@@ -13,6 +13,7 @@ interrupt or a killed driver loses no finished record (see :meth:`ProcessExecuto
 from __future__ import annotations
 
 import contextlib
+import importlib.util
 import itertools
 import logging
 import multiprocessing
@@ -263,7 +264,8 @@ class RayExecutor:
         self.address = address
 
     def run(self, jobs: Sequence[Job], config: JobConfig) -> Iterator[EpisodeRecord]:
-        """Yield records as they finish; one job a task, at most ``slots`` in flight.
+        """Yield records as they finish: one job a task, at most ``workers`` (else the
+        cluster's CPUs) in flight.
 
         Interrupts behave as the process pool's: the first Ctrl-C hands out nothing more,
         waits for the jobs in flight and yields their records, then raises
@@ -390,26 +392,41 @@ def _ray_stream(ray: Any, jobs: Sequence[Job], config: JobConfig, slots: int
         try:
             hand_out()
             while running:
-                done, _ = ray.wait(list(running), num_returns=1)
-                record = _ray_record(ray, done[0])
+                ref = _first_done(ray, running)
+                record = _ray_record(ray, ref)
                 yield record
-                del running[done[0]]
+                del running[ref]
                 hand_out()
         except KeyboardInterrupt:
             while running:  # nothing more is handed out; a second Ctrl-C lands below
-                done, _ = ray.wait(list(running), num_returns=1)
+                ref = _first_done(ray, running)
                 try:
-                    record = _ray_record(ray, done[0])
+                    record = _ray_record(ray, ref)
                 except Exception:  # a failed job has no record to keep
-                    del running[done[0]]
+                    del running[ref]
                     continue
                 yield record
-                del running[done[0]]
+                del running[ref]
             raise
     finally:
         for ref in running:
             with contextlib.suppress(Exception):
                 ray.cancel(ref, force=True)
+
+
+_WAIT_S = 0.1  # how long one ray.wait blocks before Python may handle a signal
+
+
+def _first_done(ray: Any, running: Mapping[Any, Job]) -> Any:
+    """The first task of ``running`` to end.
+
+    ``ray.wait`` looks at signals only about once a second, and two Ctrl-Cs that come
+    before it looks are one: waiting in short slices lets Python see each at once.
+    """
+    while True:
+        done, _ = ray.wait(list(running), num_returns=1, timeout=_WAIT_S)
+        if done:
+            return done[0]
 
 
 def _ray_record(ray: Any, ref: Any) -> EpisodeRecord:
@@ -442,5 +459,7 @@ def make_executor(name: str, *, workers: int | None = None,
             raise ConfigError(f"--workers must be at least 1, got {n}")
         return SerialExecutor() if n == 1 else ProcessExecutor(n)
     if name == "ray":
+        if importlib.util.find_spec("ray") is None:  # said now, not once a run has begun
+            _import_ray()
         return RayExecutor(workers, address=ray_address)
     raise ConfigError(f"unknown executor {name!r}; choose one of: {', '.join(EXECUTORS)}")

@@ -85,8 +85,8 @@ def _short_temp_dir() -> str:
 def ensure_auth_token() -> None:
     """Make the authentication token ``ray.init()`` makes for a cluster of its own.
 
-    Ray 2.5x and later refuse ``ray start`` without one when token authentication is on
-    (the default); older Ray has no tokens, and nothing is done.
+    Recent Ray (2.61 here) refuses ``ray start`` without one when token authentication
+    is on (its default); with a Ray that has no tokens, nothing is done.
     """
     try:
         from ray._private.authentication.authentication_token_setup import (
