@@ -2,8 +2,12 @@
 
 from __future__ import annotations
 
+import contextlib
+import signal
 import sys
+import threading
 import time
+from collections.abc import Iterator
 from pathlib import Path
 from typing import Annotated
 
@@ -30,7 +34,13 @@ from signnav.evaluation.bench import (
     report,
     run_bench,
 )
-from signnav.evaluation.executors import EXECUTORS, JobConfig, make_executor
+from signnav.evaluation.executors import (
+    EXECUTORS,
+    JobConfig,
+    check_ray_address,
+    make_executor,
+    resolve_ray_address,
+)
 from signnav.evaluation.metrics import EpisodeRecord
 from signnav.evaluation.runner import EpisodeSettings
 from signnav.evaluation.suite import parse_shard, resolve_env, suite_envs
@@ -91,6 +101,31 @@ class _Bar:
             self.progress.stop()
 
 
+@contextlib.contextmanager
+def _sigterm_as_ctrl_c() -> Iterator[list[int]]:
+    """While this runs, a SIGTERM is a first Ctrl-C: the running episodes finish and are
+    kept; a second signal (SIGTERM or SIGINT) stops at once. A SIGKILL that follows (as
+    SLURM sends after its grace time) loses nothing that finished either.
+
+    Yields the SIGTERMs received (a list of them): the ``KeyboardInterrupt`` raised may
+    reach the caller as a new one (Ray converts those raised while it waits).
+    """
+    received: list[int] = []
+    if threading.current_thread() is not threading.main_thread():
+        yield received
+        return
+
+    def handler(signum: int, frame: object) -> None:
+        received.append(signum)
+        raise KeyboardInterrupt
+
+    previous = signal.signal(signal.SIGTERM, handler)
+    try:
+        yield received
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+
+
 @app.command()
 def bench(
     out: Annotated[str, typer.Option("--out", help="Output folder (rerun it to resume).")],
@@ -123,11 +158,13 @@ def bench(
     episodes: Annotated[int | None, typer.Option(
         "--episodes", help="At most N episodes per environment (default: all).")] = None,
     workers: Annotated[int | None, typer.Option(
-        "--workers", help="Parallel workers (default: the CPU count).")] = None,
+        "--workers", help="Parallel workers (default: the CPU count); joining a Ray cluster, "
+        "at most this many jobs in flight (default: its CPUs).")] = None,
     executor: Annotated[str, typer.Option(
         "--executor", help=f"Where jobs run: {' or '.join(EXECUTORS)}.")] = "process",
     ray_address: Annotated[str | None, typer.Option(
-        "--ray-address", help="Address of a running Ray cluster (default: start one).")] = None,
+        "--ray-address", help="HOST:PORT of a running Ray cluster to join (default: "
+        "RAY_ADDRESS, else a private local one).")] = None,
     shard: Annotated[str, typer.Option(
         "--shard", help="Run only shard I of N (every N-th job), e.g. 2/4.")] = "1/1",
     no_paths: Annotated[bool, typer.Option(
@@ -156,18 +193,28 @@ def bench(
                        settings=EpisodeSettings(view=view, horizon=horizon, sensor=sensor,
                                                 perception=perception))
     runner = make_executor(executor, workers=workers, ray_address=ray_address)
+    if executor == "ray":
+        address, source = resolve_ray_address(ray_address)
+        if address is not None:  # before the progress bar: a wrong one is one line
+            check_ray_address(address, source)
     console = Console(stderr=True, soft_wrap=True)
     bar = _Bar(console, enabled=not quiet)
     t0 = time.perf_counter()
+    terminated: list[int] = []
     try:
-        outcome = run_bench(out, envs=envs, methods=method_list, episodes=episodes,
-                            shard=shard_of, config=config, executor=runner,
-                            on_start=bar.start, on_record=bar.advance)
+        with _sigterm_as_ctrl_c() as terminated:
+            outcome = run_bench(out, envs=envs, methods=method_list, episodes=episodes,
+                                shard=shard_of, config=config, executor=runner,
+                                on_start=bar.start, on_record=bar.advance)
     except KeyboardInterrupt:
         bar.stop()
-        console.print(f"signnav: interrupted; {count(bar.done, 'new episode')} kept in "
+        what = "terminated" if terminated else "interrupted"
+        console.print(f"signnav: {what}; {count(bar.done, 'new episode')} "
+                      f"{'is' if bar.done == 1 else 'are'} kept in "
                       f"{safe_text(out)}/{RESULTS_FILE}: rerun the same command to go on",
                       markup=False, highlight=False)
+        if terminated:
+            raise typer.Exit(128 + signal.SIGTERM) from None
         raise
     finally:
         bar.stop()

@@ -1,18 +1,25 @@
 """Where benchmark jobs run: in this process, in a process pool, or on a Ray cluster.
 
-Every executor runs the same pure job function (:func:`run_job`), so the records are the
-same whichever one runs them; only ``ms_per_step`` (a wall-clock measure) differs. Each
-worker process loads a map once (:func:`signnav.evaluation.suite.load_spec` caches it)
-and builds a fresh reasoner for every job that needs one.
+Every executor runs the same pure job function (:func:`run_loaded_job`), so the records
+are the same whichever one runs them; only ``ms_per_step`` (a wall-clock measure)
+differs. A pool worker loads a map once (:func:`signnav.evaluation.suite.load_spec`
+caches it); a Ray worker takes it from the object store, where the driver put it once.
+Every job that needs one builds a fresh reasoner.
+
+Each executor yields a record as soon as its job is done, one job at a time, so that an
+interrupt or a killed driver loses no finished record (see :meth:`ProcessExecutor.run`).
 """
 
 from __future__ import annotations
 
 import contextlib
-import math
+import importlib.util
+import itertools
+import logging
 import multiprocessing
 import os
 import signal
+import socket
 import threading
 import time
 from collections.abc import Iterator, Mapping, Sequence
@@ -24,8 +31,10 @@ from typing import Any, Literal, Protocol
 from signnav.errors import ConfigError, SignnavError, WorkerError
 from signnav.evaluation.metrics import EpisodeRecord
 from signnav.evaluation.runner import EpisodeSettings, run_episode
-from signnav.evaluation.suite import Job, load_spec
+from signnav.evaluation.suite import EnvSpec, Job, load_spec
 from signnav.policies.base import needs_reasoner
+from signnav.world.episodes import EpisodeSet
+from signnav.world.grid import GridMap
 
 __all__ = [
     "EXECUTORS",
@@ -35,11 +44,13 @@ __all__ = [
     "ProcessExecutor",
     "RayExecutor",
     "SerialExecutor",
+    "check_ray_address",
     "default_workers",
     "largest_first",
     "make_executor",
+    "resolve_ray_address",
     "run_job",
-    "run_jobs",
+    "run_loaded_job",
 ]
 
 ExecutorName = Literal["process", "ray"]
@@ -64,7 +75,13 @@ def run_job(job: Job, config: JobConfig) -> EpisodeRecord:
     A policy or backend failing with anything but a :class:`SignnavError` (a bug) is
     re-raised as a ``RuntimeError`` naming the job, the original as its cause.
     """
-    grid_map, episodes = load_spec(job.env)
+    return run_loaded_job(job, load_spec(job.env), config)
+
+
+def run_loaded_job(job: Job, spec: tuple[GridMap, EpisodeSet], config: JobConfig
+                   ) -> EpisodeRecord:
+    """:func:`run_job` on the map and episodes of ``job.env``, already loaded."""
+    grid_map, episodes = spec
     reasoner = None
     if needs_reasoner(job.method):
         from signnav.reasoning import make_reasoner
@@ -80,11 +97,6 @@ def run_job(job: Job, config: JobConfig) -> EpisodeRecord:
     except Exception as exc:
         raise RuntimeError(f"{job.method} on {job.env.name} episode {job.episode} failed: "
                            f"{type(exc).__name__}: {exc}") from exc
-
-
-def run_jobs(jobs: Sequence[Job], config: JobConfig) -> list[EpisodeRecord]:
-    """Run jobs one after another (a chunk, for executors that ship several at once)."""
-    return [run_job(job, config) for job in jobs]
 
 
 def largest_first(jobs: Sequence[Job]) -> list[Job]:
@@ -123,9 +135,12 @@ class SerialExecutor:
 
 
 def _init_worker(parent: int) -> None:
-    # Ctrl-C is the parent's to handle: it stops handing out jobs and lets the workers
-    # finish the episode they are on instead of dying with a traceback each.
+    # Ctrl-C (a SIGINT to the terminal's whole process group) is the parent's to
+    # handle: it stops handing out jobs and lets the workers finish the episode they
+    # are on instead of dying with a traceback each.
     signal.signal(signal.SIGINT, signal.SIG_IGN)
+    # So is a SIGTERM sent to the whole group (SLURM signals every process of a job).
+    signal.signal(signal.SIGTERM, signal.SIG_IGN)
     # A parent killed with SIGKILL cannot shut the pool down; without this, its workers
     # would wait for jobs forever.
     threading.Thread(target=_exit_with_parent, args=(parent,), daemon=True).start()
@@ -169,23 +184,27 @@ class ProcessExecutor:
         clean = False
         try:
             # Submit everything before the caller starts any thread (a progress bar):
-            # forking a process that runs threads is unsafe.
-            pending: set[Future[EpisodeRecord]] = {pool.submit(run_job, job, config)
-                                                   for job in largest_first(jobs)}
+            # forking a process that runs threads is unsafe. A future stays in ``live``
+            # until its record has been taken (the ``yield`` returned), so an interrupt
+            # thrown in at that ``yield`` hands the record over again, never loses it.
+            live: set[Future[EpisodeRecord]] = {pool.submit(run_job, job, config)
+                                                for job in largest_first(jobs)}
             try:
-                while pending:
-                    done, pending = wait(pending, return_when=FIRST_COMPLETED)
+                while live:
+                    done, _ = wait(live, return_when=FIRST_COMPLETED)
                     for future in done:
                         yield _result(future)
+                        live.discard(future)
             except KeyboardInterrupt:
-                for future in pending:
+                for future in live:
                     future.cancel()  # the queued ones; those running cannot be
-                running = {f for f in pending if not f.cancelled()}
-                while running:  # a second Ctrl-C lands in the finally below
-                    done, running = wait(running, return_when=FIRST_COMPLETED)
+                live = {f for f in live if not f.cancelled()}
+                while live:  # a second Ctrl-C lands in the finally below
+                    done, _ = wait(live, return_when=FIRST_COMPLETED)
                     for future in done:
-                        if not future.cancelled() and future.exception() is None:
+                        if future.exception() is None:
                             yield future.result()
+                        live.discard(future)
                 clean = True
                 raise
             clean = True
@@ -223,50 +242,209 @@ def _kill(pool: ProcessPoolExecutor) -> None:
 
 
 class RayExecutor:
-    """Runs chunks of jobs as Ray tasks, on the cluster at ``address`` or a local one.
+    """Runs jobs as Ray tasks, on the cluster at ``address`` or on a private local one.
 
     Ray is the optional extra ``signnav[ray]``. The cluster's workers must be able to
-    import signnav (install it there, or start the cluster from this environment).
+    import signnav (install it there, or start the cluster from this environment). Each
+    map goes into the object store once (``ray.put``) and every job on it takes a
+    reference, so workers never read map files and nothing is pickled per job.
+
+    ``address`` (else ``RAY_ADDRESS``) joins a running cluster; ``workers`` then bounds
+    the jobs in flight (default: the cluster's CPUs when the run starts). Without an
+    address (or with ``"local"``) a private one-node cluster of ``workers`` CPUs
+    (default: this machine's) is started under a watchdog that stops it with this
+    process, however it ends (:class:`~signnav.evaluation.ray_cluster.LocalRayCluster`).
+    If Ray is already initialised in this process, it is used as it is.
     """
 
-    def __init__(self, workers: int | None = None, *, address: str | None = None,
-                 chunk_size: int | None = None) -> None:
+    def __init__(self, workers: int | None = None, *, address: str | None = None) -> None:
         if workers is not None and workers < 1:
             raise ConfigError(f"--workers must be at least 1, got {workers}")
         self.workers = workers
         self.address = address
-        self.chunk_size = chunk_size
 
     def run(self, jobs: Sequence[Job], config: JobConfig) -> Iterator[EpisodeRecord]:
+        """Yield records as they finish: one job a task, at most ``workers`` (else the
+        cluster's CPUs) in flight.
+
+        Interrupts behave as the process pool's: the first Ctrl-C hands out nothing more,
+        waits for the jobs in flight and yields their records, then raises
+        ``KeyboardInterrupt``; a second one cancels them at once. A task whose worker or
+        node dies is retried by Ray (three times); past that it is a
+        :class:`WorkerError`. A job's own error is raised as it is.
+        """
         if not jobs:
             return
-        try:
-            import ray
-        except ImportError:
-            raise ConfigError("--executor ray needs Ray: pip install 'signnav[ray]'") from None
-        if not ray.is_initialized():
-            if self.address is not None:
-                ray.init(address=self.address, log_to_driver=False)
-            else:
-                ray.init(num_cpus=self.workers or default_workers(), log_to_driver=False,
-                         include_dashboard=False)
-        slots = self.workers or max(1, int(ray.cluster_resources().get("CPU", 1)))
-        # Ray's per-task cost is far above a pool's, so ship a few jobs a task: about four
-        # tasks a CPU keeps every CPU busy to the end without many round trips.
-        size = self.chunk_size or max(1, min(16, math.ceil(len(jobs) / (4 * slots))))
-        remote = ray.remote(num_cpus=1)(run_jobs)
-        ordered = largest_first(jobs)
-        refs = [remote.remote(ordered[i : i + size], config)
-                for i in range(0, len(ordered), size)]
-        try:
-            while refs:
-                done, refs = ray.wait(refs, num_returns=1)
-                records: list[EpisodeRecord] = ray.get(done[0])
-                yield from records
-        finally:
-            for ref in refs:
-                ray.cancel(ref)
+        ray = _import_ray()
+        with self._cluster(ray) as slots:
+            yield from _ray_stream(ray, largest_first(jobs), config, slots)
 
+    @contextlib.contextmanager
+    def _cluster(self, ray: Any) -> Iterator[int]:
+        """Join (or start) the cluster for one run; yields how many jobs may be in flight."""
+        if ray.is_initialized():  # the caller's Ray, used and left as it is
+            yield self.workers or _cluster_cpus(ray)
+            return
+        address, source = resolve_ray_address(self.address)
+        local = None
+        if address is None:
+            from signnav.evaluation.ray_cluster import LocalRayCluster
+
+            local = LocalRayCluster.start(self.workers or default_workers())
+            address, source = local.address, "the local Ray cluster"
+        try:
+            _join(ray, address, source)
+            try:
+                yield self.workers or _cluster_cpus(ray)
+            finally:
+                ray.shutdown()
+        finally:
+            if local is not None:
+                local.stop()
+
+
+def _import_ray() -> Any:
+    try:
+        import ray
+    except ImportError:
+        raise ConfigError("--executor ray needs Ray: pip install 'signnav[ray]'") from None
+    return ray
+
+
+def _cluster_cpus(ray: Any) -> int:
+    return max(1, int(ray.cluster_resources().get("CPU", 1)))
+
+
+JOIN_PROBE_S = 10.0  # how long a cluster's address may take to answer a TCP connect
+
+
+def resolve_ray_address(address: str | None = None) -> tuple[str | None, str]:
+    """The cluster to join, and where it was given: ``address`` (``--ray-address``),
+    else ``RAY_ADDRESS``; ``(None, ...)`` means a private local cluster (also for
+    ``"local"``)."""
+    if address is None and os.environ.get("RAY_ADDRESS"):
+        address, source = os.environ["RAY_ADDRESS"], "RAY_ADDRESS"
+    else:
+        source = "--ray-address"
+    return (None if address in (None, "local") else address), source
+
+
+def check_ray_address(address: str, source: str = "--ray-address") -> None:
+    """Refuse, in one line and within :data:`JOIN_PROBE_S`, an address that is not
+    ``HOST:PORT`` (or ``auto``, or ``ray://HOST:PORT``) or that nothing answers at
+    (``ray.init`` alone retries one for minutes)."""
+    if address == "auto":
+        return
+    where = address if source.startswith("the ") else f"{source} {address}"
+    host, sep, port = address.removeprefix("ray://").rpartition(":")
+    host = host.removeprefix("[").removesuffix("]")
+    if not sep or not host or not port.isdigit() or "/" in host or not 0 < int(port) < 65536:
+        raise ConfigError(f"{where}: not a Ray cluster address; give HOST:PORT (the head "
+                          "node's, e.g. 10.0.0.5:6379), or leave it out for a local cluster")
+    try:
+        socket.create_connection((host, int(port)), timeout=JOIN_PROBE_S).close()
+    except OSError as exc:
+        raise ConfigError(f"{where}: no Ray cluster answers there ({exc.strerror or exc}); "
+                          "is `ray start --head` running there?") from None
+
+
+def _join(ray: Any, address: str, source: str) -> None:
+    """``ray.init(address)`` as a driver, each failure one line naming where it came from.
+
+    Ray's SIGTERM handler is taken back out: this process decides what a SIGTERM does.
+    """
+    check_ray_address(address, source)
+    where = address if source.startswith("the ") else f"{source} {address}"
+    main = threading.current_thread() is threading.main_thread()
+    sigterm = signal.getsignal(signal.SIGTERM) if main else None
+    try:
+        ray.init(address=address, log_to_driver=False, logging_level=logging.WARNING)
+    except Exception as exc:
+        first = (str(exc).strip().splitlines() or [""])[0]
+        raise ConfigError(f"{where}: cannot join the Ray cluster ({type(exc).__name__}: "
+                          f"{first})") from None
+    finally:
+        if main:
+            signal.signal(signal.SIGTERM, sigterm)
+
+
+def _ray_stream(ray: Any, jobs: Sequence[Job], config: JobConfig, slots: int
+                ) -> Iterator[EpisodeRecord]:
+    """Yield each record as its task ends, keeping at most ``slots`` tasks in flight.
+
+    A task stays in ``running`` until its record has been taken (the ``yield`` returned),
+    so an interrupt thrown in at that ``yield`` hands the record over again rather than
+    losing it; the consumer writes each job once.
+    """
+    remote = ray.remote(num_cpus=1)(run_loaded_job)
+    config_ref = ray.put(config)
+    maps: dict[EnvSpec, Any] = {}  # env -> object ref of its (map, episodes), put once
+    queue = iter(jobs)
+    running: dict[Any, Job] = {}
+
+    def hand_out() -> None:
+        for job in itertools.islice(queue, max(0, slots - len(running))):
+            if job.env not in maps:
+                maps[job.env] = ray.put(load_spec(job.env))
+            running[remote.remote(job, maps[job.env], config_ref)] = job
+
+    try:
+        try:
+            hand_out()
+            while running:
+                ref = _first_done(ray, running)
+                record = _ray_record(ray, ref)
+                yield record
+                del running[ref]
+                hand_out()
+        except KeyboardInterrupt:
+            while running:  # nothing more is handed out; a second Ctrl-C lands below
+                ref = _first_done(ray, running)
+                try:
+                    record = _ray_record(ray, ref)
+                except Exception:  # a failed job has no record to keep
+                    del running[ref]
+                    continue
+                yield record
+                del running[ref]
+            raise
+    finally:
+        for ref in running:
+            with contextlib.suppress(Exception):
+                ray.cancel(ref, force=True)
+
+
+_WAIT_S = 0.1  # how long one ray.wait blocks before Python may handle a signal
+
+
+def _first_done(ray: Any, running: Mapping[Any, Job]) -> Any:
+    """The first task of ``running`` to end.
+
+    ``ray.wait`` looks at signals only about once a second, and two Ctrl-Cs that come
+    before it looks are one: waiting in short slices lets Python see each at once.
+    """
+    while True:
+        done, _ = ray.wait(list(running), num_returns=1, timeout=_WAIT_S)
+        if done:
+            return done[0]
+
+
+def _ray_record(ray: Any, ref: Any) -> EpisodeRecord:
+    from ray.exceptions import RayError, RayTaskError
+
+    try:
+        record: EpisodeRecord = ray.get(ref)
+    except RayTaskError as exc:  # the job's own error, as the process pool raises it
+        cause = exc.cause
+        if isinstance(cause, Exception):
+            raise cause from None
+        raise
+    except RayError as exc:
+        raise WorkerError(f"a Ray worker or node died before finishing its episode "
+                          f"({type(exc).__name__}), also on Ray's retries; the episodes "
+                          "finished before are kept: rerun the same command to go on") \
+            from None
+    return record
 
 
 def make_executor(name: str, *, workers: int | None = None,
@@ -281,5 +459,7 @@ def make_executor(name: str, *, workers: int | None = None,
             raise ConfigError(f"--workers must be at least 1, got {n}")
         return SerialExecutor() if n == 1 else ProcessExecutor(n)
     if name == "ray":
+        if importlib.util.find_spec("ray") is None:  # said now, not once a run has begun
+            _import_ray()
         return RayExecutor(workers, address=ray_address)
     raise ConfigError(f"unknown executor {name!r}; choose one of: {', '.join(EXECUTORS)}")
