@@ -35,7 +35,10 @@ def split_spec(spec: str, what: str = "option") -> tuple[str, dict[str, Any]]:
     for part in parts:
         key, sep, value = part.partition("=")
         if not sep or not key.strip():
-            raise ConfigError(f"{what} must be KEY=VALUE, got {part!r} in {spec!r}")
+            from signnav.secrets import public_spec
+
+            raise ConfigError(f"{what} must be KEY=VALUE, got {public_spec(':' + part)[1:]!r} "
+                              f"in {public_spec(spec)!r}")
         options[key.strip().replace("-", "_")] = parse_value(value.strip())
     return name, options
 

@@ -470,3 +470,11 @@ def test_a_backend_seed_is_checked_where_it_enters(seed: str, tmp_path: Path,
               "ours", "--llm", f"simulated:accuracy=0:seed={seed}")
     one_line(ran, needle=f"simulated: seed must be a whole number from 0 to 4294967295, "
                          f"got {seed}")
+
+
+@pytest.mark.parametrize("delay", ["inf", "nan", "-1", "1e300"])
+def test_a_watch_delay_that_is_no_number_of_seconds(delay: str,
+                                                   capsys: pytest.CaptureFixture[str]) -> None:
+    ran = cli(capsys, "run", "--env", "small-h-shape", "--episode", "0", "--watch",
+              "--watch-delay", delay)
+    one_line(ran, needle="--watch-delay (seconds) must be")

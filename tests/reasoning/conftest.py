@@ -5,7 +5,7 @@ from __future__ import annotations
 import json
 import threading
 import time
-from collections.abc import Iterator
+from collections.abc import Callable, Iterator
 from dataclasses import dataclass, field
 from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
@@ -25,6 +25,23 @@ class Reply:
     status: int = 200
     body: Any = None  # dict -> JSON, str -> raw text
     delay: float = 0.0
+    # Made from the request's credentials (what a hostile server would say back).
+    echo: Callable[[list[str]], Any] | None = None
+
+
+def credentials(headers: dict[str, str]) -> list[str]:
+    """What a request's Authorization header carries: a bearer token, or basic auth's
+    user and password."""
+    import base64
+
+    auth = headers.get("authorization", "")
+    kind, _, value = auth.partition(" ")
+    if kind.lower() == "bearer":
+        return [value]
+    if kind.lower() == "basic":
+        user, _, password = base64.b64decode(value).decode("utf-8", "replace").partition(":")
+        return [user, password]
+    return []
 
 
 def chat_body(content: str, prompt_tokens: int = 11, completion_tokens: int = 7) -> dict[str, Any]:
@@ -50,6 +67,17 @@ class FakeServer:
 
 @pytest.fixture
 def server() -> Iterator[FakeServer]:
+    yield from serve()
+
+
+@pytest.fixture
+def other_server() -> Iterator[FakeServer]:
+    """A second server (the one a handed-over folder or config points at)."""
+    yield from serve()
+
+
+def serve() -> Iterator[FakeServer]:
+    """A scripted server on 127.0.0.1 for as long as the generator runs."""
     state = FakeServer(url="")
 
     class Handler(BaseHTTPRequestHandler):
@@ -63,7 +91,8 @@ def server() -> Iterator[FakeServer]:
             reply = state.replies.pop(0) if state.replies else Reply(500, {"error": "no reply"})
             if reply.delay:
                 time.sleep(reply.delay)
-            raw = reply.body if isinstance(reply.body, str) else json.dumps(reply.body)
+            body = reply.echo(credentials(state.headers[-1])) if reply.echo else reply.body
+            raw = body if isinstance(body, str) else json.dumps(body)
             data = raw.encode()
             try:
                 self.send_response(reply.status)

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import contextlib
 import json
 import os
 import sys
@@ -9,7 +10,7 @@ from collections.abc import Callable
 from pathlib import Path
 from typing import Any
 
-from signnav.errors import ConfigError, MapFormatError, OutputError
+from signnav.errors import ConfigError, MapFormatError, OutputError, SignnavError
 from signnav.registry import parse_value
 from signnav.safe_text import safe_json, safe_text
 from signnav.world.cells import Cell
@@ -17,9 +18,9 @@ from signnav.world.episodes import EpisodeSet, load_episodes
 from signnav.world.grid import GridMap
 from signnav.world.mapfile import load_map
 
-__all__ = ["PICTURE_SUFFIXES", "check_picture", "draw_picture", "emit_json", "map_episodes",
-           "note_view", "note_wrote", "parse_cell", "reasoner_options", "resolve_map",
-           "writable_path"]
+__all__ = ["PICTURE_SUFFIXES", "check_picture", "draw_picture", "emit_json", "kept_if_valid",
+           "map_episodes", "note_view", "note_wrote", "parse_cell", "reasoner_options",
+           "resolve_map", "writable_path"]
 
 #: The picture types ``--out``/``--picture`` may name (what matplotlib writes here).
 PICTURE_SUFFIXES = (".png", ".jpg", ".jpeg", ".pdf", ".svg", ".svgz", ".tif", ".tiff",
@@ -162,6 +163,22 @@ def reasoner_options(
     if no_cache:
         opts["cache"] = False
     return opts
+
+
+def kept_if_valid(paths: list[Path], write_and_check: Callable[[], None]) -> None:
+    """Run ``write_and_check`` (which writes ``paths`` and reads them back as their
+    users will); if it fails, remove every one of ``paths`` and say why in one line, so
+    that a command never exits 0 leaving files that do not work."""
+    try:
+        write_and_check()
+    except (SignnavError, OSError) as exc:
+        for path in paths:
+            with contextlib.suppress(OSError):
+                path.unlink()
+        what = exc.strerror if isinstance(exc, OSError) and exc.strerror else str(exc)
+        names = " and ".join(str(p) for p in paths)
+        raise OutputError(f"what was written to {names} does not load back ({what}); "
+                          "nothing is kept") from None
 
 
 def writable_path(text: str, what: str) -> Path:

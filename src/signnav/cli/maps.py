@@ -10,7 +10,7 @@ from rich.text import Text
 
 from signnav.buildings.catalog import resolve_map
 from signnav.cli.app import map_app
-from signnav.cli.common import emit_json
+from signnav.cli.common import emit_json, kept_if_valid
 from signnav.safe_text import safe_markup, safe_text
 from signnav.text.signs import SIGN_STYLES
 from signnav.words import count
@@ -166,9 +166,19 @@ def annotate(
     building = annotate_file(plan, options, name=target.name.removesuffix(target.suffix),
                              pixel_m=pixel, threshold=threshold, unknown_grey=grey)
     target.parent.mkdir(parents=True, exist_ok=True)
-    save_map(building.map, target)
     ep_path = target.with_name(target.name.removesuffix(target.suffix) + ".episodes.yaml")
-    save_episodes(building.episodes, ep_path)
+
+    def write_and_check() -> None:
+        from signnav.evaluation.suite import check_episodes
+        from signnav.world.episodes import load_episodes
+        from signnav.world.mapfile import load_map
+
+        save_map(building.map, target)
+        save_episodes(building.episodes, ep_path)
+        # What bench and run will do with them: exit 0 only if that works.
+        check_episodes(load_map(target), load_episodes(ep_path))
+
+    kept_if_valid([target, ep_path], write_and_check)
     rows, cols = building.map.shape
     err = Console(stderr=True, soft_wrap=True)
     for note in building.map.meta["generator"].get("notes", []):

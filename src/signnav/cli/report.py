@@ -81,15 +81,13 @@ def _requery_backend(llm: str | None, folder_llm: str, base_url: str | None,
     only (``--llm`` as given, else the folder's kind of backend, ``openai`` say). None of
     the folder's options is used: a base URL read from a folder someone else wrote would
     send them your key."""
-    # sec (issue 28) may land one helper that builds the user's own backend for every
-    # command; this is the seam it replaces.
-    from signnav.reasoning import make_reasoner
+    from signnav.reasoning import users_reasoner
     from signnav.registry import split_spec
 
     options = reasoner_options(base_url, model, None, False, llm_option)
     spec = llm if llm is not None else split_spec(folder_llm, "backend option")[0]
-    make_reasoner(spec, **options)  # a bad backend or option fails before any work
-    return lambda: make_reasoner(spec, **options)
+    users_reasoner(spec, options)  # a bad backend or option fails before any work
+    return lambda: users_reasoner(spec, options)
 
 
 @app.command("bench-plots")

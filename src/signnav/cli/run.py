@@ -192,9 +192,10 @@ def _watcher(console: Console, enabled: bool, title: str, delay: float) -> Any:
     """A terminal view to use as an observer (``None`` inside when not watching)."""
     if not enabled:
         return _NoWatch()
-    if delay < 0:
-        raise ConfigError(f"--watch-delay must be >= 0, got {delay}")
     from signnav.visualisation.terminal import TerminalView
+    from signnav.world.files import check_number
+
+    check_number(delay, "--watch-delay (seconds)", low=0, high=60)
 
     return TerminalView(console, title=title, delay=delay)
 

@@ -40,7 +40,7 @@ from signnav.evaluation.suite import (
 from signnav.evaluation.tables import Summary, summarise, table_latex, table_markdown
 from signnav.perception import make_perception
 from signnav.policies.base import needs_reasoner, split_method
-from signnav.secrets import public_options
+from signnav.secrets import public_options, public_spec
 from signnav.world.files import MAX_RESULTS_BYTES, loads_json, read_bytes, read_text
 from signnav.world.observation import parse_sensor
 
@@ -257,7 +257,7 @@ class Manifest:
             if not isinstance(d, dict) or d.get("format") != MANIFEST_FORMAT:
                 raise ValueError(f"format is not {MANIFEST_FORMAT}")
             return cls(envs=[EnvSpec.from_dict(e) for e in d["envs"]],
-                       methods=[str(m) for m in d["methods"]], llm=str(d["llm"]),
+                       methods=[str(m) for m in d["methods"]], llm=public_spec(str(d["llm"])),
                        llm_config=public_options(dict(d.get("llm_config") or {})),
                        settings=EpisodeSettings.from_dict(d))
         except (ValueError, KeyError, TypeError, AttributeError) as exc:
@@ -346,7 +346,7 @@ def _run_locked(
     on_record: Callable[[EpisodeRecord], None] | None,
 ) -> BenchOutcome:
     """:func:`run_bench` once the folder's writer lock is held."""
-    wanted = Manifest(envs=list(envs), methods=list(methods), llm=config.llm,
+    wanted = Manifest(envs=list(envs), methods=list(methods), llm=public_spec(config.llm),
                       llm_config=public_options(config.llm_config), settings=config.settings)
     jobs = shard_jobs(make_jobs(list(envs), list(methods), episodes), *shard)
     existing = Manifest.read(folder)

@@ -27,6 +27,7 @@ from signnav.reasoning.base import (
     SignReading,
     Usage,
     make_reasoner,
+    users_reasoner,
 )
 from signnav.reasoning.describe import describe_observation, summarize_history
 from signnav.reasoning.rules import RulesReasoner
@@ -50,4 +51,5 @@ __all__ = [
     "extract_goal",
     "make_reasoner",
     "summarize_history",
+    "users_reasoner",
 ]

@@ -13,7 +13,7 @@ the policy then falls back to frontier exploration for that step.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from typing import Any, Literal, Protocol, runtime_checkable
 
@@ -38,6 +38,7 @@ __all__ = [
     "Usage",
     "answers_are_readings",
     "make_reasoner",
+    "users_reasoner",
 ]
 
 Region = Literal["left", "right", "up", "down"]
@@ -146,11 +147,13 @@ class Usage:
     prompt_tokens: int = 0
     completion_tokens: int = 0
     latency_s: float = 0.0
+    unreadable_usage: int = 0  # replies whose token counts were not counts (not counted)
 
     def reset(self) -> None:
         self.calls = self.failures = self.cache_hits = 0
         self.prompt_tokens = self.completion_tokens = 0
         self.latency_s = 0.0
+        self.unreadable_usage = 0
 
 
 @runtime_checkable
@@ -200,16 +203,43 @@ def answers_are_readings(reasoner: object) -> bool:
     return bool(getattr(reasoner, "answers_are_readings", False))
 
 
-def make_reasoner(name: str, **config: Any) -> Reasoner:
+def make_reasoner(name: str, *, settings_from: str | None = None, **config: Any) -> Reasoner:
     """Build the backend a spec names ("rules", "openai", "llamacpp",
     "simulated:accuracy=0.7").
 
     Options in the spec and keyword arguments go to the backend's config (keyword
     arguments win); an unknown one is a :class:`~signnav.errors.ConfigError`. No backend
     touches the network here.
+
+    Args:
+        name: The spec.
+        settings_from: Where ``name`` and ``config`` were read from, when that is a file
+            rather than the user's own command line: a results folder's ``bench.json``,
+            a robot config. Anyone may have written such a file, so an endpoint it names
+            is never given the user's key (from the environment): it gets only a key the
+            same settings hold (:func:`signnav.secrets.withhold_user_key`).
+        config: More options.
     """
     # Importing the package registers the built-in backends.
     import signnav.reasoning  # noqa: F401
+    from signnav.secrets import withhold_user_key
 
     base, options = split_spec(name, "backend option")
-    return REASONERS.get(base)(**{**options, **config})
+    options = {**options, **config}
+    if settings_from is not None:
+        options = withhold_user_key(options)
+    return REASONERS.get(base)(**options)
+
+
+def users_reasoner(llm: str, options: Mapping[str, Any]) -> Reasoner:
+    """The reasoner the user asked for on this command line: ``llm`` is their ``--llm``
+    spec and ``options`` their ``--llm-option``s (and ``--base-url``, ``--model``...);
+    anything not given comes from their environment (``OPENAI_API_KEY``,
+    ``SIGNNAV_OPENAI_BASE_URL``...).
+
+    This is what a command that asks a model again on the user's behalf (``signnav
+    report --requery``) builds: the user's key then goes only where the user sends it.
+    Never pass it settings read from a results folder, a map or a config file; build
+    those with ``make_reasoner(spec, settings_from=PATH, **options)``.
+    """
+    return make_reasoner(llm, **dict(options))

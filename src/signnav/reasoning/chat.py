@@ -8,6 +8,11 @@ records calls, tokens and latency in :attr:`usage`. Transient failures (timeouts
 ``max_retries`` times; an answer that is not valid JSON of the right schema is asked
 again at most ``max_invalid`` times. Then :class:`~signnav.errors.ReasonerError`:
 never a hang, never another exception.
+
+A reply is validated at the edge (:func:`completion_of`, pydantic): a reply that is no
+chat completion is an invalid answer (asked again, then the policy's fallback, counted
+in :attr:`Usage.failures`); ``usage`` fields that are no token counts (a string, a list,
+``1e400``) count nothing and are counted in :attr:`Usage.unreadable_usage`.
 """
 
 from __future__ import annotations
@@ -16,7 +21,9 @@ import time
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Annotated, Any, TypeVar
+
+from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, ValidationError
 
 from signnav.agent.memory import Snapshot
 from signnav.errors import ConfigError, ReasonerError
@@ -46,7 +53,7 @@ from signnav.text.goals import extract_goal
 from signnav.world.cells import Action
 
 __all__ = ["ChatConfig", "ChatReasoner", "Completion", "PermanentError",
-           "TransientError"]
+           "TransientError", "completion_of"]
 
 _ACTIONS = {"up": Action.UP, "down": Action.DOWN, "left": Action.LEFT, "right": Action.RIGHT}
 A = TypeVar("A", RegionAnswer, ActionAnswer, GoalAnswer)
@@ -69,6 +76,70 @@ class Completion:
     prompt_tokens: int = 0
     completion_tokens: int = 0
     problem: str = ""
+    usage_problem: str = ""  # why the reply's token counts were not counted
+
+
+class _Wire(BaseModel):
+    model_config = ConfigDict(extra="ignore", frozen=True)
+
+
+class _Part(_Wire):
+    type: StrictStr = "text"
+    text: StrictStr = ""
+
+
+class _Message(_Wire):
+    content: StrictStr | list[_Part] | None = None
+
+
+class _Choice(_Wire):
+    message: _Message
+
+
+class _Reply(_Wire):
+    choices: list[_Choice] = Field(min_length=1)
+    usage: Any = None
+
+
+_Tokens = Annotated[StrictInt, Field(ge=0, le=10**9)]
+
+
+class _Usage(_Wire):
+    prompt_tokens: _Tokens | None = None
+    completion_tokens: _Tokens | None = None
+
+
+def _first_error(exc: ValidationError) -> str:
+    err = exc.errors()[0]
+    where = ".".join(str(p) for p in err["loc"]) or "the reply"
+    return f"{where}: {' '.join(str(err['msg']).split())}"[:160]
+
+
+def completion_of(reply: bytes | str | dict[str, Any]) -> Completion:
+    """A chat-completion reply (its JSON body, or the parsed dict an in-process model
+    returns) validated at the edge: the first choice's text and the token counts.
+
+    A reply that is no chat completion is a :class:`Completion` with a ``problem``;
+    token counts that are not whole numbers in range are counted as 0, with a
+    ``usage_problem``. Never an exception.
+    """
+    try:
+        wire = _Reply.model_validate_json(reply) if isinstance(reply, bytes | str) \
+            else _Reply.model_validate(reply)
+    except ValidationError as exc:
+        return Completion(text="", problem="the server's reply is not a chat completion "
+                          f"({_first_error(exc)})")
+    content = wire.choices[0].message.content
+    text = content if isinstance(content, str) else \
+        "".join(p.text for p in content or () if p.type == "text")
+    if wire.usage is None:
+        return Completion(text=text)
+    try:
+        usage = _Usage.model_validate(wire.usage)
+    except ValidationError as exc:
+        return Completion(text=text, usage_problem=f"usage.{_first_error(exc)}")
+    return Completion(text=text, prompt_tokens=usage.prompt_tokens or 0,
+                      completion_tokens=usage.completion_tokens or 0)
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -141,6 +212,10 @@ class ChatReasoner:
             Completion:
         raise NotImplementedError
 
+    def _redact(self, text: str) -> str:
+        """``text`` with the backend's secrets masked (none here; the HTTP backend has)."""
+        return text
+
     def _cache_identity(self) -> dict[str, Any]:
         """What besides the messages selects the answer (no credentials)."""
         return {"backend": self.backend, "model": self.config.model,
@@ -201,12 +276,12 @@ class ChatReasoner:
                                     "earlier run)")
             if hit is not None:
                 try:
-                    answer = parse_answer(str(hit.get("text", "")), model)
+                    answer = parse_answer(self._redact(str(hit.get("text", ""))), model)
                 except AnswerError:
                     pass
                 else:
                     self.usage.cache_hits += 1
-                    return answer
+                    return self._redacted(answer)
         problem = ""
         invalid = 0
         while True:
@@ -231,7 +306,15 @@ class ChatReasoner:
                 self._cache.put(request, {"text": completion.text,
                                           "prompt_tokens": completion.prompt_tokens,
                                           "completion_tokens": completion.completion_tokens})
-            return answer
+            return self._redacted(answer)
+
+    def _redacted(self, answer: A) -> A:
+        """``answer`` with its text fields redacted once more, after parsing: a secret
+        the server wrote JSON-escaped inside the answer is plain text only now."""
+        update = {name: self._redact(value) for name, value in answer
+                  if isinstance(value, str) and name != "goal"}
+        changed = {k: v for k, v in update.items() if v != getattr(answer, k)}
+        return answer.model_copy(update=changed) if changed else answer
 
     def _request(self, messages: Messages, schema: dict[str, Any], name: str) -> Completion:
         """One completion with bounded retries of transient failures."""
@@ -258,4 +341,6 @@ class ChatReasoner:
             self.usage.latency_s += time.perf_counter() - start
             self.usage.prompt_tokens += completion.prompt_tokens
             self.usage.completion_tokens += completion.completion_tokens
+            if completion.usage_problem:
+                self.usage.unreadable_usage += 1
             return completion

@@ -18,8 +18,15 @@ from typing import Any
 from signnav.errors import ConfigError
 from signnav.options import build_config, option_names
 from signnav.reasoning.base import REASONERS
-from signnav.reasoning.chat import ChatConfig, ChatReasoner, Completion, PermanentError
+from signnav.reasoning.chat import (
+    ChatConfig,
+    ChatReasoner,
+    Completion,
+    PermanentError,
+    completion_of,
+)
 from signnav.reasoning.prompts import Messages
+from signnav.world.files import check_seed
 
 __all__ = ["LlamaCppOptions", "LlamaCppReasoner", "smollm2_path"]
 
@@ -42,6 +49,7 @@ class LlamaCppReasoner(ChatReasoner):
     def __init__(self, config: ChatConfig, *, model_path: Path, n_ctx: int = 8192,
                  n_threads: int | None = None, seed: int = 0) -> None:
         super().__init__(config)
+        check_seed(seed, "option 'seed' of the llamacpp backend")
         self.model_path = model_path
         self.n_ctx = n_ctx
         self.n_threads = n_threads
@@ -75,10 +83,7 @@ class LlamaCppReasoner(ChatReasoner):
                 response_format={"type": "json_object", "schema": schema})
         except ValueError as exc:  # e.g. the prompt exceeds the context window
             raise PermanentError(str(exc)[:200]) from None
-        text = out["choices"][0]["message"].get("content") or ""
-        usage = out.get("usage") or {}
-        return Completion(text=str(text), prompt_tokens=int(usage.get("prompt_tokens", 0)),
-                          completion_tokens=int(usage.get("completion_tokens", 0)))
+        return completion_of(out if isinstance(out, dict) else {})
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)

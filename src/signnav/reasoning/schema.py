@@ -10,7 +10,15 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 
 from signnav.text.goals import is_room_id
 
-__all__ = ["ActionAnswer", "AnswerError", "GoalAnswer", "RegionAnswer", "parse_answer"]
+__all__ = ["MAX_ANSWER_CHARS", "ActionAnswer", "AnswerError", "GoalAnswer", "RegionAnswer",
+           "parse_answer"]
+
+#: The longest answer text parsed (characters). An answer of the default 256 tokens is
+#: about a thousand; a longer one is refused before any JSON is looked for in it.
+MAX_ANSWER_CHARS = 100_000
+#: Objects tried in one answer: each start of "{" is a parse attempt, and a hostile
+#: answer can hold a hundred thousand of them.
+_MAX_ATTEMPTS = 64
 
 
 class AnswerError(ValueError):
@@ -107,16 +115,21 @@ _FENCE = re.compile(r"```(?:json)?\s*(.*?)```", re.DOTALL)
 
 
 def _objects(text: str) -> list[Any]:
-    """Every JSON object in ``text``, in order (a fenced block first)."""
+    """The JSON objects in ``text``, in order (a fenced block first). At most
+    :data:`_MAX_ATTEMPTS` starts are tried (each costs at most the text's length, and
+    the text is at most :data:`MAX_ANSWER_CHARS`); an object nested too deeply for the
+    parser is none."""
     candidates = [m.group(1) for m in _FENCE.finditer(text)] + [text]
     decoder = json.JSONDecoder()
     found: list[Any] = []
+    attempts = 0
     for chunk in candidates:
         i = chunk.find("{")
-        while i != -1:
+        while i != -1 and attempts < _MAX_ATTEMPTS:
+            attempts += 1
             try:
                 obj, end = decoder.raw_decode(chunk, i)
-            except json.JSONDecodeError:
+            except (json.JSONDecodeError, RecursionError):
                 i = chunk.find("{", i + 1)
                 continue
             if isinstance(obj, dict):
@@ -126,7 +139,13 @@ def _objects(text: str) -> list[Any]:
 
 
 def parse_answer(text: str, model: type[A]) -> A:
-    """The first JSON object in ``text`` that validates as ``model``; else :class:`AnswerError`."""
+    """The first JSON object in ``text`` that validates as ``model``; else :class:`AnswerError`.
+
+    An answer longer than :data:`MAX_ANSWER_CHARS` is refused before it is searched.
+    """
+    if len(text) > MAX_ANSWER_CHARS:
+        raise AnswerError(f"the answer is {len(text):,} characters; signnav reads at most "
+                          f"{MAX_ANSWER_CHARS}")
     objects = _objects(text)
     if not objects:
         raise AnswerError(f"no JSON object in the answer {_clip(text)!r}")

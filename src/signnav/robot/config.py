@@ -22,9 +22,10 @@ from signnav.robot.frame import GridFrame, Pose2D
 from signnav.robot.loop import DeployLimits
 from signnav.robot.sim import SimFaults
 from signnav.world.cells import Cell
-from signnav.world.files import read_text
+from signnav.world.files import check_number, check_seed, read_text
 from signnav.world.grid import GridMap
-from signnav.world.observation import parse_sensor
+from signnav.world.nav2 import MAX_RESOLUTION_M, MIN_RESOLUTION_M
+from signnav.world.observation import fit_view, parse_sensor
 from signnav.world.yamlio import YamlDoc, yaml_problem
 
 __all__ = ["FORMAT", "ROBOTS", "DeployConfig", "load_config", "loads_config"]
@@ -149,6 +150,7 @@ class DeployConfig:
 
         split_method(spec.policy.method)
         self.limits = DeployLimits(**spec.limits.model_dump())
+        self._check_numbers()
         self.log = str(base / spec.log) if spec.log else None
         cal = spec.calibration
         if cal.file is not None and cal.identity:
@@ -161,6 +163,22 @@ class DeployConfig:
             self.saved = Calibration.load(base / cal.file)
         elif cal.identity:
             self.saved = Calibration.identity()
+
+    def _check_numbers(self) -> None:
+        """Seeds, windows, sizes and hosts, checked where they enter (one line each)."""
+        spec, source = self.spec, self.source
+        check_seed(spec.robot.sim.seed, f"{source}: robot.sim.seed", ConfigError)
+        if spec.frame.resolution is not None:
+            check_number(spec.frame.resolution, f"{source}: frame.resolution (metres a cell)",
+                         ConfigError, low=MIN_RESOLUTION_M, high=MAX_RESOLUTION_M)
+        if spec.policy.view is not None:
+            try:
+                fit_view(spec.policy.view, self.map.shape)
+            except ConfigError as exc:
+                raise ConfigError(f"{source}: policy.{exc}") from None
+        check_host(spec.robot.ros2.host, spec.robot.ros2.port, f"{source}: robot.ros2.host")
+        if spec.robot.spot.hostname is not None:
+            check_host(spec.robot.spot.hostname, None, f"{source}: robot.spot.hostname")
 
     @property
     def cell(self) -> Cell | None:
@@ -181,8 +199,39 @@ class DeployConfig:
         return c
 
     def public(self) -> dict[str, Any]:
-        """The config as logged: no secrets are in it (credentials live in the environment)."""
-        return self.spec.model_dump(mode="json")
+        """The config as logged: the backend's key dropped and URL credentials masked
+        (credentials belong in the environment, but a config may hold them)."""
+        from signnav.secrets import public_options, public_spec
+
+        data = self.spec.model_dump(mode="json")
+        policy = data["policy"]
+        policy["llm"] = public_spec(policy["llm"])
+        policy["llm_options"] = public_options(policy["llm_options"])
+        return data
+
+
+def check_host(host: str, port: int | None, what: str) -> str:
+    """``host`` if it is a host name or an IP address a URL can carry (an IPv6 one in
+    brackets or bare); else a one-line :class:`ConfigError` naming ``what``."""
+    import ipaddress
+    from urllib.parse import urlsplit
+
+    bare = host[1:-1] if host.startswith("[") and host.endswith("]") else host
+    try:
+        ipaddress.IPv6Address(bare)
+        netloc = f"[{bare}]"
+    except ValueError:
+        netloc = host
+    try:
+        parts = urlsplit(f"ws://{netloc}" + (f":{port}" if port is not None else ""))
+        parts.port  # noqa: B018 - parsing the port is the check
+        ok = bool(parts.hostname) and not any(c in host for c in "/@?# \t\n")
+    except ValueError:
+        ok = False
+    if not ok:
+        raise ConfigError(f"{what} {host!r} is no host name or IP address; give e.g. "
+                          "robot.local, 192.168.1.20 or ::1")
+    return host
 
 
 def _load_map(name: str, base: Path, source: str) -> tuple[str, GridMap]:

@@ -91,7 +91,8 @@ def run_deployment(
     if needs_reasoner(method):
         from signnav.reasoning import make_reasoner
 
-        reasoner = make_reasoner(policy.llm, **policy.llm_options)
+        # Settings read from the config file: its endpoint never gets the user's key.
+        reasoner = make_reasoner(policy.llm, settings_from=config.source, **policy.llm_options)
     if robot is None:
         robot, default_clock = make_robot(config, kind, cell=start, seed=seed)
         clock = clock or default_clock

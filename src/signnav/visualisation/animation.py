@@ -12,6 +12,7 @@ as its panels. GIFs need only Pillow; MP4s need ``imageio`` and ``imageio-ffmpeg
 
 from __future__ import annotations
 
+import contextlib
 from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
@@ -19,7 +20,7 @@ from typing import Any
 import numpy as np
 from numpy.typing import NDArray
 
-from signnav.errors import ConfigError
+from signnav.errors import ConfigError, OutputError
 from signnav.visualisation.capture import Frame
 from signnav.visualisation.raster import (
     AGENT,
@@ -191,7 +192,9 @@ def render_animation(frames: Sequence[Frame], out: str | Path, *, total: int,
     ``total`` is the episode's step count (for the captions); the longer side of the
     panels is about ``target_px`` pixels; the last frame is held for a second. Every
     frame has the same size (captions get the lines the longest needs, at most three)
-    and the belief one scale for the whole animation.
+    and the belief one scale for the whole animation. What was written is read back
+    (every frame decoded): a file cut short by a full disk or a file-size limit is
+    removed, and is a one-line :class:`OutputError`.
     """
     path = check_animation_path(out)
     if not frames:
@@ -215,16 +218,41 @@ def render_animation(frames: Sequence[Frame], out: str | Path, *, total: int,
     images = [compose_frame(f, total=total, title=title, scale=scale,
                             side_by_side=side_by_side, belief=belief, levels=levels,
                             note_lines=note_lines, bar_label=bar_label) for f in frames]
-    if path.suffix.lower() == ".gif":
-        _write_gif(path, images, fps)
-    else:
-        import imageio.v3 as iio
+    try:
+        if path.suffix.lower() == ".gif":
+            _write_gif(path, images, fps)
+        else:
+            import imageio.v3 as iio
 
-        hold = max(1, round(fps))  # the last frame stays up about a second
-        stack = np.stack([_even(rgb(im)) for im in [*images, *[images[-1]] * hold]])
-        iio.imwrite(path, stack, extension=".mp4", plugin="FFMPEG", fps=fps,
-                    codec="libx264", macro_block_size=1, pixelformat="yuv420p")
+            hold = max(1, round(fps))  # the last frame stays up about a second
+            stack = np.stack([_even(rgb(im)) for im in [*images, *[images[-1]] * hold]])
+            iio.imwrite(path, stack, extension=".mp4", plugin="FFMPEG", fps=fps,
+                        codec="libx264", macro_block_size=1, pixelformat="yuv420p")
+        _check_written(path, len(images))
+    except (OSError, RuntimeError, ValueError) as exc:
+        with contextlib.suppress(OSError):
+            path.unlink()
+        raise OutputError(f"{path}: the animation could not be written whole "
+                          f"({' '.join(str(exc).split())[:160]}); nothing is kept (a full "
+                          "disk, or a file-size limit?)") from None
     return path
+
+
+def _check_written(path: Path, frames: int) -> None:
+    """Read ``path`` back: at least ``frames`` frames must decode (ValueError if not)."""
+    if path.suffix.lower() == ".gif":
+        from PIL import Image
+
+        with Image.open(path) as img:  # identical neighbours are merged: fewer frames
+            for i in range(getattr(img, "n_frames", 1)):
+                img.seek(i)
+                img.load()
+        return
+    import imageio_ffmpeg
+
+    decoded, _ = imageio_ffmpeg.count_frames_and_secs(str(path))
+    if decoded < frames:
+        raise ValueError(f"{decoded} of its {frames} frames decode")
 
 
 def _write_gif(path: Path, images: list[NDArray[np.uint8]], fps: float) -> None:

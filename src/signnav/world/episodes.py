@@ -14,7 +14,7 @@ Optional per-episode keys: ``view``, ``horizon``, ``seed``.
 from __future__ import annotations
 
 import json
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Annotated, Literal
 
@@ -46,8 +46,14 @@ class Episode:
     seed: int | None = None
 
     def to_dict(self) -> dict[str, object]:
-        d = {k: v for k, v in asdict(self).items() if v is not None}
-        d["start"] = list(self.start)
+        # By hand, not dataclasses.asdict (which deep-copies): a benchmark fingerprints
+        # every episode of a file, and a file may hold 100,000.
+        d: dict[str, object] = {"start": list(self.start), "goal": self.goal,
+                                "command": self.command}
+        for key in ("view", "horizon", "seed"):
+            value = getattr(self, key)
+            if value is not None:
+                d[key] = value
         return d
 
 

@@ -219,21 +219,27 @@ def json_depth(data: bytes | str) -> int:
     if not raw:
         return 0
     a = np.frombuffer(raw, dtype=np.uint8)
-    n = a.size
+    quotes = np.flatnonzero(a == 0x22)
     backslash = a == 0x5C
-    # A quote is escaped when an odd number of backslashes comes right before it.
-    index = np.arange(n, dtype=np.int32)
-    last_other = np.maximum.accumulate(np.where(backslash, np.int32(-1), index))
-    run = np.empty(n, dtype=np.int32)  # backslashes right before each byte
-    run[0] = 0
-    run[1:] = index[:-1] - last_other[:-1]
-    quote = (a == 0x22) & (run % 2 == 0)
-    # After an opening quote and before its closing one:
-    inside = (np.cumsum(quote, dtype=np.int32) - quote) % 2 == 1
-    opens = ((a == 0x5B) | (a == 0x7B)) & ~inside
-    closes = ((a == 0x5D) | (a == 0x7D)) & ~inside
-    depth = np.cumsum(opens.astype(np.int8) - closes.astype(np.int8), dtype=np.int32)
-    return int(max(0, depth.max()))
+    if quotes.size and backslash.any():
+        # A quote is escaped when an odd run of backslashes ends right before it.
+        edges = np.diff(np.concatenate(([0], backslash.view(np.int8), [0])))
+        starts, ends = np.flatnonzero(edges == 1), np.flatnonzero(edges == -1)
+        run = np.maximum(np.searchsorted(starts, quotes - 1, side="right") - 1, 0)
+        length = np.where((ends[run] == quotes) & (starts[run] < quotes),
+                          quotes - starts[run], 0) if starts.size else np.zeros_like(quotes)
+        quotes = quotes[length % 2 == 0]
+    opens = np.flatnonzero((a == 0x5B) | (a == 0x7B))
+    closes = np.flatnonzero((a == 0x5D) | (a == 0x7D))
+    if not opens.size:
+        return 0
+    # A bracket counts outside strings: after an even number of (unescaped) quotes.
+    opens = opens[np.searchsorted(quotes, opens) % 2 == 0]
+    closes = closes[np.searchsorted(quotes, closes) % 2 == 0]
+    steps = np.zeros(a.size, dtype=np.int8)
+    steps[opens] = 1
+    steps[closes] = -1
+    return int(max(0, np.cumsum(steps, dtype=np.int32).max()))
 
 
 def loads_json(data: bytes | str, what: str, error: type[SignnavError] = ConfigError, *,

@@ -317,7 +317,9 @@ class GridSensor:
     def __init__(self, grid_map: GridMap, *, view: int,
                  sensor: str | SensorSpec | None = None) -> None:
         self.map = grid_map
-        self.view = check_view(view)
+        # The window simulated: one larger than the map sees no more (and would cost its
+        # square in memory), one past MAX_VIEW is an error.
+        self.view = fit_view(view, grid_map.shape)
         self.spec = parse_sensor(sensor)
         if self.spec.directional and self.view < 3:
             raise ConfigError(f"the {self.spec} sensor needs view >= 3 (got {self.view}): "

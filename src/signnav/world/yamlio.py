@@ -108,34 +108,37 @@ class _Unreadable(YamlRefused):
 
 def _check_tree(root: yaml.Node | None) -> None:
     """Refuse aliases, a key twice in one mapping and nesting deeper than
-    :data:`MAX_YAML_DEPTH`, walking the composed nodes (no value is built yet)."""
-    if root is None:
-        return
+    :data:`MAX_YAML_DEPTH`, walking the composed nodes a level at a time (no value is
+    built yet; a file of 100,000 episodes is a million nodes)."""
     seen: set[int] = set()
-    stack: list[tuple[yaml.Node, int]] = [(root, 1)]
-    while stack:
-        node, depth = stack.pop()
-        if id(node) in seen:
-            # The composer hands out an anchored node again for each alias of it.
-            raise YamlRefused("an alias (*name) repeats an anchored value; signnav files do "
-                           "not use YAML anchors and aliases: write the value out",
-                           node.start_mark)
-        seen.add(id(node))
+    level: list[yaml.Node] = [root] if root is not None else []
+    depth = 1
+    while level:
         if depth > MAX_YAML_DEPTH:
-            raise _TooDeep(node.start_mark)
-        if isinstance(node, yaml.MappingNode):
-            keys: dict[tuple[str, str], yaml.Node] = {}
-            for key, value in node.value:
-                if isinstance(key, yaml.ScalarNode):
-                    ident = (key.tag, key.value)
-                    if ident in keys:
-                        raise YamlRefused(f"key {_key(key.value)!r} is given twice in one "
-                                       "mapping; keep one", key.start_mark)
-                    keys[ident] = key
-                stack.append((key, depth + 1))
-                stack.append((value, depth + 1))
-        elif isinstance(node, yaml.SequenceNode):
-            stack.extend((item, depth + 1) for item in node.value)
+            raise _TooDeep(level[0].start_mark)
+        below: list[yaml.Node] = []
+        for node in level:
+            if id(node) in seen:
+                # The composer hands out an anchored node again for each alias of it.
+                raise YamlRefused("an alias (*name) repeats an anchored value; signnav "
+                                  "files do not use YAML anchors and aliases: write the "
+                                  "value out", node.start_mark)
+            seen.add(id(node))
+            if isinstance(node, yaml.MappingNode):
+                keys: set[tuple[str, str]] = set()
+                for key, value in node.value:
+                    if isinstance(key, yaml.ScalarNode):
+                        ident = (key.tag, key.value)
+                        if ident in keys:
+                            raise YamlRefused(f"key {_key(key.value)!r} is given twice in "
+                                              "one mapping; keep one", key.start_mark)
+                        keys.add(ident)
+                    below.append(key)
+                    below.append(value)
+            elif isinstance(node, yaml.SequenceNode):
+                below.extend(node.value)
+        level = below
+        depth += 1
 
 
 def _compose(text: str) -> yaml.Node | None:
