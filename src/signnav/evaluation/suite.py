@@ -261,7 +261,6 @@ def _clip(text: str, n: int = 60) -> str:
     return shown if len(shown) <= n else shown[: n - 4] + "...'"
 
 
-@lru_cache(maxsize=32)
 def episode_fingerprints(spec: EnvSpec) -> tuple[str, ...]:
     """A fingerprint of each episode of ``spec`` together with its map, as they are now.
 

@@ -25,8 +25,10 @@ if TYPE_CHECKING:
 __all__ = ["COLOURS", "MAX_PIXELS", "PictureScaled", "build_map_figure", "figure_inches",
            "map_figure", "map_image", "render_map"]
 
-#: The largest picture drawn, in pixels (4000 x 4000): a larger map is drawn smaller.
-MAX_PIXELS = 16_000_000
+#: The largest picture drawn, in pixels (2000 x 2000): a larger map is drawn smaller.
+#: Matplotlib needs about 150 bytes a pixel to draw one, so this keeps ``map render``
+#: under 1 GB whatever the map (16 million pixels took 2 GB).
+MAX_PIXELS = 4_000_000
 
 
 class PictureScaled(UserWarning):
@@ -154,7 +156,12 @@ def build_map_figure(grid_map: GridMap, *, labels: bool = True,
         image = map_image(grid_map, rooms=rooms).copy()
         if goal is not None:
             image[grid_map.goal_mask(goal) & grid_map.free] = MARKS["goal"]
-        ax.imshow(image, interpolation="nearest")
+        # A map of more cells than the picture has pixels is drawn from every k-th cell
+        # (as nearest-neighbour drawing would show it), not resampled from all of them:
+        # matplotlib would hold a float RGBA copy of every cell.
+        k = max(1, math.ceil(math.sqrt(rows * cols / (fig_w * fig_h * dpi * dpi))))
+        ax.imshow(image[::k, ::k], interpolation="nearest",
+                  extent=(-0.5, cols - 0.5, rows - 0.5, -0.5))
         ax.set_xticks([])
         ax.set_yticks([])
         draw_signs(ax, signs, cell_pt=cell_pt)
