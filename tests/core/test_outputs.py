@@ -61,6 +61,7 @@ def test_an_animation_that_fits_is_kept_and_decodes(tmp_path: Path) -> None:
         assert getattr(img, "n_frames", 1) > 1
 
 
+@pytest.mark.slow
 def test_an_annotation_cut_short_is_an_error_and_leaves_nothing(tmp_path: Path) -> None:
     for name in ("tb3_sandbox.yaml", "tb3_sandbox.pgm"):
         (tmp_path / name).write_bytes((DATA / "nav2" / name).read_bytes())
