@@ -15,7 +15,9 @@ from pathlib import Path
 
 import pytest
 import typer.main
+from PIL import Image
 
+from signnav.buildings.annotate.drawn import draw_plan
 from signnav.cli import _load_commands, main
 from signnav.cli.app import app
 
@@ -126,8 +128,12 @@ def root(tmp_path_factory: pytest.TempPathFactory) -> Path:
     (root / "cases").mkdir()
     shutil.copy(DATA / "reasoning" / "corridor-odd-even.yaml", root / "cases")
     shutil.copy(ROBOT, root / "robot.yaml")
-    shutil.copy(DATA / "nav2" / "tb3_sandbox.yaml", root / "plan.yaml")
-    shutil.copy(DATA / "nav2" / "tb3_sandbox.pgm", root / "tb3_sandbox.pgm")
+    # a nav2 map of a drawn corridor with three offices a side (the tb3 sandbox is one
+    # arena round its pillars: no rooms to annotate)
+    Image.fromarray(draw_plan(pixel_m=0.05, rooms_a_side=3).image).save(root / "plan.pgm")
+    (root / "plan.yaml").write_text("image: plan.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n"
+                                    "negate: 0\noccupied_thresh: 0.65\nfree_thresh: 0.196\n",
+                                    encoding="utf-8")
     (root / "not-utf8.yaml").write_bytes(b"format: signnav-map/1\nname: \xff\xfe\x00bad\n")
     assert main(["bench", "--env", str(root / "b" / "corridor.yaml"), "--methods", "frontier",
                  "--workers", "1", "--quiet", "--out", str(root / "done")]) == 0

@@ -48,7 +48,7 @@ def test_the_aws_hospital_keeps_its_outside_out() -> None:
     b = annotated("hospital-aws.yaml")
     assert_a_building(b)
     m = b.map
-    assert len(m.rooms) >= 12
+    assert len(m.rooms) >= 18  # its wards, the rooms of the middle blocks, the corners
     # every room's floor and door lies on what the map saw as floor (254), not on the
     # unknown grey outside that the yaml's free_thresh calls free
     source = read_plan(PLANS / "hospital-aws.yaml")
@@ -74,7 +74,7 @@ def test_the_aws_hospital_keeps_its_outside_out() -> None:
 def test_the_willow_slam_map() -> None:
     b = annotated("willow-2010-02-18-0.10.yaml")
     assert_a_building(b)
-    assert len(b.map.rooms) >= 20
+    assert len(b.map.rooms) >= 28
 
 
 @pytest.mark.slow
@@ -82,7 +82,7 @@ def test_the_stage_hospital_drawing_without_a_scale(stage_plan: Path) -> None:
     b = annotate_file(stage_plan, AnnotateOptions(episodes=10, seed=5))
     assert_a_building(b)
     m = b.map
-    assert len(m.rooms) >= 40
+    assert len(m.rooms) >= 60
     scale = m.meta["generator"]["scale"]
     assert scale["stated"] is None
     assert scale["estimated"] == pytest.approx(0.045, rel=0.15)

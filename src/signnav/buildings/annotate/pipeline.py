@@ -31,7 +31,7 @@ from scipy import ndimage
 
 from signnav.buildings.annotate.morphology import skeleton
 from signnav.buildings.annotate.scale import DOOR_M, ScaleEstimate, estimate_scale
-from signnav.buildings.annotate.segment import ENTRANCE_M, clean_floor, largest, segment
+from signnav.buildings.annotate.segment import ENTRANCE_M, bridge, clean_floor, largest, segment
 from signnav.buildings.annotate.source import PlanSource, UnknownGrey, read_plan
 from signnav.buildings.annotate.walk import Numbering, number_plan
 from signnav.buildings.checks import check_building
@@ -61,6 +61,8 @@ _ESTIMATE_PIXELS = 1_500_000
 #: A map no larger than this on its longer side is in the ``small`` group.
 _SMALL_SIDE = 40
 _CROSS = ndimage.generate_binary_structure(2, 1)
+#: A part of the hub this many cells or larger is worth a room to keep it reachable.
+_MIN_PART = 4
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -226,8 +228,7 @@ def _floor_grid(source: PlanSource, pixel_m: float, o: AnnotateOptions
         raise MapFormatError(f"{source.source}: found no floor large enough for a building "
                              f"({fl.floor.sum() * px_m2:.1f} m2 of free space at "
                              f"{pixel_m:.3g} m a pixel)")
-    seg = segment(fl.floor, cell_w, door_width=o.door_width, max_room_m2=o.max_room_m2,
-                  corridor_m=None)
+    seg = segment(fl.floor, cell_w, door_width=o.door_width, max_room_m2=o.max_room_m2)
     ys, xs = np.nonzero(fl.floor)
     factor = _final_factor((int(ys.max() - ys.min() + 3) * work,
                             int(xs.max() - xs.min() + 3) * work), o.max_cells, work)
@@ -247,9 +248,37 @@ def _floor_grid(source: PlanSource, pixel_m: float, o: AnnotateOptions
     room_of = np.zeros(int(seg.labels.max()) + 1, dtype=np.int32)
     for i, room in enumerate(seg.rooms, start=1):
         room_of[sorted(room)] = i
-    rooms = np.where(kept, room_of[labels], -1).astype(np.int32)
+    rooms = _join_hub(kept, np.where(kept, room_of[labels], -1).astype(np.int32))
     return _Grid(free=kept, rooms=rooms, factor=factor, top=top * work, left=left * work), \
         dropped
+
+
+def _join_hub(free: NDArray[np.bool_], rooms: NDArray[np.int32]) -> NDArray[np.int32]:
+    """``rooms`` (0 the hub) less the rooms that are the only way between parts of the
+    hub on the final grid (downsampling can close a passage the working grid had open
+    beside a room): while a part of the hub of ``_MIN_PART`` cells or more is cut off from
+    the largest, the rooms on the shortest way between them go back to the hub."""
+    rooms = rooms.copy()
+    while True:
+        parts, n = ndimage.label(free & (rooms == 0), _CROSS)
+        if n <= 1:
+            return rooms
+        sizes = np.bincount(parts.ravel())
+        sizes[0] = 0
+        main = int(sizes.argmax())
+        # nodes: the hub's parts as -1, -2, ..., the rooms by their number
+        nodes = np.where(parts > 0, -parts, np.where(rooms > 0, rooms, 0))
+        adj: dict[int, set[int]] = {int(v): set() for v in np.unique(nodes) if v != 0}
+        for a, b in ((nodes[:, :-1], nodes[:, 1:]), (nodes[:-1, :], nodes[1:, :])):
+            ok = (a != 0) & (b != 0) & (a != b)
+            for x, y in np.unique(np.stack([a[ok], b[ok]], axis=1), axis=0).tolist():
+                adj[x].add(y)
+                adj[y].add(x)
+        big = {-k for k in range(1, n + 1) if k != main and sizes[k] >= _MIN_PART}
+        path = bridge(adj, {-main}, big, {int(r) for r in np.unique(rooms) if r > 0})
+        if not path:
+            return rooms
+        rooms[np.isin(rooms, path)] = 0
 
 
 def _seal(grid: _Grid) -> tuple[NDArray[np.int8], NDArray[np.bool_], dict[Cell, Cell], int]:

@@ -116,9 +116,13 @@ def _image_grey(p: Path) -> NDArray[np.float64]:
             top = 65535.0 if mode.startswith("I;16") or raw.max() > 255 else 255.0
             grey: NDArray[np.float64] = np.clip(raw * (255.0 / top), 0, 255)
             return grey
-        rgba = np.asarray(img.convert("RGBA"), dtype=np.float64)
+        if mode == "L":
+            plain: NDArray[np.float64] = np.asarray(img, dtype=np.uint8).astype(np.float64)
+            return plain
+        rgba = np.asarray(img.convert("RGBA"), dtype=np.uint8)
     alpha = rgba[..., 3] / 255.0
-    out: NDArray[np.float64] = rgba[..., :3].mean(axis=-1) * alpha + 255.0 * (1.0 - alpha)
+    mean = rgba[..., :3].sum(axis=-1, dtype=np.float64) / 3.0
+    out: NDArray[np.float64] = mean * alpha + 255.0 * (1.0 - alpha)
     return out
 
 

@@ -14,7 +14,7 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy import ndimage
 
-from signnav.buildings.annotate.morphology import skeleton, watershed
+from signnav.buildings.annotate.morphology import neighbours8, prune, skeleton, watershed
 from signnav.buildings.floor import RoomSlot
 from signnav.buildings.layouts import Plan, Rect, Segment
 from signnav.buildings.numbering import NumberingBlock, number_rooms
@@ -25,24 +25,6 @@ __all__ = ["Numbering", "number_plan"]
 Numbering = Literal["sequential", "odd-even", "wings"]
 _SQUARE = np.ones((3, 3), dtype=bool)
 _STEPS = [(dr, dc) for dr in (-1, 0, 1) for dc in (-1, 0, 1) if dr or dc]
-
-
-def _neighbours8(mask: NDArray[np.bool_]) -> NDArray[np.int32]:
-    counts = ndimage.convolve(mask.astype(np.int32), np.ones((3, 3), dtype=np.int32),
-                              mode="constant")
-    out: NDArray[np.int32] = np.where(mask, counts - 1, 0).astype(np.int32)
-    return out
-
-
-def _prune(skel: NDArray[np.bool_], length: int) -> NDArray[np.bool_]:
-    """Remove end pixels ``length`` times (spurs of the thinning), unless nothing is left."""
-    out = skel.copy()
-    for _ in range(length):
-        ends = out & (_neighbours8(out) <= 1)
-        if ends.all() or not ends.any() or (out & ~ends).sum() < 2:
-            break
-        out &= ~ends
-    return out
 
 
 def _walk(skel: NDArray[np.bool_], start: Cell) -> tuple[NDArray[np.int32], NDArray[np.int32],
@@ -156,7 +138,7 @@ def _first(skel: NDArray[np.bool_], corridor: NDArray[np.bool_], lobby: Cell) ->
     ring with no end."""
     from signnav.planning.bfs import bfs_distances
 
-    ends = np.argwhere(skel & (_neighbours8(skel) == 1))
+    ends = np.argwhere(skel & (neighbours8(skel) == 1))
     if not len(ends):
         return lobby
     dist = bfs_distances(corridor, [lobby])
@@ -171,7 +153,7 @@ def number_plan(corridor: NDArray[np.bool_], front: dict[Cell, Cell], *, numberi
                 start: int, prefix: str, cell_m: float) -> tuple[Plan, dict[Cell, str]]:
     """The plan (lobby, sign sites, starts, one segment a wing) and the room ids."""
     clearance = ndimage.distance_transform_edt(corridor)
-    skel = _prune(skeleton(corridor), max(2, round(1.5 / cell_m)))
+    skel = prune(skeleton(corridor), max(2, round(1.5 / cell_m)))
     skel_cells = np.argwhere(skel)
     best = skel_cells[int(clearance[skel].argmax())]
     lobby = (int(best[0]), int(best[1]))
@@ -218,8 +200,8 @@ def number_plan(corridor: NDArray[np.bool_], front: dict[Cell, Cell], *, numberi
         blocks = [NumberingBlock(wings=tuple(s.wing for s in segments),
                                  scheme="sequential" if numbering == "sequential"
                                  else "odd-even", start=start, prefix=prefix)]
-    junctions = skel & (_neighbours8(skel) >= 3)
+    junctions = skel & (neighbours8(skel) >= 3)
     sites = _sites(junctions, lobby, spacing=max(3, round(2.0 / cell_m)))
-    ends = [(int(r), int(c)) for r, c in np.argwhere(skel & (_neighbours8(skel) == 1))]
+    ends = [(int(r), int(c)) for r, c in np.argwhere(skel & (neighbours8(skel) == 1))]
     plan = Plan((rows, cols), segments, (), lobby, tuple(sites), tuple([*sites, *ends]))
     return plan, number_rooms(plan, slots, blocks)

@@ -1,8 +1,8 @@
 format: signnav-episodes/1
 map: "willow-odd-even"
 episodes:
-  - {start: [121,  75], goal: "134", command: "Navigate to room 134"}
-  - {start: [73,  15], goal: "127", command: "Take me to room 127"}
-  - {start: [72,  32], goal: "125", command: "Go to room 125"}
-  - {start: [121,  75], goal: "132", command: "Take me to room 132"}
-  - {start: [52,  42], goal: "105", command: "Navigate to room 105"}
+  - {start: [121,  75], goal: "148", command: "Navigate to room 148"}
+  - {start: [76,  30], goal: "133", command: "Take me to room 133"}
+  - {start: [93,  55], goal: "137", command: "Go to room 137"}
+  - {start: [121,  75], goal: "146", command: "Take me to room 146"}
+  - {start: [52,  42], goal: "108", command: "Navigate to room 108"}

@@ -1,13 +1,13 @@
 format: signnav-episodes/1
 map: "hospital-aws"
 episodes:
-  - {start: [31,  41], goal: "113", command: "Take me to room 113"}
-  - {start: [122,  12], goal: "112", command: "Navigate to room 112"}
-  - {start: [20,  47], goal: "115", command: "Find room 115"}
-  - {start: [31,  41], goal: "110", command: "Navigate to room 110"}
-  - {start: [142,  14], goal: "106", command: "Find room 106"}
-  - {start: [89,  72], goal: "103", command: "Navigate to room 103"}
-  - {start: [31,  41], goal: "114", command: "Navigate to room 114"}
-  - {start: [137,  31], goal: "108", command: "Take me to room 108"}
-  - {start: [41,  69], goal: "102", command: "Take me to room 102"}
-  - {start: [31,  41], goal: "109", command: "Take me to room 109"}
+  - {start: [31,  41], goal: "111", command: "Take me to room 111"}
+  - {start: [51,  24], goal: "126", command: "Navigate to room 126"}
+  - {start: [16,  35], goal: "130", command: "Find room 130"}
+  - {start: [31,  41], goal: "107", command: "Navigate to room 107"}
+  - {start: [98,  41], goal: "112", command: "Find room 112"}
+  - {start: [74,  56], goal: "103", command: "Navigate to room 103"}
+  - {start: [31,  41], goal: "124", command: "Navigate to room 124"}
+  - {start: [153,  75], goal: "118", command: "Take me to room 118"}
+  - {start: [34,  33], goal: "105", command: "Take me to room 105"}
+  - {start: [31,  41], goal: "128", command: "Go to room 128"}
