@@ -22,7 +22,8 @@ from signnav.world.env import NavEnv
 from signnav.world.episodes import EpisodeSet, load_episodes
 from signnav.world.files import read_text
 from signnav.world.grid import GridMap
-from signnav.world.mapfile import loads_map
+from signnav.world.levels import MultiLevelMap
+from signnav.world.mapfile import loads_building, loads_map
 from signnav.world.yamlio import safe_load
 
 __all__ = [
@@ -34,6 +35,7 @@ __all__ = [
     "load_env",
     "load_env_episodes",
     "make_env",
+    "resolve_building",
     "resolve_map",
 ]
 
@@ -118,6 +120,15 @@ def _is_nav2_yaml(path: Path) -> bool:
 def resolve_map(name_or_path: str) -> tuple[str, GridMap]:
     """A built-in environment name, a ``signnav-map/1`` file or a nav2 ``map.yaml``
     -> (display name, map)."""
+    name, found = resolve_building(name_or_path)
+    if isinstance(found, MultiLevelMap):
+        raise MapFormatError(f"{name_or_path}: the map has {len(found.levels)} levels; this "
+                             "command takes a map of one floor")
+    return name, found
+
+
+def resolve_building(name_or_path: str) -> tuple[str, GridMap | MultiLevelMap]:
+    """:func:`resolve_map`, and a ``signnav-map/1`` file of levels too."""
     if name_or_path in ENV_NAMES:
         return name_or_path, load_env(name_or_path)
     path = Path(name_or_path)
@@ -130,8 +141,8 @@ def resolve_map(name_or_path: str) -> tuple[str, GridMap]:
 
         m = load_nav2(path)
         return m.name, m
-    m = loads_map(read_text(path, "map file", MapFormatError), source=str(path))
-    return m.name, m
+    b = loads_building(read_text(path, "map file", MapFormatError), source=str(path))
+    return b.name, b
 
 
 def make_env(name: str, **kwargs: Any) -> NavEnv:

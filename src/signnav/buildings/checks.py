@@ -20,12 +20,14 @@ from scipy import ndimage
 from signnav.buildings.signs import RoomDistances, shortening_directions
 from signnav.errors import SignnavError
 from signnav.planning.bfs import bfs_distances
+from signnav.planning.levels import level_distances
 from signnav.text.signs import SignClause, parse_sign, rooms_named
 from signnav.world.cells import Cell, CellKind
 from signnav.world.grid import GridMap, reach_mask
+from signnav.world.levels import LevelCell, MultiLevelMap
 
-__all__ = ["BuildingCheckError", "FloorReport", "check_building", "check_floor",
-           "check_reachable", "check_signs", "room_floors"]
+__all__ = ["BuildingCheckError", "FloorReport", "LevelsReport", "check_building", "check_floor",
+           "check_levels", "check_reachable", "check_signs", "room_floors"]
 
 
 class BuildingCheckError(SignnavError, ValueError):
@@ -165,15 +167,20 @@ class FloorReport:
         return out
 
 
-def check_floor(grid_map: GridMap, start: Cell | None = None) -> FloorReport:
-    """Unreachable free floor, rooms without a door and doors without a room."""
+def check_floor(grid_map: GridMap, start: Cell | None = None, *,
+                reached: NDArray[np.bool_] | None = None) -> FloorReport:
+    """Unreachable free floor, rooms without a door and doors without a room.
+
+    ``reached`` (the cells some way from the start reaches: on a level of a building,
+    through stairs and lifts) replaces the search from ``start``."""
     start = start if start is not None else grid_map.defaults.start
     free = grid_map.free
     door = grid_map.kinds == CellKind.DOOR
-    if start is None or not free[start]:
+    if reached is None and start is not None and free[start]:
+        reached = bfs_distances(free, [start]) >= 0
+    if reached is None:
         unreachable = 0  # check_reachable says what is wrong with the start
     else:
-        reached = bfs_distances(free, [start]) >= 0
         parts, _n = ndimage.label(free & ~reached, _CROSS)
         behind = np.unique(parts[ndimage.binary_dilation(door, _CROSS) & (parts > 0)])
         unreachable = int(((parts > 0) & ~np.isin(parts, behind)).sum())
@@ -183,3 +190,52 @@ def check_floor(grid_map: GridMap, start: Cell | None = None) -> FloorReport:
     no_room = tuple((int(r), int(c)) for r, c in np.argwhere(door)
                     if (int(r), int(c)) not in labelled)
     return FloorReport(unreachable, no_door, no_room)
+
+
+@dataclass(frozen=True, slots=True)
+class LevelsReport:
+    """What :func:`check_levels` found on a building of levels: each level's
+    :class:`FloorReport` (reachability through stairs and lifts from the start), the
+    rooms and the link cells no way from the start reaches."""
+
+    floors: tuple[int, ...]
+    levels: tuple[FloorReport, ...]
+    rooms_unreached: tuple[str, ...]
+    links_unreached: tuple[tuple[int, Cell], ...]
+
+    def problems(self) -> list[str]:
+        out = []
+        for floor, report in zip(self.floors, self.levels, strict=True):
+            out += [f"floor {floor}: {p}" for p in report.problems()]
+        if self.rooms_unreached:
+            shown = ", ".join(self.rooms_unreached[:8])
+            more = f" (and {len(self.rooms_unreached) - 8} more)" \
+                if len(self.rooms_unreached) > 8 else ""
+            out.append(f"{len(self.rooms_unreached)} rooms cannot be reached from the start by "
+                       f"any stairs or lift: {shown}{more}")
+        for floor, cell in self.links_unreached:
+            out.append(f"the link cell {list(cell)} on floor {floor} cannot be reached from "
+                       "the start")
+        return out
+
+
+def check_levels(building: MultiLevelMap, start: LevelCell | None = None) -> LevelsReport:
+    """Per level, :func:`check_floor` with reachability across links from ``start``
+    (default the map's start); rooms and link cells nothing reaches."""
+    if start is None and building.defaults.start is not None:
+        start = (building.start_level or 0, building.defaults.start)
+    if start is None:
+        reached = None
+    else:
+        reached = level_distances(building.free, building.links, [start]) >= 0
+    reports = tuple(check_floor(lv.map, reached=None if reached is None else reached[i])
+                    for i, lv in enumerate(building.levels))
+    rooms: tuple[str, ...] = ()
+    links: tuple[tuple[int, Cell], ...] = ()
+    if reached is not None:
+        rooms = tuple(room for room, cells in building.rooms.items()
+                      if not any((reach_mask(building.free[lv], [c]) & reached[lv]).any()
+                                 for lv, c in cells))
+        links = tuple((building.floors[lv], cell) for link in building.links
+                      for lv, cell in link.cells if not reached[lv][cell])
+    return LevelsReport(building.floors, reports, rooms, links)

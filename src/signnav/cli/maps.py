@@ -8,13 +8,14 @@ import typer
 from rich.console import Console
 from rich.text import Text
 
-from signnav.buildings.catalog import resolve_map
+from signnav.buildings.catalog import resolve_building
 from signnav.cli.app import map_app
 from signnav.cli.common import emit_json
 from signnav.safe_text import safe_markup, safe_text
 from signnav.text.signs import SIGN_STYLES
 from signnav.world.cells import CellKind
 from signnav.world.grid import GridMap
+from signnav.world.levels import MultiLevelMap
 
 _STYLE = {CellKind.FREE: ("·", "grey50"), CellKind.WALL: ("█", "white"),
           CellKind.DOOR: ("▒", "dark_orange3")}
@@ -42,10 +43,15 @@ def check(
         "--strict", help="Exit with status 1 when a warning is found.")] = False,
 ) -> None:
     """Validate a map file (errors name the line and what to change); warn about free
-    floor nobody can reach, rooms without a door and doors without a room."""
+    floor nobody can reach, rooms without a door and doors without a room, and, in a
+    building of levels, rooms and stairs or lifts no way from the start reaches."""
     from signnav.buildings.checks import check_floor
 
-    _, grid_map = resolve_map(path)
+    _, found = resolve_building(path)
+    if isinstance(found, MultiLevelMap):
+        _check_levels(path, found, as_json=as_json, strict=strict)
+        return
+    grid_map = found
     info = summary(grid_map)
     report = check_floor(grid_map)
     warnings = report.problems()
@@ -65,7 +71,39 @@ def check(
         raise typer.Exit(1)
 
 
-def draw(grid_map: GridMap) -> Text:
+def _check_levels(path: str, building: MultiLevelMap, *, as_json: bool, strict: bool) -> None:
+    from signnav.buildings.checks import check_levels
+
+    report = check_levels(building)
+    warnings = report.problems()
+    rows, cols = building.shape
+    levels = [{"floor": lv.floor, "name": lv.name, **{k: v for k, v in summary(lv.map).items()
+                                                        if k not in ("name", "rows", "cols")}}
+              for lv in building.levels]
+    links = [{"kind": link.kind, "cost": link.cost,
+              "cells": [[building.floors[lv], r, c] for lv, (r, c) in link.cells]}
+             for link in building.links]
+    if as_json:
+        emit_json({"ok": True, "name": building.name, "rows": rows, "cols": cols,
+                   "floors": list(building.floors), "levels": levels, "links": links,
+                   "rooms": len(building.rooms),
+                   "signs": sum(len(lv.map.signs) for lv in building.levels),
+                   "rooms_unreached": list(report.rooms_unreached), "warnings": warnings})
+    else:
+        stairs = sum(link.kind == "stairs" for link in building.links)
+        Console(soft_wrap=True).print(
+            f"[green]ok[/] {safe_markup(path)}: {safe_markup(repr(building.name))}, "
+            f"{len(building.levels)} levels (floors "
+            f"{', '.join(str(f) for f in building.floors)}) of {rows} x {cols}, "
+            f"{len(building.rooms)} rooms, {stairs} stairs, {len(building.links) - stairs} lifts")
+        for w in warnings:
+            Console(stderr=True).print(f"warning: {safe_text(path)}: {safe_text(w)}",
+                                       markup=False, highlight=False, soft_wrap=True)
+    if strict and warnings:
+        raise typer.Exit(1)
+
+
+def draw(grid_map: GridMap, links: dict[tuple[int, int], str] | None = None) -> Text:
     """The map as coloured terminal text: rooms in cyan, signs in blue."""
     text = Text()
     labelled = grid_map.label_index >= 0
@@ -75,6 +113,9 @@ def draw(grid_map: GridMap) -> Text:
             if labelled[r, c]:
                 lab = grid_map.labels[(r, c)]
                 char, style = ("R", "bold cyan") if lab.room else ("S", "bold blue")
+            if links and (r, c) in links:
+                char, style = ("L", "bold magenta") if links[(r, c)] == "lift" \
+                    else ("=", "bold magenta")
             text.append(char, style=style)
         text.append("\n")
     return text
@@ -83,12 +124,26 @@ def draw(grid_map: GridMap) -> Text:
 @map_app.command("show")
 def show(path: Annotated[str, typer.Argument(
         help="A signnav-map/1 file or a nav2 map.yaml.")]) -> None:
-    """Draw a map in the terminal, then list its labels."""
-    _, grid_map = resolve_map(path)
+    """Draw a map in the terminal (each level of a building, its stairs ``=`` and lifts
+    ``L``), then list its labels."""
+    _, found = resolve_building(path)
     console = Console()
-    console.print(f"[bold]{safe_markup(grid_map.name)}[/] "
-                  f"({grid_map.shape[0]} x {grid_map.shape[1]})")
-    console.print(draw(grid_map), end="")
+    if isinstance(found, MultiLevelMap):
+        console.print(f"[bold]{safe_markup(found.name)}[/] ({len(found.levels)} levels of "
+                      f"{found.shape[0]} x {found.shape[1]})")
+        for i, level in enumerate(found.levels):
+            links = {cell: link.kind for link in found.links for lv, cell in link.cells
+                     if lv == i}
+            console.print(f"[bold]{safe_markup(level.title)}[/]")
+            _show(console, level.map, links)
+        return
+    console.print(f"[bold]{safe_markup(found.name)}[/] "
+                  f"({found.shape[0]} x {found.shape[1]})")
+    _show(console, found, {})
+
+
+def _show(console: Console, grid_map: GridMap, links: dict[tuple[int, int], str]) -> None:
+    console.print(draw(grid_map, links), end="")
     for (r, c), lab in grid_map.labels.items():
         parts = [f"room {lab.room}" if lab.room else "", f"sign {lab.sign!r}" if lab.sign else ""]
         console.print(f"  [{r}, {c}] " + safe_text("; ".join(p for p in parts if p)),

@@ -25,8 +25,8 @@ from signnav.perception import parse_perception
 from signnav.policies.base import Policy, split_method
 from signnav.reasoning.base import Reasoner
 from signnav.safe_text import safe_markup
-from signnav.world.cells import Action
 from signnav.world.episodes import Episode, EpisodeSet, load_episodes
+from signnav.world.levels import Move
 from signnav.world.observation import parse_sensor
 
 if TYPE_CHECKING:
@@ -127,7 +127,7 @@ def run(
     with _watcher(console, watch and not as_json, f"{method} on {name}", watch_delay) as view_:
         observers = [o for o in (capture, view_) if o is not None]
 
-        def observe(moves: int, policy: Policy, action: Action | None) -> None:
+        def observe(moves: int, policy: Policy, action: Move | None) -> None:
             for o in observers:
                 o(moves, policy, action)
 

@@ -9,12 +9,13 @@ from typing import TYPE_CHECKING, Any
 from signnav.evaluation.metrics import EndReason, EpisodeRecord, spl
 from signnav.perception import Perception, PerceptionSpec, make_perception
 from signnav.planning.bfs import shortest_length
+from signnav.planning.levels import level_shortest_length
 from signnav.policies.base import Policy, Task, build_policy
 from signnav.reasoning.base import GroundTruthReasoner
-from signnav.world.cells import Action
 from signnav.world.env import NavEnv
 from signnav.world.episodes import Episode
 from signnav.world.grid import GridMap
+from signnav.world.levels import Move, MultiLevelMap
 from signnav.world.observation import SensorSpec
 
 if TYPE_CHECKING:
@@ -24,11 +25,11 @@ __all__ = ["Observer", "run_episode"]
 
 #: Called after each decision with the steps taken before it, the policy and its action
 #: (``None`` when the policy gave up); for pictures. Its time is not counted per step.
-Observer = Callable[[int, Policy, Action | None], None]
+Observer = Callable[[int, Policy, Move | None], None]
 
 
 def run_episode(
-    grid_map: GridMap,
+    grid_map: GridMap | MultiLevelMap,
     episode: Episode,
     *,
     method: str | Policy = "frontier",
@@ -51,6 +52,10 @@ def run_episode(
     sensor model (default ``window``; see :mod:`signnav.world.observation`) and
     ``perception`` what the policy makes of it (``truth``, the default, or ``ocr``, which
     needs the camera sensor; see :mod:`signnav.perception`).
+
+    On a building of levels the episode starts on the episode's ``floor`` (else the
+    map's), the shortest length counts each ride at its link's cost, and the record's
+    ``extra["levels"]`` holds the level of each cell of its path.
     """
     view = view if view is not None else episode.view
     horizon = horizon if horizon is not None else episode.horizon
@@ -60,16 +65,26 @@ def run_episode(
         perception, str | PerceptionSpec) else make_perception(perception,
                                                                sensor=env.sensor.spec)
     eyes.reset(grid_map.shape)
-    obs, _ = env.reset(seed=seed, options={"start": episode.start, "goal": episode.command})
+    options_: dict[str, Any] = {"start": episode.start, "goal": episode.command}
+    if episode.floor is not None:
+        options_["floor"] = episode.floor
+    obs, _ = env.reset(seed=seed, options=options_)
     name, policy, reasoner = build_policy(method, reasoner=reasoner, ground_truth=grid_map,
                                           options=options)
     if isinstance(reasoner, GroundTruthReasoner):
         reasoner.attach(grid_map, env.goal, seed)  # a measuring device reads the true map
     task = Task(goal=env.goal, command=env.command, shape=grid_map.shape, view=env.view,
-                horizon=env.horizon, seed=seed)
+                horizon=env.horizon, seed=seed, floors=env.building.floors if env.multilevel
+                else ())
     start = env.position
-    shortest = shortest_length(grid_map.free, start, env.goal_mask)
+    if env.multilevel:
+        building = env.building
+        shortest = level_shortest_length(building.free, building.links, (env.level, start),
+                                         env.goal_masks)
+    else:
+        shortest = shortest_length(env.map.free, start, env.goal_mask)
     path = [start]
+    levels = [env.level]
     usage0 = _usage(reasoner)
     reason: EndReason
     decide_s = 0.0
@@ -94,6 +109,7 @@ def run_episode(
                 break
             obs, _, terminated, truncated, _info = env.step(action)
             path.append(env.position)
+            levels.append(env.level)
             if terminated:
                 reason = "reached"
                 break
@@ -104,6 +120,8 @@ def run_episode(
     steps = env.steps
     stats = policy.stats
     extra = dict(stats.extra)
+    if env.multilevel:
+        extra["levels"] = levels if keep_path else []
     usage1 = _usage(reasoner)
     if usage1:
         extra["usage"] = {k: usage1[k] - usage0.get(k, 0) for k in usage1}

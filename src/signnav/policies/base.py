@@ -16,6 +16,7 @@ from signnav.registry import Registry, split_spec
 from signnav.world.cells import ACTION_DELTAS, Action, Cell, action_between
 from signnav.world.env import Observation
 from signnav.world.grid import GridMap
+from signnav.world.levels import Move, MultiLevelMap
 
 if TYPE_CHECKING:
     from signnav.reasoning.base import Reasoner
@@ -48,6 +49,9 @@ class Task:
     view: int
     horizon: int
     seed: int = 0
+    #: The floor number of each level, lowest first, in a building of levels (what a
+    #: lift's panel shows); ``()`` on a single floor.
+    floors: tuple[int, ...] = ()
 
 
 @dataclass(slots=True)
@@ -72,7 +76,7 @@ class Policy(Protocol):
 
     def reset(self, task: Task) -> None: ...
 
-    def act(self, obs: Observation) -> Action | None: ...
+    def act(self, obs: Observation) -> Move | None: ...
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -84,7 +88,7 @@ class PolicySetup:
     """
 
     reasoner: Reasoner | None = None
-    ground_truth: GridMap | None = None
+    ground_truth: GridMap | MultiLevelMap | None = None
     options: Mapping[str, Any] = field(default_factory=dict)
 
 
@@ -157,7 +161,7 @@ def split_method(spec: str) -> tuple[str, dict[str, Any]]:
 
 
 def build_policy(method: str | Policy, *, reasoner: Reasoner | None,
-                 ground_truth: GridMap | None,
+                 ground_truth: GridMap | MultiLevelMap | None,
                  options: Mapping[str, Any] | None = None) -> tuple[str, Policy, Reasoner | None]:
     """The policy a method spec names (or ``method`` itself), its name for records, and
     the reasoner it asks: ``rules`` when the method needs one and none is given."""

@@ -1,4 +1,8 @@
-"""The oracle: shortest paths on the true map. The upper bound, SPL 1 by construction."""
+"""The oracle: shortest paths on the true map. The upper bound, SPL 1 by construction.
+
+In a building of levels it descends the distance field of every level at once, riding a
+link where that is shorter (each ride at its cost, as the shortest length counts it).
+"""
 
 from __future__ import annotations
 
@@ -10,10 +14,12 @@ from numpy.typing import NDArray
 from signnav.errors import ConfigError
 from signnav.options import build_config
 from signnav.planning.bfs import bfs_distances
+from signnav.planning.levels import descend, level_distances
 from signnav.policies.base import POLICIES, PolicySetup, PolicyStats, Task, method_options
 from signnav.world.cells import DELTAS, Action
 from signnav.world.env import Observation
 from signnav.world.grid import GridMap
+from signnav.world.levels import Move, MultiLevelMap
 
 __all__ = ["OracleConfig", "OraclePolicy"]
 
@@ -26,18 +32,26 @@ class OracleConfig:
 class OraclePolicy:
     """Descends the true distance-to-goal field (one multi-source BFS an episode)."""
 
-    def __init__(self, world: GridMap) -> None:
+    def __init__(self, world: GridMap | MultiLevelMap) -> None:
         self.world = world
         self.stats = PolicyStats()
         self._dist: NDArray[np.int32] = np.zeros((1, 1), dtype=np.int32)
 
     def reset(self, task: Task) -> None:
         self.stats = PolicyStats()
+        if isinstance(self.world, MultiLevelMap):
+            goals = np.argwhere(self.world.goal_mask(task.goal))
+            self._dist = level_distances(self.world.free, self.world.links,
+                                         [(int(lv), (int(r), int(c))) for lv, r, c in goals])
+            return
         goals = np.argwhere(self.world.goal_mask(task.goal))
         self._dist = bfs_distances(self.world.free, [(int(r), int(c)) for r, c in goals])
 
-    def act(self, obs: Observation) -> Action | None:
+    def act(self, obs: Observation) -> Move | None:
         r, c = (int(v) for v in obs["position"])
+        if isinstance(self.world, MultiLevelMap):
+            return descend(self._dist, self.world.link_index, self.world.links,
+                           int(obs["level"]), (r, c))
         d = self._dist[r, c]
         if d <= 0:
             return None

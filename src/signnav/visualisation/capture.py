@@ -26,8 +26,9 @@ from numpy.typing import NDArray
 from signnav.agent.memory import AgentMemory
 from signnav.errors import ConfigError
 from signnav.policies.base import Believes, Policy
-from signnav.world.cells import Action, Cell
+from signnav.world.cells import Cell
 from signnav.world.grid import Label
+from signnav.world.levels import Move
 
 if TYPE_CHECKING:
     from signnav.evaluation.metrics import EpisodeRecord
@@ -118,7 +119,7 @@ class EpisodeCapture:
         """Decisions recorded."""
         return len(self._steps)
 
-    def __call__(self, moves: int, policy: Policy, action: Action | None) -> None:
+    def __call__(self, moves: int, policy: Policy, action: Move | None) -> None:
         memory = getattr(policy, "memory", None)
         if not isinstance(memory, AgentMemory):
             raise ConfigError(f"{type(policy).__name__} keeps no seen grid to draw; "

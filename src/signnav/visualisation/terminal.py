@@ -19,7 +19,8 @@ from numpy.typing import NDArray
 from signnav.agent.memory import AgentMemory
 from signnav.policies.base import Believes, Policy
 from signnav.safe_text import safe_markup, safe_text
-from signnav.world.cells import Action, Cell, CellKind
+from signnav.world.cells import Cell, CellKind
+from signnav.world.levels import Move
 
 if TYPE_CHECKING:
     from rich.console import Console
@@ -103,7 +104,7 @@ class TerminalView:
             self.live.stop()
             self.live = None
 
-    def __call__(self, moves: int, policy: Policy, action: Action | None) -> None:
+    def __call__(self, moves: int, policy: Policy, action: Move | None) -> None:
         memory = getattr(policy, "memory", None)
         view = policy.belief_view() if isinstance(policy, Believes) else None
         calls = policy.stats.llm_calls

@@ -21,6 +21,21 @@ With a directional sensor (``cone:...``, see :mod:`signnav.world.observation`) t
 sees only what lies ahead, and an action in a direction other than the heading turns the
 agent in place to face it, costing a step (any turn, 90 or 180 degrees, is one step);
 the same action again then moves.
+
+On a building of several levels (a :class:`~signnav.world.levels.MultiLevelMap`) the
+agent sees and moves on its current level, and the observation also has:
+
+    ``level``      int: the index of the agent's level (0 = the lowest; the task's
+                   ``floors`` give each level's floor number);
+    ``links``      the stairs and lifts in view: a tuple of ``{"cell", "kind", "levels"}``
+                   (``kind`` is ``stairs`` or ``lift``, ``levels`` a 0/1 mask of the levels
+                   the link serves).
+
+Two more actions, :class:`~signnav.world.levels.LevelAction` ``ASCEND`` (4) and
+``DESCEND`` (5), take the link on the agent's cell one stop up or down; a ride costs the
+link's ``cost`` steps a floor (``steps`` and the reward count them). Off a link, or past
+its top or bottom, they leave the agent where it is and cost a step, as a bump does.
+The ``floor`` reset option (a floor number) says on which level the agent starts.
 """
 
 from __future__ import annotations
@@ -38,6 +53,7 @@ from signnav.registry import closest
 from signnav.text.goals import extract_goal
 from signnav.world.cells import DELTAS, Action, Cell
 from signnav.world.grid import GridMap
+from signnav.world.levels import LevelAction, MultiLevelMap, as_levels, is_level_action
 from signnav.world.observation import GridSensor, SensorSpec, check_view, fit_view
 
 __all__ = ["DEFAULT_HORIZON", "DEFAULT_VIEW", "NavEnv", "Observation", "resolve_goal"]
@@ -62,7 +78,7 @@ class NavEnv(gym.Env[Observation, np.int64]):
     """Navigate a partially observed building to a goal room.
 
     Args:
-        grid_map: The ground-truth map.
+        grid_map: The ground-truth map: one floor, or a building of levels.
         goal: The goal room id, or a command naming it ("Go to room 621").
         start: Start cell; default the map's ``defaults.start``, else a seeded random free cell.
         view: Window size k (odd); default the map's, else 3.
@@ -75,7 +91,7 @@ class NavEnv(gym.Env[Observation, np.int64]):
 
     def __init__(
         self,
-        grid_map: GridMap,
+        grid_map: GridMap | MultiLevelMap,
         *,
         goal: str | None = None,
         start: Cell | None = None,
@@ -84,7 +100,10 @@ class NavEnv(gym.Env[Observation, np.int64]):
         render_mode: str | None = None,
         sensor: str | SensorSpec | None = None,
     ) -> None:
-        self.map = grid_map
+        self.building = as_levels(grid_map)
+        #: Whether the map has levels (then observations say the level, and links move).
+        self.multilevel = isinstance(grid_map, MultiLevelMap)
+        self.level = self.building.start_level or 0
         self.view = fit_view(check_view(view if view is not None
                                         else grid_map.defaults.view or DEFAULT_VIEW),
                              grid_map.shape)
@@ -96,27 +115,54 @@ class NavEnv(gym.Env[Observation, np.int64]):
             raise ConfigError(f"render_mode must be 'ansi' or None (got {render_mode!r})")
         self.render_mode = render_mode
         self._default_start = start if start is not None else grid_map.defaults.start
-        rooms = sorted(grid_map.rooms)
+        rooms = sorted(self.building.rooms)
         self._default_command = goal if goal is not None else f"Go to room {rooms[0]}" if rooms \
             else None
 
-        self.sensor = GridSensor(grid_map, view=self.view, sensor=sensor)
+        self.sensors = [GridSensor(level.map, view=self.view, sensor=sensor)
+                        for level in self.building.levels]
+        self._link_items = self._links_of_levels() if self.multilevel else []
 
-        texts = [t for lab in grid_map.labels.values() for t in (lab.room, lab.sign) if t]
+        texts = [t for level in self.building.levels for lab in level.map.labels.values()
+                 for t in (lab.room, lab.sign) if t]
         charset = set(string.printable) | {ch for t in texts for ch in t}
         if self._default_command:
             charset |= set(self._default_command)
         self._charset = "".join(sorted(charset))
         self._max_text = max([len(t) for t in texts] + [256])
         self.observation_space = self._make_space()
-        self.action_space = spaces.Discrete(len(Action))
+        self.action_space = spaces.Discrete(len(Action) + (len(LevelAction) if self.multilevel
+                                                           else 0))
 
         self.position: Cell = (0, 0)
         self.heading = Action.UP
         self.goal = ""
         self.command = ""
         self.steps = 0
-        self._goal_mask: NDArray[np.bool_] = np.zeros(grid_map.shape, dtype=bool)
+        self._goal_masks: NDArray[np.bool_] = np.zeros((len(self.building.levels),
+                                                         *grid_map.shape), dtype=bool)
+
+    @property
+    def map(self) -> GridMap:
+        """The map of the agent's level (the only one, on a single floor)."""
+        return self.building.levels[self.level].map
+
+    @property
+    def sensor(self) -> GridSensor:
+        """The sensor of the agent's level."""
+        return self.sensors[self.level]
+
+    def _links_of_levels(self) -> list[dict[Cell, dict[str, Any]]]:
+        """Per level, the observation item of each link cell on it."""
+        out: list[dict[Cell, dict[str, Any]]] = [{} for _ in self.building.levels]
+        n = len(self.building.levels)
+        for link in self.building.links:
+            served = np.zeros(n, dtype=np.int8)
+            served[list(link.levels)] = 1
+            for lv, cell in link.cells:
+                out[lv][cell] = {"cell": np.array(cell, dtype=np.int64), "kind": link.kind,
+                                 "levels": served}
+        return out
 
     def _make_space(self) -> spaces.Dict:
         k = self.view
@@ -136,6 +182,13 @@ class NavEnv(gym.Env[Observation, np.int64]):
                 "sign": text,
             }), stack=False),
             "goal": text,
+            **({"level": spaces.Discrete(len(self.building.levels)),
+                "links": spaces.Sequence(spaces.Dict({
+                    "cell": spaces.Box(0, max(rows, cols) - 1, shape=(2,), dtype=np.int64),
+                    "kind": spaces.Text(max_length=8, min_length=0,
+                                        charset="".join(sorted(set("stairslift")))),
+                    "levels": spaces.MultiBinary(len(self.building.levels)),
+                }), stack=False)} if self.multilevel else {}),
         })
 
     # -- gymnasium API --------------------------------------------------------------------
@@ -144,17 +197,18 @@ class NavEnv(gym.Env[Observation, np.int64]):
     ) -> tuple[Observation, dict[str, Any]]:
         super().reset(seed=seed)
         options = dict(options or {})
-        unknown = set(options) - {"start", "goal", "heading"}
+        unknown = set(options) - {"start", "goal", "heading", "floor"}
         if unknown:
-            raise ConfigError(f"unknown reset option(s) {sorted(unknown)}; use 'start', 'goal' "
-                              "and 'heading'")
+            raise ConfigError(f"unknown reset option(s) {sorted(unknown)}; use 'start', 'goal', "
+                              "'heading' and 'floor'")
+        self.level = self._start_level(options.get("floor"))
         self.heading = _parse_heading(options.get("heading", Action.UP))
         command = options.get("goal", self._default_command)
         if command is None:
             raise GoalError(f"map {self.map.name!r} has no rooms to go to")
         self.command = str(command)
         self.goal = self._resolve_goal(self.command)
-        self._goal_mask = self.map.goal_mask(self.goal)
+        self._goal_masks = self.building.goal_mask(self.goal)
         if not set(self.command) <= set(self._charset) or len(self.command) > self._max_text:
             self._charset = "".join(sorted(set(self._charset) | set(self.command)))
             self._max_text = max(self._max_text, len(self.command))
@@ -162,7 +216,7 @@ class NavEnv(gym.Env[Observation, np.int64]):
 
         start = options.get("start", self._default_start)
         if start is None:
-            free = np.argwhere(self.map.free & ~self._goal_mask)
+            free = np.argwhere(self.map.free & ~self.goal_mask)
             if not len(free):
                 raise ConfigError(f"map {self.map.name!r} has no free cell to start on")
             r, c = free[int(self.np_random.integers(len(free)))]
@@ -177,8 +231,11 @@ class NavEnv(gym.Env[Observation, np.int64]):
     def step(self, action: np.int64 | int) -> tuple[Observation, SupportsFloat, bool, bool,
                                                    dict[str, Any]]:
         a = int(action)
-        if not 0 <= a < len(Action):
-            raise ConfigError(f"action must be 0-3 (up, down, left, right), got {action!r}")
+        if not 0 <= a < len(Action) + (len(LevelAction) if self.multilevel else 0):
+            raise ConfigError("action must be 0-3 (up, down, left, right)" + (
+                ", 4 (ascend) or 5 (descend)" if self.multilevel else "") + f", got {action!r}")
+        if is_level_action(a):
+            return self._ride(LevelAction(a))
         r, c = self.position
         nr, nc = r + int(DELTAS[a, 0]), c + int(DELTAS[a, 1])
         if self.sensor.spec.directional and a != self.heading:
@@ -187,40 +244,103 @@ class NavEnv(gym.Env[Observation, np.int64]):
             self.heading = Action(a)
             if self.map.is_free((nr, nc)):
                 self.position = (nr, nc)
-        self.steps += 1
-        terminated = bool(self._goal_mask[self.position])
+        return self._advance(1)
+
+    def _ride(self, action: LevelAction) -> tuple[Observation, SupportsFloat, bool, bool,
+                                                  dict[str, Any]]:
+        """Take the link on the agent's cell one stop up or down (a bump when none)."""
+        ride = self.building.move(self.level, self.position, action)
+        if ride is None:
+            return self._advance(1)
+        (self.level, self.position), cost = ride
+        return self._advance(cost)
+
+    def _advance(self, steps: int) -> tuple[Observation, SupportsFloat, bool, bool,
+                                            dict[str, Any]]:
+        self.steps += steps
+        terminated = self.at_goal
         truncated = not terminated and self.steps >= self.horizon
-        reward = 0.0 if terminated else -1.0
+        reward = 0.0 if terminated else -float(steps)
         return self._observe(), reward, terminated, truncated, self._info()
 
     def render(self) -> str | None:
         if self.render_mode != "ansi":
             return None
         chars = np.array(list(".#D"))[self.map.kinds]
-        chars[self._goal_mask] = "G"
+        chars[self.goal_mask] = "G"
+        if self.multilevel:
+            for cell, item in self._link_items[self.level].items():
+                chars[cell] = "L" if item["kind"] == "lift" else "S"
         chars[self.position] = "@"
-        return "\n".join("".join(row) for row in chars)
+        text = "\n".join("".join(row) for row in chars)
+        return f"{self.building.levels[self.level].title}\n{text}" if self.multilevel else text
 
     # -- helpers --------------------------------------------------------------------------
     @property
     def at_goal(self) -> bool:
-        return bool(self._goal_mask[self.position])
+        return bool(self._goal_masks[self.level][self.position])
 
     @property
     def goal_mask(self) -> NDArray[np.bool_]:
-        return self._goal_mask
+        """Cells of the agent's level that reach the goal."""
+        mask: NDArray[np.bool_] = self._goal_masks[self.level]
+        return mask
+
+    @property
+    def goal_masks(self) -> NDArray[np.bool_]:
+        """(levels, rows, cols): the cells of every level that reach the goal."""
+        return self._goal_masks
+
+    @property
+    def floor(self) -> int:
+        """The floor number of the agent's level."""
+        return self.building.levels[self.level].floor
+
+    def _start_level(self, floor: object) -> int:
+        if floor is None:
+            return self.building.start_level or 0
+        level = self.building.level_of_floor(floor) if isinstance(floor, int) and \
+            not isinstance(floor, bool) else None
+        if level is None:
+            have = ", ".join(str(f) for f in self.building.floors)
+            raise ConfigError(f"floor {floor!r} is not a floor of map {self.building.name!r} "
+                              f"(its floors: {have})")
+        return level
 
     def _resolve_goal(self, command: str) -> str:
+        if self.multilevel:
+            return resolve_goal(self.building, command)
         return resolve_goal(self.map, command)
 
     def _observe(self) -> Observation:
         obs = self.sensor.observe(self.position, self.heading)
         obs["goal"] = self.command
+        if self.multilevel:
+            obs["level"] = self.level
+            obs["links"] = self._links_in_view(obs)
         return obs
 
+    def _links_in_view(self, obs: Observation) -> tuple[dict[str, Any], ...]:
+        """The link cells of the agent's level that the window shows."""
+        items = self._link_items[self.level]
+        if not items:
+            return ()
+        h = self.view // 2
+        r, c = self.position
+        seen = obs["occupancy"]
+        out = []
+        for (lr, lc), item in items.items():
+            wr, wc = lr - r + h, lc - c + h
+            if 0 <= wr < self.view and 0 <= wc < self.view and seen[wr, wc] >= 0:
+                out.append(item)
+        return tuple(out)
+
     def _info(self) -> dict[str, Any]:
-        return {"position": self.position, "steps": self.steps, "goal": self.goal,
+        info = {"position": self.position, "steps": self.steps, "goal": self.goal,
                 "success": self.at_goal, "heading": self.heading.name.lower()}
+        if self.multilevel:
+            info |= {"level": self.level, "floor": self.floor}
+        return info
 
 
 class FramesSpace(spaces.Space[tuple[Any, ...]]):
@@ -245,7 +365,7 @@ class FramesSpace(spaces.Space[tuple[Any, ...]]):
         return False
 
 
-def resolve_goal(grid_map: GridMap, command: str) -> str:
+def resolve_goal(grid_map: GridMap | MultiLevelMap, command: str) -> str:
     """The room id ``command`` names, checked to be a room of ``grid_map``."""
     goal = extract_goal(command)
     if not grid_map.has_room(goal):

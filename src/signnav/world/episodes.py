@@ -8,7 +8,8 @@ YAML::
       - {start: [1, 1], goal: "103", command: "Go to room 103"}
 
 JSON lines: one episode object a line, ``{"start": [1, 1], "goal": "103", "command": "..."}``.
-Optional per-episode keys: ``view``, ``horizon``, ``seed``.
+Optional per-episode keys: ``view``, ``horizon``, ``seed``, and ``floor`` (the floor
+number the agent starts on, in a building of levels).
 """
 
 from __future__ import annotations
@@ -36,7 +37,8 @@ MAX_EPISODES = 100_000
 
 @dataclass(frozen=True, slots=True, kw_only=True)
 class Episode:
-    """One navigation task: start cell, goal room id and the command text."""
+    """One navigation task: start cell (on ``floor``, in a building of levels), goal room
+    id and the command text."""
 
     start: Cell
     goal: str
@@ -44,6 +46,7 @@ class Episode:
     view: int | None = None
     horizon: int | None = None
     seed: int | None = None
+    floor: int | None = None
 
     def to_dict(self) -> dict[str, object]:
         d = {k: v for k, v in asdict(self).items() if v is not None}
@@ -85,6 +88,7 @@ class _EpisodeModel(BaseModel):
     view: StrictInt | None = None
     horizon: StrictInt | None = None
     seed: StrictInt | None = None
+    floor: StrictInt | None = None
 
 
 class _SetModel(BaseModel):
@@ -98,7 +102,7 @@ def _episode(m: _EpisodeModel, where: str) -> Episode:
     if m.seed is not None:
         check_seed(m.seed, f"{where}: seed", EpisodeFormatError)
     return Episode(start=(m.start[0], m.start[1]), goal=m.goal, command=m.command,
-                   view=m.view, horizon=m.horizon, seed=m.seed)
+                   view=m.view, horizon=m.horizon, seed=m.seed, floor=m.floor)
 
 
 def _too_many(p: Path) -> EpisodeFormatError:
