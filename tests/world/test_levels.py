@@ -10,6 +10,7 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from tests.hostile import cli, one_line
 
 from signnav.errors import ConfigError, GoalError, MapFormatError
 from signnav.planning.bfs import shortest_length
@@ -24,7 +25,6 @@ from signnav.world.env import NavEnv
 from signnav.world.grid import GridMap
 from signnav.world.levels import Level, LevelAction, Link, MultiLevelMap, as_levels
 from signnav.world.mapfile import dumps_building, load_building, loads_building, loads_map
-from tests.hostile import cli, one_line
 
 TWO = Path(__file__).parents[1] / "data" / "maps" / "two-floors.yaml"
 
