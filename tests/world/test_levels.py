@@ -10,8 +10,8 @@ import pytest
 from gymnasium.utils.env_checker import check_env
 from hypothesis import given, settings
 from hypothesis import strategies as st
-from tests.hostile import cli, one_line
 
+from hostile import cli, one_line
 from signnav.errors import ConfigError, GoalError, MapFormatError
 from signnav.planning.bfs import shortest_length
 from signnav.planning.levels import (
