@@ -25,12 +25,18 @@ from pydantic import BaseModel, ConfigDict, Field
 
 from signnav.buildings.annotate import AnnotateOptions, Numbering, annotate_file
 from signnav.buildings.generate import Building, generate
+from signnav.buildings.multifloor import FORMAT as MULTIFLOOR
+from signnav.buildings.multifloor import (
+    MultiFloorBuilding,
+    generate_multifloor,
+    loads_multifloor_recipe,
+)
 from signnav.buildings.recipe import loads_recipe
 from signnav.errors import ConfigError
 from signnav.text.signs import SignStyle
 from signnav.world.episodes import save_episodes
 from signnav.world.files import read_text
-from signnav.world.mapfile import save_map
+from signnav.world.mapfile import save_building
 from signnav.world.yamlio import YamlDoc, yaml_problem
 
 __all__ = ["SPLITS", "SuiteEntry", "build_entry", "entries", "rebuild", "suite_dir"]
@@ -99,9 +105,10 @@ def entries(root: Path | None = None) -> tuple[SuiteEntry, ...]:
     return tuple(doc.validate(_Suite, ConfigError).buildings)
 
 
-def build_entry(entry: SuiteEntry, root: Path | None = None) -> Building:
+def build_entry(entry: SuiteEntry, root: Path | None = None) -> Building | MultiFloorBuilding:
     """Build ``entry`` from its recorded recipe or annotation (no writing); ``root`` is
-    the suite's folder (default the generalisation suite's)."""
+    the suite's folder (default the generalisation suite's). A ``signnav-multifloor/1``
+    recipe builds a building of floors (:mod:`signnav.buildings.multifloor`)."""
     base = root or suite_dir()
     path = base / "recipes" / f"{entry.name}.yaml"
     doc = _read(path)
@@ -114,6 +121,12 @@ def build_entry(entry: SuiteEntry, root: Path | None = None) -> Building:
                                   view=spec.view, horizon=spec.horizon)
         building = annotate_file(base / spec.plan, options, name=spec.name, pixel_m=spec.pixel)
         title = spec.title
+    elif fmt == MULTIFLOOR:
+        floors = generate_multifloor(
+            loads_multifloor_recipe(read_text(path, "recipe", ConfigError), source=str(path)))
+        meta = {**floors.map.meta, "suite": _suite_name(base), "family": entry.family,
+                "split": entry.split}
+        return dataclasses.replace(floors, map=dataclasses.replace(floors.map, meta=meta))
     else:
         recipe = loads_recipe(read_text(path, "recipe", ConfigError), source=str(path))
         building = generate(recipe)
@@ -141,7 +154,7 @@ def rebuild(names: tuple[str, ...] = (), out: Path | None = None, root: Path | N
         if names and entry.name not in names:
             continue
         b = build_entry(entry, root)
-        save_map(b.map, out / f"{entry.name}.map.yaml")
+        save_building(b.map, out / f"{entry.name}.map.yaml")
         save_episodes(b.episodes, out / f"{entry.name}.episodes.yaml")
         written += [out / f"{entry.name}.map.yaml", out / f"{entry.name}.episodes.yaml"]
     return written

@@ -19,7 +19,8 @@ from signnav.safe_text import safe_markup
 def envs(
     as_json: Annotated[bool, typer.Option("--json", help="Print a JSON list.")] = False,
     suite: Annotated[str | None, typer.Option(
-        "--suite", help="List a suite's buildings instead: generalisation.")] = None,
+        "--suite", help="List a suite's buildings instead: generalisation, real or "
+                        "multifloor.")] = None,
 ) -> None:
     """List the built-in environments (the paper's seven buildings), or a suite's."""
     if suite is not None and suite != "paper":
@@ -43,9 +44,10 @@ def _suite(suite: str, as_json: bool) -> None:
     """The buildings of a suite with their family and split (rooms and signs counted as
     for the built-in environments)."""
     from signnav.buildings.generalisation import entries
+    from signnav.buildings.multifloor import multifloor_entries
     from signnav.evaluation.suite import load_spec, suite_envs
 
-    split = {e.name: e.split for e in entries()}
+    split = {e.name: e.split for e in (*entries(), *multifloor_entries())}
     rows = []
     for spec in suite_envs(suite):  # checks the name
         m = load_spec(spec)[0]

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import Annotated, Any, Literal
 
 import typer
@@ -103,7 +104,7 @@ def _check_levels(path: str, building: MultiLevelMap, *, as_json: bool, strict: 
         raise typer.Exit(1)
 
 
-def draw(grid_map: GridMap, links: dict[tuple[int, int], str] | None = None) -> Text:
+def draw(grid_map: GridMap, links: Mapping[tuple[int, int], str] | None = None) -> Text:
     """The map as coloured terminal text: rooms in cyan, signs in blue."""
     text = Text()
     labelled = grid_map.label_index >= 0
@@ -142,7 +143,7 @@ def show(path: Annotated[str, typer.Argument(
     _show(console, found, {})
 
 
-def _show(console: Console, grid_map: GridMap, links: dict[tuple[int, int], str]) -> None:
+def _show(console: Console, grid_map: GridMap, links: Mapping[tuple[int, int], str]) -> None:
     console.print(draw(grid_map, links), end="")
     for (r, c), lab in grid_map.labels.items():
         parts = [f"room {lab.room}" if lab.room else "", f"sign {lab.sign!r}" if lab.sign else ""]

@@ -35,6 +35,7 @@ from signnav.evaluation.suite import EnvSpec, Job, load_spec
 from signnav.policies.base import needs_reasoner
 from signnav.world.episodes import EpisodeSet
 from signnav.world.grid import GridMap
+from signnav.world.levels import MultiLevelMap
 
 __all__ = [
     "EXECUTORS",
@@ -78,7 +79,7 @@ def run_job(job: Job, config: JobConfig) -> EpisodeRecord:
     return run_loaded_job(job, load_spec(job.env), config)
 
 
-def run_loaded_job(job: Job, spec: tuple[GridMap, EpisodeSet], config: JobConfig
+def run_loaded_job(job: Job, spec: tuple[GridMap | MultiLevelMap, EpisodeSet], config: JobConfig
                    ) -> EpisodeRecord:
     """:func:`run_job` on the map and episodes of ``job.env``, already loaded."""
     grid_map, episodes = spec

@@ -11,6 +11,7 @@ from signnav.perception import Perception, PerceptionSpec, make_perception
 from signnav.planning.bfs import shortest_length
 from signnav.planning.levels import level_shortest_length
 from signnav.policies.base import Policy, Task, build_policy
+from signnav.policies.floors import knows_levels, level_by_level
 from signnav.reasoning.base import GroundTruthReasoner
 from signnav.world.env import NavEnv
 from signnav.world.episodes import Episode
@@ -71,6 +72,8 @@ def run_episode(
     obs, _ = env.reset(seed=seed, options=options_)
     name, policy, reasoner = build_policy(method, reasoner=reasoner, ground_truth=grid_map,
                                           options=options)
+    if env.multilevel and not knows_levels(policy):
+        policy = level_by_level(method, policy, reasoner, grid_map, options)
     if isinstance(reasoner, GroundTruthReasoner):
         reasoner.attach(grid_map, env.goal, seed)  # a measuring device reads the true map
     task = Task(goal=env.goal, command=env.command, shape=grid_map.shape, view=env.view,

@@ -18,11 +18,13 @@ from typing import Any
 from signnav.errors import ConfigError, EpisodeFormatError, GoalError
 from signnav.world.episodes import EpisodeSet, load_episodes
 from signnav.world.grid import GridMap
-from signnav.world.mapfile import dumps_map, load_map
+from signnav.world.levels import MultiLevelMap
+from signnav.world.mapfile import dumps_building, load_building
 
 __all__ = [
     "GROUPS",
     "GROUP_TITLES",
+    "SPLIT_SUITES",
     "SUITES",
     "EnvSpec",
     "Job",
@@ -46,7 +48,9 @@ GROUPS = ("small", "large", "noisy", "other")
 GROUP_TITLES = {"small": "Small", "large": "Large", "noisy": "Noisy", "other": "Other"}
 # The suites ``--suite`` knows; each is a tuple of built-in environment names (resolved
 # lazily, so the catalog is only imported when a suite is asked for).
-SUITES = ("paper", "generalisation", "real")
+SUITES = ("paper", "generalisation", "real", "multifloor")
+#: The suites split once into ``tune`` and ``test`` halves (``--split``).
+SPLIT_SUITES = ("generalisation", "multifloor")
 
 JobKey = tuple[str, str, int]  # (env, method, episode)
 
@@ -148,7 +152,7 @@ def file_env(map_path: str | Path, episodes_path: str | Path | None = None, *,
     if not os.path.lexists(ep):
         raise ConfigError(f"{ep}: no such episodes file")
     if group is None:
-        declared = load_map(mp).meta.get("group")
+        declared = load_building(mp).meta.get("group")
         group = declared if isinstance(declared, str) and declared in GROUPS else "other"
     if group not in GROUPS:
         raise ConfigError(f"group must be one of {', '.join(GROUPS)}, got {group!r}")
@@ -194,8 +198,8 @@ def suite_envs(suite: str, split: str | None = None) -> list[EnvSpec]:
     ``real`` (real SLAM maps annotated with fixed options)."""
     if suite not in SUITES:
         raise ConfigError(f"unknown suite {suite!r}; choose one of: {', '.join(SUITES)}")
-    if split is not None and suite != "generalisation":
-        raise ConfigError("--split needs --suite generalisation")
+    if split is not None and suite not in SPLIT_SUITES:
+        raise ConfigError(f"--split needs --suite {' or '.join(SPLIT_SUITES)}")
     if suite == "paper":
         from signnav.buildings.catalog import ENV_NAMES
 
@@ -204,41 +208,63 @@ def suite_envs(suite: str, split: str | None = None) -> list[EnvSpec]:
         from signnav.buildings.real import real_dir, real_entries
 
         return [_generalisation_env(e.name, e.family, real_dir()) for e in real_entries()]
-    from signnav.buildings.generalisation import SPLITS, entries
+    from signnav.buildings.generalisation import SPLITS, entries, suite_dir
 
     if split is not None and split not in SPLITS:
         raise ConfigError(f"--split must be one of {', '.join(SPLITS)}, got {split!r}")
-    return [_generalisation_env(e.name, e.family)
-            for e in entries() if split is None or e.split == split]
+    root = suite_dir()
+    if suite == "multifloor":
+        from signnav.buildings.multifloor import multifloor_dir
+
+        root = multifloor_dir()
+    return [_generalisation_env(e.name, e.family, root)
+            for e in entries(root) if split is None or e.split == split]
 
 
 @lru_cache(maxsize=32)
-def load_spec(spec: EnvSpec) -> tuple[GridMap, EpisodeSet]:
-    """The map and episodes of ``spec``, loaded once per process and checked together."""
+def load_spec(spec: EnvSpec) -> tuple[GridMap | MultiLevelMap, EpisodeSet]:
+    """The map (one floor, or a building of levels) and episodes of ``spec``, loaded once
+    per process and checked together."""
+    grid_map: GridMap | MultiLevelMap
     if spec.map_path is None:
         from signnav.buildings.catalog import load_env, load_env_episodes
 
         grid_map, episodes = load_env(spec.name), load_env_episodes(spec.name)
     else:
         assert spec.episodes_path is not None
-        grid_map, episodes = load_map(spec.map_path), load_episodes(spec.episodes_path)
+        grid_map, episodes = load_building(spec.map_path), load_episodes(spec.episodes_path)
     check_episodes(grid_map, episodes)
     return grid_map, episodes
 
 
-def check_episodes(grid_map: GridMap, episodes: EpisodeSet) -> None:
-    """Every episode fits ``grid_map``: its start is a free cell, its command names its
-    goal, and the map has that room. Errors name the episodes file and line."""
+def check_episodes(grid_map: GridMap | MultiLevelMap, episodes: EpisodeSet) -> None:
+    """Every episode fits ``grid_map``: its start is a free cell (of its floor, in a
+    building of levels), its command names its goal, and the map has that room. Errors
+    name the episodes file and line."""
     from signnav.text.goals import extract_goal
 
     rows, cols = grid_map.shape
     for i, ep in enumerate(episodes.episodes):
         where = episodes.where(i)
         r, c = ep.start
+        floor_map = grid_map
+        if isinstance(grid_map, MultiLevelMap):
+            level = grid_map.start_level or 0
+            if ep.floor is not None:
+                found = grid_map.level_of_floor(ep.floor)
+                if found is None:
+                    raise EpisodeFormatError(
+                        f"{where}: floor {ep.floor} is not a floor of {grid_map.name!r} "
+                        f"(its floors: {', '.join(str(f) for f in grid_map.floors)})")
+                level = found
+            floor_map = grid_map.map_of(level)
+        elif ep.floor is not None:
+            raise EpisodeFormatError(f"{where}: floor {ep.floor}, but {grid_map.name!r} is a "
+                                     "map of one floor; remove 'floor'")
         if not (0 <= r < rows and 0 <= c < cols):
             raise EpisodeFormatError(f"{where}: start {list(ep.start)} is outside the "
                                      f"{rows} x {cols} map {grid_map.name!r}")
-        if not grid_map.free[r, c]:
+        if not floor_map.free[r, c]:
             raise EpisodeFormatError(f"{where}: start {list(ep.start)} is not a free cell "
                                      f"of {grid_map.name!r}")
         try:
@@ -268,7 +294,7 @@ def episode_fingerprints(spec: EnvSpec) -> tuple[str, ...]:
     edited no longer counts, and the episode is run again.
     """
     grid_map, episodes = load_spec(spec)
-    base = hashlib.sha256(dumps_map(grid_map).encode("utf-8"))
+    base = hashlib.sha256(dumps_building(grid_map).encode("utf-8"))
     out = []
     for episode in episodes.episodes:
         h = base.copy()

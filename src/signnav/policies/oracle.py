@@ -32,6 +32,8 @@ class OracleConfig:
 class OraclePolicy:
     """Descends the true distance-to-goal field (one multi-source BFS an episode)."""
 
+    knows_levels = True  # it rides links itself
+
     def __init__(self, world: GridMap | MultiLevelMap) -> None:
         self.world = world
         self.stats = PolicyStats()

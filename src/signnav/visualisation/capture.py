@@ -35,6 +35,7 @@ if TYPE_CHECKING:
     from signnav.reasoning.base import Reasoner
     from signnav.world.episodes import Episode
     from signnav.world.grid import GridMap
+    from signnav.world.levels import MultiLevelMap
 
 __all__ = ["EpisodeCapture", "Frame", "capture_episode", "even_steps", "parse_steps"]
 
@@ -253,7 +254,7 @@ def parse_steps(text: str) -> list[int]:
 
 
 def capture_episode(
-    grid_map: GridMap,
+    grid_map: GridMap | MultiLevelMap,
     episode: Episode,
     *,
     method: str = "frontier",

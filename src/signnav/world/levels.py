@@ -266,9 +266,11 @@ class MultiLevelMap:
     def has_room(self, goal: str) -> bool:
         return any(lv.map.has_room(goal) for lv in self.levels)
 
-    @property
-    def labels_count(self) -> int:
-        return sum(len(lv.map.labels) for lv in self.levels)
+    @cached_property
+    def signs(self) -> dict[LevelCell, str]:
+        """Every sign's text, keyed by (level, cell)."""
+        return {(i, cell): text for i, lv in enumerate(self.levels)
+                for cell, text in lv.map.signs.items()}
 
 
 def as_levels(grid_map: GridMap | MultiLevelMap) -> MultiLevelMap:
