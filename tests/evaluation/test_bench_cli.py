@@ -6,6 +6,7 @@ import contextlib
 import importlib.util
 import json
 import os
+import re
 import signal
 import subprocess
 import sys
@@ -74,7 +75,7 @@ def test_shards_then_bench_report(capsys: pytest.CaptureFixture[str],
     code, stdout, err = run(capsys, "bench-report", str(tmp_path / "s1"), str(tmp_path / "s2"),
                             "--out", str(tmp_path / "merged"))
     assert code == 0, err
-    assert "22 episodes from 2 folder(s)" in err
+    assert "22 episodes from 2 folders" in err
     assert (tmp_path / "merged" / "table.md").read_text() == stdout
     merged = json.loads((tmp_path / "merged" / "summary.json").read_text())
     whole = json.loads((tmp_path / "whole" / "summary.json").read_text())
@@ -239,7 +240,7 @@ def test_a_signal_loses_no_finished_record(executor: str, how: str, tmp_path: Pa
         assert proc.returncode == -signal.SIGKILL
     else:
         assert proc.returncode == (143 if how == "SIGTERM" else 130), err
-        assert "new episodes are kept" in err and "rerun the same command" in err
+        assert re.search(r"new episodes? (is|are) kept", err) and "rerun the same command" in err
     if how in ("SIGINT", "SIGTERM") and len(kept) < 12:
         assert len(kept) > on_disk.count(b"\n"), "the running episodes were not let finish"
     if how == "SIGINT twice":

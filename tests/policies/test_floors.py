@@ -9,7 +9,7 @@ import pytest
 from signnav.agent.levels import LevelMemory
 from signnav.errors import ConfigError
 from signnav.evaluation.runner import run_episode
-from signnav.policies.floors import ExploreLevels, LevelByLevel, nearest_open
+from signnav.policies.floors import LevelByLevel, nearest_open
 from signnav.policies.frontier import FrontierPolicy
 from signnav.world.episodes import Episode
 from signnav.world.levels import MultiLevelMap

@@ -8,6 +8,7 @@ import sys
 import threading
 import time
 from collections.abc import Iterator
+from pathlib import Path
 from typing import Annotated
 
 import typer
@@ -41,13 +42,13 @@ from signnav.evaluation.executors import (
     resolve_ray_address,
 )
 from signnav.evaluation.metrics import EpisodeRecord
+from signnav.evaluation.runner import EpisodeSettings
 from signnav.evaluation.suite import parse_shard, resolve_env, suite_envs
 from signnav.evaluation.tables import METHOD_TITLES, table_markdown
-from signnav.perception import parse_perception
 from signnav.policies import POLICIES
 from signnav.policies.base import split_method
 from signnav.safe_text import safe_markup, safe_text
-from signnav.world.observation import parse_sensor
+from signnav.words import count
 
 
 def _methods(text: str | None) -> list[str]:
@@ -148,6 +149,12 @@ def bench(
         "--perception", help="truth (the labels, exact) or ocr[:engine=rapidocr|tesseract] "
                              "(read from the camera frames; needs --sensor camera).")
     ] = "truth",
+    view: Annotated[int | None, typer.Option(
+        "--view", help="Window size k (odd) of every episode (default: each episode's).")
+    ] = None,
+    horizon: Annotated[int | None, typer.Option(
+        "--horizon", help="Step limit T of every episode (default: each episode's).")
+    ] = None,
     episodes: Annotated[int | None, typer.Option(
         "--episodes", help="At most N episodes per environment (default: all).")] = None,
     workers: Annotated[int | None, typer.Option(
@@ -161,7 +168,9 @@ def bench(
     shard: Annotated[str, typer.Option(
         "--shard", help="Run only shard I of N (every N-th job), e.g. 2/4.")] = "1/1",
     no_paths: Annotated[bool, typer.Option(
-        "--no-paths", help="Leave the paths out of results.jsonl.")] = False,
+        "--no-paths", help="Leave the paths and the answers each question got out of "
+                           "results.jsonl (a report then cannot replay model answers).")
+    ] = False,
     quiet: Annotated[bool, typer.Option("--quiet", help="No progress bar, no table.")] = False,
 ) -> None:
     """Run every (environment, method, episode), resumably, and write the paper's Table I."""
@@ -180,8 +189,9 @@ def bench(
     else:
         envs = suite_envs(suite or "paper", split)
     config = JobConfig(llm=llm, llm_config=reasoner_options(None, None, None, False, llm_option),
-                       keep_path=not no_paths, sensor=str(parse_sensor(sensor)),
-                       perception=str(parse_perception(perception)))
+                       keep_path=not no_paths,
+                       settings=EpisodeSettings(view=view, horizon=horizon, sensor=sensor,
+                                                perception=perception))
     runner = make_executor(executor, workers=workers, ray_address=ray_address)
     if executor == "ray":
         address, source = resolve_ray_address(ray_address)
@@ -199,7 +209,8 @@ def bench(
     except KeyboardInterrupt:
         bar.stop()
         what = "terminated" if terminated else "interrupted"
-        console.print(f"signnav: {what}; {bar.done} new episodes are kept in "
+        console.print(f"signnav: {what}; {count(bar.done, 'new episode')} "
+                      f"{'is' if bar.done == 1 else 'are'} kept in "
                       f"{safe_text(out)}/{RESULTS_FILE}: rerun the same command to go on",
                       markup=False, highlight=False)
         if terminated:
@@ -213,9 +224,15 @@ def bench(
     if not quiet:
         sys.stdout.write(safe_text(table_markdown(outcome.summary), lines=True))
     console.print(
-        f"ran {outcome.ran} episodes ({outcome.skipped} of {outcome.jobs} were done already) "
-        f"in {elapsed:.1f} s; wrote {safe_text(out)}/{{{RESULTS_FILE}, {SUMMARY_FILE}, "
-        f"{TABLE_MD_FILE}, {TABLE_TEX_FILE}}}", markup=False, highlight=False)
+        f"ran {count(outcome.ran, 'episode')} ({outcome.skipped} of {outcome.jobs} were done "
+        f"already) in {elapsed:.1f} s; wrote {_files(out, RESULTS_FILE, SUMMARY_FILE)}",
+        markup=False, highlight=False)
+
+
+def _files(folder: str, *first: str) -> str:
+    """The files a bench command wrote into ``folder``, each as a path."""
+    return ", ".join(safe_text(Path(folder) / name)
+                     for name in (*first, TABLE_MD_FILE, TABLE_TEX_FILE))
 
 
 @app.command("bench-report")
@@ -233,7 +250,5 @@ def bench_report(
     if not quiet:
         sys.stdout.write(safe_text(table_markdown(summary), lines=True))
     episodes = sum(r.stats.episodes for r in summary.overall)
-    console.print(f"{episodes} episodes from {len(folders)} folder(s); wrote "
-                  f"{safe_text(out or folders[0])}/{{{SUMMARY_FILE}, {TABLE_MD_FILE}, "
-                  f"{TABLE_TEX_FILE}}}",
-                  markup=False, highlight=False)
+    console.print(f"{count(episodes, 'episode')} from {count(len(folders), 'folder')}; wrote "
+                  f"{_files(out or folders[0], SUMMARY_FILE)}", markup=False, highlight=False)

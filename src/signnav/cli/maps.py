@@ -14,6 +14,7 @@ from signnav.cli.app import map_app
 from signnav.cli.common import emit_json
 from signnav.safe_text import safe_markup, safe_text
 from signnav.text.signs import SIGN_STYLES
+from signnav.words import count
 from signnav.world.cells import CellKind
 from signnav.world.grid import GridMap
 from signnav.world.levels import MultiLevelMap
@@ -224,14 +225,14 @@ def annotate(
     save_map(building.map, target)
     ep_path = target.with_name(target.name.removesuffix(target.suffix) + ".episodes.yaml")
     save_episodes(building.episodes, ep_path)
-    info = summary(building.map)
-    err = Console(stderr=True)
+    rows, cols = building.map.shape
+    err = Console(stderr=True, soft_wrap=True)
     for note in building.map.meta["generator"].get("notes", []):
-        err.print(safe_text(note), markup=False, highlight=False, soft_wrap=True)
+        err.print(safe_text(note), markup=False, highlight=False)
     err.print(
-        f"wrote {safe_text(target)} ({info['rows']} x {info['cols']}, {info['rooms']} rooms, "
-        f"{info['signs']} signs) and {safe_text(ep_path)} ({len(building.episodes)} episodes)",
-        markup=False, highlight=False, soft_wrap=True)
+        f"wrote {safe_text(target)} ({rows} x {cols}, {count(len(building.map.rooms), 'room')}, "
+        f"{count(len(building.map.signs), 'sign')}) and {safe_text(ep_path)} "
+        f"({count(len(building.episodes), 'episode')})", markup=False, highlight=False)
 
 
 def _unknown_grey(text: str) -> int | Literal["auto"] | None:

@@ -6,7 +6,8 @@ An output folder holds:
   a line is never cut by another) as each episode finishes. A rerun skips the episodes
   already there, so an interrupted run loses nothing that finished.
 * ``bench.json``: what the folder is a benchmark of (environments, methods, reasoner,
-  sensor model), merged over reruns, so that summaries keep one order whatever finished first.
+  episode settings: sensor model, perception, window, step limit), merged over reruns,
+  so that summaries keep one order whatever finished first; a report replays with it.
 * ``summary.json``, ``table.md``, ``table.tex``: rebuilt from the results after every
   run, or by :func:`report` (``signnav bench-report``) from one or several folders.
 
@@ -28,6 +29,7 @@ from signnav.errors import ConfigError, OutputError, SignnavError
 from signnav.evaluation.executors import Executor, JobConfig, SerialExecutor
 from signnav.evaluation.metrics import EpisodeRecord
 from signnav.evaluation.outfolder import lock_folder, write_atomic
+from signnav.evaluation.runner import EpisodeSettings
 from signnav.evaluation.suite import (
     EnvSpec,
     JobKey,
@@ -36,7 +38,7 @@ from signnav.evaluation.suite import (
     shard_jobs,
 )
 from signnav.evaluation.tables import Summary, summarise, table_latex, table_markdown
-from signnav.perception import make_perception, parse_perception
+from signnav.perception import make_perception
 from signnav.policies.base import needs_reasoner, split_method
 from signnav.secrets import public_options
 from signnav.world.files import MAX_RESULTS_BYTES, loads_json, read_bytes, read_text
@@ -206,8 +208,8 @@ class Manifest:
     methods: list[str]
     llm: str
     llm_config: dict[str, Any] = field(default_factory=dict)
-    sensor: str = "window"  # a manifest written before sensors existed is a window one
-    perception: str = "truth"  # likewise, before perception
+    # A manifest written before a setting existed has its default (a window sensor).
+    settings: EpisodeSettings = field(default_factory=EpisodeSettings)
 
     def merge(self, other: Manifest, *, where: str, other_where: str = "this run uses"
               ) -> Manifest:
@@ -219,13 +221,10 @@ class Manifest:
             raise ConfigError(
                 f"{where} holds results with {_llm_words(self)}; {other_where} "
                 f"{_llm_words(other)}; use another --out")
-        if self.sensor != other.sensor:
-            raise ConfigError(f"{where} holds results with --sensor {self.sensor}; "
-                              f"{other_where} --sensor {other.sensor}; use another --out")
-        if self.perception != other.perception:
-            raise ConfigError(f"{where} holds results with --perception {self.perception}; "
-                              f"{other_where} --perception {other.perception}; "
-                              "use another --out")
+        if self.settings != other.settings:
+            raise ConfigError(f"{where} holds results with "
+                              f"{self.settings.flags(other.settings)}; {other_where} "
+                              f"{other.settings.flags(self.settings)}; use another --out")
         names = {e.name: e for e in self.envs}
         for env in other.envs:
             if env.name in names and names[env.name] != env:
@@ -234,18 +233,17 @@ class Manifest:
         envs = self.envs + [e for e in other.envs if e.name not in names]
         methods = self.methods + [m for m in other.methods if m not in self.methods]
         return Manifest(envs=envs, methods=methods, llm=self.llm, llm_config=self.llm_config,
-                        sensor=self.sensor, perception=self.perception)
+                        settings=self.settings)
 
     def with_llm(self, other: Manifest) -> Manifest:
-        """This manifest's environments and methods with ``other``'s reasoner and sensor."""
+        """This manifest's environments and methods with ``other``'s reasoner and
+        episode settings."""
         return Manifest(envs=self.envs, methods=self.methods, llm=other.llm,
-                        llm_config=other.llm_config, sensor=other.sensor,
-                        perception=other.perception)
+                        llm_config=other.llm_config, settings=other.settings)
 
     def to_dict(self) -> dict[str, Any]:
         return {"format": MANIFEST_FORMAT, "llm": self.llm, "llm_config": self.llm_config,
-                "sensor": self.sensor, "perception": self.perception,
-                "methods": self.methods,
+                **self.settings.to_dict(), "methods": self.methods,
                 "envs": [e.to_dict() for e in self.envs]}
 
     @classmethod
@@ -261,8 +259,7 @@ class Manifest:
             return cls(envs=[EnvSpec.from_dict(e) for e in d["envs"]],
                        methods=[str(m) for m in d["methods"]], llm=str(d["llm"]),
                        llm_config=public_options(dict(d.get("llm_config") or {})),
-                       sensor=str(d.get("sensor", "window")),
-                       perception=str(d.get("perception", "truth")))
+                       settings=EpisodeSettings.from_dict(d))
         except (ValueError, KeyError, TypeError, AttributeError) as exc:
             raise ConfigError(f"{path}: not a signnav bench manifest ({exc})") from None
 
@@ -326,16 +323,14 @@ def run_bench(
 
         make_reasoner(config.llm, **dict(config.llm_config))
     folder = Path(out)
-    sensor_spec = parse_sensor(config.sensor)  # a bad spec fails before any work
-    sensor = str(sensor_spec)
-    perception = str(parse_perception(config.perception))
-    if perception != "truth":
-        make_perception(perception, sensor=sensor_spec)  # needs a camera; loads the engine
+    settings = config.settings  # checked when made: a bad spec fails before any work
+    if settings.perception != "truth":  # needs a camera; loads the engine
+        make_perception(settings.perception, sensor=parse_sensor(settings.sensor))
     _make_folder(folder)
     with lock_folder(folder, "signnav bench"):  # one writer a folder, the second refused
         return _run_locked(folder, envs=envs, methods=methods, episodes=episodes,
-                           shard=shard, config=config, executor=executor, sensor=sensor,
-                           perception=perception, on_start=on_start, on_record=on_record)
+                           shard=shard, config=config, executor=executor,
+                           on_start=on_start, on_record=on_record)
 
 
 def _run_locked(
@@ -347,15 +342,12 @@ def _run_locked(
     shard: tuple[int, int],
     config: JobConfig,
     executor: Executor,
-    sensor: str,
-    perception: str,
     on_start: Callable[[int, int], None] | None,
     on_record: Callable[[EpisodeRecord], None] | None,
 ) -> BenchOutcome:
     """:func:`run_bench` once the folder's writer lock is held."""
     wanted = Manifest(envs=list(envs), methods=list(methods), llm=config.llm,
-                      llm_config=public_options(config.llm_config), sensor=sensor,
-                      perception=perception)
+                      llm_config=public_options(config.llm_config), settings=config.settings)
     jobs = shard_jobs(make_jobs(list(envs), list(methods), episodes), *shard)
     existing = Manifest.read(folder)
     results = folder / RESULTS_FILE

@@ -4,25 +4,83 @@ from __future__ import annotations
 
 import time
 from collections.abc import Callable, Mapping
+from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any
 
+from signnav.errors import ConfigError
 from signnav.evaluation.metrics import EndReason, EpisodeRecord, spl
-from signnav.perception import Perception, PerceptionSpec, make_perception
+from signnav.perception import Perception, PerceptionSpec, make_perception, parse_perception
 from signnav.planning.bfs import shortest_length
 from signnav.planning.levels import level_shortest_length
-from signnav.policies.base import Policy, Task, build_policy
+from signnav.policies.base import DEFAULT_METHOD, Policy, Task, build_policy, needs_reasoner
 from signnav.policies.floors import knows_levels, level_by_level
 from signnav.reasoning.base import GroundTruthReasoner
+from signnav.reasoning.tape import AnswerTape
 from signnav.world.env import NavEnv
 from signnav.world.episodes import Episode
 from signnav.world.grid import GridMap
 from signnav.world.levels import Move, MultiLevelMap
-from signnav.world.observation import SensorSpec
+from signnav.world.observation import SensorSpec, check_view, parse_sensor
 
 if TYPE_CHECKING:
     from signnav.reasoning.base import Reasoner
 
-__all__ = ["Observer", "run_episode"]
+__all__ = ["EpisodeSettings", "Observer", "run_episode"]
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class EpisodeSettings:
+    """What changes an episode besides its map, its start and goal, the method (whose
+    options are in its spec) and the reasoner: the window, the step limit, the sensor
+    model and the perception. A benchmark runs every job with one of these, records it
+    in ``bench.json``, and a report replays with it; a setting added here reaches all
+    three.
+
+    ``view`` and ``horizon`` of ``None`` are the episode's own (else the map's).
+    """
+
+    view: int | None = None
+    horizon: int | None = None
+    sensor: str = "window"
+    perception: str = "truth"
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "sensor", str(parse_sensor(self.sensor)))
+        object.__setattr__(self, "perception", str(parse_perception(self.perception)))
+        if self.view is not None:
+            check_view(self.view)
+        if self.horizon is not None and self.horizon < 1:
+            raise ConfigError(f"--horizon must be at least 1, got {self.horizon}")
+
+    def kwargs(self) -> dict[str, Any]:
+        """Keyword arguments of :func:`run_episode`."""
+        return {"view": self.view, "horizon": self.horizon, "sensor": self.sensor,
+                "perception": self.perception}
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"sensor": self.sensor, "perception": self.perception, "view": self.view,
+                "horizon": self.horizon}
+
+    @classmethod
+    def from_dict(cls, d: Mapping[str, Any]) -> EpisodeSettings:
+        """Read back :meth:`to_dict` (a folder written before a setting existed has its
+        default)."""
+        view, horizon = d.get("view"), d.get("horizon")
+        return cls(view=None if view is None else int(view),
+                   horizon=None if horizon is None else int(horizon),
+                   sensor=str(d.get("sensor", "window")),
+                   perception=str(d.get("perception", "truth")))
+
+    def flags(self, other: EpisodeSettings | None = None) -> str:
+        """These settings as command-line flags (only those differing from ``other``)."""
+        words = []
+        for key, value in self.to_dict().items():
+            if other is not None and other.to_dict()[key] == value:
+                continue
+            shown = "(the episode's own)" if value is None else str(value)
+            words.append(f"--{key} {shown}")
+        return " ".join(words)
+
 
 #: Called after each decision with the steps taken before it, the policy and its action
 #: (``None`` when the policy gave up); for pictures. Its time is not counted per step.
@@ -33,7 +91,7 @@ def run_episode(
     grid_map: GridMap | MultiLevelMap,
     episode: Episode,
     *,
-    method: str | Policy = "frontier",
+    method: str | Policy = DEFAULT_METHOD,
     reasoner: Reasoner | None = None,
     options: Mapping[str, Any] | None = None,
     view: int | None = None,
@@ -45,6 +103,7 @@ def run_episode(
     observer: Observer | None = None,
     sensor: str | SensorSpec | None = None,
     perception: str | PerceptionSpec | Perception | None = None,
+    keep_answers: bool = True,
 ) -> EpisodeRecord:
     """Run one episode of ``method`` and measure it.
 
@@ -52,11 +111,15 @@ def run_episode(
     The seed comes from the argument, else the episode, else ``index``. ``sensor`` is the
     sensor model (default ``window``; see :mod:`signnav.world.observation`) and
     ``perception`` what the policy makes of it (``truth``, the default, or ``ocr``, which
-    needs the camera sensor; see :mod:`signnav.perception`).
+    needs the camera sensor; see :mod:`signnav.perception`). With ``keep_answers`` the
+    record holds what every question got (:class:`~signnav.reasoning.tape.AnswerTape`),
+    so the episode can be replayed without asking anyone again.
 
     On a building of levels the episode starts on the episode's ``floor`` (else the
-    map's), the shortest length counts each ride at its link's cost, and the record's
-    ``extra["levels"]`` holds the level of each cell of its path.
+    map's), a method that rides no links itself runs a level at a time
+    (:class:`~signnav.policies.floors.LevelByLevel`), the shortest length counts each ride
+    at its link's cost, and the record's ``extra["levels"]`` holds the level of each cell
+    of its path.
     """
     view = view if view is not None else episode.view
     horizon = horizon if horizon is not None else episode.horizon
@@ -70,6 +133,13 @@ def run_episode(
     if episode.floor is not None:
         options_["floor"] = episode.floor
     obs, _ = env.reset(seed=seed, options=options_)
+    tape: AnswerTape | None = None
+    if keep_answers and isinstance(method, str) and needs_reasoner(method):
+        if reasoner is None:
+            from signnav.reasoning import make_reasoner
+
+            reasoner = make_reasoner("rules")
+        reasoner = tape = AnswerTape(reasoner)
     name, policy, reasoner = build_policy(method, reasoner=reasoner, ground_truth=grid_map,
                                           options=options)
     if env.multilevel and not knows_levels(policy):
@@ -150,6 +220,7 @@ def run_episode(
         fallback_steps=stats.fallback_steps,
         ms_per_step=1000.0 * decide_s / steps if steps else 0.0,
         extra=extra,
+        answers=tape.to_json() if tape is not None else {},
     )
 
 

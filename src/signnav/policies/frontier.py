@@ -73,8 +73,7 @@ class FrontierPolicy(MemoryPolicy):
         subgoal = self.heading()
         if subgoal is None and not self._endgame and self._frontier_at != self.decisions:
             subgoal = aim
-        caption = "" if answer is None else \
-            f"region={answer.region}" + (f" pattern={answer.pattern}" if answer.pattern else "")
+        caption = "" if answer is None else answer_caption(answer)
         return BeliefView(kind=kind, grid=read_only(grid), subgoal=subgoal, answer=caption)
 
     def heading(self) -> Cell | None:
@@ -153,3 +152,19 @@ def _make_sampled(setup: PolicySetup) -> SampledFrontierPolicy:
 
 method_options("frontier", FrontierConfig)
 method_options("frontier-sampled", FrontierConfig)
+
+
+def answer_caption(answer: RegionPrediction) -> str:
+    """A region answer as a caption: the region and what it rests on (a sign, the
+    numbering and its pattern), or, for an answer that gives no evidence (a model's, an
+    exploring guess), its reason in brief."""
+    head = f"region={answer.region}"
+    if answer.evidence == "sign":
+        return f"{head} (from a sign)"
+    if answer.evidence == "pattern":
+        return f"{head} (from the numbering" + (f": {answer.pattern})" if answer.pattern
+                                                 else ")")
+    why = " ".join(answer.reasoning.split())
+    if len(why) > 90:
+        why = why[:87] + "..."
+    return f"{head} (no evidence given" + (f"; {why})" if why else ")")

@@ -68,7 +68,10 @@ class ResponseCache:
                                          max_bytes=MAX_CACHE_ENTRY_BYTES),
                               f"{path}: response cache entry", _Corrupt)
             response = data.get("response") if isinstance(data, dict) else None
-            if not (isinstance(response, dict) and isinstance(response.get("text"), str)):
+            # A response is the model's text, or why it gave no valid answer.
+            if not (isinstance(response, dict) and (isinstance(response.get("text"), str)
+                                                    or isinstance(response.get("invalid"),
+                                                                  str))):
                 raise _Corrupt(f"{path}: response cache entry holds no response text")
         except _Corrupt as exc:
             warnings.warn(CacheWarning(f"{exc}; it is ignored and will be replaced"),
