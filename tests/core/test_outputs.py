@@ -63,9 +63,12 @@ def test_an_animation_that_fits_is_kept_and_decodes(tmp_path: Path) -> None:
 
 @pytest.mark.slow
 def test_an_annotation_cut_short_is_an_error_and_leaves_nothing(tmp_path: Path) -> None:
-    for name in ("tb3_sandbox.yaml", "tb3_sandbox.pgm"):
-        (tmp_path / name).write_bytes((DATA / "nav2" / name).read_bytes())
-    ran = limited("map", "annotate", str(tmp_path / "tb3_sandbox.yaml"), "--out",
+    # A real plan that annotates into rooms (a sandbox with no rooms is refused before
+    # anything is written, so it would not reach the write).
+    plans = SRC / "signnav" / "data" / "real" / "plans"
+    for name in ("hospital-aws.yaml", "hospital-aws.pgm"):
+        (tmp_path / name).write_bytes((plans / name).read_bytes())
+    ran = limited("map", "annotate", str(tmp_path / "hospital-aws.yaml"), "--out",
                   str(tmp_path / "out" / "a.yaml"), "--episodes", "1", file_bytes=2048,
                   cwd=tmp_path)
     one_line(ran, needle="does not load back")
