@@ -45,3 +45,27 @@ def test_env_contract(gid: str) -> None:
     b, _ = env.unwrapped.reset(seed=3)
     assert np.array_equal(a["occupancy"], b["occupancy"])
     assert np.array_equal(a["position"], b["position"])
+
+
+def test_the_multifloor_buildings_are_registered() -> None:
+    from signnav.buildings.multifloor import multifloor_dir, multifloor_entries
+    from signnav.buildings.registration import MULTIFLOOR_IDS
+
+    built = [e.name for e in multifloor_entries()
+             if (multifloor_dir() / f"{e.name}.map.yaml").is_file()]
+    assert sorted(MULTIFLOOR_IDS.values()) == sorted(built)
+    assert env_id("mf-h-lift") in MULTIFLOOR_IDS
+    assert MULTIFLOOR_IDS[env_id("mf-h-lift")] == "mf-h-lift"
+    register_envs()
+    assert set(MULTIFLOOR_IDS) <= set(gymnasium.registry)
+
+
+@pytest.mark.parametrize("gid", sorted(__import__(
+    "signnav.buildings.registration", fromlist=["MULTIFLOOR_IDS"]).MULTIFLOOR_IDS))
+def test_multifloor_env_contract(gid: str) -> None:
+    env = gymnasium.make(gid)
+    check_env(env.unwrapped, skip_render_check=True)
+    assert env.action_space.n == 6  # type: ignore[attr-defined]
+    obs, _ = env.reset(seed=3)
+    assert obs["level"] == 0 and "links" in obs
+    assert _rollout(gid, 7) == _rollout(gid, 7)

@@ -332,7 +332,9 @@ class NavEnv(gym.Env[Observation, np.int64]):
         for (lr, lc), item in items.items():
             wr, wc = lr - r + h, lc - c + h
             if 0 <= wr < self.view and 0 <= wc < self.view and seen[wr, wc] >= 0:
-                out.append(item)
+                # A fresh item each step: an observation shares nothing with another.
+                out.append({"cell": item["cell"].copy(), "kind": item["kind"],
+                            "levels": item["levels"].copy()})
         return tuple(out)
 
     def _info(self) -> dict[str, Any]:
