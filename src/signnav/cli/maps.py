@@ -1,4 +1,4 @@
-"""``signnav map check`` and ``signnav map show``."""
+"""``signnav map check``, ``show``, ``import-levels`` and ``annotate``."""
 
 from __future__ import annotations
 
@@ -150,6 +150,67 @@ def _show(console: Console, grid_map: GridMap, links: Mapping[tuple[int, int], s
         parts = [f"room {lab.room}" if lab.room else "", f"sign {lab.sign!r}" if lab.sign else ""]
         console.print(f"  [{r}, {c}] " + safe_text("; ".join(p for p in parts if p)),
                       markup=False, highlight=False)
+
+
+@map_app.command("import-levels")
+def import_levels(
+    floors: Annotated[list[str], typer.Argument(
+        help="FLOOR=MAP for each floor: its number, then a nav2 map.yaml or a signnav-map/1 "
+        "file of one floor (e.g. one written by map annotate).")],
+    out: Annotated[str, typer.Option("--out", help="The signnav-map/1 building to write.")],
+    link: Annotated[list[str] | None, typer.Option(
+        "--link", help="Stairs or a lift: 'KIND:COST END END ...', an end FLOOR@X,Y (metres "
+        "in the map frame) or FLOOR:ROW,COL (a cell of the stacked grid); e.g. "
+        "'lift:5 1@3.2,4.5 2@3.2,4.5'. Repeat for each.")] = None,
+    name: Annotated[str | None, typer.Option(
+        "--name", help="The building's name (default: the --out file's).")] = None,
+) -> None:
+    """Stack one map a floor into a building of levels, joined by stairs and lifts.
+
+    Floors with a metric frame (nav2 maps, and maps annotated from them) are placed where
+    their frames put them and padded with wall; floors without one must be of one size."""
+    from pathlib import Path
+
+    from signnav.errors import ConfigError
+    from signnav.world.mapfile import load_building, save_building
+    from signnav.world.stack import parse_link, stack_levels
+
+    given: list[tuple[int, GridMap]] = []
+    sources: list[str] = []
+    for item in floors:
+        number, sep, path = item.partition("=")
+        try:
+            floor = int(number)
+        except ValueError:
+            floor = None
+        if not sep or floor is None or not path:
+            raise ConfigError(f"each floor is FLOOR=MAP (e.g. 1=floor1.yaml), got {item!r}")
+        _, found = resolve_building(path)
+        if isinstance(found, MultiLevelMap):
+            raise ConfigError(f"{path} is already a building of levels; give one floor a map")
+        given.append((floor, found))
+        sources.append(path)
+    target = Path(out)
+    if target.suffix not in (".yaml", ".yml"):
+        raise ConfigError(f"--out must be a .yaml file, got {out!r}")
+    specs = [parse_link(text) for text in link or []]
+    building = stack_levels(given, specs, name=name or target.name.removesuffix(target.suffix),
+                            names=sources)
+
+    def write_and_check() -> None:
+        save_building(building, target)
+        load_building(target)
+
+    target.parent.mkdir(parents=True, exist_ok=True)
+    kept_if_valid([target], write_and_check)
+    rows, cols = building.shape
+    Console(stderr=True, soft_wrap=True).print(
+        f"wrote {safe_text(target)} ({count(len(building.levels), 'floor')} of {rows} x {cols}, "
+        f"{count(len(building.rooms), 'room')}, {count(len(building.links), 'link')})",
+        markup=False, highlight=False)
+    if not building.links:
+        Console(stderr=True, soft_wrap=True).print(
+            "warning: no --link given: no floor reaches another", markup=False, highlight=False)
 
 
 @map_app.command("annotate")
