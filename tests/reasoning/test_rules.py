@@ -52,9 +52,9 @@ def test_extract_goal_without_id_is_a_clear_error(command: str) -> None:
 
 # -- room ids and signs ------------------------------------------------------------------
 def test_room_ids() -> None:
-    assert parse_room("45-621").prefix == "45" and parse_room("45-621").number == 621
+    assert parse_room("45-621").block == "45" and parse_room("45-621").number == 621
     a = parse_room("641A")
-    assert (a.number, a.suffix) == (641, "A") and 641 < a.key < 642
+    assert (a.number, a.suite) == (641, "A") and 641 < a.key < 642
     assert parse_room("45-621").matches(parse_room("621"))
     assert parse_room("Lobby").number is None
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import pytest
 
+from signnav.text.goals import extract_goal, is_room_id
 from signnav.text.rooms import normalise_room, parse_room, room_key, room_matches
 from signnav.text.signs import clause_for, parse_sign, rooms_named
 
@@ -23,19 +24,56 @@ def named(text: str, rooms: list[str] = ROOMS) -> list[list[str]]:
 # -- room ids ----------------------------------------------------------------------------
 def test_room_ids_parse_and_normalise() -> None:
     r = parse_room(" 45\u2013621 ")
-    assert (r.text, r.prefix, r.number, r.suffix, r.bare) == ("45-621", "45", 621, "", "621")
+    assert (r.text, r.block, r.number, r.suite, r.bare) == ("45-621", "45", 621, "", "621")
     assert normalise_room("rm 12 a") == "RM12A"
     assert parse_room("641a").order == (641, "A") and room_key("45-641L") == (641, "L")
     assert parse_room("Lobby").number is None and room_key("Lobby")[0] > room_key("9999")[0]
+
+
+@pytest.mark.parametrize(("text", "block", "floor", "number", "suite", "bare", "level"), [
+    ("1A-105", "1A", None, 105, "", "105", 1),
+    ("B2-14", "B2", None, 14, "", "14", None),
+    ("E1-203", "E1", None, 203, "", "203", 2),
+    ("1D-103.C", "1D", None, 103, "C", "103.C", 1),
+    ("600A", "", None, 600, "A", "600A", 6),
+    ("2.14", "", 2, 14, "", "2.14", 2),
+    ("12.105", "", 12, 105, "", "12.105", 12),
+    ("103.2", "", None, 103, "2", "103.2", 1),
+    ("4-108", "4", None, 108, "", "108", 1),
+    ("B12", "B", None, 12, "", "12", None),
+    ("a101", "A", None, 101, "", "101", 1),
+    ("d-214", "D", None, 214, "", "214", 2),
+    ("45-6-621", "45-6", None, 621, "", "621", 6),
+])
+def test_room_ids_as_buildings_write_them(text: str, block: str, floor: int | None,
+                                          number: int, suite: str, bare: str,
+                                          level: int | None) -> None:
+    r = parse_room(text)
+    assert (r.block, r.floor, r.number, r.suite, r.bare, r.level) == (
+        block, floor, number, suite, bare, level)
 
 
 @pytest.mark.parametrize(("label", "goal", "same"), [
     ("621", "621", True), ("45-621", "621", True), ("621", "45-621", True),
     ("44-621", "45-621", False), ("641A", "641", False), ("641a", "641A", True),
     ("Lobby", "lobby", True), ("Lobby", "621", False),
+    ("A-111", "D-111", False), ("A-111", "111", True), ("1D-103.C", "103.C", True),
+    ("1D-103.C", "1D-103", False), ("2.14", "3.14", False), ("2.14", "14", True),
+    ("1A-105", "1a–105", True), ("B2-14", "B3-14", False),
 ])
 def test_one_matching_rule(label: str, goal: str, same: bool) -> None:
     assert room_matches(label, goal) is same
+
+
+@pytest.mark.parametrize(("command", "goal"), [
+    ("Go to room 1A-105", "1A-105"), ("Go to room 1D-103.C.", "1D-103.C"),
+    ("find 1d-103.c please", "1D-103.C"), ("Take me to room B2-14", "B2-14"),
+    ("room 2.14.", "2.14"), ("go to E1-203 now", "E1-203"), ("Find room 600A", "600A"),
+    ("Go to room A101", "A101"), ("Go to room 45-621", "45-621"),
+])
+def test_commands_name_real_ids(command: str, goal: str) -> None:
+    assert extract_goal(command) == goal
+    assert is_room_id(goal) and is_room_id(goal.lower())
 
 
 # -- directions ----------------------------------------------------------------------------

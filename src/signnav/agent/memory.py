@@ -118,7 +118,8 @@ class AgentMemory:
             conf = item.get("confidence")
             if conf is None or conf >= 1.0:
                 if cell not in self.labels:
-                    self._set(cell, Label(room=item["room"] or None, sign=item["sign"] or None))
+                    self._set(cell, Label(room=item["room"] or None, sign=item["sign"] or None,
+                                          facing=item.get("facing") or None))
                     new = True
                 continue
             new |= self._fuse(cell, str(item["room"] or ""), str(item["sign"] or ""),

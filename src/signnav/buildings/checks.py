@@ -18,14 +18,16 @@ from numpy.typing import NDArray
 from scipy import ndimage
 
 from signnav.buildings.signs import RoomDistances, shortening_directions
-from signnav.errors import SignnavError
+from signnav.errors import GoalError, SignnavError
 from signnav.planning.bfs import bfs_distances
+from signnav.text.goals import extract_goal
+from signnav.text.rooms import room_matches
 from signnav.text.signs import SignClause, parse_sign, rooms_named
 from signnav.world.cells import Cell, CellKind
 from signnav.world.grid import GridMap, reach_mask
 
 __all__ = ["BuildingCheckError", "FloorReport", "check_building", "check_floor",
-           "check_reachable", "check_signs", "room_floors"]
+           "check_reachable", "check_signs", "room_floors", "unnameable_rooms"]
 
 
 class BuildingCheckError(SignnavError, ValueError):
@@ -100,6 +102,25 @@ def _lies(clause: SignClause, sign: Cell, cells: Sequence[Cell]) -> bool:
     axis = 0 if clause.then in ("up", "down") else 1
     offset = float(np.mean([c[axis] for c in cells])) - sign[axis]
     return offset < 0 if clause.then in ("up", "left") else offset > 0
+
+
+def unnameable_rooms(grid_map: GridMap) -> list[str]:
+    """Warnings for the room ids no command can name: ``Go to room ID`` does not read
+    back as an id that matches it (an id without a number, "Lobby", or one outside the
+    room-id grammar of :mod:`signnav.text.rooms`), so the room can never be a goal."""
+    out = []
+    for room, cells in grid_map.rooms.items():
+        command = f"Go to room {room}"
+        try:
+            read = extract_goal(command)
+        except GoalError:
+            read = None
+        if read is None or not room_matches(room, read):
+            as_read = f"reads as {read!r}" if read is not None else "names no room id"
+            out.append(f"room id {room!r} at {list(cells[0])} cannot be a goal: "
+                       f"{command!r} {as_read}; write it as a number with an optional "
+                       "block, floor and suite (e.g. 1A-105, 2.14, 600A)")
+    return out
 
 
 def check_building(grid_map: GridMap) -> None:

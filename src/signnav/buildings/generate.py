@@ -22,8 +22,14 @@ from signnav.buildings.layouts import LAYOUTS, Plan
 from signnav.buildings.noise import apply_noise
 from signnav.buildings.numbering import number_rooms
 from signnav.buildings.recipe import Recipe
-from signnav.buildings.signs import RoomDistances, compose_sign, shortening_directions
+from signnav.buildings.signs import (
+    RoomDistances,
+    compose_sign,
+    shortening_directions,
+    sign_facing,
+)
 from signnav.errors import ConfigError
+from signnav.planning.bfs import bfs_distances
 from signnav.text.signs import SignStyle, parse_sign, rooms_named
 from signnav.world.cells import Cell, CellKind
 from signnav.world.episodes import EpisodeSet
@@ -95,14 +101,16 @@ def generate_map(recipe: Recipe) -> tuple[GridMap, Plan]:
 def place_signs(distances: RoomDistances, lobby: Cell, sites: Sequence[Cell],
                 keep: NDArray[np.bool_], *, style: SignStyle, header: str
                 ) -> dict[Cell, Label]:
-    """Truthful signs at the lobby (opening with ``header``) and at the ``sites`` kept."""
+    """Truthful signs at the lobby (opening with ``header``) and at the ``sites`` kept,
+    each facing the way a reader coming from the lobby faces (:func:`sign_facing`)."""
     out: dict[Cell, Label] = {}
+    from_lobby = bfs_distances(distances.free, [lobby])
     for i, cell in enumerate([lobby, *sites]):
         if i > 0 and not keep[i - 1]:
             continue
         text = compose_sign(distances, cell, style=style, header=header if i == 0 else "")
         if text:
-            out[cell] = Label(sign=text)
+            out[cell] = Label(sign=text, facing=sign_facing(distances.free, from_lobby, cell))
     return out
 
 

@@ -23,7 +23,6 @@ from scipy.sparse.csgraph import shortest_path
 
 from signnav.text.rooms import bare_id, room_key
 from signnav.text.signs import (
-    STEPS,
     Direction,
     SignStyle,
     compose_clause,
@@ -31,22 +30,20 @@ from signnav.text.signs import (
     format_rooms,
     prefix_rooms,
 )
+from signnav.vocabulary import DIRECTIONS, OPPOSITE, STEPS
 from signnav.world.cells import Cell
 from signnav.world.grid import reach_mask
 
 __all__ = [
-    "DIRECTIONS",
     "RoomDistances",
     "compose_sign",
     "prefix_blocks",
     "shortening_directions",
+    "sign_facing",
     "sign_groups",
     "then_heading",
     "write_sign",
 ]
-
-DIRECTIONS: dict[Direction, Cell] = STEPS
-
 
 class RoomDistances:
     """Path length to each room from every cell (``inf`` where unreachable).
@@ -86,7 +83,7 @@ class RoomDistances:
 
 
 def _step(cell: Cell, d: Direction) -> Cell:
-    dr, dc = DIRECTIONS[d]
+    dr, dc = STEPS[d]
     return (cell[0] + dr, cell[1] + dc)
 
 
@@ -111,6 +108,35 @@ def _straight_run(field: NDArray[np.float64], cell: Cell, d: Direction) -> int:
         if not (0 <= nxt[0] < rows and 0 <= nxt[1] < cols) or not field[nxt] < field[cur]:
             return n
         n, cur = n + 1, nxt
+
+
+def _free_run(free: NDArray[np.bool_], cell: Cell, d: Direction) -> int:
+    """How many free cells run from ``cell`` (not counted) in ``d``."""
+    rows, cols = free.shape
+    n, (r, c) = 0, _step(cell, d)
+    while 0 <= r < rows and 0 <= c < cols and free[r, c]:
+        n, (r, c) = n + 1, _step((r, c), d)
+    return n
+
+
+def sign_facing(free: NDArray[np.bool_], from_lobby: NDArray[np.int32], cell: Cell
+                ) -> Direction:
+    """The way a reader coming from the lobby faces at the sign on ``cell``: the last
+    step of a shortest path from the lobby (of several, the one along the longest
+    corridor behind the reader). At the lobby itself (distance 0), the way along its
+    longest corridor out. ``from_lobby``: breadth-first distances from the lobby (-1
+    where unreachable)."""
+    here = int(from_lobby[cell])
+    rows, cols = free.shape
+    arrivals = []
+    if here > 0:
+        for d in DIRECTIONS:
+            back = _step(cell, OPPOSITE[d])
+            if 0 <= back[0] < rows and 0 <= back[1] < cols and from_lobby[back] == here - 1:
+                arrivals.append(d)
+    if arrivals:
+        return max(arrivals, key=lambda d: _free_run(free, cell, OPPOSITE[d]))
+    return max(DIRECTIONS, key=lambda d: _free_run(free, cell, d))
 
 
 def compose_sign(distances: RoomDistances, cell: Cell, *, style: SignStyle,

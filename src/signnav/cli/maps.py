@@ -43,13 +43,14 @@ def check(
         "--strict", help="Exit with status 1 when a warning is found.")] = False,
 ) -> None:
     """Validate a map file (errors name the line and what to change); warn about free
-    floor nobody can reach, rooms without a door and doors without a room."""
-    from signnav.buildings.checks import check_floor
+    floor nobody can reach, rooms without a door, doors without a room and room ids no
+    command can name."""
+    from signnav.buildings.checks import check_floor, unnameable_rooms
 
     _, grid_map = resolve_map(path)
     info = summary(grid_map)
     report = check_floor(grid_map)
-    warnings = report.problems()
+    warnings = report.problems() + unnameable_rooms(grid_map)
     floor = {"unreachable_free": report.unreachable,
              "rooms_without_door": list(report.rooms_without_door),
              "doors_without_room": [list(c) for c in report.doors_without_room]}

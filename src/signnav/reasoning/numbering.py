@@ -200,7 +200,7 @@ def _fit_lines(
             gap = max(0.0, min(k) - g, g - max(k))
             parities = {odd[i] for i in idx}
             one_parity = len(parities) == 1
-            if one_parity and odd[idx[0]] != goal.odd and not goal.suffix:
+            if one_parity and odd[idx[0]] != goal.odd and not goal.suite:
                 gap += 1.5  # the other side of the corridor
             if occupancy is None and not one_parity and n == 2:
                 # An odd and an even label in line are usually two doors facing each

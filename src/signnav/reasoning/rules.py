@@ -98,7 +98,7 @@ def _index(labels: Snapshot, goal: RoomId, ahead: dict[Cell, Region]) -> _Seen:
     # Same family as the goal: compatible prefix and as many digits (3-digit rooms).
     width = len(str(goal.number)) if goal.number is not None else 0
     family = [(c, r) for c, r in numbered
-              if (not goal.prefix or not r.prefix or r.prefix == goal.prefix)
+              if (not goal.block or not r.block or r.block == goal.block)
               and len(str(r.number)) == width]
     if len(family) < 2:
         family = numbered

@@ -56,7 +56,8 @@ def _observe(grid_map: GridMap, at: Cell, view: int) -> dict[str, object]:
     labels = []
     for (r, c), lab in grid_map.labels.items():
         if 0 <= r - r0 < k and 0 <= c - c0 < k and visible[r - r0, c - c0]:
-            labels.append({"cell": (r, c), "room": lab.room or "", "sign": lab.sign or ""})
+            labels.append({"cell": (r, c), "room": lab.room or "", "sign": lab.sign or "",
+                           "facing": lab.facing or ""})
     return {"occupancy": occupancy, "kinds": kinds, "position": np.array(at), "labels": labels}
 
 

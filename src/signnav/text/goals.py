@@ -1,8 +1,10 @@
 """Goal extraction: the room id named by a command ("Go to Room 621" -> "621").
 
 Handles "Go to Room 621", "find room 641L please", "take me to 45-621", "navigate to
-office 600B", "Room 12.", "go to room #621", "room number 621", en/em dashes in ids
-("45–621"). An id after a word such as "room" wins over a bare number elsewhere.
+office 600B", "Room 12.", "go to room #621", "room number 621", "Go to room 1A-105",
+"find 1D-103.C", "room 2.14", en/em dashes in ids ("45–621"): the ids of
+:mod:`signnav.text.rooms`' grammar. An id after a word such as "room" wins over a bare
+number elsewhere.
 """
 
 from __future__ import annotations
@@ -14,16 +16,15 @@ from signnav.text.rooms import DASHES, ID_PATTERN
 
 __all__ = ["GOAL_ID", "extract_goal", "is_room_id"]
 
-# A room id: digits with optional building/floor prefixes ("45-621", "B-12") and a
-# letter suffix ("641A").
 _ID = ID_PATTERN
-GOAL_ID = re.compile(r"^" + _ID + r"$")
-_WORDS = r"(?:room|office|suite|lab|laboratory|classroom|rm\.?|number|no\.?|nr\.?)"
+GOAL_ID = re.compile(r"^" + _ID + r"$", re.IGNORECASE)
+_WORDS = (r"(?:room|office|suite|lab|laboratory|classroom|ward|bay|unit|theatre|rm\.?"
+          r"|number|no\.?|nr\.?|salle|sala|zimmer|raum)")
 _AFTER_WORD = re.compile(
     r"\b" + _WORDS + r"(?:\s+(?:number|no\.?|nr\.?))?\s*[#:]?\s*(" + _ID + r")(?![\w-])",
     re.IGNORECASE,
 )
-_BARE = re.compile(r"(?<![\w-])(" + _ID + r")(?![\w-])")
+_BARE = re.compile(r"(?<![\w-])(" + _ID + r")(?![\w-])", re.IGNORECASE)
 
 
 def is_room_id(text: str) -> bool:

@@ -1,14 +1,25 @@
-"""Room ids: parsing, sorting and matching a goal against an id.
+"""Room ids as buildings write them: one grammar, its parts, sorting and matching.
 
-A room id is ``[prefix-]number[suffix]``: ``621``; ``641A`` (a suite: the letter sits in
-its number's place); ``45-621`` (a building or floor prefix, which signs drop); ``B12``
-(a letter prefix). Ids compare in canonical form: upper case, no spaces, every dash
-(``–``, ``—``, ``−``) written ``-``.
+A room id is ``[block-][floor.]number[suite]``:
+
+* ``621``, ``8``: a number;
+* ``641A``, ``1D-103.C``, ``103.2``: a **suite** of a number, a letter after it or a
+  letter or one or two digits after a dot;
+* ``45-621``, ``4-108``, ``1A-105``, ``B2-14``, ``E1-203``, ``B-12``, ``B12``, ``A101``:
+  a **block** before the number (a building, wing, block or floor part: letters and
+  digits, then a dash; letters alone may run into the number), which signs often drop;
+* ``2.14``, ``12.105``: a **floor**, a dot, then the room's number on that floor (one or
+  two digits before the dot, two or three after it).
+
+Ids compare in canonical form: upper case, no spaces, every dash (``–``, ``—``, ``−``)
+written ``-``. :data:`ID_PATTERN` is the same grammar for ids in running text (commands,
+sign text): one grammar serves labels, goals and signs.
 
 One matching rule serves the whole package: two ids name the same room when their
-numbers and suffixes are equal and their prefixes agree where both have one, so the goal
-``621`` matches the label ``45-621`` and the goal ``45-621`` matches a sign's ``621``;
-``641`` is not ``641A``. Ids without a number ("Lobby") match only themselves.
+numbers and suites are equal and their blocks (and floors written with a dot) agree
+where both have one, so the goal ``621`` matches the label ``45-621`` and the goal
+``45-621`` matches a sign's ``621``; ``641`` is not ``641A``; ``A-111`` is not
+``D-111``. Ids without a number ("Lobby") match only themselves.
 """
 
 from __future__ import annotations
@@ -32,11 +43,29 @@ __all__ = [
 DASHES = str.maketrans({"\u2013": "-", "\u2014": "-", "\u2012": "-", "\u2212": "-",
                         "\u2010": "-", "\u2011": "-"})
 _SPACE = re.compile(r"\s+")
-#: A room id in running text (unanchored): the same language as ``_ROOM``, any case.
-ID_PATTERN = r"(?:[A-Za-z]{1,3}-?)?\d+(?:-\d+)*[A-Za-z]?"
-_ROOM = re.compile(
-    r"^(?:(?P<lp>[A-Z]{1,3})-?|(?P<dp>\d+(?:-\d+)*)-)?(?P<number>\d+)(?P<suffix>[A-Z]?)$"
-)
+
+
+def _grammar(named: bool) -> str:
+    """The room-id grammar as a regular expression (upper case; see the module doc).
+
+    ``named``: with the named groups ``block``, ``letters``, ``floor``, ``number`` and
+    ``suite`` (to parse one id), else without (to find ids inside longer patterns)."""
+    def group(name: str, body: str) -> str:
+        return f"(?P<{name}>{body})" if named else f"(?:{body})"
+
+    part = r"(?:[A-Z]{1,3}\d{0,3}|\d{1,4}[A-Z]{0,2})"
+    block = group("block", part + r"(?:-" + part + r")*") + "-"
+    letters = group("letters", r"[A-Z]{1,3}") + r"(?=\d)"
+    floor = group("floor", r"\d{1,2}") + r"\.(?=\d{2,3}(?!\d))"
+    number = group("number", r"\d+")
+    suite = group("suite", r"[A-Z](?![A-Z])|\.[A-Z0-9]{1,2}(?![A-Z0-9])")
+    return f"(?:{block}|{letters})?(?:{floor})?{number}(?:{suite})?"
+
+
+#: A room id in running text (unanchored, no groups): the language of :func:`parse_room`;
+#: compile it with ``re.IGNORECASE``.
+ID_PATTERN = _grammar(named=False)
+_ROOM = re.compile(r"^" + _grammar(named=True) + r"$")
 _LAST = 1 << 30  # sort position of ids without a number
 
 
@@ -47,62 +76,100 @@ def normalise_room(room: str) -> str:
 
 @dataclass(frozen=True, slots=True)
 class RoomId:
-    """A parsed room id; ``number`` is ``None`` when the id has no number ("Lobby")."""
+    """A parsed room id; ``number`` is ``None`` when the id has no number ("Lobby").
+
+    Attributes:
+        text: The canonical id.
+        block: The building, wing or block part before the number ("1A", "45", "B"; "").
+        number: The room's number.
+        suite: A suite of that number ("A" of 641A, "C" of 1D-103.C; "").
+        floor: The floor when the id writes one with a dot ("2.14": 2), else ``None``;
+            :attr:`level` also reads the usual hundreds.
+    """
 
     text: str
-    prefix: str
+    block: str
     number: int | None
-    suffix: str
+    suite: str
+    floor: int | None = None
 
     @property
     def bare(self) -> str:
-        """The id without a building/floor prefix, as signs write it: ``45-621`` -> ``621``."""
-        return self.text.rsplit("-", 1)[-1]
+        """The id without its block, as signs write it: ``45-621`` -> ``621``."""
+        if not self.block or self.number is None:
+            return self.text
+        return self.text[len(self.block):].lstrip("-")
+
+    @property
+    def level(self) -> int | None:
+        """The floor the id says: a dotted floor ("2.14": 2), else the hundreds of a
+        number of three or more digits (the usual convention: 214 and 1A-214 are on
+        floor 2, 6061 on 60), else ``None``."""
+        if self.floor is not None:
+            return self.floor
+        if self.number is not None and self.number >= 100:
+            return self.number // 100
+        return None
 
     @property
     def order(self) -> tuple[int, str]:
-        """Sort key along the numbering: (number, suffix); ids without a number sort last."""
+        """Sort key along the numbering: (number, suite); ids without a number sort last."""
         if self.number is None:
             return (_LAST, self.text)
-        return (self.number, self.suffix)
+        return (self.number, self.suite)
 
     @property
     def key(self) -> float:
         """A position along the numbering as a float: 641A -> 641.04, 641 -> 641.0."""
         if self.number is None:
             return float("nan")
-        return self.number + ((ord(self.suffix) - 64) / 27 if self.suffix else 0.0)
+        return self.number + (_suite_rank(self.suite) / 27 if self.suite else 0.0)
 
     @property
     def odd(self) -> bool:
         return bool(self.number is not None and self.number % 2)
 
+    def same_place(self, other: RoomId) -> bool:
+        """Whether the two ids can be of one block and floor: blocks, and floors written
+        with a dot, agree where both have one."""
+        return ((not self.block or not other.block or self.block == other.block)
+                and (self.floor is None or other.floor is None or self.floor == other.floor))
+
     def matches(self, other: RoomId) -> bool:
-        """Same room: same number and suffix, and the same prefix where both have one."""
+        """Same room: same number and suite, and :meth:`same_place`."""
         if self.number is None or other.number is None:
             return self.text == other.text
-        return (self.number == other.number and self.suffix == other.suffix
-                and (not self.prefix or not other.prefix or self.prefix == other.prefix))
+        return (self.number == other.number and self.suite == other.suite
+                and self.same_place(other))
+
+
+def _suite_rank(suite: str) -> int:
+    """A suite's place after its number: A-Z are 1-26, a digit its value."""
+    ch = suite[0]
+    return int(ch) if ch.isdigit() else ord(ch) - 64
 
 
 @lru_cache(maxsize=16384)
 def parse_room(text: str) -> RoomId:
-    """Parse a room id; cached per text."""
+    """Parse a room id (see the module doc); cached per text."""
     t = normalise_room(text)
     m = _ROOM.match(t)
     if m is None or len(m.group("number")) > 15:  # longer: no number a float holds exactly
         return RoomId(t, "", None, "")
-    prefix = m.group("lp") or m.group("dp") or ""
-    return RoomId(t, prefix, int(m.group("number")), m.group("suffix"))
+    block = m.group("block") or m.group("letters") or ""
+    floor = m.group("floor")
+    suite = (m.group("suite") or "").lstrip(".")
+    return RoomId(t, block, int(m.group("number")), suite,
+                  int(floor) if floor is not None else None)
 
 
 def bare_id(room: str) -> str:
-    """The id without a building/floor prefix: ``45-621`` -> ``621``."""
+    """The id without its block: ``45-621`` -> ``621``."""
     return parse_room(room).bare
 
 
 def room_key(room: str) -> tuple[int, str]:
-    """Sort key of a room id's bare id: (number, suffix); ids without a number sort last."""
+    """Sort key of a room id's bare id: (number, suite); ids without a number sort last."""
     return parse_room(bare_id(room)).order
 
 

@@ -37,6 +37,7 @@ from functools import lru_cache
 from typing import Literal, get_args
 
 from signnav.text.rooms import DASHES, ID_PATTERN, RoomId, bare_id, parse_room, room_key
+from signnav.vocabulary import AXIS, DIRECTIONS, STEPS, Direction
 
 __all__ = [
     "DIRECTIONS",
@@ -56,13 +57,8 @@ __all__ = [
     "rooms_named",
 ]
 
-Direction = Literal["up", "down", "left", "right"]
 Heading = Literal["up", "down", "left", "right", "ahead"]
 SignStyle = Literal["words", "short", "arrows", "compass", "unicode", "compound", "prefix"]
-DIRECTIONS: tuple[Direction, ...] = get_args(Direction)
-#: One step each way in the map frame, (d_row, d_col): up is towards row 0.
-STEPS: dict[Direction, tuple[int, int]] = {"up": (-1, 0), "down": (1, 0), "left": (0, -1),
-                                           "right": (0, 1)}
 SIGN_STYLES: tuple[SignStyle, ...] = get_args(SignStyle)
 
 # -- reading ---------------------------------------------------------------------------------
@@ -105,7 +101,6 @@ _TOKEN = re.compile(
 _CLAUSE_SPLIT = re.compile(r"[;|\n]|\.(?!\d)")
 _RANGE_PARTS = re.compile(r"(" + _ID + r")\s*(?:-|to|through|thru)\s*(" + _ID + r")$",
                           re.IGNORECASE)
-_AXIS: dict[Heading, int] = {"up": 0, "down": 0, "left": 1, "right": 1, "ahead": -1}
 
 
 @dataclass(frozen=True, slots=True)
@@ -144,9 +139,9 @@ class RoomSpec:
             return goal.bare.startswith(self.prefix)
         if self.low == self.high:
             return self.low.matches(goal)
-        if self.low.prefix and goal.prefix and self.low.prefix != goal.prefix:
+        if not self.low.same_place(goal):
             return False
-        if not goal.suffix and self.low.number == self.high.number == goal.number:
+        if not goal.suite and self.low.number == self.high.number == goal.number:
             return True
         return self.low.order <= goal.order <= self.high.order
 
@@ -175,8 +170,8 @@ def _spec(text: str) -> RoomSpec | None:
             or "-" not in text or " " in text
         ):
             return RoomSpec(a, b)
-        if (a.number is not None and a.number == b.number and a.suffix and b.suffix
-                and a.suffix < b.suffix):
+        if (a.number is not None and a.number == b.number and a.suite and b.suite
+                and a.suite < b.suite):
             return RoomSpec(a, b)
     room = parse_room(text)
     if room.number is None:
@@ -207,7 +202,7 @@ def _tokens(clause: str) -> list[RoomSpec | Heading]:
 
 def _across(first: Heading, second: Heading) -> Direction | None:
     """``second`` as the ``then`` of ``first``: a map direction across its axis."""
-    if first == "ahead" or second == "ahead" or _AXIS[first] == _AXIS[second]:
+    if first == "ahead" or second == "ahead" or AXIS[first] == AXIS[second]:
         return None
     return second
 

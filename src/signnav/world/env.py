@@ -4,7 +4,8 @@ Observation (a dict):
     ``occupancy``  (k, k) int8: -1 not in view, 0 free, 1 occupied;
     ``kinds``      (k, k) int8: -1 not in view, else a ``CellKind`` value;
     ``position``   (2,) int64: the agent's (row, col);
-    ``labels``     the labels in view: a tuple of ``{"cell", "room", "sign"}`` ("" when absent);
+    ``labels``     the labels in view: a tuple of ``{"cell", "room", "sign", "facing"}`` ("" when
+                   absent; ``facing``: the way a reader faces the sign, see ``Label``);
     ``goal``       the command text ("Go to room 621").
 
 With the camera sensor (``camera:...``) it also has ``frames``, one
@@ -36,6 +37,7 @@ from numpy.typing import NDArray
 from signnav.errors import ConfigError, GoalError
 from signnav.registry import closest
 from signnav.text.goals import extract_goal
+from signnav.vocabulary import DIRECTIONS
 from signnav.world.cells import DELTAS, Action, Cell
 from signnav.world.grid import GridMap
 from signnav.world.observation import GridSensor, SensorSpec, check_view, fit_view
@@ -44,6 +46,7 @@ __all__ = ["DEFAULT_HORIZON", "DEFAULT_VIEW", "NavEnv", "Observation", "resolve_
 
 DEFAULT_VIEW = 3
 DEFAULT_HORIZON = 500
+_FACING_CHARS = "".join(sorted(set("".join(DIRECTIONS))))
 
 Observation = dict[str, Any]
 
@@ -134,6 +137,7 @@ class NavEnv(gym.Env[Observation, np.int64]):
                 "cell": spaces.Box(0, max(rows, cols) - 1, shape=(2,), dtype=np.int64),
                 "room": text,
                 "sign": text,
+                "facing": spaces.Text(max_length=5, min_length=0, charset=_FACING_CHARS),
             }), stack=False),
             "goal": text,
         })

@@ -11,6 +11,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from signnav.text.rooms import room_matches
+from signnav.vocabulary import DIRECTIONS, Direction
 from signnav.world.cells import DELTAS, Cell, CellKind
 
 __all__ = ["GridMap", "Label", "MapDefaults"]
@@ -18,14 +19,22 @@ __all__ = ["GridMap", "Label", "MapDefaults"]
 
 @dataclass(frozen=True, slots=True)
 class Label:
-    """Text on a cell: a room id, a sign, or both. Signs may hang on walls."""
+    """Text on a cell: a room id, a sign, or both. Signs may hang on walls.
+
+    ``facing`` is the way a reader faces when reading the sign (map frame; ``None`` when
+    the map does not say): "ahead" on it is that way, "behind" the other.
+    """
 
     room: str | None = None
     sign: str | None = None
+    facing: Direction | None = None
 
     def __post_init__(self) -> None:
         if self.room is None and self.sign is None:
             raise ValueError("a label needs a room, a sign, or both")
+        if self.facing is not None and (self.sign is None or self.facing not in DIRECTIONS):
+            raise ValueError("a label's facing is one of up, down, left, right, and only a "
+                             "sign has one")
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)

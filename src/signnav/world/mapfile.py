@@ -16,6 +16,7 @@ import yaml
 from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, ValidationError
 
 from signnav.errors import MapFormatError
+from signnav.vocabulary import DIRECTIONS
 from signnav.world.cells import Cell, CellKind
 from signnav.world.files import check_cells, read_text
 from signnav.world.grid import GridMap, Label, MapDefaults
@@ -48,6 +49,7 @@ class _LabelModel(_Strict):
     cell: CellPair
     room: StrictStr | None = None
     sign: StrictStr | None = None
+    facing: StrictStr | None = None
 
 
 class _DefaultsModel(_Strict):
@@ -151,10 +153,17 @@ def loads_map(text: str, *, source: str = "<string>") -> GridMap:
         if lab.sign is not None and len(lab.sign) > MAX_SIGN:
             raise fail(("labels", i), f"sign text is {len(lab.sign)} characters long; a sign "
                        f"has at most {MAX_SIGN}")
+        if lab.facing is not None and lab.facing not in DIRECTIONS:
+            raise fail(("labels", i, "facing"), f"facing must be one of "
+                       f"{', '.join(DIRECTIONS)} (the way a reader faces the sign; up is "
+                       f"towards row 0), got {lab.facing[:40]!r}")
+        if lab.facing is not None and lab.sign is None:
+            raise fail(("labels", i, "facing"), "only a sign has a facing; add the sign's "
+                       "text or remove 'facing'")
         if cell in labels:
             raise fail(("labels", i), f"cell {list(cell)} already has a label; "
                        "merge them into one label with 'room' and 'sign'")
-        labels[cell] = Label(room=lab.room, sign=lab.sign)
+        labels[cell] = Label(room=lab.room, sign=lab.sign, facing=lab.facing)
 
     d = model.defaults
     if d.view is not None and (d.view < 1 or d.view % 2 == 0):
@@ -205,6 +214,8 @@ def dumps_map(grid_map: GridMap) -> str:
                 parts.append(f"room: {_q(lab.room)}")
             if lab.sign is not None:
                 parts.append(f"sign: {_q(lab.sign)}")
+            if lab.facing is not None:
+                parts.append(f"facing: {lab.facing}")
             lines.append("  - {" + ", ".join(parts) + "}")
     d = grid_map.defaults
     dparts = []

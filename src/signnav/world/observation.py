@@ -330,7 +330,8 @@ class GridSensor:
         self._padded_labels = np.full(self._padded.shape, -1, dtype=np.int32)
         self._padded_labels[h:h + rows, h:h + cols] = grid_map.label_index
         self._label_items = [
-            {"room": lab.room or "", "sign": lab.sign or ""} for lab in grid_map.labels.values()
+            {"room": lab.room or "", "sign": lab.sign or "", "facing": lab.facing or ""}
+            for lab in grid_map.labels.values()
         ]
         self._label_cells = grid_map.label_cells
         self.rig: CameraRig | None = None

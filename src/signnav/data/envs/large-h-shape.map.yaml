@@ -170,9 +170,9 @@ labels:
   - {cell: [63, 90], room: "213"}
   - {cell: [63, 98], room: "215"}
   - {cell: [64, 108], room: "315"}
-  - {cell: [65, 15], sign: "Rooms 101-116 upwards; Rooms 118-132 downwards; Rooms 201-216, 301-329 to the right."}
-  - {cell: [65, 61], sign: "Elevators. Rooms 101-132, 201-207 to the left; Rooms 208-216, 301-329 to the right."}
-  - {cell: [65, 105], sign: "Rooms 101-132, 201-216 to the left; Rooms 301-313 upwards; Room 315 to the right; Rooms 317-329 downwards."}
+  - {cell: [65, 15], sign: "Rooms 101-116 upwards; Rooms 118-132 downwards; Rooms 201-216, 301-329 to the right.", facing: left}
+  - {cell: [65, 61], sign: "Elevators. Rooms 101-132, 201-207 to the left; Rooms 208-216, 301-329 to the right.", facing: left}
+  - {cell: [65, 105], sign: "Rooms 101-132, 201-216 to the left; Rooms 301-313 upwards; Room 315 to the right; Rooms 317-329 downwards.", facing: right}
   - {cell: [68, 36], room: "204"}
   - {cell: [68, 45], room: "206"}
   - {cell: [68, 72], room: "208"}

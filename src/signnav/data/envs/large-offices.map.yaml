@@ -146,9 +146,9 @@ labels:
   - {cell: [13, 167], room: "631"}
   - {cell: [13, 178], room: "633"}
   - {cell: [13, 188], room: "635"}
-  - {cell: [15, 15], sign: "Rooms 600A-600D, 601-652, 721-729, 740A-740D to the right; Rooms 653-699, 702-714 downwards."}
-  - {cell: [15, 104], sign: "Rooms 600A-600D, 617, 653-683, 702-729, 740A-740D downwards; Rooms 601-615, 619, 685-699 to the left; Rooms 621-652 to the right."}
-  - {cell: [15, 194], sign: "Rooms 600A-600D, 601-635, 685-699, 702-714, 740A-740D to the left; Rooms 637-683, 721-729 downwards."}
+  - {cell: [15, 15], sign: "Rooms 600A-600D, 601-652, 721-729, 740A-740D to the right; Rooms 653-699, 702-714 downwards.", facing: left}
+  - {cell: [15, 104], sign: "Rooms 600A-600D, 617, 653-683, 702-729, 740A-740D downwards; Rooms 601-615, 619, 685-699 to the left; Rooms 621-652 to the right.", facing: up}
+  - {cell: [15, 194], sign: "Rooms 600A-600D, 601-635, 685-699, 702-714, 740A-740D to the left; Rooms 637-683, 721-729 downwards.", facing: right}
   - {cell: [18, 23], room: "602"}
   - {cell: [18, 33], room: "604"}
   - {cell: [18, 43], room: "606"}
@@ -193,8 +193,8 @@ labels:
   - {cell: [60, 152], room: "727"}
   - {cell: [60, 164], room: "729"}
   - {cell: [61, 197], room: "645"}
-  - {cell: [62, 104], sign: "Elevators. Rooms 600A-600D, 601-635 upwards; Rooms 637-652, 721-729 to the right; Rooms 653-683, 740A-740D downwards; Rooms 685-699, 702-714 to the left."}
-  - {cell: [62, 194], sign: "Rooms 600A-600D, 601-619, 669-699, 702-729, 740A-740D to the left; Rooms 621-644 upwards; Room 645 to the right; Rooms 646-667 downwards."}
+  - {cell: [62, 104], sign: "Elevators. Rooms 600A-600D, 601-635 upwards; Rooms 637-652, 721-729 to the right; Rooms 653-683, 740A-740D downwards; Rooms 685-699, 702-714 to the left.", facing: right}
+  - {cell: [62, 194], sign: "Rooms 600A-600D, 601-619, 669-699, 702-729, 740A-740D to the left; Rooms 621-644 upwards; Room 645 to the right; Rooms 646-667 downwards.", facing: right}
   - {cell: [65, 37], room: "711"}
   - {cell: [65, 49], room: "709"}
   - {cell: [65, 60], room: "707"}
@@ -234,9 +234,9 @@ labels:
   - {cell: [108, 160], room: "658"}
   - {cell: [108, 171], room: "656"}
   - {cell: [108, 184], room: "654"}
-  - {cell: [110, 15], sign: "Rooms 600A-600D, 617, 637-683, 721-729, 740A-740D to the right; Rooms 601-615, 619-635, 685-699, 702-714 upwards."}
-  - {cell: [110, 104], sign: "Rooms 600A-600D, 601-635, 702-729, 740A-740D upwards; Rooms 637-667 to the right; Rooms 669-699 to the left."}
-  - {cell: [110, 194], sign: "Rooms 600A-600D, 617, 653-699, 702-714, 740A-740D to the left; Rooms 601-615, 619-652, 721-729 upwards."}
+  - {cell: [110, 15], sign: "Rooms 600A-600D, 617, 637-683, 721-729, 740A-740D to the right; Rooms 601-615, 619-635, 685-699, 702-714 upwards.", facing: left}
+  - {cell: [110, 104], sign: "Rooms 600A-600D, 601-635, 702-729, 740A-740D upwards; Rooms 637-667 to the right; Rooms 669-699 to the left.", facing: down}
+  - {cell: [110, 194], sign: "Rooms 600A-600D, 617, 653-699, 702-714, 740A-740D to the left; Rooms 601-615, 619-652, 721-729 upwards.", facing: right}
   - {cell: [113, 19], room: "683"}
   - {cell: [113, 31], room: "681"}
   - {cell: [113, 43], room: "679"}

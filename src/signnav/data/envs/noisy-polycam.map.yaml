@@ -308,7 +308,7 @@ labels:
   - {cell: [129, 111], room: "45-807"}
   - {cell: [129, 123], room: "45-811"}
   - {cell: [129, 132], room: "45-813"}
-  - {cell: [132, 68], sign: "Rooms 601-620, 901-920 downwards; Rooms 622-644, 702-724, 802-813 upwards; Rooms 800A-800K to the left."}
+  - {cell: [132, 68], sign: "Rooms 601-620, 901-920 downwards; Rooms 622-644, 702-724, 802-813 upwards; Rooms 800A-800K to the left.", facing: right}
   - {cell: [135, 5], room: "45-800J"}
   - {cell: [135, 15], room: "45-800H"}
   - {cell: [135, 25], room: "45-800F"}
@@ -340,7 +340,7 @@ labels:
   - {cell: [199, 104], room: "45-915"}
   - {cell: [199, 116], room: "45-917"}
   - {cell: [199, 126], room: "45-919"}
-  - {cell: [202, 68], sign: "Rooms 601-607 downwards; Rooms 608-644, 702-724, 800A-800K, 802-813 upwards; Rooms 901-911 to the left; Rooms 912-920 to the right."}
+  - {cell: [202, 68], sign: "Rooms 601-607 downwards; Rooms 608-644, 702-724, 800A-800K, 802-813 upwards; Rooms 901-911 to the left; Rooms 912-920 to the right.", facing: up}
   - {cell: [205, 5], room: "45-911"}
   - {cell: [205, 14], room: "45-909"}
   - {cell: [205, 23], room: "45-907"}
@@ -357,6 +357,6 @@ labels:
   - {cell: [220, 71], room: "45-604"}
   - {cell: [229, 71], room: "45-602"}
   - {cell: [230, 65], room: "45-601"}
-  - {cell: [246, 68], sign: "Elevators. Rooms 601-644, 702-724, 800A-800K, 802-813, 901-920 upwards."}
+  - {cell: [246, 68], sign: "Elevators. Rooms 601-644, 702-724, 800A-800K, 802-813, 901-920 upwards.", facing: up}
 defaults: {view: 31, horizon: 4000, start: [246, 68]}
 meta: {"generator": {"recipe": "noisy-polycam", "seed": 25113, "version": 1}, "group": "noisy", "landmarks": {"elevators": [246, 68]}, "title": "Noisy Polycam"}

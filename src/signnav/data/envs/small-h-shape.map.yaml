@@ -21,9 +21,9 @@ labels:
   - {cell: [3, 0], room: "3"}
   - {cell: [3, 6], room: "11"}
   - {cell: [4, 3], room: "7"}
-  - {cell: [5, 1], sign: "Rooms 1-3 up. Rooms 4-6 down. Rooms 7-15 right."}
-  - {cell: [5, 3], sign: "Rooms 1-6 left. Rooms 9-15 right."}
-  - {cell: [5, 5], sign: "Rooms 1-8 left. Rooms 9-11 up. Rooms 13-15 down."}
+  - {cell: [5, 1], sign: "Rooms 1-3 up. Rooms 4-6 down. Rooms 7-15 right.", facing: left}
+  - {cell: [5, 3], sign: "Rooms 1-6 left. Rooms 9-15 right.", facing: left}
+  - {cell: [5, 5], sign: "Rooms 1-8 left. Rooms 9-11 up. Rooms 13-15 down.", facing: right}
   - {cell: [5, 6], room: "12"}
   - {cell: [6, 0], room: "4"}
   - {cell: [6, 3], room: "8"}

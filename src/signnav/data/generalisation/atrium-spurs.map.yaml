@@ -165,9 +165,9 @@ labels:
   - {cell: [39, 90], room: "111"}
   - {cell: [39, 98], room: "113"}
   - {cell: [39, 106], room: "115"}
-  - {cell: [41, 41], sign: "Rooms 101-125, 202-205, 401-407 east; Rooms 127-149, 301-304, 502-506 south."}
-  - {cell: [41, 74], sign: "Rooms 101-107, 145-149, 502, 504, 506 westwards; Rooms 109-119, 401, 403, 405, 407 east; Rooms 121-143, 301-304, 404, 406, 503, 505 south; Rooms 202-205 northward."}
-  - {cell: [41, 107], sign: "Rooms 101-113, 139-149, 202-205, 502-506 westwards; Room 115 northward; Rooms 117-137, 301-304, 401-407 south."}
+  - {cell: [41, 41], sign: "Rooms 101-125, 202-205, 401-407 east; Rooms 127-149, 301-304, 502-506 south.", facing: up}
+  - {cell: [41, 74], sign: "Rooms 101-107, 145-149, 502, 504, 506 westwards; Rooms 109-119, 401, 403, 405, 407 east; Rooms 121-143, 301-304, 404, 406, 503, 505 south; Rooms 202-205 northward.", facing: up}
+  - {cell: [41, 107], sign: "Rooms 101-113, 139-149, 202-205, 502-506 westwards; Room 115 northward; Rooms 117-137, 301-304, 401-407 south.", facing: up}
   - {cell: [47, 39], room: "149"}
   - {cell: [49, 110], room: "117"}
   - {cell: [55, 39], room: "147"}
@@ -180,8 +180,8 @@ labels:
   - {cell: [72, 125], room: "403"}
   - {cell: [72, 134], room: "405"}
   - {cell: [72, 143], room: "407"}
-  - {cell: [74, 74], sign: "Elevators. Rooms 101-115, 202-205 northward; Rooms 117-125, 401-407 east; Rooms 127-137, 301-304 south; Rooms 139-149, 502-506 westwards."}
-  - {cell: [74, 107], sign: "Rooms 101-107, 133-149, 502-506 westwards; Rooms 109-119, 202-205 northward; Rooms 121-131, 301-304 south; Rooms 401-407 east."}
+  - {cell: [74, 74], sign: "Elevators. Rooms 101-115, 202-205 northward; Rooms 117-125, 401-407 east; Rooms 127-137, 301-304 south; Rooms 139-149, 502-506 westwards.", facing: down}
+  - {cell: [74, 107], sign: "Rooms 101-107, 133-149, 502-506 westwards; Rooms 109-119, 202-205 northward; Rooms 121-131, 301-304 south; Rooms 401-407 east.", facing: right}
   - {cell: [77, 5], room: "505"}
   - {cell: [77, 13], room: "503"}
   - {cell: [77, 127], room: "404"}
@@ -192,9 +192,9 @@ labels:
   - {cell: [93, 110], room: "123"}
   - {cell: [101, 39], room: "139"}
   - {cell: [102, 110], room: "125"}
-  - {cell: [107, 41], sign: "Rooms 101-115, 139-149, 202-205, 502-506 northward; Rooms 117-137, 301-304, 401-407 east."}
-  - {cell: [107, 74], sign: "Rooms 101-119, 145-149, 202-205, 502, 504, 506 northward; Rooms 121-131, 401-407 east; Rooms 133-143, 503, 505 westwards; Rooms 301-304 south."}
-  - {cell: [107, 107], sign: "Rooms 101-125, 202-205, 401-407 northward; Rooms 127-149, 301-304, 502-506 westwards."}
+  - {cell: [107, 41], sign: "Rooms 101-115, 139-149, 202-205, 502-506 northward; Rooms 117-137, 301-304, 401-407 east.", facing: left}
+  - {cell: [107, 74], sign: "Rooms 101-119, 145-149, 202-205, 502, 504, 506 northward; Rooms 121-131, 401-407 east; Rooms 133-143, 503, 505 westwards; Rooms 301-304 south.", facing: down}
+  - {cell: [107, 107], sign: "Rooms 101-125, 202-205, 401-407 northward; Rooms 127-149, 301-304, 502-506 westwards.", facing: down}
   - {cell: [110, 44], room: "137"}
   - {cell: [110, 55], room: "135"}
   - {cell: [110, 64], room: "133"}

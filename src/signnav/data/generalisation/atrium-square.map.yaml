@@ -109,22 +109,22 @@ labels:
   - {cell: [19, 51], room: "107"}
   - {cell: [19, 61], room: "109"}
   - {cell: [19, 71], room: "111"}
-  - {cell: [21, 21], sign: "Rooms 101-123 to the right; Rooms 125-145 downwards."}
-  - {cell: [21, 77], sign: "Rooms 101-111, 137-145 to the left; Rooms 113-135 downwards."}
+  - {cell: [21, 21], sign: "Rooms 101-123 to the right; Rooms 125-145 downwards.", facing: up}
+  - {cell: [21, 77], sign: "Rooms 101-111, 137-145 to the left; Rooms 113-135 downwards.", facing: up}
   - {cell: [27, 80], room: "113"}
   - {cell: [29, 19], room: "145"}
   - {cell: [36, 80], room: "115"}
   - {cell: [39, 19], room: "143"}
   - {cell: [45, 80], room: "117"}
   - {cell: [47, 19], room: "141"}
-  - {cell: [49, 49], sign: "Elevators. Rooms 101-111 upwards; Rooms 113-123 to the right; Rooms 125-135 downwards; Rooms 137-145 to the left."}
+  - {cell: [49, 49], sign: "Elevators. Rooms 101-111 upwards; Rooms 113-123 to the right; Rooms 125-135 downwards; Rooms 137-145 to the left.", facing: down}
   - {cell: [54, 80], room: "119"}
   - {cell: [56, 19], room: "139"}
   - {cell: [63, 80], room: "121"}
   - {cell: [66, 19], room: "137"}
   - {cell: [72, 80], room: "123"}
-  - {cell: [77, 21], sign: "Rooms 101-111, 137-145 upwards; Rooms 113-135 to the right."}
-  - {cell: [77, 77], sign: "Rooms 101-123 upwards; Rooms 125-145 to the left."}
+  - {cell: [77, 21], sign: "Rooms 101-111, 137-145 upwards; Rooms 113-135 to the right.", facing: left}
+  - {cell: [77, 77], sign: "Rooms 101-123 upwards; Rooms 125-145 to the left.", facing: down}
   - {cell: [80, 25], room: "135"}
   - {cell: [80, 34], room: "133"}
   - {cell: [80, 43], room: "131"}

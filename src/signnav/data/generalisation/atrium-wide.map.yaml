@@ -127,8 +127,8 @@ labels:
   - {cell: [21, 156], room: "12"}
   - {cell: [21, 165], room: "13"}
   - {cell: [21, 175], room: "14"}
-  - {cell: [23, 41], sign: "Rooms 1-26, 109-113 right. Rooms 27-37, 102-108 down."}
-  - {cell: [23, 177], sign: "Rooms 1-14, 26-37, 102-108 left. Rooms 15-25, 109-113 down."}
+  - {cell: [23, 41], sign: "Rooms 1-26, 109-113 right. Rooms 27-37, 102-108 down.", facing: left}
+  - {cell: [23, 177], sign: "Rooms 1-14, 26-37, 102-108 left. Rooms 15-25, 109-113 down.", facing: right}
   - {cell: [29, 39], room: "37"}
   - {cell: [31, 180], room: "15"}
   - {cell: [39, 39], room: "36"}
@@ -139,9 +139,9 @@ labels:
   - {cell: [52, 31], room: "102"}
   - {cell: [52, 201], room: "109"}
   - {cell: [52, 212], room: "113"}
-  - {cell: [54, 41], sign: "Rooms 1-3, 36, 37 up. Rooms 4-28, 109-113 right. Rooms 29-35 down. Rooms 102-108 left."}
-  - {cell: [54, 109], sign: "Elevators. Rooms 1-3, 29-37, 102-108 left. Rooms 4-10 up. Rooms 11-22, 109-113 right. Rooms 23-28 down."}
-  - {cell: [54, 177], sign: "Rooms 1-10, 23-37, 102-108 left. Rooms 11-16 up. Rooms 17-22 down. Rooms 109-113 right."}
+  - {cell: [54, 41], sign: "Rooms 1-3, 36, 37 up. Rooms 4-28, 109-113 right. Rooms 29-35 down. Rooms 102-108 left.", facing: left}
+  - {cell: [54, 109], sign: "Elevators. Rooms 1-3, 29-37, 102-108 left. Rooms 4-10 up. Rooms 11-22, 109-113 right. Rooms 23-28 down.", facing: right}
+  - {cell: [54, 177], sign: "Rooms 1-10, 23-37, 102-108 left. Rooms 11-16 up. Rooms 17-22 down. Rooms 109-113 right.", facing: right}
   - {cell: [57, 6], room: "107"}
   - {cell: [57, 17], room: "105"}
   - {cell: [57, 201], room: "110"}
@@ -151,8 +151,8 @@ labels:
   - {cell: [71, 39], room: "34"}
   - {cell: [74, 180], room: "18"}
   - {cell: [80, 39], room: "33"}
-  - {cell: [85, 41], sign: "Rooms 1-6, 33-37, 102-108 up. Rooms 7-32, 109-113 right."}
-  - {cell: [85, 177], sign: "Rooms 1-7, 19-37, 102-108 left. Rooms 8-18, 109-113 up."}
+  - {cell: [85, 41], sign: "Rooms 1-6, 33-37, 102-108 up. Rooms 7-32, 109-113 right.", facing: left}
+  - {cell: [85, 177], sign: "Rooms 1-7, 19-37, 102-108 left. Rooms 8-18, 109-113 up.", facing: right}
   - {cell: [88, 44], room: "32"}
   - {cell: [88, 53], room: "31"}
   - {cell: [88, 63], room: "30"}

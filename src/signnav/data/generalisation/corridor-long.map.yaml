@@ -70,9 +70,9 @@ labels:
   - {cell: [17, 215], room: "153"}
   - {cell: [17, 223], room: "155"}
   - {cell: [17, 230], room: "157"}
-  - {cell: [19, 1], sign: "Rooms 101-158 to the right."}
-  - {cell: [19, 120], sign: "Elevators. Rooms 101-128 to the left; Rooms 129-158 to the right."}
-  - {cell: [19, 238], sign: "Rooms 101-158 to the left."}
+  - {cell: [19, 1], sign: "Rooms 101-158 to the right.", facing: left}
+  - {cell: [19, 120], sign: "Elevators. Rooms 101-128 to the left; Rooms 129-158 to the right.", facing: left}
+  - {cell: [19, 238], sign: "Rooms 101-158 to the left.", facing: right}
   - {cell: [22, 5], room: "102"}
   - {cell: [22, 13], room: "104"}
   - {cell: [22, 20], room: "106"}

@@ -74,9 +74,9 @@ labels:
   - {cell: [22, 140], room: "37"}
   - {cell: [22, 148], room: "39"}
   - {cell: [22, 155], room: "41"}
-  - {cell: [24, 1], sign: "Rooms 1-41 right."}
-  - {cell: [24, 80], sign: "Elevators. Rooms 1-21 left. Rooms 22-41 right."}
-  - {cell: [24, 158], sign: "Rooms 1-41 left."}
+  - {cell: [24, 1], sign: "Rooms 1-41 right.", facing: left}
+  - {cell: [24, 80], sign: "Elevators. Rooms 1-21 left. Rooms 22-41 right.", facing: left}
+  - {cell: [24, 158], sign: "Rooms 1-41 left.", facing: right}
   - {cell: [26, 5], room: "2"}
   - {cell: [26, 13], room: "4"}
   - {cell: [26, 21], room: "6"}

@@ -79,9 +79,9 @@ labels:
   - {cell: [21, 200], room: "2151"}
   - {cell: [21, 208], room: "2153"}
   - {cell: [21, 216], room: "2155"}
-  - {cell: [23, 1], sign: "Rooms 2102-2155 right."}
-  - {cell: [23, 110], sign: "Elevators. Rooms 2102-2127 left; Room 2128 down westward; Rooms 2129-2155 right."}
-  - {cell: [23, 218], sign: "Rooms 2102-2155 left."}
+  - {cell: [23, 1], sign: "Rooms 2102-2155 right.", facing: left}
+  - {cell: [23, 110], sign: "Elevators. Rooms 2102-2127 left; Room 2128 down westward; Rooms 2129-2155 right.", facing: left}
+  - {cell: [23, 218], sign: "Rooms 2102-2155 left.", facing: right}
   - {cell: [26, 4], room: "2102"}
   - {cell: [26, 12], room: "2104"}
   - {cell: [26, 21], room: "2106"}

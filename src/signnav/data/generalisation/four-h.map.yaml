@@ -166,8 +166,8 @@ labels:
   - {cell: [61, 94], room: "6071"}
   - {cell: [61, 103], room: "6073"}
   - {cell: [61, 112], room: "6075"}
-  - {cell: [63, 75], sign: "Elevators. Rooms 6001-6067 to the left; Rooms 6069-6076, 6101-6129 to the right."}
-  - {cell: [63, 123], sign: "Rooms 6001-6076 to the left; Rooms 6101-6113 upwards; Rooms 6115-6129 downwards."}
+  - {cell: [63, 75], sign: "Elevators. Rooms 6001-6067 to the left; Rooms 6069-6076, 6101-6129 to the right.", facing: left}
+  - {cell: [63, 123], sign: "Rooms 6001-6076 to the left; Rooms 6101-6113 upwards; Rooms 6115-6129 downwards.", facing: right}
   - {cell: [66, 47], room: "6064"}
   - {cell: [66, 56], room: "6066"}
   - {cell: [66, 86], room: "6070"}

@@ -139,8 +139,8 @@ labels:
   - {cell: [13, 143], room: "1027"}
   - {cell: [13, 152], room: "1029"}
   - {cell: [13, 161], room: "1031"}
-  - {cell: [15, 15], sign: "Elevators. Rooms 1001-1047 to the right; Rooms 1048-1090 downwards."}
-  - {cell: [15, 163], sign: "Rooms 1001-1031, 1076-1090 to the left; Rooms 1032-1075 downwards."}
+  - {cell: [15, 15], sign: "Elevators. Rooms 1001-1047 to the right; Rooms 1048-1090 downwards.", facing: right}
+  - {cell: [15, 163], sign: "Rooms 1001-1031, 1076-1090 to the left; Rooms 1032-1075 downwards.", facing: right}
   - {cell: [18, 22], room: "1002"}
   - {cell: [18, 31], room: "1004"}
   - {cell: [18, 41], room: "1006"}
@@ -199,7 +199,7 @@ labels:
   - {cell: [101, 116], room: "1055"}
   - {cell: [101, 127], room: "1052"}
   - {cell: [101, 138], room: "1050"}
-  - {cell: [103, 15], sign: "Rooms 1001-1031, 1076-1090 upwards; Rooms 1032-1075 to the right."}
+  - {cell: [103, 15], sign: "Rooms 1001-1031, 1076-1090 upwards; Rooms 1032-1075 to the right.", facing: down}
   - {cell: [106, 19], room: "1075"}
   - {cell: [106, 29], room: "1073"}
   - {cell: [106, 40], room: "1071"}

@@ -187,9 +187,9 @@ labels:
   - {cell: [103, 80], room: "3041"}
   - {cell: [103, 88], room: "3043"}
   - {cell: [103, 97], room: "3045"}
-  - {cell: [105, 19], sign: "Rooms 3002-3026 northward; Rooms 3028-3076 east."}
-  - {cell: [105, 65], sign: "Elevators. Rooms 3002-3037 westwards; Room 3038 south; Rooms 3039-3076 east."}
-  - {cell: [105, 109], sign: "Rooms 3002-3046 westwards; Room 3048 south; Rooms 3050-3076 northward."}
+  - {cell: [105, 19], sign: "Rooms 3002-3026 northward; Rooms 3028-3076 east.", facing: left}
+  - {cell: [105, 65], sign: "Elevators. Rooms 3002-3037 westwards; Room 3038 south; Rooms 3039-3076 east.", facing: left}
+  - {cell: [105, 109], sign: "Rooms 3002-3046 westwards; Room 3048 south; Rooms 3050-3076 northward.", facing: right}
   - {cell: [108, 22], room: "3028"}
   - {cell: [108, 30], room: "3030"}
   - {cell: [108, 37], room: "3032"}

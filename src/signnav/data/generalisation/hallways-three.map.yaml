@@ -161,8 +161,8 @@ labels:
   - {cell: [15, 153], room: "133"}
   - {cell: [15, 162], room: "135"}
   - {cell: [15, 171], room: "137"}
-  - {cell: [17, 31], sign: "Rooms 101-107 left; Rooms 109-137, 233-236, 334-338, 411-415 right; Rooms 201-232, 301-332, 401-410 down."}
-  - {cell: [17, 151], sign: "Rooms 101-131, 201-206, 301-308, 401-410 left; Rooms 133-137 right; Rooms 208-236, 309-338, 411-415 down."}
+  - {cell: [17, 31], sign: "Rooms 101-107 left; Rooms 109-137, 233-236, 334-338, 411-415 right; Rooms 201-232, 301-332, 401-410 down.", facing: left}
+  - {cell: [17, 151], sign: "Rooms 101-131, 201-206, 301-308, 401-410 left; Rooms 133-137 right; Rooms 208-236, 309-338, 411-415 down.", facing: up}
   - {cell: [20, 6], room: "102"}
   - {cell: [20, 16], room: "104"}
   - {cell: [20, 24], room: "106"}
@@ -201,8 +201,8 @@ labels:
   - {cell: [61, 142], room: "231"}
   - {cell: [61, 158], room: "233"}
   - {cell: [61, 168], room: "235"}
-  - {cell: [63, 31], sign: "Rooms 101-131, 401-406 up; Rooms 133-137, 208-236, 334-338, 411-415 right; Rooms 201-206 left; Rooms 301-332, 407-410 down."}
-  - {cell: [63, 151], sign: "Elevators. Rooms 101-107, 201-232, 301-308, 401-410 left; Rooms 109-137, 411, 412 up; Rooms 233-236 right; Rooms 309-338, 414, 415 down."}
+  - {cell: [63, 31], sign: "Rooms 101-131, 401-406 up; Rooms 133-137, 208-236, 334-338, 411-415 right; Rooms 201-206 left; Rooms 301-332, 407-410 down.", facing: left}
+  - {cell: [63, 151], sign: "Elevators. Rooms 101-107, 201-232, 301-308, 401-410 left; Rooms 109-137, 411, 412 up; Rooms 233-236 right; Rooms 309-338, 414, 415 down.", facing: left}
   - {cell: [66, 5], room: "202"}
   - {cell: [66, 14], room: "204"}
   - {cell: [66, 23], room: "206"}
@@ -240,8 +240,8 @@ labels:
   - {cell: [107, 138], room: "331"}
   - {cell: [107, 159], room: "335"}
   - {cell: [107, 168], room: "337"}
-  - {cell: [109, 31], sign: "Rooms 101-131, 201-232, 401-410 up; Rooms 133-137, 233-236, 309-338, 411-415 right; Rooms 301-306 left; Room 308 down eastward."}
-  - {cell: [109, 151], sign: "Rooms 101-107, 201-206, 301-332, 401-410 left; Rooms 109-137, 208-236, 411-415 up; Rooms 334-338 right."}
+  - {cell: [109, 31], sign: "Rooms 101-131, 201-232, 401-410 up; Rooms 133-137, 233-236, 309-338, 411-415 right; Rooms 301-306 left; Room 308 down eastward.", facing: left}
+  - {cell: [109, 151], sign: "Rooms 101-107, 201-206, 301-332, 401-410 left; Rooms 109-137, 208-236, 411-415 up; Rooms 334-338 right.", facing: down}
   - {cell: [112, 5], room: "302"}
   - {cell: [112, 14], room: "304"}
   - {cell: [112, 23], room: "306"}

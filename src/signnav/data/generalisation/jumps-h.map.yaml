@@ -154,9 +154,9 @@ labels:
   - {cell: [57, 87], room: "161"}
   - {cell: [57, 98], room: "163"}
   - {cell: [58, 116], room: "183"}
-  - {cell: [59, 25], sign: "Rooms 102-116 upwards; Rooms 118-129 downwards; Rooms 152-196 to the right."}
-  - {cell: [59, 70], sign: "Elevators. Rooms 102-157 to the left; Rooms 158-196 to the right."}
-  - {cell: [59, 113], sign: "Rooms 102-164 to the left; Rooms 171-182 upwards; Room 183 to the right; Rooms 185-196 downwards."}
+  - {cell: [59, 25], sign: "Rooms 102-116 upwards; Rooms 118-129 downwards; Rooms 152-196 to the right.", facing: left}
+  - {cell: [59, 70], sign: "Elevators. Rooms 102-157 to the left; Rooms 158-196 to the right.", facing: left}
+  - {cell: [59, 113], sign: "Rooms 102-164 to the left; Rooms 171-182 upwards; Room 183 to the right; Rooms 185-196 downwards.", facing: right}
   - {cell: [62, 46], room: "152"}
   - {cell: [62, 54], room: "154"}
   - {cell: [62, 63], room: "156"}

@@ -155,8 +155,8 @@ labels:
   - {cell: [65, 168], room: "337"}
   - {cell: [65, 178], room: "341"}
   - {cell: [65, 188], room: "343"}
-  - {cell: [67, 41], sign: "Elevators. Rooms 101-135, 252, 253 up; Rooms 137-143, 254-257, 311-344 right; Rooms 301-309 left; Room 310 down westward."}
-  - {cell: [67, 161], sign: "Rooms 101-111, 252, 253, 301-336 left; Rooms 113-143, 254-257 up; Rooms 337-344 right."}
+  - {cell: [67, 41], sign: "Elevators. Rooms 101-135, 252, 253 up; Rooms 137-143, 254-257, 311-344 right; Rooms 301-309 left; Room 310 down westward.", facing: right}
+  - {cell: [67, 161], sign: "Rooms 101-111, 252, 253, 301-336 left; Rooms 113-143, 254-257 up; Rooms 337-344 right.", facing: right}
   - {cell: [70, 5], room: "302"}
   - {cell: [70, 14], room: "304"}
   - {cell: [70, 22], room: "306"}

@@ -158,8 +158,8 @@ labels:
   - {cell: [18, 160], room: "207"}
   - {cell: [18, 176], room: "209"}
   - {cell: [18, 193], room: "211"}
-  - {cell: [21, 204], sign: "Rooms 201-211, 249-269 westwards; Rooms 213-247 south."}
-  - {cell: [24, 103], sign: "Rooms 201-235 east; Rooms 236-269 westwards."}
+  - {cell: [21, 204], sign: "Rooms 201-211, 249-269 westwards; Rooms 213-247 south.", facing: right}
+  - {cell: [24, 103], sign: "Rooms 201-235 east; Rooms 236-269 westwards.", facing: up}
   - {cell: [25, 209], room: "213"}
   - {cell: [26, 52], room: "264"}
   - {cell: [26, 70], room: "266"}
@@ -179,7 +179,7 @@ labels:
   - {cell: [64, 18], room: "255"}
   - {cell: [70, 209], room: "219"}
   - {cell: [71, 26], room: "254"}
-  - {cell: [71, 103], sign: "Elevators. Rooms 201-269 northward."}
+  - {cell: [71, 103], sign: "Elevators. Rooms 201-269 northward.", facing: right}
   - {cell: [71, 201], room: "220"}
   - {cell: [82, 17], room: "253"}
   - {cell: [85, 209], room: "221"}

@@ -125,7 +125,7 @@ labels:
   - {cell: [50, 124], room: "22"}
   - {cell: [50, 136], room: "24"}
   - {cell: [52, 41], room: "21"}
-  - {cell: [52, 100], sign: "Elevators. Rooms 1-8 upwards; Rooms 9-16 downwards; Rooms 17-21 to the left; Rooms 22-26 to the right."}
+  - {cell: [52, 100], sign: "Elevators. Rooms 1-8 upwards; Rooms 9-16 downwards; Rooms 17-21 to the left; Rooms 22-26 to the right.", facing: left}
   - {cell: [52, 159], room: "26"}
   - {cell: [56, 61], room: "19"}
   - {cell: [56, 74], room: "17"}

@@ -218,7 +218,7 @@ labels:
   - {cell: [39, 86], room: "315"}
   - {cell: [39, 96], room: "317"}
   - {cell: [39, 107], room: "319"}
-  - {cell: [41, 59], sign: "Rooms that start with 1 downwards; Rooms 2-9, 20-27, 201-220 downwards; Rooms 29-34 upwards; Rooms 302-309 to the left; Rooms 311-320 to the right."}
+  - {cell: [41, 59], sign: "Rooms that start with 1 downwards; Rooms 2-9, 20-27, 201-220 downwards; Rooms 29-34 upwards; Rooms 302-309 to the left; Rooms 311-320 to the right.", facing: up}
   - {cell: [44, 4], room: "309"}
   - {cell: [44, 12], room: "307"}
   - {cell: [44, 21], room: "305"}
@@ -247,7 +247,7 @@ labels:
   - {cell: [99, 90], room: "117"}
   - {cell: [99, 99], room: "119"}
   - {cell: [99, 108], room: "121"}
-  - {cell: [101, 59], sign: "Rooms 1-17, 201-220 downwards; Rooms 18-34, 302-320 upwards; Rooms 102-112 to the left; Rooms 113-122 to the right."}
+  - {cell: [101, 59], sign: "Rooms 1-17, 201-220 downwards; Rooms 18-34, 302-320 upwards; Rooms 102-112 to the left; Rooms 113-122 to the right.", facing: up}
   - {cell: [104, 5], room: "111"}
   - {cell: [104, 13], room: "109"}
   - {cell: [104, 23], room: "107"}
@@ -276,7 +276,7 @@ labels:
   - {cell: [159, 92], room: "215"}
   - {cell: [159, 101], room: "217"}
   - {cell: [159, 111], room: "219"}
-  - {cell: [161, 59], sign: "Rooms 1-6 downwards; Rooms 7-34, 102-122, 302-320 upwards; Rooms 201-208 to the left; Rooms 209-220 to the right."}
+  - {cell: [161, 59], sign: "Rooms 1-6 downwards; Rooms 7-34, 102-122, 302-320 upwards; Rooms 201-208 to the left; Rooms 209-220 to the right.", facing: up}
   - {cell: [164, 5], room: "207"}
   - {cell: [164, 15], room: "205"}
   - {cell: [164, 25], room: "203"}
@@ -292,6 +292,6 @@ labels:
   - {cell: [181, 57], room: "3"}
   - {cell: [189, 62], room: "2"}
   - {cell: [190, 57], room: "1"}
-  - {cell: [198, 59], sign: "Elevators. Rooms that start with 1 upwards; Rooms that start with 2 upwards; Rooms that start with 3 upwards; Rooms 4-9 upwards."}
+  - {cell: [198, 59], sign: "Elevators. Rooms that start with 1 upwards; Rooms that start with 2 upwards; Rooms that start with 3 upwards; Rooms 4-9 upwards.", facing: up}
 defaults: {view: 31, horizon: 2000, start: [198, 59]}
 meta: {"family": "jumps", "generator": {"recipe": "restart-comb", "seed": 8002, "version": 1}, "group": "large", "landmarks": {"elevators": [198, 59]}, "split": "test", "suite": "generalisation", "title": "Restart Comb"}

@@ -198,9 +198,9 @@ labels:
   - {cell: [111, 108], room: "221"}
   - {cell: [111, 116], room: "223"}
   - {cell: [111, 126], room: "225"}
-  - {cell: [113, 21], sign: "Rooms 11-34 up. Rooms 62-84, 202-228 right."}
-  - {cell: [113, 80], sign: "Elevators. Rooms 11-34, 202-213 left. Rooms 62-84, 216-228 right. Room 214 down. Room 215 up."}
-  - {cell: [113, 137], sign: "Rooms 11-34, 202-226 left. Rooms 62-84 up. Room 228 down."}
+  - {cell: [113, 21], sign: "Rooms 11-34 up. Rooms 62-84, 202-228 right.", facing: left}
+  - {cell: [113, 80], sign: "Elevators. Rooms 11-34, 202-213 left. Rooms 62-84, 216-228 right. Room 214 down. Room 215 up.", facing: left}
+  - {cell: [113, 137], sign: "Rooms 11-34, 202-226 left. Rooms 62-84 up. Room 228 down.", facing: right}
   - {cell: [116, 24], room: "202"}
   - {cell: [116, 33], room: "204"}
   - {cell: [116, 42], room: "206"}

@@ -72,8 +72,8 @@ labels:
   - {cell: [9, 49], room: "113"}
   - {cell: [9, 56], room: "115"}
   - {cell: [9, 62], room: "117"}
-  - {cell: [11, 11], sign: "Elevators. Room 101 upwards; Rooms 102-128 to the right; Rooms 129-157 downwards."}
-  - {cell: [11, 67], sign: "Rooms 101-117, 149-157 to the left; Rooms 119-147 downwards."}
+  - {cell: [11, 11], sign: "Elevators. Room 101 upwards; Rooms 102-128 to the right; Rooms 129-157 downwards.", facing: right}
+  - {cell: [11, 67], sign: "Rooms 101-117, 149-157 to the left; Rooms 119-147 downwards.", facing: right}
   - {cell: [13, 16], room: "102"}
   - {cell: [13, 22], room: "104"}
   - {cell: [13, 28], room: "106"}
@@ -106,8 +106,8 @@ labels:
   - {cell: [45, 41], room: "138"}
   - {cell: [45, 47], room: "136"}
   - {cell: [45, 52], room: "134"}
-  - {cell: [47, 11], sign: "Rooms 101-117, 149-157 upwards; Rooms 119-147 to the right."}
-  - {cell: [47, 67], sign: "Rooms 101, 129-157 to the left; Rooms 102-128 upwards."}
+  - {cell: [47, 11], sign: "Rooms 101-117, 149-157 upwards; Rooms 119-147 to the right.", facing: down}
+  - {cell: [47, 67], sign: "Rooms 101, 129-157 to the left; Rooms 102-128 upwards.", facing: right}
   - {cell: [49, 13], room: "147"}
   - {cell: [49, 19], room: "145"}
   - {cell: [49, 25], room: "143"}

@@ -108,8 +108,8 @@ labels:
   - {cell: [12, 114], room: "24"}
   - {cell: [12, 124], room: "27"}
   - {cell: [12, 132], room: "28"}
-  - {cell: [14, 14], sign: "Elevators. Rooms 1-40 east; Rooms 41-76 south."}
-  - {cell: [14, 134], sign: "Rooms 1-28, 67-76 westwards; Rooms 29-66 south."}
+  - {cell: [14, 14], sign: "Elevators. Rooms 1-40 east; Rooms 41-76 south.", facing: right}
+  - {cell: [14, 134], sign: "Rooms 1-28, 67-76 westwards; Rooms 29-66 south.", facing: right}
   - {cell: [16, 21], room: "2"}
   - {cell: [16, 31], room: "4"}
   - {cell: [16, 40], room: "7"}
@@ -157,8 +157,8 @@ labels:
   - {cell: [72, 100], room: "47"}
   - {cell: [72, 108], room: "45"}
   - {cell: [72, 117], room: "43"}
-  - {cell: [74, 14], sign: "Rooms 1-28, 67-76 northward; Rooms 29-66 east."}
-  - {cell: [74, 134], sign: "Rooms 1-40 northward; Rooms 41-76 westwards."}
+  - {cell: [74, 14], sign: "Rooms 1-28, 67-76 northward; Rooms 29-66 east.", facing: down}
+  - {cell: [74, 134], sign: "Rooms 1-40 northward; Rooms 41-76 westwards.", facing: right}
   - {cell: [76, 16], room: "66"}
   - {cell: [76, 25], room: "64"}
   - {cell: [76, 34], room: "62"}

@@ -131,8 +131,8 @@ labels:
   - {cell: [13, 159], room: "206"}
   - {cell: [13, 169], room: "204"}
   - {cell: [13, 178], room: "202"}
-  - {cell: [15, 15], sign: "Elevators. Rooms 202-236, 290-299, 300-306 right. Rooms 238-289 down."}
-  - {cell: [15, 183], sign: "Rooms 202-252 left. Rooms 254-299, 300-306 down."}
+  - {cell: [15, 15], sign: "Elevators. Rooms 202-236, 290-299, 300-306 right. Rooms 238-289 down.", facing: right}
+  - {cell: [15, 183], sign: "Rooms 202-252 left. Rooms 254-299, 300-306 down.", facing: right}
   - {cell: [18, 23], room: "235"}
   - {cell: [18, 32], room: "233"}
   - {cell: [18, 41], room: "231"}
@@ -193,8 +193,8 @@ labels:
   - {cell: [91, 158], room: "285"}
   - {cell: [91, 167], room: "287"}
   - {cell: [91, 176], room: "289"}
-  - {cell: [93, 15], sign: "Rooms 202-252 up. Rooms 254-299, 300-306 right."}
-  - {cell: [93, 183], sign: "Rooms 202-236, 292-299, 300-306 up. Rooms 238-289 left. Room 290 down."}
+  - {cell: [93, 15], sign: "Rooms 202-252 up. Rooms 254-299, 300-306 right.", facing: down}
+  - {cell: [93, 183], sign: "Rooms 202-236, 292-299, 300-306 up. Rooms 238-289 left. Room 290 down.", facing: right}
   - {cell: [96, 18], room: "254"}
   - {cell: [96, 26], room: "256"}
   - {cell: [96, 35], room: "258"}

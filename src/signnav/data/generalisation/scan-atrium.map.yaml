@@ -163,9 +163,9 @@ labels:
   - {cell: [39, 83], room: "107"}
   - {cell: [39, 92], room: "109"}
   - {cell: [39, 102], room: "111"}
-  - {cell: [42, 42], sign: "Rooms 101-137, 201-209 to the right; Rooms 139-145 downwards; Room 147 to the left."}
-  - {cell: [42, 75], sign: "Rooms 101-105, 143-147 to the left; Rooms 107-119 to the right; Rooms 121-141, 206-209 downwards; Rooms 201-205 upwards."}
-  - {cell: [42, 108], sign: "Rooms 101-111, 135-147, 201-205 to the left; Rooms 113-133, 206-209 downwards."}
+  - {cell: [42, 42], sign: "Rooms 101-137, 201-209 to the right; Rooms 139-145 downwards; Room 147 to the left.", facing: left}
+  - {cell: [42, 75], sign: "Rooms 101-105, 143-147 to the left; Rooms 107-119 to the right; Rooms 121-141, 206-209 downwards; Rooms 201-205 upwards.", facing: up}
+  - {cell: [42, 108], sign: "Rooms 101-111, 135-147, 201-205 to the left; Rooms 113-133, 206-209 downwards.", facing: right}
   - {cell: [48, 39], room: "147"}
   - {cell: [48, 111], room: "113"}
   - {cell: [57, 39], room: "145"}
@@ -173,14 +173,14 @@ labels:
   - {cell: [66, 39], room: "143"}
   - {cell: [66, 111], room: "117"}
   - {cell: [75, 39], room: "141"}
-  - {cell: [75, 75], sign: "Elevators. Rooms 101-111, 147, 201-205 upwards; Rooms 113-123 to the right; Rooms 125-135, 206-209 downwards; Rooms 137-145 to the left."}
+  - {cell: [75, 75], sign: "Elevators. Rooms 101-111, 147, 201-205 upwards; Rooms 113-123 to the right; Rooms 125-135, 206-209 downwards; Rooms 137-145 to the left.", facing: up}
   - {cell: [75, 111], room: "119"}
   - {cell: [84, 111], room: "121"}
   - {cell: [85, 39], room: "139"}
   - {cell: [94, 111], room: "123"}
   - {cell: [96, 39], room: "137"}
-  - {cell: [108, 42], sign: "Rooms 101, 103, 137-147 upwards; Rooms 105-133, 201-209 to the right; Room 135 downwards."}
-  - {cell: [108, 108], sign: "Rooms 101-111, 125-147, 201-209 to the left; Rooms 113-123 upwards."}
+  - {cell: [108, 42], sign: "Rooms 101, 103, 137-147 upwards; Rooms 105-133, 201-209 to the right; Room 135 downwards.", facing: left}
+  - {cell: [108, 108], sign: "Rooms 101-111, 125-147, 201-209 to the left; Rooms 113-123 upwards.", facing: right}
   - {cell: [111, 44], room: "135"}
   - {cell: [111, 53], room: "133"}
   - {cell: [111, 62], room: "131"}

@@ -250,7 +250,7 @@ labels:
   - {cell: [34, 119], room: "219"}
   - {cell: [34, 127], room: "221"}
   - {cell: [34, 135], room: "223"}
-  - {cell: [37, 69], sign: "Rooms 102-134, 302-326, 402-427, 501-526 downwards; Rooms 136-141 upwards; Rooms 201-211 to the left; Rooms 212-224 to the right."}
+  - {cell: [37, 69], sign: "Rooms 102-134, 302-326, 402-427, 501-526 downwards; Rooms 136-141 upwards; Rooms 201-211 to the left; Rooms 212-224 to the right.", facing: up}
   - {cell: [40, 4], room: "211"}
   - {cell: [40, 13], room: "209"}
   - {cell: [40, 23], room: "207"}
@@ -341,7 +341,7 @@ labels:
   - {cell: [184, 111], room: "521"}
   - {cell: [184, 120], room: "523"}
   - {cell: [184, 129], room: "525"}
-  - {cell: [187, 69], sign: "Rooms 102-110 downwards; Rooms 111-141, 201-224, 302-326, 402-427 upwards; Rooms 501-511 to the left; Rooms 513-526 to the right."}
+  - {cell: [187, 69], sign: "Rooms 102-110 downwards; Rooms 111-141, 201-224, 302-326, 402-427 upwards; Rooms 501-511 to the left; Rooms 513-526 to the right.", facing: right}
   - {cell: [190, 4], room: "511"}
   - {cell: [190, 13], room: "509"}
   - {cell: [190, 22], room: "507"}
@@ -362,6 +362,6 @@ labels:
   - {cell: [213, 72], room: "106"}
   - {cell: [222, 66], room: "103"}
   - {cell: [223, 72], room: "102"}
-  - {cell: [228, 69], sign: "Elevators. Rooms 102-141, 201-224, 302-326, 402-427, 501-526 upwards."}
+  - {cell: [228, 69], sign: "Elevators. Rooms 102-141, 201-224, 302-326, 402-427, 501-526 upwards.", facing: up}
 defaults: {view: 31, horizon: 4000, start: [228, 69]}
 meta: {"family": "scan-noise", "generator": {"recipe": "scan-comb", "seed": 11004, "version": 1}, "group": "noisy", "landmarks": {"elevators": [228, 69]}, "split": "tune", "suite": "generalisation", "title": "Scan Comb"}

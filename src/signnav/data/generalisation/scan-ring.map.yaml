@@ -131,8 +131,8 @@ labels:
   - {cell: [13, 158], room: "45-633"}
   - {cell: [13, 167], room: "45-637"}
   - {cell: [13, 177], room: "45-639"}
-  - {cell: [16, 16], sign: "Elevators. Rooms 601-656 right; Rooms 657-699, 700-705 down."}
-  - {cell: [16, 183], sign: "Rooms 601-639, 693-699, 700-705 left; Rooms 641-691 down."}
+  - {cell: [16, 16], sign: "Elevators. Rooms 601-656 right; Rooms 657-699, 700-705 down.", facing: right}
+  - {cell: [16, 183], sign: "Rooms 601-639, 693-699, 700-705 left; Rooms 641-691 down.", facing: right}
   - {cell: [19, 24], room: "45-602"}
   - {cell: [19, 33], room: "45-604"}
   - {cell: [19, 41], room: "45-606"}
@@ -193,8 +193,8 @@ labels:
   - {cell: [90, 135], room: "45-666"}
   - {cell: [90, 145], room: "45-664"}
   - {cell: [90, 155], room: "45-662"}
-  - {cell: [93, 16], sign: "Rooms 601-639, 693-699, 700-705 up; Rooms 641-691 right."}
-  - {cell: [93, 183], sign: "Rooms 601-656 up; Rooms 657-699, 700-705 left."}
+  - {cell: [93, 16], sign: "Rooms 601-639, 693-699, 700-705 up; Rooms 641-691 right.", facing: down}
+  - {cell: [93, 183], sign: "Rooms 601-656 up; Rooms 657-699, 700-705 left.", facing: down}
   - {cell: [96, 19], room: "45-691"}
   - {cell: [96, 29], room: "45-689"}
   - {cell: [96, 39], room: "45-687"}

@@ -197,9 +197,9 @@ labels:
   - {cell: [110, 107], room: "143"}
   - {cell: [110, 116], room: "145"}
   - {cell: [110, 125], room: "147"}
-  - {cell: [113, 22], sign: "Rooms 102-124 northward; Rooms 126-174 east."}
-  - {cell: [113, 80], sign: "Elevators. Rooms 102-136 westwards; Room 137 northward; Room 138 south; Rooms 139-174 east."}
-  - {cell: [113, 137], sign: "Rooms 102-148 westwards; Room 150 south; Rooms 152-174 northward."}
+  - {cell: [113, 22], sign: "Rooms 102-124 northward; Rooms 126-174 east.", facing: left}
+  - {cell: [113, 80], sign: "Elevators. Rooms 102-136 westwards; Room 137 northward; Room 138 south; Rooms 139-174 east.", facing: left}
+  - {cell: [113, 137], sign: "Rooms 102-148 westwards; Room 150 south; Rooms 152-174 northward.", facing: right}
   - {cell: [116, 25], room: "126"}
   - {cell: [116, 35], room: "128"}
   - {cell: [116, 44], room: "130"}

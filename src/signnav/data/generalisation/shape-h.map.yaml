@@ -153,9 +153,9 @@ labels:
   - {cell: [57, 82], room: "133"}
   - {cell: [57, 90], room: "135"}
   - {cell: [57, 99], room: "137"}
-  - {cell: [59, 25], sign: "Rooms 101-113 up. Rooms 114-124 down. Rooms 125-163 right."}
-  - {cell: [59, 70], sign: "Elevators. Rooms 101-130 left. Rooms 131-163 right."}
-  - {cell: [59, 113], sign: "Rooms 101-138 left. Rooms 139-149 up. Rooms 151-163 down."}
+  - {cell: [59, 25], sign: "Rooms 101-113 up. Rooms 114-124 down. Rooms 125-163 right.", facing: left}
+  - {cell: [59, 70], sign: "Elevators. Rooms 101-130 left. Rooms 131-163 right.", facing: left}
+  - {cell: [59, 113], sign: "Rooms 101-138 left. Rooms 139-149 up. Rooms 151-163 down.", facing: right}
   - {cell: [61, 23], room: "114"}
   - {cell: [62, 47], room: "126"}
   - {cell: [62, 57], room: "128"}

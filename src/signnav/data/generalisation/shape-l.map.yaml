@@ -130,7 +130,7 @@ labels:
   - {cell: [77, 104], room: "137"}
   - {cell: [77, 113], room: "139"}
   - {cell: [77, 123], room: "141"}
-  - {cell: [79, 17], sign: "Elevators. Rooms 101-118 up; Rooms 120-142 right."}
+  - {cell: [79, 17], sign: "Elevators. Rooms 101-118 up; Rooms 120-142 right.", facing: right}
   - {cell: [82, 23], room: "120"}
   - {cell: [82, 32], room: "122"}
   - {cell: [82, 41], room: "124"}

@@ -165,6 +165,6 @@ labels:
   - {cell: [97, 102], room: "104"}
   - {cell: [101, 97], room: "103"}
   - {cell: [105, 102], room: "102"}
-  - {cell: [108, 99], sign: "Elevators. Rooms that start with 1 upwards."}
+  - {cell: [108, 99], sign: "Elevators. Rooms that start with 1 upwards.", facing: up}
 defaults: {view: 31, horizon: 2000, start: [108, 99]}
 meta: {"family": "shapes", "generator": {"recipe": "shape-t", "seed": 5003, "version": 1}, "group": "large", "landmarks": {"elevators": [108, 99]}, "split": "test", "suite": "generalisation", "title": "T Shape"}

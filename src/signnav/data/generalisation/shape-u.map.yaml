@@ -197,9 +197,9 @@ labels:
   - {cell: [111, 102], room: "141"}
   - {cell: [111, 112], room: "143"}
   - {cell: [111, 122], room: "145"}
-  - {cell: [113, 21], sign: "Rooms 101-123 upwards; Rooms 124-173 to the right."}
-  - {cell: [113, 80], sign: "Elevators. Rooms 101-135 to the left; Room 136 downwards; Rooms 137-173 to the right."}
-  - {cell: [113, 137], sign: "Rooms 101-146 to the left; Room 148 downwards; Rooms 150-173 upwards."}
+  - {cell: [113, 21], sign: "Rooms 101-123 upwards; Rooms 124-173 to the right.", facing: left}
+  - {cell: [113, 80], sign: "Elevators. Rooms 101-135 to the left; Room 136 downwards; Rooms 137-173 to the right.", facing: left}
+  - {cell: [113, 137], sign: "Rooms 101-146 to the left; Room 148 downwards; Rooms 150-173 upwards.", facing: right}
   - {cell: [116, 24], room: "124"}
   - {cell: [116, 33], room: "126"}
   - {cell: [116, 42], room: "128"}

@@ -291,6 +291,6 @@ labels:
   - {cell: [187, 62], room: "104"}
   - {cell: [188, 57], room: "103"}
   - {cell: [195, 62], room: "102"}
-  - {cell: [198, 59], sign: "Elevators. Rooms 102-137, 202-221, 302-320, 402-422 upwards."}
+  - {cell: [198, 59], sign: "Elevators. Rooms 102-137, 202-221, 302-320, 402-422 upwards.", facing: up}
 defaults: {view: 31, horizon: 2000, start: [198, 59]}
 meta: {"family": "sparse-signs", "generator": {"recipe": "sparse-comb", "seed": 9001, "version": 1}, "group": "large", "landmarks": {"elevators": [198, 59]}, "split": "tune", "suite": "generalisation", "title": "Sparse Comb"}

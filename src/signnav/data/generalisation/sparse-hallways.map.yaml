@@ -161,8 +161,8 @@ labels:
   - {cell: [15, 150], room: "131"}
   - {cell: [15, 159], room: "133"}
   - {cell: [15, 169], room: "137"}
-  - {cell: [17, 31], sign: "Rooms 101-105 left; Rooms 107-137, 220-235, 332-336, 412-428 right; Rooms 201-218, 301-330, 402-410 down."}
-  - {cell: [17, 91], sign: "Rooms 101-117, 201-206, 402-410 left; Rooms 119-137, 232-235, 422-428 right; Rooms 207-230, 301-336, 412-420 down."}
+  - {cell: [17, 31], sign: "Rooms 101-105 left; Rooms 107-137, 220-235, 332-336, 412-428 right; Rooms 201-218, 301-330, 402-410 down.", facing: left}
+  - {cell: [17, 91], sign: "Rooms 101-117, 201-206, 402-410 left; Rooms 119-137, 232-235, 422-428 right; Rooms 207-230, 301-336, 412-420 down.", facing: up}
   - {cell: [20, 5], room: "102"}
   - {cell: [20, 16], room: "104"}
   - {cell: [20, 40], room: "108"}
@@ -204,7 +204,7 @@ labels:
   - {cell: [61, 139], room: "229"}
   - {cell: [61, 159], room: "233"}
   - {cell: [61, 168], room: "235"}
-  - {cell: [63, 91], sign: "Elevators. Rooms 101-105, 201-218, 301-308, 402-410 left; Rooms 107-129, 412-418 up; Rooms 131-137, 220-235, 332-336, 422-428 right; Rooms 309-330, 419, 420 down."}
+  - {cell: [63, 91], sign: "Elevators. Rooms 101-105, 201-218, 301-308, 402-410 left; Rooms 107-129, 412-418 up; Rooms 131-137, 220-235, 332-336, 422-428 right; Rooms 309-330, 419, 420 down.", facing: left}
   - {cell: [66, 6], room: "202"}
   - {cell: [66, 16], room: "204"}
   - {cell: [66, 25], room: "206"}
@@ -242,8 +242,8 @@ labels:
   - {cell: [107, 138], room: "329"}
   - {cell: [107, 160], room: "333"}
   - {cell: [107, 169], room: "335"}
-  - {cell: [109, 31], sign: "Rooms 101-129, 201-218, 402-410 up; Rooms 131-137, 220-235, 309-336, 412-428 right; Rooms 301-306 left; Room 308 down eastward."}
-  - {cell: [109, 91], sign: "Rooms 101-137, 207-230, 412-420 up; Rooms 201-206, 301-318, 402-410 left; Rooms 232-235, 321-336, 422-428 right; Room 320 down eastward."}
+  - {cell: [109, 31], sign: "Rooms 101-129, 201-218, 402-410 up; Rooms 131-137, 220-235, 309-336, 412-428 right; Rooms 301-306 left; Room 308 down eastward.", facing: left}
+  - {cell: [109, 91], sign: "Rooms 101-137, 207-230, 412-420 up; Rooms 201-206, 301-318, 402-410 left; Rooms 232-235, 321-336, 422-428 right; Room 320 down eastward.", facing: down}
   - {cell: [112, 6], room: "302"}
   - {cell: [112, 15], room: "304"}
   - {cell: [112, 24], room: "306"}

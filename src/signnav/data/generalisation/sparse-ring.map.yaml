@@ -131,7 +131,7 @@ labels:
   - {cell: [13, 155], room: "131"}
   - {cell: [13, 164], room: "133"}
   - {cell: [13, 175], room: "135"}
-  - {cell: [15, 15], sign: "Elevators. Rooms 101-151 east; Rooms 153-199, 200-203 south."}
+  - {cell: [15, 15], sign: "Elevators. Rooms 101-151 east; Rooms 153-199, 200-203 south.", facing: right}
   - {cell: [18, 23], room: "102"}
   - {cell: [18, 32], room: "104"}
   - {cell: [18, 40], room: "106"}

@@ -219,7 +219,7 @@ labels:
   - {cell: [39, 90], room: "213"}
   - {cell: [39, 101], room: "217"}
   - {cell: [39, 112], room: "219"}
-  - {cell: [41, 59], sign: "Rooms 101-128, 302-321, 402-419 downwards; Rooms 129-136 upwards; Rooms 202-209 to the left; Rooms 211-219 to the right."}
+  - {cell: [41, 59], sign: "Rooms 101-128, 302-321, 402-419 downwards; Rooms 129-136 upwards; Rooms 202-209 to the left; Rooms 211-219 to the right.", facing: up}
   - {cell: [44, 5], room: "209"}
   - {cell: [44, 14], room: "207"}
   - {cell: [44, 23], room: "205"}
@@ -249,7 +249,7 @@ labels:
   - {cell: [99, 95], room: "317"}
   - {cell: [99, 103], room: "319"}
   - {cell: [99, 111], room: "321"}
-  - {cell: [101, 59], sign: "Rooms 101-118, 402-419 downwards; Rooms 119-136, 202-219 upwards; Rooms 302-310 to the left; Rooms 311-321 to the right."}
+  - {cell: [101, 59], sign: "Rooms 101-118, 402-419 downwards; Rooms 119-136, 202-219 upwards; Rooms 302-310 to the left; Rooms 311-321 to the right.", facing: up}
   - {cell: [104, 5], room: "309"}
   - {cell: [104, 16], room: "307"}
   - {cell: [104, 26], room: "305"}
@@ -291,6 +291,6 @@ labels:
   - {cell: [180, 57], room: "103"}
   - {cell: [189, 62], room: "102"}
   - {cell: [190, 57], room: "101"}
-  - {cell: [198, 59], sign: "Elevators. Rooms 101-136, 202-219, 302-321, 402-419 upwards."}
+  - {cell: [198, 59], sign: "Elevators. Rooms 101-136, 202-219, 302-321, 402-419 upwards.", facing: up}
 defaults: {view: 31, horizon: 2000, start: [198, 59]}
 meta: {"family": "misleading", "generator": {"recipe": "stale-comb", "seed": 10001, "version": 1}, "group": "large", "landmarks": {"elevators": [198, 59]}, "misleading_signs": [[161, 59]], "split": "tune", "suite": "generalisation", "title": "Stale Comb"}

@@ -154,8 +154,8 @@ labels:
   - {cell: [57, 80], room: "209"}
   - {cell: [57, 89], room: "211"}
   - {cell: [57, 98], room: "213"}
-  - {cell: [59, 25], sign: "Rooms 101-112 northward; Rooms 114-125 south; Rooms 201-214, 302-328 east."}
-  - {cell: [59, 70], sign: "Elevators. Rooms 101-125, 201-206 westwards; Room 207 northward; Rooms 208-214, 302-328 east."}
+  - {cell: [59, 25], sign: "Rooms 101-112 northward; Rooms 114-125 south; Rooms 201-214, 302-328 east.", facing: left}
+  - {cell: [59, 70], sign: "Elevators. Rooms 101-125, 201-206 westwards; Room 207 northward; Rooms 208-214, 302-328 east.", facing: left}
   - {cell: [59, 113], sign: "Rooms 101-112 northward; Rooms 114-125 south; Rooms 201-214, 302-328 east."}
   - {cell: [62, 46], room: "202"}
   - {cell: [62, 56], room: "204"}

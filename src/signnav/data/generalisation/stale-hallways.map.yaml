@@ -161,9 +161,9 @@ labels:
   - {cell: [15, 150], room: "131"}
   - {cell: [15, 159], room: "133"}
   - {cell: [15, 168], room: "135"}
-  - {cell: [17, 31], sign: "Rooms 101-105 left. Room 107 up. Rooms 108-136, 220-237, 332-337, 411-426 right. Rooms 201-218, 301-330, 402-410 down."}
-  - {cell: [17, 91], sign: "Rooms 101-117, 201-206, 402-410 left. Room 119 up. Rooms 120-136, 233-237, 418-426 right. Rooms 207-232, 301-337, 411-416 down."}
-  - {cell: [17, 151], sign: "Rooms 101-129, 201-218, 301-306, 402-416 left. Room 131 up. Rooms 133-136 right. Rooms 220-237, 308-337, 418-426 down."}
+  - {cell: [17, 31], sign: "Rooms 101-105 left. Room 107 up. Rooms 108-136, 220-237, 332-337, 411-426 right. Rooms 201-218, 301-330, 402-410 down.", facing: left}
+  - {cell: [17, 91], sign: "Rooms 101-117, 201-206, 402-410 left. Room 119 up. Rooms 120-136, 233-237, 418-426 right. Rooms 207-232, 301-337, 411-416 down.", facing: up}
+  - {cell: [17, 151], sign: "Rooms 101-129, 201-218, 301-306, 402-416 left. Room 131 up. Rooms 133-136 right. Rooms 220-237, 308-337, 418-426 down.", facing: right}
   - {cell: [20, 6], room: "102"}
   - {cell: [20, 16], room: "104"}
   - {cell: [20, 38], room: "108"}
@@ -204,9 +204,9 @@ labels:
   - {cell: [61, 158], room: "233"}
   - {cell: [61, 166], room: "235"}
   - {cell: [61, 175], room: "237"}
-  - {cell: [63, 31], sign: "Rooms 101-117, 402-406 up. Rooms 119-136, 207-237, 320-337, 411-426 right. Rooms 201-206 left. Rooms 301-318, 407-410 down."}
-  - {cell: [63, 91], sign: "Elevators. Rooms 101-107, 201-218, 301-306, 402-410 left. Rooms 108-129, 411, 412 up. Rooms 131-136, 220-237, 332-337, 418-426 right. Rooms 308-330, 413-416 down."}
-  - {cell: [63, 151], sign: "Rooms 101-119, 201-232, 301-320, 402-416 left. Rooms 120-136, 418-421 up. Rooms 233-237 right. Rooms 321-337, 423-426 down."}
+  - {cell: [63, 31], sign: "Rooms 101-117, 402-406 up. Rooms 119-136, 207-237, 320-337, 411-426 right. Rooms 201-206 left. Rooms 301-318, 407-410 down.", facing: left}
+  - {cell: [63, 91], sign: "Elevators. Rooms 101-107, 201-218, 301-306, 402-410 left. Rooms 108-129, 411, 412 up. Rooms 131-136, 220-237, 332-337, 418-426 right. Rooms 308-330, 413-416 down.", facing: left}
+  - {cell: [63, 151], sign: "Rooms 101-119, 201-232, 301-320, 402-416 left. Rooms 120-136, 418-421 up. Rooms 233-237 right. Rooms 321-337, 423-426 down.", facing: right}
   - {cell: [66, 5], room: "202"}
   - {cell: [66, 14], room: "204"}
   - {cell: [66, 23], room: "206"}
@@ -249,7 +249,7 @@ labels:
   - {cell: [107, 171], room: "337"}
   - {cell: [109, 31], sign: "Rooms 101-117, 402-406 up. Rooms 119-136, 207-237, 320-337, 411-426 right. Rooms 201-206 left. Rooms 301-318, 407-410 down."}
   - {cell: [109, 91], sign: "Rooms 101-107, 201-218, 301-330, 402-416 left. Rooms 108-136, 220-237, 418-426 up. Room 332 down. Rooms 333-337 right."}
-  - {cell: [109, 151], sign: "Rooms 101-107, 201-218, 301-330, 402-416 left. Rooms 108-136, 220-237, 418-426 up. Room 332 down. Rooms 333-337 right."}
+  - {cell: [109, 151], sign: "Rooms 101-107, 201-218, 301-330, 402-416 left. Rooms 108-136, 220-237, 418-426 up. Room 332 down. Rooms 333-337 right.", facing: right}
   - {cell: [112, 6], room: "302"}
   - {cell: [112, 17], room: "304"}
   - {cell: [112, 27], room: "306"}

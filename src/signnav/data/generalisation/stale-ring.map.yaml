@@ -131,7 +131,7 @@ labels:
   - {cell: [13, 158], room: "131"}
   - {cell: [13, 167], room: "133"}
   - {cell: [13, 177], room: "135"}
-  - {cell: [15, 15], sign: "Elevators. Rooms 101-151 right; Rooms 153-198, 200-203 down."}
+  - {cell: [15, 15], sign: "Elevators. Rooms 101-151 right; Rooms 153-198, 200-203 down.", facing: right}
   - {cell: [15, 183], sign: "Rooms 101-136, 189-198, 200-203 up; Rooms 137-187 right."}
   - {cell: [18, 22], room: "102"}
   - {cell: [18, 30], room: "104"}
@@ -192,7 +192,7 @@ labels:
   - {cell: [91, 155], room: "158"}
   - {cell: [91, 163], room: "156"}
   - {cell: [91, 171], room: "154"}
-  - {cell: [93, 15], sign: "Rooms 101-136, 189-198, 200-203 up; Rooms 137-187 right."}
+  - {cell: [93, 15], sign: "Rooms 101-136, 189-198, 200-203 up; Rooms 137-187 right.", facing: down}
   - {cell: [93, 183], sign: "Rooms 101-136, 189-198, 200-203 left; Rooms 137-187 down."}
   - {cell: [96, 18], room: "187"}
   - {cell: [96, 28], room: "185"}

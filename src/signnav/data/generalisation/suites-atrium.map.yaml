@@ -141,16 +141,16 @@ labels:
   - {cell: [29, 71], room: "407"}
   - {cell: [29, 81], room: "409"}
   - {cell: [29, 91], room: "411"}
-  - {cell: [31, 31], sign: "Rooms 401-425, 450A, 450B east; Rooms 427-449, 451, 460A, 460B south."}
-  - {cell: [31, 64], sign: "Rooms 401-405, 447, 449, 451 westwards; Rooms 407-419 east; Rooms 421-445, 460A, 460B south; Rooms 450A, 450B northward."}
-  - {cell: [31, 97], sign: "Rooms 401-411, 441-449, 450A, 450B, 451 westwards; Rooms 413-439, 460A, 460B south."}
+  - {cell: [31, 31], sign: "Rooms 401-425, 450A, 450B east; Rooms 427-449, 451, 460A, 460B south.", facing: up}
+  - {cell: [31, 64], sign: "Rooms 401-405, 447, 449, 451 westwards; Rooms 407-419 east; Rooms 421-445, 460A, 460B south; Rooms 450A, 450B northward.", facing: up}
+  - {cell: [31, 97], sign: "Rooms 401-411, 441-449, 450A, 450B, 451 westwards; Rooms 413-439, 460A, 460B south.", facing: up}
   - {cell: [38, 29], room: "451"}
   - {cell: [38, 100], room: "413"}
   - {cell: [47, 29], room: "449"}
   - {cell: [47, 100], room: "415"}
   - {cell: [56, 100], room: "417"}
   - {cell: [57, 29], room: "447"}
-  - {cell: [64, 64], sign: "Elevators. Rooms 401-411, 450A, 450B northward; Rooms 413-425 east; Rooms 427-439, 460A, 460B south; Rooms 441-449, 451 westwards."}
+  - {cell: [64, 64], sign: "Elevators. Rooms 401-411, 450A, 450B northward; Rooms 413-425 east; Rooms 427-439, 460A, 460B south; Rooms 441-449, 451 westwards.", facing: down}
   - {cell: [65, 100], room: "419"}
   - {cell: [66, 29], room: "445"}
   - {cell: [75, 100], room: "421"}
@@ -158,9 +158,9 @@ labels:
   - {cell: [84, 100], room: "423"}
   - {cell: [85, 29], room: "441"}
   - {cell: [92, 100], room: "425"}
-  - {cell: [97, 31], sign: "Rooms 401-411, 441-449, 450A, 450B, 451 northward; Rooms 413-439, 460A, 460B east."}
-  - {cell: [97, 64], sign: "Rooms 401-417, 447, 449, 450A, 450B, 451 northward; Rooms 419-433 east; Rooms 435-445 westwards; Rooms 460A, 460B south."}
-  - {cell: [97, 97], sign: "Rooms 401-425, 450A, 450B northward; Room 427 south; Rooms 429-449, 451, 460A, 460B westwards."}
+  - {cell: [97, 31], sign: "Rooms 401-411, 441-449, 450A, 450B, 451 northward; Rooms 413-439, 460A, 460B east.", facing: left}
+  - {cell: [97, 64], sign: "Rooms 401-417, 447, 449, 450A, 450B, 451 northward; Rooms 419-433 east; Rooms 435-445 westwards; Rooms 460A, 460B south.", facing: down}
+  - {cell: [97, 97], sign: "Rooms 401-425, 450A, 450B northward; Room 427 south; Rooms 429-449, 451, 460A, 460B westwards.", facing: down}
   - {cell: [100, 34], room: "439"}
   - {cell: [100, 44], room: "437"}
   - {cell: [100, 53], room: "435"}

@@ -252,7 +252,7 @@ labels:
   - {cell: [119, 91], room: "440D"}
   - {cell: [119, 102], room: "440F"}
   - {cell: [119, 112], room: "440H"}
-  - {cell: [121, 59], sign: "Rooms 301-315 down; Rooms 316-340, 410A-410H, 420A-420H up; Rooms 430A-430J left; Rooms 440A-440I right."}
+  - {cell: [121, 59], sign: "Rooms 301-315 down; Rooms 316-340, 410A-410H, 420A-420H up; Rooms 430A-430J left; Rooms 440A-440I right.", facing: up}
   - {cell: [124, 5], room: "430I"}
   - {cell: [124, 16], room: "430G"}
   - {cell: [124, 27], room: "430E"}
@@ -277,6 +277,6 @@ labels:
   - {cell: [183, 57], room: "303"}
   - {cell: [191, 62], room: "302"}
   - {cell: [194, 57], room: "301"}
-  - {cell: [198, 59], sign: "Elevators. Rooms 301-340, 410A-410H, 420A-420H, 430A-430J, 440A-440I up."}
+  - {cell: [198, 59], sign: "Elevators. Rooms 301-340, 410A-410H, 420A-420H, 430A-430J, 440A-440I up.", facing: up}
 defaults: {view: 31, horizon: 2000, start: [198, 59]}
 meta: {"family": "suites", "generator": {"recipe": "suites-comb", "seed": 7002, "version": 1}, "group": "large", "landmarks": {"elevators": [198, 59]}, "split": "test", "suite": "generalisation", "title": "Suites Comb"}

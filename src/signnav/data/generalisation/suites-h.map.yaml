@@ -126,9 +126,9 @@ labels:
   - {cell: [47, 80], room: "117"}
   - {cell: [47, 90], room: "119"}
   - {cell: [47, 99], room: "121"}
-  - {cell: [49, 25], sign: "Rooms 100A-100H upwards; Rooms 100I-100Q downwards; Rooms 111-122, 200A-200Q to the right."}
-  - {cell: [49, 70], sign: "Elevators. Rooms 100A-100Q, 111-114 to the left; Room 115 upwards; Room 116 downwards; Rooms 117-122, 200A-200Q to the right."}
-  - {cell: [49, 113], sign: "Rooms 100A-100Q, 111-122 to the left; Rooms 200A-200I upwards; Rooms 200J-200Q downwards."}
+  - {cell: [49, 25], sign: "Rooms 100A-100H upwards; Rooms 100I-100Q downwards; Rooms 111-122, 200A-200Q to the right.", facing: left}
+  - {cell: [49, 70], sign: "Elevators. Rooms 100A-100Q, 111-114 to the left; Room 115 upwards; Room 116 downwards; Rooms 117-122, 200A-200Q to the right.", facing: left}
+  - {cell: [49, 113], sign: "Rooms 100A-100Q, 111-122 to the left; Rooms 200A-200I upwards; Rooms 200J-200Q downwards.", facing: right}
   - {cell: [50, 23], room: "100I"}
   - {cell: [52, 48], room: "112"}
   - {cell: [52, 60], room: "114"}

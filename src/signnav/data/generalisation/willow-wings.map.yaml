@@ -155,34 +155,34 @@ grid: |
   #########################################################...######...########################################################################
 legend: {"#": wall, ".": free, "D": door}
 labels:
-  - {cell: [12, 42], sign: "Rooms 102-107, 201-204, 208-213, 301-305, 402-416 right southward; Rooms 205, 207 down."}
+  - {cell: [12, 42], sign: "Rooms 102-107, 201-204, 208-213, 301-305, 402-416 right southward; Rooms 205, 207 down.", facing: left}
   - {cell: [15, 79], room: "3-403"}
   - {cell: [19, 98], room: "3-405"}
-  - {cell: [21, 61], sign: "Rooms 102-107, 201-204, 208-213, 301-305 down; Rooms 205, 207 up westward; Rooms 402-416 right."}
-  - {cell: [23, 37], sign: "Rooms 102-107, 201-205, 208-213, 301-305, 402-416 right; Room 207 down westward."}
+  - {cell: [21, 61], sign: "Rooms 102-107, 201-204, 208-213, 301-305 down; Rooms 205, 207 up westward; Rooms 402-416 right.", facing: up}
+  - {cell: [23, 37], sign: "Rooms 102-107, 201-205, 208-213, 301-305, 402-416 right; Room 207 down westward.", facing: left}
   - {cell: [24, 42], room: "3-205"}
-  - {cell: [25, 99], sign: "Rooms 102-107, 201-213, 301-305, 402, 403 left; Room 405 up westward; Rooms 407-416 down."}
+  - {cell: [25, 99], sign: "Rooms 102-107, 201-213, 301-305, 402, 403 left; Room 405 up westward; Rooms 407-416 down.", facing: right}
   - {cell: [28, 36], room: "3-207"}
   - {cell: [28, 65], room: "3-402"}
-  - {cell: [33, 57], sign: "Rooms 102-107, 201-204, 208-213, 301-305 down; Rooms 205, 207, 402-416 up."}
+  - {cell: [33, 57], sign: "Rooms 102-107, 201-204, 208-213, 301-305 down; Rooms 205, 207, 402-416 up.", facing: right}
   - {cell: [34, 103], room: "3-414"}
-  - {cell: [34, 115], sign: "Rooms 102-107, 201-213, 301-305, 402-409, 412, 414 left; Rooms 411, 416 right southward."}
+  - {cell: [34, 115], sign: "Rooms 102-107, 201-213, 301-305, 402-409, 412, 414 left; Rooms 411, 416 right southward.", facing: right}
   - {cell: [39, 31], room: "3-204"}
-  - {cell: [43, 29], sign: "Rooms 102-107, 201-203, 205-213, 301-305, 402-416 down; Room 204 up eastward."}
+  - {cell: [43, 29], sign: "Rooms 102-107, 201-203, 205-213, 301-305, 402-416 down; Room 204 up eastward.", facing: up}
   - {cell: [46, 128], room: "3-416"}
-  - {cell: [47, 51], sign: "Rooms 102-107, 201-204, 208-213, 301-305 down; Rooms 205, 207, 402-416 up."}
-  - {cell: [49, 105], sign: "Rooms 102-107, 201-213, 301-305, 402-405, 414 up; Rooms 407, 411, 412 down; Room 409 left southward; Room 416 right northward."}
-  - {cell: [55, 51], sign: "Rooms 102-107, 201-203, 208-213 down; Rooms 204, 301-305 left; Rooms 205, 207, 402-416 up."}
-  - {cell: [59, 22], sign: "Rooms 102-107, 201-203, 205-213, 301-305, 402-416 down; Room 204 up eastward."}
-  - {cell: [59, 41], sign: "Rooms 102-107, 201-204, 208-213, 301-305 down; Rooms 205, 207, 402-416 right."}
+  - {cell: [47, 51], sign: "Rooms 102-107, 201-204, 208-213, 301-305 down; Rooms 205, 207, 402-416 up.", facing: up}
+  - {cell: [49, 105], sign: "Rooms 102-107, 201-213, 301-305, 402-405, 414 up; Rooms 407, 411, 412 down; Room 409 left southward; Room 416 right northward.", facing: right}
+  - {cell: [55, 51], sign: "Rooms 102-107, 201-203, 208-213 down; Rooms 204, 301-305 left; Rooms 205, 207, 402-416 up.", facing: right}
+  - {cell: [59, 22], sign: "Rooms 102-107, 201-203, 205-213, 301-305, 402-416 down; Room 204 up eastward.", facing: up}
+  - {cell: [59, 41], sign: "Rooms 102-107, 201-204, 208-213, 301-305 down; Rooms 205, 207, 402-416 right.", facing: up}
   - {cell: [59, 108], room: "3-411"}
   - {cell: [62, 94], room: "3-407"}
   - {cell: [66, 87], room: "3-409"}
   - {cell: [67, 101], room: "3-412"}
-  - {cell: [70, 32], sign: "Rooms 102-107, 201-203, 205-213, 402-416 right; Rooms 204, 301-305 left."}
+  - {cell: [70, 32], sign: "Rooms 102-107, 201-203, 205-213, 402-416 right; Rooms 204, 301-305 left.", facing: left}
   - {cell: [72, 39], room: "3-203"}
-  - {cell: [75, 82], sign: "Rooms 102-107, 201-213, 301-305, 402-416 down."}
-  - {cell: [78, 16], sign: "Rooms 102-107, 201-213, 301-305, 402-416 right."}
+  - {cell: [75, 82], sign: "Rooms 102-107, 201-213, 301-305, 402-416 down.", facing: up}
+  - {cell: [78, 16], sign: "Rooms 102-107, 201-213, 301-305, 402-416 right.", facing: left}
   - {cell: [83, 49], room: "3-202"}
   - {cell: [86, 21], room: "3-301"}
   - {cell: [88, 21], room: "3-303"}
@@ -190,17 +190,17 @@ labels:
   - {cell: [90, 40], room: "3-208"}
   - {cell: [90, 107], room: "3-103"}
   - {cell: [95, 65], room: "3-213"}
-  - {cell: [95, 105], sign: "Rooms 102, 105, 107, 201-213, 301-305, 402-416 down; Room 103 up eastward."}
-  - {cell: [96, 12], sign: "Rooms 102-107, 201-213, 301, 303, 402-416 up eastward; Room 305 right southward."}
+  - {cell: [95, 105], sign: "Rooms 102, 105, 107, 201-213, 301-305, 402-416 down; Room 103 up eastward.", facing: up}
+  - {cell: [96, 12], sign: "Rooms 102-107, 201-213, 301, 303, 402-416 up eastward; Room 305 right southward.", facing: down}
   - {cell: [98, 17], room: "3-305"}
-  - {cell: [102, 70], sign: "Rooms 102, 105, 107 right southward; Room 103 up eastward; Rooms 201-213, 301-305, 402-416 down."}
+  - {cell: [102, 70], sign: "Rooms 102, 105, 107 right southward; Room 103 up eastward; Rooms 201-213, 301-305, 402-416 down.", facing: down}
   - {cell: [107, 55], room: "3-211"}
   - {cell: [114, 49], room: "3-210"}
   - {cell: [114, 95], room: "3-102"}
-  - {cell: [121, 75], sign: "Elevators. Room 102 right northward; Rooms 103, 201-213, 301-305, 402-416 up; Room 105 down eastward; Room 107 left southward."}
+  - {cell: [121, 75], sign: "Elevators. Room 102 right northward; Rooms 103, 201-213, 301-305, 402-416 up; Room 105 down eastward; Room 107 left southward.", facing: up}
   - {cell: [123, 65], room: "3-107"}
-  - {cell: [125, 86], sign: "Rooms 102, 103, 107, 201-213, 301-305, 402-416 left northward; Room 105 down westward."}
+  - {cell: [125, 86], sign: "Rooms 102, 103, 107, 201-213, 301-305, 402-416 left northward; Room 105 down westward.", facing: up}
   - {cell: [137, 80], room: "3-105"}
-  - {cell: [139, 66], sign: "Rooms 102, 103, 107, 201-213, 301-305, 402-416 up; Room 105 right northward."}
+  - {cell: [139, 66], sign: "Rooms 102, 103, 107, 201-213, 301-305, 402-416 up; Room 105 right northward.", facing: down}
 defaults: {view: 31, horizon: 9534, start: [121, 75]}
 meta: {"family": "imported", "frame": {"origin": [0.30000000000000004, -0.1, 0.0], "resolution": 0.4, "source": "nav2"}, "generator": {"annotate": "willow-2010-02-18-0.10.yaml", "dropped_m2": {"cut off": 28.16, "detached": 17.0, "outside": 0.0, "slivers": 69.24}, "factor": 4, "notes": [], "numbering": "wings", "pixel_m": 0.1, "scale": {"corridor_px": 7.27, "door_px": 8.72, "estimated": 0.10895, "stated": 0.1}, "seed": 12002, "version": 1}, "group": "large", "landmarks": {"elevators": [121, 75]}, "split": "test", "suite": "generalisation", "title": "Willow Garage (wings)"}

@@ -249,7 +249,7 @@ labels:
   - {cell: [34, 111], room: "7-215"}
   - {cell: [34, 120], room: "7-219"}
   - {cell: [34, 128], room: "7-221"}
-  - {cell: [36, 69], sign: "Rooms 101-136, 301-320, 402-426, 502-524 down; Rooms 137-142 up; Rooms 201-210 left; Rooms 211-222 right."}
+  - {cell: [36, 69], sign: "Rooms 101-136, 301-320, 402-426, 502-524 down; Rooms 137-142 up; Rooms 201-210 left; Rooms 211-222 right.", facing: up}
   - {cell: [39, 5], room: "7-209"}
   - {cell: [39, 16], room: "7-207"}
   - {cell: [39, 27], room: "7-205"}
@@ -279,7 +279,7 @@ labels:
   - {cell: [84, 108], room: "7-315"}
   - {cell: [84, 118], room: "7-317"}
   - {cell: [84, 128], room: "7-319"}
-  - {cell: [86, 69], sign: "Rooms 101-126, 402-426, 502-524 down; Rooms 128-142, 201-222 up; Rooms 301-310 left; Rooms 311-320 right."}
+  - {cell: [86, 69], sign: "Rooms 101-126, 402-426, 502-524 down; Rooms 128-142, 201-222 up; Rooms 301-310 left; Rooms 311-320 right.", facing: up}
   - {cell: [89, 6], room: "7-309"}
   - {cell: [89, 17], room: "7-307"}
   - {cell: [89, 27], room: "7-305"}
@@ -310,7 +310,7 @@ labels:
   - {cell: [134, 105], room: "7-419"}
   - {cell: [134, 116], room: "7-421"}
   - {cell: [134, 127], room: "7-425"}
-  - {cell: [136, 69], sign: "Rooms 101-118, 502-524 down; Rooms 119-142, 201-222, 301-320 up; Rooms 402-412 left; Rooms 413-426 right."}
+  - {cell: [136, 69], sign: "Rooms 101-118, 502-524 down; Rooms 119-142, 201-222, 301-320 up; Rooms 402-412 left; Rooms 413-426 right.", facing: up}
   - {cell: [139, 5], room: "7-411"}
   - {cell: [139, 16], room: "7-409"}
   - {cell: [139, 27], room: "7-407"}
@@ -361,6 +361,6 @@ labels:
   - {cell: [212, 67], room: "7-103"}
   - {cell: [221, 67], room: "7-101"}
   - {cell: [221, 72], room: "7-102"}
-  - {cell: [228, 69], sign: "Elevators. Rooms 101-142, 201-222, 301-320, 402-426, 502-524 up."}
+  - {cell: [228, 69], sign: "Elevators. Rooms 101-142, 201-222, 301-320, 402-426, 502-524 up.", facing: up}
 defaults: {view: 31, horizon: 2000, start: [228, 69]}
 meta: {"family": "wings", "generator": {"recipe": "wings-four", "seed": 3002, "version": 1}, "group": "large", "landmarks": {"elevators": [228, 69]}, "split": "test", "suite": "generalisation", "title": "Wings Four"}

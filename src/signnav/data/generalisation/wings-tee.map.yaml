@@ -146,7 +146,7 @@ labels:
   - {cell: [39, 194], room: "2-315"}
   - {cell: [39, 205], room: "2-317"}
   - {cell: [39, 215], room: "2-319"}
-  - {cell: [41, 109], sign: "Rooms 102-112 downwards; Rooms 113-118 upwards; Rooms that start with 2 to the left; Rooms that start with 3 to the right."}
+  - {cell: [41, 109], sign: "Rooms 102-112 downwards; Rooms 113-118 upwards; Rooms that start with 2 to the left; Rooms that start with 3 to the right.", facing: up}
   - {cell: [44, 5], room: "2-217"}
   - {cell: [44, 16], room: "2-215"}
   - {cell: [44, 26], room: "2-213"}
@@ -177,6 +177,6 @@ labels:
   - {cell: [93, 112], room: "2-104"}
   - {cell: [96, 107], room: "2-103"}
   - {cell: [104, 112], room: "2-102"}
-  - {cell: [115, 109], sign: "Elevators. Rooms that start with 1 upwards; Rooms that start with 2 upwards; Rooms that start with 3 upwards."}
+  - {cell: [115, 109], sign: "Elevators. Rooms that start with 1 upwards; Rooms that start with 2 upwards; Rooms that start with 3 upwards.", facing: up}
 defaults: {view: 31, horizon: 2000, start: [115, 109]}
 meta: {"family": "wings", "generator": {"recipe": "wings-tee", "seed": 3003, "version": 1}, "group": "large", "landmarks": {"elevators": [115, 109]}, "split": "tune", "suite": "generalisation", "title": "Wings Tee"}

@@ -219,7 +219,7 @@ labels:
   - {cell: [39, 88], room: "45-715"}
   - {cell: [39, 97], room: "45-717"}
   - {cell: [39, 107], room: "45-721"}
-  - {cell: [41, 59], sign: "Rooms 601-630, 802-820, 902-921 downwards; Rooms 631-638 upwards; Rooms 702-710 to the left; Rooms 712-722 to the right."}
+  - {cell: [41, 59], sign: "Rooms 601-630, 802-820, 902-921 downwards; Rooms 631-638 upwards; Rooms 702-710 to the left; Rooms 712-722 to the right.", facing: up}
   - {cell: [44, 5], room: "45-709"}
   - {cell: [44, 15], room: "45-707"}
   - {cell: [44, 25], room: "45-705"}
@@ -249,7 +249,7 @@ labels:
   - {cell: [99, 91], room: "45-815"}
   - {cell: [99, 101], room: "45-817"}
   - {cell: [99, 109], room: "45-819"}
-  - {cell: [101, 59], sign: "Rooms 601-617, 902-921 downwards; Rooms 619-638, 702-722 upwards; Rooms 802-810 to the left; Rooms 812-820 to the right."}
+  - {cell: [101, 59], sign: "Rooms 601-617, 902-921 downwards; Rooms 619-638, 702-722 upwards; Rooms 802-810 to the left; Rooms 812-820 to the right.", facing: up}
   - {cell: [104, 5], room: "45-809"}
   - {cell: [104, 14], room: "45-807"}
   - {cell: [104, 23], room: "45-805"}
@@ -280,7 +280,7 @@ labels:
   - {cell: [159, 95], room: "45-917"}
   - {cell: [159, 104], room: "45-919"}
   - {cell: [159, 114], room: "45-921"}
-  - {cell: [161, 59], sign: "Rooms 601-605 downwards; Rooms 607-638, 702-722, 802-820 upwards; Rooms 902-910 to the left; Rooms 911-921 to the right."}
+  - {cell: [161, 59], sign: "Rooms 601-605 downwards; Rooms 607-638, 702-722, 802-820 upwards; Rooms 902-910 to the left; Rooms 911-921 to the right.", facing: up}
   - {cell: [164, 6], room: "45-909"}
   - {cell: [164, 16], room: "45-907"}
   - {cell: [164, 26], room: "45-905"}
@@ -294,6 +294,6 @@ labels:
   - {cell: [177, 57], room: "45-603"}
   - {cell: [179, 62], room: "45-602"}
   - {cell: [186, 57], room: "45-601"}
-  - {cell: [195, 59], sign: "Elevators. Rooms 601-638, 702-722, 802-820, 902-921 upwards."}
+  - {cell: [195, 59], sign: "Elevators. Rooms 601-638, 702-722, 802-820, 902-921 upwards.", facing: up}
 defaults: {view: 31, horizon: 2000, start: [195, 59]}
 meta: {"family": "wings", "generator": {"recipe": "wings-three", "seed": 3001, "version": 1}, "group": "large", "landmarks": {"elevators": [195, 59]}, "split": "tune", "suite": "generalisation", "title": "Wings Three"}

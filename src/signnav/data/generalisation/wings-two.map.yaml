@@ -187,7 +187,7 @@ labels:
   - {cell: [49, 136], room: "B-127"}
   - {cell: [49, 145], room: "B-129"}
   - {cell: [49, 155], room: "B-131"}
-  - {cell: [51, 79], sign: "Rooms 1-19, 202-230 south; Rooms 20-29 northward; Rooms 102-116 westwards; Rooms 118-131 east."}
+  - {cell: [51, 79], sign: "Rooms 1-19, 202-230 south; Rooms 20-29 northward; Rooms 102-116 westwards; Rooms 118-131 east.", facing: up}
   - {cell: [54, 5], room: "B-115"}
   - {cell: [54, 14], room: "B-113"}
   - {cell: [54, 23], room: "B-109"}
@@ -222,7 +222,7 @@ labels:
   - {cell: [109, 127], room: "B-223"}
   - {cell: [109, 137], room: "B-225"}
   - {cell: [109, 147], room: "B-227"}
-  - {cell: [111, 79], sign: "Rooms 1-9 south; Rooms 10-29, 102-131 northward; Rooms 202-215 westwards; Rooms 217-230 east."}
+  - {cell: [111, 79], sign: "Rooms 1-9 south; Rooms 10-29, 102-131 northward; Rooms 202-215 westwards; Rooms 217-230 east.", facing: up}
   - {cell: [114, 4], room: "B-215"}
   - {cell: [114, 12], room: "B-213"}
   - {cell: [114, 22], room: "B-211"}
@@ -246,6 +246,6 @@ labels:
   - {cell: [147, 77], room: "B-3"}
   - {cell: [149, 82], room: "B-2"}
   - {cell: [155, 77], room: "B-1"}
-  - {cell: [158, 79], sign: "Elevators. Rooms 1-29, 102-131, 202-230 northward."}
+  - {cell: [158, 79], sign: "Elevators. Rooms 1-29, 102-131, 202-230 northward.", facing: up}
 defaults: {view: 31, horizon: 2000, start: [158, 79]}
 meta: {"family": "wings", "generator": {"recipe": "wings-two", "seed": 3004, "version": 1}, "group": "large", "landmarks": {"elevators": [158, 79]}, "split": "test", "suite": "generalisation", "title": "Wings Two"}
