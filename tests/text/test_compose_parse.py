@@ -35,7 +35,9 @@ def _signs(draw: st.DrawFn) -> tuple[dict[Direction, list[str]], dict[Direction,
                             min_size=1, max_size=25, unique=True))
     rooms: list[str] = []
     for n in numbers:
-        suites = draw(st.sampled_from(["", "", "AB", "ABCDE", "CFQ"]))
+        # ("2F" alone on a sign reads as the second floor: no suite F of a one- or
+        # two-digit number here)
+        suites = draw(st.sampled_from(["", "", "AB", "ABCDE", "CFQ" if n >= 100 else "CGQ"]))
         rooms += [f"{n}{s}" for s in suites] if suites else [str(n)]
         if suites and draw(st.booleans()):
             rooms.append(str(n))  # the suite's plain number is a room too
@@ -59,7 +61,9 @@ def test_every_composed_sign_parses_back(
     groups, thens, rooms = sign
     text = write_sign(groups, rooms, style, thens=thens, header="Floor 6.")  # type: ignore[arg-type]
     assert text is not None
-    clauses = parse_sign(text)
+    # the header is kept as a floor, and gives no room a direction
+    assert parse_sign(text)[0].floors == (6,) and not parse_sign(text)[0].rooms
+    clauses = [c for c in parse_sign(text) if c.rooms]
     # one parsed clause per written clause (a prefix block is a clause of its own)
     written = sum(len(prefix_blocks(g, rooms)[0]) + bool(prefix_blocks(g, rooms)[1])
                   if style == "prefix" else 1 for g in groups.values() if g)

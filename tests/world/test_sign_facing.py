@@ -107,3 +107,36 @@ def test_map_check_warns_about_ids_no_command_can_name(
 def test_no_shipped_room_id_is_unnameable() -> None:
     for name in ENV_NAMES:
         assert unnameable_rooms(load_env(name)) == [], name
+
+
+@pytest.mark.parametrize(("sign", "message"), [
+    ('"  "', "sign text is empty"),
+    ('"Rooms 101 \\u0000 left"', "control character U+0000"),
+    ('"\\u0007\\u0008"', "control character U+0007"),
+    ('"' + "x" * 501 + '"', "at most 500"),
+])
+def test_bad_sign_text_is_one_line_exit_2(tmp_path: Path, capsys: pytest.CaptureFixture[str],
+                                          sign: str, message: str) -> None:
+    path = tmp_path / "m.yaml"
+    path.write_text(text().replace('"Rooms 1A-105 straight ahead"', sign), encoding="utf-8")
+    assert main(["map", "check", str(path)]) == 2
+    err = capsys.readouterr().err
+    assert message in err and err.count("\n") == 1 and "Traceback" not in err
+
+
+def test_predict_json_shows_each_signs_readings_and_weights(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
+    path = tmp_path / "m.yaml"
+    path.write_text(text(facing=""), encoding="utf-8")
+    assert main(["predict", "--map", str(path), "--at", "1,1", "--goal", "1A-105",
+                 "--view", "3", "--json"]) == 0
+    (sign,) = json.loads(capsys.readouterr().out)["signs"]
+    assert sign["cell"] == [1, 1] and sign["sure"] is False
+    assert {(r["direction"], r["weight"]) for r in sign["readings"]} == \
+        {("left", 0.5), ("right", 0.5)}  # the corridor's axis, either way
+    path.write_text(text(), encoding="utf-8")
+    assert main(["predict", "--map", str(path), "--at", "1,1", "--goal", "1A-105",
+                 "--view", "3", "--json"]) == 0
+    (sign,) = json.loads(capsys.readouterr().out)["signs"]
+    assert sign["sure"] is True and sign["readings"] == [
+        {"direction": "right", "then": None, "weight": 1.0}]

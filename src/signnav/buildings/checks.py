@@ -22,7 +22,7 @@ from signnav.errors import GoalError, SignnavError
 from signnav.planning.bfs import bfs_distances
 from signnav.text.goals import extract_goal
 from signnav.text.rooms import room_matches
-from signnav.text.signs import SignClause, parse_sign, rooms_named
+from signnav.text.signs import SignClause, read_sign, rooms_named
 from signnav.world.cells import Cell, CellKind
 from signnav.world.grid import GridMap, reach_mask
 
@@ -67,8 +67,8 @@ def check_signs(grid_map: GridMap, distances: RoomDistances | None = None) -> li
         if not grid_map.is_free(cell):
             problems.append(f"{where} is on an occupied cell; put signs on free cells")
             continue
-        clauses = parse_sign(text)
-        if not clauses:
+        clauses = [c for c in read_sign(text, grid_map.labels[cell].facing) if c.rooms]
+        if not any(c.ways for c in clauses):
             problems.append(f"{where} gives no direction: {text!r}")
             continue
         wrong = []
@@ -77,11 +77,11 @@ def check_signs(grid_map: GridMap, distances: RoomDistances | None = None) -> li
             if not listed:
                 problems.append(f"{where} names rooms the map lacks: "
                                 f"{', '.join(spec.text for spec in cl.rooms)}")
+            if cl.direction is None:
+                continue  # an unsure reading is not a claim to check
             for room in listed:
                 field = distances(room)
                 good = shortening_directions(field, cell)
-                if cl.direction == "ahead" and good:
-                    continue  # which way is ahead depends on the reader's side
                 if cl.direction not in good:
                     wrong.append(f"{where} sends room {room} {cl.direction}, which does "
                                  f"not shorten the path ({field[cell]:g} steps from here)")

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated
+from typing import Annotated, Any
 
 import typer
 
@@ -61,12 +61,16 @@ def predict(
             typer.echo(safe_text(f"--- {message['role']} ---\n{message['content']}",
                                  lines=True), err=as_json)
     pred = reasoner.predict_region(snapshot, room)
+    signs: list[dict[str, Any]] = [
+        {"cell": list(sg.cell), "sign": sg.rooms, "sure": sg.sure,
+         "readings": [{"direction": w.heading, "then": w.then, "weight": w.weight}
+                      for w in sg.readings]} for sg in pred.signs]
     if as_json:
         emit_json({"map": name, "at": list(cell), "goal": room, "view": k,
                    "backend": reasoner.name, "region": pred.region,
                    "reasoning": pred.reasoning, "pattern": pred.pattern,
                    "target": list(pred.target) if pred.target is not None else None,
-                   "evidence": pred.evidence})
+                   "evidence": pred.evidence, "signs": signs})
         return
     lines = [f"room {room} is probably {pred.region} of {list(cell)} ({reasoner.name})",
              f"  reasoning: {pred.reasoning}"]
@@ -74,5 +78,8 @@ def predict(
         lines.append(f"  pattern:   {pred.pattern}")
     if pred.target is not None:
         lines.append(f"  estimate:  {list(pred.target)} (from {pred.evidence})")
+    for sg in signs:
+        ways = ", ".join(f"{r['direction']} {r['weight']:.2f}" for r in sg["readings"])
+        lines.append(f"  sign at {sg['cell']}: {ways} ({sg['sign']!r})")
     for line in lines:  # a model's answer is shown, never obeyed by the terminal
         typer.echo(safe_text(line))

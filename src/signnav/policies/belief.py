@@ -204,7 +204,8 @@ def reading_evidence(answer: RegionPrediction) -> Evidence:
     heading and its way: the later sign says where the way goes on."""
     planes: list[HalfPlane] = []
     ways: list[Way] = []
-    for sign, done in zip(answer.signs, superseded(answer.signs), strict=True):
+    signs = [s for s in answer.signs if s.sure]  # an unsure sign gives no direction
+    for sign, done in zip(signs, superseded(signs), strict=True):
         planes.append(HalfPlane(sign.cell, sign.direction,
                                 SUPERSEDED_OUTSIDE if done else SIGN_OUTSIDE,
                                 SUPERSEDED_REGAIN if done else None))
@@ -222,9 +223,9 @@ def reading_evidence(answer: RegionPrediction) -> Evidence:
     # rooms of other blocks do not count (a corridor of 6xx rooms may be the way to
     # 720, and the sign knows); a sign that sends several blocks the same way does not
     # tell them apart, and then the blocks seen do.
-    if not answer.signs:
+    if not signs:
         weight = OTHER_BLOCK
-    elif any(s.other_blocks for s in answer.signs):
+    elif any(s.other_blocks for s in signs):
         weight = OTHER_BLOCK_MIXED
     else:
         weight = 0.0

@@ -19,6 +19,7 @@ from typing import Any, Literal, Protocol, runtime_checkable
 
 from signnav.agent.memory import Snapshot
 from signnav.registry import Registry, split_spec
+from signnav.text.signs import SignWay
 from signnav.world.cells import Action, Cell
 from signnav.world.grid import GridMap
 
@@ -70,6 +71,12 @@ class SignReading:
         other_blocks: The clause sends rooms of other numbering blocks than the goal's
             the same way ("Rooms 102-137, 202-221 upwards"), so it does not tell the
             goal's block from theirs.
+        ways: The clause's readings with their probabilities (map directions, summing
+            to at most 1, the rest "no direction") when it is not sure of one: an
+            ambiguous clause ("Toilets -> Rooms 301-329", "ahead" on a sign that does
+            not say which way it faces). Empty: the one sure reading
+            (``direction``, ``then``); otherwise ``direction`` and ``then`` are the
+            likeliest reading's.
     """
 
     cell: Cell
@@ -77,6 +84,17 @@ class SignReading:
     then: Region | None = None
     rooms: str = ""
     other_blocks: bool = False
+    ways: tuple[SignWay, ...] = ()
+
+    @property
+    def readings(self) -> tuple[SignWay, ...]:
+        """Every reading with its probability (the sure one with probability 1)."""
+        return self.ways or (SignWay(self.direction, self.then, 1.0),)
+
+    @property
+    def sure(self) -> bool:
+        """Whether the sign has one reading and is sure of it."""
+        return not self.ways
 
 
 @dataclass(frozen=True, slots=True)

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import cast
 
 import numpy as np
 from numpy.typing import NDArray
@@ -38,10 +39,10 @@ from signnav.reasoning.base import (
     Usage,
 )
 from signnav.reasoning.numbering import NumberingFit, fit_numbering
-from signnav.reasoning.signs import resolve_ahead
+from signnav.reasoning.signs import read_for
 from signnav.text.goals import extract_goal
 from signnav.text.rooms import RoomId, parse_room
-from signnav.text.signs import SignClause, clause_for
+from signnav.text.signs import SignClause
 from signnav.world.cells import ACTION_DELTAS, Action, Cell, action_between
 from signnav.world.grid import reach_mask
 
@@ -69,9 +70,8 @@ class _Seen:
     other_block: tuple[Cell, ...]  # rooms numbered in another hundred than the goal
 
 
-def _index(labels: Snapshot, goal: RoomId, ahead: dict[Cell, Region]) -> _Seen:
-    """What ``labels`` say about ``goal``; ``ahead`` remembers, per sign cell, the way a
-    "straight ahead" sign pointed when first read (it must not turn round once passed)."""
+def _index(labels: Snapshot, goal: RoomId) -> _Seen:
+    """What ``labels`` say about ``goal``."""
     goal_cells: list[Cell] = []
     # Buildings number wings and floors in blocks (1xx, 2xx; 700s, 800s): a room of
     # another block than a goal of 100 or more is a sign the goal is not near it.
@@ -85,16 +85,13 @@ def _index(labels: Snapshot, goal: RoomId, ahead: dict[Cell, Region]) -> _Seen:
                 goal_cells.append(cell)
             if room.number is not None:
                 numbered.append((cell, room))
-        if label.sign and (clause := clause_for(label.sign, goal)) is not None:
-            if clause.direction == "ahead":
-                if cell not in ahead:
-                    ahead[cell] = resolve_ahead(cell, labels.position, labels.occupancy)
-                direction = ahead[cell]
-            else:
-                direction = clause.direction
-            signs.append(SignReading(cell=cell, direction=direction, then=clause.then,
-                                     rooms=label.sign,
-                                     other_blocks=_mixes_blocks(clause, block)))
+        if label.sign and (clause := read_for(label.sign, goal, cell, labels.occupancy,
+                                              label.facing)) is not None:
+            likeliest = max(clause.ways, key=lambda w: w.weight)
+            signs.append(SignReading(
+                cell=cell, direction=cast("Region", likeliest.heading), then=likeliest.then,
+                rooms=label.sign, other_blocks=_mixes_blocks(clause, block),
+                ways=() if clause.sure is not None else clause.ways))
     # Same family as the goal: compatible prefix and as many digits (3-digit rooms).
     width = len(str(goal.number)) if goal.number is not None else 0
     family = [(c, r) for c, r in numbered
@@ -160,7 +157,6 @@ class RulesReasoner:
         self.usage = Usage()
         self._key: tuple[int, int, str] | None = None
         self._seen: _Seen | None = None
-        self._ahead: dict[Cell, Region] = {}
 
     # -- the three questions ---------------------------------------------------------------
     def predict_region(self, snapshot: Snapshot, goal: str) -> RegionPrediction:
@@ -184,7 +180,10 @@ class RulesReasoner:
         # Which side the goal is on, and where: the nearest sign that names it (until
         # the agent is well past it), refined by the numbering when the two agree; else
         # the numbering; else the largest unexplored region.
-        live = [sg for sg in seen.signs if _beyond(sg.cell, sg.direction, (pr, pc)) <= _STALE]
+        # (An unsure sign, "ahead" on a sign that does not say which way it faces, is
+        # evidence with its doubt for the belief, not an answer.)
+        live = [sg for sg in seen.signs
+                if sg.sure and _beyond(sg.cell, sg.direction, (pr, pc)) <= _STALE]
         # A sign that points at another sign naming the goal is superseded by it: the
         # one further along the way is the more specific.
         live = [sg for sg in live
@@ -276,9 +275,7 @@ class RulesReasoner:
         # Labels only grow during an episode, so (dict identity, size, goal) names the set.
         key = (id(snapshot.labels), len(snapshot.labels), goal.text)
         if key != self._key or self._seen is None:
-            if self._key is None or (key[0], key[2]) != (self._key[0], self._key[2]):
-                self._ahead = {}  # another episode's labels
-            self._seen = _index(snapshot, goal, self._ahead)
+            self._seen = _index(snapshot, goal)
             self._key = key
         return self._seen
 

@@ -1,7 +1,9 @@
-"""Reading a sign where it hangs: the direction it gives for a goal, in the map frame.
+"""Reading a sign where it hangs: what it says about a goal, in the map frame.
 
 The grammar is the text layer's (:mod:`signnav.text.signs`); this module adds what needs
-the map: a clause that says ``straight ahead`` is resolved by :func:`resolve_ahead`.
+the map: the axis of the corridor a sign is read in (:func:`corridor_axis`), against
+which a reader-relative word ("ahead") resolves when the sign does not say which way it
+faces, and :func:`read_for`, a sign's readings for one goal.
 """
 
 from __future__ import annotations
@@ -9,44 +11,67 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-from signnav.reasoning.base import Region
-from signnav.text.signs import STEPS
+from signnav.text.rooms import RoomId
+from signnav.text.signs import SignClause, clause_for, parse_sign
+from signnav.vocabulary import DIRECTIONS, STEPS, Axis, Direction, Seen
 from signnav.world.cells import Cell
 
-__all__ = ["resolve_ahead"]
+__all__ = ["AXIS_RATIO", "corridor_axis", "read_for"]
 
 _REACH = 64  # the furthest an arm of the corridor is followed, in cells
+#: The corridor runs along an axis when the cells open along it (both arms together)
+#: are at least this many times those across it; a square hall or a crossing decides
+#: nothing.
+AXIS_RATIO = 1.5
 
 
-def _arm(occupancy: NDArray[np.int8], sign: Cell, d: Region) -> int:
-    """How many cells not known to be walls run from ``sign`` in direction ``d``."""
+def _arm(occupancy: NDArray[np.int8], cell: Cell, d: Direction) -> int:
+    """How many cells not known to be walls run from ``cell`` in direction ``d``."""
     dr, dc = STEPS[d]
-    r, c = sign
+    r, c = cell
     if dr:
         line = occupancy[r + 1:r + 1 + _REACH, c] if dr > 0 \
             else occupancy[max(r - _REACH, 0):r, c][::-1]
     else:
         line = occupancy[r, c + 1:c + 1 + _REACH] if dc > 0 \
             else occupancy[r, max(c - _REACH, 0):c][::-1]
-    walls = np.flatnonzero(line == 1)
+    walls = np.flatnonzero(line == Seen.OCCUPIED)
     return int(walls[0]) if len(walls) else len(line)
 
 
-def resolve_ahead(sign: Cell, agent: Cell, occupancy: NDArray[np.int8]) -> Region:
-    """Which way "straight ahead" points for a reader at ``agent`` of the sign at ``sign``.
+def corridor_axis(sign: Cell, occupancy: NDArray[np.int8]) -> Axis | None:
+    """The axis (0: rows, up/down; 1: columns, left/right) of the corridor a sign at
+    ``sign`` is read in, or ``None`` when the map does not tell.
 
-    The corridor through the sign runs along the axis on which cells not known to be
-    walls (free or unknown) reach furthest from the sign, both arms together; ahead is
-    the way along it that leads away from the reader. A reader level with the sign on
-    that axis (beside it, across the corridor) gets the longer arm.
+    The corridor is measured from where a reader stands: the sign's cell when it is not
+    a known wall, else the free cells beside it (a sign on a wall is read from the
+    corridor in front of it). It runs along the axis on which cells not known to be
+    walls (free or unknown) reach furthest, both arms together, by :data:`AXIS_RATIO`.
     """
-    arms = {d: _arm(occupancy, sign, d) for d in STEPS}
-    vertical = arms["up"] + arms["down"] > arms["left"] + arms["right"]
-    offset = sign[0] - agent[0] if vertical else sign[1] - agent[1]
-    if vertical:
-        if offset:
-            return "down" if offset > 0 else "up"
-        return "down" if arms["down"] > arms["up"] else "up"
-    if offset:
-        return "right" if offset > 0 else "left"
-    return "right" if arms["right"] > arms["left"] else "left"
+    rows, cols = occupancy.shape
+    stands = [sign] if occupancy[sign] != Seen.OCCUPIED else [
+        (sign[0] + dr, sign[1] + dc) for dr, dc in STEPS.values()
+        if 0 <= sign[0] + dr < rows and 0 <= sign[1] + dc < cols
+        and occupancy[sign[0] + dr, sign[1] + dc] == Seen.FREE]
+    along = [0, 0]
+    for cell in stands:
+        for d in DIRECTIONS:
+            along[0 if d in ("up", "down") else 1] += _arm(occupancy, cell, d)
+    if along[0] >= AXIS_RATIO * max(1, along[1]):
+        return 0
+    if along[1] >= AXIS_RATIO * max(1, along[0]):
+        return 1
+    return None
+
+
+def read_for(text: str, goal: RoomId, sign: Cell, occupancy: NDArray[np.int8],
+             facing: Direction | None = None) -> SignClause | None:
+    """The clause of the sign at ``sign`` that names ``goal``, its readings in map
+    directions (:func:`signnav.text.signs.read_sign`): reader-relative words against the
+    sign's ``facing``, else against its other clauses and the corridor's axis; ``None``
+    when no clause names the goal with a reading."""
+    axis: Axis | None = None
+    if facing is None and any(w.heading in ("ahead", "behind")
+                              for clause in parse_sign(text) for w in clause.ways):
+        axis = corridor_axis(sign, occupancy)
+    return clause_for(text, goal, facing, axis)

@@ -1,27 +1,60 @@
-"""The sign grammar: what the generator writes and the reasoner reads.
+"""The sign grammar: what the generator writes and what the reasoners read, as real
+wayfinding signs write it.
 
-A sign is text split into clauses at ``;``, ``|``, line breaks and full stops (not a
-decimal point). A clause ties room specs to a direction in the map frame (up = towards
-row 0, left = towards column 0):
+**Clauses.** A sign's text splits into clauses at ``;``, ``|``, ``•``, tabs, line breaks
+and full stops (not the dot of an id such as ``2.14`` or ``1D-103.C``, nor that of an
+abbreviation such as ``Rms.`` or ``Nos.``). A clause is a run of *subjects* and
+*directions*.
 
-* room specs: ids (``621``, ``641A``, ``45-621``), ranges (``601-621``, ``601 to 621``,
-  ``601 through 621``, ``601A-601Q``), prefixes (``Rooms that start with 600``: every room
-  whose bare id starts with 600, as 600, 600A-600C, 6001; not 60), lists and ``and``;
-* directions: arrows (``<- -> ^ v ← → ↑ ↓`` and kin: ``<= => << >> ⇐ ⇒ ⬅ ➡ ◀ ▶ ▲ ▼``),
-  ``left``/``right`` (alone or in ``to the left``), ``up``/``down`` (``-ward(s)``),
-  compass words (``north/south/east/west``, ``-ward``, ``-wards``; north = up), ``above``,
-  ``below``, and ``straight ahead`` / ``ahead`` / ``straight on``, read as the direction
-  ``"ahead"`` (the reasoner resolves it against the corridor and the reader's position).
+**Subjects** (:class:`RoomSpec` and the rest):
 
-A clause that starts with a direction ("→ 601-610", "North: 901-910") gives it to the
-rooms after it; otherwise a direction closes the rooms before it ("601-610 to the left").
-A second direction right after the first, across its axis, is the clause's ``then``
-heading: "Rooms 619-658 right northward" sends those rooms right from the sign, and they
-lie north of it (right AND up). Specs with no direction and directions with no rooms
-tell nothing and are dropped, as are numbers after header words ("Floor 6", "Exit 2").
+* rooms: ids of the room-id grammar (:mod:`signnav.text.rooms`: ``621``, ``641A``,
+  ``1A-105``, ``2.14``), ranges (``601-621``, ``601 to 621``, ``through``, ``thru``,
+  ``until``, ``~``; ``601A-601Q``; ``A101-A130``), lists (``,``, ``and``, ``&``, ``/``),
+  prefixes (``Rooms that start with 600``: every room whose bare id starts with 600),
+  series (``Rooms 100s``, ``the 200's``, ``600 series``, ``3xx``: 100-199, 200-299, ...);
+* blocks: ``Wing A``, ``A Wing``, ``Block B2``, ``Building 45``, ``Zone C``, ``Tower 2``:
+  every room of that block (``A-111``, ``A101``, ``45-621``);
+* floors: ``Level 2``, ``Floor 3``, ``Levels 2-4``, ``2F``, ``2nd floor``, ``L2``,
+  ``Ground floor``: kept as evidence (:attr:`SignClause.floors`), never a direction on
+  this floor;
+* names: any other words ("Toilets", "Exit 2", "Lifts", "Radiology", "North Wing"): a
+  subject that is no room, so a direction that points at it points at no room.
 
-``6-11`` is a range and ``4-108`` an id with a floor prefix: a dash between a shorter
-number and one of three or more digits, with no spaces, is a prefix.
+Words that only join (``Rooms``, ``Nos``, ``the``, ``to``, ``Salles``, ``Zimmer``, ...)
+are skipped. ``6-11`` is a range and ``4-108`` an id with a block: a dash without spaces
+between a shorter number and one of three or more digits (or a lettered block, ``B2-14``)
+is a block.
+
+**Directions** (:data:`Heading`):
+
+* in the map frame (up = towards row 0, north up): arrows (``<- -> ^ v ← → ↑ ↓`` and kin:
+  ``<= => << >> ⇐ ⇒ ⇦ ⇨ ⬅ ➡ ◀ ▶ ◄ ► ▲ ▼ ⟵ ⟶ ...``), ``left``/``right``, ``up``/``down``
+  (``-ward(s)``), compass words (north = up, east = right), ``above``/``below``, and the
+  same words in French, German, Spanish and Italian (``à gauche``, ``rechts``, ...); a
+  diagonal arrow (``↗``) is two ways at once, half each;
+* relative to the reader: ``ahead``, ``straight ahead``, ``straight on``, ``forward``
+  (``tout droit``, ``geradeaus``, ...) give the heading ``"ahead"``; ``behind``, ``back``
+  give ``"behind"``. :func:`resolve_heading` turns them into map directions: against the
+  sign's ``facing``, else its other clauses and the corridor's axis, else nothing.
+* ``upstairs`` / ``downstairs``: the subjects are on another floor
+  (:attr:`SignClause.floor_way`); no direction on this floor.
+
+**Which direction a subject gets.** A clause that starts with a direction gives it to the
+subjects after it, up to the next direction ("→ Rooms 601-610"); one that ends with a
+direction gives each direction the subjects before it ("Rooms 601-610 to the left",
+"Toilets ← Rooms 301-329 →"). One that starts *and* ends with a direction reads outward:
+of a run of subjects between two directions, the first is the left one's and the last
+the right one's ("← Toilets  Rooms 301-329 →"); a run of one subject goes both ways,
+half each ("← Rooms 101-199 →"). One that does neither ("Toilets → Rooms 301-329") could
+be read either way: each subject next to the direction gets it with probability one
+half. A direction right after another and across its axis is the clause's ``then``
+heading ("Rooms 619-658 right northward": set off right, the rooms lie north); opposite
+ones are both ways, half each.
+
+**Doubt is data.** A clause's readings are :class:`SignWay`\\ s, each a heading with a
+probability; they sum to at most 1, the rest being "no direction". A clause without a
+reading gives no evidence.
 
 This module also writes signs (:func:`compose_clause`, :func:`compose_sign_text`,
 :func:`format_rooms`) in the styles of :data:`SIGN_STYLES`, so what the generator writes
@@ -30,6 +63,8 @@ is what the parser reads. Sign text is data: it is never executed or obeyed.
 
 from __future__ import annotations
 
+import dataclasses
+import math
 import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
@@ -37,7 +72,7 @@ from functools import lru_cache
 from typing import Literal, get_args
 
 from signnav.text.rooms import DASHES, ID_PATTERN, RoomId, bare_id, parse_room, room_key
-from signnav.vocabulary import AXIS, DIRECTIONS, STEPS, Direction
+from signnav.vocabulary import AXIS, DIRECTIONS, OPPOSITE, STEPS, Axis, Direction
 
 __all__ = [
     "DIRECTIONS",
@@ -48,128 +83,292 @@ __all__ = [
     "RoomSpec",
     "SignClause",
     "SignStyle",
+    "SignWay",
     "clause_for",
     "compose_clause",
     "compose_sign_text",
     "format_rooms",
     "parse_sign",
     "prefix_rooms",
+    "read_sign",
+    "resolve_heading",
     "rooms_named",
 ]
 
-Heading = Literal["up", "down", "left", "right", "ahead"]
+#: A direction a clause gives: one of the map's, or relative to the sign's reader.
+Heading = Literal["up", "down", "left", "right", "ahead", "behind"]
 SignStyle = Literal["words", "short", "arrows", "compass", "unicode", "compound", "prefix"]
 SIGN_STYLES: tuple[SignStyle, ...] = get_args(SignStyle)
+_READER: tuple[Heading, ...] = ("ahead", "behind")
 
-# -- reading ---------------------------------------------------------------------------------
+# -- the words ------------------------------------------------------------------------------
 
 _WORD_DIRS: dict[str, Heading] = {
+    # map frame, English
     "left": "left", "west": "left", "westward": "left", "westwards": "left",
     "right": "right", "east": "right", "eastward": "right", "eastwards": "right",
     "up": "up", "upward": "up", "upwards": "up", "north": "up", "northward": "up",
     "northwards": "up", "above": "up",
     "down": "down", "downward": "down", "downwards": "down", "south": "down",
     "southward": "down", "southwards": "down", "below": "down",
+    # map frame, French, German, Spanish, Italian
+    "gauche": "left", "links": "left", "izquierda": "left", "sinistra": "left",
+    "ouest": "left", "oeste": "left", "westen": "left",
+    "droite": "right", "rechts": "right", "derecha": "right", "destra": "right",
+    "ost": "right", "osten": "right",
+    "nord": "up", "norden": "up", "norte": "up",
+    "sud": "down", "süd": "down", "süden": "down",
+    # relative to the reader
     "ahead": "ahead", "straight ahead": "ahead", "straight on": "ahead",
+    "straight": "ahead", "forward": "ahead", "forwards": "ahead",
+    "tout droit": "ahead", "geradeaus": "ahead", "todo recto": "ahead", "recto": "ahead",
+    "adelante": "ahead", "sempre dritto": "ahead", "dritto": "ahead", "avanti": "ahead",
+    "behind": "behind", "back": "behind", "to the rear": "behind", "derrière": "behind",
+    "hinten": "behind", "zurück": "behind", "atrás": "behind", "detrás": "behind",
+    "dietro": "behind",
 }
-_ARROW_DIRS: dict[str, Direction] = {
-    "<-": "left", "<=": "left", "<<": "left", "←": "left", "⇐": "left", "⬅": "left",
-    "◀": "left", "⟵": "left", "↤": "left",
-    "->": "right", "=>": "right", ">>": "right", "→": "right", "⇒": "right", "➡": "right",
-    "▶": "right", "⟶": "right", "↦": "right", "➔": "right", "➜": "right",
-    "^": "up", "↑": "up", "⇑": "up", "⬆": "up", "▲": "up",
-    "↓": "down", "⇓": "down", "⬇": "down", "▼": "down",
+_FLOOR_WAYS: dict[str, Literal["up", "down"]] = {
+    "upstairs": "up", "downstairs": "down", "en haut": "up", "en bas": "down",
+    "oben": "up", "unten": "down", "arriba": "up", "abajo": "down",
 }
+_ARROW_DIRS: dict[str, tuple[Direction, ...]] = {
+    **{a: ("left",) for a in ("<-", "<--", "<=", "<<", "←", "⇐", "⬅", "◀", "◄", "◁", "⟵",
+                              "⟸", "↤", "⇦", "⇠", "⭠", "🡐", "🠔", "🠈", "⯇", "⏴", "☚")},
+    **{a: ("right",) for a in ("->", "-->", "=>", ">>", "→", "⇒", "➡", "▶", "►", "▷", "⟶",
+                               "⟹", "↦", "⇨", "⇢", "⭢", "🡒", "🠖", "🠊", "⯈", "⏵", "➔",
+                               "➜", "➙", "➛", "➝", "➞", "➟", "➠", "➢", "➣", "➤", "➥",
+                               "➦", "➧", "➨", "⮕", "☛")},
+    **{a: ("up",) for a in ("^", "↑", "⇑", "⬆", "▲", "△", "⇧", "⇡", "⭡", "🡑", "🠕",
+                            "⯅", "⏶")},
+    **{a: ("down",) for a in ("↓", "⇓", "⬇", "▼", "▽", "⇩", "⇣", "⭣", "🡓", "🠗", "⯆",
+                              "⏷")},
+    **{a: ("up", "left") for a in ("↖", "⇖", "⬉", "🡔")},
+    **{a: ("up", "right") for a in ("↗", "⇗", "⬈", "🡕")},
+    **{a: ("down", "right") for a in ("↘", "⇘", "⬊", "🡖")},
+    **{a: ("down", "left") for a in ("↙", "⇙", "⬋", "🡗")},
+}
+#: Words that only join or name what a subject is ("Rooms 101-110"); never a subject.
+#: (A word list is easier to read and extend as running text.)
+_FILLERS = frozenset("""
+rooms room rms rm nos no nr numbers number num nums offices office suites suite labs lab
+laboratories laboratory classrooms classroom seminar teaching study the a an to and or
+for on your you at of in is are this that these those way go turn take follow continue
+keep use please via then only all from with see here there corridor corridors hall halls
+hallway hallways passage passages side sides end next first second third last
+direction directions towards toward walk head proceed enter it its be will find located
+also more other nearest salles salle zimmer räume raum habitaciones habitación aulas aula
+chambres chambre bureaux bureau despachos despacho uffici ufficio stanze stanza camere
+camera de la le les des du d l au aux el los las die der das den dem zu zum zur nach und
+et y e i il gli al del vers hacia per und oder ou o sur par por pour für
+""".split())  # noqa: SIM905
+#: Things that have numbers that are not rooms ("Exit 2", "Lift 3"): names.
+_NUMBERED = (r"exits?|gates?|stairs?|staircases?|stairways?|stairwells?|elevators?|lifts?"
+             r"|doors?|entrances?|bays?|platforms?|car\s*parks?|parking|lots?|docks?|lines?"
+             r"|routes?|bus|tracks?|wards?|beds?|cores?|ausgang|sortie|salida|uscita")
+#: Area nouns: "North Wing", "East Entrance" are names, not directions.
+_AREAS = (r"wings?|blocks?|buildings?|entrances?|exits?|stairs?|staircases?|lifts?"
+          r"|elevators?|corridors?|halls?|hallways?|lobby|lobbies|towers?|annexe?s?|sides?"
+          r"|car\s*parks?|parking|gates?|doors?|reception|campus|zones?|cores?|atrium"
+          r"|wards?|courts?|courtyard|quad|terrace|concourse|foyer|wings?")
+_COMPASS = (r"north|south|east|west|northern|southern|eastern|western|nord|sud|ouest|ost"
+            r"|norte|oeste|north-?east|north-?west|south-?east|south-?west")
+_BLOCK_WORDS = (r"wing|block|building|bldg|zone|tower|pavilion|pavillon|section|pod|annexe?"
+                r"|tract|trakt|ala|bâtiment|batiment|gebäude|edificio|haus|blk|area")
+_FLOOR_WORDS = (r"levels?|floors?|storeys?|stor(?:y|ies)|étages?|etages?|plantas?|pisos?"
+                r"|stockwerke?|stock|niveaux?|ebenen?|flr|lvl|fl")
+
 _ID = ID_PATTERN
 # An id stands alone: no word character (or "word-") just before it, none (or "-word")
 # just after it, so "<-601" and "601->" still read as arrows.
 _START = r"(?<!\w)(?<!\w-)"
 _END = r"(?!\w|-\w)"
-_HEADER_WORDS = r"floor|level|building|storey|story|wing|exit|gate|stairs?|elevators?|lifts?"
+_RANGE_SEP = (r"\s*(?:-|~|\.\.|\bto\b|\bthrough\b|\bthru\b|\buntil\b|\btill\b|\bbis\b"
+              r"|\bà\b|\bal\b|\ba\b|\bau\b)\s*")
+_ARROWS = "|".join(re.escape(a) for a in sorted(_ARROW_DIRS, key=len, reverse=True))
+
+
+def _alts(words: Iterable[str]) -> str:
+    return "|".join(w.replace(" ", r"\s+") for w in sorted(words, key=len, reverse=True))
+
+
 _TOKEN = re.compile(
-    r"(?P<header>\b(?:" + _HEADER_WORDS + r")\s*(?:no\.?|#)?\s*" + _ID + _END + ")"
+    r"(?P<floor>\b(?:" + _FLOOR_WORDS + r")\s*(?:no\.?|nr\.?|#)?\s*(?:-?\d{1,3}|g|b)"
+    r"(?:\s*(?:-|to|and|&)\s*-?\d{1,2}(?!\d))*(?![\w-])"
+    r"|\b\d{1,3}\s*(?:st|nd|rd|th|e|er|ème|o|º)?\s*(?:" + _FLOOR_WORDS + r")\b"
+    r"|\b\d{1,2}/?F\b|\bL\d{1,2}\b|\b(?:ground|main|lower\s+ground|upper\s+ground)\s+"
+    r"(?:floor|level)\b|\bbasement\b|\brez[-\s]de[-\s]chauss[ée]e\b|\berdgeschoss\b)"
+    r"|(?P<named>\b(?:" + _NUMBERED + r")\s*(?:no\.?|nr\.?|#)?\s*[A-Z]?\d{1,3}[A-Z]?"
+    r"(?:\s*(?:-|&|and|,|to)\s*[A-Z]?\d{1,3}[A-Z]?)*(?![\w-]))"
+    r"|(?P<cname>\b(?:" + _COMPASS + r")(?:\s+|\s*-\s*)(?:" + _AREAS + r")\b)"
+    r"|(?P<block>\b(?:" + _BLOCK_WORDS + r")\s*(?:no\.?|#)?\s*"
+    r"(?P<bk1>(?-i:[A-Z]{1,2}\d{0,2})|\d{1,3}(?-i:[A-Z])?)(?![\w-])"
+    r"|(?<![\w-])(?-i:(?P<bk2>[A-Z]{1,2}\d?|\d{1,2}))(?:\s+|\s*-\s*)(?:wing|block|building|"
+    r"tower|zone|pod)\b)"
     r"|(?P<prefix>\b(?:start|starts|starting|begin|begins|beginning)\s+with\s+(?P<digits>\d+)"
     r"(?!\w))"
-    r"|(?P<range>" + _START + _ID + r"\s*(?:-|\bto\b|\bthrough\b|\bthru\b)\s*" + _ID + _END + ")"
+    r"|(?P<series>" + _START + r"(?P<sn>\d*[1-9]0+)(?:'?s|\s*-?\s*series)\b"
+    r"|" + _START + r"(?P<sp>\d{1,3})(?P<sx>x{1,3}|\*{1,3})(?!\w))"
+    r"|(?P<range>" + _START + _ID + _RANGE_SEP + _ID + _END
+    + r"|" + _START + _ID + r"\s*-\s*(?-i:[A-Z])(?![\w-]))"
     r"|(?P<id>" + _START + _ID + _END + ")"
-    r"|(?P<arrow>" + "|".join(re.escape(a) for a in sorted(_ARROW_DIRS, key=len, reverse=True))
-    + r"|(?<!\w)v(?!\w))"
-    r"|(?P<word>\b(?:" + "|".join(w.replace(" ", r"\s+") for w in sorted(
-        _WORD_DIRS, key=len, reverse=True)) + r")\b)",
+    r"|(?P<arrow>" + _ARROWS + r"|(?<![\w<>=-])[<>](?![\w<>=-])|(?<!\w)v(?!\w))"
+    r"|(?P<parity>\b(?:odd|even|impairs?|pairs?|ungerade|gerade|impares|pares)\b"
+    r"(?:\s+(?:numbers|nos|numéros|nummern|números))?)"
+    r"|(?P<floorway>\b(?:" + _alts(_FLOOR_WAYS) + r")\b)"
+    r"|(?P<word>\b(?:" + _alts(_WORD_DIRS) + r")\b)"
+    r"|(?P<name>[^\W\d_]+(?:['’][^\W\d_]+)?)",
     re.IGNORECASE,
 )
-_CLAUSE_SPLIT = re.compile(r"[;|\n]|\.(?!\d)")
-_RANGE_PARTS = re.compile(r"(" + _ID + r")\s*(?:-|to|through|thru)\s*(" + _ID + r")$",
-                          re.IGNORECASE)
+_ABBREVIATIONS = re.compile(r"\b(rms|rm|nos|no|nr|bldg|blk|flr|fl|lvl|approx|incl|ste|dept"
+                            r"|st|ave|min)\.", re.IGNORECASE)
+_ELLIPSIS = re.compile(r"\s*(?:\.{2,3}|…)\s*(?=[A-Za-z]?\d)")  # "101...110", "101 … 110"
+_NUMBER_SIGN = re.compile(r"#\s*(?=[A-Za-z]?\d)")  # "#201"
+_CLAUSE_SPLIT = re.compile(r"[;|\n\r\t•·]|\.(?![0-9]|[A-Za-z0-9](?![A-Za-z0-9]))")
+_RANGE_PARTS = re.compile(r"(" + _ID + r")" + _RANGE_SEP + r"(" + _ID + r")$", re.IGNORECASE)
+# Two lists side by side: spaces (two or more) and at most room nouns, no joiner.
+_WIDE_GAP = re.compile(r"(?:\s{2,}|\s*[)\]]\s+[(\[]?\s*)(?:(?:rooms?|rms?|nos?|suites?|"
+                       r"offices?)\s+)?", re.IGNORECASE)
+# "2F" is the second floor, but "Room 1F" and "Rooms 1C, 1F" are rooms.
+_ROOM_LIKE_FLOOR = re.compile(r"\d{1,2}F$", re.IGNORECASE)
+_AFTER_ROOM_NOUN = re.compile(r"(?:\brooms?|\brms?|\bnos?|\bsuites?)\s*$", re.IGNORECASE)
+_LIST_NEXT = re.compile(r"\s*(?:,|&|\band\b|-|\bto\b)\s*\d", re.IGNORECASE)
+_SUITE_RANGE = re.compile(r"(" + _ID + r")\s*-\s*([A-Z])$")
+_DIGITS = re.compile(r"(?:(?<![\w-])-)?\d{1,3}")
 
+
+# -- what a clause names --------------------------------------------------------------------
 
 @dataclass(frozen=True, slots=True)
 class RoomSpec:
-    """Rooms a sign names: one id (``low == high``), an inclusive range of ids, or every
-    room whose bare id starts with ``prefix`` (then ``low``/``high`` are unused)."""
+    """Rooms a sign names: one id (``low == high``), an inclusive range of ids, every
+    room whose bare id starts with ``prefix``, or every room of ``block`` (for the last
+    two, ``low``/``high`` are unused); ``parity`` keeps a range's odd or even numbers
+    ("Rooms 101-149 odd")."""
 
     low: RoomId
     high: RoomId
     prefix: str = ""
+    block: str = ""
+    parity: Literal["", "odd", "even"] = ""
 
     @property
     def text(self) -> str:
-        """The spec as a sign writes it: ``621``, ``601-621``, ``that start with 6``."""
+        """The spec as a sign writes it: ``621``, ``601-621``, ``that start with 6``,
+        ``wing A``."""
         if self.prefix:
             return prefix_rooms(self.prefix)
+        if self.block:
+            return f"wing {self.block}"
         return self.low.text if self.low == self.high else f"{self.low.text}-{self.high.text}"
 
     @property
-    def kind(self) -> Literal["id", "range", "prefix"]:
+    def kind(self) -> Literal["id", "range", "prefix", "block"]:
         if self.prefix:
             return "prefix"
+        if self.block:
+            return "block"
         return "id" if self.low == self.high else "range"
+
+    @property
+    def span(self) -> float:
+        """How many room numbers it covers, about (to prefer the most specific clause)."""
+        if self.kind == "id":
+            return 0.0
+        if self.kind == "range":
+            return self.high.key - self.low.key if self.low.number is not None else math.inf
+        return math.inf
 
     def contains(self, goal: RoomId) -> bool:
         """Whether ``goal`` is among these rooms.
 
-        A range holds the ids whose (number, suffix) lies between its ends: 641A is in
-        601-650 and 600B in 600A-600C; a goal without a suffix is in a suite's range of
-        its number (641 in 641A-641L: the suite). Prefixes agree where both have one
-        (signs drop them).
+        A range holds the ids whose (number, suite) lies between its ends: 641A is in
+        601-650 and 600B in 600A-600C; a goal without a suite is in a suite's range of
+        its number (641 in 641A-641L: the suite). Blocks and dotted floors agree where
+        both have one (signs drop them). A block spec holds the goal of that block, or
+        of a block whose letters it names (wing A: ``A-111``, ``A101``, ``1A-105``).
         """
         if goal.number is None:
             return self.kind == "id" and self.low.matches(goal)
         if self.prefix:
             return goal.bare.startswith(self.prefix)
+        if self.block:
+            letters = "".join(ch for ch in goal.block if ch.isalpha())
+            return goal.block == self.block or (self.block.isalpha() and letters == self.block)
         if self.low == self.high:
             return self.low.matches(goal)
-        if not self.low.same_place(goal):
+        if not self.low.same_place(goal) or not self.high.same_place(goal):
             return False
         if not goal.suite and self.low.number == self.high.number == goal.number:
             return True
+        if self.parity and goal.odd != (self.parity == "odd"):
+            return False
         return self.low.order <= goal.order <= self.high.order
 
 
 @dataclass(frozen=True, slots=True)
+class SignWay:
+    """One reading of a clause: the rooms lie ``heading`` from the sign (and, for a
+    compound clause, ``then`` across it), with probability ``weight``."""
+
+    heading: Heading
+    then: Direction | None = None
+    weight: float = 1.0
+
+
+@dataclass(frozen=True, slots=True)
 class SignClause:
-    """Rooms a sign sends one way: ``direction`` from the sign, and optionally the
-    ``then`` heading across it in which the rooms lie (see the module doc)."""
+    """What one clause of a sign says: the rooms it names, where they lie (its readings,
+    weights summing to at most 1), the floors it names and whether it sends its rooms
+    up or down a floor."""
 
     rooms: tuple[RoomSpec, ...]
-    direction: Heading
-    then: Direction | None = None
+    ways: tuple[SignWay, ...] = ()
+    floors: tuple[int, ...] = ()
+    floor_way: Literal["up", "down"] | None = None
+
+    @property
+    def sure(self) -> SignWay | None:
+        """The clause's reading when it has exactly one and is sure of it."""
+        if len(self.ways) == 1 and self.ways[0].weight >= 1.0 - 1e-9:
+            return self.ways[0]
+        return None
+
+    @property
+    def direction(self) -> Heading | None:
+        """The heading of a sure clause (``None`` for an ambiguous or unread one)."""
+        sure = self.sure
+        return sure.heading if sure is not None else None
+
+    @property
+    def then(self) -> Direction | None:
+        sure = self.sure
+        return sure.then if sure is not None else None
 
     def names(self, goal: RoomId) -> bool:
         return any(spec.contains(goal) for spec in self.rooms)
 
 
+# -- reading --------------------------------------------------------------------------------
+
 def _spec(text: str) -> RoomSpec | None:
+    m = _SUITE_RANGE.match(text.strip())
+    if m:  # "600A-C": the suites of 600 from A to C
+        a = parse_room(m.group(1))
+        if a.suite.isalpha() and len(a.suite) == 1 and a.suite < m.group(2):
+            return RoomSpec(a, parse_room(a.text[:-1] + m.group(2)))
+        return None
     m = _RANGE_PARTS.match(text.strip())
     if m:
         a, b = parse_room(m.group(1)), parse_room(m.group(2))
-        # "45-621" and "4-108" are prefixed ids (a short building/floor number before a
-        # room number of three or more digits); "6-11" and "601-620" are ranges.
-        if a.number is not None and b.number is not None and a.number < b.number and (
-            not (len(str(a.number)) < len(str(b.number)) and len(str(b.number)) >= 3)
-            or "-" not in text or " " in text
-        ):
-            return RoomSpec(a, b)
+        joined = "-" in text and " " not in text.strip()
+        if a.number is not None and b.number is not None and a.number < b.number:
+            # "45-621", "4-108" and "B2-14" are ids with a block (a short building or
+            # floor number before a room number of three or more digits, or a lettered
+            # block); "6-11", "601-620" and "A101-130" are ranges.
+            shorter = len(str(a.number)) < len(str(b.number))
+            if not (joined and shorter and (len(str(b.number)) >= 3 or
+                                            (a.block.isalpha() and not b.block))):
+                return RoomSpec(a, b)
         if (a.number is not None and a.number == b.number and a.suite and b.suite
                 and a.suite < b.suite):
             return RoomSpec(a, b)
@@ -179,78 +378,328 @@ def _spec(text: str) -> RoomSpec | None:
     return RoomSpec(room, room)
 
 
-def _tokens(clause: str) -> list[RoomSpec | Heading]:
-    tokens: list[RoomSpec | Heading] = []
+def _floors(text: str) -> tuple[int, ...]:
+    t = text.lower()
+    if "ground" in t or "rez" in t or "erdgeschoss" in t:
+        return (0,)
+    if "basement" in t:
+        return (-1,)
+    if re.search(r"(?:" + _FLOOR_WORDS + r")\s*(?:no\.?|nr\.?|#)?\s*g\b", t):
+        return (0,)
+    if re.search(r"(?:" + _FLOOR_WORDS + r")\s*(?:no\.?|nr\.?|#)?\s*b\b", t):
+        return (-1,)
+    values = [int(v) for v in _DIGITS.findall(t)]
+    if re.search(r"\d\s*(?:-|to)\s*-?\d", t) and len(values) == 2 and values[0] < values[1] \
+            and values[1] - values[0] < 100:
+        return tuple(range(values[0], values[1] + 1))
+    return tuple(values)
+
+
+@dataclass(frozen=True, slots=True)
+class _Subject:
+    """What a token names: rooms (a :class:`RoomSpec`), floors, or a name (no room);
+    ``start``/``end``: where it is in the clause."""
+
+    kind: Literal["rooms", "floor", "name"]
+    spec: RoomSpec | None = None
+    floors: tuple[int, ...] = ()
+    start: int = 0
+    end: int = 0
+
+
+@dataclass(frozen=True, slots=True)
+class _Parity:
+    """"odd" or "even": keeps that parity of the range beside it."""
+
+    odd: bool
+
+
+@dataclass(frozen=True, slots=True)
+class _Dirs:
+    """A direction token: one heading, or two at once (a diagonal arrow)."""
+
+    heads: tuple[Heading, ...]
+
+
+@dataclass(frozen=True, slots=True)
+class _FloorWay:
+    way: Literal["up", "down"]
+
+
+def _rooms(spec: RoomSpec) -> _Subject:
+    return _Subject("rooms", spec)
+
+
+def _tokens(clause: str) -> list[_Subject | _Dirs | _FloorWay]:
+    out: list[_Subject | _Dirs | _FloorWay | _Parity] = []
     for m in _TOKEN.finditer(clause):
         kind = m.lastgroup or ""
         value = m.group(0)
-        if kind == "header":
-            continue
-        if kind == "prefix":
+        n = len(out)
+        if kind == "floor" and _ROOM_LIKE_FLOOR.match(value) and (
+                _AFTER_ROOM_NOUN.search(clause, 0, m.start())
+                or (out and isinstance(out[-1], _Subject) and out[-1].kind == "rooms")
+                or _LIST_NEXT.match(clause, m.end())):
+            out.append(_rooms(RoomSpec(parse_room(value), parse_room(value))))
+        elif kind == "floor":
+            out.append(_Subject("floor", floors=_floors(value)))
+        elif kind in ("named", "cname"):
+            out.append(_Subject("name"))
+        elif kind == "block":
+            letter = (m.group("bk1") or m.group("bk2") or "").upper()
+            out.append(_rooms(RoomSpec(parse_room(letter), parse_room(letter), block=letter)))
+        elif kind == "prefix":
             digits = m.group("digits")
-            tokens.append(RoomSpec(parse_room(digits), parse_room(digits), prefix=digits))
+            out.append(_rooms(RoomSpec(parse_room(digits), parse_room(digits), prefix=digits)))
+        elif kind == "series":
+            if m.group("sn"):
+                base = m.group("sn")
+                zeros = len(base) - len(base.rstrip("0"))
+            else:
+                zeros = len(m.group("sx"))
+                base = m.group("sp") + "0" * zeros
+            low = int(base)
+            out.append(_rooms(RoomSpec(parse_room(str(low)),
+                                       parse_room(str(low + 10 ** zeros - 1)))))
         elif kind in ("range", "id"):
             spec = _spec(value)
             if spec is not None:
-                tokens.append(spec)
+                out.append(_rooms(spec))
         elif kind == "arrow":
-            tokens.append(_ARROW_DIRS.get(value, "down"))  # the one letter arrow: v
+            heads = _ARROW_DIRS.get(value) or (
+                ("down",) if value.lower() == "v" else ("left",) if value == "<" else ("right",))
+            out.append(_Dirs(tuple(heads)))
+        elif kind == "floorway":
+            out.append(_FloorWay(_FLOOR_WAYS[" ".join(value.lower().split())]))
+        elif kind == "word":
+            out.append(_Dirs((_WORD_DIRS[" ".join(value.lower().split())],)))
+        elif kind == "parity":
+            out.append(_Parity(value.lower().startswith(("odd", "impair", "ungerade",
+                                                        "impar"))))
+        elif kind == "name" and value.lower() not in _FILLERS:
+            out.append(_Subject("name"))
+        if len(out) > n and isinstance(out[-1], _Subject):
+            out[-1] = dataclasses.replace(out[-1], start=m.start(), end=m.end())
+    return _with_parity(out)
+
+
+def _with_parity(tokens: list[_Subject | _Dirs | _FloorWay | _Parity]
+                 ) -> list[_Subject | _Dirs | _FloorWay]:
+    """Each "odd"/"even" applied to the range just before it, else the next one."""
+    out: list[_Subject | _Dirs | _FloorWay] = []
+    pending: _Parity | None = None
+    for t in tokens:
+        if isinstance(t, _Parity):
+            prev = out[-1] if out else None
+            if isinstance(prev, _Subject) and prev.spec is not None and prev.spec.kind == "range":
+                out[-1] = _parity_of(prev, t)
+            else:
+                pending = t
+            continue
+        if pending is not None and isinstance(t, _Subject) and t.spec is not None \
+                and t.spec.kind == "range":
+            t, pending = _parity_of(t, pending), None
+        out.append(t)
+    return out
+
+
+def _parity_of(subject: _Subject, parity: _Parity) -> _Subject:
+    assert subject.spec is not None
+    spec = dataclasses.replace(subject.spec, parity="odd" if parity.odd else "even")
+    return dataclasses.replace(subject, spec=spec)
+
+
+def _on_map(heading: Heading) -> Direction | None:
+    """``heading`` as a map direction, ``None`` for a reader-relative one."""
+    for d in DIRECTIONS:
+        if d == heading:
+            return d
+    return None
+
+
+def _group_ways(heads: Sequence[Heading], diagonal: bool) -> tuple[SignWay, ...]:
+    """The readings of directions side by side: one; a ``then`` across it; or (opposite
+    ones, a diagonal arrow, three or more) each of them, equally likely."""
+    distinct: list[Heading] = []
+    for h in heads:
+        if h not in distinct:
+            distinct.append(h)
+    if len(distinct) == 1:
+        return (SignWay(distinct[0]),)
+    if len(distinct) == 2 and not diagonal:
+        first, second = distinct[0], _on_map(distinct[1])
+        on_map = _on_map(first)
+        if second is not None and (on_map is None or AXIS[on_map] != AXIS[second]):
+            return (SignWay(first, second),)
+    return tuple(SignWay(h, None, 1.0 / len(distinct)) for h in distinct)
+
+
+def _scaled(ways: Iterable[SignWay], weight: float) -> list[SignWay]:
+    return [SignWay(w.heading, w.then, w.weight * weight) for w in ways]
+
+
+def _merge(ways: Iterable[SignWay]) -> tuple[SignWay, ...]:
+    total: dict[tuple[Heading, Direction | None], float] = {}
+    for w in ways:
+        total[(w.heading, w.then)] = total.get((w.heading, w.then), 0.0) + w.weight
+    return tuple(SignWay(h, t, round(p, 9)) for (h, t), p in total.items() if p > 1e-9)
+
+
+def _clauses(clause: str) -> list[SignClause]:
+    """The clauses one piece of sign text makes (see the module doc for the pairing)."""
+    # Runs of subjects (lists) between groups of directions (their readings, tuples).
+    seq: list[list[_Subject] | tuple[SignWay, ...]] = []
+    heads: list[Heading] = []
+    diagonal = False
+    floor_way: Literal["up", "down"] | None = None
+    for token in [*_tokens(clause), None]:
+        if isinstance(token, _Dirs):
+            diagonal = diagonal or len(token.heads) > 1
+            heads.extend(token.heads)
+            continue
+        if heads:
+            seq.append(_group_ways(heads, diagonal))
+            heads, diagonal = [], False
+        if isinstance(token, _FloorWay):
+            floor_way = token.way
+        elif isinstance(token, _Subject):
+            last = seq[-1] if seq else None
+            if isinstance(last, list):
+                last.append(token)
+            else:
+                seq.append([token])
+    if not any(isinstance(x, list) for x in seq):
+        return []
+    leading = isinstance(seq[0], tuple)
+    trailing = isinstance(seq[-1], tuple)
+    out: list[SignClause] = []
+    for i, run in enumerate(seq):
+        if not isinstance(run, list):
+            continue
+        before = seq[i - 1] if i > 0 else ()
+        after = seq[i + 1] if i + 1 < len(seq) else ()
+        assert isinstance(before, tuple) and isinstance(after, tuple)
+        items = _items(run, clause)
+        for j, item in enumerate(items):
+            ways: Iterable[SignWay]
+            if leading != trailing:  # the clause's directions all lead or all trail
+                ways = before if leading else after
+            elif leading and len(items) > 1 and j in (0, len(items) - 1):
+                ways = before if j == 0 else after  # outward from the middle
+            else:  # between two directions, or beside one in the middle: either
+                ways = _scaled(before, 0.5) + _scaled(after, 0.5)
+            rooms = tuple(s.spec for s in item if s.spec is not None)
+            floors = tuple(f for s in item for f in s.floors)
+            merged = _merge(ways)
+            if not rooms and not floors:
+                continue  # a name: what points at it points at no room
+            if not merged and not floors and floor_way is None:
+                continue  # rooms without a direction tell nothing
+            out.append(SignClause(rooms, merged, floors, floor_way))
+    return out
+
+
+def _items(run: list[_Subject], clause: str) -> list[list[_Subject]]:
+    """A run of subjects split where it turns from rooms (and floors) to names or back,
+    and where a wide gap with no joiner parts two lists ("101-110   111-120")."""
+    items: list[list[_Subject]] = []
+    for s in run:
+        if items and (items[-1][-1].kind == "name") == (s.kind == "name") \
+                and not _WIDE_GAP.fullmatch(clause, items[-1][-1].end, s.start):
+            items[-1].append(s)
         else:
-            tokens.append(_WORD_DIRS[" ".join(value.lower().split())])
-    return tokens
-
-
-def _across(first: Heading, second: Heading) -> Direction | None:
-    """``second`` as the ``then`` of ``first``: a map direction across its axis."""
-    if first == "ahead" or second == "ahead" or AXIS[first] == AXIS[second]:
-        return None
-    return second
+            items.append([s])
+    return items
 
 
 @lru_cache(maxsize=8192)
 def parse_sign(text: str) -> tuple[SignClause, ...]:
-    """The clauses of a sign's text that give a direction for some rooms; cached per text."""
+    """The clauses of a sign's text that name rooms or floors, with their readings as
+    written (headings ``ahead``/``behind`` unresolved; see :func:`read_sign`); cached."""
+    text = _ABBREVIATIONS.sub(r"\1 ", text.translate(DASHES))
+    text = _ELLIPSIS.sub(" to ", _NUMBER_SIGN.sub("", text))
     out: list[SignClause] = []
-    for clause in _CLAUSE_SPLIT.split(text.translate(DASHES)):
-        tokens = _tokens(clause)
-        if not tokens:
-            continue
-        leading = not isinstance(tokens[0], RoomSpec)
-        pending: list[RoomSpec] = []
-        current: Heading | None = None
-        then: Direction | None = None
-        closed = False  # the previous token closed a clause (trailing form)
-        for token in tokens:
-            if isinstance(token, RoomSpec):
-                pending.append(token)
-                closed = False
-            elif leading:
-                if pending and current is not None:
-                    out.append(SignClause(tuple(pending), current, then))
-                    pending, current, then = [], None, None
-                if current is None:
-                    current = token
-                elif then is None:
-                    then = _across(current, token)
-            elif pending:
-                out.append(SignClause(tuple(pending), token))
-                pending, closed = [], True
-            elif closed:
-                last = out[-1]
-                if last.then is None and (t := _across(last.direction, token)) is not None:
-                    out[-1] = SignClause(last.rooms, last.direction, t)
-                closed = False
-        if leading and pending and current is not None:
-            out.append(SignClause(tuple(pending), current, then))
+    for piece in _CLAUSE_SPLIT.split(text):
+        out += _clauses(piece)
     return tuple(out)
 
 
-def clause_for(text: str, goal: RoomId) -> SignClause | None:
-    """The first clause of a sign that names ``goal``, or ``None``."""
-    for clause in parse_sign(text):
-        if clause.names(goal):
-            return clause
-    return None
+def resolve_heading(heading: Heading, *, facing: Direction | None = None,
+                    others: Iterable[Direction] = (), axis: Axis | None = None
+                    ) -> tuple[Direction, ...]:
+    """The map directions a heading can be, equally likely.
+
+    A map direction is itself. ``ahead`` is the sign's ``facing`` (the way its reader
+    faces) and ``behind`` the opposite. Without a facing, a reader-relative heading is
+    none of ``others`` (the ways the sign's other clauses send their rooms: a sign sends
+    different rooms different ways) and lies along ``axis`` (the corridor's, when the
+    caller knows it; ignored when the others rule both its ways out); with all four ways
+    left it is not read (an empty tuple).
+    """
+    on_map = _on_map(heading)
+    if on_map is not None:
+        return (on_map,)
+    if facing is not None:
+        return (facing,) if heading == "ahead" else (OPPOSITE[facing],)
+    ruled_out = set(others)
+    left = [d for d in DIRECTIONS if d not in ruled_out]
+    along = [d for d in left if axis is not None and AXIS[d] == axis]
+    if along:
+        left = along
+    return tuple(left) if len(left) < len(DIRECTIONS) else ()
+
+
+@lru_cache(maxsize=8192)
+def read_sign(text: str, facing: Direction | None = None, axis: Axis | None = None
+              ) -> tuple[SignClause, ...]:
+    """:func:`parse_sign` with every reading in map directions (:func:`resolve_heading`):
+    a reader-relative heading against ``facing``, else the other clauses' sure ways and
+    the corridor's ``axis``; a clause naming the same rooms as another sure one reads as
+    that one. A heading with no map direction left is dropped (the clause may then have
+    no reading: it gives no evidence)."""
+    clauses = parse_sign(text)
+    sure: list[tuple[tuple[RoomSpec, ...], Direction]] = []
+    for c in clauses:
+        way = _on_map(c.sure.heading) if c.rooms and c.sure is not None else None
+        if way is not None:
+            sure.append((c.rooms, way))
+    out: list[SignClause] = []
+    for clause in clauses:
+        if all(w.heading not in _READER for w in clause.ways):
+            out.append(clause)
+            continue
+        same = {h for rooms, h in sure if rooms == clause.rooms}
+        others = [h for rooms, h in sure if rooms != clause.rooms]
+        ways: list[SignWay] = []
+        for w in clause.ways:
+            if w.heading not in _READER:
+                ways.append(w)
+                continue
+            dirs: tuple[Direction, ...]
+            if facing is None and len(same) == 1 and w.heading == "ahead":
+                dirs = tuple(same)
+            else:
+                dirs = resolve_heading(w.heading, facing=facing, others=others, axis=axis)
+            for d in dirs:
+                then = w.then if w.then is not None and AXIS[w.then] != AXIS[d] else None
+                ways.append(SignWay(d, then, w.weight / len(dirs)))
+        out.append(SignClause(clause.rooms, _merge(ways), clause.floors, clause.floor_way))
+    return tuple(out)
+
+
+def clause_for(text: str, goal: RoomId, facing: Direction | None = None,
+               axis: Axis | None = None) -> SignClause | None:
+    """The clause of a sign that names ``goal`` and has a reading (read with
+    :func:`read_sign`), the most specific when several do (an id before a range, a
+    shorter range before a longer one, a block last); ``None`` when none does."""
+    best: tuple[float, int, SignClause] | None = None
+    for i, clause in enumerate(read_sign(text, facing, axis)):
+        if not clause.ways:
+            continue
+        spans = [spec.span for spec in clause.rooms if spec.contains(goal)]
+        if spans and (best is None or (min(spans), i) < best[:2]):
+            best = (min(spans), i, clause)
+    return best[2] if best is not None else None
 
 
 def rooms_named(clause: SignClause, rooms: Iterable[str]) -> list[str]:
@@ -262,8 +711,8 @@ def rooms_named(clause: SignClause, rooms: Iterable[str]) -> list[str]:
 
 _WORDS: dict[Direction, str] = {"up": "upwards", "down": "downwards", "left": "to the left",
                                 "right": "to the right"}
-_COMPASS: dict[Direction, str] = {"up": "northward", "down": "south", "left": "westwards",
-                                  "right": "east"}
+_COMPASS_OUT: dict[Direction, str] = {"up": "northward", "down": "south", "left": "westwards",
+                                      "right": "east"}
 _THEN: dict[Direction, str] = {"up": "northward", "down": "southward", "left": "westward",
                                "right": "eastward"}
 _JOINERS: dict[SignStyle, str] = {"short": " ", "arrows": " | ", "unicode": " | "}
@@ -286,7 +735,7 @@ def compose_clause(rooms: str, direction: Direction, style: SignStyle, *,
     if style == "short":
         return f"{noun} {rooms} {direction}."
     if style == "compass":
-        return f"{noun} {rooms} {_COMPASS[direction]}"
+        return f"{noun} {rooms} {_COMPASS_OUT[direction]}"
     if style == "compound":
         return f"{noun} {rooms} {direction}" + (f" {_THEN[then]}" if then else "")
     arrows = {"left": "<-", "right": "->", "up": "^", "down": "v"} if style == "arrows" \
@@ -316,8 +765,8 @@ def format_rooms(group: Sequence[str], all_rooms: Sequence[str], *, min_run: int
     run: list[str] = []
 
     def flush() -> None:
-        number, suffix = room_key(run[0]) if run else (0, "")
-        if len(run) >= min_run and not (suffix and number in plain):
+        number, suite = room_key(run[0]) if run else (0, "")
+        if len(run) >= min_run and not (suite and number in plain):
             parts.append(f"{run[0]}-{run[-1]}")
         else:
             parts.extend(run)
@@ -336,5 +785,5 @@ def format_rooms(group: Sequence[str], all_rooms: Sequence[str], *, min_run: int
 
 def _family(room: str) -> tuple[int, str]:
     """Ranges stay within a family: plain numbers of one hundred, or one suite's letters."""
-    number, suffix = room_key(room)
-    return (number, "suite") if suffix else (number // 100, "")
+    number, suite = room_key(room)
+    return (number, "suite") if suite else (number // 100, "")

@@ -26,6 +26,9 @@ __all__ = ["DEFAULT_LEGEND", "FORMAT", "MAX_ROOM_ID", "MAX_SIGN", "dumps_map", "
            "loads_map", "save_map"]
 
 FORMAT = "signnav-map/1"
+#: Characters no label's text may hold: C0/C1 controls but tab and newline, NUL-like
+#: noncharacters (binary data decoded as text).
+_CONTROL = re.compile("[\x00-\x08\x0b-\x1f\x7f-\x9f\ufffe\uffff]")
 MAX_ROOM_ID = 32  # characters of a room id (what a model's goal answer may hold, too)
 MAX_SIGN = 500  # characters of a sign's text
 
@@ -153,6 +156,14 @@ def loads_map(text: str, *, source: str = "<string>") -> GridMap:
         if lab.sign is not None and len(lab.sign) > MAX_SIGN:
             raise fail(("labels", i), f"sign text is {len(lab.sign)} characters long; a sign "
                        f"has at most {MAX_SIGN}")
+        if lab.sign is not None and not lab.sign.strip():
+            raise fail(("labels", i), "sign text is empty; write what the sign says, or "
+                       "remove 'sign'")
+        for text in (lab.room or "", lab.sign or ""):
+            bad = _CONTROL.search(text)
+            if bad is not None:
+                raise fail(("labels", i), f"text {text[:24]!r}... has the control character "
+                           f"U+{ord(bad.group()):04X}; labels are plain text (binary data?)")
         if lab.facing is not None and lab.facing not in DIRECTIONS:
             raise fail(("labels", i, "facing"), f"facing must be one of "
                        f"{', '.join(DIRECTIONS)} (the way a reader faces the sign; up is "
