@@ -115,11 +115,14 @@ class AgentMemory:
         labels = cast("Sequence[Mapping[str, Any]]", obs.get("labels", ()))
         for item in labels:
             cell = (int(item["cell"][0]), int(item["cell"][1]))
+            if not (item["room"] or item["sign"]):
+                continue  # a label read as no text at all (OCR-like noise can) tells nothing
             conf = item.get("confidence")
             if conf is None or conf >= 1.0:
                 if cell not in self.labels:
                     self._set(cell, Label(room=item["room"] or None, sign=item["sign"] or None,
-                                          facing=item.get("facing") or None))
+                                          facing=(item.get("facing") or None)
+                                          if item["sign"] else None))
                     new = True
                 continue
             new |= self._fuse(cell, str(item["room"] or ""), str(item["sign"] or ""),

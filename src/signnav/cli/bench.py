@@ -149,6 +149,9 @@ def bench(
         "--perception", help="truth (the labels, exact) or ocr[:engine=rapidocr|tesseract] "
                              "(read from the camera frames; needs --sensor camera).")
     ] = "truth",
+    text_noise: Annotated[str, typer.Option(
+        "--text-noise", help="none, or ocr:rate=Q[:seed=S]: read every label as OCR "
+                             "would, Q the error rate a character.")] = "none",
     view: Annotated[int | None, typer.Option(
         "--view", help="Window size k (odd) of every episode (default: each episode's).")
     ] = None,
@@ -191,7 +194,7 @@ def bench(
     config = JobConfig(llm=llm, llm_config=reasoner_options(None, None, None, False, llm_option),
                        keep_path=not no_paths,
                        settings=EpisodeSettings(view=view, horizon=horizon, sensor=sensor,
-                                                perception=perception))
+                                                perception=perception, text_noise=text_noise))
     runner = make_executor(executor, workers=workers, ray_address=ray_address)
     if executor == "ray":
         address, source = resolve_ray_address(ray_address)

@@ -26,6 +26,7 @@ from signnav.perception import parse_perception
 from signnav.policies.base import DEFAULT_METHOD, Policy, split_method
 from signnav.reasoning.base import Reasoner
 from signnav.safe_text import safe_markup
+from signnav.text.ocr import parse_text_noise
 from signnav.world.cells import Action
 from signnav.world.episodes import Episode
 from signnav.world.observation import parse_sensor
@@ -64,6 +65,9 @@ def run(
         "--perception", help="truth (the labels, exact) or ocr[:engine=rapidocr|tesseract] "
                              "(read from the camera frames; needs --sensor camera).")
     ] = "truth",
+    text_noise: Annotated[str, typer.Option(
+        "--text-noise", help="none, or ocr:rate=Q[:seed=S]: read every label as OCR "
+                             "would, Q the error rate a character.")] = "none",
     seed: Annotated[int | None, typer.Option("--seed", help="Random seed.", min=0)] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
     picture: Annotated[str | None, typer.Option(
@@ -98,6 +102,7 @@ def run(
     if perception_spec.kind != "truth" and not sensor_spec.camera:
         raise ConfigError(f"--perception {perception_spec} reads camera frames: use it with "
                           f"--sensor camera (got --sensor {sensor_spec})")
+    noise = parse_text_noise(text_noise)
     name, grid_map = resolve_map(map_path, env)
     note_view(view, grid_map)
     index = 0
@@ -137,7 +142,8 @@ def run(
         record = run_episode(grid_map, ep, method=method, reasoner=reasoner, view=view,
                              horizon=horizon, seed=seed, env_name=name, index=index,
                              observer=observe if observers else None,
-                             sensor=sensor_spec, perception=perception_spec)
+                             sensor=sensor_spec, perception=perception_spec,
+                             text_noise=noise)
     if capture is not None:
         _draw(capture, record, name, figure, keep, animation, frames)
     if picture is not None:

@@ -14,6 +14,7 @@ from signnav.planning.bfs import shortest_length
 from signnav.policies.base import DEFAULT_METHOD, Policy, Task, build_policy, needs_reasoner
 from signnav.reasoning.base import GroundTruthReasoner
 from signnav.reasoning.tape import AnswerTape
+from signnav.text.ocr import OcrNoise, parse_text_noise
 from signnav.world.cells import Action
 from signnav.world.env import NavEnv
 from signnav.world.episodes import Episode
@@ -30,9 +31,9 @@ __all__ = ["EpisodeSettings", "Observer", "run_episode"]
 class EpisodeSettings:
     """What changes an episode besides its map, its start and goal, the method (whose
     options are in its spec) and the reasoner: the window, the step limit, the sensor
-    model and the perception. A benchmark runs every job with one of these, records it
-    in ``bench.json``, and a report replays with it; a setting added here reaches all
-    three.
+    model, the perception and the text noise. A benchmark runs every job with one of
+    these, records it in ``bench.json``, and a report replays with it; a setting added
+    here reaches all three.
 
     ``view`` and ``horizon`` of ``None`` are the episode's own (else the map's).
     """
@@ -41,10 +42,13 @@ class EpisodeSettings:
     horizon: int | None = None
     sensor: str = "window"
     perception: str = "truth"
+    text_noise: str = "none"
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "sensor", str(parse_sensor(self.sensor)))
         object.__setattr__(self, "perception", str(parse_perception(self.perception)))
+        noise = parse_text_noise(self.text_noise)
+        object.__setattr__(self, "text_noise", str(noise) if noise is not None else "none")
         if self.view is not None:
             check_view(self.view)
         if self.horizon is not None and self.horizon < 1:
@@ -53,11 +57,11 @@ class EpisodeSettings:
     def kwargs(self) -> dict[str, Any]:
         """Keyword arguments of :func:`run_episode`."""
         return {"view": self.view, "horizon": self.horizon, "sensor": self.sensor,
-                "perception": self.perception}
+                "perception": self.perception, "text_noise": self.text_noise}
 
     def to_dict(self) -> dict[str, Any]:
         return {"sensor": self.sensor, "perception": self.perception, "view": self.view,
-                "horizon": self.horizon}
+                "horizon": self.horizon, "text_noise": self.text_noise}
 
     @classmethod
     def from_dict(cls, d: Mapping[str, Any]) -> EpisodeSettings:
@@ -67,7 +71,8 @@ class EpisodeSettings:
         return cls(view=None if view is None else int(view),
                    horizon=None if horizon is None else int(horizon),
                    sensor=str(d.get("sensor", "window")),
-                   perception=str(d.get("perception", "truth")))
+                   perception=str(d.get("perception", "truth")),
+                   text_noise=str(d.get("text_noise", "none")))
 
     def flags(self, other: EpisodeSettings | None = None) -> str:
         """These settings as command-line flags (only those differing from ``other``)."""
@@ -76,7 +81,7 @@ class EpisodeSettings:
             if other is not None and other.to_dict()[key] == value:
                 continue
             shown = "(the episode's own)" if value is None else str(value)
-            words.append(f"--{key} {shown}")
+            words.append(f"--{key.replace('_', '-')} {shown}")
         return " ".join(words)
 
 
@@ -102,6 +107,7 @@ def run_episode(
     sensor: str | SensorSpec | None = None,
     perception: str | PerceptionSpec | Perception | None = None,
     keep_answers: bool = True,
+    text_noise: str | OcrNoise | None = None,
 ) -> EpisodeRecord:
     """Run one episode of ``method`` and measure it.
 
@@ -111,12 +117,15 @@ def run_episode(
     ``perception`` what the policy makes of it (``truth``, the default, or ``ocr``, which
     needs the camera sensor; see :mod:`signnav.perception`). With ``keep_answers`` the
     record holds what every question got (:class:`~signnav.reasoning.tape.AnswerTape`),
-    so the episode can be replayed without asking anyone again.
+    so the episode can be replayed without asking anyone again. ``text_noise`` corrupts
+    the labels the agent reads (``ocr:rate=Q[:seed=S]``, see :mod:`signnav.text.ocr`;
+    default none).
     """
     view = view if view is not None else episode.view
     horizon = horizon if horizon is not None else episode.horizon
     seed = seed if seed is not None else episode.seed if episode.seed is not None else index
-    env = NavEnv(grid_map, view=view, horizon=horizon, sensor=sensor)
+    env = NavEnv(grid_map, view=view, horizon=horizon, sensor=sensor,
+                 text_noise=None if text_noise == "none" else text_noise)
     eyes = perception if perception is not None and not isinstance(
         perception, str | PerceptionSpec) else make_perception(perception,
                                                                sensor=env.sensor.spec)

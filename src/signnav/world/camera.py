@@ -308,7 +308,9 @@ class CameraRig:
         for frame in frames:
             for i in frame.plates_seen:
                 plate = self.plates[i]
-                item = items.setdefault(plate.label_cell, {"room": "", "sign": ""})
+                facing = self.map.labels[plate.label_cell].facing or ""
+                item = items.setdefault(plate.label_cell,
+                                        {"room": "", "sign": "", "facing": facing})
                 item[plate.kind] = plate.text
         return tuple({"cell": np.array(cell, dtype=np.int64), **items[cell]}
                      for cell in sorted(items))

@@ -37,6 +37,7 @@ from numpy.typing import NDArray
 from signnav.errors import ConfigError, GoalError
 from signnav.registry import closest
 from signnav.text.goals import extract_goal
+from signnav.text.ocr import OcrNoise, corrupt, parse_text_noise
 from signnav.vocabulary import DIRECTIONS
 from signnav.world.cells import DELTAS, Action, Cell
 from signnav.world.grid import GridMap
@@ -72,6 +73,10 @@ class NavEnv(gym.Env[Observation, np.int64]):
         horizon: Step limit T; default the map's, else 500.
         render_mode: ``"ansi"`` for a text picture, or ``None``.
         sensor: ``"window"`` (default), ``"cone:fov=120:range=15"`` or a ``SensorSpec``.
+        text_noise: ``"ocr:rate=Q[:seed=S]"`` (or an ``OcrNoise``): every label comes
+            through the agent's eyes corrupted as OCR corrupts text, drawn anew each
+            episode from ``S`` and the reset seed (see :mod:`signnav.text.ocr`); the
+            goal and the success test keep the true labels. ``None``: text as it is.
     """
 
     metadata = {"render_modes": ["ansi"], "render_fps": 4}  # noqa: RUF012
@@ -86,8 +91,10 @@ class NavEnv(gym.Env[Observation, np.int64]):
         horizon: int | None = None,
         render_mode: str | None = None,
         sensor: str | SensorSpec | None = None,
+        text_noise: str | OcrNoise | None = None,
     ) -> None:
         self.map = grid_map
+        self.text_noise = parse_text_noise(text_noise)
         self.view = fit_view(check_view(view if view is not None
                                         else grid_map.defaults.view or DEFAULT_VIEW),
                              grid_map.shape)
@@ -110,7 +117,8 @@ class NavEnv(gym.Env[Observation, np.int64]):
         if self._default_command:
             charset |= set(self._default_command)
         self._charset = "".join(sorted(charset))
-        self._max_text = max([len(t) for t in texts] + [256])
+        # (OCR-like noise can double characters: room for it)
+        self._max_text = max([len(t) for t in texts] + [256]) * (2 if self.text_noise else 1)
         self.observation_space = self._make_space()
         self.action_space = spaces.Discrete(len(Action))
 
@@ -176,6 +184,12 @@ class NavEnv(gym.Env[Observation, np.int64]):
             raise ConfigError(f"start {list(self.position)} is not a free cell of map "
                               f"{self.map.name!r}")
         self.steps = 0
+        if self.text_noise is not None:
+            rng = self.text_noise.rng(seed)
+            rate = self.text_noise.rate
+            self.sensor.read_as([(corrupt(lab.room or "", rate, rng),
+                                  corrupt(lab.sign or "", rate, rng))
+                                 for lab in self.map.labels.values()])
         return self._observe(), self._info()
 
     def step(self, action: np.int64 | int) -> tuple[Observation, SupportsFloat, bool, bool,
