@@ -225,6 +225,7 @@ _ELLIPSIS = re.compile(r"\s*(?:\.{2,3}|…)\s*(?=[A-Za-z]?\d)")  # "101...110", 
 _NUMBER_SIGN = re.compile(r"#\s*(?=[A-Za-z]?\d)")  # "#201"
 _CLAUSE_SPLIT = re.compile(r"[;|\n\r\t•·]|\.(?![0-9]|[A-Za-z0-9](?![A-Za-z0-9]))")
 _RANGE_PARTS = re.compile(r"(" + _ID + r")" + _RANGE_SEP + r"(" + _ID + r")$", re.IGNORECASE)
+_WIDE = re.compile(r"\s{2,}")
 # Two lists side by side: spaces (two or more) and at most room nouns, no joiner.
 _WIDE_GAP = re.compile(r"(?:\s{2,}|\s*[)\]]\s+[(\[]?\s*)(?:(?:rooms?|rms?|nos?|suites?|"
                        r"offices?)\s+)?", re.IGNORECASE)
@@ -620,8 +621,22 @@ def parse_sign(text: str) -> tuple[SignClause, ...]:
     text = _ELLIPSIS.sub(" to ", _NUMBER_SIGN.sub("", text))
     out: list[SignClause] = []
     for piece in _CLAUSE_SPLIT.split(text):
-        out += _clauses(piece)
+        # A line set out in blocks with wide gaps ("Fire exit ←    ← 401–450    451–488 →")
+        # is read block by block when every block holds its own subject and direction.
+        blocks = [b for b in _WIDE.split(piece) if b.strip()]
+        if len(blocks) > 1 and all(_complete(b) for b in blocks):
+            for block in blocks:
+                out += _clauses(block)
+        else:
+            out += _clauses(piece)
     return tuple(out)
+
+
+def _complete(block: str) -> bool:
+    """Whether a block of text holds a subject and a direction of its own."""
+    tokens = _tokens(block)
+    return any(isinstance(t, _Dirs) for t in tokens) and \
+        any(isinstance(t, _Subject) for t in tokens)
 
 
 def resolve_heading(heading: Heading, *, facing: Direction | None = None,

@@ -264,3 +264,7 @@ signs:
   - {text: "Rooms 30-39 (2nd floor) ↑", floors: [2], read: {"35": up}}
   - {text: "Room 40A–40D ←", read: {"40B": left}}
   - {text: "Rooms 50a–50f →", read: {"50C": right}}
+  # -- a line set out in blocks with wide gaps, each block an arrow and its subject --------
+  - {text: "Fire exit ←    Lifts ↑    ← 401–450    451–488 →", read: {"420": left, "460": right}}
+  - {text: "Stairs ↑    ← Rooms 1–9    Rooms 10–19 →", read: {"5": left, "15": right}}
+  - {text: "← Toilets    Lifts ↓    Rooms 300–330 →", read: {"310": right}}
