@@ -101,7 +101,9 @@ def test_map_check_warns_about_ids_no_command_can_name(
     warnings = json.loads(out)["warnings"]
     assert warnings == unnameable_rooms(loads_map(text(room="Lobby")))
     assert len(warnings) == 1  # 1A-105 is a real id that a command names
-    assert "room id 'Lobby' at [2, 2] cannot be a goal" in err
+    assert main(["map", "check", str(path)]) == 0  # on stderr without --json
+    out, err = capsys.readouterr()
+    assert "room id 'Lobby' at [2, 2] cannot be a goal" in err and out.startswith("ok")
 
 
 def test_no_shipped_room_id_is_unnameable() -> None:
@@ -111,8 +113,8 @@ def test_no_shipped_room_id_is_unnameable() -> None:
 
 @pytest.mark.parametrize(("sign", "message"), [
     ('"  "', "sign text is empty"),
-    ('"Rooms 101 \\u0000 left"', "control character U+0000"),
-    ('"\\u0007\\u0008"', "control character U+0007"),
+    ('"\\u0000\\u0001\\u0002\\u0003 x"', "looks like binary data"),
+    ('"\\u0007\\u0008 \\u001b"', "looks like binary data"),
     ('"' + "x" * 501 + '"', "at most 500"),
 ])
 def test_bad_sign_text_is_one_line_exit_2(tmp_path: Path, capsys: pytest.CaptureFixture[str],

@@ -26,9 +26,17 @@ __all__ = ["DEFAULT_LEGEND", "FORMAT", "MAX_ROOM_ID", "MAX_SIGN", "dumps_map", "
            "loads_map", "save_map"]
 
 FORMAT = "signnav-map/1"
-#: Characters no label's text may hold: C0/C1 controls but tab and newline, NUL-like
-#: noncharacters (binary data decoded as text).
+#: Control characters (C0/C1 but tab and newline) and noncharacters.
 _CONTROL = re.compile("[\x00-\x08\x0b-\x1f\x7f-\x9f\ufffe\uffff]")
+
+
+def _binary(text: str) -> bool:
+    """Whether a sign's text is binary data decoded as text, not words: a fifth or more
+    of it control characters, or no letter or digit at all among them. (A few control
+    characters in real words are shown safely, as every label's text is.)"""
+    controls = len(_CONTROL.findall(text))
+    return controls > 0 and (controls >= 0.2 * len(text)
+                             or not any(ch.isalnum() for ch in _CONTROL.sub("", text)))
 MAX_ROOM_ID = 32  # characters of a room id (what a model's goal answer may hold, too)
 MAX_SIGN = 500  # characters of a sign's text
 
@@ -159,11 +167,9 @@ def loads_map(text: str, *, source: str = "<string>") -> GridMap:
         if lab.sign is not None and not lab.sign.strip():
             raise fail(("labels", i), "sign text is empty; write what the sign says, or "
                        "remove 'sign'")
-        for text in (lab.room or "", lab.sign or ""):
-            bad = _CONTROL.search(text)
-            if bad is not None:
-                raise fail(("labels", i), f"text {text[:24]!r}... has the control character "
-                           f"U+{ord(bad.group()):04X}; labels are plain text (binary data?)")
+        if lab.sign is not None and _binary(lab.sign):
+            raise fail(("labels", i), f"sign text {lab.sign[:24]!r}... looks like binary data "
+                       "(control characters, no words); a sign is plain text")
         if lab.facing is not None and lab.facing not in DIRECTIONS:
             raise fail(("labels", i, "facing"), f"facing must be one of "
                        f"{', '.join(DIRECTIONS)} (the way a reader faces the sign; up is "
