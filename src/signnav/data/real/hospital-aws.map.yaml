@@ -196,41 +196,41 @@ labels:
   - {cell: [19, 59], room: "121"}
   - {cell: [28, 20], room: "104"}
   - {cell: [29, 64], room: "119"}
-  - {cell: [31, 41], sign: "Elevators. Rooms 102-104, 113 to the left; Rooms 106-112 downwards; Rooms 114-121 to the right."}
+  - {cell: [31, 41], sign: "Elevators. Rooms 102-104, 113 to the left; Rooms 106-112 downwards; Rooms 114-121 to the right.", facing: right}
   - {cell: [32, 11], room: "103"}
   - {cell: [32, 72], room: "120"}
-  - {cell: [34, 20], sign: "Rooms 102, 106-112, 114-121 to the right; Room 103 to the left; Room 104 upwards; Room 113 downwards."}
-  - {cell: [48, 63], sign: "Rooms 102-104, 119-121 upwards; Rooms 106-117 downwards."}
-  - {cell: [54, 17], sign: "Rooms 102-104, 119-121 upwards; Rooms 106-117 to the right."}
+  - {cell: [34, 20], sign: "Rooms 102, 106-112, 114-121 to the right; Room 103 to the left; Room 104 upwards; Room 113 downwards.", facing: left}
+  - {cell: [48, 63], sign: "Rooms 102-104, 119-121 upwards; Rooms 106-117 downwards.", facing: down}
+  - {cell: [54, 17], sign: "Rooms 102-104, 119-121 upwards; Rooms 106-117 to the right.", facing: down}
   - {cell: [54, 72], room: "117"}
   - {cell: [55, 39], room: "108"}
   - {cell: [61, 69], room: "115"}
-  - {cell: [64, 72], sign: "Rooms 102-114, 117-121 downwards; Room 115 upwards."}
-  - {cell: [65, 50], sign: "Rooms 102-108, 110, 113 to the left; Room 109 downwards; Rooms 112, 114-121 to the right."}
+  - {cell: [64, 72], sign: "Rooms 102-114, 117-121 downwards; Room 115 upwards.", facing: up}
+  - {cell: [65, 50], sign: "Rooms 102-108, 110, 113 to the left; Room 109 downwards; Rooms 112, 114-121 to the right.", facing: left}
   - {cell: [71, 32], room: "106"}
-  - {cell: [82, 25], sign: "Rooms 102-109, 117-121 upwards; Rooms 110-115 downwards."}
-  - {cell: [82, 58], sign: "Rooms 102-109, 117-121 upwards; Rooms 110-115 downwards."}
+  - {cell: [82, 25], sign: "Rooms 102-109, 117-121 upwards; Rooms 110-115 downwards.", facing: down}
+  - {cell: [82, 58], sign: "Rooms 102-109, 117-121 upwards; Rooms 110-115 downwards.", facing: down}
   - {cell: [89, 48], room: "109"}
-  - {cell: [93, 70], sign: "Rooms 102-114, 117-121 downwards; Room 115 upwards."}
-  - {cell: [98, 15], sign: "Rooms 102-109, 115-121 to the right; Rooms 110-114 downwards."}
-  - {cell: [98, 41], sign: "Rooms 102-108, 110, 113 to the left; Rooms 109, 112, 114-121 to the right."}
-  - {cell: [98, 57], sign: "Rooms 102-109, 117-121 upwards; Rooms 110-113 to the left; Room 114 downwards; Room 115 to the right."}
-  - {cell: [99, 25], sign: "Rooms 102-109, 117-121 upwards; Rooms 110, 112, 115 to the right; Rooms 113, 114 downwards."}
+  - {cell: [93, 70], sign: "Rooms 102-114, 117-121 downwards; Room 115 upwards.", facing: up}
+  - {cell: [98, 15], sign: "Rooms 102-109, 115-121 to the right; Rooms 110-114 downwards.", facing: up}
+  - {cell: [98, 41], sign: "Rooms 102-108, 110, 113 to the left; Rooms 109, 112, 114-121 to the right.", facing: right}
+  - {cell: [98, 57], sign: "Rooms 102-109, 117-121 upwards; Rooms 110-113 to the left; Room 114 downwards; Room 115 to the right.", facing: down}
+  - {cell: [99, 25], sign: "Rooms 102-109, 117-121 upwards; Rooms 110, 112, 115 to the right; Rooms 113, 114 downwards.", facing: down}
   - {cell: [104, 32], room: "110"}
   - {cell: [104, 51], room: "112"}
   - {cell: [108, 9], room: "113"}
   - {cell: [116, 72], room: "114"}
-  - {cell: [118, 52], sign: "Rooms 102-106, 110, 113 to the left; Rooms 108, 109, 112 upwards; Rooms 114-121 to the right."}
-  - {cell: [122, 12], sign: "Rooms 102-112, 114-121 downwards; Room 113 upwards."}
-  - {cell: [125, 74], sign: "Rooms 102-113, 115-121 downwards; Room 114 upwards."}
-  - {cell: [126, 33], sign: "Rooms 102-121 upwards."}
-  - {cell: [134, 49], sign: "Rooms 102-121 upwards."}
-  - {cell: [141, 70], sign: "Rooms 102-113, 115-121 downwards; Room 114 upwards."}
-  - {cell: [142, 14], sign: "Rooms 102-112, 115-121 to the right; Room 113 upwards; Room 114 downwards."}
-  - {cell: [148, 58], sign: "Rooms 102-112, 115-121 upwards; Room 113 to the left; Room 114 to the right."}
-  - {cell: [154, 24], sign: "Rooms 102-113, 115-121 upwards; Room 114 to the right."}
-  - {cell: [162, 64], sign: "Rooms 102-113 to the left; Rooms 114-121 upwards."}
-  - {cell: [171, 15], sign: "Rooms 102-121 upwards."}
-  - {cell: [182, 25], sign: "Rooms 102-121 upwards."}
+  - {cell: [118, 52], sign: "Rooms 102-106, 110, 113 to the left; Rooms 108, 109, 112 upwards; Rooms 114-121 to the right.", facing: left}
+  - {cell: [122, 12], sign: "Rooms 102-112, 114-121 downwards; Room 113 upwards.", facing: up}
+  - {cell: [125, 74], sign: "Rooms 102-113, 115-121 downwards; Room 114 upwards.", facing: up}
+  - {cell: [126, 33], sign: "Rooms 102-121 upwards.", facing: down}
+  - {cell: [134, 49], sign: "Rooms 102-121 upwards.", facing: down}
+  - {cell: [141, 70], sign: "Rooms 102-113, 115-121 downwards; Room 114 upwards.", facing: up}
+  - {cell: [142, 14], sign: "Rooms 102-112, 115-121 to the right; Room 113 upwards; Room 114 downwards.", facing: up}
+  - {cell: [148, 58], sign: "Rooms 102-112, 115-121 upwards; Room 113 to the left; Room 114 to the right.", facing: down}
+  - {cell: [154, 24], sign: "Rooms 102-113, 115-121 upwards; Room 114 to the right.", facing: down}
+  - {cell: [162, 64], sign: "Rooms 102-113 to the left; Rooms 114-121 upwards.", facing: right}
+  - {cell: [171, 15], sign: "Rooms 102-121 upwards.", facing: down}
+  - {cell: [182, 25], sign: "Rooms 102-121 upwards.", facing: down}
 defaults: {view: 31, horizon: 18990, start: [31, 41]}
 meta: {"family": "real", "frame": {"origin": [-12.700000000000001, -35.5, 0.0], "resolution": 0.30000000000000004, "source": "nav2"}, "generator": {"annotate": "hospital-aws.yaml", "dropped_m2": {"cut off": 0.0, "detached": 11.21, "outside": 0.0, "slivers": 23.91}, "factor": 6, "notes": ["hospital-aws.yaml: read grey 205 as unknown (free_thresh 0.25 makes it free; it fills the image border, the space the map never saw)"], "numbering": "odd-even", "pixel_m": 0.05, "scale": {"corridor_px": 53.96, "door_px": 18.27, "estimated": 0.051992, "stated": 0.05}, "seed": 22002, "version": 1}, "group": "large", "landmarks": {"elevators": [31, 41]}, "split": "test", "suite": "real", "title": "AWS hospital (SLAM map)"}

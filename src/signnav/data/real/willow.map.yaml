@@ -155,34 +155,34 @@ grid: |
   #########################################################...######...########################################################################
 legend: {"#": wall, ".": free, "D": door}
 labels:
-  - {cell: [12, 42], sign: "Rooms 102-117, 122-143 to the right; Rooms 119, 121 downwards."}
+  - {cell: [12, 42], sign: "Rooms 102-117, 122-143 to the right; Rooms 119, 121 downwards.", facing: left}
   - {cell: [15, 79], room: "123"}
   - {cell: [19, 98], room: "125"}
-  - {cell: [21, 61], sign: "Rooms 102-117, 138-143 downwards; Rooms 119, 121 upwards; Rooms 122-136 to the right."}
-  - {cell: [23, 37], sign: "Rooms 102-119, 122-143 to the right; Room 121 downwards."}
+  - {cell: [21, 61], sign: "Rooms 102-117, 138-143 downwards; Rooms 119, 121 upwards; Rooms 122-136 to the right.", facing: up}
+  - {cell: [23, 37], sign: "Rooms 102-119, 122-143 to the right; Room 121 downwards.", facing: left}
   - {cell: [24, 42], room: "119"}
-  - {cell: [25, 99], sign: "Rooms 102-123, 138-143 to the left; Room 125 upwards; Rooms 127-136 downwards."}
+  - {cell: [25, 99], sign: "Rooms 102-123, 138-143 to the left; Room 125 upwards; Rooms 127-136 downwards.", facing: right}
   - {cell: [28, 36], room: "121"}
   - {cell: [28, 65], room: "122"}
-  - {cell: [33, 57], sign: "Rooms 102-117, 138-143 downwards; Rooms 119-136 upwards."}
+  - {cell: [33, 57], sign: "Rooms 102-117, 138-143 downwards; Rooms 119-136 upwards.", facing: right}
   - {cell: [34, 103], room: "134"}
-  - {cell: [34, 115], sign: "Rooms 102-129, 132, 134, 138-143 to the left; Rooms 131, 136 to the right."}
+  - {cell: [34, 115], sign: "Rooms 102-129, 132, 134, 138-143 to the left; Rooms 131, 136 to the right.", facing: right}
   - {cell: [39, 31], room: "112"}
-  - {cell: [43, 29], sign: "Rooms 102-111, 113-143 downwards; Room 112 upwards."}
+  - {cell: [43, 29], sign: "Rooms 102-111, 113-143 downwards; Room 112 upwards.", facing: up}
   - {cell: [46, 128], room: "136"}
-  - {cell: [47, 51], sign: "Rooms 102-117, 138-143 downwards; Rooms 119-136 upwards."}
-  - {cell: [49, 105], sign: "Rooms 102-125, 134, 138-143 upwards; Rooms 127, 131, 132 downwards; Room 129 to the left; Room 136 to the right."}
-  - {cell: [55, 51], sign: "Rooms 102-111, 138-143 downwards; Rooms 112-117 to the left; Rooms 119-136 upwards."}
-  - {cell: [59, 22], sign: "Rooms 102-111, 113-143 downwards; Room 112 upwards."}
-  - {cell: [59, 41], sign: "Rooms 102-117, 138-143 downwards; Rooms 119-136 to the right."}
+  - {cell: [47, 51], sign: "Rooms 102-117, 138-143 downwards; Rooms 119-136 upwards.", facing: up}
+  - {cell: [49, 105], sign: "Rooms 102-125, 134, 138-143 upwards; Rooms 127, 131, 132 downwards; Room 129 to the left; Room 136 to the right.", facing: right}
+  - {cell: [55, 51], sign: "Rooms 102-111, 138-143 downwards; Rooms 112-117 to the left; Rooms 119-136 upwards.", facing: right}
+  - {cell: [59, 22], sign: "Rooms 102-111, 113-143 downwards; Room 112 upwards.", facing: up}
+  - {cell: [59, 41], sign: "Rooms 102-117, 138-143 downwards; Rooms 119-136 to the right.", facing: up}
   - {cell: [59, 108], room: "131"}
   - {cell: [62, 94], room: "127"}
   - {cell: [66, 87], room: "129"}
   - {cell: [67, 101], room: "132"}
-  - {cell: [70, 32], sign: "Rooms 102-111, 119-143 to the right; Rooms 112-117 to the left."}
+  - {cell: [70, 32], sign: "Rooms 102-111, 119-143 to the right; Rooms 112-117 to the left.", facing: left}
   - {cell: [72, 39], room: "111"}
-  - {cell: [75, 82], sign: "Rooms 102-143 downwards."}
-  - {cell: [78, 16], sign: "Rooms 102-143 to the right."}
+  - {cell: [75, 82], sign: "Rooms 102-143 downwards.", facing: up}
+  - {cell: [78, 16], sign: "Rooms 102-143 to the right.", facing: left}
   - {cell: [83, 49], room: "110"}
   - {cell: [86, 21], room: "113"}
   - {cell: [88, 21], room: "115"}
@@ -190,17 +190,17 @@ labels:
   - {cell: [90, 40], room: "138"}
   - {cell: [90, 107], room: "103"}
   - {cell: [95, 65], room: "143"}
-  - {cell: [95, 105], sign: "Rooms 102, 105-143 downwards; Room 103 upwards."}
-  - {cell: [96, 12], sign: "Rooms 102-115, 119-143 upwards; Room 117 to the right."}
+  - {cell: [95, 105], sign: "Rooms 102, 105-143 downwards; Room 103 upwards.", facing: up}
+  - {cell: [96, 12], sign: "Rooms 102-115, 119-143 upwards; Room 117 to the right.", facing: down}
   - {cell: [98, 17], room: "117"}
-  - {cell: [102, 70], sign: "Rooms 102, 105, 107 to the right; Room 103 upwards; Rooms 109-143 downwards."}
+  - {cell: [102, 70], sign: "Rooms 102, 105, 107 to the right; Room 103 upwards; Rooms 109-143 downwards.", facing: down}
   - {cell: [107, 55], room: "141"}
   - {cell: [114, 49], room: "140"}
   - {cell: [114, 95], room: "102"}
-  - {cell: [121, 75], sign: "Elevators. Room 102 to the right; Rooms 103, 109-143 upwards; Room 105 downwards; Room 107 to the left."}
+  - {cell: [121, 75], sign: "Elevators. Room 102 to the right; Rooms 103, 109-143 upwards; Room 105 downwards; Room 107 to the left.", facing: up}
   - {cell: [123, 65], room: "107"}
-  - {cell: [125, 86], sign: "Rooms 102, 103, 107-143 to the left; Room 105 downwards."}
+  - {cell: [125, 86], sign: "Rooms 102, 103, 107-143 to the left; Room 105 downwards.", facing: up}
   - {cell: [137, 80], room: "105"}
-  - {cell: [139, 66], sign: "Rooms 102, 103, 107-143 upwards; Room 105 to the right."}
+  - {cell: [139, 66], sign: "Rooms 102, 103, 107-143 upwards; Room 105 to the right.", facing: down}
 defaults: {view: 31, horizon: 9534, start: [121, 75]}
 meta: {"family": "real", "frame": {"origin": [0.30000000000000004, -0.1, 0.0], "resolution": 0.4, "source": "nav2"}, "generator": {"annotate": "willow-2010-02-18-0.10.yaml", "dropped_m2": {"cut off": 28.16, "detached": 17.0, "outside": 0.0, "slivers": 69.24}, "factor": 4, "notes": [], "numbering": "odd-even", "pixel_m": 0.1, "scale": {"corridor_px": 7.27, "door_px": 8.72, "estimated": 0.10895, "stated": 0.1}, "seed": 22001, "version": 1}, "group": "large", "landmarks": {"elevators": [121, 75]}, "split": "test", "suite": "real", "title": "Willow Garage (SLAM map)"}
