@@ -370,8 +370,10 @@ def test_rooms_of_another_block_push_the_search_elsewhere() -> None:
     other = Evidence(elsewhere=((0, 30), (0, 33), (0, 36)))
     belief = goal_belief(occ, other, radius=5)
     assert belief[2, 34] < 0.5 < belief[2, 5]
-    ranked = rank_frontiers(occ, other, (2, 20), view=11)
+    ranked = rank_frontiers(occ, other, (2, 20), view=11, rule="ratio")
     assert ranked[0].cell[1] < 20
+    # the expected path takes no frontier on the right either (here one beside the agent)
+    assert rank_frontiers(occ, other, (2, 20), view=11)[0].cell[1] <= 20
 
 
 def test_rooms_of_one_other_block_are_one_piece_of_evidence() -> None:

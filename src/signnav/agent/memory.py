@@ -18,6 +18,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from signnav.text.rooms import room_matches
+from signnav.vocabulary import Direction
 from signnav.world.cells import Cell
 from signnav.world.grid import Label, reach_mask
 
@@ -45,6 +46,9 @@ class Snapshot:
         view: The agent's window size k, when known (0 before the first observation).
         confidence: How sure the agent is of each label that was read with doubt (a
             cell not in it is sure).
+        readings: Every text read with doubt on a cell and the evidence for it
+            (``(kind, text) -> 0-1``, kind ``room`` or ``sign``), so that a reader may
+            weigh what the readings say rather than take the likeliest one.
     """
 
     occupancy: NDArray[np.int8]
@@ -55,6 +59,7 @@ class Snapshot:
     position: Cell
     view: int = 0
     confidence: Mapping[Cell, float] = field(default_factory=dict)
+    readings: Mapping[Cell, Mapping[tuple[str, str], float]] = field(default_factory=dict)
 
     @property
     def shape(self) -> tuple[int, int]:
@@ -126,7 +131,7 @@ class AgentMemory:
                     new = True
                 continue
             new |= self._fuse(cell, str(item["room"] or ""), str(item["sign"] or ""),
-                              float(conf))
+                              float(conf), item.get("facing") or None)
         if new:
             self.labels_version += 1
         return new
@@ -137,7 +142,8 @@ class AgentMemory:
         self.signs_seen += label.sign is not None and (old is None or old.sign is None)
         self.rooms_seen += label.room is not None and (old is None or old.room is None)
 
-    def _fuse(self, cell: Cell, room: str, sign: str, conf: float) -> bool:
+    def _fuse(self, cell: Cell, room: str, sign: str, conf: float,
+              facing: str | None = None) -> bool:
         """Fold one reading of ``cell`` in; whether its label changed."""
         if cell in self.labels and cell not in self.evidence:
             return False  # known for sure
@@ -158,7 +164,8 @@ class AgentMemory:
                 sure = min(sure, max(0.0, scores[0][0] - rival))
         if best["room"] is None and best["sign"] is None:
             return False
-        label = Label(room=best["room"], sign=best["sign"])
+        label = Label(room=best["room"], sign=best["sign"],
+                      facing=cast("Direction | None", facing) if best["sign"] else None)
         self.confidence[cell] = sure
         if self.labels.get(cell) == label:
             return False
@@ -175,6 +182,7 @@ class AgentMemory:
             position=self.position,
             view=self.view,
             confidence=self.confidence,
+            readings=self.evidence,
         )
 
     def goal_mask(self, goal: str) -> NDArray[np.bool_]:

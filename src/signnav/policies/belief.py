@@ -34,6 +34,7 @@ from __future__ import annotations
 
 from collections.abc import Collection, Sequence
 from dataclasses import dataclass
+from typing import Literal, cast
 
 import numpy as np
 from numpy.typing import NDArray
@@ -58,6 +59,7 @@ __all__ = [
     "Cone",
     "Evidence",
     "HalfPlane",
+    "Mixture",
     "Way",
     "goal_belief",
     "model_evidence",
@@ -133,6 +135,17 @@ class Cone:
 
 
 @dataclass(frozen=True, slots=True)
+class Mixture:
+    """A sign that is not sure which way it sends the goal: each reading (a direction,
+    a compound clause's second heading, its probability) is the half-plane and way a
+    sure sign would be, and the belief is spread over them; the probability left over
+    (the clause may say nothing) leaves the belief as it was."""
+
+    cell: Cell
+    readings: tuple[tuple[Region, Region | None, float], ...]
+
+
+@dataclass(frozen=True, slots=True)
 class Bump:
     """A broad Gaussian around ``centre`` (row, col) over a floor."""
 
@@ -153,12 +166,13 @@ class Evidence:
     #: How much each room of ``elsewhere`` lowers the belief right next to it.
     elsewhere_weight: float = 0.8
     ways: tuple[Way, ...] = ()
+    mixtures: tuple[Mixture, ...] = ()
 
     def __add__(self, other: Evidence) -> Evidence:
         weight = self.elsewhere_weight if self.elsewhere else other.elsewhere_weight
         return Evidence(self.planes + other.planes, self.bumps + other.bumps,
                         self.elsewhere + other.elsewhere, self.cones + other.cones, weight,
-                        self.ways + other.ways)
+                        self.ways + other.ways, self.mixtures + other.mixtures)
 
 
 EMPTY = Evidence()
@@ -204,7 +218,11 @@ def reading_evidence(answer: RegionPrediction) -> Evidence:
     heading and its way: the later sign says where the way goes on."""
     planes: list[HalfPlane] = []
     ways: list[Way] = []
-    signs = [s for s in answer.signs if s.sure]  # an unsure sign gives no direction
+    signs = [s for s in answer.signs if s.sure]
+    # an unsure sign spreads the belief over its readings
+    mixtures = tuple(Mixture(s.cell, tuple((cast("Region", w.heading), w.then, w.weight)
+                                           for w in s.readings))
+                     for s in answer.signs if not s.sure)
     for sign, done in zip(signs, superseded(signs), strict=True):
         planes.append(HalfPlane(sign.cell, sign.direction,
                                 SUPERSEDED_OUTSIDE if done else SIGN_OUTSIDE,
@@ -230,7 +248,7 @@ def reading_evidence(answer: RegionPrediction) -> Evidence:
     else:
         weight = 0.0
     return Evidence(tuple(planes), bumps, tuple(answer.elsewhere), elsewhere_weight=weight,
-                    ways=tuple(ways))
+                    ways=tuple(ways), mixtures=mixtures)
 
 
 def model_evidence(answer: RegionPrediction, position: Cell, trust: float) -> Evidence:
@@ -248,7 +266,20 @@ def model_evidence(answer: RegionPrediction, position: Cell, trust: float) -> Ev
     if answer.target is not None and answer.pattern_target is None:
         bumps += (Bump((float(answer.target[0]), float(answer.target[1]))),)
     return Evidence(own.planes, bumps, own.elsewhere, (Cone(position, answer.region, outside),),
-                    own.elsewhere_weight, own.ways)
+                    own.elsewhere_weight, own.ways, own.mixtures)
+
+
+def _plane(values: NDArray[np.float64], at: float, direction: Region,
+           outside: float) -> NDArray[np.float64]:
+    """A half-plane's likelihood along its axis: 1 beyond ``at`` in ``direction``."""
+    beyond = values < at if direction in ("up", "left") else values > at
+    return np.where(beyond, 1.0, outside)
+
+
+def _way(values: NDArray[np.float64], at: float, radius: float) -> NDArray[np.float64]:
+    """A way's likelihood across its line: :data:`WAY_FLOOR` far aside, 1 + that on it."""
+    s2 = 2.0 * max(1.0, WAY_SPREAD * radius) ** 2
+    return WAY_FLOOR + np.exp(-((values - at) ** 2) / s2)
 
 
 def _factors(
@@ -257,25 +288,43 @@ def _factors(
     """Row and column likelihoods of the half-planes and the ways."""
     row_f = np.ones(len(rr))
     col_f = np.ones(len(cc))
-    s2 = 2.0 * max(1.0, WAY_SPREAD * radius) ** 2
     for w in evidence.ways:
         if w.direction in ("up", "down"):
-            col_f = col_f * (WAY_FLOOR + np.exp(-((cc - w.cell[1]) ** 2) / s2))
+            col_f = col_f * _way(cc, w.cell[1], radius)
         else:
-            row_f = row_f * (WAY_FLOOR + np.exp(-((rr - w.cell[0]) ** 2) / s2))
+            row_f = row_f * _way(rr, w.cell[0], radius)
     for p in evidence.planes:
         if p.outside >= 1.0 or p.regain is not None:
             continue
-        sr, sc = p.cell
-        if p.direction == "up":
-            row_f *= np.where(rr < sr, 1.0, p.outside)
-        elif p.direction == "down":
-            row_f *= np.where(rr > sr, 1.0, p.outside)
-        elif p.direction == "left":
-            col_f *= np.where(cc < sc, 1.0, p.outside)
+        if p.direction in ("up", "down"):
+            row_f = row_f * _plane(rr, p.cell[0], p.direction, p.outside)
         else:
-            col_f *= np.where(cc > sc, 1.0, p.outside)
+            col_f = col_f * _plane(cc, p.cell[1], p.direction, p.outside)
     return row_f, col_f
+
+
+def _mixture(rr: NDArray[np.float64], cc: NDArray[np.float64], mix: Mixture,
+             radius: float) -> NDArray[np.float64]:
+    """The 2-D factor of an unsure sign: each reading's half-plane, way and second
+    heading as a sure sign's (:func:`reading_evidence`), weighted by its probability,
+    plus the probability left over, which changes nothing."""
+    out = np.full((len(rr), len(cc)), max(0.0, 1.0 - sum(w for *_, w in mix.readings)))
+    for direction, then, weight in mix.readings:
+        row_f, col_f = np.ones(len(rr)), np.ones(len(cc))
+        for d, outside in ((direction, SIGN_OUTSIDE), (then, THEN_OUTSIDE)):
+            if d is None or (d is then and then == direction):
+                continue
+            if d in ("up", "down"):
+                row_f = row_f * _plane(rr, mix.cell[0], d, outside)
+            else:
+                col_f = col_f * _plane(cc, mix.cell[1], d, outside)
+        if direction in ("up", "down"):
+            col_f = col_f * _way(cc, mix.cell[1], radius)
+        else:
+            row_f = row_f * _way(rr, mix.cell[0], radius)
+        # the way is 1 + WAY_FLOOR on its line: scaled to a sure sign's average
+        out += weight * row_f[:, None] * col_f[None, :] / (1.0 + WAY_FLOOR)
+    return out
 
 
 def _combine(unknown: NDArray[np.float64], rr: NDArray[np.float64], cc: NDArray[np.float64],
@@ -294,6 +343,8 @@ def _combine(unknown: NDArray[np.float64], rr: NDArray[np.float64], cc: NDArray[
         out = p.outside + (1.0 - p.outside) * (1.0 - np.exp(-np.abs(aside - off) / length))
         factor = np.where(wrong[:, None], out[None, :], 1.0)
         belief = belief * (factor if vertical else factor.T)
+    for mix in evidence.mixtures:
+        belief = belief * _mixture(rr, cc, mix, radius)
     for cone in evidence.cones:
         if cone.outside >= 1.0:
             continue
@@ -355,12 +406,17 @@ def goal_belief(occupancy: NDArray[np.int8], evidence: Evidence = EMPTY,
 
 @dataclass(frozen=True, slots=True)
 class Candidate:
-    """A frontier cell worth heading for: the belief in sight of it, and the expected
-    distance (rows + columns) from it to the goal under the belief."""
+    """A frontier cell worth heading for: the belief in sight of it, the expected
+    distance (rows + columns) from it to the goal under the belief, and the share of
+    the belief in sight of it."""
 
     cell: Cell
     mass: float
     beyond: float
+    share: float = 0.0
+
+
+Rule = Literal["path", "ratio"]
 
 
 def rank_frontiers(
@@ -370,11 +426,17 @@ def rank_frontiers(
     view: int,
     count: int = 32,
     exclude: Collection[Cell] = (),
+    rule: Rule = "path",
 ) -> list[Candidate]:
-    """The ``count`` frontier cells with the most belief in sight of them per step of
-    travel, best first; empty when no frontier sees any. The belief is
-    :func:`goal_belief`'s, with the view radius as ``radius``. Cells in ``exclude``
-    (aims already used up) are left out before the best are taken."""
+    """The ``count`` best frontier cells, best first; empty when no frontier sees any
+    belief. ``rule`` ``path``: the shortest expected remaining path, travel plus the
+    expected distance (rows + columns) from the frontier to the goal under the belief,
+    save the share of the belief in sight of the frontier (found there, the goal is
+    reached): ``travel + (1 - share) * beyond``; ``ratio``: the most belief in sight per
+    step of travel. Travel is the Manhattan distance here (the policy re-ranks the best
+    few by path length). The belief is :func:`goal_belief`'s, with the view radius as
+    ``radius``. Cells in ``exclude`` (aims already used up) are left out before the
+    best are taken."""
     frontier = frontier_cells(occupancy)
     frontier[position] = False
     for cell in exclude:
@@ -404,24 +466,24 @@ def rank_frontiers(
     r0, r1 = np.clip(fbr - k, 0, br), np.clip(fbr + k + 1, 0, br)
     c0, c1 = np.clip(fbc - k, 0, bc), np.clip(fbc + k + 1, 0, bc)
     mass = ii[r1, c1] - ii[r0, c1] - ii[r1, c0] + ii[r0, c0]
-    # Rank by belief per step of travel; Manhattan distance is the travel's lower
-    # bound (the policy re-ranks the best few by path length).
     manhattan = np.abs(fr - position[0]) + np.abs(fc - position[1])
-    score = mass / (manhattan + radius)
-    if len(score) > count:
-        part = np.argpartition(-score, count - 1)[:count]
-        top = part[np.argsort(-score[part], kind="stable")]
-    else:
-        top = np.argsort(-score, kind="stable")
-    top = np.asarray([i for i in top if mass[i] > 0], dtype=np.int64)
-    # The expected distance (rows + cols) from each candidate to the goal's cell under
+    total = float(coarse.sum())
+    live = np.flatnonzero(mass > 0)
+    if not len(live) or total <= 0:
+        return []
+    # The expected distance (rows + cols) from each frontier to the goal's cell under
     # the belief, from the belief's row and column marginals.
-    total = coarse.sum()
-    if total > 0 and len(top):
-        e_r = np.abs(fr[top][:, None] - rr[None, :]) @ (coarse.sum(axis=1) / total)
-        e_c = np.abs(fc[top][:, None] - cc[None, :]) @ (coarse.sum(axis=0) / total)
-        beyond = e_r + e_c
+    fr_l, fc_l = fr[live], fc[live]
+    beyond = (np.abs(fr_l[:, None] - rr[None, :]) @ (coarse.sum(axis=1) / total)
+              + np.abs(fc_l[:, None] - cc[None, :]) @ (coarse.sum(axis=0) / total))
+    share = mass[live] / total
+    if rule == "path":
+        score = -(manhattan[live] + (1.0 - share) * beyond)
     else:
-        beyond = np.zeros(len(top))
-    return [Candidate((int(fr[i]), int(fc[i])), float(mass[i]), float(b))
-            for i, b in zip(top, beyond, strict=True)]
+        score = mass[live] / (manhattan[live] + radius)
+    n = min(count, len(score))
+    part = np.argpartition(-score, n - 1)[:n] if len(score) > n else np.arange(len(score))
+    top = part[np.argsort(-score[part], kind="stable")]
+    return [Candidate((int(fr_l[i]), int(fc_l[i])), float(mass[live][i]), float(beyond[i]),
+                      float(share[i])) for i in top]
+

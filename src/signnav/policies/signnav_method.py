@@ -43,6 +43,7 @@ from signnav.policies.base import (
 from signnav.policies.belief import (
     EMPTY,
     Evidence,
+    Rule,
     goal_belief,
     model_evidence,
     rank_frontiers,
@@ -77,14 +78,25 @@ class SignnavConfig:
             updated during the episode by how often the model agrees with the signs the
             reader has read; with ``rules=false`` nothing checks it.
         new_rooms: This many room numbers not seen at the last question count as new
-            information (a new sign always does).
+            information (a new sign always does). Six: with the expected-path ranking
+            episodes got shorter and 4 asked 0.055 questions a step on the seven.
         max_questions: Questions to the backend per episode, at most.
+        rank: How frontiers are ranked: ``path``, the shortest expected remaining
+            path: travel to the frontier, then the expected distance from it to the goal
+            under the belief, save where the goal is in sight of it
+            (``d + (1 - share) * beyond``); ``ratio`` (the rule before it), the most
+            belief in sight per step of travel. Default: ``path`` with the embedded
+            reader, ``ratio`` with a model's answers alone (``rules=false``): a region
+            answer is a soft cone that moves the belief's expected distance little, and
+            with simulated answers at P = 0.9 the path rule scored 0.692 on the seven
+            against 0.739.
     """
 
     rules: bool = True
     trust: float | None = None
-    new_rooms: int = 4
+    new_rooms: int = 6
     max_questions: int = 24
+    rank: Rule | None = None
 
     def __post_init__(self) -> None:
         if self.trust is not None and not 0.0 < self.trust <= 1.0:
@@ -105,6 +117,7 @@ class SignnavPolicy(FrontierPolicy):
         # The backend is itself the rules reader: its answers are readings.
         self._backend_reads = answers_are_readings(reasoner)
         self._reader = RulesReasoner() if self.config.rules else None
+        self._rule: Rule = self.config.rank or ("path" if self.config.rules else "ratio")
         self._init_episode()
 
     def _init_episode(self) -> None:
@@ -127,6 +140,7 @@ class SignnavPolicy(FrontierPolicy):
     def reset(self, task: Task) -> None:
         super().reset(task)
         self._init_episode()
+
 
     # -- what the method believes ---------------------------------------------------------
     @property
@@ -258,7 +272,7 @@ class SignnavPolicy(FrontierPolicy):
         in a building)."""
         assert self.task is not None
         cands = rank_frontiers(self.memory.occupancy, self.evidence, self.memory.position,
-                               self.task.view or 3, exclude=self._spent)
+                               self.task.view or 3, exclude=self._spent, rule=self._rule)
         self._choice = cands[0].cell if cands else None
         if len(cands) > 1:
             radius = max(2, self.task.view // 2)
@@ -271,9 +285,14 @@ class SignnavPolicy(FrontierPolicy):
             # heading for one no path reaches fails and spends it.
             if any(dist[c.cell] >= 0 for c in cands):
                 cands = [c for c in cands if dist[c.cell] >= 0]
-            for c in cands:
-                d = float(dist[c.cell]) if dist[c.cell] >= 0 else 3.0 * far
-                score = c.mass / (d + radius + BEYOND_WEIGHT * c.beyond)
+            best = -np.inf
+            travel = [float(dist[c.cell]) if dist[c.cell] >= 0 else 3.0 * far for c in cands]
+            for d, c in zip(travel, cands, strict=True):
+                if self._rule == "path":
+                    # travel, then the expected way on, saved where the goal is in sight
+                    score = -(d + (1.0 - c.share) * c.beyond)
+                else:
+                    score = c.mass / (d + radius + BEYOND_WEIGHT * c.beyond)
                 if score > best:
                     best, self._choice = score, c.cell
 

@@ -42,11 +42,12 @@ from signnav.reasoning.numbering import NumberingFit, fit_numbering
 from signnav.reasoning.signs import read_for
 from signnav.text.goals import extract_goal
 from signnav.text.rooms import RoomId, parse_room
-from signnav.text.signs import SignClause
+from signnav.text.signs import Heading, SignClause, SignWay
+from signnav.vocabulary import Direction
 from signnav.world.cells import ACTION_DELTAS, Action, Cell, action_between
-from signnav.world.grid import reach_mask
+from signnav.world.grid import Label, reach_mask
 
-__all__ = ["RulesReasoner", "region_of"]
+__all__ = ["RulesReasoner", "other_place", "region_of"]
 
 _STEP: dict[Region, Cell] = {"up": (-1, 0), "down": (1, 0), "left": (0, -1), "right": (0, 1)}
 
@@ -73,9 +74,6 @@ class _Seen:
 def _index(labels: Snapshot, goal: RoomId) -> _Seen:
     """What ``labels`` say about ``goal``."""
     goal_cells: list[Cell] = []
-    # Buildings number wings and floors in blocks (1xx, 2xx; 700s, 800s): a room of
-    # another block than a goal of 100 or more is a sign the goal is not near it.
-    block = goal.number // 100 if goal.number is not None and goal.number >= 100 else None
     signs: list[SignReading] = []
     numbered: list[tuple[Cell, RoomId]] = []
     for cell, label in labels.labels.items():
@@ -85,22 +83,23 @@ def _index(labels: Snapshot, goal: RoomId) -> _Seen:
                 goal_cells.append(cell)
             if room.number is not None:
                 numbered.append((cell, room))
-        if label.sign and (clause := read_for(label.sign, goal, cell, labels.occupancy,
-                                              label.facing)) is not None:
-            likeliest = max(clause.ways, key=lambda w: w.weight)
+        if label.sign and (read := _read_sign(labels, cell, label, goal)) is not None:
+            ways, mixes = read
+            likeliest = max(ways, key=lambda w: w.weight)
+            sure = len(ways) == 1 and ways[0].weight >= 1.0 - 1e-9
             signs.append(SignReading(
                 cell=cell, direction=cast("Region", likeliest.heading), then=likeliest.then,
-                rooms=label.sign, other_blocks=_mixes_blocks(clause, block),
-                ways=() if clause.sure is not None else clause.ways))
-    # Same family as the goal: compatible prefix and as many digits (3-digit rooms).
+                rooms=label.sign, other_blocks=mixes, ways=() if sure else ways))
+    # A block's numbering is evidence about that block only: the pattern is fitted to
+    # the rooms that can be of the goal's block and floor (and of its number's width,
+    # while two such are seen), never to another block's; those say the goal is not
+    # near them.
     width = len(str(goal.number)) if goal.number is not None else 0
-    family = [(c, r) for c, r in numbered
-              if (not goal.block or not r.block or r.block == goal.block)
-              and len(str(r.number)) == width]
+    place = [(c, r) for c, r in numbered if r.same_place(goal) and not other_place(r, goal)]
+    family = [(c, r) for c, r in place if len(str(r.number)) == width]
     if len(family) < 2:
-        family = numbered
-    other = [c for c, r in numbered
-             if block is not None and r.number is not None and r.number // 100 != block]
+        family = place
+    other = [c for c, r in numbered if other_place(r, goal)]
     return _Seen(
         goal_cells=tuple(goal_cells),
         signs=tuple(signs),
@@ -111,17 +110,64 @@ def _index(labels: Snapshot, goal: RoomId) -> _Seen:
     )
 
 
-def _mixes_blocks(clause: SignClause, block: int | None) -> bool:
-    """Whether ``clause`` also names rooms outside the goal's numbering ``block`` (its
-    hundred, for a goal numbered 100 or more; ``None`` otherwise)."""
-    if block is None:
+#: Of the texts read on a sign with doubt, the latest this many are weighed.
+_READINGS = 8
+
+
+def _read_sign(labels: Snapshot, cell: Cell, label: Label, goal: RoomId
+               ) -> tuple[tuple[SignWay, ...], bool] | None:
+    """What the sign at ``cell`` says about ``goal``: its clause's readings, and whether
+    the clause also sends other blocks' rooms the same way; ``None`` when it names the
+    goal with no reading. A sign read with doubt (OCR) is every recent text read on it,
+    each weighed by its evidence: readings that name the goal vote for their ways (a
+    text that names it not, or with no way, is a misreading that says nothing)."""
+    assert label.sign is not None
+    texts = [(t, v) for (kind, t), v in labels.readings.get(cell, {}).items()
+             if kind == "sign"][-_READINGS:] or [(label.sign, 1.0)]
+    votes: dict[tuple[Heading, Direction | None], float] = {}
+    total = 0.0
+    mixes = False
+    for text, weight in texts:
+        clause = read_for(text, goal, cell, labels.occupancy, label.facing)
+        if clause is None:
+            continue
+        total += weight
+        mixes = mixes or _mixes_blocks(clause, goal)
+        for w in clause.ways:
+            votes[(w.heading, w.then)] = votes.get((w.heading, w.then), 0.0) + weight * w.weight
+    if total <= 0:
+        return None
+    ways = tuple(SignWay(h, t, round(v / total, 9)) for (h, t), v in votes.items())
+    return ways, mixes
+
+
+def other_place(room: RoomId, goal: RoomId) -> bool:
+    """Whether ``room`` is of another numbering block than ``goal``, so the goal is
+    probably not near it: another block (both ids have one: ``D-101`` for ``A-111``),
+    another dotted floor (``3.05`` for ``2.14``), or, as buildings number wings and
+    floors in hundreds (1xx, 2xx; 700s, 800s), another hundred than a goal of 100 or
+    more."""
+    if room.number is None or goal.number is None:
         return False
+    if goal.block and room.block and room.block != goal.block:
+        return True
+    if goal.floor is not None and room.floor is not None and room.floor != goal.floor:
+        return True
+    return goal.number >= 100 and room.number // 100 != goal.number // 100
+
+
+def _mixes_blocks(clause: SignClause, goal: RoomId) -> bool:
+    """Whether ``clause`` also names rooms of another numbering block than ``goal``'s
+    (:func:`other_place`)."""
     for spec in clause.rooms:
         if spec.prefix:
             continue
-        for end in (spec.low, spec.high):
-            if end.number is not None and end.number // 100 != block:
+        if spec.block:
+            if spec.block != goal.block:
                 return True
+            continue
+        if any(other_place(end, goal) for end in (spec.low, spec.high)):
+            return True
     return False
 
 
@@ -272,8 +318,10 @@ class RulesReasoner:
 
     # -- helpers ---------------------------------------------------------------------------
     def _seen_for(self, snapshot: Snapshot, goal: RoomId) -> _Seen:
-        # Labels only grow during an episode, so (dict identity, size, goal) names the set.
-        key = (id(snapshot.labels), len(snapshot.labels), goal.text)
+        # Labels only grow during an episode, so (dict identity, size, goal) names the set
+        # (and, for text read with doubt, how many readings there are).
+        key = (id(snapshot.labels), len(snapshot.labels) + sum(
+            len(r) for r in snapshot.readings.values()), goal.text)
         if key != self._key or self._seen is None:
             self._seen = _index(snapshot, goal)
             self._key = key

@@ -5,9 +5,11 @@ Each label the agent reads comes through corrupted: every character, with probab
 ``Q``, is confused with one OCR mistakes it for (0/O, 1/I/l, 5/S, 8/B, 2/Z, 6/G, ./,),
 dropped (a lost space runs two words together) or doubled; an arrow or pictogram is lost
 with probability ``Q``; and with probability ``Q / 2`` the line is cut short (a third to
-all of it kept). The corruption is drawn once per label and episode, from ``S`` and the
-episode's seed: the same seed gives the same text, and a label reads the same each time
-it is seen. ``Q = 0`` reads every label as it is.
+all of it kept). Every reading is drawn anew (the environment draws them from ``S`` and
+the episode's seed: the same seed gives the same run), as a camera reads a plate afresh
+from each place, and carries the confidence an OCR engine of that error rate would give
+it: the chance that text of its length comes through whole. ``Q = 0`` reads every label
+as it is.
 """
 
 from __future__ import annotations

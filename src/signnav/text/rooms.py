@@ -33,6 +33,7 @@ __all__ = [
     "ID_PATTERN",
     "RoomId",
     "bare_id",
+    "fold_ocr",
     "normalise_room",
     "parse_room",
     "room_key",
@@ -67,6 +68,45 @@ def _grammar(named: bool) -> str:
 ID_PATTERN = _grammar(named=False)
 _ROOM = re.compile(r"^" + _grammar(named=True) + r"$")
 _LAST = 1 << 30  # sort position of ids without a number
+
+
+#: Letters OCR reads in a digit's place, and the digit ("6O1" is 601, "62l" is 621).
+_AS_DIGIT = str.maketrans({"O": "0", "o": "0", "I": "1", "l": "1", "|": "1", "S": "5",
+                           "B": "8", "Z": "2", "G": "6"})
+#: Digits OCR reads in a letter's place ("1eft" is left, "Ro0ms" is Rooms).
+_AS_LETTER = str.maketrans({"0": "o", "1": "l", "5": "s", "8": "b", "2": "z", "6": "g"})
+_RUN = re.compile(r"[0-9A-Za-z|]+")
+_DIGITISH = frozenset("0123456789")
+
+
+def _fold_run(run: str) -> str:
+    digits = sum(ch in _DIGITISH for ch in run)
+    letters = sum(ch.isalpha() for ch in run)
+    out = list(run)
+    if digits >= 2:
+        for i, ch in enumerate(run):
+            between = 0 < i < len(run) - 1 and run[i - 1] in _DIGITISH \
+                and run[i + 1] in _DIGITISH
+            # a last lower-case o or l after a digit is a misread digit (a suite's letter
+            # is upper case, and may be I or O)
+            last = i == len(run) - 1 and i > 0 and run[i - 1] in _DIGITISH and ch in "ol|"
+            if ch in "OoIl|SBZG" and (between or last):
+                out[i] = ch.translate(_AS_DIGIT)
+    elif letters >= 3 and digits:
+        for i, ch in enumerate(run):
+            before = run[i - 1].isalpha() if i > 0 else False
+            after = run[i + 1].isalpha() if i + 1 < len(run) else False
+            if ch in "012568" and ((before and after) or (i == 0 and after)):
+                out[i] = ch.translate(_AS_LETTER)
+    return "".join(out)
+
+
+def fold_ocr(text: str) -> str:
+    """``text`` with the characters OCR confuses put back where their neighbours tell:
+    a letter between digits (or a lower-case o or l last after one) is the digit it looks like
+    ("6O1-62l" -> "601-621"), and a digit inside a word of three or more letters the
+    letter ("1eft" -> "left"). Text that OCR did not touch is left as it is."""
+    return _RUN.sub(lambda m: _fold_run(m.group()), text)
 
 
 def normalise_room(room: str) -> str:
@@ -151,8 +191,9 @@ def _suite_rank(suite: str) -> int:
 
 @lru_cache(maxsize=16384)
 def parse_room(text: str) -> RoomId:
-    """Parse a room id (see the module doc); cached per text."""
-    t = normalise_room(text)
+    """Parse a room id (see the module doc; read through :func:`fold_ocr`); cached per
+    text."""
+    t = normalise_room(fold_ocr(text))
     m = _ROOM.match(t)
     if m is None or len(m.group("number")) > 15:  # longer: no number a float holds exactly
         return RoomId(t, "", None, "")

@@ -71,7 +71,15 @@ from dataclasses import dataclass
 from functools import lru_cache
 from typing import Literal, get_args
 
-from signnav.text.rooms import DASHES, ID_PATTERN, RoomId, bare_id, parse_room, room_key
+from signnav.text.rooms import (
+    DASHES,
+    ID_PATTERN,
+    RoomId,
+    bare_id,
+    fold_ocr,
+    parse_room,
+    room_key,
+)
 from signnav.vocabulary import AXIS, DIRECTIONS, OPPOSITE, STEPS, Axis, Direction
 
 __all__ = [
@@ -478,7 +486,8 @@ def _tokens(clause: str) -> list[_Subject | _Dirs | _FloorWay]:
             out.append(_Parity(value.lower().startswith(("odd", "impair", "ungerade",
                                                         "impar"))))
         elif kind == "name" and value.lower() not in _FILLERS:
-            out.append(_Subject("name"))
+            near = _misread_direction(value.lower())
+            out.append(_Dirs((near,)) if near is not None else _Subject("name"))
         if len(out) > n and isinstance(out[-1], _Subject):
             out[-1] = dataclasses.replace(out[-1], start=m.start(), end=m.end())
     return _with_parity(out)
@@ -508,6 +517,33 @@ def _parity_of(subject: _Subject, parity: _Parity) -> _Subject:
     assert subject.spec is not None
     spec = dataclasses.replace(subject.spec, parity="odd" if parity.odd else "even")
     return dataclasses.replace(subject, spec=spec)
+
+
+def _single(word: str) -> str:
+    """``word`` with doubled letters written once ("riight" -> "right")."""
+    return re.sub(r"(.)\1+", r"\1", word)
+
+
+#: Direction words long enough to know misread by a letter (one dropped or doubled, an
+#: e read as c), and the words OCR runs into them when it loses the spaces.
+_KNOWN = {_single(w): h for w, h in _WORD_DIRS.items() if " " not in w and len(w) >= 4}
+_RUN_INTO = ("to", "the", "tothe", "on", "onthe", "onyour", "your", "turn", "go", "keep")
+
+
+def _misread_direction(word: str) -> Heading | None:
+    """The direction word OCR misread as ``word`` (a name otherwise), or ``None``: a
+    letter dropped from one of five or more letters, a letter doubled, c for e, or
+    joining words run into it ("totheleft")."""
+    for w in {_single(word), _single(word.replace("c", "e"))}:
+        if w in _KNOWN:
+            return _KNOWN[w]
+        for known, heading in _KNOWN.items():
+            if len(known) >= 5 and len(w) == len(known) - 1 and any(
+                    known[:i] + known[i + 1:] == w for i in range(len(known))):
+                return heading
+            if w.endswith(known) and w[:-len(known)] in _RUN_INTO:
+                return heading
+    return None
 
 
 def _on_map(heading: Heading) -> Direction | None:
@@ -617,7 +653,7 @@ def _items(run: list[_Subject], clause: str) -> list[list[_Subject]]:
 def parse_sign(text: str) -> tuple[SignClause, ...]:
     """The clauses of a sign's text that name rooms or floors, with their readings as
     written (headings ``ahead``/``behind`` unresolved; see :func:`read_sign`); cached."""
-    text = _ABBREVIATIONS.sub(r"\1 ", text.translate(DASHES))
+    text = _ABBREVIATIONS.sub(r"\1 ", fold_ocr(text.translate(DASHES)))
     text = _ELLIPSIS.sub(" to ", _NUMBER_SIGN.sub("", text))
     out: list[SignClause] = []
     for piece in _CLAUSE_SPLIT.split(text):

@@ -74,9 +74,11 @@ class NavEnv(gym.Env[Observation, np.int64]):
         render_mode: ``"ansi"`` for a text picture, or ``None``.
         sensor: ``"window"`` (default), ``"cone:fov=120:range=15"`` or a ``SensorSpec``.
         text_noise: ``"ocr:rate=Q[:seed=S]"`` (or an ``OcrNoise``): every label comes
-            through the agent's eyes corrupted as OCR corrupts text, drawn anew each
-            episode from ``S`` and the reset seed (see :mod:`signnav.text.ocr`); the
-            goal and the success test keep the true labels. ``None``: text as it is.
+            through the agent's eyes corrupted as OCR corrupts text, each reading drawn
+            anew (seeded by ``S`` and the reset seed) and carrying its ``confidence``,
+            the chance that a reading of its length is right (see
+            :mod:`signnav.text.ocr`); the goal and the success test keep the true
+            labels. ``None``: text as it is.
     """
 
     metadata = {"render_modes": ["ansi"], "render_fps": 4}  # noqa: RUF012
@@ -124,6 +126,7 @@ class NavEnv(gym.Env[Observation, np.int64]):
 
         self.position: Cell = (0, 0)
         self.heading = Action.UP
+        self._noise_rng: np.random.Generator | None = None
         self.goal = ""
         self.command = ""
         self.steps = 0
@@ -146,6 +149,8 @@ class NavEnv(gym.Env[Observation, np.int64]):
                 "room": text,
                 "sign": text,
                 "facing": spaces.Text(max_length=5, min_length=0, charset=_FACING_CHARS),
+                **({"confidence": spaces.Box(0.0, 1.0, shape=(), dtype=np.float64)}
+                   if self.text_noise is not None else {}),
             }), stack=False),
             "goal": text,
         })
@@ -184,12 +189,7 @@ class NavEnv(gym.Env[Observation, np.int64]):
             raise ConfigError(f"start {list(self.position)} is not a free cell of map "
                               f"{self.map.name!r}")
         self.steps = 0
-        if self.text_noise is not None:
-            rng = self.text_noise.rng(seed)
-            rate = self.text_noise.rate
-            self.sensor.read_as([(corrupt(lab.room or "", rate, rng),
-                                  corrupt(lab.sign or "", rate, rng))
-                                 for lab in self.map.labels.values()])
+        self._noise_rng = self.text_noise.rng(seed) if self.text_noise is not None else None
         return self._observe(), self._info()
 
     def step(self, action: np.int64 | int) -> tuple[Observation, SupportsFloat, bool, bool,
@@ -233,6 +233,9 @@ class NavEnv(gym.Env[Observation, np.int64]):
 
     def _observe(self) -> Observation:
         obs = self.sensor.observe(self.position, self.heading)
+        if self._noise_rng is not None and self.text_noise is not None:
+            obs["labels"] = tuple(_misread(item, self.text_noise.rate, self._noise_rng)
+                                  for item in obs["labels"])
         obs["goal"] = self.command
         return obs
 
@@ -261,6 +264,15 @@ class FramesSpace(spaces.Space[tuple[Any, ...]]):
     @property
     def is_np_flattenable(self) -> bool:
         return False
+
+
+def _misread(item: dict[str, Any], rate: float, rng: np.random.Generator) -> dict[str, Any]:
+    """One reading of a label through OCR-like noise, with how sure a reader of that
+    error rate can be of it: the chance that text of its length comes through whole."""
+    room, sign = corrupt(item["room"], rate, rng), corrupt(item["sign"], rate, rng)
+    sure = (1.0 - rate) ** (len(item["room"]) + len(item["sign"]))
+    return {**item, "room": room, "sign": sign,
+            "confidence": float(min(max(sure, 1e-3), 1.0 - 1e-3))}
 
 
 def resolve_goal(grid_map: GridMap, command: str) -> str:

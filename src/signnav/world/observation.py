@@ -23,7 +23,6 @@ Two sensor models (:class:`SensorSpec`, ``--sensor``):
 from __future__ import annotations
 
 import math
-from collections.abc import Sequence
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import TYPE_CHECKING, Any, Literal
@@ -341,20 +340,6 @@ class GridSensor:
 
             self.rig = CameraRig(grid_map, fov=self.spec.fov, range_cells=self.spec.range,
                                  size=self.spec.size, cameras=self.spec.cameras)
-
-    def read_as(self, texts: Sequence[tuple[str, str]] | None) -> None:
-        """Read the map's labels as ``texts`` from now on: one ``(room, sign)`` pair a
-        label, in the map's label order ("" for none); ``None`` reads them as they are.
-        A measuring device (OCR-like noise, :mod:`signnav.text.ocr`) uses it; the map
-        itself, and so the goal and the metrics, keep the true text."""
-        labels = list(self.map.labels.values())
-        if texts is None:
-            texts = [(lab.room or "", lab.sign or "") for lab in labels]
-        if len(texts) != len(labels):
-            raise ConfigError(f"read_as needs one (room, sign) a label ({len(labels)}), "
-                              f"got {len(texts)}")
-        self._label_items = [{"room": room, "sign": sign, "facing": lab.facing or ""}
-                             for (room, sign), lab in zip(texts, labels, strict=True)]
 
     def observe(self, position: Cell, heading: Action | int = Action.UP) -> dict[str, Any]:
         """``occupancy``, ``kinds``, ``position`` and ``labels`` seen from ``position``

@@ -1,0 +1,89 @@
+"""signnav's belief with doubt and blocks: an unsure sign spreads the belief over its
+readings, a wing's numbering is evidence about that wing only, and frontiers are ranked
+by the expected remaining path."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from signnav.policies.belief import (
+    Mixture,
+    goal_belief,
+    rank_frontiers,
+    reading_evidence,
+)
+from signnav.reasoning.base import RegionPrediction, SignReading
+from signnav.reasoning.rules import RulesReasoner, other_place
+from signnav.reasoning.views import reveal
+from signnav.text.rooms import parse_room
+from signnav.text.signs import SignWay
+from signnav.world.grid import GridMap, Label
+
+
+def test_an_unsure_sign_spreads_the_belief_over_its_readings() -> None:
+    halves = (SignWay("left", None, 0.5), SignWay("right", None, 0.5))
+    unsure = SignReading((10, 20), "left", rooms="Room 9 ahead", ways=halves)
+    sure = SignReading((10, 20), "left", rooms="Room 9 <-")
+    pred = RegionPrediction(region="left", reasoning="", pattern="", signs=(unsure,))
+    evidence = reading_evidence(pred)
+    assert evidence.mixtures == (Mixture((10, 20), (("left", None, 0.5),
+                                                    ("right", None, 0.5))),)
+    assert evidence.planes == () and evidence.ways == ()  # no sure direction
+    occ = np.full((21, 41), -1, dtype=np.int8)
+    spread = goal_belief(occ, evidence, radius=6)
+    assert spread[10, 5] == pytest.approx(spread[10, 35])  # either way, as likely
+    assert spread[10, 5] > spread[0, 20]  # along the corridor's axis, not across it
+    one = goal_belief(occ, reading_evidence(RegionPrediction(
+        region="left", reasoning="", pattern="", signs=(sure,))), radius=6)
+    assert one[10, 5] / one[10, 35] > 40  # a sure sign: one side
+    # a reading that is only half sure keeps half the belief as it was
+    half = Mixture((10, 20), (("left", None, 0.5),))
+    evidence_half = reading_evidence(RegionPrediction(
+        region="left", reasoning="", pattern="",
+        signs=(SignReading((10, 20), "left", ways=(SignWay("left", None, 0.5),)),)))
+    assert evidence_half.mixtures == (half,)
+    b = goal_belief(occ, evidence_half, radius=6)
+    assert 1.0 < b[10, 5] / b[10, 35] < 3.0
+
+
+WINGS = GridMap(
+    name="wings",
+    kinds=np.array([[1] * 23, [1] + [0] * 21 + [1], [1] * 23], dtype=np.int8),
+    labels={(0, 2 + 2 * k): Label(room=f"D-10{k + 1}") for k in range(8)}
+    | {(2, 3 + 2 * k): Label(room=f"D-11{k}") for k in range(4)},
+)
+
+
+def test_a_wings_numbering_is_evidence_about_that_wing_only() -> None:
+    assert other_place(parse_room("D-101"), parse_room("A-111"))
+    assert not other_place(parse_room("A-101"), parse_room("A-111"))
+    assert other_place(parse_room("3.05"), parse_room("2.14"))
+    assert other_place(parse_room("207"), parse_room("112"))
+    assert not other_place(parse_room("45-118"), parse_room("112"))
+    snap = reveal(WINGS, (1, 11), view=5, walked=[(1, c) for c in range(1, 22)])
+    pred = RulesReasoner().predict_region(snap, "A-111")
+    # D's rooms extrapolate nowhere for A-111: no pattern, and they say A is elsewhere
+    assert pred.pattern == "" and pred.pattern_target is None and pred.nearest_room is None
+    assert len(pred.elsewhere) == 12
+    own = RulesReasoner().predict_region(snap, "D-120")
+    assert own.pattern and not own.elsewhere
+
+
+def test_the_expected_remaining_path_does_not_walk_away_from_the_belief() -> None:
+    # A corridor along row 10; its left end, 30 cells from the agent, opens on most of
+    # the belief (the numbering puts the goal far left); its right end is 4 cells away
+    # and opens on a little. Belief per step takes the near end, and would take the next
+    # near frontier after it, and the next (the way the agent walked 40 steps down a
+    # corridor away from the belief); the expected remaining path takes the far one.
+    occ = np.ones((21, 81), dtype=np.int8)
+    occ[2:19, 0:20] = -1  # unknown beyond the left end
+    occ[9:12, 70:74] = -1  # and a little beyond the right end
+    occ[10, 20:70] = 0
+    pred = RegionPrediction(region="left", reasoning="", pattern="",
+                            pattern_target=(10.0, 5.0))
+    evidence = reading_evidence(pred)
+    at = (10, 65)
+    path = rank_frontiers(occ, evidence, at, view=9, rule="path")[0].cell
+    ratio = rank_frontiers(occ, evidence, at, view=9, rule="ratio")[0].cell
+    assert path == (10, 20) and ratio == (10, 69)
