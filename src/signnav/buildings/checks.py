@@ -18,16 +18,18 @@ from numpy.typing import NDArray
 from scipy import ndimage
 
 from signnav.buildings.signs import RoomDistances, shortening_directions
-from signnav.errors import SignnavError
+from signnav.errors import GoalError, SignnavError
 from signnav.planning.bfs import bfs_distances
 from signnav.planning.levels import level_distances
-from signnav.text.signs import SignClause, parse_sign, rooms_named
+from signnav.text.goals import extract_goal
+from signnav.text.rooms import room_matches
+from signnav.text.signs import SignClause, read_sign, rooms_named
 from signnav.world.cells import Cell, CellKind
 from signnav.world.grid import GridMap, reach_mask
 from signnav.world.levels import LevelCell, MultiLevelMap
 
 __all__ = ["BuildingCheckError", "FloorReport", "LevelsReport", "check_building", "check_floor",
-           "check_levels", "check_reachable", "check_signs", "room_floors"]
+           "check_levels", "check_reachable", "check_signs", "room_floors", "unnameable_rooms"]
 
 
 class BuildingCheckError(SignnavError, ValueError):
@@ -67,8 +69,8 @@ def check_signs(grid_map: GridMap, distances: RoomDistances | None = None) -> li
         if not grid_map.is_free(cell):
             problems.append(f"{where} is on an occupied cell; put signs on free cells")
             continue
-        clauses = parse_sign(text)
-        if not clauses:
+        clauses = [c for c in read_sign(text, grid_map.labels[cell].facing) if c.rooms]
+        if not any(c.ways for c in clauses):
             problems.append(f"{where} gives no direction: {text!r}")
             continue
         wrong = []
@@ -77,11 +79,11 @@ def check_signs(grid_map: GridMap, distances: RoomDistances | None = None) -> li
             if not listed:
                 problems.append(f"{where} names rooms the map lacks: "
                                 f"{', '.join(spec.text for spec in cl.rooms)}")
+            if cl.direction is None:
+                continue  # an unsure reading is not a claim to check
             for room in listed:
                 field = distances(room)
                 good = shortening_directions(field, cell)
-                if cl.direction == "ahead" and good:
-                    continue  # which way is ahead depends on the reader's side
                 if cl.direction not in good:
                     wrong.append(f"{where} sends room {room} {cl.direction}, which does "
                                  f"not shorten the path ({field[cell]:g} steps from here)")
@@ -102,6 +104,25 @@ def _lies(clause: SignClause, sign: Cell, cells: Sequence[Cell]) -> bool:
     axis = 0 if clause.then in ("up", "down") else 1
     offset = float(np.mean([c[axis] for c in cells])) - sign[axis]
     return offset < 0 if clause.then in ("up", "left") else offset > 0
+
+
+def unnameable_rooms(grid_map: GridMap) -> list[str]:
+    """Warnings for the room ids no command can name: ``Go to room ID`` does not read
+    back as an id that matches it (an id without a number, "Lobby", or one outside the
+    room-id grammar of :mod:`signnav.text.rooms`), so the room can never be a goal."""
+    out = []
+    for room, cells in grid_map.rooms.items():
+        command = f"Go to room {room}"
+        try:
+            read = extract_goal(command)
+        except GoalError:
+            read = None
+        if read is None or not room_matches(room, read):
+            as_read = f"reads as {read!r}" if read is not None else "names no room id"
+            out.append(f"room id {room!r} at {list(cells[0])} cannot be a goal: "
+                       f"{command!r} {as_read}; write it as a number with an optional "
+                       "block, floor and suite (e.g. 1A-105, 2.14, 600A)")
+    return out
 
 
 def check_building(grid_map: GridMap) -> None:

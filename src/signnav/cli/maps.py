@@ -45,9 +45,10 @@ def check(
         "--strict", help="Exit with status 1 when a warning is found.")] = False,
 ) -> None:
     """Validate a map file (errors name the line and what to change); warn about free
-    floor nobody can reach, rooms without a door and doors without a room, and, in a
-    building of levels, rooms and stairs or lifts no way from the start reaches."""
-    from signnav.buildings.checks import check_floor
+    floor nobody can reach, rooms without a door, doors without a room and room ids no
+    command can name, and, in a building of levels, rooms and stairs or lifts no way from
+    the start reaches."""
+    from signnav.buildings.checks import check_floor, unnameable_rooms
 
     _, found = resolve_building(path)
     if isinstance(found, MultiLevelMap):
@@ -56,7 +57,7 @@ def check(
     grid_map = found
     info = summary(grid_map)
     report = check_floor(grid_map)
-    warnings = report.problems()
+    warnings = report.problems() + unnameable_rooms(grid_map)
     floor = {"unreachable_free": report.unreachable,
              "rooms_without_door": list(report.rooms_without_door),
              "doors_without_room": [list(c) for c in report.doors_without_room]}
@@ -74,10 +75,11 @@ def check(
 
 
 def _check_levels(path: str, building: MultiLevelMap, *, as_json: bool, strict: bool) -> None:
-    from signnav.buildings.checks import check_levels
+    from signnav.buildings.checks import check_levels, unnameable_rooms
 
     report = check_levels(building)
-    warnings = report.problems()
+    warnings = report.problems() + [f"floor {lv.floor}: {w}" for lv in building.levels
+                                    for w in unnameable_rooms(lv.map)]
     rows, cols = building.shape
     levels = [{"floor": lv.floor, "name": lv.name, **{k: v for k, v in summary(lv.map).items()
                                                         if k not in ("name", "rows", "cols")}}

@@ -4,7 +4,8 @@ Observation (a dict):
     ``occupancy``  (k, k) int8: -1 not in view, 0 free, 1 occupied;
     ``kinds``      (k, k) int8: -1 not in view, else a ``CellKind`` value;
     ``position``   (2,) int64: the agent's (row, col);
-    ``labels``     the labels in view: a tuple of ``{"cell", "room", "sign"}`` ("" when absent);
+    ``labels``     the labels in view: a tuple of ``{"cell", "room", "sign", "facing"}`` ("" when
+                   absent; ``facing``: the way a reader faces the sign, see ``Label``);
     ``goal``       the command text ("Go to room 621").
 
 With the camera sensor (``camera:...``) it also has ``frames``, one
@@ -51,6 +52,8 @@ from numpy.typing import NDArray
 from signnav.errors import ConfigError, GoalError
 from signnav.registry import closest
 from signnav.text.goals import extract_goal
+from signnav.text.ocr import OcrNoise, corrupt, parse_text_noise
+from signnav.vocabulary import DIRECTIONS
 from signnav.world.cells import DELTAS, Action, Cell
 from signnav.world.grid import GridMap
 from signnav.world.levels import LevelAction, MultiLevelMap, as_levels, is_level_action
@@ -60,6 +63,7 @@ __all__ = ["DEFAULT_HORIZON", "DEFAULT_VIEW", "NavEnv", "Observation", "resolve_
 
 DEFAULT_VIEW = 3
 DEFAULT_HORIZON = 500
+_FACING_CHARS = "".join(sorted(set("".join(DIRECTIONS))))
 
 Observation = dict[str, Any]
 
@@ -85,6 +89,12 @@ class NavEnv(gym.Env[Observation, np.int64]):
         horizon: Step limit T; default the map's, else 500.
         render_mode: ``"ansi"`` for a text picture, or ``None``.
         sensor: ``"window"`` (default), ``"cone:fov=120:range=15"`` or a ``SensorSpec``.
+        text_noise: ``"ocr:rate=Q[:seed=S]"`` (or an ``OcrNoise``): every label comes
+            through the agent's eyes corrupted as OCR corrupts text, each reading drawn
+            anew (seeded by ``S`` and the reset seed) and carrying its ``confidence``,
+            the chance that a reading of its length is right (see
+            :mod:`signnav.text.ocr`); the goal and the success test keep the true
+            labels. ``None``: text as it is.
     """
 
     metadata = {"render_modes": ["ansi"], "render_fps": 4}  # noqa: RUF012
@@ -99,11 +109,13 @@ class NavEnv(gym.Env[Observation, np.int64]):
         horizon: int | None = None,
         render_mode: str | None = None,
         sensor: str | SensorSpec | None = None,
+        text_noise: str | OcrNoise | None = None,
     ) -> None:
         self.building = as_levels(grid_map)
         #: Whether the map has levels (then observations say the level, and links move).
         self.multilevel = isinstance(grid_map, MultiLevelMap)
         self.level = self.building.start_level or 0
+        self.text_noise = parse_text_noise(text_noise)
         self.view = fit_view(check_view(view if view is not None
                                         else grid_map.defaults.view or DEFAULT_VIEW),
                              grid_map.shape)
@@ -129,13 +141,15 @@ class NavEnv(gym.Env[Observation, np.int64]):
         if self._default_command:
             charset |= set(self._default_command)
         self._charset = "".join(sorted(charset))
-        self._max_text = max([len(t) for t in texts] + [256])
+        # (OCR-like noise can double characters: room for it)
+        self._max_text = max([len(t) for t in texts] + [256]) * (2 if self.text_noise else 1)
         self.observation_space = self._make_space()
         self.action_space = spaces.Discrete(len(Action) + (len(LevelAction) if self.multilevel
                                                            else 0))
 
         self.position: Cell = (0, 0)
         self.heading = Action.UP
+        self._noise_rng: np.random.Generator | None = None
         self.goal = ""
         self.command = ""
         self.steps = 0
@@ -180,6 +194,9 @@ class NavEnv(gym.Env[Observation, np.int64]):
                 "cell": spaces.Box(0, max(rows, cols) - 1, shape=(2,), dtype=np.int64),
                 "room": text,
                 "sign": text,
+                "facing": spaces.Text(max_length=5, min_length=0, charset=_FACING_CHARS),
+                **({"confidence": spaces.Box(0.0, 1.0, shape=(), dtype=np.float64)}
+                   if self.text_noise is not None else {}),
             }), stack=False),
             "goal": text,
             **({"level": spaces.Discrete(len(self.building.levels)),
@@ -226,6 +243,7 @@ class NavEnv(gym.Env[Observation, np.int64]):
             raise ConfigError(f"start {list(self.position)} is not a free cell of map "
                               f"{self.map.name!r}")
         self.steps = 0
+        self._noise_rng = self.text_noise.rng(seed) if self.text_noise is not None else None
         return self._observe(), self._info()
 
     def step(self, action: np.int64 | int) -> tuple[Observation, SupportsFloat, bool, bool,
@@ -314,6 +332,9 @@ class NavEnv(gym.Env[Observation, np.int64]):
 
     def _observe(self) -> Observation:
         obs = self.sensor.observe(self.position, self.heading)
+        if self._noise_rng is not None and self.text_noise is not None:
+            obs["labels"] = tuple(_misread(item, self.text_noise.rate, self._noise_rng)
+                                  for item in obs["labels"])
         obs["goal"] = self.command
         if self.multilevel:
             obs["level"] = self.level
@@ -365,6 +386,15 @@ class FramesSpace(spaces.Space[tuple[Any, ...]]):
     @property
     def is_np_flattenable(self) -> bool:
         return False
+
+
+def _misread(item: dict[str, Any], rate: float, rng: np.random.Generator) -> dict[str, Any]:
+    """One reading of a label through OCR-like noise, with how sure a reader of that
+    error rate can be of it: the chance that text of its length comes through whole."""
+    room, sign = corrupt(item["room"], rate, rng), corrupt(item["sign"], rate, rng)
+    sure = (1.0 - rate) ** (len(item["room"]) + len(item["sign"]))
+    return {**item, "room": room, "sign": sign,
+            "confidence": float(min(max(sure, 1e-3), 1.0 - 1e-3))}
 
 
 def resolve_goal(grid_map: GridMap | MultiLevelMap, command: str) -> str:

@@ -18,6 +18,7 @@ from numpy.typing import NDArray
 from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, ValidationError
 
 from signnav.errors import MapFormatError
+from signnav.vocabulary import DIRECTIONS
 from signnav.world.cells import Cell, CellKind
 from signnav.world.files import check_cells, read_text
 from signnav.world.grid import GridMap, Label, MapDefaults
@@ -29,6 +30,17 @@ __all__ = ["DEFAULT_LEGEND", "FORMAT", "MAX_ROOM_ID", "MAX_SIGN", "dumps_buildin
            "save_map"]
 
 FORMAT = "signnav-map/1"
+#: Control characters (C0/C1 but tab and newline) and noncharacters.
+_CONTROL = re.compile("[\x00-\x08\x0b-\x1f\x7f-\x9f\ufffe\uffff]")
+
+
+def _binary(text: str) -> bool:
+    """Whether a sign's text is binary data decoded as text, not words: a fifth or more
+    of it control characters, or no letter or digit at all among them. (A few control
+    characters in real words are shown safely, as every label's text is.)"""
+    controls = len(_CONTROL.findall(text))
+    return controls > 0 and (controls >= 0.2 * len(text)
+                             or not any(ch.isalnum() for ch in _CONTROL.sub("", text)))
 MAX_ROOM_ID = 32  # characters of a room id (what a model's goal answer may hold, too)
 MAX_SIGN = 500  # characters of a sign's text
 
@@ -53,6 +65,7 @@ class _LabelModel(_Strict):
     cell: CellPair
     room: StrictStr | None = None
     sign: StrictStr | None = None
+    facing: StrictStr | None = None
 
 
 class _DefaultsModel(_Strict):
@@ -226,10 +239,23 @@ def _labels(models: list[_LabelModel], shape: tuple[int, ...], fail: Fail,
         if lab.sign is not None and len(lab.sign) > MAX_SIGN:
             raise fail(loc, f"sign text is {len(lab.sign)} characters long; a sign "
                        f"has at most {MAX_SIGN}")
+        if lab.sign is not None and not lab.sign.strip():
+            raise fail(loc, "sign text is empty; write what the sign says, or "
+                       "remove 'sign'")
+        if lab.sign is not None and _binary(lab.sign):
+            raise fail(loc, f"sign text {lab.sign[:24]!r}... looks like binary data "
+                       "(control characters, no words); a sign is plain text")
+        if lab.facing is not None and lab.facing not in DIRECTIONS:
+            raise fail((*loc, "facing"), f"facing must be one of "
+                       f"{', '.join(DIRECTIONS)} (the way a reader faces the sign; up is "
+                       f"towards row 0), got {lab.facing[:40]!r}")
+        if lab.facing is not None and lab.sign is None:
+            raise fail((*loc, "facing"), "only a sign has a facing; add the sign's "
+                       "text or remove 'facing'")
         if cell in labels:
             raise fail(loc, f"cell {list(cell)} already has a label; "
                        "merge them into one label with 'room' and 'sign'")
-        labels[cell] = Label(room=lab.room, sign=lab.sign)
+        labels[cell] = Label(room=lab.room, sign=lab.sign, facing=lab.facing)
     return labels
 
 
@@ -354,6 +380,8 @@ def _label_lines(labels: Mapping[Cell, Label], indent: str) -> list[str]:
             parts.append(f"room: {_q(lab.room)}")
         if lab.sign is not None:
             parts.append(f"sign: {_q(lab.sign)}")
+        if lab.facing is not None:
+            parts.append(f"facing: {lab.facing}")
         lines.append(indent + "- {" + ", ".join(parts) + "}")
     return lines
 

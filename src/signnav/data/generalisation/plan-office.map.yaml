@@ -159,7 +159,7 @@ labels:
   - {cell: [18, 176], room: "209"}
   - {cell: [18, 193], room: "211"}
   - {cell: [18, 205], room: "213"}
-  - {cell: [24, 103], sign: "Rooms 201-237 east; Rooms 238-271 westwards."}
+  - {cell: [24, 103], sign: "Rooms 201-237 east; Rooms 238-271 westwards.", facing: up}
   - {cell: [25, 209], room: "215"}
   - {cell: [26, 52], room: "266"}
   - {cell: [26, 70], room: "268"}
@@ -179,7 +179,7 @@ labels:
   - {cell: [64, 18], room: "257"}
   - {cell: [70, 209], room: "221"}
   - {cell: [71, 26], room: "256"}
-  - {cell: [71, 103], sign: "Elevators. Rooms 201-271 northward."}
+  - {cell: [71, 103], sign: "Elevators. Rooms 201-271 northward.", facing: right}
   - {cell: [71, 201], room: "222"}
   - {cell: [82, 18], room: "255"}
   - {cell: [85, 209], room: "223"}

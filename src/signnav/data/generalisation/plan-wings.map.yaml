@@ -143,9 +143,9 @@ labels:
   - {cell: [50, 124], room: "41"}
   - {cell: [50, 136], room: "43"}
   - {cell: [50, 186], room: "45"}
-  - {cell: [52, 37], sign: "Rooms that start with 1 to the right; Rooms that start with 5 to the right; Rooms that start with 6 to the right; Rooms 2-4, 7-9, 20, 41-49 to the right; Rooms 21-24 to the left; Rooms 25-32 upwards; Rooms 33-40 downwards."}
-  - {cell: [52, 100], sign: "Elevators. Rooms 1-8 upwards; Rooms 9-16 downwards; Rooms 17-40 to the left; Rooms 41-62 to the right."}
-  - {cell: [52, 162], sign: "Rooms that start with 1 to the left; Rooms that start with 2 to the left; Rooms that start with 3 to the left; Rooms 4-9, 40-44 to the left; Rooms 45, 46 to the right; Rooms 47-54 upwards; Rooms 55-62 downwards."}
+  - {cell: [52, 37], sign: "Rooms that start with 1 to the right; Rooms that start with 5 to the right; Rooms that start with 6 to the right; Rooms 2-4, 7-9, 20, 41-49 to the right; Rooms 21-24 to the left; Rooms 25-32 upwards; Rooms 33-40 downwards.", facing: left}
+  - {cell: [52, 100], sign: "Elevators. Rooms 1-8 upwards; Rooms 9-16 downwards; Rooms 17-40 to the left; Rooms 41-62 to the right.", facing: left}
+  - {cell: [52, 162], sign: "Rooms that start with 1 to the left; Rooms that start with 2 to the left; Rooms that start with 3 to the left; Rooms 4-9, 40-44 to the left; Rooms 45, 46 to the right; Rooms 47-54 upwards; Rooms 55-62 downwards.", facing: right}
   - {cell: [56, 6], room: "23"}
   - {cell: [56, 16], room: "21"}
   - {cell: [56, 61], room: "19"}

@@ -158,31 +158,31 @@ labels:
   - {cell: [15, 79], room: "135"}
   - {cell: [19, 62], room: "133"}
   - {cell: [22, 99], room: "137"}
-  - {cell: [23, 64], sign: "Rooms 102-131, 149 to the left; Rooms 133-146 upwards; Room 148 downwards."}
+  - {cell: [23, 64], sign: "Rooms 102-131, 149 to the left; Rooms 133-146 upwards; Room 148 downwards.", facing: right}
   - {cell: [25, 112], room: "139"}
-  - {cell: [30, 110], sign: "Rooms 102-137, 148, 149 to the left; Room 139 upwards; Rooms 140-146 downwards."}
-  - {cell: [33, 57], sign: "Rooms 102-131, 149 downwards; Rooms 133-148 upwards."}
-  - {cell: [38, 68], sign: "Rooms 102-146, 149 upwards; Room 148 to the right."}
+  - {cell: [30, 110], sign: "Rooms 102-137, 148, 149 to the left; Room 139 upwards; Rooms 140-146 downwards.", facing: right}
+  - {cell: [33, 57], sign: "Rooms 102-131, 149 downwards; Rooms 133-148 upwards.", facing: right}
+  - {cell: [38, 68], sign: "Rooms 102-146, 149 upwards; Room 148 to the right.", facing: down}
   - {cell: [38, 119], room: "140"}
-  - {cell: [39, 125], sign: "Rooms 102-139, 148, 149 upwards; Room 140 to the left; Rooms 142, 144 downwards; Room 146 to the right."}
+  - {cell: [39, 125], sign: "Rooms 102-139, 148, 149 upwards; Room 140 to the left; Rooms 142, 144 downwards; Room 146 to the right.", facing: down}
   - {cell: [41, 76], room: "148"}
   - {cell: [41, 132], room: "146"}
   - {cell: [44, 29], room: "124"}
   - {cell: [46, 128], room: "144"}
   - {cell: [47, 124], room: "142"}
-  - {cell: [55, 51], sign: "Rooms 102-123, 149 downwards; Rooms 124-131 to the left; Rooms 133-148 upwards."}
-  - {cell: [59, 22], sign: "Rooms 102-123, 126-149 downwards; Room 124 upwards."}
-  - {cell: [59, 41], sign: "Rooms 102-131, 149 downwards; Rooms 133-148 to the right."}
-  - {cell: [70, 33], sign: "Rooms 102-123, 149 to the right; Rooms 124-131 to the left; Rooms 133-148 upwards."}
+  - {cell: [55, 51], sign: "Rooms 102-123, 149 downwards; Rooms 124-131 to the left; Rooms 133-148 upwards.", facing: right}
+  - {cell: [59, 22], sign: "Rooms 102-123, 126-149 downwards; Room 124 upwards.", facing: up}
+  - {cell: [59, 41], sign: "Rooms 102-131, 149 downwards; Rooms 133-148 to the right.", facing: up}
+  - {cell: [70, 33], sign: "Rooms 102-123, 149 to the right; Rooms 124-131 to the left; Rooms 133-148 upwards.", facing: down}
   - {cell: [71, 39], room: "123"}
-  - {cell: [73, 21], sign: "Rooms 102-123, 133-149 to the right; Room 124 upwards; Rooms 126-131 downwards."}
+  - {cell: [73, 21], sign: "Rooms 102-123, 133-149 to the right; Room 124 upwards; Rooms 126-131 downwards.", facing: down}
   - {cell: [78, 15], room: "126"}
   - {cell: [83, 48], room: "122"}
   - {cell: [85, 78], room: "112"}
   - {cell: [85, 104], room: "109"}
   - {cell: [86, 22], room: "129"}
   - {cell: [86, 110], room: "108"}
-  - {cell: [87, 106], sign: "Rooms 102-106, 112-149 downwards; Room 108 to the right; Rooms 109, 111 to the left."}
+  - {cell: [87, 106], sign: "Rooms 102-106, 112-149 downwards; Room 108 to the right; Rooms 109, 111 to the left.", facing: up}
   - {cell: [88, 21], room: "127"}
   - {cell: [88, 59], room: "119"}
   - {cell: [90, 39], room: "117"}
@@ -190,19 +190,19 @@ labels:
   - {cell: [91, 67], room: "121"}
   - {cell: [93, 109], room: "106"}
   - {cell: [94, 6], room: "130"}
-  - {cell: [94, 12], sign: "Rooms 102-129, 133-149 upwards; Room 130 to the left; Room 131 downwards."}
-  - {cell: [95, 105], sign: "Rooms 102-105, 112-149 downwards; Rooms 106-111 upwards."}
+  - {cell: [94, 12], sign: "Rooms 102-129, 133-149 upwards; Room 130 to the left; Room 131 downwards.", facing: down}
+  - {cell: [95, 105], sign: "Rooms 102-105, 112-149 downwards; Rooms 106-111 upwards.", facing: up}
   - {cell: [98, 18], room: "131"}
   - {cell: [98, 33], room: "149"}
-  - {cell: [102, 70], sign: "Rooms 102-105 to the right; Rooms 106-112, 119-148 upwards; Rooms 113-117, 149 downwards."}
+  - {cell: [102, 70], sign: "Rooms 102-105 to the right; Rooms 106-112, 119-148 upwards; Rooms 113-117, 149 downwards.", facing: down}
   - {cell: [113, 58], room: "113"}
   - {cell: [114, 49], room: "115"}
-  - {cell: [121, 75], sign: "Elevators. Rooms 102-104 downwards; Room 105 to the left; Rooms 106-149 upwards."}
+  - {cell: [121, 75], sign: "Elevators. Rooms 102-104 downwards; Room 105 to the left; Rooms 106-149 upwards.", facing: up}
   - {cell: [123, 64], room: "105"}
-  - {cell: [128, 71], sign: "Rooms 102, 103 downwards; Room 104 to the left; Rooms 105-149 upwards."}
+  - {cell: [128, 71], sign: "Rooms 102, 103 downwards; Room 104 to the left; Rooms 105-149 upwards.", facing: down}
   - {cell: [130, 61], room: "104"}
   - {cell: [133, 83], room: "102"}
   - {cell: [137, 80], room: "103"}
-  - {cell: [139, 66], sign: "Rooms 102, 103 to the right; Rooms 104-149 upwards."}
+  - {cell: [139, 66], sign: "Rooms 102, 103 to the right; Rooms 104-149 upwards.", facing: down}
 defaults: {view: 31, horizon: 7572, start: [121, 75]}
 meta: {"family": "imported", "frame": {"origin": [0.30000000000000004, -0.1, 0.0], "resolution": 0.4, "source": "nav2"}, "generator": {"annotate": "willow-2010-02-18-0.10.yaml", "dropped_m2": {"cut off": 59.2, "detached": 17.0, "outside": 0.0, "slivers": 69.24}, "factor": 4, "notes": [], "numbering": "odd-even", "pixel_m": 0.1, "scale": {"corridor_px": 7.27, "door_px": 8.72, "estimated": 0.10895, "stated": 0.1}, "seed": 12001, "version": 1}, "group": "large", "landmarks": {"elevators": [121, 75]}, "split": "tune", "suite": "generalisation", "title": "Willow Garage (odd-even)"}

@@ -158,31 +158,31 @@ labels:
   - {cell: [15, 79], room: "3-603"}
   - {cell: [19, 62], room: "3-601"}
   - {cell: [22, 99], room: "3-605"}
-  - {cell: [23, 64], sign: "Rooms 102-104, 201-208, 301-311, 402-404, 502-507 left southward; Rooms 601-614 up; Room 616 down eastward."}
+  - {cell: [23, 64], sign: "Rooms 102-104, 201-208, 301-311, 402-404, 502-507 left southward; Rooms 601-614 up; Room 616 down eastward.", facing: right}
   - {cell: [25, 112], room: "3-607"}
-  - {cell: [30, 110], sign: "Rooms 102-104, 201-208, 301-311, 402-404, 502-507, 601-605, 616 left; Room 607 up eastward; Rooms 608-614 down eastward."}
-  - {cell: [33, 57], sign: "Rooms 102-104, 201-208, 301-311, 402-404, 502-507 down; Rooms 601-616 up eastward."}
-  - {cell: [38, 68], sign: "Rooms 102-104, 201-208, 301-311, 402-404, 502-507, 601-614 up; Room 616 right southward."}
+  - {cell: [30, 110], sign: "Rooms 102-104, 201-208, 301-311, 402-404, 502-507, 601-605, 616 left; Room 607 up eastward; Rooms 608-614 down eastward.", facing: right}
+  - {cell: [33, 57], sign: "Rooms 102-104, 201-208, 301-311, 402-404, 502-507 down; Rooms 601-616 up eastward.", facing: right}
+  - {cell: [38, 68], sign: "Rooms 102-104, 201-208, 301-311, 402-404, 502-507, 601-614 up; Room 616 right southward.", facing: down}
   - {cell: [38, 119], room: "3-608"}
-  - {cell: [39, 125], sign: "Rooms 102-104, 201-208, 301-311, 402-404, 502-507, 601-607, 616 up westward; Room 608 left northward; Rooms 610, 612 down; Room 614 right southward."}
+  - {cell: [39, 125], sign: "Rooms 102-104, 201-208, 301-311, 402-404, 502-507, 601-607, 616 up westward; Room 608 left northward; Rooms 610, 612 down; Room 614 right southward.", facing: down}
   - {cell: [41, 76], room: "3-616"}
   - {cell: [41, 132], room: "3-614"}
   - {cell: [44, 29], room: "3-404"}
   - {cell: [46, 128], room: "3-612"}
   - {cell: [47, 124], room: "3-610"}
-  - {cell: [55, 51], sign: "Rooms 102-104, 201-208, 301-311, 402, 403 down; Rooms 404, 502-507 left; Rooms 601-616 up eastward."}
-  - {cell: [59, 22], sign: "Rooms 102-104, 201-208, 301-311, 402, 403, 502-507, 601-616 down; Room 404 up eastward."}
-  - {cell: [59, 41], sign: "Rooms 102-104, 201-208, 301-311, 402-404, 502-507 down; Rooms 601-616 right northward."}
-  - {cell: [70, 33], sign: "Rooms 102-104, 201-208, 301-311, 402, 403 right southward; Rooms 404, 502-507 left; Rooms 601-616 up eastward."}
+  - {cell: [55, 51], sign: "Rooms 102-104, 201-208, 301-311, 402, 403 down; Rooms 404, 502-507 left; Rooms 601-616 up eastward.", facing: right}
+  - {cell: [59, 22], sign: "Rooms 102-104, 201-208, 301-311, 402, 403, 502-507, 601-616 down; Room 404 up eastward.", facing: up}
+  - {cell: [59, 41], sign: "Rooms 102-104, 201-208, 301-311, 402-404, 502-507 down; Rooms 601-616 right northward.", facing: up}
+  - {cell: [70, 33], sign: "Rooms 102-104, 201-208, 301-311, 402, 403 right southward; Rooms 404, 502-507 left; Rooms 601-616 up eastward.", facing: down}
   - {cell: [71, 39], room: "3-403"}
-  - {cell: [73, 21], sign: "Rooms 102-104, 201-208, 301-311, 402, 403, 601-616 right; Room 404 up eastward; Rooms 502-507 down."}
+  - {cell: [73, 21], sign: "Rooms 102-104, 201-208, 301-311, 402, 403, 601-616 right; Room 404 up eastward; Rooms 502-507 down.", facing: down}
   - {cell: [78, 15], room: "3-502"}
   - {cell: [83, 48], room: "3-402"}
   - {cell: [85, 78], room: "3-208"}
   - {cell: [85, 104], room: "3-205"}
   - {cell: [86, 22], room: "3-505"}
   - {cell: [86, 110], room: "3-204"}
-  - {cell: [87, 106], sign: "Rooms 102-104, 201, 202, 208, 301-311, 402-404, 502-507, 601-616 down; Room 204 right northward; Rooms 205, 207 left."}
+  - {cell: [87, 106], sign: "Rooms 102-104, 201, 202, 208, 301-311, 402-404, 502-507, 601-616 down; Room 204 right northward; Rooms 205, 207 left.", facing: up}
   - {cell: [88, 21], room: "3-503"}
   - {cell: [88, 59], room: "3-307"}
   - {cell: [90, 39], room: "3-305"}
@@ -190,19 +190,19 @@ labels:
   - {cell: [91, 67], room: "3-309"}
   - {cell: [93, 109], room: "3-202"}
   - {cell: [94, 6], room: "3-506"}
-  - {cell: [94, 12], sign: "Rooms 102-104, 201-208, 301-311, 402-404, 502-505, 601-616 up eastward; Room 506 left; Room 507 down eastward."}
-  - {cell: [95, 105], sign: "Rooms 102-104, 201, 208, 301-311, 402-404, 502-507, 601-616 down; Rooms 202-207 up."}
+  - {cell: [94, 12], sign: "Rooms 102-104, 201-208, 301-311, 402-404, 502-505, 601-616 up eastward; Room 506 left; Room 507 down eastward.", facing: down}
+  - {cell: [95, 105], sign: "Rooms 102-104, 201, 208, 301-311, 402-404, 502-507, 601-616 down; Rooms 202-207 up.", facing: up}
   - {cell: [98, 18], room: "3-507"}
   - {cell: [98, 33], room: "3-311"}
-  - {cell: [102, 70], sign: "Rooms 102-104, 201 right southward; Rooms 202-208, 307, 309, 402-404, 502-507, 601-616 up; Rooms 301-305, 311 down westward."}
+  - {cell: [102, 70], sign: "Rooms 102-104, 201 right southward; Rooms 202-208, 307, 309, 402-404, 502-507, 601-616 up; Rooms 301-305, 311 down westward.", facing: down}
   - {cell: [113, 58], room: "3-301"}
   - {cell: [114, 49], room: "3-303"}
-  - {cell: [121, 75], sign: "Elevators. Rooms 102-104 down; Room 201 left southward; Rooms 202-208, 301-311, 402-404, 502-507, 601-616 up."}
+  - {cell: [121, 75], sign: "Elevators. Rooms 102-104 down; Room 201 left southward; Rooms 202-208, 301-311, 402-404, 502-507, 601-616 up.", facing: up}
   - {cell: [123, 64], room: "3-201"}
-  - {cell: [128, 71], sign: "Rooms 102, 103 down eastward; Room 104 left southward; Rooms 201-208, 301-311, 402-404, 502-507, 601-616 up."}
+  - {cell: [128, 71], sign: "Rooms 102, 103 down eastward; Room 104 left southward; Rooms 201-208, 301-311, 402-404, 502-507, 601-616 up.", facing: down}
   - {cell: [130, 61], room: "3-104"}
   - {cell: [133, 83], room: "3-102"}
   - {cell: [137, 80], room: "3-103"}
-  - {cell: [139, 66], sign: "Rooms 102, 103 right northward; Rooms 104, 201-208, 301-311, 402-404, 502-507, 601-616 up."}
+  - {cell: [139, 66], sign: "Rooms 102, 103 right northward; Rooms 104, 201-208, 301-311, 402-404, 502-507, 601-616 up.", facing: down}
 defaults: {view: 31, horizon: 7572, start: [121, 75]}
 meta: {"family": "imported", "frame": {"origin": [0.30000000000000004, -0.1, 0.0], "resolution": 0.4, "source": "nav2"}, "generator": {"annotate": "willow-2010-02-18-0.10.yaml", "dropped_m2": {"cut off": 59.2, "detached": 17.0, "outside": 0.0, "slivers": 69.24}, "factor": 4, "notes": [], "numbering": "wings", "pixel_m": 0.1, "scale": {"corridor_px": 7.27, "door_px": 8.72, "estimated": 0.10895, "stated": 0.1}, "seed": 12002, "version": 1}, "group": "large", "landmarks": {"elevators": [121, 75]}, "split": "test", "suite": "generalisation", "title": "Willow Garage (wings)"}

@@ -196,36 +196,36 @@ labels:
   - {cell: [20, 59], room: "136"}
   - {cell: [29, 19], room: "114"}
   - {cell: [29, 64], room: "133"}
-  - {cell: [31, 41], sign: "Elevators. Rooms 101-105, 131-136 to the right; Rooms 107-118 to the left; Rooms 120-130 downwards."}
+  - {cell: [31, 41], sign: "Elevators. Rooms 101-105, 131-136 to the right; Rooms 107-118 to the left; Rooms 120-130 downwards.", facing: right}
   - {cell: [32, 11], room: "116"}
   - {cell: [32, 72], room: "134"}
-  - {cell: [39, 35], sign: "Rooms 101-105, 122, 126, 130-136 to the right; Rooms 107-111, 114-118 to the left; Room 112 upwards; Rooms 120, 124, 128 downwards."}
-  - {cell: [48, 63], sign: "Rooms 101-111, 120-131 downwards; Rooms 112-116, 133-136 upwards; Room 118 to the left."}
-  - {cell: [51, 24], sign: "Rooms 101-111, 118-130 downwards; Rooms 112-116, 131-136 upwards."}
+  - {cell: [39, 35], sign: "Rooms 101-105, 122, 126, 130-136 to the right; Rooms 107-111, 114-118 to the left; Room 112 upwards; Rooms 120, 124, 128 downwards.", facing: down}
+  - {cell: [48, 63], sign: "Rooms 101-111, 120-131 downwards; Rooms 112-116, 133-136 upwards; Room 118 to the left.", facing: down}
+  - {cell: [51, 24], sign: "Rooms 101-111, 118-130 downwards; Rooms 112-116, 131-136 upwards.", facing: down}
   - {cell: [54, 11], room: "118"}
   - {cell: [54, 72], room: "131"}
-  - {cell: [63, 45], sign: "Rooms 101-105, 126, 130-136 to the right; Rooms 107-120, 124, 128 to the left; Room 122 downwards."}
-  - {cell: [65, 58], sign: "Rooms 101-111, 124-130 downwards; Rooms 112-116, 131-136 upwards; Rooms 118-122 to the left."}
+  - {cell: [63, 45], sign: "Rooms 101-105, 126, 130-136 to the right; Rooms 107-120, 124, 128 to the left; Room 122 downwards.", facing: left}
+  - {cell: [65, 58], sign: "Rooms 101-111, 124-130 downwards; Rooms 112-116, 131-136 upwards; Rooms 118-122 to the left.", facing: down}
   - {cell: [71, 32], room: "120"}
   - {cell: [71, 51], room: "122"}
-  - {cell: [98, 25], sign: "Rooms 101, 103, 124, 126, 131-136 to the right; Rooms 105-109, 128, 130 downwards; Room 111 to the left; Rooms 112-122 upwards."}
-  - {cell: [98, 41], sign: "Rooms 101-105, 122, 126, 130-136 to the right; Rooms 107-120, 124, 128 to the left."}
-  - {cell: [98, 57], sign: "Room 101 to the right; Rooms 103-107, 128, 130 downwards; Rooms 109, 111, 124, 126 to the left; Rooms 112-122, 131-136 upwards."}
+  - {cell: [98, 25], sign: "Rooms 101, 103, 124, 126, 131-136 to the right; Rooms 105-109, 128, 130 downwards; Room 111 to the left; Rooms 112-122 upwards.", facing: left}
+  - {cell: [98, 41], sign: "Rooms 101-105, 122, 126, 130-136 to the right; Rooms 107-120, 124, 128 to the left.", facing: right}
+  - {cell: [98, 57], sign: "Room 101 to the right; Rooms 103-107, 128, 130 downwards; Rooms 109, 111, 124, 126 to the left; Rooms 112-122, 131-136 upwards.", facing: down}
   - {cell: [100, 20], room: "111"}
   - {cell: [100, 64], room: "101"}
   - {cell: [104, 32], room: "124"}
   - {cell: [104, 51], room: "126"}
-  - {cell: [118, 25], sign: "Rooms 101, 103, 128, 130 to the right; Rooms 105-109 downwards; Rooms 111-126, 131-136 upwards."}
-  - {cell: [118, 58], sign: "Rooms 101, 112-126, 131-136 upwards; Rooms 103, 105 downwards; Rooms 107-111, 128, 130 to the left."}
+  - {cell: [118, 25], sign: "Rooms 101, 103, 128, 130 to the right; Rooms 105-109 downwards; Rooms 111-126, 131-136 upwards.", facing: down}
+  - {cell: [118, 58], sign: "Rooms 101, 112-126, 131-136 upwards; Rooms 103, 105 downwards; Rooms 107-111, 128, 130 to the left.", facing: down}
   - {cell: [124, 32], room: "128"}
   - {cell: [124, 51], room: "130"}
   - {cell: [146, 20], room: "109"}
   - {cell: [147, 64], room: "103"}
-  - {cell: [152, 26], sign: "Rooms 101, 109-136 upwards; Rooms 103, 105 to the right; Room 107 to the left."}
-  - {cell: [152, 58], sign: "Rooms 101, 103, 111-136 upwards; Room 105 downwards; Rooms 107, 109 to the left."}
+  - {cell: [152, 26], sign: "Rooms 101, 109-136 upwards; Rooms 103, 105 to the right; Room 107 to the left.", facing: down}
+  - {cell: [152, 58], sign: "Rooms 101, 103, 111-136 upwards; Room 105 downwards; Rooms 107, 109 to the left.", facing: down}
   - {cell: [153, 20], room: "107"}
-  - {cell: [162, 64], sign: "Rooms 101, 103, 131-136 upwards; Room 105 to the right; Rooms 107-130 to the left."}
+  - {cell: [162, 64], sign: "Rooms 101, 103, 131-136 upwards; Room 105 to the right; Rooms 107-130 to the left.", facing: right}
   - {cell: [165, 76], room: "105"}
-  - {cell: [182, 26], sign: "Rooms 101, 103, 107-136 upwards; Room 105 to the right."}
+  - {cell: [182, 26], sign: "Rooms 101, 103, 107-136 upwards; Room 105 to the right.", facing: down}
 defaults: {view: 31, horizon: 12656, start: [31, 41]}
 meta: {"family": "real", "frame": {"origin": [-12.700000000000001, -35.5, 0.0], "resolution": 0.30000000000000004, "source": "nav2"}, "generator": {"annotate": "hospital-aws.yaml", "dropped_m2": {"cut off": 0.0, "detached": 11.21, "outside": 0.0, "slivers": 23.91}, "factor": 6, "notes": ["hospital-aws.yaml: read grey 205 as unknown (free_thresh 0.25 makes it free; it fills the image border, the space the map never saw)"], "numbering": "odd-even", "pixel_m": 0.05, "scale": {"corridor_px": 53.96, "door_px": 18.27, "estimated": 0.051992, "stated": 0.05}, "seed": 22002, "version": 1}, "group": "large", "landmarks": {"elevators": [31, 41]}, "split": "test", "suite": "real", "title": "AWS hospital (SLAM map)"}
