@@ -1,0 +1,174 @@
+"""The level choosers of the methods that read floors (see :mod:`signnav.policies.floors`).
+
+* :class:`AskLevel` (``ours``): a faithful per-level extension of Algorithm 1. Where the
+  paper asks "which region" and heads for the answer's argmax, this asks the reasoner
+  "which level" at the same moments (its first step, new information, the level it
+  searched exhausted) and searches the level it answers; on that level Algorithm 1 runs
+  as it does on a single floor. The answer is taken as it is, without its doubt.
+* :class:`LevelBelief` (``signnav``): a belief over levels: the rules reading of the
+  goal's floor with its doubt (:func:`signnav.reasoning.floors.read_floor`), a model
+  backend's answer as soft evidence weighed by trust, the levels searched to the end
+  ruled out. It stays on its level while that level holds at least
+  :data:`STAY_SHARE` of the most probable one's belief, and otherwise heads for the most
+  probable level.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+from typing import Protocol, runtime_checkable
+
+from signnav.agent.levels import LevelMemory, LevelSnapshot
+from signnav.errors import ReasonerError
+from signnav.policies.base import Task
+from signnav.policies.floors import CHOOSERS, nearest_open
+from signnav.reasoning.floors import FloorReading, read_floor
+
+__all__ = ["STAY_SHARE", "AskLevel", "LevelBelief", "LevelPrediction", "LevelReasoner",
+           "ask_level"]
+
+#: signnav stays on its level while it holds at least this share of the belief of the
+#: most probable level: a level half searched is not left for one barely more likely.
+STAY_SHARE = 0.5
+#: The prior trust in a model's "which level" answer (the rules reading is fused with it).
+MODEL_TRUST = 0.5
+
+
+@dataclass(frozen=True, slots=True)
+class LevelPrediction:
+    """A backend's answer to "which level is the goal on": a level (index), why, and how
+    sure it is when it says (``probs``: a probability a level)."""
+
+    level: int
+    reasoning: str = ""
+    probs: tuple[float, ...] | None = None
+
+
+@runtime_checkable
+class LevelReasoner(Protocol):
+    """A backend that answers "which level" itself (a model, or a measuring device)."""
+
+    def predict_level(self, snapshot: LevelSnapshot, goal: str) -> LevelPrediction: ...
+
+
+def ask_level(reasoner: object, snapshot: LevelSnapshot, goal: str) -> LevelPrediction:
+    """``reasoner``'s answer to "which level": its own when it answers the question, else
+    the embedded rules reading's (which every backend stands on for what it cannot say)."""
+    if isinstance(reasoner, LevelReasoner):
+        return reasoner.predict_level(snapshot, goal)
+    reading = read_floor(snapshot, goal)
+    return LevelPrediction(reading.level, reading.reasoning, reading.probs)
+
+
+class _Asks:
+    """When a chooser asks again: something new was seen since the last question (a level
+    reached for the first time, a sign, a batch of room numbers, a level exhausted)."""
+
+    new_rooms = 8
+
+    def __init__(self) -> None:
+        self.questions = 0
+        self._seen: tuple[int, int, int, int] = (-1, -1, -1, -1)
+
+    def _key(self, memory: LevelMemory) -> tuple[int, int, int, int]:
+        signs = rooms = visited = 0
+        for m in memory.memories:
+            if m is not None:
+                visited += 1
+                signs += m.signs_seen
+                rooms += m.rooms_seen
+        return (visited, signs, rooms // self.new_rooms, sum(memory.exhausted))
+
+    def due(self, memory: LevelMemory) -> bool:
+        key = self._key(memory)
+        if key == self._seen:
+            return False
+        self._seen = key
+        return True
+
+    def reset(self, task: Task) -> None:
+        self.questions = 0
+        self._seen = (-1, -1, -1, -1)
+
+
+class AskLevel(_Asks):
+    """``ours``: search the level the reasoner answers (see the module doc)."""
+
+    def __init__(self, reasoner: object) -> None:
+        super().__init__()
+        self.reasoner = reasoner
+        self._answer: int | None = None
+
+    def reset(self, task: Task) -> None:
+        super().reset(task)
+        self._goal = task.goal
+        self._answer = None
+
+    def choose(self, memory: LevelMemory, goal: str) -> int:
+        if self.due(memory):
+            self.questions += 1
+            try:
+                self._answer = ask_level(self.reasoner, memory.snapshot(), goal).level
+            except ReasonerError:
+                pass  # keep the last answer (none: search where it is)
+        answer = self._answer if self._answer is not None else memory.level
+        return nearest_open(memory, answer)
+
+
+class LevelBelief(_Asks):
+    """``signnav``: head for the level the belief favours (see the module doc)."""
+
+    def __init__(self, reasoner: object, *, rules: bool = True) -> None:
+        super().__init__()
+        self.reasoner = reasoner
+        self.rules = rules
+        self.reading: FloorReading | None = None
+        self.probs: tuple[float, ...] = ()
+        self._model: tuple[float, ...] | None = None
+
+    def reset(self, task: Task) -> None:
+        super().reset(task)
+        self.reading = None
+        self.probs = ()
+        self._model = None
+
+    def choose(self, memory: LevelMemory, goal: str) -> int:
+        if self.due(memory) or not self.probs:
+            snapshot = memory.snapshot()
+            self.reading = read_floor(snapshot, goal)
+            if isinstance(self.reasoner, LevelReasoner):
+                self._ask_model(snapshot, goal)
+            self.probs = self._fuse(snapshot)
+        here = memory.level
+        best = max(range(len(self.probs)), key=lambda i: (self.probs[i], -abs(i - here)))
+        if not memory.exhausted[here] and self.probs[here] >= STAY_SHARE * self.probs[best]:
+            return here
+        return nearest_open(memory, best)
+
+    def _ask_model(self, snapshot: LevelSnapshot, goal: str) -> None:
+        assert isinstance(self.reasoner, LevelReasoner)
+        self.questions += 1
+        try:
+            answer = self.reasoner.predict_level(snapshot, goal)
+        except ReasonerError:
+            return
+        n = len(snapshot.floors)
+        if answer.probs is not None and len(answer.probs) == n:
+            self._model = answer.probs
+        elif 0 <= answer.level < n:
+            rest = (1.0 - MODEL_TRUST) / max(1, n - 1)
+            self._model = tuple(MODEL_TRUST if i == answer.level else rest for i in range(n))
+
+    def _fuse(self, snapshot: LevelSnapshot) -> tuple[float, ...]:
+        assert self.reading is not None
+        n = len(snapshot.floors)
+        probs = list(self.reading.probs) if self.rules or self._model is None else [1.0] * n
+        if self._model is not None:
+            probs = [p * m for p, m in zip(probs, self._model, strict=True)]
+            probs = [p * (1e-3 if snapshot.exhausted[i] else 1.0) for i, p in enumerate(probs)]
+        total = sum(probs)
+        return tuple(p / total for p in probs) if total > 0 else tuple([1.0 / n] * n)
+
+
+CHOOSERS["ours"] = AskLevel
+CHOOSERS["signnav"] = LevelBelief
