@@ -105,3 +105,33 @@ def test_stairs_at_a_start_the_plan_lacks_are_refused() -> None:
     with pytest.raises(ConfigError, match="stairs at start 30"):
         generate_multifloor(loads_multifloor_recipe(bad))
     assert "h" in LAYOUTS
+
+
+@pytest.mark.parametrize("style", ["words", "unicode", "compass"])
+def test_junction_signs_send_the_reader_on_to_the_cores(style: str) -> None:
+    from signnav.planning.bfs import bfs_distances
+    from signnav.text.signs import read_sign
+    from signnav.vocabulary import STEPS
+
+    recipe = loads_multifloor_recipe(RECIPE.replace("unsigned: 0.3}", f"unsigned: 0.3, "
+                                                    f"style: {style}}}"))
+    m = generate_multifloor(recipe).map
+    cores = [link.cells[0][1] for link in m.links]
+    told = 0
+    for level in m.levels:
+        free = level.map.free
+        to_core = [bfs_distances(free, [cell]) for cell in cores]
+        for cell, label in level.map.labels.items():
+            if not label.sign or cell in [(r, c) for _, r, c in m.meta["directories"]]:
+                continue
+            ways = [cl for cl in read_sign(label.sign, label.facing)
+                    if cl.floors and not cl.rooms]
+            assert ways, label.sign  # every junction sign names a way to stairs or lifts
+            for clause in ways:
+                assert clause.floors == m.floors and clause.sure is not None
+                step = STEPS[clause.sure.heading]  # type: ignore[index]
+                nxt = (cell[0] + step[0], cell[1] + step[1])
+                # the way it points shortens the path to one of the cores
+                assert any(d[nxt] == d[cell] - 1 for d in to_core if d[cell] > 0)
+                told += 1
+    assert told >= 4

@@ -43,11 +43,17 @@ from signnav.buildings.generate import place_signs
 from signnav.buildings.layouts import LAYOUTS, Plan
 from signnav.buildings.numbering import NumberingBlock, number_rooms
 from signnav.buildings.recipe import LayoutSpec, RoomSpec
-from signnav.buildings.signs import RoomDistances, sign_groups
+from signnav.buildings.signs import RoomDistances, best_way, sign_groups
 from signnav.errors import ConfigError
 from signnav.planning.levels import level_distances
 from signnav.text.rooms import bare_id, parse_room, room_key
-from signnav.text.signs import SignStyle, compose_clause, compose_sign_text, format_rooms
+from signnav.text.signs import (
+    SignStyle,
+    compose_clause,
+    compose_link_clause,
+    compose_sign_text,
+    format_rooms,
+)
 from signnav.world.cells import DELTAS, Cell, CellKind
 from signnav.world.episodes import Episode, EpisodeSet
 from signnav.world.files import read_text
@@ -107,6 +113,9 @@ class FloorSignsSpec(_Strict):
     directories: bool = True
     lobby_header: str = "Lifts."
     floor_word: str = "Floor"
+    # junction signs also send the reader to the lift and the nearest stairs
+    # ("Lifts to floors 1-4 to the right")
+    to_cores: bool = True
 
 
 class DefaultsSpec(_Strict):
@@ -242,6 +251,42 @@ def _block_signs(distances: RoomDistances, plan: Plan, keep: np.ndarray,
     return out
 
 
+def _core_clauses(labels: dict[Cell, Label], free: np.ndarray, links: tuple[Link, ...],
+                  floors: list[int], spec: FloorSignsSpec) -> dict[Cell, Label]:
+    """``labels`` with each sign sending its reader on to the lift and the nearest stairs
+    too (as "Lifts to floors 1-4 to the right"), by the corridor that keeps shortening
+    the way there; a sign at the core itself names only the others."""
+    cores = {"Lifts": [lk for lk in links if lk.kind == "lift"],
+             "Stairs": [lk for lk in links if lk.kind == "stairs"]}
+    cells = {what: [lk.cells[0][1] for lk in found] for what, found in cores.items() if found}
+    distances = RoomDistances(free, {f"{what}#{i}": [cell] for what, found in cells.items()
+                                     for i, cell in enumerate(found)})
+    out = dict(labels)
+    for cell, label in labels.items():
+        if not label.sign:
+            continue
+        extra = []
+        for what, found in cells.items():
+            if cell in found:
+                continue
+            fields = [distances(f"{what}#{i}") for i in range(len(found))]
+            best = min(fields, key=lambda f: float(f[cell]))
+            if not np.isfinite(best[cell]):
+                continue
+            way = best_way(best, cell)
+            if way is not None:
+                extra.append(compose_link_clause(what, floors, way, spec.style,
+                                                 floor_word=spec.floor_word))
+        if extra:
+            text = label.sign.rstrip(".")
+            joiner = " | " if spec.style in ("arrows", "unicode") else " " \
+                if spec.style == "short" else "; "
+            tail = "." if spec.style not in ("arrows", "unicode", "short") else ""
+            out[cell] = Label(room=label.room, sign=text + joiner + joiner.join(extra) + tail,
+                              facing=label.facing)
+    return out
+
+
 def directory_text(floors: dict[int, list[str]], word: str) -> str:
     """A lift-side directory board: each floor and its rooms, lowest first
     ("Floor 1: Rooms 101-139. Floor 2: Rooms 201-239.")."""
@@ -272,6 +317,7 @@ def generate_multifloor(recipe: MultiFloorRecipe) -> MultiFloorBuilding:
     if unsigned.all() and spec.unsigned < 1.0:
         unsigned[int(rng_floors.integers(len(floors)))] = False
     free = kinds == CellKind.FREE
+    links = _cores(recipe, plan, len(floors))
     rooms_of = {f: sorted(ids.values()) for f, ids in ids_of.items()}
     levels: list[Level] = []
     directories: list[list[int]] = []
@@ -286,6 +332,8 @@ def generate_multifloor(recipe: MultiFloorRecipe) -> MultiFloorBuilding:
             else:
                 labels |= place_signs(distances, plan.lobby, plan.sign_sites, keep,
                                       style=spec.style, header=spec.lobby_header)
+            if spec.to_cores:
+                labels = _core_clauses(labels, free, links, floors, spec)
             # the one floor plate has been checked: every sign of this floor is truthful
             check_building(GridMap(name=f"{recipe.name} floor {floor}", kinds=kinds,
                                    labels=labels, defaults=MapDefaults(start=plan.lobby)))
@@ -296,7 +344,6 @@ def generate_multifloor(recipe: MultiFloorRecipe) -> MultiFloorBuilding:
                     directories.append([floor, *board])
         levels.append(Level(floor=floor, map=GridMap(name=f"{recipe.name} floor {floor}",
                                                      kinds=kinds, labels=labels)))
-    links = _cores(recipe, plan, len(floors))
     meta: dict[str, object] = {
         "title": recipe.title,
         "generator": {"recipe": recipe.name, "seed": recipe.seed, "format": FORMAT},

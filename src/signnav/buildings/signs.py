@@ -36,6 +36,7 @@ from signnav.world.grid import reach_mask
 
 __all__ = [
     "RoomDistances",
+    "best_way",
     "compose_sign",
     "prefix_blocks",
     "shortening_directions",
@@ -162,10 +163,20 @@ def sign_groups(distances: RoomDistances, cell: Cell) -> dict[Direction, list[st
         field = distances(room)
         if not np.isfinite(field[cell]) or field[cell] == 0:
             continue
-        good = shortening_directions(field, cell)
-        if good:
-            groups[max(good, key=lambda d: _straight_run(field, cell, d))].append(room)
+        way = best_way(field, cell)
+        if way is not None:
+            groups[way].append(room)
     return groups
+
+
+def best_way(field: NDArray[np.float64], cell: Cell) -> Direction | None:
+    """The way a sign at ``cell`` sends a reader toward what ``field`` measures the path
+    to: the shortening direction that keeps shortening it for the most steps in a straight
+    line (the corridor to take, not a step across a lobby); ``None`` when none shortens."""
+    good = shortening_directions(field, cell)
+    if not good:
+        return None
+    return max(good, key=lambda d: _straight_run(field, cell, d))
 
 
 def write_sign(groups: Mapping[Direction, Sequence[str]], all_rooms: Sequence[str],

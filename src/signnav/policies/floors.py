@@ -16,7 +16,7 @@ The choosers:
   first: frontier exploration floor by floor.
 * the methods that read floors bring their own (``ours``: the reasoner's answer to "which
   level", as Algorithm 1 takes its answer to "which region"; ``signnav``: a belief over
-  levels; see :mod:`signnav.policies.floor_belief`).
+  levels; see :mod:`signnav.policies.level_choice`).
 """
 
 from __future__ import annotations
@@ -26,11 +26,12 @@ from dataclasses import replace
 from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 import numpy as np
+from numpy.typing import NDArray
 
 from signnav.agent.levels import LevelMemory
 from signnav.agent.memory import AgentMemory, goal_cells
 from signnav.errors import ConfigError
-from signnav.planning.bfs import nearest_path
+from signnav.planning.bfs import bfs_distances, nearest_path
 from signnav.planning.frontier import frontier_cells
 from signnav.policies.base import (
     BeliefView,
@@ -42,7 +43,8 @@ from signnav.policies.base import (
     first_action,
     split_method,
 )
-from signnav.vocabulary import Seen
+from signnav.text.signs import SignClause, read_sign
+from signnav.vocabulary import STEPS, Direction, Seen
 from signnav.world.cells import Cell
 from signnav.world.env import Observation
 from signnav.world.grid import GridMap
@@ -51,7 +53,7 @@ from signnav.world.levels import LevelAction, Move, MultiLevelMap
 if TYPE_CHECKING:
     from signnav.reasoning.base import Reasoner
 
-__all__ = ["CHOOSERS", "ExploreLevels", "LevelByLevel", "LevelChooser", "knows_levels",
+__all__ = ["ExploreLevels", "LevelByLevel", "LevelChooser", "knows_levels",
            "level_by_level", "nearest_open"]
 
 
@@ -119,6 +121,7 @@ class LevelByLevel:
         self._aim: int | None = None  # the level the agent is heading for
         self.rides = 0
         self.stats = PolicyStats()
+        self._signs: dict[tuple[str, Direction | None], tuple[SignClause, ...]] = {}
 
     # -- what a policy shows --------------------------------------------------------------
     def _tally(self) -> PolicyStats:
@@ -205,6 +208,35 @@ class LevelByLevel:
             memory.update(obs)
         return self._toward_level(memory, level, target)
 
+    def _link_ways(self, memory: AgentMemory, level: int, target: int
+                   ) -> list[tuple[Cell, Direction]]:
+        """The signs read on ``level`` that send the reader to stairs or lifts ("Lifts to
+        floors 1-4 to the right"), nearest the agent first, those naming ``target``'s
+        floor before the others: (the sign's cell, the way it points)."""
+        floor = self.levels.floors[target]
+        here = memory.position
+        found: list[tuple[int, int, Cell, Direction]] = []
+        for cell, label in memory.labels.items():
+            if not label.sign:
+                continue
+            for clause in self._read(label.sign, label.facing):
+                sure = clause.sure
+                if clause.rooms or not clause.floors or sure is None \
+                        or sure.heading not in STEPS:
+                    continue
+                rank = 0 if floor in clause.floors else 1
+                dist = abs(cell[0] - here[0]) + abs(cell[1] - here[1])
+                found.append((rank, dist, cell, sure.heading))
+        found.sort(key=lambda x: (x[0], x[1]))
+        return [(cell, way) for _, _, cell, way in found]
+
+    def _read(self, text: str, facing: Direction | None) -> tuple[SignClause, ...]:
+        key = (text, facing)
+        clauses = self._signs.get(key)
+        if clauses is None:
+            clauses = self._signs[key] = read_sign(text, facing)
+        return clauses
+
     def _toward_level(self, memory: AgentMemory, level: int, target: int) -> Move | None:
         """A step toward the nearest seen link that goes toward ``target``, or a ride."""
         if target != self._aim:
@@ -227,14 +259,60 @@ class LevelByLevel:
             if found is not None and len(found) >= 2:
                 self._path = found
                 return first_action(found)
-        # No link toward the target seen (or none reachable): look for one.
+        # No link toward the target seen (or none reachable): look for one, the way a
+        # sign to the stairs or lifts points if one was read on this level.
         frontiers = frontier_cells(memory.occupancy)
-        found = nearest_path(known, here, frontiers) if frontiers.any() else None
+        ahead = _ahead_of(frontiers, self._link_ways(memory, level, target))
+        found = nearest_path(known, here, ahead) if ahead is not None else None
+        if found is None and frontiers.any():
+            found = _toward_core(known, here, frontiers)
         if found is None or len(found) < 2:
             self.levels.exhausted[target] = True  # no way there from here is known
             return None
         self._path = found
         return first_action(found)
+
+
+def _ahead_of(frontiers: NDArray[np.bool_], ways: list[tuple[Cell, Direction]]
+              ) -> NDArray[np.bool_] | None:
+    """The frontier cells ahead of a sign the way it points: within a right angle of
+    its way (further ahead than aside), else anywhere beyond it that way; of the first
+    sign with any, or ``None``."""
+    if not ways or not frontiers.any():
+        return None
+    rows = np.arange(frontiers.shape[0])[:, None]
+    cols = np.arange(frontiers.shape[1])[None, :]
+    for (r, c), way in ways:
+        dr, dc = STEPS[way]
+        ahead = (rows - r) * dr + (cols - c) * dc
+        aside = np.abs((rows - r) * dc) + np.abs((cols - c) * dr)
+        for mask in (frontiers & (ahead > 0) & (aside <= ahead), frontiers & (ahead > 0)):
+            if mask.any():
+                return mask
+    return None
+
+
+#: Steps of path a frontier may cost more for each step it lies nearer the middle of the
+#: floor, when the agent looks for stairs or lifts with no sign to them: a building's
+#: cores are more often near the middle of its plate than at its edges.
+CORE_PULL = 1.0
+
+
+def _toward_core(known: NDArray[np.bool_], here: Cell, frontiers: NDArray[np.bool_]
+                 ) -> list[Cell] | None:
+    """A path to the frontier that is near and near the middle of the floor (its cost:
+    the path's length plus :data:`CORE_PULL` times its distance to the middle)."""
+    dist = bfs_distances(known, [here])
+    reach = frontiers & (dist >= 0)
+    if not reach.any():
+        return None
+    rows, cols = known.shape
+    r, c = np.nonzero(reach)
+    cost = dist[r, c] + CORE_PULL * np.hypot(r - (rows - 1) / 2, c - (cols - 1) / 2)
+    k = int(np.argmin(cost))
+    goal = np.zeros_like(frontiers)
+    goal[r[k], c[k]] = True
+    return nearest_path(known, here, goal)
 
 
 def _follow(path: list[Cell], position: Cell) -> list[Cell]:
@@ -254,13 +332,13 @@ def _alive(memory: AgentMemory, cell: Cell) -> bool:
                for dr, dc in ((-1, 0), (1, 0), (0, -1), (0, 1)))
 
 
-
 def level_by_level(method: str | Policy, first: Policy, reasoner: Reasoner | None,
                    ground_truth: GridMap | MultiLevelMap | None,
                    options: Mapping[str, Any] | None = None) -> LevelByLevel:
     """The method ``method`` run a level at a time (``first`` is its first instance, used
-    on the first level visited), with the level chooser it names (:data:`CHOOSERS`;
-    :class:`ExploreLevels` for a method without one)."""
+    on the first level visited), with the level chooser it names
+    (:data:`signnav.policies.level_choice.CHOOSERS`; :class:`ExploreLevels` for a method
+    without one)."""
     if not isinstance(method, str):
         raise ConfigError(f"{type(method).__name__} runs on one floor; name a method (a spec "
                           "such as 'signnav') to run it in a building of levels")
@@ -273,14 +351,8 @@ def level_by_level(method: str | Policy, first: Policy, reasoner: Reasoner | Non
                             options=options)[1]
 
     base = split_method(method)[0]
-    chooser = CHOOSERS.get(base, _explore)(reasoner)
+    from signnav.policies.level_choice import CHOOSERS
+
+    make_chooser = CHOOSERS.get(base)
+    chooser = make_chooser(reasoner) if make_chooser is not None else ExploreLevels()
     return LevelByLevel(make, chooser)
-
-
-def _explore(reasoner: Reasoner | None) -> LevelChooser:
-    return ExploreLevels()
-
-
-#: The level chooser of each method that reads floors, by method name (built with the
-#: method's reasoner); a method not listed explores level by level.
-CHOOSERS: dict[str, Callable[[Reasoner | None], LevelChooser]] = {}

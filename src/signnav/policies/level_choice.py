@@ -15,16 +15,18 @@
 
 from __future__ import annotations
 
+import contextlib
+from collections.abc import Callable
 from dataclasses import dataclass
 from typing import Protocol, runtime_checkable
 
 from signnav.agent.levels import LevelMemory, LevelSnapshot
 from signnav.errors import ReasonerError
 from signnav.policies.base import Task
-from signnav.policies.floors import CHOOSERS, nearest_open
+from signnav.policies.floors import LevelChooser, nearest_open
 from signnav.reasoning.floors import FloorReading, read_floor
 
-__all__ = ["STAY_SHARE", "AskLevel", "LevelBelief", "LevelPrediction", "LevelReasoner",
+__all__ = ["CHOOSERS", "STAY_SHARE", "AskLevel", "LevelBelief", "LevelPrediction", "LevelReasoner",
            "ask_level"]
 
 #: signnav stays on its level while it holds at least this share of the belief of the
@@ -107,10 +109,8 @@ class AskLevel(_Asks):
     def choose(self, memory: LevelMemory, goal: str) -> int:
         if self.due(memory):
             self.questions += 1
-            try:
+            with contextlib.suppress(ReasonerError):  # keep the last answer (none: stay)
                 self._answer = ask_level(self.reasoner, memory.snapshot(), goal).level
-            except ReasonerError:
-                pass  # keep the last answer (none: search where it is)
         answer = self._answer if self._answer is not None else memory.level
         return nearest_open(memory, answer)
 
@@ -170,5 +170,8 @@ class LevelBelief(_Asks):
         return tuple(p / total for p in probs) if total > 0 else tuple([1.0 / n] * n)
 
 
-CHOOSERS["ours"] = AskLevel
-CHOOSERS["signnav"] = LevelBelief
+#: The level chooser of each method that reads floors, by method name (built with the
+#: method's reasoner); a method not listed explores level by level
+#: (:class:`~signnav.policies.floors.ExploreLevels`).
+CHOOSERS: dict[str, Callable[[object], LevelChooser]] = {"ours": AskLevel,
+                                                          "signnav": LevelBelief}

@@ -23,8 +23,8 @@ abbreviation such as ``Rms.`` or ``Nos.``). A clause is a run of *subjects* and
 
 Words that only join (``Rooms``, ``Nos``, ``the``, ``to``, ``Salles``, ``Zimmer``, ...)
 are skipped. ``6-11`` is a range and ``4-108`` an id with a block: a dash without spaces
-between a shorter number and one of three or more digits (or a lettered block, ``B2-14``)
-is a block.
+between a shorter number and one of three or more digits, or after a lettered block
+(``B2-14``, ``A2-7``), is a block.
 
 **Directions** (:data:`Heading`):
 
@@ -94,6 +94,7 @@ __all__ = [
     "SignWay",
     "clause_for",
     "compose_clause",
+    "compose_link_clause",
     "compose_sign_text",
     "format_rooms",
     "parse_sign",
@@ -374,9 +375,11 @@ def _spec(text: str) -> RoomSpec | None:
             # "45-621", "4-108" and "B2-14" are ids with a block (a short building or
             # floor number before a room number of three or more digits, or a lettered
             # block); "6-11", "601-620" and "A101-130" are ranges.
+            # A lettered block is a block at any length ("A2-7" is room 7 of block A2,
+            # as the room-id grammar reads it; a range of them is "A2-1 to A2-7").
             shorter = len(str(a.number)) < len(str(b.number))
-            if not (joined and shorter and (len(str(b.number)) >= 3 or
-                                            (a.block.isalpha() and not b.block))):
+            if not (joined and ((shorter and len(str(b.number)) >= 3) or
+                                (a.block.isalpha() and not b.block))):
                 return RoomSpec(a, b)
         if (a.number is not None and a.number == b.number and a.suite and b.suite
                 and a.suite < b.suite):
@@ -794,6 +797,26 @@ def compose_clause(rooms: str, direction: Direction, style: SignStyle, *,
     if direction == "right":
         return f"{rooms} {arrows[direction]}"
     return f"{arrows[direction]} {rooms}"
+
+
+def compose_link_clause(what: str, floors: Sequence[int], direction: Direction,
+                        style: SignStyle, *, floor_word: str = "Floor") -> str:
+    """A clause sending the reader to stairs or lifts: ``what`` ("Lifts", "Stairs") to
+    ``floors`` (the floors it serves), sent ``direction``, written as ``style`` writes
+    rooms; it reads back as a clause of those floors and that way (no rooms)."""
+    lo, hi = min(floors), max(floors)
+    span = f"{floor_word}s {lo}-{hi}" if hi > lo else f"{floor_word} {lo}"
+    if style in ("words", "prefix", "compass", "compound"):
+        way = _COMPASS_OUT[direction] if style == "compass" else \
+            direction if style == "compound" else _WORDS[direction]
+        return f"{what} to {span.lower()} {way}"
+    if style == "short":
+        return f"{what}, {span} {direction}."
+    arrows = {"left": "<-", "right": "->", "up": "^", "down": "v"} if style == "arrows" \
+        else {"left": "←", "right": "→", "up": "↑", "down": "↓"}
+    if direction == "right":
+        return f"{what}, {span} {arrows[direction]}"
+    return f"{arrows[direction]} {what}, {span}"
 
 
 def compose_sign_text(clauses: Sequence[str], style: SignStyle, *, header: str = "") -> str:

@@ -208,9 +208,9 @@ levels:
       - {cell: [32, 61], room: "227"}
       - {cell: [32, 69], room: "229"}
       - {cell: [33, 45], sign: "Floor 1: Rooms 101-147. Floor 2: Rooms 201-247. Floor 3: Rooms 301-347. Floor 4: Rooms 401-447."}
-      - {cell: [34, 13], sign: "Rooms 201-208 upwards; Rooms 210-218 downwards; Rooms 220-247 to the right."}
-      - {cell: [34, 45], sign: "Lifts. Rooms 201-223 to the left; Rooms 224-247 to the right."}
-      - {cell: [34, 75], sign: "Rooms 201-229 to the left; Rooms 231-237 upwards; Room 239 to the right; Rooms 241-247 downwards."}
+      - {cell: [34, 13], sign: "Rooms 201-208 upwards; Rooms 210-218 downwards; Rooms 220-247 to the right; Lifts to floors 1-4 to the right; Stairs to floors 1-4 upwards.", facing: left}
+      - {cell: [34, 45], sign: "Lifts. Rooms 201-223 to the left; Rooms 224-247 to the right; Stairs to floors 1-4 to the right.", facing: left}
+      - {cell: [34, 75], sign: "Rooms 201-229 to the left; Rooms 231-237 upwards; Room 239 to the right; Rooms 241-247 downwards; Lifts to floors 1-4 to the left; Stairs to floors 1-4 downwards.", facing: right}
       - {cell: [35, 11], room: "210"}
       - {cell: [35, 78], room: "239"}
       - {cell: [37, 30], room: "220"}
@@ -325,9 +325,9 @@ levels:
       - {cell: [32, 61], room: "327"}
       - {cell: [32, 69], room: "329"}
       - {cell: [33, 45], sign: "Floor 1: Rooms 101-147. Floor 2: Rooms 201-247. Floor 3: Rooms 301-347. Floor 4: Rooms 401-447."}
-      - {cell: [34, 13], sign: "Rooms 301-308 upwards; Rooms 310-318 downwards; Rooms 320-347 to the right."}
-      - {cell: [34, 45], sign: "Lifts. Rooms 301-323 to the left; Rooms 324-347 to the right."}
-      - {cell: [34, 75], sign: "Rooms 301-329 to the left; Rooms 331-337 upwards; Room 339 to the right; Rooms 341-347 downwards."}
+      - {cell: [34, 13], sign: "Rooms 301-308 upwards; Rooms 310-318 downwards; Rooms 320-347 to the right; Lifts to floors 1-4 to the right; Stairs to floors 1-4 upwards.", facing: left}
+      - {cell: [34, 45], sign: "Lifts. Rooms 301-323 to the left; Rooms 324-347 to the right; Stairs to floors 1-4 to the right.", facing: left}
+      - {cell: [34, 75], sign: "Rooms 301-329 to the left; Rooms 331-337 upwards; Room 339 to the right; Rooms 341-347 downwards; Lifts to floors 1-4 to the left; Stairs to floors 1-4 downwards.", facing: right}
       - {cell: [35, 11], room: "310"}
       - {cell: [35, 78], room: "339"}
       - {cell: [37, 30], room: "320"}
@@ -442,8 +442,8 @@ levels:
       - {cell: [32, 61], room: "427"}
       - {cell: [32, 69], room: "429"}
       - {cell: [33, 45], sign: "Floor 1: Rooms 101-147. Floor 2: Rooms 201-247. Floor 3: Rooms 301-347. Floor 4: Rooms 401-447."}
-      - {cell: [34, 45], sign: "Lifts. Rooms 401-423 to the left; Rooms 424-447 to the right."}
-      - {cell: [34, 75], sign: "Rooms 401-429 to the left; Rooms 431-437 upwards; Room 439 to the right; Rooms 441-447 downwards."}
+      - {cell: [34, 45], sign: "Lifts. Rooms 401-423 to the left; Rooms 424-447 to the right; Stairs to floors 1-4 to the right.", facing: left}
+      - {cell: [34, 75], sign: "Rooms 401-429 to the left; Rooms 431-437 upwards; Room 439 to the right; Rooms 441-447 downwards; Lifts to floors 1-4 to the left; Stairs to floors 1-4 downwards.", facing: right}
       - {cell: [35, 11], room: "410"}
       - {cell: [35, 78], room: "439"}
       - {cell: [37, 30], room: "420"}

@@ -252,7 +252,7 @@ levels:
       - {cell: [61, 62], room: "2215"}
       - {cell: [61, 71], room: "2217"}
       - {cell: [62, 50], sign: "Floor 1: Rooms 1101-1118, 1202-1218, 1301-1318. Floor 2: Rooms 2101-2118, 2202-2218, 2301-2318."}
-      - {cell: [63, 50], sign: "Lifts. Rooms 2101-2118, 2202-2211 westwards; Room 2212 south; Rooms 2213-2218, 2301-2318 east."}
+      - {cell: [63, 50], sign: "Lifts. Rooms 2101-2118, 2202-2211 westwards; Room 2212 south; Rooms 2213-2218, 2301-2318 east; Stairs to floors 1-2 westwards.", facing: left}
       - {cell: [66, 17], room: "2202"}
       - {cell: [66, 25], room: "2204"}
       - {cell: [66, 31], room: "2206"}

@@ -1,0 +1,89 @@
+# Floors of goals read from ids and signs, written by hand (benchmarks/floor_reading.py
+# scores them). Among them a real two-floor university numbered by building, block and
+# floor (1A-101 ... 1D-208, suites 1D-103.A ... 1D-103.E), which has no signs.
+format: signnav-floors/1
+cases:
+  - {kind: ids, floors: [1, 2], at: 1, seen: {1: [1A-101, 1A-104, 1B-102, 1C-107, 1D-103.A, 1D-105]}, goal: 1A-101, floor: 1, note: 'university, from the ground floor'}
+  - {kind: ids, floors: [1, 2], at: 2, seen: {2: [1A-203, 1B-201, 1C-206, 1D-204, 1D-208]}, goal: 1A-101, floor: 1, note: 'university, from the upper floor'}
+  - {kind: ids, floors: [1, 2], at: 1, goal: 1A-101, floor: 1, note: 'university, nothing seen yet'}
+  - {kind: ids, floors: [1, 2], at: 1, seen: {1: [1A-101, 1A-104, 1B-102, 1C-107, 1D-103.A, 1D-105]}, goal: 1A-112, floor: 1, note: 'university, from the ground floor'}
+  - {kind: ids, floors: [1, 2], at: 2, seen: {2: [1A-203, 1B-201, 1C-206, 1D-204, 1D-208]}, goal: 1A-112, floor: 1, note: 'university, from the upper floor'}
+  - {kind: ids, floors: [1, 2], at: 1, goal: 1A-112, floor: 1, note: 'university, nothing seen yet'}
+  - {kind: ids, floors: [1, 2], at: 1, seen: {1: [1A-101, 1A-104, 1B-102, 1C-107, 1D-103.A, 1D-105]}, goal: 1B-105, floor: 1, note: 'university, from the ground floor'}
+  - {kind: ids, floors: [1, 2], at: 2, seen: {2: [1A-203, 1B-201, 1C-206, 1D-204, 1D-208]}, goal: 1B-105, floor: 1, note: 'university, from the upper floor'}
+  - {kind: ids, floors: [1, 2], at: 1, goal: 1B-105, floor: 1, note: 'university, nothing seen yet'}
+  - {kind: ids, floors: [1, 2], at: 1, seen: {1: [1A-101, 1A-104, 1B-102, 1C-107, 1D-103.A, 1D-105]}, goal: 1C-110, floor: 1, note: 'university, from the ground floor'}
+  - {kind: ids, floors: [1, 2], at: 2, seen: {2: [1A-203, 1B-201, 1C-206, 1D-204, 1D-208]}, goal: 1C-110, floor: 1, note: 'university, from the upper floor'}
+  - {kind: ids, floors: [1, 2], at: 1, goal: 1C-110, floor: 1, note: 'university, nothing seen yet'}
+  - {kind: ids, floors: [1, 2], at: 1, seen: {1: [1A-101, 1A-104, 1B-102, 1C-107, 1D-103.A, 1D-105]}, goal: 1D-101, floor: 1, note: 'university, from the ground floor'}
+  - {kind: ids, floors: [1, 2], at: 2, seen: {2: [1A-203, 1B-201, 1C-206, 1D-204, 1D-208]}, goal: 1D-101, floor: 1, note: 'university, from the upper floor'}
+  - {kind: ids, floors: [1, 2], at: 1, goal: 1D-101, floor: 1, note: 'university, nothing seen yet'}
+  - {kind: ids, floors: [1, 2], at: 1, seen: {1: [1A-101, 1A-104, 1B-102, 1C-107, 1D-103.A, 1D-105]}, goal: 1D-103.A, floor: 1, note: 'university, from the ground floor'}
+  - {kind: ids, floors: [1, 2], at: 2, seen: {2: [1A-203, 1B-201, 1C-206, 1D-204, 1D-208]}, goal: 1D-103.A, floor: 1, note: 'university, from the upper floor'}
+  - {kind: ids, floors: [1, 2], at: 1, goal: 1D-103.A, floor: 1, note: 'university, nothing seen yet'}
+  - {kind: ids, floors: [1, 2], at: 1, seen: {1: [1A-101, 1A-104, 1B-102, 1C-107, 1D-103.A, 1D-105]}, goal: 1D-103.B, floor: 1, note: 'university, from the ground floor'}
+  - {kind: ids, floors: [1, 2], at: 2, seen: {2: [1A-203, 1B-201, 1C-206, 1D-204, 1D-208]}, goal: 1D-103.B, floor: 1, note: 'university, from the upper floor'}
+  - {kind: ids, floors: [1, 2], at: 1, goal: 1D-103.B, floor: 1, note: 'university, nothing seen yet'}
+  - {kind: ids, floors: [1, 2], at: 1, seen: {1: [1A-101, 1A-104, 1B-102, 1C-107, 1D-103.A, 1D-105]}, goal: 1D-103.C, floor: 1, note: 'university, from the ground floor'}
+  - {kind: ids, floors: [1, 2], at: 2, seen: {2: [1A-203, 1B-201, 1C-206, 1D-204, 1D-208]}, goal: 1D-103.C, floor: 1, note: 'university, from the upper floor'}
+  - {kind: ids, floors: [1, 2], at: 1, goal: 1D-103.C, floor: 1, note: 'university, nothing seen yet'}
+  - {kind: ids, floors: [1, 2], at: 1, seen: {1: [1A-101, 1A-104, 1B-102, 1C-107, 1D-103.A, 1D-105]}, goal: 1D-103.D, floor: 1, note: 'university, from the ground floor'}
+  - {kind: ids, floors: [1, 2], at: 2, seen: {2: [1A-203, 1B-201, 1C-206, 1D-204, 1D-208]}, goal: 1D-103.D, floor: 1, note: 'university, from the upper floor'}
+  - {kind: ids, floors: [1, 2], at: 1, goal: 1D-103.D, floor: 1, note: 'university, nothing seen yet'}
+  - {kind: ids, floors: [1, 2], at: 1, seen: {1: [1A-101, 1A-104, 1B-102, 1C-107, 1D-103.A, 1D-105]}, goal: 1D-103.E, floor: 1, note: 'university, from the ground floor'}
+  - {kind: ids, floors: [1, 2], at: 2, seen: {2: [1A-203, 1B-201, 1C-206, 1D-204, 1D-208]}, goal: 1D-103.E, floor: 1, note: 'university, from the upper floor'}
+  - {kind: ids, floors: [1, 2], at: 1, goal: 1D-103.E, floor: 1, note: 'university, nothing seen yet'}
+  - {kind: ids, floors: [1, 2], at: 1, seen: {1: [1A-101, 1A-104, 1B-102, 1C-107, 1D-103.A, 1D-105]}, goal: 1D-108, floor: 1, note: 'university, from the ground floor'}
+  - {kind: ids, floors: [1, 2], at: 2, seen: {2: [1A-203, 1B-201, 1C-206, 1D-204, 1D-208]}, goal: 1D-108, floor: 1, note: 'university, from the upper floor'}
+  - {kind: ids, floors: [1, 2], at: 1, goal: 1D-108, floor: 1, note: 'university, nothing seen yet'}
+  - {kind: ids, floors: [1, 2], at: 1, seen: {1: [1A-101, 1A-104, 1B-102, 1C-107, 1D-103.A, 1D-105]}, goal: 1A-201, floor: 2, note: 'university, from the ground floor'}
+  - {kind: ids, floors: [1, 2], at: 2, seen: {2: [1A-203, 1B-201, 1C-206, 1D-204, 1D-208]}, goal: 1A-201, floor: 2, note: 'university, from the upper floor'}
+  - {kind: ids, floors: [1, 2], at: 1, goal: 1A-201, floor: 2, note: 'university, nothing seen yet'}
+  - {kind: ids, floors: [1, 2], at: 1, seen: {1: [1A-101, 1A-104, 1B-102, 1C-107, 1D-103.A, 1D-105]}, goal: 1A-212, floor: 2, note: 'university, from the ground floor'}
+  - {kind: ids, floors: [1, 2], at: 2, seen: {2: [1A-203, 1B-201, 1C-206, 1D-204, 1D-208]}, goal: 1A-212, floor: 2, note: 'university, from the upper floor'}
+  - {kind: ids, floors: [1, 2], at: 1, goal: 1A-212, floor: 2, note: 'university, nothing seen yet'}
+  - {kind: ids, floors: [1, 2], at: 1, seen: {1: [1A-101, 1A-104, 1B-102, 1C-107, 1D-103.A, 1D-105]}, goal: 1B-207, floor: 2, note: 'university, from the ground floor'}
+  - {kind: ids, floors: [1, 2], at: 2, seen: {2: [1A-203, 1B-201, 1C-206, 1D-204, 1D-208]}, goal: 1B-207, floor: 2, note: 'university, from the upper floor'}
+  - {kind: ids, floors: [1, 2], at: 1, goal: 1B-207, floor: 2, note: 'university, nothing seen yet'}
+  - {kind: ids, floors: [1, 2], at: 1, seen: {1: [1A-101, 1A-104, 1B-102, 1C-107, 1D-103.A, 1D-105]}, goal: 1C-201, floor: 2, note: 'university, from the ground floor'}
+  - {kind: ids, floors: [1, 2], at: 2, seen: {2: [1A-203, 1B-201, 1C-206, 1D-204, 1D-208]}, goal: 1C-201, floor: 2, note: 'university, from the upper floor'}
+  - {kind: ids, floors: [1, 2], at: 1, goal: 1C-201, floor: 2, note: 'university, nothing seen yet'}
+  - {kind: ids, floors: [1, 2], at: 1, seen: {1: [1A-101, 1A-104, 1B-102, 1C-107, 1D-103.A, 1D-105]}, goal: 1C-210, floor: 2, note: 'university, from the ground floor'}
+  - {kind: ids, floors: [1, 2], at: 2, seen: {2: [1A-203, 1B-201, 1C-206, 1D-204, 1D-208]}, goal: 1C-210, floor: 2, note: 'university, from the upper floor'}
+  - {kind: ids, floors: [1, 2], at: 1, goal: 1C-210, floor: 2, note: 'university, nothing seen yet'}
+  - {kind: ids, floors: [1, 2], at: 1, seen: {1: [1A-101, 1A-104, 1B-102, 1C-107, 1D-103.A, 1D-105]}, goal: 1D-202, floor: 2, note: 'university, from the ground floor'}
+  - {kind: ids, floors: [1, 2], at: 2, seen: {2: [1A-203, 1B-201, 1C-206, 1D-204, 1D-208]}, goal: 1D-202, floor: 2, note: 'university, from the upper floor'}
+  - {kind: ids, floors: [1, 2], at: 1, goal: 1D-202, floor: 2, note: 'university, nothing seen yet'}
+  - {kind: ids, floors: [1, 2], at: 1, seen: {1: [1A-101, 1A-104, 1B-102, 1C-107, 1D-103.A, 1D-105]}, goal: 1D-205, floor: 2, note: 'university, from the ground floor'}
+  - {kind: ids, floors: [1, 2], at: 2, seen: {2: [1A-203, 1B-201, 1C-206, 1D-204, 1D-208]}, goal: 1D-205, floor: 2, note: 'university, from the upper floor'}
+  - {kind: ids, floors: [1, 2], at: 1, goal: 1D-205, floor: 2, note: 'university, nothing seen yet'}
+  - {kind: ids, floors: [1, 2], at: 1, seen: {1: [1A-101, 1A-104, 1B-102, 1C-107, 1D-103.A, 1D-105]}, goal: 1D-208, floor: 2, note: 'university, from the ground floor'}
+  - {kind: ids, floors: [1, 2], at: 2, seen: {2: [1A-203, 1B-201, 1C-206, 1D-204, 1D-208]}, goal: 1D-208, floor: 2, note: 'university, from the upper floor'}
+  - {kind: ids, floors: [1, 2], at: 1, goal: 1D-208, floor: 2, note: 'university, nothing seen yet'}
+  - {kind: ids, floors: [1, 2, 3, 4, 5], at: 1, seen: {1: ['1101', '1104', '1203', '1302']}, goal: '4205', floor: 4, note: thousands}
+  - {kind: ids, floors: [1, 2, 3, 4, 5], at: 1, goal: '4205', floor: 4, note: 'thousands, nothing seen'}
+  - {kind: ids, floors: [1, 2, 3, 4, 5], at: 5, seen: {5: ['5101', '5214']}, goal: '2310', floor: 2}
+  - {kind: ids, floors: [1, 2, 3], at: 1, goal: 1A-203, floor: 2, note: 'block-hundreds, nothing seen'}
+  - {kind: ids, floors: [1, 2, 3], at: 1, seen: {1: [1A-101, 1B-110]}, goal: 1A-203, floor: 2}
+  - {kind: ids, floors: [1, 2, 3], at: 1, goal: B2-14, floor: 2, note: 'block-floor, nothing seen'}
+  - {kind: ids, floors: [1, 2, 3], at: 3, seen: {3: [A3-2, B3-7, C3-11]}, goal: B2-14, floor: 2}
+  - {kind: ids, floors: [1, 2, 3, 4], at: 1, seen: {1: [A1-2, B1-14]}, goal: C4-3, floor: 4}
+  - {kind: ids, floors: [1, 2, 3], at: 1, goal: '2.14', floor: 2, note: 'floor-dot, nothing seen'}
+  - {kind: ids, floors: [1, 2, 3], at: 1, seen: {1: ['1.01', '1.12']}, goal: '3.02', floor: 3}
+  - {kind: ids, floors: [1, 2, 3], at: 1, seen: {1: ['101', '114', '132']}, goal: '214', floor: 2}
+  - {kind: ids, floors: [0, 1, 2], at: 0, seen: {0: ['001', '014']}, goal: '105', floor: 1, note: a ground floor 0}
+  - {kind: ids, floors: [0, 1, 2], at: 0, goal: '214', floor: 2, note: 'a ground floor 0, nothing seen'}
+  - {kind: ids, floors: [5, 6, 7], at: 5, seen: {5: [45-501, 45-517]}, goal: 45-621, floor: 6, note: building prefix}
+  - {kind: signs, floors: [1, 2], at: 1, seen: {1: ['1', '2', '17', '33']}, signs: {1: ['Level 2: Rooms 41-80']}, goal: '57', floor: 2}
+  - {kind: signs, floors: [1, 2], at: 1, signs: {1: ['Floor 1: Rooms 1-40. Floor 2: Rooms 41-80.']}, goal: '57', floor: 2}
+  - {kind: signs, floors: [1, 2], at: 2, signs: {2: ['Floor 1: Rooms 1-40. Floor 2: Rooms 41-80.']}, goal: '12', floor: 1}
+  - {kind: signs, floors: [1, 2], at: 1, signs: {1: ['2F: Rooms 41-80']}, goal: '57', floor: 2}
+  - {kind: signs, floors: [1, 2], at: 1, signs: {1: [Rooms 41-80 upstairs]}, goal: '57', floor: 2}
+  - {kind: signs, floors: [1, 2], at: 2, signs: {2: [Rooms 1-40 downstairs]}, goal: '12', floor: 1}
+  - {kind: signs, floors: [1, 2, 3], at: 1, signs: {1: ['1st floor: 1-40', '2nd floor: 41-80', '3rd floor: 81-120']}, goal: '57', floor: 2}
+  - {kind: signs, floors: [0, 1, 2], at: 2, signs: {2: ['Ground floor: Rooms 1-40']}, goal: '12', floor: 0}
+  - {kind: signs, floors: [1, 2, 3], at: 1, signs: {1: ["Étage 3 : salles 81 à 120"]}, goal: "95", floor: 3, note: "French; \"81-120\" without spaces reads as room 120 of block 81, as 4-108 does"}
+  - {kind: signs, floors: [1, 2, 3], at: 1, signs: {1: ['Level 1: A-1 to A-15. Level 2: A-16 to A-30. Level 3: A-31 to A-45.']}, goal: A-17, floor: 2}
+  - {kind: signs, floors: [1, 2, 3, 4], at: 1, signs: {1: ['Floor 3: Rooms 300-360']}, goal: '317', floor: 3, note: a sign agrees with the id}
+  - {kind: signs, floors: [1, 2, 3], at: 1, signs: {1: ['Floor 2: 1A-201 to 1D-208']}, goal: 1D-208, floor: 2}
+  - {kind: signs, floors: [1, 2], at: 2, signs: {2: ['Floor 1: 1A-101 to 1D-110']}, goal: 1D-103.C, floor: 1}

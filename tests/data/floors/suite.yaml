@@ -1,0 +1,532 @@
+# The floor of goals in the multi-floor suite's buildings: ids and directories.
+# Written by benchmarks/floor_reading.py --rebuild; do not edit.
+format: signnav-floors/1
+cases:
+  - {building: mf-h-lift, kind: ids, floors: [1, 2, 3, 4], at: 1, seen: {1: ['134', '108', '121', '143', '114', '128']}, goal: '108', floor: 1}
+  - {building: mf-h-lift, kind: ids, floors: [1, 2, 3, 4], at: 3, seen: {3: ['339', '341', '311', '307', '302', '320']}, goal: '401', floor: 4}
+  - {building: mf-h-lift, kind: ids, floors: [1, 2, 3, 4], at: 2, seen: {2: ['204', '208', '247', '241', '232', '212']}, goal: '216', floor: 2}
+  - {building: mf-h-lift, kind: ids, floors: [1, 2, 3, 4], at: 3, seen: {3: ['346', '303', '320', '305', '345', '306']}, goal: '439', floor: 4}
+  - {building: mf-h-lift, kind: ids, floors: [1, 2, 3, 4], at: 3, seen: {3: ['326', '316', '318', '333', '339', '334']}, goal: '113', floor: 1}
+  - {building: mf-h-lift, kind: ids, floors: [1, 2, 3, 4], at: 1, seen: {1: ['111', '133', '120', '132', '105', '118']}, goal: '132', floor: 1}
+  - {building: mf-h-lift, kind: ids, floors: [1, 2, 3, 4], at: 4, seen: {4: ['431', '447', '415', '414', '427', '403']}, goal: '304', floor: 3}
+  - {building: mf-h-lift, kind: ids, floors: [1, 2, 3, 4], at: 1, seen: {1: ['112', '145', '127', '114', '110', '103']}, goal: '434', floor: 4}
+  - {building: mf-h-lift, kind: ids, floors: [1, 2, 3, 4], at: 1, seen: {1: ['134', '135', '115', '141', '121', '101']}, goal: '116', floor: 1}
+  - {building: mf-h-lift, kind: ids, floors: [1, 2, 3, 4], at: 2, seen: {2: ['227', '213', '204', '207', '220', '217']}, goal: '105', floor: 1}
+  - {building: mf-h-lift, kind: ids, floors: [1, 2, 3, 4], at: 1, seen: {1: ['129', '135', '131', '127', '125', '116']}, goal: '221', floor: 2}
+  - {building: mf-h-lift, kind: ids, floors: [1, 2, 3, 4], at: 2, seen: {2: ['218', '205', '201', '220', '202', '217']}, goal: '431', floor: 4}
+  - {building: mf-h-lift, kind: ids, floors: [1, 2, 3, 4], at: 4, seen: {4: ['434', '403', '406', '414', '447', '421']}, goal: '246', floor: 2}
+  - {building: mf-h-lift, kind: ids, floors: [1, 2, 3, 4], at: 1, seen: {1: ['106', '122', '128', '125', '116', '144']}, goal: '327', floor: 3}
+  - {building: mf-h-lift, kind: ids, floors: [1, 2, 3, 4], at: 4, seen: {4: ['429', '402', '428', '425', '417', '443']}, goal: '314', floor: 3}
+  - {building: mf-h-lift, kind: ids, floors: [1, 2, 3, 4], at: 4, seen: {4: ['417', '427', '447', '423', '425', '443']}, goal: '145', floor: 1}
+  - {building: mf-h-lift, kind: ids, floors: [1, 2, 3, 4], at: 4, seen: {4: ['429', '433', '413', '412', '417', '404']}, goal: '205', floor: 2}
+  - {building: mf-h-lift, kind: ids, floors: [1, 2, 3, 4], at: 4, seen: {4: ['401', '420', '411', '413', '428', '446']}, goal: '445', floor: 4}
+  - {building: mf-h-lift, kind: ids, floors: [1, 2, 3, 4], at: 2, seen: {2: ['208', '232', '214', '239', '211', '226']}, goal: '402', floor: 4}
+  - {building: mf-h-lift, kind: ids, floors: [1, 2, 3, 4], at: 2, seen: {2: ['239', '227', '225', '216', '235', '210']}, goal: '222', floor: 2}
+  - {building: mf-h-lift, kind: ids, floors: [1, 2, 3, 4], at: 1, seen: {1: ['102', '125', '127', '126', '116', '121']}, goal: '416', floor: 4}
+  - {building: mf-h-lift, kind: ids, floors: [1, 2, 3, 4], at: 4, seen: {4: ['404', '426', '402', '410', '418', '414']}, goal: '331', floor: 3}
+  - {building: mf-h-lift, kind: ids, floors: [1, 2, 3, 4], at: 2, seen: {2: ['216', '206', '229', '213', '244', '202']}, goal: '101', floor: 1}
+  - {building: mf-h-lift, kind: ids, floors: [1, 2, 3, 4], at: 2, seen: {2: ['205', '246', '224', '233', '206', '237']}, goal: '443', floor: 4}
+  - {building: mf-h-lift, kind: bare, floors: [1, 2, 3, 4], at: 4, goal: '228', floor: 2}
+  - {building: mf-h-lift, kind: bare, floors: [1, 2, 3, 4], at: 3, goal: '403', floor: 4}
+  - {building: mf-h-lift, kind: bare, floors: [1, 2, 3, 4], at: 2, goal: '222', floor: 2}
+  - {building: mf-h-lift, kind: bare, floors: [1, 2, 3, 4], at: 4, goal: '311', floor: 3}
+  - {building: mf-h-lift, kind: bare, floors: [1, 2, 3, 4], at: 3, goal: '317', floor: 3}
+  - {building: mf-h-lift, kind: bare, floors: [1, 2, 3, 4], at: 3, goal: '215', floor: 2}
+  - {building: mf-h-lift, kind: bare, floors: [1, 2, 3, 4], at: 3, goal: '306', floor: 3}
+  - {building: mf-h-lift, kind: bare, floors: [1, 2, 3, 4], at: 4, goal: '305', floor: 3}
+  - {building: mf-h-lift, kind: bare, floors: [1, 2, 3, 4], at: 4, goal: '106', floor: 1}
+  - {building: mf-h-lift, kind: bare, floors: [1, 2, 3, 4], at: 4, goal: '231', floor: 2}
+  - {building: mf-h-lift, kind: bare, floors: [1, 2, 3, 4], at: 4, goal: '431', floor: 4}
+  - {building: mf-h-lift, kind: bare, floors: [1, 2, 3, 4], at: 1, goal: '328', floor: 3}
+  - {building: mf-h-lift, kind: signs, floors: [1, 2, 3, 4], at: 4, signs: {4: ['Floor 1: Rooms 101-147. Floor 2: Rooms 201-247. Floor 3: Rooms 301-347. Floor 4: Rooms 401-447.']}, goal: '215', floor: 2}
+  - {building: mf-h-lift, kind: signs, floors: [1, 2, 3, 4], at: 4, signs: {4: ['Floor 1: Rooms 101-147. Floor 2: Rooms 201-247. Floor 3: Rooms 301-347. Floor 4: Rooms 401-447.']}, goal: '243', floor: 2}
+  - {building: mf-h-lift, kind: signs, floors: [1, 2, 3, 4], at: 2, signs: {2: ['Floor 1: Rooms 101-147. Floor 2: Rooms 201-247. Floor 3: Rooms 301-347. Floor 4: Rooms 401-447.']}, goal: '246', floor: 2}
+  - {building: mf-h-lift, kind: signs, floors: [1, 2, 3, 4], at: 4, signs: {4: ['Floor 1: Rooms 101-147. Floor 2: Rooms 201-247. Floor 3: Rooms 301-347. Floor 4: Rooms 401-447.']}, goal: '104', floor: 1}
+  - {building: mf-h-lift, kind: signs, floors: [1, 2, 3, 4], at: 4, signs: {4: ['Floor 1: Rooms 101-147. Floor 2: Rooms 201-247. Floor 3: Rooms 301-347. Floor 4: Rooms 401-447.']}, goal: '239', floor: 2}
+  - {building: mf-h-lift, kind: signs, floors: [1, 2, 3, 4], at: 4, signs: {4: ['Floor 1: Rooms 101-147. Floor 2: Rooms 201-247. Floor 3: Rooms 301-347. Floor 4: Rooms 401-447.']}, goal: '446', floor: 4}
+  - {building: mf-h-lift, kind: signs, floors: [1, 2, 3, 4], at: 4, signs: {4: ['Floor 1: Rooms 101-147. Floor 2: Rooms 201-247. Floor 3: Rooms 301-347. Floor 4: Rooms 401-447.']}, goal: '320', floor: 3}
+  - {building: mf-h-lift, kind: signs, floors: [1, 2, 3, 4], at: 3, signs: {3: ['Floor 1: Rooms 101-147. Floor 2: Rooms 201-247. Floor 3: Rooms 301-347. Floor 4: Rooms 401-447.']}, goal: '207', floor: 2}
+  - {building: mf-h-lift, kind: signs, floors: [1, 2, 3, 4], at: 2, signs: {2: ['Floor 1: Rooms 101-147. Floor 2: Rooms 201-247. Floor 3: Rooms 301-347. Floor 4: Rooms 401-447.']}, goal: '116', floor: 1}
+  - {building: mf-h-lift, kind: signs, floors: [1, 2, 3, 4], at: 3, signs: {3: ['Floor 1: Rooms 101-147. Floor 2: Rooms 201-247. Floor 3: Rooms 301-347. Floor 4: Rooms 401-447.']}, goal: '307', floor: 3}
+  - {building: mf-h-lift, kind: signs, floors: [1, 2, 3, 4], at: 4, signs: {4: ['Floor 1: Rooms 101-147. Floor 2: Rooms 201-247. Floor 3: Rooms 301-347. Floor 4: Rooms 401-447.']}, goal: '412', floor: 4}
+  - {building: mf-h-lift, kind: signs, floors: [1, 2, 3, 4], at: 2, signs: {2: ['Floor 1: Rooms 101-147. Floor 2: Rooms 201-247. Floor 3: Rooms 301-347. Floor 4: Rooms 401-447.']}, goal: '103', floor: 1}
+  - {building: mf-ladder-stairs, kind: ids, floors: [1, 2, 3], at: 1, seen: {1: ['1103', '1125', '1203', '1128', '1215', '1220']}, goal: '2103', floor: 2}
+  - {building: mf-ladder-stairs, kind: ids, floors: [1, 2, 3], at: 2, seen: {2: ['2101', '2228', '2212', '2204', '2210', '2106']}, goal: '2127', floor: 2}
+  - {building: mf-ladder-stairs, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: ['3212', '3103', '3203', '3205', '3107', '3127']}, goal: '2106', floor: 2}
+  - {building: mf-ladder-stairs, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: ['3210', '3215', '3130', '3116', '3205', '3208']}, goal: '3204', floor: 3}
+  - {building: mf-ladder-stairs, kind: ids, floors: [1, 2, 3], at: 1, seen: {1: ['1219', '1205', '1110', '1208', '1129', '1209']}, goal: '2125', floor: 2}
+  - {building: mf-ladder-stairs, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: ['3125', '3221', '3210', '3103', '3205', '3204']}, goal: '2222', floor: 2}
+  - {building: mf-ladder-stairs, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: ['3216', '3214', '3127', '3205', '3126', '3105']}, goal: '2223', floor: 2}
+  - {building: mf-ladder-stairs, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: ['3219', '3221', '3114', '3210', '3121', '3402']}, goal: '1126', floor: 1}
+  - {building: mf-ladder-stairs, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: ['3116', '3203', '3204', '3127', '3205', '3202']}, goal: '2115', floor: 2}
+  - {building: mf-ladder-stairs, kind: ids, floors: [1, 2, 3], at: 1, seen: {1: ['1119', '1104', '1109', '1213', '1103', '1121']}, goal: '2216', floor: 2}
+  - {building: mf-ladder-stairs, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: ['3127', '3228', '3205', '3105', '3215', '3115']}, goal: '1209', floor: 1}
+  - {building: mf-ladder-stairs, kind: ids, floors: [1, 2, 3], at: 1, seen: {1: ['1121', '1222', '1111', '1225', '1221', '1208']}, goal: '1219', floor: 1}
+  - {building: mf-ladder-stairs, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: ['3202', '3228', '3214', '3212', '3217', '3107']}, goal: '1106', floor: 1}
+  - {building: mf-ladder-stairs, kind: ids, floors: [1, 2, 3], at: 2, seen: {2: ['2204', '2106', '2222', '2110', '2216', '2203']}, goal: '1216', floor: 1}
+  - {building: mf-ladder-stairs, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: ['3216', '3111', '3120', '3129', '3217', '3115']}, goal: '3213', floor: 3}
+  - {building: mf-ladder-stairs, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: ['3112', '3201', '3225', '3109', '3203', '3221']}, goal: '2227', floor: 2}
+  - {building: mf-ladder-stairs, kind: ids, floors: [1, 2, 3], at: 1, seen: {1: ['1126', '1205', '1228', '1201', '1203', '1103']}, goal: '1213', floor: 1}
+  - {building: mf-ladder-stairs, kind: ids, floors: [1, 2, 3], at: 2, seen: {2: ['2105', '2228', '2213', '2202', '2222', '2218']}, goal: '1215', floor: 1}
+  - {building: mf-ladder-stairs, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: ['3228', '3107', '3128', '3119', '3115', '3209']}, goal: '2116', floor: 2}
+  - {building: mf-ladder-stairs, kind: ids, floors: [1, 2, 3], at: 2, seen: {2: ['2120', '2205', '2217', '2202', '2103', '2130']}, goal: '3202', floor: 3}
+  - {building: mf-ladder-stairs, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: ['3402', '3228', '3215', '3129', '3226', '3211']}, goal: '1206', floor: 1}
+  - {building: mf-ladder-stairs, kind: ids, floors: [1, 2, 3], at: 2, seen: {2: ['2214', '2221', '2106', '2127', '2210', '2116']}, goal: '3104', floor: 3}
+  - {building: mf-ladder-stairs, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: ['3121', '3128', '3106', '3125', '3215', '3219']}, goal: '1121', floor: 1}
+  - {building: mf-ladder-stairs, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: ['3106', '3128', '3105', '3113', '3118', '3205']}, goal: '3402', floor: 3}
+  - {building: mf-ladder-stairs, kind: bare, floors: [1, 2, 3], at: 3, goal: '2209', floor: 2}
+  - {building: mf-ladder-stairs, kind: bare, floors: [1, 2, 3], at: 3, goal: '1127', floor: 1}
+  - {building: mf-ladder-stairs, kind: bare, floors: [1, 2, 3], at: 1, goal: '1402', floor: 1}
+  - {building: mf-ladder-stairs, kind: bare, floors: [1, 2, 3], at: 2, goal: '3118', floor: 3}
+  - {building: mf-ladder-stairs, kind: bare, floors: [1, 2, 3], at: 2, goal: '2125', floor: 2}
+  - {building: mf-ladder-stairs, kind: bare, floors: [1, 2, 3], at: 1, goal: '2201', floor: 2}
+  - {building: mf-ladder-stairs, kind: bare, floors: [1, 2, 3], at: 1, goal: '3201', floor: 3}
+  - {building: mf-ladder-stairs, kind: bare, floors: [1, 2, 3], at: 1, goal: '1208', floor: 1}
+  - {building: mf-ladder-stairs, kind: bare, floors: [1, 2, 3], at: 3, goal: '2129', floor: 2}
+  - {building: mf-ladder-stairs, kind: bare, floors: [1, 2, 3], at: 1, goal: '2227', floor: 2}
+  - {building: mf-ladder-stairs, kind: bare, floors: [1, 2, 3], at: 2, goal: '1220', floor: 1}
+  - {building: mf-ladder-stairs, kind: bare, floors: [1, 2, 3], at: 2, goal: '3112', floor: 3}
+  - {building: mf-office-tower, kind: ids, floors: [1, 2, 3, 4, 5, 6], at: 6, seen: {6: ['608', '653', '620', '627', '621', '622']}, goal: '108', floor: 1}
+  - {building: mf-office-tower, kind: ids, floors: [1, 2, 3, 4, 5, 6], at: 1, seen: {1: ['139', '101', '134', '116', '147', '132']}, goal: '328', floor: 3}
+  - {building: mf-office-tower, kind: ids, floors: [1, 2, 3, 4, 5, 6], at: 3, seen: {3: ['345', '353', '337', '315', '340', '343']}, goal: '538', floor: 5}
+  - {building: mf-office-tower, kind: ids, floors: [1, 2, 3, 4, 5, 6], at: 2, seen: {2: ['203', '232', '233', '213', '219', '259']}, goal: '325', floor: 3}
+  - {building: mf-office-tower, kind: ids, floors: [1, 2, 3, 4, 5, 6], at: 2, seen: {2: ['231', '214', '237', '202', '239', '260']}, goal: '135', floor: 1}
+  - {building: mf-office-tower, kind: ids, floors: [1, 2, 3, 4, 5, 6], at: 1, seen: {1: ['124', '130', '150', '107', '111', '112']}, goal: '131', floor: 1}
+  - {building: mf-office-tower, kind: ids, floors: [1, 2, 3, 4, 5, 6], at: 1, seen: {1: ['159', '154', '136', '116', '139', '101']}, goal: '128', floor: 1}
+  - {building: mf-office-tower, kind: ids, floors: [1, 2, 3, 4, 5, 6], at: 6, seen: {6: ['641', '634', '625', '618', '646', '659']}, goal: '419', floor: 4}
+  - {building: mf-office-tower, kind: ids, floors: [1, 2, 3, 4, 5, 6], at: 3, seen: {3: ['325', '338', '319', '339', '318', '314']}, goal: '343', floor: 3}
+  - {building: mf-office-tower, kind: ids, floors: [1, 2, 3, 4, 5, 6], at: 3, seen: {3: ['320', '329', '335', '307', '313', '328']}, goal: '152', floor: 1}
+  - {building: mf-office-tower, kind: ids, floors: [1, 2, 3, 4, 5, 6], at: 2, seen: {2: ['204', '211', '228', '259', '218', '219']}, goal: '427', floor: 4}
+  - {building: mf-office-tower, kind: ids, floors: [1, 2, 3, 4, 5, 6], at: 1, seen: {1: ['117', '113', '144', '150', '122', '115']}, goal: '224', floor: 2}
+  - {building: mf-office-tower, kind: ids, floors: [1, 2, 3, 4, 5, 6], at: 3, seen: {3: ['359', '341', '313', '344', '310', '303']}, goal: '640', floor: 6}
+  - {building: mf-office-tower, kind: ids, floors: [1, 2, 3, 4, 5, 6], at: 4, seen: {4: ['422', '433', '413', '418', '423', '448']}, goal: '317', floor: 3}
+  - {building: mf-office-tower, kind: ids, floors: [1, 2, 3, 4, 5, 6], at: 2, seen: {2: ['242', '201', '247', '204', '246', '250']}, goal: '428', floor: 4}
+  - {building: mf-office-tower, kind: ids, floors: [1, 2, 3, 4, 5, 6], at: 6, seen: {6: ['624', '632', '616', '610', '647', '613']}, goal: '220', floor: 2}
+  - {building: mf-office-tower, kind: ids, floors: [1, 2, 3, 4, 5, 6], at: 5, seen: {5: ['552', '548', '537', '514', '523', '546']}, goal: '211', floor: 2}
+  - {building: mf-office-tower, kind: ids, floors: [1, 2, 3, 4, 5, 6], at: 1, seen: {1: ['118', '127', '152', '139', '156', '131']}, goal: '240', floor: 2}
+  - {building: mf-office-tower, kind: ids, floors: [1, 2, 3, 4, 5, 6], at: 5, seen: {5: ['546', '540', '531', '539', '530', '550']}, goal: '302', floor: 3}
+  - {building: mf-office-tower, kind: ids, floors: [1, 2, 3, 4, 5, 6], at: 2, seen: {2: ['207', '252', '201', '242', '234', '260']}, goal: '619', floor: 6}
+  - {building: mf-office-tower, kind: ids, floors: [1, 2, 3, 4, 5, 6], at: 6, seen: {6: ['633', '641', '644', '640', '621', '626']}, goal: '407', floor: 4}
+  - {building: mf-office-tower, kind: ids, floors: [1, 2, 3, 4, 5, 6], at: 6, seen: {6: ['616', '654', '653', '658', '615', '638']}, goal: '541', floor: 5}
+  - {building: mf-office-tower, kind: ids, floors: [1, 2, 3, 4, 5, 6], at: 1, seen: {1: ['149', '157', '137', '114', '110', '103']}, goal: '456', floor: 4}
+  - {building: mf-office-tower, kind: ids, floors: [1, 2, 3, 4, 5, 6], at: 1, seen: {1: ['146', '141', '112', '154', '102', '125']}, goal: '422', floor: 4}
+  - {building: mf-office-tower, kind: bare, floors: [1, 2, 3, 4, 5, 6], at: 6, goal: '133', floor: 1}
+  - {building: mf-office-tower, kind: bare, floors: [1, 2, 3, 4, 5, 6], at: 5, goal: '510', floor: 5}
+  - {building: mf-office-tower, kind: bare, floors: [1, 2, 3, 4, 5, 6], at: 6, goal: '603', floor: 6}
+  - {building: mf-office-tower, kind: bare, floors: [1, 2, 3, 4, 5, 6], at: 5, goal: '218', floor: 2}
+  - {building: mf-office-tower, kind: bare, floors: [1, 2, 3, 4, 5, 6], at: 2, goal: '208', floor: 2}
+  - {building: mf-office-tower, kind: bare, floors: [1, 2, 3, 4, 5, 6], at: 6, goal: '447', floor: 4}
+  - {building: mf-office-tower, kind: bare, floors: [1, 2, 3, 4, 5, 6], at: 2, goal: '334', floor: 3}
+  - {building: mf-office-tower, kind: bare, floors: [1, 2, 3, 4, 5, 6], at: 6, goal: '104', floor: 1}
+  - {building: mf-office-tower, kind: bare, floors: [1, 2, 3, 4, 5, 6], at: 2, goal: '523', floor: 5}
+  - {building: mf-office-tower, kind: bare, floors: [1, 2, 3, 4, 5, 6], at: 4, goal: '156', floor: 1}
+  - {building: mf-office-tower, kind: bare, floors: [1, 2, 3, 4, 5, 6], at: 2, goal: '513', floor: 5}
+  - {building: mf-office-tower, kind: bare, floors: [1, 2, 3, 4, 5, 6], at: 5, goal: '435', floor: 4}
+  - {building: mf-office-tower, kind: signs, floors: [1, 2, 3, 4, 5, 6], at: 4, signs: {4: ['Floor 1: Rooms 101-160. Floor 2: Rooms 201-260. Floor 3: Rooms 301-360. Floor 4: Rooms 401-460. Floor 5: Rooms 501-560. Floor 6: Rooms 601-660.']}, goal: '209', floor: 2}
+  - {building: mf-office-tower, kind: signs, floors: [1, 2, 3, 4, 5, 6], at: 1, signs: {1: ['Floor 1: Rooms 101-160. Floor 2: Rooms 201-260. Floor 3: Rooms 301-360. Floor 4: Rooms 401-460. Floor 5: Rooms 501-560. Floor 6: Rooms 601-660.']}, goal: '140', floor: 1}
+  - {building: mf-office-tower, kind: signs, floors: [1, 2, 3, 4, 5, 6], at: 6, signs: {6: ['Floor 1: Rooms 101-160. Floor 2: Rooms 201-260. Floor 3: Rooms 301-360. Floor 4: Rooms 401-460. Floor 5: Rooms 501-560. Floor 6: Rooms 601-660.']}, goal: '628', floor: 6}
+  - {building: mf-office-tower, kind: signs, floors: [1, 2, 3, 4, 5, 6], at: 5, signs: {5: ['Floor 1: Rooms 101-160. Floor 2: Rooms 201-260. Floor 3: Rooms 301-360. Floor 4: Rooms 401-460. Floor 5: Rooms 501-560. Floor 6: Rooms 601-660.']}, goal: '617', floor: 6}
+  - {building: mf-office-tower, kind: signs, floors: [1, 2, 3, 4, 5, 6], at: 4, signs: {4: ['Floor 1: Rooms 101-160. Floor 2: Rooms 201-260. Floor 3: Rooms 301-360. Floor 4: Rooms 401-460. Floor 5: Rooms 501-560. Floor 6: Rooms 601-660.']}, goal: '247', floor: 2}
+  - {building: mf-office-tower, kind: signs, floors: [1, 2, 3, 4, 5, 6], at: 4, signs: {4: ['Floor 1: Rooms 101-160. Floor 2: Rooms 201-260. Floor 3: Rooms 301-360. Floor 4: Rooms 401-460. Floor 5: Rooms 501-560. Floor 6: Rooms 601-660.']}, goal: '121', floor: 1}
+  - {building: mf-office-tower, kind: signs, floors: [1, 2, 3, 4, 5, 6], at: 5, signs: {5: ['Floor 1: Rooms 101-160. Floor 2: Rooms 201-260. Floor 3: Rooms 301-360. Floor 4: Rooms 401-460. Floor 5: Rooms 501-560. Floor 6: Rooms 601-660.']}, goal: '251', floor: 2}
+  - {building: mf-office-tower, kind: signs, floors: [1, 2, 3, 4, 5, 6], at: 5, signs: {5: ['Floor 1: Rooms 101-160. Floor 2: Rooms 201-260. Floor 3: Rooms 301-360. Floor 4: Rooms 401-460. Floor 5: Rooms 501-560. Floor 6: Rooms 601-660.']}, goal: '630', floor: 6}
+  - {building: mf-office-tower, kind: signs, floors: [1, 2, 3, 4, 5, 6], at: 1, signs: {1: ['Floor 1: Rooms 101-160. Floor 2: Rooms 201-260. Floor 3: Rooms 301-360. Floor 4: Rooms 401-460. Floor 5: Rooms 501-560. Floor 6: Rooms 601-660.']}, goal: '227', floor: 2}
+  - {building: mf-office-tower, kind: signs, floors: [1, 2, 3, 4, 5, 6], at: 6, signs: {6: ['Floor 1: Rooms 101-160. Floor 2: Rooms 201-260. Floor 3: Rooms 301-360. Floor 4: Rooms 401-460. Floor 5: Rooms 501-560. Floor 6: Rooms 601-660.']}, goal: '257', floor: 2}
+  - {building: mf-office-tower, kind: signs, floors: [1, 2, 3, 4, 5, 6], at: 5, signs: {5: ['Floor 1: Rooms 101-160. Floor 2: Rooms 201-260. Floor 3: Rooms 301-360. Floor 4: Rooms 401-460. Floor 5: Rooms 501-560. Floor 6: Rooms 601-660.']}, goal: '238', floor: 2}
+  - {building: mf-office-tower, kind: signs, floors: [1, 2, 3, 4, 5, 6], at: 1, signs: {1: ['Floor 1: Rooms 101-160. Floor 2: Rooms 201-260. Floor 3: Rooms 301-360. Floor 4: Rooms 401-460. Floor 5: Rooms 501-560. Floor 6: Rooms 601-660.']}, goal: '336', floor: 3}
+  - {building: mf-u-both, kind: ids, floors: [1, 2], at: 1, seen: {1: ['1118', '1106', '1315', '1301', '1208', '1210']}, goal: '1112', floor: 1}
+  - {building: mf-u-both, kind: ids, floors: [1, 2], at: 2, seen: {2: ['2315', '2312', '2309', '2310', '2308', '2311']}, goal: '2316', floor: 2}
+  - {building: mf-u-both, kind: ids, floors: [1, 2], at: 1, seen: {1: ['1303', '1210', '1312', '1313', '1116', '1202']}, goal: '2209', floor: 2}
+  - {building: mf-u-both, kind: ids, floors: [1, 2], at: 2, seen: {2: ['2117', '2109', '2107', '2214', '2215', '2101']}, goal: '2211', floor: 2}
+  - {building: mf-u-both, kind: ids, floors: [1, 2], at: 2, seen: {2: ['2310', '2204', '2302', '2107', '2215', '2318']}, goal: '2318', floor: 2}
+  - {building: mf-u-both, kind: ids, floors: [1, 2], at: 1, seen: {1: ['1102', '1202', '1111', '1101', '1312', '1313']}, goal: '1311', floor: 1}
+  - {building: mf-u-both, kind: ids, floors: [1, 2], at: 2, seen: {2: ['2210', '2315', '2113', '2305', '2217', '2301']}, goal: '1316', floor: 1}
+  - {building: mf-u-both, kind: ids, floors: [1, 2], at: 2, seen: {2: ['2107', '2206', '2317', '2217', '2210', '2111']}, goal: '2309', floor: 2}
+  - {building: mf-u-both, kind: ids, floors: [1, 2], at: 2, seen: {2: ['2112', '2306', '2208', '2101', '2311', '2102']}, goal: '2301', floor: 2}
+  - {building: mf-u-both, kind: ids, floors: [1, 2], at: 1, seen: {1: ['1216', '1217', '1106', '1304', '1202', '1305']}, goal: '1111', floor: 1}
+  - {building: mf-u-both, kind: ids, floors: [1, 2], at: 2, seen: {2: ['2216', '2104', '2109', '2208', '2211', '2106']}, goal: '1309', floor: 1}
+  - {building: mf-u-both, kind: ids, floors: [1, 2], at: 2, seen: {2: ['2116', '2211', '2118', '2310', '2105', '2317']}, goal: '2106', floor: 2}
+  - {building: mf-u-both, kind: ids, floors: [1, 2], at: 2, seen: {2: ['2208', '2214', '2213', '2308', '2315', '2101']}, goal: '2111', floor: 2}
+  - {building: mf-u-both, kind: ids, floors: [1, 2], at: 2, seen: {2: ['2111', '2214', '2114', '2303', '2306', '2208']}, goal: '2202', floor: 2}
+  - {building: mf-u-both, kind: ids, floors: [1, 2], at: 2, seen: {2: ['2111', '2211', '2102', '2116', '2216', '2114']}, goal: '2117', floor: 2}
+  - {building: mf-u-both, kind: ids, floors: [1, 2], at: 1, seen: {1: ['1315', '1218', '1113', '1305', '1309', '1313']}, goal: '1305', floor: 1}
+  - {building: mf-u-both, kind: ids, floors: [1, 2], at: 2, seen: {2: ['2107', '2207', '2108', '2116', '2209', '2310']}, goal: '1102', floor: 1}
+  - {building: mf-u-both, kind: ids, floors: [1, 2], at: 2, seen: {2: ['2302', '2213', '2105', '2214', '2112', '2202']}, goal: '2302', floor: 2}
+  - {building: mf-u-both, kind: ids, floors: [1, 2], at: 1, seen: {1: ['1310', '1315', '1217', '1316', '1112', '1317']}, goal: '1117', floor: 1}
+  - {building: mf-u-both, kind: ids, floors: [1, 2], at: 2, seen: {2: ['2311', '2107', '2207', '2312', '2101', '2303']}, goal: '1301', floor: 1}
+  - {building: mf-u-both, kind: ids, floors: [1, 2], at: 1, seen: {1: ['1102', '1209', '1213', '1308', '1310', '1111']}, goal: '1211', floor: 1}
+  - {building: mf-u-both, kind: ids, floors: [1, 2], at: 2, seen: {2: ['2305', '2101', '2116', '2312', '2117', '2114']}, goal: '1114', floor: 1}
+  - {building: mf-u-both, kind: ids, floors: [1, 2], at: 2, seen: {2: ['2316', '2216', '2301', '2206', '2217', '2114']}, goal: '1315', floor: 1}
+  - {building: mf-u-both, kind: ids, floors: [1, 2], at: 1, seen: {1: ['1318', '1108', '1216', '1113', '1114', '1302']}, goal: '2304', floor: 2}
+  - {building: mf-u-both, kind: bare, floors: [1, 2], at: 2, goal: '1113', floor: 1}
+  - {building: mf-u-both, kind: bare, floors: [1, 2], at: 2, goal: '1303', floor: 1}
+  - {building: mf-u-both, kind: bare, floors: [1, 2], at: 1, goal: '1202', floor: 1}
+  - {building: mf-u-both, kind: bare, floors: [1, 2], at: 2, goal: '1309', floor: 1}
+  - {building: mf-u-both, kind: bare, floors: [1, 2], at: 2, goal: '2215', floor: 2}
+  - {building: mf-u-both, kind: bare, floors: [1, 2], at: 2, goal: '2317', floor: 2}
+  - {building: mf-u-both, kind: bare, floors: [1, 2], at: 2, goal: '1301', floor: 1}
+  - {building: mf-u-both, kind: bare, floors: [1, 2], at: 2, goal: '1207', floor: 1}
+  - {building: mf-u-both, kind: bare, floors: [1, 2], at: 2, goal: '2117', floor: 2}
+  - {building: mf-u-both, kind: bare, floors: [1, 2], at: 2, goal: '2107', floor: 2}
+  - {building: mf-u-both, kind: bare, floors: [1, 2], at: 2, goal: '1108', floor: 1}
+  - {building: mf-u-both, kind: bare, floors: [1, 2], at: 2, goal: '1217', floor: 1}
+  - {building: mf-u-both, kind: signs, floors: [1, 2], at: 2, signs: {2: ['Floor 1: Rooms 1101-1118, 1202-1218, 1301-1318. Floor 2: Rooms 2101-2118, 2202-2218, 2301-2318.']}, goal: '1318', floor: 1}
+  - {building: mf-u-both, kind: signs, floors: [1, 2], at: 2, signs: {2: ['Floor 1: Rooms 1101-1118, 1202-1218, 1301-1318. Floor 2: Rooms 2101-2118, 2202-2218, 2301-2318.']}, goal: '1118', floor: 1}
+  - {building: mf-u-both, kind: signs, floors: [1, 2], at: 2, signs: {2: ['Floor 1: Rooms 1101-1118, 1202-1218, 1301-1318. Floor 2: Rooms 2101-2118, 2202-2218, 2301-2318.']}, goal: '1317', floor: 1}
+  - {building: mf-u-both, kind: signs, floors: [1, 2], at: 2, signs: {2: ['Floor 1: Rooms 1101-1118, 1202-1218, 1301-1318. Floor 2: Rooms 2101-2118, 2202-2218, 2301-2318.']}, goal: '2218', floor: 2}
+  - {building: mf-u-both, kind: signs, floors: [1, 2], at: 2, signs: {2: ['Floor 1: Rooms 1101-1118, 1202-1218, 1301-1318. Floor 2: Rooms 2101-2118, 2202-2218, 2301-2318.']}, goal: '2210', floor: 2}
+  - {building: mf-u-both, kind: signs, floors: [1, 2], at: 2, signs: {2: ['Floor 1: Rooms 1101-1118, 1202-1218, 1301-1318. Floor 2: Rooms 2101-2118, 2202-2218, 2301-2318.']}, goal: '2108', floor: 2}
+  - {building: mf-u-both, kind: signs, floors: [1, 2], at: 2, signs: {2: ['Floor 1: Rooms 1101-1118, 1202-1218, 1301-1318. Floor 2: Rooms 2101-2118, 2202-2218, 2301-2318.']}, goal: '1213', floor: 1}
+  - {building: mf-u-both, kind: signs, floors: [1, 2], at: 2, signs: {2: ['Floor 1: Rooms 1101-1118, 1202-1218, 1301-1318. Floor 2: Rooms 2101-2118, 2202-2218, 2301-2318.']}, goal: '1107', floor: 1}
+  - {building: mf-u-both, kind: signs, floors: [1, 2], at: 2, signs: {2: ['Floor 1: Rooms 1101-1118, 1202-1218, 1301-1318. Floor 2: Rooms 2101-2118, 2202-2218, 2301-2318.']}, goal: '2215', floor: 2}
+  - {building: mf-u-both, kind: signs, floors: [1, 2], at: 2, signs: {2: ['Floor 1: Rooms 1101-1118, 1202-1218, 1301-1318. Floor 2: Rooms 2101-2118, 2202-2218, 2301-2318.']}, goal: '2216', floor: 2}
+  - {building: mf-u-both, kind: signs, floors: [1, 2], at: 2, signs: {2: ['Floor 1: Rooms 1101-1118, 1202-1218, 1301-1318. Floor 2: Rooms 2101-2118, 2202-2218, 2301-2318.']}, goal: '1310', floor: 1}
+  - {building: mf-u-both, kind: signs, floors: [1, 2], at: 2, signs: {2: ['Floor 1: Rooms 1101-1118, 1202-1218, 1301-1318. Floor 2: Rooms 2101-2118, 2202-2218, 2301-2318.']}, goal: '2306', floor: 2}
+  - {building: mf-block-t, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: [1C-308, 1C-312, 1E-302, 1D-309, 1C-310, 1C-301]}, goal: 1E-101, floor: 1}
+  - {building: mf-block-t, kind: ids, floors: [1, 2, 3], at: 2, seen: {2: [1C-211, 1D-207, 1C-206, 1B-212, 1B-209, 1D-206]}, goal: 1B-311, floor: 3}
+  - {building: mf-block-t, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: [1A-302, 1C-307, 1C-301, 1D-303, 1A-303, 1A-313]}, goal: 1A-108, floor: 1}
+  - {building: mf-block-t, kind: ids, floors: [1, 2, 3], at: 1, seen: {1: [1C-105, 1E-106, 1A-114, 1A-112, 1B-102, 1D-106]}, goal: 1B-304, floor: 3}
+  - {building: mf-block-t, kind: ids, floors: [1, 2, 3], at: 1, seen: {1: [1E-107, 1B-107, 1E-105, 1A-102, 1C-103, 1A-111]}, goal: 1A-101, floor: 1}
+  - {building: mf-block-t, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: [1A-316, 1E-303, 1D-308, 1A-308, 1E-304, 1A-310]}, goal: 1B-306, floor: 3}
+  - {building: mf-block-t, kind: ids, floors: [1, 2, 3], at: 1, seen: {1: [1E-102, 1E-105, 1E-110, 1E-104, 1A-114, 1E-109]}, goal: 1A-208, floor: 2}
+  - {building: mf-block-t, kind: ids, floors: [1, 2, 3], at: 2, seen: {2: [1A-202, 1E-210, 1B-207, 1C-206, 1C-202, 1A-201]}, goal: 1D-104, floor: 1}
+  - {building: mf-block-t, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: [1E-310, 1C-303, 1A-305, 1C-311, 1D-302, 1E-304]}, goal: 1A-304, floor: 3}
+  - {building: mf-block-t, kind: ids, floors: [1, 2, 3], at: 1, seen: {1: [1B-111, 1B-102, 1C-101, 1B-105, 1D-106, 1E-105]}, goal: 1B-104, floor: 1}
+  - {building: mf-block-t, kind: ids, floors: [1, 2, 3], at: 2, seen: {2: [1C-211, 1C-208, 1C-205, 1C-204, 1E-211, 1E-207]}, goal: 1A-115, floor: 1}
+  - {building: mf-block-t, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: [1B-310, 1D-310, 1A-303, 1D-308, 1E-309, 1B-303]}, goal: 1D-304, floor: 3}
+  - {building: mf-block-t, kind: ids, floors: [1, 2, 3], at: 1, seen: {1: [1B-112, 1D-111, 1D-109, 1A-107, 1B-103, 1A-109]}, goal: 1C-307, floor: 3}
+  - {building: mf-block-t, kind: ids, floors: [1, 2, 3], at: 1, seen: {1: [1B-102, 1A-114, 1B-107, 1A-116, 1B-111, 1E-109]}, goal: 1E-310, floor: 3}
+  - {building: mf-block-t, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: [1E-306, 1B-306, 1A-306, 1E-301, 1A-307, 1A-304]}, goal: 1C-205, floor: 2}
+  - {building: mf-block-t, kind: ids, floors: [1, 2, 3], at: 2, seen: {2: [1A-201, 1B-202, 1A-214, 1B-210, 1E-204, 1A-209]}, goal: 1E-105, floor: 1}
+  - {building: mf-block-t, kind: ids, floors: [1, 2, 3], at: 1, seen: {1: [1A-110, 1B-111, 1D-111, 1A-106, 1B-105, 1A-113]}, goal: 1C-108, floor: 1}
+  - {building: mf-block-t, kind: ids, floors: [1, 2, 3], at: 2, seen: {2: [1E-201, 1D-211, 1C-204, 1C-201, 1C-203, 1A-211]}, goal: 1C-202, floor: 2}
+  - {building: mf-block-t, kind: ids, floors: [1, 2, 3], at: 2, seen: {2: [1A-201, 1E-203, 1A-216, 1B-202, 1A-213, 1E-205]}, goal: 1A-212, floor: 2}
+  - {building: mf-block-t, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: [1C-306, 1A-304, 1A-315, 1C-307, 1C-308, 1E-305]}, goal: 1B-210, floor: 2}
+  - {building: mf-block-t, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: [1D-302, 1B-312, 1E-303, 1C-310, 1E-302, 1E-310]}, goal: 1C-102, floor: 1}
+  - {building: mf-block-t, kind: ids, floors: [1, 2, 3], at: 1, seen: {1: [1A-103, 1A-101, 1A-115, 1A-114, 1E-110, 1A-105]}, goal: 1A-107, floor: 1}
+  - {building: mf-block-t, kind: ids, floors: [1, 2, 3], at: 1, seen: {1: [1B-105, 1E-106, 1D-103, 1D-107, 1E-108, 1C-106]}, goal: 1C-101, floor: 1}
+  - {building: mf-block-t, kind: ids, floors: [1, 2, 3], at: 2, seen: {2: [1B-210, 1C-203, 1A-204, 1E-209, 1D-204, 1A-203]}, goal: 1E-204, floor: 2}
+  - {building: mf-block-t, kind: bare, floors: [1, 2, 3], at: 3, goal: 1B-105, floor: 1}
+  - {building: mf-block-t, kind: bare, floors: [1, 2, 3], at: 3, goal: 1A-205, floor: 2}
+  - {building: mf-block-t, kind: bare, floors: [1, 2, 3], at: 2, goal: 1D-311, floor: 3}
+  - {building: mf-block-t, kind: bare, floors: [1, 2, 3], at: 2, goal: 1D-207, floor: 2}
+  - {building: mf-block-t, kind: bare, floors: [1, 2, 3], at: 1, goal: 1B-206, floor: 2}
+  - {building: mf-block-t, kind: bare, floors: [1, 2, 3], at: 3, goal: 1A-215, floor: 2}
+  - {building: mf-block-t, kind: bare, floors: [1, 2, 3], at: 3, goal: 1B-303, floor: 3}
+  - {building: mf-block-t, kind: bare, floors: [1, 2, 3], at: 3, goal: 1C-303, floor: 3}
+  - {building: mf-block-t, kind: bare, floors: [1, 2, 3], at: 3, goal: 1C-107, floor: 1}
+  - {building: mf-block-t, kind: bare, floors: [1, 2, 3], at: 1, goal: 1B-109, floor: 1}
+  - {building: mf-block-t, kind: bare, floors: [1, 2, 3], at: 3, goal: 1E-302, floor: 3}
+  - {building: mf-block-t, kind: bare, floors: [1, 2, 3], at: 3, goal: 1A-303, floor: 3}
+  - {building: mf-block-t, kind: signs, floors: [1, 2, 3], at: 1, signs: {1: ['Floor 1: Rooms 1A-101 to 1A-116, 1B-102 to 1B-112, 1C-101 to 1C-112, 1D-102 to 1D-111, 1E-101 to 1E-111. Floor 2: Rooms 1A-201 to 1A-216, 1B-202 to 1B-212, 1C-201 to 1C-212, 1D-202 to 1D-211, 1E-201 to 1E-211. Floor 3: Rooms 1A-301 to 1A-316, 1B-302 to 1B-312, 1C-301 to 1C-312, 1D-302 to 1D-311, 1E-301 to 1E-311.']}, goal: 1E-211, floor: 2}
+  - {building: mf-block-t, kind: signs, floors: [1, 2, 3], at: 1, signs: {1: ['Floor 1: Rooms 1A-101 to 1A-116, 1B-102 to 1B-112, 1C-101 to 1C-112, 1D-102 to 1D-111, 1E-101 to 1E-111. Floor 2: Rooms 1A-201 to 1A-216, 1B-202 to 1B-212, 1C-201 to 1C-212, 1D-202 to 1D-211, 1E-201 to 1E-211. Floor 3: Rooms 1A-301 to 1A-316, 1B-302 to 1B-312, 1C-301 to 1C-312, 1D-302 to 1D-311, 1E-301 to 1E-311.']}, goal: 1A-211, floor: 2}
+  - {building: mf-block-t, kind: signs, floors: [1, 2, 3], at: 2, signs: {2: ['Floor 1: Rooms 1A-101 to 1A-116, 1B-102 to 1B-112, 1C-101 to 1C-112, 1D-102 to 1D-111, 1E-101 to 1E-111. Floor 2: Rooms 1A-201 to 1A-216, 1B-202 to 1B-212, 1C-201 to 1C-212, 1D-202 to 1D-211, 1E-201 to 1E-211. Floor 3: Rooms 1A-301 to 1A-316, 1B-302 to 1B-312, 1C-301 to 1C-312, 1D-302 to 1D-311, 1E-301 to 1E-311.']}, goal: 1A-111, floor: 1}
+  - {building: mf-block-t, kind: signs, floors: [1, 2, 3], at: 3, signs: {3: ['Floor 1: Rooms 1A-101 to 1A-116, 1B-102 to 1B-112, 1C-101 to 1C-112, 1D-102 to 1D-111, 1E-101 to 1E-111. Floor 2: Rooms 1A-201 to 1A-216, 1B-202 to 1B-212, 1C-201 to 1C-212, 1D-202 to 1D-211, 1E-201 to 1E-211. Floor 3: Rooms 1A-301 to 1A-316, 1B-302 to 1B-312, 1C-301 to 1C-312, 1D-302 to 1D-311, 1E-301 to 1E-311.']}, goal: 1A-306, floor: 3}
+  - {building: mf-block-t, kind: signs, floors: [1, 2, 3], at: 2, signs: {2: ['Floor 1: Rooms 1A-101 to 1A-116, 1B-102 to 1B-112, 1C-101 to 1C-112, 1D-102 to 1D-111, 1E-101 to 1E-111. Floor 2: Rooms 1A-201 to 1A-216, 1B-202 to 1B-212, 1C-201 to 1C-212, 1D-202 to 1D-211, 1E-201 to 1E-211. Floor 3: Rooms 1A-301 to 1A-316, 1B-302 to 1B-312, 1C-301 to 1C-312, 1D-302 to 1D-311, 1E-301 to 1E-311.']}, goal: 1E-101, floor: 1}
+  - {building: mf-block-t, kind: signs, floors: [1, 2, 3], at: 1, signs: {1: ['Floor 1: Rooms 1A-101 to 1A-116, 1B-102 to 1B-112, 1C-101 to 1C-112, 1D-102 to 1D-111, 1E-101 to 1E-111. Floor 2: Rooms 1A-201 to 1A-216, 1B-202 to 1B-212, 1C-201 to 1C-212, 1D-202 to 1D-211, 1E-201 to 1E-211. Floor 3: Rooms 1A-301 to 1A-316, 1B-302 to 1B-312, 1C-301 to 1C-312, 1D-302 to 1D-311, 1E-301 to 1E-311.']}, goal: 1A-301, floor: 3}
+  - {building: mf-block-t, kind: signs, floors: [1, 2, 3], at: 2, signs: {2: ['Floor 1: Rooms 1A-101 to 1A-116, 1B-102 to 1B-112, 1C-101 to 1C-112, 1D-102 to 1D-111, 1E-101 to 1E-111. Floor 2: Rooms 1A-201 to 1A-216, 1B-202 to 1B-212, 1C-201 to 1C-212, 1D-202 to 1D-211, 1E-201 to 1E-211. Floor 3: Rooms 1A-301 to 1A-316, 1B-302 to 1B-312, 1C-301 to 1C-312, 1D-302 to 1D-311, 1E-301 to 1E-311.']}, goal: 1C-301, floor: 3}
+  - {building: mf-block-t, kind: signs, floors: [1, 2, 3], at: 3, signs: {3: ['Floor 1: Rooms 1A-101 to 1A-116, 1B-102 to 1B-112, 1C-101 to 1C-112, 1D-102 to 1D-111, 1E-101 to 1E-111. Floor 2: Rooms 1A-201 to 1A-216, 1B-202 to 1B-212, 1C-201 to 1C-212, 1D-202 to 1D-211, 1E-201 to 1E-211. Floor 3: Rooms 1A-301 to 1A-316, 1B-302 to 1B-312, 1C-301 to 1C-312, 1D-302 to 1D-311, 1E-301 to 1E-311.']}, goal: 1B-103, floor: 1}
+  - {building: mf-block-t, kind: signs, floors: [1, 2, 3], at: 2, signs: {2: ['Floor 1: Rooms 1A-101 to 1A-116, 1B-102 to 1B-112, 1C-101 to 1C-112, 1D-102 to 1D-111, 1E-101 to 1E-111. Floor 2: Rooms 1A-201 to 1A-216, 1B-202 to 1B-212, 1C-201 to 1C-212, 1D-202 to 1D-211, 1E-201 to 1E-211. Floor 3: Rooms 1A-301 to 1A-316, 1B-302 to 1B-312, 1C-301 to 1C-312, 1D-302 to 1D-311, 1E-301 to 1E-311.']}, goal: 1B-307, floor: 3}
+  - {building: mf-block-t, kind: signs, floors: [1, 2, 3], at: 3, signs: {3: ['Floor 1: Rooms 1A-101 to 1A-116, 1B-102 to 1B-112, 1C-101 to 1C-112, 1D-102 to 1D-111, 1E-101 to 1E-111. Floor 2: Rooms 1A-201 to 1A-216, 1B-202 to 1B-212, 1C-201 to 1C-212, 1D-202 to 1D-211, 1E-201 to 1E-211. Floor 3: Rooms 1A-301 to 1A-316, 1B-302 to 1B-312, 1C-301 to 1C-312, 1D-302 to 1D-311, 1E-301 to 1E-311.']}, goal: 1B-302, floor: 3}
+  - {building: mf-block-t, kind: signs, floors: [1, 2, 3], at: 2, signs: {2: ['Floor 1: Rooms 1A-101 to 1A-116, 1B-102 to 1B-112, 1C-101 to 1C-112, 1D-102 to 1D-111, 1E-101 to 1E-111. Floor 2: Rooms 1A-201 to 1A-216, 1B-202 to 1B-212, 1C-201 to 1C-212, 1D-202 to 1D-211, 1E-201 to 1E-211. Floor 3: Rooms 1A-301 to 1A-316, 1B-302 to 1B-312, 1C-301 to 1C-312, 1D-302 to 1D-311, 1E-301 to 1E-311.']}, goal: 1C-303, floor: 3}
+  - {building: mf-block-t, kind: signs, floors: [1, 2, 3], at: 1, signs: {1: ['Floor 1: Rooms 1A-101 to 1A-116, 1B-102 to 1B-112, 1C-101 to 1C-112, 1D-102 to 1D-111, 1E-101 to 1E-111. Floor 2: Rooms 1A-201 to 1A-216, 1B-202 to 1B-212, 1C-201 to 1C-212, 1D-202 to 1D-211, 1E-201 to 1E-211. Floor 3: Rooms 1A-301 to 1A-316, 1B-302 to 1B-312, 1C-301 to 1C-312, 1D-302 to 1D-311, 1E-301 to 1E-311.']}, goal: 1B-306, floor: 3}
+  - {building: mf-block-h, kind: ids, floors: [1, 2, 3, 4], at: 2, seen: {2: [C2-1, A2-9, C2-14, A2-2, A2-10, C2-12]}, goal: C2-14, floor: 2}
+  - {building: mf-block-h, kind: ids, floors: [1, 2, 3, 4], at: 4, seen: {4: [C4-14, A4-14, B4-3, C4-17, C4-11, C4-3]}, goal: C2-7, floor: 2}
+  - {building: mf-block-h, kind: ids, floors: [1, 2, 3, 4], at: 4, seen: {4: [A4-5, B4-2, B4-8, B4-9, A4-3, A4-13]}, goal: A1-17, floor: 1}
+  - {building: mf-block-h, kind: ids, floors: [1, 2, 3, 4], at: 2, seen: {2: [A2-12, C2-5, A2-20, C2-16, C2-6, C2-4]}, goal: B3-6, floor: 3}
+  - {building: mf-block-h, kind: ids, floors: [1, 2, 3, 4], at: 1, seen: {1: [A1-7, C1-13, B1-1, C1-16, C1-4, A1-14]}, goal: B1-6, floor: 1}
+  - {building: mf-block-h, kind: ids, floors: [1, 2, 3, 4], at: 4, seen: {4: [C4-6, C4-1, C4-12, A4-6, A4-4, A4-20]}, goal: C2-4, floor: 2}
+  - {building: mf-block-h, kind: ids, floors: [1, 2, 3, 4], at: 2, seen: {2: [C2-2, A2-19, A2-4, A2-20, C2-18, B2-2]}, goal: B1-10, floor: 1}
+  - {building: mf-block-h, kind: ids, floors: [1, 2, 3, 4], at: 4, seen: {4: [C4-1, A4-10, A4-2, C4-4, A4-13, C4-14]}, goal: C2-12, floor: 2}
+  - {building: mf-block-h, kind: ids, floors: [1, 2, 3, 4], at: 2, seen: {2: [A2-4, C2-17, A2-16, C2-3, B2-8, A2-18]}, goal: A3-20, floor: 3}
+  - {building: mf-block-h, kind: ids, floors: [1, 2, 3, 4], at: 2, seen: {2: [B2-6, A2-4, C2-4, C2-13, B2-4, A2-15]}, goal: A4-3, floor: 4}
+  - {building: mf-block-h, kind: ids, floors: [1, 2, 3, 4], at: 4, seen: {4: [B4-10, A4-14, A4-17, C4-1, A4-9, A4-18]}, goal: C1-4, floor: 1}
+  - {building: mf-block-h, kind: ids, floors: [1, 2, 3, 4], at: 3, seen: {3: [C3-7, C3-13, B3-4, B3-6, C3-3, A3-16]}, goal: A2-13, floor: 2}
+  - {building: mf-block-h, kind: ids, floors: [1, 2, 3, 4], at: 4, seen: {4: [B4-10, C4-9, A4-15, A4-13, C4-3, B4-3]}, goal: A2-2, floor: 2}
+  - {building: mf-block-h, kind: ids, floors: [1, 2, 3, 4], at: 1, seen: {1: [C1-11, A1-17, A1-7, C1-7, C1-3, B1-6]}, goal: A4-20, floor: 4}
+  - {building: mf-block-h, kind: ids, floors: [1, 2, 3, 4], at: 4, seen: {4: [A4-14, C4-7, C4-12, C4-9, B4-10, B4-2]}, goal: C1-18, floor: 1}
+  - {building: mf-block-h, kind: ids, floors: [1, 2, 3, 4], at: 1, seen: {1: [C1-15, A1-13, C1-14, B1-9, B1-8, C1-3]}, goal: C3-1, floor: 3}
+  - {building: mf-block-h, kind: ids, floors: [1, 2, 3, 4], at: 1, seen: {1: [C1-1, C1-5, C1-2, A1-16, B1-9, C1-13]}, goal: A2-16, floor: 2}
+  - {building: mf-block-h, kind: ids, floors: [1, 2, 3, 4], at: 2, seen: {2: [B2-3, A2-17, A2-5, B2-6, A2-7, C2-18]}, goal: C3-6, floor: 3}
+  - {building: mf-block-h, kind: ids, floors: [1, 2, 3, 4], at: 3, seen: {3: [A3-12, B3-11, C3-7, C3-12, B3-9, A3-19]}, goal: A2-10, floor: 2}
+  - {building: mf-block-h, kind: ids, floors: [1, 2, 3, 4], at: 4, seen: {4: [A4-2, C4-11, A4-3, B4-10, B4-2, A4-6]}, goal: B4-2, floor: 4}
+  - {building: mf-block-h, kind: ids, floors: [1, 2, 3, 4], at: 2, seen: {2: [A2-14, B2-1, B2-7, C2-4, C2-16, A2-7]}, goal: B1-2, floor: 1}
+  - {building: mf-block-h, kind: ids, floors: [1, 2, 3, 4], at: 4, seen: {4: [B4-10, C4-14, C4-9, B4-9, B4-1, A4-20]}, goal: C1-12, floor: 1}
+  - {building: mf-block-h, kind: ids, floors: [1, 2, 3, 4], at: 1, seen: {1: [A1-12, A1-19, A1-14, C1-16, A1-9, A1-13]}, goal: C3-3, floor: 3}
+  - {building: mf-block-h, kind: ids, floors: [1, 2, 3, 4], at: 4, seen: {4: [C4-9, C4-6, B4-8, B4-6, B4-7, C4-15]}, goal: C1-2, floor: 1}
+  - {building: mf-block-h, kind: bare, floors: [1, 2, 3, 4], at: 4, goal: A2-3, floor: 2}
+  - {building: mf-block-h, kind: bare, floors: [1, 2, 3, 4], at: 2, goal: A2-9, floor: 2}
+  - {building: mf-block-h, kind: bare, floors: [1, 2, 3, 4], at: 4, goal: A2-2, floor: 2}
+  - {building: mf-block-h, kind: bare, floors: [1, 2, 3, 4], at: 3, goal: A4-4, floor: 4}
+  - {building: mf-block-h, kind: bare, floors: [1, 2, 3, 4], at: 4, goal: B4-1, floor: 4}
+  - {building: mf-block-h, kind: bare, floors: [1, 2, 3, 4], at: 1, goal: A4-9, floor: 4}
+  - {building: mf-block-h, kind: bare, floors: [1, 2, 3, 4], at: 4, goal: C2-18, floor: 2}
+  - {building: mf-block-h, kind: bare, floors: [1, 2, 3, 4], at: 2, goal: A4-6, floor: 4}
+  - {building: mf-block-h, kind: bare, floors: [1, 2, 3, 4], at: 1, goal: B3-3, floor: 3}
+  - {building: mf-block-h, kind: bare, floors: [1, 2, 3, 4], at: 2, goal: C3-9, floor: 3}
+  - {building: mf-block-h, kind: bare, floors: [1, 2, 3, 4], at: 4, goal: B2-4, floor: 2}
+  - {building: mf-block-h, kind: bare, floors: [1, 2, 3, 4], at: 3, goal: A1-10, floor: 1}
+  - {building: mf-block-h, kind: signs, floors: [1, 2, 3, 4], at: 2, signs: {2: ['Floor 1: Rooms A1-2 to A1-20, B1-1 to B1-11, C1-1 to C1-18. Floor 2: Rooms A2-2 to A2-20, B2-1 to B2-11, C2-1 to C2-18. Floor 3: Rooms A3-2 to A3-20, B3-1 to B3-11, C3-1 to C3-18. Floor 4: Rooms A4-2 to A4-20, B4-1 to B4-11, C4-1 to C4-18.']}, goal: C1-4, floor: 1}
+  - {building: mf-block-h, kind: signs, floors: [1, 2, 3, 4], at: 1, signs: {1: ['Floor 1: Rooms A1-2 to A1-20, B1-1 to B1-11, C1-1 to C1-18. Floor 2: Rooms A2-2 to A2-20, B2-1 to B2-11, C2-1 to C2-18. Floor 3: Rooms A3-2 to A3-20, B3-1 to B3-11, C3-1 to C3-18. Floor 4: Rooms A4-2 to A4-20, B4-1 to B4-11, C4-1 to C4-18.']}, goal: A4-5, floor: 4}
+  - {building: mf-block-h, kind: signs, floors: [1, 2, 3, 4], at: 2, signs: {2: ['Floor 1: Rooms A1-2 to A1-20, B1-1 to B1-11, C1-1 to C1-18. Floor 2: Rooms A2-2 to A2-20, B2-1 to B2-11, C2-1 to C2-18. Floor 3: Rooms A3-2 to A3-20, B3-1 to B3-11, C3-1 to C3-18. Floor 4: Rooms A4-2 to A4-20, B4-1 to B4-11, C4-1 to C4-18.']}, goal: C4-5, floor: 4}
+  - {building: mf-block-h, kind: signs, floors: [1, 2, 3, 4], at: 1, signs: {1: ['Floor 1: Rooms A1-2 to A1-20, B1-1 to B1-11, C1-1 to C1-18. Floor 2: Rooms A2-2 to A2-20, B2-1 to B2-11, C2-1 to C2-18. Floor 3: Rooms A3-2 to A3-20, B3-1 to B3-11, C3-1 to C3-18. Floor 4: Rooms A4-2 to A4-20, B4-1 to B4-11, C4-1 to C4-18.']}, goal: C3-5, floor: 3}
+  - {building: mf-block-h, kind: signs, floors: [1, 2, 3, 4], at: 2, signs: {2: ['Floor 1: Rooms A1-2 to A1-20, B1-1 to B1-11, C1-1 to C1-18. Floor 2: Rooms A2-2 to A2-20, B2-1 to B2-11, C2-1 to C2-18. Floor 3: Rooms A3-2 to A3-20, B3-1 to B3-11, C3-1 to C3-18. Floor 4: Rooms A4-2 to A4-20, B4-1 to B4-11, C4-1 to C4-18.']}, goal: C2-11, floor: 2}
+  - {building: mf-block-h, kind: signs, floors: [1, 2, 3, 4], at: 4, signs: {4: ['Floor 1: Rooms A1-2 to A1-20, B1-1 to B1-11, C1-1 to C1-18. Floor 2: Rooms A2-2 to A2-20, B2-1 to B2-11, C2-1 to C2-18. Floor 3: Rooms A3-2 to A3-20, B3-1 to B3-11, C3-1 to C3-18. Floor 4: Rooms A4-2 to A4-20, B4-1 to B4-11, C4-1 to C4-18.']}, goal: C3-12, floor: 3}
+  - {building: mf-block-h, kind: signs, floors: [1, 2, 3, 4], at: 4, signs: {4: ['Floor 1: Rooms A1-2 to A1-20, B1-1 to B1-11, C1-1 to C1-18. Floor 2: Rooms A2-2 to A2-20, B2-1 to B2-11, C2-1 to C2-18. Floor 3: Rooms A3-2 to A3-20, B3-1 to B3-11, C3-1 to C3-18. Floor 4: Rooms A4-2 to A4-20, B4-1 to B4-11, C4-1 to C4-18.']}, goal: B1-4, floor: 1}
+  - {building: mf-block-h, kind: signs, floors: [1, 2, 3, 4], at: 1, signs: {1: ['Floor 1: Rooms A1-2 to A1-20, B1-1 to B1-11, C1-1 to C1-18. Floor 2: Rooms A2-2 to A2-20, B2-1 to B2-11, C2-1 to C2-18. Floor 3: Rooms A3-2 to A3-20, B3-1 to B3-11, C3-1 to C3-18. Floor 4: Rooms A4-2 to A4-20, B4-1 to B4-11, C4-1 to C4-18.']}, goal: C3-16, floor: 3}
+  - {building: mf-block-h, kind: signs, floors: [1, 2, 3, 4], at: 2, signs: {2: ['Floor 1: Rooms A1-2 to A1-20, B1-1 to B1-11, C1-1 to C1-18. Floor 2: Rooms A2-2 to A2-20, B2-1 to B2-11, C2-1 to C2-18. Floor 3: Rooms A3-2 to A3-20, B3-1 to B3-11, C3-1 to C3-18. Floor 4: Rooms A4-2 to A4-20, B4-1 to B4-11, C4-1 to C4-18.']}, goal: A4-12, floor: 4}
+  - {building: mf-block-h, kind: signs, floors: [1, 2, 3, 4], at: 1, signs: {1: ['Floor 1: Rooms A1-2 to A1-20, B1-1 to B1-11, C1-1 to C1-18. Floor 2: Rooms A2-2 to A2-20, B2-1 to B2-11, C2-1 to C2-18. Floor 3: Rooms A3-2 to A3-20, B3-1 to B3-11, C3-1 to C3-18. Floor 4: Rooms A4-2 to A4-20, B4-1 to B4-11, C4-1 to C4-18.']}, goal: A1-18, floor: 1}
+  - {building: mf-block-h, kind: signs, floors: [1, 2, 3, 4], at: 4, signs: {4: ['Floor 1: Rooms A1-2 to A1-20, B1-1 to B1-11, C1-1 to C1-18. Floor 2: Rooms A2-2 to A2-20, B2-1 to B2-11, C2-1 to C2-18. Floor 3: Rooms A3-2 to A3-20, B3-1 to B3-11, C3-1 to C3-18. Floor 4: Rooms A4-2 to A4-20, B4-1 to B4-11, C4-1 to C4-18.']}, goal: C2-18, floor: 2}
+  - {building: mf-block-h, kind: signs, floors: [1, 2, 3, 4], at: 2, signs: {2: ['Floor 1: Rooms A1-2 to A1-20, B1-1 to B1-11, C1-1 to C1-18. Floor 2: Rooms A2-2 to A2-20, B2-1 to B2-11, C2-1 to C2-18. Floor 3: Rooms A3-2 to A3-20, B3-1 to B3-11, C3-1 to C3-18. Floor 4: Rooms A4-2 to A4-20, B4-1 to B4-11, C4-1 to C4-18.']}, goal: C2-16, floor: 2}
+  - {building: mf-block-l, kind: ids, floors: [1, 2], at: 2, seen: {2: [2A-205, 2B-216, 2A-211, 2B-208, 2B-219, 2B-207]}, goal: 2B-111, floor: 1}
+  - {building: mf-block-l, kind: ids, floors: [1, 2], at: 2, seen: {2: [2B-204, 2A-203, 2B-220, 2B-210, 2A-205, 2B-209]}, goal: 2A-112, floor: 1}
+  - {building: mf-block-l, kind: ids, floors: [1, 2], at: 1, seen: {1: [2B-102, 2B-120, 2A-102, 2B-104, 2B-122, 2B-123]}, goal: 2B-109, floor: 1}
+  - {building: mf-block-l, kind: ids, floors: [1, 2], at: 2, seen: {2: [2A-208, 2A-204, 2B-205, 2B-221, 2B-219, 2B-206]}, goal: 2B-107, floor: 1}
+  - {building: mf-block-l, kind: ids, floors: [1, 2], at: 1, seen: {1: [2B-112, 2A-106, 2A-110, 2B-105, 2A-107, 2A-105]}, goal: 2A-111, floor: 1}
+  - {building: mf-block-l, kind: ids, floors: [1, 2], at: 1, seen: {1: [2A-112, 2A-107, 2B-122, 2B-121, 2B-110, 2A-111]}, goal: 2A-212, floor: 2}
+  - {building: mf-block-l, kind: ids, floors: [1, 2], at: 1, seen: {1: [2B-119, 2B-107, 2B-122, 2A-112, 2A-116, 2B-108]}, goal: 2A-213, floor: 2}
+  - {building: mf-block-l, kind: ids, floors: [1, 2], at: 1, seen: {1: [2B-112, 2B-119, 2B-102, 2A-107, 2A-109, 2A-115]}, goal: 2A-106, floor: 1}
+  - {building: mf-block-l, kind: ids, floors: [1, 2], at: 2, seen: {2: [2A-215, 2A-204, 2A-213, 2B-212, 2A-216, 2B-210]}, goal: 2B-102, floor: 1}
+  - {building: mf-block-l, kind: ids, floors: [1, 2], at: 2, seen: {2: [2B-214, 2B-208, 2A-216, 2A-206, 2B-213, 2B-221]}, goal: 2A-114, floor: 1}
+  - {building: mf-block-l, kind: ids, floors: [1, 2], at: 1, seen: {1: [2A-109, 2A-102, 2A-108, 2B-121, 2B-105, 2B-113]}, goal: 2A-215, floor: 2}
+  - {building: mf-block-l, kind: ids, floors: [1, 2], at: 1, seen: {1: [2B-102, 2B-122, 2B-123, 2B-106, 2B-112, 2A-115]}, goal: 2A-116, floor: 1}
+  - {building: mf-block-l, kind: ids, floors: [1, 2], at: 2, seen: {2: [2A-215, 2A-205, 2A-212, 2B-205, 2B-217, 2A-207]}, goal: 2A-214, floor: 2}
+  - {building: mf-block-l, kind: ids, floors: [1, 2], at: 2, seen: {2: [2B-223, 2A-208, 2A-209, 2A-202, 2B-212, 2B-211]}, goal: 2A-202, floor: 2}
+  - {building: mf-block-l, kind: ids, floors: [1, 2], at: 2, seen: {2: [2B-212, 2B-221, 2B-204, 2B-220, 2B-202, 2A-203]}, goal: 2B-119, floor: 1}
+  - {building: mf-block-l, kind: ids, floors: [1, 2], at: 1, seen: {1: [2A-113, 2A-115, 2B-117, 2A-108, 2A-102, 2B-102]}, goal: 2B-116, floor: 1}
+  - {building: mf-block-l, kind: ids, floors: [1, 2], at: 2, seen: {2: [2B-207, 2B-221, 2B-216, 2B-219, 2A-204, 2A-202]}, goal: 2B-113, floor: 1}
+  - {building: mf-block-l, kind: ids, floors: [1, 2], at: 1, seen: {1: [2B-105, 2B-113, 2A-102, 2A-111, 2B-122, 2B-117]}, goal: 2B-108, floor: 1}
+  - {building: mf-block-l, kind: ids, floors: [1, 2], at: 1, seen: {1: [2B-114, 2B-121, 2B-107, 2A-108, 2B-105, 2B-123]}, goal: 2A-104, floor: 1}
+  - {building: mf-block-l, kind: ids, floors: [1, 2], at: 2, seen: {2: [2A-213, 2A-207, 2B-207, 2B-221, 2B-204, 2A-216]}, goal: 2A-102, floor: 1}
+  - {building: mf-block-l, kind: ids, floors: [1, 2], at: 1, seen: {1: [2A-104, 2B-105, 2B-113, 2A-111, 2B-116, 2B-110]}, goal: 2B-112, floor: 1}
+  - {building: mf-block-l, kind: ids, floors: [1, 2], at: 2, seen: {2: [2B-219, 2A-206, 2B-204, 2A-214, 2A-207, 2B-220]}, goal: 2B-207, floor: 2}
+  - {building: mf-block-l, kind: ids, floors: [1, 2], at: 1, seen: {1: [2B-109, 2A-112, 2A-111, 2A-108, 2A-116, 2B-119]}, goal: 2B-205, floor: 2}
+  - {building: mf-block-l, kind: ids, floors: [1, 2], at: 1, seen: {1: [2B-108, 2B-121, 2B-119, 2A-110, 2A-102, 2A-104]}, goal: 2B-106, floor: 1}
+  - {building: mf-block-l, kind: bare, floors: [1, 2], at: 1, goal: 2A-113, floor: 1}
+  - {building: mf-block-l, kind: bare, floors: [1, 2], at: 2, goal: 2A-204, floor: 2}
+  - {building: mf-block-l, kind: bare, floors: [1, 2], at: 1, goal: 2A-110, floor: 1}
+  - {building: mf-block-l, kind: bare, floors: [1, 2], at: 2, goal: 2A-108, floor: 1}
+  - {building: mf-block-l, kind: bare, floors: [1, 2], at: 2, goal: 2A-105, floor: 1}
+  - {building: mf-block-l, kind: bare, floors: [1, 2], at: 2, goal: 2A-109, floor: 1}
+  - {building: mf-block-l, kind: bare, floors: [1, 2], at: 1, goal: 2B-205, floor: 2}
+  - {building: mf-block-l, kind: bare, floors: [1, 2], at: 2, goal: 2B-221, floor: 2}
+  - {building: mf-block-l, kind: bare, floors: [1, 2], at: 1, goal: 2B-120, floor: 1}
+  - {building: mf-block-l, kind: bare, floors: [1, 2], at: 2, goal: 2B-222, floor: 2}
+  - {building: mf-block-l, kind: bare, floors: [1, 2], at: 1, goal: 2B-117, floor: 1}
+  - {building: mf-block-l, kind: bare, floors: [1, 2], at: 2, goal: 2B-211, floor: 2}
+  - {building: mf-block-ladder, kind: ids, floors: [1, 2, 3, 4, 5], at: 5, seen: {5: [B5-6, A5-7, B5-14, A5-17, B5-19, B5-18]}, goal: A1-6, floor: 1}
+  - {building: mf-block-ladder, kind: ids, floors: [1, 2, 3, 4, 5], at: 5, seen: {5: [B5-6, A5-25, B5-16, A5-16, A5-4, A5-12]}, goal: A3-2, floor: 3}
+  - {building: mf-block-ladder, kind: ids, floors: [1, 2, 3, 4, 5], at: 2, seen: {2: [A2-16, A2-21, A2-8, B2-16, B2-4, A2-12]}, goal: B3-5, floor: 3}
+  - {building: mf-block-ladder, kind: ids, floors: [1, 2, 3, 4, 5], at: 3, seen: {3: [A3-16, B3-22, B3-7, A3-25, B3-3, D3-1]}, goal: B1-17, floor: 1}
+  - {building: mf-block-ladder, kind: ids, floors: [1, 2, 3, 4, 5], at: 3, seen: {3: [A3-5, A3-23, A3-12, A3-9, B3-6, B3-19]}, goal: A4-20, floor: 4}
+  - {building: mf-block-ladder, kind: ids, floors: [1, 2, 3, 4, 5], at: 4, seen: {4: [B4-17, B4-12, A4-8, B4-6, B4-24, B4-20]}, goal: A3-10, floor: 3}
+  - {building: mf-block-ladder, kind: ids, floors: [1, 2, 3, 4, 5], at: 2, seen: {2: [B2-3, B2-10, A2-15, B2-16, A2-10, B2-2]}, goal: B3-19, floor: 3}
+  - {building: mf-block-ladder, kind: ids, floors: [1, 2, 3, 4, 5], at: 1, seen: {1: [A1-4, B1-11, A1-5, A1-24, A1-19, A1-7]}, goal: B5-14, floor: 5}
+  - {building: mf-block-ladder, kind: ids, floors: [1, 2, 3, 4, 5], at: 2, seen: {2: [B2-1, B2-6, B2-16, B2-14, A2-20, B2-2]}, goal: A2-16, floor: 2}
+  - {building: mf-block-ladder, kind: ids, floors: [1, 2, 3, 4, 5], at: 4, seen: {4: [A4-20, B4-13, A4-12, B4-21, A4-18, A4-23]}, goal: B2-25, floor: 2}
+  - {building: mf-block-ladder, kind: ids, floors: [1, 2, 3, 4, 5], at: 1, seen: {1: [A1-15, A1-20, B1-6, B1-24, A1-26, B1-8]}, goal: A1-4, floor: 1}
+  - {building: mf-block-ladder, kind: ids, floors: [1, 2, 3, 4, 5], at: 4, seen: {4: [A4-8, A4-10, A4-16, B4-6, A4-21, A4-19]}, goal: B5-17, floor: 5}
+  - {building: mf-block-ladder, kind: ids, floors: [1, 2, 3, 4, 5], at: 4, seen: {4: [B4-13, A4-17, B4-10, A4-24, A4-20, B4-17]}, goal: B2-19, floor: 2}
+  - {building: mf-block-ladder, kind: ids, floors: [1, 2, 3, 4, 5], at: 1, seen: {1: [B1-1, B1-17, A1-14, A1-3, B1-3, A1-5]}, goal: B4-21, floor: 4}
+  - {building: mf-block-ladder, kind: ids, floors: [1, 2, 3, 4, 5], at: 5, seen: {5: [D5-1, A5-17, B5-25, B5-14, A5-21, A5-14]}, goal: B4-12, floor: 4}
+  - {building: mf-block-ladder, kind: ids, floors: [1, 2, 3, 4, 5], at: 4, seen: {4: [A4-22, A4-1, A4-27, B4-11, A4-20, A4-8]}, goal: B1-19, floor: 1}
+  - {building: mf-block-ladder, kind: ids, floors: [1, 2, 3, 4, 5], at: 4, seen: {4: [B4-8, A4-25, B4-10, A4-3, A4-15, A4-4]}, goal: B1-3, floor: 1}
+  - {building: mf-block-ladder, kind: ids, floors: [1, 2, 3, 4, 5], at: 3, seen: {3: [B3-2, A3-10, A3-16, B3-1, B3-10, A3-15]}, goal: B5-10, floor: 5}
+  - {building: mf-block-ladder, kind: ids, floors: [1, 2, 3, 4, 5], at: 4, seen: {4: [A4-5, B4-4, B4-11, B4-26, A4-8, A4-9]}, goal: A5-17, floor: 5}
+  - {building: mf-block-ladder, kind: ids, floors: [1, 2, 3, 4, 5], at: 3, seen: {3: [B3-3, B3-2, A3-5, A3-21, A3-12, A3-27]}, goal: A5-9, floor: 5}
+  - {building: mf-block-ladder, kind: ids, floors: [1, 2, 3, 4, 5], at: 5, seen: {5: [A5-3, B5-3, A5-26, B5-14, B5-24, D5-1]}, goal: A1-17, floor: 1}
+  - {building: mf-block-ladder, kind: ids, floors: [1, 2, 3, 4, 5], at: 1, seen: {1: [B1-5, A1-6, B1-10, B1-15, A1-26, B1-4]}, goal: B5-12, floor: 5}
+  - {building: mf-block-ladder, kind: ids, floors: [1, 2, 3, 4, 5], at: 3, seen: {3: [A3-14, A3-1, B3-6, B3-23, A3-7, A3-24]}, goal: B5-21, floor: 5}
+  - {building: mf-block-ladder, kind: ids, floors: [1, 2, 3, 4, 5], at: 1, seen: {1: [B1-4, A1-4, B1-8, D1-1, A1-17, B1-7]}, goal: B3-16, floor: 3}
+  - {building: mf-block-ladder, kind: bare, floors: [1, 2, 3, 4, 5], at: 5, goal: B4-1, floor: 4}
+  - {building: mf-block-ladder, kind: bare, floors: [1, 2, 3, 4, 5], at: 4, goal: B4-6, floor: 4}
+  - {building: mf-block-ladder, kind: bare, floors: [1, 2, 3, 4, 5], at: 2, goal: B1-6, floor: 1}
+  - {building: mf-block-ladder, kind: bare, floors: [1, 2, 3, 4, 5], at: 1, goal: A2-15, floor: 2}
+  - {building: mf-block-ladder, kind: bare, floors: [1, 2, 3, 4, 5], at: 4, goal: A5-10, floor: 5}
+  - {building: mf-block-ladder, kind: bare, floors: [1, 2, 3, 4, 5], at: 1, goal: B5-24, floor: 5}
+  - {building: mf-block-ladder, kind: bare, floors: [1, 2, 3, 4, 5], at: 4, goal: B4-10, floor: 4}
+  - {building: mf-block-ladder, kind: bare, floors: [1, 2, 3, 4, 5], at: 5, goal: B5-15, floor: 5}
+  - {building: mf-block-ladder, kind: bare, floors: [1, 2, 3, 4, 5], at: 1, goal: A2-23, floor: 2}
+  - {building: mf-block-ladder, kind: bare, floors: [1, 2, 3, 4, 5], at: 2, goal: A5-22, floor: 5}
+  - {building: mf-block-ladder, kind: bare, floors: [1, 2, 3, 4, 5], at: 3, goal: B5-14, floor: 5}
+  - {building: mf-block-ladder, kind: bare, floors: [1, 2, 3, 4, 5], at: 2, goal: B3-25, floor: 3}
+  - {building: mf-block-ladder, kind: signs, floors: [1, 2, 3, 4, 5], at: 3, signs: {3: ['Level 1: Rooms A1-1 to A1-27, B1-1 to B1-26, D1-1. Level 2: Rooms A2-1 to A2-27, B2-1 to B2-26, D2-1. Level 3: Rooms A3-1 to A3-27, B3-1 to B3-26, D3-1. Level 4: Rooms A4-1 to A4-27, B4-1 to B4-26, D4-1. Level 5: Rooms A5-1 to A5-27, B5-1 to B5-26, D5-1.']}, goal: B3-12, floor: 3}
+  - {building: mf-block-ladder, kind: signs, floors: [1, 2, 3, 4, 5], at: 2, signs: {2: ['Level 1: Rooms A1-1 to A1-27, B1-1 to B1-26, D1-1. Level 2: Rooms A2-1 to A2-27, B2-1 to B2-26, D2-1. Level 3: Rooms A3-1 to A3-27, B3-1 to B3-26, D3-1. Level 4: Rooms A4-1 to A4-27, B4-1 to B4-26, D4-1. Level 5: Rooms A5-1 to A5-27, B5-1 to B5-26, D5-1.']}, goal: B1-16, floor: 1}
+  - {building: mf-block-ladder, kind: signs, floors: [1, 2, 3, 4, 5], at: 2, signs: {2: ['Level 1: Rooms A1-1 to A1-27, B1-1 to B1-26, D1-1. Level 2: Rooms A2-1 to A2-27, B2-1 to B2-26, D2-1. Level 3: Rooms A3-1 to A3-27, B3-1 to B3-26, D3-1. Level 4: Rooms A4-1 to A4-27, B4-1 to B4-26, D4-1. Level 5: Rooms A5-1 to A5-27, B5-1 to B5-26, D5-1.']}, goal: A3-12, floor: 3}
+  - {building: mf-block-ladder, kind: signs, floors: [1, 2, 3, 4, 5], at: 2, signs: {2: ['Level 1: Rooms A1-1 to A1-27, B1-1 to B1-26, D1-1. Level 2: Rooms A2-1 to A2-27, B2-1 to B2-26, D2-1. Level 3: Rooms A3-1 to A3-27, B3-1 to B3-26, D3-1. Level 4: Rooms A4-1 to A4-27, B4-1 to B4-26, D4-1. Level 5: Rooms A5-1 to A5-27, B5-1 to B5-26, D5-1.']}, goal: A1-5, floor: 1}
+  - {building: mf-block-ladder, kind: signs, floors: [1, 2, 3, 4, 5], at: 5, signs: {5: ['Level 1: Rooms A1-1 to A1-27, B1-1 to B1-26, D1-1. Level 2: Rooms A2-1 to A2-27, B2-1 to B2-26, D2-1. Level 3: Rooms A3-1 to A3-27, B3-1 to B3-26, D3-1. Level 4: Rooms A4-1 to A4-27, B4-1 to B4-26, D4-1. Level 5: Rooms A5-1 to A5-27, B5-1 to B5-26, D5-1.']}, goal: B1-8, floor: 1}
+  - {building: mf-block-ladder, kind: signs, floors: [1, 2, 3, 4, 5], at: 3, signs: {3: ['Level 1: Rooms A1-1 to A1-27, B1-1 to B1-26, D1-1. Level 2: Rooms A2-1 to A2-27, B2-1 to B2-26, D2-1. Level 3: Rooms A3-1 to A3-27, B3-1 to B3-26, D3-1. Level 4: Rooms A4-1 to A4-27, B4-1 to B4-26, D4-1. Level 5: Rooms A5-1 to A5-27, B5-1 to B5-26, D5-1.']}, goal: A3-13, floor: 3}
+  - {building: mf-block-ladder, kind: signs, floors: [1, 2, 3, 4, 5], at: 3, signs: {3: ['Level 1: Rooms A1-1 to A1-27, B1-1 to B1-26, D1-1. Level 2: Rooms A2-1 to A2-27, B2-1 to B2-26, D2-1. Level 3: Rooms A3-1 to A3-27, B3-1 to B3-26, D3-1. Level 4: Rooms A4-1 to A4-27, B4-1 to B4-26, D4-1. Level 5: Rooms A5-1 to A5-27, B5-1 to B5-26, D5-1.']}, goal: B1-14, floor: 1}
+  - {building: mf-block-ladder, kind: signs, floors: [1, 2, 3, 4, 5], at: 3, signs: {3: ['Level 1: Rooms A1-1 to A1-27, B1-1 to B1-26, D1-1. Level 2: Rooms A2-1 to A2-27, B2-1 to B2-26, D2-1. Level 3: Rooms A3-1 to A3-27, B3-1 to B3-26, D3-1. Level 4: Rooms A4-1 to A4-27, B4-1 to B4-26, D4-1. Level 5: Rooms A5-1 to A5-27, B5-1 to B5-26, D5-1.']}, goal: B5-19, floor: 5}
+  - {building: mf-block-ladder, kind: signs, floors: [1, 2, 3, 4, 5], at: 3, signs: {3: ['Level 1: Rooms A1-1 to A1-27, B1-1 to B1-26, D1-1. Level 2: Rooms A2-1 to A2-27, B2-1 to B2-26, D2-1. Level 3: Rooms A3-1 to A3-27, B3-1 to B3-26, D3-1. Level 4: Rooms A4-1 to A4-27, B4-1 to B4-26, D4-1. Level 5: Rooms A5-1 to A5-27, B5-1 to B5-26, D5-1.']}, goal: A2-25, floor: 2}
+  - {building: mf-block-ladder, kind: signs, floors: [1, 2, 3, 4, 5], at: 5, signs: {5: ['Level 1: Rooms A1-1 to A1-27, B1-1 to B1-26, D1-1. Level 2: Rooms A2-1 to A2-27, B2-1 to B2-26, D2-1. Level 3: Rooms A3-1 to A3-27, B3-1 to B3-26, D3-1. Level 4: Rooms A4-1 to A4-27, B4-1 to B4-26, D4-1. Level 5: Rooms A5-1 to A5-27, B5-1 to B5-26, D5-1.']}, goal: B5-20, floor: 5}
+  - {building: mf-block-ladder, kind: signs, floors: [1, 2, 3, 4, 5], at: 5, signs: {5: ['Level 1: Rooms A1-1 to A1-27, B1-1 to B1-26, D1-1. Level 2: Rooms A2-1 to A2-27, B2-1 to B2-26, D2-1. Level 3: Rooms A3-1 to A3-27, B3-1 to B3-26, D3-1. Level 4: Rooms A4-1 to A4-27, B4-1 to B4-26, D4-1. Level 5: Rooms A5-1 to A5-27, B5-1 to B5-26, D5-1.']}, goal: A1-21, floor: 1}
+  - {building: mf-block-ladder, kind: signs, floors: [1, 2, 3, 4, 5], at: 5, signs: {5: ['Level 1: Rooms A1-1 to A1-27, B1-1 to B1-26, D1-1. Level 2: Rooms A2-1 to A2-27, B2-1 to B2-26, D2-1. Level 3: Rooms A3-1 to A3-27, B3-1 to B3-26, D3-1. Level 4: Rooms A4-1 to A4-27, B4-1 to B4-26, D4-1. Level 5: Rooms A5-1 to A5-27, B5-1 to B5-26, D5-1.']}, goal: A4-13, floor: 4}
+  - {building: mf-dot-courtyard, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: ['3.63', '3.43', '3.11', '3.49', '3.35', '3.61']}, goal: '2.27', floor: 2}
+  - {building: mf-dot-courtyard, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: ['3.39', '3.17', '3.41', '3.25', '3.13', '3.47']}, goal: '1.37', floor: 1}
+  - {building: mf-dot-courtyard, kind: ids, floors: [1, 2, 3], at: 1, seen: {1: ['1.11', '1.59', '1.51', '1.41', '1.29', '1.21']}, goal: '1.25', floor: 1}
+  - {building: mf-dot-courtyard, kind: ids, floors: [1, 2, 3], at: 2, seen: {2: ['2.55', '2.25', '2.35', '2.53', '2.41', '2.49']}, goal: '1.13', floor: 1}
+  - {building: mf-dot-courtyard, kind: ids, floors: [1, 2, 3], at: 2, seen: {2: ['2.11', '2.35', '2.31', '2.19', '2.13', '2.43']}, goal: '3.53', floor: 3}
+  - {building: mf-dot-courtyard, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: ['3.39', '3.47', '3.45', '3.11', '3.19', '3.13']}, goal: '2.11', floor: 2}
+  - {building: mf-dot-courtyard, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: ['3.17', '3.23', '3.63', '3.13', '3.59', '3.11']}, goal: '2.49', floor: 2}
+  - {building: mf-dot-courtyard, kind: ids, floors: [1, 2, 3], at: 2, seen: {2: ['2.63', '2.13', '2.53', '2.23', '2.21', '2.41']}, goal: '3.47', floor: 3}
+  - {building: mf-dot-courtyard, kind: ids, floors: [1, 2, 3], at: 1, seen: {1: ['1.45', '1.23', '1.37', '1.53', '1.55', '1.25']}, goal: '1.63', floor: 1}
+  - {building: mf-dot-courtyard, kind: ids, floors: [1, 2, 3], at: 1, seen: {1: ['1.43', '1.59', '1.35', '1.55', '1.27', '1.17']}, goal: '2.53', floor: 2}
+  - {building: mf-dot-courtyard, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: ['3.53', '3.13', '3.47', '3.39', '3.25', '3.61']}, goal: '3.23', floor: 3}
+  - {building: mf-dot-courtyard, kind: ids, floors: [1, 2, 3], at: 2, seen: {2: ['2.49', '2.39', '2.27', '2.63', '2.33', '2.23']}, goal: '2.41', floor: 2}
+  - {building: mf-dot-courtyard, kind: ids, floors: [1, 2, 3], at: 1, seen: {1: ['1.49', '1.15', '1.25', '1.43', '1.59', '1.33']}, goal: '2.59', floor: 2}
+  - {building: mf-dot-courtyard, kind: ids, floors: [1, 2, 3], at: 2, seen: {2: ['2.25', '2.49', '2.21', '2.41', '2.29', '2.45']}, goal: '2.15', floor: 2}
+  - {building: mf-dot-courtyard, kind: ids, floors: [1, 2, 3], at: 2, seen: {2: ['2.53', '2.57', '2.11', '2.37', '2.13', '2.49']}, goal: '1.51', floor: 1}
+  - {building: mf-dot-courtyard, kind: ids, floors: [1, 2, 3], at: 1, seen: {1: ['1.11', '1.45', '1.41', '1.37', '1.13', '1.63']}, goal: '3.11', floor: 3}
+  - {building: mf-dot-courtyard, kind: ids, floors: [1, 2, 3], at: 2, seen: {2: ['2.23', '2.47', '2.31', '2.51', '2.37', '2.55']}, goal: '3.61', floor: 3}
+  - {building: mf-dot-courtyard, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: ['3.41', '3.47', '3.61', '3.23', '3.63', '3.49']}, goal: '3.45', floor: 3}
+  - {building: mf-dot-courtyard, kind: ids, floors: [1, 2, 3], at: 2, seen: {2: ['2.23', '2.21', '2.53', '2.55', '2.61', '2.63']}, goal: '3.29', floor: 3}
+  - {building: mf-dot-courtyard, kind: ids, floors: [1, 2, 3], at: 2, seen: {2: ['2.29', '2.41', '2.35', '2.63', '2.21', '2.47']}, goal: '3.17', floor: 3}
+  - {building: mf-dot-courtyard, kind: ids, floors: [1, 2, 3], at: 2, seen: {2: ['2.63', '2.25', '2.45', '2.33', '2.11', '2.31']}, goal: '2.47', floor: 2}
+  - {building: mf-dot-courtyard, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: ['3.21', '3.37', '3.35', '3.29', '3.31', '3.45']}, goal: '3.59', floor: 3}
+  - {building: mf-dot-courtyard, kind: ids, floors: [1, 2, 3], at: 3, seen: {3: ['3.15', '3.17', '3.31', '3.37', '3.33', '3.45']}, goal: '1.47', floor: 1}
+  - {building: mf-dot-courtyard, kind: ids, floors: [1, 2, 3], at: 1, seen: {1: ['1.15', '1.27', '1.51', '1.37', '1.47', '1.41']}, goal: '2.35', floor: 2}
+  - {building: mf-dot-courtyard, kind: bare, floors: [1, 2, 3], at: 2, goal: '1.19', floor: 1}
+  - {building: mf-dot-courtyard, kind: bare, floors: [1, 2, 3], at: 2, goal: '3.29', floor: 3}
+  - {building: mf-dot-courtyard, kind: bare, floors: [1, 2, 3], at: 1, goal: '1.39', floor: 1}
+  - {building: mf-dot-courtyard, kind: bare, floors: [1, 2, 3], at: 3, goal: '3.51', floor: 3}
+  - {building: mf-dot-courtyard, kind: bare, floors: [1, 2, 3], at: 3, goal: '3.33', floor: 3}
+  - {building: mf-dot-courtyard, kind: bare, floors: [1, 2, 3], at: 2, goal: '3.59', floor: 3}
+  - {building: mf-dot-courtyard, kind: bare, floors: [1, 2, 3], at: 2, goal: '2.59', floor: 2}
+  - {building: mf-dot-courtyard, kind: bare, floors: [1, 2, 3], at: 3, goal: '3.45', floor: 3}
+  - {building: mf-dot-courtyard, kind: bare, floors: [1, 2, 3], at: 2, goal: '1.23', floor: 1}
+  - {building: mf-dot-courtyard, kind: bare, floors: [1, 2, 3], at: 3, goal: '3.41', floor: 3}
+  - {building: mf-dot-courtyard, kind: bare, floors: [1, 2, 3], at: 2, goal: '1.35', floor: 1}
+  - {building: mf-dot-courtyard, kind: bare, floors: [1, 2, 3], at: 2, goal: '3.37', floor: 3}
+  - {building: mf-dot-courtyard, kind: signs, floors: [1, 2, 3], at: 2, signs: {2: ['Level 1: Rooms 1.11-1.63. Level 2: Rooms 2.11-2.63. Level 3: Rooms 3.11-3.63.']}, goal: '2.47', floor: 2}
+  - {building: mf-dot-courtyard, kind: signs, floors: [1, 2, 3], at: 2, signs: {2: ['Level 1: Rooms 1.11-1.63. Level 2: Rooms 2.11-2.63. Level 3: Rooms 3.11-3.63.']}, goal: '2.57', floor: 2}
+  - {building: mf-dot-courtyard, kind: signs, floors: [1, 2, 3], at: 3, signs: {3: ['Level 1: Rooms 1.11-1.63. Level 2: Rooms 2.11-2.63. Level 3: Rooms 3.11-3.63.']}, goal: '3.27', floor: 3}
+  - {building: mf-dot-courtyard, kind: signs, floors: [1, 2, 3], at: 2, signs: {2: ['Level 1: Rooms 1.11-1.63. Level 2: Rooms 2.11-2.63. Level 3: Rooms 3.11-3.63.']}, goal: '2.29', floor: 2}
+  - {building: mf-dot-courtyard, kind: signs, floors: [1, 2, 3], at: 3, signs: {3: ['Level 1: Rooms 1.11-1.63. Level 2: Rooms 2.11-2.63. Level 3: Rooms 3.11-3.63.']}, goal: '3.17', floor: 3}
+  - {building: mf-dot-courtyard, kind: signs, floors: [1, 2, 3], at: 3, signs: {3: ['Level 1: Rooms 1.11-1.63. Level 2: Rooms 2.11-2.63. Level 3: Rooms 3.11-3.63.']}, goal: '1.49', floor: 1}
+  - {building: mf-dot-courtyard, kind: signs, floors: [1, 2, 3], at: 3, signs: {3: ['Level 1: Rooms 1.11-1.63. Level 2: Rooms 2.11-2.63. Level 3: Rooms 3.11-3.63.']}, goal: '2.25', floor: 2}
+  - {building: mf-dot-courtyard, kind: signs, floors: [1, 2, 3], at: 1, signs: {1: ['Level 1: Rooms 1.11-1.63. Level 2: Rooms 2.11-2.63. Level 3: Rooms 3.11-3.63.']}, goal: '1.53', floor: 1}
+  - {building: mf-dot-courtyard, kind: signs, floors: [1, 2, 3], at: 1, signs: {1: ['Level 1: Rooms 1.11-1.63. Level 2: Rooms 2.11-2.63. Level 3: Rooms 3.11-3.63.']}, goal: '3.25', floor: 3}
+  - {building: mf-dot-courtyard, kind: signs, floors: [1, 2, 3], at: 2, signs: {2: ['Level 1: Rooms 1.11-1.63. Level 2: Rooms 2.11-2.63. Level 3: Rooms 3.11-3.63.']}, goal: '2.15', floor: 2}
+  - {building: mf-dot-courtyard, kind: signs, floors: [1, 2, 3], at: 1, signs: {1: ['Level 1: Rooms 1.11-1.63. Level 2: Rooms 2.11-2.63. Level 3: Rooms 3.11-3.63.']}, goal: '3.45', floor: 3}
+  - {building: mf-dot-courtyard, kind: signs, floors: [1, 2, 3], at: 2, signs: {2: ['Level 1: Rooms 1.11-1.63. Level 2: Rooms 2.11-2.63. Level 3: Rooms 3.11-3.63.']}, goal: '2.27', floor: 2}
+  - {building: mf-dot-corridor, kind: ids, floors: [1, 2, 3, 4], at: 1, seen: {1: ['1.15', '1.10', '1.50', '1.19', '1.28', '1.21']}, goal: '4.15', floor: 4}
+  - {building: mf-dot-corridor, kind: ids, floors: [1, 2, 3, 4], at: 1, seen: {1: ['1.39', '1.31', '1.37', '1.44', '1.33', '1.47']}, goal: '3.22', floor: 3}
+  - {building: mf-dot-corridor, kind: ids, floors: [1, 2, 3, 4], at: 3, seen: {3: ['3.10', '3.27', '3.29', '3.35', '3.41', '3.34']}, goal: '2.37', floor: 2}
+  - {building: mf-dot-corridor, kind: ids, floors: [1, 2, 3, 4], at: 1, seen: {1: ['1.39', '1.46', '1.18', '1.45', '1.25', '1.15']}, goal: '4.27', floor: 4}
+  - {building: mf-dot-corridor, kind: ids, floors: [1, 2, 3, 4], at: 4, seen: {4: ['4.35', '4.18', '4.38', '4.24', '4.48', '4.39']}, goal: '2.48', floor: 2}
+  - {building: mf-dot-corridor, kind: ids, floors: [1, 2, 3, 4], at: 2, seen: {2: ['2.19', '2.15', '2.41', '2.30', '2.13', '2.29']}, goal: '2.34', floor: 2}
+  - {building: mf-dot-corridor, kind: ids, floors: [1, 2, 3, 4], at: 1, seen: {1: ['1.20', '1.43', '1.47', '1.10', '1.13', '1.26']}, goal: '3.21', floor: 3}
+  - {building: mf-dot-corridor, kind: ids, floors: [1, 2, 3, 4], at: 1, seen: {1: ['1.10', '1.24', '1.33', '1.21', '1.27', '1.38']}, goal: '2.33', floor: 2}
+  - {building: mf-dot-corridor, kind: ids, floors: [1, 2, 3, 4], at: 1, seen: {1: ['1.25', '1.14', '1.13', '1.37', '1.27', '1.28']}, goal: '1.21', floor: 1}
+  - {building: mf-dot-corridor, kind: ids, floors: [1, 2, 3, 4], at: 3, seen: {3: ['3.34', '3.45', '3.11', '3.15', '3.18', '3.33']}, goal: '4.17', floor: 4}
+  - {building: mf-dot-corridor, kind: ids, floors: [1, 2, 3, 4], at: 2, seen: {2: ['2.44', '2.41', '2.19', '2.30', '2.14', '2.32']}, goal: '3.24', floor: 3}
+  - {building: mf-dot-corridor, kind: ids, floors: [1, 2, 3, 4], at: 1, seen: {1: ['1.35', '1.49', '1.42', '1.19', '1.50', '1.13']}, goal: '4.19', floor: 4}
+  - {building: mf-dot-corridor, kind: ids, floors: [1, 2, 3, 4], at: 1, seen: {1: ['1.37', '1.41', '1.24', '1.22', '1.14', '1.25']}, goal: '2.47', floor: 2}
+  - {building: mf-dot-corridor, kind: ids, floors: [1, 2, 3, 4], at: 2, seen: {2: ['2.11', '2.21', '2.38', '2.50', '2.28', '2.18']}, goal: '1.34', floor: 1}
+  - {building: mf-dot-corridor, kind: ids, floors: [1, 2, 3, 4], at: 4, seen: {4: ['4.37', '4.29', '4.36', '4.13', '4.28', '4.26']}, goal: '1.38', floor: 1}
+  - {building: mf-dot-corridor, kind: ids, floors: [1, 2, 3, 4], at: 4, seen: {4: ['4.38', '4.11', '4.48', '4.39', '4.17', '4.18']}, goal: '2.14', floor: 2}
+  - {building: mf-dot-corridor, kind: ids, floors: [1, 2, 3, 4], at: 1, seen: {1: ['1.39', '1.24', '1.29', '1.16', '1.43', '1.34']}, goal: '1.13', floor: 1}
+  - {building: mf-dot-corridor, kind: ids, floors: [1, 2, 3, 4], at: 1, seen: {1: ['1.17', '1.18', '1.24', '1.31', '1.43', '1.49']}, goal: '1.27', floor: 1}
+  - {building: mf-dot-corridor, kind: ids, floors: [1, 2, 3, 4], at: 1, seen: {1: ['1.18', '1.44', '1.41', '1.45', '1.19', '1.11']}, goal: '4.24', floor: 4}
+  - {building: mf-dot-corridor, kind: ids, floors: [1, 2, 3, 4], at: 2, seen: {2: ['2.18', '2.36', '2.26', '2.16', '2.29', '2.32']}, goal: '1.20', floor: 1}
+  - {building: mf-dot-corridor, kind: ids, floors: [1, 2, 3, 4], at: 4, seen: {4: ['4.28', '4.49', '4.17', '4.37', '4.26', '4.36']}, goal: '1.46', floor: 1}
+  - {building: mf-dot-corridor, kind: ids, floors: [1, 2, 3, 4], at: 3, seen: {3: ['3.32', '3.49', '3.50', '3.47', '3.13', '3.46']}, goal: '3.46', floor: 3}
+  - {building: mf-dot-corridor, kind: ids, floors: [1, 2, 3, 4], at: 2, seen: {2: ['2.35', '2.14', '2.24', '2.48', '2.42', '2.10']}, goal: '4.34', floor: 4}
+  - {building: mf-dot-corridor, kind: ids, floors: [1, 2, 3, 4], at: 4, seen: {4: ['4.15', '4.44', '4.31', '4.41', '4.19', '4.13']}, goal: '2.13', floor: 2}
+  - {building: mf-dot-corridor, kind: bare, floors: [1, 2, 3, 4], at: 3, goal: '2.39', floor: 2}
+  - {building: mf-dot-corridor, kind: bare, floors: [1, 2, 3, 4], at: 3, goal: '4.21', floor: 4}
+  - {building: mf-dot-corridor, kind: bare, floors: [1, 2, 3, 4], at: 3, goal: '3.20', floor: 3}
+  - {building: mf-dot-corridor, kind: bare, floors: [1, 2, 3, 4], at: 1, goal: '2.48', floor: 2}
+  - {building: mf-dot-corridor, kind: bare, floors: [1, 2, 3, 4], at: 4, goal: '3.44', floor: 3}
+  - {building: mf-dot-corridor, kind: bare, floors: [1, 2, 3, 4], at: 1, goal: '2.35', floor: 2}
+  - {building: mf-dot-corridor, kind: bare, floors: [1, 2, 3, 4], at: 3, goal: '4.26', floor: 4}
+  - {building: mf-dot-corridor, kind: bare, floors: [1, 2, 3, 4], at: 3, goal: '3.49', floor: 3}
+  - {building: mf-dot-corridor, kind: bare, floors: [1, 2, 3, 4], at: 2, goal: '3.18', floor: 3}
+  - {building: mf-dot-corridor, kind: bare, floors: [1, 2, 3, 4], at: 1, goal: '1.45', floor: 1}
+  - {building: mf-dot-corridor, kind: bare, floors: [1, 2, 3, 4], at: 2, goal: '3.31', floor: 3}
+  - {building: mf-dot-corridor, kind: bare, floors: [1, 2, 3, 4], at: 1, goal: '1.39', floor: 1}
+  - {building: mf-dot-office, kind: ids, floors: [1, 2], at: 1, seen: {1: ['1.85', '1.75', '1.89', '1.65', '1.30', '1.62']}, goal: '2.85', floor: 2}
+  - {building: mf-dot-office, kind: ids, floors: [1, 2], at: 1, seen: {1: ['1.65', '1.35', '1.18', '1.20', '1.40', '1.51']}, goal: '2.55', floor: 2}
+  - {building: mf-dot-office, kind: ids, floors: [1, 2], at: 1, seen: {1: ['1.33', '1.29', '1.63', '1.54', '1.90', '1.65']}, goal: '2.58', floor: 2}
+  - {building: mf-dot-office, kind: ids, floors: [1, 2], at: 1, seen: {1: ['1.58', '1.65', '1.47', '1.45', '1.49', '1.67']}, goal: '2.23', floor: 2}
+  - {building: mf-dot-office, kind: ids, floors: [1, 2], at: 1, seen: {1: ['1.44', '1.47', '1.58', '1.90', '1.83', '1.39']}, goal: '2.83', floor: 2}
+  - {building: mf-dot-office, kind: ids, floors: [1, 2], at: 2, seen: {2: ['2.15', '2.43', '2.11', '2.40', '2.83', '2.54']}, goal: '2.40', floor: 2}
+  - {building: mf-dot-office, kind: ids, floors: [1, 2], at: 1, seen: {1: ['1.49', '1.89', '1.23', '1.16', '1.59', '1.20']}, goal: '2.69', floor: 2}
+  - {building: mf-dot-office, kind: ids, floors: [1, 2], at: 1, seen: {1: ['1.83', '1.57', '1.35', '1.64', '1.62', '1.54']}, goal: '2.13', floor: 2}
+  - {building: mf-dot-office, kind: ids, floors: [1, 2], at: 2, seen: {2: ['2.14', '2.86', '2.25', '2.43', '2.42', '2.79']}, goal: '2.11', floor: 2}
+  - {building: mf-dot-office, kind: ids, floors: [1, 2], at: 1, seen: {1: ['1.63', '1.44', '1.40', '1.20', '1.55', '1.45']}, goal: '1.27', floor: 1}
+  - {building: mf-dot-office, kind: ids, floors: [1, 2], at: 1, seen: {1: ['1.77', '1.15', '1.86', '1.62', '1.23', '1.52']}, goal: '1.65', floor: 1}
+  - {building: mf-dot-office, kind: ids, floors: [1, 2], at: 1, seen: {1: ['1.72', '1.89', '1.54', '1.15', '1.69', '1.31']}, goal: '2.35', floor: 2}
+  - {building: mf-dot-office, kind: ids, floors: [1, 2], at: 2, seen: {2: ['2.37', '2.25', '2.90', '2.79', '2.81', '2.64']}, goal: '2.42', floor: 2}
+  - {building: mf-dot-office, kind: ids, floors: [1, 2], at: 1, seen: {1: ['1.54', '1.71', '1.42', '1.23', '1.86', '1.37']}, goal: '2.72', floor: 2}
+  - {building: mf-dot-office, kind: ids, floors: [1, 2], at: 2, seen: {2: ['2.31', '2.26', '2.14', '2.72', '2.53', '2.27']}, goal: '1.57', floor: 1}
+  - {building: mf-dot-office, kind: ids, floors: [1, 2], at: 2, seen: {2: ['2.40', '2.70', '2.54', '2.62', '2.17', '2.83']}, goal: '2.21', floor: 2}
+  - {building: mf-dot-office, kind: ids, floors: [1, 2], at: 2, seen: {2: ['2.71', '2.69', '2.44', '2.25', '2.85', '2.58']}, goal: '1.33', floor: 1}
+  - {building: mf-dot-office, kind: ids, floors: [1, 2], at: 2, seen: {2: ['2.18', '2.57', '2.87', '2.36', '2.77', '2.52']}, goal: '1.24', floor: 1}
+  - {building: mf-dot-office, kind: ids, floors: [1, 2], at: 2, seen: {2: ['2.24', '2.21', '2.17', '2.19', '2.29', '2.72']}, goal: '1.64', floor: 1}
+  - {building: mf-dot-office, kind: ids, floors: [1, 2], at: 1, seen: {1: ['1.79', '1.63', '1.15', '1.37', '1.50', '1.25']}, goal: '1.90', floor: 1}
+  - {building: mf-dot-office, kind: ids, floors: [1, 2], at: 1, seen: {1: ['1.71', '1.62', '1.37', '1.13', '1.53', '1.31']}, goal: '2.73', floor: 2}
+  - {building: mf-dot-office, kind: ids, floors: [1, 2], at: 1, seen: {1: ['1.83', '1.15', '1.52', '1.62', '1.40', '1.43']}, goal: '2.67', floor: 2}
+  - {building: mf-dot-office, kind: ids, floors: [1, 2], at: 2, seen: {2: ['2.33', '2.53', '2.73', '2.31', '2.29', '2.69']}, goal: '1.39', floor: 1}
+  - {building: mf-dot-office, kind: ids, floors: [1, 2], at: 1, seen: {1: ['1.37', '1.63', '1.30', '1.16', '1.20', '1.40']}, goal: '1.85', floor: 1}
+  - {building: mf-dot-office, kind: bare, floors: [1, 2], at: 1, goal: '2.18', floor: 2}
+  - {building: mf-dot-office, kind: bare, floors: [1, 2], at: 1, goal: '2.58', floor: 2}
+  - {building: mf-dot-office, kind: bare, floors: [1, 2], at: 2, goal: '1.26', floor: 1}
+  - {building: mf-dot-office, kind: bare, floors: [1, 2], at: 1, goal: '2.83', floor: 2}
+  - {building: mf-dot-office, kind: bare, floors: [1, 2], at: 1, goal: '1.75', floor: 1}
+  - {building: mf-dot-office, kind: bare, floors: [1, 2], at: 2, goal: '2.20', floor: 2}
+  - {building: mf-dot-office, kind: bare, floors: [1, 2], at: 2, goal: '1.73', floor: 1}
+  - {building: mf-dot-office, kind: bare, floors: [1, 2], at: 1, goal: '1.33', floor: 1}
+  - {building: mf-dot-office, kind: bare, floors: [1, 2], at: 2, goal: '2.72', floor: 2}
+  - {building: mf-dot-office, kind: bare, floors: [1, 2], at: 1, goal: '1.86', floor: 1}
+  - {building: mf-dot-office, kind: bare, floors: [1, 2], at: 2, goal: '2.39', floor: 2}
+  - {building: mf-dot-office, kind: bare, floors: [1, 2], at: 1, goal: '1.31', floor: 1}
+  - {building: mf-dot-u, kind: ids, floors: [0, 1, 2, 3, 4], at: 2, seen: {2: ['2.36', '2.33', '2.13', '2.12', '2.29', '2.24']}, goal: '1.48', floor: 1}
+  - {building: mf-dot-u, kind: ids, floors: [0, 1, 2, 3, 4], at: 1, seen: {1: ['1.29', '1.42', '1.15', '1.18', '1.36', '1.22']}, goal: '0.43', floor: 0}
+  - {building: mf-dot-u, kind: ids, floors: [0, 1, 2, 3, 4], at: 4, seen: {4: ['4.43', '4.27', '4.34', '4.49', '4.41', '4.48']}, goal: '4.50', floor: 4}
+  - {building: mf-dot-u, kind: ids, floors: [0, 1, 2, 3, 4], at: 1, seen: {1: ['1.44', '1.15', '1.49', '1.32', '1.10', '1.13']}, goal: '4.28', floor: 4}
+  - {building: mf-dot-u, kind: ids, floors: [0, 1, 2, 3, 4], at: 4, seen: {4: ['4.13', '4.35', '4.39', '4.12', '4.17', '4.43']}, goal: '2.41', floor: 2}
+  - {building: mf-dot-u, kind: ids, floors: [0, 1, 2, 3, 4], at: 0, seen: {0: ['0.17', '0.26', '0.49', '0.10', '0.32', '0.13']}, goal: '4.17', floor: 4}
+  - {building: mf-dot-u, kind: ids, floors: [0, 1, 2, 3, 4], at: 4, seen: {4: ['4.40', '4.23', '4.45', '4.37', '4.34', '4.17']}, goal: '4.33', floor: 4}
+  - {building: mf-dot-u, kind: ids, floors: [0, 1, 2, 3, 4], at: 1, seen: {1: ['1.13', '1.10', '1.32', '1.27', '1.34', '1.42']}, goal: '2.51', floor: 2}
+  - {building: mf-dot-u, kind: ids, floors: [0, 1, 2, 3, 4], at: 0, seen: {0: ['0.32', '0.38', '0.10', '0.49', '0.42', '0.18']}, goal: '1.36', floor: 1}
+  - {building: mf-dot-u, kind: ids, floors: [0, 1, 2, 3, 4], at: 1, seen: {1: ['1.20', '1.52', '1.26', '1.10', '1.29', '1.14']}, goal: '0.13', floor: 0}
+  - {building: mf-dot-u, kind: ids, floors: [0, 1, 2, 3, 4], at: 3, seen: {3: ['3.45', '3.22', '3.49', '3.11', '3.43', '3.39']}, goal: '1.23', floor: 1}
+  - {building: mf-dot-u, kind: ids, floors: [0, 1, 2, 3, 4], at: 4, seen: {4: ['4.27', '4.43', '4.20', '4.31', '4.34', '4.51']}, goal: '2.10', floor: 2}
+  - {building: mf-dot-u, kind: ids, floors: [0, 1, 2, 3, 4], at: 2, seen: {2: ['2.47', '2.41', '2.46', '2.21', '2.50', '2.18']}, goal: '3.49', floor: 3}
+  - {building: mf-dot-u, kind: ids, floors: [0, 1, 2, 3, 4], at: 1, seen: {1: ['1.27', '1.12', '1.37', '1.38', '1.50', '1.21']}, goal: '2.15', floor: 2}
+  - {building: mf-dot-u, kind: ids, floors: [0, 1, 2, 3, 4], at: 4, seen: {4: ['4.38', '4.31', '4.50', '4.23', '4.48', '4.34']}, goal: '0.18', floor: 0}
+  - {building: mf-dot-u, kind: ids, floors: [0, 1, 2, 3, 4], at: 1, seen: {1: ['1.26', '1.48', '1.39', '1.34', '1.32', '1.36']}, goal: '0.38', floor: 0}
+  - {building: mf-dot-u, kind: ids, floors: [0, 1, 2, 3, 4], at: 2, seen: {2: ['2.52', '2.22', '2.50', '2.36', '2.28', '2.41']}, goal: '4.27', floor: 4}
+  - {building: mf-dot-u, kind: ids, floors: [0, 1, 2, 3, 4], at: 4, seen: {4: ['4.26', '4.32', '4.22', '4.31', '4.14', '4.21']}, goal: '2.13', floor: 2}
+  - {building: mf-dot-u, kind: ids, floors: [0, 1, 2, 3, 4], at: 0, seen: {0: ['0.22', '0.36', '0.13', '0.35', '0.44', '0.21']}, goal: '3.32', floor: 3}
+  - {building: mf-dot-u, kind: ids, floors: [0, 1, 2, 3, 4], at: 4, seen: {4: ['4.12', '4.34', '4.16', '4.25', '4.52', '4.47']}, goal: '0.15', floor: 0}
+  - {building: mf-dot-u, kind: ids, floors: [0, 1, 2, 3, 4], at: 0, seen: {0: ['0.37', '0.22', '0.44', '0.28', '0.31', '0.12']}, goal: '1.35', floor: 1}
+  - {building: mf-dot-u, kind: ids, floors: [0, 1, 2, 3, 4], at: 2, seen: {2: ['2.35', '2.43', '2.32', '2.51', '2.48', '2.45']}, goal: '0.42', floor: 0}
+  - {building: mf-dot-u, kind: ids, floors: [0, 1, 2, 3, 4], at: 3, seen: {3: ['3.39', '3.14', '3.26', '3.15', '3.34', '3.30']}, goal: '2.39', floor: 2}
+  - {building: mf-dot-u, kind: ids, floors: [0, 1, 2, 3, 4], at: 0, seen: {0: ['0.10', '0.27', '0.50', '0.41', '0.31', '0.13']}, goal: '3.14', floor: 3}
+  - {building: mf-dot-u, kind: bare, floors: [0, 1, 2, 3, 4], at: 1, goal: '2.23', floor: 2}
+  - {building: mf-dot-u, kind: bare, floors: [0, 1, 2, 3, 4], at: 1, goal: '4.39', floor: 4}
+  - {building: mf-dot-u, kind: bare, floors: [0, 1, 2, 3, 4], at: 3, goal: '3.34', floor: 3}
+  - {building: mf-dot-u, kind: bare, floors: [0, 1, 2, 3, 4], at: 4, goal: '3.24', floor: 3}
+  - {building: mf-dot-u, kind: bare, floors: [0, 1, 2, 3, 4], at: 2, goal: '4.20', floor: 4}
+  - {building: mf-dot-u, kind: bare, floors: [0, 1, 2, 3, 4], at: 2, goal: '2.39', floor: 2}
+  - {building: mf-dot-u, kind: bare, floors: [0, 1, 2, 3, 4], at: 0, goal: '4.52', floor: 4}
+  - {building: mf-dot-u, kind: bare, floors: [0, 1, 2, 3, 4], at: 4, goal: '1.11', floor: 1}
+  - {building: mf-dot-u, kind: bare, floors: [0, 1, 2, 3, 4], at: 3, goal: '3.19', floor: 3}
+  - {building: mf-dot-u, kind: bare, floors: [0, 1, 2, 3, 4], at: 0, goal: '0.20', floor: 0}
+  - {building: mf-dot-u, kind: bare, floors: [0, 1, 2, 3, 4], at: 0, goal: '0.16', floor: 0}
+  - {building: mf-dot-u, kind: bare, floors: [0, 1, 2, 3, 4], at: 0, goal: '0.27', floor: 0}
+  - {building: mf-dot-u, kind: signs, floors: [0, 1, 2, 3, 4], at: 1, signs: {1: ['Floor 0: Rooms 0.10-0.52. Floor 1: Rooms 1.10-1.52. Floor 2: Rooms 2.10-2.52. Floor 3: Rooms 3.10-3.52. Floor 4: Rooms 4.10-4.52.']}, goal: '1.43', floor: 1}
+  - {building: mf-dot-u, kind: signs, floors: [0, 1, 2, 3, 4], at: 1, signs: {1: ['Floor 0: Rooms 0.10-0.52. Floor 1: Rooms 1.10-1.52. Floor 2: Rooms 2.10-2.52. Floor 3: Rooms 3.10-3.52. Floor 4: Rooms 4.10-4.52.']}, goal: '0.50', floor: 0}
+  - {building: mf-dot-u, kind: signs, floors: [0, 1, 2, 3, 4], at: 1, signs: {1: ['Floor 0: Rooms 0.10-0.52. Floor 1: Rooms 1.10-1.52. Floor 2: Rooms 2.10-2.52. Floor 3: Rooms 3.10-3.52. Floor 4: Rooms 4.10-4.52.']}, goal: '2.26', floor: 2}
+  - {building: mf-dot-u, kind: signs, floors: [0, 1, 2, 3, 4], at: 0, signs: {0: ['Floor 0: Rooms 0.10-0.52. Floor 1: Rooms 1.10-1.52. Floor 2: Rooms 2.10-2.52. Floor 3: Rooms 3.10-3.52. Floor 4: Rooms 4.10-4.52.']}, goal: '4.12', floor: 4}
+  - {building: mf-dot-u, kind: signs, floors: [0, 1, 2, 3, 4], at: 2, signs: {2: ['Floor 0: Rooms 0.10-0.52. Floor 1: Rooms 1.10-1.52. Floor 2: Rooms 2.10-2.52. Floor 3: Rooms 3.10-3.52. Floor 4: Rooms 4.10-4.52.']}, goal: '1.14', floor: 1}
+  - {building: mf-dot-u, kind: signs, floors: [0, 1, 2, 3, 4], at: 0, signs: {0: ['Floor 0: Rooms 0.10-0.52. Floor 1: Rooms 1.10-1.52. Floor 2: Rooms 2.10-2.52. Floor 3: Rooms 3.10-3.52. Floor 4: Rooms 4.10-4.52.']}, goal: '2.37', floor: 2}
+  - {building: mf-dot-u, kind: signs, floors: [0, 1, 2, 3, 4], at: 1, signs: {1: ['Floor 0: Rooms 0.10-0.52. Floor 1: Rooms 1.10-1.52. Floor 2: Rooms 2.10-2.52. Floor 3: Rooms 3.10-3.52. Floor 4: Rooms 4.10-4.52.']}, goal: '3.48', floor: 3}
+  - {building: mf-dot-u, kind: signs, floors: [0, 1, 2, 3, 4], at: 2, signs: {2: ['Floor 0: Rooms 0.10-0.52. Floor 1: Rooms 1.10-1.52. Floor 2: Rooms 2.10-2.52. Floor 3: Rooms 3.10-3.52. Floor 4: Rooms 4.10-4.52.']}, goal: '0.49', floor: 0}
+  - {building: mf-dot-u, kind: signs, floors: [0, 1, 2, 3, 4], at: 2, signs: {2: ['Floor 0: Rooms 0.10-0.52. Floor 1: Rooms 1.10-1.52. Floor 2: Rooms 2.10-2.52. Floor 3: Rooms 3.10-3.52. Floor 4: Rooms 4.10-4.52.']}, goal: '4.49', floor: 4}
+  - {building: mf-dot-u, kind: signs, floors: [0, 1, 2, 3, 4], at: 2, signs: {2: ['Floor 0: Rooms 0.10-0.52. Floor 1: Rooms 1.10-1.52. Floor 2: Rooms 2.10-2.52. Floor 3: Rooms 3.10-3.52. Floor 4: Rooms 4.10-4.52.']}, goal: '3.49', floor: 3}
+  - {building: mf-dot-u, kind: signs, floors: [0, 1, 2, 3, 4], at: 1, signs: {1: ['Floor 0: Rooms 0.10-0.52. Floor 1: Rooms 1.10-1.52. Floor 2: Rooms 2.10-2.52. Floor 3: Rooms 3.10-3.52. Floor 4: Rooms 4.10-4.52.']}, goal: '4.47', floor: 4}
+  - {building: mf-dot-u, kind: signs, floors: [0, 1, 2, 3, 4], at: 0, signs: {0: ['Floor 0: Rooms 0.10-0.52. Floor 1: Rooms 1.10-1.52. Floor 2: Rooms 2.10-2.52. Floor 3: Rooms 3.10-3.52. Floor 4: Rooms 4.10-4.52.']}, goal: '4.11', floor: 4}
