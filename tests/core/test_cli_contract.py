@@ -89,6 +89,9 @@ def base(root: Path) -> dict[str, Invocation]:
         "map annotate": Invocation(["map", "annotate"], {"plan": str(root / "plan.yaml")},
                                    {"--out": [str(root / "annotated.yaml")],
                                     "--episodes": ["1"]}),
+        "map import-levels": Invocation(["map", "import-levels"], options={
+            "--floor": [f"1={MAP}", f"2={MAP}"], "--link": ["lift:3 1:1,1 2:1,1"],
+            "--out": [str(root / "levels.yaml")]}),
     }
 
 
@@ -245,6 +248,9 @@ def writers(root: Path, out: Path) -> dict[str, tuple[list[str], list[Path]]]:
         "map annotate": (["map", "annotate", str(root / "plan.yaml"), "--out",
                           str(out / "a.yaml"), "--episodes", "1"],
                          [out / "a.yaml", out / "a.episodes.yaml"]),
+        "map import-levels": (["map", "import-levels", "--floor", f"1={MAP}", "--floor",
+                               f"2={MAP}", "--link", "lift:3 1:1,1 2:1,1", "--out",
+                               str(out / "b.yaml")], [out / "b.yaml"]),
         "bench": (["bench", *bench, "--out", str(out / "b")],
                   [out / "b" / name for name in ("results.jsonl", *tables)]),
         "bench-report": (["bench-report", str(root / "done"), "--out", str(out / "m")],

@@ -248,3 +248,15 @@ def test_a_building_refuses_levels_of_two_sizes() -> None:
     with pytest.raises(ValueError, match="not a free cell"):
         MultiLevelMap(name="x", levels=(Level(1, a), Level(2, a)),
                       links=(Link("lift", 2, ((0, (0, 0)), (1, (5, 5)))),))
+
+
+def test_an_episodes_file_keeps_each_start_floor(tmp_path: Path) -> None:
+    from signnav.world.episodes import Episode, EpisodeSet, load_episodes, save_episodes
+
+    eps = EpisodeSet([Episode(start=(1, 2), goal="214", command="Go to 214", floor=2),
+                      Episode(start=(3, 4), goal="101", command="Go to 101")], map="b")
+    for name in ("e.yaml", "e.jsonl"):
+        save_episodes(eps, tmp_path / name)
+        back = load_episodes(tmp_path / name)
+        assert [e.floor for e in back.episodes] == [2, None]
+        assert [e.start for e in back.episodes] == [(1, 2), (3, 4)]

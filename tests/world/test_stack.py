@@ -115,8 +115,8 @@ def test_cli_import_levels_writes_a_building_map_check_accepts(
     f1 = _nav2(tmp_path, "f1", _room(10, 12), (0.0, 0.0))
     f2 = _nav2(tmp_path, "f2", _room(10, 12), (0.0, 0.0))
     out = tmp_path / "b.yaml"
-    code, _, err = _main(capsys, "map", "import-levels", f"1={f1}", f"2={f2}", "--out",
-                         str(out), "--link", "stairs:12 1:5,1 2:5,1",
+    code, _, err = _main(capsys, "map", "import-levels", "--floor", f"1={f1}", "--floor",
+                         f"2={f2}", "--out", str(out), "--link", "stairs:12 1:5,1 2:5,1",
                          "--link", "lift:5 1@5.25,2.25 2@5.25,2.25")
     assert code == 0, err
     assert "2 floors of 10 x 12" in err and "2 links" in err
@@ -138,12 +138,15 @@ def test_cli_import_levels_writes_a_building_map_check_accepts(
     (["1=F1", "x=F1"], "FLOOR=MAP"),
     (["1=F1", "2=nowhere.yaml"], "nowhere.yaml"),
     (["1=F1", "2=SMALL"], "share one resolution"),
+    (["1=F1"], "at least two floors"),
 ])
 def test_cli_import_levels_bad_input_is_one_line_exit_2(
         tmp_path: Path, capsys: pytest.CaptureFixture[str], args: list[str], says: str) -> None:
     f1 = _nav2(tmp_path, "f1", _room(10, 12), (0.0, 0.0))
     small = _nav2(tmp_path, "s", _room(4, 4), (0.0, 0.0), res=0.25)
     args = [a.replace("F1", str(f1)).replace("SMALL", str(small)) for a in args]
+    args = [x for a in args for x in ((a,) if a.startswith("--") or not a[:1].isalnum()
+                                      or "=" not in a else ("--floor", a))]
     out = tmp_path / "b.yaml"
     code, _, err = _main(capsys, "map", "import-levels", *args, "--out", str(out))
     assert code == 2, err

@@ -154,10 +154,10 @@ def _show(console: Console, grid_map: GridMap, links: Mapping[tuple[int, int], s
 
 @map_app.command("import-levels")
 def import_levels(
-    floors: Annotated[list[str], typer.Argument(
-        help="FLOOR=MAP for each floor: its number, then a nav2 map.yaml or a signnav-map/1 "
-        "file of one floor (e.g. one written by map annotate).")],
     out: Annotated[str, typer.Option("--out", help="The signnav-map/1 building to write.")],
+    floors: Annotated[list[str] | None, typer.Option(
+        "--floor", help="FLOOR=MAP, once a floor: its number, then a nav2 map.yaml or a "
+        "signnav-map/1 file of one floor (e.g. one written by map annotate).")] = None,
     link: Annotated[list[str] | None, typer.Option(
         "--link", help="Stairs or a lift: 'KIND:COST END END ...', an end FLOOR@X,Y (metres "
         "in the map frame) or FLOOR:ROW,COL (a cell of the stacked grid); e.g. "
@@ -177,14 +177,14 @@ def import_levels(
 
     given: list[tuple[int, GridMap]] = []
     sources: list[str] = []
-    for item in floors:
+    for item in floors or []:
         number, sep, path = item.partition("=")
         try:
             floor = int(number)
         except ValueError:
             floor = None
         if not sep or floor is None or not path:
-            raise ConfigError(f"each floor is FLOOR=MAP (e.g. 1=floor1.yaml), got {item!r}")
+            raise ConfigError(f"--floor is FLOOR=MAP (e.g. 1=floor1.yaml), got {item!r}")
         _, found = resolve_building(path)
         if isinstance(found, MultiLevelMap):
             raise ConfigError(f"{path} is already a building of levels; give one floor a map")

@@ -53,7 +53,7 @@ class Episode:
         # every episode of a file, and a file may hold 100,000.
         d: dict[str, object] = {"start": list(self.start), "goal": self.goal,
                                 "command": self.command}
-        for key in ("view", "horizon", "seed"):
+        for key in ("view", "horizon", "seed", "floor"):
             value = getattr(self, key)
             if value is not None:
                 d[key] = value
