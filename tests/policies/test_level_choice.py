@@ -102,3 +102,23 @@ def test_a_sign_to_the_lifts_is_followed(lift: int, way: str) -> None:
     # straight to the lift: never a step the other way along the corridor
     assert (max(cols) <= 15) if way == "left" else (min(cols) >= 15)
     assert record.spl > 0.95
+
+
+def test_a_floor_the_command_names_settles_the_choice() -> None:
+    memory = LevelMemory((1, 2, 3))
+    for chooser in (LevelBelief(None), AskLevel(_Model([0]))):
+        t = Task(goal="14", command="Go to room 14 on floor 3", shape=(3, 3), view=3,
+                 horizon=100, seed=0, floors=memory.floors)
+        chooser.reset(t)
+        assert chooser.choose(memory, "14") == 2
+    assert chooser.questions == 0  # ours asks nothing it was told
+
+
+def test_a_command_naming_a_floor_the_building_lacks_is_refused() -> None:
+    from signnav.errors import GoalError
+    from signnav.world.env import NavEnv
+
+    env = NavEnv(_corridor(1, "Rooms 101 downwards."))
+    with pytest.raises(GoalError, match=r"names floor 7.*its floors: 1, 2"):
+        env.reset(options={"goal": "Go to room 201 on floor 7"})
+    env.reset(options={"goal": "Go to room 201 on floor 2"})

@@ -25,6 +25,7 @@ from signnav.errors import ReasonerError
 from signnav.policies.base import Task
 from signnav.policies.floors import LevelChooser, nearest_open
 from signnav.reasoning.floors import FloorReading, read_floor
+from signnav.text.floors import command_floors
 
 __all__ = ["CHOOSERS", "STAY_SHARE", "AskLevel", "LevelBelief", "LevelPrediction", "LevelReasoner",
            "ask_level"]
@@ -100,13 +101,19 @@ class AskLevel(_Asks):
         super().__init__()
         self.reasoner = reasoner
         self._answer: int | None = None
+        self._named: int | None = None
 
     def reset(self, task: Task) -> None:
         super().reset(task)
         self._goal = task.goal
         self._answer = None
+        named = command_floors(task.command)
+        self._named = task.floors.index(named[0]) if len(named) == 1 \
+            and named[0] in task.floors else None
 
     def choose(self, memory: LevelMemory, goal: str) -> int:
+        if self._named is not None:  # the command names the floor: nothing to ask
+            return nearest_open(memory, self._named)
         if self.due(memory):
             self.questions += 1
             with contextlib.suppress(ReasonerError):  # keep the last answer (none: stay)
@@ -125,17 +132,20 @@ class LevelBelief(_Asks):
         self.reading: FloorReading | None = None
         self.probs: tuple[float, ...] = ()
         self._model: tuple[float, ...] | None = None
+        self._command_floor: int | None = None
 
     def reset(self, task: Task) -> None:
         super().reset(task)
         self.reading = None
         self.probs = ()
         self._model = None
+        named = command_floors(task.command)
+        self._command_floor = named[0] if len(named) == 1 else None
 
     def choose(self, memory: LevelMemory, goal: str) -> int:
         if self.due(memory) or not self.probs:
             snapshot = memory.snapshot()
-            self.reading = read_floor(snapshot, goal)
+            self.reading = read_floor(snapshot, goal, command_floor=self._command_floor)
             if isinstance(self.reasoner, LevelReasoner):
                 self._ask_model(snapshot, goal)
             self.probs = self._fuse(snapshot)

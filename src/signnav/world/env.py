@@ -51,6 +51,7 @@ from numpy.typing import NDArray
 
 from signnav.errors import ConfigError, GoalError
 from signnav.registry import closest
+from signnav.text.floors import command_floors
 from signnav.text.goals import extract_goal
 from signnav.text.ocr import OcrNoise, corrupt, parse_text_noise
 from signnav.vocabulary import DIRECTIONS
@@ -400,6 +401,12 @@ def _misread(item: dict[str, Any], rate: float, rng: np.random.Generator) -> dic
 def resolve_goal(grid_map: GridMap | MultiLevelMap, command: str) -> str:
     """The room id ``command`` names, checked to be a room of ``grid_map``."""
     goal = extract_goal(command)
+    if isinstance(grid_map, MultiLevelMap):
+        missing = [f for f in command_floors(command) if f not in grid_map.floors]
+        if missing:
+            have = ", ".join(str(f) for f in grid_map.floors)
+            raise GoalError(f"the command names floor {missing[0]}, which map "
+                            f"{grid_map.name!r} does not have (its floors: {have})")
     if not grid_map.has_room(goal):
         near = ", ".join(closest(goal, sorted(grid_map.rooms))) or "none"
         raise GoalError(f"map {grid_map.name!r} has no room {goal!r}; closest ids: {near}")
