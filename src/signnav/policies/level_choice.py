@@ -17,18 +17,16 @@ from __future__ import annotations
 
 import contextlib
 from collections.abc import Callable
-from dataclasses import dataclass
-from typing import Protocol, runtime_checkable
 
 from signnav.agent.levels import LevelMemory, LevelSnapshot
 from signnav.errors import ReasonerError
 from signnav.policies.base import Task
 from signnav.policies.floors import LevelChooser, nearest_open
-from signnav.reasoning.floors import FloorReading, read_floor
+from signnav.reasoning.floors import FloorReading, LevelPrediction, LevelReasoner, read_floor
 from signnav.text.floors import command_floors
 
 __all__ = ["CHOOSERS", "STAY_SHARE", "AskLevel", "LevelBelief", "LevelPrediction", "LevelReasoner",
-           "ask_level"]
+           "answers_levels", "ask_level"]
 
 #: signnav stays on its level while it holds at least this share of the belief of the
 #: most probable level: a level half searched is not left for one barely more likely.
@@ -37,27 +35,17 @@ STAY_SHARE = 0.5
 MODEL_TRUST = 0.5
 
 
-@dataclass(frozen=True, slots=True)
-class LevelPrediction:
-    """A backend's answer to "which level is the goal on": a level (index), why, and how
-    sure it is when it says (``probs``: a probability a level)."""
-
-    level: int
-    reasoning: str = ""
-    probs: tuple[float, ...] | None = None
-
-
-@runtime_checkable
-class LevelReasoner(Protocol):
-    """A backend that answers "which level" itself (a model, or a measuring device)."""
-
-    def predict_level(self, snapshot: LevelSnapshot, goal: str) -> LevelPrediction: ...
+def answers_levels(reasoner: object) -> bool:
+    """Whether ``reasoner`` answers "which level" itself (a model; a tape of one)."""
+    return isinstance(reasoner, LevelReasoner) and bool(getattr(reasoner, "answers_levels",
+                                                                True))
 
 
 def ask_level(reasoner: object, snapshot: LevelSnapshot, goal: str) -> LevelPrediction:
     """``reasoner``'s answer to "which level": its own when it answers the question, else
     the embedded rules reading's (which every backend stands on for what it cannot say)."""
-    if isinstance(reasoner, LevelReasoner):
+    if answers_levels(reasoner):
+        assert isinstance(reasoner, LevelReasoner)
         return reasoner.predict_level(snapshot, goal)
     reading = read_floor(snapshot, goal)
     return LevelPrediction(reading.level, reading.reasoning, reading.probs)
@@ -146,7 +134,7 @@ class LevelBelief(_Asks):
         if self.due(memory) or not self.probs:
             snapshot = memory.snapshot()
             self.reading = read_floor(snapshot, goal, command_floor=self._command_floor)
-            if isinstance(self.reasoner, LevelReasoner):
+            if answers_levels(self.reasoner):
                 self._ask_model(snapshot, goal)
             self.probs = self._fuse(snapshot)
         here = memory.level

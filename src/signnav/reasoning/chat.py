@@ -25,6 +25,7 @@ from typing import Annotated, Any, TypeVar
 
 from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, ValidationError
 
+from signnav.agent.levels import LevelSnapshot
 from signnav.agent.memory import Snapshot
 from signnav.errors import ConfigError, ReasonerError
 from signnav.reasoning.base import (
@@ -35,10 +36,12 @@ from signnav.reasoning.base import (
     Usage,
 )
 from signnav.reasoning.cache import ResponseCache, default_cache_dir
+from signnav.reasoning.floors import LevelPrediction
 from signnav.reasoning.prompts import (
     Messages,
     action_messages,
     goal_messages,
+    level_messages,
     navgpt_messages,
     region_messages,
 )
@@ -46,6 +49,7 @@ from signnav.reasoning.schema import (
     ActionAnswer,
     AnswerError,
     GoalAnswer,
+    LevelAnswer,
     RegionAnswer,
     parse_answer,
 )
@@ -56,7 +60,7 @@ __all__ = ["ChatConfig", "ChatReasoner", "Completion", "PermanentError",
            "TransientError", "completion_of"]
 
 _ACTIONS = {"up": Action.UP, "down": Action.DOWN, "left": Action.LEFT, "right": Action.RIGHT}
-A = TypeVar("A", RegionAnswer, ActionAnswer, GoalAnswer)
+A = TypeVar("A", RegionAnswer, ActionAnswer, GoalAnswer, LevelAnswer)
 
 
 class TransientError(Exception):
@@ -251,6 +255,17 @@ class ChatReasoner:
                                        max_labels=self.config.max_labels)
         answer = self._ask(messages, ActionAnswer)
         return ActionChoice(action=_ACTIONS[answer.action], reasoning=answer.reasoning)
+
+    def predict_level(self, snapshot: LevelSnapshot, goal: str) -> LevelPrediction:
+        """The model's answer to "on which floor is ``goal``" (a floor the building does
+        not have is no answer: :class:`ReasonerError`)."""
+        answer = self._ask(level_messages(snapshot, goal, max_labels=self.config.max_labels),
+                           LevelAnswer)
+        if answer.floor not in snapshot.floors:
+            self.usage.failures += 1
+            raise ReasonerError(f"{self.name}: answered floor {answer.floor}, which the "
+                                "building does not have")
+        return LevelPrediction(snapshot.floors.index(answer.floor), answer.reasoning)
 
     def extract_goal(self, command: str) -> str:
         """The model's reading of the command; the rules parser when the model fails."""

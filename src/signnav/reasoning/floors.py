@@ -23,7 +23,7 @@ import math
 import re
 from collections.abc import Callable
 from dataclasses import dataclass
-from typing import Literal
+from typing import Literal, Protocol, runtime_checkable
 
 from signnav.agent.levels import LevelSnapshot
 from signnav.text.rooms import RoomId, parse_room
@@ -32,6 +32,8 @@ from signnav.text.signs import parse_sign
 __all__ = [
     "CONVENTIONS",
     "FloorReading",
+    "LevelPrediction",
+    "LevelReasoner",
     "conventions_believed",
     "read_floor",
 ]
@@ -79,6 +81,23 @@ def _block_digits(room: RoomId) -> int | None:
 def _block_number(room: RoomId) -> int | None:
     m = _LEADING.match(room.block)
     return int(m.group(1)) if m else None
+
+
+@dataclass(frozen=True, slots=True)
+class LevelPrediction:
+    """A backend's answer to "which level is the goal on": a level (index), why, and how
+    sure it is when it says (``probs``: a probability a level)."""
+
+    level: int
+    reasoning: str = ""
+    probs: tuple[float, ...] | None = None
+
+
+@runtime_checkable
+class LevelReasoner(Protocol):
+    """A backend that answers "which level" itself (a model, or a measuring device)."""
+
+    def predict_level(self, snapshot: LevelSnapshot, goal: str) -> LevelPrediction: ...
 
 
 @dataclass(frozen=True, slots=True)

@@ -28,6 +28,7 @@ from string import Template
 
 import numpy as np
 
+from signnav.agent.levels import LevelSnapshot
 from signnav.agent.memory import Snapshot
 from signnav.reasoning.base import HistoryItem
 from signnav.reasoning.describe import describe_observation, summarize_history
@@ -40,6 +41,7 @@ __all__ = [
     "action_messages",
     "data_json",
     "goal_messages",
+    "level_messages",
     "load_prompt",
     "navgpt_messages",
     "region_messages",
@@ -142,6 +144,35 @@ def navgpt_messages(
         history=summarize_history(history),
         observation=describe_observation(snapshot, view).replace("<", "\\u003c")
         .replace(">", "\\u003e"))
+
+
+def level_messages(snapshot: LevelSnapshot, goal: str, *,
+                   max_labels: int = DEFAULT_MAX_LABELS) -> Messages:
+    """The question "on which floor is ``goal``": the floors, the agent's, those searched,
+    and what it read on each (room ids and signs, signs first, at most ``max_labels``)."""
+    items: list[dict[str, object]] = []
+    for level, labels in enumerate(snapshot.labels):
+        floor = snapshot.floors[level]
+        for lab in sorted(labels.values(), key=lambda lab: lab.sign is None):
+            item: dict[str, object] = {"floor": floor}
+            if lab.sign:
+                item["sign"] = lab.sign
+            elif lab.room:
+                item["room"] = lab.room
+            else:
+                continue
+            items.append(item)
+    items.sort(key=lambda item: "sign" not in item)
+    lines = [data_json(item) for item in items[:max_labels]]
+    if len(items) > max_labels:
+        lines.append(data_json({"note": f"{len(items) - max_labels} more labels omitted"}))
+    if not lines:
+        lines.append(data_json({"note": "no room numbers or signs read yet"}))
+    searched = [str(f) for f, done in zip(snapshot.floors, snapshot.exhausted, strict=True)
+                if done]
+    return load_prompt("level").messages(
+        goal=data_json(goal), floors=", ".join(str(f) for f in snapshot.floors),
+        floor=snapshot.floor, searched=", ".join(searched) or "none", labels="\n".join(lines))
 
 
 def goal_messages(command: str) -> Messages:

@@ -10,7 +10,8 @@ from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_valida
 
 from signnav.text.goals import is_room_id
 
-__all__ = ["MAX_ANSWER_CHARS", "ActionAnswer", "AnswerError", "GoalAnswer", "RegionAnswer",
+__all__ = ["MAX_ANSWER_CHARS", "ActionAnswer", "AnswerError", "GoalAnswer", "LevelAnswer",
+           "RegionAnswer",
            "parse_answer"]
 
 #: The longest answer text parsed (characters). An answer of the default 256 tokens is
@@ -85,6 +86,17 @@ class ActionAnswer(_Answer):
     def wire_schema() -> dict[str, Any]:
         return _object({"reasoning": {"type": "string"},
                         "action": {"type": "string", "enum": ["up", "down", "left", "right"]}})
+
+
+class LevelAnswer(_Answer):
+    reasoning: str = ""
+    floor: int
+
+    _clip_r = field_validator("reasoning", mode="before")(_short(2000))
+
+    @staticmethod
+    def wire_schema() -> dict[str, Any]:
+        return _object({"reasoning": {"type": "string"}, "floor": {"type": "integer"}})
 
 
 class GoalAnswer(_Answer):

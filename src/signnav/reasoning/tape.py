@@ -22,6 +22,7 @@ from collections.abc import Sequence
 from dataclasses import asdict
 from typing import Any
 
+from signnav.agent.levels import LevelSnapshot
 from signnav.agent.memory import Snapshot
 from signnav.errors import ReasonerError, SignnavError
 from signnav.reasoning.base import (
@@ -36,6 +37,7 @@ from signnav.reasoning.base import (
     Usage,
     answers_are_readings,
 )
+from signnav.reasoning.floors import LevelPrediction, LevelReasoner
 from signnav.world.cells import Action, Cell
 
 __all__ = ["AnswerTape", "ReplayReasoner", "TapeMismatch", "tape_questions"]
@@ -138,6 +140,8 @@ class AnswerTape:
         self.name = inner.name
         self.usage = inner.usage
         self.answers_are_readings = answers_are_readings(inner)
+        #: Whether the wrapped backend answers "which level" itself (a model does).
+        self.answers_levels = isinstance(inner, LevelReasoner)
         self.asked: list[dict[str, Any]] = []
         self._last: tuple[str, dict[str, Any]] | None = None
 
@@ -178,6 +182,19 @@ class AnswerTape:
                                "reasoning": choice.reasoning[:REASONING_CHARS]})
         return choice
 
+    def predict_level(self, snapshot: LevelSnapshot, goal: str) -> LevelPrediction:
+        if not isinstance(self.inner, LevelReasoner):
+            raise ReasonerError(f"{self.name} does not answer which level")
+        entry: dict[str, Any] = {"q": "level", "at": [snapshot.floor, sum(snapshot.exhausted)]}
+        try:
+            answer = self.inner.predict_level(snapshot, goal)
+        except ReasonerError as exc:
+            self.asked.append({**entry, "error": str(exc)})
+            raise
+        self._answered(entry, {"level": answer.level,
+                               "reasoning": answer.reasoning[:REASONING_CHARS]})
+        return answer
+
     def extract_goal(self, command: str) -> str:
         entry: dict[str, Any] = {"q": "goal", "at": command}
         try:
@@ -206,6 +223,7 @@ class ReplayReasoner:
         self.answers_are_readings = bool(tape.get("readings", False))
         self.usage = Usage()
         self._asked: list[dict[str, Any]] = asked
+        self.answers_levels = any(isinstance(e, dict) and e.get("q") == "level" for e in asked)
         self._next = 0
         self._last: dict[str, Any] | None = None
         self._last_q = ""
@@ -262,6 +280,15 @@ class ReplayReasoner:
         except (KeyError, TypeError, ValueError):
             raise TapeMismatch(f"question {self._next} of the record is not an action "
                                "answer") from None
+
+    def predict_level(self, snapshot: LevelSnapshot, goal: str) -> LevelPrediction:
+        answer = self._take("level", [snapshot.floor, sum(snapshot.exhausted)])
+        level = answer.get("level")
+        if isinstance(level, bool) or not isinstance(level, int) \
+                or not 0 <= level < len(snapshot.floors):
+            raise TapeMismatch(f"question {self._next} of the record is not a level of the "
+                               "building")
+        return LevelPrediction(level, str(answer.get("reasoning", "")))
 
     def extract_goal(self, command: str) -> str:
         return str(self._take("goal", command).get("goal", ""))
