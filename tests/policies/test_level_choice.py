@@ -122,3 +122,16 @@ def test_a_command_naming_a_floor_the_building_lacks_is_refused() -> None:
     with pytest.raises(GoalError, match=r"names floor 7.*its floors: 1, 2"):
         env.reset(options={"goal": "Go to room 201 on floor 7"})
     env.reset(options={"goal": "Go to room 201 on floor 2"})
+
+
+def test_an_episode_naming_a_floor_the_building_lacks_is_refused_by_its_line() -> None:
+    from signnav.errors import EpisodeFormatError
+    from signnav.evaluation.suite import check_episodes
+    from signnav.world.episodes import EpisodeSet
+
+    b = _corridor(1, "Rooms 101 downwards.")
+    good = Episode(start=(1, 15), goal="201", command="Go to room 201 on floor 2", floor=1)
+    check_episodes(b, EpisodeSet([good], source="e.yaml", lines=(3,)))
+    bad = Episode(start=(1, 15), goal="201", command="Go to room 201 on floor 5", floor=1)
+    with pytest.raises(EpisodeFormatError, match=r"e.yaml:3: .*names floor 5"):
+        check_episodes(b, EpisodeSet([bad], source="e.yaml", lines=(3,)))

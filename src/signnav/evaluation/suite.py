@@ -277,6 +277,15 @@ def check_episodes(grid_map: GridMap | MultiLevelMap, episodes: EpisodeSet) -> N
             raise EpisodeFormatError(f"{where}: goal {_clip(ep.goal)} but the command "
                                      f"{_clip(ep.command)} names room {_clip(named)}; make "
                                      "them agree")
+        if isinstance(grid_map, MultiLevelMap):
+            from signnav.text.floors import command_floors
+
+            missing = [f for f in command_floors(ep.command) if f not in grid_map.floors]
+            if missing:
+                raise EpisodeFormatError(
+                    f"{where}: the command {_clip(ep.command)} names floor {missing[0]}, "
+                    f"which {grid_map.name!r} does not have (its floors: "
+                    f"{', '.join(str(f) for f in grid_map.floors)})")
         if not grid_map.has_room(named):
             raise EpisodeFormatError(f"{where}: map {grid_map.name!r} has no room "
                                      f"{_clip(named)}")
