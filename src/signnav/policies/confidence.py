@@ -21,7 +21,7 @@ from __future__ import annotations
 
 from collections import deque
 from dataclasses import dataclass
-from typing import Literal
+from typing import TYPE_CHECKING, Literal
 
 import numpy as np
 from numpy.typing import NDArray
@@ -41,6 +41,9 @@ from signnav.policies.frontier import FrontierPolicy
 from signnav.reasoning.base import Reasoner, Region, RegionPrediction
 from signnav.world.cells import Action, Cell
 from signnav.world.env import Observation
+
+if TYPE_CHECKING:
+    from signnav.policies.level_choice import AskLevel
 
 __all__ = ["ConfidenceConfig", "ConfidenceGridPolicy", "QueryPolicy", "add_region"]
 
@@ -114,6 +117,13 @@ class ConfidenceGridPolicy(FrontierPolicy):
         self._recent: deque[Cell] = deque(maxlen=12)
         self._escape = False
         self._escape_started = False
+
+    def level_chooser(self) -> AskLevel:
+        """In a building of levels: search the level the reasoner answers to "which
+        level", taken as it is (:class:`~signnav.policies.level_choice.AskLevel`)."""
+        from signnav.policies.level_choice import AskLevel
+
+        return AskLevel(self.reasoner)
 
     def reset(self, task: Task) -> None:
         super().reset(task)

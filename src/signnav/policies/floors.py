@@ -14,7 +14,8 @@ The choosers:
 * :class:`ExploreLevels` (``frontier`` and the methods without a reading of floors):
   search the current level to the end, then the nearest level not yet exhausted, upward
   first: frontier exploration floor by floor.
-* the methods that read floors bring their own (``ours``: the reasoner's answer to "which
+* a method that reads floors brings its own: it holds a chooser and hands it over
+  (:class:`ReadsFloors`, ``level_chooser()``) (``ours``: the reasoner's answer to "which
   level", as Algorithm 1 takes its answer to "which region"; ``signnav``: a belief over
   levels; see :mod:`signnav.policies.level_choice`).
 """
@@ -41,7 +42,6 @@ from signnav.policies.base import (
     Task,
     build_policy,
     first_action,
-    split_method,
 )
 from signnav.text.signs import SignClause, read_sign
 from signnav.vocabulary import STEPS, Direction, Seen
@@ -53,7 +53,7 @@ from signnav.world.levels import LevelAction, Move, MultiLevelMap
 if TYPE_CHECKING:
     from signnav.reasoning.base import Reasoner
 
-__all__ = ["ExploreLevels", "LevelByLevel", "LevelChooser", "knows_levels",
+__all__ = ["ExploreLevels", "LevelByLevel", "LevelChooser", "ReadsFloors", "knows_levels",
            "level_by_level", "nearest_open"]
 
 
@@ -74,6 +74,14 @@ class LevelChooser(Protocol):
     def choose(self, memory: LevelMemory, goal: str) -> int:
         """The level to search now (the agent's own when it should stay)."""
         ...
+
+
+@runtime_checkable
+class ReadsFloors(Protocol):
+    """A method that reads floors: it holds the chooser that picks the level (built with
+    its own reasoner) and hands it to :class:`LevelByLevel`."""
+
+    def level_chooser(self) -> LevelChooser: ...
 
 
 class ExploreLevels:
@@ -336,9 +344,8 @@ def level_by_level(method: str | Policy, first: Policy, reasoner: Reasoner | Non
                    ground_truth: GridMap | MultiLevelMap | None,
                    options: Mapping[str, Any] | None = None) -> LevelByLevel:
     """The method ``method`` run a level at a time (``first`` is its first instance, used
-    on the first level visited), with the level chooser it names
-    (:data:`signnav.policies.level_choice.CHOOSERS`; :class:`ExploreLevels` for a method
-    without one)."""
+    on the first level visited), with the level chooser the method holds
+    (:class:`ReadsFloors`; :class:`ExploreLevels` for a method without one)."""
     if not isinstance(method, str):
         raise ConfigError(f"{type(method).__name__} runs on one floor; name a method (a spec "
                           "such as 'signnav') to run it in a building of levels")
@@ -350,9 +357,5 @@ def level_by_level(method: str | Policy, first: Policy, reasoner: Reasoner | Non
         return build_policy(method, reasoner=reasoner, ground_truth=ground_truth,
                             options=options)[1]
 
-    base = split_method(method)[0]
-    from signnav.policies.level_choice import CHOOSERS
-
-    make_chooser = CHOOSERS.get(base)
-    chooser = make_chooser(reasoner) if make_chooser is not None else ExploreLevels()
+    chooser = first.level_chooser() if isinstance(first, ReadsFloors) else ExploreLevels()
     return LevelByLevel(make, chooser)

@@ -16,16 +16,15 @@
 from __future__ import annotations
 
 import contextlib
-from collections.abc import Callable
 
 from signnav.agent.levels import LevelMemory, LevelSnapshot
 from signnav.errors import ReasonerError
 from signnav.policies.base import Task
-from signnav.policies.floors import LevelChooser, nearest_open
+from signnav.policies.floors import nearest_open
 from signnav.reasoning.floors import FloorReading, LevelPrediction, LevelReasoner, read_floor
 from signnav.text.floors import command_floors
 
-__all__ = ["CHOOSERS", "STAY_SHARE", "AskLevel", "LevelBelief", "LevelPrediction", "LevelReasoner",
+__all__ = ["STAY_SHARE", "AskLevel", "LevelBelief", "LevelPrediction", "LevelReasoner",
            "answers_levels", "ask_level"]
 
 #: signnav stays on its level while it holds at least this share of the belief of the
@@ -168,8 +167,3 @@ class LevelBelief(_Asks):
         return tuple(p / total for p in probs) if total > 0 else tuple([1.0 / n] * n)
 
 
-#: The level chooser of each method that reads floors, by method name (built with the
-#: method's reasoner); a method not listed explores level by level
-#: (:class:`~signnav.policies.floors.ExploreLevels`).
-CHOOSERS: dict[str, Callable[[object], LevelChooser]] = {"ours": AskLevel,
-                                                          "signnav": LevelBelief}

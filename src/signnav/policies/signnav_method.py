@@ -24,6 +24,7 @@ soft half-plane, its target a bump; ``rules=false`` uses the model's answers alo
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
@@ -54,6 +55,9 @@ from signnav.reasoning.base import Reasoner, RegionPrediction, answers_are_readi
 from signnav.reasoning.rules import RulesReasoner
 from signnav.world.cells import Action, Cell
 from signnav.world.env import Observation
+
+if TYPE_CHECKING:
+    from signnav.policies.level_choice import LevelBelief
 
 __all__ = ["BEYOND_WEIGHT", "SignnavConfig", "SignnavPolicy"]
 
@@ -119,6 +123,14 @@ class SignnavPolicy(FrontierPolicy):
         self._reader = RulesReasoner() if self.config.rules else None
         self._rule: Rule = self.config.rank or ("path" if self.config.rules else "ratio")
         self._init_episode()
+
+    def level_chooser(self) -> LevelBelief:
+        """In a building of levels: a belief over levels from the floor read in ids and
+        signs, and the model's own answer when it gives one
+        (:class:`~signnav.policies.level_choice.LevelBelief`)."""
+        from signnav.policies.level_choice import LevelBelief
+
+        return LevelBelief(self.reasoner, rules=self.config.rules)
 
     def _init_episode(self) -> None:
         self._reading: Evidence = EMPTY
