@@ -30,7 +30,10 @@ def _frames(env: str, index: int, method: str, steps: list[int] | None = None) -
 
 @pytest.fixture(scope="module")
 def offices() -> list[Frame]:
-    return _frames("large-offices", 2, "signnav", [30, 120, 217])
+    record, capture = capture_episode(load_env("large-offices"),
+                                      load_env_episodes("large-offices")[2], method="signnav",
+                                      keep=[30, 120], index=2)
+    return capture.frames(record.path, [30, 120, record.steps])  # the last step is kept
 
 
 def _texts(fig: Figure) -> list[Text]:

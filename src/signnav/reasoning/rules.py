@@ -95,10 +95,16 @@ def _index(labels: Snapshot, goal: RoomId) -> _Seen:
     # while two such are seen), never to another block's; those say the goal is not
     # near them.
     width = len(str(goal.number)) if goal.number is not None else 0
-    place = [(c, r) for c, r in numbered if r.same_place(goal) and not other_place(r, goal)]
+    same = [(c, r) for c, r in numbered if r.same_place(goal)]
+    place = [(c, r) for c, r in same if not other_place(r, goal)]
     family = [(c, r) for c, r in place if len(str(r.number)) == width]
     if len(family) < 2:
         family = place
+    if len(family) < 2:
+        # Hundreds in one block are often one floor's wings numbered on (6xx, then 7xx):
+        # with fewer than two of the goal's hundred seen, the block's other hundreds
+        # show which way its numbers run. Another block's or floor's never do.
+        family = same
     other = [c for c, r in numbered if other_place(r, goal)]
     return _Seen(
         goal_cells=tuple(goal_cells),
