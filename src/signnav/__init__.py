@@ -1,6 +1,8 @@
 """signnav: semantic robot navigation that reads room numbers and signs.
 
-The public API is what ``__all__`` lists; everything else is private.
+The public API is what ``__all__`` lists; everything else is private. Importing ``signnav``
+loads only its errors: each public name loads its module on first use, and the gymnasium
+ids of the built-in environments are registered by importing ``signnav.buildings``.
 """
 
 from __future__ import annotations
@@ -62,12 +64,6 @@ def __getattr__(name: str) -> Any:
     globals()[name] = value
     return value
 
-
-# Make the built-in environments available as gymnasium ids (signnav/SmallHShape-v0, ...).
-# This registers entry-point strings only; no map is loaded until gymnasium.make().
-from signnav.buildings.registration import register_envs as _register_envs  # noqa: E402
-
-_register_envs()
 
 __all__ = [
     "POLICIES",

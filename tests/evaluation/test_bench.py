@@ -26,8 +26,7 @@ from signnav.evaluation.executors import (
 from signnav.evaluation.metrics import EpisodeRecord
 from signnav.evaluation.suite import EnvSpec, Job, load_spec, make_jobs
 from signnav.policies import POLICIES
-
-from .conftest import comparable
+from tests.helpers import comparable
 
 # Offline methods, one with randomness, and the reasoning methods of the paper suite
 # (a fresh ``rules`` reasoner a job); every registered method is checked separately.

@@ -18,14 +18,7 @@ import pytest
 from signnav.cli import main
 from signnav.evaluation.bench import RESULTS_FILE, read_results
 from signnav.evaluation.suite import EnvSpec
-
-from .conftest import comparable, write_building
-
-
-def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
+from tests.helpers import cli, comparable, write_building
 
 
 def env_args(buildings: list[EnvSpec]) -> list[str]:
@@ -35,7 +28,7 @@ def env_args(buildings: list[EnvSpec]) -> list[str]:
 def test_bench_writes_everything_and_prints_the_table(
         capsys: pytest.CaptureFixture[str], buildings: list[EnvSpec], tmp_path: Path) -> None:
     out = tmp_path / "out"
-    code, stdout, err = run(capsys, "bench", *env_args(buildings), "--methods", "frontier,oracle",
+    code, stdout, err = cli(capsys, "bench", *env_args(buildings), "--methods", "frontier,oracle",
                             "--workers", "2", "--out", str(out))
     assert code == 0, err
     assert stdout.startswith("| Group | Env. | Frontier Exploration SPL |")
@@ -45,7 +38,7 @@ def test_bench_writes_everything_and_prints_the_table(
     for name in (RESULTS_FILE, "summary.json", "table.md", "table.tex", "bench.json"):
         assert (out / name).is_file(), name
     assert (out / "table.md").read_text() == stdout
-    code, _, err = run(capsys, "bench", *env_args(buildings), "--methods", "frontier,oracle",
+    code, _, err = cli(capsys, "bench", *env_args(buildings), "--methods", "frontier,oracle",
                        "--out", str(out), "--quiet")
     assert code == 0 and "ran 0 episodes (22 of 22 were done already)" in err
 
@@ -53,7 +46,7 @@ def test_bench_writes_everything_and_prints_the_table(
 def test_suite_paper_uses_the_catalog(capsys: pytest.CaptureFixture[str], tmp_path: Path,
                                       fake_catalog: list[str]) -> None:
     out = tmp_path / "out"
-    code, stdout, err = run(capsys, "bench", "--suite", "paper", "--methods", "frontier",
+    code, stdout, err = cli(capsys, "bench", "--suite", "paper", "--methods", "frontier",
                             "--episodes", "2", "--workers", "1", "--out", str(out))
     assert code == 0, err
     summary = json.loads((out / "summary.json").read_text())
@@ -67,12 +60,12 @@ def test_shards_then_bench_report(capsys: pytest.CaptureFixture[str],
     common = [*env_args(buildings), "--methods", "frontier-sampled,oracle", "--workers", "1",
               "--quiet"]
     for i in (1, 2):
-        code, _, err = run(capsys, "bench", *common, "--shard", f"{i}/2",
+        code, _, err = cli(capsys, "bench", *common, "--shard", f"{i}/2",
                            "--out", str(tmp_path / f"s{i}"))
         assert code == 0, err
-    code, _, err = run(capsys, "bench", *common, "--out", str(tmp_path / "whole"))
+    code, _, err = cli(capsys, "bench", *common, "--out", str(tmp_path / "whole"))
     assert code == 0, err
-    code, stdout, err = run(capsys, "bench-report", str(tmp_path / "s1"), str(tmp_path / "s2"),
+    code, stdout, err = cli(capsys, "bench-report", str(tmp_path / "s1"), str(tmp_path / "s2"),
                             "--out", str(tmp_path / "merged"))
     assert code == 0, err
     assert "22 episodes from 2 folders" in err
@@ -101,7 +94,7 @@ def test_user_errors_are_one_line(capsys: pytest.CaptureFixture[str], buildings:
     argv = ["bench", "--out", str(tmp_path / "out"), "--methods", "frontier"]
     if "--env" not in args:
         argv += env_args(buildings[:1])
-    code, _, err = run(capsys, *argv, *args)
+    code, _, err = cli(capsys, *argv, *args)
     assert code == 2
     assert err.startswith("signnav: error: ") and message in err, err
     assert len(err.strip().splitlines()) == 1
@@ -127,7 +120,7 @@ def test_a_ray_address_that_does_not_work_is_one_line(
     else:
         argv += ["--ray-address", address]
     t0 = time.monotonic()
-    code, _, err = run(capsys, *argv)
+    code, _, err = cli(capsys, *argv)
     assert code == 2
     assert err.startswith("signnav: error: ") and message in err, err
     assert len(err.strip().splitlines()) == 1
@@ -136,7 +129,7 @@ def test_a_ray_address_that_does_not_work_is_one_line(
 
 def test_bench_report_of_a_folder_without_results(capsys: pytest.CaptureFixture[str],
                                                   tmp_path: Path) -> None:
-    code, _, err = run(capsys, "bench-report", str(tmp_path))
+    code, _, err = cli(capsys, "bench-report", str(tmp_path))
     assert code == 2 and "no results.jsonl here" in err
 
 

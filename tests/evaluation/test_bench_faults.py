@@ -30,8 +30,7 @@ from signnav.evaluation.executors import JobConfig, ProcessExecutor
 from signnav.evaluation.metrics import EpisodeRecord
 from signnav.evaluation.suite import EnvSpec, Job, file_env, load_spec
 from signnav.world.episodes import Episode, EpisodeSet, load_episodes, save_episodes
-
-from .conftest import comparable, write_building
+from tests.helpers import comparable, write_building
 
 _REAL_RUN_JOB = executors.run_job
 _SLOW = {"seconds": 0.0, "started": ""}  # read by forked workers (set before the fork)

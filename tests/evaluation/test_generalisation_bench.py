@@ -7,19 +7,13 @@ from pathlib import Path
 
 import pytest
 
-from signnav.cli import main
-
-
-def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
+from tests.helpers import cli
 
 
 def test_bench_two_generalisation_buildings(capsys: pytest.CaptureFixture[str],
                                             tmp_path: Path) -> None:
     out = tmp_path / "gen"
-    code, stdout, err = run(capsys, "bench", "--env", "ring-compact", "--env", "atrium-small",
+    code, stdout, err = cli(capsys, "bench", "--env", "ring-compact", "--env", "atrium-small",
                             "--methods", "frontier,ours,signnav", "--episodes", "2",
                             "--workers", "1", "--out", str(out), "--quiet")
     assert code == 0, err
@@ -30,7 +24,7 @@ def test_bench_two_generalisation_buildings(capsys: pytest.CaptureFixture[str],
     assert all(r["episodes"] == 2 and r["sr_mean"] == 1.0 for r in summary["rows"])
     table = (out / "table.md").read_text()
     assert "| Ring | Compact |" in table and "| Courtyard | Atrium-Small |" in table
-    code, stdout, err = run(capsys, "bench-report", str(out))
+    code, stdout, err = cli(capsys, "bench-report", str(out))
     assert code == 0, err
     assert "| Ring | Compact |" in stdout
 
@@ -42,5 +36,5 @@ def test_bench_two_generalisation_buildings(capsys: pytest.CaptureFixture[str],
 ])
 def test_bad_split_is_one_line(capsys: pytest.CaptureFixture[str], tmp_path: Path,
                                argv: list[str], needle: str) -> None:
-    code, _, err = run(capsys, "bench", *argv, "--out", str(tmp_path / "x"))
+    code, _, err = cli(capsys, "bench", *argv, "--out", str(tmp_path / "x"))
     assert code == 2 and needle in err and err.count("\n") == 1

@@ -20,8 +20,7 @@ from signnav.errors import OutputError
 from signnav.evaluation.bench import MANIFEST_FILE, RESULTS_FILE, read_results, run_bench
 from signnav.evaluation.outfolder import LOCK_FILE, lock_folder, refuse_records, write_atomic
 from signnav.evaluation.suite import file_env
-
-from .conftest import write_building
+from tests.helpers import write_building
 
 
 def test_a_second_writer_is_refused_naming_the_first(tmp_path: Path) -> None:

@@ -15,8 +15,8 @@ import pytest
 from signnav.evaluation.bench import RESULTS_FILE, read_results, run_bench
 from signnav.evaluation.executors import RayExecutor
 from signnav.evaluation.suite import EnvSpec
+from tests.helpers import comparable
 
-from .conftest import comparable
 from .test_bench import METHODS
 
 pytestmark = [

@@ -27,8 +27,7 @@ from signnav.evaluation.bench import RESULTS_FILE, read_results, run_bench
 from signnav.evaluation.executors import JobConfig, RayExecutor, largest_first
 from signnav.evaluation.metrics import EpisodeRecord
 from signnav.evaluation.suite import EnvSpec, file_env, make_jobs
-
-from .conftest import comparable, write_building
+from tests.helpers import comparable, write_building
 
 pytestmark = [
     pytest.mark.slow,

@@ -6,7 +6,6 @@ import logging
 
 import numpy as np
 import pytest
-from tests.perception.conftest import corridor_map
 
 from signnav.agent.memory import AgentMemory
 from signnav.errors import ConfigError, SignnavError, UnknownNameError
@@ -17,6 +16,7 @@ from signnav.perception.reader import PlateReader, interpret, plate_text
 from signnav.world.camera import CameraRig, ImageFrame
 from signnav.world.cells import Action
 from signnav.world.episodes import Episode
+from tests.perception.conftest import corridor_map
 
 
 def test_perception_specs() -> None:

@@ -9,7 +9,6 @@ import sys
 from pathlib import Path
 
 import pytest
-from tests.reasoning.conftest import FakeServer, Reply, chat_body
 
 from signnav.buildings.catalog import load_env, load_env_episodes
 from signnav.errors import ConfigError, ReasonerError
@@ -17,6 +16,7 @@ from signnav.evaluation.runner import run_episode
 from signnav.reasoning import RegionPrediction, make_reasoner
 from signnav.reasoning.schema import RegionAnswer, parse_answer
 from signnav.reasoning.simulated import SimulatedReasoner
+from tests.helpers import FakeServer, Reply, chat_body
 
 pytestmark = pytest.mark.filterwarnings("ignore::ResourceWarning")
 

@@ -14,8 +14,7 @@ from signnav.reasoning import make_reasoner
 from signnav.reasoning.base import HistoryItem
 from signnav.reasoning.openai_compat import OpenAIReasoner
 from signnav.world.cells import Action
-
-from .conftest import FakeServer, Reply, chat_body
+from tests.helpers import FakeServer, Reply, chat_body
 
 KEY = "sk-test-SECRET-0123456789"
 GOOD = json.dumps({"reasoning": "the sign says up", "pattern": "", "region": "up"})

@@ -22,8 +22,7 @@ from signnav.reasoning.schema import ActionAnswer, AnswerError, RegionAnswer, pa
 from signnav.reasoning.views import reveal
 from signnav.world.cells import Action
 from signnav.world.mapfile import load_map
-
-DATA = Path(__file__).resolve().parents[1] / "data" / "reasoning"
+from tests.helpers import REASONING_DATA as DATA
 
 
 @pytest.mark.parametrize("name", ["region", "action", "navgpt", "goal"])

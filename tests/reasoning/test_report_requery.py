@@ -11,10 +11,8 @@ from pathlib import Path
 
 import pytest
 
-from evaluation.conftest import write_building
 from signnav.cli import main
-
-from .conftest import FakeServer, Reply, chat_body
+from tests.helpers import FakeServer, Reply, chat_body, write_building
 
 KEY = "sk-user-KEY-4444444444"
 

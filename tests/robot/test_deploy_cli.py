@@ -9,16 +9,9 @@ from pathlib import Path
 import pytest
 
 from signnav.buildings.catalog import load_env_episodes
-from signnav.cli import main
 from signnav.robot.config import load_config
-
-EXAMPLE = Path(__file__).parents[2] / "examples" / "robot-small-h-shape.yaml"
-
-
-def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
+from tests.helpers import ROBOT_EXAMPLE as EXAMPLE
+from tests.helpers import cli
 
 
 @pytest.fixture
@@ -35,7 +28,7 @@ def test_the_example_config_is_valid() -> None:
 
 
 def test_deploy_sim_reaches_the_room(capsys: pytest.CaptureFixture[str], example: Path) -> None:
-    code, out, err = run(capsys, "deploy", "--config", str(example), "--goal", "Go to room 10",
+    code, out, err = cli(capsys, "deploy", "--config", str(example), "--goal", "Go to room 10",
                          "--robot", "sim", "--json")
     assert code == 0, err
     obj = json.loads(out)
@@ -51,7 +44,7 @@ def test_every_shipped_episode_through_the_cli(capsys: pytest.CaptureFixture[str
                                                example: Path, env: str) -> None:
     example.write_text(example.read_text().replace("map: small-h-shape", f"map: {env}"))
     for i in range(len(load_env_episodes(env))):
-        code, out, err = run(capsys, "deploy", "--config", str(example), "--episode", str(i),
+        code, out, err = cli(capsys, "deploy", "--config", str(example), "--episode", str(i),
                              "--robot", "sim", "--log", str(example.parent / f"{i}.jsonl"))
         assert code == 0, err
         assert f"deploy sim on {env}: reached room" in out, out
@@ -59,7 +52,7 @@ def test_every_shipped_episode_through_the_cli(capsys: pytest.CaptureFixture[str
 
 def test_save_calibration_and_picture(capsys: pytest.CaptureFixture[str], example: Path) -> None:
     cal, png = example.parent / "cal.json", example.parent / "run.png"
-    code, _, err = run(capsys, "deploy", "--config", str(example), "--goal", "Go to room 2",
+    code, _, err = cli(capsys, "deploy", "--config", str(example), "--goal", "Go to room 2",
                        "--save-calibration", str(cal), "--picture", str(png),
                          "--method", "frontier", "--sensor", "cone:fov=120:range=15")
     assert code == 0, err
@@ -68,7 +61,7 @@ def test_save_calibration_and_picture(capsys: pytest.CaptureFixture[str], exampl
     # the saved calibration can be used instead of standing at a cell
     text = example.read_text().replace("  cell: [5, 3]", "  file: cal.json")
     example.write_text(text)
-    code, _, err = run(capsys, "deploy", "--config", str(example), "--goal", "Go to room 2")
+    code, _, err = cli(capsys, "deploy", "--config", str(example), "--goal", "Go to room 2")
     assert code == 0, err
 
 
@@ -100,7 +93,7 @@ def test_bad_configs_are_one_line_exit_2(capsys: pytest.CaptureFixture[str], exa
     args = ["deploy", "--config", str(example), *argv]
     if "--goal" not in argv and "--episode" not in argv:
         args += ["--goal", "Go to room 10"]
-    code, out, err = run(capsys, *args)
+    code, out, err = cli(capsys, *args)
     assert code == 2, (out, err)
     assert err.startswith("signnav: error: ") and err.count("\n") == 1, err
     assert needle in err, err
@@ -108,7 +101,7 @@ def test_bad_configs_are_one_line_exit_2(capsys: pytest.CaptureFixture[str], exa
 
 
 def test_missing_config_file(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
-    code, _, err = run(capsys, "deploy", "--config", str(tmp_path / "none.yaml"), "--goal", "1")
+    code, _, err = cli(capsys, "deploy", "--config", str(tmp_path / "none.yaml"), "--goal", "1")
     assert code == 2 and "cannot read the robot config" in err and err.count("\n") == 1
 
 
@@ -118,7 +111,7 @@ def test_spot_without_credentials_is_one_line(capsys: pytest.CaptureFixture[str]
     pytest.importorskip("bosdyn.client")
     monkeypatch.delenv("BOSDYN_CLIENT_USERNAME", raising=False)
     monkeypatch.delenv("BOSDYN_CLIENT_PASSWORD", raising=False)
-    code, _, err = run(capsys, "deploy", "--config", str(example), "--goal", "Go to room 10",
+    code, _, err = cli(capsys, "deploy", "--config", str(example), "--goal", "Go to room 10",
                        "--robot", "spot")
     assert code == 2 and "set the Spot credentials in $BOSDYN_CLIENT_USERNAME" in err
     assert err.count("\n") == 1
@@ -147,7 +140,7 @@ def test_ctrl_c_stops_the_robot_and_exits_130(capsys: pytest.CaptureFixture[str]
 
     monkeypatch.setattr(SimulatedRobot, "go_to", go_to)
     monkeypatch.setattr(SimulatedRobot, "stop", stop)
-    code, _, err = run(capsys, "deploy", "--config", str(example), "--goal", "Go to room 10")
+    code, _, err = cli(capsys, "deploy", "--config", str(example), "--goal", "Go to room 10")
     assert code == 130, err
     assert stops and stops[0] == 2  # stopped during the third move, which never ran
     events = [json.loads(x) for x in (example.parent / "deploy-small-h-shape.jsonl")
@@ -158,20 +151,20 @@ def test_ctrl_c_stops_the_robot_and_exits_130(capsys: pytest.CaptureFixture[str]
 def test_a_map_files_episodes_as_run_reads_them(capsys: pytest.CaptureFixture[str],
                                                 example: Path) -> None:
     """--episode takes a map file's NAME.episodes.yaml, as signnav run --map does."""
-    from evaluation.conftest import write_building
+    from tests.helpers import write_building
 
     building = write_building(example.parent, "tiny", width=11, episodes=3)
     text = example.read_text().replace("map: small-h-shape", f"map: {building.name}")
     example.write_text(text.replace("cell: [5, 3]", "cell: [2, 1]"))
     for i in range(3):
-        code, out, err = run(capsys, "deploy", "--config", str(example), "--episode", str(i),
+        code, out, err = cli(capsys, "deploy", "--config", str(example), "--episode", str(i),
                              "--robot", "sim", "--json")
         assert code == 0, err
-        ran = run(capsys, "run", "--map", str(building), "--episode", str(i), "--json")
+        ran = cli(capsys, "run", "--map", str(building), "--episode", str(i), "--json")
         assert ran[0] == 0, ran[2]
         assert json.loads(out)["goal"] == json.loads(ran[1])["goal"]
     (example.parent / "tiny.episodes.yaml").unlink()
-    code, _, err = run(capsys, "deploy", "--config", str(example), "--episode", "0")
+    code, _, err = cli(capsys, "deploy", "--config", str(example), "--episode", "0")
     assert code == 2 and err.strip().endswith(
         "--episode needs the map's episodes beside it, as tiny.episodes.yaml "
         "(signnav map annotate writes them)")

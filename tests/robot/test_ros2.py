@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import math
-import socket
 from pathlib import Path
 
 import pytest
@@ -18,6 +17,7 @@ from signnav.robot.frame import GridFrame, Pose2D
 from signnav.robot.loop import deploy
 from signnav.robot.ros2 import Ros2Robot, pose_of_message
 from signnav.world.mapfile import load_map
+from tests.helpers import free_port
 
 from .fake_rosbridge import FakeRosbridge
 
@@ -83,15 +83,9 @@ def test_the_deployment_loop_drives_nav2_to_the_room(corridor_path: Path) -> Non
     assert (last["x"], last["y"]) == pytest.approx((x, y))
 
 
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
-
-
 def test_an_unreachable_bridge_is_a_robot_error() -> None:
     with pytest.raises(RobotError, match=r"cannot reach rosbridge at ws://127\.0\.0\.1:"), \
-            Ros2Robot("127.0.0.1", _free_port(), connect_timeout_s=0.5):
+            Ros2Robot("127.0.0.1", free_port(), connect_timeout_s=0.5):
         pass
 
 
@@ -103,7 +97,7 @@ map: small-h-shape
 frame: {{resolution: 1.0}}
 calibration: {{cell: [5, 3]}}
 robot:
-  ros2: {{host: 127.0.0.1, port: {_free_port()}, connect_timeout_s: 0.5}}
+  ros2: {{host: 127.0.0.1, port: {free_port()}, connect_timeout_s: 0.5}}
 """)
     code = main(["deploy", "--config", str(cfg), "--goal", "Go to room 10", "--robot", "ros2"])
     out, err = capsys.readouterr()

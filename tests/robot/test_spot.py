@@ -24,8 +24,8 @@ from signnav.robot.config import load_config
 from signnav.robot.frame import GridFrame, Pose2D
 from signnav.robot.session import run_deployment
 from signnav.robot.spot import SpotRobot, pose_from_state, se2_goal_command, settled
+from tests.helpers import ROBOT_EXAMPLE as EXAMPLE
 
-EXAMPLE = Path(__file__).parents[2] / "examples" / "robot-small-h-shape.yaml"
 SECRET = "hunter2-do-not-log"
 TRAJ = basic_command_pb2.SE2TrajectoryCommand.Feedback
 

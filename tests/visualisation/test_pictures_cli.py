@@ -10,21 +10,14 @@ from pathlib import Path
 import pytest
 from PIL import Image
 
-from signnav.cli import main
+from tests.helpers import EXAMPLES, cli
 
-EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 OFFICES = ["run", "--env", "large-offices", "--episode", "0", "--method", "ours"]
-
-
-def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
 
 
 def test_figure_at_steps(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     out = tmp_path / "fig.png"
-    code, stdout, err = run(capsys, *OFFICES, "--figure", str(out), "--at-steps", "1,40,121")
+    code, stdout, err = cli(capsys, *OFFICES, "--figure", str(out), "--at-steps", "1,40,121")
     assert code == 0, err
     assert "ours on large-offices: reached" in stdout
     with Image.open(out) as im:
@@ -35,9 +28,9 @@ def test_figure_at_steps(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> 
 def test_figure_default_steps_and_no_belief(capsys: pytest.CaptureFixture[str],
                                            tmp_path: Path) -> None:
     with_belief, without = tmp_path / "ours.png", tmp_path / "frontier.png"
-    assert run(capsys, "run", "--env", "small-plaza", "--episode", "3", "--method", "ours",
+    assert cli(capsys, "run", "--env", "small-plaza", "--episode", "3", "--method", "ours",
                "--figure", str(with_belief))[0] == 0
-    assert run(capsys, "run", "--env", "small-plaza", "--episode", "3", "--method",
+    assert cli(capsys, "run", "--env", "small-plaza", "--episode", "3", "--method",
                "frontier", "--figure", str(without))[0] == 0
     with Image.open(with_belief) as a, Image.open(without) as b:
         # The belief row makes the figure taller than the seen row alone.
@@ -46,7 +39,7 @@ def test_figure_default_steps_and_no_belief(capsys: pytest.CaptureFixture[str],
 
 def test_gif_animation_is_bounded(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     out = tmp_path / "ep.gif"
-    code, _, err = run(capsys, "run", "--env", "noisy-polycam", "--episode", "0", "--method",
+    code, _, err = cli(capsys, "run", "--env", "noisy-polycam", "--episode", "0", "--method",
                        "ours", "--animation", str(out), "--frames", "25")
     assert code == 0, err
     with Image.open(out) as im:
@@ -59,14 +52,14 @@ def test_gif_animation_is_bounded(capsys: pytest.CaptureFixture[str], tmp_path: 
                     reason="imageio-ffmpeg is not installed (pip install 'signnav[pictures]')")
 def test_mp4_animation(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     out = tmp_path / "ep.mp4"
-    code, _, err = run(capsys, "run", "--env", "small-plaza", "--episode", "3", "--method",
+    code, _, err = cli(capsys, "run", "--env", "small-plaza", "--episode", "3", "--method",
                        "ours", "--animation", str(out))
     assert code == 0, err
     assert out.read_bytes()[4:8] == b"ftyp"
 
 
 def test_watch_prints_plain_lines_when_not_a_terminal(capsys: pytest.CaptureFixture[str]) -> None:
-    code, out, err = run(capsys, "run", "--env", "small-plaza", "--episode", "3", "--method",
+    code, out, err = cli(capsys, "run", "--env", "small-plaza", "--episode", "3", "--method",
                          "ours", "--watch", "--watch-delay", "0")
     assert code == 0, err
     lines = out.splitlines()
@@ -77,10 +70,10 @@ def test_watch_prints_plain_lines_when_not_a_terminal(capsys: pytest.CaptureFixt
 def test_report_and_plots(capsys: pytest.CaptureFixture[str], bench_dir: Path,
                           tmp_path: Path) -> None:
     out = tmp_path / "r.html"
-    code, _, err = run(capsys, "report", str(bench_dir), "--out", str(out), "--frames", "10")
+    code, _, err = cli(capsys, "report", str(bench_dir), "--out", str(out), "--frames", "10")
     assert code == 0, err
     assert f"wrote {out}" in err and out.read_text(encoding="utf-8").startswith("<!DOCTYPE")
-    code, _, err = run(capsys, "bench-plots", str(bench_dir), "--out", str(tmp_path))
+    code, _, err = cli(capsys, "bench-plots", str(bench_dir), "--out", str(tmp_path))
     assert code == 0, err
     for stem in ("spl_sr", "steps", "questions"):
         with Image.open(tmp_path / f"{stem}.png") as im:
@@ -121,7 +114,7 @@ def test_user_errors_are_one_line_exit_2(capsys: pytest.CaptureFixture[str], tmp
     (tmp_path / "file.txt").write_text("x")
     args = [a.replace("{tmp}", str(tmp_path)).replace("{bench}", str(bench_dir))
             .replace("examples/", str(EXAMPLES) + "/") for a in argv]
-    code, out, err = run(capsys, *args)
+    code, out, err = cli(capsys, *args)
     assert code == 2, err
     assert err.startswith("signnav: error: ") and err.count("\n") == 1, err
     assert needle in err
@@ -135,7 +128,7 @@ def test_report_of_a_truncated_results_file(capsys: pytest.CaptureFixture[str],
     lines = results.read_text(encoding="utf-8").splitlines(keepends=True)
     results.write_text("".join(lines[:-1]) + lines[-1][: len(lines[-1]) // 2],
                        encoding="utf-8")
-    code, _, err = run(capsys, "report", str(folder))
+    code, _, err = cli(capsys, "report", str(folder))
     assert code == 2 and err.count("\n") == 1
     assert f"results.jsonl:{len(lines)}: truncated line" in err
 
@@ -147,7 +140,7 @@ def test_report_of_a_corrupt_line_in_the_middle(capsys: pytest.CaptureFixture[st
     lines = results.read_text(encoding="utf-8").splitlines(keepends=True)
     lines[1] = lines[1][:20] + "\n"
     results.write_text("".join(lines), encoding="utf-8")
-    code, _, err = run(capsys, "report", str(folder))
+    code, _, err = cli(capsys, "report", str(folder))
     assert code == 2 and err.count("\n") == 1 and "results.jsonl:2: not an episode record" in err
 
 
@@ -158,7 +151,7 @@ def test_report_of_an_unknown_env(capsys: pytest.CaptureFixture[str], bench_dir:
     text = results.read_text(encoding="utf-8")
     results.write_text(text.replace('"env": "small-plaza"', '"env": "atlantis"'),
                        encoding="utf-8")
-    code, _, err = run(capsys, "bench-plots", str(folder))
+    code, _, err = cli(capsys, "bench-plots", str(folder))
     assert code == 2 and err.count("\n") == 1
     assert "unknown environment 'atlantis'" in err
 
@@ -166,5 +159,5 @@ def test_report_of_an_unknown_env(capsys: pytest.CaptureFixture[str], bench_dir:
 def test_report_of_an_empty_results_file(capsys: pytest.CaptureFixture[str],
                                          tmp_path: Path) -> None:
     (tmp_path / "results.jsonl").write_text("", encoding="utf-8")
-    code, _, err = run(capsys, "report", str(tmp_path))
+    code, _, err = cli(capsys, "report", str(tmp_path))
     assert code == 2 and "no episode records yet" in err

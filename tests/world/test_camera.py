@@ -4,7 +4,6 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from tests.perception.conftest import corridor_map
 
 from signnav.buildings.catalog import load_env
 from signnav.errors import ConfigError
@@ -13,6 +12,7 @@ from signnav.world.cells import Action, CellKind
 from signnav.world.env import NavEnv
 from signnav.world.observation import parse_sensor
 from signnav.world.plates import building_style, mount_plates
+from tests.perception.conftest import corridor_map
 
 
 @pytest.mark.parametrize(("text", "canonical"), [

@@ -16,8 +16,6 @@ import numpy as np
 import pytest
 from PIL import Image
 
-from evaluation.conftest import write_building
-from hostile import bounded, cli, one_line
 from signnav.errors import ConfigError, MapFormatError
 from signnav.world.files import (
     MAX_CELLS,
@@ -30,6 +28,7 @@ from signnav.world.files import (
     read_bytes,
 )
 from signnav.world.yamlio import safe_load
+from tests.helpers import bounded, cli_in_time, one_line, write_building
 
 DATA = Path(__file__).resolve().parents[1] / "data"
 MAP = DATA / "maps" / "corridor.yaml"
@@ -90,7 +89,7 @@ def test_a_reader_refuses_what_is_not_a_file(kind: str, reader: str, tmp_path: P
     needle = NOT_FILES[kind]
     if (reader, kind) == ("reasoning score", "folder"):  # a folder of cases, empty
         needle = "no *.yaml reasoning cases found"
-    one_line(cli(capsys, *argv), needle=needle)
+    one_line(cli_in_time(capsys, *argv), needle=needle)
 
 
 @pytest.mark.parametrize("kind", list(NOT_FILES))
@@ -102,7 +101,7 @@ def test_episodes_beside_a_map_that_are_not_a_file(kind: str, command: str, tmp_
     make_not_file(tmp_path, kind, "tiny.episodes.yaml")
     argv = ["run", "--map", str(path), "--episode", "0"] if command == "run" else \
         ["bench", "--env", str(path), "--methods", "frontier", "--out", str(tmp_path / "o")]
-    one_line(cli(capsys, *argv), needle=NOT_FILES[kind])
+    one_line(cli_in_time(capsys, *argv), needle=NOT_FILES[kind])
 
 
 @pytest.mark.parametrize("kind", ["zero", "urandom", "fifo"])
@@ -134,7 +133,7 @@ def test_yaml_bombs_duplicates_and_depth_are_one_line(text: str, needle: str, tm
                                                       ) -> None:
     path = tmp_path / "m.yaml"
     path.write_text(text, encoding="utf-8")
-    one_line(cli(capsys, "map", "check", str(path)), needle=needle)
+    one_line(cli_in_time(capsys, "map", "check", str(path)), needle=needle)
 
 
 def test_an_alias_bomb_in_a_benchmarked_map_is_refused_within_a_gigabyte(
@@ -152,7 +151,7 @@ def test_meta_nested_990_deep_is_one_line_in_bench(tmp_path: Path,
     path = write_building(tmp_path, "tiny", width=9, episodes=2)
     path.write_text(path.read_text(encoding="utf-8") + "meta: " + "[" * 990 + "]" * 990 + "\n",
                     encoding="utf-8")
-    one_line(cli(capsys, "bench", "--env", str(path), "--methods", "frontier", "--out",
+    one_line(cli_in_time(capsys, "bench", "--env", str(path), "--methods", "frontier", "--out",
                  str(tmp_path / "out"), "--quiet"), needle="nested too deeply")
 
 
@@ -173,7 +172,7 @@ def test_an_episode_seed_is_checked_where_it_enters(seed: int, ok: bool, tmp_pat
     episodes.write_text(episodes.read_text(encoding="utf-8").replace("seed: 1000",
                                                                      f"seed: {seed}"),
                         encoding="utf-8")
-    bench = cli(capsys, "bench", "--env", str(path), "--methods", "frontier", "--out",
+    bench = cli_in_time(capsys, "bench", "--env", str(path), "--methods", "frontier", "--out",
                 str(tmp_path / "out"), "--quiet", "--workers", "1")
     if ok:
         assert bench.code == 0, bench.err
@@ -188,7 +187,7 @@ def test_an_episodes_file_of_very_many_episodes_is_refused_at_once(
     line = json.dumps({"start": [2, 1], "goal": "103", "command": "Go to room 103"})
     (tmp_path / "tiny.episodes.yaml").unlink()
     (tmp_path / "tiny.episodes.jsonl").write_text((line + "\n") * 100_001, encoding="utf-8")
-    ran = cli(capsys, "bench", "--env", str(path), "--methods", "frontier", "--out",
+    ran = cli_in_time(capsys, "bench", "--env", str(path), "--methods", "frontier", "--out",
               str(tmp_path / "out"), "--quiet", seconds=60)
     one_line(ran, needle="more than 100000 episodes")
 
@@ -199,7 +198,7 @@ def test_a_jsonl_episode_nested_deeply_is_one_line(tmp_path: Path,
     (tmp_path / "tiny.episodes.yaml").unlink()
     (tmp_path / "tiny.episodes.jsonl").write_text('{"a": ' + "[" * 5000 + "]" * 5000 + "}\n",
                                                   encoding="utf-8")
-    one_line(cli(capsys, "bench", "--env", str(path), "--methods", "frontier", "--out",
+    one_line(cli_in_time(capsys, "bench", "--env", str(path), "--methods", "frontier", "--out",
                  str(tmp_path / "out"), "--quiet"), needle="nests 5001 levels deep")
 
 
@@ -221,14 +220,14 @@ def _nav2(folder: Path, resolution: str = "0.05", image: str = "m.png") -> Path:
 ])
 def test_nav2_resolutions_that_are_no_size(resolution: str, needle: str, tmp_path: Path,
                                           capsys: pytest.CaptureFixture[str]) -> None:
-    one_line(cli(capsys, "map", "check", str(_nav2(tmp_path, resolution))), needle=needle)
+    one_line(cli_in_time(capsys, "map", "check", str(_nav2(tmp_path, resolution))), needle=needle)
 
 
 @pytest.mark.parametrize("kind", ["fifo", "zero", "folder", "loop"])
 def test_a_nav2_image_that_is_not_a_file(kind: str, tmp_path: Path,
                                         capsys: pytest.CaptureFixture[str]) -> None:
     make_not_file(tmp_path, kind, "bad.png")
-    one_line(cli(capsys, "map", "check", str(_nav2(tmp_path, image="bad.png"))),
+    one_line(cli_in_time(capsys, "map", "check", str(_nav2(tmp_path, image="bad.png"))),
              needle=NOT_FILES[kind])
 
 
@@ -324,7 +323,7 @@ def test_reasoning_score_refuses_a_case_file_that_is_not_a_file(
         kind: str, tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     _case_map(tmp_path)
     make_not_file(tmp_path, kind, "b.yaml")
-    one_line(cli(capsys, "reasoning", "score", str(tmp_path)), needle=NOT_FILES[kind])
+    one_line(cli_in_time(capsys, "reasoning", "score", str(tmp_path)), needle=NOT_FILES[kind])
 
 
 def test_reasoning_score_enters_no_subfolder_and_follows_no_folder_link(
@@ -335,7 +334,7 @@ def test_reasoning_score_enters_no_subfolder_and_follows_no_folder_link(
         deep = deep / "d"
     deep.mkdir(parents=True)
     (tmp_path / "up").symlink_to(tmp_path)  # a loop of folders is not walked either
-    ran = cli(capsys, "reasoning", "score", str(tmp_path))
+    ran = cli_in_time(capsys, "reasoning", "score", str(tmp_path))
     assert ran.code == 0, ran.err
     assert "determined" in ran.out
 
@@ -368,7 +367,7 @@ def test_reasoning_score_bounds_the_entries_it_looks_at(tmp_path: Path) -> None:
 def test_a_malformed_reasoning_case_is_one_line(case: str, needle: str, tmp_path: Path,
                                                 capsys: pytest.CaptureFixture[str]) -> None:
     _case_map(tmp_path, case=case)
-    one_line(cli(capsys, "reasoning", "score", str(tmp_path)), needle=needle)
+    one_line(cli_in_time(capsys, "reasoning", "score", str(tmp_path)), needle=needle)
 
 
 # -- results folders ---------------------------------------------------------------------------
@@ -396,8 +395,8 @@ def test_a_results_folder_whose_files_are_not_files(kind: str, name: str, comman
     shutil.copytree(bench_folder, folder)
     (folder / name).unlink()
     make_not_file(folder, kind, name)
-    one_line(cli(capsys, command, str(folder), "--quiet") if command == "bench-report"
-             else cli(capsys, command, str(folder), "--no-replays"), needle=NOT_FILES[kind])
+    one_line(cli_in_time(capsys, command, str(folder), "--quiet") if command == "bench-report"
+             else cli_in_time(capsys, command, str(folder), "--no-replays"), needle=NOT_FILES[kind])
 
 
 def test_a_bench_manifest_nested_deeply_is_one_line(tmp_path: Path,
@@ -406,7 +405,7 @@ def test_a_bench_manifest_nested_deeply_is_one_line(tmp_path: Path,
     folder.mkdir()
     (folder / "results.jsonl").write_text("", encoding="utf-8")
     (folder / "bench.json").write_text("[" * 100_000 + "]" * 100_000, encoding="utf-8")
-    one_line(cli(capsys, "bench-report", str(folder)), needle="nests 100000 levels deep")
+    one_line(cli_in_time(capsys, "bench-report", str(folder)), needle="nests 100000 levels deep")
 
 
 # -- the shared checks themselves ---------------------------------------------------------
@@ -466,7 +465,7 @@ def test_read_bytes_reads_at_most_the_cap(tmp_path: Path) -> None:
 def test_a_backend_seed_is_checked_where_it_enters(seed: str, tmp_path: Path,
                                                    capsys: pytest.CaptureFixture[str]) -> None:
     path = write_building(tmp_path, "tiny", width=9, episodes=2)
-    ran = cli(capsys, "run", "--map", str(path), "--goal", "Go to room 103", "--method",
+    ran = cli_in_time(capsys, "run", "--map", str(path), "--goal", "Go to room 103", "--method",
               "ours", "--llm", f"simulated:accuracy=0:seed={seed}")
     one_line(ran, needle=f"simulated: seed must be a whole number from 0 to 4294967295, "
                          f"got {seed}")

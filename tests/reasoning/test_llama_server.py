@@ -9,7 +9,6 @@ Install the stack with ``bash scripts/install_llama.sh .venv``.
 from __future__ import annotations
 
 import os
-import socket
 import subprocess
 import sys
 import time
@@ -26,17 +25,12 @@ from signnav.reasoning.llamacpp import smollm2_path
 from signnav.reasoning.views import reveal
 from signnav.world.cells import Action
 from signnav.world.mapfile import load_map
+from tests.helpers import REASONING_DATA as DATA
+from tests.helpers import free_port
 
 pytestmark = pytest.mark.integration
 
-DATA = Path(__file__).resolve().parents[1] / "data" / "reasoning"
 START_TIMEOUT_S = 180
-
-
-def _free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return int(s.getsockname()[1])
 
 
 def _model() -> Path:
@@ -54,7 +48,7 @@ def _model() -> Path:
 @pytest.fixture(scope="module")
 def llama_server(tmp_path_factory: pytest.TempPathFactory) -> Iterator[str]:
     model = _model()
-    port = _free_port()
+    port = free_port()
     log = tmp_path_factory.mktemp("llama") / "server.log"
     with log.open("wb") as out:
         proc = subprocess.Popen(
@@ -122,7 +116,7 @@ def test_malformed_answer_is_handled(llama_server: str, view: Snapshot) -> None:
 
 def test_server_down_is_handled(view: Snapshot) -> None:
     _model()
-    r = make_reasoner("openai", base_url=f"http://127.0.0.1:{_free_port()}/v1", cache=False,
+    r = make_reasoner("openai", base_url=f"http://127.0.0.1:{free_port()}/v1", cache=False,
                       max_retries=2, backoff_s=0.05)
     with pytest.raises(ReasonerError, match="gave up after 3 requests"):
         r.predict_region(view, "621")

@@ -18,8 +18,8 @@ from signnav.world.cells import CellKind
 from signnav.world.floorplan import load_floorplan
 from signnav.world.mapfile import dumps_map, loads_map
 from signnav.world.nav2 import cell_to_world, load_nav2, nav2_unknown_mask, save_nav2, world_to_cell
+from tests.helpers import DATA
 
-DATA = Path(__file__).resolve().parents[1] / "data"
 NAV2 = DATA / "nav2"
 
 # (rows, cols, free, occupied, unknown, resolution, origin) of the two ROS 2 maps

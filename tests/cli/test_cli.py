@@ -8,16 +8,11 @@ from pathlib import Path
 import pytest
 
 from signnav.cli import main
-
-
-def run(capsys: pytest.CaptureFixture[str], *argv: str) -> tuple[int, str, str]:
-    code = main(list(argv))
-    out, err = capsys.readouterr()
-    return code, out, err
+from tests.helpers import cli
 
 
 def test_run_json(capsys: pytest.CaptureFixture[str], corridor_path: Path) -> None:
-    code, out, err = run(capsys, "run", "--map", str(corridor_path), "--goal", "Go to Room 103",
+    code, out, err = cli(capsys, "run", "--map", str(corridor_path), "--goal", "Go to Room 103",
                          "--start", "1,7", "--json")
     assert code == 0, err
     obj = json.loads(out)
@@ -28,7 +23,7 @@ def test_run_json(capsys: pytest.CaptureFixture[str], corridor_path: Path) -> No
 
 def test_run_summary_uses_map_default_start(capsys: pytest.CaptureFixture[str],
                                             corridor_path: Path) -> None:
-    code, out, _ = run(capsys, "run", "--map", str(corridor_path), "--goal", "103",
+    code, out, _ = cli(capsys, "run", "--map", str(corridor_path), "--goal", "103",
                        "--method", "oracle")
     assert code == 0
     assert "oracle on Small corridor: reached room 103 in 3 steps (shortest 3), SPL 1.00" in out
@@ -52,7 +47,7 @@ def test_run_summary_uses_map_default_start(capsys: pytest.CaptureFixture[str],
 )
 def test_user_errors_are_one_line_exit_2(capsys: pytest.CaptureFixture[str], corridor_path: Path,
                                          argv: list[str], needle: str) -> None:
-    code, out, err = run(capsys, *[a.replace("{map}", str(corridor_path)) for a in argv])
+    code, out, err = cli(capsys, *[a.replace("{map}", str(corridor_path)) for a in argv])
     assert code == 2
     assert err.startswith("signnav: error: ") and err.count("\n") == 1, err
     assert needle in err
@@ -60,25 +55,25 @@ def test_user_errors_are_one_line_exit_2(capsys: pytest.CaptureFixture[str], cor
 
 
 def test_map_check_and_show(capsys: pytest.CaptureFixture[str], corridor_path: Path) -> None:
-    code, out, _ = run(capsys, "map", "check", str(corridor_path), "--json")
+    code, out, _ = cli(capsys, "map", "check", str(corridor_path), "--json")
     assert code == 0
     info = json.loads(out)
     assert info["ok"] and (info["rows"], info["cols"], info["rooms"], info["signs"]) == (3, 9, 2, 1)
-    code, out, _ = run(capsys, "map", "show", str(corridor_path))
+    code, out, _ = cli(capsys, "map", "show", str(corridor_path))
     assert code == 0 and "█████████" in out and "room 101" in out
 
 
 def test_bad_map_file_error_has_line(capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
     bad = tmp_path / "bad.yaml"
     bad.write_text("format: signnav-map/1\nname: x\ngrid: |\n  ###\n  #.\n")
-    code, _, err = run(capsys, "map", "check", str(bad))
+    code, _, err = cli(capsys, "map", "check", str(bad))
     assert code == 2 and f"{bad}:5: grid row 1 has 2 cells" in err
 
 
 def test_run_builtin_episode_with_picture(capsys: pytest.CaptureFixture[str],
                                           tmp_path: Path) -> None:
     out = tmp_path / "ep.png"
-    code, text, err = run(capsys, "run", "--env", "small-h-shape", "--episode", "0",
+    code, text, err = cli(capsys, "run", "--env", "small-h-shape", "--episode", "0",
                           "--method", "signnav", "--picture", str(out))
     assert code == 0, err
     assert "signnav on small-h-shape: reached room" in text
@@ -86,7 +81,7 @@ def test_run_builtin_episode_with_picture(capsys: pytest.CaptureFixture[str],
 
 
 def test_run_episode_index_out_of_range(capsys: pytest.CaptureFixture[str]) -> None:
-    code, _, err = run(capsys, "run", "--env", "small-h-shape", "--episode", "10")
+    code, _, err = cli(capsys, "run", "--env", "small-h-shape", "--episode", "10")
     assert code == 2 and "--episode must be 0-9" in err
 
 
@@ -117,5 +112,5 @@ def test_one_default_method_everywhere(capsys: pytest.CaptureFixture[str],
     assert PolicySpec().method == DEFAULT_METHOD  # deploy, and a robot config without one
     for fn in (run_episode, capture_episode):
         assert inspect.signature(fn).parameters["method"].default == DEFAULT_METHOD
-    code, out, err = run(capsys, "run", "--map", str(corridor_path), "--goal", "103", "--json")
+    code, out, err = cli(capsys, "run", "--map", str(corridor_path), "--goal", "103", "--json")
     assert code == 0 and json.loads(out)["method"] == DEFAULT_METHOD, err

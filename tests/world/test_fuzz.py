@@ -1,69 +1,28 @@
-"""Every parser, fuzzed: a valid result or one clear error, in bounded time.
-
-Targets: the map loader (YAML text, bytes in other encodings), floor-plan PNGs, nav2
-``map.yaml`` + image, the episodes loader (YAML and JSON lines), the sign and room-id
-grammar (:mod:`signnav.text`), the goal extractor, the model-answer parser, method option
-strings and backend option strings. Inputs are random and adversarial: huge sizes, deep
-nesting, binary junk, NaN and negative numbers, empty and very long text. Each example
-must finish within the deadline; an error other than the one the parser promises fails.
-300 examples a target (``SIGNNAV_FUZZ_EXAMPLES=N`` for a longer run).
-"""
+"""The world's loaders, fuzzed: maps (YAML text and bytes), floor-plan images, nav2 maps and
+episode files give a valid result or one clear error, in bounded time (see
+``tests.helpers.FUZZ``)."""
 
 from __future__ import annotations
 
 import io
 import json
 import math
-import os
-from datetime import timedelta
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 import pytest
-import yaml
-from hypothesis import HealthCheck, given, settings
+from hypothesis import given
 from hypothesis import strategies as st
 from PIL import Image
 
-from signnav.cli.common import reasoner_options
-from signnav.errors import ConfigError, EpisodeFormatError, MapFormatError, SignnavError
-from signnav.policies.base import make_policy, split_method
-from signnav.reasoning import make_reasoner
-from signnav.reasoning.schema import (
-    ActionAnswer,
-    AnswerError,
-    GoalAnswer,
-    RegionAnswer,
-    parse_answer,
-)
-from signnav.text import extract_goal, is_room_id, parse_room, parse_sign
+from signnav.errors import EpisodeFormatError, MapFormatError
 from signnav.world.episodes import load_episodes
 from signnav.world.floorplan import load_floorplan
 from signnav.world.mapfile import dumps_map, load_map, loads_map
 from signnav.world.nav2 import load_nav2
-
-FUZZ = settings(max_examples=int(os.environ.get("SIGNNAV_FUZZ_EXAMPLES", "300")),
-                deadline=timedelta(seconds=5),
-                suppress_health_check=[HealthCheck.too_slow, HealthCheck.data_too_large,
-                                       HealthCheck.function_scoped_fixture])
-
-#: Text a hostile user would type: anything, with the characters parsers care about.
-hostile_text = st.one_of(
-    st.text(max_size=300),
-    st.text(alphabet="#.D \n\t:-{}[]\"'|>&*!,0123456789abcRrSs\u2013\u2192\x00\ufeff",
-            max_size=400),
-    st.builds(lambda c, n: c * n, st.sampled_from(["9", "[", "{", "a: ", "- ", "\u2192"]),
-              st.integers(0, 30000)),
-)
-numbers = st.one_of(st.integers(-10**30, 10**30), st.floats(allow_nan=True,
-                                                           allow_infinity=True),
-                    st.text(max_size=10), st.none(), st.booleans(),
-                    st.lists(st.integers(-5, 5), max_size=4))
-
-
-def _yaml(value: Any) -> str:
-    return yaml.safe_dump(value, default_flow_style=None, allow_unicode=True)
+from tests.helpers import FUZZ, hostile_text, numbers
+from tests.helpers import to_yaml as _yaml
 
 
 # -- the map loader -----------------------------------------------------------------------
@@ -218,117 +177,6 @@ def test_episodes_loader(text: str, suffix: str, tmp_path: Path) -> None:
     assert len(episodes.lines) == len(episodes)
 
 
-# -- the sign and room-id grammar, the goal extractor -------------------------------------
-sign_text = st.one_of(
-    hostile_text,
-    st.lists(st.one_of(st.integers(0, 10**40).map(str), st.sampled_from(
-        ["Rooms", "rooms", "to", "through", "-", "\u2013", "\u2192", "\u2190", "\u2191",
-         "left", "right", "ahead", "then", ";", ".", "|", "A", "641A", "45-621", "B-12",
-         "that start with", "and", ","])), max_size=40).map(" ".join),
-)
-
-
-@FUZZ
-@given(text=sign_text, goal=st.one_of(st.integers(0, 10**30).map(str), st.text(max_size=12)))
-def test_sign_and_room_grammar(text: str, goal: str) -> None:
-    clauses = parse_sign(text)
-    room = parse_room(goal)
-    for clause in clauses:
-        assert clause.rooms
-        clause.names(room)
-        for spec in clause.rooms:
-            assert isinstance(spec.text, str)
-    key = room.key if hasattr(room, "key") else None
-    assert key is None or isinstance(key, float | tuple)
-
-
-@FUZZ
-@given(command=st.one_of(sign_text, st.builds(lambda n: "Go to room " + "9" * n,
-                                              st.integers(0, 50000))))
-def test_goal_extractor(command: str) -> None:
-    try:
-        goal = extract_goal(command)
-    except SignnavError as exc:
-        assert "\n" not in str(exc)
-        return
-    assert goal and goal == goal.upper() and any(ch.isdigit() for ch in goal)
-    assert is_room_id(goal) or len(goal) > 0
-
-
-# -- the model-answer parser --------------------------------------------------------------
-answers = st.one_of(
-    hostile_text,
-    st.dictionaries(st.sampled_from(["reasoning", "pattern", "region", "action", "goal", "x"]),
-                    st.one_of(st.text(max_size=30), numbers,
-                              st.sampled_from(["up", "DOWN", " left ", "right", "621"])),
-                    max_size=5).map(json.dumps),
-    st.builds(lambda pre, obj, post: f"{pre}```json\n{obj}\n```{post}",
-              st.text(max_size=30), st.dictionaries(st.text(max_size=8), numbers,
-                                                   max_size=3).map(json.dumps),
-              st.text(max_size=30)),
-    st.integers(0, 5000).map(lambda n: "{" * n + "}" * n),
-)
-
-
-@FUZZ
-@given(text=answers, model=st.sampled_from([RegionAnswer, ActionAnswer, GoalAnswer]))
-def test_model_answer_parser(text: str, model: type[Any]) -> None:
-    try:
-        answer = parse_answer(text, model)
-    except AnswerError as exc:
-        assert "\n" not in str(exc) and len(str(exc)) < 600
-        return
-    assert isinstance(answer, model)
-
-
-# -- option strings -----------------------------------------------------------------------
-option_value = st.one_of(st.sampled_from(["abc", "", "nan", "inf", "-1", "0", "1e999", "true",
-                                          "every-step", "none", "9" * 400]),
-                         st.text(max_size=10), st.integers(-10**6, 10**6).map(str))
-method_spec = st.builds(
-    lambda name, opts: ":".join([name, *opts]),
-    st.sampled_from(["frontier", "frontier-sampled", "oracle", "ours", "navgpt", "llm-only",
-                     "signnav", "nope", ""]),
-    st.lists(st.one_of(
-        st.builds(lambda k, v: f"{k}={v}", st.sampled_from(
-            ["alpha", "query", "steps_per_query", "new_rooms", "history", "max_questions",
-             "trust", "rules", "x", ""]), option_value),
-        st.text(max_size=8)), max_size=3))
-
-
-@FUZZ
-@given(spec=st.one_of(method_spec, st.text(max_size=40)))
-def test_method_option_strings(spec: str) -> None:
-    try:
-        name, options = split_method(spec)
-        policy = make_policy(spec, _setup())
-        assert name in spec and all(isinstance(k, str) and k for k in options)
-        assert hasattr(policy, "act")
-    except SignnavError as exc:
-        assert "\n" not in str(exc)
-
-
-def _setup() -> Any:
-    from signnav.policies.base import PolicySetup
-
-    return PolicySetup(reasoner=make_reasoner("rules"))
-
-
-@FUZZ
-@given(items=st.lists(st.one_of(
-    st.builds(lambda k, v: f"{k}={v}", st.sampled_from(
-        ["max_retries", "timeout_s", "temperature", "cache", "model", "max_tokens",
-         "response_format", "view", "action_style", "backoff_s", "bogus", "max-side", ""]),
-        option_value),
-    st.text(max_size=12)), max_size=4))
-def test_backend_option_strings(items: list[str]) -> None:
-    try:
-        options = reasoner_options("http://127.0.0.1:9/v1", None, None, True, items)
-        make_reasoner("openai", **options)
-    except ConfigError as exc:
-        assert "\n" not in str(exc)
-
-
 @pytest.mark.parametrize("depth", [100, 5000, 100000])
 def test_deep_yaml_everywhere(depth: int, tmp_path: Path) -> None:
     deep = "[" * depth + "]" * depth
@@ -340,3 +188,4 @@ def test_deep_yaml_everywhere(depth: int, tmp_path: Path) -> None:
                                      encoding="utf-8")
     with pytest.raises(EpisodeFormatError):
         load_episodes(tmp_path / "e.yaml")
+

@@ -18,10 +18,9 @@ import typer.main
 
 from signnav.cli import _load_commands, main
 from signnav.cli.app import app
-
-DATA = Path(__file__).resolve().parents[1] / "data"
-MAP = DATA / "maps" / "corridor.yaml"
-ROBOT = Path(__file__).resolve().parents[2] / "examples" / "robot-small-h-shape.yaml"
+from tests.helpers import CORRIDOR as MAP
+from tests.helpers import DATA
+from tests.helpers import ROBOT_EXAMPLE as ROBOT
 
 MISSING = "@missing"
 FOLDER = "@folder"

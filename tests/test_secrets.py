@@ -13,11 +13,9 @@ from pathlib import Path
 
 import pytest
 
-from evaluation.conftest import write_building
 from signnav.cli import main
 from signnav.secrets import public_options, redact_url, url_secrets
-
-from .conftest import FakeServer, Reply, chat_body
+from tests.helpers import FakeServer, Reply, chat_body, write_building
 
 KEY_ENV = "sk-env-SECRET-1111111111"
 KEY_OPTION = "sk-option-SECRET-2222222222"
