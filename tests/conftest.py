@@ -12,13 +12,16 @@ import pytest
 from signnav.agent.memory import Snapshot
 from signnav.evaluation.suite import EnvSpec, file_env
 from signnav.reasoning.views import reveal
+from signnav.world.grid import GridMap
 from signnav.world.mapfile import load_map
 from tests.helpers import (
     CORRIDOR,
     DATA,
     REASONING_DATA,
+    SHARED_REAL,
     FakeServer,
     Flaky,
+    corridor_map,
     serve_chat,
     write_building,
 )
@@ -123,3 +126,18 @@ def settings_dir(tmp_path_factory: pytest.TempPathFactory) -> Path:
                                settings=EpisodeSettings(sensor="cone:fov=120:range=15",
                                                         view=9, horizon=300)))
     return folder
+
+
+@pytest.fixture
+def corridor() -> GridMap:
+    """:func:`tests.helpers.corridor_map`: a corridor of doors 101-105 and a sign."""
+    return corridor_map()
+
+
+@pytest.fixture
+def stage_plan() -> Path:
+    """The drawn Stage hospital plan (GPL-2.0, not shipped; skipped when absent)."""
+    path = SHARED_REAL / "hospital-stage.png"
+    if not path.is_file():
+        pytest.skip(f"the Stage hospital plan (GPL-2.0, not shipped) is not at {path}")
+    return path

@@ -27,6 +27,7 @@ from http.server import BaseHTTPRequestHandler, ThreadingHTTPServer
 from pathlib import Path
 from typing import Any
 
+import numpy as np
 import pytest
 import yaml
 from hypothesis import HealthCheck, settings
@@ -34,7 +35,9 @@ from hypothesis import strategies as st
 
 from signnav.cli import main as _main
 from signnav.evaluation.metrics import EpisodeRecord
+from signnav.world.cells import CellKind
 from signnav.world.episodes import Episode, EpisodeSet, save_episodes
+from signnav.world.grid import GridMap, Label
 
 #: The repository's root, its test data and its examples.
 ROOT = Path(__file__).resolve().parents[1]
@@ -43,6 +46,9 @@ REASONING_DATA = DATA / "reasoning"
 CORRIDOR = DATA / "maps" / "corridor.yaml"
 EXAMPLES = ROOT / "examples"
 ROBOT_EXAMPLE = EXAMPLES / "robot-small-h-shape.yaml"
+#: The project's shared maps (beside the repository): the drawn Stage hospital plan is
+#: GPL-2.0 and read from there, never copied into the repository.
+SHARED_REAL = ROOT.parent / "shared" / "maps" / "real"
 
 
 # -- the command line ---------------------------------------------------------------------
@@ -176,6 +182,28 @@ def write_building(folder: Path, name: str, *, width: int, episodes: int,
                            seed=1000 + i))
     save_episodes(EpisodeSet(eps, map=name), folder / f"{name}.episodes.yaml")
     return path
+
+
+def corridor_map(name: str = "test-corridor") -> GridMap:
+    """A 4-cell corridor with doors on both walls and a sign at its end.
+
+    Doors 101, 103, 105 on the top wall (row 1), 102, 104 on the bottom (row 6); rooms
+    behind them; a sign in the corridor at its right end.
+    """
+    rows, cols = 10, 24
+    kinds = np.full((rows, cols), CellKind.WALL, dtype=np.int8)
+    kinds[2:6, 1:23] = CellKind.FREE  # the corridor
+    kinds[0:1, 1:23] = CellKind.FREE  # rooms above (a strip)
+    kinds[7:9, 1:23] = CellKind.FREE  # rooms below
+    labels = {}
+    for col, room in ((4, "101"), (10, "103"), (16, "105")):
+        kinds[1, col] = CellKind.DOOR
+        labels[(1, col)] = Label(room=room)
+    for col, room in ((7, "102"), (13, "104")):
+        kinds[6, col] = CellKind.DOOR
+        labels[(6, col)] = Label(room=room)
+    labels[(3, 22)] = Label(sign="Rooms 101-105 left")
+    return GridMap(name=name, kinds=kinds, labels=labels)
 
 
 def comparable(records: list[EpisodeRecord]) -> list[dict[str, object]]:

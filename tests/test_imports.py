@@ -20,6 +20,7 @@ NEVER = {"matplotlib", "scipy", "openai", "ray", "llama_cpp", "bosdyn", "roslibp
 ALLOWED: dict[str, set[str]] = {
     "planning": {"numpy", "pyastar2d"},
     "reasoning": {"numpy", "pyastar2d", "pydantic"},
+    "perception": {"numpy"},
     "policies": {"numpy", "pyastar2d", "pydantic", "gymnasium"},
     "buildings": {"numpy", "pydantic", "yaml", "gymnasium"},
     "robot": {"numpy", "pyastar2d", "pydantic", "gymnasium"},

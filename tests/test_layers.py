@@ -20,11 +20,12 @@ SRC = Path(__file__).resolve().parents[1] / "src" / "signnav"
 #: The layers, lowest first. A part may import parts of lower layers only.
 LAYERS: tuple[frozenset[str], ...] = tuple(frozenset(layer) for layer in (
     {"errors", "vocabulary", "safe_text"},
-    {"registry", "options", "secrets"},
+    {"options"},
+    {"registry", "secrets"},
     {"text"},
     {"world"},
     {"agent", "planning"},
-    {"reasoning"},
+    {"reasoning", "perception"},
     {"policies", "buildings"},
     {"evaluation"},
     {"visualisation", "robot"},

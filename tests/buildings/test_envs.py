@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -54,7 +56,7 @@ def test_env_defaults_follow_the_paper(name: str) -> None:
     info = env_info(name)
     assert info.view == (3 if info.group == "small" else 31)
     assert (info.rows, info.cols) == PAPER_SIZES[name]
-    assert info.to_dict()["group"] in ("small", "large", "noisy")
+    assert dataclasses.asdict(info)["group"] in ("small", "large", "noisy")
 
 
 def test_alphanumeric_ids_and_paper_anomaly() -> None:

@@ -72,6 +72,9 @@ def base(root: Path) -> dict[str, Invocation]:
         "predict": Invocation(["predict"], options={"--map": [str(MAP)], "--at": ["1,1"],
                                                     "--goal": ["103"]}),
         "envs": Invocation(["envs"]),
+        "methods": Invocation(["methods"]),
+        "backends": Invocation(["backends"]),
+        "sensors": Invocation(["sensors"]),
         "map check": Invocation(["map", "check"], {"path": str(MAP)}),
         "map show": Invocation(["map", "show"], {"path": str(MAP)}),
         "map render": Invocation(["map", "render"], {"source": str(MAP)},
@@ -195,6 +198,9 @@ UNKNOWN_NAMES = [
     ["run", "--map", str(MAP), "--goal", "103", "--method", "ours:no_such_option=1"],
     ["run", "--map", str(MAP), "--goal", "103", "--method", "frontier:x=1"],
     ["run", "--map", str(MAP), "--goal", "103", "--method", "ours:alpha=abc"],
+    ["run", "--map", str(MAP), "--goal", "103", "--method", "ours:alpha=0.5:alpha=0.6"],
+    ["run", "--map", str(MAP), "--goal", "103", "--sensor", "cone:fov=0"],
+    ["run", "--map", str(MAP), "--goal", "103", "--sensor", "no-such-sensor"],
     ["bench", "--env", "no-such-env", "--out", "x"],
     ["bench", "--suite", "no-such-suite", "--out", "x"],
     ["bench", "--env", "small-h-shape", "--methods", "frontier,no-such", "--out", "x"],
@@ -275,3 +281,37 @@ def test_every_command_that_writes_says_what_it_wrote(
     for path in files:
         assert path.is_file(), path
         assert str(path) in said, f"{name} wrote {path} without saying so: {printed[-600:]}"
+@pytest.mark.parametrize(("command", "registry"), [("methods", "signnav.policies:POLICIES"),
+                                                   ("backends", "signnav.reasoning:REASONERS"),
+                                                   ("sensors",
+                                                    "signnav.world.observation:SENSORS")])
+def test_every_registered_plugin_is_listed_with_its_options(
+        command: str, registry: str, capsys: pytest.CaptureFixture[str]) -> None:
+    import importlib
+    import json
+
+    from signnav.options import option_names
+
+    module, name = registry.split(":")
+    table = getattr(importlib.import_module(module), name)
+    capsys.readouterr()
+    assert main([command]) == 0
+    lines = capsys.readouterr().out.splitlines()
+    assert [line.split(":")[0] for line in lines] == table.names()
+    assert main([command, "--json"]) == 0
+    listed = json.loads(capsys.readouterr().out)
+    assert [e["name"] for e in listed] == table.names()
+    for entry, line in zip(listed, lines, strict=True):
+        config = table.entry(entry["name"]).config
+        names = [o["name"] for o in entry["options"]]
+        assert sorted(names) == (option_names(config) if config is not None else [])
+        assert all(f"{n}=" in line or f"{n} (" in line for n in names)  # one line, all
+
+
+@pytest.mark.parametrize("command", ["run", "bench"])
+def test_help_names_the_methods(command: str, capsys: pytest.CaptureFixture[str]) -> None:
+    from signnav.policies import POLICIES
+
+    assert main([command, "--help"]) == 0
+    text = " ".join(capsys.readouterr().out.split())
+    assert all(name in text for name in POLICIES.names()) and "signnav methods" in text

@@ -16,7 +16,7 @@ from signnav.perception.reader import PlateReader, interpret, plate_text
 from signnav.world.camera import CameraRig, ImageFrame
 from signnav.world.cells import Action
 from signnav.world.episodes import Episode
-from tests.perception.conftest import corridor_map
+from tests.helpers import corridor_map
 
 
 def test_perception_specs() -> None:

@@ -8,11 +8,11 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from signnav.errors import SignnavError
-from signnav.policies.base import make_policy, split_method
+from signnav.policies.base import make_policy, method_spec
 from signnav.reasoning import make_reasoner
 from tests.helpers import FUZZ, option_value
 
-method_spec = st.builds(
+method_specs = st.builds(
     lambda name, opts: ":".join([name, *opts]),
     st.sampled_from(["frontier", "frontier-sampled", "oracle", "ours", "navgpt", "llm-only",
                      "signnav", "nope", ""]),
@@ -24,12 +24,13 @@ method_spec = st.builds(
 
 
 @FUZZ
-@given(spec=st.one_of(method_spec, st.text(max_size=40)))
+@given(spec=st.one_of(method_specs, st.text(max_size=40)))
 def test_method_option_strings(spec: str) -> None:
     try:
-        name, options = split_method(spec)
+        parsed = method_spec(spec)
         policy = make_policy(spec, _setup())
-        assert name in spec and all(isinstance(k, str) and k for k in options)
+        assert parsed.name in spec and all(isinstance(k, str) and k for k in parsed.options)
+        assert method_spec(parsed.text) == parsed  # the canonical text names the same method
         assert hasattr(policy, "act")
     except SignnavError as exc:
         assert "\n" not in str(exc)

@@ -14,7 +14,7 @@ from tests.helpers import CORRIDOR as MAP
 
 @pytest.mark.parametrize(("options", "needle"), [
     ({"max_retries": "lots"}, "option 'max_retries' of the openai backend must be a whole"),
-    ({"timeout_s": -1}, "option 'timeout_s' must be > 0"),
+    ({"timeout_s": -1}, "option 'timeout_s' of the openai backend must be > 0"),
     ({"temperature": "hot"}, "option 'temperature' of the openai backend must be a number"),
     ({"cache": "maybe"}, "option 'cache' of the openai backend must be true or false"),
     ({"response_format": "yaml"}, "option 'response_format' of the openai backend must be one"),

@@ -69,7 +69,7 @@ def test_save_calibration_and_picture(capsys: pytest.CaptureFixture[str], exampl
     ("edit", "argv", "needle"),
     [
         (("map: small-h-shape", "map: nowhere.yaml"), [], "map 'nowhere.yaml' is neither"),
-        (None, ["--robot", "roomba"], "--robot must be one of sim, spot, ros2"),
+        (None, ["--robot", "roomba"], "--robot must be one of ros2, sim, spot"),
         (("cell: [5, 3]", "cell: [0, 0]"), [], "calibration cell [0, 0] is a wall or door"),
         (("cell: [5, 3]", "cell: [50, 3]"), [], "calibration cell [50, 3] is outside"),
         (None, ["--start", "0,0"], "start cell [0, 0] is a wall or door"),
@@ -77,7 +77,7 @@ def test_save_calibration_and_picture(capsys: pytest.CaptureFixture[str], exampl
          "unknown key 'speed'"),
         (("resolution: 1.0", "resolution: -1.0"), [], "frame.resolution"),
         (("method: signnav", "method: teleport"), [], "unknown method 'teleport'"),
-        (("sensor: window", "sensor: radar"), [], "sensor must be 'window'"),
+        (("sensor: window", "sensor: radar"), [], "unknown sensor 'radar'; choose one of"),
         (None, ["--goal", "Go to room 999"], "no room '999'"),
         (None, ["--episode", "99"], "--episode must be 0-9"),
         (("hostname: 192.168.80.3", "port: 1"), ["--robot", "spot"], "unknown key 'port'"),

@@ -8,25 +8,49 @@ from pathlib import Path
 import numpy as np
 from PIL import Image
 
+from signnav.agent.memory import AgentMemory
 from signnav.buildings.catalog import load_env, load_env_episodes
 from signnav.evaluation.runner import run_episode
-from signnav.policies.base import BeliefView, read_only
+from signnav.policies.base import BeliefView, Policy, PolicyStats, Task, read_only
 from signnav.policies.frontier import FrontierPolicy
 from signnav.visualisation.animation import render_animation
 from signnav.visualisation.capture import EpisodeCapture
 from signnav.visualisation.figure import crop_window, render_frames_figure
+from signnav.vocabulary import Seen
+from signnav.world.cells import Action
+from signnav.world.env import Observation
 
 
-class GoalBelief(FrontierPolicy):
-    """Frontier exploration that 'believes' the goal is in any unknown cell."""
+class GoalBelief:
+    """Frontier exploration that 'believes' the goal is in any unknown cell (a method
+    holding a frontier policy, as any method holds the parts it uses)."""
+
+    def __init__(self) -> None:
+        self.inner = FrontierPolicy()
+
+    @property
+    def stats(self) -> PolicyStats:
+        return self.inner.stats
+
+    @property
+    def memory(self) -> AgentMemory:
+        return self.inner.memory
+
+    def reset(self, task: Task) -> None:
+        self.inner.reset(task)
+
+    def act(self, obs: Observation) -> Action | None:
+        return self.inner.act(obs)
 
     def belief_view(self) -> BeliefView | None:
-        grid = (self.memory.occupancy == -1).astype(np.float64)
-        return BeliefView(kind="goal belief", grid=read_only(grid), subgoal=self.heading(),
+        grid = (self.memory.occupancy == Seen.UNKNOWN).astype(np.float64)
+        heading = self.inner.belief_view()
+        return BeliefView(kind="goal belief", grid=read_only(grid),
+                          subgoal=heading.subgoal if heading else None,
                           answer="belief: the unknown")
 
 
-def _capture(policy: FrontierPolicy, env: str = "large-offices") -> tuple:
+def _capture(policy: Policy, env: str = "large-offices") -> tuple:
     capture = EpisodeCapture(max_frames=20)
     record = run_episode(load_env(env), load_env_episodes(env)[0], method=policy,
                          observer=capture)

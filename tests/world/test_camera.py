@@ -12,7 +12,7 @@ from signnav.world.cells import Action, CellKind
 from signnav.world.env import NavEnv
 from signnav.world.observation import parse_sensor
 from signnav.world.plates import building_style, mount_plates
-from tests.perception.conftest import corridor_map
+from tests.helpers import corridor_map
 
 
 @pytest.mark.parametrize(("text", "canonical"), [

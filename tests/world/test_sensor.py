@@ -9,7 +9,7 @@ import pytest
 
 from signnav.buildings.catalog import load_env, load_env_episodes
 from signnav.cli import main
-from signnav.errors import ConfigError
+from signnav.errors import ConfigError, UnknownNameError
 from signnav.evaluation.bench import run_bench
 from signnav.evaluation.executors import JobConfig, SerialExecutor
 from signnav.evaluation.runner import EpisodeSettings, run_episode
@@ -45,7 +45,7 @@ def test_parse_sensor_and_canonical_text(text: str, spec: SensorSpec) -> None:
                                  "cone:range=0.5", "cone:fov", "cone:depth=3",
                                  "cone:fov=x", "cone:fov=90:fov=80"])
 def test_bad_sensor_specs_are_config_errors(bad: str) -> None:
-    with pytest.raises(ConfigError):
+    with pytest.raises((ConfigError, UnknownNameError)):
         parse_sensor(bad)
 
 
@@ -156,4 +156,4 @@ def test_cli_sensor_option(capsys: pytest.CaptureFixture[str], corridor_path: Pa
     assert "reached room 103" in out
     code = main(["run", "--map", str(corridor_path), "--goal", "103", "--sensor", "sonar"])
     out, err = capsys.readouterr()
-    assert code == 2 and err.count("\n") == 1 and "sensor must be 'window'" in err
+    assert code == 2 and err.count("\n") == 1 and "unknown sensor" in err

@@ -18,12 +18,11 @@ import numpy as np
 from numpy.typing import NDArray
 
 from signnav.text.rooms import room_matches
+from signnav.vocabulary import Seen
 from signnav.world.cells import Cell
 from signnav.world.grid import Label, reach_mask
 
-__all__ = ["UNKNOWN", "AgentMemory", "Snapshot"]
-
-UNKNOWN = -1
+__all__ = ["AgentMemory", "Snapshot"]
 
 
 def goal_cells(labels: Mapping[Cell, Label], goal: str) -> list[Cell]:
@@ -36,8 +35,8 @@ class Snapshot:
     """What the agent knows when it asks a question. Treat the arrays as read-only.
 
     Attributes:
-        occupancy: (rows, cols) ``int8``: -1 unknown, 0 free, 1 occupied.
-        kinds: (rows, cols) ``int8``: -1 unknown, else a ``CellKind`` value.
+        occupancy: (rows, cols) ``int8`` of :class:`~signnav.vocabulary.Seen` codes.
+        kinds: (rows, cols) ``int8``: ``Seen.UNKNOWN`` where not seen, else a ``CellKind``.
         labels: Seen room ids and signs keyed by cell.
         explored: (rows, cols) ``bool``: cells the agent has seen.
         visited: (rows, cols) ``bool``: cells the agent has stood on.
@@ -70,8 +69,8 @@ class AgentMemory:
 
     def __init__(self, shape: tuple[int, int]) -> None:
         self.shape = shape
-        self.occupancy = np.full(shape, UNKNOWN, dtype=np.int8)
-        self.kinds = np.full(shape, UNKNOWN, dtype=np.int8)
+        self.occupancy = np.full(shape, Seen.UNKNOWN, dtype=np.int8)
+        self.kinds = np.full(shape, Seen.UNKNOWN, dtype=np.int8)
         self.visited = np.zeros(shape, dtype=bool)
         self.labels: dict[Cell, Label] = {}
         self.position: Cell = (0, 0)
@@ -89,7 +88,7 @@ class AgentMemory:
 
     @property
     def explored(self) -> NDArray[np.bool_]:
-        result: NDArray[np.bool_] = self.occupancy != UNKNOWN
+        result: NDArray[np.bool_] = self.occupancy != Seen.UNKNOWN
         return result
 
     def update(self, obs: Mapping[str, object]) -> bool:
@@ -105,7 +104,7 @@ class AgentMemory:
         # Clip the window to the map.
         wr0, wc0 = max(0, -r0), max(0, -c0)
         wr1, wc1 = min(k, rows - r0), min(k, cols - c0)
-        seen = occ[wr0:wr1, wc0:wc1] != UNKNOWN
+        seen = occ[wr0:wr1, wc0:wc1] != Seen.UNKNOWN
         dst = (slice(r0 + wr0, r0 + wr1), slice(c0 + wc0, c0 + wc1))
         self.occupancy[dst][seen] = occ[wr0:wr1, wc0:wc1][seen]
         self.kinds[dst][seen] = kinds[wr0:wr1, wc0:wc1][seen]
@@ -175,5 +174,6 @@ class AgentMemory:
 
     def goal_mask(self, goal: str) -> NDArray[np.bool_]:
         """Cells that reach a seen goal label as far as the agent knows (unknown counts as free)."""
-        mask: NDArray[np.bool_] = reach_mask(self.occupancy != 1, goal_cells(self.labels, goal))
+        mask: NDArray[np.bool_] = reach_mask(self.occupancy != Seen.OCCUPIED,
+                                                goal_cells(self.labels, goal))
         return mask

@@ -8,7 +8,7 @@ recipe and seed they were generated from; ``python -m signnav.buildings rebuild`
 from __future__ import annotations
 
 import os
-from dataclasses import asdict, dataclass
+from dataclasses import dataclass
 from functools import cache
 from importlib import resources
 from pathlib import Path
@@ -47,6 +47,7 @@ ENV_NAMES: tuple[str, ...] = (
     "noisy-polycam",
 )
 
+#: The paper's groups of environments (Table I).
 Group = Literal["small", "large", "noisy"]
 
 
@@ -63,9 +64,6 @@ class EnvInfo:
     view: int
     horizon: int
     title: str
-
-    def to_dict(self) -> dict[str, Any]:
-        return asdict(self)
 
 
 def data_dir() -> Path:

@@ -21,6 +21,7 @@ from signnav.buildings.signs import RoomDistances, shortening_directions
 from signnav.errors import SignnavError
 from signnav.planning.bfs import bfs_distances
 from signnav.text.signs import SignClause, parse_sign, rooms_named
+from signnav.vocabulary import STEPS
 from signnav.world.cells import Cell, CellKind
 from signnav.world.grid import GridMap, reach_mask
 
@@ -129,7 +130,7 @@ def room_floors(grid_map: GridMap, start: Cell | None = None) -> NDArray[np.int3
         for r, c in cells:
             if grid_map.kinds[r, c] != CellKind.DOOR:
                 continue
-            for dr, dc in ((-1, 0), (1, 0), (0, -1), (0, 1)):
+            for dr, dc in STEPS.values():
                 rr, cc = r + dr, c + dc
                 if 0 <= rr < rows and 0 <= cc < cols and parts[rr, cc] > 0:
                     out[(parts == parts[rr, cc]) & (out == 0)] = k

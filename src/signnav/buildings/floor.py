@@ -14,6 +14,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from signnav.buildings.layouts import Plan, Segment
+from signnav.vocabulary import STEPS
 from signnav.world.cells import Cell, CellKind
 
 __all__ = ["RoomSlot", "RoomStyle", "carve"]
@@ -125,7 +126,7 @@ def _door_only_fits(grid: NDArray[np.int8], line: int, x: int, out: int) -> bool
         return False
     n_across, n_along = grid.shape
     free = 0
-    for da, dx in ((-1, 0), (1, 0), (0, -1), (0, 1)):
+    for da, dx in STEPS.values():
         a, b = line + da, x + dx
         if not (0 <= a < n_across and 0 <= b < n_along):
             continue

@@ -16,9 +16,10 @@ from typing import Literal
 from signnav.registry import Registry
 from signnav.world.cells import Cell
 
-__all__ = ["LAYOUTS", "Heading", "Plan", "Rect", "Segment"]
+__all__ = ["LAYOUTS", "Compass", "Plan", "Rect", "Segment"]
 
-Heading = Literal["N", "S", "E", "W"]
+#: The way a corridor is walked, as a compass point (north is up).
+Compass = Literal["N", "S", "E", "W"]
 Sides = Literal["both", "left", "right", "none"]
 
 
@@ -41,7 +42,7 @@ class Segment:
     """A straight corridor, walked in ``heading``; rooms line the ``sides`` given."""
 
     wing: str
-    heading: Heading
+    heading: Compass
     rect: Rect
     sides: Sides = "both"
 

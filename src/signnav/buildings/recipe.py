@@ -13,6 +13,7 @@ from typing import Any, Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field
 
+from signnav.buildings.catalog import Group
 from signnav.buildings.floor import RoomStyle
 from signnav.buildings.noise import NoiseModel
 from signnav.buildings.numbering import Anomaly, NumberingBlock, Scheme
@@ -24,7 +25,6 @@ from signnav.world.yamlio import YamlDoc, yaml_problem
 __all__ = ["FORMAT", "Recipe", "load_recipe", "loads_recipe"]
 
 FORMAT = "signnav-recipe/1"
-Group = Literal["small", "large", "noisy"]
 
 
 class _Strict(BaseModel):
@@ -36,7 +36,7 @@ class LayoutSpec(_Strict):
     params: dict[str, Any] = {}
 
 
-class RoomSpec(_Strict):
+class RoomStyleSpec(_Strict):
     depth: int = Field(ge=0)
     min_depth: int = Field(ge=0)
     width: tuple[int, int]
@@ -94,7 +94,7 @@ class Recipe(_Strict):
     size: tuple[int, int]
     seed: int
     layout: LayoutSpec
-    rooms: RoomSpec
+    rooms: RoomStyleSpec
     numbering: list[BlockSpec]
     signs: SignSpec
     noise: NoiseModel | None = None  # validated as is: unknown keys are errors

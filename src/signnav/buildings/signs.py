@@ -23,19 +23,17 @@ from scipy.sparse.csgraph import shortest_path
 
 from signnav.text.rooms import bare_id, room_key
 from signnav.text.signs import (
-    STEPS,
-    Direction,
     SignStyle,
     compose_clause,
     compose_sign_text,
     format_rooms,
     prefix_rooms,
 )
+from signnav.vocabulary import DIRECTIONS, STEPS, Direction
 from signnav.world.cells import Cell
 from signnav.world.grid import reach_mask
 
 __all__ = [
-    "DIRECTIONS",
     "RoomDistances",
     "compose_sign",
     "prefix_blocks",
@@ -44,9 +42,6 @@ __all__ = [
     "then_heading",
     "write_sign",
 ]
-
-DIRECTIONS: dict[Direction, Cell] = STEPS
-
 
 class RoomDistances:
     """Path length to each room from every cell (``inf`` where unreachable).
@@ -86,7 +81,7 @@ class RoomDistances:
 
 
 def _step(cell: Cell, d: Direction) -> Cell:
-    dr, dc = DIRECTIONS[d]
+    dr, dc = STEPS[d]
     return (cell[0] + dr, cell[1] + dc)
 
 

@@ -31,6 +31,7 @@ _COMMAND_MODULES = (
     "signnav.cli.render",
     "signnav.cli.report",
     "signnav.cli.deploy",
+    "signnav.cli.plugins",
 )
 
 

@@ -46,21 +46,23 @@ from signnav.evaluation.runner import EpisodeSettings
 from signnav.evaluation.suite import parse_shard, resolve_env, suite_envs
 from signnav.evaluation.tables import METHOD_TITLES, table_markdown
 from signnav.policies import POLICIES
-from signnav.policies.base import split_method
+from signnav.policies.base import method_spec
+from signnav.registry import Spec
 from signnav.safe_text import safe_markup, safe_text
 from signnav.words import count
 
 
-def _methods(text: str | None) -> list[str]:
-    if text is None:  # every registered method, the paper's first
+def _methods(text: str | None) -> list[Spec]:
+    """The methods ``--methods`` lists, each parsed once (every registered one, the
+    paper's first, when it is not given)."""
+    if text is None:
         known = [m for m in METHOD_TITLES if m in POLICIES]
-        return known + [m for m in POLICIES.names() if m not in known]
-    methods = [m.strip() for m in text.split(",") if m.strip()]
-    if not methods:
-        raise ConfigError(f"--methods must list methods, e.g. frontier,ours; got {text!r}")
-    for m in methods:
-        split_method(m)
-    return methods
+        names = known + [m for m in POLICIES.names() if m not in known]
+    else:
+        names = [m.strip() for m in text.split(",") if m.strip()]
+        if not names:
+            raise ConfigError(f"--methods must list methods, e.g. frontier,ours; got {text!r}")
+    return [method_spec(m) for m in names]
 
 
 class _Bar:
@@ -137,13 +139,16 @@ def bench(
     env: Annotated[list[str] | None, typer.Option(
         "--env", help="An environment (built-in name or map file); repeat for several.")] = None,
     methods: Annotated[str | None, typer.Option(
-        "--methods", help="Comma-separated methods (default: every registered one).")] = None,
-    llm: Annotated[str, typer.Option("--llm", help="Reasoning backend.")] = "rules",
+        "--methods", help=f"Comma-separated methods: {', '.join(POLICIES.names())} (default: "
+                          "all; signnav methods lists their options).")] = None,
+    llm: Annotated[str, typer.Option(
+        "--llm", help="Reasoning backend (signnav backends lists them).")] = "rules",
     llm_option: Annotated[list[str] | None, typer.Option(
         "--llm-option", help="KEY=VALUE for the reasoning backend; repeatable.")] = None,
     sensor: Annotated[str, typer.Option(
         "--sensor", help="window (the whole k x k window), cone:fov=DEG:range=CELLS, or "
-                         "camera[:fov=DEG][:range=CELLS][:size=WxH][:cameras=N].")
+                         "camera[:fov=DEG][:range=CELLS][:size=WxH][:cameras=N] "
+                         "(signnav sensors lists them).")
     ] = "window",
     perception: Annotated[str, typer.Option(
         "--perception", help="truth (the labels, exact) or ocr[:engine=rapidocr|tesseract] "
@@ -161,7 +166,7 @@ def bench(
         "--workers", help="Parallel workers (default: the CPU count); joining a Ray cluster, "
         "at most this many jobs in flight (default: its CPUs).")] = None,
     executor: Annotated[str, typer.Option(
-        "--executor", help=f"Where jobs run: {' or '.join(EXECUTORS)}.")] = "process",
+        "--executor", help=f"Where jobs run: {' or '.join(EXECUTORS.names())}.")] = "process",
     ray_address: Annotated[str | None, typer.Option(
         "--ray-address", help="HOST:PORT of a running Ray cluster to join (default: "
         "RAY_ADDRESS, else a private local one).")] = None,
@@ -175,7 +180,8 @@ def bench(
 ) -> None:
     """Run every (environment, method, episode), resumably, and write the paper's Table I."""
     if executor not in EXECUTORS:
-        raise ConfigError(f"--executor must be one of {', '.join(EXECUTORS)}, got {executor!r}")
+        raise ConfigError(f"--executor must be one of {', '.join(EXECUTORS.names())}, "
+                          f"got {executor!r}")
     if ray_address is not None and executor != "ray":
         raise ConfigError("--ray-address needs --executor ray")
     method_list = _methods(methods)

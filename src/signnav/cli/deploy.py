@@ -54,11 +54,11 @@ def deploy(
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
 ) -> None:
     """Deploy a navigation policy on a robot, cell by cell, until it reaches the room."""
-    from signnav.robot.config import ROBOTS, load_config
-    from signnav.robot.session import run_deployment
+    from signnav.robot.config import load_config
+    from signnav.robot.session import ROBOTS, run_deployment
 
     if robot not in ROBOTS:
-        raise ConfigError(f"--robot must be one of {', '.join(ROBOTS)}, got {robot!r}")
+        raise ConfigError(f"--robot must be one of {', '.join(ROBOTS.names())}, got {robot!r}")
     if picture is not None:
         check_picture("--picture", picture)
     if save_calibration is not None:

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+from dataclasses import asdict
 from typing import Annotated
 
 import typer
@@ -27,7 +28,7 @@ def envs(
         return
     infos = list_envs()
     if as_json:
-        emit_json([i.to_dict() for i in infos])
+        emit_json([asdict(i) for i in infos])
         return
     table = Table(box=box.SIMPLE_HEAD)
     table.add_column("name", no_wrap=True)

@@ -23,8 +23,10 @@ from signnav.cli.common import (
 from signnav.errors import ConfigError
 from signnav.evaluation.runner import run_episode
 from signnav.perception import parse_perception
-from signnav.policies.base import DEFAULT_METHOD, Policy, split_method
+from signnav.policies import POLICIES
+from signnav.policies.base import DEFAULT_METHOD, Policy, method_spec, needs_reasoner
 from signnav.reasoning.base import Reasoner
+from signnav.registry import Spec
 from signnav.safe_text import safe_markup
 from signnav.world.cells import Action
 from signnav.world.episodes import Episode
@@ -45,8 +47,9 @@ def run(
         "--goal", help='The command, e.g. "Go to room 621".')] = None,
     start: Annotated[str | None, typer.Option("--start", help="Start cell ROW,COL.")] = None,
     method: Annotated[str, typer.Option(
-        "--method", help="Navigation method, NAME[:KEY=VALUE]... (default: signnav).")
-    ] = DEFAULT_METHOD,
+        "--method", help=f"Navigation method: {', '.join(POLICIES.names())} "
+                         "(NAME:KEY=VALUE...; default: signnav; signnav methods lists "
+                         "the options).")] = DEFAULT_METHOD,
     llm: Annotated[str, typer.Option(
         "--llm", help="Reasoning backend: rules (offline default), openai or llamacpp.")] = "rules",
     base_url: Annotated[str | None, typer.Option(
@@ -84,7 +87,7 @@ def run(
         "--watch-delay", help="Seconds between --watch redraws.")] = 0.05,
 ) -> None:
     """Run one navigation episode and print how it went."""
-    split_method(method)  # an unknown method or a bad option fails before any work
+    spec = method_spec(method)  # an unknown method or a bad option fails before any work
     keep = _picture_options(figure, at_steps, animation, frames)
     for flag, value in (("--picture", picture), ("--figure", figure)):
         if value is not None:
@@ -119,7 +122,7 @@ def run(
         if cell is None:
             raise ConfigError(f"map {name!r} has no default start; give --start ROW,COL")
         ep = Episode(start=cell, goal="", command=goal)
-    reasoner = _reasoner(llm, method,
+    reasoner = _reasoner(llm, spec,
                          reasoner_options(base_url, model, None, False, llm_option))
     capture = None
     if figure is not None or animation is not None:
@@ -127,14 +130,14 @@ def run(
 
         capture = EpisodeCapture(max_frames=frames, keep=keep)
     console = Console(soft_wrap=True)
-    with _watcher(console, watch and not as_json, f"{method} on {name}", watch_delay) as view_:
+    with _watcher(console, watch and not as_json, f"{spec.text} on {name}", watch_delay) as view_:
         observers = [o for o in (capture, view_) if o is not None]
 
         def observe(moves: int, policy: Policy, action: Action | None) -> None:
             for o in observers:
                 o(moves, policy, action)
 
-        record = run_episode(grid_map, ep, method=method, reasoner=reasoner, view=view,
+        record = run_episode(grid_map, ep, method=spec, reasoner=reasoner, view=view,
                              horizon=horizon, seed=seed, env_name=name, index=index,
                              observer=observe if observers else None,
                              sensor=sensor_spec, perception=perception_spec)
@@ -230,10 +233,8 @@ def _draw(capture: EpisodeCapture, record: EpisodeRecord, name: str, figure: str
         raise ConfigError(f"cannot write a picture: {exc.strerror or exc}") from None
 
 
-def _reasoner(llm: str, method: str, options: dict[str, Any]) -> Reasoner | None:
+def _reasoner(llm: str, method: Spec, options: dict[str, Any]) -> Reasoner | None:
     """The reasoning backend for methods that ask one (``None`` for the others)."""
-    from signnav.policies.base import needs_reasoner
-
     if not needs_reasoner(method):
         return None
     from signnav.reasoning import make_reasoner

@@ -39,7 +39,8 @@ from signnav.evaluation.suite import (
 )
 from signnav.evaluation.tables import Summary, summarise, table_latex, table_markdown
 from signnav.perception import make_perception
-from signnav.policies.base import needs_reasoner, split_method
+from signnav.policies.base import method_spec, needs_reasoner
+from signnav.registry import Spec
 from signnav.secrets import public_options
 from signnav.world.files import MAX_RESULTS_BYTES, loads_json, read_bytes, read_text
 from signnav.world.observation import parse_sensor
@@ -296,7 +297,7 @@ def run_bench(
     out: str | Path,
     *,
     envs: Sequence[EnvSpec],
-    methods: Sequence[str],
+    methods: Sequence[str | Spec],
     episodes: int | None = None,
     shard: tuple[int, int] = (1, 1),
     config: JobConfig | None = None,
@@ -316,9 +317,11 @@ def run_bench(
         raise ConfigError("nothing to benchmark: give --suite or --env")
     if not methods:
         raise ConfigError("nothing to benchmark: give --methods")
-    for m in methods:
-        split_method(m)  # an unknown method or option fails before any work
-    if any(needs_reasoner(m) for m in methods):  # so does a bad backend or option
+    # Each method parsed once (an unknown method or option fails before any work) and
+    # named by its canonical spec: ours:alpha=0.50 and ours:alpha=0.5 are one method.
+    specs = list({s.text: s for s in (method_spec(m) for m in methods)}.values())
+    names = [s.text for s in specs]
+    if any(needs_reasoner(s) for s in specs):  # so does a bad backend or option
         from signnav.reasoning import make_reasoner
 
         make_reasoner(config.llm, **dict(config.llm_config))
@@ -328,7 +331,7 @@ def run_bench(
         make_perception(settings.perception, sensor=parse_sensor(settings.sensor))
     _make_folder(folder)
     with lock_folder(folder, "signnav bench"):  # one writer a folder, the second refused
-        return _run_locked(folder, envs=envs, methods=methods, episodes=episodes,
+        return _run_locked(folder, envs=envs, methods=names, episodes=episodes,
                            shard=shard, config=config, executor=executor,
                            on_start=on_start, on_record=on_record)
 

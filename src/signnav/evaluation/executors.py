@@ -22,24 +22,24 @@ import signal
 import socket
 import threading
 import time
-from collections.abc import Iterator, Mapping, Sequence
+from collections.abc import Callable, Iterator, Mapping, Sequence
 from concurrent.futures import FIRST_COMPLETED, Future, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
 from dataclasses import dataclass, field
-from typing import Any, Literal, Protocol
+from typing import Any, Protocol
 
 from signnav.errors import ConfigError, SignnavError, WorkerError
 from signnav.evaluation.metrics import EpisodeRecord
 from signnav.evaluation.runner import EpisodeSettings, run_episode
 from signnav.evaluation.suite import EnvSpec, Job, load_spec
-from signnav.policies.base import needs_reasoner
+from signnav.policies.base import method_spec, needs_reasoner
+from signnav.registry import Registry
 from signnav.world.episodes import EpisodeSet
 from signnav.world.grid import GridMap
 
 __all__ = [
     "EXECUTORS",
     "Executor",
-    "ExecutorName",
     "JobConfig",
     "ProcessExecutor",
     "RayExecutor",
@@ -53,8 +53,9 @@ __all__ = [
     "run_loaded_job",
 ]
 
-ExecutorName = Literal["process", "ray"]
-EXECUTORS: tuple[ExecutorName, ...] = ("process", "ray")
+#: Where a benchmark's jobs run, by name: a factory from (workers, ray address) to an
+#: :class:`Executor`.
+EXECUTORS: Registry[Callable[[int | None, str | None], Executor]] = Registry("executor")
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -82,13 +83,14 @@ def run_loaded_job(job: Job, spec: tuple[GridMap, EpisodeSet], config: JobConfig
                    ) -> EpisodeRecord:
     """:func:`run_job` on the map and episodes of ``job.env``, already loaded."""
     grid_map, episodes = spec
+    method = method_spec(job.method)  # parsed once here, in the process that runs it
     reasoner = None
-    if needs_reasoner(job.method):
+    if needs_reasoner(method):
         from signnav.reasoning import make_reasoner
 
         reasoner = make_reasoner(config.llm, **dict(config.llm_config))
     try:
-        return run_episode(grid_map, episodes[job.episode], method=job.method,
+        return run_episode(grid_map, episodes[job.episode], method=method,
                            reasoner=reasoner, env_name=job.env.name, index=job.episode,
                            keep_path=config.keep_path, keep_answers=config.keep_path,
                            **config.settings.kwargs())
@@ -449,17 +451,28 @@ def _ray_record(ray: Any, ref: Any) -> EpisodeRecord:
 
 def make_executor(name: str, *, workers: int | None = None,
                   ray_address: str | None = None) -> Executor:
-    """The executor called ``name`` (``process`` or ``ray``).
+    """The executor called ``name`` (``process`` or ``ray``; :data:`EXECUTORS`).
 
     ``process`` with one worker runs in this process (no pool to start).
     """
-    if name == "process":
-        n = workers if workers is not None else default_workers()
-        if n < 1:
-            raise ConfigError(f"--workers must be at least 1, got {n}")
-        return SerialExecutor() if n == 1 else ProcessExecutor(n)
-    if name == "ray":
-        if importlib.util.find_spec("ray") is None:  # said now, not once a run has begun
-            _import_ray()
-        return RayExecutor(workers, address=ray_address)
-    raise ConfigError(f"unknown executor {name!r}; choose one of: {', '.join(EXECUTORS)}")
+    return EXECUTORS.get(name)(workers, ray_address)
+
+
+def _process(workers: int | None, ray_address: str | None) -> Executor:
+    n = workers if workers is not None else default_workers()
+    if n < 1:
+        raise ConfigError(f"--workers must be at least 1, got {n}")
+    return SerialExecutor() if n == 1 else ProcessExecutor(n)
+
+
+def _ray(workers: int | None, ray_address: str | None) -> Executor:
+    if importlib.util.find_spec("ray") is None:  # said now, not once a run has begun
+        _import_ray()
+    return RayExecutor(workers, address=ray_address)
+
+
+EXECUTORS.add("process", _process,
+              summary="a pool of worker processes on this machine (--workers, default: "
+                      "the CPU count; one worker runs in this process)")
+EXECUTORS.add("ray", _ray,
+              summary="a Ray cluster (--ray-address, default: start one); the ray extra")

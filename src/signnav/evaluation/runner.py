@@ -14,6 +14,7 @@ from signnav.planning.bfs import shortest_length
 from signnav.policies.base import DEFAULT_METHOD, Policy, Task, build_policy, needs_reasoner
 from signnav.reasoning.base import GroundTruthReasoner
 from signnav.reasoning.tape import AnswerTape
+from signnav.registry import Spec
 from signnav.world.cells import Action
 from signnav.world.env import NavEnv
 from signnav.world.episodes import Episode
@@ -89,7 +90,7 @@ def run_episode(
     grid_map: GridMap,
     episode: Episode,
     *,
-    method: str | Policy = DEFAULT_METHOD,
+    method: str | Spec | Policy = DEFAULT_METHOD,
     reasoner: Reasoner | None = None,
     options: Mapping[str, Any] | None = None,
     view: int | None = None,

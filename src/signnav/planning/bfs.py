@@ -14,11 +14,12 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from signnav.vocabulary import STEPS
 from signnav.world.cells import Cell
 
 __all__ = ["BfsResult", "bfs", "bfs_distances", "nearest_path", "shortest_length"]
 
-_NEIGHBOURS = ((-1, 0), (1, 0), (0, -1), (0, 1))
+_NEIGHBOURS = tuple(STEPS.values())  # up, down, left, right
 
 
 @dataclass(frozen=True, slots=True)

@@ -8,18 +8,18 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
-__all__ = ["UNKNOWN", "frontier_cells"]
+from signnav.vocabulary import Seen
 
-UNKNOWN = -1
+__all__ = ["frontier_cells"]
 
 
 def frontier_cells(seen_occupancy: NDArray[np.int8]) -> NDArray[np.bool_]:
-    """Boolean mask of frontier cells of a seen-occupancy grid (-1 unknown, 0 free, 1 occupied)."""
-    unknown = seen_occupancy == UNKNOWN
+    """Boolean mask of frontier cells of a seen-occupancy grid (:class:`Seen` codes)."""
+    unknown = seen_occupancy == Seen.UNKNOWN
     near = np.zeros_like(unknown)
     near[1:, :] |= unknown[:-1, :]
     near[:-1, :] |= unknown[1:, :]
     near[:, 1:] |= unknown[:, :-1]
     near[:, :-1] |= unknown[:, 1:]
-    result: NDArray[np.bool_] = (seen_occupancy == 0) & near
+    result: NDArray[np.bool_] = (seen_occupancy == Seen.FREE) & near
     return result

@@ -1,41 +1,53 @@
-"""The policy interface, the policy registry, and the shared memory-keeping base class."""
+"""The policy interface, the method registry, and how a method spec becomes a policy.
+
+A method registers once, in :data:`POLICIES`: its name, its options dataclass (fields,
+types, ranges: :mod:`signnav.options`), a line for people and what it needs from the
+evaluation loop (``reasoner``: a backend to ask; ``reader``: the embedded rules reader,
+to read signs itself; ``ground_truth``: the true map)::
+
+    @POLICIES.register("ours", config=ConfidenceConfig, needs=("reasoner",),
+                       summary="the paper's confidence grid (Algorithm 1)")
+    def _make(setup: PolicySetup, config: ConfidenceConfig) -> Policy:
+        return ConfidenceGridPolicy(setup.reasoner, config)
+
+A spec ``NAME[:KEY=VALUE]...`` is parsed once into a :class:`~signnav.registry.Spec`
+(:func:`method_spec`) and passed down; :func:`make_policy` gives the factory what its
+registration says it needs.
+"""
 
 from __future__ import annotations
 
 from collections.abc import Callable, Mapping
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
 import numpy as np
 from numpy.typing import NDArray
 
-from signnav.agent.memory import AgentMemory
-from signnav.options import build_config, check_options
-from signnav.planning.bfs import nearest_path
-from signnav.registry import Registry, split_spec
-from signnav.world.cells import ACTION_DELTAS, Action, Cell, action_between
+from signnav.errors import ConfigError
+from signnav.registry import Registry, Spec
+from signnav.world.cells import Action, Cell
 from signnav.world.env import Observation
 from signnav.world.grid import GridMap
 
 if TYPE_CHECKING:
-    from signnav.reasoning.base import Reasoner
+    from signnav.reasoning.base import Reasoner, RegionPrediction
 
 __all__ = [
     "DEFAULT_METHOD",
     "POLICIES",
     "BeliefView",
     "Believes",
-    "MemoryPolicy",
     "Policy",
     "PolicySetup",
     "PolicyStats",
     "Task",
+    "answer_caption",
     "build_policy",
     "make_policy",
-    "method_options",
+    "method_spec",
     "needs_reasoner",
-    "register_reasoning_policy",
-    "split_method",
+    "read_only",
 ]
 
 
@@ -84,13 +96,19 @@ class Policy(Protocol):
 
 @dataclass(frozen=True, slots=True, kw_only=True)
 class PolicySetup:
-    """Everything a policy factory may use.
+    """Everything a method's factory may be given (what its registration ``needs``).
 
-    ``ground_truth`` is only for privileged policies (``oracle``); every other policy
-    knows the world only through its observations.
+    Attributes:
+        reasoner: The backend a method asks (``needs=("reasoner",)``).
+        reader: The embedded rules reader, for a method that reads the signs and room
+            numbers it has seen itself (``needs=("reader",)``); a fresh one per policy.
+        ground_truth: The true map, for privileged policies only (the ``oracle``); every
+            other policy knows the world only through its observations.
+        options: Method options given apart from the spec (a spec's own options win).
     """
 
     reasoner: Reasoner | None = None
+    reader: Reasoner | None = None
     ground_truth: GridMap | None = None
     options: Mapping[str, Any] = field(default_factory=dict)
 
@@ -122,6 +140,24 @@ class Believes(Protocol):
     def belief_view(self) -> BeliefView | None: ...
 
 
+def answer_caption(answer: RegionPrediction | None) -> str:
+    """A region answer as a belief view's caption: the region and what it rests on (a
+    sign, the numbering and its pattern), or, for an answer that gives no evidence (a
+    model's, an exploring guess), its reason in brief; "" for no answer."""
+    if answer is None:
+        return ""
+    head = f"region={answer.region}"
+    if answer.evidence == "sign":
+        return f"{head} (from a sign)"
+    if answer.evidence == "pattern":
+        return f"{head} (from the numbering" + (f": {answer.pattern})" if answer.pattern
+                                                 else ")")
+    why = " ".join(answer.reasoning.split())
+    if len(why) > 90:
+        why = why[:87] + "..."
+    return f"{head} (no evidence given" + (f"; {why})" if why else ")")
+
+
 def read_only(grid: NDArray[np.float64]) -> NDArray[np.float64]:
     """A read-only view of ``grid`` (the policy keeps writing the original)."""
     view = grid.view()
@@ -129,7 +165,9 @@ def read_only(grid: NDArray[np.float64]) -> NDArray[np.float64]:
     return view
 
 
-PolicyFactory = Callable[[PolicySetup], Policy]
+#: A method's factory: the setup its registration asks for, and its options built.
+PolicyFactory = Callable[[PolicySetup, Any], Policy]
+#: Every navigation method, by name.
 POLICIES: Registry[PolicyFactory] = Registry("method")
 #: The method ``signnav run``, ``signnav deploy``, a robot config and ``run_episode`` use
 #: when none is named: signnav's own, the strongest on every suite (SPL 0.92 on the
@@ -138,183 +176,49 @@ POLICIES: Registry[PolicyFactory] = Registry("method")
 DEFAULT_METHOD = "signnav"
 
 
-_NEEDS_REASONER: set[str] = set()
-_OPTION_TYPES: dict[str, type] = {}
+def method_spec(spec: str | Spec, **options: Any) -> Spec:
+    """A method spec (``ours``, ``ours:query=every-step:alpha=0.8``) parsed and checked:
+    the name registered, each option known, of its type and in its range, before any
+    work starts. ``options`` are further options (the spec's own win)."""
+    return POLICIES.parse(spec, **options)
 
 
-def method_options(name: str, config_cls: type) -> None:
-    """Declare the options dataclass of method ``name``: :func:`split_method` then checks
-    a spec's options against it (names and types) before any work starts."""
-    _OPTION_TYPES[name] = config_cls
+def needs_reasoner(spec: str | Spec) -> bool:
+    """Whether the method a spec names asks a reasoner."""
+    name = spec.name if isinstance(spec, Spec) else method_spec(spec).name
+    return "reasoner" in POLICIES.entry(name).needs
 
 
-def register_reasoning_policy(name: str) -> Callable[[PolicyFactory], PolicyFactory]:
-    """Register a policy that asks a reasoner (the runner supplies ``rules`` if none given)."""
-    _NEEDS_REASONER.add(name)
-    return POLICIES.register(name)
+def make_policy(spec: str | Spec, setup: PolicySetup | None = None) -> Policy:
+    """The policy a method spec names, given what its registration says it needs (a
+    missing reasoner or true map is a :class:`ConfigError`; the reader is made here)."""
+    setup = setup or PolicySetup()
+    parsed = method_spec(spec, **setup.options)
+    entry = POLICIES.entry(parsed.name)
+    what = POLICIES.describe(parsed.name)
+    if "reasoner" in entry.needs and setup.reasoner is None:
+        raise ConfigError(f"{what} needs a reasoner (for example make_reasoner('rules'))")
+    if "ground_truth" in entry.needs and setup.ground_truth is None:
+        raise ConfigError(f"{what} needs the true map (PolicySetup.ground_truth)")
+    if "reader" in entry.needs and setup.reader is None:
+        from signnav.reasoning import make_reasoner
+
+        setup = replace(setup, reader=make_reasoner("rules"))
+    return entry.factory(setup, parsed.config)
 
 
-def split_method(spec: str) -> tuple[str, dict[str, Any]]:
-    """A method spec ``NAME[:KEY=VALUE]...`` as (name, options).
-
-    ``ours:query=every-step:alpha=0.8`` is ``("ours", {"query": "every-step", "alpha":
-    0.8})``; values that read as numbers become numbers. The name must be registered.
-    """
-    name, options = split_spec(spec, "method option")
-    POLICIES.get(name)
-    if name in _OPTION_TYPES:  # names, types and ranges, before any work
-        build_config(_OPTION_TYPES[name], options, f"method {name!r}")
-        options = check_options(_OPTION_TYPES[name], options, f"method {name!r}")
-    return name, options
-
-
-def build_policy(method: str | Policy, *, reasoner: Reasoner | None,
+def build_policy(method: str | Spec | Policy, *, reasoner: Reasoner | None,
                  ground_truth: GridMap | None,
                  options: Mapping[str, Any] | None = None) -> tuple[str, Policy, Reasoner | None]:
-    """The policy a method spec names (or ``method`` itself), its name for records, and
-    the reasoner it asks: ``rules`` when the method needs one and none is given."""
-    if not isinstance(method, str):
+    """The policy a method spec names (or ``method`` itself), its name for records (the
+    spec's canonical text) and the reasoner it asks: ``rules`` when the method needs one
+    and none is given."""
+    if not isinstance(method, str | Spec):
         return type(method).__name__, method, reasoner
-    if reasoner is None and needs_reasoner(method):
+    spec = method_spec(method, **dict(options or {}))
+    if reasoner is None and needs_reasoner(spec):
         from signnav.reasoning import make_reasoner
 
         reasoner = make_reasoner("rules")
-    policy = make_policy(method, PolicySetup(reasoner=reasoner, ground_truth=ground_truth,
-                                             options=dict(options or {})))
-    return method, policy, reasoner
-
-
-def needs_reasoner(spec: str) -> bool:
-    """Whether the policy a method spec names asks a reasoner."""
-    return split_method(spec)[0] in _NEEDS_REASONER
-
-
-def make_policy(name: str, setup: PolicySetup | None = None) -> Policy:
-    """Build the policy a method spec names (``ours``, ``ours:query=every-step``)."""
-    base, options = split_method(name)
-    setup = setup or PolicySetup()
-    if options:
-        setup = PolicySetup(reasoner=setup.reasoner, ground_truth=setup.ground_truth,
-                            options={**setup.options, **options})
-    return POLICIES.get(base)(setup)
-
-
-def first_action(path: list[Cell]) -> Action | None:
-    """The action taking the first step of ``path`` (``None`` for a path of one cell)."""
-    if len(path) < 2:
-        return None
-    return action_between(path[0], path[1])
-
-
-class MemoryPolicy:
-    """Base for policies that fold observations into :class:`AgentMemory`.
-
-    It also handles the endgame every method shares (Algorithm 1, line 6): once the
-    goal's label has been seen, follow a shortest path to it through the seen grid,
-    treating unknown cells as traversable and re-planning when a planned cell turns out
-    to be occupied. Subclasses implement :meth:`explore`.
-    """
-
-    def __init__(self) -> None:
-        self.stats = PolicyStats()
-        self.task: Task | None = None
-        self.memory = AgentMemory((1, 1))
-        self._goal_path: list[Cell] = []
-        self._goal_version = -1
-        self._goal_mask: NDArray[np.bool_] | None = None
-        self._last_action: Action | None = None
-        self._endgame = False  # the last decision headed for the seen goal
-        self.decisions = 0  # calls of act() this episode
-
-    def reset(self, task: Task) -> None:
-        self.task = task
-        self.memory = AgentMemory(task.shape)
-        self.stats = PolicyStats()
-        self._goal_path = []
-        self._goal_version = -1
-        self._goal_mask = None
-        self._last_action = None
-        self._endgame = False
-        self.decisions = 0
-
-    def act(self, obs: Observation) -> Action | None:
-        assert self.task is not None, "call reset() before act()"
-        self.decisions += 1
-        before = self.memory.position
-        self.memory.update(obs)
-        if self._last_action is not None and self.memory.position == before:
-            # The move bumped into something: with a tiny view that is the only way to
-            # learn that the cell is occupied.
-            dr, dc = ACTION_DELTAS[self._last_action]
-            cell = (before[0] + dr, before[1] + dc)
-            rows, cols = self.memory.shape
-            if 0 <= cell[0] < rows and 0 <= cell[1] < cols and self.memory.occupancy[cell] == -1:
-                self.memory.occupancy[cell] = 1
-        action = self._toward_goal()
-        self._endgame = action is not None
-        if action is None:
-            action = self.explore(obs)
-        self._last_action = action
-        return action
-
-    def step_into_unknown(self) -> Action | None:
-        """A move from the agent's cell into an unknown 4-neighbour (for tiny views)."""
-        r, c = self.memory.position
-        rows, cols = self.memory.shape
-        for action in Action:
-            dr, dc = ACTION_DELTAS[action]
-            if 0 <= r + dr < rows and 0 <= c + dc < cols and \
-                    self.memory.occupancy[r + dr, c + dc] == -1:
-                return action
-        return None
-
-    def explore(self, obs: Observation) -> Action | None:
-        """Choose a step when the goal has not been seen yet."""
-        raise NotImplementedError
-
-    # -- shared helpers -------------------------------------------------------------------
-    @property
-    def goal_target(self) -> Cell | None:
-        """The seen goal cell the last decision headed for (``None`` while exploring)."""
-        return self._goal_path[-1] if self._endgame and self._goal_path else None
-
-    @property
-    def passable_known(self) -> NDArray[np.bool_]:
-        """Known free cells."""
-        result: NDArray[np.bool_] = self.memory.occupancy == 0
-        return result
-
-    @property
-    def passable_optimistic(self) -> NDArray[np.bool_]:
-        """Cells not known to be occupied (unknown counts as traversable)."""
-        result: NDArray[np.bool_] = self.memory.occupancy != 1
-        return result
-
-    def follow(self, path: list[Cell]) -> list[Cell]:
-        """``path`` advanced to the agent's cell, or ``[]`` if the agent has left it."""
-        pos = self.memory.position
-        if len(path) > 1 and path[1] == pos:
-            return path[1:]
-        if path and path[0] == pos:
-            return path
-        return []
-
-    def blocked(self, path: list[Cell]) -> bool:
-        """Whether a cell of ``path`` is now known to be occupied."""
-        occ = self.memory.occupancy
-        return any(occ[c] == 1 for c in path[1:])
-
-    def _toward_goal(self) -> Action | None:
-        assert self.task is not None
-        version = self.memory.labels_version
-        if version != self._goal_version:
-            self._goal_version = version
-            self._goal_mask = self.memory.goal_mask(self.task.goal)
-            self._goal_path = []
-        if self._goal_mask is None or not self._goal_mask.any():
-            return None
-        self._goal_path = self.follow(self._goal_path)
-        if not self._goal_path or self.blocked(self._goal_path):
-            found = nearest_path(self.passable_optimistic, self.memory.position, self._goal_mask)
-            self._goal_path = found or []
-        return first_action(self._goal_path)
+    policy = make_policy(spec, PolicySetup(reasoner=reasoner, ground_truth=ground_truth))
+    return spec.text, policy, reasoner

@@ -38,21 +38,16 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from signnav.options import check_fields, option
 from signnav.planning.frontier import frontier_cells
 from signnav.reasoning.base import Region, RegionPrediction, SignReading
-from signnav.world.cells import Cell
+from signnav.vocabulary import OPPOSITE, Seen
+from signnav.world.cells import Cell, in_cone
 
 __all__ = [
+    "DEFAULT",
     "EMPTY",
-    "NEAREST_FLOOR",
-    "OTHER_BLOCK",
-    "PATTERN_FLOOR",
-    "SIGN_OUTSIDE",
-    "SUPERSEDED_OUTSIDE",
-    "SUPERSEDED_REGAIN",
-    "THEN_OUTSIDE",
-    "WAY_FLOOR",
-    "WAY_SPREAD",
+    "BeliefParams",
     "Bump",
     "Candidate",
     "Cone",
@@ -65,36 +60,98 @@ __all__ = [
     "rank_frontiers",
     "reading_evidence",
     "superseded",
+    "view_radius",
 ]
 
-#: Likelihood of a cell on the wrong side of a sign that names the goal.
-SIGN_OUTSIDE = 0.02
-#: Likelihood of a cell on the wrong side of a compound clause's second heading ("right
-#: northward": north of the sign): the corridor may bend, so it is softer.
-THEN_OUTSIDE = 0.15
-#: The same for a sign that a later sign on its way supersedes (:func:`superseded`):
-#: the way started there, but where it goes the later sign says.
-SUPERSEDED_OUTSIDE = 0.1
-#: Over what fraction of the grid's rows + columns a superseded sign's wrong side
-#: regains belief with the distance across the sign's direction (:class:`HalfPlane`).
-SUPERSEDED_REGAIN = 0.45
-#: Floor of a sign's way (:class:`Way`): cells far aside from the sign's line keep this
-#: much against 1 + this on the line. The way may turn at the next junction.
-WAY_FLOOR = 0.5
-#: Spread of a sign's way across its line, as a fraction of the view radius: about a
-#: corridor and the doors on both sides of it.
-WAY_SPREAD = 0.5
-#: Floor of the numbering bump: the pattern is a hint, never a wall.
-PATTERN_FLOOR = 0.35
-#: Floor of the bump around the seen room whose number is nearest the goal's (as wide
-#: as the goal is probably far from it): a weaker hint than the pattern.
-NEAREST_FLOOR = 0.6
-#: How much a room of another numbering block lowers the belief right next to it (the
-#: effect fades over about the view radius).
-OTHER_BLOCK = 0.8
-#: The same while the signs that name the goal also send other blocks its way: they do
-#: not tell the blocks apart, the rooms seen do, but the way may pass other blocks.
-OTHER_BLOCK_MIXED = 0.6
+_TUNE = "chosen on the tune side (docs/methods.md, signnav's method)"
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class BeliefParams:
+    """Every number the goal belief, the frontier ranking and signnav's trust in a model
+    use, in one place. Each field says what it does, then where its value was chosen
+    (docs/methods.md gives the runs and their commands; a value marked "set by hand" was
+    never tuned). Every field is an option of ``signnav`` (``signnav:way_floor=0.3``), so
+    an ablation is an option string."""
+
+    sign_outside: float = option(0.02, gt=0, le=1, doc=(
+        "likelihood of a cell on the wrong side of a sign that names the goal (a truthful "
+        "sign is almost never wrong); set by hand, never zero"))
+    then_outside: float = option(0.15, gt=0, le=1, doc=(
+        "the same for a compound clause's second heading ('right northward': the corridor "
+        "may bend); set by hand"))
+    superseded_outside: float = option(0.1, gt=0, le=1, doc=(
+        "the same for a sign a later one on its way supersedes; " + _TUNE +
+        ", 'A later sign on the way supersedes the first'"))
+    superseded_regain: float = option(0.45, gt=0, doc=(
+        "over what fraction of the grid's rows + columns a superseded sign's wrong side "
+        "regains belief aside; " + _TUNE + ", 'a superseded sign's wrong side regains'"))
+    way_floor: float = option(0.5, ge=0, doc=(
+        "a sign's way: cells far aside from its line keep this against 1 + this on it; "
+        + _TUNE + " before look 9 at test"))
+    way_spread: float = option(0.5, gt=0, doc=(
+        "a sign's way: its width across the line, a fraction of the view radius (a "
+        "corridor and its doors); " + _TUNE + " before look 9 at test"))
+    pattern_floor: float = option(0.35, ge=0, doc=(
+        "floor of the numbering pattern's bump (a hint, never a wall); set by hand"))
+    pattern_spread: float = option(0.08, gt=0, doc=(
+        "width of the pattern's bump (and a model's target's), a fraction of the grid's "
+        "rows + columns; set by hand"))
+    pattern_min_sigma: float = option(3.0, gt=0, doc=(
+        "the pattern's bump is at least this many cells wide; set by hand"))
+    nearest_floor: float = option(0.6, ge=0, doc=(
+        "floor of the bump round the seen room numbered nearest the goal; " + _TUNE +
+        ", not-kept table (0.9 / 1.5 tried)"))
+    nearest_sigma: float = option(3.0, gt=0, doc=(
+        "that bump is this many cells wider than the goal is probably far from the room; "
+        "set by hand"))
+    other_block: float = option(0.8, ge=0, le=1, doc=(
+        "how much a room of another numbering block lowers the belief next to it (fading "
+        "over a view radius); set by hand (look 10 at test made the rooms of one block "
+        "one piece of evidence)"))
+    other_block_mixed: float = option(0.6, ge=0, le=1, doc=(
+        "the same while the signs naming the goal also send other blocks its way; "
+        + _TUNE + ", 'What a sign says about blocks' (0.8 / 0.4 also tried)"))
+    min_radius: int = option(2, ge=1, doc=(
+        "the view radius (half the window) is at least this many cells; set by hand"))
+    blocks_per_radius: int = option(3, ge=1, doc=(
+        "the belief is summed in blocks of a view radius / this, to rank frontiers in "
+        "one pass (a view radius is about 3 blocks wide); set by hand (windows of 4 / 5 / "
+        "6 blocks tried and not kept, docs/methods.md)"))
+    candidates: int = option(32, ge=1, doc=(
+        "frontier cells re-ranked by their path length; set by hand"))
+    beyond_weight: float = option(0.5, ge=0, doc=(
+        "steps of travel a step of expected distance from a frontier to the goal costs; "
+        "set by hand with the first version (docs/methods.md item 2)"))
+    search_reach: float = option(1.5, gt=0, doc=(
+        "the path search to the candidates goes this many times the farthest one's "
+        "Manhattan distance (plus 2); set by hand"))
+    unreached_cost: float = option(3.0, gt=0, doc=(
+        "a candidate that search does not reach counts as this many times that distance "
+        "away (a last resort); set by hand"))
+    trust_fused: float = option(0.3, gt=0, le=1, doc=(
+        "prior trust in a model's region answers, fused with the reader (a model reads "
+        "the same signs, so it is discounted); set by hand (docs/methods.md item 1)"))
+    trust_alone: float = option(1 / 3, gt=0, le=1, doc=(
+        "the same with rules=false (barely better than chance); chosen on the seven and "
+        "tune with simulated answers, 0.4 tried (docs/methods.md, 'Answers of known "
+        "quality')"))
+    trust_weight: float = option(2.0, gt=0, doc=(
+        "the prior trust counts as this many answers when agreements update it; set by "
+        "hand"))
+
+    def __post_init__(self) -> None:
+        check_fields(self)
+
+
+#: The values above.
+DEFAULT = BeliefParams()
+
+
+def view_radius(view: int, params: BeliefParams = DEFAULT) -> int:
+    """The view radius of a ``view`` x ``view`` window (half of it), at least
+    ``params.min_radius``: how far a belief reaches round what was seen."""
+    return max(params.min_radius, view // 2)
 
 
 @dataclass(frozen=True, slots=True)
@@ -114,8 +171,8 @@ class HalfPlane:
 @dataclass(frozen=True, slots=True)
 class Way:
     """The line through ``cell`` in ``direction``: a sign's way starts along it, and
-    cells near it (across the line, over :data:`WAY_SPREAD` of the view radius) gain
-    belief over :data:`WAY_FLOOR`."""
+    cells near it (across the line, over ``way_spread`` of the view radius) gain belief
+    over ``way_floor`` (:class:`BeliefParams`)."""
 
     cell: Cell
     direction: Region
@@ -137,8 +194,8 @@ class Bump:
     """A broad Gaussian around ``centre`` (row, col) over a floor."""
 
     centre: tuple[float, float]
-    floor: float = PATTERN_FLOOR
-    #: Spread (cells); ``None``: broad, 8% of the grid's rows + columns.
+    floor: float = DEFAULT.pattern_floor
+    #: Spread (cells); ``None``: broad, ``pattern_spread`` of the grid's rows + columns.
     sigma: float | None = None
 
 
@@ -151,7 +208,7 @@ class Evidence:
     elsewhere: tuple[Cell, ...] = ()
     cones: tuple[Cone, ...] = ()
     #: How much each room of ``elsewhere`` lowers the belief right next to it.
-    elsewhere_weight: float = 0.8
+    elsewhere_weight: float = DEFAULT.other_block
     ways: tuple[Way, ...] = ()
 
     def __add__(self, other: Evidence) -> Evidence:
@@ -164,16 +221,13 @@ class Evidence:
 EMPTY = Evidence()
 
 
-def model_outside(trust: float) -> float:
+def model_outside(trust: float, params: BeliefParams = DEFAULT) -> float:
     """The wrong-side likelihood of a region answer from a backend right with probability
     ``trust``: a wrong answer is one of the three other regions, so the likelihood ratio
     of "not in the region" to "in it" is ``(1 - trust) / (3 trust)``. An answer at chance
     (``trust`` 0.25) changes nothing."""
     t = min(max(trust, 1e-6), 1.0)
-    return float(min(1.0, max(SIGN_OUTSIDE, (1.0 - t) / (3.0 * t))))
-
-
-_OPPOSITE: dict[Region, Region] = {"up": "down", "down": "up", "left": "right", "right": "left"}
+    return float(min(1.0, max(params.sign_outside, (1.0 - t) / (3.0 * t))))
 
 
 def _beyond(a: SignReading, b: SignReading) -> bool:
@@ -191,13 +245,13 @@ def superseded(signs: Sequence[SignReading]) -> list[bool]:
     is on: a hall's only exit may point up to a goal below it, round a block. A sign
     that also names the goal and lies beyond sign ``a`` in ``a``'s direction is the
     next sign on that way and says where it goes from there, so ``a``'s side of the
-    plane is only a soft hint (:data:`SUPERSEDED_OUTSIDE`). A sign that sends the goal
+    plane is only a soft hint (``superseded_outside``). A sign that sends the goal
     straight back toward ``a`` leaves ``a`` standing: the goal is between the two."""
-    return [any(b is not a and _beyond(a, b) and b.direction != _OPPOSITE[a.direction]
+    return [any(b is not a and _beyond(a, b) and b.direction != OPPOSITE[a.direction]
                 for b in signs) for a in signs]
 
 
-def reading_evidence(answer: RegionPrediction) -> Evidence:
+def reading_evidence(answer: RegionPrediction, params: BeliefParams = DEFAULT) -> Evidence:
     """The evidence of a reading of signs and numbering (the rules backend's answer).
     Each sign's way (:class:`Way`) goes along its line. A sign that a later one on its
     way supersedes (:func:`superseded`) keeps a soft half-plane and loses its compound
@@ -206,33 +260,35 @@ def reading_evidence(answer: RegionPrediction) -> Evidence:
     ways: list[Way] = []
     for sign, done in zip(answer.signs, superseded(answer.signs), strict=True):
         planes.append(HalfPlane(sign.cell, sign.direction,
-                                SUPERSEDED_OUTSIDE if done else SIGN_OUTSIDE,
-                                SUPERSEDED_REGAIN if done else None))
+                                params.superseded_outside if done else params.sign_outside,
+                                params.superseded_regain if done else None))
         if done:
             continue
         ways.append(Way(sign.cell, sign.direction))
         if sign.then is not None and sign.then != sign.direction:
-            planes.append(HalfPlane(sign.cell, sign.then, THEN_OUTSIDE))
+            planes.append(HalfPlane(sign.cell, sign.then, params.then_outside))
     bumps: tuple[Bump, ...] = \
-        (Bump(answer.pattern_target),) if answer.pattern_target is not None else ()
+        (Bump(answer.pattern_target, params.pattern_floor),) \
+        if answer.pattern_target is not None else ()
     if answer.nearest_room is not None:
         (nr, nc), far = answer.nearest_room
-        bumps += (Bump((float(nr), float(nc)), NEAREST_FLOOR, 3.0 + far),)
+        bumps += (Bump((float(nr), float(nc)), params.nearest_floor, params.nearest_sigma + far),)
     # Signs say more than numbering blocks: while a sign names the goal's block alone,
     # rooms of other blocks do not count (a corridor of 6xx rooms may be the way to
     # 720, and the sign knows); a sign that sends several blocks the same way does not
     # tell them apart, and then the blocks seen do.
     if not answer.signs:
-        weight = OTHER_BLOCK
+        weight = params.other_block
     elif any(s.other_blocks for s in answer.signs):
-        weight = OTHER_BLOCK_MIXED
+        weight = params.other_block_mixed
     else:
         weight = 0.0
     return Evidence(tuple(planes), bumps, tuple(answer.elsewhere), elsewhere_weight=weight,
                     ways=tuple(ways))
 
 
-def model_evidence(answer: RegionPrediction, position: Cell, trust: float) -> Evidence:
+def model_evidence(answer: RegionPrediction, position: Cell, trust: float,
+                   params: BeliefParams = DEFAULT) -> Evidence:
     """The evidence of a model's answer asked at ``position``: its region as a soft cone
     from that cell (the four answers split the plane along the diagonals, and
     :func:`model_outside` is the likelihood ratio of exactly that split; on the seven
@@ -241,27 +297,28 @@ def model_evidence(answer: RegionPrediction, position: Cell, trust: float) -> Ev
     pattern it reports, as for a reading."""
     if answer.confidence is not None:  # a backend's own confidence never raises trust
         trust = min(trust, answer.confidence)
-    own = reading_evidence(answer)
-    outside = model_outside(trust)
+    own = reading_evidence(answer, params)
+    outside = model_outside(trust, params)
     bumps = own.bumps
     if answer.target is not None and answer.pattern_target is None:
-        bumps += (Bump((float(answer.target[0]), float(answer.target[1]))),)
+        bumps += (Bump((float(answer.target[0]), float(answer.target[1])), params.pattern_floor),)
     return Evidence(own.planes, bumps, own.elsewhere, (Cone(position, answer.region, outside),),
                     own.elsewhere_weight, own.ways)
 
 
 def _factors(
     rr: NDArray[np.float64], cc: NDArray[np.float64], evidence: Evidence, radius: float,
+    params: BeliefParams,
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Row and column likelihoods of the half-planes and the ways."""
     row_f = np.ones(len(rr))
     col_f = np.ones(len(cc))
-    s2 = 2.0 * max(1.0, WAY_SPREAD * radius) ** 2
+    s2 = 2.0 * max(1.0, params.way_spread * radius) ** 2
     for w in evidence.ways:
         if w.direction in ("up", "down"):
-            col_f = col_f * (WAY_FLOOR + np.exp(-((cc - w.cell[1]) ** 2) / s2))
+            col_f = col_f * (params.way_floor + np.exp(-((cc - w.cell[1]) ** 2) / s2))
         else:
-            row_f = row_f * (WAY_FLOOR + np.exp(-((rr - w.cell[0]) ** 2) / s2))
+            row_f = row_f * (params.way_floor + np.exp(-((rr - w.cell[0]) ** 2) / s2))
     for p in evidence.planes:
         if p.outside >= 1.0 or p.regain is not None:
             continue
@@ -278,8 +335,9 @@ def _factors(
 
 
 def _combine(unknown: NDArray[np.float64], rr: NDArray[np.float64], cc: NDArray[np.float64],
-             shape: tuple[int, int], evidence: Evidence, radius: float) -> NDArray[np.float64]:
-    row_f, col_f = _factors(rr, cc, evidence, radius)
+             shape: tuple[int, int], evidence: Evidence, radius: float,
+             params: BeliefParams) -> NDArray[np.float64]:
+    row_f, col_f = _factors(rr, cc, evidence, radius, params)
     belief: NDArray[np.float64] = unknown * (row_f[:, None] * col_f[None, :])
     for p in evidence.planes:  # the half-planes that regain belief aside: not separable
         if p.regain is None or p.outside >= 1.0:
@@ -298,13 +356,9 @@ def _combine(unknown: NDArray[np.float64], rr: NDArray[np.float64], cc: NDArray[
             continue
         dr = rr[:, None] - cone.cell[0]
         dc = cc[None, :] - cone.cell[1]
-        inside = {"left": (dc < 0) & (-dc >= np.abs(dr)),
-                  "right": (dc > 0) & (dc >= np.abs(dr)),
-                  "up": (dr < 0) & (-dr > np.abs(dc)),
-                  "down": (dr > 0) & (dr > np.abs(dc))}[cone.direction]
-        belief = belief * np.where(inside, 1.0, cone.outside)
+        belief = belief * np.where(in_cone(cone.direction, dr, dc), 1.0, cone.outside)
     if evidence.bumps:
-        broad = max(3.0, 0.08 * (shape[0] + shape[1]))
+        broad = max(params.pattern_min_sigma, params.pattern_spread * (shape[0] + shape[1]))
         for b in evidence.bumps:
             sigma = broad if b.sigma is None else b.sigma
             g_r = np.exp(-((rr - b.centre[0]) ** 2) / (2 * sigma**2))
@@ -319,7 +373,7 @@ def _elsewhere(
     cc: NDArray[np.float64],
     cells: Sequence[Cell],
     radius: float,
-    weight: float = OTHER_BLOCK,
+    weight: float,
 ) -> NDArray[np.float64]:
     """``belief`` lowered around ``cells`` (rooms of another numbering block), each cell
     by the room nearest it: the rooms of one block say one thing (this part of the
@@ -338,17 +392,17 @@ def _elsewhere(
 
 
 def goal_belief(occupancy: NDArray[np.int8], evidence: Evidence = EMPTY,
-                radius: float = 15.0) -> NDArray[np.float64]:
+                radius: float = 15.0, params: BeliefParams = DEFAULT) -> NDArray[np.float64]:
     """Unnormalised belief that the goal's label is on each cell (0 on known cells).
 
     ``radius``: the view radius: how far the lowering around rooms of another block
-    reaches, and (times :data:`WAY_SPREAD`) how wide a sign's way is.
+    reaches, and (times ``params.way_spread``) how wide a sign's way is.
     """
     rows, cols = occupancy.shape
     rr = np.arange(rows, dtype=np.float64)
     cc = np.arange(cols, dtype=np.float64)
-    unknown = (occupancy == -1).astype(np.float64)
-    belief = _combine(unknown, rr, cc, occupancy.shape, evidence, radius)
+    unknown = (occupancy == Seen.UNKNOWN).astype(np.float64)
+    belief = _combine(unknown, rr, cc, occupancy.shape, evidence, radius, params)
     return _elsewhere(belief, rr, cc, evidence.elsewhere, radius, evidence.elsewhere_weight)
 
 
@@ -367,8 +421,9 @@ def rank_frontiers(
     evidence: Evidence,
     position: Cell,
     view: int,
-    count: int = 32,
+    count: int | None = None,
     exclude: Collection[Cell] = (),
+    params: BeliefParams = DEFAULT,
 ) -> list[Candidate]:
     """The ``count`` frontier cells with the most belief in sight of them per step of
     travel, best first; empty when no frontier sees any. The belief is
@@ -381,19 +436,20 @@ def rank_frontiers(
     fr, fc = np.nonzero(frontier)
     if not len(fr):
         return []
-    radius = max(2, view // 2)
+    count = params.candidates if count is None else count
+    radius = view_radius(view, params)
     # Belief a block: unknown cells counted a block, times the factors at the block's
     # centre (a window of radius r is about r / 3 blocks wide).
-    block = max(1, radius // 3)
+    block = max(1, radius // params.blocks_per_radius)
     rows, cols = occupancy.shape
     br, bc = -(-rows // block), -(-cols // block)
     padded = np.zeros((br * block, bc * block), dtype=np.int32)
-    padded[:rows, :cols] = occupancy == -1
+    padded[:rows, :cols] = occupancy == Seen.UNKNOWN
     unknown = padded.reshape(br, block, bc, block).sum(axis=(1, 3)).astype(np.float64)
     centre = (block - 1) / 2.0
     rr = np.arange(br, dtype=np.float64) * block + centre
     cc = np.arange(bc, dtype=np.float64) * block + centre
-    coarse = _combine(unknown, rr, cc, occupancy.shape, evidence, float(radius))
+    coarse = _combine(unknown, rr, cc, occupancy.shape, evidence, float(radius), params)
     coarse = _elsewhere(coarse, rr, cc, evidence.elsewhere, float(radius),
                         evidence.elsewhere_weight)
     ii = np.zeros((br + 1, bc + 1))

@@ -26,19 +26,29 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from signnav.errors import ConfigError, ReasonerError
-from signnav.options import build_config
+from signnav.agent.memory import AgentMemory
+from signnav.errors import ReasonerError
+from signnav.options import check_fields, option
 from signnav.planning.astar import astar
 from signnav.policies.base import (
+    POLICIES,
     BeliefView,
     PolicySetup,
+    PolicyStats,
     Task,
-    first_action,
-    method_options,
-    register_reasoning_policy,
+    answer_caption,
+    read_only,
 )
-from signnav.policies.frontier import FrontierPolicy
+from signnav.policies.parts import (
+    Pilot,
+    QuestionSchedule,
+    blocked,
+    first_action,
+    follow,
+    passable_optimistic,
+)
 from signnav.reasoning.base import Reasoner, Region, RegionPrediction
+from signnav.vocabulary import Seen
 from signnav.world.cells import Action, Cell
 from signnav.world.env import Observation
 
@@ -62,24 +72,14 @@ class ConfidenceConfig:
             the last answer is reused (``every-step`` asks every step, as the paper).
     """
 
-    alpha: float = 0.9
-    steps_per_query: int = 1
+    alpha: float = option(0.9, gt=0, lt=1)
+    steps_per_query: int = option(1, ge=1)
     query: QueryPolicy = "on-new-information"
-    new_rooms: int = 8
-    max_questions: int = 64
+    new_rooms: int = option(8, ge=1)
+    max_questions: int = option(64, ge=1)
 
     def __post_init__(self) -> None:
-        if not 0.0 < self.alpha < 1.0:
-            raise ConfigError(f"alpha must be in (0, 1), got {self.alpha}")
-        if self.new_rooms < 1:
-            raise ConfigError(f"new_rooms must be >= 1, got {self.new_rooms}")
-        if self.max_questions < 1:
-            raise ConfigError(f"max_questions must be >= 1, got {self.max_questions}")
-        if self.steps_per_query < 1:
-            raise ConfigError(f"steps_per_query must be >= 1, got {self.steps_per_query}")
-        if self.query not in ("every-step", "on-new-information"):
-            raise ConfigError(f"query must be 'every-step' or 'on-new-information', "
-                              f"got {self.query!r}")
+        check_fields(self)
 
 
 def add_region(conf: NDArray[np.float64], region: Region, position: Cell) -> None:
@@ -95,33 +95,38 @@ def add_region(conf: NDArray[np.float64], region: Region, position: Cell) -> Non
         conf[:, c + 1:] += 1.0
 
 
-class ConfidenceGridPolicy(FrontierPolicy):
-    """The paper's method; frontier exploration is its fallback."""
+class ConfidenceGridPolicy:
+    """The paper's method: a confidence grid over the reasoner's regions, its centroid
+    the subgoal; it holds a frontier explorer as its fallback."""
 
     def __init__(self, reasoner: Reasoner, config: ConfidenceConfig) -> None:
-        super().__init__()
         self.reasoner = reasoner
         self.config = config
+        self.stats = PolicyStats()
+        self.pilot = Pilot()
+        self.schedule = QuestionSchedule(config.new_rooms, config.max_questions)
+        self.task: Task | None = None
         self.conf = np.zeros((1, 1))
         self._answer: RegionPrediction | None = None
-        self._asked_version = -1
         self._since_query = 0
         self._subgoal: Cell | None = None
         self._unreachable = False
-        self._asked_signs = -1
-        self._asked_rooms = 0
         self._plan: list[Cell] = []
         self._recent: deque[Cell] = deque(maxlen=12)
         self._escape = False
         self._escape_started = False
 
+    @property
+    def memory(self) -> AgentMemory:
+        return self.pilot.memory
+
     def reset(self, task: Task) -> None:
-        super().reset(task)
+        self.task = task
+        self.stats = PolicyStats()
+        self.pilot.reset(task)
+        self.schedule.reset()
         self.conf = np.zeros(task.shape, dtype=np.float64)
         self._answer = None
-        self._asked_version = -1
-        self._asked_signs = -1
-        self._asked_rooms = 0
         self._since_query = 0
         self._subgoal = None
         self._unreachable = False
@@ -130,20 +135,27 @@ class ConfidenceGridPolicy(FrontierPolicy):
         self._escape = False
         self._escape_started = False
 
+    def act(self, obs: Observation) -> Action | None:
+        assert self.task is not None, "call reset() before act()"
+        return self.pilot.step(obs, self._explore)
+
     def belief_view(self) -> BeliefView | None:
         """The confidence grid C, the subgoal (its argmax centroid, or the frontier or
         seen goal the last step headed for instead) and the last answer."""
-        return self.grid_view("confidence", self.conf, self._subgoal, self._answer)
+        return BeliefView(kind="confidence", grid=read_only(self.conf),
+                          subgoal=self.pilot.heading(self._subgoal),
+                          answer=answer_caption(self._answer))
 
     # -- Algorithm 1 ----------------------------------------------------------------------
-    def explore(self, obs: Observation) -> Action | None:
-        self._recent.append(self.memory.position)
+    def _explore(self) -> Action | None:
+        memory = self.memory
+        self._recent.append(memory.position)
         if self._escape or self._stuck():
             # Answers that flip as the agent steps back and forth can hold the centroid
             # between two cells for ever; a frontier excursion breaks the loop (and keeps
             # the method complete). It ends when that frontier is reached.
-            action = super().explore(obs)
-            self._escape = len(self._path) > 2
+            action = self.pilot.fall_back()
+            self._escape = len(self.pilot.explorer.path) > 2
             self.stats.fallback_steps += 1
             self.stats.extra["escapes"] = self.stats.extra.get("escapes", 0) + (
                 0 if self._escape_started else 1)
@@ -154,22 +166,22 @@ class ConfidenceGridPolicy(FrontierPolicy):
         if answer is None:  # the reasoner failed: frontier exploration for this step
             self.stats.fallback_steps += 1
             self._subgoal = None
-            return super().explore(obs)
+            return self.pilot.fall_back()
         self.conf *= self.config.alpha
-        add_region(self.conf, answer.region, self.memory.position)
-        self.conf[self.memory.explored] = 0.0
+        add_region(self.conf, answer.region, memory.position)
+        self.conf[memory.explored] = 0.0
         subgoal = self._centroid_subgoal()
-        if subgoal is None or subgoal == self.memory.position:
+        if subgoal is None or subgoal == memory.position:
             self.stats.fallback_steps += 1
             self._subgoal = None
-            return super().explore(obs)
+            return self.pilot.fall_back()
         path = self._plan_to(subgoal)
         # "Became unreachable": the last step had a plan, this one cannot make one.
         self._unreachable = path is None and self._subgoal is not None
         if path is None or len(path) < 2:
             self.stats.fallback_steps += 1
             self._subgoal = None
-            return super().explore(obs)
+            return self.pilot.fall_back()
         self._subgoal = subgoal
         self._plan = path
         return first_action(path)
@@ -179,28 +191,21 @@ class ConfidenceGridPolicy(FrontierPolicy):
         return len(self._recent) == self._recent.maxlen and len(set(self._recent)) <= 3
 
     def _needs_question(self) -> bool:
-        if self._answer is None or self.config.query == "every-step":
-            return self._since_query >= self.config.steps_per_query or self._answer is None
-        if self._since_query < self.config.steps_per_query or \
-                self.stats.llm_calls >= self.config.max_questions:
-            return False
-        mem = self.memory
-        # New information: a sign not seen before, or a batch of new room numbers (one
-        # new door at a time rarely changes the answer; a batch may show a pattern).
-        if mem.signs_seen != self._asked_signs or \
-                mem.rooms_seen >= self._asked_rooms + self.config.new_rooms:
-            return True
-        # The subgoal was reached, or can no longer be reached.
-        return self._unreachable or self._subgoal == mem.position
+        config = self.config
+        if self._answer is None or config.query == "every-step":
+            return self._since_query >= config.steps_per_query or self._answer is None
+        memory = self.memory
+        # Also when the subgoal was reached, or can no longer be reached.
+        used_up = self._unreachable or self._subgoal == memory.position
+        return self._since_query >= config.steps_per_query and \
+            self.schedule.due(memory, also=used_up)
 
     def _region(self) -> RegionPrediction | None:
         self._since_query += 1
         if not self._needs_question():
             return self._answer
         self._since_query = 0
-        self._asked_version = self.memory.labels_version
-        self._asked_signs = self.memory.signs_seen
-        self._asked_rooms = self.memory.rooms_seen
+        self.schedule.asking(self.memory)
         self.stats.llm_calls += 1
         try:
             assert self.task is not None
@@ -217,10 +222,11 @@ class ConfidenceGridPolicy(FrontierPolicy):
             return None
         rows, cols = np.nonzero(conf == peak)
         target = (round(float(rows.mean())), round(float(cols.mean())))
-        if self.memory.occupancy[target] != 1:
+        occupancy = self.memory.occupancy
+        if occupancy[target] != Seen.OCCUPIED:
             return target
         # The centroid fell in a wall: snap to the nearest argmax cell that is not one.
-        open_ = self.memory.occupancy[rows, cols] != 1
+        open_ = occupancy[rows, cols] != Seen.OCCUPIED
         if not open_.any():
             return None
         rows, cols = rows[open_], cols[open_]
@@ -229,22 +235,17 @@ class ConfidenceGridPolicy(FrontierPolicy):
 
     def _plan_to(self, subgoal: Cell) -> list[Cell] | None:
         """A* on the seen grid, unknown cells traversable; re-planned every step."""
+        memory = self.memory
         if subgoal == self._subgoal:
-            path = self.follow(self._plan)
-            if len(path) >= 2 and not self.blocked(path):
+            path = follow(self._plan, memory.position)
+            if len(path) >= 2 and not blocked(path, memory.occupancy):
                 return path
-        return astar(self.passable_optimistic, self.memory.position, subgoal)
+        return astar(passable_optimistic(memory.occupancy), memory.position, subgoal)
 
 
-def confidence_config(setup: PolicySetup) -> ConfidenceConfig:
-    return build_config(ConfidenceConfig, setup.options, "method 'ours'")
-
-
-@register_reasoning_policy("ours")
-def _make_ours(setup: PolicySetup) -> ConfidenceGridPolicy:
-    if setup.reasoner is None:
-        raise ConfigError("'ours' needs a reasoner (for example make_reasoner('rules'))")
-    return ConfidenceGridPolicy(setup.reasoner, confidence_config(setup))
-
-
-method_options("ours", ConfidenceConfig)
+@POLICIES.register("ours", config=ConfidenceConfig, needs=("reasoner",),
+                   summary="the paper's confidence grid over the reasoner's regions "
+                           "(Algorithm 1)")
+def _make_ours(setup: PolicySetup, config: ConfidenceConfig) -> ConfidenceGridPolicy:
+    assert setup.reasoner is not None
+    return ConfidenceGridPolicy(setup.reasoner, config)

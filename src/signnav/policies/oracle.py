@@ -7,10 +7,8 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from signnav.errors import ConfigError
-from signnav.options import build_config
 from signnav.planning.bfs import bfs_distances
-from signnav.policies.base import POLICIES, PolicySetup, PolicyStats, Task, method_options
+from signnav.policies.base import POLICIES, PolicySetup, PolicyStats, Task
 from signnav.world.cells import DELTAS, Action
 from signnav.world.env import Observation
 from signnav.world.grid import GridMap
@@ -49,12 +47,8 @@ class OraclePolicy:
         return None
 
 
-@POLICIES.register("oracle")
-def _make_oracle(setup: PolicySetup) -> OraclePolicy:
-    build_config(OracleConfig, setup.options, "method 'oracle'")
-    if setup.ground_truth is None:
-        raise ConfigError("the oracle needs the true map (PolicySetup.ground_truth)")
+@POLICIES.register("oracle", config=OracleConfig, needs=("ground_truth",),
+                   summary="shortest paths on the true map: the upper bound (SPL 1)")
+def _make_oracle(setup: PolicySetup, config: OracleConfig) -> OraclePolicy:
+    assert setup.ground_truth is not None
     return OraclePolicy(setup.ground_truth)
-
-
-method_options("oracle", OracleConfig)

@@ -15,96 +15,110 @@ worth seeing next:
    the completeness of frontier exploration on a connected map.
 
 It asks the backend only when something new is seen (a sign, or a batch of room numbers
-not seen at the last question) or its aim is used up, at most ``max_questions`` times an
-episode. With a model backend, each question's snapshot is also read by the embedded
-rules reader (signs and numbering) and the two are fused: the model's region becomes a
-soft half-plane, its target a bump; ``rules=false`` uses the model's answers alone.
+not seen at the last question), at most ``max_questions`` times an episode. With a model
+backend, each question's snapshot is also read by the embedded rules reader (signs and
+numbering; handed to the method through its setup) and the two are fused: the model's
+region becomes a soft half-plane, its target a bump; ``rules=false`` uses the model's
+answers alone. Every number the belief uses is an option (:class:`BeliefParams`).
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 
 import numpy as np
 from numpy.typing import NDArray
 
-from signnav.errors import ConfigError, ReasonerError
-from signnav.options import build_config
+from signnav.agent.memory import AgentMemory
+from signnav.errors import ReasonerError
+from signnav.options import check_fields, option
 from signnav.planning.astar import astar
 from signnav.planning.bfs import bfs
 from signnav.policies.base import (
+    POLICIES,
     BeliefView,
     PolicySetup,
+    PolicyStats,
     Task,
-    first_action,
-    method_options,
-    register_reasoning_policy,
+    answer_caption,
+    read_only,
 )
 from signnav.policies.belief import (
     EMPTY,
+    BeliefParams,
     Evidence,
     goal_belief,
     model_evidence,
     rank_frontiers,
     reading_evidence,
+    view_radius,
 )
-from signnav.policies.frontier import FrontierPolicy
+from signnav.policies.parts import (
+    Pilot,
+    QuestionSchedule,
+    first_action,
+    follow,
+    passable_known,
+)
 from signnav.reasoning.base import Reasoner, RegionPrediction, answers_are_readings
-from signnav.reasoning.rules import RulesReasoner
+from signnav.vocabulary import Seen
 from signnav.world.cells import Action, Cell
 from signnav.world.env import Observation
 
-__all__ = ["BEYOND_WEIGHT", "SignnavConfig", "SignnavPolicy"]
-
-#: How much the expected distance from a frontier to the goal counts against it, in
-#: steps of travel per step of expected distance.
-BEYOND_WEIGHT = 0.5
+__all__ = ["SignnavConfig", "SignnavPolicy"]
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
 class SignnavConfig:
-    """Options of signnav's method.
+    """Options of signnav's method (and, flattened, every field of :class:`BeliefParams`).
 
     Attributes:
         rules: Fuse the embedded rules reading of each question's snapshot with a model
             backend's answer (default). ``False`` uses the backend's answers alone, to
             measure a model. With the rules backend the two are the same reading.
         trust: Prior probability that a model backend's region answer is right; default
-            1/3 with ``rules=false`` (barely better than chance, 1/4, until shown
-            otherwise: a useless model then costs little and a good one still leads) and
-            0.3 fused with the reader (a model reads the same signs the reader has read,
-            so its answer is not independent evidence: it is discounted). Fused, it is
-            updated during the episode by how often the model agrees with the signs the
-            reader has read; with ``rules=false`` nothing checks it.
+            ``trust_alone`` (1/3) with ``rules=false`` (barely better than chance, 1/4,
+            until shown otherwise: a useless model then costs little and a good one still
+            leads) and ``trust_fused`` (0.3) fused with the reader (a model reads the same
+            signs the reader has read, so its answer is not independent evidence: it is
+            discounted). Fused, it is updated during the episode by how often the model
+            agrees with the signs the reader has read; with ``rules=false`` nothing
+            checks it.
         new_rooms: This many room numbers not seen at the last question count as new
             information (a new sign always does).
         max_questions: Questions to the backend per episode, at most.
+        belief: The belief's numbers.
     """
 
     rules: bool = True
-    trust: float | None = None
-    new_rooms: int = 4
-    max_questions: int = 24
+    trust: float | None = option(None, gt=0, le=1)
+    new_rooms: int = option(4, ge=1)
+    max_questions: int = option(24, ge=1)
+    belief: BeliefParams = field(default_factory=BeliefParams)
 
     def __post_init__(self) -> None:
-        if self.trust is not None and not 0.0 < self.trust <= 1.0:
-            raise ConfigError(f"trust must be in (0, 1], got {self.trust}")
-        if self.new_rooms < 1:
-            raise ConfigError(f"new_rooms must be >= 1, got {self.new_rooms}")
-        if self.max_questions < 1:
-            raise ConfigError(f"max_questions must be >= 1, got {self.max_questions}")
+        check_fields(self)
 
 
-class SignnavPolicy(FrontierPolicy):
-    """Head for the frontier with the most belief about the goal's place in sight per step."""
+class SignnavPolicy:
+    """Head for the frontier with the most belief about the goal's place in sight per
+    step; a frontier explorer is its fallback, the embedded reader its own eyes."""
 
-    def __init__(self, reasoner: Reasoner, config: SignnavConfig | None = None) -> None:
-        super().__init__()
+    def __init__(self, reasoner: Reasoner, config: SignnavConfig | None = None, *,
+                 reader: Reasoner | None = None) -> None:
         self.reasoner = reasoner
         self.config = config or SignnavConfig()
-        # The backend is itself the rules reader: its answers are readings.
+        self.params = self.config.belief
+        self.stats = PolicyStats()
+        self.pilot = Pilot()
+        self.schedule = QuestionSchedule(self.config.new_rooms, self.config.max_questions)
+        self.task: Task | None = None
+        # The backend is itself a rules reader: its answers are readings.
         self._backend_reads = answers_are_readings(reasoner)
-        self._reader = RulesReasoner() if self.config.rules else None
+        if self.config.rules and reader is None:
+            raise ValueError("signnav reads the signs itself: give it a reader (the rules "
+                             "reasoner), or build it with make_policy('signnav', setup)")
+        self._reader = reader if self.config.rules else None
         self._init_episode()
 
     def _init_episode(self) -> None:
@@ -112,9 +126,6 @@ class SignnavPolicy(FrontierPolicy):
         self._model: Evidence = EMPTY
         self._answer: RegionPrediction | None = None
         self._last_reading: RegionPrediction | None = None
-        self._asked_signs = -1
-        self._asked_rooms = 0
-        self._questions = 0
         self._agree = 0
         self._checked = 0
         self._stale = True
@@ -124,9 +135,20 @@ class SignnavPolicy(FrontierPolicy):
         self._plan: list[Cell] = []
         self._spent: set[Cell] = set()
 
+    @property
+    def memory(self) -> AgentMemory:
+        return self.pilot.memory
+
     def reset(self, task: Task) -> None:
-        super().reset(task)
+        self.task = task
+        self.stats = PolicyStats()
+        self.pilot.reset(task)
+        self.schedule.reset()
         self._init_episode()
+
+    def act(self, obs: Observation) -> Action | None:
+        assert self.task is not None, "call reset() before act()"
+        return self.pilot.step(obs, self._explore)
 
     # -- what the method believes ---------------------------------------------------------
     @property
@@ -138,7 +160,8 @@ class SignnavPolicy(FrontierPolicy):
         """The belief over the goal's cell (unnormalised; 0 on known cells)."""
         assert self.task is not None
         return goal_belief(self.memory.occupancy, self.evidence,
-                           radius=float(max(2, self.task.view // 2)))
+                           radius=float(view_radius(self.task.view, self.params)),
+                           params=self.params)
 
     @property
     def subgoal(self) -> Cell | None:
@@ -148,7 +171,9 @@ class SignnavPolicy(FrontierPolicy):
     def belief_view(self) -> BeliefView | None:
         """The belief over the goal's cell, the frontier the last step headed for (or the
         seen goal) and the backend's last answer."""
-        return self.grid_view("goal belief", self.belief(), self._target, self._answer)
+        return BeliefView(kind="goal belief", grid=read_only(self.belief()),
+                          subgoal=self.pilot.heading(self._target),
+                          answer=answer_caption(self._answer))
 
     @property
     def trust(self) -> float:
@@ -156,12 +181,13 @@ class SignnavPolicy(FrontierPolicy):
         often they agreed with signs the embedded reader read)."""
         prior = self.config.trust
         if prior is None:
-            prior = 0.3 if self._reader is not None else 1.0 / 3.0
-        n0 = 2.0  # the prior counts as two answers
+            prior = self.params.trust_fused if self._reader is not None else \
+                self.params.trust_alone
+        n0 = self.params.trust_weight
         return (prior * n0 + self._agree) / (n0 + self._checked)
 
     # -- the step -------------------------------------------------------------------------
-    def explore(self, obs: Observation) -> Action | None:
+    def _explore(self) -> Action | None:
         for attempt in range(2):
             if attempt:
                 self._stale = True  # re-rank once more with what is known now
@@ -178,7 +204,7 @@ class SignnavPolicy(FrontierPolicy):
         # and explored nearest-first for hundreds of steps on scanned maps).
         self._stale = True
         self.stats.fallback_steps += 1
-        return self.explore_frontier()
+        return self.pilot.fall_back()
 
     def _pick(self) -> Cell | None:
         """The frontier to head for; re-ranked when labels changed or the last one was
@@ -195,7 +221,9 @@ class SignnavPolicy(FrontierPolicy):
         self._stale = False
         if new_labels and self._reader is not None:
             self._read()
-        if self._needs_question():
+        # Asking again when the aim is used up (as `ours` does) scored no better with
+        # simulated answers on the seven buildings and cost twice the questions.
+        if self.schedule.due(self.memory):
             self._ask()
         if self._reader is None and self._answer is None:
             # No reading of its own and no valid answer yet: frontier exploration.
@@ -210,27 +238,14 @@ class SignnavPolicy(FrontierPolicy):
         rules reader: microseconds, no model), redone whenever a new label is seen."""
         assert self._reader is not None and self.task is not None
         reading = self._reader.predict_region(self.memory.snapshot(), self.task.goal)
-        self._reading = reading_evidence(reading)
+        self._reading = reading_evidence(reading, self.params)
         self._last_reading = reading
         self.stats.extra["readings"] = self.stats.extra.get("readings", 0) + 1
-
-    def _needs_question(self) -> bool:
-        """Ask the backend only when something new is seen: the first time, a new sign,
-        or a batch of room numbers not seen at the last question; at most
-        ``max_questions`` times an episode."""
-        if self._questions >= self.config.max_questions:
-            return False
-        mem = self.memory
-        # Asking again when the aim is used up (as `ours` does) scored no better with
-        # simulated answers on the seven buildings and cost twice the questions.
-        return (self._asked_signs < 0 or mem.signs_seen > self._asked_signs
-                or mem.rooms_seen >= self._asked_rooms + self.config.new_rooms)
 
     def _ask(self) -> None:
         assert self.task is not None
         mem = self.memory
-        self._asked_signs, self._asked_rooms = mem.signs_seen, mem.rooms_seen
-        self._questions += 1
+        self.schedule.asking(mem)
         self.stats.llm_calls += 1
         try:
             answer = self.reasoner.predict_region(mem.snapshot(), self.task.goal)
@@ -239,17 +254,18 @@ class SignnavPolicy(FrontierPolicy):
             return
         self._answer = answer
         if self._backend_reads:
-            # The backend is a rules reader: its answer is a reading (the same one the
-            # embedded reader made of this snapshot, when that is on).
+            # The backend reads signs and numbering itself: its answer is a reading (the
+            # same one the embedded reader made of this snapshot, when that is on).
             if self._reader is None:
-                self._reading = reading_evidence(answer)
+                self._reading = reading_evidence(answer, self.params)
             return
         reading = self._last_reading if self._reader is not None else None
         if reading is not None and reading.evidence == "sign":
             # The signs say which way: how often the model agrees calibrates its trust.
             self._checked += 1
             self._agree += answer.region == reading.region
-        self._model = self._model + model_evidence(answer, mem.position, self.trust)
+        self._model = self._model + model_evidence(answer, mem.position, self.trust,
+                                                   self.params)
 
     # -- heading for the best frontier ----------------------------------------------------
     def _rank(self) -> None:
@@ -257,14 +273,16 @@ class SignnavPolicy(FrontierPolicy):
         path to them through known free space (walls make Manhattan distance optimistic
         in a building)."""
         assert self.task is not None
+        params = self.params
         cands = rank_frontiers(self.memory.occupancy, self.evidence, self.memory.position,
-                               self.task.view or 3, exclude=self._spent)
+                               self.task.view or 3, exclude=self._spent, params=params)
         self._choice = cands[0].cell if cands else None
         if len(cands) > 1:
-            radius = max(2, self.task.view // 2)
+            radius = view_radius(self.task.view, params)
             pos = self.memory.position
             far = max(abs(c.cell[0] - pos[0]) + abs(c.cell[1] - pos[1]) for c in cands)
-            dist = bfs(self.passable_known, [pos], max_dist=int(1.5 * far) + 2).dist
+            dist = bfs(passable_known(self.memory.occupancy), [pos],
+                       max_dist=int(params.search_reach * far) + 2).dist
             best = -1.0
             # A frontier cell the bounded search through known free space does not
             # reach (often one seen through a gap in a scanned wall) is a last resort:
@@ -272,8 +290,8 @@ class SignnavPolicy(FrontierPolicy):
             if any(dist[c.cell] >= 0 for c in cands):
                 cands = [c for c in cands if dist[c.cell] >= 0]
             for c in cands:
-                d = float(dist[c.cell]) if dist[c.cell] >= 0 else 3.0 * far
-                score = c.mass / (d + radius + BEYOND_WEIGHT * c.beyond)
+                d = float(dist[c.cell]) if dist[c.cell] >= 0 else params.unreached_cost * far
+                score = c.mass / (d + radius + params.beyond_weight * c.beyond)
                 if score > best:
                     best, self._choice = score, c.cell
 
@@ -281,14 +299,15 @@ class SignnavPolicy(FrontierPolicy):
         """A step along a path through known free space to the frontier ``target``
         (``None`` when it is reached, unreachable, or not a known free cell). Known free
         cells never change, so a planned path stays valid until it is walked."""
-        if target == self.memory.position or self.memory.occupancy[target] != 0:
+        memory = self.memory
+        if target == memory.position or memory.occupancy[target] != Seen.FREE:
             return None
         if target == self._target:
-            path = self.follow(self._plan)
+            path = follow(self._plan, memory.position)
             if len(path) >= 2:
                 self._plan = path
                 return first_action(path)
-        path_or_none = astar(self.passable_known, self.memory.position, target)
+        path_or_none = astar(passable_known(memory.occupancy), memory.position, target)
         if path_or_none is None or len(path_or_none) < 2:
             self._target, self._plan = None, []
             return None
@@ -296,15 +315,10 @@ class SignnavPolicy(FrontierPolicy):
         return first_action(path_or_none)
 
 
-def signnav_config(setup: PolicySetup) -> SignnavConfig:
-    return build_config(SignnavConfig, setup.options, "method 'signnav'")
-
-
-method_options("signnav", SignnavConfig)
-
-
-@register_reasoning_policy("signnav")
-def _make_signnav(setup: PolicySetup) -> SignnavPolicy:
-    if setup.reasoner is None:
-        raise ConfigError("'signnav' needs a reasoner")
-    return SignnavPolicy(setup.reasoner, signnav_config(setup))
+@POLICIES.register("signnav", config=SignnavConfig, needs=("reasoner", "reader"),
+                   summary="signnav's method: a belief over the goal's cell from what it "
+                           "reads and is told, the frontier with the most belief in sight "
+                           "per step; it asks little")
+def _make_signnav(setup: PolicySetup, config: SignnavConfig) -> SignnavPolicy:
+    assert setup.reasoner is not None
+    return SignnavPolicy(setup.reasoner, config, reader=setup.reader)

@@ -18,7 +18,8 @@ from dataclasses import dataclass
 from typing import Any, Literal, Protocol, runtime_checkable
 
 from signnav.agent.memory import Snapshot
-from signnav.registry import Registry, split_spec
+from signnav.registry import Registry
+from signnav.vocabulary import Direction
 from signnav.world.cells import Action, Cell
 from signnav.world.grid import GridMap
 
@@ -28,7 +29,7 @@ __all__ = [
     "REGIONS",
     "ActionChoice",
     "ActionStyle",
-    "Evidence",
+    "EvidenceKind",
     "GroundTruthReasoner",
     "HistoryItem",
     "Reasoner",
@@ -40,22 +41,17 @@ __all__ = [
     "make_reasoner",
 ]
 
-Region = Literal["left", "right", "up", "down"]
+#: Where an answer says the goal lies, named by the direction it lies in from the agent
+#: (:data:`~signnav.vocabulary.Direction`, the same four words).
+Region = Direction
+#: The four region answers in the order prompts and answer schemas list them.
 REGIONS: tuple[Region, ...] = ("left", "right", "up", "down")
-Evidence = Literal["sign", "pattern", "none"]
+#: What an answer's region and target came from.
+EvidenceKind = Literal["sign", "pattern", "none"]
 #: Which prompt a model backend's ``choose_action`` uses: the LLM-only baseline's (the
 #: seen grids) or NavGPT's (a text description of the current observation and a bounded
 #: history summary). Backends without prompts ignore it.
 ActionStyle = Literal["llm_only", "navgpt"]
-
-#: The action that moves into each region (map frame: up = decreasing row).
-REGION_ACTION: dict[Region, Action] = {
-    "up": Action.UP,
-    "down": Action.DOWN,
-    "left": Action.LEFT,
-    "right": Action.RIGHT,
-}
-
 
 @dataclass(frozen=True, slots=True)
 class SignReading:
@@ -111,7 +107,7 @@ class RegionPrediction:
     reasoning: str
     pattern: str
     target: Cell | None = None
-    evidence: Evidence = "none"
+    evidence: EvidenceKind = "none"
     signs: tuple[SignReading, ...] = ()
     pattern_target: tuple[float, float] | None = None
     nearest_room: tuple[Cell, float] | None = None
@@ -176,7 +172,10 @@ class Reasoner(Protocol):
 
 
 ReasonerFactory = Callable[..., Reasoner]
-REASONERS: Registry[ReasonerFactory] = Registry("reasoner")
+#: Every reasoning backend, by name; a package outside signnav adds one through the
+#: ``signnav.reasoners`` entry-point group (its module registers the backend on import).
+REASONERS: Registry[ReasonerFactory] = Registry("reasoner", "the {name} backend",
+                                                entry_points="signnav.reasoners")
 #: Backends that ask no model: their answers are computed here from what they are given
 #: and nothing is sent anywhere, so asking them again costs nothing and repeats them.
 OFFLINE_BACKENDS = frozenset({"rules", "simulated"})
@@ -211,5 +210,5 @@ def make_reasoner(name: str, **config: Any) -> Reasoner:
     # Importing the package registers the built-in backends.
     import signnav.reasoning  # noqa: F401
 
-    base, options = split_spec(name, "backend option")
-    return REASONERS.get(base)(**{**options, **config})
+    spec = REASONERS.parse(name, build=False)  # names, types and ranges of the spec's options
+    return REASONERS.get(spec.name)(**{**spec.options, **config})

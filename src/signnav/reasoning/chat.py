@@ -12,14 +12,16 @@ never a hang, never another exception.
 
 from __future__ import annotations
 
+import dataclasses
 import time
-from collections.abc import Callable, Sequence
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import Any, TypeVar
 
 from signnav.agent.memory import Snapshot
 from signnav.errors import ConfigError, ReasonerError
+from signnav.options import build_config, check_fields, option, option_names
 from signnav.reasoning.base import (
     ActionChoice,
     ActionStyle,
@@ -43,13 +45,13 @@ from signnav.reasoning.schema import (
     parse_answer,
 )
 from signnav.text.goals import extract_goal
-from signnav.world.cells import Action
+from signnav.world.cells import ACTIONS
 
 __all__ = ["ChatConfig", "ChatReasoner", "Completion", "PermanentError",
            "TransientError"]
 
-_ACTIONS = {"up": Action.UP, "down": Action.DOWN, "left": Action.LEFT, "right": Action.RIGHT}
 A = TypeVar("A", RegionAnswer, ActionAnswer, GoalAnswer)
+T = TypeVar("T")
 
 
 class TransientError(Exception):
@@ -90,37 +92,42 @@ class ChatConfig:
     """
 
     model: str
-    timeout_s: float = 30.0
-    max_retries: int = 3
-    max_invalid: int = 1
-    backoff_s: float = 0.5
-    backoff_max_s: float = 8.0
+    timeout_s: float = option(30.0, gt=0)
+    max_retries: int = option(3, ge=0)
+    max_invalid: int = option(1, ge=0)
+    backoff_s: float = option(0.5, ge=0)
+    backoff_max_s: float = option(8.0, ge=0)
     cache: bool = True
     cache_dir: str | None = None
-    max_side: int = 48
-    max_labels: int = 60
+    max_side: int = option(48, gt=0)
+    max_labels: int = option(60, ge=0)
     action_style: ActionStyle = "llm_only"
-    view: int = 3
-    temperature: float = 0.0
-    max_tokens: int = 256
+    view: int = option(3, gt=0)
+    temperature: float = option(0.0, ge=0)
+    max_tokens: int = option(256, gt=0)
 
     def __post_init__(self) -> None:
         if not self.model.strip():
             raise ConfigError("model must not be empty")
-        positive = {"timeout_s": self.timeout_s, "max_side": self.max_side,
-                    "max_tokens": self.max_tokens, "view": self.view}
-        for name, value in positive.items():
-            if not value > 0:
-                raise ConfigError(f"option {name!r} must be > 0, got {value!r}")
-        at_least_zero = {"max_retries": self.max_retries, "max_invalid": self.max_invalid,
-                         "backoff_s": self.backoff_s, "backoff_max_s": self.backoff_max_s,
-                         "max_labels": self.max_labels, "temperature": self.temperature}
-        for name, value in at_least_zero.items():
-            if not value >= 0:
-                raise ConfigError(f"option {name!r} must be >= 0, got {value!r}")
-        if self.action_style not in ("llm_only", "navgpt"):
-            raise ConfigError(f"option 'action_style' must be llm_only or navgpt, "
-                              f"got {self.action_style!r}")
+        check_fields(self)
+
+
+def backend_config(own_cls: type) -> type:
+    """The options dataclass a model backend registers (to check and list its options):
+    its own options (``own_cls``) and, flattened, every :class:`ChatConfig` option."""
+    name = own_cls.__name__.removesuffix("Options") + "Config"
+    config: type = dataclasses.make_dataclass(name, [("own", own_cls), ("chat", ChatConfig)],
+                                              frozen=True, kw_only=True)
+    return config
+
+
+def backend_options(own_cls: type[T], options: Mapping[str, Any], what: str,
+                    ) -> tuple[T, dict[str, Any]]:
+    """A model backend's own options (``own_cls``) built from ``options``, and the rest,
+    for its :class:`ChatConfig`."""
+    own = option_names(own_cls)
+    rest = {k: v for k, v in options.items() if k not in own}
+    return build_config(own_cls, {k: v for k, v in options.items() if k in own}, what), rest
 
 
 class ChatReasoner:
@@ -175,7 +182,7 @@ class ChatReasoner:
             messages = action_messages(snapshot, goal, max_side=self.config.max_side,
                                        max_labels=self.config.max_labels)
         answer = self._ask(messages, ActionAnswer)
-        return ActionChoice(action=_ACTIONS[answer.action], reasoning=answer.reasoning)
+        return ActionChoice(action=ACTIONS[answer.action], reasoning=answer.reasoning)
 
     def extract_goal(self, command: str) -> str:
         """The model's reading of the command; the rules parser when the model fails."""

@@ -15,6 +15,7 @@ from collections.abc import Sequence
 
 from signnav.agent.memory import Snapshot
 from signnav.reasoning.base import HistoryItem
+from signnav.vocabulary import Seen
 from signnav.world.cells import ACTION_DELTAS, Action, CellKind
 
 __all__ = ["describe_observation", "summarize_history"]
@@ -52,10 +53,10 @@ def describe_observation(snapshot: Snapshot, view: int) -> str:
             if not (0 <= r < rows and 0 <= c < cols):
                 what = "the edge of the map"
                 break
-            if occ[r, c] == 1:
+            if occ[r, c] == Seen.OCCUPIED:
                 what = "a door" if kinds[r, c] == CellKind.DOOR else "a wall"
                 break
-            if occ[r, c] == -1:
+            if occ[r, c] == Seen.UNKNOWN:
                 what = "unseen cells"
                 break
             n += 1

@@ -15,6 +15,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from signnav.text.rooms import RoomId
+from signnav.vocabulary import Seen
 
 __all__ = ["NumberingFit", "fit_numbering"]
 
@@ -155,7 +156,7 @@ def _wall_runs(
         if hi > lo:
             fixed = int(cells[prev][perp])
             between = occupancy[fixed, lo:hi] if perp == 0 else occupancy[lo:hi, fixed]
-            if (between == 0).any():
+            if (between == Seen.FREE).any():
                 runs.append([])
         runs[-1].append(cur)
     return [r for r in runs if len(r) >= 2]

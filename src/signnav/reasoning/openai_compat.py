@@ -37,6 +37,8 @@ from signnav.reasoning.chat import (
     Completion,
     PermanentError,
     TransientError,
+    backend_config,
+    backend_options,
 )
 from signnav.reasoning.prompts import Messages
 from signnav.secrets import MASK, redact_url, url_secrets
@@ -212,15 +214,15 @@ class OpenAIOptions:
     response_format: ResponseFormat = "auto"
 
 
-_OWN = option_names(OpenAIOptions)
 _WHAT = "the openai backend"
 
 
-@REASONERS.register("openai")
+@REASONERS.register("openai", config=backend_config(OpenAIOptions),
+                    summary="any OpenAI-compatible chat-completions server (OpenAI, Azure, "
+                            "vLLM, llama.cpp, Ollama); the key from OPENAI_API_KEY")
 def _make_openai(**options: Any) -> OpenAIReasoner:
-    opts = dict(options)
+    own, opts = backend_options(OpenAIOptions, options, _WHAT)
     sleep = opts.pop("sleep", None)  # tests inject a clock
-    own = build_config(OpenAIOptions, {k: opts.pop(k) for k in _OWN if k in opts}, _WHAT)
     base_url = own.base_url or _env("SIGNNAV_OPENAI_BASE_URL", "OPENAI_BASE_URL")
     azure = own.azure_endpoint or _env("AZURE_OPENAI_ENDPOINT")
     api_version = own.api_version or _env("OPENAI_API_VERSION")
@@ -234,7 +236,7 @@ def _make_openai(**options: Any) -> OpenAIReasoner:
                               "local server")
         api_key = _NO_KEY
     opts.setdefault("model", _env("SIGNNAV_OPENAI_MODEL", "OPENAI_MODEL") or "gpt-4o-mini")
-    config = build_config(ChatConfig, opts, _WHAT, also=_OWN)
+    config = build_config(ChatConfig, opts, _WHAT, also=option_names(OpenAIOptions))
     return OpenAIReasoner(config, api_key=api_key, base_url=base_url,
                           azure_endpoint=azure, api_version=api_version,
                           response_format=own.response_format, sleep=sleep)

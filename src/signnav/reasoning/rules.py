@@ -28,7 +28,6 @@ from signnav.planning.bfs import nearest_path
 from signnav.planning.frontier import frontier_cells
 from signnav.reasoning.base import (
     REASONERS,
-    REGION_ACTION,
     ActionChoice,
     ActionStyle,
     HistoryItem,
@@ -42,13 +41,11 @@ from signnav.reasoning.signs import resolve_ahead
 from signnav.text.goals import extract_goal
 from signnav.text.rooms import RoomId, parse_room
 from signnav.text.signs import SignClause, clause_for
-from signnav.world.cells import ACTION_DELTAS, Action, Cell, action_between
+from signnav.vocabulary import STEPS, Seen
+from signnav.world.cells import ACTION_DELTAS, ACTIONS, Action, Cell, action_between, in_cone
 from signnav.world.grid import reach_mask
 
 __all__ = ["RulesReasoner", "region_of"]
-
-_STEP: dict[Region, Cell] = {"up": (-1, 0), "down": (1, 0), "left": (0, -1), "right": (0, 1)}
-
 
 def region_of(dr: float, dc: float) -> Region:
     """The region of a displacement: the axis that moves more (ties go to columns)."""
@@ -244,7 +241,8 @@ class RulesReasoner:
         goal_cells = snapshot.goal_cells(goal)
         if goal_cells:
             # Unknown cells count as open on the way to a seen goal, as in the policies.
-            path = nearest_path(occ != 1, pos, reach_mask(occ != 1, goal_cells))
+            open_ = occ != Seen.OCCUPIED
+            path = nearest_path(open_, pos, reach_mask(open_, goal_cells))
             if path is not None and len(path) >= 2:
                 return ActionChoice(action_between(path[0], path[1]), pred.reasoning)
         targets = frontier_cells(occ)
@@ -253,20 +251,20 @@ class RulesReasoner:
                 "left": cc < pos[1], "right": cc > pos[1]}[pred.region]
         in_region = targets & half
         if in_region.any():
-            path = nearest_path(occ == 0, pos, in_region)
+            path = nearest_path(occ == Seen.FREE, pos, in_region)
         if path is None and targets.any():
-            path = nearest_path(occ == 0, pos, targets)
+            path = nearest_path(occ == Seen.FREE, pos, targets)
         if path is not None and len(path) >= 2:
             return ActionChoice(action_between(path[0], path[1]),
                                 f"{pred.reasoning}; heading {_words(pred.region)}")
         # No frontier to head for: step the region's way if it is open, else any open way.
-        order = [REGION_ACTION[pred.region], *Action]
+        order = [ACTIONS[pred.region], *Action]
         for action in order:
             d = ACTION_DELTAS[action]
             nr, nc = pos[0] + d[0], pos[1] + d[1]
-            if 0 <= nr < rows and 0 <= nc < cols and occ[nr, nc] != 1:
+            if 0 <= nr < rows and 0 <= nc < cols and occ[nr, nc] != Seen.OCCUPIED:
                 return ActionChoice(action, f"{pred.reasoning}; stepping {action.name.lower()}")
-        return ActionChoice(REGION_ACTION[pred.region], pred.reasoning)
+        return ActionChoice(ACTIONS[pred.region], pred.reasoning)
 
     def extract_goal(self, command: str) -> str:
         return extract_goal(command)
@@ -286,10 +284,10 @@ class RulesReasoner:
         """The last cell before a known wall going ``direction`` from ``start`` (unknown
         cells count as open), or the map edge."""
         occ = snapshot.occupancy
-        dr, dc = _STEP[direction]
+        dr, dc = STEPS[direction]
         r, c = start
         rows, cols = snapshot.shape
-        while 0 <= r + dr < rows and 0 <= c + dc < cols and occ[r + dr, c + dc] != 1:
+        while 0 <= r + dr < rows and 0 <= c + dc < cols and occ[r + dr, c + dc] != Seen.OCCUPIED:
             r, c = r + dr, c + dc
         return (r, c)
 
@@ -297,17 +295,11 @@ class RulesReasoner:
         """The cone (left/right/up/down, split along the diagonals) holding the most
         unknown cells, among the cones with a frontier cell."""
         occ = snapshot.occupancy
-        scores = _cone_masses((occ == -1).astype(np.float64), snapshot.position)
+        scores = _cone_masses((occ == Seen.UNKNOWN).astype(np.float64), snapshot.position)
         pr, pc = snapshot.position
         fr, fc = np.nonzero(frontier_cells(occ))
         dr, dc = fr - pr, fc - pc
-        has = {
-            "left": bool(((dc < 0) & (-dc >= np.abs(dr))).any()),
-            "right": bool(((dc > 0) & (dc >= np.abs(dr))).any()),
-            "up": bool(((dr < 0) & (-dr > np.abs(dc))).any()),
-            "down": bool(((dr > 0) & (dr > np.abs(dc))).any()),
-        }
-        candidates = [reg for reg in scores if has[reg]]
+        candidates = [reg for reg in scores if in_cone(reg, dr, dc).any()]
         if not candidates:
             return "up", "no signs or room numbers name the goal and no frontier is left"
         best = max(candidates, key=lambda reg: scores[reg])
@@ -345,7 +337,7 @@ _STALE = 40  # cells past a sign (in its direction) after which it is stale
 
 def _beyond(sign: Cell, direction: Region, cell: tuple[float, float]) -> float:
     """How far ``cell`` lies past ``sign`` in ``direction`` (negative: before it)."""
-    dr, dc = _STEP[direction]
+    dr, dc = STEPS[direction]
     return (cell[0] - sign[0]) * dr + (cell[1] - sign[1]) * dc
 
 
@@ -364,8 +356,9 @@ def _quote(text: str, limit: int = 80) -> str:
     return repr(t if len(t) <= limit else t[: limit - 3] + "...")
 
 
-@REASONERS.register("rules")
+@REASONERS.register("rules", summary="the embedded reader: signs, room numbering and the "
+                                      "explored area; offline, deterministic (the default)")
 def _make_rules(**config: object) -> RulesReasoner:
     if config:
-        raise ConfigError(f"the rules reasoner takes no options (got {sorted(config)})")
+        raise ConfigError(f"the rules backend takes no options (got {', '.join(sorted(config))})")
     return RulesReasoner()

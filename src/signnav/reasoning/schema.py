@@ -8,7 +8,9 @@ from typing import Any, Literal, TypeVar
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
+from signnav.reasoning.base import REGIONS
 from signnav.text.goals import is_room_id
+from signnav.vocabulary import DIRECTIONS, Direction
 
 __all__ = ["ActionAnswer", "AnswerError", "GoalAnswer", "RegionAnswer", "parse_answer"]
 
@@ -32,9 +34,6 @@ def _short(limit: int) -> Any:
     return clip
 
 
-_DIRECTIONS = ["left", "right", "up", "down"]
-
-
 def _cell_or_none(value: object) -> object:
     """An optional ``[row, col]`` estimate: anything else is dropped, not an error (the
     region is the answer; a target is extra evidence)."""
@@ -48,7 +47,7 @@ def _cell_or_none(value: object) -> object:
 class RegionAnswer(_Answer):
     reasoning: str = ""
     pattern: str = ""
-    region: Literal["left", "right", "up", "down"]
+    region: Literal["left", "right", "up", "down"]  # REGIONS, in their order
     target: tuple[int, int] | None = None
 
     _norm = field_validator("region", mode="before")(_lower)
@@ -59,7 +58,7 @@ class RegionAnswer(_Answer):
     @staticmethod
     def wire_schema() -> dict[str, Any]:
         schema = _object({"reasoning": {"type": "string"}, "pattern": {"type": "string"},
-                          "region": {"type": "string", "enum": _DIRECTIONS}})
+                          "region": {"type": "string", "enum": list(REGIONS)}})
         # Optional: the model's estimate of the goal's cell, [row, col].
         schema["properties"]["target"] = {"type": "array", "items": {"type": "integer"},
                                           "minItems": 2, "maxItems": 2}
@@ -68,7 +67,7 @@ class RegionAnswer(_Answer):
 
 class ActionAnswer(_Answer):
     reasoning: str = ""
-    action: Literal["up", "down", "left", "right"]
+    action: Direction
 
     _norm = field_validator("action", mode="before")(_lower)
     _clip_r = field_validator("reasoning", mode="before")(_short(2000))
@@ -76,7 +75,7 @@ class ActionAnswer(_Answer):
     @staticmethod
     def wire_schema() -> dict[str, Any]:
         return _object({"reasoning": {"type": "string"},
-                        "action": {"type": "string", "enum": ["up", "down", "left", "right"]}})
+                        "action": {"type": "string", "enum": list(DIRECTIONS)}})
 
 
 class GoalAnswer(_Answer):

@@ -10,7 +10,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from signnav.reasoning.base import Region
-from signnav.text.signs import STEPS
+from signnav.vocabulary import STEPS, Seen
 from signnav.world.cells import Cell
 
 __all__ = ["resolve_ahead"]
@@ -28,7 +28,7 @@ def _arm(occupancy: NDArray[np.int8], sign: Cell, d: Region) -> int:
     else:
         line = occupancy[r, c + 1:c + 1 + _REACH] if dc > 0 \
             else occupancy[r, max(c - _REACH, 0):c][::-1]
-    walls = np.flatnonzero(line == 1)
+    walls = np.flatnonzero(line == Seen.OCCUPIED)
     return int(walls[0]) if len(walls) else len(line)
 
 

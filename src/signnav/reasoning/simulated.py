@@ -21,11 +21,10 @@ from dataclasses import dataclass
 import numpy as np
 
 from signnav.agent.memory import Snapshot
-from signnav.errors import ConfigError, ReasonerError
-from signnav.options import build_config
+from signnav.errors import ReasonerError
+from signnav.options import build_config, check_fields, option
 from signnav.reasoning.base import (
     REASONERS,
-    REGION_ACTION,
     REGIONS,
     ActionChoice,
     ActionStyle,
@@ -35,7 +34,7 @@ from signnav.reasoning.base import (
 )
 from signnav.reasoning.rules import region_of
 from signnav.text.goals import extract_goal
-from signnav.world.cells import Cell
+from signnav.world.cells import ACTIONS, Cell
 from signnav.world.files import check_seed
 from signnav.world.grid import GridMap
 
@@ -54,18 +53,13 @@ class SimulatedConfig:
             noise of this many cells (0: the exact cell).
     """
 
-    accuracy: float = 1.0
+    accuracy: float = option(1.0, ge=0, le=1)
     seed: int = 0
-    latency_ms: float = 0.0
-    target_sigma: float | None = None
+    latency_ms: float = option(0.0, ge=0)
+    target_sigma: float | None = option(None, ge=0)
 
     def __post_init__(self) -> None:
-        if not 0.0 <= self.accuracy <= 1.0:
-            raise ConfigError(f"simulated: accuracy must be in [0, 1], got {self.accuracy}")
-        if self.latency_ms < 0:
-            raise ConfigError(f"simulated: latency_ms must be >= 0, got {self.latency_ms}")
-        if self.target_sigma is not None and self.target_sigma < 0:
-            raise ConfigError(f"simulated: target_sigma must be >= 0, got {self.target_sigma}")
+        check_fields(self)
         check_seed(self.seed, "simulated: seed")
 
 
@@ -122,12 +116,14 @@ class SimulatedReasoner:
     ) -> ActionChoice:
         """A move into the answered region (the action baselines' question)."""
         pred = self.predict_region(snapshot, goal)
-        return ActionChoice(REGION_ACTION[pred.region], pred.reasoning)
+        return ActionChoice(ACTIONS[pred.region], pred.reasoning)
 
     def extract_goal(self, command: str) -> str:
         return extract_goal(command)
 
 
-@REASONERS.register("simulated")
+@REASONERS.register("simulated", config=SimulatedConfig,
+                    summary="a measuring device, not a reasoner: answers from the true map, "
+                            "right with probability accuracy")
 def _make_simulated(**config: object) -> SimulatedReasoner:
     return SimulatedReasoner(build_config(SimulatedConfig, config, "the simulated backend"))

@@ -27,11 +27,9 @@ from signnav.world.grid import GridMap
 from signnav.world.observation import parse_sensor
 from signnav.world.yamlio import YamlDoc, yaml_problem
 
-__all__ = ["FORMAT", "ROBOTS", "DeployConfig", "load_config", "loads_config"]
+__all__ = ["FORMAT", "DeployConfig", "load_config", "loads_config"]
 
 FORMAT = "signnav-robot/1"
-ROBOTS = ("sim", "spot", "ros2")
-RobotKind = Literal["sim", "spot", "ros2"]
 
 
 class _Strict(BaseModel):
@@ -145,9 +143,9 @@ class DeployConfig:
         except ConfigError as exc:
             raise ConfigError(f"{source}: frame: {exc}") from None
         parse_sensor(spec.policy.sensor)
-        from signnav.policies.base import split_method
+        from signnav.policies.base import method_spec
 
-        split_method(spec.policy.method)
+        method_spec(spec.policy.method)
         self.limits = DeployLimits(**spec.limits.model_dump())
         self.log = str(base / spec.log) if spec.log else None
         cal = spec.calibration

@@ -28,6 +28,7 @@ from typing import IO, TYPE_CHECKING, Any, Literal
 
 from signnav.errors import ConfigError, RobotError
 from signnav.policies.base import Policy, Task, build_policy
+from signnav.registry import Spec
 from signnav.robot.base import Robot
 from signnav.robot.calibration import Calibration
 from signnav.robot.frame import GridFrame, Pose2D
@@ -142,7 +143,7 @@ def deploy(
     *,
     frame: GridFrame,
     calibration: Calibration,
-    method: str | Policy = "ours",
+    method: str | Spec | Policy = "ours",
     reasoner: Reasoner | None = None,
     options: Mapping[str, Any] | None = None,
     sensor: str | SensorSpec | None = None,

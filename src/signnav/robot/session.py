@@ -7,15 +7,24 @@ from collections.abc import Callable
 from pathlib import Path
 
 from signnav.errors import ConfigError
+from signnav.registry import Registry
 from signnav.robot.base import Robot
 from signnav.robot.calibration import Calibration
-from signnav.robot.config import ROBOTS, DeployConfig
+from signnav.robot.config import DeployConfig
 from signnav.robot.loop import DeployLog, DeployResult, deploy
 from signnav.robot.sim import SimClock, SimulatedRobot
 from signnav.world.cells import Cell
 from signnav.world.env import resolve_goal
 
-__all__ = ["make_robot", "run_deployment"]
+__all__ = ["ROBOTS", "make_robot", "run_deployment"]
+
+
+#: A robot adapter's factory: the checked config, the start cell (when given) and a seed
+#: for a simulated robot's faults; it returns the robot and the clock the loop reads.
+RobotFactory = Callable[[DeployConfig, Cell | None, int | None], tuple[Robot, Callable[[], float]]]
+#: Every robot adapter, by the name ``--robot`` takes; its settings are the config file's
+#: ``robot.NAME`` section.
+ROBOTS: Registry[RobotFactory] = Registry("robot")
 
 
 def make_robot(config: DeployConfig, kind: str, *, cell: Cell | None = None,
@@ -23,30 +32,45 @@ def make_robot(config: DeployConfig, kind: str, *, cell: Cell | None = None,
     """The robot ``kind`` of the config, and the clock the loop should read.
 
     ``seed`` overrides ``robot.sim.seed`` (the simulated robot's faults)."""
-    if kind not in ROBOTS:
-        raise ConfigError(f"unknown robot {kind!r}; use one of {', '.join(ROBOTS)}")
-    if kind == "sim":
-        spec = config.spec.robot.sim
-        start = spec.start()
-        if config.saved is not None:  # stand the simulated robot where the file says
-            if cell is None:
-                raise ConfigError(f"{config.source}: the simulated robot needs a start cell: "
-                                  "give calibration.cell or --start")
-            facing = config.spec.calibration.facing if config.saved.facing is None \
-                else config.saved.facing
-            from signnav.robot.calibration import facing_yaw
-            from signnav.robot.frame import Pose2D
+    return ROBOTS.get(kind)(config, cell, seed)
 
-            x, y = config.frame.cell_centre(cell)
-            start = config.saved.to_odom(Pose2D(x, y, facing_yaw(config.frame, facing)))
-        clock = SimClock()
-        return SimulatedRobot(start, faults=spec.faults(),
-                              seed=spec.seed if seed is None else seed,
-                              speed_mps=spec.speed_mps, clock=clock), clock
-    if kind == "spot":
-        from signnav.robot.spot import SpotRobot
 
-        return SpotRobot.from_spec(config.spec.robot.spot), time.monotonic
+@ROBOTS.register("sim", summary="a simulated robot with odometry drift, noise and failed "
+                                "moves (robot.sim); no hardware")
+def _sim(config: DeployConfig, cell: Cell | None, seed: int | None
+         ) -> tuple[Robot, Callable[[], float]]:
+    spec = config.spec.robot.sim
+    start = spec.start()
+    if config.saved is not None:  # stand the simulated robot where the file says
+        if cell is None:
+            raise ConfigError(f"{config.source}: the simulated robot needs a start cell: "
+                              "give calibration.cell or --start")
+        facing = config.spec.calibration.facing if config.saved.facing is None \
+            else config.saved.facing
+        from signnav.robot.calibration import facing_yaw
+        from signnav.robot.frame import Pose2D
+
+        x, y = config.frame.cell_centre(cell)
+        start = config.saved.to_odom(Pose2D(x, y, facing_yaw(config.frame, facing)))
+    clock = SimClock()
+    return SimulatedRobot(start, faults=spec.faults(),
+                          seed=spec.seed if seed is None else seed,
+                          speed_mps=spec.speed_mps, clock=clock), clock
+
+
+@ROBOTS.register("spot", summary="Boston Dynamics Spot through bosdyn-client (robot.spot; "
+                                 "the spot extra)")
+def _spot(config: DeployConfig, cell: Cell | None, seed: int | None
+          ) -> tuple[Robot, Callable[[], float]]:
+    from signnav.robot.spot import SpotRobot
+
+    return SpotRobot.from_spec(config.spec.robot.spot), time.monotonic
+
+
+@ROBOTS.register("ros2", summary="a ROS 2 robot with nav2 through rosbridge_server "
+                                 "(robot.ros2; the ros extra)")
+def _ros2(config: DeployConfig, cell: Cell | None, seed: int | None
+          ) -> tuple[Robot, Callable[[], float]]:
     from signnav.robot.ros2 import Ros2Robot
 
     return Ros2Robot.from_spec(config.spec.robot.ros2), time.monotonic
@@ -84,11 +108,11 @@ def run_deployment(
         start = None
     facing = facing if facing is not None else config.spec.calibration.facing
     policy = config.spec.policy
-    method = method or policy.method
-    reasoner = None
-    from signnav.policies.base import needs_reasoner
+    from signnav.policies.base import method_spec, needs_reasoner
 
-    if needs_reasoner(method):
+    spec = method_spec(method or policy.method)
+    reasoner = None
+    if needs_reasoner(spec):
         from signnav.reasoning import make_reasoner
 
         reasoner = make_reasoner(policy.llm, **policy.llm_options)
@@ -109,7 +133,7 @@ def run_deployment(
                 calibration.save(save_calibration)
             log.write("config", robot=kind, config=config.public())
             return deploy(robot, config.map, command, frame=config.frame,
-                          calibration=calibration, method=method, reasoner=reasoner,
+                          calibration=calibration, method=spec, reasoner=reasoner,
                           sensor=sensor or policy.sensor, view=policy.view,
                           limits=config.limits, log=log, clock=clock)
     finally:

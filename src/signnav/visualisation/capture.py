@@ -26,6 +26,7 @@ from numpy.typing import NDArray
 from signnav.agent.memory import AgentMemory
 from signnav.errors import ConfigError
 from signnav.policies.base import DEFAULT_METHOD, Believes, Policy
+from signnav.vocabulary import Seen
 from signnav.world.cells import Action, Cell
 from signnav.world.grid import Label
 
@@ -147,8 +148,8 @@ class EpisodeCapture:
                               "choose a method that explores (not oracle)")
         n = len(self._steps) + 1
         if self._occ is None or self._kinds is None:
-            self._occ = np.full(memory.shape, -1, dtype=np.int8)
-            self._kinds = np.full(memory.shape, -1, dtype=np.int8)
+            self._occ = np.full(memory.shape, Seen.UNKNOWN, dtype=np.int8)
+            self._kinds = np.full(memory.shape, Seen.UNKNOWN, dtype=np.int8)
         changed = np.flatnonzero((memory.occupancy != self._occ) | (memory.kinds != self._kinds))
         occ_new = memory.occupancy.ravel()[changed].copy()
         kinds_new = memory.kinds.ravel()[changed].copy()
@@ -233,8 +234,8 @@ class EpisodeCapture:
         if not wanted:
             return []
         shape = self._occ.shape if self._occ is not None else (1, 1)
-        occ = np.full(shape, -1, dtype=np.int8)
-        kinds = np.full(shape, -1, dtype=np.int8)
+        occ = np.full(shape, Seen.UNKNOWN, dtype=np.int8)
+        kinds = np.full(shape, Seen.UNKNOWN, dtype=np.int8)
         out: list[Frame] = []
         done = 0
         for n in wanted:

@@ -35,6 +35,7 @@ from signnav.visualisation.style import (
     legend_handles,
     sign_key,
 )
+from signnav.vocabulary import Seen
 
 if TYPE_CHECKING:
     from matplotlib.axes import Axes
@@ -146,7 +147,7 @@ def crop_window(frames: Sequence[Frame], margin: int = 6) -> tuple[int, int, int
     ``frames`` (plus a margin); the whole map when that is most of it anyway."""
     rows, cols = frames[0].occupancy.shape
     last = max(frames, key=lambda f: f.step)
-    seen = np.argwhere(last.occupancy != -1)
+    seen = np.argwhere(last.occupancy != Seen.UNKNOWN)
     marks = [c for f in frames for c in [*f.path, *([f.subgoal] if f.subgoal else [])]]
     pts = np.concatenate([seen.reshape(-1, 2), np.asarray(marks, dtype=np.int64).reshape(-1, 2)])
     if not len(pts):

@@ -13,14 +13,14 @@ import numpy as np
 from numpy.typing import NDArray
 
 from signnav.visualisation.capture import Frame
-from signnav.visualisation.style import BELIEF_CMAP, COLOURS, MARKS, UNKNOWN
+from signnav.visualisation.style import BELIEF_CMAP, COLOURS, MARKS, UNKNOWN_GREY
+from signnav.vocabulary import Seen
 from signnav.world.cells import CellKind
 
 __all__ = ["AGENT", "BELIEF_CMAP", "CAPTION", "GOAL", "PALETTE", "PATH", "ROOM", "SIGN",
            "SUBGOAL", "TEXT", "WHITE", "belief_bar", "belief_index", "belief_level",
            "belief_scale", "rgb", "seen_index", "seen_rgb", "upscale"]
 
-UNKNOWN_GREY = UNKNOWN
 # Palette slots: 0-3 seen cell kinds (by kind + 1), then marks and text, then the map.
 SIGN, ROOM, PATH, AGENT, SUBGOAL, TEXT, WHITE, CAPTION, NOTE, GOAL = range(4, 14)
 _MARKS = {SIGN: MARKS["sign"], ROOM: MARKS["room"], PATH: MARKS["path"],
@@ -66,7 +66,8 @@ def seen_index(frame: Frame, scale: int = 1, *, marks: bool = True) -> NDArray[n
     """(rows * scale, cols * scale) palette picture of what the agent had seen at
     ``frame``; with ``marks``, also its path, labels, agent and subgoal."""
     kinds = frame.kinds.astype(np.int64)
-    kinds[(frame.occupancy == 1) & (kinds < 0)] = int(CellKind.WALL)  # learnt by bumping
+    learnt = (frame.occupancy == Seen.OCCUPIED) & (kinds == Seen.UNKNOWN)  # by bumping
+    kinds[learnt] = int(CellKind.WALL)
     base = np.clip(kinds + 1, 0, len(CellKind)).astype(np.uint8)
     if not marks:
         return upscale(base, scale)

@@ -38,7 +38,8 @@ COLOURS: dict[CellKind, tuple[int, int, int]] = {
     CellKind.WALL: (0, 0, 0),
     CellKind.DOOR: (139, 90, 43),
 }
-UNKNOWN = (150, 150, 150)
+#: RGB of a cell not seen yet.
+UNKNOWN_GREY = (150, 150, 150)
 #: RGB of the marks drawn over the cells.
 MARKS: dict[str, tuple[int, int, int]] = {
     "sign": (31, 95, 214), "room": (176, 16, 26), "path": (255, 140, 0),
@@ -194,7 +195,7 @@ def legend_handles(*, unknown: bool = True, subgoal: bool = True, start: bool = 
                          patch(COLOURS[CellKind.WALL], "wall"),
                          patch(COLOURS[CellKind.DOOR], "door")]
     if unknown:
-        out.append(patch(UNKNOWN, "not seen yet"))
+        out.append(patch(UNKNOWN_GREY, "not seen yet"))
     if goal_cells:
         out.append(patch(MARKS["goal"], "goal room"))
     if signs:

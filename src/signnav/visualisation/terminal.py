@@ -21,6 +21,7 @@ from signnav.agent.memory import AgentMemory
 from signnav.policies.base import Believes, Policy
 from signnav.safe_text import safe_text
 from signnav.visualisation.capture import step_note
+from signnav.vocabulary import Seen
 from signnav.words import count
 from signnav.world.cells import Action, Cell, CellKind
 
@@ -31,8 +32,9 @@ if TYPE_CHECKING:
 
 __all__ = ["TerminalView", "seen_text"]
 
-_CHARS = {-1: " ", int(CellKind.FREE): ".", int(CellKind.WALL): "#", int(CellKind.DOOR): "+"}
-_STYLES = {-1: "", int(CellKind.FREE): "grey50", int(CellKind.WALL): "bold white",
+_CHARS = {int(Seen.UNKNOWN): " ", int(CellKind.FREE): ".", int(CellKind.WALL): "#",
+          int(CellKind.DOOR): "+"}
+_STYLES = {int(Seen.UNKNOWN): "", int(CellKind.FREE): "grey50", int(CellKind.WALL): "bold white",
            int(CellKind.DOOR): "yellow"}
 
 
@@ -50,7 +52,8 @@ def seen_text(memory: AgentMemory, *, belief: NDArray[np.floating] | None = None
     c0 = int(np.clip(ac - cols // 2, 0, max(0, width - cols)))
     r1, c1 = min(height, r0 + rows), min(width, c0 + cols)
     kinds = memory.kinds[r0:r1, c0:c1].astype(np.int64)
-    kinds[(memory.occupancy[r0:r1, c0:c1] == 1) & (kinds < 0)] = int(CellKind.WALL)
+    kinds[(memory.occupancy[r0:r1, c0:c1] == Seen.OCCUPIED) & (kinds == Seen.UNKNOWN)] = \
+        int(CellKind.WALL)
     shade = None
     if belief is not None and float(belief.max()) > 0:
         shade = np.clip(belief[r0:r1, c0:c1] / float(belief.max()) * 4, 0, 4).astype(int)
@@ -70,7 +73,7 @@ def seen_text(memory: AgentMemory, *, belief: NDArray[np.floating] | None = None
                 ch, style = "X", "bold magenta"
             if cell == memory.position:
                 ch, style = "@", "bold green"
-            if k == -1 and shade is not None and ch == " ":
+            if k == Seen.UNKNOWN and shade is not None and ch == " ":
                 style = shades[int(shade[i, j])]
             text.append(ch + (ch if wide and ch not in "@X" else " " if wide else ""),
                         style=style)

@@ -1,8 +1,9 @@
 """``NavEnv``: the grid world as a Gymnasium environment.
 
 Observation (a dict):
-    ``occupancy``  (k, k) int8: -1 not in view, 0 free, 1 occupied;
-    ``kinds``      (k, k) int8: -1 not in view, else a ``CellKind`` value;
+    ``occupancy``  (k, k) int8 :class:`~signnav.vocabulary.Seen` codes: -1 not in view, 0 free,
+                   1 occupied;
+    ``kinds``      (k, k) int8: -1 (``Seen.UNKNOWN``) not in view, else a ``CellKind`` value;
     ``position``   (2,) int64: the agent's (row, col);
     ``labels``     the labels in view: a tuple of ``{"cell", "room", "sign"}`` ("" when absent);
     ``goal``       the command text ("Go to room 621").
@@ -36,7 +37,8 @@ from numpy.typing import NDArray
 from signnav.errors import ConfigError, GoalError
 from signnav.registry import closest
 from signnav.text.goals import extract_goal
-from signnav.world.cells import DELTAS, Action, Cell
+from signnav.vocabulary import Seen
+from signnav.world.cells import DELTAS, Action, Cell, CellKind
 from signnav.world.grid import GridMap
 from signnav.world.observation import GridSensor, SensorSpec, check_view, fit_view
 
@@ -127,8 +129,10 @@ class NavEnv(gym.Env[Observation, np.int64]):
             extra["frames"] = FramesSpace(self.sensor.spec.cameras)
         return spaces.Dict({
             **extra,
-            "occupancy": spaces.Box(-1, 1, shape=(k, k), dtype=np.int8),
-            "kinds": spaces.Box(-1, 2, shape=(k, k), dtype=np.int8),
+            "occupancy": spaces.Box(int(Seen.UNKNOWN), int(Seen.OCCUPIED), shape=(k, k),
+                                    dtype=np.int8),
+            "kinds": spaces.Box(int(Seen.UNKNOWN), int(max(CellKind)), shape=(k, k),
+                                dtype=np.int8),
             "position": spaces.Box(0, max(rows, cols) - 1, shape=(2,), dtype=np.int64),
             "labels": spaces.Sequence(spaces.Dict({
                 "cell": spaces.Box(0, max(rows, cols) - 1, shape=(2,), dtype=np.int64),

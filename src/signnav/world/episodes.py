@@ -16,15 +16,15 @@ from __future__ import annotations
 import json
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Annotated, Literal
+from typing import Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, ValidationError
+from pydantic import BaseModel, ConfigDict, StrictInt, StrictStr, ValidationError
 
 from signnav.errors import EpisodeFormatError
 from signnav.world.cells import Cell
 from signnav.world.files import check_seed, loads_json, read_text
-from signnav.world.yamlio import YamlDoc, describe_validation_error, yaml_problem
+from signnav.world.yamlio import CellPair, YamlDoc, describe_validation_error, yaml_problem
 
 __all__ = ["FORMAT", "Episode", "EpisodeSet", "load_episodes", "save_episodes"]
 
@@ -72,9 +72,6 @@ class EpisodeSet:
 
     def __getitem__(self, i: int) -> Episode:
         return self.episodes[i]
-
-
-CellPair = Annotated[list[StrictInt], Field(min_length=2, max_length=2)]
 
 
 class _EpisodeModel(BaseModel):

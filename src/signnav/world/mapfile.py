@@ -9,17 +9,17 @@ from __future__ import annotations
 import json
 import re
 from pathlib import Path
-from typing import Annotated, Any, Literal
+from typing import Any, Literal
 
 import numpy as np
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, ValidationError
+from pydantic import BaseModel, ConfigDict, StrictInt, StrictStr, ValidationError
 
 from signnav.errors import MapFormatError
 from signnav.world.cells import Cell, CellKind
 from signnav.world.files import check_cells, read_text
 from signnav.world.grid import GridMap, Label, MapDefaults
-from signnav.world.yamlio import YamlDoc, YamlRefused, describe_validation_error
+from signnav.world.yamlio import CellPair, YamlDoc, YamlRefused, describe_validation_error
 
 __all__ = ["DEFAULT_LEGEND", "FORMAT", "MAX_ROOM_ID", "MAX_SIGN", "dumps_map", "load_map",
            "loads_map", "save_map"]
@@ -36,9 +36,6 @@ _KIND_OF: dict[KindName, CellKind] = {
     "door": CellKind.DOOR,
 }
 _CHAR_OF: dict[CellKind, str] = {CellKind.WALL: "#", CellKind.FREE: ".", CellKind.DOOR: "D"}
-
-CellPair = Annotated[list[StrictInt], Field(min_length=2, max_length=2)]
-
 
 class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)

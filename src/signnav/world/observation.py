@@ -23,6 +23,7 @@ Two sensor models (:class:`SensorSpec`, ``--sensor``):
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass
 from functools import lru_cache
 from typing import TYPE_CHECKING, Any, Literal
@@ -31,6 +32,9 @@ import numpy as np
 from numpy.typing import NDArray
 
 from signnav.errors import ConfigError
+from signnav.options import check_fields, option
+from signnav.registry import Registry
+from signnav.vocabulary import Seen
 from signnav.world.cells import DELTAS, Action, Cell
 from signnav.world.grid import GridMap
 
@@ -42,9 +46,12 @@ __all__ = [
     "CAMERA_LIMITS",
     "MAX_VIEW",
     "OUTSIDE",
+    "SENSORS",
+    "ConeOptions",
     "GridSensor",
     "RayTable",
     "SensorSpec",
+    "WindowOptions",
     "bresenham",
     "check_view",
     "cone_mask",
@@ -207,47 +214,76 @@ class SensorSpec:
         return f"cone:fov={self.fov:g}:range={self.range:g}"
 
 
-_CONE_KEYS = ("fov", "range")
-_CAMERA_KEYS = ("fov", "range", "size", "cameras")
+@dataclass(frozen=True, slots=True, kw_only=True)
+class CameraOptions:
+    """Options of the ``camera`` sensor (defaults and ranges: :data:`CAMERA_DEFAULTS`,
+    :data:`CAMERA_LIMITS`).
+
+    Attributes:
+        fov: Each camera's horizontal field of view, degrees.
+        range: How far text can be read, cells.
+        size: Each camera's picture, WIDTHxHEIGHT pixels.
+        cameras: How many cameras round the body (front first, then clockwise).
+    """
+
+    fov: float = option(CAMERA_DEFAULTS["fov"], ge=CAMERA_LIMITS["fov"][0],
+                        le=CAMERA_LIMITS["fov"][1])
+    range: float = option(CAMERA_DEFAULTS["range"], ge=CAMERA_LIMITS["range"][0],
+                          le=CAMERA_LIMITS["range"][1])
+    size: str = "x".join(str(v) for v in CAMERA_DEFAULTS["size"])
+    cameras: int = option(CAMERA_DEFAULTS["cameras"], ge=CAMERA_LIMITS["cameras"][0],
+                          le=CAMERA_LIMITS["cameras"][1])
+
+    def __post_init__(self) -> None:
+        check_fields(self)
+
+    def pixels(self) -> tuple[int, int]:
+        """``size`` as (width, height), checked."""
+        w, x, h = self.size.lower().partition("x")
+        if not x or not w.strip().isdigit() or not h.strip().isdigit():
+            raise ConfigError(f"camera size must be WIDTHxHEIGHT in pixels, e.g. 640x360 "
+                              f"(got {self.size!r})")
+        for name, value in (("width", int(w)), ("height", int(h))):
+            lo, hi = CAMERA_LIMITS[name]
+            if not lo <= value <= hi:
+                raise ConfigError(f"camera {name} must be in {lo:g}-{hi:g} pixels, got {value}")
+        return int(w), int(h)
 
 
-def _parse_camera(spec: str, parts: list[str]) -> SensorSpec:
-    values: dict[str, Any] = {}
-    for part in parts:
-        key, sep, value = part.partition("=")
-        key = key.strip()
-        if not sep or key not in _CAMERA_KEYS or key in values:
-            raise ConfigError(f"camera sensor options are fov=DEG, range=CELLS, size=WxH and "
-                              f"cameras=N, once each (got {part!r} in {spec!r})")
-        value = value.strip()
-        if key == "size":
-            w, x, h = value.lower().partition("x")
-            if not x or not w.isdigit() or not h.isdigit():
-                raise ConfigError(f"camera size must be WIDTHxHEIGHT in pixels, e.g. 640x360 "
-                                  f"(got {value!r})")
-            values[key] = (int(w), int(h))
-        elif key == "cameras":
-            if not value.isdigit():
-                raise ConfigError(f"camera option cameras must be a whole number, got {value!r}")
-            values[key] = int(value)
-        else:
-            try:
-                values[key] = float(value)
-            except ValueError:
-                raise ConfigError(f"camera option {key} must be a number, got {value!r}") \
-                    from None
-    merged = {**CAMERA_DEFAULTS, **values}
-    checks = (("fov", merged["fov"], "degrees"), ("range", merged["range"], "cells"),
-              ("width", merged["size"][0], "pixels"), ("height", merged["size"][1], "pixels"),
-              ("cameras", merged["cameras"], ""))
-    for name, value, unit in checks:
-        lo, hi = CAMERA_LIMITS[name]
-        if not (isinstance(value, int | float) and math.isfinite(value) and lo <= value <= hi):
-            raise ConfigError(f"camera {name} must be in {lo:g}-{hi:g}{' ' + unit if unit else ''}"
-                              f", got {value:g}")
-    return SensorSpec(kind="camera", fov=float(merged["fov"]), range=float(merged["range"]),
-                      size=(int(merged["size"][0]), int(merged["size"][1])),
-                      cameras=int(merged["cameras"]))
+@dataclass(frozen=True, slots=True, kw_only=True)
+class WindowOptions:
+    """The ``window`` sensor takes no options: it sees the whole k x k window."""
+
+
+@dataclass(frozen=True, slots=True, kw_only=True)
+class ConeOptions:
+    """Options of the ``cone`` sensor.
+
+    Attributes:
+        fov: The cone's full angle, degrees.
+        range: How far it sees, cells (within the window).
+    """
+
+    fov: float = option(120.0, gt=0, le=360)
+    range: float = option(15.0, ge=1)
+
+    def __post_init__(self) -> None:
+        check_fields(self)
+
+
+#: The sensor models, by name: a factory from its options to a :class:`SensorSpec`.
+SENSORS: Registry[Callable[[Any], SensorSpec]] = Registry("sensor")
+SENSORS.add("window", lambda options: SensorSpec(), config=WindowOptions,
+            summary="line of sight over the whole k x k window (the paper's)")
+SENSORS.add("cone", lambda options: SensorSpec(kind="cone", fov=options.fov,
+                                               range=options.range),
+            config=ConeOptions, summary="a forward-facing cone of the window; turning in "
+                                        "place costs a step")
+SENSORS.add("camera", lambda options: SensorSpec(kind="camera", fov=options.fov,
+                                                 range=options.range, size=options.pixels(),
+                                                 cameras=options.cameras),
+            config=CameraOptions, summary="the window's occupancy, and text only where the "
+                                          "cameras round the body see it (perception)")
 
 
 def parse_sensor(spec: str | SensorSpec | None) -> SensorSpec:
@@ -256,33 +292,8 @@ def parse_sensor(spec: str | SensorSpec | None) -> SensorSpec:
         return SensorSpec()
     if isinstance(spec, SensorSpec):
         return spec
-    name, *parts = str(spec).strip().split(":")
-    name = name.strip()
-    if name == "window" and not parts:
-        return SensorSpec()
-    if name == "camera":
-        return _parse_camera(str(spec), parts)
-    if name != "cone":
-        raise ConfigError(f"sensor must be 'window', 'cone[:fov=DEG][:range=CELLS]' or "
-                          f"'camera[:fov=DEG][:range=CELLS][:size=WxH][:cameras=N]', "
-                          f"got {spec!r}")
-    values: dict[str, Any] = {}
-    for part in parts:
-        key, sep, value = part.partition("=")
-        if not sep or key not in _CONE_KEYS or key in values:
-            raise ConfigError(f"cone sensor options are fov=DEG and range=CELLS, once each "
-                              f"(got {part!r} in {spec!r})")
-        try:
-            number = float(value)
-        except ValueError:
-            raise ConfigError(f"sensor option {key} must be a number, got {value!r}") from None
-        values[key] = number
-    fov, rng = values.get("fov", 120.0), values.get("range", 15.0)
-    if not (0 < fov <= 360) or not math.isfinite(fov):
-        raise ConfigError(f"sensor fov must be in (0, 360] degrees, got {fov:g}")
-    if not (rng >= 1) or not math.isfinite(rng):
-        raise ConfigError(f"sensor range must be at least 1 cell, got {rng:g}")
-    return SensorSpec(kind="cone", fov=fov, range=rng)
+    parsed = SENSORS.parse(str(spec).strip())
+    return SENSORS.get(parsed.name)(parsed.config)
 
 
 @lru_cache(maxsize=64)
@@ -353,8 +364,8 @@ class GridSensor:
         cone = cone_mask(k, self.spec.fov, self.spec.range, int(heading)) \
             if self.spec.directional else None
         visible = visible_window(window > 0, inside, cone)
-        kinds = np.where(visible, window, -1).astype(np.int8)
-        occupancy = np.where(visible, (window > 0).astype(np.int8), -1).astype(np.int8)
+        kinds = np.where(visible, window, Seen.UNKNOWN).astype(np.int8)
+        occupancy = np.where(visible, (window > 0).astype(np.int8), Seen.UNKNOWN).astype(np.int8)
         obs: dict[str, Any] = {
             "occupancy": occupancy,
             "kinds": kinds,

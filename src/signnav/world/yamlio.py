@@ -12,16 +12,19 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any, TypeVar
+from typing import Annotated, Any, TypeVar
 
 import yaml
-from pydantic import BaseModel, ValidationError
+from pydantic import BaseModel, Field, StrictInt, ValidationError
 
 from signnav.errors import SignnavError
 from signnav.world.files import MAX_CELLS, MAX_IMAGE_BYTES, check_cells, read_bytes, read_text
 
-__all__ = ["MAX_IMAGE_PIXELS", "MAX_YAML_DEPTH", "YamlDoc", "YamlRefused",
+__all__ = ["MAX_IMAGE_PIXELS", "MAX_YAML_DEPTH", "CellPair", "YamlDoc", "YamlRefused",
            "describe_validation_error", "open_image", "read_text", "safe_load", "yaml_problem"]
+
+#: A cell in a file: ``[row, col]``, two whole numbers.
+CellPair = Annotated[list[StrictInt], Field(min_length=2, max_length=2)]
 
 _Model = TypeVar("_Model", bound=BaseModel)
 

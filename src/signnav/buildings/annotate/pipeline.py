@@ -41,6 +41,7 @@ from signnav.buildings.signs import RoomDistances
 from signnav.errors import ConfigError, MapFormatError
 from signnav.planning.bfs import bfs_distances
 from signnav.text.signs import SignStyle
+from signnav.vocabulary import STEPS
 from signnav.world.cells import Cell, CellKind
 from signnav.world.grid import GridMap, Label, MapDefaults
 
@@ -297,7 +298,7 @@ def _seal(grid: _Grid) -> tuple[NDArray[np.int8], NDArray[np.bool_], dict[Cell, 
 def _fronts(door: Cell, corridor: NDArray[np.bool_]) -> list[Cell]:
     rows, cols = corridor.shape
     out = []
-    for dr, dc in ((-1, 0), (1, 0), (0, -1), (0, 1)):
+    for dr, dc in STEPS.values():
         r, c = door[0] + dr, door[1] + dc
         if 0 <= r < rows and 0 <= c < cols and corridor[r, c]:
             out.append((r, c))

@@ -1,0 +1,300 @@
+"""The parts methods are built from: each method holds the ones it uses, as fields.
+
+* :class:`Pilot`: the memory a method keeps, what a bump teaches, and the endgame every
+  method shares (Algorithm 1, line 6: once the goal's label is seen, follow a shortest
+  path to it through the seen grid, unknown cells traversable, re-planned when a planned
+  cell turns out to be occupied; :class:`GoalFollower`); otherwise it asks the method.
+* :class:`FrontierExplorer`: nearest-frontier exploration (Yamauchi 1997), the fallback a
+  method holds; :class:`SampledFrontierExplorer`: the paper's seeded variant.
+* :class:`QuestionSchedule`: when a method that asks a reasoner asks again.
+
+Paths are lists of cells from the agent's cell; the helpers below follow and check them.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+import numpy as np
+from numpy.typing import NDArray
+
+from signnav.agent.memory import AgentMemory
+from signnav.planning.astar import astar
+from signnav.planning.bfs import nearest_path
+from signnav.planning.frontier import frontier_cells
+from signnav.vocabulary import STEPS, Seen
+from signnav.world.cells import ACTION_DELTAS, Action, Cell, action_between
+from signnav.world.env import Observation
+
+if TYPE_CHECKING:
+    from signnav.policies.base import Task
+
+__all__ = [
+    "FrontierExplorer",
+    "GoalFollower",
+    "Pilot",
+    "QuestionSchedule",
+    "SampledFrontierExplorer",
+    "blocked",
+    "first_action",
+    "follow",
+    "passable_known",
+    "passable_optimistic",
+    "step_into_unknown",
+]
+
+
+def first_action(path: list[Cell]) -> Action | None:
+    """The action taking the first step of ``path`` (``None`` for a path of one cell)."""
+    if len(path) < 2:
+        return None
+    return action_between(path[0], path[1])
+
+
+def follow(path: list[Cell], position: Cell) -> list[Cell]:
+    """``path`` advanced to ``position``, or ``[]`` if the agent has left it."""
+    if len(path) > 1 and path[1] == position:
+        return path[1:]
+    if path and path[0] == position:
+        return path
+    return []
+
+
+def blocked(path: list[Cell], occupancy: NDArray[np.int8]) -> bool:
+    """Whether a cell of ``path`` is now known to be occupied."""
+    return any(occupancy[c] == Seen.OCCUPIED for c in path[1:])
+
+
+def passable_known(occupancy: NDArray[np.int8]) -> NDArray[np.bool_]:
+    """Known free cells."""
+    result: NDArray[np.bool_] = occupancy == Seen.FREE
+    return result
+
+
+def passable_optimistic(occupancy: NDArray[np.int8]) -> NDArray[np.bool_]:
+    """Cells not known to be occupied (unknown counts as traversable)."""
+    result: NDArray[np.bool_] = occupancy != Seen.OCCUPIED
+    return result
+
+
+def step_into_unknown(memory: AgentMemory) -> Action | None:
+    """A move from the agent's cell into an unknown 4-neighbour (for tiny views)."""
+    r, c = memory.position
+    rows, cols = memory.shape
+    for action in Action:
+        dr, dc = ACTION_DELTAS[action]
+        if 0 <= r + dr < rows and 0 <= c + dc < cols and \
+                memory.occupancy[r + dr, c + dc] == Seen.UNKNOWN:
+            return action
+    return None
+
+
+class GoalFollower:
+    """The endgame: a shortest path to the seen goal, unknown cells traversable."""
+
+    def __init__(self) -> None:
+        self.reset()
+
+    def reset(self) -> None:
+        self._path: list[Cell] = []
+        self._version = -1
+        self._mask: NDArray[np.bool_] | None = None
+        self.active = False  # the last step headed for the seen goal
+
+    @property
+    def target(self) -> Cell | None:
+        """The seen goal cell the last step headed for (``None`` while exploring)."""
+        return self._path[-1] if self.active and self._path else None
+
+    def step(self, memory: AgentMemory, goal: str) -> Action | None:
+        """A step toward the seen goal, or ``None`` when its label has not been seen (or
+        no path reaches it as far as the agent knows)."""
+        version = memory.labels_version
+        if version != self._version:
+            self._version = version
+            self._mask = memory.goal_mask(goal)
+            self._path = []
+        action = None
+        if self._mask is not None and self._mask.any():
+            self._path = follow(self._path, memory.position)
+            if not self._path or blocked(self._path, memory.occupancy):
+                found = nearest_path(passable_optimistic(memory.occupancy), memory.position,
+                                     self._mask)
+                self._path = found or []
+            action = first_action(self._path)
+        self.active = action is not None
+        return action
+
+
+class Pilot:
+    """What every exploring method does each step before it decides anything itself:
+    fold the observation into the memory, learn from a bump, and head for the goal once
+    its label is seen; only otherwise is the method's own ``explore`` asked (or, for a
+    method with none, the frontier explorer). It holds the method's fallback too, the
+    frontier ``explorer``, and knows which part decided the last step."""
+
+    def __init__(self, explorer: FrontierExplorer | None = None) -> None:
+        self.memory = AgentMemory((1, 1))
+        self.goal = GoalFollower()
+        self.explorer = explorer or FrontierExplorer()
+        self._goal_id = ""
+        self._last: Action | None = None
+        self._fell_back = False  # the explorer decided the last step
+        self.decisions = 0  # steps decided this episode
+
+    def reset(self, task: Task) -> None:
+        self.memory = AgentMemory(task.shape)
+        self.goal.reset()
+        self.explorer.reset(task.seed)
+        self._goal_id = task.goal
+        self._last = None
+        self._fell_back = False
+        self.decisions = 0
+
+    def step(self, obs: Observation,
+             explore: Callable[[], Action | None] | None = None) -> Action | None:
+        """One decision: the endgame's step if the goal is seen, else ``explore()``'s (the
+        explorer's when ``explore`` is ``None``)."""
+        self.decisions += 1
+        self._fell_back = False
+        memory = self.memory
+        before = memory.position
+        memory.update(obs)
+        if self._last is not None and memory.position == before:
+            # The move bumped into something: with a tiny view that is the only way to
+            # learn that the cell is occupied.
+            dr, dc = ACTION_DELTAS[self._last]
+            cell = (before[0] + dr, before[1] + dc)
+            rows, cols = memory.shape
+            if 0 <= cell[0] < rows and 0 <= cell[1] < cols and \
+                    memory.occupancy[cell] == Seen.UNKNOWN:
+                memory.occupancy[cell] = Seen.OCCUPIED
+        action = self.goal.step(memory, self._goal_id)
+        if action is None:
+            action = explore() if explore is not None else self.fall_back()
+        self._last = action
+        return action
+
+    def fall_back(self) -> Action | None:
+        """This step is the frontier explorer's."""
+        self._fell_back = True
+        return self.explorer.step(self.memory)
+
+    def heading(self, aim: Cell | None = None) -> Cell | None:
+        """Where the last step headed: the seen goal, the explorer's frontier when it
+        decided, else the method's own ``aim``."""
+        if self.goal.active:
+            return self.goal.target
+        return self.explorer.target if self._fell_back else aim
+
+
+def nearest_frontier_path(memory: AgentMemory) -> list[Cell] | None:
+    """Path through known free space to the nearest frontier cell, or ``None``."""
+    frontiers = frontier_cells(memory.occupancy)
+    if not frontiers.any():
+        return None
+    return nearest_path(passable_known(memory.occupancy), memory.position, frontiers)
+
+
+class FrontierExplorer:
+    """Go to the nearest frontier by path length through known free space; keep the
+    target until it is no longer a frontier (known free cells never change, so the
+    planned path stays valid)."""
+
+    def __init__(self) -> None:
+        self.path: list[Cell] = []
+
+    def reset(self, seed: int = 0) -> None:
+        """Forget the target (``seed`` seeds the explorers that sample)."""
+        self.path = []
+
+    @property
+    def target(self) -> Cell | None:
+        """The frontier cell the explorer heads for, if any."""
+        return self.path[-1] if self.path else None
+
+    def alive(self, memory: AgentMemory) -> bool:
+        """Whether the target is still a frontier (next to an unknown cell)."""
+        if not self.path:
+            return False
+        r, c = self.path[-1]
+        occ = memory.occupancy
+        rows, cols = occ.shape
+        return any(0 <= r + dr < rows and 0 <= c + dc < cols
+                   and occ[r + dr, c + dc] == Seen.UNKNOWN for dr, dc in STEPS.values())
+
+    def step(self, memory: AgentMemory) -> Action | None:
+        """One step of nearest-frontier exploration; ``None`` when nothing is left."""
+        self.path = follow(self.path, memory.position)
+        if len(self.path) < 2 or not self.alive(memory):
+            self.path = nearest_frontier_path(memory) or []
+            if len(self.path) == 1:
+                # Standing on a frontier (only possible with a 1 x 1 view): step into
+                # the unknown next to it.
+                self.path = []
+                return step_into_unknown(memory)
+        return first_action(self.path)
+
+
+class SampledFrontierExplorer(FrontierExplorer):
+    """Sample one frontier cell (seeded) and advance along an A* path to it (the paper's
+    wording of frontier exploration); keep it while it is a frontier."""
+
+    def reset(self, seed: int = 0) -> None:
+        super().reset(seed)
+        self._rng = np.random.default_rng(seed)
+
+    def step(self, memory: AgentMemory) -> Action | None:
+        self.path = follow(self.path, memory.position)
+        if len(self.path) >= 2 and self.alive(memory):
+            return first_action(self.path)
+        frontiers = frontier_cells(memory.occupancy)
+        if frontiers[memory.position]:
+            return step_into_unknown(memory)
+        cells = np.argwhere(frontiers)
+        passable = passable_known(memory.occupancy)
+        while len(cells):
+            i = int(self._rng.integers(len(cells)))
+            target = (int(cells[i, 0]), int(cells[i, 1]))
+            path = astar(passable, memory.position, target)
+            if path is not None and len(path) >= 2:
+                self.path = path
+                return first_action(path)
+            cells = np.delete(cells, i, axis=0)
+        self.path = []
+        return None
+
+
+@dataclass(slots=True)
+class QuestionSchedule:
+    """When a method asks its reasoner again: only when something new is seen since the
+    last question (a sign not seen then, or ``new_rooms`` room numbers not seen then: one
+    new door rarely changes the answer, a batch may show a pattern), and at most
+    ``max_questions`` times an episode. A method may add reasons of its own (``also``)."""
+
+    new_rooms: int
+    max_questions: int
+    asked: int = 0  # questions this episode
+    _signs: int = field(default=-1, repr=False)  # signs seen at the last question
+    _rooms: int = field(default=0, repr=False)  # room numbers seen then
+
+    def reset(self) -> None:
+        self.asked, self._signs, self._rooms = 0, -1, 0
+
+    def new_information(self, memory: AgentMemory) -> bool:
+        """Whether a sign or a batch of room numbers has been seen since the last question
+        (always before the first)."""
+        return memory.signs_seen > self._signs or \
+            memory.rooms_seen >= self._rooms + self.new_rooms
+
+    def due(self, memory: AgentMemory, also: bool = False) -> bool:
+        """Whether to ask now: questions are left, and there is new information (or the
+        method's own reason ``also``)."""
+        return self.asked < self.max_questions and (self.new_information(memory) or also)
+
+    def asking(self, memory: AgentMemory) -> None:
+        """Note a question asked now."""
+        self._signs, self._rooms = memory.signs_seen, memory.rooms_seen
+        self.asked += 1
