@@ -21,13 +21,13 @@ from signnav.policies.belief import (
     model_evidence,
     rank_frontiers,
     reading_evidence,
-    superseded,
 )
 from signnav.reasoning import make_reasoner
 from signnav.reasoning.base import (
     RegionPrediction,
     SignReading,
 )
+from signnav.reasoning.signs import superseded
 from signnav.world.grid import GridMap, Label
 
 
@@ -52,7 +52,10 @@ def test_a_later_sign_on_the_way_supersedes_the_first() -> None:
     assert superseded([hall, top]) == [True, False]
     assert superseded([hall, back]) == [False, False]
     assert superseded([hall, aside]) == [False, False]
-    pred = RegionPrediction(region="up", reasoning="", pattern="", signs=(hall, top))
+    # The reader decides (the belief only uses its mark):
+    marked = tuple(dataclasses.replace(s, superseded=done)
+                   for s, done in zip((hall, top), superseded([hall, top]), strict=True))
+    pred = RegionPrediction(region="up", reasoning="", pattern="", signs=marked)
     planes = reading_evidence(pred).planes
     assert [(p.direction, p.outside, p.regain) for p in planes] == [
         ("up", P.superseded_outside, P.superseded_regain), ("left", P.sign_outside, None)]

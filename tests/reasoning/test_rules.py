@@ -171,3 +171,22 @@ def test_the_room_numbered_nearest_the_goal_and_how_far_the_goal_is_from_it() ->
     # Without a number, nothing is nearest.
     assert RulesReasoner().predict_region(
         view_of("corridor-odd-even", (2, 3), 7), "Lab").nearest_room is None
+
+
+def test_the_reader_marks_the_signs_a_later_one_supersedes() -> None:
+    # A hall's sign says "up" for room 9; at the top of the way a second sign says "left":
+    # the reader marks the first superseded (the belief then softens it), and answers
+    # with the later one.
+    kinds = np.ones((24, 14), dtype=np.int8)
+    kinds[1:23, 6] = 0  # a corridor up
+    kinds[1, 1:13] = 0  # and one along the top
+    labels = {(20, 7): Label(sign="Room 9 up"), (2, 7): Label(sign="Room 9 left")}
+    grid_map = GridMap(name="way", kinds=kinds, labels=labels)
+    memory = AgentMemory(grid_map.shape)
+    memory.occupancy[:] = np.where(kinds == 0, 0, 1)
+    memory.labels.update(labels)
+    memory.position = (21, 6)
+    pred = RulesReasoner().predict_region(memory.snapshot(), "9")
+    marks = {s.cell: s.superseded for s in pred.signs}
+    assert marks == {(20, 7): True, (2, 7): False}
+    assert pred.region == "left" and pred.source == "reading"

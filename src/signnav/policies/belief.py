@@ -39,9 +39,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from signnav.options import check_fields, option
+from signnav.planning.bfs import bfs
 from signnav.planning.frontier import frontier_cells
-from signnav.reasoning.base import Region, RegionPrediction, SignReading
-from signnav.vocabulary import OPPOSITE, Seen
+from signnav.reasoning.base import Region, RegionPrediction
+from signnav.vocabulary import Seen
 from signnav.world.cells import Cell, in_cone
 
 __all__ = [
@@ -54,12 +55,12 @@ __all__ = [
     "Evidence",
     "HalfPlane",
     "Way",
+    "best_frontier",
     "goal_belief",
     "model_evidence",
     "model_outside",
     "rank_frontiers",
     "reading_evidence",
-    "superseded",
     "view_radius",
 ]
 
@@ -230,35 +231,16 @@ def model_outside(trust: float, params: BeliefParams = DEFAULT) -> float:
     return float(min(1.0, max(params.sign_outside, (1.0 - t) / (3.0 * t))))
 
 
-def _beyond(a: SignReading, b: SignReading) -> bool:
-    """Whether sign ``b`` lies on the way ``a`` sends the goal: beyond ``a`` in its
-    direction (by more than a cell)."""
-    (ar, ac), (br, bc) = a.cell, b.cell
-    return {"up": br < ar - 1, "down": br > ar + 1,
-            "left": bc < ac - 1, "right": bc > ac + 1}[a.direction]
-
-
-def superseded(signs: Sequence[SignReading]) -> list[bool]:
-    """Which signs a later sign on the same way supersedes.
-
-    A sign says where the way to the goal *starts*, not which side of the sign the goal
-    is on: a hall's only exit may point up to a goal below it, round a block. A sign
-    that also names the goal and lies beyond sign ``a`` in ``a``'s direction is the
-    next sign on that way and says where it goes from there, so ``a``'s side of the
-    plane is only a soft hint (``superseded_outside``). A sign that sends the goal
-    straight back toward ``a`` leaves ``a`` standing: the goal is between the two."""
-    return [any(b is not a and _beyond(a, b) and b.direction != OPPOSITE[a.direction]
-                for b in signs) for a in signs]
-
-
 def reading_evidence(answer: RegionPrediction, params: BeliefParams = DEFAULT) -> Evidence:
     """The evidence of a reading of signs and numbering (the rules backend's answer).
-    Each sign's way (:class:`Way`) goes along its line. A sign that a later one on its
-    way supersedes (:func:`superseded`) keeps a soft half-plane and loses its compound
-    heading and its way: the later sign says where the way goes on."""
+    Each sign's way (:class:`Way`) goes along its line. A sign the reader marked
+    superseded (a later one on its way names the goal too) keeps a soft half-plane
+    (``superseded_outside``) and loses its compound heading and its way: the later sign
+    says where the way goes on."""
     planes: list[HalfPlane] = []
     ways: list[Way] = []
-    for sign, done in zip(answer.signs, superseded(answer.signs), strict=True):
+    for sign in answer.signs:
+        done = sign.superseded
         planes.append(HalfPlane(sign.cell, sign.direction,
                                 params.superseded_outside if done else params.sign_outside,
                                 params.superseded_regain if done else None))
@@ -480,3 +462,33 @@ def rank_frontiers(
         beyond = np.zeros(len(top))
     return [Candidate((int(fr[i]), int(fc[i])), float(mass[i]), float(b))
             for i, b in zip(top, beyond, strict=True)]
+
+
+def best_frontier(occupancy: NDArray[np.int8], evidence: Evidence, position: Cell, view: int,
+                  *, exclude: Collection[Cell] = (), params: BeliefParams = DEFAULT,
+                  ) -> Cell | None:
+    """The frontier worth heading for: the best ones by belief in sight per step
+    (:func:`rank_frontiers`), re-ranked by the length of the path to them through known
+    free space (walls make Manhattan distance optimistic in a building) plus
+    ``beyond_weight`` of the expected distance on from them to the goal; ``None`` when no
+    frontier sees any belief."""
+    cands = rank_frontiers(occupancy, evidence, position, view or 3, exclude=exclude,
+                           params=params)
+    choice = cands[0].cell if cands else None
+    if len(cands) > 1:
+        radius = view_radius(view, params)
+        far = max(abs(c.cell[0] - position[0]) + abs(c.cell[1] - position[1]) for c in cands)
+        dist = bfs(occupancy == Seen.FREE, [position],
+                   max_dist=int(params.search_reach * far) + 2).dist
+        best = -1.0
+        # A frontier cell the bounded search through known free space does not reach
+        # (often one seen through a gap in a scanned wall) is a last resort: heading for
+        # one no path reaches fails and spends it.
+        if any(dist[c.cell] >= 0 for c in cands):
+            cands = [c for c in cands if dist[c.cell] >= 0]
+        for c in cands:
+            d = float(dist[c.cell]) if dist[c.cell] >= 0 else params.unreached_cost * far
+            score = c.mass / (d + radius + params.beyond_weight * c.beyond)
+            if score > best:
+                best, choice = score, c.cell
+    return choice

@@ -33,7 +33,6 @@ from signnav.agent.memory import AgentMemory
 from signnav.errors import ReasonerError
 from signnav.options import check_fields, option
 from signnav.planning.astar import astar
-from signnav.planning.bfs import bfs
 from signnav.policies.base import (
     POLICIES,
     BeliefView,
@@ -47,9 +46,9 @@ from signnav.policies.belief import (
     EMPTY,
     BeliefParams,
     Evidence,
+    best_frontier,
     goal_belief,
     model_evidence,
-    rank_frontiers,
     reading_evidence,
     view_radius,
 )
@@ -269,31 +268,9 @@ class SignnavPolicy:
 
     # -- heading for the best frontier ----------------------------------------------------
     def _rank(self) -> None:
-        """The best frontiers by belief in sight per step, re-ranked by the length of the
-        path to them through known free space (walls make Manhattan distance optimistic
-        in a building)."""
         assert self.task is not None
-        params = self.params
-        cands = rank_frontiers(self.memory.occupancy, self.evidence, self.memory.position,
-                               self.task.view or 3, exclude=self._spent, params=params)
-        self._choice = cands[0].cell if cands else None
-        if len(cands) > 1:
-            radius = view_radius(self.task.view, params)
-            pos = self.memory.position
-            far = max(abs(c.cell[0] - pos[0]) + abs(c.cell[1] - pos[1]) for c in cands)
-            dist = bfs(passable_known(self.memory.occupancy), [pos],
-                       max_dist=int(params.search_reach * far) + 2).dist
-            best = -1.0
-            # A frontier cell the bounded search through known free space does not
-            # reach (often one seen through a gap in a scanned wall) is a last resort:
-            # heading for one no path reaches fails and spends it.
-            if any(dist[c.cell] >= 0 for c in cands):
-                cands = [c for c in cands if dist[c.cell] >= 0]
-            for c in cands:
-                d = float(dist[c.cell]) if dist[c.cell] >= 0 else params.unreached_cost * far
-                score = c.mass / (d + radius + params.beyond_weight * c.beyond)
-                if score > best:
-                    best, self._choice = score, c.cell
+        self._choice = best_frontier(self.memory.occupancy, self.evidence, self.memory.position,
+                                     self.task.view, exclude=self._spent, params=self.params)
 
     def _toward(self, target: Cell) -> Action | None:
         """A step along a path through known free space to the frontier ``target``

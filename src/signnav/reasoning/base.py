@@ -66,6 +66,9 @@ class SignReading:
         other_blocks: The clause sends rooms of other numbering blocks than the goal's
             the same way ("Rooms 102-137, 202-221 upwards"), so it does not tell the
             goal's block from theirs.
+        superseded: A later sign on this sign's way names the goal too and says where the
+            way goes on (the reader decides: :func:`signnav.reasoning.signs.superseded`);
+            this sign then says only where the way started.
     """
 
     cell: Cell
@@ -73,6 +76,7 @@ class SignReading:
     then: Region | None = None
     rooms: str = ""
     other_blocks: bool = False
+    superseded: bool = False
 
 
 @dataclass(frozen=True, slots=True)

@@ -17,7 +17,7 @@ plus a few whole-grid numpy operations for the fallback.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -37,7 +37,7 @@ from signnav.reasoning.base import (
     Usage,
 )
 from signnav.reasoning.numbering import NumberingFit, fit_numbering
-from signnav.reasoning.signs import resolve_ahead
+from signnav.reasoning.signs import resolve_ahead, superseded
 from signnav.text.goals import extract_goal
 from signnav.text.rooms import RoomId, parse_room
 from signnav.text.signs import SignClause, clause_for
@@ -92,6 +92,8 @@ def _index(labels: Snapshot, goal: RoomId, ahead: dict[Cell, Region]) -> _Seen:
             signs.append(SignReading(cell=cell, direction=direction, then=clause.then,
                                      rooms=label.sign,
                                      other_blocks=_mixes_blocks(clause, block)))
+    signs = [replace(s, superseded=done) for s, done in zip(signs, superseded(signs),
+                                                             strict=True)]
     # Same family as the goal: compatible prefix and as many digits (3-digit rooms).
     width = len(str(goal.number)) if goal.number is not None else 0
     family = [(c, r) for c, r in numbered
@@ -182,11 +184,10 @@ class RulesReasoner:
         # the agent is well past it), refined by the numbering when the two agree; else
         # the numbering; else the largest unexplored region.
         live = [sg for sg in seen.signs if _beyond(sg.cell, sg.direction, (pr, pc)) <= _STALE]
-        # A sign that points at another sign naming the goal is superseded by it: the
-        # one further along the way is the more specific.
-        live = [sg for sg in live
-                if not any(_beyond(sg.cell, sg.direction, other.cell) > 0 for other in live)] \
-            or live
+        # A sign a later live one on its way supersedes only says where the way started:
+        # the one further along the way is the more specific answer.
+        live = [sg for sg, done in zip(live, superseded(live, margin=0, between=False),
+                                       strict=True) if not done] or live
         if live:
             nearest = min(live, key=lambda s: abs(s.cell[0] - pr) + abs(s.cell[1] - pc))
             cell, direction = nearest.cell, nearest.direction

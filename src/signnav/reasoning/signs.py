@@ -1,19 +1,23 @@
 """Reading a sign where it hangs: the direction it gives for a goal, in the map frame.
 
 The grammar is the text layer's (:mod:`signnav.text.signs`); this module adds what needs
-the map: a clause that says ``straight ahead`` is resolved by :func:`resolve_ahead`.
+the map: a clause that says ``straight ahead`` is resolved by :func:`resolve_ahead`, and
+which of the signs read a later one supersedes (:func:`superseded`), the one rule a reader
+applies and a belief uses.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 from numpy.typing import NDArray
 
-from signnav.reasoning.base import Region
-from signnav.vocabulary import STEPS, Seen
+from signnav.reasoning.base import Region, SignReading
+from signnav.vocabulary import OPPOSITE, STEPS, Seen
 from signnav.world.cells import Cell
 
-__all__ = ["resolve_ahead"]
+__all__ = ["resolve_ahead", "superseded"]
 
 _REACH = 64  # the furthest an arm of the corridor is followed, in cells
 
@@ -50,3 +54,28 @@ def resolve_ahead(sign: Cell, agent: Cell, occupancy: NDArray[np.int8]) -> Regio
     if offset:
         return "right" if offset > 0 else "left"
     return "right" if arms["right"] > arms["left"] else "left"
+
+
+def _on_way(a: SignReading, b: SignReading, margin: int) -> bool:
+    """Whether sign ``b`` lies on the way ``a`` sends the goal: beyond ``a`` in its
+    direction by more than ``margin`` cells."""
+    dr, dc = STEPS[a.direction]
+    return (b.cell[0] - a.cell[0]) * dr + (b.cell[1] - a.cell[1]) * dc > margin
+
+
+def superseded(signs: Sequence[SignReading], *, margin: int = 1,
+               between: bool = True) -> list[bool]:
+    """Which signs a later sign on the same way supersedes.
+
+    A sign says where the way to the goal *starts*, not which side of the sign the goal
+    is on: a hall's only exit may point up to a goal below it, round a block. A sign
+    that also names the goal and lies beyond sign ``a`` in ``a``'s direction (by more
+    than ``margin`` cells) is the next sign on that way and says where it goes from
+    there, so ``a`` only says where the way started. With ``between``, a sign that sends
+    the goal straight back toward ``a`` leaves ``a`` standing: the goal is between the
+    two (the belief's reading; the rules reader, choosing which sign to answer with
+    among the live ones, takes the one further along whatever it says:
+    ``margin=0, between=False``)."""
+    return [any(b is not a and _on_way(a, b, margin)
+                and not (between and b.direction == OPPOSITE[a.direction])
+                for b in signs) for a in signs]
