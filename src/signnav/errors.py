@@ -39,8 +39,9 @@ class GoalError(SignnavError, ValueError):
     """A command names no room id, or a room the map does not have."""
 
 
-class UnknownNameError(SignnavError, KeyError):
-    """A registry was asked for a name it does not know."""
+class UnknownNameError(ConfigError, KeyError):
+    """A registry was asked for a name it does not know (a method, a backend, a sensor,
+    an executor, a robot, an environment): a configuration error like any other."""
 
     def __str__(self) -> str:  # KeyError would repr() the message
         return str(self.args[0]) if self.args else ""
