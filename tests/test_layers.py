@@ -19,7 +19,7 @@ SRC = Path(__file__).resolve().parents[1] / "src" / "signnav"
 
 #: The layers, lowest first. A part may import parts of lower layers only.
 LAYERS: tuple[frozenset[str], ...] = tuple(frozenset(layer) for layer in (
-    {"errors", "vocabulary", "safe_text"},
+    {"errors", "vocabulary", "safe_text", "words"},
     {"options"},
     {"registry", "secrets"},
     {"text"},

@@ -8,6 +8,7 @@ import pytest
 from signnav.agent.memory import AgentMemory, Snapshot
 from signnav.errors import ConfigError
 from signnav.reasoning import REASONERS, Reasoner, RulesReasoner, make_reasoner
+from signnav.reasoning.base import answers_are_readings
 from signnav.reasoning.score import load_cases, score
 from signnav.reasoning.views import reveal
 from signnav.text.goals import extract_goal
@@ -189,4 +190,4 @@ def test_the_reader_marks_the_signs_a_later_one_supersedes() -> None:
     pred = RulesReasoner().predict_region(memory.snapshot(), "9")
     marks = {s.cell: s.superseded for s in pred.signs}
     assert marks == {(20, 7): True, (2, 7): False}
-    assert pred.region == "left" and pred.source == "reading"
+    assert pred.region == "left" and answers_are_readings(RulesReasoner())
