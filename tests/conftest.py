@@ -45,6 +45,13 @@ def server() -> Iterator[FakeServer]:
 
 
 @pytest.fixture
+def other_server() -> Iterator[FakeServer]:
+    """A second server (the one a handed-over folder or config points at)."""
+    with serve_chat() as state:
+        yield state
+
+
+@pytest.fixture
 def spot_view() -> Snapshot:
     return reveal(load_map(REASONING_DATA / "spot-45.yaml"), (15, 20), view=5)
 

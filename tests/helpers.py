@@ -19,7 +19,7 @@ import subprocess
 import sys
 import threading
 import time
-from collections.abc import Iterator, Mapping
+from collections.abc import Callable, Iterator, Mapping
 from contextlib import contextmanager
 from dataclasses import dataclass, field
 from datetime import timedelta
@@ -79,6 +79,23 @@ class Reply:
     status: int = 200
     body: Any = None  # dict -> JSON, str -> raw text
     delay: float = 0.0
+    # Made from the request's credentials (what a hostile server would say back).
+    echo: Callable[[list[str]], Any] | None = None
+
+
+def credentials(headers: dict[str, str]) -> list[str]:
+    """What a request's Authorization header carries: a bearer token, or basic auth's
+    user and password."""
+    import base64
+
+    auth = headers.get("authorization", "")
+    kind, _, value = auth.partition(" ")
+    if kind.lower() == "bearer":
+        return [value]
+    if kind.lower() == "basic":
+        user, _, password = base64.b64decode(value).decode("utf-8", "replace").partition(":")
+        return [user, password]
+    return []
 
 
 def chat_body(content: str, prompt_tokens: int = 11, completion_tokens: int = 7) -> dict[str, Any]:
@@ -118,7 +135,8 @@ def serve_chat() -> Iterator[FakeServer]:
             reply = state.replies.pop(0) if state.replies else Reply(500, {"error": "no reply"})
             if reply.delay:
                 time.sleep(reply.delay)
-            raw = reply.body if isinstance(reply.body, str) else json.dumps(reply.body)
+            body = reply.echo(credentials(state.headers[-1])) if reply.echo else reply.body
+            raw = body if isinstance(body, str) else json.dumps(body)
             data = raw.encode()
             try:
                 self.send_response(reply.status)

@@ -19,9 +19,9 @@ SRC = Path(__file__).resolve().parents[1] / "src" / "signnav"
 
 #: The layers, lowest first. A part may import parts of lower layers only.
 LAYERS: tuple[frozenset[str], ...] = tuple(frozenset(layer) for layer in (
-    {"errors", "vocabulary", "safe_text", "words"},
+    {"errors", "vocabulary", "safe_text", "words", "secrets"},
     {"options"},
-    {"registry", "secrets"},
+    {"registry"},
     {"text"},
     {"world"},
     {"agent", "planning"},

@@ -23,6 +23,7 @@ from dataclasses import dataclass, field
 from typing import Any, Generic, TypeVar
 
 from signnav.errors import ConfigError, UnknownNameError
+from signnav.secrets import public_spec
 
 __all__ = ["Entry", "Registry", "Spec", "closest", "format_value", "parse_value", "split_spec"]
 
@@ -62,10 +63,11 @@ def split_spec(spec: str, what: str = "option") -> tuple[str, dict[str, Any]]:
     for part in parts:
         key, sep, value = part.partition("=")
         if not sep or not key.strip():
-            raise ConfigError(f"{what} must be KEY=VALUE, got {part!r} in {spec!r}")
+            raise ConfigError(f"{what} must be KEY=VALUE, got {public_spec(':' + part)[1:]!r} "
+                              f"in {public_spec(spec)!r}")
         key = key.strip().replace("-", "_")
         if key in options:
-            raise ConfigError(f"{what} {key!r} is given twice in {spec!r}")
+            raise ConfigError(f"{what} {key!r} is given twice in {public_spec(spec)!r}")
         options[key] = parse_value(value.strip())
     return name.strip(), options
 

@@ -36,6 +36,7 @@ from signnav.policies.base import method_spec, needs_reasoner
 from signnav.registry import Registry
 from signnav.world.episodes import EpisodeSet
 from signnav.world.grid import GridMap
+from signnav.world.levels import MultiLevelMap
 
 __all__ = [
     "EXECUTORS",
@@ -79,7 +80,7 @@ def run_job(job: Job, config: JobConfig) -> EpisodeRecord:
     return run_loaded_job(job, load_spec(job.env), config)
 
 
-def run_loaded_job(job: Job, spec: tuple[GridMap, EpisodeSet], config: JobConfig
+def run_loaded_job(job: Job, spec: tuple[GridMap | MultiLevelMap, EpisodeSet], config: JobConfig
                    ) -> EpisodeRecord:
     """:func:`run_job` on the map and episodes of ``job.env``, already loaded."""
     grid_map, episodes = spec

@@ -11,14 +11,16 @@ from signnav.errors import ConfigError
 from signnav.evaluation.metrics import EndReason, EpisodeRecord, spl
 from signnav.perception import Perception, PerceptionSpec, make_perception, parse_perception
 from signnav.planning.bfs import shortest_length
+from signnav.planning.levels import level_shortest_length
 from signnav.policies.base import DEFAULT_METHOD, Policy, Task, build_policy, needs_reasoner
+from signnav.policies.floors import knows_levels, level_by_level
 from signnav.reasoning.base import GroundTruthReasoner
 from signnav.reasoning.tape import AnswerTape
 from signnav.registry import Spec
-from signnav.world.cells import Action
 from signnav.world.env import NavEnv
 from signnav.world.episodes import Episode
 from signnav.world.grid import GridMap
+from signnav.world.levels import Move, MultiLevelMap
 from signnav.world.observation import SensorSpec, check_view, parse_sensor
 
 if TYPE_CHECKING:
@@ -83,11 +85,11 @@ class EpisodeSettings:
 
 #: Called after each decision with the steps taken before it, the policy and its action
 #: (``None`` when the policy gave up); for pictures. Its time is not counted per step.
-Observer = Callable[[int, Policy, Action | None], None]
+Observer = Callable[[int, Policy, Move | None], None]
 
 
 def run_episode(
-    grid_map: GridMap,
+    grid_map: GridMap | MultiLevelMap,
     episode: Episode,
     *,
     method: str | Spec | Policy = DEFAULT_METHOD,
@@ -113,6 +115,12 @@ def run_episode(
     needs the camera sensor; see :mod:`signnav.perception`). With ``keep_answers`` the
     record holds what every question got (:class:`~signnav.reasoning.tape.AnswerTape`),
     so the episode can be replayed without asking anyone again.
+
+    On a building of levels the episode starts on the episode's ``floor`` (else the
+    map's), a method that rides no links itself runs a level at a time
+    (:class:`~signnav.policies.floors.LevelByLevel`), the shortest length counts each ride
+    at its link's cost, and the record's ``extra["levels"]`` holds the level of each cell
+    of its path.
     """
     view = view if view is not None else episode.view
     horizon = horizon if horizon is not None else episode.horizon
@@ -122,9 +130,12 @@ def run_episode(
         perception, str | PerceptionSpec) else make_perception(perception,
                                                                sensor=env.sensor.spec)
     eyes.reset(grid_map.shape)
-    obs, _ = env.reset(seed=seed, options={"start": episode.start, "goal": episode.command})
+    options_: dict[str, Any] = {"start": episode.start, "goal": episode.command}
+    if episode.floor is not None:
+        options_["floor"] = episode.floor
+    obs, _ = env.reset(seed=seed, options=options_)
     tape: AnswerTape | None = None
-    if keep_answers and isinstance(method, str) and needs_reasoner(method):
+    if keep_answers and isinstance(method, str | Spec) and needs_reasoner(method):
         if reasoner is None:
             from signnav.reasoning import make_reasoner
 
@@ -132,13 +143,22 @@ def run_episode(
         reasoner = tape = AnswerTape(reasoner)
     name, policy, reasoner = build_policy(method, reasoner=reasoner, ground_truth=grid_map,
                                           options=options)
+    if env.multilevel and not knows_levels(policy):
+        policy = level_by_level(method, policy, reasoner, grid_map, options)
     if isinstance(reasoner, GroundTruthReasoner):
         reasoner.attach(grid_map, env.goal, seed)  # a measuring device reads the true map
     task = Task(goal=env.goal, command=env.command, shape=grid_map.shape, view=env.view,
-                horizon=env.horizon, seed=seed)
+                horizon=env.horizon, seed=seed, floors=env.building.floors if env.multilevel
+                else ())
     start = env.position
-    shortest = shortest_length(grid_map.free, start, env.goal_mask)
+    if env.multilevel:
+        building = env.building
+        shortest = level_shortest_length(building.free, building.links, (env.level, start),
+                                         env.goal_masks)
+    else:
+        shortest = shortest_length(env.map.free, start, env.goal_mask)
     path = [start]
+    levels = [env.level]
     usage0 = _usage(reasoner)
     reason: EndReason
     decide_s = 0.0
@@ -163,6 +183,7 @@ def run_episode(
                 break
             obs, _, terminated, truncated, _info = env.step(action)
             path.append(env.position)
+            levels.append(env.level)
             if terminated:
                 reason = "reached"
                 break
@@ -173,6 +194,8 @@ def run_episode(
     steps = env.steps
     stats = policy.stats
     extra = dict(stats.extra)
+    if env.multilevel:
+        extra["levels"] = levels if keep_path else []
     usage1 = _usage(reasoner)
     if usage1:
         extra["usage"] = {k: usage1[k] - usage0.get(k, 0) for k in usage1}

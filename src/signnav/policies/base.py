@@ -26,9 +26,10 @@ from numpy.typing import NDArray
 
 from signnav.errors import ConfigError
 from signnav.registry import Registry, Spec
-from signnav.world.cells import Action, Cell
+from signnav.world.cells import Cell
 from signnav.world.env import Observation
 from signnav.world.grid import GridMap
+from signnav.world.levels import Move, MultiLevelMap
 
 if TYPE_CHECKING:
     from signnav.reasoning.base import Reasoner, RegionPrediction
@@ -61,6 +62,9 @@ class Task:
     view: int
     horizon: int
     seed: int = 0
+    #: The floor number of each level, lowest first, in a building of levels (what a
+    #: lift's panel shows); ``()`` on a single floor.
+    floors: tuple[int, ...] = ()
 
 
 @dataclass(slots=True)
@@ -91,7 +95,7 @@ class Policy(Protocol):
 
     def reset(self, task: Task) -> None: ...
 
-    def act(self, obs: Observation) -> Action | None: ...
+    def act(self, obs: Observation) -> Move | None: ...
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -109,7 +113,7 @@ class PolicySetup:
 
     reasoner: Reasoner | None = None
     reader: Reasoner | None = None
-    ground_truth: GridMap | None = None
+    ground_truth: GridMap | MultiLevelMap | None = None
     options: Mapping[str, Any] = field(default_factory=dict)
 
 
@@ -208,7 +212,7 @@ def make_policy(spec: str | Spec, setup: PolicySetup | None = None) -> Policy:
 
 
 def build_policy(method: str | Spec | Policy, *, reasoner: Reasoner | None,
-                 ground_truth: GridMap | None,
+                 ground_truth: GridMap | MultiLevelMap | None,
                  options: Mapping[str, Any] | None = None) -> tuple[str, Policy, Reasoner | None]:
     """The policy a method spec names (or ``method`` itself), its name for records (the
     spec's canonical text) and the reasoner it asks: ``rules`` when the method needs one

@@ -40,6 +40,8 @@ __all__ = [
     "blocked",
     "first_action",
     "follow",
+    "is_frontier",
+    "nearest_frontier_path",
     "passable_known",
     "passable_optimistic",
     "step_into_unknown",
@@ -190,6 +192,14 @@ class Pilot:
         return self.explorer.target if self._fell_back else aim
 
 
+def is_frontier(occupancy: NDArray[np.int8], cell: Cell) -> bool:
+    """Whether ``cell`` is next to an unknown cell."""
+    r, c = cell
+    rows, cols = occupancy.shape
+    return any(0 <= r + dr < rows and 0 <= c + dc < cols
+               and occupancy[r + dr, c + dc] == Seen.UNKNOWN for dr, dc in STEPS.values())
+
+
 def nearest_frontier_path(memory: AgentMemory) -> list[Cell] | None:
     """Path through known free space to the nearest frontier cell, or ``None``."""
     frontiers = frontier_cells(memory.occupancy)
@@ -217,13 +227,7 @@ class FrontierExplorer:
 
     def alive(self, memory: AgentMemory) -> bool:
         """Whether the target is still a frontier (next to an unknown cell)."""
-        if not self.path:
-            return False
-        r, c = self.path[-1]
-        occ = memory.occupancy
-        rows, cols = occ.shape
-        return any(0 <= r + dr < rows and 0 <= c + dc < cols
-                   and occ[r + dr, c + dc] == Seen.UNKNOWN for dr, dc in STEPS.values())
+        return bool(self.path) and is_frontier(memory.occupancy, self.path[-1])
 
     def step(self, memory: AgentMemory) -> Action | None:
         """One step of nearest-frontier exploration; ``None`` when nothing is left."""

@@ -27,14 +27,16 @@ from signnav.agent.memory import AgentMemory
 from signnav.errors import ConfigError
 from signnav.policies.base import DEFAULT_METHOD, Believes, Policy
 from signnav.vocabulary import Seen
-from signnav.world.cells import Action, Cell
+from signnav.world.cells import Cell
 from signnav.world.grid import Label
+from signnav.world.levels import Move
 
 if TYPE_CHECKING:
     from signnav.evaluation.metrics import EpisodeRecord
     from signnav.reasoning.base import Reasoner
     from signnav.world.episodes import Episode
     from signnav.world.grid import GridMap
+    from signnav.world.levels import MultiLevelMap
 
 __all__ = ["EpisodeCapture", "Frame", "belief_change", "capture_episode", "even_steps",
            "normalised", "parse_steps", "step_note"]
@@ -141,7 +143,7 @@ class EpisodeCapture:
         """Decisions recorded."""
         return len(self._steps)
 
-    def __call__(self, moves: int, policy: Policy, action: Action | None) -> None:
+    def __call__(self, moves: int, policy: Policy, action: Move | None) -> None:
         memory = getattr(policy, "memory", None)
         if not isinstance(memory, AgentMemory):
             raise ConfigError(f"{type(policy).__name__} keeps no seen grid to draw; "
@@ -315,7 +317,7 @@ def parse_steps(text: str) -> list[int]:
 
 
 def capture_episode(
-    grid_map: GridMap,
+    grid_map: GridMap | MultiLevelMap,
     episode: Episode,
     *,
     method: str = DEFAULT_METHOD,

@@ -23,7 +23,8 @@ from signnav.safe_text import safe_text
 from signnav.visualisation.capture import step_note
 from signnav.vocabulary import Seen
 from signnav.words import count
-from signnav.world.cells import Action, Cell, CellKind
+from signnav.world.cells import Cell, CellKind
+from signnav.world.levels import Move
 
 if TYPE_CHECKING:
     from rich.console import Console
@@ -111,7 +112,7 @@ class TerminalView:
             self.live.stop()
             self.live = None
 
-    def __call__(self, moves: int, policy: Policy, action: Action | None) -> None:
+    def __call__(self, moves: int, policy: Policy, action: Move | None) -> None:
         memory = getattr(policy, "memory", None)
         view = policy.belief_view() if isinstance(policy, Believes) else None
         stats = policy.stats
