@@ -81,3 +81,44 @@ def test_explore_levels_goes_to_the_nearest_open_level_upward_first() -> None:
     assert nearest_open(memory, 1) == 3
     memory.exhausted[3] = True
     assert nearest_open(memory, 1) == 1  # nothing left
+
+
+class _Top:
+    """A level chooser that always says the top level."""
+
+    questions = 0
+
+    def reset(self, task: object) -> None:
+        pass
+
+    def choose(self, memory: LevelMemory, goal: str) -> int:
+        return len(memory.floors) - 1
+
+
+class _ReadsFloors:
+    """A single-floor method (frontier, held) that brings its own level chooser."""
+
+    def __init__(self) -> None:
+        self.inner = FrontierPolicy()
+        self.chooser = _Top()
+        self.stats = self.inner.stats
+
+    def reset(self, task: object) -> None:
+        self.inner.reset(task)  # type: ignore[arg-type]
+
+    def act(self, obs: object) -> object:
+        return self.inner.act(obs)  # type: ignore[arg-type]
+
+    def level_chooser(self) -> _Top:
+        return self.chooser
+
+
+def test_a_method_that_reads_floors_hands_over_its_chooser() -> None:
+    from signnav.policies.floors import ExploreLevels, ReadsFloors, level_by_level
+
+    reads = _ReadsFloors()
+    assert isinstance(reads, ReadsFloors)
+    held = level_by_level("frontier", reads, None, building())  # type: ignore[arg-type]
+    assert held.chooser is reads.chooser
+    plain = level_by_level("frontier", FrontierPolicy(), None, building())
+    assert isinstance(plain.chooser, ExploreLevels)
