@@ -11,7 +11,6 @@ from gymnasium.utils.env_checker import check_env
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from hostile import cli, one_line
 from signnav.errors import ConfigError, GoalError, MapFormatError
 from signnav.planning.bfs import shortest_length
 from signnav.planning.levels import (
@@ -25,6 +24,8 @@ from signnav.world.env import NavEnv
 from signnav.world.grid import GridMap
 from signnav.world.levels import Level, LevelAction, Link, MultiLevelMap, as_levels
 from signnav.world.mapfile import dumps_building, load_building, loads_building, loads_map
+from tests.helpers import cli_in_time as cli
+from tests.helpers import one_line
 
 TWO = Path(__file__).parents[1] / "data" / "maps" / "two-floors.yaml"
 

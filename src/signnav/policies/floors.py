@@ -14,9 +14,8 @@ The choosers:
 * :class:`ExploreLevels` (``frontier`` and the methods without a reading of floors):
   search the current level to the end, then the nearest level not yet exhausted, upward
   first: frontier exploration floor by floor.
-* the methods that read floors bring their own (``ours``: the reasoner's answer to "which
-  level", as Algorithm 1 takes its answer to "which region"; ``signnav``: a belief over
-  levels; see :mod:`signnav.policies.floor_belief`).
+* a method that reads floors brings its own: it holds a chooser and hands it over
+  (:class:`ReadsFloors`, ``level_chooser()``), so a method is still registered once.
 """
 
 from __future__ import annotations
@@ -31,7 +30,6 @@ from signnav.agent.levels import LevelMemory
 from signnav.agent.memory import AgentMemory, goal_cells
 from signnav.errors import ConfigError
 from signnav.planning.bfs import nearest_path
-from signnav.planning.frontier import frontier_cells
 from signnav.policies.base import (
     BeliefView,
     Believes,
@@ -39,10 +37,15 @@ from signnav.policies.base import (
     PolicyStats,
     Task,
     build_policy,
-    first_action,
-    split_method,
 )
-from signnav.vocabulary import Seen
+from signnav.policies.parts import (
+    first_action,
+    follow,
+    is_frontier,
+    nearest_frontier_path,
+    passable_known,
+)
+from signnav.registry import Spec
 from signnav.world.cells import Cell
 from signnav.world.env import Observation
 from signnav.world.grid import GridMap
@@ -51,7 +54,7 @@ from signnav.world.levels import LevelAction, Move, MultiLevelMap
 if TYPE_CHECKING:
     from signnav.reasoning.base import Reasoner
 
-__all__ = ["CHOOSERS", "ExploreLevels", "LevelByLevel", "LevelChooser", "knows_levels",
+__all__ = ["ExploreLevels", "LevelByLevel", "LevelChooser", "ReadsFloors", "knows_levels",
            "level_by_level", "nearest_open"]
 
 
@@ -72,6 +75,14 @@ class LevelChooser(Protocol):
     def choose(self, memory: LevelMemory, goal: str) -> int:
         """The level to search now (the agent's own when it should stay)."""
         ...
+
+
+@runtime_checkable
+class ReadsFloors(Protocol):
+    """A method that reads floors: it holds the chooser that picks the level (built with
+    its own reasoner) and hands it to :class:`LevelByLevel`."""
+
+    def level_chooser(self) -> LevelChooser: ...
 
 
 class ExploreLevels:
@@ -215,10 +226,11 @@ class LevelByLevel:
             self._path = []
             self.rides += 1
             return LevelAction.ASCEND if target > level else LevelAction.DESCEND
-        self._path = _follow(self._path, here)
-        if len(self._path) >= 2 and (self._path[-1] in links or _alive(memory, self._path[-1])):
+        self._path = follow(self._path, here)
+        if len(self._path) >= 2 and (self._path[-1] in links
+                                     or is_frontier(memory.occupancy, self._path[-1])):
             return first_action(self._path)
-        known = memory.occupancy == Seen.FREE
+        known = passable_known(memory.occupancy)
         if links:
             goals = np.zeros(known.shape, dtype=bool)
             for cell in links:
@@ -228,8 +240,7 @@ class LevelByLevel:
                 self._path = found
                 return first_action(found)
         # No link toward the target seen (or none reachable): look for one.
-        frontiers = frontier_cells(memory.occupancy)
-        found = nearest_path(known, here, frontiers) if frontiers.any() else None
+        found = nearest_frontier_path(memory)
         if found is None or len(found) < 2:
             self.levels.exhausted[target] = True  # no way there from here is known
             return None
@@ -237,31 +248,13 @@ class LevelByLevel:
         return first_action(found)
 
 
-def _follow(path: list[Cell], position: Cell) -> list[Cell]:
-    if len(path) > 1 and path[1] == position:
-        return path[1:]
-    if path and path[0] == position:
-        return path
-    return []
-
-
-def _alive(memory: AgentMemory, cell: Cell) -> bool:
-    """Whether ``cell`` is still a frontier (next to an unknown cell)."""
-    occ = memory.occupancy
-    rows, cols = occ.shape
-    r, c = cell
-    return any(0 <= r + dr < rows and 0 <= c + dc < cols and occ[r + dr, c + dc] == Seen.UNKNOWN
-               for dr, dc in ((-1, 0), (1, 0), (0, -1), (0, 1)))
-
-
-
-def level_by_level(method: str | Policy, first: Policy, reasoner: Reasoner | None,
+def level_by_level(method: str | Spec | Policy, first: Policy, reasoner: Reasoner | None,
                    ground_truth: GridMap | MultiLevelMap | None,
                    options: Mapping[str, Any] | None = None) -> LevelByLevel:
     """The method ``method`` run a level at a time (``first`` is its first instance, used
-    on the first level visited), with the level chooser it names (:data:`CHOOSERS`;
-    :class:`ExploreLevels` for a method without one)."""
-    if not isinstance(method, str):
+    on the first level visited), with the level chooser the method holds
+    (:class:`ReadsFloors`; :class:`ExploreLevels` for a method without one)."""
+    if not isinstance(method, str | Spec):
         raise ConfigError(f"{type(method).__name__} runs on one floor; name a method (a spec "
                           "such as 'signnav') to run it in a building of levels")
     spare = [first]
@@ -272,15 +265,5 @@ def level_by_level(method: str | Policy, first: Policy, reasoner: Reasoner | Non
         return build_policy(method, reasoner=reasoner, ground_truth=ground_truth,
                             options=options)[1]
 
-    base = split_method(method)[0]
-    chooser = CHOOSERS.get(base, _explore)(reasoner)
+    chooser = first.level_chooser() if isinstance(first, ReadsFloors) else ExploreLevels()
     return LevelByLevel(make, chooser)
-
-
-def _explore(reasoner: Reasoner | None) -> LevelChooser:
-    return ExploreLevels()
-
-
-#: The level chooser of each method that reads floors, by method name (built with the
-#: method's reasoner); a method not listed explores level by level.
-CHOOSERS: dict[str, Callable[[Reasoner | None], LevelChooser]] = {}
