@@ -19,13 +19,14 @@ from pathlib import Path
 
 import pytest
 
-from hostile import bounded, cli, one_line
 from signnav.agent.memory import Snapshot
 from signnav.errors import ReasonerError
 from signnav.reasoning import make_reasoner
 from signnav.reasoning.chat import completion_of
 from signnav.reasoning.openai_compat import OpenAIReasoner
 from signnav.reasoning.schema import MAX_ANSWER_CHARS, RegionAnswer, parse_answer
+from tests.helpers import bounded, one_line
+from tests.helpers import cli_in_time as cli
 
 from . import hostile_server as hs
 

@@ -11,7 +11,6 @@ from gymnasium.utils.env_checker import check_env
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
-from hostile import cli, one_line
 from signnav.errors import ConfigError, GoalError, MapFormatError
 from signnav.planning.bfs import shortest_length
 from signnav.planning.levels import (
@@ -25,6 +24,8 @@ from signnav.world.env import NavEnv
 from signnav.world.grid import GridMap
 from signnav.world.levels import Level, LevelAction, Link, MultiLevelMap, as_levels
 from signnav.world.mapfile import dumps_building, load_building, loads_building, loads_map
+from tests.helpers import cli_in_time as cli
+from tests.helpers import one_line
 
 TWO = Path(__file__).parents[1] / "data" / "maps" / "two-floors.yaml"
 
@@ -248,3 +249,15 @@ def test_a_building_refuses_levels_of_two_sizes() -> None:
     with pytest.raises(ValueError, match="not a free cell"):
         MultiLevelMap(name="x", levels=(Level(1, a), Level(2, a)),
                       links=(Link("lift", 2, ((0, (0, 0)), (1, (5, 5)))),))
+
+
+def test_an_episodes_file_keeps_each_start_floor(tmp_path: Path) -> None:
+    from signnav.world.episodes import Episode, EpisodeSet, load_episodes, save_episodes
+
+    eps = EpisodeSet([Episode(start=(1, 2), goal="214", command="Go to 214", floor=2),
+                      Episode(start=(3, 4), goal="101", command="Go to 101")], map="b")
+    for name in ("e.yaml", "e.jsonl"):
+        save_episodes(eps, tmp_path / name)
+        back = load_episodes(tmp_path / name)
+        assert [e.floor for e in back.episodes] == [2, None]
+        assert [e.start for e in back.episodes] == [(1, 2), (3, 4)]

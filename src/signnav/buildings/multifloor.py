@@ -42,7 +42,7 @@ from signnav.buildings.floor import carve
 from signnav.buildings.generate import place_signs
 from signnav.buildings.layouts import LAYOUTS, Plan
 from signnav.buildings.numbering import NumberingBlock, number_rooms
-from signnav.buildings.recipe import LayoutSpec, RoomSpec
+from signnav.buildings.recipe import LayoutSpec, RoomStyleSpec
 from signnav.buildings.signs import RoomDistances, sign_groups
 from signnav.errors import ConfigError
 from signnav.planning.levels import level_distances
@@ -131,7 +131,7 @@ class MultiFloorRecipe(_Strict):
     seed: int
     floors: FloorsSpec
     layout: LayoutSpec
-    rooms: RoomSpec
+    rooms: RoomStyleSpec
     numbering: NumberingSpec
     cores: CoresSpec
     signs: FloorSignsSpec
