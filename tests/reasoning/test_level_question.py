@@ -13,8 +13,7 @@ from signnav.policies.level_choice import LevelBelief, answers_levels
 from signnav.reasoning import make_reasoner
 from signnav.reasoning.floor_score import case_snapshot
 from signnav.reasoning.tape import AnswerTape, ReplayReasoner
-
-from .conftest import FakeServer, Reply, chat_body
+from tests.helpers import FakeServer, Reply, chat_body
 
 
 def model(server: FakeServer) -> object:

@@ -20,12 +20,10 @@ from pathlib import Path
 
 import pytest
 
-from evaluation.conftest import write_building
-from hostile import cli, one_line
 from signnav.cli import main
 from signnav.secrets import NO_KEY, Redactor, argv_secrets, public_spec
-
-from .conftest import FakeServer, Reply, chat_body
+from tests.helpers import FakeServer, Reply, chat_body, one_line, write_building
+from tests.helpers import cli_in_time as cli
 
 EXAMPLE = Path(__file__).parents[2] / "examples" / "robot-small-h-shape.yaml"
 DATA = Path(__file__).resolve().parents[1] / "data" / "reasoning"

@@ -24,6 +24,7 @@ from signnav.planning.levels import level_distances
 from signnav.text.goals import extract_goal
 from signnav.text.rooms import room_matches
 from signnav.text.signs import SignClause, read_sign, rooms_named
+from signnav.vocabulary import STEPS
 from signnav.world.cells import Cell, CellKind
 from signnav.world.grid import GridMap, reach_mask
 from signnav.world.levels import LevelCell, MultiLevelMap
@@ -152,7 +153,7 @@ def room_floors(grid_map: GridMap, start: Cell | None = None) -> NDArray[np.int3
         for r, c in cells:
             if grid_map.kinds[r, c] != CellKind.DOOR:
                 continue
-            for dr, dc in ((-1, 0), (1, 0), (0, -1), (0, 1)):
+            for dr, dc in STEPS.values():
                 rr, cc = r + dr, c + dc
                 if 0 <= rr < rows and 0 <= cc < cols and parts[rr, cc] > 0:
                     out[(parts == parts[rr, cc]) & (out == 0)] = k

@@ -23,14 +23,13 @@ from scipy.sparse.csgraph import shortest_path
 
 from signnav.text.rooms import bare_id, room_key
 from signnav.text.signs import (
-    Direction,
     SignStyle,
     compose_clause,
     compose_sign_text,
     format_rooms,
     prefix_rooms,
 )
-from signnav.vocabulary import DIRECTIONS, OPPOSITE, STEPS
+from signnav.vocabulary import DIRECTIONS, OPPOSITE, STEPS, Direction
 from signnav.world.cells import Cell
 from signnav.world.grid import reach_mask
 

@@ -16,6 +16,7 @@ from signnav.policies.base import DEFAULT_METHOD, Policy, Task, build_policy, ne
 from signnav.policies.floors import knows_levels, level_by_level
 from signnav.reasoning.base import GroundTruthReasoner
 from signnav.reasoning.tape import AnswerTape
+from signnav.registry import Spec
 from signnav.text.ocr import OcrNoise, parse_text_noise
 from signnav.world.env import NavEnv
 from signnav.world.episodes import Episode
@@ -96,7 +97,7 @@ def run_episode(
     grid_map: GridMap | MultiLevelMap,
     episode: Episode,
     *,
-    method: str | Policy = DEFAULT_METHOD,
+    method: str | Spec | Policy = DEFAULT_METHOD,
     reasoner: Reasoner | None = None,
     options: Mapping[str, Any] | None = None,
     view: int | None = None,
@@ -143,7 +144,7 @@ def run_episode(
         options_["floor"] = episode.floor
     obs, _ = env.reset(seed=seed, options=options_)
     tape: AnswerTape | None = None
-    if keep_answers and isinstance(method, str) and needs_reasoner(method):
+    if keep_answers and isinstance(method, str | Spec) and needs_reasoner(method):
         if reasoner is None:
             from signnav.reasoning import make_reasoner
 

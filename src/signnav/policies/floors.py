@@ -15,9 +15,14 @@ The choosers:
   search the current level to the end, then the nearest level not yet exhausted, upward
   first: frontier exploration floor by floor.
 * a method that reads floors brings its own: it holds a chooser and hands it over
-  (:class:`ReadsFloors`, ``level_chooser()``) (``ours``: the reasoner's answer to "which
-  level", as Algorithm 1 takes its answer to "which region"; ``signnav``: a belief over
-  levels; see :mod:`signnav.policies.level_choice`).
+  (:class:`ReadsFloors`, ``level_chooser()``), so a method is still registered once
+  (``ours``: the reasoner's answer to "which level", as Algorithm 1 takes its answer to
+  "which region"; ``signnav``: a belief over levels; see
+  :mod:`signnav.policies.level_choice`).
+
+Heading for another level with no stairs or lift in sight, the agent follows a sign read
+on this level that points to them, else takes the frontier near and near the middle of
+the floor.
 """
 
 from __future__ import annotations
@@ -41,10 +46,16 @@ from signnav.policies.base import (
     PolicyStats,
     Task,
     build_policy,
-    first_action,
 )
+from signnav.policies.parts import (
+    first_action,
+    follow,
+    is_frontier,
+    passable_known,
+)
+from signnav.registry import Spec
 from signnav.text.signs import SignClause, read_sign
-from signnav.vocabulary import STEPS, Direction, Seen
+from signnav.vocabulary import STEPS, Direction
 from signnav.world.cells import Cell
 from signnav.world.env import Observation
 from signnav.world.grid import GridMap
@@ -219,8 +230,8 @@ class LevelByLevel:
     def _link_ways(self, memory: AgentMemory, level: int, target: int
                    ) -> list[tuple[Cell, Direction]]:
         """The signs read on ``level`` that send the reader to stairs or lifts ("Lifts to
-        floors 1-4 to the right"), nearest the agent first, those naming ``target``'s
-        floor before the others: (the sign's cell, the way it points)."""
+        floors 1-4 to the right"), those naming ``target``'s floor first, then the nearest
+        the agent: (the sign's cell, the way it points)."""
         floor = self.levels.floors[target]
         here = memory.position
         found: list[tuple[int, int, Cell, Direction]] = []
@@ -255,10 +266,11 @@ class LevelByLevel:
             self._path = []
             self.rides += 1
             return LevelAction.ASCEND if target > level else LevelAction.DESCEND
-        self._path = _follow(self._path, here)
-        if len(self._path) >= 2 and (self._path[-1] in links or _alive(memory, self._path[-1])):
+        self._path = follow(self._path, here)
+        if len(self._path) >= 2 and (self._path[-1] in links
+                                     or is_frontier(memory.occupancy, self._path[-1])):
             return first_action(self._path)
-        known = memory.occupancy == Seen.FREE
+        known = passable_known(memory.occupancy)
         if links:
             goals = np.zeros(known.shape, dtype=bool)
             for cell in links:
@@ -268,7 +280,8 @@ class LevelByLevel:
                 self._path = found
                 return first_action(found)
         # No link toward the target seen (or none reachable): look for one, the way a
-        # sign to the stairs or lifts points if one was read on this level.
+        # sign to the stairs or lifts points if one was read on this level, else near
+        # the middle of the floor.
         frontiers = frontier_cells(memory.occupancy)
         ahead = _ahead_of(frontiers, self._link_ways(memory, level, target))
         found = nearest_path(known, here, ahead) if ahead is not None else None
@@ -302,14 +315,16 @@ def _ahead_of(frontiers: NDArray[np.bool_], ways: list[tuple[Cell, Direction]]
 
 #: Steps of path a frontier may cost more for each step it lies nearer the middle of the
 #: floor, when the agent looks for stairs or lifts with no sign to them: a building's
-#: cores are more often near the middle of its plate than at its edges.
+#: cores are more often near the middle of its plate than at its edges (tuned on the
+#: multi-floor suite's tune split: 0.5 and 1.0 tried, 1.0 kept).
 CORE_PULL = 1.0
 
 
 def _toward_core(known: NDArray[np.bool_], here: Cell, frontiers: NDArray[np.bool_]
                  ) -> list[Cell] | None:
     """A path to the frontier that is near and near the middle of the floor (its cost:
-    the path's length plus :data:`CORE_PULL` times its distance to the middle)."""
+    the path's length plus :data:`CORE_PULL` times its straight-line distance to the
+    middle of the grid)."""
     dist = bfs_distances(known, [here])
     reach = frontiers & (dist >= 0)
     if not reach.any():
@@ -323,30 +338,13 @@ def _toward_core(known: NDArray[np.bool_], here: Cell, frontiers: NDArray[np.boo
     return nearest_path(known, here, goal)
 
 
-def _follow(path: list[Cell], position: Cell) -> list[Cell]:
-    if len(path) > 1 and path[1] == position:
-        return path[1:]
-    if path and path[0] == position:
-        return path
-    return []
-
-
-def _alive(memory: AgentMemory, cell: Cell) -> bool:
-    """Whether ``cell`` is still a frontier (next to an unknown cell)."""
-    occ = memory.occupancy
-    rows, cols = occ.shape
-    r, c = cell
-    return any(0 <= r + dr < rows and 0 <= c + dc < cols and occ[r + dr, c + dc] == Seen.UNKNOWN
-               for dr, dc in ((-1, 0), (1, 0), (0, -1), (0, 1)))
-
-
-def level_by_level(method: str | Policy, first: Policy, reasoner: Reasoner | None,
+def level_by_level(method: str | Spec | Policy, first: Policy, reasoner: Reasoner | None,
                    ground_truth: GridMap | MultiLevelMap | None,
                    options: Mapping[str, Any] | None = None) -> LevelByLevel:
     """The method ``method`` run a level at a time (``first`` is its first instance, used
     on the first level visited), with the level chooser the method holds
     (:class:`ReadsFloors`; :class:`ExploreLevels` for a method without one)."""
-    if not isinstance(method, str):
+    if not isinstance(method, str | Spec):
         raise ConfigError(f"{type(method).__name__} runs on one floor; name a method (a spec "
                           "such as 'signnav') to run it in a building of levels")
     spare = [first]

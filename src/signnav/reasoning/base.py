@@ -18,8 +18,9 @@ from dataclasses import dataclass
 from typing import Any, Literal, Protocol, runtime_checkable
 
 from signnav.agent.memory import Snapshot
-from signnav.registry import Registry, split_spec
+from signnav.registry import Registry
 from signnav.text.signs import SignWay
+from signnav.vocabulary import Direction
 from signnav.world.cells import Action, Cell
 from signnav.world.grid import GridMap
 
@@ -29,7 +30,7 @@ __all__ = [
     "REGIONS",
     "ActionChoice",
     "ActionStyle",
-    "Evidence",
+    "EvidenceKind",
     "GroundTruthReasoner",
     "HistoryItem",
     "Reasoner",
@@ -42,22 +43,17 @@ __all__ = [
     "users_reasoner",
 ]
 
-Region = Literal["left", "right", "up", "down"]
+#: Where an answer says the goal lies, named by the direction it lies in from the agent
+#: (:data:`~signnav.vocabulary.Direction`, the same four words).
+Region = Direction
+#: The four region answers in the order prompts and answer schemas list them.
 REGIONS: tuple[Region, ...] = ("left", "right", "up", "down")
-Evidence = Literal["sign", "pattern", "none"]
+#: What an answer's region and target came from.
+EvidenceKind = Literal["sign", "pattern", "none"]
 #: Which prompt a model backend's ``choose_action`` uses: the LLM-only baseline's (the
 #: seen grids) or NavGPT's (a text description of the current observation and a bounded
 #: history summary). Backends without prompts ignore it.
 ActionStyle = Literal["llm_only", "navgpt"]
-
-#: The action that moves into each region (map frame: up = decreasing row).
-REGION_ACTION: dict[Region, Action] = {
-    "up": Action.UP,
-    "down": Action.DOWN,
-    "left": Action.LEFT,
-    "right": Action.RIGHT,
-}
-
 
 @dataclass(frozen=True, slots=True)
 class SignReading:
@@ -78,6 +74,9 @@ class SignReading:
             not say which way it faces). Empty: the one sure reading
             (``direction``, ``then``); otherwise ``direction`` and ``then`` are the
             likeliest reading's.
+        superseded: A later sign on this sign's way names the goal too and says where the
+            way goes on (the reader decides: :func:`signnav.reasoning.signs.superseded`);
+            this sign then says only where the way started.
     """
 
     cell: Cell
@@ -86,6 +85,7 @@ class SignReading:
     rooms: str = ""
     other_blocks: bool = False
     ways: tuple[SignWay, ...] = ()
+    superseded: bool = False
 
     @property
     def readings(self) -> tuple[SignWay, ...]:
@@ -130,7 +130,7 @@ class RegionPrediction:
     reasoning: str
     pattern: str
     target: Cell | None = None
-    evidence: Evidence = "none"
+    evidence: EvidenceKind = "none"
     signs: tuple[SignReading, ...] = ()
     pattern_target: tuple[float, float] | None = None
     nearest_room: tuple[Cell, float] | None = None
@@ -197,7 +197,10 @@ class Reasoner(Protocol):
 
 
 ReasonerFactory = Callable[..., Reasoner]
-REASONERS: Registry[ReasonerFactory] = Registry("reasoner")
+#: Every reasoning backend, by name; a package outside signnav adds one through the
+#: ``signnav.reasoners`` entry-point group (its module registers the backend on import).
+REASONERS: Registry[ReasonerFactory] = Registry("reasoner", "the {name} backend",
+                                                entry_points="signnav.reasoners")
 #: Backends that ask no model: their answers are computed here from what they are given
 #: and nothing is sent anywhere, so asking them again costs nothing and repeats them.
 OFFLINE_BACKENDS = frozenset({"rules", "simulated"})
@@ -242,11 +245,11 @@ def make_reasoner(name: str, *, settings_from: str | None = None, **config: Any)
     import signnav.reasoning  # noqa: F401
     from signnav.secrets import withhold_user_key
 
-    base, options = split_spec(name, "backend option")
-    options = {**options, **config}
+    spec = REASONERS.parse(name, build=False)  # names, types and ranges of the spec's options
+    options = {**spec.options, **config}
     if settings_from is not None:
         options = withhold_user_key(options)
-    return REASONERS.get(base)(**options)
+    return REASONERS.get(spec.name)(**options)
 
 
 def users_reasoner(llm: str, options: Mapping[str, Any]) -> Reasoner:

@@ -45,6 +45,8 @@ from signnav.reasoning.chat import (
     Completion,
     PermanentError,
     TransientError,
+    backend_config,
+    backend_options,
     completion_of,
 )
 from signnav.reasoning.prompts import Messages
@@ -230,15 +232,15 @@ class OpenAIOptions:
     max_response_bytes: int | None = None  # bytes of a reply read; None: 2,000,000
 
 
-_OWN = option_names(OpenAIOptions)
 _WHAT = "the openai backend"
 
 
-@REASONERS.register("openai")
+@REASONERS.register("openai", config=backend_config(OpenAIOptions),
+                    summary="any OpenAI-compatible chat-completions server (OpenAI, Azure, "
+                            "vLLM, llama.cpp, Ollama); the key from OPENAI_API_KEY")
 def _make_openai(**options: Any) -> OpenAIReasoner:
-    opts = dict(options)
+    own, opts = backend_options(OpenAIOptions, options, _WHAT)
     sleep = opts.pop("sleep", None)  # tests inject a clock
-    own = build_config(OpenAIOptions, {k: opts.pop(k) for k in _OWN if k in opts}, _WHAT)
     base_url = _url(own.base_url, "option 'base_url' (--base-url)",
                     "SIGNNAV_OPENAI_BASE_URL", "OPENAI_BASE_URL")
     azure = _url(own.azure_endpoint, "option 'azure_endpoint'", "AZURE_OPENAI_ENDPOINT")
@@ -253,7 +255,7 @@ def _make_openai(**options: Any) -> OpenAIReasoner:
                               "local server")
         api_key = NO_KEY
     opts.setdefault("model", _env("SIGNNAV_OPENAI_MODEL", "OPENAI_MODEL") or "gpt-4o-mini")
-    config = build_config(ChatConfig, opts, _WHAT, also=_OWN)
+    config = build_config(ChatConfig, opts, _WHAT, also=option_names(OpenAIOptions))
     return OpenAIReasoner(config, api_key=api_key, base_url=base_url,
                           azure_endpoint=azure, api_version=api_version,
                           response_format=own.response_format,

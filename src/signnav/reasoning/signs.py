@@ -3,20 +3,25 @@
 The grammar is the text layer's (:mod:`signnav.text.signs`); this module adds what needs
 the map: the axis of the corridor a sign is read in (:func:`corridor_axis`), against
 which a reader-relative word ("ahead") resolves when the sign does not say which way it
-faces, and :func:`read_for`, a sign's readings for one goal.
+faces; :func:`read_for`, a sign's readings for one goal; and which of the signs read a
+later one supersedes (:func:`superseded`), the one rule a reader applies and a belief
+uses.
 """
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 from numpy.typing import NDArray
 
+from signnav.reasoning.base import SignReading
 from signnav.text.rooms import RoomId
 from signnav.text.signs import SignClause, clause_for, parse_sign
-from signnav.vocabulary import DIRECTIONS, STEPS, Axis, Direction, Seen
+from signnav.vocabulary import DIRECTIONS, OPPOSITE, STEPS, Axis, Direction, Seen
 from signnav.world.cells import Cell
 
-__all__ = ["AXIS_RATIO", "corridor_axis", "read_for"]
+__all__ = ["AXIS_RATIO", "corridor_axis", "read_for", "superseded"]
 
 _REACH = 64  # the furthest an arm of the corridor is followed, in cells
 #: The corridor runs along an axis when the cells open along it (both arms together)
@@ -75,3 +80,28 @@ def read_for(text: str, goal: RoomId, sign: Cell, occupancy: NDArray[np.int8],
                               for clause in parse_sign(text) for w in clause.ways):
         axis = corridor_axis(sign, occupancy)
     return clause_for(text, goal, facing, axis)
+
+
+def _on_way(a: SignReading, b: SignReading, margin: int) -> bool:
+    """Whether sign ``b`` lies on the way ``a`` sends the goal: beyond ``a`` in its
+    direction by more than ``margin`` cells."""
+    dr, dc = STEPS[a.direction]
+    return (b.cell[0] - a.cell[0]) * dr + (b.cell[1] - a.cell[1]) * dc > margin
+
+
+def superseded(signs: Sequence[SignReading], *, margin: int = 1,
+               between: bool = True) -> list[bool]:
+    """Which signs a later sign on the same way supersedes.
+
+    A sign says where the way to the goal *starts*, not which side of the sign the goal
+    is on: a hall's only exit may point up to a goal below it, round a block. A sign
+    that also names the goal and lies beyond sign ``a`` in ``a``'s direction (by more
+    than ``margin`` cells) is the next sign on that way and says where it goes from
+    there, so ``a`` only says where the way started. With ``between``, a sign that sends
+    the goal straight back toward ``a`` leaves ``a`` standing: the goal is between the
+    two (the belief's reading; the rules reader, choosing which sign to answer with
+    among the live ones, takes the one further along whatever it says:
+    ``margin=0, between=False``)."""
+    return [any(b is not a and _on_way(a, b, margin)
+                and not (between and b.direction == OPPOSITE[a.direction])
+                for b in signs) for a in signs]
