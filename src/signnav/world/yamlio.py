@@ -54,6 +54,10 @@ def open_image(path: str | Path, what: str = "map image") -> Any:
     except Image.DecompressionBombError:
         raise MapFormatError(f"{path}: {what} has far too many pixels (a decompression "
                              f"bomb?); signnav reads at most {MAX_IMAGE_PIXELS}") from None
+    except Image.UnidentifiedImageError:
+        found = "an empty file" if not data else f"{len(data)} bytes starting {data[:8]!r}"
+        raise MapFormatError(f"{path}: cannot read {what}: not an image Pillow knows "
+                             f"(found {found})") from None
     except (OSError, ValueError, SyntaxError, EOFError) as exc:
         raise MapFormatError(f"{path}: cannot read {what} ({exc})") from None
     w, h = img.size

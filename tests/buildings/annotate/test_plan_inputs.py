@@ -113,6 +113,44 @@ def _truncated(p: Path) -> Path:
     return path
 
 
+def _empty_file(p: Path) -> Path:
+    path = p / "empty.png"
+    path.write_bytes(b"")
+    return path
+
+
+def _not_an_image(p: Path) -> Path:
+    path = p / "notes.png"
+    path.write_text("hello")
+    return path
+
+
+def _a_folder(p: Path) -> Path:
+    path = p / "plan.png"
+    path.mkdir()
+    return path
+
+
+def _unknown_everywhere(p: Path) -> Path:
+    img = np.full((200, 300), 205, np.uint8)
+    img[50:60, 50:250] = 0  # a wall in the unknown: no floor seen
+    return save(p / "unseen.png", img)
+
+
+def _palette_blank(p: Path) -> Path:
+    path = p / "blank-palette.png"
+    Image.fromarray(np.full((200, 300), 255, np.uint8)).convert("P").save(path)
+    return path
+
+
+def _sixteen_bit_blank(p: Path) -> Path:
+    return save(p / "blank16.png", np.full((200, 300), 40000, np.uint16))
+
+
+def _transparent(p: Path) -> Path:
+    return save(p / "clear.png", np.zeros((200, 300, 4), np.uint8), mode="RGBA")
+
+
 def _no_rooms(p: Path) -> Path:
     img = np.full((200, 300), 255, np.uint8)
     img[20:180, 20:24] = img[20:180, 276:280] = 0
@@ -142,6 +180,13 @@ BAD: list[tuple[Callable[[Path], Path], str, list[str]]] = [
     (_huge_header, "far too many pixels", []),
     (_truncated, "cannot read floor-plan image", []),
     (_no_rooms, "found 0 rooms", ["--pixel", "0.05"]),
+    (_empty_file, "not an image Pillow knows (found an empty file)", []),
+    (_not_an_image, "not an image Pillow knows (found 5 bytes starting b'hello')", []),
+    (_a_folder, "a folder, not a floor-plan file", []),
+    (_unknown_everywhere, "found 0 rooms", []),
+    (_palette_blank, "every pixel has the same grey (255)", []),
+    (_sixteen_bit_blank, "every pixel has the same grey", []),
+    (_transparent, "every pixel has the same grey (255)", []),
     (_missing_image, "nowhere.pgm", []),
     (_negative_resolution, "'resolution' (metres a cell) must be > 0", []),
     (_threshold_out_of_range, "'occupied_thresh' must be between 0 and 1", []),

@@ -120,3 +120,41 @@ def test_a_room_with_two_doors_is_a_room_while_the_corridors_stay_connected(
     reached = bfs_distances(m.free, [m.defaults.start]) >= 0
     rows, _cols = m.shape
     assert reached[int(rows * 0.62):int(rows * 0.7)].any()  # corridor B
+
+
+def _ring_with_rooms() -> tuple[np.ndarray, np.ndarray]:
+    """A ring corridor 3 cells wide round a 40 x 40 block; its top side cut into three
+    rooms in a row (only the outer two touch the rest of the ring)."""
+    free = np.zeros((50, 50), dtype=bool)
+    free[5:45, 5:45] = True
+    free[8:42, 8:42] = False
+    rooms = np.where(free, 0, -1).astype(np.int32)
+    rooms[5:8, 12:22], rooms[5:8, 22:30], rooms[5:8, 30:40] = 1, 2, 3
+    return free, rooms
+
+
+def test_rooms_that_cut_a_ring_corridor_go_back_to_it() -> None:
+    from signnav.buildings.annotate.pipeline import _reach_rooms
+
+    free, rooms = _ring_with_rooms()
+    out = _reach_rooms(free, rooms, cell_m=0.4)
+    assert (out[free] == 0).all()  # the ring's side is corridor again, nothing walled off
+
+
+def test_a_room_behind_rooms_joins_the_one_it_shares_most_with() -> None:
+    from signnav.buildings.annotate.pipeline import _reach_rooms
+
+    free = np.zeros((30, 40), dtype=bool)
+    free[20:23, 2:38] = True  # a corridor
+    free[8:20, 10:30] = True  # two offices on it, a store behind both
+    rooms = np.where(free, 0, -1).astype(np.int32)
+    rooms[14:20, 10:22], rooms[14:20, 22:30], rooms[8:14, 10:30] = 1, 2, 3
+    out = _reach_rooms(free, rooms, cell_m=0.4)
+    # the store opens into both (walking through it saves nothing): it is office 1's
+    assert set(np.unique(out[8:14, 10:30]).tolist()) == {1}
+    assert (out[14:20, 22:30] == 2).all() and (out[20:23, 2:38] == 0).all()
+    # a store behind one office only joins it, one room deeper too
+    rooms2 = rooms.copy()
+    rooms2[8:11, 10:30] = 4
+    out2 = _reach_rooms(free, rooms2, cell_m=0.4)
+    assert set(np.unique(out2[8:14, 10:22]).tolist()) == {1}

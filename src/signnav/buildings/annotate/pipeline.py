@@ -31,7 +31,16 @@ from scipy import ndimage
 
 from signnav.buildings.annotate.morphology import skeleton
 from signnav.buildings.annotate.scale import DOOR_M, ScaleEstimate, estimate_scale
-from signnav.buildings.annotate.segment import ENTRANCE_M, bridge, clean_floor, largest, segment
+from signnav.buildings.annotate.segment import (
+    CORRIDOR_MAX_M,
+    CORRIDOR_MIN_M,
+    ENTRANCE_M,
+    bridge,
+    clean_floor,
+    connected_parts,
+    largest,
+    segment,
+)
 from signnav.buildings.annotate.source import PlanSource, UnknownGrey, read_plan
 from signnav.buildings.annotate.walk import Numbering, number_plan
 from signnav.buildings.checks import check_building
@@ -39,7 +48,7 @@ from signnav.buildings.episodes import draw_episodes
 from signnav.buildings.generate import GENERATOR_VERSION, Building, place_signs
 from signnav.buildings.signs import RoomDistances
 from signnav.errors import ConfigError, MapFormatError
-from signnav.planning.bfs import bfs_distances
+from signnav.planning.bfs import bfs, bfs_distances
 from signnav.text.signs import SignStyle
 from signnav.world.cells import Cell, CellKind
 from signnav.world.grid import GridMap, Label, MapDefaults
@@ -63,6 +72,10 @@ _SMALL_SIDE = 40
 _CROSS = ndimage.generate_binary_structure(2, 1)
 #: A part of the hub this many cells or larger is worth a room to keep it reachable.
 _MIN_PART = 4
+#: Rooms that only other rooms open onto are a passage of the corridors when the way
+#: through them is at most this share of the way round by the corridors (and saves at
+#: least a corridor's run, ``CORRIDOR_MIN_M``): a ring's side, not a suite's inner room.
+_SHORTCUT = 0.75
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -249,6 +262,7 @@ def _floor_grid(source: PlanSource, pixel_m: float, o: AnnotateOptions
     for i, room in enumerate(seg.rooms, start=1):
         room_of[sorted(room)] = i
     rooms = _join_hub(kept, np.where(kept, room_of[labels], -1).astype(np.int32))
+    rooms = _reach_rooms(kept, rooms, cell_w * g)
     return _Grid(free=kept, rooms=rooms, factor=factor, top=top * work, left=left * work), \
         dropped
 
@@ -279,6 +293,105 @@ def _join_hub(free: NDArray[np.bool_], rooms: NDArray[np.int32]) -> NDArray[np.i
         if not path:
             return rooms
         rooms[np.isin(rooms, path)] = 0
+
+
+def _room_pairs(rooms: NDArray[np.int32]) -> dict[tuple[int, int], int]:
+    """How many 4-neighbour cell pairs each two rooms (or a room and the hub, 0) share."""
+    out: dict[tuple[int, int], int] = {}
+    for a, b in ((rooms[:, :-1], rooms[:, 1:]), (rooms[:-1, :], rooms[1:, :])):
+        ok = (a >= 0) & (b >= 0) & (a != b)
+        pairs = np.sort(np.stack([a[ok], b[ok]], axis=1), axis=1)
+        keys, counts = np.unique(pairs, axis=0, return_counts=True)
+        for (x, y), n in zip(keys.tolist(), counts.tolist(), strict=True):
+            out[(x, y)] = out.get((x, y), 0) + n
+    return out
+
+
+def _reach_rooms(free: NDArray[np.bool_], rooms: NDArray[np.int32], cell_m: float
+                 ) -> NDArray[np.int32]:
+    """``rooms`` (0 the hub) with a way into each: a room gets one door, onto the
+    corridors, so a room that touches no corridor (it opens only into other rooms)
+    would be walled off and lost. For each group of such rooms, with the rooms it opens
+    into that do touch the corridors: when the way through them between two of those is
+    a shortcut of the corridors (at most ``_SHORTCUT`` of the way round, saving at least
+    ``CORRIDOR_MIN_M``: a ring's side, a corridor cut into rooms), the rooms on that way
+    go back to the corridors; otherwise each of its rooms joins the room with a door it
+    shares the longest border with (an inner room of a suite), and those behind them the
+    next round."""
+    rooms = rooms.copy()
+    min_saving, max_width = CORRIDOR_MIN_M / cell_m, CORRIDOR_MAX_M / cell_m
+    for _ in range(int(rooms.max()) + 1):
+        pairs = _room_pairs(np.where(free, rooms, -1))
+        adj: dict[int, set[int]] = {}
+        for x, y in pairs:
+            adj.setdefault(x, set()).add(y)
+            adj.setdefault(y, set()).add(x)
+        ids = sorted(int(r) for r in np.unique(rooms[free]) if r > 0)
+        nested = [r for r in ids if 0 not in adj.get(r, set())]
+        if not nested:
+            break
+        touching = [r for r in ids if 0 in adj.get(r, set())]
+        if not touching:
+            rooms[np.isin(rooms, nested)] = 0  # nothing opens onto corridors: corridor
+            break
+        cut: list[int] = []
+        for group in connected_parts(adj, set(nested)):
+            doors = sorted({y for x in group for y in adj[x] if y > 0 and y not in group})
+            cut = _shortcut(free, rooms, group, doors, min_saving, max_width)
+            if cut:
+                break
+        if cut:
+            rooms[np.isin(rooms, cut)] = 0
+            continue
+        # no shortcut: each room next to a room with a door joins it (the next round
+        # takes those behind them)
+        for r in nested:
+            into = [(pairs[(min(d, r), max(d, r))], -d) for d in touching if d in adj[r]]
+            if into:
+                rooms[rooms == r] = -max(into)[1]
+    return rooms
+
+
+def _shortcut(free: NDArray[np.bool_], rooms: NDArray[np.int32], group: set[int],
+              doors: list[int], min_saving: float, max_width: float) -> list[int]:
+    """The rooms on the best shortcut of the corridors through ``group`` between two
+    of ``doors`` (rooms that touch the corridors), or ``[]``."""
+    hub = free & (rooms == 0)
+    near = ndimage.binary_dilation(hub, _CROSS)
+    through = hub | np.isin(rooms, [*group, *doors])
+    best: tuple[float, list[int]] = (0.0, [])
+    for i, a in enumerate(doors):
+        sources = [(int(r), int(c)) for r, c in np.argwhere(hub & ndimage.binary_dilation(
+            rooms == a, _CROSS))]
+        round_ = bfs(hub, sources).dist
+        short = bfs(through, sources)
+        for b in doors[i + 1:]:
+            ends = hub & ndimage.binary_dilation(rooms == b, _CROSS) & near
+            d_short = short.dist[ends & (short.dist >= 0)]
+            if not len(d_short):
+                continue
+            d_round = round_[ends & (round_ >= 0)]
+            far = float(d_round.min()) if len(d_round) else math.inf
+            cut = float(d_short.min())
+            if far - cut >= min_saving and cut <= _SHORTCUT * far and far - cut > best[0]:
+                end = tuple(int(v) for v in np.argwhere(ends & (short.dist == cut))[0])
+                path = short.path_to((end[0], end[1]))
+                on = {int(rooms[c]) for c in path if rooms[c] > 0}
+                # a room with a door of its own stays a room unless it is as narrow as
+                # a corridor (an open-plan office the way runs through keeps its number)
+                keep = {r for r in on - group if not _narrow(rooms == r, max_width)}
+                if keep != on - group:
+                    best = (far - cut, sorted(on - keep))
+    return best[1]
+
+
+def _narrow(room: NDArray[np.bool_], max_width: float) -> bool:
+    """Whether ``room`` is nowhere wider than ``max_width`` cells."""
+    box = ndimage.find_objects(room.astype(np.int32))[0]
+    if box is None:
+        return True
+    inside = np.pad(room[box], 1)
+    return 2.0 * float(ndimage.distance_transform_edt(inside).max()) <= max_width
 
 
 def _seal(grid: _Grid) -> tuple[NDArray[np.int8], NDArray[np.bool_], dict[Cell, Cell], int]:

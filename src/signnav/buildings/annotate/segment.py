@@ -49,8 +49,8 @@ from scipy import ndimage
 from signnav.buildings.annotate.morphology import prune_spurs, skeleton, watershed
 
 __all__ = ["ENTRANCE_M", "FURNITURE_M2", "MAX_OPENING_M", "SLIVER_M", "Floor",
-           "Segmentation", "adjacency", "bridge", "clean_floor", "corridor_lines", "largest",
-           "regions", "segment", "structural_floor"]
+           "Segmentation", "adjacency", "bridge", "clean_floor", "connected_parts",
+           "corridor_lines", "largest", "regions", "segment", "structural_floor"]
 
 #: The outside comes in through openings wider than this (m), an entrance's width.
 ENTRANCE_M = 2.0
@@ -279,7 +279,7 @@ def _cut_off(adj: dict[int, dict[int, int]], core: int, removed: int) -> set[int
     return set(adj) - seen
 
 
-def _parts(adj: dict[int, dict[int, int]], keep: set[int]) -> list[set[int]]:
+def connected_parts(adj: Mapping[int, Iterable[int]], keep: set[int]) -> list[set[int]]:
     """The connected parts of the regions ``keep``."""
     seen: set[int] = set()
     out = []
@@ -331,7 +331,7 @@ def _connected(adj: dict[int, dict[int, int]], rooms: list[frozenset[int]]
     rooms = list(rooms)
     while True:
         taken = set().union(*rooms) if rooms else set()
-        parts = sorted(_parts(adj, set(adj) - taken), key=lambda p: (-len(p), min(p)))
+        parts = sorted(connected_parts(adj, set(adj) - taken), key=lambda p: (-len(p), min(p)))
         if len(parts) <= 1:
             return rooms
         path = bridge(adj, parts[0], set().union(*parts[1:]), taken)
@@ -378,7 +378,7 @@ def _classify(labels: NDArray[np.int32], dist: NDArray[np.float64], max_room: fl
     halls = set()
     for r, hang in hang_of.items():
         below = hang - {r}
-        kids = [float(area[sorted(p)].sum()) for p in _parts(live, below)]
+        kids = [float(area[sorted(p)].sum()) for p in connected_parts(live, below)]
         rooms_of_its_own = sum(k >= min_room for k in kids)
         if rooms_of_its_own >= 3 or sum(k >= hall_room for k in kids) >= 2 \
                 or (rooms_of_its_own and long(r)):
@@ -462,14 +462,14 @@ def _strips(lines: NDArray[np.bool_], radius: NDArray[np.float64], mask: NDArray
     return out
 
 
-def _opening(piece: NDArray[np.bool_], reach: NDArray[np.float64],
-             lines: NDArray[np.bool_], corridor: NDArray[np.bool_]) -> tuple[bool, float]:
-    """(whether ``piece`` runs on in the direction of the corridor line nearest its
+def _opening(ys: NDArray[np.intp], xs: NDArray[np.intp], fy: NDArray[np.intp],
+             fx: NDArray[np.intp], ly: NDArray[np.intp], lx: NDArray[np.intp]
+             ) -> tuple[bool, float]:
+    """(whether a piece runs on in the direction of the corridor line nearest its
     opening: the end of a corridor past its last line, not a room off its side; how wide
-    it opens onto the ``corridor`` pixels it touches, along that line, pixels)."""
-    ys, xs = np.nonzero(piece & ndimage.binary_dilation(corridor, _CROSS))
-    fy, fx = np.nonzero(piece & (reach >= reach[piece].max() - 0.5))
-    ly, lx = np.nonzero(lines)
+    it opens onto the corridor, along that line, pixels), from the piece's pixels on the
+    corridor (``ys``, ``xs``), its farthest pixels from it (``fy``, ``fx``) and the
+    corridor lines' pixels (``ly``, ``lx``)."""
     if not len(ys) or not len(fy) or len(ly) < 2:
         return False, 0.0
     cy, cx = ys.mean(), xs.mean()
@@ -518,8 +518,20 @@ def _wide_rooms(labels: NDArray[np.int32], dist: NDArray[np.float64],
     ids = np.arange(base + 1, base + 1 + int(keep.sum()))
     deep = np.asarray(ndimage.maximum(reach, new, ids)) if len(ids) else np.zeros(0)
     wide = {}
+    on_corridor = ndimage.binary_dilation(hub_px & (new == 0), _CROSS)
+    ly, lx = np.nonzero(lines)
+    boxes = ndimage.find_objects(new)
     for i, d in zip(ids.tolist(), np.atleast_1d(deep).tolist(), strict=True):
-        ahead, width = _opening(new == i, reach, lines, hub_px & (new == 0))
+        box = boxes[i - 1] if i - 1 < len(boxes) else None
+        if box is None:
+            wide[i] = (float(d), 0.0)
+            continue
+        piece = new[box] == i
+        ys, xs = np.nonzero(piece & on_corridor[box])
+        far = reach[box]
+        fy, fx = np.nonzero(piece & (far >= far[piece].max() - 0.5))
+        y0, x0 = box[0].start, box[1].start
+        ahead, width = _opening(ys + y0, xs + x0, fy + y0, fx + x0, ly, lx)
         wide[i] = (0.0 if ahead else float(d), width)
     # rooms of the first pass keep their regions; the hub is judged anew
     rooms2, hub2 = _classify(out, dist, max_room, min_room=min_room, fixed=tuple(rooms),

@@ -63,7 +63,8 @@ def read_plan(path: str | Path, *, pixel_m: float | None = None, threshold: int 
     metres a pixel, or ``None`` to estimate it); see the module's notes."""
     p = Path(path)
     if not p.is_file():
-        raise MapFormatError(f"{p}: no such floor-plan file")
+        raise MapFormatError(f"{p}: " + ("a folder, not a floor-plan file" if p.is_dir()
+                                          else "no such floor-plan file"))
     if pixel_m is not None and not pixel_m > 0:
         raise ConfigError(f"--pixel must be a positive size in metres, got {pixel_m:g}")
     if not 1 <= threshold <= 255:

@@ -1,8 +1,8 @@
 format: signnav-episodes/1
 map: "willow-odd-even"
 episodes:
-  - {start: [121,  75], goal: "148", command: "Navigate to room 148"}
-  - {start: [76,  30], goal: "133", command: "Take me to room 133"}
-  - {start: [93,  55], goal: "137", command: "Go to room 137"}
-  - {start: [121,  75], goal: "146", command: "Take me to room 146"}
-  - {start: [52,  42], goal: "108", command: "Navigate to room 108"}
+  - {start: [121,  75], goal: "143", command: "Navigate to room 143"}
+  - {start: [59,  20], goal: "124", command: "Take me to room 124"}
+  - {start: [87,  78], goal: "136", command: "Go to room 136"}
+  - {start: [121,  75], goal: "142", command: "Take me to room 142"}
+  - {start: [41,  125], goal: "108", command: "Navigate to room 108"}
