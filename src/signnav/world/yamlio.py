@@ -44,7 +44,7 @@ def open_image(path: str | Path, what: str = "map image") -> Any:
     decoded)."""
     import io
 
-    from PIL import Image
+    from PIL import Image, UnidentifiedImageError
 
     from signnav.errors import MapFormatError
 
@@ -54,7 +54,7 @@ def open_image(path: str | Path, what: str = "map image") -> Any:
     except Image.DecompressionBombError:
         raise MapFormatError(f"{path}: {what} has far too many pixels (a decompression "
                              f"bomb?); signnav reads at most {MAX_IMAGE_PIXELS}") from None
-    except Image.UnidentifiedImageError:
+    except UnidentifiedImageError:
         found = "an empty file" if not data else f"{len(data)} bytes starting {data[:8]!r}"
         raise MapFormatError(f"{path}: cannot read {what}: not an image Pillow knows "
                              f"(found {found})") from None
