@@ -55,9 +55,10 @@ def open_image(path: str | Path, what: str = "map image") -> Any:
         raise MapFormatError(f"{path}: {what} has far too many pixels (a decompression "
                              f"bomb?); signnav reads at most {MAX_IMAGE_PIXELS}") from None
     except UnidentifiedImageError:
-        found = "an empty file" if not data else f"{len(data)} bytes starting {data[:8]!r}"
-        raise MapFormatError(f"{path}: cannot read {what}: not an image Pillow knows "
-                             f"(found {found})") from None
+        found = "an empty file" if not data else f"{len(data)} bytes in no image format"
+        raise MapFormatError(f"{path}: cannot read {what}: found {found} Pillow reads "
+                             "(PNG, PGM, JPEG, ...)" if data else
+                             f"{path}: cannot read {what}: found {found}") from None
     except (OSError, ValueError, SyntaxError, EOFError) as exc:
         raise MapFormatError(f"{path}: cannot read {what} ({exc})") from None
     w, h = img.size
