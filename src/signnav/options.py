@@ -201,7 +201,7 @@ def _in_range(value: float, bounds: Mapping[str, float]) -> bool:
 def _check_range(name: str, value: Any, field: dataclasses.Field[Any], what: str) -> None:
     bounds = field.metadata.get("bounds") or {}
     if bounds and isinstance(value, int | float) and not isinstance(value, bool) \
-            and not _in_range(float(value), bounds):
+            and not _in_range(value, bounds):  # int against float: exact, no overflow
         of = f" of {what}" if what else ""
         raise ConfigError(f"option {name!r}{of} must be {_range_text(bounds)}, got {value!r}")
 
