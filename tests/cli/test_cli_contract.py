@@ -77,6 +77,7 @@ def base(root: Path) -> dict[str, Invocation]:
         "methods": Invocation(["methods"]),
         "backends": Invocation(["backends"]),
         "sensors": Invocation(["sensors"]),
+        "perceptions": Invocation(["perceptions"]),
         "map check": Invocation(["map", "check"], {"path": str(MAP)}),
         "map show": Invocation(["map", "show"], {"path": str(MAP)}),
         "map render": Invocation(["map", "render"], {"source": str(MAP)},
@@ -290,7 +291,9 @@ def test_every_command_that_writes_says_what_it_wrote(
 @pytest.mark.parametrize(("command", "registry"), [("methods", "signnav.policies:POLICIES"),
                                                    ("backends", "signnav.reasoning:REASONERS"),
                                                    ("sensors",
-                                                    "signnav.world.observation:SENSORS")])
+                                                    "signnav.world.observation:SENSORS"),
+                                                   ("perceptions",
+                                                    "signnav.perception:PERCEPTIONS")])
 def test_every_registered_plugin_is_listed_with_its_options(
         command: str, registry: str, capsys: pytest.CaptureFixture[str]) -> None:
     import importlib

@@ -2,9 +2,13 @@
 
 from __future__ import annotations
 
-import pytest
+import re
 
-from signnav.text.rooms import normalise_room, parse_room, room_key, room_matches
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from signnav.text.rooms import ID_PATTERN, normalise_room, parse_room, room_key, room_matches
 from signnav.text.signs import clause_for, parse_sign, rooms_named
 
 ROOMS = ["600", "600A", "600B", "600C", "6001", "601", "601A", "601B", "601Q", "602", "610",
@@ -36,6 +40,24 @@ def test_room_ids_parse_and_normalise() -> None:
 ])
 def test_one_matching_rule(label: str, goal: str, same: bool) -> None:
     assert room_matches(label, goal) is same
+
+
+@pytest.mark.parametrize(("text", "prefix", "number", "suffix"), [
+    ("B12-34", "B12", 34, ""), ("B-12", "B", 12, ""), ("AB12", "AB", 12, ""),
+    ("1-2-303", "1-2", 303, ""), ("C-4-210B", "C-4", 210, "B"), ("12", "", 12, ""),
+])
+def test_one_room_id_grammar(text: str, prefix: str, number: int, suffix: str) -> None:
+    # What running text finds as a room id (ID_PATTERN) is what parse_room reads.
+    assert re.fullmatch(ID_PATTERN, text)
+    r = parse_room(text)
+    assert (r.prefix, r.number, r.suffix) == (prefix, number, suffix)
+
+
+@given(st.from_regex(ID_PATTERN, fullmatch=True))
+@settings(max_examples=300, deadline=None)
+def test_every_id_the_pattern_finds_has_a_number(text: str) -> None:
+    if len(re.findall(r"\d+", text)[-1]) <= 15:  # longer: no number a float holds exactly
+        assert parse_room(text).number is not None
 
 
 # -- directions ----------------------------------------------------------------------------

@@ -34,7 +34,6 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Literal
 
 import numpy as np
-import yaml
 from pydantic import BaseModel, ConfigDict, Field
 
 from signnav.buildings.checks import check_building
@@ -53,7 +52,7 @@ from signnav.world.episodes import Episode, EpisodeSet
 from signnav.world.files import read_text
 from signnav.world.grid import GridMap, Label, MapDefaults, reach_mask
 from signnav.world.levels import Level, Link, MultiLevelMap
-from signnav.world.yamlio import YamlDoc, yaml_problem
+from signnav.world.yamlio import validate_yaml
 
 if TYPE_CHECKING:
     from signnav.buildings.generalisation import SuiteEntry
@@ -140,11 +139,7 @@ class MultiFloorRecipe(_Strict):
 
 
 def loads_multifloor_recipe(text: str, *, source: str = "<string>") -> MultiFloorRecipe:
-    try:
-        doc = YamlDoc(text, source)
-    except yaml.YAMLError as exc:
-        raise ConfigError(yaml_problem(exc, source)) from None
-    return doc.validate(MultiFloorRecipe, ConfigError)
+    return validate_yaml(text, MultiFloorRecipe, ConfigError, source)
 
 
 def load_multifloor_recipe(path: str | Path) -> MultiFloorRecipe:

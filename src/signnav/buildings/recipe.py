@@ -10,7 +10,6 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Any, Literal
 
-import yaml
 from pydantic import BaseModel, ConfigDict, Field
 
 from signnav.buildings.catalog import Group
@@ -20,7 +19,7 @@ from signnav.buildings.numbering import Anomaly, NumberingBlock, Scheme
 from signnav.errors import ConfigError
 from signnav.text.signs import SignStyle
 from signnav.world.files import read_text
-from signnav.world.yamlio import YamlDoc, yaml_problem
+from signnav.world.yamlio import validate_yaml
 
 __all__ = ["FORMAT", "Recipe", "load_recipe", "loads_recipe"]
 
@@ -103,11 +102,7 @@ class Recipe(_Strict):
 
 
 def loads_recipe(text: str, *, source: str = "<string>") -> Recipe:
-    try:
-        doc = YamlDoc(text, source)
-    except yaml.YAMLError as exc:
-        raise ConfigError(yaml_problem(exc, source)) from None
-    return doc.validate(Recipe, ConfigError)
+    return validate_yaml(text, Recipe, ConfigError, source)
 
 
 def load_recipe(path: str | Path) -> Recipe:

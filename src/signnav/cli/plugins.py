@@ -77,3 +77,11 @@ def sensors(as_json: JSON = False) -> None:
     from signnav.world.observation import SENSORS
 
     _show(SENSORS, as_json)
+
+
+@app.command("perceptions")
+def perceptions(as_json: JSON = False) -> None:
+    """List what the agent may make of its camera frames (--perception NAME:KEY=VALUE...)."""
+    from signnav.perception import PERCEPTIONS
+
+    _show(PERCEPTIONS, as_json)

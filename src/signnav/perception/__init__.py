@@ -15,17 +15,20 @@ observation the policy sees.
 from __future__ import annotations
 
 import logging
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any, Literal, Protocol
 
 from signnav.agent.memory import AgentMemory
 from signnav.errors import ConfigError
+from signnav.options import option
 from signnav.perception.engines import ENGINES, make_engine
 from signnav.perception.reader import PlateReader, Reading
-from signnav.registry import split_spec
+from signnav.registry import Registry
 
 __all__ = [
+    "PERCEPTIONS",
+    "OcrOptions",
     "OcrPerception",
     "Perception",
     "PerceptionSpec",
@@ -48,24 +51,38 @@ class PerceptionSpec:
         return "truth" if self.kind == "truth" else f"ocr:engine={self.engine}"
 
 
+@dataclass(frozen=True, slots=True, kw_only=True)
+class OcrOptions:
+    """Options of ``ocr``.
+
+    Attributes:
+        engine: The OCR engine that reads the frames (:data:`~signnav.perception.engines.ENGINES`).
+    """
+
+    engine: str = option("rapidocr", doc="the OCR engine that reads the frames")
+
+
+def _ocr(options: OcrOptions) -> PerceptionSpec:
+    ENGINES.get(options.engine)  # an unknown engine lists the valid ones
+    return PerceptionSpec(kind="ocr", engine=options.engine)
+
+
+#: What the agent makes of its camera frames, one registration each (``--perception``).
+PERCEPTIONS: Registry[Callable[[Any], PerceptionSpec]] = Registry("perception")
+PERCEPTIONS.add("truth", lambda options: PerceptionSpec(),
+                summary="the labels the simulator hands over, exact (the default)")
+PERCEPTIONS.add("ocr", _ocr, config=OcrOptions,
+                summary="the camera frames read by an OCR engine; needs --sensor camera")
+
+
 def parse_perception(spec: str | PerceptionSpec | None) -> PerceptionSpec:
     """``truth``, ``ocr`` or ``ocr:engine=NAME`` as a :class:`PerceptionSpec`."""
     if spec is None:
         return PerceptionSpec()
     if isinstance(spec, PerceptionSpec):
         return spec
-    name, options = split_spec(str(spec).strip(), "perception option")
-    if name == "truth" and not options:
-        return PerceptionSpec()
-    if name != "ocr":
-        raise ConfigError(f"perception must be 'truth' or 'ocr[:engine=NAME]', got {spec!r}")
-    unknown = sorted(set(options) - {"engine"})
-    if unknown:
-        raise ConfigError(f"unknown perception option {unknown[0]!r}; ocr takes engine="
-                          f"{'|'.join(ENGINES.names())}")
-    engine = str(options.get("engine", "rapidocr"))
-    ENGINES.get(engine)  # an unknown engine lists the valid ones
-    return PerceptionSpec(kind="ocr", engine=engine)
+    parsed = PERCEPTIONS.parse(str(spec).strip())
+    return PERCEPTIONS.get(parsed.name)(parsed.config)
 
 
 class Perception(Protocol):

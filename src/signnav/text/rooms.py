@@ -32,11 +32,15 @@ __all__ = [
 DASHES = str.maketrans({"\u2013": "-", "\u2014": "-", "\u2012": "-", "\u2212": "-",
                         "\u2010": "-", "\u2011": "-"})
 _SPACE = re.compile(r"\s+")
-#: A room id in running text (unanchored): the same language as ``_ROOM``, any case.
-ID_PATTERN = r"(?:[A-Za-z]{1,3}-?)?\d+(?:-\d+)*[A-Za-z]?"
-_ROOM = re.compile(
-    r"^(?:(?P<lp>[A-Z]{1,3})-?|(?P<dp>\d+(?:-\d+)*)-)?(?P<number>\d+)(?P<suffix>[A-Z]?)$"
-)
+# The room-id grammar, written once: an optional prefix (up to three letters, a dash
+# optional, then any groups of digits each ending in a dash: ``B-``, ``B12-``, ``45-``,
+# ``1-2-``), the room's number, and an optional letter (``641A``).
+_PREFIX = r"(?:[A-Za-z]{1,3}-?)?(?:\d+-)*"
+_NUMBER = r"\d+"
+_SUFFIX = r"[A-Za-z]?"
+#: A room id in running text (unanchored), any case: the grammar :func:`parse_room` reads.
+ID_PATTERN = _PREFIX + _NUMBER + _SUFFIX
+_ROOM = re.compile(rf"^(?P<prefix>{_PREFIX})(?P<number>{_NUMBER})(?P<suffix>{_SUFFIX})$")
 _LAST = 1 << 30  # sort position of ids without a number
 
 
@@ -92,7 +96,7 @@ def parse_room(text: str) -> RoomId:
     m = _ROOM.match(t)
     if m is None or len(m.group("number")) > 15:  # longer: no number a float holds exactly
         return RoomId(t, "", None, "")
-    prefix = m.group("lp") or m.group("dp") or ""
+    prefix = m.group("prefix").removesuffix("-")
     return RoomId(t, prefix, int(m.group("number")), m.group("suffix"))
 
 

@@ -21,7 +21,8 @@ from signnav.errors import SignnavError
 from signnav.world.files import MAX_CELLS, MAX_IMAGE_BYTES, check_cells, read_bytes, read_text
 
 __all__ = ["MAX_IMAGE_PIXELS", "MAX_YAML_DEPTH", "CellPair", "YamlDoc", "YamlRefused",
-           "describe_validation_error", "open_image", "read_text", "safe_load", "yaml_problem"]
+           "describe_validation_error", "open_image", "read_text", "safe_load", "validate_yaml",
+           "yaml_problem"]
 
 #: A cell in a file: ``[row, col]``, two whole numbers.
 CellPair = Annotated[list[StrictInt], Field(min_length=2, max_length=2)]
@@ -231,6 +232,17 @@ class YamlDoc:
                 break
             node = child
         return int(node.start_mark.line) + 1
+
+
+def validate_yaml(text: str, model: type[_Model], error: type[SignnavError],
+                  source: str) -> _Model:
+    """``text`` parsed as a :class:`YamlDoc` and validated as ``model``; a refusal of
+    either is ``error`` in one line naming ``source``."""
+    try:
+        doc = YamlDoc(text, source)
+    except yaml.YAMLError as exc:
+        raise error(yaml_problem(exc, source)) from None
+    return doc.validate(model, error)
 
 
 def _key(part: int | str) -> str:
