@@ -37,6 +37,7 @@ from functools import lru_cache
 from typing import Literal, get_args
 
 from signnav.text.rooms import DASHES, ID_PATTERN, RoomId, bare_id, parse_room, room_key
+from signnav.vocabulary import DIRECTIONS, STEPS, Direction
 
 __all__ = [
     "DIRECTIONS",
@@ -56,13 +57,9 @@ __all__ = [
     "rooms_named",
 ]
 
-Direction = Literal["up", "down", "left", "right"]
+#: Where a sign sends one: a direction (:mod:`signnav.vocabulary`), or straight ahead.
 Heading = Literal["up", "down", "left", "right", "ahead"]
 SignStyle = Literal["words", "short", "arrows", "compass", "unicode", "compound", "prefix"]
-DIRECTIONS: tuple[Direction, ...] = get_args(Direction)
-#: One step each way in the map frame, (d_row, d_col): up is towards row 0.
-STEPS: dict[Direction, tuple[int, int]] = {"up": (-1, 0), "down": (1, 0), "left": (0, -1),
-                                           "right": (0, 1)}
 SIGN_STYLES: tuple[SignStyle, ...] = get_args(SignStyle)
 
 # -- reading ---------------------------------------------------------------------------------
