@@ -193,6 +193,8 @@ def _range_text(bounds: Mapping[str, float]) -> str:
 
 
 def _in_range(value: float, bounds: Mapping[str, float]) -> bool:
+    # Compared as the number it is (Python compares an int with a float exactly): a
+    # whole number too large for a float is still in or out of range, never an error.
     tests = {"gt": value > bounds.get("gt", -math.inf), "ge": value >= bounds.get("ge", -math.inf),
              "lt": value < bounds.get("lt", math.inf), "le": value <= bounds.get("le", math.inf)}
     return all(tests[k] for k in bounds)
@@ -201,9 +203,10 @@ def _in_range(value: float, bounds: Mapping[str, float]) -> bool:
 def _check_range(name: str, value: Any, field: dataclasses.Field[Any], what: str) -> None:
     bounds = field.metadata.get("bounds") or {}
     if bounds and isinstance(value, int | float) and not isinstance(value, bool) \
-            and not _in_range(float(value), bounds):
+            and not _in_range(value, bounds):
         of = f" of {what}" if what else ""
-        raise ConfigError(f"option {name!r}{of} must be {_range_text(bounds)}, got {value!r}")
+        raise ConfigError(f"option {name!r}{of} must be {_range_text(bounds)}, "
+                          f"got {_show(value)}")
 
 
 def check_fields(config: Any, what: str = "") -> None:
