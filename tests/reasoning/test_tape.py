@@ -22,7 +22,8 @@ def test_a_region_answer_survives_json_whole() -> None:
     full = RegionPrediction(
         region="left", reasoning="r", pattern="numbers increase to the left", target=(3, 4),
         evidence="sign", signs=(SignReading(cell=(1, 2), direction="up", then="left",
-                                            rooms="601-609", other_blocks=True),),
+                                            rooms="601-609", other_blocks=True,
+                                            superseded=True),),
         pattern_target=(2.5, -1.25), nearest_room=((5, 6), 3.5),
         elsewhere=((7, 8), (9, 10)), confidence=0.75)
     bare = RegionPrediction(region="down", reasoning="", pattern="")

@@ -113,7 +113,8 @@ def region_from_json(d: dict[str, Any]) -> RegionPrediction:
         signs=tuple(SignReading(cell=_cell(s["cell"]), direction=_region(s["direction"]),
                                 then=_region(s.get("then"), optional=True),
                                 rooms=str(s.get("rooms", "")),
-                                other_blocks=bool(s.get("other_blocks", False)))
+                                other_blocks=bool(s.get("other_blocks", False)),
+                                superseded=bool(s.get("superseded", False)))
                     for s in d.get("signs", [])),
         pattern_target=(_unnum(pt[0]), _unnum(pt[1])) if pt is not None else None,
         nearest_room=(_cell(near[0]), _unnum(near[1])) if near is not None else None,
