@@ -47,9 +47,10 @@ def test_hosts_that_are_hosts_are_taken(host: str, tmp_path: Path) -> None:
     load_config(config(tmp_path, "    host: localhost", f"    host: '{host}'"))
 
 
-def test_a_huge_view_is_the_window_that_sees_the_whole_map(tmp_path: Path,
-                                                         capsys: pytest.CaptureFixture[str]
-                                                         ) -> None:
+def test_a_huge_view_is_the_window_that_sees_the_whole_map(
+        tmp_path: Path, capsys: pytest.CaptureFixture[str], monkeypatch: pytest.MonkeyPatch
+) -> None:
+    monkeypatch.chdir(tmp_path)  # the deployment's log is written where it runs
     path = config(tmp_path, "  sensor: window", "  sensor: window\n  view: 100001")
     ran = cli(capsys, "deploy", "--config", str(path), "--goal", "Go to room 10", "--json")
     assert ran.code == 0, ran.err
