@@ -17,14 +17,14 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy import ndimage
 
-from signnav.buildings.signs import RoomDistances, shortening_directions
+from signnav.buildings.signs import RoomDistances
 from signnav.errors import SignnavError
 from signnav.planning.bfs import bfs_distances
 from signnav.planning.levels import level_distances
 from signnav.text.signs import SignClause, parse_sign, rooms_named
 from signnav.vocabulary import STEPS
 from signnav.world.cells import Cell, CellKind
-from signnav.world.grid import GridMap, reach_mask
+from signnav.world.grid import GridMap, reach_groups, reach_mask
 from signnav.world.levels import LevelCell, MultiLevelMap
 
 __all__ = ["BuildingCheckError", "FloorReport", "LevelsReport", "check_building", "check_floor",
@@ -44,8 +44,12 @@ def check_reachable(grid_map: GridMap, start: Cell | None = None) -> list[str]:
         return [f"start {list(start)} is not a free cell"]
     reached = bfs_distances(grid_map.free, [start]) >= 0
     problems = []
-    for room, cells in grid_map.rooms.items():
-        if not (reach_mask(grid_map.free, list(cells)) & reached).any():
+    rooms = grid_map.rooms
+    reach, bounds = reach_groups(grid_map.free, list(rooms.values()))
+    hit = np.zeros(len(reach) + 1, dtype=np.int64)
+    np.cumsum(reached.ravel()[reach], out=hit[1:])
+    for (room, cells), lo, hi in zip(rooms.items(), bounds[:-1], bounds[1:], strict=True):
+        if hit[hi] == hit[lo]:  # no cell that reaches the room is reached
             problems.append(f"room {room} at {list(cells[0])} cannot be reached from {list(start)}")
     for cell in grid_map.signs:
         if not reached[cell]:
@@ -78,14 +82,15 @@ def check_signs(grid_map: GridMap, distances: RoomDistances | None = None) -> li
             if not listed:
                 problems.append(f"{where} names rooms the map lacks: "
                                 f"{', '.join(spec.text for spec in cl.rooms)}")
+            site = distances.at(cell)
             for room in listed:
-                field = distances(room)
-                good = shortening_directions(field, cell)
+                good = site.shortening(room)
                 if cl.direction == "ahead" and good:
                     continue  # which way is ahead depends on the reader's side
                 if cl.direction not in good:
                     wrong.append(f"{where} sends room {room} {cl.direction}, which does "
-                                 f"not shorten the path ({field[cell]:g} steps from here)")
+                                 f"not shorten the path ({site.distance(room):g} steps from "
+                                 "here)")
                 if not _lies(cl, cell, rooms[room]):
                     wrong.append(f"{where} says room {room} lies {cl.then}, which it "
                                  f"does not")
@@ -105,9 +110,12 @@ def _lies(clause: SignClause, sign: Cell, cells: Sequence[Cell]) -> bool:
     return offset < 0 if clause.then in ("up", "left") else offset > 0
 
 
-def check_building(grid_map: GridMap) -> None:
-    """Raise :class:`BuildingCheckError` listing every problem, if there are any."""
-    problems = check_reachable(grid_map) + check_signs(grid_map)
+def check_building(grid_map: GridMap, distances: RoomDistances | None = None) -> None:
+    """Raise :class:`BuildingCheckError` listing every problem, if there are any.
+
+    ``distances``: the map's room distances when the caller has them already (the
+    generator does: it wrote the signs with them)."""
+    problems = check_reachable(grid_map) + check_signs(grid_map, distances)
     if problems:
         more = f" (and {len(problems) - 5} more)" if len(problems) > 5 else ""
         raise BuildingCheckError(f"map {grid_map.name!r} fails its checks: "
@@ -125,8 +133,8 @@ def room_floors(grid_map: GridMap, start: Cell | None = None) -> NDArray[np.int3
     free = grid_map.free
     reached = bfs_distances(free, [start]) >= 0 if start is not None and free[start] \
         else np.zeros(free.shape, dtype=bool)
-    parts, _n = ndimage.label(free & ~reached, _CROSS)
-    out = np.zeros(free.shape, dtype=np.int32)
+    parts, n = ndimage.label(free & ~reached, _CROSS)
+    owner = np.zeros(n + 1, dtype=np.int32)  # the room of each floor part; 0: none
     rows, cols = free.shape
     for k, cells in enumerate(grid_map.rooms.values(), start=1):
         for r, c in cells:
@@ -134,9 +142,11 @@ def room_floors(grid_map: GridMap, start: Cell | None = None) -> NDArray[np.int3
                 continue
             for dr, dc in STEPS.values():
                 rr, cc = r + dr, c + dc
-                if 0 <= rr < rows and 0 <= cc < cols and parts[rr, cc] > 0:
-                    out[(parts == parts[rr, cc]) & (out == 0)] = k
-    return out
+                if 0 <= rr < rows and 0 <= cc < cols and parts[rr, cc] > 0 and \
+                        not owner[parts[rr, cc]]:
+                    owner[parts[rr, cc]] = k  # the first room whose door opens onto it
+    result: NDArray[np.int32] = owner[parts]
+    return result
 
 
 @dataclass(frozen=True, slots=True)

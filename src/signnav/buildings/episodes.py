@@ -14,7 +14,7 @@ from signnav.errors import ConfigError
 from signnav.planning.bfs import bfs_distances
 from signnav.world.cells import Cell
 from signnav.world.episodes import Episode, EpisodeSet
-from signnav.world.grid import GridMap, reach_mask
+from signnav.world.grid import GridMap, reach_groups
 
 __all__ = ["diameter", "draw_episodes"]
 
@@ -49,7 +49,8 @@ def draw_episodes(grid_map: GridMap, plan: Plan, *, count: int, seed: int,
     corridor_cells = [(int(r), int(c)) for r, c in np.argwhere(corridor)]
     landmarks = [c for c in (start0, *plan.sign_sites, *plan.starts) if free[c] and reach[c]]
     rooms = sorted(grid_map.rooms)
-    masks = {room: reach_mask(free, list(grid_map.rooms[room])) for room in rooms}
+    room_reach, bounds = reach_groups(free, [grid_map.rooms[room] for room in rooms])
+    has = bounds[1:] > bounds[:-1]
     prefixed = all("-" in r for r in rooms)
     used: set[str] = set()
     episodes: list[Episode] = []
@@ -63,15 +64,13 @@ def draw_episodes(grid_map: GridMap, plan: Plan, *, count: int, seed: int,
             start = landmarks[int(rng.integers(len(landmarks)))]
         else:
             start = corridor_cells[int(rng.integers(len(corridor_cells)))]
-        dist = bfs_distances(free, [start])
-        far = []
-        for room in rooms:
-            if room in used:
-                continue
-            d = dist[masks[room]]
-            d = d[d >= 0]
-            if len(d) and d.min() >= min_len:
-                far.append(room)
+        d = bfs_distances(free, [start]).ravel()[room_reach].astype(np.float64)
+        d[d < 0] = np.inf
+        nearest = np.full(len(rooms), np.inf)  # each room's path length from the start
+        if has.any():
+            nearest[has] = np.minimum.reduceat(d, bounds[:-1][has])
+        far = [room for room, n in zip(rooms, nearest, strict=True)
+               if room not in used and np.isfinite(n) and n >= min_len]
         if not far:
             continue
         goal = far[int(rng.integers(len(far)))]

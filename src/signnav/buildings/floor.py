@@ -88,6 +88,15 @@ def _line_side(kinds: NDArray[np.int8], index: int, seg: Segment, side: Literal[
     slots: list[RoomSlot] = []
     x = a0
     wmin, wmax = style.width
+    # How many wall cells run outward from the line at each position along it, counted
+    # up to the deepest room's block (depth, its back wall, and the line itself): a room
+    # of depth d fits at [x, x + w) when the runs from x - 1 to x + w are all >= d + 2.
+    # Rooms placed on this side only ever change runs behind the next one's block.
+    reach = min(style.depth + 2, line + 1 if out < 0 else n_across - line)
+    slab = grid[line - reach + 1:line + 1][::-1] if out < 0 else grid[line:line + reach]
+    walls = np.cumprod(slab == CellKind.WALL, axis=0).sum(axis=0)
+    # The deepest room the map's edge leaves room for (its back wall inside the grid).
+    edge = line - 1 if out < 0 else n_across - line - 2
     while x < a1:
         w = int(rng.integers(wmin, wmax + 1))
         if style.depth == 0:
@@ -102,19 +111,17 @@ def _line_side(kinds: NDArray[np.int8], index: int, seg: Segment, side: Literal[
         if w < wmin:
             break
         placed = False
-        for d in range(style.depth, style.min_depth - 1, -1):
-            lo, hi = (line - d - 1, line) if out < 0 else (line, line + d + 1)
-            if lo < 0 or hi >= n_across or x - 1 < 0 or x + w >= n_along:
-                continue
-            block = grid[lo:hi + 1, x - 1:x + w + 1]
-            if (block == CellKind.WALL).all():
+        if x - 1 >= 0 and x + w < n_along:
+            # The deepest room that fits: every block is all wall up to its depth.
+            d = min(style.depth, edge, int(walls[x - 1:x + w + 1].min()) - 2)
+            if d >= style.min_depth:
+                lo, hi = (line - d - 1, line) if out < 0 else (line, line + d + 1)
                 ilo, ihi = (lo + 1, line) if out < 0 else (line + 1, hi)
                 grid[ilo:ihi, x:x + w] = CellKind.FREE
                 door = x + w // 2
                 grid[line, door] = CellKind.DOOR
                 slots.append(_slot(seg, index, side, line, door, forward))
                 placed = True
-                break
         x = x + w + 1 if placed else x + 1
     return slots
 

@@ -22,7 +22,7 @@ from signnav.buildings.layouts import LAYOUTS, Plan
 from signnav.buildings.noise import apply_noise
 from signnav.buildings.numbering import number_rooms
 from signnav.buildings.recipe import Recipe
-from signnav.buildings.signs import RoomDistances, compose_sign, shortening_directions
+from signnav.buildings.signs import RoomDistances, compose_sign
 from signnav.errors import ConfigError
 from signnav.text.signs import SignStyle, parse_sign, rooms_named
 from signnav.world.cells import Cell, CellKind
@@ -88,7 +88,7 @@ def generate_map(recipe: Recipe) -> tuple[GridMap, Plan]:
                              start=plan.lobby),
         meta=meta,
     )
-    check_building(grid_map)
+    check_building(grid_map, distances)
     return grid_map, plan
 
 
@@ -131,7 +131,7 @@ def _misleads(text: str, cell: Cell, distances: RoomDistances, rooms: list[str])
     """Whether ``text`` at ``cell`` sends some room a way that does not shorten its path."""
     for clause in parse_sign(text):
         for room in rooms_named(clause, rooms):
-            if clause.direction not in shortening_directions(distances(room), cell):
+            if clause.direction not in distances.at(cell).shortening(room):
                 return True
     return False
 

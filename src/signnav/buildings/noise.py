@@ -9,6 +9,7 @@ pass reopens the clean floor's shortest path to any room the noise cut off.
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Iterable
 from dataclasses import dataclass
 
@@ -18,7 +19,7 @@ from scipy import ndimage
 
 from signnav.planning.bfs import bfs, bfs_distances
 from signnav.world.cells import DELTAS, Cell, CellKind
-from signnav.world.grid import reach_mask
+from signnav.world.grid import reach_groups
 
 __all__ = ["NoiseModel", "apply_noise"]
 
@@ -56,8 +57,7 @@ def apply_noise(kinds: NDArray[np.int8], model: NoiseModel, rng: np.random.Gener
     for r, c in protect:
         keep[max(0, r - 1):r + 2, max(0, c - 1):c + 2] = True
     keep |= clean == CellKind.DOOR
-    for cells in rooms.values():
-        keep |= reach_mask(clean == CellKind.FREE, cells)
+    keep.ravel()[reach_groups(clean == CellKind.FREE, list(rooms.values()))[0]] = True
 
     # ragged edges: walls bulge into free space and free space bites into walls
     wall_edge, free_edge = _boundary(out)
@@ -117,18 +117,19 @@ def _repair(out: NDArray[np.int8], clean: NDArray[np.int8], rooms: dict[str, lis
     """Reopen the clean shortest path to every room the noise cut off from ``start``."""
     clean_free = clean == CellKind.FREE
     clean_bfs = None
+    reach, bounds = reach_groups(clean_free, list(rooms.values()))
     reached = bfs_distances(out == CellKind.FREE, [start]) >= 0
-    for cells in rooms.values():
-        if (reach_mask(clean_free, cells) & reached).any():
+    for lo, hi in itertools.pairwise(bounds):
+        goal = np.unique(reach[lo:hi])  # flat, in row-major order
+        if reached.ravel()[goal].any():
             continue
         if clean_bfs is None:
             clean_bfs = bfs(clean_free, [start])
-        goal = reach_mask(clean_free, cells)
-        dist = np.where(goal, clean_bfs.dist, -1)
+        dist = clean_bfs.dist.ravel()[goal]
         if (dist < 0).all():
             continue
-        best = np.unravel_index(np.where(dist >= 0, dist, np.iinfo(np.int32).max).argmin(),
-                                dist.shape)
-        for cell in clean_bfs.path_to((int(best[0]), int(best[1]))):
+        # the nearest, the first in row-major order among equally near ones
+        best = int(goal[np.where(dist >= 0, dist, np.iinfo(np.int32).max).argmin()])
+        for cell in clean_bfs.path_to(divmod(best, clean.shape[1])):
             out[cell] = CellKind.FREE
         reached = bfs_distances(out == CellKind.FREE, [start]) >= 0

@@ -18,9 +18,8 @@ from collections.abc import Mapping, Sequence
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.sparse import csr_matrix
-from scipy.sparse.csgraph import shortest_path
 
+from signnav.planning.bfs import Waves
 from signnav.text.rooms import bare_id, room_key
 from signnav.text.signs import (
     SignStyle,
@@ -31,81 +30,120 @@ from signnav.text.signs import (
 )
 from signnav.vocabulary import DIRECTIONS, STEPS, Direction
 from signnav.world.cells import Cell
-from signnav.world.grid import reach_mask
+from signnav.world.grid import reach_groups
 
 __all__ = [
     "RoomDistances",
+    "SignSite",
     "compose_sign",
     "prefix_blocks",
-    "shortening_directions",
     "sign_groups",
     "then_heading",
     "write_sign",
 ]
 
 class RoomDistances:
-    """Path length to each room from every cell (``inf`` where unreachable).
+    """Path lengths to the rooms of a building, read at the cells where signs stand.
 
-    One breadth-first search per room over the free cells (scipy's C implementation),
-    started from the free cells that reach the room (see :func:`reach_mask`).
+    A sign needs, for each room, the path length from its own cell, which first steps
+    shorten the path, and how far each of them keeps shortening it in a straight line.
+    All of that comes from one breadth-first search from the sign's cell
+    (:class:`SignSite`), so the cost is (sign cells) x (the grid), not (rooms) x (the
+    grid): a campus has thousands of rooms and a few dozen signs.
     """
 
     def __init__(self, free: NDArray[np.bool_], rooms: Mapping[str, Sequence[Cell]]) -> None:
         self.free = free
         self.rooms = rooms
-        self._fields: dict[str, NDArray[np.float64]] = {}
-        _rows, _cols = free.shape
-        index = np.full(free.shape, -1, dtype=np.int64)
-        cells = np.flatnonzero(free)
-        index.ravel()[cells] = np.arange(len(cells))
-        edges = []
-        for a, b in ((index[:, :-1], index[:, 1:]), (index[:-1, :], index[1:, :])):
-            ok = (a >= 0) & (b >= 0)
-            edges.append(np.stack([a[ok], b[ok]]))
-        e = np.concatenate(edges, axis=1)
-        n = len(cells)
-        self._graph = csr_matrix((np.ones(e.shape[1]), (e[0], e[1])), shape=(n, n))
-        self._index = index
+        self._slot = {room: i for i, room in enumerate(rooms)}
+        reach, self._bounds = reach_groups(free, [rooms[r] for r in rooms])
+        cols = free.shape[1]
+        #: The cells that reach each room, as flat indices of the grid padded with one
+        #: cell all round (what :class:`~signnav.planning.bfs.Waves` indexes).
+        self._reach = (reach // cols + 1) * (cols + 2) + reach % cols + 1
+        self._sites: dict[Cell, SignSite] = {}
 
-    def __call__(self, room: str) -> NDArray[np.float64]:
-        field = self._fields.get(room)
-        if field is None:
-            mask = reach_mask(self.free, list(self.rooms[room]))
-            src = self._index[mask]
-            field = np.full(self.free.shape, np.inf)
-            if len(src):
-                d = shortest_path(self._graph, directed=False, unweighted=True, indices=src)
-                field[self.free] = np.atleast_2d(d).min(axis=0)
-            self._fields[room] = field
-        return field
+    def at(self, cell: Cell) -> SignSite:
+        """What a sign at ``cell`` needs to know of every room (searched once a cell)."""
+        site = self._sites.get(cell)
+        if site is None:
+            site = self._sites[cell] = SignSite(self, cell)
+        return site
 
 
-def _step(cell: Cell, d: Direction) -> Cell:
-    dr, dc = STEPS[d]
-    return (cell[0] + dr, cell[1] + dc)
+class SignSite:
+    """Every room's path length from one cell, and the straight runs toward it.
 
+    A first step ``d`` from the cell shortens the path to a room, and keeps shortening
+    it for ``k`` steps in a straight line, exactly when the ``k``-th cell along ``d`` lies
+    on a shortest path from the cell to one of the room's nearest cells. The cells whose
+    shortest paths from the cell can pass the ``k``-th cell along ``d`` are that cell's
+    descendants in the breadth-first search, and those sets shrink as ``k`` grows; so one
+    pass over the search's waves gives every cell the longest straight run along each
+    direction that a shortest path to it can start with, and a room's run is the longest
+    over its nearest cells.
+    """
 
-def shortening_directions(field: NDArray[np.float64], cell: Cell) -> list[Direction]:
-    """Directions whose first step from ``cell`` shortens the path (per ``field``)."""
-    here = field[cell]
-    rows, cols = field.shape
-    out: list[Direction] = []
-    for d in DIRECTIONS:
-        r, c = _step(cell, d)
-        if 0 <= r < rows and 0 <= c < cols and field[r, c] < here:
-            out.append(d)
-    return out
+    def __init__(self, distances: RoomDistances, cell: Cell) -> None:
+        free = distances.free
+        rows, cols = free.shape
+        waves = Waves(free, [cell])
+        lines: list[list[int]] = []  # the free straight line from the cell, each way
+        for d in DIRECTIONS:
+            dr, dc = STEPS[d]
+            line: list[int] = []
+            r, c = cell[0] + dr, cell[1] + dc
+            while 0 <= r < rows and 0 <= c < cols and free[r, c]:
+                line.append(waves.flat((r, c)))
+                r, c = r + dr, c + dc
+            lines.append(line)
+        # runs[j, i]: the longest straight run along the j-th direction that a shortest
+        # path from the cell to (padded flat) cell i starts with; 0 for none.
+        runs = np.zeros((len(DIRECTIONS), waves.dist.size),
+                        dtype=np.uint16 if max(rows, cols) < 2**16 else np.int32)
+        dist = waves.dist
+        for k, front in waves:
+            if k == 0:
+                continue
+            nbrs = front[:, None] + waves.offsets  # (cells, 4)
+            got = runs[:, nbrs]  # (directions, cells, neighbours)
+            got[:, dist[nbrs] != k - 1] = 0  # only the wave before leads here
+            runs[:, front] = got.max(axis=2)
+            for j, line in enumerate(lines):
+                if k <= len(line):
+                    runs[j, line[k - 1]] = k
+        self.cell = cell
+        self._slot = distances._slot
+        bounds, reach = distances._bounds, distances._reach
+        d_reach = dist[reach].astype(np.float64)
+        d_reach[d_reach < 0] = np.inf
+        n = len(bounds) - 1
+        self._dist = np.full(n, np.inf)
+        self._runs = np.zeros((len(DIRECTIONS), n), dtype=np.int64)
+        has = bounds[1:] > bounds[:-1]
+        if has.any():
+            starts = bounds[:-1][has]
+            self._dist[has] = np.minimum.reduceat(d_reach, starts)
+            nearest = d_reach == np.repeat(self._dist, bounds[1:] - bounds[:-1])
+            for j in range(len(DIRECTIONS)):
+                run = np.where(nearest, runs[j, reach], 0).astype(np.int64)
+                self._runs[j, has] = np.maximum.reduceat(run, starts)
 
+    def distance(self, room: str) -> float:
+        """The path length from the cell to ``room`` (``inf`` where it cannot be reached)."""
+        return float(self._dist[self._slot[room]])
 
-def _straight_run(field: NDArray[np.float64], cell: Cell, d: Direction) -> int:
-    """How many steps in ``d`` from ``cell`` each shorten the path."""
-    rows, cols = field.shape
-    n, cur = 0, cell
-    while True:
-        nxt = _step(cur, d)
-        if not (0 <= nxt[0] < rows and 0 <= nxt[1] < cols) or not field[nxt] < field[cur]:
-            return n
-        n, cur = n + 1, nxt
+    def runs(self, room: str) -> dict[Direction, int]:
+        """For each direction whose first step shortens the path to ``room``, how many
+        steps along it in a straight line each shorten it (in the order of
+        :data:`DIRECTIONS`)."""
+        i = self._slot[room]
+        return {d: int(self._runs[j, i]) for j, d in enumerate(DIRECTIONS)
+                if self._runs[j, i] > 0}
+
+    def shortening(self, room: str) -> list[Direction]:
+        """Directions whose first step from the cell shortens the path to ``room``."""
+        return list(self.runs(room))
 
 
 def compose_sign(distances: RoomDistances, cell: Cell, *, style: SignStyle,
@@ -126,14 +164,15 @@ def sign_groups(distances: RoomDistances, cell: Cell) -> dict[Direction, list[st
     shortening the path for the most steps in a straight line (the corridor to take,
     not a step across a lobby).
     """
+    site = distances.at(cell)
     groups: dict[Direction, list[str]] = {d: [] for d in DIRECTIONS}
     for room in distances.rooms:
-        field = distances(room)
-        if not np.isfinite(field[cell]) or field[cell] == 0:
+        here = site.distance(room)
+        if not np.isfinite(here) or here == 0:
             continue
-        good = shortening_directions(field, cell)
-        if good:
-            groups[max(good, key=lambda d: _straight_run(field, cell, d))].append(room)
+        runs = site.runs(room)
+        if runs:
+            groups[max(runs, key=runs.__getitem__)].append(room)
     return groups
 
 

@@ -8,7 +8,7 @@ when it is close, as it usually is.
 
 from __future__ import annotations
 
-from collections.abc import Iterable
+from collections.abc import Iterable, Iterator
 from dataclasses import dataclass
 
 import numpy as np
@@ -17,7 +17,7 @@ from numpy.typing import NDArray
 from signnav.vocabulary import STEPS
 from signnav.world.cells import Cell
 
-__all__ = ["BfsResult", "bfs", "bfs_distances", "nearest_path", "shortest_length"]
+__all__ = ["BfsResult", "Waves", "bfs", "bfs_distances", "nearest_path", "shortest_length"]
 
 _NEIGHBOURS = tuple(STEPS.values())  # up, down, left, right
 
@@ -77,35 +77,66 @@ def bfs(
     """
     rows, cols = passable.shape
     pc = cols + 2
-    open_ = np.zeros((rows + 2, pc), dtype=bool)
-    open_[1:-1, 1:-1] = passable
-    open_flat = open_.ravel()
-    dist = np.full(open_.size, -1, dtype=np.int32)
     tgt = None
     if targets is not None:
-        padded = np.zeros_like(open_)
+        padded = np.zeros((rows + 2, pc), dtype=bool)
         padded[1:-1, 1:-1] = targets
         tgt = padded.ravel()
-
-    front = np.unique(np.array([(r + 1) * pc + (c + 1) for r, c in sources], dtype=np.int64))
-    dist[front] = 0
-    open_flat[front] = False
-    offsets = np.array([-pc, -1, 1, pc], dtype=np.int64)
+    waves = Waves(passable, sources)
     reached: Cell | None = None
-    d = 0
-    while front.size and (max_dist is None or d < max_dist):
+    for d, front in waves:
+        if max_dist is not None and d >= max_dist:
+            break
         if tgt is not None and tgt[front].any():
             r, c = divmod(int(front[tgt[front]].min()), pc)
             reached = (r - 1, c - 1)
             break
-        d += 1
-        cand = (front[:, None] + offsets).ravel()
-        cand = np.unique(cand[open_flat[cand]])
-        open_flat[cand] = False
-        dist[cand] = d
-        front = cand
-    out = np.ascontiguousarray(dist.reshape(rows + 2, pc)[1:-1, 1:-1])
-    return BfsResult(dist=out, reached=reached)
+    return BfsResult(dist=waves.distances(), reached=reached)
+
+
+class Waves:
+    """The waves of a breadth-first search, one at a time: iterate to get ``(d, front)``,
+    the cells at distance ``d`` as sorted flat indices into the grid padded with one
+    cell of wall all round (``(r + 1) * (cols + 2) + (c + 1)``).
+
+    :attr:`dist` (flat, padded) holds the distance of every cell reached so far, ``-1``
+    elsewhere; stop iterating at any wave. Each wave costs a few array operations on
+    its own cells, so a search costs (cells reached) plus (waves) x (a few calls).
+    """
+
+    def __init__(self, passable: NDArray[np.bool_], sources: Iterable[Cell]) -> None:
+        rows, cols = int(passable.shape[0]), int(passable.shape[1])
+        self.shape = (rows, cols)
+        self.pc = cols + 2
+        open_ = np.zeros((rows + 2, self.pc), dtype=bool)
+        open_[1:-1, 1:-1] = passable
+        self._open = open_.ravel()
+        self.dist = np.full(open_.size, -1, dtype=np.int32)
+        self.offsets = np.array([-self.pc, -1, 1, self.pc], dtype=np.int64)
+        self._sources = np.unique(np.array([(r + 1) * self.pc + (c + 1) for r, c in sources],
+                                           dtype=np.int64))
+
+    def flat(self, cell: Cell) -> int:
+        """The padded flat index of ``cell``."""
+        return (cell[0] + 1) * self.pc + cell[1] + 1
+
+    def __iter__(self) -> Iterator[tuple[int, NDArray[np.int64]]]:
+        front = self._sources
+        self.dist[front] = 0
+        self._open[front] = False
+        d = 0
+        while front.size:
+            yield d, front
+            d += 1
+            cand = (front[:, None] + self.offsets).ravel()
+            cand = np.unique(cand[self._open[cand]])
+            self._open[cand] = False
+            self.dist[cand] = d
+            front = cand
+
+    def distances(self) -> NDArray[np.int32]:
+        """The distances found so far as a (rows, cols) grid (``-1``: not reached)."""
+        return np.ascontiguousarray(self.dist.reshape(self.shape[0] + 2, self.pc)[1:-1, 1:-1])
 
 
 def bfs_distances(passable: NDArray[np.bool_], sources: Iterable[Cell]) -> NDArray[np.int32]:

@@ -2,7 +2,7 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
 from typing import Any
@@ -13,7 +13,12 @@ from numpy.typing import NDArray
 from signnav.text.rooms import room_matches
 from signnav.world.cells import DELTAS, Cell, CellKind
 
-__all__ = ["GridMap", "Label", "MapDefaults"]
+__all__ = ["GridMap", "Label", "MapDefaults", "reach_groups", "reach_mask"]
+
+
+#: Which int8 values (read as uint8) are :class:`CellKind` values.
+_KIND_VALUES = np.zeros(256, dtype=bool)
+_KIND_VALUES[np.array([k.value for k in CellKind], dtype=np.int8).view(np.uint8)] = True
 
 
 @dataclass(frozen=True, slots=True)
@@ -59,7 +64,7 @@ class GridMap:
         kinds = np.asarray(self.kinds, dtype=np.int8)
         if kinds.ndim != 2 or kinds.size == 0:
             raise ValueError("a map needs a non-empty 2-D grid")
-        if not np.isin(kinds, [k.value for k in CellKind]).all():
+        if not _KIND_VALUES[kinds.view(np.uint8)].all():  # a table, not a sort of the grid
             raise ValueError("cell kinds must be CellKind values")
         kinds.setflags(write=False)
         object.__setattr__(self, "kinds", kinds)
@@ -141,16 +146,41 @@ class GridMap:
         return bool(self.room_cells(goal))
 
 
-def reach_mask(free: NDArray[np.bool_], cells: list[Cell]) -> NDArray[np.bool_]:
+def reach_mask(free: NDArray[np.bool_], cells: Sequence[Cell]) -> NDArray[np.bool_]:
     """Free cells that reach any of ``cells``: the cell if free, else its free 4-neighbours."""
     mask = np.zeros(free.shape, dtype=bool)
-    rows, cols = free.shape
-    for r, c in cells:
-        if free[r, c]:
-            mask[r, c] = True
-            continue
-        for dr, dc in DELTAS:
-            nr, nc = r + int(dr), c + int(dc)
-            if 0 <= nr < rows and 0 <= nc < cols and free[nr, nc]:
-                mask[nr, nc] = True
+    mask.ravel()[reach_groups(free, [cells])[0]] = True
     return mask
+
+
+def reach_groups(free: NDArray[np.bool_], groups: Sequence[Sequence[Cell]]
+                 ) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
+    """The free cells that reach each group of ``cells`` (as :func:`reach_mask` says), for
+    many groups at once: flat indices into ``free``, group by group, and where each
+    group's run starts (``len(groups) + 1`` offsets; a group that nothing reaches has an
+    empty run). A room a building has thousands of costs one array pass, not a grid each.
+    """
+    rows, cols = free.shape
+    sizes = np.fromiter((len(g) for g in groups), dtype=np.intp, count=len(groups))
+    if not sizes.sum():
+        return np.zeros(0, dtype=np.intp), np.zeros(len(groups) + 1, dtype=np.intp)
+    pts = np.array([c for g in groups for c in g], dtype=np.intp).reshape(-1, 2)
+    owner = np.repeat(np.arange(len(groups), dtype=np.intp), sizes)
+    on_free = free[pts[:, 0], pts[:, 1]]
+    # The cell itself when free; else each of its 4-neighbours that is in bounds and free.
+    cand = pts[:, None, :] + np.concatenate([np.zeros((1, 2), dtype=np.intp),
+                                             DELTAS.astype(np.intp)])[None, :, :]
+    inside = (cand[..., 0] >= 0) & (cand[..., 0] < rows) & (cand[..., 1] >= 0) & \
+        (cand[..., 1] < cols)
+    r = np.clip(cand[..., 0], 0, rows - 1)
+    c = np.clip(cand[..., 1], 0, cols - 1)
+    ok = inside & free[r, c]
+    ok[:, 0] &= on_free
+    ok[:, 1:] &= ~on_free[:, None]
+    flat = (r * cols + c)[ok]
+    who = np.broadcast_to(owner[:, None], ok.shape)[ok]
+    order = np.argsort(who, kind="stable")
+    counts = np.bincount(who, minlength=len(groups))
+    offsets = np.zeros(len(groups) + 1, dtype=np.intp)
+    np.cumsum(counts, out=offsets[1:])
+    return flat[order], offsets

@@ -90,6 +90,31 @@ class _MapModel(_Strict):
 Fail = Callable[..., MapFormatError]
 
 
+def _decode_grid(cells: str, legend: dict[str, KindName]) -> tuple[NDArray[np.int8], int | None]:
+    """The cell kinds of ``cells`` (one character a cell) by ``legend``, and the index of
+    the first character the legend lacks (``None`` when all are known). Looked up as
+    arrays, a map may have millions of cells: through a 256-entry table when every
+    character is one byte (as the default legend's are), else by code point."""
+    if cells.isascii() and all(ord(k) < 128 for k in legend):
+        table = np.full(256, -1, dtype=np.int8)
+        for char, name in legend.items():
+            table[ord(char)] = _KIND_OF[name]
+        kinds = table[np.frombuffer(cells.encode("ascii"), dtype=np.uint8)]
+        unknown = kinds < 0
+    else:
+        codes = np.frombuffer(cells.encode("utf-32-le"), dtype="<u4")
+        chars = np.array([ord(c) for c in legend], dtype=np.uint32)
+        values = np.array([_KIND_OF[k] for k in legend.values()], dtype=np.int8)
+        order = np.argsort(chars)
+        chars, values = chars[order], values[order]
+        at = np.minimum(np.searchsorted(chars, codes), len(chars) - 1)
+        kinds = values[at]
+        unknown = chars[at] != codes
+    if unknown.any():
+        return kinds, int(np.argmax(unknown))
+    return kinds, None
+
+
 def load_map(path: str | Path) -> GridMap:
     """Load a ``signnav-map/1`` file of one floor (:func:`load_building` reads levels)."""
     p = Path(path)
@@ -183,23 +208,14 @@ def _grid(grid: str, legend: dict[str, KindName], doc: YamlDoc, fail: Fail,
         if len(row) != width:
             raise fail((), f"grid row {r} has {len(row)} cells but row 0 has {width}; "
                        "every row needs the same length", line=grid_line + r)
-    # One code point a cell, decoded and looked up as arrays (a map may have millions).
-    codes = np.frombuffer("".join(rows).encode("utf-32-le"), dtype="<u4")
-    chars = np.array([ord(c) for c in legend], dtype=np.uint32)
-    values = np.array([_KIND_OF[k] for k in legend.values()], dtype=np.int8)
-    order = np.argsort(chars)
-    chars, values = chars[order], values[order]
-    at = np.minimum(np.searchsorted(chars, codes), len(chars) - 1)
-    known_cell = chars[at] == codes
-    if not known_cell.all():
-        first = int(np.argmin(known_cell))
-        r, c = divmod(first, width)
+    kinds, bad = _decode_grid("".join(rows), legend)
+    if bad is not None:
+        r, c = divmod(bad, width)
         known = ", ".join(repr(k) for k in legend)
-        raise fail((), f"grid row {r}, col {c}: character {chr(int(codes[first]))!r} is not in "
+        raise fail((), f"grid row {r}, col {c}: character {rows[r][c]!r} is not in "
                    f"the legend ({known}); add it to 'legend' or use a known one",
                    line=grid_line + r)
-    kinds: NDArray[np.int8] = values[at].reshape(len(rows), width)
-    return kinds
+    return kinds.reshape(len(rows), width)
 
 
 def _labels(models: list[_LabelModel], shape: tuple[int, ...], fail: Fail,
@@ -339,8 +355,17 @@ def _q(text: str) -> str:
 
 
 def _grid_lines(kinds: NDArray[np.int8], indent: str) -> list[str]:
-    chars = np.array([_CHAR_OF[CellKind(k)] for k in range(len(CellKind))])
-    return [indent + "".join(row) for row in chars[kinds]]
+    """The grid's rows, each after ``indent``: built as one byte array (a map may have
+    millions of cells), then split into lines."""
+    chars = np.frombuffer("".join(_CHAR_OF[CellKind(k)] for k in range(len(CellKind)))
+                          .encode("ascii"), dtype=np.uint8)
+    rows, cols = kinds.shape
+    pad = len(indent)
+    block = np.empty((rows, pad + cols + 1), dtype=np.uint8)
+    block[:, :pad] = np.frombuffer(indent.encode("ascii"), dtype=np.uint8)
+    block[:, pad:-1] = chars[kinds]
+    block[:, -1] = ord("\n")
+    return block.tobytes().decode("ascii").removesuffix("\n").split("\n")
 
 
 def _label_lines(labels: Mapping[Cell, Label], indent: str) -> list[str]:
