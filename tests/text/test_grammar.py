@@ -2,10 +2,14 @@
 
 from __future__ import annotations
 
+import re
+
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from signnav.text.goals import extract_goal, is_room_id
-from signnav.text.rooms import normalise_room, parse_room, room_key, room_matches
+from signnav.text.rooms import ID_PATTERN, normalise_room, parse_room, room_key, room_matches
 from signnav.text.signs import clause_for, parse_sign, rooms_named
 
 ROOMS = ["600", "600A", "600B", "600C", "6001", "601", "601A", "601B", "601Q", "602", "610",
@@ -74,6 +78,24 @@ def test_one_matching_rule(label: str, goal: str, same: bool) -> None:
 def test_commands_name_real_ids(command: str, goal: str) -> None:
     assert extract_goal(command) == goal
     assert is_room_id(goal) and is_room_id(goal.lower())
+
+
+@pytest.mark.parametrize(("text", "block", "number", "suite"), [
+    ("B12-34", "B12", 34, ""), ("B-12", "B", 12, ""), ("AB12", "AB", 12, ""),
+    ("1-2-303", "1-2", 303, ""), ("C-4-210B", "C-4", 210, "B"), ("12", "", 12, ""),
+])
+def test_one_room_id_grammar(text: str, block: str, number: int, suite: str) -> None:
+    # What running text finds as a room id (ID_PATTERN) is what parse_room reads.
+    assert re.fullmatch(ID_PATTERN, text)
+    r = parse_room(text)
+    assert (r.block, r.number, r.suite) == (block, number, suite)
+
+
+@given(st.from_regex(ID_PATTERN, fullmatch=True))
+@settings(max_examples=300, deadline=None)
+def test_every_id_the_pattern_finds_has_a_number(text: str) -> None:
+    if max(len(d) for d in re.findall(r"\d+", text)) <= 15:  # longer: no float holds it
+        assert parse_room(text).number is not None
 
 
 # -- directions ----------------------------------------------------------------------------
