@@ -4,7 +4,9 @@ WebSocket on 127.0.0.1, with a pretend nav2 behind it.
 It answers ``subscribe`` to the pose topic (``/amcl_pose``, or ``/tf`` with map -> odom
 -> base_link) by publishing the robot's pose, and ``send_action_goal`` on
 ``/navigate_to_pose`` with feedback, a pose update and a result (or, with ``hang``,
-nothing until a ``cancel_action_goal``). It records every message it gets. It listens on
+nothing until a ``cancel_action_goal``). With ``bad_pose`` it publishes that message (a
+broken sensor's: NaN, inf, malformed) in place of the pose from the ``bad_after``-th
+publication on. It records every message it gets. It listens on
 a free port of 127.0.0.1 only, and stops by itself after ``lifetime_s`` at the latest.
 """
 
@@ -34,6 +36,7 @@ class FakeRosbridge:
     def __init__(self, *, start: tuple[float, float, float] = (0.0, 0.0, 0.0),
                  pose_source: str = "amcl", hang: bool = False, abort: bool = False,
                  odom_offset: tuple[float, float, float] = (1.0, -2.0, 0.5),
+                 bad_pose: Any = None, bad_after: int = 0,
                  lifetime_s: float = 60.0) -> None:
         self.pose = start  # map frame
         self.pose_source = pose_source
@@ -41,6 +44,9 @@ class FakeRosbridge:
         self.abort = abort
         self.odom_offset = odom_offset  # map_T_odom, for the tf chain
         self.lifetime_s = lifetime_s
+        self.bad_pose = bad_pose  # published as the pose message from publication bad_after on
+        self.bad_after = bad_after
+        self.published = 0
         self.received: list[dict[str, Any]] = []
         self.port = 0
         self._loop: asyncio.AbstractEventLoop | None = None
@@ -95,6 +101,11 @@ class FakeRosbridge:
             return
 
     async def _publish_pose(self, ws: ServerConnection) -> None:
+        self.published += 1
+        if self.bad_pose is not None and self.published > self.bad_after:
+            topic = "/amcl_pose" if self.pose_source == "amcl" else "/tf"
+            await ws.send(json.dumps({"op": "publish", "topic": topic, "msg": self.bad_pose}))
+            return
         x, y, yaw = self.pose
         if self.pose_source == "amcl":
             msg: dict[str, Any] = {"header": {"frame_id": "map"}, "pose": {

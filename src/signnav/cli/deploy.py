@@ -14,6 +14,7 @@ from signnav.cli.common import (
     draw_picture,
     emit_json,
     map_episodes,
+    note_view,
     note_wrote,
     parse_cell,
     writable_path,
@@ -64,6 +65,7 @@ def deploy(
     if save_calibration is not None:
         writable_path(save_calibration, "--save-calibration")
     cfg = load_config(config)
+    note_view(cfg.spec.policy.view, cfg.map, "policy.view")
     from signnav.evaluation.outfolder import refuse_records
 
     for flag, path in (("--log", log or cfg.log), ("--save-calibration", save_calibration)):

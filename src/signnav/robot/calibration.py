@@ -15,7 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from signnav.errors import ConfigError
+from signnav.errors import ConfigError, RobotError
 from signnav.robot.frame import GridFrame, Pose2D
 from signnav.world.cells import Action, Cell
 
@@ -32,6 +32,10 @@ def facing_yaw(frame: GridFrame, facing: str | float) -> float:
         except KeyError:
             raise ConfigError(f"facing must be up, down, left, right or a yaw in degrees "
                               f"(got {facing!r})") from None
+    if isinstance(facing, bool) or not isinstance(facing, int | float) \
+            or not math.isfinite(facing):
+        raise ConfigError(f"facing must be up, down, left, right or a finite yaw in degrees "
+                          f"(got {facing!r})")
     return math.radians(float(facing))
 
 
@@ -42,6 +46,11 @@ class Calibration:
     odom_T_grid: Pose2D
     cell: Cell | None = None
     facing: str | float | None = None
+
+    def __post_init__(self) -> None:
+        if not self.odom_T_grid.is_finite():
+            raise ConfigError(f"calibration odom_T_grid must be finite (got "
+                              f"{self.odom_T_grid}); re-calibrate")
 
     @classmethod
     def identity(cls) -> Calibration:
@@ -56,6 +65,10 @@ class Calibration:
         if not frame.contains(cell):
             raise ConfigError(f"calibration cell {list(cell)} is outside the "
                               f"{frame.rows} x {frame.cols} grid")
+        if not odom_T_body.is_finite():
+            raise RobotError(f"the robot's pose at calibration is not finite "
+                             f"({odom_T_body.to_list()}): its odometry cannot be trusted; "
+                             "nothing was sent to it")
         x, y = frame.cell_centre(cell)
         grid_T_body = Pose2D(x, y, facing_yaw(frame, facing))
         return cls(odom_T_grid=odom_T_body * grid_T_body.inverse(), cell=cell, facing=facing)
@@ -84,8 +97,11 @@ class Calibration:
         except (TypeError, ValueError, IndexError):
             raise ConfigError(f"{where}: cell must be [row, col] (got {cell!r})") from None
         facing = d.get("facing")
-        if facing is not None and not isinstance(facing, str | int | float):
-            raise ConfigError(f"{where}: facing must be a direction or degrees")
+        if facing is not None and (isinstance(facing, bool) or not isinstance(
+                facing, str | int | float) or (not isinstance(facing, str)
+                                               and not math.isfinite(facing))):
+            raise ConfigError(f"{where}: facing must be a direction or finite degrees "
+                              f"(got {facing!r})")
         return cls(odom_T_grid=Pose2D.from_list(d.get("odom_T_grid"), f"{where}: odom_T_grid"),
                    cell=parsed, facing=facing)
 

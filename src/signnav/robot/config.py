@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any, Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 from signnav.errors import ConfigError, MapFormatError, SignnavError
 from signnav.policies.base import DEFAULT_METHOD
@@ -24,7 +24,7 @@ from signnav.robot.sim import SimFaults
 from signnav.world.cells import Cell
 from signnav.world.files import read_text
 from signnav.world.grid import GridMap
-from signnav.world.observation import parse_sensor
+from signnav.world.observation import check_view, fit_view, parse_sensor
 from signnav.world.yamlio import YamlDoc, yaml_problem
 
 __all__ = ["FORMAT", "ROBOTS", "DeployConfig", "load_config", "loads_config"]
@@ -35,7 +35,10 @@ RobotKind = Literal["sim", "spot", "ros2"]
 
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    # No NaN and no infinity anywhere: a pose, a frame, a limit or a timeout from the
+    # config is a finite number or refused where it enters (an untrusted pose must never
+    # reach the robot).
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
 
 class FrameSpec(_Strict):
@@ -50,13 +53,22 @@ class CalibrationSpec(_Strict):
     file: str | None = None  # a saved calibration (signnav-calibration/1)
     identity: bool = False  # the robot's pose is already in the map frame (nav2 + AMCL)
 
+    @field_validator("facing", mode="before")
+    @classmethod
+    def _finite_facing(cls, value: Any) -> Any:
+        if isinstance(value, bool) or (not isinstance(value, str) and not (
+                isinstance(value, int | float) and math.isfinite(value))):
+            raise ValueError(f"must be up, down, left, right or a finite yaw in degrees "
+                             f"(got {value!r})")
+        return value
+
 
 class PolicySpec(_Strict):
     method: str = DEFAULT_METHOD
     llm: str = "rules"
     llm_options: dict[str, Any] = {}
     sensor: str = "window"
-    view: int | None = None
+    view: int | None = Field(default=None, ge=1)
 
 
 class LimitsSpec(_Strict):
@@ -145,6 +157,11 @@ class DeployConfig:
         except ConfigError as exc:
             raise ConfigError(f"{source}: frame: {exc}") from None
         parse_sensor(spec.policy.sensor)
+        if spec.policy.view is not None:  # refused or cut before the robot is touched
+            try:
+                fit_view(check_view(spec.policy.view), self.map.shape)
+            except ConfigError as exc:
+                raise ConfigError(f"{source}: policy.{exc}") from None
         from signnav.policies.base import split_method
 
         split_method(spec.policy.method)

@@ -59,16 +59,23 @@ class Pose2D:
         """Euclidean distance between the positions."""
         return math.hypot(self.x - other.x, self.y - other.y)
 
+    def is_finite(self) -> bool:
+        """Whether x, y and yaw are all finite numbers (a pose that can be trusted at all)."""
+        return math.isfinite(self.x) and math.isfinite(self.y) and math.isfinite(self.yaw)
+
     def to_list(self) -> list[float]:
         return [round(self.x, 6), round(self.y, 6), round(self.yaw, 6)]
 
     @classmethod
     def from_list(cls, value: Any, what: str = "pose") -> Pose2D:
-        try:
-            x, y, yaw = (float(v) for v in value)
-        except (TypeError, ValueError):
-            raise ConfigError(f"{what} must be [x, y, yaw] (got {value!r})") from None
-        return cls(x, y, yaw)
+        """``[x, y, yaw]`` of three finite numbers (not strings, not booleans)."""
+        if not isinstance(value, list | tuple) or len(value) != 3 or not all(
+                isinstance(v, int | float) and not isinstance(v, bool) for v in value):
+            raise ConfigError(f"{what} must be [x, y, yaw], three numbers (got {value!r})")
+        pose = cls(float(value[0]), float(value[1]), float(value[2]))
+        if not pose.is_finite():
+            raise ConfigError(f"{what} must be finite numbers (got {value!r})")
+        return pose
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -84,11 +91,15 @@ class GridFrame:
 
     def __post_init__(self) -> None:
         if not (self.resolution > 0 and math.isfinite(self.resolution)):
-            raise ConfigError(f"frame resolution must be > 0 metres a cell (got "
-                              f"{self.resolution!r})")
+            raise ConfigError(f"frame resolution must be > 0 metres a cell, and finite "
+                              f"(got {self.resolution!r})")
         if self.rows < 1 or self.cols < 1:
             raise ConfigError(f"a frame needs a grid of at least 1 x 1 (got {self.rows} x "
                               f"{self.cols})")
+        for name in ("origin_x", "origin_y", "heading"):
+            if not math.isfinite(getattr(self, name)):
+                raise ConfigError(f"frame {name} must be a finite number (got "
+                                  f"{getattr(self, name)!r})")
 
     @classmethod
     def from_map(cls, grid_map: GridMap, *, resolution: float | None = None,
@@ -164,7 +175,8 @@ class GridFrame:
         if not len(cells):
             raise ConfigError("the map has no free cell")
         r, c = self.cell_coords(x, y)
-        d2 = (cells[:, 0] - r) ** 2 + (cells[:, 1] - c) ** 2
+        with np.errstate(over="ignore"):  # a point far beyond the map is inf away: lost
+            d2 = (cells[:, 0] - r) ** 2 + (cells[:, 1] - c) ** 2
         i = int(np.argmin(d2))
         return (int(cells[i, 0]), int(cells[i, 1])), float(math.sqrt(d2[i])) * self.resolution
 

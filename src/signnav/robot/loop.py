@@ -8,8 +8,11 @@ the action into the next waypoint (the neighbouring cell's centre, with the yaw 
 move) and send it. With a directional sensor an action away from the heading is a turn
 in place (the same cell, the new yaw), as in the simulator.
 
-A waypoint that is not a free cell of the map, or lies farther than ``max_step_m`` from
-the robot, is refused and not sent; the robot stays, and the policy learns that the
+A pose that cannot be trusted (not finite, or farther than ``relocalise_m`` from every
+free cell) stops the robot with a :class:`RobotError` before anything is sent from it; so
+does a robot call that fails in a way its adapter did not foresee. A waypoint that is
+not a free cell of the map, or lies farther than ``max_step_m`` from the robot, is
+refused and not sent; the robot stays, and the policy learns that the
 move did not happen (as a move into a wall in the simulator). The robot is stopped when
 the loop ends, whatever ends it: the goal, the step limit, the timeout, too many failed
 moves, Ctrl-C or any exception. Every pose, command and outcome is one JSON line of the
@@ -24,17 +27,17 @@ import time
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import IO, TYPE_CHECKING, Any, Literal
+from typing import IO, TYPE_CHECKING, Any, Literal, TypeVar
 
 from signnav.errors import ConfigError, RobotError
 from signnav.policies.base import Policy, Task, build_policy
-from signnav.robot.base import Robot
+from signnav.robot.base import MoveResult, Robot
 from signnav.robot.calibration import Calibration
 from signnav.robot.frame import GridFrame, Pose2D
 from signnav.world.cells import ACTION_DELTAS, Action, Cell
 from signnav.world.env import DEFAULT_HORIZON, DEFAULT_VIEW, resolve_goal
 from signnav.world.grid import GridMap
-from signnav.world.observation import GridSensor, SensorSpec
+from signnav.world.observation import GridSensor, SensorSpec, check_view, fit_view
 
 if TYPE_CHECKING:
     from signnav.reasoning.base import Reasoner
@@ -42,6 +45,7 @@ if TYPE_CHECKING:
 __all__ = ["DeployLimits", "DeployLog", "DeployResult", "StopReason", "deploy", "replay_path"]
 
 StopReason = Literal["reached", "exhausted", "steps", "timeout", "failed-moves"]
+_T = TypeVar("_T")
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -165,7 +169,10 @@ def deploy(
                           f"{grid_map.name!r} is {grid_map.shape[0]} x {grid_map.shape[1]}")
     goal = resolve_goal(grid_map, command)
     goal_mask = grid_map.goal_mask(goal)
-    k = view if view is not None else grid_map.defaults.view or DEFAULT_VIEW
+    # As NavEnv does: an even or non-positive window is an error, one larger than the map
+    # is cut to what already sees all of it (not allocated as asked).
+    k = fit_view(check_view(view if view is not None
+                            else grid_map.defaults.view or DEFAULT_VIEW), grid_map.shape)
     eyes = GridSensor(grid_map, view=k, sensor=sensor)
     max_steps = limits.max_steps or grid_map.defaults.horizon or DEFAULT_HORIZON
     max_step_m = limits.max_step_m or 1.5 * frame.resolution
@@ -217,12 +224,18 @@ def deploy(
                           cell=list(target), why=refusal)
             else:
                 odom_goal = calibration.to_odom(waypoint)
+                if not odom_goal.is_finite():  # never send what cannot be trusted
+                    raise RobotError(f"the waypoint for cell {list(target)} is not finite "
+                                     f"({odom_goal.to_list()}); re-calibrate")
                 log.write("command", step=result.steps, action=action.name.lower(),
                           turn=turn, cell=list(target), grid=waypoint.to_list(),
                           odom=odom_goal.to_list())
                 timeout = min(limits.move_timeout_s, max(deadline - clock(), 1e-3))
                 result.moves += 1
-                outcome = robot.go_to(odom_goal, timeout)
+                outcome = _robot_call(robot, "go_to", robot.go_to, odom_goal, timeout)
+                if not isinstance(outcome, MoveResult):
+                    raise RobotError(f"{robot.name}: go_to() gave "
+                                     f"{type(outcome).__name__}, not a MoveResult")
                 log.write("moved", step=result.steps, reached=outcome.reached,
                           detail=outcome.detail)
                 if outcome.reached:
@@ -256,16 +269,40 @@ def deploy(
 
 def _localise(robot: Robot, frame: GridFrame, calibration: Calibration, grid_map: GridMap,
               limit_m: float, log: DeployLog) -> tuple[Cell, Pose2D]:
-    """The robot's nearest free cell and its pose in the grid's map frame."""
-    odom = robot.pose()
-    here = calibration.to_grid(odom)
+    """The robot's nearest free cell and its pose in the grid's map frame.
+
+    Raises :class:`RobotError` for a pose that cannot be trusted: not a :class:`Pose2D`,
+    not finite (in the robot's frame or, through the calibration, in the map's), or
+    farther than ``limit_m`` from every free cell (written so that NaN fails it too).
+    """
+    odom = _robot_call(robot, "pose", robot.pose)
+    if not isinstance(odom, Pose2D):
+        raise RobotError(f"{robot.name}: pose() gave {type(odom).__name__}, not a Pose2D")
+    here = calibration.to_grid(odom) if odom.is_finite() else odom
+    if not here.is_finite():
+        log.write("untrusted-pose", odom=[repr(v) for v in (odom.x, odom.y, odom.yaw)])
+        raise RobotError(f"{robot.name}: the robot's pose is not finite "
+                         f"({', '.join(repr(v) for v in (odom.x, odom.y, odom.yaw))}); "
+                         "stopped: no waypoint is sent from a pose that cannot be trusted")
     cell, off = frame.nearest_free(grid_map.free, here.x, here.y)
     log.write("pose", odom=odom.to_list(), grid=here.to_list(), cell=list(cell),
-              offset_m=round(off, 4))
-    if off > limit_m:
+              offset_m=round(off, 4) if math.isfinite(off) else repr(off))
+    if not off <= limit_m:
         raise RobotError(f"robot is lost: it is {off:.2f} m from the nearest free cell "
                          f"{list(cell)} (limit {limit_m:.2f} m); re-calibrate")
     return cell, here
+
+
+def _robot_call(robot: Robot, what: str, call: Callable[..., _T], *args: Any) -> _T:
+    """``call(*args)``, with a failure its adapter did not foresee (a ``TypeError`` from a
+    message handler, say) turned into one :class:`RobotError` that stops the run."""
+    try:
+        return call(*args)
+    except (RobotError, KeyboardInterrupt):
+        raise
+    except Exception as exc:
+        raise RobotError(f"{robot.name}: {what}() failed: {type(exc).__name__}: "
+                         f"{' '.join(str(exc).split())[:200]}") from exc
 
 
 def _refusal(grid_map: GridMap, target: Cell, waypoint: Pose2D, here: Pose2D,

@@ -7,6 +7,12 @@ rosbridge JSON protocol), waited for until its result or the timeout, and cancel
 (``tf2_msgs/msg/TFMessage``: the chain map -> ... -> base_link, e.g. map -> odom ->
 base_link). Goals and poses are in the ``map`` frame, the frame of a nav2 map, so a
 map imported with ``signnav map import`` needs the identity calibration.
+
+A pose message that is malformed or not finite (NaN, inf, a zero quaternion, a string
+where a number goes), or a message handler that fails, is a fault: it is kept, wakes
+whatever waits, and every later ``pose()`` or ``go_to()`` raises :class:`RobotError`
+with it, so the run stops in one line and nothing is sent from a pose that cannot be
+trusted. A later good message does not clear it.
 """
 
 from __future__ import annotations
@@ -52,13 +58,36 @@ def goal_message(pose: Pose2D, frame_id: str = "map") -> dict[str, Any]:
     }
 
 
-def pose_of_message(pose: dict[str, Any]) -> Pose2D:
-    """A ``geometry_msgs/Pose`` (or ``Transform``) dict as an SE(2) pose."""
-    p = pose.get("position", pose.get("translation", {}))
-    q = pose.get("orientation", pose.get("rotation", {}))
-    x, y, z, w = (float(q.get(k, 0.0)) for k in ("x", "y", "z", "w"))
-    yaw = math.atan2(2.0 * (w * z + x * y), 1.0 - 2.0 * (y * y + z * z))
-    return Pose2D(float(p.get("x", 0.0)), float(p.get("y", 0.0)), yaw)
+def _number(value: Any, where: str) -> float:
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise RobotError(f"{where} is {value!r}, not a number")
+    if not math.isfinite(value):
+        raise RobotError(f"{where} is {value!r}, not a finite number")
+    return float(value)
+
+
+def pose_of_message(pose: Any) -> Pose2D:
+    """A ``geometry_msgs/Pose`` (or ``Transform``) dict as an SE(2) pose.
+
+    Raises :class:`RobotError` for a message that is not one: a field missing or not a
+    finite number, or a zero quaternion. A quaternion need not be normalised.
+    """
+    if not isinstance(pose, dict):
+        raise RobotError(f"a pose is a mapping with position and orientation, got "
+                         f"{type(pose).__name__}")
+    p = pose.get("position", pose.get("translation"))
+    q = pose.get("orientation", pose.get("rotation"))
+    if not isinstance(p, dict) or not isinstance(q, dict):
+        raise RobotError("a pose needs position (or translation) and orientation (or "
+                         "rotation) mappings")
+    x, y, z, w = (_number(q.get(k, 0.0), f"orientation.{k}") for k in ("x", "y", "z", "w"))
+    norm = x * x + y * y + z * z + w * w
+    if not (norm > 1e-12 and math.isfinite(norm)):
+        raise RobotError(f"orientation ({x}, {y}, {z}, {w}) is not a rotation")
+    # atan2 of the rotated x axis: right for any non-zero quaternion, unit or not
+    yaw = math.atan2(2.0 * (w * z + x * y), w * w + x * x - y * y - z * z)
+    return Pose2D(_number(p.get("x", 0.0), "position.x"), _number(p.get("y", 0.0), "position.y"),
+                  yaw)
 
 
 class Ros2Robot:
@@ -77,7 +106,11 @@ class Ros2Robot:
         self.pose_source = pose_source
         self.pose_topic, self.tf_topic = pose_topic, tf_topic
         self.map_frame, self.base_frame = map_frame, base_frame
-        self.connect_timeout = connect_timeout_s
+        if isinstance(connect_timeout_s, bool) or not isinstance(connect_timeout_s, int | float) \
+                or not (0 < connect_timeout_s < math.inf):
+            raise ConfigError(f"ros2 connect_timeout_s must be a finite number of seconds > 0 "
+                              f"(got {connect_timeout_s!r})")
+        self.connect_timeout = float(connect_timeout_s)
         self._ros: Any = None
         self._client: Any = None
         self._topic: Any = None
@@ -86,6 +119,8 @@ class Ros2Robot:
         self._got_pose = threading.Event()
         self._tf: dict[str, tuple[str, Pose2D]] = {}  # child -> (parent, parent_T_child)
         self._goal_id: str | None = None
+        self._fault: str | None = None  # a bad message or a failed handler: stops the run
+        self._moving: threading.Event | None = None  # set to wake a go_to on a fault
         self.feedback: list[dict[str, Any]] = []
 
     @classmethod
@@ -119,7 +154,11 @@ class Ros2Robot:
             self._topic = roslibpy.Topic(ros, self.tf_topic, "tf2_msgs/msg/TFMessage")
             self._topic.subscribe(self._on_tf)
         self._client = roslibpy.ActionClient(ros, self.action, self.action_type)
-        if not self._got_pose.wait(self.connect_timeout):
+        got = self._got_pose.wait(self.connect_timeout)
+        if self._fault is not None:
+            self._close()
+            raise RobotError(self._fault)
+        if not got:
             where = self.pose_topic if self.pose_source == "amcl" else \
                 f"{self.tf_topic} ({self.map_frame} -> {self.base_frame})"
             self._close()
@@ -146,22 +185,55 @@ class Ros2Robot:
             ros.factory._stop = True
 
     # -- pose ----------------------------------------------------------------------------
-    def _on_amcl(self, message: dict[str, Any]) -> None:
+    def _on_amcl(self, message: Any) -> None:
+        try:
+            if not isinstance(message, dict) or not isinstance(message.get("pose"), dict):
+                raise RobotError("no pose.pose in the message")
+            pose = pose_of_message(message["pose"].get("pose"))
+        except Exception as exc:  # a handler must never fail silently: it stops the run
+            self._fail(f"{self.pose_topic}", exc)
+            return
         with self._lock:
-            self._pose = pose_of_message(message["pose"]["pose"])
+            self._pose = pose
         self._got_pose.set()
 
-    def _on_tf(self, message: dict[str, Any]) -> None:
+    def _on_tf(self, message: Any) -> None:
+        try:
+            transforms = message.get("transforms") if isinstance(message, dict) else None
+            if not isinstance(transforms, list):
+                raise RobotError("no list of transforms in the message")
+            parsed = []
+            for t in transforms:
+                if not isinstance(t, dict) or not isinstance(t.get("header"), dict) \
+                        or not isinstance(t.get("child_frame_id"), str) \
+                        or not isinstance(t["header"].get("frame_id"), str):
+                    raise RobotError("a transform needs header.frame_id and child_frame_id")
+                parsed.append((t["child_frame_id"].lstrip("/"),
+                               t["header"]["frame_id"].lstrip("/"),
+                               pose_of_message(t.get("transform"))))
+        except Exception as exc:  # as in _on_amcl
+            self._fail(f"{self.tf_topic}", exc)
+            return
         with self._lock:
-            for t in message.get("transforms", []):
-                parent = str(t["header"]["frame_id"]).lstrip("/")
-                child = str(t["child_frame_id"]).lstrip("/")
-                self._tf[child] = (parent, pose_of_message(t["transform"]))
+            for child, parent, parent_T_child in parsed:
+                self._tf[child] = (parent, parent_T_child)
             pose = self._chain()
             if pose is not None:
                 self._pose = pose
         if pose is not None:
             self._got_pose.set()
+
+    def _fail(self, topic: str, exc: BaseException) -> None:
+        """Keep the first fault and wake whoever waits on the robot."""
+        why = " ".join(str(exc).split())[:200] or type(exc).__name__
+        with self._lock:
+            if self._fault is None:
+                self._fault = (f"ros2: a message on {topic} from {self.url} cannot be trusted "
+                               f"({why}); stopped: nothing is sent from it")
+            moving = self._moving
+        self._got_pose.set()
+        if moving is not None:
+            moving.set()
 
     def _chain(self) -> Pose2D | None:
         """map_T_base from the latest transforms, or ``None`` while the chain is broken."""
@@ -177,7 +249,9 @@ class Ros2Robot:
 
     def pose(self) -> Pose2D:
         with self._lock:
-            pose = self._pose
+            pose, fault = self._pose, self._fault
+        if fault is not None:
+            raise RobotError(fault)
         if pose is None:
             raise RobotError("no robot pose received yet")
         return pose
@@ -186,6 +260,8 @@ class Ros2Robot:
     def go_to(self, pose: Pose2D, timeout: float) -> MoveResult:
         if self._client is None:
             raise RobotError("the ROS 2 robot is not connected: use it inside `with robot:`")
+        if self._fault is not None:
+            raise RobotError(self._fault)
         roslibpy = _roslibpy()
         done = threading.Event()
         outcome: dict[str, Any] = {}
@@ -202,7 +278,17 @@ class Ros2Robot:
         goal_id = self._client.send_goal(roslibpy.Goal(goal_message(pose, self.map_frame)),
                                          on_result, self.feedback.append, on_error)
         self._goal_id = goal_id
-        if not done.wait(timeout):
+        with self._lock:
+            self._moving = done
+        try:
+            finished = done.wait(timeout)
+        finally:
+            with self._lock:
+                self._moving = None
+        if self._fault is not None:  # a bad pose came while moving: stop it now
+            self._cancel()
+            raise RobotError(self._fault)
+        if not finished:
             self._cancel()
             return MoveResult(False, f"{self.action} did not finish within {timeout:g} s; "
                                      "cancelled")

@@ -77,8 +77,12 @@ class SimulatedRobot:
     def __init__(self, start: Pose2D, *, faults: SimFaults | None = None, seed: int = 0,
                  speed_mps: float = 0.5, turn_rate: float = 1.0,
                  clock: SimClock | None = None) -> None:
-        if not speed_mps > 0 or not turn_rate > 0:
-            raise ConfigError("sim speed_mps and turn_rate must be > 0")
+        if not (speed_mps > 0 and math.isfinite(speed_mps)) or \
+                not (turn_rate > 0 and math.isfinite(turn_rate)):
+            raise ConfigError("sim speed_mps and turn_rate must be finite and > 0")
+        if not start.is_finite():
+            raise ConfigError(f"the simulated robot's start pose must be finite (got "
+                              f"{start.to_list()})")
         self.true_pose = start
         self.odom = start
         self.faults = faults or SimFaults()
@@ -106,6 +110,9 @@ class SimulatedRobot:
         self.stops += 1
 
     def go_to(self, pose: Pose2D, timeout: float) -> MoveResult:
+        if not pose.is_finite() or not timeout > 0:  # a real base refuses such a goal
+            raise RobotError(f"sim: refused a goal that is not finite ({pose.to_list()}, "
+                             f"timeout {timeout!r})")
         self.moves += 1
         f = self.faults
         if f.fault_after is not None and self.moves >= f.fault_after:

@@ -77,7 +77,11 @@ def pose_from_state(robot_state: Any, frame_name: str = ODOM) -> Pose2D:
     tf = get_se2_a_tform_b(robot_state.kinematic_state.transforms_snapshot, frame_name, BODY)
     if tf is None:
         raise RobotError(f"Spot's state has no {frame_name} -> {BODY} transform")
-    return Pose2D(float(tf.x), float(tf.y), float(tf.angle))
+    pose = Pose2D(float(tf.x), float(tf.y), float(tf.angle))
+    if not pose.is_finite():
+        raise RobotError(f"Spot's {frame_name} -> {BODY} pose is not finite "
+                         f"({pose.to_list()}): its odometry cannot be trusted")
+    return pose
 
 
 def settled(feedback_response: Any) -> tuple[bool, str]:
