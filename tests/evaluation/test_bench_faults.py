@@ -336,5 +336,5 @@ def test_bench_report_names_the_folder_and_reasoner_that_differ(
 def test_a_line_that_is_no_record_says_which_key_is_missing(tmp_path: Path) -> None:
     path = tmp_path / RESULTS_FILE
     path.write_text('{"env": "x"}\n{"env": "y"}\n', encoding="utf-8")
-    with pytest.raises(Exception, match=r":1: not an episode record \(missing key 'start'\)"):
+    with pytest.raises(Exception, match=r":1: not an episode record \(missing key 'method'\)"):
         read_results(path)

@@ -8,12 +8,25 @@ SPL (Anderson et al., "On Evaluation of Embodied Navigation Agents", 2018):
 from __future__ import annotations
 
 import math
+import numbers
 from collections.abc import Iterable, Sequence
 from dataclasses import asdict, dataclass, field
-from typing import Any, Literal
+from typing import Annotated, Any, Literal
 
-__all__ = ["Aggregate", "EndReason", "EpisodeRecord", "aggregate", "bootstrap_ci", "mean_std",
-           "spl", "wilson_ci"]
+from pydantic import (
+    BaseModel,
+    BeforeValidator,
+    ConfigDict,
+    Field,
+    StrictBool,
+    StrictInt,
+    StrictStr,
+    ValidationError,
+    model_validator,
+)
+
+__all__ = ["Aggregate", "EndReason", "EpisodeRecord", "RecordModel", "aggregate",
+           "bootstrap_ci", "mean_std", "spl", "wilson_ci"]
 
 #: z of a two-sided 95% interval.
 Z95 = 1.959963984540054
@@ -21,8 +34,27 @@ Z95 = 1.959963984540054
 EndReason = Literal["reached", "horizon", "unreachable", "exhausted"]
 
 
+def _is_int(value: object) -> bool:
+    return isinstance(value, numbers.Integral) and not isinstance(value, bool)
+
+
 def spl(success: bool, shortest: int | None, steps: int) -> float:
-    """Success weighted by path length for one episode."""
+    """Success weighted by path length for one episode.
+
+    Raises ``TypeError``/``ValueError`` naming the argument for what no episode can have
+    (a negative length, a count that is not a whole number).
+    """
+    if not isinstance(success, bool):
+        raise TypeError(f"spl(): success must be a bool, got {type(success).__name__}")
+    if shortest is not None and not _is_int(shortest):
+        raise TypeError(f"spl(): shortest must be a whole number of steps or None, got "
+                        f"{type(shortest).__name__}")
+    if not _is_int(steps):
+        raise TypeError(f"spl(): steps must be a whole number, got {type(steps).__name__}")
+    if shortest is not None and shortest < 0:
+        raise ValueError(f"spl(): shortest must be >= 0, got {shortest}")
+    if steps < 0:
+        raise ValueError(f"spl(): steps must be >= 0, got {steps}")
     if not success or shortest is None:
         return 0.0
     if max(steps, shortest) == 0:
@@ -107,15 +139,88 @@ class EpisodeRecord:
         return d
 
     @classmethod
-    def from_dict(cls, d: dict[str, Any]) -> EpisodeRecord:
-        d = dict(d)
-        d["start"] = tuple(d["start"])
-        d["path"] = [tuple(c) for c in d.get("path", [])]
-        return cls(**d)
+    def from_dict(cls, d: Any) -> EpisodeRecord:
+        """A record from its dict (a results line), checked against :class:`RecordModel`.
+
+        Raises ``ValueError`` naming the first field that does not fit.
+        """
+        try:
+            model = RecordModel.model_validate(d)
+        except ValidationError as exc:
+            raise ValueError(describe_record_error(exc)) from None
+        return cls(**{**model.model_dump(), "start": tuple(model.start),
+                      "path": [tuple(c) for c in model.path]})
 
     @property
     def questions_per_step(self) -> float:
         return self.llm_calls / self.steps if self.steps else 0.0
+
+
+def _number(value: object) -> float:
+    """A JSON number (not a string, not a boolean) as a float."""
+    if isinstance(value, bool) or not isinstance(value, int | float):
+        raise ValueError(f"must be a number, got {type(value).__name__}")
+    return float(value)
+
+
+Number = Annotated[float, BeforeValidator(_number)]
+Count = Annotated[StrictInt, Field(ge=0)]
+CellPair = tuple[StrictInt, StrictInt]
+
+
+class RecordModel(BaseModel):
+    """What an :class:`EpisodeRecord` may hold, for reading one from a file.
+
+    The one check of a record every reader uses (``read_results``, so ``bench``,
+    ``bench-report``, ``report`` and ``bench-plots``): exact types (a count is a whole
+    number, not ``"3"`` or ``3.0``), counts >= 0, an SPL in [0, 1] (0 when the episode
+    failed), finite timings.
+    """
+
+    # Keys it does not know (a newer signnav's) are left out, not refused.
+    model_config = ConfigDict(extra="ignore", frozen=True, allow_inf_nan=False)
+
+    env: Annotated[StrictStr, Field(min_length=1)]
+    method: Annotated[StrictStr, Field(min_length=1)]
+    episode: Count
+    seed: Count
+    start: CellPair
+    goal: StrictStr
+    success: StrictBool
+    steps: Count
+    shortest: Count | None
+    spl: Annotated[Number, Field(ge=0.0, le=1.0)]
+    reason: EndReason
+    path: list[CellPair] = []
+    llm: StrictStr = ""
+    llm_calls: Count = 0
+    llm_failures: Count = 0
+    fallback_steps: Count = 0
+    ms_per_step: Annotated[Number, Field(ge=0.0)] = 0.0
+    extra: dict[str, Any] = {}
+
+    @model_validator(mode="after")
+    def _consistent(self) -> RecordModel:
+        if not self.success and self.spl != 0.0:
+            raise ValueError(f"spl is {self.spl} but success is false (a failed episode's "
+                             "SPL is 0)")
+        return self
+
+
+def describe_record_error(exc: ValidationError) -> str:
+    """The first problem of a record, in one short line naming the field."""
+    err = exc.errors()[0]
+    field_name = ".".join(str(p) for p in err["loc"]) or "record"
+    message = " ".join(str(err["msg"]).split()).removeprefix("Value error, ")
+    if err["type"] == "missing":
+        return f"missing key {field_name!r}"
+    if err["type"] == "extra_forbidden":
+        return f"unknown key {field_name!r}"
+    shown = repr(err.get("input"))
+    shown = shown if len(shown) <= 40 else shown[:37] + "..."
+    where = "" if field_name == "record" else f"{field_name}: "
+    return f"{where}{message} (got {shown})" if "input" in err and where else \
+        f"{where}{message}"
 
 
 @dataclass(frozen=True, slots=True)
