@@ -112,7 +112,12 @@ def run_episode(
     needs the camera sensor; see :mod:`signnav.perception`). With ``keep_answers`` the
     record holds what every question got (:class:`~signnav.reasoning.tape.AnswerTape`),
     so the episode can be replayed without asking anyone again.
+
+    Raises ``TypeError``/``ValueError`` naming the argument for one that cannot be used
+    (a reasoner given by name, a negative seed), before anything runs.
     """
+    _check_arguments(grid_map, episode, method, reasoner, options, seed, env_name, index,
+                     observer)
     view = view if view is not None else episode.view
     horizon = horizon if horizon is not None else episode.horizon
     seed = seed if seed is not None else episode.seed if episode.seed is not None else index
@@ -199,6 +204,45 @@ def run_episode(
         extra=extra,
         answers=tape.to_json() if tape is not None else {},
     )
+
+
+def _check_arguments(grid_map: object, episode: object, method: object, reasoner: object,
+                     options: object, seed: object, env_name: object, index: object,
+                     observer: object) -> None:
+    """The checks of :func:`run_episode`'s arguments (view, horizon and sensor are
+    checked by :class:`NavEnv`)."""
+    def whole(value: object) -> bool:
+        return isinstance(value, int) and not isinstance(value, bool)
+
+    if not isinstance(grid_map, GridMap):
+        raise TypeError(f"run_episode(): grid_map must be a GridMap (signnav.load_map), got "
+                        f"{type(grid_map).__name__}")
+    if not isinstance(episode, Episode):
+        raise TypeError(f"run_episode(): episode must be an Episode, got "
+                        f"{type(episode).__name__}")
+    if not isinstance(method, str | Policy):
+        raise TypeError(f"run_episode(): method must be a method spec such as 'ours' or a "
+                        f"Policy, got {type(method).__name__}")
+    # Duck-typed, as the policies use it: a backend answers at least one question.
+    if reasoner is not None and not any(hasattr(reasoner, q) for q in (
+            "predict_region", "choose_action", "extract_goal")):
+        hint = (f" (build it: signnav.reasoning.make_reasoner({reasoner!r}))"
+                if isinstance(reasoner, str) else "")
+        raise TypeError(f"run_episode(): reasoner must be a Reasoner or None, got "
+                        f"{type(reasoner).__name__}{hint}")
+    if options is not None and not isinstance(options, Mapping):
+        raise TypeError(f"run_episode(): options must be a mapping of method options, got "
+                        f"{type(options).__name__}")
+    if seed is not None and not (whole(seed) and seed >= 0):  # type: ignore[operator]
+        raise ValueError(f"run_episode(): seed must be a whole number >= 0, got {seed!r}")
+    if not (whole(index) and index >= 0):  # type: ignore[operator]
+        raise ValueError(f"run_episode(): index must be a whole number >= 0, got {index!r}")
+    if env_name is not None and not isinstance(env_name, str):
+        raise TypeError(f"run_episode(): env_name must be a str, got "
+                        f"{type(env_name).__name__}")
+    if observer is not None and not callable(observer):
+        raise TypeError(f"run_episode(): observer must be callable, got "
+                        f"{type(observer).__name__}")
 
 
 def _usage(reasoner: Reasoner | None) -> dict[str, float]:

@@ -21,6 +21,12 @@ With a directional sensor (``cone:...``, see :mod:`signnav.world.observation`) t
 sees only what lies ahead, and an action in a direction other than the heading turns the
 agent in place to face it, costing a step (any turn, 90 or 180 degrees, is one step);
 the same action again then moves.
+
+As Gymnasium's ``OrderEnforcing`` wrapper expects, ``step()`` before ``reset()`` raises
+:class:`ResetNeededError` (a ``gymnasium.error.ResetNeeded``), and an action that is not
+one of the four (``"left"``, ``1.5``, ``True``, ``7``) raises :class:`InvalidActionError`
+(a ``gymnasium.error.InvalidAction``); both are signnav errors too, so the CLI prints
+them in one line.
 """
 
 from __future__ import annotations
@@ -31,16 +37,18 @@ from typing import Any, SupportsFloat
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
+from gymnasium.error import InvalidAction, ResetNeeded
 from numpy.typing import NDArray
 
-from signnav.errors import ConfigError, GoalError
+from signnav.errors import ConfigError, GoalError, SignnavError
 from signnav.registry import closest
 from signnav.text.goals import extract_goal
 from signnav.world.cells import DELTAS, Action, Cell
 from signnav.world.grid import GridMap
 from signnav.world.observation import GridSensor, SensorSpec, check_view, fit_view
 
-__all__ = ["DEFAULT_HORIZON", "DEFAULT_VIEW", "NavEnv", "Observation", "resolve_goal"]
+__all__ = ["DEFAULT_HORIZON", "DEFAULT_VIEW", "InvalidActionError", "NavEnv", "Observation",
+           "ResetNeededError", "resolve_goal"]
 
 DEFAULT_VIEW = 3
 DEFAULT_HORIZON = 500
@@ -48,14 +56,28 @@ DEFAULT_HORIZON = 500
 Observation = dict[str, Any]
 
 
+class ResetNeededError(SignnavError, ResetNeeded):
+    """``step()`` was called before ``reset()``."""
+
+
+class InvalidActionError(ConfigError, InvalidAction):
+    """``step()`` was given something that is not one of the four actions."""
+
+
+def _whole(value: object) -> bool:
+    return isinstance(value, int | np.integer) and not isinstance(value, bool | np.bool_)
+
+
 def _parse_cell(value: object, what: str) -> Cell:
+    """A (row, col) pair of whole numbers (a float is refused, not truncated)."""
     try:
         seq = list(value)  # type: ignore[call-overload]
-        if len(seq) != 2:
-            raise ValueError
-        return (int(seq[0]), int(seq[1]))
-    except (TypeError, ValueError):
-        raise ConfigError(f"{what} must be a (row, col) pair (got {value!r})") from None
+    except TypeError:
+        seq = []
+    if len(seq) != 2 or not all(_whole(v) for v in seq):
+        raise ConfigError(f"{what} must be a (row, col) pair of whole numbers (got "
+                          f"{value!r})")
+    return (int(seq[0]), int(seq[1]))
 
 
 class NavEnv(gym.Env[Observation, np.int64]):
@@ -84,6 +106,14 @@ class NavEnv(gym.Env[Observation, np.int64]):
         render_mode: str | None = None,
         sensor: str | SensorSpec | None = None,
     ) -> None:
+        if not isinstance(grid_map, GridMap):
+            raise TypeError(f"NavEnv(): grid_map must be a GridMap (load one with "
+                            f"signnav.load_map), got {type(grid_map).__name__}")
+        if goal is not None and not isinstance(goal, str):
+            raise TypeError(f"NavEnv(): goal must be a room id or a command such as "
+                            f"'Go to room 621' (a str), got {type(goal).__name__} {goal!r}")
+        if start is not None:
+            start = _parse_cell(start, "NavEnv(): start")
         self.map = grid_map
         self.view = fit_view(check_view(view if view is not None
                                         else grid_map.defaults.view or DEFAULT_VIEW),
@@ -117,6 +147,7 @@ class NavEnv(gym.Env[Observation, np.int64]):
         self.command = ""
         self.steps = 0
         self._goal_mask: NDArray[np.bool_] = np.zeros(grid_map.shape, dtype=bool)
+        self._was_reset = False
 
     def _make_space(self) -> spaces.Dict:
         k = self.view
@@ -152,6 +183,9 @@ class NavEnv(gym.Env[Observation, np.int64]):
         command = options.get("goal", self._default_command)
         if command is None:
             raise GoalError(f"map {self.map.name!r} has no rooms to go to")
+        if not isinstance(command, str):
+            raise TypeError(f"reset(): options['goal'] must be a room id or a command (a "
+                            f"str), got {type(command).__name__} {command!r}")
         self.command = str(command)
         self.goal = self._resolve_goal(self.command)
         self._goal_mask = self.map.goal_mask(self.goal)
@@ -172,13 +206,20 @@ class NavEnv(gym.Env[Observation, np.int64]):
             raise ConfigError(f"start {list(self.position)} is not a free cell of map "
                               f"{self.map.name!r}")
         self.steps = 0
+        self._was_reset = True
         return self._observe(), self._info()
 
     def step(self, action: np.int64 | int) -> tuple[Observation, SupportsFloat, bool, bool,
                                                    dict[str, Any]]:
+        if not self._was_reset:
+            raise ResetNeededError("Cannot call env.step() before calling env.reset()")
+        if isinstance(action, np.ndarray) and action.shape == ():  # what Discrete samples
+            action = action[()]
+        if not _whole(action) or not 0 <= int(action) < len(Action):
+            raise InvalidActionError(f"step(): action must be 0-3 (up, down, left, right: "
+                                     f"a whole number or an Action), got "
+                                     f"{type(action).__name__} {action!r}")
         a = int(action)
-        if not 0 <= a < len(Action):
-            raise ConfigError(f"action must be 0-3 (up, down, left, right), got {action!r}")
         r, c = self.position
         nr, nc = r + int(DELTAS[a, 0]), c + int(DELTAS[a, 1])
         if self.sensor.spec.directional and a != self.heading:

@@ -18,6 +18,7 @@ from dataclasses import asdict, dataclass, field
 from pathlib import Path
 from typing import Annotated, Literal
 
+import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, ValidationError
 
@@ -34,6 +35,10 @@ FORMAT = "signnav-episodes/1"
 MAX_EPISODES = 100_000
 
 
+def _whole(value: object) -> bool:
+    return isinstance(value, int | np.integer) and not isinstance(value, bool)
+
+
 @dataclass(frozen=True, slots=True, kw_only=True)
 class Episode:
     """One navigation task: start cell, goal room id and the command text."""
@@ -44,6 +49,23 @@ class Episode:
     view: int | None = None
     horizon: int | None = None
     seed: int | None = None
+
+    def __post_init__(self) -> None:
+        start = self.start
+        if not isinstance(start, tuple | list) or len(start) != 2 or not all(
+                _whole(v) for v in start):
+            raise TypeError(f"Episode(): start must be a (row, col) pair of whole numbers, "
+                            f"got {start!r}")
+        object.__setattr__(self, "start", (int(start[0]), int(start[1])))
+        for name in ("goal", "command"):
+            if not isinstance(getattr(self, name), str):
+                raise TypeError(f"Episode(): {name} must be a str, got "
+                                f"{type(getattr(self, name)).__name__} {getattr(self, name)!r}")
+        for name in ("view", "horizon", "seed"):
+            value = getattr(self, name)
+            if value is not None and not _whole(value):
+                raise TypeError(f"Episode(): {name} must be a whole number or None, got "
+                                f"{type(value).__name__} {value!r}")
 
     def to_dict(self) -> dict[str, object]:
         d = {k: v for k, v in asdict(self).items() if v is not None}

@@ -24,6 +24,11 @@ class Label:
     sign: str | None = None
 
     def __post_init__(self) -> None:
+        for name in ("room", "sign"):
+            value = getattr(self, name)
+            if value is not None and not isinstance(value, str):
+                raise TypeError(f"Label(): {name} must be a str or None, got "
+                                f"{type(value).__name__} {value!r}")
         if self.room is None and self.sign is None:
             raise ValueError("a label needs a room, a sign, or both")
 
@@ -56,7 +61,20 @@ class GridMap:
     meta: Mapping[str, Any] = field(default_factory=dict)
 
     def __post_init__(self) -> None:
-        kinds = np.asarray(self.kinds, dtype=np.int8)
+        if not isinstance(self.name, str):
+            raise TypeError(f"GridMap(): name must be a str, got {type(self.name).__name__}")
+        given = np.asarray(self.kinds)
+        if given.dtype.kind not in "iu":  # a float 1.7 is no cell kind (not truncated to 1)
+            raise TypeError(f"GridMap(): kinds must be an integer array of CellKind values, "
+                            f"got dtype {given.dtype}")
+        if not isinstance(self.defaults, MapDefaults):
+            raise TypeError(f"GridMap(): defaults must be a MapDefaults, got "
+                            f"{type(self.defaults).__name__}")
+        if given.ndim == 2 and given.size and not np.isin(given, [k.value for k in CellKind]
+                                                           ).all():
+            raise ValueError("GridMap(): kinds must be CellKind values (0 free, 1 wall, "
+                             "2 door)")
+        kinds = given.astype(np.int8, copy=False)
         if kinds.ndim != 2 or kinds.size == 0:
             raise ValueError("a map needs a non-empty 2-D grid")
         if not np.isin(kinds, [k.value for k in CellKind]).all():
