@@ -17,8 +17,9 @@ from signnav.reasoning.base import RegionPrediction
 from signnav.safe_text import safe_json, safe_markup, safe_text
 
 #: Markup that crashed rich (``[/bogus]``, ``[/]``), a link and a style, an escape that
-#: recolours, an OSC 8 hyperlink, NUL, CR, DEL, the 8-bit CSI and bidi controls.
-HOSTILE = ("[/bogus][/][/x] [link=https://x.example]click[/link] [bold red]loud "
+#: recolours, an OSC 8 hyperlink, NUL, CR, DEL, the 8-bit CSI and bidi controls; and
+#: matplotlib mathtext that does not parse (in the pictures).
+HOSTILE = ("[/bogus][/][/x] [link=https://x.example]click[/link] [bold red]loud $\\frac{$ "
            "\x1b[31mred\x1b]8;;http://x.example\x07\x00\r\x7f\x9b\u202eabc\u2066\u200f")
 #: What a terminal would obey, in any printed text (newline and tab are fine).
 RAW = re.compile("[\x00-\x08\x0b-\x1f\x7f-\x9f\u061c\u200e\u200f\u2028-\u202e\u2066-\u2069"
@@ -74,7 +75,7 @@ grid: |
   ##D#D####
 labels:
   - {{cell: [2, 2], room: "101"}}
-  - {{cell: [2, 4], room: {_yaml("1[/x]" + HOSTILE[-12:])}}}
+  - {{cell: [2, 4], room: {_yaml("1[/x]$^$" + HOSTILE[-12:])}}}
   - {{cell: [1, 1], sign: {_yaml("Rooms 101-103 to the right " + HOSTILE)}}}
 defaults: {{view: 3, horizon: 200, start: [1, 1]}}
 meta: {{note: {_yaml(HOSTILE)}}}
@@ -130,8 +131,11 @@ def test_map_commands_show_names_and_labels_as_written(
 
 def test_run_and_watch_show_names_as_written(capsys: pytest.CaptureFixture[str],
                                              hostile: Path) -> None:
-    out = _cli(capsys, "run", "--map", str(hostile), "--episode", "0", "--method", "ours")
+    out = _cli(capsys, "run", "--map", str(hostile), "--episode", "0", "--method", "ours",
+               "--picture", str(hostile.with_name("p.png")), "--figure",
+               str(hostile.with_name("f.png")))
     assert "reached room 101" in out and "Evil [/bogus]" in out
+    assert hostile.with_name("f.png").stat().st_size > 0
     _cli(capsys, "run", "--map", str(hostile), "--episode", "0", "--method", "ours", "--json")
     _cli(capsys, "run", "--map", str(hostile), "--goal", "Go to room 101", "--watch",
          "--watch-delay", "0", "--method", "llm-only")
@@ -143,7 +147,8 @@ def test_run_and_watch_show_names_as_written(capsys: pytest.CaptureFixture[str],
 def test_deploy_shows_config_and_map_text_as_written(capsys: pytest.CaptureFixture[str],
                                                      hostile: Path, tmp_path: Path) -> None:
     robot = _robot(tmp_path, hostile)
-    out = _cli(capsys, "deploy", "--config", str(robot), "--goal", "Go to room 101")
+    out = _cli(capsys, "deploy", "--config", str(robot), "--goal", "Go to room 101",
+               "--picture", str(tmp_path / "d.png"))
     assert "reached room 101" in out and "Evil [/bogus]" in out
     _cli(capsys, "deploy", "--config", str(robot), "--goal", "Go to room 101", "--json")
     out = _cli(capsys, "deploy", "--config", str(robot), "--goal", "Go to room 999", code=2)
