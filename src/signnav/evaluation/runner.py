@@ -17,6 +17,7 @@ from signnav.reasoning.tape import AnswerTape
 from signnav.world.cells import Action
 from signnav.world.env import NavEnv
 from signnav.world.episodes import Episode
+from signnav.world.files import check_seed
 from signnav.world.grid import GridMap
 from signnav.world.observation import SensorSpec, check_view, parse_sensor
 
@@ -233,8 +234,8 @@ def _check_arguments(grid_map: object, episode: object, method: object, reasoner
     if options is not None and not isinstance(options, Mapping):
         raise TypeError(f"run_episode(): options must be a mapping of method options, got "
                         f"{type(options).__name__}")
-    if seed is not None and not (whole(seed) and seed >= 0):  # type: ignore[operator]
-        raise ValueError(f"run_episode(): seed must be a whole number >= 0, got {seed!r}")
+    if seed is not None:
+        check_seed(seed, "run_episode(): seed")
     if not (whole(index) and index >= 0):  # type: ignore[operator]
         raise ValueError(f"run_episode(): index must be a whole number >= 0, got {index!r}")
     if env_name is not None and not isinstance(env_name, str):

@@ -18,6 +18,7 @@ from typing import Any
 from signnav.errors import ConfigError, RobotError
 from signnav.robot.frame import GridFrame, Pose2D
 from signnav.world.cells import Action, Cell
+from signnav.world.files import check_number
 
 __all__ = ["CALIBRATION_FORMAT", "Calibration", "facing_yaw"]
 
@@ -32,11 +33,8 @@ def facing_yaw(frame: GridFrame, facing: str | float) -> float:
         except KeyError:
             raise ConfigError(f"facing must be up, down, left, right or a yaw in degrees "
                               f"(got {facing!r})") from None
-    if isinstance(facing, bool) or not isinstance(facing, int | float) \
-            or not math.isfinite(facing):
-        raise ConfigError(f"facing must be up, down, left, right or a finite yaw in degrees "
-                          f"(got {facing!r})")
-    return math.radians(float(facing))
+    return math.radians(check_number(facing, "facing (up, down, left, right or a yaw in "
+                                             "degrees)"))
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -97,11 +95,8 @@ class Calibration:
         except (TypeError, ValueError, IndexError):
             raise ConfigError(f"{where}: cell must be [row, col] (got {cell!r})") from None
         facing = d.get("facing")
-        if facing is not None and (isinstance(facing, bool) or not isinstance(
-                facing, str | int | float) or (not isinstance(facing, str)
-                                               and not math.isfinite(facing))):
-            raise ConfigError(f"{where}: facing must be a direction or finite degrees "
-                              f"(got {facing!r})")
+        if facing is not None and not isinstance(facing, str):
+            check_number(facing, f"{where}: facing (a direction or degrees)")
         return cls(odom_T_grid=Pose2D.from_list(d.get("odom_T_grid"), f"{where}: odom_T_grid"),
                    cell=parsed, facing=facing)
 

@@ -23,6 +23,7 @@ from numpy.typing import NDArray
 
 from signnav.errors import ConfigError
 from signnav.world.cells import ACTION_DELTAS, Action, Cell
+from signnav.world.files import check_number
 from signnav.world.grid import GridMap
 
 __all__ = ["GridFrame", "Pose2D", "wrap_angle"]
@@ -69,13 +70,11 @@ class Pose2D:
     @classmethod
     def from_list(cls, value: Any, what: str = "pose") -> Pose2D:
         """``[x, y, yaw]`` of three finite numbers (not strings, not booleans)."""
-        if not isinstance(value, list | tuple) or len(value) != 3 or not all(
-                isinstance(v, int | float) and not isinstance(v, bool) for v in value):
+        if not isinstance(value, list | tuple) or len(value) != 3:
             raise ConfigError(f"{what} must be [x, y, yaw], three numbers (got {value!r})")
-        pose = cls(float(value[0]), float(value[1]), float(value[2]))
-        if not pose.is_finite():
-            raise ConfigError(f"{what} must be finite numbers (got {value!r})")
-        return pose
+        x, y, yaw = (check_number(v, f"{what} {axis}") for v, axis in zip(
+            value, ("x", "y", "yaw"), strict=True))
+        return cls(x, y, yaw)
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)

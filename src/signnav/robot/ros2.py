@@ -26,6 +26,7 @@ from typing import TYPE_CHECKING, Any, Literal
 from signnav.errors import ConfigError, RobotError
 from signnav.robot.base import MoveResult
 from signnav.robot.frame import Pose2D
+from signnav.world.files import check_number
 
 if TYPE_CHECKING:
     from signnav.robot.config import Ros2Spec
@@ -58,14 +59,6 @@ def goal_message(pose: Pose2D, frame_id: str = "map") -> dict[str, Any]:
     }
 
 
-def _number(value: Any, where: str) -> float:
-    if isinstance(value, bool) or not isinstance(value, int | float):
-        raise RobotError(f"{where} is {value!r}, not a number")
-    if not math.isfinite(value):
-        raise RobotError(f"{where} is {value!r}, not a finite number")
-    return float(value)
-
-
 def pose_of_message(pose: Any) -> Pose2D:
     """A ``geometry_msgs/Pose`` (or ``Transform``) dict as an SE(2) pose.
 
@@ -80,14 +73,15 @@ def pose_of_message(pose: Any) -> Pose2D:
     if not isinstance(p, dict) or not isinstance(q, dict):
         raise RobotError("a pose needs position (or translation) and orientation (or "
                          "rotation) mappings")
-    x, y, z, w = (_number(q.get(k, 0.0), f"orientation.{k}") for k in ("x", "y", "z", "w"))
+    x, y, z, w = (check_number(q.get(k, 0.0), f"orientation.{k}", RobotError)
+                  for k in ("x", "y", "z", "w"))
     norm = x * x + y * y + z * z + w * w
     if not (norm > 1e-12 and math.isfinite(norm)):
         raise RobotError(f"orientation ({x}, {y}, {z}, {w}) is not a rotation")
     # atan2 of the rotated x axis: right for any non-zero quaternion, unit or not
     yaw = math.atan2(2.0 * (w * z + x * y), w * w + x * x - y * y - z * z)
-    return Pose2D(_number(p.get("x", 0.0), "position.x"), _number(p.get("y", 0.0), "position.y"),
-                  yaw)
+    return Pose2D(check_number(p.get("x", 0.0), "position.x", RobotError),
+                  check_number(p.get("y", 0.0), "position.y", RobotError), yaw)
 
 
 class Ros2Robot:
@@ -106,11 +100,8 @@ class Ros2Robot:
         self.pose_source = pose_source
         self.pose_topic, self.tf_topic = pose_topic, tf_topic
         self.map_frame, self.base_frame = map_frame, base_frame
-        if isinstance(connect_timeout_s, bool) or not isinstance(connect_timeout_s, int | float) \
-                or not (0 < connect_timeout_s < math.inf):
-            raise ConfigError(f"ros2 connect_timeout_s must be a finite number of seconds > 0 "
-                              f"(got {connect_timeout_s!r})")
-        self.connect_timeout = float(connect_timeout_s)
+        self.connect_timeout = check_number(connect_timeout_s, "ros2 connect_timeout_s",
+                                            low=0.0, low_open=True)
         self._ros: Any = None
         self._client: Any = None
         self._topic: Any = None

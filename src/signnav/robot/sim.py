@@ -20,6 +20,7 @@ import numpy as np
 from signnav.errors import ConfigError, RobotError
 from signnav.robot.base import MoveResult
 from signnav.robot.frame import Pose2D, wrap_angle
+from signnav.world.files import check_number
 
 __all__ = ["SimClock", "SimFaults", "SimulatedRobot"]
 
@@ -77,9 +78,8 @@ class SimulatedRobot:
     def __init__(self, start: Pose2D, *, faults: SimFaults | None = None, seed: int = 0,
                  speed_mps: float = 0.5, turn_rate: float = 1.0,
                  clock: SimClock | None = None) -> None:
-        if not (speed_mps > 0 and math.isfinite(speed_mps)) or \
-                not (turn_rate > 0 and math.isfinite(turn_rate)):
-            raise ConfigError("sim speed_mps and turn_rate must be finite and > 0")
+        check_number(speed_mps, "sim speed_mps", low=0.0, low_open=True)
+        check_number(turn_rate, "sim turn_rate", low=0.0, low_open=True)
         if not start.is_finite():
             raise ConfigError(f"the simulated robot's start pose must be finite (got "
                               f"{start.to_list()})")
