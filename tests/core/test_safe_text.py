@@ -246,3 +246,12 @@ def test_the_live_terminal_view_shows_answers_as_written(hostile: Path) -> None:
     out = console.file.getvalue()  # type: ignore[attr-defined]
     assert "[/bogus]" in out and "\\x1b[31m" in out
     assert "\x00" not in out and "\u202e" not in out and "\x1b[31mred" not in out
+
+
+def test_a_warning_is_one_escaped_line(capsys: pytest.CaptureFixture[str]) -> None:
+    from signnav.cli import _warning
+
+    _warning(UserWarning("Glyph 27 (\x1b) missing from font(s)\nDejaVu Sans."), UserWarning,
+             "x.py", 1)
+    err = capsys.readouterr().err
+    assert err == "signnav: warning: Glyph 27 (\\x1b) missing from font(s) DejaVu Sans.\n"

@@ -181,6 +181,15 @@ def test_two_records_from_one_version_keep_the_first(folder: tuple[Path, Path]) 
     assert len(read.records) == 4 and "skipped a second record" in read.dropped[0]
 
 
+def test_the_model_has_every_field_of_a_record() -> None:
+    """A field added to EpisodeRecord and not to RecordModel would be dropped on reading."""
+    import dataclasses
+
+    from signnav.evaluation.metrics import RecordModel
+
+    assert set(RecordModel.model_fields) == {f.name for f in dataclasses.fields(EpisodeRecord)}
+
+
 def test_records_round_trip_through_the_model(folder: tuple[Path, Path]) -> None:
     out, _ = folder
     for record in read_results(out / RESULTS_FILE).records:

@@ -48,7 +48,8 @@ def _error(message: str) -> None:
 def _warning(message: Warning | str, category: type[Warning], filename: str, lineno: int,
              file: TextIO | None = None, line: str | None = None) -> None:
     """A warning as one line on stderr (Python's default adds the file and source line)."""
-    print(f"signnav: warning: {' '.join(str(message).split())}", file=file or sys.stderr)
+    print(f"signnav: warning: {safe_text(' '.join(str(message).split()))}",
+          file=file or sys.stderr)
 
 
 def _load_commands() -> None:

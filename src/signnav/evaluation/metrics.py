@@ -198,6 +198,7 @@ class RecordModel(BaseModel):
     fallback_steps: Count = 0
     ms_per_step: Annotated[Number, Field(ge=0.0)] = 0.0
     extra: dict[str, Any] = {}
+    answers: dict[str, Any] = {}  # checked by the tape that reads it (signnav.reasoning.tape)
 
     @model_validator(mode="after")
     def _consistent(self) -> RecordModel:

@@ -26,6 +26,7 @@ from signnav.evaluation.metrics import EpisodeRecord, bootstrap_ci, wilson_ci
 from signnav.evaluation.suite import EnvSpec, group_title
 from signnav.evaluation.tables import METHOD_TITLES, Summary
 from signnav.policies.base import needs_reasoner
+from signnav.visualisation.style import written
 from signnav.words import count
 
 if TYPE_CHECKING:
@@ -50,7 +51,7 @@ _DPI = 110
 
 def _title(method: str) -> str:
     name, _, options = method.partition(":")
-    return METHOD_TITLES.get(name, name) + (f" ({options})" if options else "")
+    return written(METHOD_TITLES.get(name, name) + (f" ({options})" if options else ""))
 
 
 def method_colour(method: str, methods: Sequence[str]) -> tuple[float, float, float, float]:
@@ -91,7 +92,7 @@ def log_scale(values: Sequence[float]) -> bool:
 
 def _env_label(env: EnvSpec) -> str:
     title = env.title or env.name
-    return title if env.group == "other" else f"{group_title(env.group)}\n{title}"
+    return written(title if env.group == "other" else f"{group_title(env.group)}\n{title}")
 
 
 def _png(fig: Figure, dpi: int = _DPI) -> bytes:

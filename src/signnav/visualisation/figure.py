@@ -134,7 +134,8 @@ def frames_figure(frames: Sequence[Frame], *, title: str = "", goal: str | None 
                    loc="outside lower center", ncol=5, fontsize=9, frameon=False,
                    handlelength=1.4, columnspacing=1.2)
         if title:
-            fig.suptitle(textwrap.fill(title, int(11 * fig.get_figwidth())), fontsize=11)
+            fig.suptitle(textwrap.fill(title, int(11 * fig.get_figwidth())), fontsize=11,
+                         parse_math=False)
     except BaseException:
         plt.close(fig)
         raise

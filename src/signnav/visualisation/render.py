@@ -181,7 +181,8 @@ def build_map_figure(grid_map: GridMap, *, labels: bool = True,
                    ncol=max(2, min(len(handles), int(width / 1.6))), fontsize=8,
                    frameon=False, handlelength=1.4, columnspacing=1.0)
         if title:
-            fig.suptitle(textwrap.fill(title, max(30, int(12 * width))), fontsize=10)
+            fig.suptitle(textwrap.fill(title, max(30, int(12 * width))), fontsize=10,
+                         parse_math=False)
     except BaseException:
         plt.close(fig)
         raise

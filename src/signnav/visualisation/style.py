@@ -30,7 +30,14 @@ if TYPE_CHECKING:
 
 __all__ = ["BELIEF_CMAP", "BELIEF_LABELS", "COLOURS", "MARKS", "MIN_ID_PT", "belief_norm",
            "draw_marks", "draw_room_ids", "draw_signs", "hex_colour", "legend_handles",
-           "sign_key"]
+           "sign_key", "written"]
+
+
+def written(text: str) -> str:
+    """``text`` for a matplotlib title, legend or tick label, drawn as written: each ``$``
+    escaped, so a map name, goal or method spec holding ``$\\frac{$`` is never parsed as
+    mathtext (which would raise). Text drawn with ``parse_math=False`` needs no escaping."""
+    return text.replace("$", r"\$")
 
 #: RGB of each cell kind, and of what is not known yet.
 COLOURS: dict[CellKind, tuple[int, int, int]] = {
