@@ -119,7 +119,7 @@ def test_through_deploy_a_bad_pose_is_one_line_and_exit_2(
                        bad_after=1) as bridge:
         config = _ros2_config(tmp_path, bridge.port, corridor_path)
         code = main(["deploy", "--config", str(config), "--robot", "ros2", "--goal",
-                     "Go to room 103", "--start", "1,1"])
+                     "Go to room 103", "--start", "1,1", "--log", str(tmp_path / "deploy.jsonl")])
         out, err = capsys.readouterr()
         assert code == 2 and err.startswith("signnav: error: ") and err.count("\n") == 1, err
         assert "Traceback" not in out + err and "/amcl_pose" in err

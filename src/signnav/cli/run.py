@@ -26,8 +26,8 @@ from signnav.perception import parse_perception
 from signnav.policies.base import DEFAULT_METHOD, Policy, split_method
 from signnav.reasoning.base import Reasoner
 from signnav.safe_text import safe_markup
-from signnav.world.cells import Action
 from signnav.world.episodes import Episode
+from signnav.world.levels import Move
 from signnav.world.observation import parse_sensor
 
 if TYPE_CHECKING:
@@ -130,7 +130,7 @@ def run(
     with _watcher(console, watch and not as_json, f"{method} on {name}", watch_delay) as view_:
         observers = [o for o in (capture, view_) if o is not None]
 
-        def observe(moves: int, policy: Policy, action: Action | None) -> None:
+        def observe(moves: int, policy: Policy, action: Move | None) -> None:
             for o in observers:
                 o(moves, policy, action)
 
@@ -192,9 +192,10 @@ def _watcher(console: Console, enabled: bool, title: str, delay: float) -> Any:
     """A terminal view to use as an observer (``None`` inside when not watching)."""
     if not enabled:
         return _NoWatch()
-    if delay < 0:
-        raise ConfigError(f"--watch-delay must be >= 0, got {delay}")
     from signnav.visualisation.terminal import TerminalView
+    from signnav.world.files import check_number
+
+    check_number(delay, "--watch-delay (seconds)", low=0, high=60)
 
     return TerminalView(console, title=title, delay=delay)
 

@@ -42,7 +42,7 @@ from signnav.evaluation.suite import (
 from signnav.evaluation.tables import Summary, summarise, table_latex, table_markdown
 from signnav.perception import make_perception
 from signnav.policies.base import needs_reasoner, split_method
-from signnav.secrets import public_options
+from signnav.secrets import public_options, public_spec
 from signnav.world.files import MAX_RESULTS_BYTES, loads_json, read_bytes, read_text
 from signnav.world.observation import parse_sensor
 
@@ -290,7 +290,7 @@ class Manifest:
         return cls(envs=[EnvSpec(name=e.name, group=e.group, title=e.title or e.name,
                                  map_path=e.map_path, episodes_path=e.episodes_path)
                          for e in model.envs],
-                   methods=list(model.methods), llm=model.llm,
+                   methods=list(model.methods), llm=public_spec(model.llm),
                    llm_config=public_options(dict(model.llm_config)), settings=settings)
 
     def write(self, folder: Path) -> None:
@@ -401,7 +401,7 @@ def _run_locked(
     on_record: Callable[[EpisodeRecord], None] | None,
 ) -> BenchOutcome:
     """:func:`run_bench` once the folder's writer lock is held."""
-    wanted = Manifest(envs=list(envs), methods=list(methods), llm=config.llm,
+    wanted = Manifest(envs=list(envs), methods=list(methods), llm=public_spec(config.llm),
                       llm_config=public_options(config.llm_config), settings=config.settings)
     jobs = shard_jobs(make_jobs(list(envs), list(methods), episodes), *shard)
     existing = Manifest.read(folder)

@@ -8,13 +8,14 @@ YAML::
       - {start: [1, 1], goal: "103", command: "Go to room 103"}
 
 JSON lines: one episode object a line, ``{"start": [1, 1], "goal": "103", "command": "..."}``.
-Optional per-episode keys: ``view``, ``horizon``, ``seed``.
+Optional per-episode keys: ``view``, ``horizon``, ``seed``, and ``floor`` (the floor
+number the agent starts on, in a building of levels).
 """
 
 from __future__ import annotations
 
 import json
-from dataclasses import asdict, dataclass, field
+from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Annotated, Literal
 
@@ -41,7 +42,8 @@ def _whole(value: object) -> bool:
 
 @dataclass(frozen=True, slots=True, kw_only=True)
 class Episode:
-    """One navigation task: start cell, goal room id and the command text."""
+    """One navigation task: start cell (on ``floor``, in a building of levels), goal room
+    id and the command text."""
 
     start: Cell
     goal: str
@@ -49,6 +51,7 @@ class Episode:
     view: int | None = None
     horizon: int | None = None
     seed: int | None = None
+    floor: int | None = None
 
     def __post_init__(self) -> None:
         start = self.start
@@ -68,8 +71,14 @@ class Episode:
                                 f"{type(value).__name__} {value!r}")
 
     def to_dict(self) -> dict[str, object]:
-        d = {k: v for k, v in asdict(self).items() if v is not None}
-        d["start"] = list(self.start)
+        # By hand, not dataclasses.asdict (which deep-copies): a benchmark fingerprints
+        # every episode of a file, and a file may hold 100,000.
+        d: dict[str, object] = {"start": list(self.start), "goal": self.goal,
+                                "command": self.command}
+        for key in ("view", "horizon", "seed"):
+            value = getattr(self, key)
+            if value is not None:
+                d[key] = value
         return d
 
 
@@ -107,6 +116,7 @@ class _EpisodeModel(BaseModel):
     view: StrictInt | None = None
     horizon: StrictInt | None = None
     seed: StrictInt | None = None
+    floor: StrictInt | None = None
 
 
 class _SetModel(BaseModel):
@@ -120,7 +130,7 @@ def _episode(m: _EpisodeModel, where: str) -> Episode:
     if m.seed is not None:
         check_seed(m.seed, f"{where}: seed", EpisodeFormatError)
     return Episode(start=(m.start[0], m.start[1]), goal=m.goal, command=m.command,
-                   view=m.view, horizon=m.horizon, seed=m.seed)
+                   view=m.view, horizon=m.horizon, seed=m.seed, floor=m.floor)
 
 
 def _too_many(p: Path) -> EpisodeFormatError:
