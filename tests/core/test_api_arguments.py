@@ -154,3 +154,20 @@ def test_invalid_action_is_one_line_through_the_api_errors() -> None:
 
     assert issubclass(InvalidActionError, SignnavError)
     assert issubclass(ResetNeededError, SignnavError)
+
+
+def test_a_building_of_levels_takes_six_actions_and_refuses_the_rest() -> None:
+    from signnav.world.levels import LevelAction, MultiLevelMap
+    from signnav.world.mapfile import load_building
+
+    building = load_building(Path(__file__).resolve().parents[1] / "data" / "maps"
+                             / "two-floors.yaml")
+    assert isinstance(building, MultiLevelMap)
+    env = NavEnv(building, goal="Go to room 202")
+    env.reset(seed=0)
+    for action in (6, 1.5, "ascend", True):
+        with pytest.raises(InvalidActionError, match=r"0-3 .*4 \(ascend\) or 5 \(descend"):
+            env.step(action)
+    assert env.steps == 0
+    env.step(LevelAction.ASCEND)  # a level action is an action here (a bump off a link)
+    assert env.steps >= 1

@@ -59,7 +59,7 @@ def _methods(text: str | None) -> list[str]:
     if not methods:
         raise ConfigError(f"--methods must list methods, e.g. frontier,ours; got {text!r}")
     for m in methods:
-        split_method(m)
+        split_method(m)  # run_bench gives each its one spelling (method_name)
     return methods
 
 

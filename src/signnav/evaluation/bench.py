@@ -41,7 +41,7 @@ from signnav.evaluation.suite import (
 )
 from signnav.evaluation.tables import Summary, summarise, table_latex, table_markdown
 from signnav.perception import make_perception
-from signnav.policies.base import needs_reasoner, split_method
+from signnav.policies.base import method_name, needs_reasoner
 from signnav.secrets import public_options, public_spec
 from signnav.world.files import MAX_RESULTS_BYTES, loads_json, read_bytes, read_text
 from signnav.world.observation import parse_sensor
@@ -371,8 +371,15 @@ def run_bench(
         raise ConfigError("nothing to benchmark: give --suite or --env")
     if not methods:
         raise ConfigError("nothing to benchmark: give --methods")
+    # An unknown method or option fails before any work; one method has one name.
+    named: dict[str, str] = {}
     for m in methods:
-        split_method(m)  # an unknown method or option fails before any work
+        name = method_name(m)
+        if name in named:
+            raise ConfigError(f"methods {named[name]!r} and {m!r} are one method ({name}); "
+                              "give it once")
+        named[name] = m
+    methods = list(named)
     if any(needs_reasoner(m) for m in methods):  # so does a bad backend or option
         from signnav.reasoning import make_reasoner
 

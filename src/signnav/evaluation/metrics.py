@@ -159,7 +159,7 @@ class EpisodeRecord:
 def _number(value: object) -> float:
     """A JSON number (not a string, not a boolean) as a float."""
     if isinstance(value, bool) or not isinstance(value, int | float):
-        raise ValueError(f"must be a number, got {type(value).__name__}")
+        raise ValueError(f"must be a number, not a {type(value).__name__}")
     return float(value)
 
 

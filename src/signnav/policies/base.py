@@ -12,7 +12,7 @@ from numpy.typing import NDArray
 from signnav.agent.memory import AgentMemory
 from signnav.options import build_config, check_options
 from signnav.planning.bfs import nearest_path
-from signnav.registry import Registry, split_spec
+from signnav.registry import Registry, join_spec, split_spec
 from signnav.world.cells import ACTION_DELTAS, Action, Cell, action_between
 from signnav.world.env import Observation
 from signnav.world.grid import GridMap
@@ -33,6 +33,7 @@ __all__ = [
     "Task",
     "build_policy",
     "make_policy",
+    "method_name",
     "method_options",
     "needs_reasoner",
     "register_reasoning_policy",
@@ -172,6 +173,13 @@ def split_method(spec: str) -> tuple[str, dict[str, Any]]:
     return name, options
 
 
+def method_name(spec: str) -> str:
+    """The one spelling of a method spec, its name in records and tables:
+    ``ours:alpha=0.50`` and ``ours:alpha=0.5`` are one method, ``ours:alpha=0.5``; so are
+    ``ours:query=every-step:alpha=0.8`` and ``ours:alpha=0.8:query=every-step``."""
+    return join_spec(*split_method(spec))
+
+
 def build_policy(method: str | Policy, *, reasoner: Reasoner | None,
                  ground_truth: GridMap | MultiLevelMap | None,
                  options: Mapping[str, Any] | None = None) -> tuple[str, Policy, Reasoner | None]:
@@ -179,13 +187,14 @@ def build_policy(method: str | Policy, *, reasoner: Reasoner | None,
     the reasoner it asks: ``rules`` when the method needs one and none is given."""
     if not isinstance(method, str):
         return type(method).__name__, method, reasoner
+    name = method_name(method)
     if reasoner is None and needs_reasoner(method):
         from signnav.reasoning import make_reasoner
 
         reasoner = make_reasoner("rules")
     policy = make_policy(method, PolicySetup(reasoner=reasoner, ground_truth=ground_truth,
                                              options=dict(options or {})))
-    return method, policy, reasoner
+    return name, policy, reasoner
 
 
 def needs_reasoner(spec: str) -> bool:
