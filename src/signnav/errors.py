@@ -16,6 +16,7 @@ __all__ = [
     "SignnavError",
     "UnknownNameError",
     "WorkerError",
+    "require",
 ]
 
 
@@ -60,3 +61,12 @@ class OutputError(SignnavError, OSError):
 
 class WorkerError(SignnavError, RuntimeError):
     """A worker process died (killed, out of memory) before finishing its job."""
+
+
+def require(value: object, kinds: type | tuple[type, ...], what: str, wanted: str) -> None:
+    """The check of a public entry point's argument: a ``TypeError`` naming it (``what``,
+    as ``"load_map(): path"``) and what it must be, when ``value`` is not of ``kinds``."""
+    if not isinstance(value, kinds):
+        shown = repr(value)
+        shown = shown if len(shown) <= 40 else shown[:37] + "..."
+        raise TypeError(f"{what} must be {wanted}, got {type(value).__name__} {shown}")

@@ -4,6 +4,7 @@ Gymnasium error, for the env contract) whose message names the argument."""
 
 from __future__ import annotations
 
+import re
 from pathlib import Path
 from typing import Any
 
@@ -171,3 +172,56 @@ def test_a_building_of_levels_takes_six_actions_and_refuses_the_rest() -> None:
     assert env.steps == 0
     env.step(LevelAction.ASCEND)  # a level action is an action here (a bump off a link)
     assert env.steps >= 1
+
+
+def _calls() -> list[tuple[str, Any, str]]:
+    from signnav import (
+        EpisodeSet,
+        aggregate,
+        dumps_map,
+        load_episodes,
+        loads_map,
+        make_policy,
+        room_matches,
+        save_episodes,
+        save_map,
+    )
+    from signnav.reasoning import make_reasoner
+    from signnav.world.mapfile import load_building, loads_building
+
+    return [
+        ("load_map(): path", lambda: load_map(5), "a file name"),
+        ("load_map(): path", lambda: load_map(None), "a file name"),
+        ("load_building(): path", lambda: load_building(b"x.yaml"), "a file name"),
+        ("loads_map(): text", lambda: loads_map(5), "the text of a map"),
+        ("loads_building(): text", lambda: loads_building(b"format: x"), "the text of a map"),
+        ("dumps_map(): grid_map", lambda: dumps_map(5), "a GridMap"),
+        ("save_map(): grid_map", lambda: save_map(5, "x.yaml"), "a GridMap"),
+        ("load_episodes(): path", lambda: load_episodes(5), "a file name"),
+        ("save_episodes(): episodes", lambda: save_episodes([EPISODE], "x.episodes.yaml"),
+         "an EpisodeSet"),
+        ("save_episodes(): path", lambda: save_episodes(EpisodeSet(episodes=[]), 5),
+         "a file name"),
+        ("aggregate(): records", lambda: aggregate(5), "an iterable of EpisodeRecord"),
+        ("aggregate(): each of records", lambda: aggregate([1]), "an EpisodeRecord"),
+        ("room_matches(): label", lambda: room_matches(5, "1"), "a room id"),
+        ("room_matches(): goal", lambda: room_matches("1", None), "a room id"),
+        ("make_policy(): name", lambda: make_policy(5), "a method spec"),
+        ("make_policy(): setup", lambda: make_policy("ours", 5), "a PolicySetup or None"),
+        ("make_reasoner(): name", lambda: make_reasoner(5), "a backend spec"),
+    ]
+
+
+@pytest.mark.parametrize("index", range(len(_calls())))
+def test_every_public_entry_point_names_the_argument(index: int, tmp_path: Path,
+                                                     monkeypatch: pytest.MonkeyPatch) -> None:
+    monkeypatch.chdir(tmp_path)  # nothing is written, and never into the repository
+    what, call, wanted = _calls()[index]
+    with pytest.raises(TypeError, match=rf"^{re.escape(what)} must be {re.escape(wanted)}"):
+        call()
+    assert not list(tmp_path.iterdir())
+
+
+def test_run_episode_names_what_is_no_perception(grid_map: GridMap) -> None:
+    with pytest.raises(TypeError, match="run_episode\\(\\): perception must be a spec"):
+        run_episode(grid_map, EPISODE, method="frontier", perception=5)

@@ -25,6 +25,8 @@ from pydantic import (
     model_validator,
 )
 
+from signnav.errors import require
+
 __all__ = ["Aggregate", "EndReason", "EpisodeRecord", "RecordModel", "aggregate",
            "bootstrap_ci", "mean_std", "spl", "wilson_ci"]
 
@@ -242,7 +244,10 @@ class Aggregate:
 
 def aggregate(records: Iterable[EpisodeRecord]) -> Aggregate:
     """Means (and population stds) over episodes."""
+    require(records, Iterable, "aggregate(): records", "an iterable of EpisodeRecord")
     recs = list(records)
+    for r in recs:
+        require(r, EpisodeRecord, "aggregate(): each of records", "an EpisodeRecord")
     spl_m, spl_s = mean_std([r.spl for r in recs])
     sr_m, sr_s = mean_std([1.0 if r.success else 0.0 for r in recs])
     steps = sum(r.steps for r in recs)

@@ -126,7 +126,7 @@ def run_episode(
     of its path.
     """
     _check_arguments(grid_map, episode, method, reasoner, options, seed, env_name, index,
-                     observer)
+                     observer, perception)
     view = view if view is not None else episode.view
     horizon = horizon if horizon is not None else episode.horizon
     seed = seed if seed is not None else episode.seed if episode.seed is not None else index
@@ -232,7 +232,7 @@ def run_episode(
 
 def _check_arguments(grid_map: object, episode: object, method: object, reasoner: object,
                      options: object, seed: object, env_name: object, index: object,
-                     observer: object) -> None:
+                     observer: object, perception: object) -> None:
     """The checks of :func:`run_episode`'s arguments (view, horizon and sensor are
     checked by :class:`NavEnv`)."""
     def whole(value: object) -> bool:
@@ -267,6 +267,11 @@ def _check_arguments(grid_map: object, episode: object, method: object, reasoner
     if observer is not None and not callable(observer):
         raise TypeError(f"run_episode(): observer must be callable, got "
                         f"{type(observer).__name__}")
+    if perception is not None and not isinstance(perception, str | PerceptionSpec) and \
+            not callable(getattr(perception, "reset", None)):
+        raise TypeError(f"run_episode(): perception must be a spec such as 'truth' or "
+                        f"'ocr', a PerceptionSpec or a Perception, got "
+                        f"{type(perception).__name__}")
 
 
 def _usage(reasoner: Reasoner | None) -> dict[str, float]:

@@ -10,6 +10,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from signnav.agent.memory import AgentMemory
+from signnav.errors import require
 from signnav.options import build_config, check_options
 from signnav.planning.bfs import nearest_path
 from signnav.registry import Registry, join_spec, split_spec
@@ -204,6 +205,8 @@ def needs_reasoner(spec: str) -> bool:
 
 def make_policy(name: str, setup: PolicySetup | None = None) -> Policy:
     """Build the policy a method spec names (``ours``, ``ours:query=every-step``)."""
+    require(name, str, "make_policy(): name", "a method spec such as 'ours' (a str)")
+    require(setup, (PolicySetup, type(None)), "make_policy(): setup", "a PolicySetup or None")
     base, options = split_method(name)
     setup = setup or PolicySetup()
     if options:

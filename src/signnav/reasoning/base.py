@@ -18,6 +18,7 @@ from dataclasses import dataclass
 from typing import Any, Literal, Protocol, runtime_checkable
 
 from signnav.agent.memory import Snapshot
+from signnav.errors import require
 from signnav.registry import Registry, split_spec
 from signnav.world.cells import Action, Cell
 from signnav.world.grid import GridMap
@@ -224,6 +225,8 @@ def make_reasoner(name: str, *, settings_from: str | None = None, **config: Any)
     import signnav.reasoning  # noqa: F401
     from signnav.secrets import withhold_user_key
 
+    require(name, str, "make_reasoner(): name", "a backend spec such as 'rules' or "
+            "'simulated:accuracy=0.7' (a str)")
     base, options = split_spec(name, "backend option")
     options = {**options, **config}
     if settings_from is not None:

@@ -17,6 +17,8 @@ import re
 from dataclasses import dataclass
 from functools import lru_cache
 
+from signnav.errors import require
+
 __all__ = [
     "DASHES",
     "ID_PATTERN",
@@ -108,4 +110,6 @@ def room_key(room: str) -> tuple[int, str]:
 
 def room_matches(label: str, goal: str) -> bool:
     """Whether the room id ``label`` names the goal room ``goal`` (see the module doc)."""
+    require(label, str, "room_matches(): label", "a room id (a str)")
+    require(goal, str, "room_matches(): goal", "a room id (a str)")
     return parse_room(label).matches(parse_room(goal))

@@ -15,6 +15,7 @@ number the agent starts on, in a building of levels).
 from __future__ import annotations
 
 import json
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Annotated, Literal
@@ -23,7 +24,7 @@ import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, ValidationError
 
-from signnav.errors import EpisodeFormatError
+from signnav.errors import EpisodeFormatError, require
 from signnav.world.cells import Cell
 from signnav.world.files import check_seed, loads_json, read_text
 from signnav.world.yamlio import YamlDoc, describe_validation_error, yaml_problem
@@ -139,6 +140,7 @@ def _too_many(p: Path) -> EpisodeFormatError:
 
 def load_episodes(path: str | Path) -> EpisodeSet:
     """Load an episodes file: ``.jsonl`` as JSON lines, anything else as YAML."""
+    require(path, (str, os.PathLike), "load_episodes(): path", "a file name (a str or a Path)")
     p = Path(path)
     text = read_text(p, "episodes file", EpisodeFormatError)
     if p.suffix == ".jsonl":
@@ -175,6 +177,8 @@ def load_episodes(path: str | Path) -> EpisodeSet:
 
 def save_episodes(episodes: EpisodeSet, path: str | Path) -> None:
     """Write ``episodes``: JSON lines for ``.jsonl``, else YAML."""
+    require(episodes, EpisodeSet, "save_episodes(): episodes", "an EpisodeSet")
+    require(path, (str, os.PathLike), "save_episodes(): path", "a file name (a str or a Path)")
     p = Path(path)
     if p.suffix == ".jsonl":
         p.write_text("".join(json.dumps(e.to_dict(), ensure_ascii=False) + "\n"

@@ -7,6 +7,7 @@ what to change.
 from __future__ import annotations
 
 import json
+import os
 import re
 from collections.abc import Callable, Mapping
 from pathlib import Path
@@ -17,7 +18,7 @@ import yaml
 from numpy.typing import NDArray
 from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, ValidationError
 
-from signnav.errors import MapFormatError
+from signnav.errors import MapFormatError, require
 from signnav.world.cells import Cell, CellKind
 from signnav.world.files import check_cells, read_text
 from signnav.world.grid import GridMap, Label, MapDefaults
@@ -95,12 +96,14 @@ Fail = Callable[..., MapFormatError]
 
 def load_map(path: str | Path) -> GridMap:
     """Load a ``signnav-map/1`` file of one floor (:func:`load_building` reads levels)."""
+    require(path, (str, os.PathLike), "load_map(): path", "a file name (a str or a Path)")
     p = Path(path)
     return loads_map(read_text(p, "map file", MapFormatError), source=str(p))
 
 
 def loads_map(text: str, *, source: str = "<string>") -> GridMap:
     """Parse ``signnav-map/1`` text of one floor; ``source`` names it in error messages."""
+    require(text, str, "loads_map(): text", "the text of a map (a str)")
     building = loads_building(text, source=source)
     if isinstance(building, MultiLevelMap):
         raise MapFormatError(f"{source}:1: the map has {len(building.levels)} levels (floors "
@@ -111,6 +114,7 @@ def loads_map(text: str, *, source: str = "<string>") -> GridMap:
 
 def load_building(path: str | Path) -> GridMap | MultiLevelMap:
     """Load a ``signnav-map/1`` file: one floor, or a building of ``levels``."""
+    require(path, (str, os.PathLike), "load_building(): path", "a file name (a str or a Path)")
     p = Path(path)
     return loads_building(read_text(p, "map file", MapFormatError), source=str(p))
 
@@ -118,6 +122,7 @@ def load_building(path: str | Path) -> GridMap | MultiLevelMap:
 def loads_building(text: str, *, source: str = "<string>") -> GridMap | MultiLevelMap:
     """Parse ``signnav-map/1`` text: a :class:`GridMap` for a map of one floor (``grid``),
     a :class:`MultiLevelMap` for one with ``levels``."""
+    require(text, str, "loads_building(): text", "the text of a map (a str)")
     try:
         doc = YamlDoc(text, source)
     except yaml.YAMLError as exc:
@@ -380,6 +385,8 @@ def _tail(defaults: MapDefaults, meta: Mapping[str, Any], floor: int | None = No
 
 def dumps_map(grid_map: GridMap) -> str:
     """The canonical ``signnav-map/1`` text of ``grid_map``."""
+    require(grid_map, GridMap, "dumps_map(): grid_map", "a GridMap (dumps_building writes "
+            "levels)")
     lines = [f"format: {FORMAT}", f"name: {_q(grid_map.name)}", "grid: |"]
     lines += _grid_lines(grid_map.kinds, "  ")
     lines.append(_LEGEND_LINE)
@@ -417,6 +424,9 @@ def dumps_building(building: GridMap | MultiLevelMap) -> str:
 
 def save_map(grid_map: GridMap, path: str | Path) -> None:
     """Write ``grid_map`` as a ``signnav-map/1`` file."""
+    require(grid_map, GridMap, "save_map(): grid_map", "a GridMap (save_building writes "
+            "levels)")
+    require(path, (str, os.PathLike), "save_map(): path", "a file name (a str or a Path)")
     Path(path).write_text(dumps_map(grid_map), encoding="utf-8")
 
 
