@@ -225,3 +225,17 @@ def test_every_public_entry_point_names_the_argument(index: int, tmp_path: Path,
 def test_run_episode_names_what_is_no_perception(grid_map: GridMap) -> None:
     with pytest.raises(TypeError, match="run_episode\\(\\): perception must be a spec"):
         run_episode(grid_map, EPISODE, method="frontier", perception=5)
+
+
+@pytest.mark.parametrize("shape", [5, (3,), (3, 0), (2.0, 3), (True, 3), "ab", None])
+def test_agent_memory_names_a_shape_that_is_none(shape: Any) -> None:
+    from signnav import AgentMemory
+
+    with pytest.raises(TypeError, match=r"AgentMemory\(\): shape must be \(rows, cols\)"):
+        AgentMemory(shape)
+
+
+def test_agent_memory_takes_a_shape_of_numpy_whole_numbers() -> None:
+    from signnav import AgentMemory
+
+    assert AgentMemory((np.int64(3), np.int64(4))).shape == (3, 4)

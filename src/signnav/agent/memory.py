@@ -69,6 +69,12 @@ class AgentMemory:
     """Seen grids of one episode, the agent's only picture of the world."""
 
     def __init__(self, shape: tuple[int, int]) -> None:
+        if not (isinstance(shape, tuple | list) and len(shape) == 2 and all(
+                isinstance(n, int | np.integer) and not isinstance(n, bool) and n >= 1
+                for n in shape)):
+            raise TypeError(f"AgentMemory(): shape must be (rows, cols), two whole numbers "
+                            f">= 1, got {shape!r}")
+        shape = (int(shape[0]), int(shape[1]))
         self.shape = shape
         self.occupancy = np.full(shape, UNKNOWN, dtype=np.int8)
         self.kinds = np.full(shape, UNKNOWN, dtype=np.int8)
