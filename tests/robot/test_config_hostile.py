@@ -7,9 +7,9 @@ from pathlib import Path
 
 import pytest
 
-from hostile import cli, one_line
-
-EXAMPLE = Path(__file__).parents[2] / "examples" / "robot-small-h-shape.yaml"
+from tests.helpers import ROBOT_EXAMPLE as EXAMPLE
+from tests.helpers import cli_in_time as cli
+from tests.helpers import one_line
 
 
 def config(tmp_path: Path, old: str, new: str) -> Path:
@@ -51,5 +51,6 @@ def test_a_huge_view_is_the_window_that_sees_the_whole_map(tmp_path: Path,
                                                          capsys: pytest.CaptureFixture[str]
                                                          ) -> None:
     path = config(tmp_path, "  sensor: window", "  sensor: window\n  view: 100001")
-    ran = cli(capsys, "deploy", "--config", str(path), "--goal", "Go to room 10", "--json")
+    ran = cli(capsys, "deploy", "--config", str(path), "--goal", "Go to room 10", "--json",
+              "--log", str(tmp_path / "deploy.jsonl"))
     assert ran.code == 0, ran.err

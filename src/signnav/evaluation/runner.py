@@ -16,6 +16,7 @@ from signnav.policies.base import DEFAULT_METHOD, Policy, Task, build_policy, ne
 from signnav.policies.floors import knows_levels, level_by_level
 from signnav.reasoning.base import GroundTruthReasoner
 from signnav.reasoning.tape import AnswerTape
+from signnav.registry import Spec
 from signnav.world.env import NavEnv
 from signnav.world.episodes import Episode
 from signnav.world.files import check_seed
@@ -92,7 +93,7 @@ def run_episode(
     grid_map: GridMap | MultiLevelMap,
     episode: Episode,
     *,
-    method: str | Policy = DEFAULT_METHOD,
+    method: str | Spec | Policy = DEFAULT_METHOD,
     reasoner: Reasoner | None = None,
     options: Mapping[str, Any] | None = None,
     view: int | None = None,
@@ -140,7 +141,7 @@ def run_episode(
         options_["floor"] = episode.floor
     obs, _ = env.reset(seed=seed, options=options_)
     tape: AnswerTape | None = None
-    if keep_answers and isinstance(method, str) and needs_reasoner(method):
+    if keep_answers and isinstance(method, str | Spec) and needs_reasoner(method):
         if reasoner is None:
             from signnav.reasoning import make_reasoner
 
@@ -244,9 +245,9 @@ def _check_arguments(grid_map: object, episode: object, method: object, reasoner
     if not isinstance(episode, Episode):
         raise TypeError(f"run_episode(): episode must be an Episode, got "
                         f"{type(episode).__name__}")
-    if not isinstance(method, str | Policy):
-        raise TypeError(f"run_episode(): method must be a method spec such as 'ours' or a "
-                        f"Policy, got {type(method).__name__}")
+    if not isinstance(method, str | Spec | Policy):
+        raise TypeError(f"run_episode(): method must be a method spec such as 'ours' (a str "
+                        f"or a Spec) or a Policy, got {type(method).__name__}")
     # Duck-typed, as the policies use it: a backend answers at least one question.
     if reasoner is not None and not any(hasattr(reasoner, q) for q in (
             "predict_region", "choose_action", "extract_goal")):

@@ -28,11 +28,9 @@ from signnav.world.nav2 import MAX_RESOLUTION_M, MIN_RESOLUTION_M
 from signnav.world.observation import fit_view, parse_sensor
 from signnav.world.yamlio import YamlDoc, yaml_problem
 
-__all__ = ["FORMAT", "ROBOTS", "DeployConfig", "load_config", "loads_config"]
+__all__ = ["FORMAT", "DeployConfig", "load_config", "loads_config"]
 
 FORMAT = "signnav-robot/1"
-ROBOTS = ("sim", "spot", "ros2")
-RobotKind = Literal["sim", "spot", "ros2"]
 
 
 class _Strict(BaseModel):
@@ -158,9 +156,9 @@ class DeployConfig:
         except ConfigError as exc:
             raise ConfigError(f"{source}: frame: {exc}") from None
         parse_sensor(spec.policy.sensor)
-        from signnav.policies.base import split_method
+        from signnav.policies.base import method_spec
 
-        split_method(spec.policy.method)
+        method_spec(spec.policy.method)
         self.limits = DeployLimits(**spec.limits.model_dump())
         self._check_numbers()
         self.log = str(base / spec.log) if spec.log else None

@@ -31,6 +31,7 @@ from typing import IO, TYPE_CHECKING, Any, Literal, TypeVar
 
 from signnav.errors import ConfigError, RobotError
 from signnav.policies.base import Policy, Task, build_policy
+from signnav.registry import Spec
 from signnav.robot.base import MoveResult, Robot
 from signnav.robot.calibration import Calibration
 from signnav.robot.frame import GridFrame, Pose2D
@@ -146,7 +147,7 @@ def deploy(
     *,
     frame: GridFrame,
     calibration: Calibration,
-    method: str | Policy = "ours",
+    method: str | Spec | Policy = "ours",
     reasoner: Reasoner | None = None,
     options: Mapping[str, Any] | None = None,
     sensor: str | SensorSpec | None = None,
