@@ -48,7 +48,7 @@ def test_run_episode_names_the_map_and_episode() -> None:
     with pytest.raises(TypeError, match="grid_map must be a GridMap"):
         run_episode("corridor.yaml", EPISODE)  # type: ignore[arg-type]
     with pytest.raises(TypeError, match="episode must be an Episode"):
-        run_episode(load_map(Path(__file__).parents[1] / "data" / "maps" / "corridor.yaml"),
+        run_episode(load_map(Path(__file__).parent / "data" / "maps" / "corridor.yaml"),
                     {"start": [1, 1]})  # type: ignore[arg-type]
 
 
@@ -161,7 +161,7 @@ def test_a_building_of_levels_takes_six_actions_and_refuses_the_rest() -> None:
     from signnav.world.levels import LevelAction, MultiLevelMap
     from signnav.world.mapfile import load_building
 
-    building = load_building(Path(__file__).resolve().parents[1] / "data" / "maps"
+    building = load_building(Path(__file__).resolve().parent / "data" / "maps"
                              / "two-floors.yaml")
     assert isinstance(building, MultiLevelMap)
     env = NavEnv(building, goal="Go to room 202")
