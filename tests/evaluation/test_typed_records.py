@@ -18,8 +18,7 @@ from signnav.evaluation.bench import MANIFEST_FILE, RESULTS_FILE, read_results, 
 from signnav.evaluation.metrics import EpisodeRecord, spl
 from signnav.evaluation.suite import file_env, load_spec
 from signnav.world.episodes import load_episodes, save_episodes
-
-from .conftest import write_building
+from tests.helpers import write_building
 
 READERS = (["bench-report", "{out}", "--quiet"], ["bench-plots", "{out}"],
            ["report", "{out}", "--no-replays"], ["bench", "--env", "{map}", "--methods",
