@@ -23,11 +23,13 @@ import os
 from collections.abc import Callable, Generator, Iterable, Iterator, Mapping, Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any, Literal
+
+from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, ValidationError
 
 from signnav.errors import ConfigError, OutputError, SignnavError
 from signnav.evaluation.executors import Executor, JobConfig, SerialExecutor
-from signnav.evaluation.metrics import EpisodeRecord
+from signnav.evaluation.metrics import EpisodeRecord, describe_record_error
 from signnav.evaluation.outfolder import lock_folder, write_atomic
 from signnav.evaluation.runner import EpisodeSettings
 from signnav.evaluation.suite import (
@@ -53,6 +55,7 @@ __all__ = [
     "TABLE_TEX_FILE",
     "BenchOutcome",
     "Manifest",
+    "ManifestModel",
     "ResultsRead",
     "append_record",
     "read_results",
@@ -110,14 +113,18 @@ def read_results(path: Path, *, repair: bool = False,
                  fingerprints: Fingerprints | None = None) -> ResultsRead:
     """Read ``results.jsonl``.
 
-    A malformed *last* line (a write cut short by a kill) is skipped and reported, and
-    with ``repair`` cut from the file so the next append starts on a line of its own.
-    A malformed line anywhere else is corruption and raises :class:`ConfigError`.
+    Each line is checked against :class:`~signnav.evaluation.metrics.RecordModel`. A
+    *last* line that is not whole JSON (a write cut short by a kill) is skipped and
+    reported, and with ``repair`` cut from the file so the next append starts on a line
+    of its own. Any other line that is not a record (not JSON, or a field that does not
+    fit: a string ``steps``, an SPL of 57) raises :class:`ConfigError` naming the file,
+    the line and the field.
 
     With ``fingerprints`` ((env, episode) -> fingerprint of the map and the episode as
     they are now), a record made from another version of its map or episode is stale:
     skipped (and counted), so that its episode is run again. An environment missing
-    from ``fingerprints`` is not checked.
+    from ``fingerprints`` is not checked; there, of two records of one job made from
+    different versions, the later (newer) one wins.
     """
     if not os.path.lexists(path):
         return ResultsRead([])
@@ -128,7 +135,7 @@ def read_results(path: Path, *, repair: bool = False,
     # After the last "\n" comes either nothing or a line whose write was cut short.
     records: list[EpisodeRecord] = []
     dropped: list[str] = []
-    seen: set[JobKey] = set()
+    seen: dict[JobKey, tuple[int, str | None]] = {}  # -> where it is kept, its fingerprint
     offset = 0
     for n, raw in enumerate(lines, start=1):
         last = n == len(lines) or (n == len(lines) - 1 and lines[-1] == b"")
@@ -140,9 +147,13 @@ def read_results(path: Path, *, repair: bool = False,
             if not isinstance(line, dict):
                 raise ValueError("not a JSON object")
             fingerprint = line.pop(FINGERPRINT_KEY, None)
+            if fingerprint is not None and not isinstance(fingerprint, str):
+                raise ValueError(f"{FINGERPRINT_KEY} must be a string, got {fingerprint!r}")
             record = EpisodeRecord.from_dict(line)
-        except (_BadLine, ValueError, TypeError, KeyError) as exc:
-            if not last:
+        except (_BadLine, ValueError, TypeError, KeyError, RecursionError) as exc:
+            # Only a last line that is not whole JSON is a write cut short; a whole line
+            # that is no record (a forged field) is refused, never cut.
+            if not (last and isinstance(exc, _BadLine)):
                 raise ConfigError(f"{path}:{n}: not an episode record ({_problem(exc)}); "
                                   "remove the line or use another --out") from None
             dropped.append(f"{path}:{n}: skipped a truncated last line ({len(raw)} bytes)")
@@ -156,9 +167,18 @@ def read_results(path: Path, *, repair: bool = False,
             stale[record.env] = stale.get(record.env, 0) + 1
             continue
         if key in seen:
-            dropped.append(f"{path}:{n}: skipped a second record of {key}")
+            at, earlier = seen[key]
+            if fingerprint is not None and earlier is not None and fingerprint != earlier:
+                # Made from another version of the episode than the one before it: the
+                # newer record wins (the earlier one is stale, whether or not the map can
+                # still be read to tell).
+                records[at] = record
+                seen[key] = (at, fingerprint)
+                stale[record.env] = stale.get(record.env, 0) + 1
+            else:
+                dropped.append(f"{path}:{n}: skipped a second record of {key}")
             continue
-        seen.add(key)
+        seen[key] = (len(records), fingerprint)
         records.append(record)
     if repair and data and not data.endswith(b"\n") and not dropped:
         with path.open("ab") as fh:  # a whole record lacking its newline
@@ -249,23 +269,58 @@ class Manifest:
 
     @classmethod
     def read(cls, folder: Path) -> Manifest | None:
+        """The folder's ``bench.json`` (``None`` when it has none), checked against
+        :class:`ManifestModel`; one that does not fit is a :class:`ConfigError` naming
+        the field."""
         path = folder / MANIFEST_FILE
         if not os.path.lexists(path):
             return None
         d = loads_json(read_text(path, "bench manifest", ConfigError),
                        f"{path}: the bench manifest", ConfigError)
         try:
-            if not isinstance(d, dict) or d.get("format") != MANIFEST_FORMAT:
-                raise ValueError(f"format is not {MANIFEST_FORMAT}")
-            return cls(envs=[EnvSpec.from_dict(e) for e in d["envs"]],
-                       methods=[str(m) for m in d["methods"]], llm=public_spec(str(d["llm"])),
-                       llm_config=public_options(dict(d.get("llm_config") or {})),
-                       settings=EpisodeSettings.from_dict(d))
-        except (ValueError, KeyError, TypeError, AttributeError) as exc:
-            raise ConfigError(f"{path}: not a signnav bench manifest ({exc})") from None
+            model = ManifestModel.model_validate(d)
+            settings = EpisodeSettings(view=model.view, horizon=model.horizon,
+                                       sensor=model.sensor, perception=model.perception)
+        except ValidationError as exc:
+            raise ConfigError(f"{path}: not a signnav bench manifest "
+                              f"({describe_record_error(exc)}); fix it or use another "
+                              "--out") from None
+        except ConfigError as exc:  # a setting that is no setting (an unknown sensor)
+            raise ConfigError(f"{path}: not a signnav bench manifest ({exc}); fix it or "
+                              "use another --out") from None
+        return cls(envs=[EnvSpec(name=e.name, group=e.group, title=e.title or e.name,
+                                 map_path=e.map_path, episodes_path=e.episodes_path)
+                         for e in model.envs],
+                   methods=list(model.methods), llm=public_spec(model.llm),
+                   llm_config=public_options(dict(model.llm_config)), settings=settings)
 
     def write(self, folder: Path) -> None:
         write_atomic(folder / MANIFEST_FILE, json.dumps(self.to_dict(), indent=2) + "\n")
+
+
+class _EnvModel(BaseModel):
+    model_config = ConfigDict(extra="ignore", frozen=True)
+    name: Annotated[StrictStr, Field(min_length=1)]
+    group: StrictStr = "other"
+    title: StrictStr | None = None
+    map_path: StrictStr | None = None
+    episodes_path: StrictStr | None = None
+
+
+class ManifestModel(BaseModel):
+    """What ``bench.json`` may hold (:meth:`Manifest.to_dict` writes it)."""
+
+    model_config = ConfigDict(extra="ignore", frozen=True)
+    format: Literal["signnav-bench/1"]
+    llm: Annotated[StrictStr, Field(min_length=1)]
+    llm_config: dict[str, Any] = {}
+    # A setting a manifest was written before has its default (EpisodeSettings).
+    sensor: StrictStr = "window"
+    perception: StrictStr = "truth"
+    view: Annotated[StrictInt, Field(ge=1)] | None = None
+    horizon: Annotated[StrictInt, Field(ge=1)] | None = None
+    methods: list[Annotated[StrictStr, Field(min_length=1)]]
+    envs: list[_EnvModel]
 
 
 def _llm_words(manifest: Manifest) -> str:
