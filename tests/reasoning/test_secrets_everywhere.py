@@ -174,7 +174,8 @@ def test_every_way_in_every_command_leaks_nothing(
                 "robot base_url user:pass@"):
         config = _robot_config(root, server, way)
         assert run("deploy", "--config", str(config), "--goal", "Go to room 10", "--json",
-                   "--picture", str(root / f"deploy-{way.split()[1]}.png")) == 0, way
+                   "--picture", str(root / f"deploy-{way.split()[1]}.png"),
+                   "--log", str(root / f"deploy-{way.split()[1]}.jsonl")) == 0, way
     # Errors that would carry a key: a malformed inline spec, an unreachable server, a
     # server that says the key back in its error.
     assert run("run", "--map", str(building), "--goal", "103", "--method", "ours", "--llm",
