@@ -1,12 +1,18 @@
 """Plate candidates: where in a camera's preview a plate with text may be.
 
 Text is made of strokes that turn: a patch of it has strong brightness changes both
-across and along the image rows, where a door edge, a wall corner or the line where a
-wall meets the floor changes in one direction only. The detector keeps the pixels whose
-local energy is high in both directions, closes them into blobs, and keeps the blobs
-that the depth says are the size of a plate (a few centimetres to a metre or two) and
-hang at the height plates hang (:data:`PLATE_Z_M`). It runs on every preview and costs
-about a millisecond; the OCR engine then reads only the crops it points to.
+across and along the image rows, and in no one direction, where a door edge, a wall
+corner or the line where a wall meets the floor (seen straight or slanting) changes
+across one direction only. The detector keeps the pixels whose local energy is high
+both across and along the rows and whose gradients are not coherent (the structure
+tensor's coherence, Bigun & Granlund 1987, below :data:`COHERENCE`: a straight edge of
+any slant is near 1, strokes of text far below), closes them into blobs, drops the blobs
+that cannot be part of a plate (specks, or hanging where no plate hangs), joins the
+blobs of one plate (lines and words close together on one surface: their depths agree),
+and keeps the joined blobs that the depth says are the size of a plate (a few
+centimetres to a metre or two) and hang at the height plates hang (:data:`PLATE_Z_M`).
+It runs on every preview and costs a few milliseconds; the OCR engine then reads only
+the crops it points to.
 """
 
 from __future__ import annotations
@@ -15,10 +21,11 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import NDArray
 
 from signnav.world.camera import CAMERA_Z_M, CameraFrame
 
-__all__ = ["PLATE_Z_M", "Candidate", "find_candidates"]
+__all__ = ["PLATE_Z_M", "Candidate", "find_candidates", "text_mask"]
 
 #: Heights (metres above the floor) a plate's centre may have: door plates hang at
 #: 1.2-1.7 m, directional signs up to about 2.4 m.
@@ -28,6 +35,14 @@ PLATE_H_M = (0.035, 1.2)
 PLATE_W_M = (0.06, 2.5)
 #: Local energy (grey levels) a pixel needs in both directions to count as text.
 ENERGY = 9.0
+#: Gradient coherence (0 for no one direction .. 1 for one) above which a pixel is on
+#: an edge, not on text.
+COHERENCE = 0.7
+#: Depths of two blobs of one plate differ by at most this fraction (the plate is flat;
+#: seen obliquely its two ends are at different depths, so their ranges are compared).
+DEPTH_AGREE = 0.12
+#: A blob this close (preview pixels) to the frame's edge may run off it.
+EDGE_PX = 3
 #: Margin added round a candidate before it is read (a fraction of its size).
 MARGIN = 0.2
 
@@ -41,37 +56,52 @@ class Candidate:
         column: Its centre column (full resolution).
         depth_m: Distance along the optical axis (metres), from the depth of its columns.
         height_px: Its height in full-resolution pixels (without the margin).
+        cut: Whether it runs off the frame (part of the plate is not in the picture).
+        z_m: The height of its centre above the floor (metres).
     """
 
     box: tuple[int, int, int, int]
     column: float
     depth_m: float
     height_px: float
+    cut: bool = False
+    z_m: float = 0.0
 
 
-def _merge(boxes: list[tuple[int, int, int, int]]) -> list[tuple[int, int, int, int]]:
+Box = tuple[int, int, int, int]
+
+
+def _merge(boxes: list[Box], depths: list[tuple[float, float]] | None = None) -> list[Box]:
     """Blobs of one plate joined: the words of a line (side by side, overlapping in
     height, closer than 1.5 line heights) and the lines of a sign (one above the other,
-    overlapping in width, closer than a line height)."""
-    boxes = sorted(boxes)
+    overlapping in width, closer than a line height), on one surface (their ranges of
+    depth, ``depths`` when given, agree to :data:`DEPTH_AGREE`)."""
+    spans = depths if depths is not None else [(0.0, 0.0)] * len(boxes)
+    items = sorted(zip(boxes, spans, strict=True))
     changed = True
-    while changed and len(boxes) > 1:
+    while changed and len(items) > 1:
         changed = False
-        out: list[tuple[int, int, int, int]] = []
-        for box in boxes:
-            for i, other in enumerate(out):
-                if _near(box, other):
-                    out[i] = (min(box[0], other[0]), min(box[1], other[1]),
-                              max(box[2], other[2]), max(box[3], other[3]))
+        out: list[tuple[Box, tuple[float, float]]] = []
+        for box, span in items:
+            for i, (other, ospan) in enumerate(out):
+                if _near(box, other) and _same_surface(span, ospan):
+                    out[i] = ((min(box[0], other[0]), min(box[1], other[1]),
+                               max(box[2], other[2]), max(box[3], other[3])),
+                              (min(span[0], ospan[0]), max(span[1], ospan[1])))
                     changed = True
                     break
             else:
-                out.append(box)
-        boxes = out
-    return boxes
+                out.append((box, span))
+        items = out
+    return [box for box, _ in items]
 
 
-def _near(a: tuple[int, int, int, int], b: tuple[int, int, int, int]) -> bool:
+def _same_surface(a: tuple[float, float], b: tuple[float, float]) -> bool:
+    gap = max(a[0], b[0]) - min(a[1], b[1])
+    return gap <= DEPTH_AGREE * max(a[1], b[1], 1e-6)
+
+
+def _near(a: Box, b: Box) -> bool:
     ha, hb = a[3] - a[1], b[3] - b[1]
     line = max(1, min(ha, hb))
     v_overlap = min(a[3], b[3]) - max(a[1], b[1])
@@ -83,6 +113,25 @@ def _near(a: tuple[int, int, int, int], b: tuple[int, int, int, int]) -> bool:
     return side_by_side or stacked
 
 
+def text_mask(img: NDArray[np.uint8]) -> NDArray[np.bool_]:
+    """The pixels of an RGB image that look like text (see the module docstring)."""
+    from scipy import ndimage
+
+    grey = img.astype(np.float32).mean(axis=2)
+    sx = np.zeros_like(grey)
+    sy = np.zeros_like(grey)
+    sx[:, 1:-1] = grey[:, 2:] - grey[:, :-2]
+    sy[1:-1, :] = grey[2:, :] - grey[:-2, :]
+    ex = ndimage.uniform_filter(np.abs(sx), size=5)
+    ey = ndimage.uniform_filter(np.abs(sy), size=5)
+    jxx = ndimage.uniform_filter(sx * sx, size=5)
+    jyy = ndimage.uniform_filter(sy * sy, size=5)
+    jxy = ndimage.uniform_filter(sx * sy, size=5)
+    coherence = np.sqrt((jxx - jyy) ** 2 + 4 * jxy ** 2) / (jxx + jyy + 1e-3)
+    mask: NDArray[np.bool_] = (np.minimum(ex, ey) > ENERGY) & (coherence < COHERENCE)
+    return mask
+
+
 def find_candidates(frame: CameraFrame) -> list[Candidate]:
     """The plate candidates of ``frame``'s preview (full-resolution boxes)."""
     from scipy import ndimage
@@ -90,16 +139,8 @@ def find_candidates(frame: CameraFrame) -> list[Candidate]:
     img = frame.preview
     if img.ndim != 3 or img.shape[0] < 8 or img.shape[1] < 8:
         return []
-    grey = img.astype(np.float32).mean(axis=2)
-    gx = np.zeros_like(grey)
-    gy = np.zeros_like(grey)
-    gx[:, 1:-1] = np.abs(grey[:, 2:] - grey[:, :-2])
-    gy[1:-1, :] = np.abs(grey[2:, :] - grey[:-2, :])
-    ex = ndimage.uniform_filter(gx, size=5)
-    ey = ndimage.uniform_filter(gy, size=5)
-    mask = np.minimum(ex, ey) > ENERGY
     depth = frame.depth
-    mask &= np.isfinite(depth)[None, :]
+    mask = text_mask(img) & np.isfinite(depth)[None, :]
     if not mask.any():
         return []
     mask = ndimage.binary_closing(mask, structure=np.ones((3, 5), dtype=bool))
@@ -107,31 +148,59 @@ def find_candidates(frame: CameraFrame) -> list[Candidate]:
     scale = frame.scale
     f = frame.focal * scale
     h = img.shape[0]
+
+    def measure(box: Box) -> tuple[float, float, float, float, float] | None:
+        """(median depth, nearest, farthest (metres), height, width (preview pixels))."""
+        cols = depth[box[0]:box[2]]
+        cols = cols[np.isfinite(cols)]
+        if not len(cols):
+            return None
+        return float(np.median(cols)), float(cols.min()), float(cols.max()), \
+            (box[3] - box[1]), (box[2] - box[0])
+
+    def z_of(box: Box, d: float) -> float:
+        return float(CAMERA_Z_M + (h / 2 - (box[1] + box[3]) / 2) * d / f)
+
+    parts: list[Box] = []
+    spans: list[tuple[float, float]] = []
+    for sl in ndimage.find_objects(labels):
+        if sl is None:
+            continue
+        box = (sl[1].start, sl[0].start, sl[1].stop, sl[0].stop)
+        m = measure(box)
+        if m is None or m[3] < 2 or m[4] < 2:
+            continue  # a speck of noise
+        d, near, far, bh, _bw = m
+        top = CAMERA_Z_M + (h / 2 - box[1]) * d / f
+        bottom = CAMERA_Z_M + (h / 2 - box[3]) * d / f
+        if bh * d / f > PLATE_H_M[1] or bottom > PLATE_Z_M[1] or top < PLATE_Z_M[0]:
+            continue  # too tall for a plate, or wholly above or below where plates hang
+        parts.append(box)
+        spans.append((near, far))
     out = []
-    blobs = [(sl[1].start, sl[0].start, sl[1].stop, sl[0].stop)
-             for sl in ndimage.find_objects(labels) if sl is not None]
-    for x0, y0, x1, y1 in _merge(blobs):
-        xs, ys = slice(x0, x1), slice(y0, y1)
+    for box in _merge(parts, spans):
+        x0, y0, x1, y1 = box
         bw, bh = x1 - x0, y1 - y0
         if bw < 3 or bh < 2:
             continue
-        cols = depth[xs]
-        cols = cols[np.isfinite(cols)]
-        if not len(cols):
+        m = measure(box)
+        if m is None:
             continue
-        d = float(np.median(cols))
+        d = m[0]
         height_m = bh * d / f
         width_m = bw * d / f
-        centre = (ys.start + ys.stop) / 2
-        z = CAMERA_Z_M + (h / 2 - centre) * d / f
+        z = z_of(box, d)
         if not (PLATE_H_M[0] <= height_m <= PLATE_H_M[1] and PLATE_W_M[0] <= width_m <= PLATE_W_M[1]
                 and PLATE_Z_M[0] <= z <= PLATE_Z_M[1]):
             continue
         mx, my = MARGIN * bw + 1, MARGIN * bh + 1
-        box = (math.floor((xs.start - mx) / scale), math.floor((ys.start - my) / scale),
-               math.ceil((xs.stop + mx) / scale), math.ceil((ys.stop + my) / scale))
-        box = (max(0, box[0]), max(0, box[1]), min(frame.width, box[2]),
-               min(frame.height, box[3]))
-        out.append(Candidate(box=box, column=(xs.start + xs.stop) / 2 / scale, depth_m=d,
-                             height_px=bh / scale))
+        full = (math.floor((x0 - mx) / scale), math.floor((y0 - my) / scale),
+                math.ceil((x1 + mx) / scale), math.ceil((y1 + my) / scale))
+        full = (max(0, full[0]), max(0, full[1]), min(frame.width, full[2]),
+                min(frame.height, full[3]))
+        # Within the filters' reach of the edge: the text may go on beyond it.
+        cut = x0 <= EDGE_PX or y0 <= EDGE_PX or x1 >= img.shape[1] - EDGE_PX \
+            or y1 >= h - EDGE_PX
+        out.append(Candidate(box=full, column=(x0 + x1) / 2 / scale, depth_m=d,
+                             height_px=bh / scale, cut=cut, z_m=z))
     return out

@@ -6,8 +6,9 @@ depth along their bearing (:func:`place`): the occupied cell they hang on, the f
 it they are on, how far away and how obliquely they are seen. A candidate is read only
 when it could be read and has not been read as well before:
 
-* it is big enough in the picture (:data:`MIN_HEIGHT_PX`) and seen squarely enough
-  (:data:`MAX_ANGLE_DEG`);
+* it is wholly in the picture (a plate cut by the frame's edge would be read in part:
+  "Rooms 601-615 to the" for "... to the right"), big enough (:data:`MIN_HEIGHT_PX`)
+  and seen squarely enough (:data:`MAX_ANGLE_DEG`);
 * its plate (cell and face) has not been read yet, or only from farther away or more
   obliquely (by a whole :data:`DISTANCE_BAND_M` or :data:`ANGLE_BAND_DEG` band), and no
   reading of it so far was confident (:data:`CONFIDENT`).
@@ -34,6 +35,7 @@ from numpy.typing import NDArray
 from signnav.perception.candidates import Candidate, find_candidates
 from signnav.perception.engines import OcrEngine, TextLine
 from signnav.text.rooms import DASHES, ID_PATTERN
+from signnav.text.signs import _WORD_DIRS
 from signnav.world.camera import CameraFrame
 from signnav.world.cells import DELTAS, Action, Cell, CellKind, opposite
 from signnav.world.plates import face_along
@@ -51,6 +53,7 @@ __all__ = [
     "interpret",
     "place",
     "plate_text",
+    "restore_spaces",
 ]
 
 #: A candidate shorter than this (full-resolution pixels, plate and all) is not read:
@@ -70,6 +73,11 @@ CONFIDENT = 0.9
 MIN_CONFIDENCE = 0.5
 
 
+#: Grid lines this close to each other along a ray (cells) are told apart by which is
+#: seen more squarely.
+SNAP_CELLS = 0.1
+
+
 @dataclass(frozen=True, slots=True)
 class Placement:
     """Where a candidate hangs: the occupied ``cell``, the ``face`` (the direction it
@@ -85,7 +93,13 @@ class Placement:
 
 def place(frame: CameraFrame, column: float, depth_m: float) -> Placement | None:
     """The placement of what full-resolution ``column`` of ``frame`` shows at ``depth_m``
-    (metres along the optical axis); ``None`` for no finite depth."""
+    (metres along the optical axis); ``None`` for no finite depth.
+
+    The point seen lies on a face, so on a grid line: it is snapped to the grid line
+    nearest to it along the ray (a depth a few centimetres off, as a depth camera's is,
+    still names the right face; near a corner, where both lines are within
+    :data:`SNAP_CELLS`, to the one seen more squarely), and the cell is the one on the
+    ray's far side of that line."""
     if not math.isfinite(depth_m) or depth_m <= 0:
         return None
     dx, dy = frame.ray(column)
@@ -93,13 +107,24 @@ def place(frame: CameraFrame, column: float, depth_m: float) -> Placement | None
     px, py = frame.x + t * dx, frame.y + t * dy
     norm = math.hypot(dx, dy)
     ux, uy = dx / norm, dy / norm
-    cx, cy = math.floor(px + 0.02 * ux), math.floor(py + 0.02 * uy)
-    edges = {Action.LEFT: px - cx, Action.RIGHT: cx + 1 - px, Action.UP: py - cy,
-             Action.DOWN: cy + 1 - py}
-    face = min(edges, key=lambda a: (abs(edges[a]), int(a)))
+    gx, gy = round(px), round(py)
+    # How far along the ray each of the two grid lines is from the depth's point (cells);
+    # near a corner both are, and the face seen more squarely is the one.
+    off_x = abs(px - gx) / max(abs(ux), 1e-9)
+    off_y = abs(py - gy) / max(abs(uy), 1e-9)
+    near = min(off_x, off_y) + SNAP_CELLS
+    vertical = off_x <= near and (off_y > near or abs(ux) >= abs(uy))
+    if vertical:  # on a vertical grid line: a left or right face
+        cx, cy = (gx if ux > 0 else gx - 1), math.floor(py)
+        face = Action.LEFT if ux > 0 else Action.RIGHT
+        px = float(gx)
+    else:
+        cx, cy = math.floor(px), (gy if uy > 0 else gy - 1)
+        face = Action.UP if uy > 0 else Action.DOWN
+        py = float(gy)
     nr, nc = (int(v) for v in DELTAS[face])
     cos = abs(ux * nc + uy * nr)
-    fx, fy = px - math.floor(px), py - math.floor(py)
+    fx, fy = px - cx, py - cy
     u = {Action.LEFT: fy, Action.RIGHT: 1 - fy, Action.UP: 1 - fx, Action.DOWN: fx}[face]
     return Placement(cell=(cy, cx), face=int(face), u=float(min(max(u, 0.0), 1.0)),
                      distance_m=t * norm * frame.cell_m,
@@ -131,21 +156,108 @@ def _repair_id(token: str) -> str:
     return "".join(chars)
 
 
-def interpret(text: str) -> tuple[str | None, str | None]:
-    """(room id, sign) of a plate's text: a door plate names one room ("607",
-    "Room 607"); anything longer with a number in it is a sign; the rest is nothing."""
-    clean = " ".join(text.translate(DASHES).split())
-    if not clean:
-        return None, None
+#: Words a sign's reader knows: the sign grammar's direction words, and the words
+#: signs join them and their rooms with (what OCR runs into them when it loses spaces).
+_SIGN_WORDS = frozenset(
+    [w for key in _WORD_DIRS for w in key.split()]
+    + ["to", "the", "room", "rooms", "and", "through", "thru", "your", "turn", "go", "keep",
+       "on", "of", "for", "floor", "level", "wing", "exit", "stairs", "lift", "lifts",
+       "elevator", "elevators", "with", "start", "starts", "starting", "that"])
+_LONGEST_WORD = max(len(w) for w in _SIGN_WORDS)
+#: Digits OCR reads for letters inside a lower-case word ("Ro0ms" is "Rooms").
+_LETTER_LOOKALIKES = str.maketrans({"0": "o", "1": "l", "5": "s"})
+_DIGIT_IN_WORD = re.compile(r"(?<=[a-z])[015]+(?=[a-z])")
+#: A word of two or more letters run into a number, or a number into such a word.
+_WORD_NUMBER = re.compile(r"(?<=[A-Za-z]{2})(?=\d)|(?<=\d)(?=[A-Za-z]{2})"
+                          r"|(?<=(?<![A-Za-z])v)(?=\d)")  # and the arrow "v" run into one
+_LETTERS = re.compile(r"[A-Za-z]+")
+
+
+def _split_words(run: str) -> str:
+    """``run`` (letters) as the sign words it is made of, spaced ("totheleft" is
+    "to the left"); unchanged unless it is wholly made of them."""
+    low = run.lower()
+    if low in _SIGN_WORDS:
+        return run
+    n = len(low)
+    best: list[list[int] | None] = [None] * (n + 1)  # fewest words ending at i
+    best[0] = []
+    for i in range(1, n + 1):
+        for j in range(max(0, i - _LONGEST_WORD), i):
+            prev = best[j]
+            if prev is not None and low[j:i] in _SIGN_WORDS and (
+                    best[i] is None or len(prev) + 1 < len(best[i] or [])):
+                best[i] = [*prev, i]
+    cuts = best[n]
+    if not cuts:
+        return run
+    starts = [0, *cuts[:-1]]
+    return " ".join(run[a:b] for a, b in zip(starts, cuts, strict=True))
+
+
+def restore_spaces(text: str) -> str:
+    """Sign text with the spaces OCR lost put back, as far as the sign's words tell:
+    digits read inside a lower-case word are the letters they look like ("Ro0ms"),
+    a word of two or more letters and a number run together are parted ("Rooms220",
+    "615to"; an id's single letter, as in "600A" or "B12", stays; the arrow "v" is
+    parted from one: "v605"), and a run of letters
+    wholly made of sign words is split into them ("totheleft", "theright")."""
+    out = _DIGIT_IN_WORD.sub(lambda m: m.group(0).translate(_LETTER_LOOKALIKES), text)
+    out = _WORD_NUMBER.sub(" ", out)
+    return _LETTERS.sub(lambda m: _split_words(m.group(0)), out)
+
+
+#: A word before a number: a room word with letters lost ("Ro 607", "Rom607")?
+_WORD_BEFORE = re.compile(r"^([A-Za-z]{2,6})\s*[#:.]?\s*(?=[A-Za-z]?\d)")
+_ROOM_WORDS = ("room", "office", "suite")
+_NUMBER_PAIR = re.compile(r"^(\d+)-(\d+)$")
+
+
+def _lost_room_word(word: str) -> bool:
+    """Whether ``word`` is a room word with letters lost: its first letter, then the
+    rest in order ("ro", "rom", "rm" of "room")."""
+    low = word.lower()
+    for full in _ROOM_WORDS:
+        if low[0] == full[0] and len(low) < len(full):
+            it = iter(full[1:])
+            if all(ch in it for ch in low[1:]):
+                return True
+    return False
+
+
+def _room_of(clean: str) -> str | None:
     m = _ROOM_PLATE.match(clean)
     if m is None:
         loose = _LOOSE_ID.match(clean)
         if loose is not None:
             m = _ROOM_PLATE.match(_repair_id(loose.group(1)))
-    if m is not None and any(ch.isdigit() for ch in m.group(1)):
-        return m.group(1).upper(), None
+    if m is None or not any(ch.isdigit() for ch in m.group(1)):
+        return None
+    pair = _NUMBER_PAIR.match(m.group(1))
+    if pair is not None and not (len(pair.group(1)) < len(pair.group(2))
+                                 and len(pair.group(2)) >= 3):
+        return None  # "805-818" is a range (of a sign whose arrow was lost), as signs read
+    return m.group(1).upper()
+
+
+def interpret(text: str) -> tuple[str | None, str | None]:
+    """(room id, sign) of a plate's text: a door plate names one room ("607",
+    "Room 607", "Rom 607" with the room word's letters lost; "805-818" is a range, as
+    signs read it, not a room); anything longer with a number in it is a sign, its lost
+    spaces restored (:func:`restore_spaces`); the rest is nothing."""
+    clean = " ".join(text.translate(DASHES).split())
+    if not clean:
+        return None, None
+    clean = _DIGIT_IN_WORD.sub(lambda m: m.group(0).translate(_LETTER_LOOKALIKES), clean)
+    word = _WORD_BEFORE.match(clean)
+    room = None
+    if word is not None and _lost_room_word(word.group(1)):
+        room = _room_of(clean[word.end():])
+    room = room or _room_of(clean)
+    if room is not None:
+        return room, None
     if len(clean) >= 6 and any(ch.isdigit() for ch in clean):
-        return None, clean
+        return None, restore_spaces(clean)
     return None, None
 
 
@@ -153,21 +265,50 @@ _CLAUSE_END = re.compile(r"[;.|]$")
 _CLAUSE_START = re.compile(r"^(?:[A-Z]|<|←|→|↑|↓|\^)")
 
 
+#: Two pieces of one line further apart than this (in line heights) are two fields of
+#: a sign ("601-610 -> | <- 620-630" with its bar lost), not two words of one.
+FIELD_GAP = 0.6
+
+
+def _rows(lines: Sequence[TextLine]) -> list[list[TextLine]]:
+    """``lines`` grouped into rows (boxes overlapping by half the shorter one's height),
+    top to bottom, each left to right."""
+    rows: list[list[TextLine]] = []
+    for line in sorted(lines, key=lambda t: (t.box[1] + t.box[3], t.box[0])):
+        for row in rows:
+            ref = row[0].box
+            overlap = min(ref[3], line.box[3]) - max(ref[1], line.box[1])
+            if overlap > 0.5 * min(ref[3] - ref[1], line.box[3] - line.box[1]):
+                row.append(line)
+                break
+        else:
+            rows.append([line])
+    return [sorted(row, key=lambda t: t.box[0]) for row in rows]
+
+
 def plate_text(lines: Sequence[TextLine]) -> tuple[str, float]:
     """The lines of one plate as one text, and its confidence (the length-weighted mean
-    of the lines'). A line that ends a clause, or one that starts with a capital or an
-    arrow, starts a new clause: the break becomes "; " (a lost semicolon comes back)."""
+    of the lines'). Pieces of one row far apart (:data:`FIELD_GAP`) are separate fields,
+    and a row that starts with a capital or an arrow, after one that does not end a
+    clause, starts a new clause: both breaks become "; " (a lost bar or semicolon comes
+    back)."""
     if not lines:
         return "", 0.0
-    ordered = sorted(lines, key=lambda t: (t.box[1] + t.box[3], t.box[0]))
-    text = ordered[0].text
-    for prev, line in itertools.pairwise(ordered):
-        if _CLAUSE_END.search(prev.text):
-            text += " " + line.text
-        elif _CLAUSE_START.match(line.text):
-            text += "; " + line.text
+    ordered: list[TextLine] = []
+    text = ""
+    for row in _rows(lines):
+        row_text = row[0].text
+        for prev, piece in itertools.pairwise(row):
+            height = max(1, min(prev.box[3] - prev.box[1], piece.box[3] - piece.box[1]))
+            far = piece.box[0] - prev.box[2] > FIELD_GAP * height
+            row_text += ("; " if far and not _CLAUSE_END.search(prev.text) else " ") + piece.text
+        if not text:
+            text = row_text
+        elif _CLAUSE_END.search(text) or not _CLAUSE_START.match(row_text):
+            text += " " + row_text
         else:
-            text += " " + line.text
+            text += "; " + row_text
+        ordered.extend(row)
     weights = np.array([max(1, len(t.text)) for t in ordered], dtype=np.float64)
     conf = float(np.dot(weights, [t.confidence for t in ordered]) / weights.sum())
     return text, conf
@@ -217,6 +358,17 @@ class ReaderStats:
                 "ocr_s": round(self.ocr_s, 4)}
 
 
+#: Candidates on one face are told apart by the height they hang at, in bands this tall
+#: (metres): a door plate at 1.5 m and the corner of the door's frame at 2.1 m are two.
+HEIGHT_BAND_M = 0.3
+_Key = tuple[Cell, int, int]
+
+
+def _key(where: Placement, cand: Candidate) -> _Key:
+    """What one plate is known by: its face, and the band of height it hangs in."""
+    return where.cell, where.face, round(cand.z_m / HEIGHT_BAND_M)
+
+
 def _band(placement: Placement) -> tuple[int, int]:
     return (int(placement.distance_m // DISTANCE_BAND_M),
             int(placement.angle_deg // ANGLE_BAND_DEG))
@@ -245,7 +397,7 @@ class PlateReader:
     def __init__(self, engine: OcrEngine) -> None:
         self.engine = engine
         self.stats = ReaderStats()
-        self._best: dict[tuple[Cell, int], tuple[tuple[int, int], float]] = {}
+        self._best: dict[_Key, tuple[tuple[int, int], float]] = {}
 
     def reset(self) -> None:
         """Forget what was read (a new episode)."""
@@ -256,7 +408,7 @@ class PlateReader:
         """The readings of one step's ``frames``; ``kinds`` is the agent's seen cell kinds
         (-1 unknown), used to attach a room id read on a wall to its door."""
         todo: list[tuple[CameraFrame, Candidate, Placement]] = []
-        keys: set[tuple[Cell, int]] = set()
+        keys: set[_Key] = set()
         for frame in frames:
             self.stats.frames += 1
             problem = frame_problem(frame)
@@ -271,12 +423,13 @@ class PlateReader:
             self.stats.candidates += len(found)
             for cand in found:
                 col = min(len(frame.depth) - 1, max(0, int(cand.column * frame.scale)))
-                where = place(frame, cand.column, float(frame.depth[col]))
+                # The ray through the middle of the preview column whose depth is used.
+                where = place(frame, (col + 0.5) / frame.scale, float(frame.depth[col]))
                 if where is None or not self._worth(where, cand) or \
-                        (where.cell, where.face) in keys:
+                        _key(where, cand) in keys:
                     self.stats.skipped += 1
                     continue
-                keys.add((where.cell, where.face))
+                keys.add(_key(where, cand))
                 todo.append((frame, cand, where))
         if not todo:
             return []
@@ -294,7 +447,7 @@ class PlateReader:
                 continue  # too small to trust: read it again from nearer
             text, conf = plate_text(lines)
             room, sign = interpret(text)
-            key = (where.cell, where.face)
+            key = _key(where, cand)
             old = self._best.get(key)
             if (room is None and sign is None) or conf < MIN_CONFIDENCE:
                 self._best[key] = (_band(where), old[1] if old else 0.0)
@@ -310,9 +463,9 @@ class PlateReader:
 
     def _worth(self, where: Placement, cand: Candidate) -> bool:
         """Whether the candidate could be read and has not been read as well already."""
-        if cand.height_px < MIN_HEIGHT_PX or where.angle_deg > MAX_ANGLE_DEG:
+        if cand.cut or cand.height_px < MIN_HEIGHT_PX or where.angle_deg > MAX_ANGLE_DEG:
             return False
-        old = self._best.get((where.cell, where.face))
+        old = self._best.get(_key(where, cand))
         if old is None:
             return True
         (dist, ang), conf = old

@@ -7,9 +7,12 @@ column shows ceiling, the face it hits and floor, and the plates of
 :mod:`signnav.world.plates` are drawn on their faces from their textures. What a real
 camera adds is modelled too, each depending on distance and viewing angle:
 
-* **resolution and blur**: a plate is sampled from the mip level of its texture that
-  its footprint on the pixel calls for (farther and more oblique is coarser), plus a
-  defocus blur that grows away from the focus distance;
+* **resolution and blur**: a pixel shows the mean of the plate over its footprint, as a
+  sensor's pixel integrates the light on it: the footprint is as tall as distance
+  calls for and wider by the foreshortening of an oblique plate, widened again by a
+  defocus blur that grows away from the focus distance. It is sampled (anisotropic
+  filtering, as graphics hardware does) from the mip level of the texture that the
+  footprint's height calls for, bilinearly, at several points across its width;
 * **exposure**: light falls off with distance; oblique faces get less of it;
 * **glare**: a glossy plate washes out near the angle that reflects the ceiling lights;
 * **noise**: Gaussian sensor noise, stronger where the picture is darker.
@@ -475,21 +478,8 @@ class CameraRig:
                 continue
             d = hits.depth[cols]
             cos = np.maximum(hits.cos[cols], 0.05)
-            footprint = TEXELS_PER_M * d / f / cos  # texels a pixel, across the plate
-            coc = DEFOCUS * f / scale * np.abs(1.0 / d - 1.0 / FOCUS_M)
-            level = np.log2(np.maximum(footprint, 1.0)) + np.log2(1.0 + coc)
-            mips = self._textures[int(i)]
-            level_i = np.clip(np.round(level).astype(np.int64), 0, len(mips) - 1)
+            rgb = _sample_plate(self._textures[int(i)], pu, pv, on, d, cos, f, scale)
             jj, kk = np.nonzero(on)
-            lev = level_i[kk]
-            rgb = np.empty((len(jj), 3), dtype=np.float32)
-            for L in np.unique(lev):
-                sel = lev == L
-                tex = mips[int(L)]
-                th, tw = tex.shape[:2]
-                ti = np.minimum((pv[jj[sel], kk[sel]] * th).astype(np.int64), th - 1)
-                tj = np.minimum((pu[kk[sel]] * tw).astype(np.int64), tw - 1)
-                rgb[sel] = tex[ti, tj]
             angle = np.degrees(np.arccos(np.clip(cos, 0, 1)))
             glare = plate.style.gloss * np.exp(-0.5 * ((angle - GLARE_DEG) / GLARE_WIDTH_DEG) ** 2)
             shade = light[cols][kk][:, None]
@@ -519,6 +509,65 @@ def _noise_tile(rng: np.random.Generator, ny: int, nx: int) -> NDArray[np.float3
     oy = int(rng.integers(0, size - ny + 1))
     ox = int(rng.integers(0, size - nx + 1))
     return tile[oy:oy + ny, ox:ox + nx]
+
+
+#: At most this many samples across a pixel's footprint on a plate.
+MAX_TAPS = 8
+
+
+def _sample_plate(mips: list[NDArray[np.float32]], pu: NDArray[np.float64],
+                  pv: NDArray[np.float64], on: NDArray[np.bool_], d: NDArray[np.float64],
+                  cos: NDArray[np.float64], f: float, scale: float) -> NDArray[np.float32]:
+    """The colours of the pixels ``on`` (rows x columns) of one plate: ``pu`` (per
+    column) and ``pv`` (per pixel) are where each pixel's centre falls on the plate
+    (0-1), ``d`` and ``cos`` the depth (metres) and the cosine from square of each
+    column, ``f`` the focal length (pixels) at ``scale``. Each pixel is the mean of the
+    plate over its footprint (see the module docstring)."""
+    texel_m = 1.0 / TEXELS_PER_M
+    tall = d / f / texel_m  # texels a pixel, down the plate
+    coc = DEFOCUS * f / scale * np.abs(1.0 / d - 1.0 / FOCUS_M) * scale  # pixels
+    widen = np.sqrt(1.0 + coc ** 2)
+    tall = tall * widen
+    wide = tall / cos  # across the plate: foreshortened
+    level = np.floor(np.log2(np.maximum(tall, 1.0))).astype(np.int64)
+    level = np.clip(level, 0, len(mips) - 1)
+    taps = np.clip(np.ceil(wide / np.exp2(level)), 1, MAX_TAPS).astype(np.int64)
+    jj, kk = np.nonzero(on)
+    tw0 = mips[0].shape[1]
+    rgb = np.zeros((len(jj), 3), dtype=np.float32)
+    lev, n = level[kk], taps[kk]
+    for L in np.unique(lev):
+        sel = np.flatnonzero(lev == L)
+        tex = mips[int(L)]
+        v = pv[jj[sel], kk[sel]]
+        u = pu[kk[sel]]
+        span = wide[kk[sel]] / tw0  # the footprint's width, in plate widths
+        ns = n[sel]
+        acc = np.zeros((len(sel), 3), dtype=np.float32)
+        for k in range(int(ns.max())):
+            use = k < ns
+            off = ((k + 0.5) / np.maximum(ns, 1) - 0.5) * span
+            acc[use] += _bilinear(tex, u[use] + off[use], v[use])
+        rgb[sel] = acc / ns[:, None].astype(np.float32)
+    return rgb
+
+
+def _bilinear(tex: NDArray[np.float32], u: NDArray[np.float64], v: NDArray[np.float64]
+              ) -> NDArray[np.float32]:
+    """``tex`` at (``u``, ``v``) (0-1 across and down), bilinearly, clamped at its edges."""
+    th, tw = tex.shape[:2]
+    x = np.clip(u * tw - 0.5, 0, tw - 1)
+    y = np.clip(v * th - 0.5, 0, th - 1)
+    x0 = np.minimum(x.astype(np.int64), tw - 2) if tw > 1 else np.zeros(len(x), np.int64)
+    y0 = np.minimum(y.astype(np.int64), th - 2) if th > 1 else np.zeros(len(y), np.int64)
+    fx = (x - x0).astype(np.float32)[:, None]
+    fy = (y - y0).astype(np.float32)[:, None]
+    x1 = np.minimum(x0 + 1, tw - 1)
+    y1 = np.minimum(y0 + 1, th - 1)
+    top = tex[y0, x0] * (1 - fx) + tex[y0, x1] * fx
+    bottom = tex[y1, x0] * (1 - fx) + tex[y1, x1] * fx
+    out: NDArray[np.float32] = top * (1 - fy) + bottom * fy
+    return out
 
 
 def _mips(tex: NDArray[np.uint8]) -> list[NDArray[np.float32]]:

@@ -1,0 +1,182 @@
+"""What makes plates read well: candidates, placement, lost spaces, fields, the renderer."""
+
+from __future__ import annotations
+
+import dataclasses
+import math
+
+import numpy as np
+import pytest
+
+from signnav.perception.candidates import find_candidates, text_mask
+from signnav.perception.engines import TextLine
+from signnav.perception.reader import PlateReader, interpret, place, plate_text, restore_spaces
+from signnav.text.signs import parse_sign
+from signnav.world.camera import CameraRig, _mips, _sample_plate
+from signnav.world.cells import Action, CellKind
+from signnav.world.grid import GridMap, Label
+from signnav.world.plates import building_style, mount_plates
+
+DOOR = (2, 20)
+
+
+def _wall(room: str | None = None, sign: str | None = None) -> GridMap:
+    """A straight corridor wall (row 2) with doors; the labelled one at :data:`DOOR`."""
+    kinds = np.full((30, 41), CellKind.WALL, dtype=np.int8)
+    kinds[0:2, :] = CellKind.FREE
+    kinds[0:2, 12] = kinds[0:2, 28] = CellKind.WALL  # rooms above, the corridor below
+    kinds[3:, :] = CellKind.FREE
+    for c in (5, 20, 35):
+        kinds[2, c] = CellKind.DOOR
+    labels = {}
+    if room:
+        labels[DOOR] = Label(room=room)
+    if sign:
+        kinds[2, 19:23] = CellKind.WALL
+        labels[(3, 20)] = Label(sign=sign)
+    return GridMap(name="test-wall", kinds=kinds, labels=labels)
+
+
+def _rig(m: GridMap, font: str = "DejaVu Sans") -> CameraRig:
+    style = dataclasses.replace(building_style(m.name), font=font, gloss=0.0)
+    plates = [dataclasses.replace(p, style=style) for p in mount_plates(m)]
+    return CameraRig(m, fov=90, range_cells=24, size=(1280, 720), cameras=1, plates=plates)
+
+
+def _pose(rig: CameraRig, distance_m: float, angle_deg: float) -> tuple[float, float, float]:
+    """Looking at the plate's centre from ``distance_m``, ``angle_deg`` off square."""
+    plate = rig.plates[0]
+    (r, c), _ = plate.face
+    px, py = c + plate.u0 + plate.width_m / rig.cell_m / 2, r + 1.0
+    d, a = distance_m / rig.cell_m, math.radians(angle_deg)
+    x, y = px + d * math.sin(a), py + d * math.cos(a)
+    return x, y, math.atan2(py - y, px - x)
+
+
+@pytest.mark.parametrize(("distance", "angle"), [(1.0, 45.0), (4.0, 45.0), (4.0, 0.0)])
+def test_a_plate_seen_near_or_far_square_or_oblique_is_a_candidate_where_it_hangs(
+        distance: float, angle: float) -> None:
+    m = _wall(room="607")
+    rig = _rig(m)
+    frame = rig.frame_at(*_pose(rig, distance, angle))
+    found = find_candidates(frame)
+    placed = []
+    for cand in found:
+        col = min(len(frame.depth) - 1, int(cand.column * frame.scale))
+        where = place(frame, (col + 0.5) / frame.scale, float(frame.depth[col]))
+        if where is not None and 1.3 < cand.z_m < 1.7:
+            placed.append(where)
+    assert placed, found  # the corridor's slanting wall edges did not swallow it
+    hung_on = rig.plates[0].face[0]  # the door, or the wall beside it (the style's)
+    assert all(w.cell == hung_on and w.face == Action.DOWN for w in placed)
+    assert all(abs(w.angle_deg - angle) < 3 for w in placed)
+
+
+def test_straight_edges_of_any_slant_are_not_text() -> None:
+    yy, xx = np.mgrid[0:60, 0:80].astype(np.float64)
+    for slope in (0.0, 0.6, 1.0, 3.0):  # a floor line, wall corners, a door edge
+        side = np.clip((yy - 30 - slope * (xx - 40)) / math.hypot(1, slope) + 0.5, 0, 1)
+        img = np.repeat((200 - 140 * side)[:, :, None], 3, axis=2).astype(np.uint8)
+        assert not text_mask(img)[3:-3, 3:-3].any(), slope  # (the image's own edge aside)
+    upright = np.full((60, 80, 3), 200, dtype=np.uint8)
+    upright[:, 40:] = 30
+    assert not text_mask(upright).any()
+    strokes = np.full((60, 80, 3), 200, dtype=np.uint8)
+    strokes[20:30, 10:40] = np.where((xx[20:30, 10:40] // 3) % 2 == 0, 20, 230)[:, :, None]
+    strokes[24:26, 10:40] = 20  # strokes both ways: text-like
+    assert text_mask(strokes).any()
+
+
+def test_a_depth_a_little_off_still_names_the_face_and_a_corner_the_squarer_one() -> None:
+    rig = _rig(_wall(room="607"))
+    frame = rig.frame_at(20.5, 8.0, -math.pi / 2)  # looking up at the wall's face y = 3
+    col = frame.width / 2
+    for error in (-0.04, 0.0, 0.04):  # metres
+        where = place(frame, col, 2.5 + error)
+        assert where is not None and where.cell == (2, 20) and where.face == Action.DOWN
+    frame = rig.frame_at(21.0, 8.0, -math.pi / 2)  # the ray meets the face at a corner
+    where = place(frame, frame.width / 2, 2.5)
+    assert where is not None and where.face == Action.DOWN and where.angle_deg < 1
+
+
+@pytest.mark.parametrize(("read", "restored"), [
+    ("Rooms 601-615to theright", "Rooms 601-615 to the right"),
+    ("Rooms220-241totheleft", "Rooms 220-241 to the left"),
+    ("Ro0ms318-329downwards", "Rooms 318-329 downwards"),
+    ("v605, 609", "v 605, 609"),
+    ("Rooms 600A-600C left", "Rooms 600A-600C left"),  # an id's letter stays
+    ("Northern Wing 601-610", "Northern Wing 601-610"),  # not wholly sign words: kept
+])
+def test_lost_spaces_come_back_from_the_signs_words(read: str, restored: str) -> None:
+    assert restore_spaces(read) == restored
+
+
+def test_a_sign_read_without_spaces_points_the_way_it_says() -> None:
+    _, sign = interpret("Rooms220-241totheleft")
+    assert sign is not None
+    (clause,) = parse_sign(sign)
+    assert clause.direction == "left" and clause.rooms[0].text == "220-241"
+
+
+@pytest.mark.parametrize(("text", "room"), [
+    ("Ro0m260", "260"), ("Rom218", "218"), ("Ro45-621", "45-621"), ("Ste 200", "200"),
+    ("N101", "N101"), ("45-621", "45-621"),
+    ("805-818", None),  # a range whose arrow was lost, not a room
+])
+def test_room_words_with_letters_lost_and_ranges(text: str, room: str | None) -> None:
+    assert interpret(text)[0] == room
+
+
+def test_pieces_of_one_row_far_apart_are_fields_of_a_sign() -> None:
+    h = 20
+    lines = [TextLine((0, 0, 100, h), "^ 506-516", 0.9),
+             TextLine((130, 1, 230, h + 1), "523-536 ->", 0.9),
+             TextLine((0, 30, 100, 30 + h), "<- 543-554", 0.9)]
+    text, _ = plate_text(lines)
+    assert text == "^ 506-516; 523-536 ->; <- 543-554"
+    clauses = {(c.rooms[0].text, c.direction) for c in parse_sign(text)}
+    assert clauses == {("506-516", "up"), ("523-536", "right"), ("543-554", "left")}
+    words = [TextLine((0, 0, 60, h), "Rooms", 0.9), TextLine((66, 0, 160, h), "601-615", 0.9)]
+    assert plate_text(words)[0] == "Rooms 601-615"  # a word space is not a field break
+
+
+def test_an_oblique_plate_is_blurred_across_not_down() -> None:
+    stripes = np.zeros((64, 64, 3), dtype=np.uint8)
+    stripes[::4] = stripes[1::4] = 255  # horizontal stripes, 4 texels a period
+    mips = _mips(stripes)
+    rows = np.arange(32)
+    pv = ((rows + 0.5) / 32)[:, None] * np.ones((1, 8))
+    pu = np.linspace(0.3, 0.7, 8)
+    on = np.ones((32, 8), dtype=bool)
+    d = np.full(8, 1.0)
+    f = 200.0  # 2 texels a pixel down the plate, at 1 m
+    square = _sample_plate(mips, pu, pv, on, d, np.full(8, 1.0), f, 1.0)
+    oblique = _sample_plate(mips, pu, pv, on, d, np.full(8, 0.25), f, 1.0)
+    # Down the plate the stripes are as clear seen at 75 degrees as square on.
+    assert np.ptp(oblique[:, 0]) > 0.8 * np.ptp(square[:, 0]) > 100
+    vertical = np.transpose(stripes, (1, 0, 2)).copy()
+    across = _sample_plate(_mips(vertical), np.linspace(0.3, 0.7, 64), pv[:, :1] *
+                           np.ones((1, 64)), np.ones((32, 64), dtype=bool), np.full(64, 1.0),
+                           np.full(64, 0.25), f, 1.0)
+    assert np.ptp(across[:, 0]) < 60  # across it, stripes finer than the footprint merge
+
+
+def test_the_corner_of_a_door_frame_does_not_keep_the_plate_below_it_from_being_read(
+) -> None:
+    class Lines:
+        name = "fake"
+
+        def __init__(self) -> None:
+            self.crops: list[tuple[int, int]] = []
+
+        def read(self, crops: list[np.ndarray]) -> list[list[TextLine]]:
+            self.crops += [c.shape[:2] for c in crops]
+            return [[] for _ in crops]
+
+    m = _wall(room="1844")
+    rig = _rig(m)
+    frame = rig.frame_at(*_pose(rig, 4.0, 30.0))
+    heights = sorted(c.z_m for c in find_candidates(frame) if c.column > 400)
+    engine = Lines()
+    PlateReader(engine).read([frame], m.kinds)  # type: ignore[arg-type]
+    assert len(engine.crops) >= 2 and heights[0] < 1.7 < heights[-1]
