@@ -32,6 +32,7 @@ import argparse
 import dataclasses
 import json
 import math
+import re
 import statistics
 import time
 from pathlib import Path
@@ -51,6 +52,7 @@ SIGNS = ("Rooms 601-615 to the right", "Rooms 220-241 to the left",
          "Rooms 101-116 upwards", "Rooms 318-329 downwards", "Room 615 to the right",
          "Rooms 4-102 to 4-118 to the left")
 SIGN_STYLES = ("words", "short", "arrows", "compass", "unicode")
+ARROWS = re.compile(r"<-|->|\^|(?<!\w)v(?!\w)|[←→↑↓]")
 
 
 def test_room(rng: np.random.Generator) -> str:
@@ -253,6 +255,12 @@ def report(rows: list[dict[str, object]], timing: dict[str, list[float]],
             print(f"| {engine} | {font} | {rate(rooms)} | {rate(read, 'placed')} | "
                   f"{rate(signs)} | {rate(signs, 'all_right')} | {rate(whole)} |")
     near = [r for r in rows if float(r["distance_m"]) <= 4 and float(r["angle_deg"]) <= 45]
+    for engine in engines:
+        whole = [r for r in near if r["engine"] == engine and r["kind"] == "sign" and r["whole"]]
+        words = [r for r in whole if not ARROWS.search(str(r["truth"]))]
+        arrows = [r for r in whole if ARROWS.search(str(r["truth"]))]
+        print(f"\n{engine}, signs seen whole: in words {rate(words)} (n = {len(words)}), "
+              f"with arrows {rate(arrows)} (n = {len(arrows)})")
     print(f"\n(n = {sum(r['kind'] == 'room' for r in near)} room plates, "
           f"{sum(r['kind'] == 'sign' for r in near)} signs of which "
           f"{sum(r['kind'] == 'sign' and bool(r['whole']) for r in near)} seen whole, "

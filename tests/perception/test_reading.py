@@ -180,3 +180,42 @@ def test_the_corner_of_a_door_frame_does_not_keep_the_plate_below_it_from_being_
     engine = Lines()
     PlateReader(engine).read([frame], m.kinds)  # type: ignore[arg-type]
     assert len(engine.crops) >= 2 and heights[0] < 1.7 < heights[-1]
+
+
+def test_plates_of_doors_side_by_side_read_in_one_crop_are_two_readings() -> None:
+    from signnav.perception.candidates import Candidate
+    from signnav.perception.reader import _door_plates
+    from signnav.world.camera import ImageFrame
+
+    # Looking up the map at the wall face y = 3 from 2 m (4 cells): column c shows
+    # x = 20 + 4 (c - 320) / 320, so columns 280 and 360 are on cells 19 and 20.
+    frame = ImageFrame.of(np.full((360, 640, 3), 128, np.uint8), depth_m=np.full(640, 2.0),
+                          camera=0, x=20.0, y=7.0, yaw=-math.pi / 2, fov=90, cell_m=0.5,
+                          range_m=8)
+    cand = Candidate(box=(200, 100, 440, 200), column=320, depth_m=2.0, height_px=60)
+    lines = [TextLine((60, 30, 100, 60), "ROOM 7", 0.95),
+             TextLine((140, 30, 180, 60), "ROOM 8", 0.9)]
+    plates = _door_plates(frame, cand, lines)
+    assert [(w.cell, room) for w, room, _, _ in plates] == [((2, 19), "7"), ((2, 20), "8")]
+    sign = [TextLine((60, 30, 180, 60), "Rooms 7-9 left", 0.9)]
+    assert _door_plates(frame, cand, sign) == []  # a sign stays a sign
+
+
+def test_a_plate_beside_a_nearer_wall_may_go_on_behind_it() -> None:
+    from signnav.perception.candidates import _occluded
+
+    depth = np.array([1.0] * 10 + [2.0] * 20, dtype=np.float32)  # a wall's corner in front
+    assert _occluded(depth, 11, 20, 2.0)  # just beside the corner: cut
+    assert _occluded(depth, 8, 20, 2.0)  # the blob reaches over the corner: cut
+    assert not _occluded(depth, 15, 25, 2.0)
+    assert not _occluded(depth[::-1].copy(), 0, 10, 1.0)  # a corner behind it: whole
+    slope = np.linspace(1.0, 1.4, 30).astype(np.float32)  # one oblique wall, no corner
+    assert not _occluded(slope, 5, 25, float(np.median(slope[5:25])))
+
+
+def test_lines_slanted_by_perspective_keep_their_order() -> None:
+    # Seen at 30 degrees the lines slant: their boxes are tall and overlap the next one.
+    lines = [TextLine((0, 0, 200, 50), "Rooms 703-711 to the", 0.9),
+             TextLine((80, 30, 120, 52), "right;", 0.9),
+             TextLine((0, 35, 210, 85), "Rooms 725-734 upwards;", 0.9)]
+    assert plate_text(lines)[0] == "Rooms 703-711 to the right; Rooms 725-734 upwards;"

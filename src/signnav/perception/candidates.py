@@ -8,7 +8,8 @@ both across and along the rows and whose gradients are not coherent (the structu
 tensor's coherence, Bigun & Granlund 1987, below :data:`COHERENCE`: a straight edge of
 any slant is near 1, strokes of text far below), closes them into blobs, drops the blobs
 that cannot be part of a plate (specks, or hanging where no plate hangs), joins the
-blobs of one plate (lines and words close together on one surface: their depths agree),
+blobs of one plate (lines and words close together on one surface: no jump in depth
+between them),
 and keeps the joined blobs that the depth says are the size of a plate (a few
 centimetres to a metre or two) and hang at the height plates hang (:data:`PLATE_Z_M`).
 It runs on every preview and costs a few milliseconds; the OCR engine then reads only
@@ -38,8 +39,8 @@ ENERGY = 9.0
 #: Gradient coherence (0 for no one direction .. 1 for one) above which a pixel is on
 #: an edge, not on text.
 COHERENCE = 0.7
-#: Depths of two blobs of one plate differ by at most this fraction (the plate is flat;
-#: seen obliquely its two ends are at different depths, so their ranges are compared).
+#: A change of depth from one preview column to the next larger than this fraction is
+#: the edge of a surface (along one flat face, however oblique, it changes smoothly).
 DEPTH_AGREE = 0.12
 #: A blob this close (preview pixels) to the frame's edge may run off it.
 EDGE_PX = 3
@@ -71,34 +72,49 @@ class Candidate:
 Box = tuple[int, int, int, int]
 
 
-def _merge(boxes: list[Box], depths: list[tuple[float, float]] | None = None) -> list[Box]:
+def _merge(boxes: list[Box], depth: NDArray[np.float32] | None = None) -> list[Box]:
     """Blobs of one plate joined: the words of a line (side by side, overlapping in
     height, closer than 1.5 line heights) and the lines of a sign (one above the other,
-    overlapping in width, closer than a line height), on one surface (their ranges of
-    depth, ``depths`` when given, agree to :data:`DEPTH_AGREE`)."""
-    spans = depths if depths is not None else [(0.0, 0.0)] * len(boxes)
-    items = sorted(zip(boxes, spans, strict=True))
+    overlapping in width, closer than a line height), on one surface (with ``depth``,
+    the columns' depths, no jump in depth across the columns of the two: plates on two
+    walls, or one seen past the edge of another wall, stay apart)."""
+    jumps = np.zeros(1, dtype=np.int64)
+    if depth is not None and len(depth) > 1:
+        jumps = np.concatenate([[0], np.cumsum(_jumps(depth))])
+
+    def one_surface(a: Box, b: Box) -> bool:
+        lo, hi = min(a[0], b[0]), max(a[2], b[2]) - 1  # jumps between columns lo..hi
+        if depth is None or hi <= lo:
+            return True
+        hi = min(hi, len(jumps) - 1)
+        return bool(jumps[hi] - jumps[min(lo, hi)] == 0)
+
+    items = sorted(boxes)
     changed = True
     while changed and len(items) > 1:
         changed = False
-        out: list[tuple[Box, tuple[float, float]]] = []
-        for box, span in items:
-            for i, (other, ospan) in enumerate(out):
-                if _near(box, other) and _same_surface(span, ospan):
-                    out[i] = ((min(box[0], other[0]), min(box[1], other[1]),
-                               max(box[2], other[2]), max(box[3], other[3])),
-                              (min(span[0], ospan[0]), max(span[1], ospan[1])))
+        out: list[Box] = []
+        for box in items:
+            for i, other in enumerate(out):
+                if _near(box, other) and one_surface(box, other):
+                    out[i] = (min(box[0], other[0]), min(box[1], other[1]),
+                              max(box[2], other[2]), max(box[3], other[3]))
                     changed = True
                     break
             else:
-                out.append((box, span))
+                out.append(box)
         items = out
-    return [box for box, _ in items]
+    return items
 
 
-def _same_surface(a: tuple[float, float], b: tuple[float, float]) -> bool:
-    gap = max(a[0], b[0]) - min(a[1], b[1])
-    return gap <= DEPTH_AGREE * max(a[1], b[1], 1e-6)
+def _jumps(cols: NDArray[np.floating]) -> NDArray[np.bool_]:
+    """Where the depth jumps from one column to the next (an edge of a surface, not the
+    smooth change along one flat face however oblique): more than :data:`DEPTH_AGREE`
+    of the nearer; a column that sees nothing counts as far away."""
+    c = np.where(np.isfinite(cols), cols, 1e9).astype(np.float64)
+    near = np.minimum(c[1:], c[:-1])
+    out: NDArray[np.bool_] = np.abs(np.diff(c)) > DEPTH_AGREE * near
+    return out
 
 
 def _near(a: Box, b: Box) -> bool:
@@ -111,6 +127,18 @@ def _near(a: Box, b: Box) -> bool:
     side_by_side = v_overlap > 0.5 * line and h_gap < 1.5 * line
     stacked = h_overlap > 0 and v_gap < line
     return side_by_side or stacked
+
+
+def _occluded(depth: NDArray[np.float32], x0: int, x1: int, plate_m: float) -> bool:
+    """Whether a nearer surface's edge stands in or just beside the columns ``x0..x1``
+    of a candidate at ``plate_m`` (its median depth): a jump in depth (:func:`_jumps`)
+    whose near side is nearer than the plate. The plate may go on behind that surface."""
+    cols = depth[max(0, x0 - EDGE_PX):x1 + EDGE_PX].astype(np.float64)
+    if len(cols) < 2:
+        return False
+    c = np.where(np.isfinite(cols), cols, 1e9)
+    near = np.minimum(c[1:], c[:-1])
+    return bool(np.any(_jumps(cols) & (near < plate_m * (1 - DEPTH_AGREE))))
 
 
 def text_mask(img: NDArray[np.uint8]) -> NDArray[np.bool_]:
@@ -162,7 +190,6 @@ def find_candidates(frame: CameraFrame) -> list[Candidate]:
         return float(CAMERA_Z_M + (h / 2 - (box[1] + box[3]) / 2) * d / f)
 
     parts: list[Box] = []
-    spans: list[tuple[float, float]] = []
     for sl in ndimage.find_objects(labels):
         if sl is None:
             continue
@@ -170,15 +197,14 @@ def find_candidates(frame: CameraFrame) -> list[Candidate]:
         m = measure(box)
         if m is None or m[3] < 2 or m[4] < 2:
             continue  # a speck of noise
-        d, near, far, bh, _bw = m
+        d, _near_m, _far_m, bh, _bw = m
         top = CAMERA_Z_M + (h / 2 - box[1]) * d / f
         bottom = CAMERA_Z_M + (h / 2 - box[3]) * d / f
         if bh * d / f > PLATE_H_M[1] or bottom > PLATE_Z_M[1] or top < PLATE_Z_M[0]:
             continue  # too tall for a plate, or wholly above or below where plates hang
         parts.append(box)
-        spans.append((near, far))
     out = []
-    for box in _merge(parts, spans):
+    for box in _merge(parts, depth):
         x0, y0, x1, y1 = box
         bw, bh = x1 - x0, y1 - y0
         if bw < 3 or bh < 2:
@@ -198,9 +224,10 @@ def find_candidates(frame: CameraFrame) -> list[Candidate]:
                 math.ceil((x1 + mx) / scale), math.ceil((y1 + my) / scale))
         full = (max(0, full[0]), max(0, full[1]), min(frame.width, full[2]),
                 min(frame.height, full[3]))
-        # Within the filters' reach of the edge: the text may go on beyond it.
+        # Within the filters' reach of the edge, the text may go on beyond it; beside
+        # a nearer surface (a wall's corner in front of it), it may go on behind that.
         cut = x0 <= EDGE_PX or y0 <= EDGE_PX or x1 >= img.shape[1] - EDGE_PX \
-            or y1 >= h - EDGE_PX
+            or y1 >= h - EDGE_PX or _occluded(depth, x0, x1, d)
         out.append(Candidate(box=full, column=(x0 + x1) / 2 / scale, depth_m=d,
                              height_px=bh / scale, cut=cut, z_m=z))
     return out

@@ -35,7 +35,7 @@ from numpy.typing import NDArray
 from signnav.perception.candidates import Candidate, find_candidates
 from signnav.perception.engines import OcrEngine, TextLine
 from signnav.text.rooms import DASHES, ID_PATTERN
-from signnav.text.signs import _WORD_DIRS
+from signnav.text.signs import _WORD_DIRS, parse_sign
 from signnav.world.camera import CameraFrame
 from signnav.world.cells import DELTAS, Action, Cell, CellKind, opposite
 from signnav.world.plates import face_along
@@ -271,18 +271,30 @@ FIELD_GAP = 0.6
 
 
 def _rows(lines: Sequence[TextLine]) -> list[list[TextLine]]:
-    """``lines`` grouped into rows (boxes overlapping by half the shorter one's height),
-    top to bottom, each left to right."""
+    """``lines`` grouped into rows, top to bottom, each left to right. A piece joins a
+    row beside it (sharing no column with the row's pieces) whose nearest piece it
+    overlaps in height by a third of the shorter; lines of a sign one above the other
+    share columns, so they stay apart even seen obliquely, where perspective slants
+    them and their boxes grow taller and overlap."""
     rows: list[list[TextLine]] = []
+
+    def joins(row: list[TextLine], line: TextLine) -> bool:
+        a = line.box
+        if any(min(a[2], t.box[2]) > max(a[0], t.box[0]) for t in row):
+            return False
+        near = min(row, key=lambda t: min(abs(t.box[0] - a[2]), abs(a[0] - t.box[2])))
+        b = near.box
+        overlap = min(a[3], b[3]) - max(a[1], b[1])
+        return overlap > min(a[3] - a[1], b[3] - b[1]) / 3
+
     for line in sorted(lines, key=lambda t: (t.box[1] + t.box[3], t.box[0])):
         for row in rows:
-            ref = row[0].box
-            overlap = min(ref[3], line.box[3]) - max(ref[1], line.box[1])
-            if overlap > 0.5 * min(ref[3] - ref[1], line.box[3] - line.box[1]):
+            if joins(row, line):
                 row.append(line)
                 break
         else:
             rows.append([line])
+    rows.sort(key=lambda row: float(np.mean([t.box[1] + t.box[3] for t in row])))
     return [sorted(row, key=lambda t: t.box[0]) for row in rows]
 
 
@@ -453,6 +465,14 @@ class PlateReader:
                 self._best[key] = (_band(where), old[1] if old else 0.0)
                 continue
             self._best[key] = (_band(where), max(conf, old[1] if old else 0.0))
+            plates = _door_plates(frame, cand, lines) if sign is not None else []
+            if plates:  # the plates of doors side by side, read in one crop
+                readings.extend(
+                    Reading(cell=_attach(w, True, kinds), room=r, sign=None, confidence=c,
+                            text=t, hung_on=w.cell, face=w.face, distance_m=w.distance_m,
+                            angle_deg=w.angle_deg, camera=frame.camera, box=cand.box)
+                    for w, r, c, t in plates)
+                continue
             cell = _attach(where, room is not None, kinds)
             readings.append(Reading(cell=cell, room=room, sign=sign, confidence=conf,
                                     text=text, hung_on=where.cell, face=where.face,
@@ -473,6 +493,30 @@ class PlateReader:
         if conf >= CONFIDENT:
             return False
         return (new_dist < dist and new_ang <= ang) or (new_ang < ang and new_dist <= dist)
+
+
+def _door_plates(frame: CameraFrame, cand: Candidate, lines: Sequence[TextLine]
+                 ) -> list[tuple[Placement, str, float, str]]:
+    """The room plates of doors side by side that one candidate took in together
+    ("ROOM 7" and "ROOM 8" of two neighbouring doors read as "ROOM 7; ROOM 8"): when
+    the text points nowhere (no clause of a sign) and some of its lines each name one
+    room, each of those is a reading of its own, placed by the column of its line.
+    (placement, room, confidence, text) for each; empty when the text is a sign."""
+    text = plate_text(lines)[0]
+    if parse_sign(restore_spaces(text)):
+        return []
+    x0 = max(0, cand.box[0])
+    out = []
+    for line in lines:
+        room, _ = interpret(line.text)
+        if room is None or line.confidence < MIN_CONFIDENCE:
+            continue
+        column = x0 + (line.box[0] + line.box[2]) / 2
+        col = min(len(frame.depth) - 1, max(0, int(column * frame.scale)))
+        where = place(frame, (col + 0.5) / frame.scale, float(frame.depth[col]))
+        if where is not None:
+            out.append((where, room, line.confidence, line.text))
+    return out
 
 
 def _attach(where: Placement, is_room: bool, kinds: NDArray[np.int8]) -> Cell:
