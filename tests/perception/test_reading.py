@@ -104,6 +104,7 @@ def test_a_depth_a_little_off_still_names_the_face_and_a_corner_the_squarer_one(
     ("Rooms220-241totheleft", "Rooms 220-241 to the left"),
     ("Ro0ms318-329downwards", "Rooms 318-329 downwards"),
     ("v605, 609", "v 605, 609"),
+    ("RO0MS 101-110 T0 THE LEFT", "ROOMS 101-110 TO THE LEFT"),
     ("Rooms 600A-600C left", "Rooms 600A-600C left"),  # an id's letter stays
     ("Northern Wing 601-610", "Northern Wing 601-610"),  # not wholly sign words: kept
 ])
@@ -120,6 +121,7 @@ def test_a_sign_read_without_spaces_points_the_way_it_says() -> None:
 
 @pytest.mark.parametrize(("text", "room"), [
     ("Ro0m260", "260"), ("Rom218", "218"), ("Ro45-621", "45-621"), ("Ste 200", "200"),
+    ("R00M103", "103"), ("B10C", "B10C"),  # digits for letters of a word, not of an id
     ("N101", "N101"), ("45-621", "45-621"),
     ("805-818", None),  # a range whose arrow was lost, not a room
 ])

@@ -164,9 +164,31 @@ _SIGN_WORDS = frozenset(
        "on", "of", "for", "floor", "level", "wing", "exit", "stairs", "lift", "lifts",
        "elevator", "elevators", "with", "start", "starts", "starting", "that"])
 _LONGEST_WORD = max(len(w) for w in _SIGN_WORDS)
-#: Digits OCR reads for letters inside a lower-case word ("Ro0ms" is "Rooms").
+#: Digits OCR reads for letters inside a lower-case word ("Ro0ms" is "Rooms"; an id's
+#: letters are capitals).
 _LETTER_LOOKALIKES = str.maketrans({"0": "o", "1": "l", "5": "s"})
 _DIGIT_IN_WORD = re.compile(r"(?<=[a-z])[015]+(?=[a-z])")
+#: A word in capitals with digits read for some of its letters, and what follows it.
+_CAPITALS = re.compile(r"(?<![A-Za-z0-9])([A-Z][A-Z015]*[A-Z015])")
+_CAPITAL_LOOKALIKES = (str.maketrans("015", "OIS"), str.maketrans("015", "OLS"))
+
+
+def _respell_capitals(text: str) -> str:
+    """Words in capitals with digits read for letters, put right where the letters make
+    a word a sign or a plate uses ("R00M103" is "ROOM103"); anything else, an id such
+    as "B10C" among it, is left as read."""
+    def fix(m: re.Match[str]) -> str:
+        token = m.group(1)
+        for end in range(len(token), 1, -1):
+            head = token[:end]
+            if not any(ch.isdigit() for ch in head):
+                continue
+            for table in _CAPITAL_LOOKALIKES:
+                word = head.translate(table)
+                if word.lower() in _SIGN_WORDS or word.lower() in _ROOM_WORDS:
+                    return word + token[end:]
+        return token
+    return _CAPITALS.sub(fix, text)
 #: A word of two or more letters run into a number, or a number into such a word.
 _WORD_NUMBER = re.compile(r"(?<=[A-Za-z]{2})(?=\d)|(?<=\d)(?=[A-Za-z]{2})"
                           r"|(?<=(?<![A-Za-z])v)(?=\d)")  # and the arrow "v" run into one
@@ -197,12 +219,13 @@ def _split_words(run: str) -> str:
 
 def restore_spaces(text: str) -> str:
     """Sign text with the spaces OCR lost put back, as far as the sign's words tell:
-    digits read inside a lower-case word are the letters they look like ("Ro0ms"),
+    digits read inside a word are the letters they look like ("Ro0ms", "R00MS"),
     a word of two or more letters and a number run together are parted ("Rooms220",
     "615to"; an id's single letter, as in "600A" or "B12", stays; the arrow "v" is
     parted from one: "v605"), and a run of letters
     wholly made of sign words is split into them ("totheleft", "theright")."""
-    out = _DIGIT_IN_WORD.sub(lambda m: m.group(0).translate(_LETTER_LOOKALIKES), text)
+    out = _respell_capitals(
+        _DIGIT_IN_WORD.sub(lambda m: m.group(0).translate(_LETTER_LOOKALIKES), text))
     out = _WORD_NUMBER.sub(" ", out)
     return _LETTERS.sub(lambda m: _split_words(m.group(0)), out)
 
@@ -248,7 +271,8 @@ def interpret(text: str) -> tuple[str | None, str | None]:
     clean = " ".join(text.translate(DASHES).split())
     if not clean:
         return None, None
-    clean = _DIGIT_IN_WORD.sub(lambda m: m.group(0).translate(_LETTER_LOOKALIKES), clean)
+    clean = _respell_capitals(
+        _DIGIT_IN_WORD.sub(lambda m: m.group(0).translate(_LETTER_LOOKALIKES), clean))
     word = _WORD_BEFORE.match(clean)
     room = None
     if word is not None and _lost_room_word(word.group(1)):
@@ -453,7 +477,7 @@ class PlateReader:
         self.stats.render_s += t1 - t0
         self.stats.ocr_s += t2 - t1
         self.stats.reads += len(crops)
-        readings = []
+        readings: list[Reading] = []
         for (frame, cand, where), lines in zip(todo, results, strict=True):
             if any(line.box[3] - line.box[1] < MIN_LINE_PX for line in lines):
                 continue  # too small to trust: read it again from nearer
