@@ -7,9 +7,9 @@ from pathlib import Path
 
 import pytest
 
-from hostile import cli, one_line
-
-EXAMPLE = Path(__file__).parents[2] / "examples" / "robot-small-h-shape.yaml"
+from tests.helpers import ROBOT_EXAMPLE as EXAMPLE
+from tests.helpers import cli_in_time as cli
+from tests.helpers import one_line
 
 
 def config(tmp_path: Path, old: str, new: str) -> Path:

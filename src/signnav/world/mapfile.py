@@ -22,7 +22,7 @@ from signnav.world.cells import Cell, CellKind
 from signnav.world.files import check_cells, read_text
 from signnav.world.grid import GridMap, Label, MapDefaults
 from signnav.world.levels import Level, Link, MultiLevelMap
-from signnav.world.yamlio import YamlDoc, YamlRefused, describe_validation_error
+from signnav.world.yamlio import CellPair, YamlDoc, YamlRefused, describe_validation_error
 
 __all__ = ["DEFAULT_LEGEND", "FORMAT", "MAX_ROOM_ID", "MAX_SIGN", "dumps_building", "dumps_map",
            "load_building", "load_map", "loads_building", "loads_map", "save_building",
@@ -41,9 +41,6 @@ _KIND_OF: dict[KindName, CellKind] = {
 }
 _CHAR_OF: dict[CellKind, str] = {CellKind.WALL: "#", CellKind.FREE: ".", CellKind.DOOR: "D"}
 _LEGEND_LINE = 'legend: {"#": wall, ".": free, "D": door}'
-
-CellPair = Annotated[list[StrictInt], Field(min_length=2, max_length=2)]
-
 
 class _Strict(BaseModel):
     model_config = ConfigDict(extra="forbid", frozen=True)
