@@ -52,5 +52,6 @@ def test_a_huge_view_is_the_window_that_sees_the_whole_map(
 ) -> None:
     monkeypatch.chdir(tmp_path)  # the deployment's log is written where it runs
     path = config(tmp_path, "  sensor: window", "  sensor: window\n  view: 100001")
-    ran = cli(capsys, "deploy", "--config", str(path), "--goal", "Go to room 10", "--json")
+    ran = cli(capsys, "deploy", "--config", str(path), "--goal", "Go to room 10", "--json",
+              "--log", str(tmp_path / "deploy.jsonl"))
     assert ran.code == 0, ran.err

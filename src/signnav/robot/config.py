@@ -13,7 +13,7 @@ from pathlib import Path
 from typing import Any, Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field
+from pydantic import BaseModel, ConfigDict, Field, field_validator
 
 from signnav.errors import ConfigError, MapFormatError, SignnavError
 from signnav.policies.base import DEFAULT_METHOD
@@ -34,7 +34,10 @@ FORMAT = "signnav-robot/1"
 
 
 class _Strict(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
+    # No NaN and no infinity anywhere: a pose, a frame, a limit or a timeout from the
+    # config is a finite number or refused where it enters (an untrusted pose must never
+    # reach the robot).
+    model_config = ConfigDict(extra="forbid", frozen=True, allow_inf_nan=False)
 
 
 class FrameSpec(_Strict):
@@ -48,6 +51,15 @@ class CalibrationSpec(_Strict):
     facing: str | float = "right"  # a grid direction or a yaw in degrees (map frame)
     file: str | None = None  # a saved calibration (signnav-calibration/1)
     identity: bool = False  # the robot's pose is already in the map frame (nav2 + AMCL)
+
+    @field_validator("facing", mode="before")
+    @classmethod
+    def _finite_facing(cls, value: Any) -> Any:
+        if isinstance(value, bool) or (not isinstance(value, str) and not (
+                isinstance(value, int | float) and math.isfinite(value))):
+            raise ValueError(f"must be up, down, left, right or a finite yaw in degrees "
+                             f"(got {value!r})")
+        return value
 
 
 class PolicySpec(_Strict):

@@ -24,6 +24,12 @@ sees only what lies ahead, and an action in a direction other than the heading t
 agent in place to face it, costing a step (any turn, 90 or 180 degrees, is one step);
 the same action again then moves.
 
+As Gymnasium's ``OrderEnforcing`` wrapper expects, ``step()`` before ``reset()`` raises
+:class:`ResetNeededError` (a ``gymnasium.error.ResetNeeded``), and an action that is not
+one of its actions (``"left"``, ``1.5``, ``True``, ``7``) raises :class:`InvalidActionError`
+(a ``gymnasium.error.InvalidAction``); both are signnav errors too, so the CLI prints
+them in one line.
+
 On a building of several levels (a :class:`~signnav.world.levels.MultiLevelMap`) the
 agent sees and moves on its current level, and the observation also has:
 
@@ -48,9 +54,10 @@ from typing import Any, SupportsFloat
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
+from gymnasium.error import InvalidAction, ResetNeeded
 from numpy.typing import NDArray
 
-from signnav.errors import ConfigError, GoalError
+from signnav.errors import ConfigError, GoalError, SignnavError
 from signnav.registry import closest
 from signnav.text.goals import extract_goal
 from signnav.text.ocr import OcrNoise, corrupt, parse_text_noise
@@ -60,7 +67,8 @@ from signnav.world.grid import GridMap
 from signnav.world.levels import LevelAction, MultiLevelMap, as_levels, is_level_action
 from signnav.world.observation import GridSensor, SensorSpec, check_view, fit_view
 
-__all__ = ["DEFAULT_HORIZON", "DEFAULT_VIEW", "NavEnv", "Observation", "resolve_goal"]
+__all__ = ["DEFAULT_HORIZON", "DEFAULT_VIEW", "InvalidActionError", "NavEnv", "Observation",
+           "ResetNeededError", "resolve_goal"]
 
 DEFAULT_VIEW = 3
 DEFAULT_HORIZON = 500
@@ -69,14 +77,28 @@ _FACING_CHARS = "".join(sorted(set("".join(DIRECTIONS))))
 Observation = dict[str, Any]
 
 
+class ResetNeededError(SignnavError, ResetNeeded):
+    """``step()`` was called before ``reset()``."""
+
+
+class InvalidActionError(ConfigError, InvalidAction):
+    """``step()`` was given something that is not one of the four actions."""
+
+
+def _whole(value: object) -> bool:
+    return isinstance(value, int | np.integer) and not isinstance(value, bool | np.bool_)
+
+
 def _parse_cell(value: object, what: str) -> Cell:
+    """A (row, col) pair of whole numbers (a float is refused, not truncated)."""
     try:
         seq = list(value)  # type: ignore[call-overload]
-        if len(seq) != 2:
-            raise ValueError
-        return (int(seq[0]), int(seq[1]))
-    except (TypeError, ValueError):
-        raise ConfigError(f"{what} must be a (row, col) pair (got {value!r})") from None
+    except TypeError:
+        seq = []
+    if len(seq) != 2 or not all(_whole(v) for v in seq):
+        raise ConfigError(f"{what} must be a (row, col) pair of whole numbers (got "
+                          f"{value!r})")
+    return (int(seq[0]), int(seq[1]))
 
 
 class NavEnv(gym.Env[Observation, np.int64]):
@@ -112,6 +134,14 @@ class NavEnv(gym.Env[Observation, np.int64]):
         sensor: str | SensorSpec | None = None,
         text_noise: str | OcrNoise | None = None,
     ) -> None:
+        if not isinstance(grid_map, GridMap | MultiLevelMap):
+            raise TypeError(f"NavEnv(): grid_map must be a GridMap or a MultiLevelMap (load "
+                            f"one with signnav.load_map), got {type(grid_map).__name__}")
+        if goal is not None and not isinstance(goal, str):
+            raise TypeError(f"NavEnv(): goal must be a room id or a command such as "
+                            f"'Go to room 621' (a str), got {type(goal).__name__} {goal!r}")
+        if start is not None:
+            start = _parse_cell(start, "NavEnv(): start")
         self.building = as_levels(grid_map)
         #: Whether the map has levels (then observations say the level, and links move).
         self.multilevel = isinstance(grid_map, MultiLevelMap)
@@ -145,8 +175,8 @@ class NavEnv(gym.Env[Observation, np.int64]):
         # (OCR-like noise can double characters: room for it)
         self._max_text = max([len(t) for t in texts] + [256]) * (2 if self.text_noise else 1)
         self.observation_space = self._make_space()
-        self.action_space = spaces.Discrete(len(Action) + (len(LevelAction) if self.multilevel
-                                                           else 0))
+        self._n_actions = len(Action) + (len(LevelAction) if self.multilevel else 0)
+        self.action_space = spaces.Discrete(self._n_actions)
 
         self.position: Cell = (0, 0)
         self.heading = Action.UP
@@ -154,6 +184,7 @@ class NavEnv(gym.Env[Observation, np.int64]):
         self.goal = ""
         self.command = ""
         self.steps = 0
+        self._was_reset = False
         self._goal_masks: NDArray[np.bool_] = np.zeros((len(self.building.levels),
                                                          *grid_map.shape), dtype=bool)
 
@@ -226,6 +257,9 @@ class NavEnv(gym.Env[Observation, np.int64]):
         command = options.get("goal", self._default_command)
         if command is None:
             raise GoalError(f"map {self.map.name!r} has no rooms to go to")
+        if not isinstance(command, str):
+            raise TypeError(f"reset(): options['goal'] must be a room id or a command (a "
+                            f"str), got {type(command).__name__} {command!r}")
         self.command = str(command)
         self.goal = self._resolve_goal(self.command)
         self._goal_masks = self.building.goal_mask(self.goal)
@@ -247,14 +281,21 @@ class NavEnv(gym.Env[Observation, np.int64]):
                               f"{self.map.name!r}")
         self.steps = 0
         self._noise_rng = self.text_noise.rng(seed) if self.text_noise is not None else None
+        self._was_reset = True
         return self._observe(), self._info()
 
     def step(self, action: np.int64 | int) -> tuple[Observation, SupportsFloat, bool, bool,
                                                    dict[str, Any]]:
+        if not self._was_reset:
+            raise ResetNeededError("Cannot call env.step() before calling env.reset()")
+        if isinstance(action, np.ndarray) and action.shape == ():  # what Discrete samples
+            action = action[()]
+        if not _whole(action) or not 0 <= int(action) < self._n_actions:
+            raise InvalidActionError(
+                "step(): action must be 0-3 (up, down, left, right" + (
+                    "), 4 (ascend) or 5 (descend" if self.multilevel else "")
+                + f": a whole number or an Action), got {type(action).__name__} {action!r}")
         a = int(action)
-        if not 0 <= a < len(Action) + (len(LevelAction) if self.multilevel else 0):
-            raise ConfigError("action must be 0-3 (up, down, left, right)" + (
-                ", 4 (ascend) or 5 (descend)" if self.multilevel else "") + f", got {action!r}")
         if is_level_action(a):
             return self._ride(LevelAction(a))
         r, c = self.position

@@ -15,14 +15,16 @@ number the agent starts on, in a building of levels).
 from __future__ import annotations
 
 import json
+import os
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Literal
 
+import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, StrictInt, StrictStr, ValidationError
 
-from signnav.errors import EpisodeFormatError
+from signnav.errors import EpisodeFormatError, require
 from signnav.world.cells import Cell
 from signnav.world.files import check_seed, loads_json, read_text
 from signnav.world.yamlio import CellPair, YamlDoc, describe_validation_error, yaml_problem
@@ -33,6 +35,10 @@ FORMAT = "signnav-episodes/1"
 #: The most episodes one file may hold (the shipped files hold 10; a benchmark reads
 #: every episode's fingerprint before it starts).
 MAX_EPISODES = 100_000
+
+
+def _whole(value: object) -> bool:
+    return isinstance(value, int | np.integer) and not isinstance(value, bool)
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -47,6 +53,23 @@ class Episode:
     horizon: int | None = None
     seed: int | None = None
     floor: int | None = None
+
+    def __post_init__(self) -> None:
+        start = self.start
+        if not isinstance(start, tuple | list) or len(start) != 2 or not all(
+                _whole(v) for v in start):
+            raise TypeError(f"Episode(): start must be a (row, col) pair of whole numbers, "
+                            f"got {start!r}")
+        object.__setattr__(self, "start", (int(start[0]), int(start[1])))
+        for name in ("goal", "command"):
+            if not isinstance(getattr(self, name), str):
+                raise TypeError(f"Episode(): {name} must be a str, got "
+                                f"{type(getattr(self, name)).__name__} {getattr(self, name)!r}")
+        for name in ("view", "horizon", "seed"):
+            value = getattr(self, name)
+            if value is not None and not _whole(value):
+                raise TypeError(f"Episode(): {name} must be a whole number or None, got "
+                                f"{type(value).__name__} {value!r}")
 
     def to_dict(self) -> dict[str, object]:
         # By hand, not dataclasses.asdict (which deep-copies): a benchmark fingerprints
@@ -114,6 +137,7 @@ def _too_many(p: Path) -> EpisodeFormatError:
 
 def load_episodes(path: str | Path) -> EpisodeSet:
     """Load an episodes file: ``.jsonl`` as JSON lines, anything else as YAML."""
+    require(path, (str, os.PathLike), "load_episodes(): path", "a file name (a str or a Path)")
     p = Path(path)
     text = read_text(p, "episodes file", EpisodeFormatError)
     if p.suffix == ".jsonl":
@@ -150,6 +174,8 @@ def load_episodes(path: str | Path) -> EpisodeSet:
 
 def save_episodes(episodes: EpisodeSet, path: str | Path) -> None:
     """Write ``episodes``: JSON lines for ``.jsonl``, else YAML."""
+    require(episodes, EpisodeSet, "save_episodes(): episodes", "an EpisodeSet")
+    require(path, (str, os.PathLike), "save_episodes(): path", "a file name (a str or a Path)")
     p = Path(path)
     if p.suffix == ".jsonl":
         p.write_text("".join(json.dumps(e.to_dict(), ensure_ascii=False) + "\n"

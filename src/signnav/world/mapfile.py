@@ -7,6 +7,7 @@ what to change.
 from __future__ import annotations
 
 import json
+import os
 import re
 from collections.abc import Callable, Mapping
 from pathlib import Path
@@ -17,7 +18,7 @@ import yaml
 from numpy.typing import NDArray
 from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, ValidationError
 
-from signnav.errors import MapFormatError
+from signnav.errors import MapFormatError, require
 from signnav.vocabulary import DIRECTIONS
 from signnav.world.cells import Cell, CellKind
 from signnav.world.files import check_cells, read_text
@@ -130,12 +131,14 @@ def _decode_grid(cells: str, legend: dict[str, KindName]) -> tuple[NDArray[np.in
 
 def load_map(path: str | Path) -> GridMap:
     """Load a ``signnav-map/1`` file of one floor (:func:`load_building` reads levels)."""
+    require(path, (str, os.PathLike), "load_map(): path", "a file name (a str or a Path)")
     p = Path(path)
     return loads_map(read_text(p, "map file", MapFormatError), source=str(p))
 
 
 def loads_map(text: str, *, source: str = "<string>") -> GridMap:
     """Parse ``signnav-map/1`` text of one floor; ``source`` names it in error messages."""
+    require(text, str, "loads_map(): text", "the text of a map (a str)")
     building = loads_building(text, source=source)
     if isinstance(building, MultiLevelMap):
         raise MapFormatError(f"{source}:1: the map has {len(building.levels)} levels (floors "
@@ -146,6 +149,7 @@ def loads_map(text: str, *, source: str = "<string>") -> GridMap:
 
 def load_building(path: str | Path) -> GridMap | MultiLevelMap:
     """Load a ``signnav-map/1`` file: one floor, or a building of ``levels``."""
+    require(path, (str, os.PathLike), "load_building(): path", "a file name (a str or a Path)")
     p = Path(path)
     return loads_building(read_text(p, "map file", MapFormatError), source=str(p))
 
@@ -153,6 +157,7 @@ def load_building(path: str | Path) -> GridMap | MultiLevelMap:
 def loads_building(text: str, *, source: str = "<string>") -> GridMap | MultiLevelMap:
     """Parse ``signnav-map/1`` text: a :class:`GridMap` for a map of one floor (``grid``),
     a :class:`MultiLevelMap` for one with ``levels``."""
+    require(text, str, "loads_building(): text", "the text of a map (a str)")
     try:
         doc = YamlDoc(text, source)
     except yaml.YAMLError as exc:
@@ -430,6 +435,8 @@ def _tail(defaults: MapDefaults, meta: Mapping[str, Any], floor: int | None = No
 
 def dumps_map(grid_map: GridMap) -> str:
     """The canonical ``signnav-map/1`` text of ``grid_map``."""
+    require(grid_map, GridMap, "dumps_map(): grid_map", "a GridMap (dumps_building writes "
+            "levels)")
     lines = [f"format: {FORMAT}", f"name: {_q(grid_map.name)}", "grid: |"]
     lines += _grid_lines(grid_map.kinds, "  ")
     lines.append(_LEGEND_LINE)
@@ -467,6 +474,9 @@ def dumps_building(building: GridMap | MultiLevelMap) -> str:
 
 def save_map(grid_map: GridMap, path: str | Path) -> None:
     """Write ``grid_map`` as a ``signnav-map/1`` file."""
+    require(grid_map, GridMap, "save_map(): grid_map", "a GridMap (save_building writes "
+            "levels)")
+    require(path, (str, os.PathLike), "save_map(): path", "a file name (a str or a Path)")
     Path(path).write_text(dumps_map(grid_map), encoding="utf-8")
 
 
