@@ -6,24 +6,35 @@ Run from the repository root (serially, in this process, so no pool skews the cl
     .venv/bin/python benchmarks/perf_methods.py --methods frontier,ours --episodes 3
     .venv/bin/python benchmarks/perf_methods.py --skip-builtin --sizes 50,100,200,500
     .venv/bin/python benchmarks/perf_methods.py --json perf.json
+    .venv/bin/python benchmarks/perf_methods.py --skip-builtin --methods frontier,ours,signnav \
+        --sizes 100,500,1000,2000,4000 --scaling-episodes 1 --peak-memory --plot scaling.png
 
 Part 1 runs every episode of each built-in environment with the ``rules`` reasoner.
 Part 2 scales the ``large-h-shape`` recipe to square buildings of 50 x 50 up to
-500 x 500 (the same layout, room sizes and signage in proportion) and runs the first
-episodes of each. Every number quoted is a median over episodes; ``ms/step`` is the
-policy's decision time per step as :func:`signnav.evaluation.runner.run_episode`
-measures it (the simulator's own step is not in it).
+500 x 500 (the same layout, room sizes and signage in proportion; any side with
+``--sizes``) and runs the first episodes of each. Every number quoted is a median over
+episodes; ``ms/step`` is the policy's decision time per step as
+:func:`signnav.evaluation.runner.run_episode` measures it (the simulator's own step is
+not in it). With ``--peak-memory`` each (size, method) also runs its first episode in a
+fresh process that loads the building from its map file and reports its peak resident
+memory (loading included); ``--plot`` draws ms per step and peak memory against cells,
+log-log, and the slope of each method's line is printed.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
+import math
 import platform
+import resource
 import statistics
+import subprocess
 import sys
+import tempfile
 import time
 from dataclasses import dataclass
+from pathlib import Path
 from typing import Any
 
 from signnav.buildings.build import recipe_path
@@ -34,8 +45,9 @@ from signnav.evaluation.metrics import EpisodeRecord
 from signnav.evaluation.runner import run_episode
 from signnav.policies import POLICIES
 from signnav.policies.base import needs_reasoner
-from signnav.world.episodes import EpisodeSet
+from signnav.world.episodes import EpisodeSet, load_episodes, save_episodes
 from signnav.world.grid import GridMap
+from signnav.world.mapfile import load_map, save_map
 
 SIZES = (50, 100, 200, 300, 400, 500)
 
@@ -105,6 +117,84 @@ def measure(name: str, grid_map: GridMap, episodes: EpisodeSet, method: str,
                sr=sum(r.success for r in records) / len(records))
 
 
+def _reasoner_for(method: str) -> Any:
+    if not needs_reasoner(method):
+        return None
+    from signnav.reasoning import make_reasoner
+
+    return make_reasoner("rules")
+
+
+def one_episode(map_path: str, episodes_path: str, method: str) -> dict[str, Any]:
+    """Episode 0 of ``method`` on the building in the files, in this (fresh) process:
+    its record's figures and the process's peak resident memory, loading included."""
+    grid_map = load_map(map_path)
+    episodes = load_episodes(episodes_path)
+    loaded = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
+    record = run_episode(grid_map, episodes[0], method=method, reasoner=_reasoner_for(method),
+                         env_name=grid_map.name, index=0, keep_path=False)
+    peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss  # KiB on Linux
+    return {"method": method, "peak_mb": peak / 1024, "loaded_mb": loaded / 1024,
+            "steps": record.steps, "ms_per_step": record.ms_per_step}
+
+
+def peak_memory(building_map: GridMap, episodes: EpisodeSet, methods: list[str]
+                ) -> dict[str, dict[str, Any]]:
+    """:func:`one_episode` of each method, each in a process of its own."""
+    out: dict[str, dict[str, Any]] = {}
+    with tempfile.TemporaryDirectory() as tmp:
+        map_path, ep_path = Path(tmp) / "b.map.yaml", Path(tmp) / "b.episodes.yaml"
+        save_map(building_map, map_path)
+        save_episodes(episodes, ep_path)
+        for m in methods:
+            done = subprocess.run([sys.executable, __file__, "--one-episode", str(map_path),
+                                   str(ep_path), m], capture_output=True, text=True,
+                                  check=True)
+            out[m] = json.loads(done.stdout.strip().splitlines()[-1])
+    return out
+
+
+def slope(cells: list[float], values: list[float]) -> float:
+    """The least-squares slope of log(values) against log(cells)."""
+    xs, ys = [math.log(c) for c in cells], [math.log(v) for v in values]
+    mx, my = statistics.fmean(xs), statistics.fmean(ys)
+    return sum((x - mx) * (y - my) for x, y in zip(xs, ys, strict=True)) / \
+        sum((x - mx) ** 2 for x in xs)
+
+
+def plot(rows: list[Row], memory: dict[int, dict[str, dict[str, Any]]], methods: list[str],
+         path: str) -> None:
+    """ms per step (and, when measured, peak memory) against cells, log-log."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    panels = 2 if memory else 1
+    fig, axes = plt.subplots(1, panels, figsize=(5.2 * panels, 4.2), layout="constrained",
+                             squeeze=False)
+    for m in methods:
+        mine = [r for r in rows if r.method == m]
+        cells = [r.shape[0] * r.shape[1] for r in mine]
+        axes[0, 0].loglog(cells, [r.ms_per_step for r in mine], "o-",
+                          label=f"{m} (slope {slope(cells, [r.ms_per_step for r in mine]):.2f})"
+                          if len(mine) > 1 else m)
+        if memory:
+            sizes = sorted(memory)
+            axes[0, 1].loglog([n * n for n in sizes], [memory[n][m]["peak_mb"] for n in sizes],
+                              "o-", label=m)
+    axes[0, 0].set(xlabel="cells", ylabel="median ms per decision step",
+                   title="decision step against building size")
+    axes[0, 0].legend(fontsize=8)
+    if memory:
+        axes[0, 1].set(xlabel="cells", ylabel="peak resident MB (one episode, a process)",
+                       title="peak memory of one episode")
+        axes[0, 1].axhline(2048, color="grey", linestyle=":", linewidth=1)
+        axes[0, 1].legend(fontsize=8)
+    fig.savefig(path, dpi=110)
+    plt.close(fig)
+
+
 def markdown(rows: list[Row], methods: list[str], what: str) -> str:
     """Two tables: decision ms per step (with median steps), and whole-episode ms."""
     head = "| " + " | ".join(["env", "size", *methods]) + " |"
@@ -136,7 +226,16 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("--skip-builtin", action="store_true")
     parser.add_argument("--skip-scaling", action="store_true")
     parser.add_argument("--json", help="also write the numbers to this file")
+    parser.add_argument("--peak-memory", action="store_true",
+                        help="also the peak memory of one episode a (size, method), each in "
+                             "a fresh process")
+    parser.add_argument("--plot", help="draw the scaling figures (log-log) into this PNG")
+    parser.add_argument("--one-episode", nargs=3, metavar=("MAP", "EPISODES", "METHOD"),
+                        help=argparse.SUPPRESS)
     args = parser.parse_args(argv)
+    if args.one_episode:
+        print(json.dumps(one_episode(*args.one_episode)))
+        return 0
     methods = args.methods.split(",") if args.methods else POLICIES.names()
     for m in methods:
         POLICIES.get(m)
@@ -149,16 +248,52 @@ def main(argv: list[str] | None = None) -> int:
         sys.stdout.flush()
         result["builtin"] = [r.to_dict() for r in rows]
     if not args.skip_scaling:
+        # One untimed episode a method first (imports, first calls), or the smallest
+        # building's figures carry the process's start-up.
+        warm = generate(scaled_recipe(50))
+        for m in methods:
+            measure("warm-up", warm.map, warm.episodes, m, 1)
         rows = []
+        memory: dict[int, dict[str, dict[str, Any]]] = {}
+        generated: dict[int, float] = {}
         for n in (int(s) for s in args.sizes.split(",")):
             t0 = time.perf_counter()
             building = generate(scaled_recipe(n))
-            gen_s = time.perf_counter() - t0
-            print(f"generated {n}x{n} in {gen_s:.2f} s", file=sys.stderr)
-            rows += [measure(f"h-shape-{n}", building.map, building.episodes, m,
-                             args.scaling_episodes) for m in methods]
+            generated[n] = time.perf_counter() - t0
+            print(f"generated {n}x{n} in {generated[n]:.2f} s", file=sys.stderr)
+            for m in methods:
+                rows.append(measure(f"h-shape-{n}", building.map, building.episodes, m,
+                                    args.scaling_episodes))
+                print(f"  {m}: {rows[-1].ms_per_step:.3f} ms/step", file=sys.stderr)
+            if args.peak_memory:
+                memory[n] = peak_memory(building.map, building.episodes, methods)
+                print("  peak MB: " + ", ".join(f"{m} {v['peak_mb']:.0f}"
+                                                 for m, v in memory[n].items()),
+                      file=sys.stderr)
+            del building
         sys.stdout.write(markdown(rows, methods, "generated H-shape buildings, rules") + "\n")
+        if len(generated) > 1:
+            cells = [n * n for n in generated]
+            slopes = {m: slope(cells, [r.ms_per_step for r in rows if r.method == m])
+                      for m in methods}
+            sys.stdout.write("log-log slope of median ms per decision step against cells, "
+                             f"{min(generated)}x{min(generated)} to "
+                             f"{max(generated)}x{max(generated)}: " +
+                             ", ".join(f"{m} {v:.2f}" for m, v in slopes.items()) + "\n\n")
+        if memory:
+            sys.stdout.write("peak resident memory of one episode (MB, a fresh process that "
+                             "loads the map file; episode 0)\n\n| size | " +
+                             " | ".join(methods) + " |\n|---|" + "---:|" * len(methods) +
+                             "\n" + "".join(f"| {n}x{n} | " + " | ".join(
+                                 f"{memory[n][m]['peak_mb']:.0f}" for m in methods) + " |\n"
+                                 for n in memory) + "\n")
+        sys.stdout.write("generation: " + ", ".join(f"{n}x{n} {s:.1f} s"
+                                                    for n, s in generated.items()) + "\n")
         result["scaling"] = [r.to_dict() for r in rows]
+        result["generation_s"] = {str(n): s for n, s in generated.items()}
+        result["peak_memory"] = {str(n): v for n, v in memory.items()}
+        if args.plot:
+            plot(rows, memory, methods, args.plot)
     if args.json:
         with open(args.json, "w", encoding="utf-8") as fh:
             json.dump(result, fh, indent=2)

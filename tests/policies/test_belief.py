@@ -212,7 +212,8 @@ def test_signnav_does_not_fall_back_while_unspent_frontiers_are_left() -> None:
     # still heads for one of the others instead of exploring nearest-first.
     policy = make_policy("signnav", PolicySetup(reasoner=make_reasoner("rules")))
     policy.reset(Task(goal="9", command="Go to room 9", shape=(30, 60), view=5, horizon=100))
-    policy.memory.occupancy[:] = _open_field()
+    field = _open_field()
+    policy.memory.reveal(field != -1, field, np.full_like(field, -1))
     policy.memory.position = (1, 30)
     top = rank_frontiers(policy.memory.occupancy, EMPTY, (1, 30), view=5)
     assert len(top) == 32

@@ -236,7 +236,7 @@ def test_a_frontier_cell_no_known_path_reaches_is_not_chosen_over_one_that_is() 
     occ[2, 20] = 0  # an isolated free cell in the unknown above, seen through a gap
     policy = make_policy("signnav", PolicySetup(reasoner=make_reasoner("rules")))
     policy.reset(Task(goal="9", command="Go to room 9", shape=occ.shape, view=11, horizon=100))
-    policy.memory.occupancy[:] = occ
+    policy.memory.reveal(occ != -1, occ, np.full_like(occ, -1))
     policy.memory.position = (10, 2)
     policy._rank()
     assert policy._choice == (10, 11)

@@ -135,9 +135,7 @@ def _big_memory() -> tuple[AgentMemory, GridMap]:
     memory = AgentMemory(grid_map.shape)
     seen = np.zeros(grid_map.shape, dtype=bool)
     seen[:, :90] = True
-    memory.occupancy[seen] = grid_map.occupied[seen].astype(np.int8)
-    memory.kinds[seen] = grid_map.kinds[seen]
-    memory.labels.update({c: lab for c, lab in labels.items() if seen[c]})
+    memory.reveal(seen, grid_map.occupied.astype(np.int8), grid_map.kinds, labels)
     memory.position = (125, 40)
     return memory, grid_map
 
@@ -184,8 +182,8 @@ def test_the_reader_marks_the_signs_a_later_one_supersedes() -> None:
     labels = {(20, 7): Label(sign="Room 9 up"), (2, 7): Label(sign="Room 9 left")}
     grid_map = GridMap(name="way", kinds=kinds, labels=labels)
     memory = AgentMemory(grid_map.shape)
-    memory.occupancy[:] = np.where(kinds == 0, 0, 1)
-    memory.labels.update(labels)
+    occ = np.where(kinds == 0, 0, 1).astype(np.int8)
+    memory.reveal(np.ones(kinds.shape, dtype=bool), occ, np.full_like(occ, -1), labels)
     memory.position = (21, 6)
     pred = RulesReasoner().predict_region(memory.snapshot(), "9")
     marks = {s.cell: s.superseded for s in pred.signs}

@@ -20,7 +20,8 @@ def _views(method: str, env: str = "large-offices", index: int = 0) -> list[tupl
         assert isinstance(policy, Believes)
         view = policy.belief_view()
         memory = policy.memory  # type: ignore[attr-defined]
-        seen.append((view, memory.occupancy.copy(), memory.goal_mask(goal).copy(), policy))
+        conf = policy.conf.copy() if isinstance(policy, ConfidenceGridPolicy) else None
+        seen.append((view, memory.occupancy.copy(), memory.goal_mask(goal).copy(), conf))
 
     grid_map = load_env(env)
     episode = load_env_episodes(env)[index]
@@ -32,11 +33,11 @@ def _views(method: str, env: str = "large-offices", index: int = 0) -> list[tupl
 def test_ours_shows_its_confidence_grid_read_only() -> None:
     views = _views("ours")
     assert views
-    for view, _occ, _goal, policy in views:
+    for view, _occ, _goal, conf in views:
         assert isinstance(view, BeliefView) and view.kind == "confidence"
-        assert isinstance(policy, ConfidenceGridPolicy)
-        assert view.grid is not None and view.grid.shape == policy.conf.shape
-        assert np.array_equal(view.grid, policy.conf)
+        assert conf is not None  # the policy's grid C when the view was taken
+        assert view.grid is not None and view.grid.shape == conf.shape
+        assert np.array_equal(view.grid, conf)
         with pytest.raises(ValueError):
             view.grid[0, 0] = 1.0
         assert view.answer.startswith("region=")

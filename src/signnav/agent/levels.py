@@ -106,7 +106,7 @@ class LevelMemory:
                 explored.append(0.0)
                 continue
             labels.append(memory.labels)
-            explored.append(float(memory.explored.mean()))
+            explored.append(float(memory.explored_blocks.count.sum()) / memory.explored.size)
         return LevelSnapshot(level=self.level, floors=self.floors, labels=tuple(labels),
                              explored=tuple(explored), exhausted=tuple(self.exhausted),
                              links=tuple(self.links))

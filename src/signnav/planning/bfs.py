@@ -8,7 +8,7 @@ when it is close, as it usually is.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator
+from collections.abc import Iterable, Iterator, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -16,8 +16,10 @@ from numpy.typing import NDArray
 
 from signnav.vocabulary import STEPS
 from signnav.world.cells import Cell
+from signnav.world.grid import CellMask
 
-__all__ = ["BfsResult", "Waves", "bfs", "bfs_distances", "nearest_path", "shortest_length"]
+__all__ = ["BfsResult", "LocalDistances", "Waves", "bfs", "bfs_distances", "bfs_within",
+           "nearest_path", "shortest_length"]
 
 _NEIGHBOURS = tuple(STEPS.values())  # up, down, left, right
 
@@ -139,19 +141,79 @@ class Waves:
         return np.ascontiguousarray(self.dist.reshape(self.shape[0] + 2, self.pc)[1:-1, 1:-1])
 
 
+@dataclass(frozen=True, slots=True)
+class LocalDistances:
+    """Distances from a cell out to a bound, over the window that holds them:
+    ``local[cell]`` is the path length to ``cell``, ``-1`` when farther than the bound
+    or not reached (as a search of the whole grid with ``max_dist`` says)."""
+
+    dist: NDArray[np.int32]
+    origin: Cell  # the grid cell at the window's (0, 0)
+
+    def __getitem__(self, cell: Cell) -> int:
+        r, c = cell[0] - self.origin[0], cell[1] - self.origin[1]
+        if 0 <= r < self.dist.shape[0] and 0 <= c < self.dist.shape[1]:
+            return int(self.dist[r, c])
+        return -1
+
+
+def bfs_within(passable: CellMask, start: Cell, max_dist: int,
+               until: Sequence[Cell] | None = None) -> LocalDistances:
+    """Path lengths from ``start`` to every cell at most ``max_dist`` steps away: those
+    cells lie within ``max_dist`` steps of it (Manhattan), so the search needs only the
+    window of that half-width round it.
+
+    ``until``: the cells whose lengths are wanted; the search stops at the first wave
+    that has reached them all (theirs are final then; cells farther out are left ``-1``).
+    """
+    rows, cols = int(passable.shape[0]), int(passable.shape[1])
+    sr, sc = start
+    r0, r1 = max(0, sr - max_dist), min(rows, sr + max_dist + 1)
+    c0, c1 = max(0, sc - max_dist), min(cols, sc + max_dist + 1)
+    if until is None:
+        result = bfs(passable[r0:r1, c0:c1], [(sr - r0, sc - c0)], max_dist=max_dist)
+        return LocalDistances(result.dist, (r0, c0))
+    waves = Waves(np.asarray(passable[r0:r1, c0:c1], dtype=bool), [(sr - r0, sc - c0)])
+    want = np.array([waves.flat((r - r0, c - c0)) for r, c in until
+                     if r0 <= r < r1 and c0 <= c < c1], dtype=np.int64)
+    for d, _front in waves:
+        if d >= max_dist or (waves.dist[want] >= 0).all():
+            break
+    return LocalDistances(waves.distances(), (r0, c0))
+
+
 def bfs_distances(passable: NDArray[np.bool_], sources: Iterable[Cell]) -> NDArray[np.int32]:
     """Path length from the nearest source to every cell; ``-1`` where unreachable."""
     return bfs(passable, sources).dist
 
 
 def nearest_path(
-    passable: NDArray[np.bool_], start: Cell, targets: NDArray[np.bool_]
+    passable: CellMask, start: Cell, targets: CellMask, *, radius: int = 16
 ) -> list[Cell] | None:
-    """Shortest path from ``start`` to the nearest ``targets`` cell, or ``None``."""
-    result = bfs(passable, [start], targets=targets)
-    if result.reached is None:
-        return None
-    return result.path_to(result.reached)
+    """Shortest path from ``start`` to the nearest ``targets`` cell, or ``None``.
+
+    The same path a search of the whole grid finds (the nearest target, the lowest
+    row-major index among equally near ones, the same walk back), found in a window
+    round ``start`` that doubles from ``radius`` until it holds the answer: a path of
+    length d stays within d steps of ``start`` (Manhattan), so a target the window's
+    search finds within its half-width is the whole grid's answer; and a search that
+    runs out of cells before the half-width has met every cell ``start`` reaches. So the
+    cost is what lies within reach of the nearest target, not the grid.
+    """
+    rows, cols = int(passable.shape[0]), int(passable.shape[1])
+    sr, sc = start
+    half = max(1, radius)
+    while True:
+        r0, r1 = max(0, sr - half), min(rows, sr + half + 1)
+        c0, c1 = max(0, sc - half), min(cols, sc + half + 1)
+        whole = (r0, r1, c0, c1) == (0, rows, 0, cols)
+        result = bfs(passable[r0:r1, c0:c1], [(sr - r0, sc - c0)],
+                     targets=targets[r0:r1, c0:c1], max_dist=None if whole else half + 1)
+        if result.reached is not None:
+            return [(r + r0, c + c0) for r, c in result.path_to(result.reached)]
+        if whole or int(result.dist.max()) < half:
+            return None  # every cell start reaches was searched
+        half *= 2
 
 
 def shortest_length(

@@ -38,12 +38,19 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
+from signnav.agent.memory import AgentMemory, SeenAs
 from signnav.options import check_fields, option
-from signnav.planning.bfs import bfs
+from signnav.planning.bfs import LocalDistances, bfs, bfs_within
 from signnav.planning.frontier import frontier_cells
 from signnav.reasoning.base import Region, RegionPrediction
 from signnav.vocabulary import Seen
 from signnav.world.cells import Cell, in_cone
+
+#: The most blocks :func:`rank_frontiers` weighs the belief in (256 x 256): a building
+#: larger than that (1000 x 1000 cells with a view of 31) is ranked on coarser blocks, so
+#: a rank costs the same on a campus; the best frontiers are re-ranked by path length
+#: anyway. Every shipped building is far below it (the largest has 34,387 cells).
+RANK_BLOCKS = 256 * 256
 
 __all__ = [
     "DEFAULT",
@@ -368,7 +375,20 @@ def _elsewhere(
     s2 = 2.0 * radius**2
     near_r = np.exp(-((rr[None, :] - pts[:, 0:1]) ** 2) / s2)  # (n, rows)
     near_c = np.exp(-((cc[None, :] - pts[:, 1:2]) ** 2) / s2)  # (n, cols)
-    factor = 1.0 - weight * np.max(near_r[:, :, None] * near_c[:, None, :], axis=0)
+    # The largest near_r[n, r] * near_c[n, c] over the rooms n. Rooms along a corridor
+    # share a row or a column: the rooms of one column have one near_c, and a product
+    # by a factor >= 0 keeps order (rounding too), so max(a_n * b) = max(a_n) * b
+    # exactly; one product a distinct column (or row, whichever there are fewer of).
+    by_col = len(np.unique(pts[:, 1])) <= len(np.unique(pts[:, 0]))
+    keys = pts[:, 1] if by_col else pts[:, 0]
+    shared, one = (near_c, near_r) if by_col else (near_r, near_c)
+    _, first, group = np.unique(keys, return_index=True, return_inverse=True)
+    most = np.zeros((len(first), one.shape[1]))
+    np.maximum.at(most, group.ravel(), one)
+    lines = shared[first]
+    prod = most[:, :, None] * lines[:, None, :] if by_col else \
+        lines[:, :, None] * most[:, None, :]
+    factor = 1.0 - weight * np.max(prod, axis=0)
     result: NDArray[np.float64] = belief * factor
     return result
 
@@ -406,28 +426,39 @@ def rank_frontiers(
     count: int | None = None,
     exclude: Collection[Cell] = (),
     params: BeliefParams = DEFAULT,
+    memory: AgentMemory | None = None,
 ) -> list[Candidate]:
     """The ``count`` frontier cells with the most belief in sight of them per step of
     travel, best first; empty when no frontier sees any. The belief is
     :func:`goal_belief`'s, with the view radius as ``radius``. Cells in ``exclude``
-    (aims already used up) are left out before the best are taken."""
-    frontier = frontier_cells(occupancy)
-    frontier[position] = False
-    for cell in exclude:
-        frontier[cell] = False
-    fr, fc = np.nonzero(frontier)
+    (aims already used up) are left out before the best are taken.
+
+    ``memory``: the memory ``occupancy`` is of, when there is one: its frontier cells and
+    its unknown cells counted in blocks are kept up to date as it sees, and read here
+    instead of a pass over every cell (the same numbers)."""
+    rows, cols = occupancy.shape
+    if memory is not None:
+        flat = memory.frontier_cells()
+    else:
+        flat = np.flatnonzero(frontier_cells(occupancy))
+    drop = [position[0] * cols + position[1], *(r * cols + c for r, c in exclude)]
+    flat = flat[~np.isin(flat, np.asarray(drop, dtype=flat.dtype))]
+    fr, fc = flat // cols, flat % cols
     if not len(fr):
         return []
     count = params.candidates if count is None else count
     radius = view_radius(view, params)
     # Belief a block: unknown cells counted a block, times the factors at the block's
-    # centre (a window of radius r is about r / 3 blocks wide).
-    block = max(1, radius // params.blocks_per_radius)
-    rows, cols = occupancy.shape
+    # centre (a window of radius r is about r / 3 blocks wide), at most RANK_BLOCKS of them.
+    block = max(1, radius // params.blocks_per_radius,
+                int(np.ceil(np.sqrt(rows * cols / RANK_BLOCKS))))
     br, bc = -(-rows // block), -(-cols // block)
-    padded = np.zeros((br * block, bc * block), dtype=np.int32)
-    padded[:rows, :cols] = occupancy == Seen.UNKNOWN
-    unknown = padded.reshape(br, block, bc, block).sum(axis=(1, 3)).astype(np.float64)
+    if memory is not None:
+        unknown = memory.unknown_blocks(block).astype(np.float64)
+    else:
+        padded = np.zeros((br * block, bc * block), dtype=np.int32)
+        padded[:rows, :cols] = occupancy == Seen.UNKNOWN
+        unknown = padded.reshape(br, block, bc, block).sum(axis=(1, 3)).astype(np.float64)
     centre = (block - 1) / 2.0
     rr = np.arange(br, dtype=np.float64) * block + centre
     cc = np.arange(bc, dtype=np.float64) * block + centre
@@ -466,20 +497,26 @@ def rank_frontiers(
 
 def best_frontier(occupancy: NDArray[np.int8], evidence: Evidence, position: Cell, view: int,
                   *, exclude: Collection[Cell] = (), params: BeliefParams = DEFAULT,
-                  ) -> Cell | None:
+                  memory: AgentMemory | None = None) -> Cell | None:
     """The frontier worth heading for: the best ones by belief in sight per step
     (:func:`rank_frontiers`), re-ranked by the length of the path to them through known
     free space (walls make Manhattan distance optimistic in a building) plus
     ``beyond_weight`` of the expected distance on from them to the goal; ``None`` when no
-    frontier sees any belief."""
+    frontier sees any belief.
+
+    ``memory``: the memory ``occupancy`` is of, if any (see :func:`rank_frontiers`); the
+    path search then stops at the wave that reaches the last candidate."""
     cands = rank_frontiers(occupancy, evidence, position, view or 3, exclude=exclude,
-                           params=params)
+                           params=params, memory=memory)
     choice = cands[0].cell if cands else None
     if len(cands) > 1:
         radius = view_radius(view, params)
         far = max(abs(c.cell[0] - position[0]) + abs(c.cell[1] - position[1]) for c in cands)
-        dist = bfs(occupancy == Seen.FREE, [position],
-                   max_dist=int(params.search_reach * far) + 2).dist
+        reach = int(params.search_reach * far) + 2
+        dist: NDArray[np.int32] | LocalDistances = \
+            bfs(occupancy == Seen.FREE, [position], max_dist=reach).dist if memory is None \
+            else bfs_within(SeenAs(occupancy, Seen.FREE), position, reach,
+                            until=[c.cell for c in cands])
         best = -1.0
         # A frontier cell the bounded search through known free space does not reach
         # (often one seen through a gap in a scanned wall) is a last resort: heading for

@@ -19,6 +19,7 @@ Query policies (:data:`QueryPolicy`):
 
 from __future__ import annotations
 
+import heapq
 from collections import deque
 from dataclasses import dataclass
 from typing import Literal
@@ -29,7 +30,7 @@ from numpy.typing import NDArray
 from signnav.agent.memory import AgentMemory
 from signnav.errors import ReasonerError
 from signnav.options import check_fields, option
-from signnav.planning.astar import astar
+from signnav.planning.astar import PLAN_BUDGET, astar
 from signnav.policies.base import (
     POLICIES,
     BeliefView,
@@ -52,7 +53,8 @@ from signnav.vocabulary import Seen
 from signnav.world.cells import Action, Cell
 from signnav.world.env import Observation
 
-__all__ = ["ConfidenceConfig", "ConfidenceGridPolicy", "QueryPolicy", "add_region"]
+__all__ = ["ConfidenceConfig", "ConfidenceGrid", "ConfidenceGridPolicy", "QueryPolicy",
+           "add_region", "region_span"]
 
 QueryPolicy = Literal["every-step", "on-new-information"]
 
@@ -82,17 +84,256 @@ class ConfidenceConfig:
         check_fields(self)
 
 
+def region_span(region: Region, position: Cell) -> tuple[int, slice]:
+    """The cells of ``region`` relative to ``position``: all of an axis's lines in a
+    slice (axis 0: rows, for "up" and "down"; axis 1: columns)."""
+    r, c = position
+    return {"up": (0, slice(None, r)), "down": (0, slice(r + 1, None)),
+            "left": (1, slice(None, c)), "right": (1, slice(c + 1, None))}[region]
+
+
 def add_region(conf: NDArray[np.float64], region: Region, position: Cell) -> None:
     """Add 1 to every cell of ``region`` relative to ``position`` (in place)."""
-    r, c = position
-    if region == "up":
-        conf[:r, :] += 1.0
-    elif region == "down":
-        conf[r + 1:, :] += 1.0
-    elif region == "left":
-        conf[:, :c] += 1.0
+    axis, span = region_span(region, position)
+    if axis == 0:
+        conf[span, :] += 1.0
     else:
-        conf[:, c + 1:] += 1.0
+        conf[:, span] += 1.0
+
+
+#: The most blocks the exact table of :class:`ConfidenceGrid` holds (a few passes over
+#: it a step: about a millisecond). On the shipped buildings it stays under 17,000 (the
+#: scanned one's longest episodes); past it the grid goes on in its separable form.
+TABLE_BUDGET = 2**16
+#: Below this the separable form's scale is folded into its lines (so that the
+#: increments 1 / scale stay far from overflow: after about 4,400 decays at alpha 0.9).
+_SMALLEST_SCALE = 1e-190
+
+
+class ConfidenceGrid:
+    """The paper's confidence grid C, without a pass over every cell.
+
+    Every update multiplies every cell by ``alpha`` and adds 1 to all the rows above or
+    below the agent, or all the columns left or right of it; explored cells are 0. So
+    two unexplored cells hold the same value whenever they lie in the same band of rows
+    between updates' edges and the same band of columns: the grid is a table of values
+    over bands of rows times bands of columns (:attr:`values`), and an update does to the
+    table exactly what it does to every cell of each block, in the same order, so the
+    values are bit for bit the dense grid's. A band is split where an update's edge falls
+    inside it, and neighbouring bands whose values are all equal are joined again.
+
+    The table's size follows the answers of the episode (rows visited with an up or down
+    answer, times columns visited with a left or right one). Past :data:`TABLE_BUDGET`
+    blocks it is dropped and the grid goes on in its separable form, kept all along:
+    ``C[r, c] = scale * (rows[r] + cols[c])`` on unexplored cells, where the decay is the
+    scalar ``scale`` and an update adds ``1 / scale`` to a slice of ``rows`` or ``cols``:
+    the same sums, rounded differently, so values that differ only by answers hundreds
+    of steps old (below the last bit of a double) may tie in one form and not the other.
+
+    Zeroing the explored cells is the memory's record of what is explored: the argmax
+    cells and their centroid come from the explored cells' counts and sums in blocks
+    (:meth:`~signnav.agent.memory.AgentMemory.explored_in`).
+    """
+
+    def __init__(self, shape: tuple[int, int], alpha: float) -> None:
+        self.shape = shape
+        self.alpha = alpha
+        #: The bands' edges on each axis: band i is ``[edges[i], edges[i + 1])``.
+        self.edges = [np.array([0, shape[0]]), np.array([0, shape[1]])]
+        #: The exact table (``None`` once it outgrew the budget).
+        self.values: NDArray[np.float64] | None = np.zeros((1, 1))
+        self.scale = 1.0
+        self.lines = (np.zeros(shape[0]), np.zeros(shape[1]))
+        self._sorted: list[_SortedLine | None] = [None, None]
+
+    @property
+    def exact(self) -> bool:
+        """Whether the grid is still kept as the exact table."""
+        return self.values is not None
+
+    def update(self, region: Region, position: Cell) -> None:
+        """``C <- alpha * C``, then 1 added to ``region`` relative to ``position``."""
+        axis, span = region_span(region, position)
+        self.scale *= self.alpha
+        if self.scale < _SMALLEST_SCALE:
+            for line in self.lines:
+                line *= self.scale
+            self.scale = 1.0
+            self._sorted = [None, None]
+        self.lines[axis][span] += 1.0 / self.scale
+        self._sorted[axis] = None
+        if self.values is None:
+            return
+        self.values *= self.alpha
+        size = self.shape[axis]
+        cut = min(max(int(span.stop if span.start is None else span.start), 0), size)
+        if 0 < cut < size:
+            self._split(axis, cut)
+        at = int(np.searchsorted(self.edges[axis], cut))
+        lo, hi = (0, at) if span.start is None else (at, len(self.edges[axis]) - 1)
+        if axis == 0:
+            self.values[lo:hi, :] += 1.0
+        else:
+            self.values[:, lo:hi] += 1.0
+        self._join()
+        if self.values.size > TABLE_BUDGET:
+            self.values = None
+
+    def _split(self, axis: int, cut: int) -> None:
+        assert self.values is not None
+        edges = self.edges[axis]
+        i = int(np.searchsorted(edges, cut))
+        if edges[i] == cut:
+            return
+        self.edges[axis] = np.insert(edges, i, cut)
+        self.values = np.insert(self.values, i - 1, np.take(self.values, i - 1, axis=axis),
+                                axis=axis)
+
+    def _join(self) -> None:
+        """Join neighbouring bands whose values are all equal."""
+        assert self.values is not None
+        for axis in (0, 1):
+            v = self.values if axis == 0 else self.values.T
+            same = np.all(v[1:] == v[:-1], axis=1)
+            if same.any():
+                drop = np.flatnonzero(same) + 1  # the second band of each equal pair
+                self.values = np.delete(self.values, drop, axis=axis)
+                self.edges[axis] = np.delete(self.edges[axis], drop)
+
+    def dense(self, explored: NDArray[np.bool_]) -> NDArray[np.float64]:
+        """C as a grid (for pictures: a pass over every cell)."""
+        if self.values is not None:
+            grid: NDArray[np.float64] = np.repeat(
+                np.repeat(self.values, np.diff(self.edges[0]), axis=0),
+                np.diff(self.edges[1]), axis=1)
+        else:
+            grid = self.scale * (self.lines[0][:, None] + self.lines[1][None, :])
+        grid[explored] = 0.0
+        return grid
+
+    def argmax(self, memory: AgentMemory) -> tuple[list[tuple[int, int, int, int]], int, int, int]:
+        """The unexplored cells of the largest value: the blocks ``(r0, r1, c0, c1)``
+        holding them, and their number and sums of rows and of columns (``[]`` and zeros
+        when every unexplored cell is 0, as the dense grid's argmax then is no cell)."""
+        return (self._table_argmax if self.values is not None else self._line_argmax)(memory)
+
+    def _table_argmax(self, memory: AgentMemory
+                      ) -> tuple[list[tuple[int, int, int, int]], int, int, int]:
+        assert self.values is not None
+        values = self.values.ravel().copy()
+        er, ec = self.edges
+        bands = len(ec) - 1
+        while True:
+            peak = values.max()
+            if peak <= 0.0:
+                return [], 0, 0, 0
+            top = np.flatnonzero(values == peak)
+            found = _unexplored(memory, [(int(er[i]), int(er[i + 1]), int(ec[j]), int(ec[j + 1]))
+                                         for i, j in (divmod(int(k), bands) for k in top)])
+            if found[0]:
+                return found
+            values[top] = -np.inf  # explored through: the next value down
+
+    def _line_argmax(self, memory: AgentMemory
+                     ) -> tuple[list[tuple[int, int, int, int]], int, int, int]:
+        rows, cols = (self._line(0), self._line(1))
+        heap = [(-(rows.values[0] + cols.values[0]), 0, 0)]
+        queued = {(0, 0)}
+        peak: float | None = None
+        out: tuple[list[tuple[int, int, int, int]], int, int, int] = ([], 0, 0, 0)
+        while heap:
+            neg, i, j = heapq.heappop(heap)
+            value = -neg
+            if value <= 0.0 or (peak is not None and value != peak):
+                break
+            for a, b in ((i + 1, j), (i, j + 1)):
+                if a < len(rows.values) and b < len(cols.values) and (a, b) not in queued:
+                    queued.add((a, b))
+                    heapq.heappush(heap, (-(rows.values[a] + cols.values[b]), a, b))
+            found = _unexplored(memory, [(r0, r1, c0, c1) for r0, r1 in rows.runs(i)
+                                         for c0, c1 in cols.runs(j)])
+            if found[0]:
+                peak = value
+                out = (out[0] + found[0], out[1] + found[1], out[2] + found[2],
+                       out[3] + found[3])
+        return out
+
+    def _line(self, axis: int) -> _SortedLine:
+        line = self._sorted[axis]
+        if line is None:
+            line = self._sorted[axis] = _SortedLine(self.lines[axis])
+        return line
+
+    def nearest(self, memory: AgentMemory, rects: list[tuple[int, int, int, int]],
+                target: Cell) -> Cell | None:
+        """The unexplored cell of ``rects`` nearest ``target`` (squared distance; the first
+        in row-major order among equally near ones), searched in a growing window."""
+        rows, cols = self.shape
+        tr, tc = target
+        reach = 1
+        while True:
+            r0, r1 = max(0, tr - reach), min(rows, tr + reach + 1)
+            c0, c1 = max(0, tc - reach), min(cols, tc + reach + 1)
+            inside = np.zeros((r1 - r0, c1 - c0), dtype=bool)
+            for a0, a1, b0, b1 in rects:
+                q0, q1, p0, p1 = max(a0, r0), min(a1, r1), max(b0, c0), min(b1, c1)
+                if q0 < q1 and p0 < p1:
+                    inside[q0 - r0:q1 - r0, p0 - c0:p1 - c0] = True
+            inside &= ~memory.explored[r0:r1, c0:c1]
+            rr, cc = np.nonzero(inside)
+            whole = (r0, r1, c0, c1) == (0, rows, 0, cols)
+            if len(rr):
+                d2 = (rr + r0 - tr) ** 2 + (cc + c0 - tc) ** 2
+                i = int(np.argmin(d2))
+                if whole or d2[i] <= reach * reach:
+                    return (int(rr[i]) + r0, int(cc[i]) + c0)
+            elif whole:
+                return None
+            reach *= 2
+
+
+class _SortedLine:
+    """A line's distinct values, largest first, and (on demand) the runs of indices
+    holding each."""
+
+    def __init__(self, line: NDArray[np.float64]) -> None:
+        self._order = np.argsort(-line, kind="stable")
+        ordered = line[self._order]
+        cuts = np.flatnonzero(np.diff(ordered)) + 1
+        self._starts = np.concatenate([[0], cuts])
+        self._ends = np.concatenate([cuts, [len(ordered)]])
+        self.values = ordered[self._starts]
+        self._runs: dict[int, list[tuple[int, int]]] = {}
+
+    def runs(self, i: int) -> list[tuple[int, int]]:
+        """The runs ``[a, b)`` of indices holding the ``i``-th largest value."""
+        runs = self._runs.get(i)
+        if runs is None:
+            idx = np.sort(self._order[self._starts[i]:self._ends[i]])
+            breaks = np.flatnonzero(np.diff(idx) > 1) + 1
+            lo = np.concatenate([[0], breaks])
+            hi = np.concatenate([breaks, [len(idx)]])
+            runs = self._runs[i] = [(int(idx[a]), int(idx[b - 1]) + 1)
+                                    for a, b in zip(lo, hi, strict=True)]
+        return runs
+
+
+def _unexplored(memory: AgentMemory, rects: list[tuple[int, int, int, int]]
+                ) -> tuple[list[tuple[int, int, int, int]], int, int, int]:
+    """Of ``rects``, the ones with unexplored cells, and the number of those cells and
+    the sums of their rows and of their columns (exact integers)."""
+    kept: list[tuple[int, int, int, int]] = []
+    n = sr = sc = 0
+    for r0, r1, c0, c1 in rects:
+        e_n, e_r, e_c = memory.explored_in(r0, r1, c0, c1)
+        cells = (r1 - r0) * (c1 - c0)
+        if e_n == cells:
+            continue
+        kept.append((r0, r1, c0, c1))
+        n += cells - e_n
+        sr += (c1 - c0) * ((r0 + r1 - 1) * (r1 - r0) // 2) - e_r
+        sc += (r1 - r0) * ((c0 + c1 - 1) * (c1 - c0) // 2) - e_c
+    return kept, n, sr, sc
 
 
 class ConfidenceGridPolicy:
@@ -106,7 +347,7 @@ class ConfidenceGridPolicy:
         self.pilot = Pilot()
         self.schedule = QuestionSchedule(config.new_rooms, config.max_questions)
         self.task: Task | None = None
-        self.conf = np.zeros((1, 1))
+        self.grid = ConfidenceGrid((1, 1), config.alpha)
         self._answer: RegionPrediction | None = None
         self._since_query = 0
         self._subgoal: Cell | None = None
@@ -125,7 +366,7 @@ class ConfidenceGridPolicy:
         self.stats = PolicyStats()
         self.pilot.reset(task)
         self.schedule.reset()
-        self.conf = np.zeros(task.shape, dtype=np.float64)
+        self.grid = ConfidenceGrid(task.shape, self.config.alpha)
         self._answer = None
         self._since_query = 0
         self._subgoal = None
@@ -145,6 +386,11 @@ class ConfidenceGridPolicy:
         return BeliefView(kind="confidence", grid=read_only(self.conf),
                           subgoal=self.pilot.heading(self._subgoal),
                           answer=answer_caption(self._answer))
+
+    @property
+    def conf(self) -> NDArray[np.float64]:
+        """The confidence grid C (worked out from :attr:`grid`: a pass over every cell)."""
+        return self.grid.dense(self.memory.explored)
 
     # -- Algorithm 1 ----------------------------------------------------------------------
     def _explore(self) -> Action | None:
@@ -167,9 +413,7 @@ class ConfidenceGridPolicy:
             self.stats.fallback_steps += 1
             self._subgoal = None
             return self.pilot.fall_back()
-        self.conf *= self.config.alpha
-        add_region(self.conf, answer.region, memory.position)
-        self.conf[memory.explored] = 0.0
+        self.grid.update(answer.region, memory.position)
         subgoal = self._centroid_subgoal()
         if subgoal is None or subgoal == memory.position:
             self.stats.fallback_steps += 1
@@ -216,22 +460,17 @@ class ConfidenceGridPolicy:
         return self._answer
 
     def _centroid_subgoal(self) -> Cell | None:
-        conf = self.conf
-        peak = conf.max()
-        if peak <= 0.0:
+        rects, n, sum_r, sum_c = self.grid.argmax(self.memory)
+        if not n:
             return None
-        rows, cols = np.nonzero(conf == peak)
-        target = (round(float(rows.mean())), round(float(cols.mean())))
-        occupancy = self.memory.occupancy
-        if occupancy[target] != Seen.OCCUPIED:
+        # The argmax cells' mean row and column (exact sums, one division: as a mean of
+        # the cells' indices would be).
+        target = (round(sum_r / n), round(sum_c / n))
+        if self.memory.occupancy[target] != Seen.OCCUPIED:
             return target
-        # The centroid fell in a wall: snap to the nearest argmax cell that is not one.
-        open_ = occupancy[rows, cols] != Seen.OCCUPIED
-        if not open_.any():
-            return None
-        rows, cols = rows[open_], cols[open_]
-        i = int(np.argmin((rows - target[0]) ** 2 + (cols - target[1]) ** 2))
-        return (int(rows[i]), int(cols[i]))
+        # The centroid fell in a wall: snap to the nearest argmax cell (none is a wall:
+        # argmax cells are unexplored).
+        return self.grid.nearest(self.memory, rects, target)
 
     def _plan_to(self, subgoal: Cell) -> list[Cell] | None:
         """A* on the seen grid, unknown cells traversable; re-planned every step."""
@@ -240,7 +479,8 @@ class ConfidenceGridPolicy:
             path = follow(self._plan, memory.position)
             if len(path) >= 2 and not blocked(path, memory.occupancy):
                 return path
-        return astar(passable_optimistic(memory.occupancy), memory.position, subgoal)
+        return astar(passable_optimistic(memory.occupancy), memory.position, subgoal,
+                     budget=PLAN_BUDGET)
 
 
 @POLICIES.register("ours", config=ConfidenceConfig, needs=("reasoner",),

@@ -24,8 +24,6 @@ from collections.abc import Callable, Mapping
 from dataclasses import replace
 from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 
-import numpy as np
-
 from signnav.agent.levels import LevelMemory
 from signnav.agent.memory import AgentMemory, goal_cells
 from signnav.errors import ConfigError
@@ -48,7 +46,7 @@ from signnav.policies.parts import (
 from signnav.registry import Spec
 from signnav.world.cells import Cell
 from signnav.world.env import Observation
-from signnav.world.grid import GridMap
+from signnav.world.grid import CellSet, GridMap
 from signnav.world.levels import LevelAction, Move, MultiLevelMap
 
 if TYPE_CHECKING:
@@ -232,10 +230,7 @@ class LevelByLevel:
             return first_action(self._path)
         known = passable_known(memory.occupancy)
         if links:
-            goals = np.zeros(known.shape, dtype=bool)
-            for cell in links:
-                goals[cell] = True
-            found = nearest_path(known, here, goals)
+            found = nearest_path(known, here, CellSet(memory.shape, list(links)))
             if found is not None and len(found) >= 2:
                 self._path = found
                 return first_action(found)

@@ -20,13 +20,13 @@ from typing import TYPE_CHECKING
 import numpy as np
 from numpy.typing import NDArray
 
-from signnav.agent.memory import AgentMemory
+from signnav.agent.memory import AgentMemory, SeenAs
 from signnav.planning.astar import astar
 from signnav.planning.bfs import nearest_path
-from signnav.planning.frontier import frontier_cells
 from signnav.vocabulary import STEPS, Seen
 from signnav.world.cells import ACTION_DELTAS, Action, Cell, action_between
 from signnav.world.env import Observation
+from signnav.world.grid import CellSet
 
 if TYPE_CHECKING:
     from signnav.policies.base import Task
@@ -69,16 +69,15 @@ def blocked(path: list[Cell], occupancy: NDArray[np.int8]) -> bool:
     return any(occupancy[c] == Seen.OCCUPIED for c in path[1:])
 
 
-def passable_known(occupancy: NDArray[np.int8]) -> NDArray[np.bool_]:
-    """Known free cells."""
-    result: NDArray[np.bool_] = occupancy == Seen.FREE
-    return result
+def passable_known(occupancy: NDArray[np.int8]) -> SeenAs:
+    """Known free cells, as a view: a search reads only the part it reaches (a campus's
+    grid is not compared whole each step)."""
+    return SeenAs(occupancy, Seen.FREE)
 
 
-def passable_optimistic(occupancy: NDArray[np.int8]) -> NDArray[np.bool_]:
-    """Cells not known to be occupied (unknown counts as traversable)."""
-    result: NDArray[np.bool_] = occupancy != Seen.OCCUPIED
-    return result
+def passable_optimistic(occupancy: NDArray[np.int8]) -> SeenAs:
+    """Cells not known to be occupied (unknown counts as traversable), as a view."""
+    return SeenAs(occupancy, Seen.OCCUPIED, negate=True)
 
 
 def step_into_unknown(memory: AgentMemory) -> Action | None:
@@ -102,7 +101,7 @@ class GoalFollower:
     def reset(self) -> None:
         self._path: list[Cell] = []
         self._version = -1
-        self._mask: NDArray[np.bool_] | None = None
+        self._mask: CellSet | None = None
         self.active = False  # the last step headed for the seen goal
 
     @property
@@ -116,10 +115,11 @@ class GoalFollower:
         version = memory.labels_version
         if version != self._version:
             self._version = version
-            self._mask = memory.goal_mask(goal)
+            reach = memory.goal_reach(goal)
+            self._mask = CellSet(memory.shape, reach) if reach else None
             self._path = []
         action = None
-        if self._mask is not None and self._mask.any():
+        if self._mask is not None:
             self._path = follow(self._path, memory.position)
             if not self._path or blocked(self._path, memory.occupancy):
                 found = nearest_path(passable_optimistic(memory.occupancy), memory.position,
@@ -170,9 +170,8 @@ class Pilot:
             dr, dc = ACTION_DELTAS[self._last]
             cell = (before[0] + dr, before[1] + dc)
             rows, cols = memory.shape
-            if 0 <= cell[0] < rows and 0 <= cell[1] < cols and \
-                    memory.occupancy[cell] == Seen.UNKNOWN:
-                memory.occupancy[cell] = Seen.OCCUPIED
+            if 0 <= cell[0] < rows and 0 <= cell[1] < cols:
+                memory.mark_occupied(cell)  # if it was unknown
         action = self.goal.step(memory, self._goal_id)
         if action is None:
             action = explore() if explore is not None else self.fall_back()
@@ -201,11 +200,11 @@ def is_frontier(occupancy: NDArray[np.int8], cell: Cell) -> bool:
 
 
 def nearest_frontier_path(memory: AgentMemory) -> list[Cell] | None:
-    """Path through known free space to the nearest frontier cell, or ``None``."""
-    frontiers = frontier_cells(memory.occupancy)
-    if not frontiers.any():
+    """Path through known free space to the nearest frontier cell, or ``None`` (the
+    memory keeps the frontier up to date as it sees)."""
+    if not memory.frontier_count:
         return None
-    return nearest_path(passable_known(memory.occupancy), memory.position, frontiers)
+    return nearest_path(passable_known(memory.occupancy), memory.position, memory.frontier)
 
 
 class FrontierExplorer:
@@ -254,7 +253,7 @@ class SampledFrontierExplorer(FrontierExplorer):
         self.path = follow(self.path, memory.position)
         if len(self.path) >= 2 and self.alive(memory):
             return first_action(self.path)
-        frontiers = frontier_cells(memory.occupancy)
+        frontiers = memory.frontier
         if frontiers[memory.position]:
             return step_into_unknown(memory)
         cells = np.argwhere(frontiers)

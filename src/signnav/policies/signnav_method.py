@@ -270,7 +270,8 @@ class SignnavPolicy:
     def _rank(self) -> None:
         assert self.task is not None
         self._choice = best_frontier(self.memory.occupancy, self.evidence, self.memory.position,
-                                     self.task.view, exclude=self._spent, params=self.params)
+                                     self.task.view, exclude=self._spent, params=self.params,
+                                     memory=self.memory)
 
     def _toward(self, target: Cell) -> Action | None:
         """A step along a path through known free space to the frontier ``target``

@@ -85,9 +85,8 @@ def reveal(
         if seen.shape != grid_map.shape:
             raise ConfigError(f"the seen mask is {seen.shape[0]} x {seen.shape[1]} but the map "
                               f"is {grid_map.shape[0]} x {grid_map.shape[1]}")
-        memory.occupancy[seen] = grid_map.occupied[seen].astype(np.int8)
-        memory.kinds[seen] = grid_map.kinds[seen]
-        memory.labels.update({c: lab for c, lab in grid_map.labels.items() if seen[c]})
+        memory.reveal(seen, grid_map.occupied.astype(np.int8), grid_map.kinds,
+                      {c: lab for c, lab in grid_map.labels.items() if seen[c]})
     for cell in [*walked, at]:
         if not grid_map.is_free(cell):
             raise ConfigError(f"walked cell {list(cell)} is not free in map {grid_map.name!r}")

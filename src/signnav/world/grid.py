@@ -5,7 +5,7 @@ from __future__ import annotations
 from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from functools import cached_property
-from typing import Any
+from typing import Any, Protocol
 
 import numpy as np
 from numpy.typing import NDArray
@@ -13,7 +13,7 @@ from numpy.typing import NDArray
 from signnav.text.rooms import room_matches
 from signnav.world.cells import DELTAS, Cell, CellKind
 
-__all__ = ["GridMap", "Label", "MapDefaults", "reach_groups", "reach_mask"]
+__all__ = ["CellMask", "CellSet", "GridMap", "Label", "MapDefaults", "reach_groups", "reach_mask"]
 
 
 #: Which int8 values (read as uint8) are :class:`CellKind` values.
@@ -164,6 +164,36 @@ class GridMap:
         return bool(self.room_cells(goal))
 
 
+class CellMask(Protocol):
+    """A boolean grid read a part at a time: a numpy array is one, and so is a view that
+    works out only the part asked for (:class:`~signnav.agent.memory.SeenAs`), which is
+    what lets a search cost what it reaches rather than the whole grid."""
+
+    @property
+    def shape(self) -> tuple[int, ...]: ...
+
+    def __getitem__(self, key: Any) -> Any: ...
+
+
+class CellSet:
+    """A few marked cells of a grid of ``shape``, read as a :class:`CellMask` (only the
+    part asked for is drawn): a search's targets without a grid of them."""
+
+    def __init__(self, shape: tuple[int, int], cells: Sequence[Cell]) -> None:
+        self.shape = shape
+        self.cells = np.asarray(cells, dtype=np.intp).reshape(-1, 2)
+
+    def __getitem__(self, key: tuple[slice, slice]) -> NDArray[np.bool_]:
+        rs, cs = key
+        r0, r1, _ = rs.indices(self.shape[0])
+        c0, c1, _ = cs.indices(self.shape[1])
+        out = np.zeros((max(0, r1 - r0), max(0, c1 - c0)), dtype=bool)
+        r, c = self.cells[:, 0], self.cells[:, 1]
+        inside = (r >= r0) & (r < r1) & (c >= c0) & (c < c1)
+        out[r[inside] - r0, c[inside] - c0] = True
+        return out
+
+
 def reach_mask(free: NDArray[np.bool_], cells: Sequence[Cell]) -> NDArray[np.bool_]:
     """Free cells that reach any of ``cells``: the cell if free, else its free 4-neighbours."""
     mask = np.zeros(free.shape, dtype=bool)
@@ -171,7 +201,7 @@ def reach_mask(free: NDArray[np.bool_], cells: Sequence[Cell]) -> NDArray[np.boo
     return mask
 
 
-def reach_groups(free: NDArray[np.bool_], groups: Sequence[Sequence[Cell]]
+def reach_groups(free: CellMask, groups: Sequence[Sequence[Cell]]
                  ) -> tuple[NDArray[np.intp], NDArray[np.intp]]:
     """The free cells that reach each group of ``cells`` (as :func:`reach_mask` says), for
     many groups at once: flat indices into ``free``, group by group, and where each
