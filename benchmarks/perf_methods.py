@@ -128,13 +128,16 @@ def _reasoner_for(method: str) -> Any:
 def one_episode(map_path: str, episodes_path: str, method: str) -> dict[str, Any]:
     """Episode 0 of ``method`` on the building in the files, in this (fresh) process:
     its record's figures and the process's peak resident memory, loading included."""
+    t0 = time.perf_counter()
     grid_map = load_map(map_path)
+    load_s = time.perf_counter() - t0
     episodes = load_episodes(episodes_path)
     loaded = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss
     record = run_episode(grid_map, episodes[0], method=method, reasoner=_reasoner_for(method),
                          env_name=grid_map.name, index=0, keep_path=False)
     peak = resource.getrusage(resource.RUSAGE_SELF).ru_maxrss  # KiB on Linux
     return {"method": method, "peak_mb": peak / 1024, "loaded_mb": loaded / 1024,
+            "map_load_s": load_s,
             "steps": record.steps, "ms_per_step": record.ms_per_step}
 
 
@@ -189,7 +192,7 @@ def plot(rows: list[Row], memory: dict[int, dict[str, dict[str, Any]]], methods:
     if memory:
         axes[0, 1].set(xlabel="cells", ylabel="peak resident MB (one episode, a process)",
                        title="peak memory of one episode")
-        axes[0, 1].axhline(2048, color="grey", linestyle=":", linewidth=1)
+        axes[0, 1].axhline(2048, color="grey", linestyle=":", linewidth=1, label="2 GB")
         axes[0, 1].legend(fontsize=8)
     fig.savefig(path, dpi=110)
     plt.close(fig)
@@ -287,6 +290,9 @@ def main(argv: list[str] | None = None) -> int:
                              "\n" + "".join(f"| {n}x{n} | " + " | ".join(
                                  f"{memory[n][m]['peak_mb']:.0f}" for m in methods) + " |\n"
                                  for n in memory) + "\n")
+            sys.stdout.write("loading the map file (signnav-map/1 text): " + ", ".join(
+                f"{n}x{n} {statistics.median(v['map_load_s'] for v in memory[n].values()):.1f} s"
+                for n in memory) + " (median over the processes)\n")
         sys.stdout.write("generation: " + ", ".join(f"{n}x{n} {s:.1f} s"
                                                     for n, s in generated.items()) + "\n")
         result["scaling"] = [r.to_dict() for r in rows]
