@@ -17,10 +17,10 @@ from typing import Any, cast
 import numpy as np
 from numpy.typing import NDArray
 
-from signnav.planning.frontier import frontier_window
 from signnav.text.rooms import room_matches
 from signnav.vocabulary import Seen
 from signnav.world.cells import Cell
+from signnav.world.frontier import frontier_window
 from signnav.world.grid import Label, reach_groups
 
 __all__ = ["BLOCK", "AgentMemory", "BlockSums", "SeenAs", "Snapshot"]
