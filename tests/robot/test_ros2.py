@@ -99,7 +99,8 @@ calibration: {{cell: [5, 3]}}
 robot:
   ros2: {{host: 127.0.0.1, port: {free_port()}, connect_timeout_s: 0.5}}
 """)
-    code = main(["deploy", "--config", str(cfg), "--goal", "Go to room 10", "--robot", "ros2"])
+    code = main(["deploy", "--config", str(cfg), "--goal", "Go to room 10", "--robot", "ros2",
+                 "--log", str(tmp_path / "deploy.jsonl")])
     out, err = capsys.readouterr()
     assert code == 2 and err.count("\n") == 1 and "cannot reach rosbridge" in err, err
     assert "Traceback" not in out + err

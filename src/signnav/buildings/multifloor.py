@@ -34,7 +34,7 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Literal
 
 import numpy as np
-import yaml
+from numpy.typing import NDArray
 from pydantic import BaseModel, ConfigDict, Field
 
 from signnav.buildings.checks import check_building
@@ -45,6 +45,7 @@ from signnav.buildings.numbering import NumberingBlock, number_rooms
 from signnav.buildings.recipe import LayoutSpec, RoomStyleSpec
 from signnav.buildings.signs import RoomDistances, best_way, sign_groups
 from signnav.errors import ConfigError
+from signnav.planning.bfs import bfs_distances
 from signnav.planning.levels import level_distances
 from signnav.text.rooms import bare_id, parse_room, room_key
 from signnav.text.signs import (
@@ -59,7 +60,7 @@ from signnav.world.episodes import Episode, EpisodeSet
 from signnav.world.files import read_text
 from signnav.world.grid import GridMap, Label, MapDefaults, reach_mask
 from signnav.world.levels import Level, Link, MultiLevelMap
-from signnav.world.yamlio import YamlDoc, yaml_problem
+from signnav.world.yamlio import validate_yaml
 
 if TYPE_CHECKING:
     from signnav.buildings.generalisation import SuiteEntry
@@ -149,11 +150,7 @@ class MultiFloorRecipe(_Strict):
 
 
 def loads_multifloor_recipe(text: str, *, source: str = "<string>") -> MultiFloorRecipe:
-    try:
-        doc = YamlDoc(text, source)
-    except yaml.YAMLError as exc:
-        raise ConfigError(yaml_problem(exc, source)) from None
-    return doc.validate(MultiFloorRecipe, ConfigError)
+    return validate_yaml(text, MultiFloorRecipe, ConfigError, source)
 
 
 def load_multifloor_recipe(path: str | Path) -> MultiFloorRecipe:
@@ -251,6 +248,15 @@ def _block_signs(distances: RoomDistances, plan: Plan, keep: np.ndarray,
     return out
 
 
+def _field_to(free: NDArray[np.bool_], cell: Cell) -> NDArray[np.float64]:
+    """Path length from every cell to ``cell`` over the free cells (``inf`` where it
+    cannot be reached), from the free cells that reach it."""
+    sources = [(int(r), int(c)) for r, c in np.argwhere(reach_mask(free, [cell]))]
+    field = bfs_distances(free, sources).astype(np.float64)
+    field[field < 0] = np.inf
+    return field
+
+
 def _core_clauses(labels: dict[Cell, Label], free: np.ndarray, links: tuple[Link, ...],
                   floors: list[int], spec: FloorSignsSpec) -> dict[Cell, Label]:
     """``labels`` with each sign sending its reader on to the lift and the nearest stairs
@@ -259,8 +265,8 @@ def _core_clauses(labels: dict[Cell, Label], free: np.ndarray, links: tuple[Link
     cores = {"Lifts": [lk for lk in links if lk.kind == "lift"],
              "Stairs": [lk for lk in links if lk.kind == "stairs"]}
     cells = {what: [lk.cells[0][1] for lk in found] for what, found in cores.items() if found}
-    distances = RoomDistances(free, {f"{what}#{i}": [cell] for what, found in cells.items()
-                                     for i, cell in enumerate(found)})
+    fields_of = {what: [_field_to(free, cell) for cell in found]
+                 for what, found in cells.items()}
     out = dict(labels)
     for cell, label in labels.items():
         if not label.sign:
@@ -269,7 +275,7 @@ def _core_clauses(labels: dict[Cell, Label], free: np.ndarray, links: tuple[Link
         for what, found in cells.items():
             if cell in found:
                 continue
-            fields = [distances(f"{what}#{i}") for i in range(len(found))]
+            fields = fields_of[what]
             best = min(fields, key=lambda f: float(f[cell]))
             if not np.isfinite(best[cell]):
                 continue

@@ -242,6 +242,13 @@ def _kill(pool: ProcessPoolExecutor) -> None:
         with contextlib.suppress(Exception):
             while process.exitcode is None and time.monotonic() < deadline:
                 process.join(timeout=0.05)
+    # Then let the manager thread finish closing its wake-up pipe: Python 3.11's exit
+    # hook wakes every pool's thread, and one still closing its pipe then fails with
+    # "Bad file descriptor" (a traceback at exit after a second Ctrl-C on a loaded box).
+    manager = getattr(pool, "_executor_manager_thread", None)
+    if manager is not None:
+        with contextlib.suppress(Exception):
+            manager.join(timeout=max(0.1, deadline - time.monotonic()))
 
 
 class RayExecutor:

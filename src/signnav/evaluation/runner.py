@@ -20,6 +20,7 @@ from signnav.registry import Spec
 from signnav.text.ocr import OcrNoise, parse_text_noise
 from signnav.world.env import NavEnv
 from signnav.world.episodes import Episode
+from signnav.world.files import check_seed
 from signnav.world.grid import GridMap
 from signnav.world.levels import Move, MultiLevelMap
 from signnav.world.observation import SensorSpec, check_view, parse_sensor
@@ -124,12 +125,17 @@ def run_episode(
     the labels the agent reads (``ocr:rate=Q[:seed=S]``, see :mod:`signnav.text.ocr`;
     default none).
 
+    Raises ``TypeError``/``ValueError`` naming the argument for one that cannot be used
+    (a reasoner given by name, a negative seed), before anything runs.
+
     On a building of levels the episode starts on the episode's ``floor`` (else the
     map's), a method that rides no links itself runs a level at a time
     (:class:`~signnav.policies.floors.LevelByLevel`), the shortest length counts each ride
     at its link's cost, and the record's ``extra["levels"]`` holds the level of each cell
     of its path.
     """
+    _check_arguments(grid_map, episode, method, reasoner, options, seed, env_name, index,
+                     observer, perception)
     view = view if view is not None else episode.view
     horizon = horizon if horizon is not None else episode.horizon
     seed = seed if seed is not None else episode.seed if episode.seed is not None else index
@@ -232,6 +238,50 @@ def run_episode(
         extra=extra,
         answers=tape.to_json() if tape is not None else {},
     )
+
+
+def _check_arguments(grid_map: object, episode: object, method: object, reasoner: object,
+                     options: object, seed: object, env_name: object, index: object,
+                     observer: object, perception: object) -> None:
+    """The checks of :func:`run_episode`'s arguments (view, horizon and sensor are
+    checked by :class:`NavEnv`)."""
+    def whole(value: object) -> bool:
+        return isinstance(value, int) and not isinstance(value, bool)
+
+    if not isinstance(grid_map, GridMap | MultiLevelMap):
+        raise TypeError(f"run_episode(): grid_map must be a GridMap or a MultiLevelMap "
+                        f"(signnav.load_map), got {type(grid_map).__name__}")
+    if not isinstance(episode, Episode):
+        raise TypeError(f"run_episode(): episode must be an Episode, got "
+                        f"{type(episode).__name__}")
+    if not isinstance(method, str | Spec | Policy):
+        raise TypeError(f"run_episode(): method must be a method spec such as 'ours' (a str "
+                        f"or a Spec) or a Policy, got {type(method).__name__}")
+    # Duck-typed, as the policies use it: a backend answers at least one question.
+    if reasoner is not None and not any(hasattr(reasoner, q) for q in (
+            "predict_region", "choose_action", "extract_goal")):
+        hint = (f" (build it: signnav.reasoning.make_reasoner({reasoner!r}))"
+                if isinstance(reasoner, str) else "")
+        raise TypeError(f"run_episode(): reasoner must be a Reasoner or None, got "
+                        f"{type(reasoner).__name__}{hint}")
+    if options is not None and not isinstance(options, Mapping):
+        raise TypeError(f"run_episode(): options must be a mapping of method options, got "
+                        f"{type(options).__name__}")
+    if seed is not None:
+        check_seed(seed, "run_episode(): seed")
+    if not (whole(index) and index >= 0):  # type: ignore[operator]
+        raise ValueError(f"run_episode(): index must be a whole number >= 0, got {index!r}")
+    if env_name is not None and not isinstance(env_name, str):
+        raise TypeError(f"run_episode(): env_name must be a str, got "
+                        f"{type(env_name).__name__}")
+    if observer is not None and not callable(observer):
+        raise TypeError(f"run_episode(): observer must be callable, got "
+                        f"{type(observer).__name__}")
+    if perception is not None and not isinstance(perception, str | PerceptionSpec) and \
+            not callable(getattr(perception, "reset", None)):
+        raise TypeError(f"run_episode(): perception must be a spec such as 'truth' or "
+                        f"'ocr', a PerceptionSpec or a Perception, got "
+                        f"{type(perception).__name__}")
 
 
 def _usage(reasoner: Reasoner | None) -> dict[str, float]:

@@ -24,7 +24,7 @@ from typing import TYPE_CHECKING, Any, Protocol, runtime_checkable
 import numpy as np
 from numpy.typing import NDArray
 
-from signnav.errors import ConfigError
+from signnav.errors import ConfigError, require
 from signnav.registry import Registry, Spec
 from signnav.world.cells import Cell
 from signnav.world.env import Observation
@@ -196,6 +196,8 @@ def needs_reasoner(spec: str | Spec) -> bool:
 def make_policy(spec: str | Spec, setup: PolicySetup | None = None) -> Policy:
     """The policy a method spec names, given what its registration says it needs (a
     missing reasoner or true map is a :class:`ConfigError`; the reader is made here)."""
+    require(spec, (str, Spec), "make_policy(): spec", "a method spec such as 'ours' (a str)")
+    require(setup, (PolicySetup, type(None)), "make_policy(): setup", "a PolicySetup or None")
     setup = setup or PolicySetup()
     parsed = method_spec(spec, **setup.options)
     entry = POLICIES.entry(parsed.name)

@@ -58,7 +58,7 @@ from signnav.text.signs import SignClause, read_sign
 from signnav.vocabulary import STEPS, Direction
 from signnav.world.cells import Cell
 from signnav.world.env import Observation
-from signnav.world.grid import GridMap
+from signnav.world.grid import CellSet, GridMap
 from signnav.world.levels import LevelAction, Move, MultiLevelMap
 
 if TYPE_CHECKING:
@@ -272,10 +272,7 @@ class LevelByLevel:
             return first_action(self._path)
         known = passable_known(memory.occupancy)
         if links:
-            goals = np.zeros(known.shape, dtype=bool)
-            for cell in links:
-                goals[cell] = True
-            found = nearest_path(known, here, goals)
+            found = nearest_path(known, here, CellSet(memory.shape, list(links)))
             if found is not None and len(found) >= 2:
                 self._path = found
                 return first_action(found)
@@ -286,7 +283,7 @@ class LevelByLevel:
         ahead = _ahead_of(frontiers, self._link_ways(memory, level, target))
         found = nearest_path(known, here, ahead) if ahead is not None else None
         if found is None and frontiers.any():
-            found = _toward_core(known, here, frontiers)
+            found = _toward_core(np.asarray(known), here, frontiers)
         if found is None or len(found) < 2:
             self.levels.exhausted[target] = True  # no way there from here is known
             return None

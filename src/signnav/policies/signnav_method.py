@@ -296,7 +296,7 @@ class SignnavPolicy:
         assert self.task is not None
         self._choice = best_frontier(self.memory.occupancy, self.evidence, self.memory.position,
                                      self.task.view, exclude=self._spent, params=self.params,
-                                     rule=self._rule)
+                                     rule=self._rule, memory=self.memory)
 
     def _toward(self, target: Cell) -> Action | None:
         """A step along a path through known free space to the frontier ``target``

@@ -18,7 +18,8 @@ from dataclasses import dataclass
 from typing import Any, Literal, Protocol, runtime_checkable
 
 from signnav.agent.memory import Snapshot
-from signnav.registry import Registry
+from signnav.errors import require
+from signnav.registry import Registry, Spec
 from signnav.text.signs import SignWay
 from signnav.vocabulary import Direction
 from signnav.world.cells import Action, Cell
@@ -245,6 +246,8 @@ def make_reasoner(name: str, *, settings_from: str | None = None, **config: Any)
     import signnav.reasoning  # noqa: F401
     from signnav.secrets import withhold_user_key
 
+    require(name, (str, Spec), "make_reasoner(): name", "a backend spec such as 'rules' or "
+            "'simulated:accuracy=0.7' (a str)")
     spec = REASONERS.parse(name, build=False)  # names, types and ranges of the spec's options
     options = {**spec.options, **config}
     if settings_from is not None:

@@ -7,6 +7,7 @@ what to change.
 from __future__ import annotations
 
 import json
+import os
 import re
 from collections.abc import Callable, Mapping
 from pathlib import Path
@@ -17,7 +18,7 @@ import yaml
 from numpy.typing import NDArray
 from pydantic import BaseModel, ConfigDict, Field, StrictInt, StrictStr, ValidationError
 
-from signnav.errors import MapFormatError
+from signnav.errors import MapFormatError, require
 from signnav.vocabulary import DIRECTIONS
 from signnav.world.cells import Cell, CellKind
 from signnav.world.files import check_cells, read_text
@@ -103,14 +104,41 @@ class _MapModel(_Strict):
 Fail = Callable[..., MapFormatError]
 
 
+def _decode_grid(cells: str, legend: dict[str, KindName]) -> tuple[NDArray[np.int8], int | None]:
+    """The cell kinds of ``cells`` (one character a cell) by ``legend``, and the index of
+    the first character the legend lacks (``None`` when all are known). Looked up as
+    arrays, a map may have millions of cells: through a 256-entry table when every
+    character is one byte (as the default legend's are), else by code point."""
+    if cells.isascii() and all(ord(k) < 128 for k in legend):
+        table = np.full(256, -1, dtype=np.int8)
+        for char, name in legend.items():
+            table[ord(char)] = _KIND_OF[name]
+        kinds = table[np.frombuffer(cells.encode("ascii"), dtype=np.uint8)]
+        unknown = kinds < 0
+    else:
+        codes = np.frombuffer(cells.encode("utf-32-le"), dtype="<u4")
+        chars = np.array([ord(c) for c in legend], dtype=np.uint32)
+        values = np.array([_KIND_OF[k] for k in legend.values()], dtype=np.int8)
+        order = np.argsort(chars)
+        chars, values = chars[order], values[order]
+        at = np.minimum(np.searchsorted(chars, codes), len(chars) - 1)
+        kinds = values[at]
+        unknown = chars[at] != codes
+    if unknown.any():
+        return kinds, int(np.argmax(unknown))
+    return kinds, None
+
+
 def load_map(path: str | Path) -> GridMap:
     """Load a ``signnav-map/1`` file of one floor (:func:`load_building` reads levels)."""
+    require(path, (str, os.PathLike), "load_map(): path", "a file name (a str or a Path)")
     p = Path(path)
     return loads_map(read_text(p, "map file", MapFormatError), source=str(p))
 
 
 def loads_map(text: str, *, source: str = "<string>") -> GridMap:
     """Parse ``signnav-map/1`` text of one floor; ``source`` names it in error messages."""
+    require(text, str, "loads_map(): text", "the text of a map (a str)")
     building = loads_building(text, source=source)
     if isinstance(building, MultiLevelMap):
         raise MapFormatError(f"{source}:1: the map has {len(building.levels)} levels (floors "
@@ -121,6 +149,7 @@ def loads_map(text: str, *, source: str = "<string>") -> GridMap:
 
 def load_building(path: str | Path) -> GridMap | MultiLevelMap:
     """Load a ``signnav-map/1`` file: one floor, or a building of ``levels``."""
+    require(path, (str, os.PathLike), "load_building(): path", "a file name (a str or a Path)")
     p = Path(path)
     return loads_building(read_text(p, "map file", MapFormatError), source=str(p))
 
@@ -128,6 +157,7 @@ def load_building(path: str | Path) -> GridMap | MultiLevelMap:
 def loads_building(text: str, *, source: str = "<string>") -> GridMap | MultiLevelMap:
     """Parse ``signnav-map/1`` text: a :class:`GridMap` for a map of one floor (``grid``),
     a :class:`MultiLevelMap` for one with ``levels``."""
+    require(text, str, "loads_building(): text", "the text of a map (a str)")
     try:
         doc = YamlDoc(text, source)
     except yaml.YAMLError as exc:
@@ -196,23 +226,14 @@ def _grid(grid: str, legend: dict[str, KindName], doc: YamlDoc, fail: Fail,
         if len(row) != width:
             raise fail((), f"grid row {r} has {len(row)} cells but row 0 has {width}; "
                        "every row needs the same length", line=grid_line + r)
-    # One code point a cell, decoded and looked up as arrays (a map may have millions).
-    codes = np.frombuffer("".join(rows).encode("utf-32-le"), dtype="<u4")
-    chars = np.array([ord(c) for c in legend], dtype=np.uint32)
-    values = np.array([_KIND_OF[k] for k in legend.values()], dtype=np.int8)
-    order = np.argsort(chars)
-    chars, values = chars[order], values[order]
-    at = np.minimum(np.searchsorted(chars, codes), len(chars) - 1)
-    known_cell = chars[at] == codes
-    if not known_cell.all():
-        first = int(np.argmin(known_cell))
-        r, c = divmod(first, width)
+    kinds, bad = _decode_grid("".join(rows), legend)
+    if bad is not None:
+        r, c = divmod(bad, width)
         known = ", ".join(repr(k) for k in legend)
-        raise fail((), f"grid row {r}, col {c}: character {chr(int(codes[first]))!r} is not in "
+        raise fail((), f"grid row {r}, col {c}: character {rows[r][c]!r} is not in "
                    f"the legend ({known}); add it to 'legend' or use a known one",
                    line=grid_line + r)
-    kinds: NDArray[np.int8] = values[at].reshape(len(rows), width)
-    return kinds
+    return kinds.reshape(len(rows), width)
 
 
 def _labels(models: list[_LabelModel], shape: tuple[int, ...], fail: Fail,
@@ -365,8 +386,17 @@ def _q(text: str) -> str:
 
 
 def _grid_lines(kinds: NDArray[np.int8], indent: str) -> list[str]:
-    chars = np.array([_CHAR_OF[CellKind(k)] for k in range(len(CellKind))])
-    return [indent + "".join(row) for row in chars[kinds]]
+    """The grid's rows, each after ``indent``: built as one byte array (a map may have
+    millions of cells), then split into lines."""
+    chars = np.frombuffer("".join(_CHAR_OF[CellKind(k)] for k in range(len(CellKind)))
+                          .encode("ascii"), dtype=np.uint8)
+    rows, cols = kinds.shape
+    pad = len(indent)
+    block = np.empty((rows, pad + cols + 1), dtype=np.uint8)
+    block[:, :pad] = np.frombuffer(indent.encode("ascii"), dtype=np.uint8)
+    block[:, pad:-1] = chars[kinds]
+    block[:, -1] = ord("\n")
+    return block.tobytes().decode("ascii").removesuffix("\n").split("\n")
 
 
 def _label_lines(labels: Mapping[Cell, Label], indent: str) -> list[str]:
@@ -405,6 +435,8 @@ def _tail(defaults: MapDefaults, meta: Mapping[str, Any], floor: int | None = No
 
 def dumps_map(grid_map: GridMap) -> str:
     """The canonical ``signnav-map/1`` text of ``grid_map``."""
+    require(grid_map, GridMap, "dumps_map(): grid_map", "a GridMap (dumps_building writes "
+            "levels)")
     lines = [f"format: {FORMAT}", f"name: {_q(grid_map.name)}", "grid: |"]
     lines += _grid_lines(grid_map.kinds, "  ")
     lines.append(_LEGEND_LINE)
@@ -442,6 +474,9 @@ def dumps_building(building: GridMap | MultiLevelMap) -> str:
 
 def save_map(grid_map: GridMap, path: str | Path) -> None:
     """Write ``grid_map`` as a ``signnav-map/1`` file."""
+    require(grid_map, GridMap, "save_map(): grid_map", "a GridMap (save_building writes "
+            "levels)")
+    require(path, (str, os.PathLike), "save_map(): path", "a file name (a str or a Path)")
     Path(path).write_text(dumps_map(grid_map), encoding="utf-8")
 
 
