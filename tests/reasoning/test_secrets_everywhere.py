@@ -223,6 +223,7 @@ def test_a_results_folder_naming_another_server_gets_no_key(
 def test_a_robot_config_naming_a_server_gets_no_key_from_the_environment(
         server: FakeServer, tmp_path: Path, monkeypatch: pytest.MonkeyPatch,
         capsys: pytest.CaptureFixture[str]) -> None:
+    monkeypatch.chdir(tmp_path)  # deploy logs where it is run
     key = WAYS["env OPENAI_API_KEY"]
     monkeypatch.setenv("OPENAI_API_KEY", key)
     text = EXAMPLE.read_text(encoding="utf-8").replace(

@@ -280,7 +280,8 @@ class Manifest:
         try:
             model = ManifestModel.model_validate(d)
             settings = EpisodeSettings(view=model.view, horizon=model.horizon,
-                                       sensor=model.sensor, perception=model.perception)
+                                       sensor=model.sensor, perception=model.perception,
+                                       text_noise=model.text_noise)
         except ValidationError as exc:
             raise ConfigError(f"{path}: not a signnav bench manifest "
                               f"({describe_record_error(exc)}); fix it or use another "
@@ -317,6 +318,7 @@ class ManifestModel(BaseModel):
     # A setting a manifest was written before has its default (EpisodeSettings).
     sensor: StrictStr = "window"
     perception: StrictStr = "truth"
+    text_noise: StrictStr = "none"
     view: Annotated[StrictInt, Field(ge=1)] | None = None
     horizon: Annotated[StrictInt, Field(ge=1)] | None = None
     methods: list[Annotated[StrictStr, Field(min_length=1)]]
