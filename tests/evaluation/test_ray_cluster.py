@@ -149,13 +149,21 @@ def _bench_cli(argv: list[str], env: dict[str, str] | None = None) -> subprocess
 
 
 def _cpus_in_use_while(proc: subprocess.Popen[str]) -> tuple[int, str]:
-    """The most CPUs of the cluster in use at once while ``proc`` runs, and its stderr."""
+    """The most CPUs of the cluster in use at once while ``proc`` runs, and its stderr.
+
+    Ray's view of its resources is eventually consistent: as one task ends and the next
+    starts, a sample can count both for an instant. A count is taken only once it has
+    held for three samples in a row (60 ms; each task runs for 400 ms or more)."""
     import ray
 
-    most = 0
+    most, last, held = 0, -1, 0
     total = ray.cluster_resources().get("CPU", 0)
     while proc.poll() is None:
-        most = max(most, int(total - ray.available_resources().get("CPU", 0)))
+        now = int(total - ray.available_resources().get("CPU", 0))
+        held = held + 1 if now == last else 1
+        last = now
+        if held >= 3:
+            most = max(most, now)
         time.sleep(0.02)
     _, err = proc.communicate()
     return most, err
