@@ -151,18 +151,19 @@ def _bench_cli(argv: list[str], env: dict[str, str] | None = None) -> subprocess
 def _cpus_in_use_while(proc: subprocess.Popen[str]) -> tuple[int, str]:
     """The most CPUs of the cluster in use at once while ``proc`` runs, and its stderr.
 
-    Ray's view of its resources is eventually consistent: as one task ends and the next
-    starts, a sample can count both for an instant. A count is taken only once it has
-    held for three samples in a row (60 ms; each task runs for 400 ms or more)."""
+    What Ray counts as in use are its workers' leases, and a finished task's lease is
+    returned a moment after the next task has been granted one: a count is taken only
+    once it has held for half a second (each job here runs for seconds: its questions
+    take 400 ms each)."""
     import ray
 
-    most, last, held = 0, -1, 0
+    most, last, since = 0, -1, time.monotonic()
     total = ray.cluster_resources().get("CPU", 0)
     while proc.poll() is None:
         now = int(total - ray.available_resources().get("CPU", 0))
-        held = held + 1 if now == last else 1
-        last = now
-        if held >= 3:
+        if now != last:
+            last, since = now, time.monotonic()
+        elif time.monotonic() - since >= 0.5:
             most = max(most, now)
         time.sleep(0.02)
     _, err = proc.communicate()
