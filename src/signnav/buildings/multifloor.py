@@ -34,7 +34,6 @@ from pathlib import Path
 from typing import TYPE_CHECKING, Literal
 
 import numpy as np
-from numpy.typing import NDArray
 from pydantic import BaseModel, ConfigDict, Field
 
 from signnav.buildings.checks import check_building
@@ -43,9 +42,8 @@ from signnav.buildings.generate import place_signs
 from signnav.buildings.layouts import LAYOUTS, Plan
 from signnav.buildings.numbering import NumberingBlock, number_rooms
 from signnav.buildings.recipe import LayoutSpec, RoomStyleSpec
-from signnav.buildings.signs import RoomDistances, best_way, sign_groups
+from signnav.buildings.signs import RoomDistances, sign_groups
 from signnav.errors import ConfigError
-from signnav.planning.bfs import bfs_distances
 from signnav.planning.levels import level_distances
 from signnav.text.rooms import bare_id, parse_room, room_key
 from signnav.text.signs import (
@@ -248,15 +246,6 @@ def _block_signs(distances: RoomDistances, plan: Plan, keep: np.ndarray,
     return out
 
 
-def _field_to(free: NDArray[np.bool_], cell: Cell) -> NDArray[np.float64]:
-    """Path length from every cell to ``cell`` over the free cells (``inf`` where it
-    cannot be reached), from the free cells that reach it."""
-    sources = [(int(r), int(c)) for r, c in np.argwhere(reach_mask(free, [cell]))]
-    field = bfs_distances(free, sources).astype(np.float64)
-    field[field < 0] = np.inf
-    return field
-
-
 def _core_clauses(labels: dict[Cell, Label], free: np.ndarray, links: tuple[Link, ...],
                   floors: list[int], spec: FloorSignsSpec) -> dict[Cell, Label]:
     """``labels`` with each sign sending its reader on to the lift and the nearest stairs
@@ -265,8 +254,9 @@ def _core_clauses(labels: dict[Cell, Label], free: np.ndarray, links: tuple[Link
     cores = {"Lifts": [lk for lk in links if lk.kind == "lift"],
              "Stairs": [lk for lk in links if lk.kind == "stairs"]}
     cells = {what: [lk.cells[0][1] for lk in found] for what, found in cores.items() if found}
-    fields_of = {what: [_field_to(free, cell) for cell in found]
-                 for what, found in cells.items()}
+    names = {what: [f"{what}#{i}" for i in range(len(found))] for what, found in cells.items()}
+    distances = RoomDistances(free, {name: [cell] for what, found in cells.items()
+                                     for name, cell in zip(names[what], found, strict=True)})
     out = dict(labels)
     for cell, label in labels.items():
         if not label.sign:
@@ -275,14 +265,14 @@ def _core_clauses(labels: dict[Cell, Label], free: np.ndarray, links: tuple[Link
         for what, found in cells.items():
             if cell in found:
                 continue
-            fields = fields_of[what]
-            best = min(fields, key=lambda f: float(f[cell]))
-            if not np.isfinite(best[cell]):
+            site = distances.at(cell)
+            best = min(names[what], key=site.distance)
+            runs = site.runs(best)
+            if not np.isfinite(site.distance(best)) or not runs:
                 continue
-            way = best_way(best, cell)
-            if way is not None:
-                extra.append(compose_link_clause(what, floors, way, spec.style,
-                                                 floor_word=spec.floor_word))
+            way = max(runs, key=runs.__getitem__)
+            extra.append(compose_link_clause(what, floors, way, spec.style,
+                                             floor_word=spec.floor_word))
         if extra:
             text = label.sign.rstrip(".")
             joiner = " | " if spec.style in ("arrows", "unicode") else " " \

@@ -35,7 +35,6 @@ from signnav.world.grid import reach_groups
 __all__ = [
     "RoomDistances",
     "SignSite",
-    "best_way",
     "compose_sign",
     "prefix_blocks",
     "sign_facing",
@@ -210,27 +209,6 @@ def sign_groups(distances: RoomDistances, cell: Cell) -> dict[Direction, list[st
         if runs:
             groups[max(runs, key=runs.__getitem__)].append(room)
     return groups
-
-
-def best_way(field: NDArray[np.float64], cell: Cell) -> Direction | None:
-    """The way a sign at ``cell`` sends a reader toward what ``field`` measures the path
-    to: the shortening direction that keeps shortening it for the most steps in a straight
-    line (the corridor to take, not a step across a lobby); ``None`` when none shortens."""
-    rows, cols = field.shape
-
-    def shortens(a: Cell, b: Cell) -> bool:
-        return 0 <= b[0] < rows and 0 <= b[1] < cols and bool(field[b] < field[a])
-
-    def run(d: Direction) -> int:
-        n, cur = 0, cell
-        while shortens(cur, nxt := _step(cur, d)):
-            n, cur = n + 1, nxt
-        return n
-
-    good = [d for d in DIRECTIONS if shortens(cell, _step(cell, d))]
-    if not good:
-        return None
-    return max(good, key=run)
 
 
 def write_sign(groups: Mapping[Direction, Sequence[str]], all_rooms: Sequence[str],
