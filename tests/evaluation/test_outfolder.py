@@ -214,3 +214,25 @@ def test_a_lock_holder_in_another_process_is_named(tmp_path: Path) -> None:
     finally:
         proc.kill()
         proc.wait(10)
+
+
+def test_a_holder_caught_before_it_wrote_its_note_is_still_named(tmp_path: Path) -> None:
+    # The holder takes the lock, then writes who it is: a second writer that comes in
+    # between reads an empty note and must look again, not settle for "another command".
+    code = ("import fcntl, json, os, sys, time\n"
+            "fd = os.open(os.path.join(sys.argv[1], '.signnav.lock'), os.O_RDWR | os.O_CREAT)\n"
+            "fcntl.flock(fd, fcntl.LOCK_EX)\n"
+            "print('held', flush=True); time.sleep(0.3)\n"
+            "os.pwrite(fd, json.dumps({'command': 'signnav bench', 'pid': os.getpid(),\n"
+            "    'host': 'h', 'since': time.time()}).encode(), 0)\n"
+            "time.sleep(60)\n")
+    proc = subprocess.Popen([sys.executable, "-c", code, str(tmp_path)],
+                            stdout=subprocess.PIPE, text=True)
+    try:
+        assert proc.stdout is not None and proc.stdout.readline().strip() == "held"
+        with pytest.raises(OutputError, match=rf"signnav bench \(pid {proc.pid} on h"), \
+                lock_folder(tmp_path):
+            pass
+    finally:
+        proc.kill()
+        proc.wait(10)

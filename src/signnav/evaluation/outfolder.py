@@ -66,17 +66,27 @@ def _try_lock(fd: int) -> bool:
     return True
 
 
-def _holder(path: Path) -> str:
-    """Who holds the lock, in words, from what the holder wrote into the lock file."""
-    try:
-        info = json.loads(path.read_text(encoding="utf-8") or "{}")
-        if not isinstance(info, dict):
+def _holder(path: Path, wait: float = 1.0) -> str:
+    """Who holds the lock, in words, from what the holder wrote into the lock file.
+
+    The holder writes its note just after it takes the lock, so a reader that comes in
+    between finds the file empty: it looks again for up to ``wait`` seconds before it
+    settles for "another signnav command".
+    """
+    deadline = time.monotonic() + wait
+    while True:
+        try:
+            info = json.loads(path.read_text(encoding="utf-8") or "{}")
+            if isinstance(info, dict) and info:
+                since = time.strftime("%Y-%m-%d %H:%M:%S",
+                                      time.localtime(float(info["since"])))
+                return (f"{info['command']} (pid {int(info['pid'])} on {info['host']}, "
+                        f"since {since})")
+        except (OSError, ValueError, KeyError, TypeError):
+            pass  # not written yet, or half written: look again
+        if time.monotonic() >= deadline:
             return "another signnav command"
-        since = time.strftime("%Y-%m-%d %H:%M:%S", time.localtime(float(info["since"])))
-        return (f"{info['command']} (pid {int(info['pid'])} on {info['host']}, "
-                f"since {since})")
-    except (OSError, ValueError, KeyError, TypeError):
-        return "another signnav command"
+        time.sleep(0.02)
 
 
 @contextlib.contextmanager
