@@ -24,7 +24,7 @@ from rich.progress import (
 )
 
 from signnav.cli.app import app
-from signnav.cli.common import reasoner_options
+from signnav.cli.common import PerceptionOption, SensorOption, TextNoiseOption, reasoner_options
 from signnav.errors import ConfigError
 from signnav.evaluation.bench import (
     RESULTS_FILE,
@@ -145,18 +145,9 @@ def bench(
         "--llm", help="Reasoning backend (signnav backends lists them).")] = "rules",
     llm_option: Annotated[list[str] | None, typer.Option(
         "--llm-option", help="KEY=VALUE for the reasoning backend; repeatable.")] = None,
-    sensor: Annotated[str, typer.Option(
-        "--sensor", help="window (the whole k x k window), cone:fov=DEG:range=CELLS, or "
-                         "camera[:fov=DEG][:range=CELLS][:size=WxH][:cameras=N] "
-                         "(signnav sensors lists them).")
-    ] = "window",
-    perception: Annotated[str, typer.Option(
-        "--perception", help="truth (the labels, exact) or ocr[:engine=rapidocr|tesseract] "
-                             "(read from the camera frames; needs --sensor camera).")
-    ] = "truth",
-    text_noise: Annotated[str, typer.Option(
-        "--text-noise", help="none, or ocr:rate=Q[:seed=S]: read every label as OCR "
-                             "would, Q the error rate a character.")] = "none",
+    sensor: SensorOption = "window",
+    perception: PerceptionOption = "truth",
+    text_noise: TextNoiseOption = "none",
     view: Annotated[int | None, typer.Option(
         "--view", help="Window size k (odd) of every episode (default: each episode's).")
     ] = None,

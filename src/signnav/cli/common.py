@@ -8,7 +8,9 @@ import os
 import sys
 from collections.abc import Callable
 from pathlib import Path
-from typing import Any
+from typing import Annotated, Any
+
+import typer
 
 from signnav.errors import ConfigError, MapFormatError, OutputError, SignnavError
 from signnav.registry import parse_value
@@ -18,13 +20,28 @@ from signnav.world.episodes import EpisodeSet, load_episodes
 from signnav.world.grid import GridMap
 from signnav.world.mapfile import load_map
 
-__all__ = ["PICTURE_SUFFIXES", "check_picture", "draw_picture", "emit_json", "kept_if_valid",
-           "map_episodes", "note_view", "note_wrote", "parse_cell", "reasoner_options",
-           "resolve_map", "writable_path"]
+__all__ = ["PICTURE_SUFFIXES", "PerceptionOption", "SensorOption", "TextNoiseOption",
+           "check_picture", "draw_picture", "emit_json", "kept_if_valid", "map_episodes",
+           "note_view", "note_wrote", "parse_cell", "reasoner_options", "resolve_map",
+           "writable_path"]
 
 #: The picture types ``--out``/``--picture`` may name (what matplotlib writes here).
 PICTURE_SUFFIXES = (".png", ".jpg", ".jpeg", ".pdf", ".svg", ".svgz", ".tif", ".tiff",
                     ".webp", ".gif", ".eps", ".ps")
+
+
+#: ``--sensor``, ``--perception`` and ``--text-noise``: how the agent sees and reads, the
+#: same on every command that runs episodes.
+SensorOption = Annotated[str, typer.Option(
+    "--sensor", help="window (the whole k x k window), cone:fov=DEG:range=CELLS, or "
+                     "camera[:fov=DEG][:range=CELLS][:size=WxH][:cameras=N] "
+                     "(signnav sensors lists them).")]
+PerceptionOption = Annotated[str, typer.Option(
+    "--perception", help="truth (the labels, exact) or ocr[:engine=rapidocr|tesseract] "
+                         "(read from the camera frames; needs --sensor camera).")]
+TextNoiseOption = Annotated[str, typer.Option(
+    "--text-noise", help="none, or ocr:rate=Q[:seed=S]: read every label as OCR "
+                         "would, Q the error rate a character.")]
 
 
 def parse_cell(text: str, what: str = "--start") -> Cell:

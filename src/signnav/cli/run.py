@@ -9,6 +9,9 @@ from rich.console import Console
 
 from signnav.cli.app import app
 from signnav.cli.common import (
+    PerceptionOption,
+    SensorOption,
+    TextNoiseOption,
     check_picture,
     draw_picture,
     emit_json,
@@ -60,17 +63,9 @@ def run(
         "--llm-option", help="KEY=VALUE for the backend; repeatable.")] = None,
     view: Annotated[int | None, typer.Option("--view", help="Window size k (odd).")] = None,
     horizon: Annotated[int | None, typer.Option("--horizon", help="Step limit T.")] = None,
-    sensor: Annotated[str, typer.Option(
-        "--sensor", help="window (the whole k x k window), cone:fov=DEG:range=CELLS, or "
-                         "camera[:fov=DEG][:range=CELLS][:size=WxH][:cameras=N].")
-    ] = "window",
-    perception: Annotated[str, typer.Option(
-        "--perception", help="truth (the labels, exact) or ocr[:engine=rapidocr|tesseract] "
-                             "(read from the camera frames; needs --sensor camera).")
-    ] = "truth",
-    text_noise: Annotated[str, typer.Option(
-        "--text-noise", help="none, or ocr:rate=Q[:seed=S]: read every label as OCR "
-                             "would, Q the error rate a character.")] = "none",
+    sensor: SensorOption = "window",
+    perception: PerceptionOption = "truth",
+    text_noise: TextNoiseOption = "none",
     seed: Annotated[int | None, typer.Option("--seed", help="Random seed.", min=0)] = None,
     as_json: Annotated[bool, typer.Option("--json", help="Print one JSON object.")] = False,
     picture: Annotated[str | None, typer.Option(
