@@ -67,6 +67,12 @@ def check(
         Console().print(f"[green]ok[/] {safe_markup(path)}: {safe_markup(repr(info['name']))}, "
                         f"{info['rows']} x {info['cols']}, "
                         f"{info['rooms']} rooms, {info['signs']} signs")
+    _warn(path, warnings, as_json=as_json, strict=strict)
+
+
+def _warn(path: str, warnings: list[str], *, as_json: bool, strict: bool) -> None:
+    """Print each warning on stderr (JSON carries them itself); ``--strict`` fails on any."""
+    if not as_json:
         for w in warnings:
             Console(stderr=True).print(f"warning: {safe_text(path)}: {safe_text(w)}",
                                        markup=False, highlight=False, soft_wrap=True)
@@ -100,11 +106,7 @@ def _check_levels(path: str, building: MultiLevelMap, *, as_json: bool, strict: 
             f"{len(building.levels)} levels (floors "
             f"{', '.join(str(f) for f in building.floors)}) of {rows} x {cols}, "
             f"{len(building.rooms)} rooms, {stairs} stairs, {len(building.links) - stairs} lifts")
-        for w in warnings:
-            Console(stderr=True).print(f"warning: {safe_text(path)}: {safe_text(w)}",
-                                       markup=False, highlight=False, soft_wrap=True)
-    if strict and warnings:
-        raise typer.Exit(1)
+    _warn(path, warnings, as_json=as_json, strict=strict)
 
 
 def draw(grid_map: GridMap, links: Mapping[tuple[int, int], str] | None = None) -> Text:
