@@ -70,6 +70,15 @@ def test_an_empty_start_is_refused(capsys: pytest.CaptureFixture[str]) -> None:
     assert "--start must be ROW,COL" in err
 
 
+def test_a_method_named_twice_is_refused(tmp_path: Path,
+                                        capsys: pytest.CaptureFixture[str]) -> None:
+    out = tmp_path / "out"
+    err = one_error(*cli(capsys, "bench", "--env", "small-h-shape", "--methods",
+                         "frontier,ours,frontier", "--episodes", "1", "--out", str(out))[::2])
+    assert "--methods names frontier twice" in err
+    assert not out.exists()  # refused before anything ran or was written
+
+
 # -- 9. messages --------------------------------------------------------------------------
 def test_a_nav2_map_works_wherever_a_map_is_expected(capsys: pytest.CaptureFixture[str]) -> None:
     nav2 = DATA / "nav2" / "depot.yaml"

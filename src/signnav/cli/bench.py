@@ -62,7 +62,13 @@ def _methods(text: str | None) -> list[Spec]:
         names = [m.strip() for m in text.split(",") if m.strip()]
         if not names:
             raise ConfigError(f"--methods must list methods, e.g. frontier,ours; got {text!r}")
-    return [method_spec(m) for m in names]
+    specs = [method_spec(m) for m in names]
+    seen: set[str] = set()
+    for spec in specs:
+        if spec.text in seen:
+            raise ConfigError(f"--methods names {spec.text} twice; name each method once")
+        seen.add(spec.text)
+    return specs
 
 
 class _Bar:
