@@ -18,12 +18,13 @@ from signnav.safe_text import safe_json, safe_text
 from signnav.world.cells import Cell
 from signnav.world.episodes import EpisodeSet, load_episodes
 from signnav.world.grid import GridMap
+from signnav.world.levels import MultiLevelMap
 from signnav.world.mapfile import load_map
 
 __all__ = ["PICTURE_SUFFIXES", "PerceptionOption", "SensorOption", "TextNoiseOption",
            "check_picture", "draw_picture", "emit_json", "kept_if_valid", "map_episodes",
-           "note_view", "note_wrote", "parse_cell", "reasoner_options", "resolve_map",
-           "writable_path"]
+           "note_view", "note_wrote", "parse_cell", "reasoner_options", "resolve_building",
+           "resolve_map", "start_floor", "writable_path"]
 
 #: The picture types ``--out``/``--picture`` may name (what matplotlib writes here).
 PICTURE_SUFFIXES = (".png", ".jpg", ".jpeg", ".pdf", ".svg", ".svgz", ".tif", ".tiff",
@@ -77,6 +78,32 @@ def resolve_map(map_path: str | None, env: str | None) -> tuple[str, GridMap]:
     return resolve_any(map_path)
 
 
+def resolve_building(map_path: str | None, env: str | None
+                     ) -> tuple[str, GridMap | MultiLevelMap]:
+    """:func:`resolve_map`, and a ``signnav-map/1`` building of levels too (``--map``)."""
+    if map_path is None or env is not None:
+        return resolve_map(map_path, env)
+    from signnav.buildings.catalog import resolve_building as resolve_any
+
+    return resolve_any(map_path)
+
+
+def start_floor(grid_map: GridMap | MultiLevelMap, floor: int | None,
+                flag: str = "--floor") -> int | None:
+    """``floor`` checked to be a floor of ``grid_map`` (``None`` stays ``None``); a
+    one-line error for a floor the building lacks, or any floor on a single-floor map."""
+    if floor is None:
+        return None
+    if not isinstance(grid_map, MultiLevelMap):
+        raise ConfigError(f"{flag} {floor}: map {grid_map.name!r} has one floor; {flag} "
+                          "picks the start floor of a building of levels")
+    if grid_map.level_of_floor(floor) is None:
+        have = ", ".join(str(f) for f in grid_map.floors)
+        raise ConfigError(f"{flag} {floor} is not a floor of {grid_map.name!r} (its floors: "
+                          f"{have})")
+    return floor
+
+
 def check_picture(flag: str, out: str) -> Path:
     """``out`` as a picture path (a known type, not a folder), or a one-line error."""
     path = Path(out)
@@ -88,7 +115,8 @@ def check_picture(flag: str, out: str) -> Path:
     return writable_path(out, flag)
 
 
-def note_view(view: int | None, grid_map: GridMap, flag: str = "--view") -> None:
+def note_view(view: int | None, grid_map: GridMap | MultiLevelMap,
+              flag: str = "--view") -> None:
     """Say on stderr, in one line, when ``view`` is cut to the map's size."""
     if view is None:
         return

@@ -21,6 +21,7 @@ from signnav.cli.common import (
 )
 from signnav.errors import ConfigError, SignnavError
 from signnav.safe_text import safe_markup
+from signnav.words import count
 
 
 @app.command()
@@ -35,6 +36,9 @@ def deploy(
     ] = None,
     start: Annotated[str | None, typer.Option(
         "--start", help="Calibration cell ROW,COL (where the robot stands now).")] = None,
+    floor: Annotated[int | None, typer.Option(
+        "--floor", help="In a building of levels: the floor the robot stands on now (else "
+                        "calibration.floor, else the episode's, else the lowest).")] = None,
     facing: Annotated[str | None, typer.Option(
         "--facing", help="up, down, left, right, or a yaw in degrees (map frame).")] = None,
     method: Annotated[str | None, typer.Option(
@@ -86,6 +90,8 @@ def deploy(
                               f"got {episode}")
         cell = cell or episodes[episode].start
         command = command or episodes[episode].command
+        if floor is None and start is None:  # the episode's start cell, on its floor
+            floor = episodes[episode].floor
     if command is None:
         raise ConfigError('give --goal "Go to room N" (or --episode I)')
     yaw: str | float | None = facing
@@ -100,7 +106,7 @@ def deploy(
     try:
         result = run_deployment(cfg, robot, command, cell=cell, facing=yaw,
                                 log_path=log_path, save_calibration=save_calibration,
-                                method=method, sensor=sensor, seed=seed)
+                                method=method, sensor=sensor, seed=seed, floor=floor)
     except SignnavError as exc:
         if log_path.is_file():  # the log says what happened up to the failure
             exc.args = (f"{exc} (the log: {log_path})", *exc.args[1:])
@@ -109,12 +115,18 @@ def deploy(
     if save_calibration is not None:
         note_wrote(save_calibration, "the calibration taken at the start")
     if picture is not None:
-        from signnav.visualisation.episode import render_episode
+        from signnav.visualisation.episode import render_building_episode, render_episode
+        from signnav.world.levels import MultiLevelMap
 
         title = (f"deploy {robot} on {cfg.map_name}: room {result.goal}, {result.reason}, "
                  f"{result.moves} moves")
-        note_wrote(draw_picture("--picture", picture, lambda p: render_episode(
-            cfg.map, result.path, p, goal=result.goal, title=title)))
+        building = cfg.map
+        if isinstance(building, MultiLevelMap):
+            note_wrote(draw_picture("--picture", picture, lambda p: render_building_episode(
+                building, result.path, result.levels, p, goal=result.goal, title=title)))
+        else:
+            note_wrote(draw_picture("--picture", picture, lambda p: render_episode(
+                building, result.path, p, goal=result.goal, title=title)))
     if as_json:
         emit_json({"robot": robot, "map": cfg.map_name, **result.to_dict()})
         return
@@ -124,7 +136,9 @@ def deploy(
         f"deploy {robot} on {safe_markup(cfg.map_name)}: {verdict} room "
         f"{safe_markup(result.goal)} after {result.steps} "
         f"steps ({result.moves} waypoints sent, {result.failed_moves} not reached, "
-        f"{result.refused} refused) in {result.elapsed_s:.1f} s")
+        f"{result.refused} refused"
+        + (f", {count(result.rides, 'ride')} on stairs or lifts" if result.levels else "")
+        + f") in {result.elapsed_s:.1f} s")
 
 
 def _file_stem(name: str) -> str:

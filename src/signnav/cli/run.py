@@ -20,7 +20,8 @@ from signnav.cli.common import (
     note_wrote,
     parse_cell,
     reasoner_options,
-    resolve_map,
+    resolve_building,
+    start_floor,
     writable_path,
 )
 from signnav.errors import ConfigError
@@ -33,7 +34,7 @@ from signnav.registry import Spec
 from signnav.safe_text import safe_markup
 from signnav.text.ocr import parse_text_noise
 from signnav.world.episodes import Episode
-from signnav.world.levels import Move
+from signnav.world.levels import Move, MultiLevelMap
 from signnav.world.observation import parse_sensor
 
 if TYPE_CHECKING:
@@ -50,6 +51,9 @@ def run(
     goal: Annotated[str | None, typer.Option(
         "--goal", help='The command, e.g. "Go to room 621".')] = None,
     start: Annotated[str | None, typer.Option("--start", help="Start cell ROW,COL.")] = None,
+    floor: Annotated[int | None, typer.Option(
+        "--floor", help="In a building of levels: the floor number to start on (default: "
+                        "the episode's, else the building's start floor).")] = None,
     method: Annotated[str, typer.Option(
         "--method", help=f"Navigation method: {', '.join(POLICIES.names())} "
                          "(NAME:KEY=VALUE...; default: signnav; signnav methods lists "
@@ -101,8 +105,9 @@ def run(
         raise ConfigError(f"--perception {perception_spec} reads camera frames: use it with "
                           f"--sensor camera (got --sensor {sensor_spec})")
     noise = parse_text_noise(text_noise)
-    name, grid_map = resolve_map(map_path, env)
+    name, grid_map = resolve_building(map_path, env)
     note_view(view, grid_map)
+    floor = start_floor(grid_map, floor)
     index = 0
     if episode is not None:
         episodes = map_episodes(env, map_path)
@@ -111,17 +116,18 @@ def run(
                               f"got {episode}")
         ep = episodes[episode]
         index = episode
-        if goal is not None or start is not None:
+        if goal is not None or start is not None or floor is not None:
             ep = Episode(start=parse_cell(start) if start is not None else ep.start,
                          goal=ep.goal, command=goal or ep.command, view=ep.view,
-                         horizon=ep.horizon, seed=ep.seed)
+                         horizon=ep.horizon, seed=ep.seed,
+                         floor=floor if floor is not None else ep.floor)
     else:
         if goal is None:
             raise ConfigError('give --goal "Go to room N" (or --env NAME --episode I)')
         cell = parse_cell(start) if start is not None else grid_map.defaults.start
         if cell is None:
             raise ConfigError(f"map {name!r} has no default start; give --start ROW,COL")
-        ep = Episode(start=cell, goal="", command=goal)
+        ep = Episode(start=cell, goal="", command=goal, floor=floor)
     reasoner = _reasoner(llm, spec,
                          reasoner_options(base_url, model, None, False, llm_option))
     capture = None
@@ -149,8 +155,15 @@ def run(
 
         title = (f"{record.method} on {name}: room {record.goal}, {record.steps} steps "
                  f"(shortest {record.shortest}), SPL {record.spl:.2f}")
-        note_wrote(draw_picture("--picture", picture, lambda p: render_episode(
-            grid_map, record.path, p, goal=record.goal, title=title)))
+        if isinstance(grid_map, MultiLevelMap):
+            from signnav.visualisation.episode import render_building_episode
+
+            note_wrote(draw_picture("--picture", picture, lambda p: render_building_episode(
+                grid_map, record.path, record.extra.get("levels", []), p, goal=record.goal,
+                title=title)))
+        else:
+            note_wrote(draw_picture("--picture", picture, lambda p: render_episode(
+                grid_map, record.path, p, goal=record.goal, title=title)))
     if as_json:
         emit_json(record.to_dict())
         return
@@ -213,6 +226,7 @@ def _draw(capture: EpisodeCapture, record: EpisodeRecord, name: str, figure: str
         raise ConfigError(f"the episode took no steps ({record.reason}): nothing to draw")
     title = (f"{record.method} on {name}: room {record.goal}, {record.steps} steps "
              f"(shortest {record.shortest}), SPL {record.spl:.2f}")
+    levels = record.extra.get("levels") or None  # a building's: the level of each cell
     try:
         if figure is not None:
             from signnav.visualisation.figure import render_frames_figure
@@ -221,14 +235,14 @@ def _draw(capture: EpisodeCapture, record: EpisodeRecord, name: str, figure: str
                 raise ConfigError(f"--at-steps {keep[-1]} is past the episode's last step "
                                   f"({capture.steps})")
             steps = keep or even_steps(capture.available(), 4)
-            note_wrote(render_frames_figure(capture.frames(record.path, steps), figure,
+            note_wrote(render_frames_figure(capture.frames(record.path, steps, levels), figure,
                                             title=title, goal=record.goal),
                        "steps " + ", ".join(map(str, steps)))
         if animation is not None:
             from signnav.visualisation.animation import render_animation
 
             shown = capture.select(frames)
-            note_wrote(render_animation(capture.frames(record.path, shown), animation,
+            note_wrote(render_animation(capture.frames(record.path, shown, levels), animation,
                                         total=capture.steps, title=f"{record.method} on {name}"),
                        f"{len(shown)} frames of {capture.steps} steps")
     except OSError as exc:

@@ -167,6 +167,11 @@ class LevelByLevel:
     def level(self) -> int:
         return self.levels.level
 
+    @property
+    def floor(self) -> int | None:
+        """The floor number of the agent's level (``None`` before the episode starts)."""
+        return self.levels.floors[self.levels.level] if self.levels.floors else None
+
     def belief_view(self) -> BeliefView | None:
         method = self._methods.get(self.levels.level)
         if isinstance(method, Believes):

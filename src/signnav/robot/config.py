@@ -24,6 +24,7 @@ from signnav.robot.sim import SimFaults
 from signnav.world.cells import Cell
 from signnav.world.files import check_number, check_seed, read_text
 from signnav.world.grid import GridMap
+from signnav.world.levels import MultiLevelMap
 from signnav.world.nav2 import MAX_RESOLUTION_M, MIN_RESOLUTION_M
 from signnav.world.observation import fit_view, parse_sensor
 from signnav.world.yamlio import YamlDoc, yaml_problem
@@ -48,6 +49,7 @@ class FrameSpec(_Strict):
 
 class CalibrationSpec(_Strict):
     cell: tuple[int, int] | None = None  # where the robot stands at the start
+    floor: int | None = None  # its floor, in a building of levels (default: the lowest)
     facing: str | float = "right"  # a grid direction or a yaw in degrees (map frame)
     file: str | None = None  # a saved calibration (signnav-calibration/1)
     identity: bool = False  # the robot's pose is already in the map frame (nav2 + AMCL)
@@ -74,6 +76,7 @@ class LimitsSpec(_Strict):
     max_step_m: float | None = Field(default=None, gt=0)
     relocalise_m: float | None = Field(default=None, gt=0)
     move_timeout_s: float = Field(default=30.0, gt=0)
+    ride_timeout_s: float = Field(default=120.0, gt=0)
     timeout_s: float = Field(default=1800.0, gt=0)
     max_steps: int | None = Field(default=None, ge=1)
     max_failed_moves: int = Field(default=5, ge=1)
@@ -89,6 +92,12 @@ class SimSpec(_Strict):
     fail: float = Field(default=0.0, ge=0, lt=1)
     partial: float = Field(default=0.0, ge=0, lt=1)
     fault_after: int | None = Field(default=None, ge=1)
+    # In a building of levels: which links it takes, and how long they take.
+    stairs: bool = True
+    lift: bool = True
+    stairs_s: float = Field(default=15.0, gt=0)  # seconds a floor on the stairs
+    lift_s: float = Field(default=4.0, gt=0)  # seconds a floor in the lift
+    lift_wait_s: float = Field(default=20.0, ge=0)  # mean wait for the lift to come
 
     def faults(self) -> SimFaults:
         return SimFaults(drift_m=self.drift_m, yaw_drift_rad=math.radians(self.yaw_drift_deg),
@@ -148,6 +157,7 @@ class DeployConfig:
         self.base = base
         self.source = source
         self.map_name, self.map = _load_map(spec.map, base, source)
+        self.floor = self._check_floor(spec.calibration.floor, "calibration.floor")
         f = spec.frame
         try:
             self.frame = GridFrame.from_map(
@@ -197,14 +207,43 @@ class DeployConfig:
             cell = self.saved.cell
         return (int(cell[0]), int(cell[1])) if cell is not None else None
 
-    def check_cell(self, cell: Cell | tuple[int, int], what: str) -> Cell:
-        """``cell`` if it is a free cell of the map, else a one-line error."""
+    def _check_floor(self, floor: int | None, what: str) -> int | None:
+        if floor is None:
+            return None
+        if not isinstance(self.map, MultiLevelMap):
+            raise ConfigError(f"{self.source}: {what} {floor}: map {self.map_name!r} has one "
+                              "floor")
+        if self.map.level_of_floor(floor) is None:
+            have = ", ".join(str(f) for f in self.map.floors)
+            raise ConfigError(f"{self.source}: {what} {floor} is not a floor of map "
+                              f"{self.map_name!r} (its floors: {have})")
+        return floor
+
+    def check_floor(self, floor: int | None, what: str = "--floor") -> int | None:
+        """``floor`` (else the config's ``calibration.floor``) checked to be a floor of
+        the building; a one-line error otherwise."""
+        return self._check_floor(floor, what) if floor is not None else self.floor
+
+    def level_map(self, floor: int | None = None) -> GridMap:
+        """The map of ``floor`` (a building's start level when ``None``; a single floor's
+        map itself)."""
+        if not isinstance(self.map, MultiLevelMap):
+            return self.map
+        level = self.map.level_of_floor(floor) if floor is not None else None
+        return self.map.map_of(level if level is not None else self.map.start_level or 0)
+
+    def check_cell(self, cell: Cell | tuple[int, int], what: str,
+                   floor: int | None = None) -> Cell:
+        """``cell`` if it is a free cell of the map (of ``floor``, in a building), else a
+        one-line error."""
         c = (int(cell[0]), int(cell[1]))
-        if not self.map.in_bounds(c):
+        m = self.level_map(floor if floor is not None else self.floor)
+        if not m.in_bounds(c):
             raise ConfigError(f"{self.source}: {what} {list(c)} is outside the "
-                              f"{self.map.shape[0]} x {self.map.shape[1]} map {self.map_name!r}")
-        if not self.map.free[c]:
-            raise ConfigError(f"{self.source}: {what} {list(c)} is a wall or door of map "
+                              f"{m.shape[0]} x {m.shape[1]} map {self.map_name!r}")
+        if not m.free[c]:
+            on = f" on floor {floor}" if floor is not None else ""
+            raise ConfigError(f"{self.source}: {what} {list(c)}{on} is a wall or door of map "
                               f"{self.map_name!r}; the robot must stand on a free cell")
         return c
 
@@ -244,8 +283,9 @@ def check_host(host: str, port: int | None, what: str) -> str:
     return host
 
 
-def _load_map(name: str, base: Path, source: str) -> tuple[str, GridMap]:
-    from signnav.buildings.catalog import ENV_NAMES, resolve_map
+def _load_map(name: str, base: Path, source: str) -> tuple[str, GridMap | MultiLevelMap]:
+    from signnav.buildings.catalog import ENV_NAMES
+    from signnav.buildings.catalog import resolve_building as resolve_map
 
     if name in ENV_NAMES:
         return resolve_map(name)

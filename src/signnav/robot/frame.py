@@ -25,6 +25,7 @@ from signnav.errors import ConfigError
 from signnav.world.cells import ACTION_DELTAS, Action, Cell
 from signnav.world.files import check_number
 from signnav.world.grid import GridMap
+from signnav.world.levels import MultiLevelMap
 
 __all__ = ["GridFrame", "Pose2D", "wrap_angle"]
 
@@ -101,11 +102,12 @@ class GridFrame:
                                   f"{getattr(self, name)!r})")
 
     @classmethod
-    def from_map(cls, grid_map: GridMap, *, resolution: float | None = None,
+    def from_map(cls, grid_map: GridMap | MultiLevelMap, *, resolution: float | None = None,
                  origin: tuple[float, float] | None = None,
                  heading: float | None = None) -> GridFrame:
-        """The frame of ``grid_map``: its ``meta.frame`` (a nav2 import has one), with any
-        of ``resolution``, ``origin`` (x, y) and ``heading`` (radians) overriding it.
+        """The frame of ``grid_map`` (of every floor of a building): its ``meta.frame`` (a
+        nav2 import has one), with any of ``resolution``, ``origin`` (x, y) and ``heading``
+        (radians) overriding it.
 
         A map without ``meta.frame`` needs ``resolution`` (the origin and heading then
         default to 0).

@@ -55,7 +55,9 @@ def _sim(config: DeployConfig, cell: Cell | None, seed: int | None
     clock = SimClock()
     return SimulatedRobot(start, faults=spec.faults(),
                           seed=spec.seed if seed is None else seed,
-                          speed_mps=spec.speed_mps, clock=clock), clock
+                          speed_mps=spec.speed_mps, clock=clock, stairs=spec.stairs,
+                          lift=spec.lift, stairs_s=spec.stairs_s, lift_s=spec.lift_s,
+                          lift_wait_s=spec.lift_wait_s), clock
 
 
 @ROBOTS.register("spot", summary="Boston Dynamics Spot through bosdyn-client (robot.spot; "
@@ -90,18 +92,20 @@ def run_deployment(
     method: str | None = None,
     sensor: str | None = None,
     seed: int | None = None,
+    floor: int | None = None,
 ) -> DeployResult:
     """Deploy ``kind`` (or the given ``robot``) to the room ``command`` names.
 
     ``cell`` and ``facing`` override the config's calibration stance (``cell`` must be a
-    free cell), ``seed`` the simulated robot's. Everything is checked before the robot is
-    touched.
+    free cell), ``floor`` its ``calibration.floor`` (a building's), ``seed`` the
+    simulated robot's. Everything is checked before the robot is touched.
     """
     resolve_goal(config.map, command)
+    floor = config.check_floor(floor)
     if cell is not None:
-        start: Cell | None = config.check_cell(cell, "start cell")
+        start: Cell | None = config.check_cell(cell, "start cell", floor)
     elif config.cell is not None:
-        start = config.check_cell(config.cell, "calibration cell")
+        start = config.check_cell(config.cell, "calibration cell", floor)
     elif config.saved is None:
         raise ConfigError(f"{config.source}: give calibration.cell or --start")
     else:
@@ -136,6 +140,6 @@ def run_deployment(
             return deploy(robot, config.map, command, frame=config.frame,
                           calibration=calibration, method=spec, reasoner=reasoner,
                           sensor=sensor or policy.sensor, view=policy.view,
-                          limits=config.limits, log=log, clock=clock)
+                          limits=config.limits, log=log, clock=clock, floor=floor)
     finally:
         log.close()

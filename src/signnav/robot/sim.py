@@ -7,6 +7,15 @@ the start. ``go_to`` drives until the *odometry* reads the goal (give or take
 does. A move may fail (the robot stays), stop part way, or time out (it covers
 ``speed_mps * timeout``); ``fault_after`` raises a :class:`RobotError` on that move,
 as a lost motor power would. Time is simulated (:class:`SimClock`): nothing sleeps.
+
+In a building of levels it takes stairs and lifts (:class:`~signnav.robot.base.LinkRider`;
+``stairs`` and ``lift`` say which it can): stairs take ``stairs_s`` seconds a floor; a
+lift first has to come, after a wait drawn from an exponential distribution of mean
+``lift_wait_s`` (a busy lift is slow to come), then takes ``lift_s`` seconds a floor. A
+ride that would take longer than its timeout does not happen: the robot waited the
+timeout out and is still on its floor. A ride ends at the pose the loop asked for (the
+link's cell on the new floor), odometry and true pose moved alike (a lift carries the
+robot; it does not walk).
 """
 
 from __future__ import annotations
@@ -21,6 +30,7 @@ from signnav.errors import ConfigError, RobotError
 from signnav.robot.base import MoveResult
 from signnav.robot.frame import Pose2D, wrap_angle
 from signnav.world.files import check_number
+from signnav.world.levels import LinkKind
 
 __all__ = ["SimClock", "SimFaults", "SimulatedRobot"]
 
@@ -77,9 +87,22 @@ class SimulatedRobot:
 
     def __init__(self, start: Pose2D, *, faults: SimFaults | None = None, seed: int = 0,
                  speed_mps: float = 0.5, turn_rate: float = 1.0,
-                 clock: SimClock | None = None) -> None:
+                 clock: SimClock | None = None, stairs: bool = True, lift: bool = True,
+                 stairs_s: float = 15.0, lift_s: float = 4.0, lift_wait_s: float = 20.0
+                 ) -> None:
         check_number(speed_mps, "sim speed_mps", low=0.0, low_open=True)
         check_number(turn_rate, "sim turn_rate", low=0.0, low_open=True)
+        check_number(stairs_s, "sim stairs_s (seconds a floor)", low=0.0, low_open=True)
+        check_number(lift_s, "sim lift_s (seconds a floor)", low=0.0, low_open=True)
+        check_number(lift_wait_s, "sim lift_wait_s (mean seconds a lift takes to come)",
+                     low=0.0)
+        self.takes: dict[str, bool] = {"stairs": bool(stairs), "lift": bool(lift)}
+        self.stairs_s = stairs_s
+        self.lift_s = lift_s
+        self.lift_wait_s = lift_wait_s
+        #: The floor it is on: ``None`` until a ride sets it.
+        self.floor: int | None = None
+        self.rides = 0
         if not start.is_finite():
             raise ConfigError(f"the simulated robot's start pose must be finite (got "
                               f"{start.to_list()})")
@@ -113,13 +136,10 @@ class SimulatedRobot:
         if not pose.is_finite() or not timeout > 0:  # a real base refuses such a goal
             raise RobotError(f"sim: refused a goal that is not finite ({pose.to_list()}, "
                              f"timeout {timeout!r})")
-        self.moves += 1
+        failed = self._begin("move failed")
+        if failed is not None:
+            return failed
         f = self.faults
-        if f.fault_after is not None and self.moves >= f.fault_after:
-            raise RobotError(f"simulated fault on move {self.moves}: motor power lost")
-        if f.fail and self.rng.random() < f.fail:
-            self.clock.advance(1.0)
-            return MoveResult(False, "move failed: the robot did not move")
         start = self.odom
         dist = start.distance(pose)
         turn = abs(wrap_angle(pose.yaw - start.yaw))
@@ -139,6 +159,57 @@ class SimulatedRobot:
         self._move_to(target)
         self.clock.advance(duration * fraction)
         return MoveResult(fraction >= 1.0, detail)
+
+    def _begin(self, failure: str) -> MoveResult | None:
+        """Count a move (or ride) and draw its faults: a lost motor power raises, a
+        failed move is its result (the robot stays); ``None`` when it goes ahead."""
+        self.moves += 1
+        f = self.faults
+        if f.fault_after is not None and self.moves >= f.fault_after:
+            raise RobotError(f"simulated fault on move {self.moves}: motor power lost")
+        if f.fail and self.rng.random() < f.fail:
+            self.clock.advance(1.0)
+            return MoveResult(False, f"{failure}: the robot did not move")
+        return None
+
+    def can_ride(self, kind: LinkKind) -> bool:
+        return self.takes.get(kind, False)
+
+    def ride(self, kind: LinkKind, from_floor: int, to_floor: int, arrive: Pose2D,
+             timeout: float) -> MoveResult:
+        if not arrive.is_finite() or not timeout > 0:
+            raise RobotError(f"sim: refused a ride to a pose that is not finite "
+                             f"({arrive.to_list()}, timeout {timeout!r})")
+        if not self.can_ride(kind):
+            raise RobotError(f"sim: this robot cannot take the {kind}")
+        failed = self._begin(f"the {kind} ride failed")
+        if failed is not None:
+            return failed
+        floors = abs(to_floor - from_floor)
+        if kind == "lift":
+            wait = float(self.rng.exponential(self.lift_wait_s)) if self.lift_wait_s else 0.0
+            duration = wait + floors * self.lift_s
+            if duration > timeout:
+                self.clock.advance(timeout)
+                if wait > timeout:
+                    return MoveResult(False, f"the lift did not come within {timeout:g} s")
+                return MoveResult(False, f"the lift came after {wait:.0f} s, too late to "
+                                         f"ride {floors} floor(s) within {timeout:g} s")
+            detail = f"waited {wait:.0f} s for the lift"
+        else:
+            duration = floors * self.stairs_s
+            if duration > timeout:
+                self.clock.advance(timeout)
+                return MoveResult(False, f"the stairs take {duration:.0f} s, more than "
+                                         f"{timeout:g} s")
+            detail = ""
+        step = self.odom.inverse() * arrive  # carried, not walked: no drift
+        self.true_pose = self.true_pose * step
+        self.odom = arrive
+        self.floor = to_floor
+        self.rides += 1
+        self.clock.advance(duration)
+        return MoveResult(True, detail)
 
     def _move_to(self, odom_goal: Pose2D) -> None:
         """Odometry now reads ``odom_goal``; the true pose moved by the same body-frame

@@ -6,8 +6,9 @@ quantisation and a long episode takes seconds; :meth:`EpisodeCapture.select` bou
 frame count. Each frame says what the step's question got (a failed answer and a
 fallback step in red), draws the belief as a probability over cells on one log scale
 for the whole animation with its colour bar, and carries the legend; a frame is as wide
-as its panels. GIFs need only Pillow; MP4s need ``imageio`` and ``imageio-ffmpeg`` (the
-``pictures`` extra).
+as its panels. In a building of levels a frame shows the agent's level, its floor first
+in the caption ("FLOOR 2: ..."). GIFs need only Pillow; MP4s need ``imageio`` and
+``imageio-ffmpeg`` (the ``pictures`` extra).
 """
 
 from __future__ import annotations
@@ -160,7 +161,9 @@ def compose_frame(frame: Frame, *, total: int, title: str, scale: int, side_by_s
     image = Image.fromarray(canvas, mode="L")
     draw = ImageDraw.Draw(image)
     draw.fontmode = "1"  # no anti-aliasing: the text stays in palette colours
-    head = f"{title}  step {frame.step}/{total}, {count(frame.questions, 'question')}"
+    # In a building the floor comes first: a narrow frame cuts the line's end.
+    head = ((f"{frame.where.upper()}: " if frame.where else "")
+            + f"{title}  step {frame.step}/{total}, {count(frame.questions, 'question')}")
     draw.text((3, 1), _wrap(head, width - 6, font, 1)[0], fill=TEXT, font=font)
     note = frame.note or ("last answer: " + frame.answer if frame.answer else "")
     colour = ROOM if frame.failure or frame.fallback else CAPTION if frame.note else NOTE

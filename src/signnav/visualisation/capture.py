@@ -12,6 +12,12 @@ question steps (evenly thinned past ``max_frames``), the first and the last.
 
 Step ``n`` (1-based) is the state after the agent's ``n``-th decision: what it knew and
 believed when it made it, and the path including that move.
+
+In a building of levels the policy's memory is that of the agent's level (see
+:class:`~signnav.policies.floors.LevelByLevel`): the capture keeps the seen grids and
+labels of each level apart, and each frame is of the level the agent decided on, with
+its floor number (``Frame.floor``) and the path of its visit to that level (given the
+level of each cell of the path, :meth:`EpisodeCapture.frames`).
 """
 
 from __future__ import annotations
@@ -65,6 +71,8 @@ class Frame:
         moved: How much of the belief this step's answer moved (total variation between
             the normalised beliefs before and after, in [0, 1]), or ``None`` when no
             question was asked or the method keeps no belief grid.
+        level: The level (index) the agent decided on; 0 on a single floor.
+        floor: That level's floor number in a building of levels, else ``None``.
     """
 
     step: int
@@ -81,10 +89,17 @@ class Frame:
     failure: str = ""
     fallback: bool = False
     moved: float | None = None
+    level: int = 0
+    floor: int | None = None
 
     @property
     def position(self) -> Cell:
         return self.path[-1]
+
+    @property
+    def where(self) -> str:
+        """``"floor 2"`` in a building of levels, else ``""``."""
+        return f"floor {self.floor}" if self.floor is not None else ""
 
     @property
     def note(self) -> str:
@@ -109,6 +124,8 @@ class _Step:
     failure: str
     fallback: bool
     moved: float | None
+    level: int = 0
+    floor: int | None = None
 
 
 class EpisodeCapture:
@@ -126,9 +143,10 @@ class EpisodeCapture:
         self.keep = frozenset(keep)
         self.stride = 1
         self._steps: list[_Step] = []
-        self._labels: list[tuple[Cell, Label]] = []
-        self._occ: NDArray[np.int8] | None = None
-        self._kinds: NDArray[np.int8] | None = None
+        # A level's seen grids and labels (one level, 0, on a single floor).
+        self._labels: dict[int, list[tuple[Cell, Label]]] = {}
+        self._occ: dict[int, NDArray[np.int8]] = {}
+        self._kinds: dict[int, NDArray[np.int8]] = {}
         self._strided: dict[int, NDArray[np.float32]] = {}
         self._asked: dict[int, NDArray[np.float32]] = {}
         self._kept: dict[int, NDArray[np.float32]] = {}
@@ -149,16 +167,21 @@ class EpisodeCapture:
             raise ConfigError(f"{type(policy).__name__} keeps no seen grid to draw; "
                               "choose a method that explores (not oracle)")
         n = len(self._steps) + 1
-        if self._occ is None or self._kinds is None:
-            self._occ = np.full(memory.shape, Seen.UNKNOWN, dtype=np.int8)
-            self._kinds = np.full(memory.shape, Seen.UNKNOWN, dtype=np.int8)
-        changed = np.flatnonzero((memory.occupancy != self._occ) | (memory.kinds != self._kinds))
+        level = int(getattr(policy, "level", 0))
+        floor = getattr(policy, "floor", None)
+        floor = int(floor) if isinstance(floor, int) else None
+        if level not in self._occ:
+            self._occ[level] = np.full(memory.shape, Seen.UNKNOWN, dtype=np.int8)
+            self._kinds[level] = np.full(memory.shape, Seen.UNKNOWN, dtype=np.int8)
+            self._labels[level] = []
+        occ, kinds, labels = self._occ[level], self._kinds[level], self._labels[level]
+        changed = np.flatnonzero((memory.occupancy != occ) | (memory.kinds != kinds))
         occ_new = memory.occupancy.ravel()[changed].copy()
         kinds_new = memory.kinds.ravel()[changed].copy()
-        self._occ.ravel()[changed] = occ_new
-        self._kinds.ravel()[changed] = kinds_new
-        if len(memory.labels) > len(self._labels):
-            self._labels.extend(list(memory.labels.items())[len(self._labels):])
+        occ.ravel()[changed] = occ_new
+        kinds.ravel()[changed] = kinds_new
+        if len(memory.labels) > len(labels):
+            labels.extend(list(memory.labels.items())[len(labels):])
         stats = policy.stats
         calls = stats.llm_calls
         asked, self._calls = calls > self._calls, calls
@@ -168,14 +191,16 @@ class EpisodeCapture:
         grid = None if view is None or view.grid is None else \
             np.asarray(view.grid, dtype=np.float32)
         moved = None
-        if asked and grid is not None and self._last is not None and self._last[0] == n - 1:
+        if asked and grid is not None and self._last is not None and self._last[0] == n - 1 \
+                and self._steps[-1].level == level:
             moved = belief_change(self._last[1], grid)
         self._steps.append(_Step(
-            changed=changed, occupancy=occ_new, kinds=kinds_new, labels=len(self._labels),
+            changed=changed, occupancy=occ_new, kinds=kinds_new, labels=len(labels),
             kind=view.kind if view is not None else "none",
             subgoal=view.subgoal if view is not None else None,
             answer=view.answer if view is not None else "", asked=asked, questions=calls,
-            failure=stats.last_failure if failed else "", fallback=fallback, moved=moved))
+            failure=stats.last_failure if failed else "", fallback=fallback, moved=moved,
+            level=level, floor=floor))
         if grid is None:
             return
         self.has_belief = True
@@ -223,8 +248,13 @@ class EpisodeCapture:
         chosen |= set(_thin(rest, max_frames - len(chosen)))
         return sorted(chosen)
 
-    def frames(self, path: Sequence[Cell], steps: Iterable[int]) -> list[Frame]:
-        """Full frames of ``steps`` (each must be available); ``path`` is the episode's."""
+    def frames(self, path: Sequence[Cell], steps: Iterable[int],
+               levels: Sequence[int] | None = None) -> list[Frame]:
+        """Full frames of ``steps`` (each must be available); ``path`` is the episode's
+        and ``levels`` (in a building of levels) the level of each of its cells: a
+        frame's path is then that of the agent's visit to the frame's level."""
+        if levels is not None and len(levels) != len(path):
+            raise ValueError(f"levels has {len(levels)} entries for a path of {len(path)} cells")
         wanted = sorted(set(steps))
         grids = self._grids()
         total = len(self._steps)
@@ -235,25 +265,41 @@ class EpisodeCapture:
                 raise ConfigError(f"step {n} was not kept; ask for it before the episode runs")
         if not wanted:
             return []
-        shape = self._occ.shape if self._occ is not None else (1, 1)
-        occ = np.full(shape, Seen.UNKNOWN, dtype=np.int8)
-        kinds = np.full(shape, Seen.UNKNOWN, dtype=np.int8)
+        shape = next(iter(self._occ.values())).shape if self._occ else (1, 1)
+        occ = {lv: np.full(shape, Seen.UNKNOWN, dtype=np.int8) for lv in self._occ}
+        kinds = {lv: np.full(shape, Seen.UNKNOWN, dtype=np.int8) for lv in self._occ}
         out: list[Frame] = []
         done = 0
         for n in wanted:
             for s in self._steps[done:n]:
-                occ.ravel()[s.changed] = s.occupancy
-                kinds.ravel()[s.changed] = s.kinds
+                occ[s.level].ravel()[s.changed] = s.occupancy
+                kinds[s.level].ravel()[s.changed] = s.kinds
             done = n
             s = self._steps[n - 1]
             out.append(Frame(
-                step=n, occupancy=occ.copy(), kinds=kinds.copy(),
-                labels=dict(self._labels[:s.labels]),
-                path=list(path[:min(n, len(path) - 1) + 1]), kind=s.kind,
+                step=n, occupancy=occ[s.level].copy(), kinds=kinds[s.level].copy(),
+                labels=dict(self._labels[s.level][:s.labels]),
+                path=_visit(path, levels, min(n, len(path) - 1), s.level), kind=s.kind,
                 grid=grids.get(n), subgoal=s.subgoal, answer=s.answer, asked=s.asked,
                 questions=s.questions, failure=s.failure, fallback=s.fallback,
-                moved=s.moved))
+                moved=s.moved, level=s.level, floor=s.floor))
         return out
+
+
+def _visit(path: Sequence[Cell], levels: Sequence[int] | None, end: int,
+           level: int) -> list[Cell]:
+    """``path[:end + 1]``, or (given each cell's level) the cells of the agent's last visit
+    to ``level`` up to ``end``: from where it arrived to where it stood at ``end`` (or
+    rode away)."""
+    if levels is None:
+        return list(path[:end + 1])
+    stop = end
+    while stop > 0 and levels[stop] != level:
+        stop -= 1
+    first = stop
+    while first > 0 and levels[first - 1] == level:
+        first -= 1
+    return list(path[first:stop + 1])
 
 
 def step_note(*, asked: bool, answer: str, failure: str = "", fallback: bool = False,

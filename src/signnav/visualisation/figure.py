@@ -87,7 +87,8 @@ def frames_figure(frames: Sequence[Frame], *, title: str = "", goal: str | None 
         panel_w, panel_h = panel_w * _PANEL_MAX_H / panel_h, _PANEL_MAX_H
     cell_pt = 72.0 * panel_w / (c1 - c0)
     font = id_font(cell_pt)
-    signs = sign_key(max(frames, key=lambda f: f.step).labels)
+    signs_of = _sign_keys(frames)
+    signs = [s for lv in sorted(signs_of) for s in signs_of[lv]]
     key = key_text(signs, width=int(14 * panel_w * n))
     key_h = 0.14 * (key.count("\n") + 1) + 0.05 if signs else 0.0
     heights = [panel_h] + ([panel_h] if belief else []) + ([key_h] if signs else [])
@@ -106,7 +107,8 @@ def frames_figure(frames: Sequence[Frame], *, title: str = "", goal: str | None 
         for j, frame in enumerate(frames):
             ax = fig.add_subplot(grid[0, j])
             drawn = _seen_panel(ax, frame, window=window, font=font, cell_pt=cell_pt,
-                                panel_w=panel_w, goal=goal, signs=signs)
+                                panel_w=panel_w, goal=goal,
+                                signs=signs_of.get(frame.level, []))
             ids = drawn  # the legend counts the last panel's (it has seen the most)
             if j == 0:
                 ax.set_ylabel("what it had seen", fontsize=9)
@@ -141,6 +143,23 @@ def frames_figure(frames: Sequence[Frame], *, title: str = "", goal: str | None 
         plt.close(fig)
         raise
     return fig
+
+
+def _sign_keys(frames: Sequence[Frame]) -> dict[int, list[tuple[int, tuple[int, int], str]]]:
+    """The numbered signs of each level the frames show (those its last frame there had
+    seen), numbered on from level to level; in a building each text says its floor."""
+    last: dict[int, Frame] = {}
+    for f in frames:
+        if f.level not in last or f.step > last[f.level].step:
+            last[f.level] = f
+    out: dict[int, list[tuple[int, tuple[int, int], str]]] = {}
+    n = 0
+    for lv in sorted(last):
+        f = last[lv]
+        out[lv] = [(n + i, cell, f"({f.where}) {text}" if f.where else text)
+                   for i, cell, text in sign_key(f.labels)]
+        n += len(out[lv])
+    return out
 
 
 def crop_window(frames: Sequence[Frame], margin: int = 6) -> tuple[int, int, int, int]:
@@ -184,7 +203,8 @@ def _seen_panel(ax: Axes, frame: Frame, *, window: tuple[int, int, int, int], fo
     draw_marks(ax, path=frame.path, agent=frame.position, subgoal=frame.subgoal,
                cell_pt=cell_pt)
     _frame_axes(ax, window)
-    ax.set_title(f"Step {frame.step}" + (" (asked)" if frame.asked else ""), fontsize=10)
+    ax.set_title(f"Step {frame.step}" + (f", {frame.where}" if frame.where else "")
+                 + (" (asked)" if frame.asked else ""), fontsize=10)
     lines = _caption(frame, panel_w)
     if lines:
         ax.set_xlabel("\n".join(lines), fontsize=7, parse_math=False,

@@ -196,7 +196,8 @@ def replay_episode(bench: BenchFolder, record: EpisodeRecord, *, label: str = ""
                       note=note + "; no steps to show")
     with tempfile.TemporaryDirectory() as tmp:
         out = Path(tmp) / "replay.gif"
-        render_animation(capture.frames(again.path, capture.select(max_frames)), out,
+        render_animation(capture.frames(again.path, capture.select(max_frames),
+                                        again.extra.get("levels") or None), out,
                          total=capture.steps, target_px=target_px,
                          title=f"{record.method} #{record.episode}")
         gif = out.read_bytes()

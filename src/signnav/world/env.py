@@ -69,7 +69,7 @@ from signnav.world.levels import LevelAction, MultiLevelMap, as_levels, is_level
 from signnav.world.observation import GridSensor, SensorSpec, check_view, fit_view
 
 __all__ = ["DEFAULT_HORIZON", "DEFAULT_VIEW", "InvalidActionError", "NavEnv", "Observation",
-           "ResetNeededError", "resolve_goal"]
+           "ResetNeededError", "link_items", "links_in_view", "resolve_goal"]
 
 DEFAULT_VIEW = 3
 DEFAULT_HORIZON = 500
@@ -200,16 +200,7 @@ class NavEnv(gym.Env[Observation, np.int64]):
         return self.sensors[self.level]
 
     def _links_of_levels(self) -> list[dict[Cell, dict[str, Any]]]:
-        """Per level, the observation item of each link cell on it."""
-        out: list[dict[Cell, dict[str, Any]]] = [{} for _ in self.building.levels]
-        n = len(self.building.levels)
-        for link in self.building.links:
-            served = np.zeros(n, dtype=np.int8)
-            served[list(link.levels)] = 1
-            for lv, cell in link.cells:
-                out[lv][cell] = {"cell": np.array(cell, dtype=np.int64), "kind": link.kind,
-                                 "levels": served}
-        return out
+        return link_items(self.building)
 
     def _make_space(self) -> spaces.Dict:
         k = self.view
@@ -387,21 +378,7 @@ class NavEnv(gym.Env[Observation, np.int64]):
         return obs
 
     def _links_in_view(self, obs: Observation) -> tuple[dict[str, Any], ...]:
-        """The link cells of the agent's level that the window shows."""
-        items = self._link_items[self.level]
-        if not items:
-            return ()
-        h = self.view // 2
-        r, c = self.position
-        seen = obs["occupancy"]
-        out = []
-        for (lr, lc), item in items.items():
-            wr, wc = lr - r + h, lc - c + h
-            if 0 <= wr < self.view and 0 <= wc < self.view and seen[wr, wc] >= 0:
-                # A fresh item each step: an observation shares nothing with another.
-                out.append({"cell": item["cell"].copy(), "kind": item["kind"],
-                            "levels": item["levels"].copy()})
-        return tuple(out)
+        return links_in_view(self._link_items[self.level], self.position, obs["occupancy"])
 
     def _info(self) -> dict[str, Any]:
         info = {"position": self.position, "steps": self.steps, "goal": self.goal,
@@ -440,6 +417,39 @@ def _misread(item: dict[str, Any], rate: float, rng: np.random.Generator) -> dic
     sure = (1.0 - rate) ** (len(item["room"]) + len(item["sign"]))
     return {**item, "room": room, "sign": sign,
             "confidence": float(min(max(sure, 1e-3), 1.0 - 1e-3))}
+
+
+def link_items(building: MultiLevelMap) -> list[dict[Cell, dict[str, Any]]]:
+    """Per level, the observation item (``{"cell", "kind", "levels"}``) of each link cell
+    on it."""
+    out: list[dict[Cell, dict[str, Any]]] = [{} for _ in building.levels]
+    n = len(building.levels)
+    for link in building.links:
+        served = np.zeros(n, dtype=np.int8)
+        served[list(link.levels)] = 1
+        for lv, cell in link.cells:
+            out[lv][cell] = {"cell": np.array(cell, dtype=np.int64), "kind": link.kind,
+                             "levels": served}
+    return out
+
+
+def links_in_view(items: dict[Cell, dict[str, Any]], position: Cell,
+                  occupancy: NDArray[np.int8]) -> tuple[dict[str, Any], ...]:
+    """The link cells of one level (:func:`link_items`) that the window ``occupancy``
+    centred on ``position`` shows (each a fresh copy: an observation shares nothing with
+    another)."""
+    if not items:
+        return ()
+    k = occupancy.shape[0]
+    h = k // 2
+    r, c = position
+    out = []
+    for (lr, lc), item in items.items():
+        wr, wc = lr - r + h, lc - c + h
+        if 0 <= wr < k and 0 <= wc < k and occupancy[wr, wc] >= 0:
+            out.append({"cell": item["cell"].copy(), "kind": item["kind"],
+                        "levels": item["levels"].copy()})
+    return tuple(out)
 
 
 def resolve_goal(grid_map: GridMap | MultiLevelMap, command: str) -> str:
