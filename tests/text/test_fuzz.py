@@ -26,7 +26,7 @@ def test_sign_and_room_grammar(text: str, goal: str) -> None:
     clauses = parse_sign(text)
     room = parse_room(goal)
     for clause in clauses:
-        assert clause.rooms
+        assert clause.rooms or clause.floors  # a clause names rooms or floors
         clause.names(room)
         for spec in clause.rooms:
             assert isinstance(spec.text, str)

@@ -79,3 +79,35 @@ def test_bench_records_the_text_noise_and_a_folder_keeps_one(
     assert main(["run", "--env", "small-h-shape", "--episode", "0", "--text-noise",
                  "ocr:rate=2"]) == 2
     assert "rate must be in [0, 1]" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Rooms 1-5, l2 up", "Rooms 1-5, 12 up"),  # a first l before a digit is a 1
+    ("Rooms 7-l0, 13", "Rooms 7-10, 13"),
+    ("Rooms 13, 14 d0wn", "Rooms 13, 14 down"),
+    ("Rooms 6-11 0wn", "Rooms 6-11 own"),  # a short lower-case word
+    ("2nd floor, 1st floor", "2nd floor, 1st floor"),  # ordinals are left as they are
+    ("B2-14, E1-203, 1D-103.C, 600A, 2F", "B2-14, E1-203, 1D-103.C, 600A, 2F"),  # real ids
+])
+def test_ocr_folding_puts_confused_characters_back(text: str, want: str) -> None:
+    from signnav.text.rooms import fold_ocr
+
+    assert fold_ocr(text) == want
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    ("Rooms 9, 10 let.", "left"), ("Rooms 13, 14 dow.", "down"), ("Rooms 13, 14 0wn", "down"),
+    ("Rooms 1-5, l2 upp", "up"),
+])
+def test_a_direction_word_misread_by_a_letter_still_gives_its_way(text: str, want: str) -> None:
+    from signnav.text.signs import read_sign
+
+    clauses = read_sign(text)
+    assert [w.heading for c in clauses for w in c.ways] == [want]
+
+
+def test_a_short_word_two_direction_words_could_be_gives_no_way() -> None:
+    from signnav.text.signs import read_sign
+
+    # "est" is east or west with a letter dropped: no direction, no evidence
+    assert not [w for c in read_sign("Rooms 9, 10 est") for w in c.ways]

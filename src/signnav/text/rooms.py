@@ -79,6 +79,7 @@ _AS_DIGIT = str.maketrans({"O": "0", "o": "0", "I": "1", "l": "1", "|": "1", "S"
 _AS_LETTER = str.maketrans({"0": "o", "1": "l", "5": "s", "8": "b", "2": "z", "6": "g"})
 _RUN = re.compile(r"[0-9A-Za-z|]+")
 _DIGITISH = frozenset("0123456789")
+_ORDINAL = re.compile(r"^\d+(?:st|nd|rd|th)$")
 
 
 def _fold_run(run: str) -> str:
@@ -94,7 +95,15 @@ def _fold_run(run: str) -> str:
             last = i == len(run) - 1 and i > 0 and run[i - 1] in _DIGITISH and ch in "ol|"
             if ch in "OoIl|SBZG" and (between or last):
                 out[i] = ch.translate(_AS_DIGIT)
-    elif letters >= 3 and digits:
+    if digits and run[0] in "ol|" and len(run) > 1 and run[1] in _DIGITISH:
+        # and a first one before a digit ("l2" is 12, "7-l0" is 7-10)
+        out[0] = run[0].translate(_AS_DIGIT)
+    elif digits >= 2:
+        pass
+    elif digits and (letters >= 3 or (letters >= 2 and run.lower() == run
+                                      and not _ORDINAL.match(run))):
+        # (a word of lower-case letters may be short, "d0n", "0wn": an id's letters are
+        # upper case, and "2nd" is an ordinal)
         for i, ch in enumerate(run):
             before = run[i - 1].isalpha() if i > 0 else False
             after = run[i + 1].isalpha() if i + 1 < len(run) else False

@@ -533,19 +533,38 @@ _KNOWN = {_single(w): h for w, h in _WORD_DIRS.items() if " " not in w and len(w
 _RUN_INTO = ("to", "the", "tothe", "on", "onthe", "onyour", "your", "turn", "go", "keep")
 
 
+def _dropped_short() -> dict[str, Heading]:
+    """Four-letter direction words with one letter dropped ("dow", "lft"), where only
+    one direction word could have been misread so ("est" is east or west: neither)."""
+    out: dict[str, set[Heading]] = {}
+    for known, heading in _KNOWN.items():
+        if len(known) == 4:
+            for i in range(4):
+                out.setdefault(known[:i] + known[i + 1:], set()).add(heading)
+    return {w: next(iter(h)) for w, h in out.items() if len(h) == 1 and w not in _KNOWN}
+
+
+_DROPPED_SHORT = _dropped_short()
+
+
 def _misread_direction(word: str) -> Heading | None:
     """The direction word OCR misread as ``word`` (a name otherwise), or ``None``: a
-    letter dropped from one of five or more letters, a letter doubled, c for e, or
+    letter dropped from one of five or more letters, or from one of four that no other
+    direction word gives so ("dow", "lft"; not "est"), a letter doubled, c for e, or
     joining words run into it ("totheleft")."""
     for w in {_single(word), _single(word.replace("c", "e"))}:
         if w in _KNOWN:
             return _KNOWN[w]
+        if w != word and w in _WORD_DIRS and " " not in w:  # a short one doubled: "upp"
+            return _WORD_DIRS[w]
         for known, heading in _KNOWN.items():
             if len(known) >= 5 and len(w) == len(known) - 1 and any(
                     known[:i] + known[i + 1:] == w for i in range(len(known))):
                 return heading
             if w.endswith(known) and w[:-len(known)] in _RUN_INTO:
                 return heading
+        if w in _DROPPED_SHORT:
+            return _DROPPED_SHORT[w]
     return None
 
 
