@@ -87,6 +87,10 @@ class LevelMemory:
                 seen[cell] = SeenLink(kind=item["kind"], levels=served)
                 self.links_version += 1
 
+    def labels_version(self) -> int:
+        """Grows whenever a label is first seen on any level."""
+        return sum(m.labels_version for m in self.memories if m is not None)
+
     def links_toward(self, level: int, target: int) -> dict[Cell, SeenLink]:
         """The link cells seen on ``level`` that go toward ``target``: those serving it
         first, else those serving some level on the way."""

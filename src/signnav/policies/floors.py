@@ -22,7 +22,11 @@ The choosers:
 
 Heading for another level with no stairs or lift in sight, the agent follows a sign read
 on this level that points to them, else takes the frontier near and near the middle of
-the floor.
+the floor. A chooser that can say where on its floor the goal probably is
+(:class:`PlacesGoal`: signnav's, from the numbering of the floors seen, as floors share a
+plan) moves that aim to the goal's place, picks among the stairs and lifts in sight the
+one that gets nearest it, and hands the place to the method of the goal's floor as a
+hint (:class:`TakesHints`: signnav's method weighs it into its belief).
 """
 
 from __future__ import annotations
@@ -35,7 +39,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from signnav.agent.levels import LevelMemory
-from signnav.agent.memory import AgentMemory, goal_cells
+from signnav.agent.memory import AgentMemory, SeenAs, goal_cells
 from signnav.errors import ConfigError
 from signnav.planning.bfs import bfs_distances, nearest_path
 from signnav.planning.frontier import frontier_cells
@@ -64,8 +68,8 @@ from signnav.world.levels import LevelAction, Move, MultiLevelMap
 if TYPE_CHECKING:
     from signnav.reasoning.base import Reasoner
 
-__all__ = ["ExploreLevels", "LevelByLevel", "LevelChooser", "ReadsFloors", "knows_levels",
-           "level_by_level", "nearest_open"]
+__all__ = ["ExploreLevels", "LevelByLevel", "LevelChooser", "PlacesGoal", "ReadsFloors",
+           "TakesHints", "knows_levels", "level_by_level", "nearest_open"]
 
 
 def knows_levels(policy: object) -> bool:
@@ -85,6 +89,23 @@ class LevelChooser(Protocol):
     def choose(self, memory: LevelMemory, goal: str) -> int:
         """The level to search now (the agent's own when it should stay)."""
         ...
+
+
+@runtime_checkable
+class PlacesGoal(Protocol):
+    """A chooser that also says where on a level the goal probably is (from what was
+    seen on the other floors): cells, each with a spread in cells."""
+
+    def places(self, memory: LevelMemory, goal: str, level: int, radius: float
+               ) -> list[tuple[Cell, float]]: ...
+
+
+@runtime_checkable
+class TakesHints(Protocol):
+    """A single-floor method that can weigh where the goal probably is on its floor, as
+    known from elsewhere (the other floors of a building)."""
+
+    def hint(self, places: list[tuple[Cell, float]]) -> None: ...
 
 
 @runtime_checkable
@@ -138,6 +159,7 @@ class LevelByLevel:
         self._methods: dict[int, Policy] = {}
         self._path: list[Cell] = []
         self._aim: int | None = None  # the level the agent is heading for
+        self._looked: dict[int, set[Cell]] = {}  # goal places looked at, a level
         self.rides = 0
         self.stats = PolicyStats()
         self._signs: dict[tuple[str, Direction | None], tuple[SignClause, ...]] = {}
@@ -185,6 +207,7 @@ class LevelByLevel:
         self._methods = {}
         self._path = []
         self._aim = None
+        self._looked = {}
         self.rides = 0
         self.chooser.reset(task)
         self.stats = PolicyStats()
@@ -217,6 +240,8 @@ class LevelByLevel:
         target = self.chooser.choose(self.levels, self.task.goal)
         acted = False
         while target == level:
+            if isinstance(method, TakesHints):
+                method.hint(self._places(level))
             action = method.act(obs)
             acted = True
             if action is not None:
@@ -231,6 +256,13 @@ class LevelByLevel:
         if not acted:
             memory.update(obs)
         return self._toward_level(memory, level, target)
+
+    def _places(self, level: int) -> list[tuple[Cell, float]]:
+        """Where the chooser puts the goal on ``level`` (none when it does not say)."""
+        if not isinstance(self.chooser, PlacesGoal) or self.task is None:
+            return []
+        return self.chooser.places(self.levels, self.task.goal, level,
+                                   float(max(2, self.task.view // 2)))
 
     def _link_ways(self, memory: AgentMemory, level: int, target: int
                    ) -> list[tuple[Cell, Direction]]:
@@ -277,7 +309,7 @@ class LevelByLevel:
             return first_action(self._path)
         known = passable_known(memory.occupancy)
         if links:
-            found = nearest_path(known, here, CellSet(memory.shape, list(links)))
+            found = self._to_link(known, here, links, target)
             if found is not None and len(found) >= 2:
                 self._path = found
                 return first_action(found)
@@ -288,12 +320,51 @@ class LevelByLevel:
         ahead = _ahead_of(frontiers, self._link_ways(memory, level, target))
         found = nearest_path(known, here, ahead) if ahead is not None else None
         if found is None and frontiers.any():
-            found = _toward_core(np.asarray(known), here, frontiers)
+            # Where the goal is on its floor, when the chooser can say (signnav reads it
+            # from the numbering here, floors sharing a plan): stairs or a lift near
+            # there saves the walk upstairs; else the middle of the floor.
+            places = self._places(target)
+            found = _toward_core(np.asarray(known), here, frontiers,
+                                 centre=self._unvisited(level, places[0][0])
+                                 if places else None)
         if found is None or len(found) < 2:
             self.levels.exhausted[target] = True  # no way there from here is known
             return None
         self._path = found
         return first_action(found)
+
+    def _unvisited(self, level: int, place: Cell) -> Cell | None:
+        """``place``, until the agent has come within a window's width of it on
+        ``level`` (then ``None``: it looked there, and looks near the middle next)."""
+        assert self.task is not None
+        memory = self.levels.memories[level]
+        looked = self._looked.setdefault(level, set())
+        if memory is not None and place not in looked:
+            here = memory.position
+            if abs(here[0] - place[0]) + abs(here[1] - place[1]) <= self.task.view:
+                looked.add(place)
+        return None if place in looked else place
+
+    def _to_link(self, known: SeenAs, here: Cell, links: Mapping[Cell, object],
+                 target: int) -> list[Cell] | None:
+        """The path to the seen link toward ``target`` to take: the nearest, or, when the
+        chooser puts the goal somewhere on ``target`` (the floors sharing a plan), the
+        one nearest the goal there counting the walk to it (arriving by a link far from
+        the goal costs that walk again upstairs)."""
+        shape = known.grid.shape
+        places = self._places(target) if len(links) > 1 else []
+        if not places:
+            return nearest_path(known, here, CellSet(shape, list(links)))
+        (gr, gc), _ = places[0]
+        best: tuple[float, list[Cell]] | None = None
+        for cell in links:
+            path = nearest_path(known, here, CellSet(shape, [cell]))
+            if path is None:
+                continue
+            cost = len(path) + abs(cell[0] - gr) + abs(cell[1] - gc)
+            if best is None or cost < best[0]:
+                best = (cost, path)
+        return best[1] if best is not None else None
 
 
 def _ahead_of(frontiers: NDArray[np.bool_], ways: list[tuple[Cell, Direction]]
@@ -316,24 +387,27 @@ def _ahead_of(frontiers: NDArray[np.bool_], ways: list[tuple[Cell, Direction]]
 
 
 #: Steps of path a frontier may cost more for each step it lies nearer the middle of the
-#: floor, when the agent looks for stairs or lifts with no sign to them: a building's
-#: cores are more often near the middle of its plate than at its edges (tuned on the
-#: multi-floor suite's tune split: 0.5 and 1.0 tried, 1.0 kept).
+#: floor (or the goal's place on its floor, when the chooser can say), when the agent
+#: looks for stairs or lifts with no sign to them: a building's cores are more often
+#: near the middle of its plate than at its edges, and stairs near the goal's place save
+#: the walk on its floor (tuned on the multi-floor suite's tune split: 0.5 and 1.0
+#: tried, 1.0 kept).
 CORE_PULL = 1.0
 
 
-def _toward_core(known: NDArray[np.bool_], here: Cell, frontiers: NDArray[np.bool_]
-                 ) -> list[Cell] | None:
-    """A path to the frontier that is near and near the middle of the floor (its cost:
-    the path's length plus :data:`CORE_PULL` times its straight-line distance to the
-    middle of the grid)."""
+def _toward_core(known: NDArray[np.bool_], here: Cell, frontiers: NDArray[np.bool_],
+                 centre: Cell | None = None) -> list[Cell] | None:
+    """A path to the frontier that is near and near ``centre`` (default the middle of
+    the floor; its cost: the path's length plus :data:`CORE_PULL` times its straight-line
+    distance to ``centre``)."""
     dist = bfs_distances(known, [here])
     reach = frontiers & (dist >= 0)
     if not reach.any():
         return None
     rows, cols = known.shape
     r, c = np.nonzero(reach)
-    cost = dist[r, c] + CORE_PULL * np.hypot(r - (rows - 1) / 2, c - (cols - 1) / 2)
+    mr, mc = centre if centre is not None else ((rows - 1) / 2, (cols - 1) / 2)
+    cost = dist[r, c] + CORE_PULL * np.hypot(r - mr, c - mc)
     k = int(np.argmin(cost))
     goal = np.zeros_like(frontiers)
     goal[r[k], c[k]] = True

@@ -10,7 +10,9 @@
   backend's answer as soft evidence weighed by trust, the levels searched to the end
   ruled out. It stays on its level while that level holds at least
   :data:`STAY_SHARE` of the most probable one's belief, and otherwise heads for the most
-  probable level.
+  probable level. It also says where on its floor the goal probably is
+  (:meth:`LevelBelief.places`): at the rooms seen on other floors at the goal's place in
+  the plan (:func:`signnav.reasoning.floors.counterparts`), floors sharing a plan.
 """
 
 from __future__ import annotations
@@ -21,17 +23,31 @@ from signnav.agent.levels import LevelMemory, LevelSnapshot
 from signnav.errors import ReasonerError
 from signnav.policies.base import Task
 from signnav.policies.floors import nearest_open
-from signnav.reasoning.floors import FloorReading, LevelPrediction, LevelReasoner, read_floor
+from signnav.reasoning.base import Reasoner
+from signnav.reasoning.floors import (
+    FloorReading,
+    LevelPrediction,
+    LevelReasoner,
+    counterparts,
+    goal_convention,
+    on_floor,
+    read_floor,
+)
 from signnav.text.floors import command_floors
+from signnav.world.cells import Cell
 
-__all__ = ["STAY_SHARE", "AskLevel", "LevelBelief", "LevelPrediction", "LevelReasoner",
-           "answers_levels", "ask_level"]
+__all__ = ["PLAN_SPREAD", "STAY_SHARE", "AskLevel", "LevelBelief", "LevelPrediction",
+           "LevelReasoner", "answers_levels", "ask_level"]
 
 #: signnav stays on its level while it holds at least this share of the belief of the
 #: most probable level: a level half searched is not left for one barely more likely.
 STAY_SHARE = 0.5
 #: The prior trust in a model's "which level" answer (the rules reading is fused with it).
 MODEL_TRUST = 0.5
+#: How far from a counterpart on another floor the goal may be, in cells: this many a
+#: number the counterpart's is off the goal's in the plan, on top of the view radius
+#: (set by hand: a room is a few cells wide).
+PLAN_SPREAD = 3.0
 
 
 def answers_levels(reasoner: object) -> bool:
@@ -112,14 +128,20 @@ class AskLevel(_Asks):
 class LevelBelief(_Asks):
     """``signnav``: head for the level the belief favours (see the module doc)."""
 
-    def __init__(self, reasoner: object, *, rules: bool = True) -> None:
+    def __init__(self, reasoner: object, *, rules: bool = True,
+                 reader: Reasoner | None = None) -> None:
         super().__init__()
         self.reasoner = reasoner
         self.rules = rules
+        #: The rules reader (signnav's embedded one) that reads a floor's numbering for
+        #: :meth:`places`; ``None``: only rooms seen at the goal's place count.
+        self.reader = reader
         self.reading: FloorReading | None = None
         self.probs: tuple[float, ...] = ()
         self._model: tuple[float, ...] | None = None
         self._command_floor: int | None = None
+        self._places_key: tuple[str, int, int] | None = None
+        self._places: list[tuple[Cell, float]] = []
 
     def reset(self, task: Task) -> None:
         super().reset(task)
@@ -128,6 +150,8 @@ class LevelBelief(_Asks):
         self._model = None
         named = command_floors(task.command)
         self._command_floor = named[0] if len(named) == 1 else None
+        self._places_key = None
+        self._places = []
 
     def choose(self, memory: LevelMemory, goal: str) -> int:
         if self.due(memory) or not self.probs:
@@ -141,6 +165,51 @@ class LevelBelief(_Asks):
         if not memory.exhausted[here] and self.probs[here] >= STAY_SHARE * self.probs[best]:
             return here
         return nearest_open(memory, best)
+
+    def places(self, memory: LevelMemory, goal: str, level: int, radius: float
+               ) -> list[tuple[Cell, float]]:
+        """Where on ``level`` the goal probably is, floors sharing a plan (each place a
+        cell and a spread in cells; ``radius`` is the view radius): the rooms seen on
+        other floors at its place in the plan; else, with a reader, where the numbering
+        seen on the floor explored most puts the room at the goal's place there (twice
+        the radius wide). ``[]`` when neither says."""
+        key = (goal, memory.labels_version(), level)
+        if key == self._places_key:
+            return self._places
+        self._places_key = key
+        snapshot = memory.snapshot()
+        floor = memory.floors[level]
+        found = [c for c in counterparts(snapshot, goal) if memory.floors[c.level] != floor]
+        best = min((c.gap for c in found), default=None)
+        self._places = [(c.cell, radius + PLAN_SPREAD * c.gap) for c in found
+                        if c.gap == best]
+        if not self._places and self.reader is not None:
+            self._places = self._numbered_place(memory, snapshot, goal, level, radius)
+        return self._places
+
+    def _numbered_place(self, memory: LevelMemory, snapshot: LevelSnapshot, goal: str,
+                        level: int, radius: float) -> list[tuple[Cell, float]]:
+        convention = goal_convention(snapshot, goal)
+        rooms = [(sum(1 for lab in labels.values() if lab.room), lv)
+                 for lv, labels in enumerate(snapshot.labels) if lv != level]
+        if convention is None or not rooms:
+            return []
+        count, lv = max(rooms)
+        floor_memory = memory.memories[lv]
+        there = on_floor(goal, convention, memory.floors[lv])
+        if count < 2 or floor_memory is None or there is None:
+            return []
+        assert self.reader is not None
+        try:
+            answer = self.reader.predict_region(floor_memory.snapshot(), there)
+        except ReasonerError:
+            return []
+        if answer.pattern_target is None:
+            return []
+        rows, cols = floor_memory.shape
+        r, c = answer.pattern_target  # unclipped: the grid's edge is as near as it gets
+        return [((min(max(round(r), 0), rows - 1), min(max(round(c), 0), cols - 1)),
+                 2.0 * radius)]
 
     def _ask_model(self, snapshot: LevelSnapshot, goal: str) -> None:
         assert isinstance(self.reasoner, LevelReasoner)

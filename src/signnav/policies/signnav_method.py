@@ -46,6 +46,7 @@ from signnav.policies.base import (
 from signnav.policies.belief import (
     EMPTY,
     BeliefParams,
+    Bump,
     Evidence,
     Rule,
     best_frontier,
@@ -143,9 +144,11 @@ class SignnavPolicy:
         (:class:`~signnav.policies.level_choice.LevelBelief`)."""
         from signnav.policies.level_choice import LevelBelief
 
-        return LevelBelief(self.reasoner, rules=self.config.rules)
+        return LevelBelief(self.reasoner, rules=self.config.rules, reader=self._reader)
 
     def _init_episode(self) -> None:
+        self._hint: Evidence = EMPTY
+        self._hinted: list[tuple[Cell, float]] = []
         self._reading: Evidence = EMPTY
         self._model: Evidence = EMPTY
         self._answer: RegionPrediction | None = None
@@ -175,10 +178,23 @@ class SignnavPolicy:
         return self.pilot.step(obs, self._explore)
 
     # -- what the method believes ---------------------------------------------------------
+    def hint(self, places: list[tuple[Cell, float]]) -> None:
+        """Where the goal probably is on this floor, as known from elsewhere (a building's
+        other floors, :class:`~signnav.policies.floors.TakesHints`): a bump round each
+        place, as wide as its spread, over ``nearest_floor``."""
+        if places == self._hinted:
+            return
+        self._hinted = list(places)
+        self._hint = Evidence(bumps=tuple(
+            Bump((float(r), float(c)), self.params.nearest_floor, spread)
+            for (r, c), spread in places))
+        self._stale = True
+
     @property
     def evidence(self) -> Evidence:
         """Everything the belief is built from now."""
-        return self._reading + self._model
+        evidence = self._reading + self._model
+        return evidence + self._hint if self._hinted else evidence
 
     def belief(self) -> NDArray[np.float64]:
         """The belief over the goal's cell (unnormalised; 0 on known cells)."""

@@ -15,6 +15,12 @@ sign's floor. A floor the agent searched to the end without seeing the goal is r
 A floor the command names ("room 14 on floor 2") settles it.
 
 The reading is evidence with its doubt (a probability a level), never a plan.
+
+Floors of a building share a plan, and most number their rooms alike floor to floor:
+under the convention believed, ``214`` is above ``114`` and ``1A-203`` above ``1A-103``
+(:func:`plan_key` drops the floor from an id). :func:`counterparts` finds the rooms seen
+on other floors at the goal's place in the plan: where the goal probably is on its own
+floor. That is a hint (a floor's plan can differ), given with how far off it may be.
 """
 
 from __future__ import annotations
@@ -31,10 +37,15 @@ from signnav.text.signs import parse_sign
 
 __all__ = [
     "CONVENTIONS",
+    "Counterpart",
     "FloorReading",
     "LevelPrediction",
     "LevelReasoner",
     "conventions_believed",
+    "counterparts",
+    "goal_convention",
+    "on_floor",
+    "plan_key",
     "read_floor",
 ]
 
@@ -232,3 +243,113 @@ def _norm(probs: list[float]) -> tuple[float, ...]:
     if total <= 0:
         return tuple(1.0 / len(probs) for _ in probs)
     return tuple(p / total for p in probs)
+
+
+#: Plan keys: the id's place in the floor plan (the floor dropped), per convention.
+PlanKey = tuple[str, int, str]
+
+
+def plan_key(room: RoomId, convention: str) -> PlanKey | None:
+    """``room``'s place in its floor's plan under ``convention`` (a name of
+    :data:`CONVENTIONS`): the block without the floor, the number without it, the suite;
+    ``None`` when the convention reads no floor from it."""
+    if room.number is None:
+        return None
+    if convention == "dotted floor":
+        return (room.block, room.number, room.suite) if room.floor is not None else None
+    if convention == "hundreds":
+        return (room.block, room.number % 100, room.suite) \
+            if _hundreds(room) is not None else None
+    if convention == "thousands":
+        return (room.block, room.number % 1000, room.suite) \
+            if _thousands(room) is not None else None
+    if convention == "block digit":
+        return (_TRAILING.sub("", room.block), room.number, room.suite) \
+            if _block_digits(room) is not None else None
+    if convention == "block number":
+        return (_LEADING.sub("", room.block), room.number, room.suite) \
+            if _block_number(room) is not None else None
+    return None
+
+
+@dataclass(frozen=True, slots=True)
+class Counterpart:
+    """A room seen on another floor at (or next to) the goal's place in the plan.
+
+    Attributes:
+        level: The level it was seen on.
+        cell: Its cell (the floors share one frame).
+        room: Its id.
+        gap: How far its number is from the goal's in the plan (0: the same place).
+    """
+
+    level: int
+    cell: tuple[int, int]
+    room: str
+    gap: int
+
+
+def goal_convention(snapshot: LevelSnapshot, goal: str) -> str | None:
+    """The convention believed most (:func:`conventions_believed`) of those that read a
+    floor from ``goal``; ``None`` when none does."""
+    target = parse_room(goal)
+    believed = conventions_believed(snapshot)
+    return max((c.name for c in CONVENTIONS if c.read(target) is not None),
+               key=lambda n: believed[n], default=None)
+
+
+def on_floor(goal: str, convention: str, floor: int) -> str | None:
+    """The id of the room at ``goal``'s place in the plan on ``floor`` under
+    ``convention`` (``214`` on floor 1 is ``114``; ``1A-203`` is ``1A-103``; ``B2-14``
+    is ``B1-14``; ``2.14`` is ``1.14``), or ``None`` when it cannot be written."""
+    room = parse_room(goal)
+    if room.number is None or floor < 0 or plan_key(room, convention) is None:
+        return None
+    bare = room.bare
+    block = room.block
+    if convention in ("hundreds", "thousands"):
+        unit = 100 if convention == "hundreds" else 1000
+        digits = str(room.number)
+        if not bare.startswith(digits):
+            return None
+        bare = str(floor * unit + room.number % unit) + bare[len(digits):]
+    elif convention == "dotted floor":
+        head, dot, rest = bare.partition(".")
+        if not dot or not head.isdigit():
+            return None
+        bare = f"{floor}.{rest}"
+    elif convention == "block digit":
+        block = _TRAILING.sub(str(floor), block)
+    elif convention == "block number":
+        block = _LEADING.sub(str(floor), block)
+    return f"{block}-{bare}" if block else bare
+
+
+def counterparts(snapshot: LevelSnapshot, goal: str, *, max_gap: int = 2
+                 ) -> list[Counterpart]:
+    """The rooms seen on floors other than the goal's most probable one whose place in
+    the plan (:func:`plan_key`, under the convention believed most) is the goal's, or
+    within ``max_gap`` numbers of it in the same block; nearest first."""
+    target = parse_room(goal)
+    name = goal_convention(snapshot, goal)
+    if name is None:
+        return []
+    key = plan_key(target, name)
+    if key is None:
+        return []
+    floor = next(c for c in CONVENTIONS if c.name == name).read(target)
+    out: list[Counterpart] = []
+    for level, labels in enumerate(snapshot.labels):
+        if snapshot.floors[level] == floor:
+            continue
+        for cell, lab in labels.items():
+            if not lab.room:
+                continue
+            k = plan_key(parse_room(lab.room), name)
+            if k is None or k[0] != key[0] or k[2] != key[2]:
+                continue
+            gap = abs(k[1] - key[1])
+            if gap <= max_gap:
+                out.append(Counterpart(level, cell, lab.room, gap))
+    out.sort(key=lambda c: (c.gap, c.level, c.cell))
+    return out

@@ -1,0 +1,146 @@
+"""Floors share a plan: the goal's place on its floor read from the rooms and numbering of
+the floors seen, and what signnav does with it (the stairs near it, a hint upstairs)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import pytest
+
+from signnav.agent.levels import LevelMemory
+from signnav.agent.memory import AgentMemory
+from signnav.evaluation.runner import run_episode
+from signnav.policies.floors import LevelByLevel, PlacesGoal, TakesHints
+from signnav.policies.level_choice import AskLevel, LevelBelief
+from signnav.reasoning.floors import counterparts, on_floor, plan_key
+from signnav.reasoning.rules import RulesReasoner
+from signnav.text.rooms import parse_room
+from signnav.world.episodes import Episode
+from signnav.world.grid import Label
+from signnav.world.levels import MultiLevelMap
+from signnav.world.mapfile import load_building
+
+MAPS = Path(__file__).parents[1] / "data" / "maps"
+
+
+def corridor() -> MultiLevelMap:
+    """Two floors of one corridor, rooms 101-110 (201-210) left to right, stairs at both
+    ends."""
+    found = load_building(MAPS / "corridor-floors.yaml")
+    assert isinstance(found, MultiLevelMap)
+    return found
+
+
+@pytest.mark.parametrize(("goal", "convention", "floor", "there"), [
+    ("214", "hundreds", 1, "114"),
+    ("4205", "thousands", 3, "3205"),
+    ("1A-203", "hundreds", 1, "1A-103"),
+    ("1D-203.C", "hundreds", 1, "1D-103.C"),
+    ("B2-14", "block digit", 5, "B5-14"),
+    ("2A-105", "block number", 3, "3A-105"),
+    ("2.14", "dotted floor", 1, "1.14"),
+    ("12.105", "dotted floor", 3, "3.105"),
+    ("214", "dotted floor", 1, None),  # that convention reads no floor from it
+    ("Lobby", "hundreds", 1, None),
+])
+def test_the_room_at_the_goals_place_on_another_floor(goal: str, convention: str, floor: int,
+                                                       there: str | None) -> None:
+    assert on_floor(goal, convention, floor) == there
+    if there is not None:
+        assert plan_key(parse_room(there), convention) == plan_key(parse_room(goal),
+                                                                   convention)
+
+
+def memory_with(rooms: dict[int, dict[tuple[int, int], str]], floors: tuple[int, ...],
+                shape: tuple[int, int] = (10, 40)) -> LevelMemory:
+    levels = LevelMemory(floors)
+    for lv, labels in rooms.items():
+        m = AgentMemory(shape)
+        m.labels.update({cell: Label(room=room) for cell, room in labels.items()})
+        m.labels_version += len(labels)
+        levels.attach(lv, m)
+    return levels
+
+
+def test_a_room_seen_at_the_goals_place_is_where_the_goal_is() -> None:
+    levels = memory_with({0: {(1, 3): "101", (1, 7): "102", (1, 11): "103"}}, (1, 2))
+    found = counterparts(levels.snapshot(), "203")
+    assert [(c.level, c.cell, c.room, c.gap) for c in found] == [
+        (0, (1, 11), "103", 0), (0, (1, 7), "102", 1), (0, (1, 3), "101", 2)]  # nearest first
+    assert counterparts(levels.snapshot(), "209") == []  # nothing seen within two numbers
+    near = counterparts(levels.snapshot(), "205")
+    assert near and near[0].room == "103" and near[0].gap == 2
+    chooser = LevelBelief(None)
+    assert isinstance(chooser, PlacesGoal)
+    assert chooser.places(levels, "203", 1, 2.0) == [((1, 11), 2.0)]
+    # the spread grows with how far the nearest room is off the goal's place
+    assert chooser.places(levels, "205", 1, 2.0) == [((1, 11), 2.0 + 3.0 * 2)]
+
+
+def test_the_numbering_of_a_floor_seen_puts_the_goal_upstairs() -> None:
+    # rooms 101-104 seen along a row, numbered left to right every 4 cells: room 109 (so
+    # 209 upstairs) is farther right
+    levels = memory_with({0: {(1, 3): "101", (1, 7): "102", (1, 11): "103", (1, 15): "104"}},
+                         (1, 2))
+    without = LevelBelief(None)
+    assert without.places(levels, "209", 1, 2.0) == []
+    with_reader = LevelBelief(None, reader=RulesReasoner())
+    (cell, spread), = with_reader.places(levels, "209", 1, 2.0)
+    assert cell[1] > 15 and spread == 4.0
+
+
+def test_ours_has_no_reading_of_the_plan() -> None:
+    assert not isinstance(AskLevel(None), PlacesGoal)
+
+
+def _ride_cell(record_path: list[tuple[int, int]], levels: list[int]) -> tuple[int, int]:
+    k = next(i for i in range(1, len(levels)) if levels[i] != levels[i - 1])
+    return record_path[k - 1]
+
+
+def test_signnav_takes_the_stairs_nearest_the_goals_place() -> None:
+    b = corridor()
+    ep = Episode(start=(2, 21), goal="209", command="Go to room 209", floor=1)
+    record = run_episode(b, ep, method="signnav")
+    assert record.success and record.spl == 1.0
+    assert _ride_cell(record.path, record.extra["levels"]) == (2, 41)  # the right-hand end
+    ep = Episode(start=(2, 21), goal="202", command="Go to room 202", floor=1)
+    record = run_episode(b, ep, method="signnav")
+    assert record.success and record.spl == 1.0
+    assert _ride_cell(record.path, record.extra["levels"]) == (2, 1)
+
+
+def test_signnav_hears_where_the_goal_is_on_its_floor() -> None:
+    b = corridor()
+    hints: list[list[tuple[tuple[int, int], float]]] = []
+
+    def watch(moves: int, policy: object, action: object) -> None:
+        assert isinstance(policy, LevelByLevel)
+        method = policy._methods.get(policy.level)
+        if policy.level == 1 and isinstance(method, TakesHints):
+            hints.append(list(method._hinted))  # type: ignore[attr-defined]
+
+    ep = Episode(start=(2, 21), goal="209", command="Go to room 209", floor=1)
+    record = run_episode(b, ep, method="signnav", observer=watch)
+    assert record.success and hints
+    (cell, _), = hints[-1]
+    assert abs(cell[1] - 35) <= 4  # where 109 is on floor 1: 209 is above it
+
+
+def test_the_goals_place_is_looked_at_once() -> None:
+    from signnav.policies.base import Task
+    from signnav.policies.floors import ExploreLevels
+
+    policy = LevelByLevel(lambda: None, ExploreLevels())  # type: ignore[arg-type,return-value]
+    policy.reset(Task(goal="209", command="Go to room 209", shape=(10, 40), view=5, horizon=9,
+                      seed=0, floors=(1, 2)))
+    memory = AgentMemory((10, 40))
+    policy.levels.attach(0, memory)
+    memory.position = (2, 2)
+    assert policy._unvisited(0, (2, 30)) == (2, 30)  # far: still the aim
+    memory.position = (2, 26)
+    assert policy._unvisited(0, (2, 30)) is None  # within a window's width: looked there
+    memory.position = (2, 2)
+    assert policy._unvisited(0, (2, 30)) is None  # and not aimed at again
+    assert policy._unvisited(0, (8, 38)) == (8, 38)  # a new place is aimed at
+    assert policy._unvisited(1, (2, 30)) == (2, 30)  # another level: not looked at there
