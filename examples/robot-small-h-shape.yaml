@@ -13,6 +13,7 @@ policy:
   method: signnav               # any registered method (docs/methods.md lists them)
   llm: rules                    # any reasoner (rules, openai, llamacpp)
   sensor: window                # or cone:fov=120:range=15
+  perception: truth             # the map's text; ocr: the robot's cameras read (spot, ros2)
 limits:
   max_step_m: 1.5               # refuse a waypoint farther than this from the robot
   relocalise_m: 0.75            # a pose farther than this from every free cell is "lost"
@@ -41,3 +42,6 @@ robot:
     port: 9090
     action: /navigate_to_pose
     pose_source: amcl           # amcl (/amcl_pose) or tf (/tf, map -> base_link)
+    cameras: []                 # for --perception ocr, e.g. [{image: /camera/image_raw,
+                                #   info: /camera/camera_info, depth: /camera/depth/image_raw,
+                                #   mount: [0.3, 0.0, 0.0], height_m: 1.0}]

@@ -6,7 +6,10 @@ It answers ``subscribe`` to the pose topic (``/amcl_pose``, or ``/tf`` with map 
 ``/navigate_to_pose`` with feedback, a pose update and a result (or, with ``hang``,
 nothing until a ``cancel_action_goal``). With ``bad_pose`` it publishes that message (a
 broken sensor's: NaN, inf, malformed) in place of the pose from the ``bad_after``-th
-publication on. It records every message it gets. It listens on
+publication on. With ``camera`` (a function of the robot's map pose giving topic ->
+message) it publishes those messages when they are subscribed to and after each goal,
+before the goal's result (a camera's ``sensor_msgs/Image``, its camera info and its
+depth, as rosbridge sends them). It records every message it gets. It listens on
 a free port of 127.0.0.1 only, and stops by itself after ``lifetime_s`` at the latest.
 """
 
@@ -17,6 +20,7 @@ import contextlib
 import json
 import math
 import threading
+from collections.abc import Callable
 from typing import Any
 
 import websockets
@@ -37,6 +41,7 @@ class FakeRosbridge:
                  pose_source: str = "amcl", hang: bool = False, abort: bool = False,
                  odom_offset: tuple[float, float, float] = (1.0, -2.0, 0.5),
                  bad_pose: Any = None, bad_after: int = 0,
+                 camera: Callable[[tuple[float, float, float]], dict[str, Any]] | None = None,
                  lifetime_s: float = 60.0) -> None:
         self.pose = start  # map frame
         self.pose_source = pose_source
@@ -46,6 +51,8 @@ class FakeRosbridge:
         self.lifetime_s = lifetime_s
         self.bad_pose = bad_pose  # published as the pose message from publication bad_after on
         self.bad_after = bad_after
+        self.camera = camera
+        self.camera_topics: set[str] = set()  # subscribed to
         self.published = 0
         self.received: list[dict[str, Any]] = []
         self.port = 0
@@ -88,8 +95,11 @@ class FakeRosbridge:
                 message = json.loads(raw)
                 self.received.append(message)
                 op = message.get("op")
-                if op == "subscribe":
+                if op == "subscribe" and message.get("topic") in ("/amcl_pose", "/tf"):
                     await self._publish_pose(ws)
+                elif op == "subscribe":
+                    self.camera_topics.add(message.get("topic", ""))
+                    await self._publish_camera(ws, {message.get("topic", "")})
                 elif op == "send_action_goal":
                     await self._goal(ws, message)
                 elif op == "cancel_action_goal":
@@ -128,6 +138,13 @@ class FakeRosbridge:
         await ws.send(json.dumps({"op": "publish", "topic": "/tf",
                                   "msg": {"transforms": transforms}}))
 
+    async def _publish_camera(self, ws: ServerConnection, topics: set[str]) -> None:
+        if self.camera is None:
+            return
+        for topic, msg in self.camera(self.pose).items():
+            if topic in topics:
+                await ws.send(json.dumps({"op": "publish", "topic": topic, "msg": msg}))
+
     async def _goal(self, ws: ServerConnection, message: dict[str, Any]) -> None:
         if self.hang:
             return
@@ -143,6 +160,7 @@ class FakeRosbridge:
         self.pose = (target["position"]["x"], target["position"]["y"],
                      _yaw(target["orientation"]))
         await self._publish_pose(ws)
+        await self._publish_camera(ws, self.camera_topics)
         await ws.send(json.dumps({"op": "action_result", "id": message["id"],
                                   "action": message["action"], "values": {"result": {}},
                                   "status": 4, "result": True}))

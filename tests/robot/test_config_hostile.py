@@ -30,6 +30,10 @@ def config(tmp_path: Path, old: str, new: str) -> Path:
     ("  sensor: window", "  sensor: window\n  view: 4", "policy.view must be an odd"),
     ("  resolution: 1.0 ", "  resolution: 1.0e-300 ", "frame.resolution (metres a cell) must"),
     ("  resolution: 1.0 ", "  resolution: 1.0e+300 ", "frame.resolution (metres a cell) must"),
+    ("  perception: truth", "  perception: ocr:engine=nope", "policy.perception: unknown"),
+    ("  perception: truth", "  perception: ocr", "reads the robot's cameras, and the sim robot"
+                                                  " has none"),
+    ("    cameras: []", "    cameras: [{image: /cam, height_m: .nan}]", "height_m"),
 ])
 def test_a_config_value_that_cannot_be_used_is_one_line(old: str, new: str, needle: str,
                                                         tmp_path: Path,

@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import math
+import time
 from pathlib import Path
 
+import numpy as np
 import pytest
 
 pytest.importorskip("roslibpy")
@@ -104,3 +106,105 @@ robot:
     out, err = capsys.readouterr()
     assert code == 2 and err.count("\n") == 1 and "cannot reach rosbridge" in err, err
     assert "Traceback" not in out + err
+
+
+# -- cameras: sensor_msgs/Image, CameraInfo and depth over rosbridge ---------------------
+def camera_feed(broken: str = "") -> object:
+    """The fake bridge's camera: what the robot at its map pose sees of the wall map, as
+    rosbridge JSON; ``broken`` spoils one message as a faulty driver would."""
+    from .camera_world import render, rig, ros_messages, wall_map
+
+    m = wall_map()
+    frame, camera = GridFrame.from_map(m), rig(m)
+
+    def feed(pose: tuple[float, float, float]) -> dict[str, object]:
+        msgs = ros_messages(*render(camera, frame, Pose2D(*pose)))
+        if broken == "data":
+            msgs["/camera/image_raw"]["data"] = msgs["/camera/image_raw"]["data"][:400]
+        elif broken == "encoding":
+            msgs["/camera/image_raw"]["encoding"] = "yuv422_yuy2"
+        elif broken == "info":
+            msgs["/camera/camera_info"]["k"] = [1.0, 2.0]
+        return msgs  # type: ignore[return-value]
+    return feed
+
+
+def test_camera_topics_give_the_picture_its_depth_and_intrinsics() -> None:
+    from signnav.robot.ros2 import Ros2Camera
+
+    from .camera_world import STAND, render, rig, wall_map
+
+    m = wall_map()
+    frame = GridFrame.from_map(m)
+    pose = frame.cell_pose(STAND)
+    start = (pose.x, pose.y, math.pi / 2)
+    with FakeRosbridge(start=start, camera=camera_feed()) as bridge, \
+            robot(bridge, cameras=[Ros2Camera()]) as r:
+        for _ in range(50):  # the camera's first messages arrive after the pose
+            capture = r.images()
+            if capture.images:
+                break
+            time.sleep(0.1)
+    (shot,) = capture.images
+    image, depth, focal = render(rig(m), frame, Pose2D(*start))
+    assert np.array_equal(shot.image, image)
+    assert shot.depth_m is not None
+    assert np.allclose(np.nan_to_num(shot.depth_m, posinf=0.0), np.nan_to_num(
+        np.where(np.isfinite(depth), depth, 0.0)))
+    assert (shot.fx, shot.cx, shot.cy) == pytest.approx((focal, 320.0, 180.0))
+    assert shot.pose.yaw == pytest.approx(math.pi / 2)
+    topics = {s["topic"]: s for s in bridge.ops("subscribe")}
+    assert topics["/camera/image_raw"]["type"] == "sensor_msgs/msg/Image"
+    assert topics["/camera/camera_info"]["type"] == "sensor_msgs/msg/CameraInfo"
+    assert topics["/camera/depth/image_raw"]["queue_length"] == 1
+
+
+@pytest.mark.parametrize(("broken", "needle"), [
+    ("data", "bytes with step"),
+    ("encoding", "encoding 'yuv422_yuy2' is not read"),
+    ("info", "k must be the 9 numbers"),
+])
+def test_a_broken_camera_message_is_a_skipped_reading_not_a_fault(broken: str,
+                                                                  needle: str) -> None:
+    from signnav.robot.ros2 import Ros2Camera
+
+    with FakeRosbridge(start=(8.5, 3.5, math.pi / 2), camera=camera_feed(broken)) as bridge, \
+            robot(bridge, cameras=[Ros2Camera()]) as r:
+        for _ in range(50):
+            capture = r.images()
+            if "nothing received yet" not in " ".join(capture.skipped):
+                break
+            time.sleep(0.1)
+        assert not capture.images and needle in capture.skipped[0], capture.skipped
+        assert r.pose().x == pytest.approx(8.5)  # the robot goes on: not a fault
+        assert r.go_to(Pose2D(8.5, 4.5, math.pi / 2), timeout=5.0).reached
+
+
+def test_a_camera_that_sends_nothing_is_a_skipped_reading() -> None:
+    from signnav.robot.ros2 import Ros2Camera
+
+    with FakeRosbridge() as bridge, robot(bridge, cameras=[Ros2Camera(depth=None)]) as r:
+        capture = r.images()
+    assert capture.images == ()
+    assert capture.skipped == ("/camera/image_raw: nothing received yet",)
+
+
+@pytest.mark.slow
+def test_a_nav2_deployment_reads_room_plates_through_its_camera(tmp_path: Path) -> None:
+    from signnav.robot.ros2 import Ros2Camera
+
+    from .camera_world import DOOR, ROOM, read_to_the_room, wall_map
+
+    m = wall_map()
+    frame = GridFrame.from_map(m)
+    start = frame.cell_pose((6, 8))
+    with FakeRosbridge(start=(start.x, start.y, math.pi / 2), camera=camera_feed()) as bridge, \
+            robot(bridge, cameras=[Ros2Camera()]) as r:
+        for _ in range(50):
+            if r.images().images:
+                break
+            time.sleep(0.1)
+        result, events = read_to_the_room(r, m, frame, tmp_path / "ros.jsonl")
+    reads = [e for e in events if e["event"] == "read"]
+    assert any(e["room"] == ROOM and e["cell"] == list(DOOR) for e in reads), reads
+    assert result.success

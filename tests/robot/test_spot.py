@@ -150,6 +150,41 @@ class FakeTimeSync:
         self.robot.calls.append("time_sync")
 
 
+class FakeImages:
+    """The image service: what a camera on the body at the robot's odometry pose sees of
+    :func:`~tests.robot.camera_world.wall_map` (the identity calibration), as the SDK's
+    ``ImageResponse`` messages. ``faults``, one per call: "down" (the call fails),
+    "truncated" (the picture's data cut short), "empty" (no response at all)."""
+
+    def __init__(self, robot: FakeSpot) -> None:
+        self.robot = robot
+        self.requests: list[list[str]] = []
+        self.faults: list[str] = []
+        self._world: tuple[Any, Any] | None = None
+
+    def get_image(self, requests: list[Any]) -> list[Any]:
+        from bosdyn.client.exceptions import UnableToConnectToRobotError
+
+        from .camera_world import render, rig, spot_responses, wall_map
+
+        self.requests.append([r.image_source_name for r in requests])
+        fault = self.faults.pop(0) if self.faults else "ok"
+        if fault == "down":
+            raise UnableToConnectToRobotError(None, "no route")
+        if fault == "empty":
+            return []
+        if self._world is None:
+            m = wall_map()
+            self._world = (GridFrame.from_map(m), rig(m))
+        frame, camera = self._world
+        body = Pose2D(*self.robot.at)
+        responses = spot_responses(*render(camera, frame, body), body, sideways=True)
+        if fault == "truncated":
+            responses[0].shot.image.data = responses[0].shot.image.data[:99]
+        asked = self.requests[-1]
+        return [r for r in responses if r.source.name in asked]
+
+
 class FakeSpot:
     def __init__(self, *, estopped: bool = False, stuck: bool = False) -> None:
         self.calls: list[str] = []
@@ -161,6 +196,7 @@ class FakeSpot:
         self.commands = FakeCommands(self)
         self.time_sync = FakeTimeSync(self)
         self.credentials: tuple[str, str] | None = None
+        self.images = FakeImages(self)
 
     # the SDK's Sdk and Robot
     def create_robot(self, hostname: str) -> FakeSpot:
@@ -176,7 +212,8 @@ class FakeSpot:
 
     def ensure_client(self, name: str) -> Any:
         self.calls.append(f"client {name}")
-        return {"robot-command": self.commands, "robot-state": FakeState(self)}.get(name, name)
+        return {"robot-command": self.commands, "robot-state": FakeState(self),
+                "image": self.images}.get(name, name)
 
     def power_on(self, timeout_sec: float) -> None:
         self.calls.append("power_on")
@@ -266,3 +303,50 @@ def test_a_spot_deployment_never_logs_the_password(
     assert '"robot": "spot"' in log.read_text()
     assert SECRET not in text and "operator" not in text
     assert SECRET not in repr(spot(fake))
+
+
+FRONT = (("frontleft_fisheye_image", "frontleft_depth_in_visual_frame"),)
+
+
+def test_images_come_from_the_image_service_as_its_responses(creds: None) -> None:
+    from .camera_world import STAND, wall_map
+
+    fake = FakeSpot()
+    frame = GridFrame.from_map(wall_map())
+    pose = frame.cell_pose(STAND)
+    fake.at = (pose.x, pose.y, math.pi / 2)
+    fake.images.faults = ["down", "truncated", "empty"]
+    with spot(fake) as robot:
+        robot.cameras = FRONT
+        down, truncated, empty, ok = (robot.images() for _ in range(4))
+    assert fake.images.requests[0] == ["frontleft_fisheye_image",
+                                       "frontleft_depth_in_visual_frame"]
+    assert not down.images and "spot image service: UnableToConnectToRobotError" in \
+        down.skipped[0]
+    assert not truncated.images and "bytes of data" in truncated.skipped[0]
+    assert not empty.images and "no image in the answer" in empty.skipped[0]
+    (shot,) = ok.images
+    assert shot.turns == 3 and shot.name == "frontleft_fisheye_image"  # mounted on its side
+    assert shot.pose.x == pytest.approx(pose.x) and shot.height_m == pytest.approx(1.3)
+
+
+@pytest.mark.slow
+def test_a_spot_deployment_reads_room_plates_through_its_cameras(creds: None,
+                                                                 tmp_path: Path) -> None:
+    from .camera_world import DOOR, ROOM, read_to_the_room, wall_map
+
+    m = wall_map()
+    frame = GridFrame.from_map(m)
+    fake = FakeSpot()
+    start = frame.cell_pose((6, 8))
+    fake.at = (start.x, start.y, math.pi / 2)
+    fake.images.faults = ["down", "truncated"]
+    with spot(fake) as robot:
+        robot.cameras = FRONT
+        result, events = read_to_the_room(robot, m, frame, tmp_path / "spot.jsonl")
+    skipped = [e["why"] for e in events if e["event"] == "skipped-reading"]
+    assert any("UnableToConnectToRobotError" in w for w in skipped)
+    assert any("bytes of data" in w for w in skipped)
+    reads = [e for e in events if e["event"] == "read"]
+    assert any(e["room"] == ROOM and e["cell"] == list(DOOR) for e in reads), reads
+    assert result.success

@@ -45,6 +45,9 @@ def deploy(
         "--method", help="Override policy.method (default: signnav).")] = None,
     sensor: Annotated[str | None, typer.Option("--sensor", help="Override policy.sensor.")
                       ] = None,
+    perception: Annotated[str | None, typer.Option(
+        "--perception", help="Override policy.perception: truth (the map's text) or "
+                             "ocr[:engine=NAME] (the robot's cameras read).")] = None,
     log: Annotated[str | None, typer.Option(
         "--log", help="JSON-lines log to append to (else the config's log:, else "
                       "deploy-MAP.jsonl where deploy runs).")] = None,
@@ -106,7 +109,8 @@ def deploy(
     try:
         result = run_deployment(cfg, robot, command, cell=cell, facing=yaw,
                                 log_path=log_path, save_calibration=save_calibration,
-                                method=method, sensor=sensor, seed=seed, floor=floor)
+                                method=method, sensor=sensor, perception=perception,
+                                seed=seed, floor=floor)
     except SignnavError as exc:
         if log_path.is_file():  # the log says what happened up to the failure
             exc.args = (f"{exc} (the log: {log_path})", *exc.args[1:])

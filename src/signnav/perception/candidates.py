@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 from numpy.typing import NDArray
 
-from signnav.world.camera import CAMERA_Z_M, CameraFrame
+from signnav.world.camera import CameraFrame
 
 __all__ = ["PLATE_Z_M", "Candidate", "find_candidates", "text_mask"]
 
@@ -187,7 +187,7 @@ def find_candidates(frame: CameraFrame) -> list[Candidate]:
             (box[3] - box[1]), (box[2] - box[0])
 
     def z_of(box: Box, d: float) -> float:
-        return float(CAMERA_Z_M + (h / 2 - (box[1] + box[3]) / 2) * d / f)
+        return float(frame.z_m + (h / 2 - (box[1] + box[3]) / 2) * d / f)
 
     parts: list[Box] = []
     for sl in ndimage.find_objects(labels):
@@ -198,8 +198,8 @@ def find_candidates(frame: CameraFrame) -> list[Candidate]:
         if m is None or m[3] < 2 or m[4] < 2:
             continue  # a speck of noise
         d, _near_m, _far_m, bh, _bw = m
-        top = CAMERA_Z_M + (h / 2 - box[1]) * d / f
-        bottom = CAMERA_Z_M + (h / 2 - box[3]) * d / f
+        top = frame.z_m + (h / 2 - box[1]) * d / f
+        bottom = frame.z_m + (h / 2 - box[3]) * d / f
         if bh * d / f > PLATE_H_M[1] or bottom > PLATE_Z_M[1] or top < PLATE_Z_M[0]:
             continue  # too tall for a plate, or wholly above or below where plates hang
         parts.append(box)

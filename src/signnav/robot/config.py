@@ -69,6 +69,7 @@ class PolicySpec(_Strict):
     llm: str = "rules"
     llm_options: dict[str, Any] = {}
     sensor: str = "window"
+    perception: str = "truth"  # or ocr[:engine=NAME]: the robot's cameras read
     view: int | None = None
 
 
@@ -109,6 +110,11 @@ class SimSpec(_Strict):
         return Pose2D(x, y, math.radians(yaw))
 
 
+class SpotCameraSpec(_Strict):
+    image: str  # an image source of the robot's image service
+    depth: str | None = None  # its depth source (a *_depth_in_visual_frame one)
+
+
 class SpotSpec(_Strict):
     hostname: str | None = None  # the robot's address; else $SPOT_HOSTNAME
     username_env: str = "BOSDYN_CLIENT_USERNAME"
@@ -117,6 +123,18 @@ class SpotSpec(_Strict):
     max_speed_mps: float = Field(default=0.5, gt=0)
     max_turn_rad_s: float = Field(default=0.8, gt=0)
     settle_timeout_s: float = Field(default=10.0, gt=0)
+    # The image sources --perception ocr reads; default Spot's five body cameras.
+    cameras: tuple[SpotCameraSpec, ...] = tuple(
+        SpotCameraSpec(image=f"{n}_fisheye_image", depth=f"{n}_depth_in_visual_frame")
+        for n in ("frontleft", "frontright", "left", "right", "back"))
+
+
+class Ros2CameraSpec(_Strict):
+    image: str = "/camera/image_raw"  # sensor_msgs/msg/Image
+    info: str = "/camera/camera_info"  # sensor_msgs/msg/CameraInfo
+    depth: str | None = "/camera/depth/image_raw"  # registered to the image
+    mount: tuple[float, float, float] = (0.0, 0.0, 0.0)  # on the base: x, y, yaw in degrees
+    height_m: float = Field(default=1.3, gt=0, le=10)
 
 
 class Ros2Spec(_Strict):
@@ -130,6 +148,7 @@ class Ros2Spec(_Strict):
     map_frame: str = "map"
     base_frame: str = "base_link"
     connect_timeout_s: float = Field(default=5.0, gt=0)
+    cameras: tuple[Ros2CameraSpec, ...] = ()  # read with --perception ocr
 
 
 class RobotsSpec(_Strict):
@@ -166,6 +185,12 @@ class DeployConfig:
         except ConfigError as exc:
             raise ConfigError(f"{source}: frame: {exc}") from None
         parse_sensor(spec.policy.sensor)
+        from signnav.perception import parse_perception
+
+        try:
+            parse_perception(spec.policy.perception)
+        except ConfigError as exc:
+            raise ConfigError(f"{source}: policy.perception: {exc}") from None
         from signnav.policies.base import method_spec
 
         method_spec(spec.policy.method)

@@ -26,6 +26,16 @@ floor it serves, with ``ride_timeout_s``; a ride not made (the lift did not come
 the robot on its floor and counts as a failed move. The robot says which links it can
 take: the policy is shown only those (the others are floor like any other), and a goal
 the robot cannot reach with them is a one-line error before anything moves.
+
+With ``perception="ocr"`` the text comes from the robot's own cameras, not from the
+map's annotations: each step the loop asks the robot for its images
+(:class:`~signnav.robot.camera.CameraRobot`), places them in the grid through the
+calibration (:func:`~signnav.robot.camera.image_frame`) and reads them with the
+simulator's reader (:class:`~signnav.perception.OcrPerception`); occupancy still comes
+from the map (the robot localises in it). A camera that gives no image or a broken one,
+or an image service that fails, is a ``skipped-reading`` event of the log: the robot
+goes on with the text it has. Each reading is a ``read`` event. (On another floor the
+reader starts afresh: what it read is in the policy's memory of that floor.)
 """
 
 from __future__ import annotations
@@ -39,10 +49,12 @@ from pathlib import Path
 from typing import IO, TYPE_CHECKING, Any, Literal, TypeVar
 
 from signnav.errors import ConfigError, RobotError
+from signnav.perception import Perception, PerceptionSpec, make_perception, parse_perception
 from signnav.policies.base import Policy, Task, build_policy
 from signnav.registry import Spec
 from signnav.robot.base import LinkRider, MoveResult, Robot, rides
 from signnav.robot.calibration import Calibration
+from signnav.robot.camera import CameraRobot, Capture, image_frame
 from signnav.robot.frame import GridFrame, Pose2D
 from signnav.world.cells import ACTION_DELTAS, Action, Cell
 from signnav.world.env import (
@@ -54,7 +66,14 @@ from signnav.world.env import (
 )
 from signnav.world.grid import GridMap
 from signnav.world.levels import LevelAction, MultiLevelMap, as_levels, is_level_action
-from signnav.world.observation import GridSensor, SensorSpec, check_view, fit_view
+from signnav.world.observation import (
+    CAMERA_DEFAULTS,
+    GridSensor,
+    SensorSpec,
+    check_view,
+    fit_view,
+    parse_sensor,
+)
 
 if TYPE_CHECKING:
     from signnav.reasoning.base import Reasoner
@@ -176,6 +195,7 @@ def deploy(
     reasoner: Reasoner | None = None,
     options: Mapping[str, Any] | None = None,
     sensor: str | SensorSpec | None = None,
+    perception: str | PerceptionSpec | Perception | None = None,
     view: int | None = None,
     limits: DeployLimits | None = None,
     log: DeployLog | None = None,
@@ -188,6 +208,10 @@ def deploy(
 
     In a building of levels the robot starts on ``floor`` (a floor number; default the
     building's start level) and rides the stairs and lifts it can take.
+
+    ``perception`` is ``truth`` (the default: the map's annotations, as the paper's Spot
+    deployment) or ``ocr[:engine=NAME]`` (the robot's camera images read; the robot must
+    be a :class:`~signnav.robot.camera.CameraRobot`).
 
     The robot must already be ready (inside ``with robot:``). Raises :class:`RobotError`
     for a fault (re-raised after the robot is stopped), ``KeyboardInterrupt`` likewise.
@@ -215,7 +239,13 @@ def deploy(
     # is cut to what already sees all of it (not allocated as asked).
     k = fit_view(check_view(view if view is not None
                             else grid_map.defaults.view or DEFAULT_VIEW), grid_map.shape)
-    eyes = [GridSensor(lv.map, view=k, sensor=sensor) for lv in building.levels]
+    spec = parse_sensor(sensor)
+    reader = _reader(robot, perception)
+    # With the robot's cameras, the map gives occupancy only: no frames rendered from it.
+    eyes = [GridSensor(lv.map, view=k, sensor=SensorSpec() if reader and spec.camera
+                       else spec) for lv in building.levels]
+    range_m = (spec.range if spec.camera else float(CAMERA_DEFAULTS["range"])) \
+        * frame.resolution
     links_seen = link_items(usable) if multi else []
     max_steps = limits.max_steps or grid_map.defaults.horizon or DEFAULT_HORIZON
     max_step_m = limits.max_step_m or 1.5 * frame.resolution
@@ -233,7 +263,9 @@ def deploy(
     deadline = t0 + limits.timeout_s
     result = DeployResult(goal=goal, reason="steps", steps=0, path=[])
     log.write("start", robot=robot.name, map=grid_map.name, goal=goal, command=command,
-              method=name, sensor=str(eyes[0].spec), view=k, frame=frame.to_dict(),
+              method=name, sensor=str(spec),
+              perception=str(reader.spec) if reader else "truth", view=k,
+              frame=frame.to_dict(),
               calibration=calibration.to_dict(), max_steps=max_steps, max_step_m=max_step_m,
               timeout_s=limits.timeout_s,
               **({"floor": building.levels[level].floor, "takes": list(takes)} if multi
@@ -245,6 +277,9 @@ def deploy(
                                else None)
         if multi:
             _check_reachable(building, usable, level, cell, goal, goal_masks, robot, takes)
+        read_level = level
+        if reader is not None:
+            reader.reset(building.map_of(level).shape)
         policy.reset(Task(goal=goal, command=command, shape=grid_map.shape, view=k,
                           horizon=max_steps, seed=seed,
                           floors=building.floors if multi else ()))
@@ -264,6 +299,12 @@ def deploy(
                 break
             heading = frame.direction_of(here.yaw)
             obs = eyes[level].observe(cell, heading)
+            if reader is not None:
+                if level != read_level:
+                    reader.reset(building.map_of(level).shape)
+                    read_level = level
+                obs = _read(robot, reader, obs, frame, calibration, range_m, log,
+                            result.steps + 1)
             obs["goal"] = command
             if multi:
                 obs["level"] = level
@@ -316,6 +357,66 @@ def deploy(
             if why == "finished":
                 log.write("end", **result.to_dict())
     return result
+
+
+def _reader(robot: Robot, perception: str | PerceptionSpec | Perception | None
+            ) -> Perception | None:
+    """The perception that reads the robot's cameras, or ``None`` for the map's text."""
+    if perception is None:
+        return None
+    if isinstance(perception, str | PerceptionSpec):
+        if parse_perception(perception).kind == "truth":
+            return None
+        made = make_perception(perception)
+    else:
+        made = perception
+    if made.spec.kind == "truth":
+        return None
+    if not isinstance(robot, CameraRobot):
+        raise ConfigError(f"--perception {made.spec} reads the robot's cameras, and the "
+                          f"{robot.name} robot has none")
+    return made
+
+
+def _read(robot: Robot, reader: Perception, obs: dict[str, Any], frame: GridFrame,
+          calibration: Calibration, range_m: float, log: DeployLog, step: int
+          ) -> dict[str, Any]:
+    """``obs`` with the text the robot's cameras show now; every camera that gave no
+    usable image is a ``skipped-reading`` event, never a fault."""
+    assert isinstance(robot, CameraRobot)
+    try:
+        capture = robot.images()
+        if not isinstance(capture, Capture):
+            raise RobotError(f"images() gave {type(capture).__name__}, not a Capture")
+    except KeyboardInterrupt:
+        raise
+    except Exception as exc:  # the image service failed: read nothing this step
+        capture = Capture(skipped=(f"{robot.name} images: {type(exc).__name__}: "
+                                   f"{' '.join(str(exc).split())[:200]}",))
+    skipped = list(capture.skipped)
+    frames = []
+    for i, shot in enumerate(capture.images):
+        try:
+            frames.append(image_frame(shot, camera=i, frame=frame, calibration=calibration,
+                                      range_m=range_m))
+        except Exception as exc:  # a broken image: skip it, read the others
+            why = " ".join(str(exc).split())[:200]
+            skipped.append(why if isinstance(exc, RobotError) else
+                           f"camera {getattr(shot, 'name', i)}: {type(exc).__name__}: {why}")
+    obs["frames"] = tuple(frames)
+    before = dict(reader.stats())
+    seen = reader.perceive(obs)
+    after = reader.stats()
+    bad_frames = int(after.get("skipped_frames", 0)) - int(before.get("skipped_frames", 0))
+    if bad_frames > 0:
+        skipped.append(f"{bad_frames} frame(s) empty, black or all glare")
+    for why in skipped:
+        log.write("skipped-reading", step=step, why=why)
+    for item in seen.get("labels", ()):
+        log.write("read", step=step, cell=[int(v) for v in item["cell"]],
+                  room=item.get("room", ""), sign=item.get("sign", ""),
+                  confidence=round(float(item.get("confidence", 1.0)), 4))
+    return seen
 
 
 def _start_level(building: MultiLevelMap, floor: int | None, multi: bool) -> int:

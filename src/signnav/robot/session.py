@@ -7,6 +7,7 @@ from collections.abc import Callable
 from pathlib import Path
 
 from signnav.errors import ConfigError
+from signnav.perception import Perception
 from signnav.registry import Registry
 from signnav.robot.base import Robot
 from signnav.robot.calibration import Calibration
@@ -78,6 +79,21 @@ def _ros2(config: DeployConfig, cell: Cell | None, seed: int | None
     return Ros2Robot.from_spec(config.spec.robot.ros2), time.monotonic
 
 
+def _perception(robot: Robot, spec: str) -> Perception | None:
+    """The reader of ``robot``'s cameras that ``spec`` asks for (``None`` for ``truth``),
+    made, its engine loaded and the robot checked before the robot is touched."""
+    from signnav.perception import make_perception, parse_perception
+    from signnav.robot.camera import CameraRobot
+
+    parsed = parse_perception(spec)
+    if parsed.kind == "truth":
+        return None
+    if not isinstance(robot, CameraRobot):
+        raise ConfigError(f"--perception {parsed} reads the robot's cameras, and the "
+                          f"{robot.name} robot has none")
+    return make_perception(parsed)
+
+
 def run_deployment(
     config: DeployConfig,
     kind: str,
@@ -91,14 +107,16 @@ def run_deployment(
     save_calibration: str | Path | None = None,
     method: str | None = None,
     sensor: str | None = None,
+    perception: str | None = None,
     seed: int | None = None,
     floor: int | None = None,
 ) -> DeployResult:
     """Deploy ``kind`` (or the given ``robot``) to the room ``command`` names.
 
     ``cell`` and ``facing`` override the config's calibration stance (``cell`` must be a
-    free cell), ``floor`` its ``calibration.floor`` (a building's), ``seed`` the
-    simulated robot's. Everything is checked before the robot is touched.
+    free cell), ``floor`` its ``calibration.floor`` (a building's), ``perception`` the
+    config's ``policy.perception``, ``seed`` the simulated robot's. Everything is checked
+    before the robot is touched.
     """
     resolve_goal(config.map, command)
     floor = config.check_floor(floor)
@@ -124,6 +142,7 @@ def run_deployment(
     if robot is None:
         robot, default_clock = make_robot(config, kind, cell=start, seed=seed)
         clock = clock or default_clock
+    eyes = _perception(robot, perception or policy.perception)
     clock = clock or time.monotonic
     log = DeployLog(log_path or config.log, clock=clock)
     try:
@@ -139,7 +158,8 @@ def run_deployment(
             log.write("config", robot=kind, config=config.public())
             return deploy(robot, config.map, command, frame=config.frame,
                           calibration=calibration, method=spec, reasoner=reasoner,
-                          sensor=sensor or policy.sensor, view=policy.view,
+                          sensor=sensor or policy.sensor,
+                          perception=eyes, view=policy.view,
                           limits=config.limits, log=log, clock=clock, floor=floor)
     finally:
         log.close()

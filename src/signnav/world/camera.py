@@ -116,6 +116,8 @@ class CameraFrame:
             (:data:`PREVIEW_WIDTH` pixels wide).
         depth: (width * s,) float32: metres along the optical axis to what each preview
             column sees (``inf`` for nothing within range).
+        z_m: The camera's height above the floor (metres): a robot's camera is where
+            its body carries it; the simulator's is at :data:`CAMERA_Z_M`.
     """
 
     camera: int
@@ -129,6 +131,7 @@ class CameraFrame:
     range_m: float
     preview: NDArray[np.uint8] = field(repr=False)
     depth: NDArray[np.float32] = field(repr=False)
+    z_m: float = CAMERA_Z_M
 
     @property
     def focal(self) -> float:
@@ -170,7 +173,7 @@ class ImageFrame(CameraFrame):
     @classmethod
     def of(cls, image: NDArray[np.uint8], *, depth_m: NDArray[np.floating] | None,
            camera: int, x: float, y: float, yaw: float, fov: float, cell_m: float,
-           range_m: float) -> ImageFrame:
+           range_m: float, z_m: float = CAMERA_Z_M) -> ImageFrame:
         """A frame of ``image`` (H, W, 3 or H, W) with per-column or per-pixel depth."""
         full = np.asarray(image)
         if full.ndim == 2:
@@ -194,7 +197,8 @@ class ImageFrame(CameraFrame):
         depth = np.asarray(column_depth[::step][:wp], dtype=np.float32)
         depth = np.where(depth > range_m, np.inf, depth).astype(np.float32)
         return cls(camera=camera, x=x, y=y, yaw=yaw, fov=fov, width=w, height=h,
-                   cell_m=cell_m, range_m=range_m, preview=preview, depth=depth, full=full)
+                   cell_m=cell_m, range_m=range_m, preview=preview, depth=depth, full=full,
+                   z_m=z_m)
 
 
 @dataclass(eq=False, kw_only=True)
