@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 from signnav.agent.memory import SeenAs
 from signnav.planning import astar, bfs
 from signnav.planning.astar import PLAN_BUDGET
-from signnav.planning.bfs import bfs_within, nearest_path
+from signnav.planning.bfs import bfs_within, lengths_to, nearest_path
 from signnav.vocabulary import Seen
 from signnav.world.cells import Cell
 
@@ -105,3 +105,32 @@ def test_a_bounded_search_that_stops_at_its_cells_gives_their_lengths(
     plain = bfs_within(passable, start, bound)
     for cell in cells:
         assert stopped[cell] == plain[cell] == whole[cell]
+
+
+@settings(max_examples=80, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), rows=st.integers(1, 70), cols=st.integers(1, 70),
+       open_=st.floats(0.4, 1.0), bound=st.integers(0, 120), radius=st.integers(1, 9),
+       stop=st.integers(0, 60))
+def test_lengths_to_cells_are_the_whole_grids_and_stop_when_told(
+        seed: int, rows: int, cols: int, open_: float, bound: int, radius: int,
+        stop: int) -> None:
+    passable = _grid(seed, rows, cols, open_)
+    rng = np.random.default_rng(seed + 4)
+    start = (int(rng.integers(rows)), int(rng.integers(cols)))
+    whole = bfs(passable, [start], max_dist=bound).dist
+    cells = [(int(rng.integers(rows)), int(rng.integers(cols))) for _ in range(6)]
+    got = lengths_to(passable, start, cells, bound, radius=radius)
+    assert list(got) == [int(whole[c]) for c in cells]
+    waves: list[int] = []
+
+    def enough(wave: int, lengths: np.ndarray) -> bool:
+        waves.append(wave)
+        # what is reached by now is final, and nothing reached is farther than the wave
+        assert all(n == -1 or n == whole[c] <= wave for c, n in zip(cells, lengths, strict=True))
+        return wave >= stop
+
+    early = lengths_to(passable, start, cells, bound, enough=enough, radius=radius)
+    assert waves == sorted(set(waves))  # each wave once, in order, across the windows
+    last = waves[-1] if waves else 0
+    for cell, n in zip(cells, early, strict=True):
+        assert n == whole[cell] or (n == -1 and (whole[cell] == -1 or whole[cell] > last))

@@ -11,16 +11,22 @@ from hypothesis import strategies as st
 
 from signnav.agent.memory import AgentMemory
 from signnav.buildings.catalog import load_env, load_env_episodes
+from signnav.planning.bfs import bfs
 from signnav.policies.belief import (
+    DEFAULT,
     EMPTY,
     Bump,
     Cone,
     Evidence,
     HalfPlane,
+    Rule,
     Way,
     _elsewhere,
+    best_frontier,
     rank_frontiers,
+    view_radius,
 )
+from signnav.vocabulary import Seen
 from signnav.world.env import NavEnv
 
 
@@ -49,8 +55,29 @@ def test_the_lowering_round_other_rooms_is_the_full_products_max(
     belief = rng.random((rows, cols))
     rr = np.arange(rows, dtype=np.float64) * 1.7 + 0.5
     cc = np.arange(cols, dtype=np.float64) * 1.7 + 0.5
-    assert np.array_equal(_elsewhere(belief, rr, cc, cells, radius, 0.6),
-                          _reference_elsewhere(belief, rr, cc, cells, radius, 0.6))
+    for weight in (0.0, 0.6, 1.0):
+        assert np.array_equal(_elsewhere(belief, rr, cc, cells, radius, weight),
+                              _reference_elsewhere(belief, rr, cc, cells, radius, weight))
+
+
+@settings(max_examples=40, deadline=None)
+@given(seed=st.integers(0, 2**32 - 1), rows=st.integers(1, 160), cols=st.integers(1, 160),
+       n=st.integers(1, 40), radius=st.floats(1.0, 8.0), weight=st.sampled_from([0.6, 1.0]))
+def test_far_from_every_other_room_nothing_is_lowered_and_near_them_the_same(
+        seed: int, rows: int, cols: int, n: int, radius: float, weight: float) -> None:
+    # Rooms far apart on a grid much larger than their reach: the factor is worked out
+    # only round each group of rooms, and is bit for bit the products over every cell.
+    rng = np.random.default_rng(seed)
+    lines = rng.integers(0, 3 * max(rows, cols), size=4)
+    cells = [(int(rng.choice(lines)) % (3 * rows), int(rng.integers(3 * cols)))
+             if rng.random() < 0.5 else
+             (int(rng.integers(3 * rows)), int(rng.choice(lines)) % (3 * cols))
+             for _ in range(n)]
+    belief = rng.random((rows, cols)) * (rng.random((rows, cols)) < 0.8)
+    rr = np.arange(rows, dtype=np.float64) * 3 + 1.0
+    cc = np.arange(cols, dtype=np.float64) * 3 + 1.0
+    assert np.array_equal(_elsewhere(belief, rr, cc, cells, radius, weight),
+                          _reference_elsewhere(belief, rr, cc, cells, radius, weight))
 
 
 def _walked(name: str, steps: int, seed: int) -> AgentMemory:
@@ -96,3 +123,48 @@ def test_ranking_from_the_memory_is_ranking_from_the_grid(name: str, seed: int) 
             kept = rank_frontiers(occ, evidence, memory.position, view, exclude=exclude,
                                   memory=memory)
             assert plain and kept == plain
+
+
+def _reference_best(occ: np.ndarray, evidence: Evidence, position: tuple[int, int], view: int,
+                    rule: Rule, exclude: list[tuple[int, int]]) -> tuple[int, int] | None:
+    """best_frontier as it was: every candidate's path length, searched out to the bound."""
+    params = DEFAULT
+    cands = rank_frontiers(occ, evidence, position, view, exclude=exclude, rule=rule)
+    choice = cands[0].cell if cands else None
+    if len(cands) > 1:
+        far = max(abs(c.cell[0] - position[0]) + abs(c.cell[1] - position[1]) for c in cands)
+        dist = bfs(occ == Seen.FREE, [position], max_dist=int(params.search_reach * far) + 2).dist
+        if any(dist[c.cell] >= 0 for c in cands):
+            cands = [c for c in cands if dist[c.cell] >= 0]
+        best = -np.inf
+        for c in cands:
+            d = float(dist[c.cell]) if dist[c.cell] >= 0 else params.unreached_cost * far
+            score = -(d + (1.0 - c.share) * c.beyond) if rule == "path" else \
+                c.mass / (d + view_radius(view) + params.beyond_weight * c.beyond)
+            if score > best:
+                best, choice = score, c.cell
+    return choice
+
+
+@pytest.mark.parametrize(("name", "seed"), [("large-h-shape", 3), ("large-l-shape", 4),
+                                            ("noisy-polycam", 5)])
+def test_the_search_that_stops_at_the_bound_chooses_what_the_whole_search_chooses(
+        name: str, seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    for steps in (40, 160, 400):
+        memory = _walked(name, steps, seed)
+        occ = memory.occupancy
+        r, c = memory.position
+        rows, cols = occ.shape
+        far = (int(rng.integers(rows)), int(rng.integers(cols)))
+        for evidence in (EMPTY, Evidence(bumps=(Bump((float(far[0]), float(far[1])), 0.1, 8.0),)),
+                         Evidence(planes=(HalfPlane((r, c), "up", 0.05),),
+                                  ways=(Way((r, c), "right"),))):
+            for rule in ("path", "ratio"):
+                for view in (5, 15):
+                    exclude = [tuple(map(int, x)) for x in np.argwhere(memory.frontier)[::11][:4]]
+                    want = _reference_best(occ, evidence, memory.position, view, rule, exclude)
+                    assert best_frontier(occ, evidence, memory.position, view, exclude=exclude,
+                                         rule=rule, memory=memory) == want
+                    assert best_frontier(occ, evidence, memory.position, view, exclude=exclude,
+                                         rule=rule) == want

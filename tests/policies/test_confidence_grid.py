@@ -11,6 +11,7 @@ import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
 
+from signnav.agent import memory as memory_module
 from signnav.agent.memory import AgentMemory
 from signnav.policies import confidence
 from signnav.policies.confidence import ConfidenceGrid, add_region
@@ -87,3 +88,20 @@ def test_past_the_budget_the_separable_form_goes_on(seed: int,
             _check(grid, memory, dense, exact=False)
             checked += 1
     assert checked
+
+
+@pytest.mark.parametrize(("seed", "alpha"), [(0, 0.5), (1, 0.9), (2, 0.5)])
+def test_the_separable_argmax_over_many_blocks_is_the_dense_ones(
+        seed: int, alpha: float, monkeypatch: pytest.MonkeyPatch) -> None:
+    # Memory blocks of 8 cells: the argmax's bound over blocks has many blocks to order,
+    # and with alpha 0.5 old answers fall below the last bit, so that many pairs of
+    # line values tie at the top.
+    monkeypatch.setattr(confidence, "TABLE_BUDGET", 4)
+    monkeypatch.setattr(memory_module, "BLOCK", 8)
+    checked = 0
+    for step, (grid, memory, dense) in enumerate(_episode(seed, 61, 83, 160, alpha)):
+        assert memory.explored_blocks.block == 8
+        if not grid.exact and step % 4 == 0:
+            _check(grid, memory, dense, exact=False)
+            checked += 1
+    assert checked > 20

@@ -8,7 +8,7 @@ when it is close, as it usually is.
 
 from __future__ import annotations
 
-from collections.abc import Iterable, Iterator, Sequence
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 
 import numpy as np
@@ -19,7 +19,7 @@ from signnav.world.cells import Cell
 from signnav.world.grid import CellMask
 
 __all__ = ["BfsResult", "LocalDistances", "Waves", "bfs", "bfs_distances", "bfs_within",
-           "nearest_path", "shortest_length"]
+           "lengths_to", "nearest_path", "shortest_length"]
 
 _NEIGHBOURS = tuple(STEPS.values())  # up, down, left, right
 
@@ -180,6 +180,53 @@ def bfs_within(passable: CellMask, start: Cell, max_dist: int,
         if d >= max_dist or (waves.dist[want] >= 0).all():
             break
     return LocalDistances(waves.distances(), (r0, c0))
+
+
+def lengths_to(passable: CellMask, start: Cell, cells: Sequence[Cell], max_dist: int, *,
+               enough: Callable[[int, NDArray[np.int64]], bool] | None = None,
+               radius: int = 16) -> NDArray[np.int64]:
+    """Path lengths from ``start`` to each of ``cells`` (``-1``: farther than ``max_dist``,
+    not reached, or not reached yet when ``enough`` stopped the search), as a search of
+    the whole grid with ``max_dist`` gives them.
+
+    The search goes wave by wave and stops at the first wave ``d`` after which every cell
+    is reached, ``d`` is ``max_dist``, or ``enough(d, lengths)`` says so (``lengths`` as
+    returned, final for the cells reached: the rest are more than ``d`` away). It runs on
+    a window round ``start`` that doubles from ``radius`` as the waves need it: a path of
+    length d stays within d steps of ``start``, so the waves up to the window's
+    half-width are the whole grid's. So a search that stops early costs what it reached,
+    not the square of ``max_dist``.
+    """
+    rows, cols = int(passable.shape[0]), int(passable.shape[1])
+    sr, sc = start
+    want = np.array(cells, dtype=np.int64).reshape(-1, 2)
+    lengths = np.full(len(want), -1, dtype=np.int64)
+    half = max(0, min(max_dist, max(1, radius)))
+    checked = -1  # the last wave looked at
+    while True:
+        r0, r1 = max(0, sr - half), min(rows, sr + half + 1)
+        c0, c1 = max(0, sc - half), min(cols, sc + half + 1)
+        exact = max_dist if (r0, r1, c0, c1) == (0, rows, 0, cols) else half
+        waves = Waves(np.asarray(passable[r0:r1, c0:c1], dtype=bool), [(sr - r0, sc - c0)])
+        inside = np.flatnonzero((want[:, 0] >= r0) & (want[:, 0] < r1) &
+                                (want[:, 1] >= c0) & (want[:, 1] < c1))
+        flat = (want[inside, 0] - r0 + 1) * waves.pc + (want[inside, 1] - c0 + 1)
+        last = -1
+        for d, _front in waves:
+            if d > exact:
+                break  # the next waves need a larger window
+            last = d
+            if d <= checked:
+                continue  # seen in a smaller window: the same wave
+            checked = d
+            lengths[inside] = waves.dist[flat]
+            if d >= max_dist or bool((lengths >= 0).all()) or \
+                    (enough is not None and enough(d, lengths)):
+                return lengths
+        else:
+            if last < exact:
+                return lengths  # the waves ran out inside: every cell reached was met
+        half = min(max_dist, 2 * half)
 
 
 def bfs_distances(passable: NDArray[np.bool_], sources: Iterable[Cell]) -> NDArray[np.int32]:

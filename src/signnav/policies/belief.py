@@ -41,7 +41,7 @@ from numpy.typing import NDArray
 
 from signnav.agent.memory import AgentMemory, SeenAs
 from signnav.options import check_fields, option
-from signnav.planning.bfs import LocalDistances, bfs, bfs_within
+from signnav.planning.bfs import lengths_to
 from signnav.planning.frontier import frontier_cells
 from signnav.reasoning.base import Region, RegionPrediction
 from signnav.vocabulary import Seen
@@ -439,11 +439,34 @@ def _elsewhere(
     most = np.zeros((len(first), one.shape[1]))
     np.maximum.at(most, group.ravel(), one)
     lines = shared[first]
-    prod = most[:, :, None] * lines[:, None, :] if by_col else \
-        lines[:, :, None] * most[:, None, :]
-    factor = 1.0 - weight * np.max(prod, axis=0)
+    # The largest product, a group at a time, only where it can be above _NEGLIGIBLE
+    # (each group's box of rows and columns where its two lines could reach it): a
+    # product at most that leaves 1 - weight * product at exactly 1.0, so the factor is
+    # the one the products over every cell give, bit for bit.
+    peak = np.zeros(belief.shape)
+    top_most, top_line = most.max(axis=1), lines.max(axis=1)
+    for g in range(len(first)):
+        if top_most[g] * top_line[g] <= _NEGLIGIBLE:
+            continue
+        a = np.flatnonzero(most[g] * top_line[g] > _NEGLIGIBLE)
+        b = np.flatnonzero(lines[g] * top_most[g] > _NEGLIGIBLE)
+        if not len(a) or not len(b):
+            continue
+        ms = slice(int(a[0]), int(a[-1]) + 1)
+        ls = slice(int(b[0]), int(b[-1]) + 1)
+        # by column: ``most`` runs over rows and ``lines`` over columns; else the other way
+        box = (ms, ls) if by_col else (ls, ms)
+        prod = np.multiply.outer(most[g, ms], lines[g, ls]) if by_col else \
+            np.multiply.outer(lines[g, ls], most[g, ms])
+        np.maximum(peak[box], prod, out=peak[box])
+    factor = 1.0 - weight * peak
     result: NDArray[np.float64] = belief * factor
     return result
+
+
+#: A product of two nearness factors this small lowers no cell: ``1 - w * x`` is exactly
+#: 1.0 for every weight ``w <= 1`` (x is far below half the spacing of doubles below 1).
+_NEGLIGIBLE = 2.0**-64
 
 
 def goal_belief(occupancy: NDArray[np.int8], evidence: Evidence = EMPTY,
@@ -568,19 +591,53 @@ def best_frontier(occupancy: NDArray[np.int8], evidence: Evidence, position: Cel
     ``ratio``, their belief in sight per step of that length plus ``beyond_weight`` of
     the expected distance on. ``None`` when no frontier sees any belief.
 
-    ``memory``: the memory ``occupancy`` is of, if any (see :func:`rank_frontiers`); the
-    path search then stops at the wave that reaches the last candidate."""
+    ``memory``: the memory ``occupancy`` is of, if any (see :func:`rank_frontiers`). The
+    path search stops at the first wave after which no candidate it has not reached can
+    score better than the best it has (each one's Manhattan distance, and the wave, bound
+    its path length from below), so it costs what lies round the agent out to the best
+    candidate, not out to the farthest."""
     cands = rank_frontiers(occupancy, evidence, position, view or 3, exclude=exclude,
                            rule=rule, params=params, memory=memory)
     choice = cands[0].cell if cands else None
     if len(cands) > 1:
         radius = view_radius(view, params)
-        far = max(abs(c.cell[0] - position[0]) + abs(c.cell[1] - position[1]) for c in cands)
+        manhattan = np.array([abs(c.cell[0] - position[0]) + abs(c.cell[1] - position[1])
+                              for c in cands], dtype=np.int64)
+        far = int(manhattan.max())
         reach = int(params.search_reach * far) + 2
-        dist: NDArray[np.int32] | LocalDistances = \
-            bfs(occupancy == Seen.FREE, [position], max_dist=reach).dist if memory is None \
-            else bfs_within(SeenAs(occupancy, Seen.FREE), position, reach,
-                            until=[c.cell for c in cands])
+        mass = np.array([c.mass for c in cands])
+        beyond = np.array([c.beyond for c in cands])
+        share = np.array([c.share for c in cands])
+
+        def scores(d: NDArray[np.float64]) -> NDArray[np.float64]:
+            # the loop's sums below, in the same order (so the same floats)
+            if rule == "path":
+                out: NDArray[np.float64] = -(d + (1.0 - share) * beyond)
+            else:
+                out = mass / (d + radius + params.beyond_weight * beyond)
+            return out
+
+        order = np.arange(len(cands))
+
+        def enough(wave: int, lengths: NDArray[np.int64]) -> bool:
+            """Whether no candidate not reached yet can beat the best one reached: a path
+            is at least the Manhattan distance long, and longer than ``wave``, and both
+            rules' scores fall as the path grows."""
+            reached = lengths >= 0
+            if not reached.any():
+                return False
+            now = np.where(reached, scores(lengths.astype(np.float64)), -np.inf)
+            w = int(np.argmax(now))  # the first of the best, as the loop below takes
+            bound = scores(np.maximum(manhattan, wave + 1).astype(np.float64))
+            beats = ~reached & ((bound > now[w]) | ((bound == now[w]) & (order < w)))
+            return not bool(beats.any())
+
+        # Path lengths through known free space, searched only until no candidate left
+        # can beat the best one reached (the choice is the one a search out to ``reach``
+        # gives).
+        found = lengths_to(SeenAs(occupancy, Seen.FREE), position, [c.cell for c in cands],
+                           reach, enough=enough)
+        dist = {c.cell: int(n) for c, n in zip(cands, found, strict=True)}
         best = -np.inf
         # A frontier cell the bounded search through known free space does not reach
         # (often one seen through a gap in a scanned wall) is a last resort: heading for

@@ -19,7 +19,6 @@ Query policies (:data:`QueryPolicy`):
 
 from __future__ import annotations
 
-import heapq
 from collections import deque
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Literal
@@ -239,27 +238,65 @@ class ConfidenceGrid:
 
     def _line_argmax(self, memory: AgentMemory
                      ) -> tuple[list[tuple[int, int, int, int]], int, int, int]:
+        """The separable form's argmax: first the largest value of an unexplored cell,
+        found block by block of the memory's blocks, best bound first (a block's values
+        are at most its largest row line plus its largest column line, which a block with
+        no explored cell reaches; a block with some is worked out cell by cell) until no
+        block left can hold more; then every pair of a row value and a column value whose
+        sum is that value, and their unexplored cells. The same cells as walking the
+        pairs from the largest sum down, without walking the explored ones."""
+        peak = self._line_peak(memory)
+        if peak <= 0.0:
+            return [], 0, 0, 0
         rows, cols = (self._line(0), self._line(1))
-        heap = [(-(rows.values[0] + cols.values[0]), 0, 0)]
-        queued = {(0, 0)}
-        peak: float | None = None
+        lo = _first_below(rows.values, cols.values, peak, strict=False)
+        hi = _first_below(rows.values, cols.values, peak, strict=True)
+        # Each row value's columns are the ones of column values lo..hi - 1: the row values
+        # with the same lo and hi share them (their rows and columns taken as runs).
+        ranks_r, ranks_c = rows.ranks(), cols.ranks()
         out: tuple[list[tuple[int, int, int, int]], int, int, int] = ([], 0, 0, 0)
-        while heap:
-            neg, i, j = heapq.heappop(heap)
-            value = -neg
-            if value <= 0.0 or (peak is not None and value != peak):
-                break
-            for a, b in ((i + 1, j), (i, j + 1)):
-                if a < len(rows.values) and b < len(cols.values) and (a, b) not in queued:
-                    queued.add((a, b))
-                    heapq.heappush(heap, (-(rows.values[a] + cols.values[b]), a, b))
-            found = _unexplored(memory, [(r0, r1, c0, c1) for r0, r1 in rows.runs(i)
-                                         for c0, c1 in cols.runs(j)])
-            if found[0]:
-                peak = value
-                out = (out[0] + found[0], out[1] + found[1], out[2] + found[2],
-                       out[3] + found[3])
+        which = np.flatnonzero(lo < hi)
+        spans = lo[which] * (len(cols.values) + 1) + hi[which]
+        for span in np.unique(spans):
+            values = which[spans == span]
+            a, z = divmod(int(span), len(cols.values) + 1)
+            row_runs = _runs(np.isin(ranks_r, values))
+            col_runs = _runs((ranks_c >= a) & (ranks_c < z))
+            found = _unexplored(memory, [(r0, r1, c0, c1) for r0, r1 in row_runs
+                                         for c0, c1 in col_runs])
+            out = (out[0] + found[0], out[1] + found[1], out[2] + found[2],
+                   out[3] + found[3])
         return out
+
+    def _line_peak(self, memory: AgentMemory) -> float:
+        """The largest ``rows[r] + cols[c]`` over the unexplored cells (``-inf`` when every
+        cell is explored)."""
+        line_r, line_c = self.lines
+        explored = memory.explored_blocks
+        b = explored.block
+        rows, cols = self.shape
+        starts_r, starts_c = np.arange(0, rows, b), np.arange(0, cols, b)
+        top_r = np.maximum.reduceat(line_r, starts_r)
+        top_c = np.maximum.reduceat(line_c, starts_c)
+        # Rounding keeps order, so a block's largest sum is its largest lines' sum.
+        bound = top_r[:, None] + top_c[None, :]
+        area = np.outer(np.diff(np.append(starts_r, rows)), np.diff(np.append(starts_c, cols)))
+        bound[explored.count >= area] = -np.inf
+        flat = bound.ravel()
+        peak = -np.inf
+        for k in np.argsort(-flat, kind="stable"):
+            if not flat[k] > peak:
+                break
+            i, j = divmod(int(k), bound.shape[1])
+            if not explored.count[i, j]:
+                peak = float(flat[k])
+                continue
+            r0, c0 = i * b, j * b
+            r1, c1 = min(rows, r0 + b), min(cols, c0 + b)
+            values = line_r[r0:r1, None] + line_c[None, c0:c1]
+            values[memory.explored[r0:r1, c0:c1]] = -np.inf
+            peak = max(peak, float(values.max()))
+        return peak
 
     def _line(self, axis: int) -> _SortedLine:
         line = self._sorted[axis]
@@ -296,8 +333,8 @@ class ConfidenceGrid:
 
 
 class _SortedLine:
-    """A line's distinct values, largest first, and (on demand) the runs of indices
-    holding each."""
+    """A line's distinct values, largest first, and (on demand) each index's place
+    among them."""
 
     def __init__(self, line: NDArray[np.float64]) -> None:
         self._order = np.argsort(-line, kind="stable")
@@ -306,19 +343,40 @@ class _SortedLine:
         self._starts = np.concatenate([[0], cuts])
         self._ends = np.concatenate([cuts, [len(ordered)]])
         self.values = ordered[self._starts]
-        self._runs: dict[int, list[tuple[int, int]]] = {}
+        self._ranks: NDArray[np.intp] | None = None
 
-    def runs(self, i: int) -> list[tuple[int, int]]:
-        """The runs ``[a, b)`` of indices holding the ``i``-th largest value."""
-        runs = self._runs.get(i)
-        if runs is None:
-            idx = np.sort(self._order[self._starts[i]:self._ends[i]])
-            breaks = np.flatnonzero(np.diff(idx) > 1) + 1
-            lo = np.concatenate([[0], breaks])
-            hi = np.concatenate([breaks, [len(idx)]])
-            runs = self._runs[i] = [(int(idx[a]), int(idx[b - 1]) + 1)
-                                    for a, b in zip(lo, hi, strict=True)]
-        return runs
+    def ranks(self) -> NDArray[np.intp]:
+        """Each index's value as its place among the distinct values (0: the largest)."""
+        if self._ranks is None:
+            ranks = np.empty(len(self._order), dtype=np.intp)
+            ranks[self._order] = np.repeat(np.arange(len(self.values)), self._ends - self._starts)
+            self._ranks = ranks
+        return self._ranks
+
+
+def _first_below(high: NDArray[np.float64], low: NDArray[np.float64], value: float, *,
+                 strict: bool) -> NDArray[np.intp]:
+    """For each ``high[i]``, the first index ``j`` into ``low`` (sorted largest first) with
+    ``high[i] + low[j]`` below ``value`` (``strict``) or at most ``value``; ``len(low)``
+    when none is. Sums fall as ``j`` grows (rounding keeps order): a bisection, all
+    ``i`` at once."""
+    lo = np.zeros(len(high), dtype=np.intp)
+    hi = np.full(len(high), len(low), dtype=np.intp)
+    while True:
+        active = lo < hi
+        if not active.any():
+            return lo
+        mid = (lo + hi) // 2
+        sums = high + low[np.minimum(mid, len(low) - 1)]
+        below = (sums < value) if strict else (sums <= value)
+        hi = np.where(active & below, mid, hi)
+        lo = np.where(active & ~below, mid + 1, lo)
+
+
+def _runs(mask: NDArray[np.bool_]) -> list[tuple[int, int]]:
+    """The runs ``[a, b)`` of ``True`` in ``mask``."""
+    edges = np.flatnonzero(np.diff(mask.astype(np.int8), prepend=0, append=0))
+    return [(int(a), int(b)) for a, b in zip(edges[::2], edges[1::2], strict=True)]
 
 
 def _unexplored(memory: AgentMemory, rects: list[tuple[int, int, int, int]]
