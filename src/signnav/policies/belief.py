@@ -421,52 +421,71 @@ def _elsewhere(
     by the room nearest it: the rooms of one block say one thing (this part of the
     building is that block's), so they are not multiplied as independent evidence (ten
     rooms along a corridor then pushed the belief beside them below even a sign's wrong
-    side, and far out to both sides of the corridor)."""
+    side, and far out to both sides of the corridor). ``rr`` and ``cc`` (the rows' and
+    columns' coordinates) increase.
+
+    The factor is ``1 - weight * m``, ``m`` the largest ``near_r[n, r] * near_c[n, c]``
+    over the rooms ``n`` (Gaussians of the distance, over the view radius). Rooms along a
+    corridor share a row or a column: the rooms of one column have one ``near_c``, and a
+    product by a factor >= 0 keeps order (rounding too), so ``max(a_n * b) = max(a_n) *
+    b`` exactly; so it is one product a column of rooms, or a row (each room goes with
+    the one of the two it shares with more rooms: the largest over every room is the
+    largest over the groups, however they are made). Each product is worked out only
+    where it can exceed :data:`_NEGLIGIBLE`, below which it leaves the factor at exactly
+    1.0: so the factor is the one the products over every cell give, bit for bit."""
     if not len(cells):
         return belief
-    pts = np.asarray(cells, dtype=np.float64)
+    pts = np.asarray(cells, dtype=np.float64).reshape(-1, 2)
     s2 = 2.0 * radius**2
-    near_r = np.exp(-((rr[None, :] - pts[:, 0:1]) ** 2) / s2)  # (n, rows)
-    near_c = np.exp(-((cc[None, :] - pts[:, 1:2]) ** 2) / s2)  # (n, cols)
-    # The largest near_r[n, r] * near_c[n, c] over the rooms n. Rooms along a corridor
-    # share a row or a column: the rooms of one column have one near_c, and a product
-    # by a factor >= 0 keeps order (rounding too), so max(a_n * b) = max(a_n) * b
-    # exactly; one product a distinct column (or row, whichever there are fewer of).
-    by_col = len(np.unique(pts[:, 1])) <= len(np.unique(pts[:, 0]))
-    keys = pts[:, 1] if by_col else pts[:, 0]
-    shared, one = (near_c, near_r) if by_col else (near_r, near_c)
-    _, first, group = np.unique(keys, return_index=True, return_inverse=True)
-    most = np.zeros((len(first), one.shape[1]))
-    np.maximum.at(most, group.ravel(), one)
-    lines = shared[first]
-    # The largest product, a group at a time, only where it can be above _NEGLIGIBLE
-    # (each group's box of rows and columns where its two lines could reach it): a
-    # product at most that leaves 1 - weight * product at exactly 1.0, so the factor is
-    # the one the products over every cell give, bit for bit.
+    _, row_of, row_n = np.unique(pts[:, 0], return_inverse=True, return_counts=True)
+    _, col_of, col_n = np.unique(pts[:, 1], return_inverse=True, return_counts=True)
+    by_col = col_n[col_of.ravel()] >= row_n[row_of.ravel()]
     peak = np.zeros(belief.shape)
-    top_most, top_line = most.max(axis=1), lines.max(axis=1)
-    for g in range(len(first)):
-        if top_most[g] * top_line[g] <= _NEGLIGIBLE:
-            continue
-        a = np.flatnonzero(most[g] * top_line[g] > _NEGLIGIBLE)
-        b = np.flatnonzero(lines[g] * top_most[g] > _NEGLIGIBLE)
-        if not len(a) or not len(b):
-            continue
-        ms = slice(int(a[0]), int(a[-1]) + 1)
-        ls = slice(int(b[0]), int(b[-1]) + 1)
-        # by column: ``most`` runs over rows and ``lines`` over columns; else the other way
-        box = (ms, ls) if by_col else (ls, ms)
-        prod = np.multiply.outer(most[g, ms], lines[g, ls]) if by_col else \
-            np.multiply.outer(lines[g, ls], most[g, ms])
-        np.maximum(peak[box], prod, out=peak[box])
-    factor = 1.0 - weight * peak
-    result: NDArray[np.float64] = belief * factor
+    _nearest_rooms(peak, rr, cc, pts[by_col, 0], pts[by_col, 1], s2)
+    _nearest_rooms(peak.T, cc, rr, pts[~by_col, 1], pts[~by_col, 0], s2)
+    result: NDArray[np.float64] = belief * (1.0 - weight * peak)
     return result
 
 
 #: A product of two nearness factors this small lowers no cell: ``1 - w * x`` is exactly
 #: 1.0 for every weight ``w <= 1`` (x is far below half the spacing of doubles below 1).
 _NEGLIGIBLE = 2.0**-64
+
+
+def _nearest_rooms(peak: NDArray[np.float64], along: NDArray[np.float64],
+                   across: NDArray[np.float64], at: NDArray[np.float64],
+                   key: NDArray[np.float64], s2: float) -> None:
+    """``peak[i, j]`` raised to the largest ``exp(-(along[i] - at[n])^2 / s2) *
+    exp(-(across[j] - key[n])^2 / s2)`` over rooms ``n`` grouped by ``key`` (in place),
+    wherever that can exceed :data:`_NEGLIGIBLE`."""
+    if not len(at):
+        return
+    keys, group = np.unique(key, return_inverse=True)
+    group = group.ravel()
+    lines = np.exp(-((across[None, :] - keys[:, None]) ** 2) / s2)  # (groups, across)
+    # A room's factor along: below 2^-64 farther than ``reach`` (with a margin), so it is
+    # worked out on the window of ``along`` within reach, and 0 (as good) beyond.
+    reach = float(np.sqrt(s2 * 64.0 * np.log(2.0))) * 1.01 + 1.0
+    lo = np.searchsorted(along, at - reach, side="left")
+    hi = np.searchsorted(along, at + reach, side="right")
+    width = int((hi - lo).max()) if len(lo) else 0
+    most = np.zeros((len(keys), len(along)))
+    if width:
+        idx = lo[:, None] + np.arange(width)[None, :]
+        inside = idx < hi[:, None]
+        idx = np.minimum(idx, len(along) - 1)
+        near = np.exp(-((along[idx] - at[:, None]) ** 2) / s2)
+        np.maximum.at(most, (np.broadcast_to(group[:, None], idx.shape)[inside], idx[inside]),
+                      near[inside])
+    top_most, top_line = most.max(axis=1), lines.max(axis=1)
+    for g in np.flatnonzero(top_most * top_line > _NEGLIGIBLE):
+        a = np.flatnonzero(most[g] * top_line[g] > _NEGLIGIBLE)
+        b = np.flatnonzero(lines[g] * top_most[g] > _NEGLIGIBLE)
+        if not len(a) or not len(b):
+            continue
+        box = (slice(int(a[0]), int(a[-1]) + 1), slice(int(b[0]), int(b[-1]) + 1))
+        np.maximum(peak[box], np.multiply.outer(most[g, box[0]], lines[g, box[1]]),
+                   out=peak[box])
 
 
 def goal_belief(occupancy: NDArray[np.int8], evidence: Evidence = EMPTY,

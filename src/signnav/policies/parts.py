@@ -65,8 +65,11 @@ def follow(path: list[Cell], position: Cell) -> list[Cell]:
 
 
 def blocked(path: list[Cell], occupancy: NDArray[np.int8]) -> bool:
-    """Whether a cell of ``path`` is now known to be occupied."""
-    return any(occupancy[c] == Seen.OCCUPIED for c in path[1:])
+    """Whether a cell of ``path`` (past its first) is now known to be occupied."""
+    if len(path) < 2:
+        return False
+    cells = np.asarray(path[1:], dtype=np.intp)
+    return bool((occupancy[cells[:, 0], cells[:, 1]] == Seen.OCCUPIED).any())
 
 
 def passable_known(occupancy: NDArray[np.int8]) -> SeenAs:

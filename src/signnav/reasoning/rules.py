@@ -336,13 +336,15 @@ class RulesReasoner:
     def _ray_end(self, snapshot: Snapshot, start: Cell, direction: Region) -> Cell:
         """The last cell before a known wall going ``direction`` from ``start`` (unknown
         cells count as open), or the map edge."""
-        occ = snapshot.occupancy
         dr, dc = STEPS[direction]
         r, c = start
         rows, cols = snapshot.shape
-        while 0 <= r + dr < rows and 0 <= c + dc < cols and occ[r + dr, c + dc] != Seen.OCCUPIED:
-            r, c = r + dr, c + dc
-        return (r, c)
+        # the cells on the way, up to the map's edge, in one read
+        room = {"up": r, "down": rows - 1 - r, "left": c, "right": cols - 1 - c}[direction]
+        k = np.arange(1, max(room, 0) + 1)
+        walls = np.flatnonzero(snapshot.occupancy[r + dr * k, c + dc * k] == Seen.OCCUPIED)
+        steps = int(walls[0]) if len(walls) else len(k)
+        return (r + dr * steps, c + dc * steps)
 
     def _explore_region(self, snapshot: Snapshot) -> tuple[Region, str]:
         """The cone (left/right/up/down, split along the diagonals) holding the most
