@@ -18,7 +18,9 @@ episodes; ``ms/step`` is the policy's decision time per step as
 not in it). With ``--peak-memory`` each (size, method) also runs its first episode in a
 fresh process that loads the building from its map file and reports its peak resident
 memory (loading included); ``--plot`` draws ms per step and peak memory against cells,
-log-log, and the slope of each method's line is printed.
+log-log, and the slope of each method's line is printed. ``--repeats N`` runs each
+episode N times and takes its median ms per step (the same steps each time), for a
+machine others load.
 """
 
 from __future__ import annotations
@@ -97,21 +99,30 @@ def scaled_recipe(n: int) -> Recipe:
 
 
 def measure(name: str, grid_map: GridMap, episodes: EpisodeSet, method: str,
-            count: int | None) -> Row:
+            count: int | None, repeats: int = 1) -> Row:
+    """The median figures of the first ``count`` episodes; each episode is run
+    ``repeats`` times and counts with its median ms per step and wall time (the same
+    steps each time: same seed, same result)."""
     records: list[EpisodeRecord] = []
     walls: list[float] = []
+    per_step: list[float] = []
     for i in range(min(count or len(episodes), len(episodes))):
-        reasoner = None
-        if needs_reasoner(method):
-            from signnav.reasoning import make_reasoner
+        runs: list[tuple[float, float]] = []
+        for _ in range(max(1, repeats)):
+            reasoner = None
+            if needs_reasoner(method):
+                from signnav.reasoning import make_reasoner
 
-            reasoner = make_reasoner("rules")
-        t0 = time.perf_counter()
-        records.append(run_episode(grid_map, episodes[i], method=method, reasoner=reasoner,
-                                   env_name=name, index=i, keep_path=False))
-        walls.append(time.perf_counter() - t0)
+                reasoner = make_reasoner("rules")
+            t0 = time.perf_counter()
+            record = run_episode(grid_map, episodes[i], method=method, reasoner=reasoner,
+                                 env_name=name, index=i, keep_path=False)
+            runs.append((record.ms_per_step, time.perf_counter() - t0))
+        records.append(record)
+        per_step.append(statistics.median(ms for ms, _ in runs))
+        walls.append(statistics.median(s for _, s in runs))
     return Row(env=name, shape=grid_map.shape, method=method, episodes=len(records),
-               ms_per_step=statistics.median(r.ms_per_step for r in records),
+               ms_per_step=statistics.median(per_step),
                steps=statistics.median(r.steps for r in records),
                episode_s=statistics.median(walls),
                sr=sum(r.success for r in records) / len(records))
@@ -226,6 +237,9 @@ def main(argv: list[str] | None = None) -> int:
                         help="episodes per generated building (default: 3)")
     parser.add_argument("--sizes", default=",".join(map(str, SIZES)),
                         help="side lengths of the generated buildings")
+    parser.add_argument("--repeats", type=int, default=1,
+                        help="run each episode this many times and take its median ms per "
+                             "step (on a loaded machine; default 1)")
     parser.add_argument("--skip-builtin", action="store_true")
     parser.add_argument("--skip-scaling", action="store_true")
     parser.add_argument("--json", help="also write the numbers to this file")
@@ -245,8 +259,8 @@ def main(argv: list[str] | None = None) -> int:
     result: dict[str, Any] = {"python": platform.python_version(),
                               "machine": platform.machine(), "methods": methods}
     if not args.skip_builtin:
-        rows = [measure(name, load_env(name), load_env_episodes(name), m, args.episodes)
-                for name in ENV_NAMES for m in methods]
+        rows = [measure(name, load_env(name), load_env_episodes(name), m, args.episodes,
+                        args.repeats) for name in ENV_NAMES for m in methods]
         sys.stdout.write(markdown(rows, methods, "built-in environments, rules") + "\n")
         sys.stdout.flush()
         result["builtin"] = [r.to_dict() for r in rows]
@@ -266,7 +280,7 @@ def main(argv: list[str] | None = None) -> int:
             print(f"generated {n}x{n} in {generated[n]:.2f} s", file=sys.stderr)
             for m in methods:
                 rows.append(measure(f"h-shape-{n}", building.map, building.episodes, m,
-                                    args.scaling_episodes))
+                                    args.scaling_episodes, args.repeats))
                 print(f"  {m}: {rows[-1].ms_per_step:.3f} ms/step", file=sys.stderr)
             if args.peak_memory:
                 memory[n] = peak_memory(building.map, building.episodes, methods)

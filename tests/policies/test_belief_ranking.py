@@ -168,3 +168,32 @@ def test_the_search_that_stops_at_the_bound_chooses_what_the_whole_search_choose
                                          rule=rule, memory=memory) == want
                     assert best_frontier(occ, evidence, memory.position, view, exclude=exclude,
                                          rule=rule) == want
+
+
+@pytest.mark.parametrize(("name", "seed"), [("large-offices", 6), ("noisy-polycam", 7)])
+def test_the_belief_kept_between_ranks_is_the_one_worked_out_afresh(name: str, seed: int
+                                                                     ) -> None:
+    # The memory keeps the coarse belief while the evidence stays, working out again only
+    # the blocks whose unknown cells a view changed: each rank along a walk is the rank
+    # from the grid, as the evidence changes now and then.
+    m = load_env(name)
+    ep = load_env_episodes(name)[0]
+    env = NavEnv(m, goal=ep.command, start=ep.start)
+    obs, _ = env.reset(seed=0)
+    memory = AgentMemory(m.shape)
+    memory.update(obs)
+    rng = np.random.default_rng(seed)
+    evidence = EMPTY
+    for step in range(120):
+        obs, *_ = env.step(int(rng.integers(4)))
+        memory.update(obs)
+        r, c = memory.position
+        if step % 25 == 0:
+            evidence = Evidence(planes=(HalfPlane((r, c), "left", 0.3),),
+                                bumps=(Bump((r + 5.0, c - 9.0)),),
+                                elsewhere=((r, max(0, c - 4)), (r, max(0, c - 8))),
+                                ways=(Way((r, c), "up"),))
+        if step % 3 == 0:
+            plain = rank_frontiers(memory.occupancy, evidence, memory.position, 15)
+            assert rank_frontiers(memory.occupancy, evidence, memory.position, 15,
+                                  memory=memory) == plain

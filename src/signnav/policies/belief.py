@@ -32,6 +32,7 @@ plus work on the small block grid.
 
 from __future__ import annotations
 
+import weakref
 from collections.abc import Collection, Sequence
 from dataclasses import dataclass
 from typing import Literal, cast
@@ -374,11 +375,13 @@ def _mixture(rr: NDArray[np.float64], cc: NDArray[np.float64], mix: Mixture,
     return out
 
 
-def _combine(unknown: NDArray[np.float64], rr: NDArray[np.float64], cc: NDArray[np.float64],
-             shape: tuple[int, int], evidence: Evidence, radius: float,
-             params: BeliefParams) -> NDArray[np.float64]:
+def _factor_grids(rr: NDArray[np.float64], cc: NDArray[np.float64], shape: tuple[int, int],
+                  evidence: Evidence, radius: float, params: BeliefParams
+                  ) -> list[NDArray[np.float64]]:
+    """The grids :func:`_combine` multiplies the unknown cells by, in that order (the
+    separable half-planes and ways first, as one grid)."""
     row_f, col_f = _factors(rr, cc, evidence, radius, params)
-    belief: NDArray[np.float64] = unknown * (row_f[:, None] * col_f[None, :])
+    grids = [row_f[:, None] * col_f[None, :]]
     for p in evidence.planes:  # the half-planes that regain belief aside: not separable
         if p.regain is None or p.outside >= 1.0:
             continue
@@ -390,22 +393,38 @@ def _combine(unknown: NDArray[np.float64], rr: NDArray[np.float64], cc: NDArray[
         wrong = along >= at if p.direction in ("up", "left") else along <= at
         out = p.outside + (1.0 - p.outside) * (1.0 - np.exp(-np.abs(aside - off) / length))
         factor = np.where(wrong[:, None], out[None, :], 1.0)
-        belief = belief * (factor if vertical else factor.T)
+        grids.append(factor if vertical else factor.T)
     for mix in evidence.mixtures:
-        belief = belief * _mixture(rr, cc, mix, radius, params)
+        grids.append(_mixture(rr, cc, mix, radius, params))
     for cone in evidence.cones:
         if cone.outside >= 1.0:
             continue
         dr = rr[:, None] - cone.cell[0]
         dc = cc[None, :] - cone.cell[1]
-        belief = belief * np.where(in_cone(cone.direction, dr, dc), 1.0, cone.outside)
+        grids.append(np.where(in_cone(cone.direction, dr, dc), 1.0, cone.outside))
     if evidence.bumps:
         broad = max(params.pattern_min_sigma, params.pattern_spread * (shape[0] + shape[1]))
         for b in evidence.bumps:
             sigma = broad if b.sigma is None else b.sigma
             g_r = np.exp(-((rr - b.centre[0]) ** 2) / (2 * sigma**2))
             g_c = np.exp(-((cc - b.centre[1]) ** 2) / (2 * sigma**2))
-            belief = belief * (b.floor + g_r[:, None] * g_c[None, :])
+            grids.append(b.floor + g_r[:, None] * g_c[None, :])
+    return grids
+
+
+def _combine(unknown: NDArray[np.float64], rr: NDArray[np.float64], cc: NDArray[np.float64],
+             shape: tuple[int, int], evidence: Evidence, radius: float,
+             params: BeliefParams) -> NDArray[np.float64]:
+    return _chain(unknown, _factor_grids(rr, cc, shape, evidence, radius, params))
+
+
+def _chain(unknown: NDArray[np.float64], grids: Sequence[NDArray[np.float64]]
+           ) -> NDArray[np.float64]:
+    """``unknown`` times each of ``grids`` in turn (the same arrays as one product each,
+    or the same flat entries of each: a product of doubles is the same, entry by entry)."""
+    belief = unknown
+    for grid in grids:
+        belief = belief * grid
     return belief
 
 
@@ -433,18 +452,29 @@ def _elsewhere(
     largest over the groups, however they are made). Each product is worked out only
     where it can exceed :data:`_NEGLIGIBLE`, below which it leaves the factor at exactly
     1.0: so the factor is the one the products over every cell give, bit for bit."""
-    if not len(cells):
+    factor = _elsewhere_factor(belief.shape, rr, cc, cells, radius, weight)
+    if factor is None:
         return belief
+    result: NDArray[np.float64] = belief * factor
+    return result
+
+
+def _elsewhere_factor(shape: tuple[int, int], rr: NDArray[np.float64],
+                      cc: NDArray[np.float64], cells: Sequence[Cell], radius: float,
+                      weight: float) -> NDArray[np.float64] | None:
+    """The grid :func:`_elsewhere` multiplies the belief by (``None``: no rooms)."""
+    if not len(cells):
+        return None
     pts = np.asarray(cells, dtype=np.float64).reshape(-1, 2)
     s2 = 2.0 * radius**2
     _, row_of, row_n = np.unique(pts[:, 0], return_inverse=True, return_counts=True)
     _, col_of, col_n = np.unique(pts[:, 1], return_inverse=True, return_counts=True)
     by_col = col_n[col_of.ravel()] >= row_n[row_of.ravel()]
-    peak = np.zeros(belief.shape)
+    peak = np.zeros(shape)
     _nearest_rooms(peak, rr, cc, pts[by_col, 0], pts[by_col, 1], s2)
     _nearest_rooms(peak.T, cc, rr, pts[~by_col, 1], pts[~by_col, 0], s2)
-    result: NDArray[np.float64] = belief * (1.0 - weight * peak)
-    return result
+    factor: NDArray[np.float64] = 1.0 - weight * peak
+    return factor
 
 
 #: A product of two nearness factors this small lowers no cell: ``1 - w * x`` is exactly
@@ -518,6 +548,48 @@ class Candidate:
 Rule = Literal["path", "ratio"]
 
 
+@dataclass(slots=True)
+class _Coarse:
+    """A coarse belief kept for one memory, and what it was worked out from."""
+
+    key: tuple[object, ...]  # the evidence, the blocks and the numbers
+    unknown: NDArray[np.int64]  # the unknown cells counted a block, then
+    grids: list[NDArray[np.float64]]  # the factors, in order (the lowering last)
+    belief: NDArray[np.float64]
+
+
+#: The coarse belief last worked out for each memory (dropped with the memory).
+_COARSE: weakref.WeakKeyDictionary[AgentMemory, _Coarse] = weakref.WeakKeyDictionary()
+
+
+def _coarse_belief(memory: AgentMemory, block: int, rr: NDArray[np.float64],
+                   cc: NDArray[np.float64], evidence: Evidence, radius: int,
+                   params: BeliefParams) -> NDArray[np.float64]:
+    """The belief summed a block, as :func:`_combine` and :func:`_elsewhere` give it.
+    While the evidence is the one it was last worked out for, only the blocks whose
+    unknown cells changed since (the views' blocks) are worked out again, with the same
+    factors in the same order, so the same doubles."""
+    unknown = memory.unknown_blocks(block)
+    key = (evidence, block, radius, params, memory.shape)
+    kept = _COARSE.get(memory)
+    if kept is not None and kept.key == key:
+        changed = np.flatnonzero(unknown.ravel() != kept.unknown.ravel())
+        if len(changed):
+            kept.belief.ravel()[changed] = _chain(unknown.ravel()[changed].astype(np.float64),
+                                                  [g.ravel()[changed] for g in kept.grids])
+            kept.unknown = unknown.copy()
+        return kept.belief
+    grids = _factor_grids(rr, cc, memory.shape, evidence, float(radius), params)
+    lowering = _elsewhere_factor((len(rr), len(cc)), rr, cc, evidence.elsewhere,
+                                 float(radius), evidence.elsewhere_weight)
+    if lowering is not None:
+        grids.append(lowering)
+    grids = [np.ascontiguousarray(g) for g in grids]
+    belief = _chain(unknown.astype(np.float64), grids)
+    _COARSE[memory] = _Coarse(key, unknown.copy(), grids, belief)
+    return belief
+
+
 def rank_frontiers(
     occupancy: NDArray[np.int8],
     evidence: Evidence,
@@ -559,24 +631,32 @@ def rank_frontiers(
     block = max(1, radius // params.blocks_per_radius,
                 int(np.ceil(np.sqrt(rows * cols / RANK_BLOCKS))))
     br, bc = -(-rows // block), -(-cols // block)
+    centre = (block - 1) / 2.0
+    rr = np.arange(br, dtype=np.float64) * block + centre
+    cc = np.arange(bc, dtype=np.float64) * block + centre
     if memory is not None:
-        unknown = memory.unknown_blocks(block).astype(np.float64)
+        coarse = _coarse_belief(memory, block, rr, cc, evidence, radius, params)
     else:
         padded = np.zeros((br * block, bc * block), dtype=np.int32)
         padded[:rows, :cols] = occupancy == Seen.UNKNOWN
         unknown = padded.reshape(br, block, bc, block).sum(axis=(1, 3)).astype(np.float64)
-    centre = (block - 1) / 2.0
-    rr = np.arange(br, dtype=np.float64) * block + centre
-    cc = np.arange(bc, dtype=np.float64) * block + centre
-    coarse = _combine(unknown, rr, cc, occupancy.shape, evidence, float(radius), params)
-    coarse = _elsewhere(coarse, rr, cc, evidence.elsewhere, float(radius),
-                        evidence.elsewhere_weight)
-    ii = np.zeros((br + 1, bc + 1))
-    ii[1:, 1:] = coarse.cumsum(0).cumsum(1)  # integral image: box sums in four lookups
+        coarse = _combine(unknown, rr, cc, occupancy.shape, evidence, float(radius), params)
+        coarse = _elsewhere(coarse, rr, cc, evidence.elsewhere, float(radius),
+                            evidence.elsewhere_weight)
     k = -(-radius // block)
     fbr, fbc = fr // block, fc // block
     r0, r1 = np.clip(fbr - k, 0, br), np.clip(fbr + k + 1, 0, br)
     c0, c1 = np.clip(fbc - k, 0, bc), np.clip(fbc + k + 1, 0, bc)
+    # The integral image (box sums in four lookups), only the rows of it the boxes read:
+    # the columns' running sums, then each needed row's running sum along it (the same
+    # sums in the same order as the whole image's).
+    need = np.unique(np.concatenate([r0, r1]))
+    need = need[need > 0]
+    ii = np.zeros((len(need) + 1, bc + 1))
+    ii[1:, 1:] = coarse.cumsum(0)[need - 1].cumsum(1)
+    at = np.zeros(br + 1, dtype=np.intp)
+    at[need] = np.arange(1, len(need) + 1)
+    r0, r1 = at[r0], at[r1]
     mass = ii[r1, c1] - ii[r0, c1] - ii[r1, c0] + ii[r0, c0]
     manhattan = np.abs(fr - position[0]) + np.abs(fc - position[1])
     total = float(coarse.sum())
