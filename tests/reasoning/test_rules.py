@@ -189,3 +189,57 @@ def test_the_reader_marks_the_signs_a_later_one_supersedes() -> None:
     marks = {s.cell: s.superseded for s in pred.signs}
     assert marks == {(20, 7): True, (2, 7): False}
     assert pred.region == "left" and answers_are_readings(RulesReasoner())
+
+
+def _reference_explore_region(occ: np.ndarray, position: tuple[int, int]) -> str:
+    """The exploring answer as it was worked out: prefix sums over the whole grid."""
+    from signnav.planning.frontier import frontier_cells
+    from signnav.world.cells import in_cone
+
+    weights = (occ == -1).astype(np.float64)
+    rows, cols = weights.shape
+    pr, pc = position
+    by_row, by_col = np.cumsum(weights, axis=1), np.cumsum(weights, axis=0)
+    r_idx, c_idx = np.arange(rows), np.arange(cols)
+    adr, adc = np.abs(r_idx - pr), np.abs(c_idx - pc)
+    left_end, right_start = pc - adr, pc + np.maximum(adr, 1)
+    up_end, down_start = pr - adc - 1, pr + adc + 1
+    row_total, col_total = by_row[:, -1], by_col[-1, :]
+    ok = (left_end >= 0) & (left_end < pc)
+    left = float(by_row[r_idx[ok], left_end[ok]].sum())
+    ok = right_start < cols
+    right = float((row_total[ok] - by_row[r_idx[ok], right_start[ok] - 1]).sum())
+    ok = up_end >= 0
+    up = float(by_col[up_end[ok], c_idx[ok]].sum())
+    ok = down_start < rows
+    down = float((col_total[ok] - by_col[down_start[ok] - 1, c_idx[ok]]).sum())
+    scores = {"left": left, "right": right, "up": up, "down": down}
+    fr, fc = np.nonzero(frontier_cells(occ))
+    candidates = [reg for reg in scores if in_cone(reg, fr - pr, fc - pc).any()]
+    if not candidates:
+        return f"up {0.0}"
+    best = max(candidates, key=lambda reg: scores[reg])
+    return f"{best} {scores[best]:.0f}"
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_the_exploring_answer_counts_the_cones_from_the_known_cells(seed: int) -> None:
+    # The cones' unknown cells are their areas less the known cells in them: the same
+    # counts as prefix sums over every cell (a campus's grid is not summed whole).
+    rng = np.random.default_rng(seed)
+    reasoner = RulesReasoner()
+    for _ in range(150):
+        rows, cols = (int(n) for n in rng.integers(1, 40, 2))
+        occ = np.full((rows, cols), -1, dtype=np.int8)
+        r0, c0 = int(rng.integers(rows)), int(rng.integers(cols))
+        h, w = int(rng.integers(0, rows)), int(rng.integers(0, cols))
+        occ[r0:r0 + h, c0:c0 + w] = rng.choice(np.array([0, 1], dtype=np.int8),
+                                               size=occ[r0:r0 + h, c0:c0 + w].shape)
+        position = (int(rng.integers(rows)), int(rng.integers(cols)))
+        snap = Snapshot(occupancy=occ, kinds=occ, labels={}, explored=occ != -1,
+                        visited=np.zeros((rows, cols), dtype=bool), position=position)
+        region, why = reasoner._explore_region(snap)
+        want = _reference_explore_region(occ, position)
+        assert want.split()[0] == region
+        if "cells)" in why:
+            assert f"({want.split()[1]} cells)" in why

@@ -350,10 +350,20 @@ class RulesReasoner:
         """The cone (left/right/up/down, split along the diagonals) holding the most
         unknown cells, among the cones with a frontier cell."""
         occ = snapshot.occupancy
-        scores = _cone_masses((occ == Seen.UNKNOWN).astype(np.float64), snapshot.position)
+        rows, cols = occ.shape
+        # What is known is small next to a campus: the cones' unknown cells are their
+        # areas less the known cells in them, and the frontier is found among the known.
+        known_r, known_c = np.nonzero(occ != Seen.UNKNOWN)
+        scores = _cone_unknown(snapshot.shape, snapshot.position, known_r, known_c)
+        free = occ[known_r, known_c] == Seen.FREE
+        fr, fc = known_r[free], known_c[free]
+        near = np.zeros(len(fr), dtype=bool)
+        for sr, sc in STEPS.values():
+            nr, nc = fr + sr, fc + sc
+            ok = np.flatnonzero((nr >= 0) & (nr < rows) & (nc >= 0) & (nc < cols))
+            near[ok] |= occ[nr[ok], nc[ok]] == Seen.UNKNOWN
         pr, pc = snapshot.position
-        fr, fc = np.nonzero(frontier_cells(occ))
-        dr, dc = fr - pr, fc - pc
+        dr, dc = fr[near] - pr, fc[near] - pc
         candidates = [reg for reg in scores if in_cone(reg, dr, dc).any()]
         if not candidates:
             return "up", "no signs or room numbers name the goal and no frontier is left"
@@ -361,30 +371,26 @@ class RulesReasoner:
         return best, (f"no sign or numbering says where the room is; {_words(best)} has the "
                       f"largest unexplored region with a frontier ({scores[best]:.0f} cells)")
 
-def _cone_masses(weights: NDArray[np.float64], position: Cell) -> dict[Region, float]:
-    """Total ``weights`` in each of the four cones around ``position`` (split along the
-    diagonals; ties on a diagonal go to left/right), using prefix sums along rows and
-    columns instead of whole-grid masks."""
-    rows, cols = weights.shape
+def _cone_unknown(shape: tuple[int, int], position: Cell, known_r: NDArray[np.intp],
+                  known_c: NDArray[np.intp]) -> dict[Region, float]:
+    """The unknown cells in each of the four cones around ``position`` (split along the
+    diagonals; ties on a diagonal go to left/right; the agent's own row counts to no
+    cone's left side, as it always has), given the known cells: each cone's area less
+    the known cells in it (whole numbers, so exactly what a sum over the cells gives)."""
+    rows, cols = shape
     pr, pc = position
-    by_row = np.cumsum(weights, axis=1)
-    by_col = np.cumsum(weights, axis=0)
-    r_idx, c_idx = np.arange(rows), np.arange(cols)
-    adr, adc = np.abs(r_idx - pr), np.abs(c_idx - pc)
-    left_end = pc - adr  # left cone: columns <= pc - |dr|, one row at a time
-    right_start = pc + np.maximum(adr, 1)
-    up_end = pr - adc - 1  # up cone: rows <= pr - |dc| - 1, one column at a time
-    down_start = pr + adc + 1
-    row_total, col_total = by_row[:, -1], by_col[-1, :]
-    ok = (left_end >= 0) & (left_end < pc)
-    left = float(by_row[r_idx[ok], left_end[ok]].sum())
-    ok = right_start < cols
-    right = float((row_total[ok] - by_row[r_idx[ok], right_start[ok] - 1]).sum())
-    ok = up_end >= 0
-    up = float(by_col[up_end[ok], c_idx[ok]].sum())
-    ok = down_start < rows
-    down = float((col_total[ok] - by_col[down_start[ok] - 1, c_idx[ok]]).sum())
-    return {"left": left, "right": right, "up": up, "down": down}
+    adr = np.abs(np.arange(rows) - pr)
+    adc = np.abs(np.arange(cols) - pc)
+    area = {"left": int(np.maximum(0, pc - adr[adr >= 1] + 1).sum()),
+            "right": int(np.maximum(0, cols - pc - np.maximum(adr, 1)).sum()),
+            "up": int(np.maximum(0, pr - adc).sum()),
+            "down": int(np.maximum(0, rows - pr - adc - 1).sum())}
+    dr, dc = known_r - pr, known_c - pc
+    kdr, kdc = np.abs(dr), np.abs(dc)
+    inside = {"left": (kdr >= 1) & (dc <= -kdr), "right": dc >= np.maximum(kdr, 1),
+              "up": dr <= -kdc - 1, "down": dr >= kdc + 1}
+    regions: tuple[Region, ...] = ("left", "right", "up", "down")
+    return {reg: float(area[reg] - int(np.count_nonzero(inside[reg]))) for reg in regions}
 
 
 _STALE = 40  # cells past a sign (in its direction) after which it is stale
