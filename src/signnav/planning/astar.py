@@ -55,7 +55,7 @@ def _search(passable: CellMask, start: Cell, goal: Cell, box: tuple[int, int, in
                                 (goal[0] - r0, goal[1] - c0), allow_diagonal=False)
     if path is None:
         return None
-    return [(int(r) + r0, int(c) + c0) for r, c in path]
+    return [(r, c) for r, c in (np.asarray(path) + np.array([r0, c0])).tolist()]
 
 
 def astar(passable: CellMask, start: Cell, goal: Cell, *, budget: int | None = None
