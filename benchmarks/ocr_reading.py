@@ -174,7 +174,8 @@ def main() -> None:
     angles = [float(v) for v in args.angles.split(",")]
     fonts = list(FONT_FILES)
     rows: list[dict[str, object]] = []
-    timing: dict[str, list[float]] = {"preview": [], "find": [], "crop": [], "ocr": []}
+    timing: dict[str, list[float]] = {"preview": [], "find": [], "crop": [], "glyphs": [],
+                                      "ocr": []}
     cases = plates_for(args.set, args.seed,
                        len(fonts) * len(distances) * len(angles) * args.per_cell)
     for engine_name in args.engines.split(","):
@@ -199,6 +200,7 @@ def main() -> None:
                             timing["find"].append(st.find_s)
                             if st.reads:
                                 timing["crop"].append(st.render_s)
+                                timing["glyphs"].append(st.glyph_s)
                                 timing["ocr"].append(st.ocr_s)
                             got = next((r for r in readings if (r.room if room else r.sign)),
                                        None)
@@ -274,8 +276,8 @@ def report(rows: list[dict[str, object]], timing: dict[str, list[float]],
           f"{1000 * statistics.median(total):.1f} ms")
     if timing["ocr"]:
         one = statistics.median(total) + statistics.median(timing["crop"]) + \
-            statistics.median(timing["ocr"])
-        print(f"- a frame that reads one plate (preview + find + crop + OCR): "
+            statistics.median(timing["glyphs"]) + statistics.median(timing["ocr"])
+        print(f"- a frame that reads one plate (preview + find + crop + glyphs + OCR): "
               f"{1000 * one:.1f} ms")
     Path(args.json).parent.mkdir(parents=True, exist_ok=True)
     Path(args.json).write_text(json.dumps({"rows": rows, "timing_s": timing}, indent=1) + "\n")

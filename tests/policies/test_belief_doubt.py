@@ -87,3 +87,36 @@ def test_the_expected_remaining_path_does_not_walk_away_from_the_belief() -> Non
     path = rank_frontiers(occ, evidence, at, view=9, rule="path")[0].cell
     ratio = rank_frontiers(occ, evidence, at, view=9, rule="ratio")[0].cell
     assert path == (10, 20) and ratio == (10, 69)
+
+
+def _sign_read(*confidences: float) -> SignReading:
+    """The rules reader's reading of a corridor sign read ``confidences`` times (OCR)."""
+    from signnav.agent.memory import AgentMemory
+
+    kinds = np.zeros((3, 21), dtype=np.int8)
+    kinds[0, :] = kinds[2, :] = 1
+    memory = AgentMemory(kinds.shape)
+    occ = kinds.copy()
+    memory.reveal(np.ones(kinds.shape, dtype=bool), occ, kinds, {})
+    for conf in confidences:
+        memory.update({"occupancy": occ, "kinds": kinds, "position": np.array([1, 10]),
+                       "labels": ({"cell": np.array([1, 10]), "room": "",
+                                   "sign": "Rooms 601-615 to the left", "confidence": conf},)})
+    (sign,) = RulesReasoner().predict_region(memory.snapshot(), "607").signs
+    return sign
+
+
+def test_an_unsure_reading_weighs_less_and_certain_ones_make_the_sign_sure() -> None:
+    once = _sign_read(0.6)
+    assert not once.sure and once.readings == (SignWay("left", None, 0.6),)
+    assert _sign_read(0.6, 0.6).readings[0].weight == pytest.approx(0.84)
+    assert _sign_read(0.999, 0.999, 0.999).sure  # read well, again and again
+    # the belief keeps what an unsure reading does not say: 0.6 moves it less than 0.9
+    occ = np.full((3, 21), -1, dtype=np.int8)
+
+    def lean(sign: SignReading) -> float:
+        b = goal_belief(occ, reading_evidence(RegionPrediction(
+            region="left", reasoning="", pattern="", signs=(sign,))), radius=6)
+        return float(b[1, 2] / b[1, 18])
+
+    assert 1.0 < lean(once) < lean(_sign_read(0.9)) < lean(_sign_read(0.999, 0.999, 0.999))

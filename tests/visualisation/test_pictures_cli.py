@@ -161,3 +161,63 @@ def test_report_of_an_empty_results_file(capsys: pytest.CaptureFixture[str],
     (tmp_path / "results.jsonl").write_text("", encoding="utf-8")
     code, _, err = cli(capsys, "report", str(tmp_path))
     assert code == 2 and "no episode records yet" in err
+
+
+def test_a_camera_animation_shows_what_the_cameras_saw_under_the_map(
+        capsys: pytest.CaptureFixture[str], tmp_path: Path) -> None:
+    import numpy as np
+
+    from signnav.visualisation.raster import PALETTE
+
+    base = ["run", "--env", "small-hallways", "--episode", "0", "--method", "frontier"]
+    plain, camera = tmp_path / "plain.gif", tmp_path / "camera.gif"
+    assert cli(capsys, *base, "--animation", str(plain), "--frames", "6")[0] == 0
+    code, _, err = cli(capsys, *base, "--sensor", "camera:size=320x180:cameras=2",
+                       "--animation", str(camera), "--frames", "6")
+    assert code == 0, err
+    with Image.open(plain) as a, Image.open(camera) as b:
+        assert b.size[1] >= a.size[1] + 100  # a strip of camera pictures under the map
+        b.seek(b.n_frames - 1)
+        pixels = np.asarray(b.convert("RGB")).reshape(-1, 3)
+    greys = {tuple(c) for c in PALETTE[224:]}  # the camera's grey ramp
+    shown = {tuple(p) for p in pixels[::7]} & greys
+    assert len(shown) > 8  # a picture in many greys, not a blank strip
+
+
+def test_camera_tap_boxes_what_was_read() -> None:
+    import numpy as np
+
+    from signnav.perception import PerceptionSpec
+    from signnav.perception.reader import Reading
+    from signnav.visualisation.capture import CameraTap
+    from signnav.visualisation.raster import ROOM, camera_index
+    from signnav.world.camera import ImageFrame
+
+    frame = ImageFrame.of(np.full((180, 320, 3), 128, dtype=np.uint8), depth_m=None,
+                          camera=0, x=1.5, y=1.5, yaw=0.0, fov=90.0, cell_m=1.0,
+                          range_m=8.0)
+    reading = Reading(cell=(1, 3), room="607", sign=None, confidence=0.9, text="607",
+                      hung_on=(1, 3), face=0, distance_m=2.0, angle_deg=0.0, camera=0,
+                      box=(100, 40, 160, 70))
+
+    class Reader:
+        spec = PerceptionSpec(kind="ocr")
+        last = [reading]
+
+        def reset(self, shape: tuple[int, int]) -> None: ...
+
+        def perceive(self, obs: dict[str, object]) -> dict[str, object]:
+            return obs
+
+        def stats(self) -> dict[str, object]:
+            return {}
+
+    tap = CameraTap(Reader())
+    tap.perceive({"frames": (frame,)})
+    assert tap.last is not None
+    pictures, marks = tap.last
+    assert marks == [[((100, 40, 160, 70), ROOM)]]  # the preview is the full frame here
+    strip = camera_index(pictures, marks, 90)
+    assert strip.shape == (90, 160)
+    assert strip[20, 50:80].tolist() == [ROOM] * 30  # the box's top edge, at half size
+    assert set(np.unique(strip)) == {ROOM, 224 + round(128 * 31 / 255)}

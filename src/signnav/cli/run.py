@@ -80,7 +80,8 @@ def run(
         "--at-steps", help="Steps for --figure, e.g. 1,10,27 (default: 3 evenly spaced "
                            "and the last).")] = None,
     animation: Annotated[str | None, typer.Option(
-        "--animation", help="Also animate the episode (.gif, or .mp4 with imageio-ffmpeg).")
+        "--animation", help="Also animate the episode (.gif, or .mp4 with imageio-ffmpeg); "
+                            "with --sensor camera, what the cameras saw under the map.")
     ] = None,
     frames: Annotated[int, typer.Option(
         "--frames", help="At most this many animation frames.")] = 120,
@@ -131,10 +132,16 @@ def run(
     reasoner = _reasoner(llm, spec,
                          reasoner_options(base_url, model, None, False, llm_option))
     capture = None
+    eyes: Any = perception_spec
     if figure is not None or animation is not None:
-        from signnav.visualisation.capture import EpisodeCapture
+        from signnav.visualisation.capture import CameraTap, EpisodeCapture
 
-        capture = EpisodeCapture(max_frames=frames, keep=keep)
+        tap = None
+        if animation is not None and sensor_spec.camera:  # the camera view beside the map
+            from signnav.perception import make_perception
+
+            eyes = tap = CameraTap(make_perception(perception_spec, sensor=sensor_spec))
+        capture = EpisodeCapture(max_frames=frames, keep=keep, camera=tap)
     console = Console(soft_wrap=True)
     with _watcher(console, watch and not as_json, f"{spec.text} on {name}", watch_delay) as view_:
         observers = [o for o in (capture, view_) if o is not None]
@@ -146,7 +153,7 @@ def run(
         record = run_episode(grid_map, ep, method=spec, reasoner=reasoner, view=view,
                              horizon=horizon, seed=seed, env_name=name, index=index,
                              observer=observe if observers else None,
-                             sensor=sensor_spec, perception=perception_spec,
+                             sensor=sensor_spec, perception=eyes,
                              text_noise=noise)
     if capture is not None:
         _draw(capture, record, name, figure, keep, animation, frames)

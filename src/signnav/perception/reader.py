@@ -34,8 +34,9 @@ from numpy.typing import NDArray
 
 from signnav.perception.candidates import Candidate, find_candidates
 from signnav.perception.engines import OcrEngine, TextLine
+from signnav.perception.glyphs import GLYPH_TOKENS, find_glyphs, mask_glyphs, merge_glyphs
 from signnav.text.rooms import DASHES, ID_PATTERN
-from signnav.text.signs import _WORD_DIRS, parse_sign
+from signnav.text.signs import direction_words, parse_sign
 from signnav.world.camera import CameraFrame
 from signnav.world.cells import DELTAS, Action, Cell, CellKind, opposite
 from signnav.world.plates import face_along
@@ -158,9 +159,8 @@ def _repair_id(token: str) -> str:
 
 #: Words a sign's reader knows: the sign grammar's direction words, and the words
 #: signs join them and their rooms with (what OCR runs into them when it loses spaces).
-_SIGN_WORDS = frozenset(
-    [w for key in _WORD_DIRS for w in key.split()]
-    + ["to", "the", "room", "rooms", "and", "through", "thru", "your", "turn", "go", "keep",
+_SIGN_WORDS = direction_words() | frozenset(
+    ["to", "the", "room", "rooms", "and", "through", "thru", "your", "turn", "go", "keep",
        "on", "of", "for", "floor", "level", "wing", "exit", "stairs", "lift", "lifts",
        "elevator", "elevators", "with", "start", "starts", "starting", "that"])
 _LONGEST_WORD = max(len(w) for w in _SIGN_WORDS)
@@ -324,7 +324,9 @@ def _rows(lines: Sequence[TextLine]) -> list[list[TextLine]]:
 
 def plate_text(lines: Sequence[TextLine]) -> tuple[str, float]:
     """The lines of one plate as one text, and its confidence (the length-weighted mean
-    of the lines'). Pieces of one row far apart (:data:`FIELD_GAP`) are separate fields,
+    of the lines'). Pieces of one row far apart (:data:`FIELD_GAP`) are separate fields
+    (an arrow or a bar found by its shape is no field: its box is the glyph's ink, narrower
+    than its place in the line),
     and a row that starts with a capital or an arrow, after one that does not end a
     clause, starts a new clause: both breaks become "; " (a lost bar or semicolon comes
     back)."""
@@ -336,7 +338,8 @@ def plate_text(lines: Sequence[TextLine]) -> tuple[str, float]:
         row_text = row[0].text
         for prev, piece in itertools.pairwise(row):
             height = max(1, min(prev.box[3] - prev.box[1], piece.box[3] - piece.box[1]))
-            far = piece.box[0] - prev.box[2] > FIELD_GAP * height
+            far = piece.box[0] - prev.box[2] > FIELD_GAP * height and not (
+                prev.text in GLYPH_TOKENS or piece.text in GLYPH_TOKENS)
             row_text += ("; " if far and not _CLAUSE_END.search(prev.text) else " ") + piece.text
         if not text:
             text = row_text
@@ -384,6 +387,7 @@ class ReaderStats:
     readings: int = 0  # reads that gave a room id or a sign
     find_s: float = 0.0
     render_s: float = 0.0
+    glyph_s: float = 0.0
     ocr_s: float = 0.0
     skipped_frames: list[str] = field(default_factory=list)
 
@@ -391,7 +395,7 @@ class ReaderStats:
         return {"frames": self.frames, "candidates": self.candidates, "reads": self.reads,
                 "skipped": self.skipped, "readings": self.readings,
                 "find_s": round(self.find_s, 4), "render_s": round(self.render_s, 4),
-                "ocr_s": round(self.ocr_s, 4)}
+                "glyph_s": round(self.glyph_s, 4), "ocr_s": round(self.ocr_s, 4)}
 
 
 #: Candidates on one face are told apart by the height they hang at, in bands this tall
@@ -472,15 +476,24 @@ class PlateReader:
         t0 = time.perf_counter()
         crops = [frame.crop(cand.box) for frame, cand, _ in todo]
         t1 = time.perf_counter()
-        results = self.engine.read(crops)
+        # Arrows found by their shape (the recogniser misreads them), painted out before
+        # it reads the rest; bars alone carry no direction and are left to it.
+        found_glyphs = [find_glyphs(c) for c in crops]
+        found_glyphs = [g if any(x.kind != "bar" for x in g) else [] for g in found_glyphs]
         t2 = time.perf_counter()
+        results = self.engine.read([mask_glyphs(c, g) for c, g in
+                                    zip(crops, found_glyphs, strict=True)])
+        t3 = time.perf_counter()
         self.stats.render_s += t1 - t0
-        self.stats.ocr_s += t2 - t1
+        self.stats.glyph_s += t2 - t1
+        self.stats.ocr_s += t3 - t2
         self.stats.reads += len(crops)
         readings: list[Reading] = []
-        for (frame, cand, where), lines in zip(todo, results, strict=True):
+        for (frame, cand, where), lines, glyphs in zip(todo, results, found_glyphs,
+                                                       strict=True):
             if any(line.box[3] - line.box[1] < MIN_LINE_PX for line in lines):
                 continue  # too small to trust: read it again from nearer
+            lines = merge_glyphs(lines, glyphs)
             text, conf = plate_text(lines)
             room, sign = interpret(text)
             key = _key(where, cand)

@@ -126,7 +126,10 @@ def _read_sign(labels: Snapshot, cell: Cell, label: Label, goal: RoomId
     the clause also sends other blocks' rooms the same way; ``None`` when it names the
     goal with no reading. A sign read with doubt (OCR) is every recent text read on it,
     each weighed by its evidence: readings that name the goal vote for their ways (a
-    text that names it not, or with no way, is a misreading that says nothing)."""
+    text that names it not, or with no way, is a misreading that says nothing). The
+    evidence is the reading's doubt: the ways' probabilities sum to the evidence for
+    them (at most 1), so a sign read once and unsurely is an unsure sign whose belief
+    keeps the rest as it was, and only readings as good as certain make it sure."""
     assert label.sign is not None
     texts = [(t, v) for (kind, t), v in labels.readings.get(cell, {}).items()
              if kind == "sign"][-_READINGS:] or [(label.sign, 1.0)]
@@ -143,7 +146,8 @@ def _read_sign(labels: Snapshot, cell: Cell, label: Label, goal: RoomId
             votes[(w.heading, w.then)] = votes.get((w.heading, w.then), 0.0) + weight * w.weight
     if total <= 0:
         return None
-    ways = tuple(SignWay(h, t, round(v / total, 9)) for (h, t), v in votes.items())
+    scale = max(total, 1.0)  # readings of one sign with more evidence than 1 share it
+    ways = tuple(SignWay(h, t, round(v / scale, 9)) for (h, t), v in votes.items())
     return ways, mixes
 
 

@@ -96,6 +96,7 @@ __all__ = [
     "compose_clause",
     "compose_link_clause",
     "compose_sign_text",
+    "direction_words",
     "format_rooms",
     "parse_sign",
     "prefix_rooms",
@@ -136,6 +137,16 @@ _WORD_DIRS: dict[str, Heading] = {
     "hinten": "behind", "zurück": "behind", "atrás": "behind", "detrás": "behind",
     "dietro": "behind",
 }
+
+
+def direction_words() -> frozenset[str]:
+    """Every word the grammar reads as (part of) a direction, in any of its languages
+    ("left", "westwards", "straight", "on", "droite"...), lower case: what a reader of
+    signs that lost their spaces may split text into."""
+    return _DIRECTION_WORDS
+
+
+_DIRECTION_WORDS = frozenset(w for phrase in _WORD_DIRS for w in phrase.split())
 _FLOOR_WAYS: dict[str, Literal["up", "down"]] = {
     "upstairs": "up", "downstairs": "down", "en haut": "up", "en bas": "down",
     "oben": "up", "unten": "down", "arriba": "up", "abajo": "down",

@@ -140,12 +140,15 @@ def compose_frame(frame: Frame, *, total: int, title: str, scale: int, side_by_s
         panels.append(belief_index(grid, scale, levels=levels))
     h, w = seen.shape
     n = len(panels)
-    width = max(w * n + _GAP * (n - 1) if side_by_side else w, 160)
+    camera = frame.camera
+    cam_h = camera.shape[0] + _GAP if camera is not None else 0
+    width = max(w * n + _GAP * (n - 1) if side_by_side else w, 160,
+                camera.shape[1] if camera is not None else 0)
     legend = _legend_rows(width, font, belief)
     head_h = _LINE * (1 + note_lines) + 4
     bar_h = (_LINE + 10) if belief else 0
     body_h = h if side_by_side else h * n + _GAP * (n - 1)
-    height = head_h + body_h + bar_h + _LINE * len(legend) + 4
+    height = head_h + body_h + bar_h + cam_h + _LINE * len(legend) + 4
     canvas = np.full((height, width), WHITE, dtype=np.uint8)
     for i, p in enumerate(panels):
         if side_by_side:
@@ -176,7 +179,11 @@ def compose_frame(frame: Frame, *, total: int, title: str, scale: int, side_by_s
         x0 = (w + _GAP) if side_by_side else 0
         x = max(2, min(x0 + 2, width - 2 - int(1.06 * draw.textlength(label, font=font))))
         draw.text((x, y + 7), label, fill=NOTE, font=font)
-    y = head_h + body_h + bar_h + 2
+    if camera is not None:  # what the cameras saw, under the map
+        top = head_h + body_h + bar_h + _GAP // 2
+        canvas[top:top + camera.shape[0], :camera.shape[1]] = camera
+        image.paste(Image.fromarray(canvas[top:top + camera.shape[0]], mode="L"), (0, top))
+    y = head_h + body_h + bar_h + cam_h + 2
     for row in legend:
         x = 4
         for slot, words in row:
@@ -202,6 +209,7 @@ def render_animation(frames: Sequence[Frame], out: str | Path, *, total: int,
     path = check_animation_path(out)
     if not frames:
         raise ConfigError("the episode has no steps to animate")
+    frames = _same_camera(frames)
     shape = frames[0].occupancy.shape
     side_by_side = shape[0] > shape[1]
     grids = [f.grid for f in frames if f.grid is not None]
@@ -214,7 +222,8 @@ def render_animation(frames: Sequence[Frame], out: str | Path, *, total: int,
     scale = _scale(shape, side_by_side, target_px)
     cols = shape[1]
     width = max((cols * scale) * (2 if side_by_side and belief else 1)
-                + (_GAP if side_by_side and belief else 0), 160)
+                + (_GAP if side_by_side and belief else 0), 160,
+                frames[0].camera.shape[1] if frames[0].camera is not None else 0)
     font = _font()
     notes = [f.note or ("last answer: " + f.answer if f.answer else "") for f in frames]
     note_lines = max([len(_wrap(t, width - 6, font)) for t in notes if t] or [1])
@@ -239,6 +248,25 @@ def render_animation(frames: Sequence[Frame], out: str | Path, *, total: int,
                           f"({' '.join(str(exc).split())[:160]}); nothing is kept (a full "
                           "disk, or a file-size limit?)") from None
     return path
+
+
+def _same_camera(frames: Sequence[Frame]) -> list[Frame]:
+    """``frames`` with camera strips of one size (an animation's frames are): a step
+    without pictures gets a blank strip, a narrower strip is padded."""
+    import dataclasses
+
+    strips = [f.camera for f in frames if f.camera is not None]
+    if not strips:
+        return list(frames)
+    h = max(c.shape[0] for c in strips)
+    w = max(c.shape[1] for c in strips)
+    out = []
+    for f in frames:
+        strip = np.full((h, w), WHITE, dtype=np.uint8)
+        if f.camera is not None:
+            strip[:f.camera.shape[0], :f.camera.shape[1]] = f.camera
+        out.append(dataclasses.replace(f, camera=strip))
+    return out
 
 
 def _check_written(path: Path, frames: int) -> None:

@@ -39,13 +39,14 @@ from signnav.world.levels import Move
 
 if TYPE_CHECKING:
     from signnav.evaluation.metrics import EpisodeRecord
+    from signnav.perception import Perception
     from signnav.reasoning.base import Reasoner
     from signnav.world.episodes import Episode
     from signnav.world.grid import GridMap
     from signnav.world.levels import MultiLevelMap
 
-__all__ = ["EpisodeCapture", "Frame", "belief_change", "capture_episode", "even_steps",
-           "normalised", "parse_steps", "step_note"]
+__all__ = ["CAMERA_PX", "CameraTap", "EpisodeCapture", "Frame", "belief_change",
+           "capture_episode", "even_steps", "normalised", "parse_steps", "step_note"]
 
 
 @dataclass(frozen=True, slots=True)
@@ -73,6 +74,9 @@ class Frame:
             question was asked or the method keeps no belief grid.
         level: The level (index) the agent decided on; 0 on a single floor.
         floor: That level's floor number in a building of levels, else ``None``.
+        camera: What the cameras showed at this step (or the last step before it that
+            was kept), as palette indices (:func:`~signnav.visualisation.raster.camera_index`),
+            what was read on it boxed; ``None`` without a :class:`CameraTap`.
     """
 
     step: int
@@ -91,6 +95,7 @@ class Frame:
     moved: float | None = None
     level: int = 0
     floor: int | None = None
+    camera: NDArray[np.uint8] | None = None
 
     @property
     def position(self) -> Cell:
@@ -134,9 +139,12 @@ class EpisodeCapture:
     Args:
         max_frames: Bound on the stride-kept (and on the question-step) belief grids.
         keep: Steps whose belief grid is always kept (``--at-steps``).
+        camera: A :class:`CameraTap` to take each step's camera pictures from (kept as
+            the belief grids are, at :data:`CAMERA_PX` pixels high).
     """
 
-    def __init__(self, *, max_frames: int = 120, keep: Iterable[int] = ()) -> None:
+    def __init__(self, *, max_frames: int = 120, keep: Iterable[int] = (),
+                 camera: CameraTap | None = None) -> None:
         if max_frames < 2:
             raise ConfigError(f"max_frames must be at least 2, got {max_frames}")
         self.max_frames = max_frames
@@ -155,6 +163,8 @@ class EpisodeCapture:
         self._failures = 0
         self._fallbacks = 0
         self.has_belief = False
+        self.camera = camera
+        self._pictures: dict[int, NDArray[np.uint8]] = {}
 
     @property
     def steps(self) -> int:
@@ -201,6 +211,7 @@ class EpisodeCapture:
             answer=view.answer if view is not None else "", asked=asked, questions=calls,
             failure=stats.last_failure if failed else "", fallback=fallback, moved=moved,
             level=level, floor=floor))
+        self._picture(n)
         if grid is None:
             return
         self.has_belief = True
@@ -218,6 +229,24 @@ class EpisodeCapture:
                 self.stride *= 2
                 self._strided = {k: v for k, v in self._strided.items()
                                  if k % self.stride == 0}
+
+    def _picture(self, n: int) -> None:
+        """Keep step ``n``'s camera pictures (every step while few are held; then, as the
+        belief grids, every other one goes, the steps asked for kept)."""
+        if self.camera is None or self.camera.last is None:
+            return
+        from signnav.visualisation.raster import camera_index
+
+        pictures, marks = self.camera.last
+        self._pictures[n] = camera_index(pictures, marks, CAMERA_PX)
+        if len(self._pictures) > 2 * self.max_frames:
+            steps = sorted(self._pictures)
+            self._pictures = {k: self._pictures[k] for i, k in enumerate(steps)
+                              if i % 2 == 0 or k in self.keep or k == n}
+
+    def _picture_at(self, n: int) -> NDArray[np.uint8] | None:
+        kept = [k for k in self._pictures if k <= n]
+        return self._pictures[max(kept)] if kept else None
 
     # -- reading back ---------------------------------------------------------------------
     def available(self) -> list[int]:
@@ -282,7 +311,7 @@ class EpisodeCapture:
                 path=_visit(path, levels, min(n, len(path) - 1), s.level), kind=s.kind,
                 grid=grids.get(n), subgoal=s.subgoal, answer=s.answer, asked=s.asked,
                 questions=s.questions, failure=s.failure, fallback=s.fallback,
-                moved=s.moved, level=s.level, floor=s.floor))
+                moved=s.moved, level=s.level, floor=s.floor, camera=self._picture_at(n)))
         return out
 
 
@@ -379,3 +408,46 @@ def capture_episode(
     record = run_episode(grid_map, episode, method=method, reasoner=reasoner,
                          observer=capture, keep_path=True, **run_options)
     return record, capture
+
+
+#: Camera pictures in animations are this many pixels high (each camera's, side by side).
+CAMERA_PX = 120
+
+
+class CameraTap:
+    """A perception that hands over what ``inner`` makes of each step, and keeps what the
+    cameras showed (each frame's preview) with the boxes of what was read on each (the
+    readings of an :class:`~signnav.perception.OcrPerception`; with ``truth`` the
+    pictures alone), for :class:`EpisodeCapture` to draw beside the map."""
+
+    def __init__(self, inner: Perception) -> None:
+        self.inner = inner
+        self.spec = inner.spec
+        self.last: tuple[list[NDArray[np.uint8]],
+                         list[list[tuple[tuple[int, int, int, int], int]]]] | None = None
+
+    def reset(self, shape: tuple[int, int]) -> None:
+        self.inner.reset(shape)
+        self.last = None
+
+    def perceive(self, obs: dict[str, Any]) -> dict[str, Any]:
+        from signnav.visualisation.raster import ROOM, SIGN
+
+        out = self.inner.perceive(obs)
+        frames = obs.get("frames") or ()
+        if not frames:
+            self.last = None
+            return out
+        readings = getattr(self.inner, "last", ())
+        pictures, marks = [], []
+        for frame in frames:
+            k = frame.scale
+            pictures.append(frame.preview)
+            marks.append([((round(r.box[0] * k), round(r.box[1] * k), round(r.box[2] * k),
+                            round(r.box[3] * k)), SIGN if r.sign else ROOM)
+                          for r in readings if r.camera == frame.camera])
+        self.last = (pictures, marks)
+        return out
+
+    def stats(self) -> dict[str, Any]:
+        return self.inner.stats()

@@ -9,6 +9,8 @@ magenta) and the belief as a heat map of the probability over cells on a log sca
 
 from __future__ import annotations
 
+from collections.abc import Sequence
+
 import numpy as np
 from numpy.typing import NDArray
 
@@ -19,7 +21,7 @@ from signnav.world.cells import CellKind
 
 __all__ = ["AGENT", "BELIEF_CMAP", "CAPTION", "GOAL", "PALETTE", "PATH", "ROOM", "SIGN",
            "SUBGOAL", "TEXT", "WHITE", "belief_bar", "belief_index", "belief_level",
-           "belief_scale", "rgb", "seen_index", "seen_rgb", "upscale"]
+           "belief_scale", "camera_index", "rgb", "seen_index", "seen_rgb", "upscale"]
 
 # Palette slots: 0-3 seen cell kinds (by kind + 1), then marks and text, then the map.
 SIGN, ROOM, PATH, AGENT, SUBGOAL, TEXT, WHITE, CAPTION, NOTE, GOAL = range(4, 14)
@@ -27,7 +29,9 @@ _MARKS = {SIGN: MARKS["sign"], ROOM: MARKS["room"], PATH: MARKS["path"],
           AGENT: MARKS["agent"], SUBGOAL: MARKS["subgoal"], TEXT: (0, 0, 0),
           WHITE: (255, 255, 255), CAPTION: (120, 0, 90), NOTE: (70, 70, 70),
           GOAL: MARKS["goal"]}
-_BELIEF0, _LEVELS = 16, 240
+_BELIEF0, _LEVELS = 16, 208
+#: Then a grey ramp for camera pictures (what a robot's camera saw, in grey).
+_GREY0, _GREYS = _BELIEF0 + _LEVELS, 256 - _BELIEF0 - _LEVELS
 
 
 def _palette() -> NDArray[np.uint8]:
@@ -41,6 +45,7 @@ def _palette() -> NDArray[np.uint8]:
         pal[slot] = colour
     rgba = colormaps[BELIEF_CMAP](np.linspace(0.0, 1.0, _LEVELS))
     pal[_BELIEF0:_BELIEF0 + _LEVELS] = (rgba[:, :3] * 255.0 + 0.5).astype(np.uint8)
+    pal[_GREY0:] = np.round(np.linspace(0, 255, _GREYS))[:, None].astype(np.uint8)
     return pal
 
 
@@ -134,4 +139,32 @@ def belief_bar(width: int, height: int) -> NDArray[np.uint8]:
     """A horizontal colour bar of the belief palette, low on the left."""
     row = (_BELIEF0 + np.round(np.linspace(0, _LEVELS - 1, max(width, 1)))).astype(np.uint8)
     out: NDArray[np.uint8] = np.repeat(row[None, :], height, axis=0)
+    return out
+
+
+def camera_index(pictures: Sequence[NDArray[np.uint8]],
+                 boxes: Sequence[Sequence[tuple[tuple[int, int, int, int], int]]],
+                 height: int) -> NDArray[np.uint8]:
+    """Camera pictures (RGB, each with the boxes of what was read on it, in its own
+    pixels, and the palette slot to draw each in) side by side in grey, each scaled to
+    ``height`` pixels."""
+    tiles = []
+    for picture, marks in zip(pictures, boxes, strict=True):
+        h, w = picture.shape[:2]
+        k = height / max(h, 1)
+        width = max(1, round(w * k))
+        rows = np.minimum((np.arange(height) / k).astype(np.int64), h - 1)
+        cols = np.minimum((np.arange(width) / k).astype(np.int64), w - 1)
+        grey = picture[rows][:, cols].astype(np.float32).mean(axis=2)
+        tile = (_GREY0 + np.round(grey * (_GREYS - 1) / 255.0)).astype(np.uint8)
+        for (x0, y0, x1, y1), slot in marks:
+            a0, b0 = int(np.clip(x0 * k, 0, width - 1)), int(np.clip(y0 * k, 0, height - 1))
+            a1, b1 = int(np.clip(x1 * k, 0, width - 1)), int(np.clip(y1 * k, 0, height - 1))
+            tile[b0:b1 + 1, [a0, a1]] = slot
+            tile[[b0, b1], a0:a1 + 1] = slot
+        tiles.append(tile)
+        tiles.append(np.full((height, 2), WHITE, dtype=np.uint8))
+    if not tiles:
+        return np.zeros((height, 0), dtype=np.uint8)
+    out: NDArray[np.uint8] = np.concatenate(tiles[:-1], axis=1)
     return out
