@@ -49,6 +49,9 @@ SPACE = 0.22
 #: A bar that does not reach below the baseline stands apart by more: a word space (the
 #: "ll" of "hall" are closer).
 BAR_SPACE = 0.35
+#: A glyph has at least this much ink (a fraction of the cap height squared: a thin
+#: caret at 4 m has about 0.09).
+MIN_INK = 0.03
 #: How sure a glyph found by shape is (the confidence its text line gets).
 GLYPH_CONFIDENCE = 0.9
 
@@ -130,7 +133,8 @@ def _ink(crop: NDArray[np.uint8]) -> tuple[NDArray[np.bool_], float, NDArray[np.
         counts[0] = 0
         region = ndimage.binary_fill_holes(labels == int(np.argmax(counts)))
         if region.mean() > 0.15:
-            ink &= region
+            # Ink at the plate's very edge is the edge's (its anti-aliasing, a frame).
+            ink &= ndimage.binary_erosion(region, iterations=3)
     return ink, k, plate
 
 
@@ -279,9 +283,10 @@ def find_glyphs(crop: NDArray[np.uint8]) -> list[Glyph]:
              and p.mask.sum() >= 6]
     if not parts:
         return []
-    heights = np.array([p.h for p in parts], dtype=np.float64)
-    tall = heights[heights >= 0.5 * np.percentile(heights, 90)]
-    cap = float(np.median(tall)) if len(tall) else float(np.median(heights))
+    # The cap height: the median height of the largest parts (the letters and digits;
+    # specks of noise are many and small).
+    most = max(int(p.mask.sum()) for p in parts)
+    cap = float(np.median([p.h for p in parts if p.mask.sum() >= 0.25 * most]))
     parts = [p for p in parts if p.h <= 3.0 * cap and p.w <= 6.0 * cap]
     found: list[tuple[str, list[_Part]]] = []
     used: set[int] = set()
@@ -305,6 +310,8 @@ def find_glyphs(crop: NDArray[np.uint8]) -> list[Glyph]:
         if i in used:
             continue
         p = parts[i]
+        if p.mask.sum() < MIN_INK * cap * cap:
+            continue  # a speck, or a dot
         row = row_of(p)
         # The baseline and cap line beside it, from the nearest letters (a row slants
         # in perspective).

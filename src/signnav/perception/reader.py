@@ -476,24 +476,31 @@ class PlateReader:
         t0 = time.perf_counter()
         crops = [frame.crop(cand.box) for frame, cand, _ in todo]
         t1 = time.perf_counter()
-        # Arrows found by their shape (the recogniser misreads them), painted out before
-        # it reads the rest; bars alone carry no direction and are left to it.
+        # Arrows found by their shape (the recogniser misreads them): the crops that show
+        # any are read again with them painted out, and that reading is taken where it
+        # gives more of a sign's clauses a direction (bars alone carry none) and the plain
+        # reading is no room plate.
         found_glyphs = [find_glyphs(c) for c in crops]
-        found_glyphs = [g if any(x.kind != "bar" for x in g) else [] for g in found_glyphs]
+        arrows = [i for i, g in enumerate(found_glyphs) if any(x.kind != "bar" for x in g)]
         t2 = time.perf_counter()
-        results = self.engine.read([mask_glyphs(c, g) for c, g in
-                                    zip(crops, found_glyphs, strict=True)])
+        results = self.engine.read(crops)
+        masked = self.engine.read([mask_glyphs(crops[i], found_glyphs[i]) for i in arrows]) \
+            if arrows else []
+        for i, lines in zip(arrows, masked, strict=True):
+            with_glyphs = merge_glyphs(lines, found_glyphs[i])
+            if interpret(plate_text(results[i])[0])[0] is None and \
+                    _directed(with_glyphs) > _directed(results[i]):
+                results[i] = with_glyphs  # (a plate read plainly as a room stays one)
         t3 = time.perf_counter()
         self.stats.render_s += t1 - t0
         self.stats.glyph_s += t2 - t1
         self.stats.ocr_s += t3 - t2
         self.stats.reads += len(crops)
         readings: list[Reading] = []
-        for (frame, cand, where), lines, glyphs in zip(todo, results, found_glyphs,
-                                                       strict=True):
-            if any(line.box[3] - line.box[1] < MIN_LINE_PX for line in lines):
+        for (frame, cand, where), lines in zip(todo, results, strict=True):
+            if any(line.box[3] - line.box[1] < MIN_LINE_PX for line in lines
+                   if line.text not in GLYPH_TOKENS):
                 continue  # too small to trust: read it again from nearer
-            lines = merge_glyphs(lines, glyphs)
             text, conf = plate_text(lines)
             room, sign = interpret(text)
             key = _key(where, cand)
@@ -530,6 +537,13 @@ class PlateReader:
         if conf >= CONFIDENT:
             return False
         return (new_dist < dist and new_ang <= ang) or (new_ang < ang and new_dist <= dist)
+
+
+def _directed(lines: Sequence[TextLine]) -> int:
+    """How many clauses of a sign the text of ``lines`` gives a direction (0 for a room
+    plate or no text)."""
+    _, sign = interpret(plate_text(lines)[0])
+    return sum(1 for clause in parse_sign(sign) if clause.direction) if sign else 0
 
 
 def _door_plates(frame: CameraFrame, cand: Candidate, lines: Sequence[TextLine]
