@@ -202,7 +202,7 @@ def test_camera_tap_boxes_what_was_read() -> None:
 
     class Reader:
         spec = PerceptionSpec(kind="ocr")
-        last = [reading]
+        last = (reading,)
 
         def reset(self, shape: tuple[int, int]) -> None: ...
 
