@@ -32,7 +32,6 @@ from dataclasses import dataclass
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy import ndimage
 
 from signnav.perception.engines import TextLine
 
@@ -106,6 +105,8 @@ class _Part:
 
 def _ink(crop: NDArray[np.uint8]) -> tuple[NDArray[np.bool_], float, NDArray[np.float64]]:
     """(ink mask at the work scale, the scale, the plate's colour)."""
+    from scipy import ndimage  # (loaded when first used)
+
     img = crop.astype(np.float64)
     h, w = img.shape[:2]
     k = float(min(MAX_SCALE, max(1.0, WORK_HEIGHT_PX / max(h, 1))))
@@ -270,6 +271,8 @@ def _lines_at(text: list[_Part], x: float, p: _Part) -> tuple[float, float]:
 
 def find_glyphs(crop: NDArray[np.uint8]) -> list[Glyph]:
     """The arrows and bars of ``crop`` (RGB uint8), left to right in each row."""
+    from scipy import ndimage  # (loaded when first used)
+
     if crop.ndim != 3 or min(crop.shape[:2]) < 8:
         return []
     ink, k, _ = _ink(crop)
@@ -387,6 +390,8 @@ def find_glyphs(crop: NDArray[np.uint8]) -> list[Glyph]:
 def mask_glyphs(crop: NDArray[np.uint8], glyphs: Sequence[Glyph]) -> NDArray[np.uint8]:
     """``crop`` with the glyphs' ink (and a pixel round it) painted the plate's colour,
     so that the recogniser reads the text without them."""
+    from scipy import ndimage  # (loaded when first used)
+
     if not glyphs:
         return crop
     _, _, plate = _ink(crop)
