@@ -1,3 +1,6 @@
+"""The sign grammar's public word lists."""
+
+from __future__ import annotations
 
 
 def test_direction_words_are_the_words_the_grammar_reads_as_directions() -> None:
