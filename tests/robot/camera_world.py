@@ -158,6 +158,9 @@ def read_to_the_room(robot: Any, grid_map: GridMap, frame: GridFrame, log_path: 
     engine); the result and the log's events."""
     import json
 
+    import pytest
+
+    pytest.importorskip("rapidocr_onnxruntime")  # the real engine reads the plates
     from signnav.robot.calibration import Calibration
     from signnav.robot.loop import DeployLimits, DeployLog, deploy
 

@@ -364,18 +364,15 @@ def _reader(robot: Robot, perception: str | PerceptionSpec | Perception | None
     """The perception that reads the robot's cameras, or ``None`` for the map's text."""
     if perception is None:
         return None
-    if isinstance(perception, str | PerceptionSpec):
-        if parse_perception(perception).kind == "truth":
-            return None
-        made = make_perception(perception)
-    else:
-        made = perception
-    if made.spec.kind == "truth":
+    spec = parse_perception(perception) if isinstance(perception, str | PerceptionSpec) \
+        else perception.spec
+    if spec.kind == "truth":
         return None
-    if not isinstance(robot, CameraRobot):
-        raise ConfigError(f"--perception {made.spec} reads the robot's cameras, and the "
+    if not isinstance(robot, CameraRobot):  # (before an engine is loaded for nothing)
+        raise ConfigError(f"--perception {spec} reads the robot's cameras, and the "
                           f"{robot.name} robot has none")
-    return made
+    return make_perception(spec) if isinstance(perception, str | PerceptionSpec) \
+        else perception
 
 
 def _read(robot: Robot, reader: Perception, obs: dict[str, Any], frame: GridFrame,
