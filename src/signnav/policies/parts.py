@@ -198,8 +198,9 @@ def is_frontier(occupancy: NDArray[np.int8], cell: Cell) -> bool:
     """Whether ``cell`` is next to an unknown cell."""
     r, c = cell
     rows, cols = occupancy.shape
+    unknown = int(Seen.UNKNOWN)  # once, not an enum lookup a neighbour
     return any(0 <= r + dr < rows and 0 <= c + dc < cols
-               and occupancy[r + dr, c + dc] == Seen.UNKNOWN for dr, dc in STEPS.values())
+               and occupancy[r + dr, c + dc] == unknown for dr, dc in STEPS.values())
 
 
 def nearest_frontier_path(memory: AgentMemory) -> list[Cell] | None:
