@@ -224,6 +224,37 @@ def corridor_map(name: str = "test-corridor") -> GridMap:
     return GridMap(name=name, kinds=kinds, labels=labels)
 
 
+@dataclass
+class RandomWalk:
+    """An agent that moves at random through a built-in building, its memory kept."""
+
+    env: Any  # NavEnv
+    memory: Any  # AgentMemory
+    rng: np.random.Generator
+
+    def steps(self, n: int) -> Iterator[int]:
+        """Take ``n`` random moves, folding each view into the memory; yields the step."""
+        for i in range(n):
+            obs, *_ = self.env.step(int(self.rng.integers(4)))
+            self.memory.update(obs)
+            yield i
+
+
+def random_walk(name: str, seed: int = 0) -> RandomWalk:
+    """A walk from episode 0's start of built-in ``name``, its first view seen."""
+    from signnav.agent.memory import AgentMemory
+    from signnav.buildings.catalog import load_env, load_env_episodes
+    from signnav.world.env import NavEnv
+
+    m = load_env(name)
+    ep = load_env_episodes(name)[0]
+    env = NavEnv(m, goal=ep.command, start=ep.start)
+    obs, _ = env.reset(seed=0)
+    memory = AgentMemory(m.shape)
+    memory.update(obs)
+    return RandomWalk(env, memory, np.random.default_rng(seed))
+
+
 def comparable(records: list[EpisodeRecord]) -> list[dict[str, object]]:
     """Records without their wall-clock fields, in job order.
 

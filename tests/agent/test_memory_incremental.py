@@ -7,27 +7,19 @@ import numpy as np
 import pytest
 
 from signnav.agent.memory import BLOCK, AgentMemory
-from signnav.buildings.catalog import load_env, load_env_episodes
 from signnav.planning.frontier import frontier_cells
 from signnav.world.env import NavEnv
+from tests.helpers import random_walk
 
 
 def _walk(name: str, steps: int, seed: int = 0) -> tuple[NavEnv, AgentMemory, list[AgentMemory]]:
-    m = load_env(name)
-    ep = load_env_episodes(name)[0]
-    env = NavEnv(m, goal=ep.command, start=ep.start)
-    obs, _ = env.reset(seed=0)
-    memory = AgentMemory(m.shape)
-    memory.update(obs)
-    rng = np.random.default_rng(seed)
-    for _ in range(steps):
-        obs, *_ = env.step(int(rng.integers(4)))
-        memory.update(obs)
-        if rng.random() < 0.2:  # a bump into an unknown cell now and then
-            r, c = memory.position
-            cell = (min(r + 1, m.shape[0] - 1), c)
-            memory.mark_occupied(cell)
-    return env, memory, []
+    walk = random_walk(name, seed)
+    rows = walk.memory.shape[0]
+    for _ in walk.steps(steps):
+        if walk.rng.random() < 0.2:  # a bump into an unknown cell now and then
+            r, c = walk.memory.position
+            walk.memory.mark_occupied((min(r + 1, rows - 1), c))
+    return walk.env, walk.memory, []
 
 
 @pytest.mark.parametrize("name", ["small-plaza", "large-h-shape"])

@@ -10,7 +10,6 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from signnav.agent.memory import AgentMemory
-from signnav.buildings.catalog import load_env, load_env_episodes
 from signnav.planning.bfs import bfs
 from signnav.policies.belief import (
     DEFAULT,
@@ -27,7 +26,7 @@ from signnav.policies.belief import (
     view_radius,
 )
 from signnav.vocabulary import Seen
-from signnav.world.env import NavEnv
+from tests.helpers import random_walk
 
 
 def _reference_elsewhere(belief: np.ndarray, rr: np.ndarray, cc: np.ndarray,
@@ -81,18 +80,11 @@ def test_far_from_every_other_room_nothing_is_lowered_and_near_them_the_same(
 
 
 def _walked(name: str, steps: int, seed: int) -> AgentMemory:
-    m = load_env(name)
-    ep = load_env_episodes(name)[0]
-    env = NavEnv(m, goal=ep.command, start=ep.start)
-    obs, _ = env.reset(seed=0)
-    memory = AgentMemory(m.shape)
-    memory.update(obs)
-    memory.unknown_blocks(5)  # kept from here on, as a policy's would be
-    rng = np.random.default_rng(seed)
-    for _ in range(steps):
-        obs, *_ = env.step(int(rng.integers(4)))
-        memory.update(obs)
-    return memory
+    walk = random_walk(name, seed)
+    walk.memory.unknown_blocks(5)  # kept from here on, as a policy's would be
+    for _ in walk.steps(steps):
+        pass
+    return walk.memory
 
 
 @pytest.mark.parametrize(("name", "seed"), [("large-h-shape", 0), ("large-offices", 1),
@@ -176,17 +168,10 @@ def test_the_belief_kept_between_ranks_is_the_one_worked_out_afresh(name: str, s
     # The memory keeps the coarse belief while the evidence stays, working out again only
     # the blocks whose unknown cells a view changed: each rank along a walk is the rank
     # from the grid, as the evidence changes now and then.
-    m = load_env(name)
-    ep = load_env_episodes(name)[0]
-    env = NavEnv(m, goal=ep.command, start=ep.start)
-    obs, _ = env.reset(seed=0)
-    memory = AgentMemory(m.shape)
-    memory.update(obs)
-    rng = np.random.default_rng(seed)
+    walk = random_walk(name, seed)
+    memory = walk.memory
     evidence = EMPTY
-    for step in range(120):
-        obs, *_ = env.step(int(rng.integers(4)))
-        memory.update(obs)
+    for step in walk.steps(120):
         r, c = memory.position
         if step % 25 == 0:
             evidence = Evidence(planes=(HalfPlane((r, c), "left", 0.3),),
