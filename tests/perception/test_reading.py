@@ -221,3 +221,39 @@ def test_lines_slanted_by_perspective_keep_their_order() -> None:
              TextLine((80, 30, 120, 52), "right;", 0.9),
              TextLine((0, 35, 210, 85), "Rooms 725-734 upwards;", 0.9)]
     assert plate_text(lines)[0] == "Rooms 703-711 to the right; Rooms 725-734 upwards;"
+
+
+def test_a_room_id_read_on_a_wall_before_its_door_is_seen_goes_to_the_door_once_seen() -> None:
+    class Plate607:
+        name = "fake"
+
+        def read(self, crops: list[np.ndarray]) -> list[list[TextLine]]:
+            return [[TextLine((0, 0, c.shape[1], c.shape[0]), "ROOM 607", 0.95)]
+                    for c in crops]
+
+    m = _wall(room="607")
+    style = dataclasses.replace(building_style(m.name), mount="beside", gloss=0.0)
+    plates = [dataclasses.replace(p, style=style) for p in mount_plates(
+        dataclasses.replace(m, name="test-wall"))]
+    (wall, _), = [p.face for p in plates]
+    assert wall != DOOR  # on the wall beside the door
+    rig = CameraRig(m, fov=90, range_cells=24, size=(1280, 720), cameras=1,
+                    plates=[dataclasses.replace(p, face=(wall, Action.DOWN), style=style)
+                            for p in plates])
+    frame = rig.frame_at(*_pose(rig, 2.0, 0.0))
+    reader = PlateReader(Plate607())  # type: ignore[arg-type]
+    unseen = np.full(m.shape, -1, dtype=np.int8)
+    first = [r for r in reader.read([frame], unseen) if r.room]  # which door? not known
+    assert wall in {r.cell for r in first} and all(r.cell == r.hung_on for r in first)
+    seen = unseen.copy()
+    seen[DOOR[0], DOOR[1] - 1:DOOR[1] + 2] = m.kinds[DOOR[0], DOOR[1] - 1:DOOR[1] + 2]
+    seen[wall] = m.kinds[wall]
+    later = reader.read([], seen)  # nothing new in view: the held reading is placed again
+    assert [(r.room, r.cell, r.hung_on) for r in later] == [("607", DOOR, wall)]
+    assert reader.read([], seen) == []  # once
+    # A wall with no door beside it keeps the reading where it was read.
+    other = PlateReader(Plate607())  # type: ignore[arg-type]
+    walls = m.kinds.copy()
+    walls[DOOR] = CellKind.WALL
+    kept = [r for r in other.read([frame], walls) if r.room]
+    assert wall in {r.cell for r in kept} and all(r.cell == r.hung_on for r in kept)

@@ -72,6 +72,25 @@ def test_the_goal_follower_is_idle_until_the_goal_is_seen() -> None:
     assert follower.step(memory, "9") is None and follower.target is None
 
 
+def test_a_goal_label_found_wrong_on_arrival_is_not_headed_for_again() -> None:
+    # Room 9 read on the wall at (0, 5) before its door (0, 10) was seen (a door plate
+    # read from afar), and placed at the door once seen: standing beside the wall with the
+    # episode going on says the wall is not the goal, so the agent heads for the door.
+    grid_map = _corridor()
+    env = NavEnv(grid_map, view=3)
+    obs, _ = env.reset(options={"start": (1, 5), "goal": "9"})
+    obs["labels"] = tuple({"cell": np.array(cell), "room": "9", "sign": "", "confidence": 0.8}
+                          for cell in ((0, 5), (0, 10)))
+    memory = AgentMemory(grid_map.shape)
+    memory.update(obs)
+    follower = GoalFollower()
+    assert follower.step(memory, "9") == Action.RIGHT  # not None: "arrived"
+    assert follower.target is not None and follower.target[1] == 10
+    obs, *_ = env.step(Action.RIGHT)
+    memory.update(obs)
+    assert follower.step(memory, "9") == Action.RIGHT  # and not back to the wall
+
+
 def test_both_explorers_reach_every_frontier_of_a_corridor() -> None:
     grid_map = _corridor()
     for explorer in (FrontierExplorer(), SampledFrontierExplorer()):

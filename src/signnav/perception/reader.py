@@ -27,7 +27,7 @@ import math
 import re
 import time
 from collections.abc import Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from numpy.typing import NDArray
@@ -438,17 +438,36 @@ class PlateReader:
         self.engine = engine
         self.stats = ReaderStats()
         self._best: dict[_Key, tuple[tuple[int, int], float]] = {}
+        #: Room ids read on a cell whose door is not seen yet (:func:`_attach`), placed
+        #: again once the cells beside the plate are seen.
+        self._pending: list[tuple[Placement, Reading]] = []
 
     def reset(self) -> None:
         """Forget what was read (a new episode)."""
         self._best = {}
+        self._pending = []
         self.stats = ReaderStats()
+
+    def _settle(self, kinds: NDArray[np.int8]) -> list[Reading]:
+        """The held room ids whose door the seen ``kinds`` now tell, placed there (one
+        on a wall with no door beside it stays where it is)."""
+        out: list[Reading] = []
+        held: list[tuple[Placement, Reading]] = []
+        for where, reading in self._pending:
+            cell = _attach(where, True, kinds)
+            if cell is None:
+                held.append((where, reading))
+            elif cell != reading.cell:
+                out.append(replace(reading, cell=cell))
+        self._pending = held
+        return out
 
     def read(self, frames: Sequence[CameraFrame], kinds: NDArray[np.int8]) -> list[Reading]:
         """The readings of one step's ``frames``; ``kinds`` is the agent's seen cell kinds
         (-1 unknown), used to attach a room id read on a wall to its door."""
         todo: list[tuple[CameraFrame, Candidate, Placement]] = []
         keys: set[_Key] = set()
+        settled = self._settle(kinds) if self._pending else []
         for frame in frames:
             self.stats.frames += 1
             problem = frame_problem(frame)
@@ -472,7 +491,8 @@ class PlateReader:
                 keys.add(_key(where, cand))
                 todo.append((frame, cand, where))
         if not todo:
-            return []
+            self.stats.readings += len(settled)
+            return settled
         t0 = time.perf_counter()
         crops = [frame.crop(cand.box) for frame, cand, _ in todo]
         t1 = time.perf_counter()
@@ -496,7 +516,8 @@ class PlateReader:
         self.stats.glyph_s += t2 - t1
         self.stats.ocr_s += t3 - t2
         self.stats.reads += len(crops)
-        readings: list[Reading] = []
+        readings: list[Reading] = list(settled)
+        held: list[tuple[Placement, Reading]] = []
         for (frame, cand, where), lines in zip(todo, results, strict=True):
             if any(line.box[3] - line.box[1] < MIN_LINE_PX for line in lines
                    if line.text not in GLYPH_TOKENS):
@@ -510,18 +531,19 @@ class PlateReader:
                 continue
             self._best[key] = (_band(where), max(conf, old[1] if old else 0.0))
             plates = _door_plates(frame, cand, lines) if sign is not None else []
-            if plates:  # the plates of doors side by side, read in one crop
-                readings.extend(
-                    Reading(cell=_attach(w, True, kinds), room=r, sign=None, confidence=c,
-                            text=t, hung_on=w.cell, face=w.face, distance_m=w.distance_m,
-                            angle_deg=w.angle_deg, camera=frame.camera, box=cand.box)
-                    for w, r, c, t in plates)
-                continue
-            cell = _attach(where, room is not None, kinds)
-            readings.append(Reading(cell=cell, room=room, sign=sign, confidence=conf,
-                                    text=text, hung_on=where.cell, face=where.face,
-                                    distance_m=where.distance_m, angle_deg=where.angle_deg,
-                                    camera=frame.camera, box=cand.box))
+            found_plates: list[tuple[Placement, str | None, float, str]] = \
+                list(plates) or [(where, room, conf, text)]
+            for w, r, c, t in found_plates:  # (the plates of doors side by side, read
+                is_room = r is not None      # in one crop, are one reading each)
+                reading = Reading(cell=w.cell, room=r, sign=None if plates else sign,
+                                  confidence=c, text=t, hung_on=w.cell, face=w.face,
+                                  distance_m=w.distance_m, angle_deg=w.angle_deg,
+                                  camera=frame.camera, box=cand.box)
+                cell = _attach(w, is_room, kinds)
+                if cell is None:  # on its wall for now, and at its door once that is seen
+                    held.append((w, reading))
+                readings.append(replace(reading, cell=cell or w.cell))
+        self._pending.extend(held)
         self.stats.readings += len(readings)
         return readings
 
@@ -570,10 +592,14 @@ def _door_plates(frame: CameraFrame, cand: Candidate, lines: Sequence[TextLine]
     return out
 
 
-def _attach(where: Placement, is_room: bool, kinds: NDArray[np.int8]) -> Cell:
+def _attach(where: Placement, is_room: bool, kinds: NDArray[np.int8]) -> Cell | None:
     """The cell a reading belongs to: a room id on a door stays there, one on a wall
     goes to the door beside it on the same face (the nearer side first); a sign goes
-    to the free cell in front of its face."""
+    to the free cell in front of its face. ``None`` for a room id whose cell, or a cell
+    beside it on the face, is not seen yet (read from afar, beyond what the lidar has
+    seen): the door it names may be either, so the reader keeps it on the cell it hangs
+    on for now and places it again at its door once that is seen (the policies head
+    for a seen goal but no longer for a cell found not to be the goal's)."""
     r, c = where.cell
     dr, dc = (int(v) for v in DELTAS[where.face])
     rows, cols = kinds.shape
@@ -584,8 +610,11 @@ def _attach(where: Placement, is_room: bool, kinds: NDArray[np.int8]) -> Cell:
         return where.cell
     along = face_along(where.face)
     sides = [opposite(along), along] if where.u < 0.5 else [along, opposite(along)]
+    unseen = 0 <= r < rows and 0 <= c < cols and kinds[r, c] < 0
     for side in sides:
         sr, sc = r + int(DELTAS[side, 0]), c + int(DELTAS[side, 1])
-        if 0 <= sr < rows and 0 <= sc < cols and kinds[sr, sc] == CellKind.DOOR:
-            return (sr, sc)
-    return where.cell
+        if 0 <= sr < rows and 0 <= sc < cols:
+            if kinds[sr, sc] == CellKind.DOOR:
+                return (sr, sc)
+            unseen = unseen or kinds[sr, sc] < 0
+    return None if unseen else where.cell

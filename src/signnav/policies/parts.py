@@ -96,7 +96,12 @@ def step_into_unknown(memory: AgentMemory) -> Action | None:
 
 
 class GoalFollower:
-    """The endgame: a shortest path to the seen goal, unknown cells traversable."""
+    """The endgame: a shortest path to the seen goal, unknown cells traversable.
+
+    A cell that reaches a seen goal label, stood on with the episode going on, is no
+    cell of the goal (arriving ends the episode): the label was placed wrongly (a door
+    plate read before its door was seen, kept on the wall beside it; a misread id), and
+    that cell is not headed for again."""
 
     def __init__(self) -> None:
         self.reset()
@@ -105,6 +110,9 @@ class GoalFollower:
         self._path: list[Cell] = []
         self._version = -1
         self._mask: CellSet | None = None
+        self._reach: set[Cell] = set()
+        self._not_goal: set[Cell] = set()
+        self._memory: AgentMemory | None = None
         self.active = False  # the last step headed for the seen goal
 
     @property
@@ -115,12 +123,21 @@ class GoalFollower:
     def step(self, memory: AgentMemory, goal: str) -> Action | None:
         """A step toward the seen goal, or ``None`` when its label has not been seen (or
         no path reaches it as far as the agent knows)."""
+        if memory is not self._memory:  # another level's memory: its cells are others
+            self._memory, self._not_goal, self._version = memory, set(), -1
         version = memory.labels_version
-        if version != self._version:
-            self._version = version
-            reach = memory.goal_reach(goal)
-            self._mask = CellSet(memory.shape, reach) if reach else None
-            self._path = []
+        here = memory.position
+        for _ in range(2):
+            if version != self._version:
+                self._version = version
+                reach = [c for c in memory.goal_reach(goal) if c not in self._not_goal]
+                self._reach = set(reach)
+                self._mask = CellSet(memory.shape, reach) if reach else None
+                self._path = []
+            if here not in self._reach:
+                break
+            self._not_goal.add(here)  # here, and not arrived: not the goal's
+            self._version = -1
         action = None
         if self._mask is not None:
             self._path = follow(self._path, memory.position)
