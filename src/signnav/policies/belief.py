@@ -709,7 +709,8 @@ def best_frontier(occupancy: NDArray[np.int8], evidence: Evidence, position: Cel
         share = np.array([c.share for c in cands])
 
         def scores(d: NDArray[np.float64]) -> NDArray[np.float64]:
-            # the loop's sums below, in the same order (so the same floats)
+            """Each candidate's score at path lengths ``d``: ``path``, travel and then the
+            expected way on, saved where the goal is in sight; ``ratio``, belief per step."""
             if rule == "path":
                 out: NDArray[np.float64] = -(d + (1.0 - share) * beyond)
             else:
@@ -736,20 +737,13 @@ def best_frontier(occupancy: NDArray[np.int8], evidence: Evidence, position: Cel
         # gives).
         found = lengths_to(SeenAs(occupancy, Seen.FREE), position, [c.cell for c in cands],
                            reach, enough=enough)
-        dist = {c.cell: int(n) for c, n in zip(cands, found, strict=True)}
-        best = -np.inf
         # A frontier cell the bounded search through known free space does not reach
         # (often one seen through a gap in a scanned wall) is a last resort: heading for
         # one no path reaches fails and spends it.
-        if any(dist[c.cell] >= 0 for c in cands):
-            cands = [c for c in cands if dist[c.cell] >= 0]
-        for c in cands:
-            d = float(dist[c.cell]) if dist[c.cell] >= 0 else params.unreached_cost * far
-            if rule == "path":
-                # travel, then the expected way on, saved where the goal is in sight
-                score = -(d + (1.0 - c.share) * c.beyond)
-            else:
-                score = c.mass / (d + radius + params.beyond_weight * c.beyond)
-            if score > best:
-                best, choice = score, c.cell
+        reached = found >= 0
+        d = np.where(reached, found, params.unreached_cost * far).astype(np.float64)
+        score = scores(d)
+        if reached.any():
+            score[~reached] = -np.inf
+        choice = cands[int(np.argmax(score))].cell  # the first of the best
     return choice
