@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 from signnav.agent.memory import SeenAs
 from signnav.planning import astar, bfs
 from signnav.planning.astar import PLAN_BUDGET
-from signnav.planning.bfs import bfs_within, lengths_to, nearest_path
+from signnav.planning.bfs import lengths_to, nearest_path
 from signnav.vocabulary import Seen
 from signnav.world.cells import Cell
 
@@ -89,22 +89,6 @@ def test_a_far_goal_with_a_budget_gets_a_first_leg_toward_it() -> None:
     whole = astar(passable, (5, 5), (590, 580))
     assert whole is not None and whole[-1] == (590, 580)
     assert len(whole) - 1 == 585 + 575
-
-
-@settings(max_examples=80, deadline=None)
-@given(seed=st.integers(0, 2**32 - 1), rows=st.integers(1, 60), cols=st.integers(1, 60),
-       open_=st.floats(0.4, 1.0), bound=st.integers(0, 80))
-def test_a_bounded_search_that_stops_at_its_cells_gives_their_lengths(
-        seed: int, rows: int, cols: int, open_: float, bound: int) -> None:
-    passable = _grid(seed, rows, cols, open_)
-    rng = np.random.default_rng(seed + 3)
-    start = (int(rng.integers(rows)), int(rng.integers(cols)))
-    whole = bfs(passable, [start], max_dist=bound).dist
-    cells = [(int(rng.integers(rows)), int(rng.integers(cols))) for _ in range(5)]
-    stopped = bfs_within(passable, start, bound, until=cells)
-    plain = bfs_within(passable, start, bound)
-    for cell in cells:
-        assert stopped[cell] == plain[cell] == whole[cell]
 
 
 @settings(max_examples=80, deadline=None)

@@ -18,8 +18,8 @@ from signnav.vocabulary import STEPS
 from signnav.world.cells import Cell
 from signnav.world.grid import CellMask
 
-__all__ = ["BfsResult", "LocalDistances", "Waves", "bfs", "bfs_distances", "bfs_within",
-           "lengths_to", "nearest_path", "shortest_length"]
+__all__ = ["BfsResult", "Waves", "bfs", "bfs_distances", "lengths_to", "nearest_path",
+           "shortest_length"]
 
 _NEIGHBOURS = tuple(STEPS.values())  # up, down, left, right
 
@@ -139,47 +139,6 @@ class Waves:
     def distances(self) -> NDArray[np.int32]:
         """The distances found so far as a (rows, cols) grid (``-1``: not reached)."""
         return np.ascontiguousarray(self.dist.reshape(self.shape[0] + 2, self.pc)[1:-1, 1:-1])
-
-
-@dataclass(frozen=True, slots=True)
-class LocalDistances:
-    """Distances from a cell out to a bound, over the window that holds them:
-    ``local[cell]`` is the path length to ``cell``, ``-1`` when farther than the bound
-    or not reached (as a search of the whole grid with ``max_dist`` says)."""
-
-    dist: NDArray[np.int32]
-    origin: Cell  # the grid cell at the window's (0, 0)
-
-    def __getitem__(self, cell: Cell) -> int:
-        r, c = cell[0] - self.origin[0], cell[1] - self.origin[1]
-        if 0 <= r < self.dist.shape[0] and 0 <= c < self.dist.shape[1]:
-            return int(self.dist[r, c])
-        return -1
-
-
-def bfs_within(passable: CellMask, start: Cell, max_dist: int,
-               until: Sequence[Cell] | None = None) -> LocalDistances:
-    """Path lengths from ``start`` to every cell at most ``max_dist`` steps away: those
-    cells lie within ``max_dist`` steps of it (Manhattan), so the search needs only the
-    window of that half-width round it.
-
-    ``until``: the cells whose lengths are wanted; the search stops at the first wave
-    that has reached them all (theirs are final then; cells farther out are left ``-1``).
-    """
-    rows, cols = int(passable.shape[0]), int(passable.shape[1])
-    sr, sc = start
-    r0, r1 = max(0, sr - max_dist), min(rows, sr + max_dist + 1)
-    c0, c1 = max(0, sc - max_dist), min(cols, sc + max_dist + 1)
-    if until is None:
-        result = bfs(passable[r0:r1, c0:c1], [(sr - r0, sc - c0)], max_dist=max_dist)
-        return LocalDistances(result.dist, (r0, c0))
-    waves = Waves(np.asarray(passable[r0:r1, c0:c1], dtype=bool), [(sr - r0, sc - c0)])
-    want = np.array([waves.flat((r - r0, c - c0)) for r, c in until
-                     if r0 <= r < r1 and c0 <= c < c1], dtype=np.int64)
-    for d, _front in waves:
-        if d >= max_dist or (waves.dist[want] >= 0).all():
-            break
-    return LocalDistances(waves.distances(), (r0, c0))
 
 
 def lengths_to(passable: CellMask, start: Cell, cells: Sequence[Cell], max_dist: int, *,
