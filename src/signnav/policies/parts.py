@@ -120,24 +120,25 @@ class GoalFollower:
         """The seen goal cell the last step headed for (``None`` while exploring)."""
         return self._path[-1] if self.active and self._path else None
 
+    def _aim(self, memory: AgentMemory, goal: str) -> None:
+        """The cells that reach the seen goal, less those found not to, from the memory's
+        labels as they are now."""
+        self._version = memory.labels_version
+        reach = [c for c in memory.goal_reach(goal) if c not in self._not_goal]
+        self._reach = set(reach)
+        self._mask = CellSet(memory.shape, reach) if reach else None
+        self._path = []
+
     def step(self, memory: AgentMemory, goal: str) -> Action | None:
         """A step toward the seen goal, or ``None`` when its label has not been seen (or
         no path reaches it as far as the agent knows)."""
         if memory is not self._memory:  # another level's memory: its cells are others
             self._memory, self._not_goal, self._version = memory, set(), -1
-        version = memory.labels_version
-        here = memory.position
-        for _ in range(2):
-            if version != self._version:
-                self._version = version
-                reach = [c for c in memory.goal_reach(goal) if c not in self._not_goal]
-                self._reach = set(reach)
-                self._mask = CellSet(memory.shape, reach) if reach else None
-                self._path = []
-            if here not in self._reach:
-                break
-            self._not_goal.add(here)  # here, and not arrived: not the goal's
-            self._version = -1
+        if memory.labels_version != self._version:
+            self._aim(memory, goal)
+        if memory.position in self._reach:  # here, and not arrived: not the goal's
+            self._not_goal.add(memory.position)
+            self._aim(memory, goal)
         action = None
         if self._mask is not None:
             self._path = follow(self._path, memory.position)
