@@ -6,8 +6,9 @@ Run from the repository root, after benching the same suite before and after a c
     .venv/bin/python benchmarks/compare_records.py A B --ignore fallback_steps
 
 Records are matched by (env, method, episode). Every field must be equal except the
-wall-clock ones, ``ms_per_step`` and a backend's ``extra.usage.latency_s`` (and any
-``--ignore`` field). Prints one line per folder pair (same / differ / only in one) and
+wall-clock ones, ``ms_per_step``, a backend's ``extra.usage.latency_s`` and the camera
+reader's ``extra.perception`` times (its ``*_s`` fields and ``ms_per_step``; its counts
+stay), and any ``--ignore`` field. Prints one line per folder pair (same / differ / only in one) and
 the first differing fields; exits 1 when anything differs, so a script can stop on it.
 """
 
@@ -33,9 +34,14 @@ def load(folder: Path, ignore: tuple[str, ...]) -> dict[tuple[str, str, int], di
             record = json.loads(line)
             for key in (*TIMING, *ignore):
                 record.pop(key, None)
-            usage = record.get("extra", {}).get("usage")
+            extra = record.get("extra", {})
+            usage = extra.get("usage")
             if isinstance(usage, dict):
                 usage.pop("latency_s", None)
+            perception = extra.get("perception")
+            if isinstance(perception, dict):
+                for key in [k for k in perception if k.endswith("_s") or k in TIMING]:
+                    del perception[key]
             records[(record["env"], record["method"], record["episode"])] = record
     return records
 
