@@ -144,3 +144,43 @@ def test_the_goals_place_is_looked_at_once() -> None:
     assert policy._unvisited(0, (2, 30)) is None  # and not aimed at again
     assert policy._unvisited(0, (8, 38)) == (8, 38)  # a new place is aimed at
     assert policy._unvisited(1, (2, 30)) == (2, 30)  # another level: not looked at there
+
+
+class _PlacedAt:
+    """A chooser that puts the goal at one place on every floor (a fake for the test)."""
+
+    questions = 0
+
+    def __init__(self, place: tuple[int, int] | None) -> None:
+        self.place = place
+
+    def reset(self, task: object) -> None: ...
+
+    def choose(self, memory: LevelMemory, goal: str) -> int:
+        return 1
+
+    def places(self, memory: LevelMemory, goal: str, level: int, radius: float
+               ) -> list[tuple[tuple[int, int], float]]:
+        return [(self.place, radius)] if self.place is not None else []
+
+
+@pytest.mark.parametrize(("place", "first"), [
+    ((2, 20), "up"),  # the goal's place is up the way the stairs are
+    ((20, 38), "right"),  # ... along the way to the lifts
+    ((20, 2), "right"),  # neither way points toward it: the sign's order
+    (None, "right"),  # no place known: the sign's order
+])
+def test_of_a_signs_ways_to_stairs_and_lifts_the_one_toward_the_goals_place_first(
+        place: tuple[int, int] | None, first: str) -> None:
+    from signnav.policies.base import Task
+
+    policy = LevelByLevel(lambda: None, _PlacedAt(place))  # type: ignore[arg-type,return-value]
+    policy.reset(Task(goal="201", command="Go to room 201", shape=(40, 40), view=5, horizon=9,
+                      seed=0, floors=(1, 2)))
+    memory = AgentMemory((40, 40))
+    policy.levels.attach(0, memory)
+    memory.position = (22, 20)
+    memory.labels[(20, 20)] = Label(
+        sign="Lifts to floors 1-2 to the right; Stairs to floors 1-2 upwards.")
+    ways = policy._link_ways(memory, 0, 1)
+    assert [way for _, way in ways] == [first, "up" if first == "right" else "right"]

@@ -243,3 +243,38 @@ def test_the_exploring_answer_counts_the_cones_from_the_known_cells(seed: int) -
         assert want.split()[0] == region
         if "cells)" in why:
             assert f"({want.split()[1]} cells)" in why
+
+
+def _corridor_memory(rooms: dict[tuple[int, int], str]) -> AgentMemory:
+    """A 5 x 60 grid, all unknown but for the rooms' labels, the agent in the middle."""
+    memory = AgentMemory((5, 60))
+    memory.labels.update({cell: Label(room=room) for cell, room in rooms.items()})
+    memory.labels_version += len(rooms)
+    memory.position = (2, 40)
+    return memory
+
+
+def test_another_lettered_blocks_rooms_say_its_corridor_runs_on_as_that_block() -> None:
+    # 1B-102 ... 1B-104 along a corridor, numbered leftward every 3 cells: the rest of
+    # block B (105 on) lies on to the left, out to the grid's edge, and only one number
+    # (1B-101) is left to the right of 1B-102; so the goal of block C is not there either
+    rooms = {(0, 36): "1B-102", (4, 33): "1B-103", (0, 30): "1B-104"}
+    pred = RulesReasoner().predict_region(_corridor_memory(rooms).snapshot(), "1C-106")
+    beyond = set(pred.elsewhere) - set(rooms)
+    assert beyond, "the block's line is evidence too"
+    assert {r for r, _ in beyond} == {2}  # along the corridor's middle row
+    cols = sorted(c for _, c in beyond)
+    assert cols[0] <= 2 and max(c for c in cols if c < 30) >= 27  # left, to the edge
+    right = [c for c in cols if c > 36]
+    assert right and max(right) <= 36 + 4  # one number: within a number's cells
+    # Of the goal's own block the rooms are the pattern, not evidence against.
+    same = RulesReasoner().predict_region(_corridor_memory(rooms).snapshot(), "1B-110")
+    assert same.elsewhere == ()
+
+
+def test_only_lettered_blocks_runs_are_drawn_on() -> None:
+    # Hundreds run on into one another round corners (6xx, then 7xx) and the rules
+    # reader fits the goal's hundred by them: their rooms are evidence, not their line.
+    rooms = {(0, 36): "102", (4, 33): "103", (0, 30): "104"}
+    pred = RulesReasoner().predict_region(_corridor_memory(rooms).snapshot(), "306")
+    assert set(pred.elsewhere) == set(rooms)

@@ -271,7 +271,8 @@ class LevelByLevel:
         the agent: (the sign's cell, the way it points)."""
         floor = self.levels.floors[target]
         here = memory.position
-        found: list[tuple[int, int, Cell, Direction]] = []
+        places = self._places(target)
+        found: list[tuple[int, int, int, Cell, Direction]] = []
         for cell, label in memory.labels.items():
             if not label.sign:
                 continue
@@ -282,9 +283,10 @@ class LevelByLevel:
                     continue
                 rank = 0 if floor in clause.floors else 1
                 dist = abs(cell[0] - here[0]) + abs(cell[1] - here[1])
-                found.append((rank, dist, cell, sure.heading))
-        found.sort(key=lambda x: (x[0], x[1]))
-        return [(cell, way) for _, _, cell, way in found]
+                found.append((rank, dist, _away(cell, sure.heading, places), cell,
+                              sure.heading))
+        found.sort(key=lambda x: (x[0], x[1], x[2]))
+        return [(cell, way) for *_, cell, way in found]
 
     def _read(self, text: str, facing: Direction | None) -> tuple[SignClause, ...]:
         key = (text, facing)
@@ -365,6 +367,26 @@ class LevelByLevel:
             if best is None or cost < best[0]:
                 best = (cost, path)
         return best[1] if best is not None else None
+
+
+def _away(cell: Cell, way: Direction, places: list[tuple[Cell, float]]) -> int:
+    """0 when a sign at ``cell`` pointing ``way`` points toward the first of ``places``
+    (where the goal probably is on its floor; the floors share a plan), within
+    :data:`TOWARD` of the straight line there, else 1: of two ways to stairs or lifts on
+    one sign, the one toward the goal's place leaves the shorter walk on the goal's
+    floor. A way a right angle off is no nearer than another."""
+    if not places:
+        return 1
+    (pr, pc), _ = places[0]
+    dr, dc = STEPS[way]
+    vr, vc = pr - cell[0], pc - cell[1]
+    norm = float(np.hypot(vr, vc))
+    return 0 if norm > 0 and (vr * dr + vc * dc) >= np.cos(np.radians(TOWARD)) * norm else 1
+
+
+#: How far off the line to the goal's place a sign's way may point and still count as
+#: toward it, in degrees (set by hand: a half of a right angle either side and a bit).
+TOWARD = 60.0
 
 
 def _ahead_of(frontiers: NDArray[np.bool_], ways: list[tuple[Cell, Direction]]

@@ -105,7 +105,8 @@ def _index(labels: Snapshot, goal: RoomId) -> _Seen:
         # with fewer than two of the goal's hundred seen, the block's other hundreds
         # show which way its numbers run. Another block's or floor's never do.
         family = same
-    other = [c for c, r in numbered if other_place(r, goal)]
+    others = [(c, r) for c, r in numbered if other_place(r, goal)]
+    other = [c for c, _ in others] + _runs_on(others, goal, labels.shape)
     return _Seen(
         goal_cells=tuple(goal_cells),
         signs=tuple(signs),
@@ -164,6 +165,80 @@ def other_place(room: RoomId, goal: RoomId) -> bool:
     if goal.floor is not None and room.floor is not None and room.floor != goal.floor:
         return True
     return goal.number >= 100 and room.number // 100 != goal.number // 100
+
+
+#: Cells between the places :func:`_runs_on` puts along another block's line (the belief
+#: lowered round each spreads over a view radius, so a place every few cells is a line).
+_RUN_STEP = 3.0
+#: A block's line is taken along a row (a column) when it moves across it at most this
+#: share of its length (odd and even numbers face each other across a corridor).
+_AXIS_SLANT = 0.35
+
+
+def _runs_on(others: Sequence[tuple[Cell, RoomId]], goal: RoomId, shape: tuple[int, int]
+             ) -> list[Cell]:
+    """Where the rooms of other lettered blocks seen (``others``) say more of those
+    blocks' rooms are, though unseen: a block (1B-101 ... 1B-112 of ``1C-106``'s
+    building) numbers its rooms along its wing's corridor, so the numbers of its hundred
+    above the highest seen lie on beyond it, the way its numbers increase, out to where
+    the wing ends (not known: the grid's edge), and the numbers below the lowest seen
+    beyond that (as many as there are below it: 1B-102 is next to its block's start). A
+    block's numbering is evidence about that block only, and its line says the goal is
+    not there either, as its rooms do.
+
+    Each block with two numbers seen gives places every :data:`_RUN_STEP` cells along
+    the line from its lowest to its highest number (along a row or a column, the
+    corridor's middle, when it is nearly so), as far as its numbers take at the cells a
+    number it was seen to take. Only lettered blocks: hundreds run into one another
+    round corners (6xx, then 7xx, the rules reader fits the goal's hundred by them), and
+    a dotted floor is another floor."""
+    groups: dict[tuple[str, int], list[tuple[Cell, float]]] = {}
+    for cell, room in others:
+        assert room.number is not None
+        if not room.block or not goal.block or room.block == goal.block:
+            continue
+        groups.setdefault((room.block, room.number // 100), []).append(
+            (cell, room.key))
+    rows, cols = shape
+    out: list[Cell] = []
+    for (_, hundred), members in groups.items():
+        lo = min(members, key=lambda m: m[1])
+        hi = max(members, key=lambda m: m[1])
+        span = hi[1] - lo[1]
+        if span <= 0:
+            continue
+        dr, dc = hi[0][0] - lo[0][0], hi[0][1] - lo[0][1]
+        length = float(np.hypot(dr, dc))
+        if length < 1.0:
+            continue
+        pitch = min(4.0, max(0.5, length / span))  # cells a number
+        ur, uc = dr / length, dc / length
+        across_r = across_c = None
+        if abs(dr) <= _AXIS_SLANT * abs(dc):  # along a row: the corridor's middle
+            ur, uc = 0.0, float(np.sign(dc))
+            across_r = _middle([m[0][0] for m in members])
+        elif abs(dc) <= _AXIS_SLANT * abs(dr):
+            ur, uc = float(np.sign(dr)), 0.0
+            across_c = _middle([m[0][1] for m in members])
+        base = hundred * 100
+        # the numbers above the highest seen (to its hundred's end) and below the lowest
+        for (r0, c0), sign, numbers in ((hi[0], 1.0, base + 99 - hi[1]),
+                                        (lo[0], -1.0, lo[1] - (base + 1))):
+            reach = numbers * pitch
+            t = _RUN_STEP
+            while t <= reach:
+                r = across_r if across_r is not None else r0 + sign * ur * t
+                c = across_c if across_c is not None else c0 + sign * uc * t
+                if not (0 <= r < rows and 0 <= c < cols):
+                    break
+                out.append((round(r), round(c)))
+                t += _RUN_STEP
+    return out
+
+
+def _middle(values: Sequence[int]) -> float:
+    """The middle of ``values``' range (of doors on both walls: the corridor's middle)."""
+    return (min(values) + max(values)) / 2.0
 
 
 def _mixes_blocks(clause: SignClause, goal: RoomId) -> bool:
