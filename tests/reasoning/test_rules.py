@@ -278,3 +278,25 @@ def test_only_lettered_blocks_runs_are_drawn_on() -> None:
     rooms = {(0, 36): "102", (4, 33): "103", (0, 30): "104"}
     pred = RulesReasoner().predict_region(_corridor_memory(rooms).snapshot(), "306")
     assert set(pred.elsewhere) == set(rooms)
+
+
+@pytest.mark.parametrize(("sign", "above"), [
+    # the first room (1.11) named the same way as the last ones (1.51-1.63), and not the
+    # numbers between: the numbering wraps round a ring, 1.11 comes after 1.63
+    ("Rooms 1.11, 1.51-1.63 to the left; Rooms 1.13-1.49 upwards.", True),
+    # one run from the first to the last: nothing says the numbers wrap
+    ("Rooms 1.11-1.63 to the left.", False),
+])
+def test_a_sign_that_shows_the_numbers_wrap_round_a_ring(sign: str, above: bool) -> None:
+    memory = AgentMemory((60, 30))
+    # rooms 1.57 and 1.59 up a wall, a number every 3 cells, numbers rising upward
+    memory.labels.update({(36, 5): Label(room="1.57"), (30, 5): Label(room="1.59"),
+                          (34, 20): Label(sign=sign)})
+    memory.labels_version += 3
+    memory.position = (34, 15)
+    pred = RulesReasoner().predict_region(memory.snapshot(), "1.11")
+    assert pred.pattern_target is not None
+    # round the ring 1.11 is three numbers past 1.59 (above it); along a line, 48 below
+    assert (pred.pattern_target[0] < 30) == above
+    if above:
+        assert pred.pattern_target[0] > 30 - 4 * 3 * 2

@@ -41,7 +41,7 @@ from signnav.reasoning.numbering import NumberingFit, fit_numbering
 from signnav.reasoning.signs import read_for, superseded
 from signnav.text.goals import extract_goal
 from signnav.text.rooms import RoomId, parse_room
-from signnav.text.signs import Heading, SignClause, SignWay
+from signnav.text.signs import Heading, RoomSpec, SignClause, SignWay, parse_sign
 from signnav.vocabulary import STEPS, Direction, Seen
 from signnav.world.cells import ACTION_DELTAS, ACTIONS, Action, Cell, action_between, in_cone
 from signnav.world.grid import Label, reach_mask
@@ -65,6 +65,7 @@ class _Seen:
     keys: NDArray[np.float64]
     odd: NDArray[np.bool_]
     other_block: tuple[Cell, ...]  # rooms numbered in another hundred than the goal
+    ring: int | None = None  # numbers round the floor's ring, when signs show it wraps
 
 
 def _index(labels: Snapshot, goal: RoomId) -> _Seen:
@@ -72,6 +73,8 @@ def _index(labels: Snapshot, goal: RoomId) -> _Seen:
     goal_cells: list[Cell] = []
     signs: list[SignReading] = []
     numbered: list[tuple[Cell, RoomId]] = []
+    named: list[RoomSpec] = []  # the rooms every sign seen names
+    goal_clauses: list[SignClause] = []  # the clauses that name the goal
     for cell, label in labels.labels.items():
         if label.room:
             room = parse_room(label.room)
@@ -79,7 +82,12 @@ def _index(labels: Snapshot, goal: RoomId) -> _Seen:
                 goal_cells.append(cell)
             if room.number is not None:
                 numbered.append((cell, room))
+        if label.sign and goal.number is not None:
+            named.extend(spec for clause in parse_sign(label.sign) for spec in clause.rooms)
         if label.sign and (read := _read_sign(labels, cell, label, goal)) is not None:
+            if (clause := read_for(label.sign, goal, cell, labels.occupancy,
+                                   label.facing)) is not None:
+                goal_clauses.append(clause)
             ways, mixes = read
             likeliest = max(ways, key=lambda w: w.weight)
             sure = len(ways) == 1 and ways[0].weight >= 1.0 - 1e-9
@@ -114,6 +122,7 @@ def _index(labels: Snapshot, goal: RoomId) -> _Seen:
         keys=np.array([r.key for _, r in family], dtype=np.float64),
         odd=np.array([r.odd for _, r in family], dtype=bool),
         other_block=tuple(other),
+        ring=_ring(goal, goal_clauses, named),
     )
 
 
@@ -165,6 +174,59 @@ def other_place(room: RoomId, goal: RoomId) -> bool:
     if goal.floor is not None and room.floor is not None and room.floor != goal.floor:
         return True
     return goal.number >= 100 and room.number // 100 != goal.number // 100
+
+
+def _spans(specs: Sequence[RoomSpec], goal: RoomId) -> list[tuple[int, int]]:
+    """The numbers (low, high) of the ids and ranges in ``specs`` that can be of the
+    goal's block and floor."""
+    out = []
+    for spec in specs:
+        if spec.prefix or spec.block or spec.low.number is None or spec.high.number is None:
+            continue
+        if spec.low.same_place(goal) and spec.high.same_place(goal):
+            out.append((spec.low.number, spec.high.number))
+    return out
+
+
+def _ring(goal: RoomId, clauses: Sequence[SignClause], named: Sequence[RoomSpec]
+          ) -> int | None:
+    """How many numbers round the floor's ring, when a sign shows its numbering wraps:
+    a clause that names the goal, the lowest number any sign seen names, together with
+    the highest ("Rooms 1.11, 1.51-1.63 to the left" where the signs name 1.11-1.63),
+    and not the numbers between, says that one way from the sign the numbers run up to
+    the last and on to the first: round a ring (a courtyard's corridor), where the
+    first room is next to the last. ``None`` otherwise."""
+    if goal.number is None or not clauses:
+        return None
+    every = _spans(named, goal)
+    if not every:
+        return None
+    first = min(lo for lo, _ in every)
+    last = max(hi for _, hi in every)
+    if goal.number != first or last - first < 4:
+        return None
+    for clause in clauses:
+        spans = sorted(_spans(clause.rooms, goal))
+        if len(spans) < 2 or spans[0][0] != first or max(hi for _, hi in spans) != last:
+            continue
+        # not one run from the first to the last: some numbers between go another way
+        covered = spans[0][1]
+        for lo, hi in spans[1:]:
+            if lo > covered + 2:
+                return last - first + 2  # the first follows the last as the next does
+            covered = max(covered, hi)
+    return None
+
+
+def _round_ring(goal: RoomId, seen: _Seen) -> RoomId:
+    """``goal`` with the number it has round the floor's ring (its own, or one ring on:
+    1.11 as 1.65 after 1.63) nearest the numbers seen, when the signs show a ring."""
+    if seen.ring is None or goal.number is None or not len(seen.keys):
+        return goal
+    on = goal.number + seen.ring
+    if np.abs(seen.keys - on).min() < np.abs(seen.keys - goal.key).min():
+        return replace(goal, number=on)
+    return goal
 
 
 #: Cells between the places :func:`_runs_on` puts along another block's line (the belief
@@ -303,11 +365,13 @@ class RulesReasoner:
                 reasoning=f"room {goal} is in view at {list(cell)}",
                 pattern="", target=cell, evidence="sign")
 
-        fit = fit_numbering(seen.cells, seen.keys, seen.odd, (pr, pc), g, snapshot.occupancy) \
-            if g.number is not None else None
+        # round a ring the goal's number is the one nearest the numbers seen
+        along = _round_ring(g, seen)
+        fit = fit_numbering(seen.cells, seen.keys, seen.odd, (pr, pc), along,
+                            snapshot.occupancy) if g.number is not None else None
         pattern = fit.describe() if fit is not None else ""
         pattern_target = fit.target if fit is not None else None
-        near_room = _nearest_room(seen, g, fit)
+        near_room = _nearest_room(seen, along, fit)
         # Which side the goal is on, and where: the nearest sign that names it (until
         # the agent is well past it), refined by the numbering when the two agree; else
         # the numbering; else the largest unexplored region.
