@@ -65,7 +65,10 @@ def test_a_wings_numbering_is_evidence_about_that_wing_only() -> None:
     pred = RulesReasoner().predict_region(snap, "A-111")
     # D's rooms extrapolate nowhere for A-111: no pattern, and they say A is elsewhere
     assert pred.pattern == "" and pred.pattern_target is None and pred.nearest_room is None
-    assert len(pred.elsewhere) == 12
+    rooms = set(WINGS.labels)
+    assert rooms <= set(pred.elsewhere) and len(rooms) == 12
+    # and so does D's line on along its corridor (row 1), where more of D's rooms are
+    assert {r for r, _ in set(pred.elsewhere) - rooms} == {1}
     own = RulesReasoner().predict_region(snap, "D-120")
     assert own.pattern and not own.elsewhere
 
