@@ -8,8 +8,11 @@ Run from the repository root, after benching the same suite before and after a c
 Records are matched by (env, method, episode). Every field must be equal except the
 wall-clock ones, ``ms_per_step``, a backend's ``extra.usage.latency_s`` and the camera
 reader's ``extra.perception`` times (its ``*_s`` fields and ``ms_per_step``; its counts
-stay), and any ``--ignore`` field. Prints one line per folder pair (same / differ / only in one) and
-the first differing fields; exits 1 when anything differs, so a script can stop on it.
+stay), and any ``--ignore`` field (a dotted path reaches inside: ``--ignore
+extra.perception`` leaves out the reader's counts, to compare what a change to how often
+it reads does to the episodes themselves). Prints one line per folder pair (same /
+differ / only in one) and the first differing fields; exits 1 when anything differs, so
+a script can stop on it.
 """
 
 from __future__ import annotations
@@ -33,7 +36,7 @@ def load(folder: Path, ignore: tuple[str, ...]) -> dict[tuple[str, str, int], di
                 continue
             record = json.loads(line)
             for key in (*TIMING, *ignore):
-                record.pop(key, None)
+                _drop(record, key)
             extra = record.get("extra", {})
             usage = extra.get("usage")
             if isinstance(usage, dict):
@@ -44,6 +47,17 @@ def load(folder: Path, ignore: tuple[str, ...]) -> dict[tuple[str, str, int], di
                     del perception[key]
             records[(record["env"], record["method"], record["episode"])] = record
     return records
+
+
+def _drop(record: dict[str, Any], path: str) -> None:
+    """``record`` without the field at the dotted ``path`` (nothing if it has none)."""
+    *parents, last = path.split(".")
+    for part in parents:
+        inner = record.get(part)
+        if not isinstance(inner, dict):
+            return
+        record = inner
+    record.pop(last, None)
 
 
 def differences(a: dict[str, Any], b: dict[str, Any]) -> list[str]:
@@ -63,7 +77,8 @@ def main(argv: list[str] | None = None) -> int:
     parser.add_argument("before", type=Path)
     parser.add_argument("after", type=Path)
     parser.add_argument("--ignore", action="append", default=[],
-                        help="a further top-level field to leave out (repeatable)")
+                        help="a further field to leave out, dotted for one inside another "
+                             "(extra.perception); repeatable")
     parser.add_argument("--show", type=int, default=10, help="differing records shown")
     args = parser.parse_args(argv)
     ignore = tuple(args.ignore)

@@ -192,6 +192,7 @@ def main() -> None:
                             x, y, yaw = view(rig, dist, ang)
                             t0 = time.perf_counter()
                             frame = rig.frame_at(x, y, yaw)
+                            _ = frame.preview  # drawn when first asked for: time it here
                             t1 = time.perf_counter()
                             reader = PlateReader(engine)
                             readings = reader.read([frame], rig.map.kinds)

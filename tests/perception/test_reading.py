@@ -175,13 +175,25 @@ def test_the_corner_of_a_door_frame_does_not_keep_the_plate_below_it_from_being_
             self.crops += [c.shape[:2] for c in crops]
             return [[] for _ in crops]
 
+    from signnav.world.camera import ImageFrame
+
     m = _wall(room="1844")
     rig = _rig(m)
     frame = rig.frame_at(*_pose(rig, 4.0, 30.0))
     heights = sorted(c.z_m for c in find_candidates(frame) if c.column > 400)
+    assert heights[0] < 1.7 < heights[-1]
+    # A real camera's frame (the same pixels and depth, no plates known): both are read.
+    photo = ImageFrame.of(frame.image, depth_m=np.repeat(frame.depth, 4), camera=0,
+                          x=frame.x, y=frame.y, yaw=frame.yaw, fov=frame.fov,
+                          cell_m=frame.cell_m, range_m=frame.range_m)
     engine = Lines()
-    PlateReader(engine).read([frame], m.kinds)  # type: ignore[arg-type]
-    assert len(engine.crops) >= 2 and heights[0] < 1.7 < heights[-1]
+    PlateReader(engine).read([photo], m.kinds)  # type: ignore[arg-type]
+    assert len(engine.crops) >= 2
+    # A simulated one: the corner shows no plate, so only the plate's crop is read.
+    engine = Lines()
+    reader = PlateReader(engine)  # type: ignore[arg-type]
+    reader.read([frame], m.kinds)
+    assert len(engine.crops) == 1 and reader.stats.off_plate >= 1
 
 
 def test_plates_of_doors_side_by_side_read_in_one_crop_are_two_readings() -> None:
@@ -257,3 +269,112 @@ def test_a_room_id_read_on_a_wall_before_its_door_is_seen_goes_to_the_door_once_
     walls[DOOR] = CellKind.WALL
     kept = [r for r in other.read([frame], walls) if r.room]
     assert wall in {r.cell for r in kept} and all(r.cell == r.hung_on for r in kept)
+
+
+class _Reads:
+    """A fake engine that reads every crop as ``text`` in one line ``line_px`` tall and
+    counts the crops it was given."""
+
+    name = "fake"
+
+    def __init__(self, text: str, line_px: int | None = None, conf: float = 0.95) -> None:
+        self.text, self.line_px, self.conf, self.crops = text, line_px, conf, 0
+
+    def read(self, crops: list[np.ndarray]) -> list[list[TextLine]]:
+        self.crops += len(crops)
+        return [[TextLine((0, 0, c.shape[1], self.line_px or c.shape[0]), self.text,
+                          self.conf)] for c in crops]
+
+
+def test_a_frame_whose_plates_were_read_confidently_is_not_looked_at_again() -> None:
+    m = _wall(room="1844")
+    rig = _rig(m)
+    engine = _Reads("ROOM 1844")
+    reader = PlateReader(engine)  # type: ignore[arg-type]
+    first = reader.read([rig.frame_at(*_pose(rig, 3.0, 0.0))], m.kinds)
+    assert [r.room for r in first] == ["1844"] and engine.crops == 1
+    nearer = rig.frame_at(*_pose(rig, 1.5, 20.0))
+    assert reader.read([nearer], m.kinds) == [] and engine.crops == 1
+    assert reader.stats.idle_frames == 1 and "preview" not in nearer.__dict__  # not drawn
+    # Unsure, it is read again from a band nearer (and not from the same band).
+    engine = _Reads("ROOM 1844", conf=0.6)
+    reader = PlateReader(engine)  # type: ignore[arg-type]
+    reader.read([rig.frame_at(*_pose(rig, 3.2, 0.0))], m.kinds)
+    reader.read([rig.frame_at(*_pose(rig, 3.0, 0.0))], m.kinds)
+    assert engine.crops == 1 and reader.stats.idle_frames == 1
+    assert [r.room for r in reader.read([rig.frame_at(*_pose(rig, 1.5, 0.0))], m.kinds)] \
+        == ["1844"] and engine.crops == 2
+
+
+def test_a_plate_too_small_to_show_a_readable_line_is_not_looked_at() -> None:
+    from signnav.perception.reader import MIN_VIEW_PX
+
+    m = _wall(room="1844")
+    small = _rig(m)
+    rig = CameraRig(m, fov=90, range_cells=24, size=(320, 180), cameras=1, plates=small.plates)
+    plate = rig.plates[0]
+    focal = rig.width / 2 / math.tan(math.radians(rig.fov) / 2)
+    far = focal * plate.height_m / MIN_VIEW_PX * 1.1  # metres: it shows 0.9 of that
+    frame = rig.frame_at(*_pose(rig, far, 0.0))
+    view, = frame.plate_views
+    assert view.height_px < MIN_VIEW_PX
+    engine = _Reads("ROOM 1844")
+    reader = PlateReader(engine)  # type: ignore[arg-type]
+    assert reader.read([frame], m.kinds) == [] and reader.stats.idle_frames == 1
+    # A real camera's frame knows no plates: it is always looked at.
+    from signnav.world.camera import ImageFrame
+
+    photo = ImageFrame.of(frame.image, depth_m=frame.depth, camera=0, x=frame.x, y=frame.y,
+                          yaw=frame.yaw, fov=frame.fov, cell_m=frame.cell_m,
+                          range_m=frame.range_m)
+    reader.read([photo], m.kinds)
+    assert reader.stats.idle_frames == 1 and reader.stats.frames == 2
+
+
+def test_a_plate_read_too_small_is_read_again_only_once_it_shows_bigger() -> None:
+    m = _wall(room="1844")
+    rig = _rig(m)
+    from signnav.world.camera import ImageFrame
+
+    def photo(d: float) -> ImageFrame:  # a real camera's frame: no plates known
+        frame = rig.frame_at(*_pose(rig, d, 0.0))
+        return ImageFrame.of(frame.image, depth_m=np.repeat(frame.depth, 4), camera=0,
+                             x=frame.x, y=frame.y, yaw=frame.yaw, fov=frame.fov,
+                             cell_m=frame.cell_m, range_m=frame.range_m)
+
+    for simulated in (True, False):
+        engine = _Reads("ROOM 1844", line_px=6)  # lines under MIN_LINE_PX: not trusted
+        reader = PlateReader(engine)  # type: ignore[arg-type]
+        first = 0
+        for d in (4.0, 3.9, 3.8):  # about the same size: not read again
+            frame = rig.frame_at(*_pose(rig, d, 0.0)) if simulated else photo(d)
+            assert reader.read([frame], m.kinds) == []
+            first = first or engine.crops
+        assert engine.crops == first > 0
+        engine.line_px = 12
+        frame = rig.frame_at(*_pose(rig, 2.0, 0.0)) if simulated else photo(2.0)
+        got = reader.read([frame], m.kinds)  # twice as big
+        assert "1844" in [r.room for r in got] and engine.crops > first
+
+
+def test_a_crop_read_plainly_as_a_room_is_not_searched_for_arrows(
+        monkeypatch: pytest.MonkeyPatch) -> None:
+    import signnav.perception.reader as reader_module
+
+    searched: list[tuple[int, ...]] = []
+    real = reader_module.find_glyphs
+
+    def counting(crop: np.ndarray) -> list[object]:
+        searched.append(crop.shape)
+        return real(crop)  # type: ignore[return-value]
+
+    monkeypatch.setattr(reader_module, "find_glyphs", counting)
+    m = _wall(room="1844")
+    rig = _rig(m)
+    room = PlateReader(_Reads("ROOM 1844"))  # type: ignore[arg-type]
+    assert [r.room for r in room.read([rig.frame_at(*_pose(rig, 2.0, 0.0))], m.kinds)] \
+        == ["1844"]
+    assert searched == []
+    sign = PlateReader(_Reads("Rooms 1801-1850 left"))  # type: ignore[arg-type]
+    sign.read([rig.frame_at(*_pose(rig, 2.0, 0.0))], m.kinds)
+    assert len(searched) == 1  # a sign's crop is

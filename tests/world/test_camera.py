@@ -90,3 +90,44 @@ def test_text_only_comes_through_the_camera() -> None:
     obs, _ = env.reset(seed=0, options={"heading": "right"})
     cells = {(int(i["cell"][0]), int(i["cell"][1])) for i in obs["labels"]}
     assert (1, 4) not in cells  # door 101 is above, behind the agent's single camera
+
+
+def test_a_frame_renders_its_preview_only_when_asked_and_the_same_either_way() -> None:
+    m = corridor_map()
+    rig = CameraRig(m, fov=90, range_cells=16, size=(640, 360), cameras=4)
+    frames = rig.frames((2, 10), Action.RIGHT)
+    assert all("preview" not in f.__dict__ for f in frames)  # depth and views only
+    f = frames[3]
+    wp, hp = f.preview_size
+    again = rig.render(f, f.scale, (0, 0, wp, hp))  # cast anew, not from the frame's rays
+    assert np.array_equal(f.preview, again) and f.preview.shape == (hp, wp, 3)
+
+
+def test_plate_views_say_where_each_plate_shows() -> None:
+    m = corridor_map()
+    rig = CameraRig(m, fov=90, range_cells=16, size=(1280, 720), cameras=4)
+    frames = rig.frames((2, 10), Action.RIGHT)
+    for f in frames:
+        assert f.plates_seen == tuple(v.plate for v in f.plate_views)
+    # Camera 3 looks up the map straight at door 103's plate, half a cell away.
+    view, = [v for v in frames[3].plate_views if rig.plates[v.plate].text == "103"]
+    plate = rig.plates[view.plate]
+    x0, y0, x1, y1 = view.box
+    assert 0 <= x0 < 640 < x1 <= 1280 and 0 <= y0 < y1 <= 720  # in the middle
+    assert view.distance_m == pytest.approx(0.25, abs=0.02) and view.angle_deg < 5
+    assert view.height_px == pytest.approx(frames[3].focal * plate.height_m / 0.25, rel=0.05)
+    assert y1 - y0 <= view.height_px + 2  # (clipped to the frame: it is that near)
+
+
+def test_the_rig_of_a_map_is_built_once_per_process() -> None:
+    from signnav.world.camera import shared_rig
+
+    m = corridor_map()
+    a = shared_rig(m, fov=90, range_cells=16, size=(320, 180), cameras=4)
+    assert shared_rig(m, fov=90, range_cells=16, size=(320, 180), cameras=4) is a
+    assert shared_rig(m, fov=90, range_cells=16, size=(320, 180), cameras=2) is not a
+    assert shared_rig(corridor_map(), fov=90, range_cells=16, size=(320, 180),
+                      cameras=4) is not a  # another map (even an equal one)
+    one = NavEnv(m, goal="105", start=(2, 3), sensor="camera:size=320x180")
+    two = NavEnv(m, goal="101", start=(4, 3), sensor="camera:size=320x180")
+    assert one.sensors[0].rig is two.sensors[0].rig is a

@@ -11,7 +11,20 @@ when it could be read and has not been read as well before:
   and seen squarely enough (:data:`MAX_ANGLE_DEG`);
 * its plate (cell and face) has not been read yet, or only from farther away or more
   obliquely (by a whole :data:`DISTANCE_BAND_M` or :data:`ANGLE_BAND_DEG` band), and no
-  reading of it so far was confident (:data:`CONFIDENT`).
+  reading of it so far was confident (:data:`CONFIDENT`); one read with lines too small
+  to trust (:data:`MIN_LINE_PX`) is read again once it shows as much bigger as its
+  lines need.
+
+A simulated frame also says where the map's plates show in it
+(:attr:`~signnav.world.camera.CameraFrame.plate_views`, from their geometry): such a
+frame is looked at only when some plate in it could be read newly (it came into view,
+or it was read unsurely and is nearer or squarer now, or read too small and is bigger
+now; and it shows at least :data:`MIN_VIEW_PX` tall, within :data:`MAX_ANGLE_DEG`),
+and a candidate on no plate is not read. What the reader knows of a plate is what it
+knows of the key its candidates were read under, so these checks leave out only frames
+it would have found nothing worth reading in, but for a plate read surely under one key
+that shows under another (a wide sign whose candidate's middle falls on another cell).
+The reading itself always comes from the pixels; a real camera's frames are all looked at.
 
 The crops of every candidate to read in a step go to the OCR engine as one batch. Each
 plate's lines become one text (:func:`plate_text`), interpreted as a room id or a sign
@@ -37,7 +50,7 @@ from signnav.perception.engines import OcrEngine, TextLine
 from signnav.perception.glyphs import GLYPH_TOKENS, find_glyphs, mask_glyphs, merge_glyphs
 from signnav.text.rooms import DASHES, ID_PATTERN
 from signnav.text.signs import direction_words, parse_sign
-from signnav.world.camera import CameraFrame
+from signnav.world.camera import CameraFrame, PlateView
 from signnav.world.cells import DELTAS, Action, Cell, CellKind, opposite
 from signnav.world.plates import face_along
 
@@ -70,6 +83,17 @@ DISTANCE_BAND_M = 1.0
 ANGLE_BAND_DEG = 15.0
 #: A reading this sure is not improved on.
 CONFIDENT = 0.9
+#: The most of its plate's height a line of text takes (the detector's lines were at
+#: most 0.61 of it over 125 reads in five episodes of three buildings: a plate's margins
+#: are drawn in proportion to its text).
+LINE_OF_PLATE = 0.75
+#: A plate that shows shorter than this (full-resolution pixels, the whole plate at its
+#: nearest column) shows no line :data:`MIN_LINE_PX` tall, so a read of it could only
+#: be too small to trust: a simulated frame that shows no plate bigger is not looked at.
+MIN_VIEW_PX = MIN_LINE_PX / LINE_OF_PLATE
+#: Degrees a view's angle may be under a candidate's on it (the candidate's face is
+#: snapped to the grid line nearer along the ray).
+SNAP_DEG = 1.0
 #: Readings less sure than this are dropped (the engines' own floor is 0.5).
 MIN_CONFIDENCE = 0.5
 
@@ -381,9 +405,11 @@ class ReaderStats:
     """Counters and timings of a reader (seconds)."""
 
     frames: int = 0
+    idle_frames: int = 0  # frames in which no plate could be read newly: not looked at
     candidates: int = 0
     reads: int = 0  # crops sent to the engine
     skipped: int = 0  # candidates not readable (small, oblique) or read as well before
+    off_plate: int = 0  # candidates of simulated frames that show no plate: not read
     readings: int = 0  # reads that gave a room id or a sign
     find_s: float = 0.0
     render_s: float = 0.0
@@ -392,8 +418,10 @@ class ReaderStats:
     skipped_frames: list[str] = field(default_factory=list)
 
     def to_dict(self) -> dict[str, float | int]:
-        return {"frames": self.frames, "candidates": self.candidates, "reads": self.reads,
-                "skipped": self.skipped, "readings": self.readings,
+        return {"frames": self.frames, "idle_frames": self.idle_frames,
+                "candidates": self.candidates, "reads": self.reads,
+                "skipped": self.skipped, "off_plate": self.off_plate,
+                "readings": self.readings,
                 "find_s": round(self.find_s, 4), "render_s": round(self.render_s, 4),
                 "glyph_s": round(self.glyph_s, 4), "ocr_s": round(self.ocr_s, 4)}
 
@@ -441,11 +469,20 @@ class PlateReader:
         #: Room ids read on a cell whose door is not seen yet (:func:`_attach`), placed
         #: again once the cells beside the plate are seen.
         self._pending: list[tuple[Placement, Reading]] = []
+        #: Plates read too small to trust: the height (px) a candidate must show next.
+        self._small: dict[_Key, float] = {}
+        #: Simulated frames only: the keys of the candidates each plate showed as, and
+        #: the height its view must reach where one was read too small.
+        self._plate_keys: dict[int, list[_Key]] = {}
+        self._view_need: dict[tuple[int, _Key], float] = {}
 
     def reset(self) -> None:
         """Forget what was read (a new episode)."""
         self._best = {}
         self._pending = []
+        self._small = {}
+        self._plate_keys = {}
+        self._view_need = {}
         self.stats = ReaderStats()
 
     def _settle(self, kinds: NDArray[np.int8]) -> list[Reading]:
@@ -466,10 +503,15 @@ class PlateReader:
         """The readings of one step's ``frames``; ``kinds`` is the agent's seen cell kinds
         (-1 unknown), used to attach a room id read on a wall to its door."""
         todo: list[tuple[CameraFrame, Candidate, Placement]] = []
+        placed: list[tuple[tuple[PlateView, ...], Candidate, Placement]] = []
         keys: set[_Key] = set()
         settled = self._settle(kinds) if self._pending else []
         for frame in frames:
             self.stats.frames += 1
+            views = frame.plate_views
+            if views is not None and not any(self._could_read(v) for v in views):
+                self.stats.idle_frames += 1  # nothing in it could be read newly
+                continue
             problem = frame_problem(frame)
             if problem:
                 self.stats.skipped_frames.append(f"camera {frame.camera}: {problem}")
@@ -484,47 +526,60 @@ class PlateReader:
                 col = min(len(frame.depth) - 1, max(0, int(cand.column * frame.scale)))
                 # The ray through the middle of the preview column whose depth is used.
                 where = place(frame, (col + 0.5) / frame.scale, float(frame.depth[col]))
+                if where is not None and views:
+                    placed.append((views, cand, where))
                 if where is None or not self._worth(where, cand) or \
                         _key(where, cand) in keys:
                     self.stats.skipped += 1
                     continue
+                if views is not None and not any(_overlap(v.box, cand.box) for v in views):
+                    self.stats.off_plate += 1  # shows no plate: nothing to read in it
+                    continue
                 keys.add(_key(where, cand))
                 todo.append((frame, cand, where))
         if not todo:
+            self._attribute(placed, {})
             self.stats.readings += len(settled)
             return settled
         t0 = time.perf_counter()
         crops = [frame.crop(cand.box) for frame, cand, _ in todo]
         t1 = time.perf_counter()
+        results = self.engine.read(crops)
+        t2 = time.perf_counter()
         # Arrows found by their shape (the recogniser misreads them): the crops that show
         # any are read again with them painted out, and that reading is taken where it
-        # gives more of a sign's clauses a direction (bars alone carry none) and the plain
-        # reading is no room plate.
-        found_glyphs = [find_glyphs(c) for c in crops]
-        arrows = [i for i, g in enumerate(found_glyphs) if any(x.kind != "bar" for x in g)]
-        t2 = time.perf_counter()
-        results = self.engine.read(crops)
+        # gives more of a sign's clauses a direction (bars alone carry none). A plate read
+        # plainly as a room stays one, so its crop is not searched for arrows at all.
+        found_glyphs = {i: find_glyphs(crops[i]) for i, lines in enumerate(results)
+                        if interpret(plate_text(lines)[0])[0] is None}
+        arrows = [i for i, g in found_glyphs.items() if any(x.kind != "bar" for x in g)]
+        t3 = time.perf_counter()
         masked = self.engine.read([mask_glyphs(crops[i], found_glyphs[i]) for i in arrows]) \
             if arrows else []
         for i, lines in zip(arrows, masked, strict=True):
             with_glyphs = merge_glyphs(lines, found_glyphs[i])
-            if interpret(plate_text(results[i])[0])[0] is None and \
-                    _directed(with_glyphs) > _directed(results[i]):
-                results[i] = with_glyphs  # (a plate read plainly as a room stays one)
-        t3 = time.perf_counter()
+            if _directed(with_glyphs) > _directed(results[i]):
+                results[i] = with_glyphs
+        t4 = time.perf_counter()
         self.stats.render_s += t1 - t0
-        self.stats.glyph_s += t2 - t1
-        self.stats.ocr_s += t3 - t2
+        self.stats.glyph_s += t3 - t2
+        self.stats.ocr_s += (t2 - t1) + (t4 - t3)
         self.stats.reads += len(crops)
         readings: list[Reading] = list(settled)
         held: list[tuple[Placement, Reading]] = []
+        grow: dict[_Key, float] = {}
         for (frame, cand, where), lines in zip(todo, results, strict=True):
-            if any(line.box[3] - line.box[1] < MIN_LINE_PX for line in lines
-                   if line.text not in GLYPH_TOKENS):
-                continue  # too small to trust: read it again from nearer
+            key = _key(where, cand)
+            small = [line.box[3] - line.box[1] for line in lines
+                     if line.text not in GLYPH_TOKENS]
+            if small and min(small) < MIN_LINE_PX:
+                # Too small to trust: read again once it shows big enough, from nearer.
+                grow[key] = MIN_LINE_PX / max(1, min(small))
+                self._small[key] = cand.height_px * grow[key]
+                continue
+            self._small.pop(key, None)
             text, conf = plate_text(lines)
             room, sign = interpret(text)
-            key = _key(where, cand)
             old = self._best.get(key)
             if (room is None and sign is None) or conf < MIN_CONFIDENCE:
                 self._best[key] = (_band(where), old[1] if old else 0.0)
@@ -544,6 +599,7 @@ class PlateReader:
                     held.append((w, reading))
                 readings.append(replace(reading, cell=cell or w.cell))
         self._pending.extend(held)
+        self._attribute(placed, grow)
         self.stats.readings += len(readings)
         return readings
 
@@ -551,14 +607,71 @@ class PlateReader:
         """Whether the candidate could be read and has not been read as well already."""
         if cand.cut or cand.height_px < MIN_HEIGHT_PX or where.angle_deg > MAX_ANGLE_DEG:
             return False
-        old = self._best.get(_key(where, cand))
+        key = _key(where, cand)
+        if cand.height_px < self._small.get(key, 0.0):
+            return False
+        old = self._best.get(key)
         if old is None:
             return True
-        (dist, ang), conf = old
-        new_dist, new_ang = _band(where)
-        if conf >= CONFIDENT:
+        return _improves(old, _band(where))
+
+    # -- when a frame is worth reading at all (simulated frames) -------------------------
+    def _could_read(self, view: PlateView) -> bool:
+        """Whether the plate ``view`` shows could be read newly in its frame: big and
+        square enough, and not yet read as well (by the readings of the candidates it
+        showed as before, :meth:`_attribute`). Its view is at least as near, square and
+        big as any candidate on it, so a frame whose views all say no holds no
+        candidate of theirs worth reading (:meth:`_worth`)."""
+        if view.height_px < MIN_VIEW_PX or view.angle_deg > MAX_ANGLE_DEG + SNAP_DEG:
             return False
-        return (new_dist < dist and new_ang <= ang) or (new_ang < ang and new_dist <= dist)
+        keys = self._plate_keys.get(view.plate)
+        if not keys:
+            return True  # never read: it came into view
+        band = (int(view.distance_m // DISTANCE_BAND_M), int(view.angle_deg // ANGLE_BAND_DEG))
+        for key in keys:
+            entry = self._best.get(key)
+            if key in self._small:
+                if view.height_px >= self._view_need.get((view.plate, key), 0.0):
+                    return True  # grown enough for its lines to be trusted
+            elif entry is None or (entry[1] < CONFIDENT and (
+                    band[0] < entry[0][0] or band[1] < entry[0][1])):
+                return True  # unsure, and nearer or squarer now (the reader decides)
+        return False
+
+    def _attribute(self, placed: Sequence[tuple[Sequence[PlateView], Candidate, Placement]],
+                   grow: dict[_Key, float]) -> None:
+        """The plate a candidate with a reading record showed takes its key (the reading
+        of it, or that it was read too small to trust: ``grow``, the factor it has to
+        grow by): the plate whose columns its middle column is in, the column the
+        reader places it by, so what the reader knows of a key is what the gate knows
+        of that plate."""
+        for views, cand, where in placed:
+            key = _key(where, cand)
+            if key not in self._best and key not in self._small:
+                continue
+            _, y0, _, y1 = cand.box
+            for v in views:
+                if v.box[0] <= cand.column < v.box[2] and v.box[1] < y1 and y0 < v.box[3]:
+                    known = self._plate_keys.setdefault(v.plate, [])
+                    if key not in known:
+                        known.append(key)
+                    if key in grow:
+                        self._view_need[(v.plate, key)] = v.height_px * grow[key]
+
+
+def _overlap(a: tuple[int, int, int, int], b: tuple[int, int, int, int]) -> bool:
+    return a[0] < b[2] and b[0] < a[2] and a[1] < b[3] and b[1] < a[3]
+
+
+def _improves(old: tuple[tuple[int, int], float], band: tuple[int, int]) -> bool:
+    """Whether a plate read before (``old``: its band, its best confidence) is worth
+    reading again from ``band``: it was never read confidently, and ``band`` is a whole
+    band nearer or squarer, and no farther or more oblique."""
+    (dist, ang), conf = old
+    new_dist, new_ang = band
+    if conf >= CONFIDENT:
+        return False
+    return (new_dist < dist and new_ang <= ang) or (new_ang < ang and new_dist <= dist)
 
 
 def _directed(lines: Sequence[TextLine]) -> int:

@@ -17,13 +17,17 @@ camera adds is modelled too, each depending on distance and viewing angle:
 * **glare**: a glossy plate washes out near the angle that reflects the ceiling lights;
 * **noise**: Gaussian sensor noise, stronger where the picture is darker.
 
-A frame is a :class:`CameraFrame`: its pose, intrinsics, a half-resolution preview
-rendered at once with its per-column depth (what a depth camera or a lidar gives), and
-the full-resolution image or any crop of it, rendered when asked (a camera that reads
-out a region of interest). The noise of a frame is seeded by the view itself, so the same
-view always gives the same picture. ``range`` (cells) is how far the camera sees: beyond
-it a column shows nothing. Occupancy still comes from the window (a robot has a lidar);
-only text comes through the camera.
+A frame is a :class:`CameraFrame`: its pose, intrinsics, its per-column depth (what a
+depth camera or a lidar gives, cast at once), a preview (:data:`PREVIEW_WIDTH` pixels
+wide) and the full-resolution image or any crop of it, each rendered when first asked
+for (a camera that reads out a region of interest; a frame no one looks at costs only
+its rays). A simulated frame also says where the map's plates show in it
+(:class:`PlateView`, from their known geometry), so a reader can tell a frame with
+nothing it could read newly without drawing it; a real camera's frame knows no plates.
+Rigs are built once per process and map (:func:`shared_rig`). The noise of a frame is
+seeded by the view itself, so the same view always gives the same picture. ``range``
+(cells) is how far the camera sees: beyond it a column shows nothing. Occupancy still
+comes from the window (a robot has a lidar); only text comes through the camera.
 
 Coordinates: ``x`` is the column and ``y`` the row (continuous, cell centres at ``+0.5``),
 a yaw is the angle of the direction ``(cos, sin)`` in that frame (so 0 is right and
@@ -60,8 +64,10 @@ __all__ = [
     "CameraFrame",
     "CameraRig",
     "ImageFrame",
+    "PlateView",
     "RenderedFrame",
     "heading_yaw",
+    "shared_rig",
 ]
 
 #: Height of the camera (metres): a robot's body cameras and a person's chest.
@@ -112,10 +118,9 @@ class CameraFrame:
         width, height: Full resolution, pixels.
         cell_m: Metres a cell.
         range_m: How far it sees (metres); depth beyond is ``inf``.
-        preview: (height * s, width * s, 3) uint8 at the preview scale ``s``
-            (:data:`PREVIEW_WIDTH` pixels wide).
         depth: (width * s,) float32: metres along the optical axis to what each preview
-            column sees (``inf`` for nothing within range).
+            column sees (``inf`` for nothing within range), ``s`` the preview scale
+            (:attr:`preview`).
         z_m: The camera's height above the floor (metres): a robot's camera is where
             its body carries it; the simulator's is at :data:`CAMERA_Z_M`.
     """
@@ -129,9 +134,22 @@ class CameraFrame:
     height: int
     cell_m: float
     range_m: float
-    preview: NDArray[np.uint8] = field(repr=False)
     depth: NDArray[np.float32] = field(repr=False)
     z_m: float = CAMERA_Z_M
+
+    @property
+    def preview(self) -> NDArray[np.uint8]:
+        """(height * s, width * s, 3) uint8 at the preview scale ``s``
+        (:data:`PREVIEW_WIDTH` pixels wide)."""
+        raise NotImplementedError
+
+    @property
+    def plate_views(self) -> tuple[PlateView, ...] | None:
+        """Where the map's plates show in this frame, from their known geometry (a
+        simulated frame's; ``None`` for a real camera's, which knows no plates): what
+        a reader may use to decide *when* a frame is worth reading, never what a plate
+        says."""
+        return None
 
     @property
     def focal(self) -> float:
@@ -165,6 +183,11 @@ class ImageFrame(CameraFrame):
     """A frame from a real camera: the full image is there already."""
 
     full: NDArray[np.uint8] = field(repr=False)
+    small: NDArray[np.uint8] = field(repr=False)  # the preview, subsampled from ``full``
+
+    @property
+    def preview(self) -> NDArray[np.uint8]:
+        return self.small
 
     def crop(self, box: tuple[int, int, int, int]) -> NDArray[np.uint8]:
         x0, y0, x1, y1 = _clip(box, self.width, self.height)
@@ -197,19 +220,52 @@ class ImageFrame(CameraFrame):
         depth = np.asarray(column_depth[::step][:wp], dtype=np.float32)
         depth = np.where(depth > range_m, np.inf, depth).astype(np.float32)
         return cls(camera=camera, x=x, y=y, yaw=yaw, fov=fov, width=w, height=h,
-                   cell_m=cell_m, range_m=range_m, preview=preview, depth=depth, full=full,
+                   cell_m=cell_m, range_m=range_m, small=preview, depth=depth, full=full,
                    z_m=z_m)
+
+
+@dataclass(frozen=True, slots=True)
+class PlateView:
+    """Where one plate of the map shows in a simulated frame (:attr:`CameraFrame.plate_views`),
+    from the plate's geometry, at its most readable: its ``box`` (x0, y0, x1, y1,
+    full-resolution pixels: the columns that show it, the rows it spans at its nearest
+    column), its height in pixels there, its distance (metres) at its nearest column
+    and its angle from square (degrees) at its squarest."""
+
+    plate: int
+    box: tuple[int, int, int, int]
+    height_px: float
+    distance_m: float
+    angle_deg: float
 
 
 @dataclass(eq=False, kw_only=True)
 class RenderedFrame(CameraFrame):
-    """A simulated frame: crops are rendered when asked (and the full image once)."""
+    """A simulated frame: the preview is rendered when first asked for (a frame no one
+    reads costs only its depth), crops when asked (and the full image once)."""
 
     rig: CameraRig = field(repr=False)
     seed: int = 0
     #: Ground truth for the ``truth`` perception and the metrics, never for a reader:
     #: the plates any column of this camera sees.
     plates_seen: tuple[int, ...] = ()
+    views: tuple[PlateView, ...] = ()
+    preview_size: tuple[int, int] = (0, 0)  # (width, height) of the preview
+    preview_scale: float = 1.0
+    hits: _Hits | None = field(default=None, repr=False)
+
+    @property
+    def scale(self) -> float:
+        return self.preview_scale
+
+    @property
+    def plate_views(self) -> tuple[PlateView, ...]:
+        return self.views
+
+    @cached_property
+    def preview(self) -> NDArray[np.uint8]:
+        wp, hp = self.preview_size
+        return self.rig.render(self, self.preview_scale, (0, 0, wp, hp), hits=self.hits)
 
     def crop(self, box: tuple[int, int, int, int]) -> NDArray[np.uint8]:
         x0, y0, x1, y1 = _clip(box, self.width, self.height)
@@ -226,6 +282,15 @@ def _clip(box: tuple[int, int, int, int], w: int, h: int) -> tuple[int, int, int
 
 
 # -- the rig ----------------------------------------------------------------------------
+def _directions(yaw: float, width: float, focal: float, c0: int, c1: int
+                ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """The grid directions of the columns ``c0..c1`` of a camera at ``yaw`` whose picture
+    is ``width`` pixels wide at focal length ``focal`` (pixels)."""
+    s = (np.arange(c0, c1, dtype=np.float64) + 0.5 - width / 2) / focal
+    fx, fy = math.cos(yaw), math.sin(yaw)
+    return fx - s * fy, fy + s * fx
+
+
 @dataclass(frozen=True, slots=True)
 class _Hits:
     depth: NDArray[np.float64]  # metres along the optical axis (inf: nothing)
@@ -234,6 +299,11 @@ class _Hits:
     face: NDArray[np.int64]  # the Action the face looks towards (-1: nothing)
     u: NDArray[np.float64]  # left-to-right position on the face, 0-1
     cos: NDArray[np.float64]  # cosine between the ray and the face's normal
+
+    def part(self, a: int, b: int) -> _Hits:
+        """The hits of rays ``a..b``."""
+        return _Hits(depth=self.depth[a:b], row=self.row[a:b], col=self.col[a:b],
+                     face=self.face[a:b], u=self.u[a:b], cos=self.cos[a:b])
 
 
 class CameraRig:
@@ -282,30 +352,45 @@ class CameraRig:
 
     def frames(self, position: Cell, heading: Action | int) -> tuple[RenderedFrame, ...]:
         """One frame a camera, from the centre of ``position`` with the body facing
-        ``heading``: previews and depth rendered, full images on demand."""
+        ``heading``: depth and plate views cast at once (every camera's rays together),
+        previews and full images when asked for."""
         r, c = position
-        out = []
-        for i, yaw in enumerate(self.yaws(heading)):
-            out.append(self.frame_at(c + 0.5, r + 0.5, yaw, camera=i,
-                                     seed=_seed(self.map.name, r, c, int(heading), i)))
-        return tuple(out)
+        yaws = self.yaws(heading)
+        scale, wp, _ = self._preview_shape()
+        # Every camera's rays cast together (one pass of the grid for all of them: the
+        # same sums for each ray as one camera at a time, in fewer numpy calls).
+        f = self.width / 2 / math.tan(math.radians(self.fov) / 2) * scale
+        rays = [_directions(yaw, self.width * scale, f, 0, wp) for yaw in yaws]
+        hits = self._trace(c + 0.5, r + 0.5, np.concatenate([d for d, _ in rays]),
+                           np.concatenate([e for _, e in rays]))
+        return tuple(
+            self.frame_at(c + 0.5, r + 0.5, yaw, camera=i, hits=hits.part(i * wp, (i + 1) * wp),
+                          seed=_seed(self.map.name, r, c, int(heading), i))
+            for i, yaw in enumerate(yaws))
+
+    def _preview_shape(self) -> tuple[float, int, int]:
+        """The preview's scale, width and height."""
+        scale = min(self.width, PREVIEW_WIDTH) / self.width
+        return scale, max(1, round(self.width * scale)), max(1, round(self.height * scale))
 
     def frame_at(self, x: float, y: float, yaw: float, *, camera: int = 0,
-                 seed: int | None = None) -> RenderedFrame:
+                 seed: int | None = None, hits: _Hits | None = None) -> RenderedFrame:
         """One frame from any pose (grid coordinates, yaw in radians): for benchmarks
-        and pictures that place the camera between cell centres."""
+        and pictures that place the camera between cell centres. ``hits``: what the
+        preview's columns see, when already cast."""
+        scale, wp, hp = self._preview_shape()
         frame = RenderedFrame(
             camera=camera, x=x, y=y, yaw=yaw, fov=self.fov, width=self.width,
             height=self.height, cell_m=self.cell_m, range_m=self.range_cells * self.cell_m,
-            preview=np.zeros((0, 0, 3), dtype=np.uint8), depth=np.zeros(0, dtype=np.float32),
+            depth=np.zeros(0, dtype=np.float32), preview_size=(wp, hp), preview_scale=scale,
             rig=self, seed=seed if seed is not None else _seed(
                 self.map.name, round(x, 4), round(y, 4), round(yaw, 4), camera))
-        scale = min(self.width, PREVIEW_WIDTH) / self.width
-        wp = max(1, round(self.width * scale))
-        hp = max(1, round(self.height * scale))
-        frame.preview, hits = self._render(frame, scale, (0, 0, wp, hp))
+        if hits is None:
+            hits = self._cast(frame, scale, 0, wp)
+        frame.hits = hits
         frame.depth = hits.depth.astype(np.float32)
-        frame.plates_seen = self._plates_seen(frame, hits, scale)
+        frame.views = self._plate_views(frame, hits, scale)
+        frame.plates_seen = tuple(v.plate for v in frame.views)
         return frame
 
     def labels_seen(self, frames: Sequence[RenderedFrame]) -> tuple[dict[str, object], ...]:
@@ -322,13 +407,15 @@ class CameraRig:
         return tuple({"cell": np.array(cell, dtype=np.int64), **items[cell]}
                      for cell in sorted(items))
 
-    def _plates_seen(self, frame: CameraFrame, hits: _Hits, scale: float
-                     ) -> tuple[int, ...]:
-        """The plates some column of ``hits`` (of ``frame`` at ``scale``) shows."""
+    def _plate_views(self, frame: CameraFrame, hits: _Hits, scale: float
+                     ) -> tuple[PlateView, ...]:
+        """The plates some column of ``hits`` (of ``frame`` at ``scale``) shows, in
+        order of their index, and where (:class:`PlateView`)."""
         ok = np.isfinite(hits.depth)
         idx = self._face_plate[hits.row[ok], hits.col[ok], hits.face[ok]]
-        seen = set()
+        views = []
         f = frame.focal
+        half = frame.width * scale / 2
         for i in np.unique(idx[idx >= 0]):
             plate = self.plates[int(i)]
             cols = np.flatnonzero(ok)[idx == i]
@@ -337,25 +424,35 @@ class CameraRig:
             inside = (pu >= 0) & (pu <= 1)
             if not inside.any():
                 continue
-            d = hits.depth[cols][inside].min()
+            on = cols[inside]
+            depth = hits.depth[on]
+            d = depth.min()
             top = self.height / 2 - f * (plate.z_m + plate.height_m / 2 - CAMERA_Z_M) / d
             bottom = self.height / 2 - f * (plate.z_m - plate.height_m / 2 - CAMERA_Z_M) / d
             if bottom > 0 and top < self.height:
-                seen.add(int(i))
-        return tuple(sorted(seen))
+                s = (on + 0.5 - half) / (f * scale)  # the columns' rays, off the axis
+                views.append(PlateView(
+                    plate=int(i),
+                    box=(math.floor(on.min() / scale), max(0, math.floor(top)),
+                         min(self.width, math.ceil((on.max() + 1) / scale)),
+                         min(self.height, math.ceil(bottom))),
+                    height_px=float(f * plate.height_m / d),
+                    distance_m=float((depth * np.sqrt(1 + s * s)).min()),
+                    angle_deg=math.degrees(math.acos(min(1.0, float(hits.cos[on].max()))))))
+        return tuple(views)
 
     # -- ray casting ---------------------------------------------------------------------
     def _cast(self, frame: CameraFrame, scale: float, c0: int, c1: int) -> _Hits:
         """What the columns ``c0..c1`` of ``frame`` at ``scale`` see."""
-        f = frame.focal * scale
-        w = frame.width * scale
-        s = (np.arange(c0, c1, dtype=np.float64) + 0.5 - w / 2) / f
-        fx, fy = math.cos(frame.yaw), math.sin(frame.yaw)
-        dx = fx - s * fy
-        dy = fy + s * fx
-        n = len(s)
+        dx, dy = _directions(frame.yaw, frame.width * scale, frame.focal * scale, c0, c1)
+        return self._trace(frame.x, frame.y, dx, dy)
+
+    def _trace(self, px: float, py: float, dx: NDArray[np.float64], dy: NDArray[np.float64]
+               ) -> _Hits:
+        """What the rays from (``px``, ``py``) along (``dx``, ``dy``) (one a column, of
+        unit length along the optical axis) meet, within range: a vectorised DDA."""
+        n = len(dx)
         rows, cols = self._occupied.shape
-        px, py = frame.x, frame.y
         mx = np.full(n, math.floor(px), dtype=np.int64)
         my = np.full(n, math.floor(py), dtype=np.int64)
         with np.errstate(divide="ignore"):
@@ -409,16 +506,17 @@ class CameraRig:
         return result
 
     # -- rendering -----------------------------------------------------------------------
-    def render(self, frame: CameraFrame, scale: float, box: tuple[int, int, int, int]
-               ) -> NDArray[np.uint8]:
+    def render(self, frame: CameraFrame, scale: float, box: tuple[int, int, int, int], *,
+               hits: _Hits | None = None) -> NDArray[np.uint8]:
         """Pixels ``box`` (x0, y0, x1, y1, at ``scale`` of the full resolution) of
-        ``frame``, as uint8 RGB."""
-        return self._render(frame, scale, box)[0]
+        ``frame``, as uint8 RGB; ``hits``, what the box's columns see, when already cast."""
+        return self._render(frame, scale, box, hits)[0]
 
-    def _render(self, frame: CameraFrame, scale: float, box: tuple[int, int, int, int]
-                ) -> tuple[NDArray[np.uint8], _Hits]:
+    def _render(self, frame: CameraFrame, scale: float, box: tuple[int, int, int, int],
+                hits: _Hits | None = None) -> tuple[NDArray[np.uint8], _Hits]:
         x0, y0, x1, y1 = box
-        hits = self._cast(frame, scale, x0, max(x0, x1))
+        if hits is None:
+            hits = self._cast(frame, scale, x0, max(x0, x1))
         if x1 <= x0 or y1 <= y0:
             return np.zeros((max(0, y1 - y0), max(0, x1 - x0), 3), dtype=np.uint8), hits
         f = frame.focal * scale
@@ -491,6 +589,29 @@ class CameraRig:
             shade = light[cols][kk][:, None]
             g = glare[kk][:, None]
             img[jj, cols[kk]] = rgb * shade * (1 - g) + 250.0 * g
+
+
+#: Rigs built this process, newest last: (the map, its settings, the rig).
+_RIGS: list[tuple[GridMap, tuple[float, float, tuple[int, int], int], CameraRig]] = []
+#: How many rigs :func:`shared_rig` keeps (a benchmark's worker runs one map's
+#: episodes one after another; a building of levels has a rig a level).
+RIG_CACHE = 8
+
+
+def shared_rig(grid_map: GridMap, *, fov: float, range_cells: float, size: tuple[int, int],
+               cameras: int) -> CameraRig:
+    """A :class:`CameraRig` of ``grid_map`` with these settings, built once per process
+    and map: mounting and drawing a large building's plates takes a second or two, and
+    every episode on it sees the same plates (a rig is not changed by rendering)."""
+    settings = (float(fov), float(range_cells), (int(size[0]), int(size[1])), int(cameras))
+    for i, (m, kept, rig) in enumerate(_RIGS):
+        if m is grid_map and kept == settings:
+            _RIGS.append(_RIGS.pop(i))
+            return rig
+    rig = CameraRig(grid_map, fov=fov, range_cells=range_cells, size=size, cameras=cameras)
+    _RIGS.append((grid_map, settings, rig))
+    del _RIGS[:-RIG_CACHE]
+    return rig
 
 
 def frame_seed(frame: CameraFrame) -> int:

@@ -349,10 +349,10 @@ class GridSensor:
         self._label_cells = grid_map.label_cells
         self.rig: CameraRig | None = None
         if self.spec.camera:
-            from signnav.world.camera import CameraRig
+            from signnav.world.camera import shared_rig
 
-            self.rig = CameraRig(grid_map, fov=self.spec.fov, range_cells=self.spec.range,
-                                 size=self.spec.size, cameras=self.spec.cameras)
+            self.rig = shared_rig(grid_map, fov=self.spec.fov, range_cells=self.spec.range,
+                                  size=self.spec.size, cameras=self.spec.cameras)
 
     def observe(self, position: Cell, heading: Action | int = Action.UP) -> dict[str, Any]:
         """``occupancy``, ``kinds``, ``position`` and ``labels`` seen from ``position``
