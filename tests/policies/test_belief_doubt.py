@@ -1,6 +1,6 @@
 """signnav's belief with doubt and blocks: an unsure sign spreads the belief over its
 readings, a wing's numbering is evidence about that wing only, and frontiers are ranked
-by the expected remaining path."""
+by the expected remaining search."""
 
 from __future__ import annotations
 
@@ -8,10 +8,13 @@ import numpy as np
 import pytest
 
 from signnav.policies.belief import (
+    EMPTY,
     Mixture,
+    best_frontier,
     goal_belief,
     rank_frontiers,
     reading_evidence,
+    search_left,
 )
 from signnav.reasoning.base import RegionPrediction, SignReading
 from signnav.reasoning.rules import RulesReasoner, other_place
@@ -89,7 +92,40 @@ def test_the_expected_remaining_path_does_not_walk_away_from_the_belief() -> Non
     at = (10, 65)
     path = rank_frontiers(occ, evidence, at, view=9, rule="path")[0].cell
     ratio = rank_frontiers(occ, evidence, at, view=9, rule="ratio")[0].cell
+    search = rank_frontiers(occ, evidence, at, view=9, rule="search")[0].cell
     assert path == (10, 20) and ratio == (10, 69)
+    assert search == path  # gathered far off, the belief is walked to as by the path rule
+
+
+def test_the_search_left_is_half_the_sweep_of_the_beliefs_area() -> None:
+    counts = np.full((4, 5), 9)  # blocks of 9 unknown cells each
+    flat = np.full((4, 5), 9.0)
+    assert search_left(flat, counts, flat.sum(), view=9) == pytest.approx(180 / 2 / 9)
+    gathered = np.zeros((4, 5))
+    gathered[1, 2] = 9.0  # all of it on one block: 9 cells
+    assert search_left(gathered, counts, 9.0, view=9) == pytest.approx(9 / 2 / 9)
+    mostly = flat * 1e-3
+    mostly[1, 2] = 9.0
+    assert search_left(gathered, counts, 9.0, view=9) < \
+        search_left(mostly, counts, mostly.sum(), view=9) < 180 / 2 / 9
+
+
+def test_with_nothing_known_the_frontier_that_shows_more_is_searched_first() -> None:
+    # A corridor along row 15 from column 60 to 99, the agent at column 81; its left part
+    # runs through a seen block of walls, and an opening at column 93 looks onto the
+    # unknown above. No evidence: the belief is flat. By the expected remaining path the
+    # left end (21 steps; its view mostly seen walls, but nearer the middle of the
+    # unknown) and the opening (13 steps, 1.5 times as much unknown in sight) come within
+    # a step of each other, and the path rule heads for the middle; a share in sight is
+    # worth the search it saves, so the search rule looks through the opening first.
+    occ = -np.ones((31, 121), dtype=np.int8)
+    occ[14:17, 60:100] = 1
+    occ[4:27, 60:80] = 1
+    occ[15, 60:100] = 0
+    occ[14, 93] = 0
+    at = (15, 81)
+    assert best_frontier(occ, EMPTY, at, 9, rule="path") == (15, 60)
+    assert best_frontier(occ, EMPTY, at, 9, rule="search") == (14, 93)
 
 
 def _sign_read(*confidences: float) -> SignReading:

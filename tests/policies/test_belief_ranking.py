@@ -131,7 +131,7 @@ def _reference_best(occ: np.ndarray, evidence: Evidence, position: tuple[int, in
         best = -np.inf
         for c in cands:
             d = float(dist[c.cell]) if dist[c.cell] >= 0 else params.unreached_cost * far
-            score = -(d + (1.0 - c.share) * c.beyond) if rule == "path" else \
+            score = -(d + (1.0 - c.share) * c.beyond) if rule != "ratio" else \
                 c.mass / (d + view_radius(view) + params.beyond_weight * c.beyond)
             if score > best:
                 best, choice = score, c.cell
@@ -152,7 +152,7 @@ def test_the_search_that_stops_at_the_bound_chooses_what_the_whole_search_choose
         for evidence in (EMPTY, Evidence(bumps=(Bump((float(far[0]), float(far[1])), 0.1, 8.0),)),
                          Evidence(planes=(HalfPlane((r, c), "up", 0.05),),
                                   ways=(Way((r, c), "right"),))):
-            for rule in ("path", "ratio"):
+            for rule in ("search", "path", "ratio"):
                 for view in (5, 15):
                     exclude = [tuple(map(int, x)) for x in np.argwhere(memory.frontier)[::11][:4]]
                     want = _reference_best(occ, evidence, memory.position, view, rule, exclude)

@@ -24,8 +24,10 @@ soft factors, each from one piece of evidence a reasoner gave:
   cell by the nearest such room (they are one piece of evidence, not many).
 
 Half-planes, ways and bumps are separable by rows and columns, so the belief is cheap. The
-frontiers worth heading for are the ones with the most belief within sight of them per
-step it costs to get there. The belief is summed in blocks about a third of the view
+frontier worth heading for is the one with the shortest expected remaining search: the
+travel to it, then, unless the goal is in sight of it, the expected distance on to the
+goal and the sweep of the belief still to do once there (:func:`rank_frontiers`). The
+belief is summed in blocks about a third of the view
 radius wide, so ranking costs a single whole-grid pass (counting unknown cells a block)
 plus work on the small block grid.
 """
@@ -71,6 +73,7 @@ __all__ = [
     "model_outside",
     "rank_frontiers",
     "reading_evidence",
+    "search_left",
     "view_radius",
 ]
 
@@ -134,6 +137,11 @@ class BeliefParams:
     beyond_weight: float = option(0.5, ge=0, doc=(
         "steps of travel a step of expected distance from a frontier to the goal costs; "
         "set by hand with the first version (docs/methods.md item 2)"))
+    search_weight: float = option(0.5, ge=0, doc=(
+        "rank=search: the search still to do once at the belief is this times the "
+        "belief's effective area (the exponential of its entropy, in cells) over the "
+        "view's width: 0.5, the expected time to find a thing placed at random in an area "
+        "swept once (half the sweep); not tuned (0.25 / 1 / 2 measured, docs/methods.md)"))
     search_reach: float = option(1.5, gt=0, doc=(
         "the path search to the candidates goes this many times the farthest one's "
         "Manhattan distance (plus 2); set by hand"))
@@ -545,7 +553,7 @@ class Candidate:
     share: float = 0.0
 
 
-Rule = Literal["path", "ratio"]
+Rule = Literal["path", "ratio", "search"]
 
 
 @dataclass(slots=True)
@@ -590,6 +598,20 @@ def _coarse_belief(memory: AgentMemory, block: int, rr: NDArray[np.float64],
     return belief
 
 
+def search_left(coarse: NDArray[np.float64], counts: NDArray[np.float64] | NDArray[np.int64],
+                total: float, view: int, params: BeliefParams = DEFAULT) -> float:
+    """The steps a search still takes once the agent is at the belief: the belief's
+    effective area in cells (the exponential of its entropy over cells, each block's
+    belief ``coarse`` spread evenly over its ``counts`` unknown cells; ``total`` is the
+    belief's sum) swept by a view ``view`` cells wide, times ``params.search_weight``
+    (half the sweep: a thing placed at random is found half-way on average). Flat
+    over ``A`` unknown cells it is ``A / (2 view)``; gathered on a few cells, near 0."""
+    held = (coarse > 0) & (counts > 0)
+    p = coarse[held] / total
+    entropy = float(-(p * np.log(p / counts[held])).sum())
+    return params.search_weight * float(np.exp(entropy)) / max(view, 1)
+
+
 def rank_frontiers(
     occupancy: NDArray[np.int8],
     evidence: Evidence,
@@ -597,19 +619,21 @@ def rank_frontiers(
     view: int,
     count: int | None = None,
     exclude: Collection[Cell] = (),
-    rule: Rule = "path",
+    rule: Rule = "search",
     params: BeliefParams = DEFAULT,
     memory: AgentMemory | None = None,
 ) -> list[Candidate]:
     """The ``count`` best frontier cells, best first; empty when no frontier sees any
-    belief. ``rule`` ``path``: the shortest expected remaining path, travel plus the
-    expected distance (rows + columns) from the frontier to the goal under the belief,
+    belief. ``rule`` ``search``: the shortest expected remaining search, travel plus,
     save the share of the belief in sight of the frontier (found there, the goal is
-    reached): ``travel + (1 - share) * beyond``; ``ratio``: the most belief in sight per
-    step of travel. Travel is the Manhattan distance here (the policy re-ranks the best
-    few by path length). The belief is :func:`goal_belief`'s, with the view radius as
-    ``radius``. Cells in ``exclude`` (aims already used up) are left out before the
-    best are taken.
+    reached), the expected distance (rows + columns) from the frontier to the goal under
+    the belief and the search still to do once there (:func:`search_left`):
+    ``travel + (1 - share) * beyond``, with ``beyond`` the two together; ``path``: the
+    same without the search left (the expected remaining path); ``ratio``: the most
+    belief in sight per step of travel. Travel is the Manhattan distance here (the policy
+    re-ranks the best few by path length). The belief is :func:`goal_belief`'s, with the
+    view radius as ``radius``. Cells in ``exclude`` (aims already used up) are left out
+    before the best are taken.
 
     ``memory``: the memory ``occupancy`` is of, when there is one: its frontier cells and
     its unknown cells counted in blocks are kept up to date as it sees, and read here
@@ -636,10 +660,12 @@ def rank_frontiers(
     cc = np.arange(bc, dtype=np.float64) * block + centre
     if memory is not None:
         coarse = _coarse_belief(memory, block, rr, cc, evidence, radius, params)
+        counts = memory.unknown_blocks(block)
     else:
         padded = np.zeros((br * block, bc * block), dtype=np.int32)
         padded[:rows, :cols] = occupancy == Seen.UNKNOWN
         unknown = padded.reshape(br, block, bc, block).sum(axis=(1, 3)).astype(np.float64)
+        counts = unknown
         coarse = _combine(unknown, rr, cc, occupancy.shape, evidence, float(radius), params)
         coarse = _elsewhere(coarse, rr, cc, evidence.elsewhere, float(radius),
                             evidence.elsewhere_weight)
@@ -669,7 +695,11 @@ def rank_frontiers(
     beyond = (np.abs(fr_l[:, None] - rr[None, :]) @ (coarse.sum(axis=1) / total)
               + np.abs(fc_l[:, None] - cc[None, :]) @ (coarse.sum(axis=0) / total))
     share = mass[live] / total
-    if rule == "path":
+    if rule == "search":
+        # Once there, the goal is still to be found: the search left is the same for
+        # every frontier, so it is what a share of the belief in sight saves.
+        beyond = beyond + search_left(coarse, counts, total, view, params)
+    if rule != "ratio":
         score = -(manhattan[live] + (1.0 - share) * beyond)
     else:
         score = mass[live] / (manhattan[live] + radius)
@@ -682,11 +712,12 @@ def rank_frontiers(
 
 def best_frontier(occupancy: NDArray[np.int8], evidence: Evidence, position: Cell, view: int,
                   *, exclude: Collection[Cell] = (), params: BeliefParams = DEFAULT,
-                  rule: Rule = "path", memory: AgentMemory | None = None) -> Cell | None:
+                  rule: Rule = "search", memory: AgentMemory | None = None) -> Cell | None:
     """The frontier worth heading for: the best ones by ``rule`` (:func:`rank_frontiers`),
     re-ranked with the length of the path to them through known free space (walls make
-    Manhattan distance optimistic in a building): ``path``, that length plus the expected
-    distance on from them to the goal, save the share of the belief in sight of them;
+    Manhattan distance optimistic in a building): ``search`` and ``path``, that length
+    plus the candidate's ``beyond`` (the expected distance on from it to the goal, and
+    for ``search`` the search left once there), save the share of the belief in sight;
     ``ratio``, their belief in sight per step of that length plus ``beyond_weight`` of
     the expected distance on. ``None`` when no frontier sees any belief.
 
@@ -709,9 +740,10 @@ def best_frontier(occupancy: NDArray[np.int8], evidence: Evidence, position: Cel
         share = np.array([c.share for c in cands])
 
         def scores(d: NDArray[np.float64]) -> NDArray[np.float64]:
-            """Each candidate's score at path lengths ``d``: ``path``, travel and then the
-            expected way on, saved where the goal is in sight; ``ratio``, belief per step."""
-            if rule == "path":
+            """Each candidate's score at path lengths ``d``: ``search`` and ``path``,
+            travel and then the expected way on, saved where the goal is in sight;
+            ``ratio``, belief per step."""
+            if rule != "ratio":
                 out: NDArray[np.float64] = -(d + (1.0 - share) * beyond)
             else:
                 out = mass / (d + radius + params.beyond_weight * beyond)

@@ -8,8 +8,10 @@ worth seeing next:
 
 1. Once the goal's label is seen, go there (A*, unknown cells traversable), as every
    method does.
-2. Otherwise head for the frontier with the most belief in sight of it per step of
-   travel (re-ranked by the length of the path to it through known free space).
+2. Otherwise head for the frontier with the shortest expected remaining search: the
+   travel to it (the length of the path through known free space, for the best few),
+   then, unless the goal is in sight of it, the expected distance on to the goal under
+   the belief and the sweep of the belief still to do there.
 3. A frontier once reached (or unreachable) is never chosen again; when nothing is left
    to head for, explore the nearest frontier. So, like the paper's method, it inherits
    the completeness of frontier exploration on a connected map.
@@ -93,15 +95,19 @@ class SignnavConfig:
             information (a new sign always does). Six: with the expected-path ranking
             episodes got shorter and 4 asked 0.055 questions a step on the seven.
         max_questions: Questions to the backend per episode, at most.
-        rank: How frontiers are ranked: ``path``, the shortest expected remaining
-            path: travel to the frontier, then the expected distance from it to the goal
-            under the belief, save where the goal is in sight of it
-            (``d + (1 - share) * beyond``); ``ratio`` (the rule before it), the most
-            belief in sight per step of travel. Default: ``path`` with the embedded
-            reader, ``ratio`` with a model's answers alone (``rules=false``): a region
-            answer is a soft cone that moves the belief's expected distance little, and
-            with simulated answers at P = 0.9 the path rule scored 0.692 on the seven
-            against 0.739.
+        rank: How frontiers are ranked: ``search``, the shortest expected remaining
+            search: travel to the frontier, then, save where the goal is in sight of
+            it, the expected distance from it to the goal under the belief and the
+            search still to do there (half the sweep of the belief's effective area by
+            the view): ``d + (1 - share) * (beyond + left)``, so a share of the belief
+            in sight is worth the search it saves, and a flat belief is searched where
+            a frontier shows most, not from its middle; ``path`` (the rule before it),
+            the same without the search left, the expected remaining path; ``ratio``
+            (the rule before that), the most belief in sight per step of travel.
+            Default: ``search`` with the embedded reader, ``ratio`` with a model's
+            answers alone (``rules=false``): a region answer is a soft cone that moves
+            the belief's expected distance little, and with simulated answers at
+            P = 0.9 the path rule scored 0.692 on the seven against 0.739.
         belief: The belief's numbers.
     """
 
@@ -117,8 +123,8 @@ class SignnavConfig:
 
 
 class SignnavPolicy:
-    """Head for the frontier with the most belief about the goal's place in sight per
-    step; a frontier explorer is its fallback, the embedded reader its own eyes."""
+    """Head for the frontier with the shortest expected remaining search for the goal; a
+    frontier explorer is its fallback, the embedded reader its own eyes."""
 
     def __init__(self, reasoner: Reasoner, config: SignnavConfig | None = None, *,
                  reader: Reasoner | None = None) -> None:
@@ -135,7 +141,7 @@ class SignnavPolicy:
             raise ValueError("signnav reads the signs itself: give it a reader (the rules "
                              "reasoner), or build it with make_policy('signnav', setup)")
         self._reader = reader if self.config.rules else None
-        self._rule: Rule = self.config.rank or ("path" if self.config.rules else "ratio")
+        self._rule: Rule = self.config.rank or ("search" if self.config.rules else "ratio")
         self._init_episode()
 
     def level_chooser(self) -> LevelBelief:
@@ -336,8 +342,8 @@ class SignnavPolicy:
 
 @POLICIES.register("signnav", config=SignnavConfig, needs=("reasoner", "reader"),
                    summary="signnav's method: a belief over the goal's cell from what it "
-                           "reads and is told, the frontier with the most belief in sight "
-                           "per step; it asks little")
+                           "reads and is told, the frontier with the shortest expected "
+                           "remaining search; it asks little")
 def _make_signnav(setup: PolicySetup, config: SignnavConfig) -> SignnavPolicy:
     assert setup.reasoner is not None
     return SignnavPolicy(setup.reasoner, config, reader=setup.reader)
