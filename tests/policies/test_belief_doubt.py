@@ -159,3 +159,16 @@ def test_an_unsure_reading_weighs_less_and_certain_ones_make_the_sign_sure() -> 
         return float(b[1, 2] / b[1, 18])
 
     assert 1.0 < lean(once) < lean(_sign_read(0.9)) < lean(_sign_read(0.999, 0.999, 0.999))
+
+
+def test_the_search_left_sweeps_as_wide_as_what_is_counted_in_sight() -> None:
+    # Flat belief on blocks of one cell: the effective area is the unknown cells' count.
+    # A 3-cell window counts 5 cells across in sight of a frontier (its view radius is at
+    # least 2), so its sweep is 5 wide; a 9-cell window's is 9.
+    occ = -np.ones((9, 15), dtype=np.int8)
+    occ[4, 3:12] = 0
+    area = int((occ == -1).sum())
+    for view, width in ((3, 5), (9, 9)):
+        path = {c.cell: c.beyond for c in rank_frontiers(occ, EMPTY, (4, 7), view, rule="path")}
+        for c in rank_frontiers(occ, EMPTY, (4, 7), view, rule="search"):
+            assert c.beyond - path[c.cell] == pytest.approx(0.5 * area / width)

@@ -697,8 +697,9 @@ def rank_frontiers(
     share = mass[live] / total
     if rule == "search":
         # Once there, the goal is still to be found: the search left is the same for
-        # every frontier, so it is what a share of the belief in sight saves.
-        beyond = beyond + search_left(coarse, counts, total, view, params)
+        # every frontier, so it is what a share of the belief in sight saves. The sweep
+        # is as wide as what is counted in sight (2 r + 1: a 3-cell window's radius is 2).
+        beyond = beyond + search_left(coarse, counts, total, 2 * radius + 1, params)
     if rule != "ratio":
         score = -(manhattan[live] + (1.0 - share) * beyond)
     else:
