@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import math
+
 import numpy as np
 import pytest
 
@@ -131,3 +133,89 @@ def test_the_rig_of_a_map_is_built_once_per_process() -> None:
     one = NavEnv(m, goal="105", start=(2, 3), sensor="camera:size=320x180")
     two = NavEnv(m, goal="101", start=(4, 3), sensor="camera:size=320x180")
     assert one.sensors[0].rig is two.sensors[0].rig is a
+
+
+def _front(face: tuple[tuple[int, int], int]) -> tuple[int, int]:
+    (r, c), d = face
+    return (r + (d == Action.DOWN) - (d == Action.UP), c + (d == Action.RIGHT)
+            - (d == Action.LEFT))
+
+
+def _sight(m: object, face: tuple[tuple[int, int], int]) -> int:
+    """Free cells straight in front of ``face`` (at most 3: 1.5 m)."""
+    n, cell = 0, face[0]
+    while n < 3:
+        cell = _front((cell, face[1]))
+        if not m.in_bounds(cell) or not m.free[cell]:  # type: ignore[attr-defined]
+            break
+        n += 1
+    return n
+
+
+@pytest.mark.parametrize("name", ["small-hallways", "small-h-shape", "large-offices"])
+def test_no_sign_is_wider_than_the_faces_it_hangs_on_nor_buried_along_a_side_wall(
+        name: str) -> None:
+    m = load_env(name)
+    for p in mount_plates(m):
+        if p.kind != "sign":
+            continue
+        cells = math.ceil(p.u0 + p.width_m / 0.5 - 1e-9)
+        (r, c), d = p.face
+        dr, dc = {Action.UP: (-1, 0), Action.DOWN: (1, 0), Action.LEFT: (0, -1),
+                  Action.RIGHT: (0, 1)}[Action(p.along)]
+        faces = [((r + k * dr, c + k * dc), d) for k in range(cells)]
+        assert p.u0 >= 0 and p.width_m <= (cells - p.u0) * 0.5 + 1e-9
+        for f in faces:  # every face it covers is a wall looking into a free cell ...
+            assert m.kinds[f[0]] == CellKind.WALL and m.free[_front(f)], (p.text, f)
+            # ... that is read from as far in front as the face it is centred on
+            assert _sight(m, f) >= min(_sight(m, p.face), 3), (p.text, f)
+        assert p.z_m + p.height_m / 2 <= 2.05 + 1e-9  # seen whole from a few metres
+
+
+def test_hallways_signs_hang_on_the_corridors_end_walls_set_to_fit() -> None:
+    m = load_env("small-hallways")
+    signs = {p.label_cell: p for p in mount_plates(m) if p.kind == "sign"}
+    assert set(signs) == {c for c, lab in m.labels.items() if lab.sign}  # all four hang
+    # The start's sign and the top corridor's end: on the wall the corridor runs into,
+    # one cell wide, the text wrapped onto more, shorter lines than the 26-character
+    # lines a wide wall gets ("Rooms / Rooms" was all a camera saw of them).
+    for cell, face in (((5, 1), ((5, 0), Action.RIGHT)), ((1, 9), ((1, 10), Action.LEFT))):
+        p = signs[cell]
+        assert p.face == face and p.width_m <= 0.5 and _sight(m, p.face) == 3
+        assert len(p.lines) > 3 and all(len(line) < 26 for line in p.lines)
+
+
+def test_a_door_at_a_corridors_end_has_its_plate_where_the_corridor_sees_it() -> None:
+    # Hallways' 101 is the door the left corridor runs up into: the walls beside it look
+    # along the top corridor (a camera sees a plate there only edge-on), so the plate
+    # goes on the leaf, square to the corridor.
+    m = load_env("small-hallways")
+    every = mount_plates(m)
+    plates = {p.label_cell: p for p in every if p.kind == "room"}
+    assert plates[(0, 1)].face == ((0, 1), Action.DOWN)
+    taken = {p.face for p in every}
+    for p in plates.values():  # no free option on the door's open side is read from farther
+        _, d = p.face
+        door = p.label_cell
+        options = [(door, d)] + [((door[0] + dr, door[1] + dc), d)
+                                 for dr, dc in ((0, 1), (0, -1), (1, 0), (-1, 0))
+                                 if (dr == 0) == (d in (Action.UP, Action.DOWN))]
+        options = [f for f in options if m.in_bounds(f[0]) and m.free[_front(f)]
+                   and (f[0] == door or m.kinds[f[0]] == CellKind.WALL)
+                   and (f == p.face or f not in taken)]
+        assert _sight(m, p.face) == max(_sight(m, f) for f in options), p.text
+
+
+@pytest.mark.slow
+def test_a_camera_down_the_corridor_from_the_hallways_start_reads_its_sign() -> None:
+    pytest.importorskip("rapidocr_onnxruntime")
+    from signnav.perception.engines import make_engine
+    from signnav.perception.reader import PlateReader
+
+    m = load_env("small-hallways")
+    rig = CameraRig(m, fov=90, range_cells=16, size=(1280, 720), cameras=1)
+    frame = rig.frame_at(5.5, 5.5, math.pi)  # at (5, 5), looking left at the start
+    signs = [r for r in PlateReader(make_engine("rapidocr")).read([frame], m.kinds)
+             if r.sign]
+    assert [r.cell for r in signs] == [(5, 1)]
+    assert "upwards" in signs[0].sign and "right" in signs[0].sign  # type: ignore[operator]

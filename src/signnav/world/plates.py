@@ -3,13 +3,20 @@
 Every label of a map becomes a :class:`Plate` mounted on one face of an occupied cell,
 the way the camera (:mod:`signnav.world.camera`) draws it:
 
-* a **room id** on a door cell goes on the door's corridor side, either on the door leaf
-  or on the wall cell beside the door (the building's style decides), at about 1.5 m;
+* a **room id** on a door cell goes on the door's corridor side, on the wall cell beside
+  the door or on the door leaf (the building's style decides which it prefers), at about
+  1.5 m, but on whichever of them is read from farthest in front: a door a corridor runs
+  into has its plate on the leaf, square to the corridor, not on the wall beside it,
+  which looks along a side corridor and is seen only edge-on;
 * a **sign** on a free cell goes on a wall face that looks into that cell, or, failing
-  that, on the nearest wall straight ahead in one of the four directions; a sign whose
-  label says which way its reader faces (``facing``, where the map has it) goes on the
-  wall ahead of that reader. A sign is wider than a cell, so it spans several faces of
-  one straight wall.
+  that, on the nearest wall straight ahead in one of the four directions: of those, the
+  face read from farthest in front (a corridor's end wall, not its side wall), then the
+  nearer, then the wall ahead of its reader (``facing``, where the map has it). It spans
+  only faces of that wall read from as far (never a side wall round the corner, where
+  the camera would see it buried), and it is set to fit them: its clauses wrapped onto
+  shorter lines, and set smaller only where no wrapping fits (:func:`sign_layout`).
+  Signs are hung before door plates: they need the walls read from afar, and a door
+  plate has its leaf to fall back on.
 
 A building has a style (:class:`PlateStyle`): one font of :data:`FONT_FILES`, plate and
 text colours, plate sizes, the room plate's wording, door-leaf or beside-the-door
@@ -52,6 +59,7 @@ __all__ = [
     "mount_plates",
     "plate_lines",
     "plate_texture",
+    "sign_layout",
 ]
 
 #: Metres a cell when the map has no metric frame: a 4-cell corridor is 2 m wide and a
@@ -68,6 +76,19 @@ ROOM_PLATE_Z_M = 1.5
 SIGN_Z_M = 1.75
 #: Longest line of a sign (characters) before it wraps, as sign makers set them.
 SIGN_LINE_CHARS = 26
+#: A sign is set narrower (its lines wrapped shorter, down to this many characters)
+#: and, if it must, smaller, so that it fits the wall it hangs on.
+SIGN_MIN_LINE_CHARS = 8
+#: A sign is at most this tall (metres), and its top at most this high: a sign maker
+#: hangs it where a standing reader (and a robot's camera) sees it whole from a few
+#: metres.
+SIGN_MAX_HEIGHT_M = 0.6
+SIGN_TOP_M = 2.05
+#: A plate can be read whole and squarely from the free cells straight in front of its
+#: face: this many metres of them are enough (a camera 1-1.5 m away sees a plate whole).
+#: Faces with fewer (a side wall of a corridor one cell wide) are read only at a
+#: grazing angle, if at all.
+READ_M = 1.5
 
 #: The font files of the built-in building styles (matplotlib's own copies).
 FONT_FILES: dict[str, str] = {
@@ -193,9 +214,10 @@ def face_along(direction: int) -> int:
 _CLAUSE = re.compile(r"(?<=[;.|])\s+")
 
 
-def plate_lines(text: str, kind: str, style: PlateStyle) -> tuple[str, ...]:
+def plate_lines(text: str, kind: str, style: PlateStyle, chars: int = SIGN_LINE_CHARS
+                ) -> tuple[str, ...]:
     """The lines printed for a label: a room id in the building's wording, or a sign
-    broken at its clauses and wrapped at :data:`SIGN_LINE_CHARS` at spaces."""
+    broken at its clauses and wrapped at ``chars`` characters at spaces."""
     if kind == "room":
         words = {"id": "{}", "Room id": "Room {}", "ROOM id": "ROOM {}"}[style.room_words]
         return (words.format(text),)
@@ -203,7 +225,7 @@ def plate_lines(text: str, kind: str, style: PlateStyle) -> tuple[str, ...]:
     for clause in _CLAUSE.split(text.strip()):
         line = ""
         for word in clause.split():
-            if line and len(line) + 1 + len(word) > SIGN_LINE_CHARS:
+            if line and len(line) + 1 + len(word) > chars:
                 lines.append(line)
                 line = word
             else:
@@ -303,47 +325,100 @@ def _exposed(grid_map: GridMap, cell: Cell, direction: int) -> bool:
         _free(grid_map, _step(cell, direction))
 
 
-def _wall_run(grid_map: GridMap, face: Face, along: int, cells: int) -> bool:
-    """Whether ``cells`` faces from ``face`` along ``along`` are all exposed walls."""
+def _sight(grid_map: GridMap, face: Face) -> float:
+    """Metres of free cells in a straight line in front of ``face``, up to
+    :data:`READ_M`: how squarely and from how far a plate on it can be read."""
     cell, direction = face
-    for i in range(cells):
-        c = _step(cell, along, i)
-        if not _exposed(grid_map, c, direction) or grid_map.kinds[c] != CellKind.WALL:
-            return False
-    return True
+    cell_m = cell_metres(grid_map)
+    limit = max(1, math.ceil(READ_M / cell_m))
+    n, c = 0, _step(cell, direction)
+    while n < limit and grid_map.in_bounds(c) and _free(grid_map, c):
+        n, c = n + 1, _step(c, direction)
+    return min(n * cell_m, READ_M)
 
 
-def _sign_face(grid_map: GridMap, cell: Cell, facing: int | None, span: int
-               ) -> tuple[Face, int] | None:
-    """Where a sign of ``span`` cells on the free ``cell`` hangs: (left face, left shift)."""
+def _readable_run(grid_map: GridMap, face: Face, cells: int, used: set[Face]) -> list[Face]:
+    """Up to ``cells`` faces of one straight wall round ``face`` (it included, grown
+    alternately right and left), each an exposed wall, free, and read from as far in
+    front as ``face`` is (up to :data:`READ_M`): a sign on them is seen from the space
+    ``face`` looks into, not buried along a side wall. Left to right."""
+    cell, direction = face
+    along = face_along(direction)
+    need = _sight(grid_map, face)
+
+    def ok(c: Cell) -> bool:
+        f = (c, direction)
+        return _exposed(grid_map, c, direction) and grid_map.kinds[c] == CellKind.WALL \
+            and f not in used and _sight(grid_map, f) >= need
+    run = [cell]
+    right, left, grow_right = True, True, True
+    while len(run) < cells and (right or left):
+        if grow_right and right:
+            nxt = _step(run[-1], along)
+            if ok(nxt):
+                run.append(nxt)
+            else:
+                right = False
+        elif left:
+            nxt = _step(run[0], int(opposite(along)))
+            if ok(nxt):
+                run.insert(0, nxt)
+            else:
+                left = False
+        grow_right = not grow_right
+    return [(c, direction) for c in run]
+
+
+def _sign_faces(grid_map: GridMap, cell: Cell, facing: int | None) -> list[Face]:
+    """The wall faces a sign on the free ``cell`` may hang on, best first: a face that
+    looks into the cell (or, failing that, the nearest wall straight ahead within three
+    cells), the faces read from farthest in front first (:func:`_sight`: a
+    corridor's end wall, not its side wall), then the nearer, then the wall ahead of the
+    sign's reader (``facing``), else the wall a longest free line looks at."""
     order: list[int]
     if facing is not None:
         order = [facing] + [d for d in range(4) if d != facing]
-    else:  # the wall that a longest free line looks at: read from farthest away
-        def sight(d: int) -> int:
+    else:
+        def line(d: int) -> int:
             back = Action(int(opposite(d)))
             n, c = 0, cell
             while grid_map.is_free(_step(c, back)) and n < 64:
                 c, n = _step(c, back), n + 1
             return n
-        order = sorted(range(4), key=lambda d: (-sight(d), d))
+        order = sorted(range(4), key=lambda d: (-line(d), d))
+    found: list[tuple[float, int, int, Face]] = []
     for reach in range(1, 4):
-        for d in order:
+        for rank, d in enumerate(order):
             wall = _step(cell, d, reach)
             if not all(grid_map.is_free(_step(cell, d, i)) for i in range(reach)):
                 continue
             looks = int(opposite(d))  # the face looks back at the reader
-            if not _exposed(grid_map, wall, looks):
-                continue
-            along = face_along(looks)
-            back = int(opposite(along))
-            for shift in range(span):  # centre it on the cell when the wall allows
-                first = _step(wall, back, (span - 1) // 2 - shift if span > 1 else 0)
-                if _wall_run(grid_map, (first, looks), along, span):
-                    return (first, looks), 0
-            if _wall_run(grid_map, (wall, looks), along, 1):
-                return (wall, looks), 0
-    return None
+            if _exposed(grid_map, wall, looks) and grid_map.kinds[wall] == CellKind.WALL:
+                face = (wall, looks)
+                found.append((-_sight(grid_map, face), reach, rank, face))
+    return [f for *_, f in sorted(found)]
+
+
+def sign_layout(text: str, style: PlateStyle, width_m: float
+                ) -> tuple[tuple[str, ...], float, float]:
+    """How a sign maker sets ``text`` on a wall ``width_m`` wide: (lines, width, height
+    in metres). Its clauses are wrapped at :data:`SIGN_LINE_CHARS`, or shorter lines
+    where that is too wide (down to :data:`SIGN_MIN_LINE_CHARS`), and set smaller only
+    where no wrapping fits the width and :data:`SIGN_MAX_HEIGHT_M`: the layout whose
+    letters come out largest."""
+    best: tuple[float, tuple[str, ...], float, float] | None = None
+    for chars in range(SIGN_LINE_CHARS, SIGN_MIN_LINE_CHARS - 1, -1):
+        lines = plate_lines(text, "sign", style, chars)
+        if best is not None and lines == best[1]:
+            continue
+        w, h = _plate_size(lines, "sign", style)
+        scale = min(1.0, width_m / w, SIGN_MAX_HEIGHT_M / h)
+        if best is None or scale > best[0] + 1e-9:
+            best = (scale, lines, w * scale, h * scale)
+        if scale >= 1.0:
+            break
+    assert best is not None
+    return best[1], best[2], best[3]
 
 
 def mount_plates(grid_map: GridMap, facing: Mapping[Cell, int] | None = None
@@ -351,8 +426,10 @@ def mount_plates(grid_map: GridMap, facing: Mapping[Cell, int] | None = None
     """Every plate of ``grid_map``: where each label hangs (see the module docstring).
 
     ``facing`` gives, for sign cells that have one, the direction their reader faces.
-    A label that has nowhere to hang (a room id on a free cell, a sign with no wall
-    within three cells) gets no plate: the camera cannot see it.
+    Signs are hung first (they need the walls read from afar, a corridor's end wall;
+    a door's plate has the door leaf to fall back on). A label that has nowhere to hang
+    (a room id on a free cell, a sign with no wall within three cells) gets no plate:
+    the camera cannot see it.
     """
     style = building_style(grid_map.name)
     cell_m = cell_metres(grid_map)
@@ -361,13 +438,14 @@ def mount_plates(grid_map: GridMap, facing: Mapping[Cell, int] | None = None
     facing = facing or {}
     doors = _door_counts(grid_map)
     for cell, label in grid_map.labels.items():
-        if label.room:
-            plate = _room_plate(grid_map, cell, label.room, style, cell_m, used, doors)
-            if plate is not None:
-                plates.append(plate)
         if label.sign:
             plate = _sign_plate(grid_map, cell, label.sign, style, cell_m, used,
                                 facing.get(cell))
+            if plate is not None:
+                plates.append(plate)
+    for cell, label in grid_map.labels.items():
+        if label.room:
+            plate = _room_plate(grid_map, cell, label.room, style, cell_m, used, doors)
             if plate is not None:
                 plates.append(plate)
     return tuple(plates)
@@ -376,6 +454,11 @@ def mount_plates(grid_map: GridMap, facing: Mapping[Cell, int] | None = None
 def _room_plate(grid_map: GridMap, cell: Cell, room: str, style: PlateStyle, cell_m: float,
                 used: set[Face], doors: tuple[NDArray[np.int32], NDArray[np.int64]]
                 ) -> Plate | None:
+    """A door's plate on the door's corridor side: on the wall beside the latch (the
+    reader's right of the door), else beside the other jamb, or on the leaf, in the
+    building style's order, but on whichever of them is read from farthest in front
+    (:func:`_sight`): a door at a corridor's end, whose walls beside look along a side
+    corridor, has its plate on the leaf, seen square from down the corridor."""
     if grid_map.kinds[cell] == CellKind.FREE:
         return None
     sides = [d for d in range(4) if _exposed(grid_map, cell, d)]
@@ -389,19 +472,16 @@ def _room_plate(grid_map: GridMap, cell: Cell, room: str, style: PlateStyle, cel
     width_m = min(width_m, 0.9 * cell_m)
     along = face_along(direction)
     back = int(opposite(along))
-    face: Face = (cell, direction)
-    u0 = 0.5 - width_m / cell_m / 2
-    if style.mount == "beside" and grid_map.kinds[cell] == CellKind.DOOR:
-        # On the wall beside the latch (the reader's right of the door), near the door,
-        # else on the other side; both taken, on the leaf.
-        for side, edge_u in ((along, 0.08), (back, 0.92 - width_m / cell_m)):
-            wall = _step(cell, side)
-            if (wall, direction) not in used and _exposed(grid_map, wall, direction) \
-                    and grid_map.kinds[wall] == CellKind.WALL:
-                face, u0 = (wall, direction), max(0.0, edge_u)
-                break
-    if face in used:
+    options: list[tuple[Face, float]] = [((cell, direction), 0.5 - width_m / cell_m / 2)]
+    if grid_map.kinds[cell] == CellKind.DOOR:
+        walls = [((wall, direction), max(0.0, edge_u)) for wall, edge_u in (
+            (_step(cell, along), 0.08), (_step(cell, back), 0.92 - width_m / cell_m))
+            if _exposed(grid_map, wall, direction) and grid_map.kinds[wall] == CellKind.WALL]
+        options = walls + options if style.mount == "beside" else options + walls
+    options = [o for o in options if o[0] not in used]
+    if not options:
         return None
+    face, u0 = max(options, key=lambda o: _sight(grid_map, o[0]))  # the first of the best
     used.add(face)
     return Plate(label_cell=cell, kind="room", text=room, lines=lines, face=face,
                  along=along, u0=u0, width_m=width_m, height_m=height_m,
@@ -410,30 +490,33 @@ def _room_plate(grid_map: GridMap, cell: Cell, room: str, style: PlateStyle, cel
 
 def _sign_plate(grid_map: GridMap, cell: Cell, sign: str, style: PlateStyle, cell_m: float,
                 used: set[Face], facing: int | None) -> Plate | None:
-    lines = plate_lines(sign, "sign", style)
-    width_m, height_m = _plate_size(lines, "sign", style)
+    """A sign on the face of :func:`_sign_faces` read from farthest in front, spanning
+    the cells of that wall read from as far (:func:`_readable_run`), set to fit them
+    (:func:`sign_layout`); among faces read as well, the one where its letters come out
+    largest. Never wider than the faces it hangs on."""
+    width_m, _ = _plate_size(plate_lines(sign, "sign", style), "sign", style)
     span = max(1, math.ceil(width_m / cell_m + 0.2))
     if grid_map.kinds[cell] != CellKind.FREE:  # a sign on a wall cell: on its free side
-        sides = [d for d in range(4) if _exposed(grid_map, cell, d)]
-        if not sides:
-            return None
-        found: tuple[Face, int] | None = ((cell, sides[0]), 0)
+        faces = [(cell, d) for d in range(4) if _exposed(grid_map, cell, d)]
     else:
-        found = _sign_face(grid_map, cell, facing, span)
-    if found is None:
+        faces = _sign_faces(grid_map, cell, facing)
+    best: tuple[tuple[float, float, int], list[Face], tuple[str, ...], float, float] | None \
+        = None
+    for rank, face in enumerate(faces):
+        if face in used:
+            continue
+        run = _readable_run(grid_map, face, span, used) \
+            if grid_map.kinds[face[0]] == CellKind.WALL else [face]
+        lines, w, h = sign_layout(sign, style, (len(run) - 0.1) * cell_m)
+        letters = round(h / _plate_size(lines, "sign", style)[1], 2)
+        key = (_sight(grid_map, face), letters, -rank)
+        if best is None or key > best[0]:
+            best = (key, run, lines, w, h)
+    if best is None:
         return None
-    face, _ = found
-    along = face_along(face[1])
-    run = 1
-    while run < span and _wall_run(grid_map, face, along, run + 1):
-        run += 1
-    width_cells = min(width_m / cell_m, run - 0.1)
-    scale = width_cells * cell_m / width_m
-    faces = [(_step(face[0], along, i), face[1]) for i in range(run)]
-    if any(f in used for f in faces):
-        return None
-    used.update(faces)
-    u0 = (run - width_cells) / 2
-    return Plate(label_cell=cell, kind="sign", text=sign, lines=lines, face=face,
-                 along=along, u0=u0, width_m=width_cells * cell_m,
-                 height_m=height_m * scale, z_m=SIGN_Z_M, style=style)
+    _, run, lines, w, h = best
+    used.update(run)
+    width_cells = w / cell_m
+    return Plate(label_cell=cell, kind="sign", text=sign, lines=lines, face=run[0],
+                 along=face_along(run[0][1]), u0=(len(run) - width_cells) / 2,
+                 width_m=w, height_m=h, z_m=min(SIGN_Z_M, SIGN_TOP_M - h / 2), style=style)
