@@ -138,8 +138,10 @@ def test_the_goals_place_is_looked_at_once() -> None:
     policy.levels.attach(0, memory)
     memory.position = (2, 2)
     assert policy._unvisited(0, (2, 30)) == (2, 30)  # far: still the aim
-    memory.position = (2, 26)
-    assert policy._unvisited(0, (2, 30)) is None  # within a window's width: looked there
+    memory.position = (2, 27)
+    assert policy._unvisited(0, (2, 30)) == (2, 30)  # near, but not yet in view
+    memory.position = (2, 28)
+    assert policy._unvisited(0, (2, 30)) is None  # in view (radius 2): looked there
     memory.position = (2, 2)
     assert policy._unvisited(0, (2, 30)) is None  # and not aimed at again
     assert policy._unvisited(0, (8, 38)) == (8, 38)  # a new place is aimed at
@@ -184,3 +186,29 @@ def test_of_a_signs_ways_to_stairs_and_lifts_the_one_toward_the_goals_place_firs
         sign="Lifts to floors 1-2 to the right; Stairs to floors 1-2 upwards.")
     ways = policy._link_ways(memory, 0, 1)
     assert [way for _, way in ways] == [first, "up" if first == "right" else "right"]
+
+
+def test_the_middle_is_looked_at_once_then_the_nearest_frontier() -> None:
+    # A corridor along row 2, known from column 20 to 70 (the middle of the floor is at
+    # column 40); the agent at column 47 looks for stairs with no sign to them. The
+    # frontier at 20 is nearer the middle, the one at 70 nearer the agent.
+    from signnav.policies.base import Task
+    from signnav.policies.floors import ExploreLevels
+    from signnav.world.cells import Action
+
+    def step(position: tuple[int, int], looked_from: tuple[int, int] | None) -> object:
+        policy = LevelByLevel(lambda: None, ExploreLevels())  # type: ignore[arg-type,return-value]
+        policy.reset(Task(goal="209", command="Go to room 209", shape=(5, 81), view=5,
+                          horizon=99, seed=0, floors=(1, 2)))
+        memory = AgentMemory((5, 81))
+        memory._occ[1:4, 20:71] = 1  # walls either side (the test writes the seen grid)
+        memory._occ[2, 20:71] = 0
+        policy.levels.attach(0, memory)
+        if looked_from is not None:  # the agent has had the middle in view
+            memory.position = looked_from
+            policy._unvisited(0, (2, 40))
+        memory.position = position
+        return policy._toward_level(memory, 0, 1)
+
+    assert step((2, 47), None) == Action.LEFT  # toward the middle first
+    assert step((2, 47), (2, 40)) == Action.RIGHT  # the middle seen: the nearest frontier

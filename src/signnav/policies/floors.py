@@ -22,11 +22,13 @@ The choosers:
 
 Heading for another level with no stairs or lift in sight, the agent follows a sign read
 on this level that points to them, else takes the frontier near and near the middle of
-the floor. A chooser that can say where on its floor the goal probably is
-(:class:`PlacesGoal`: signnav's, from the numbering of the floors seen, as floors share a
-plan) moves that aim to the goal's place, picks among the stairs and lifts in sight the
-one that gets nearest it, and hands the place to the method of the goal's floor as a
-hint (:class:`TakesHints`: signnav's method weighs it into its belief).
+the floor until the middle has been in view, then the nearest. A chooser that can say
+where on its floor the goal probably is (:class:`PlacesGoal`: signnav's, from the
+numbering of the floors seen, as floors share a plan) first aims at the goal's place
+(until it has been in view), follows the way of a sign's toward it first, picks among
+the stairs and lifts in sight the one that gets nearest it, and hands the place to the
+method of the goal's floor as a hint (:class:`TakesHints`: signnav's method weighs it
+into its belief).
 """
 
 from __future__ import annotations
@@ -324,11 +326,18 @@ class LevelByLevel:
         if found is None and frontiers.any():
             # Where the goal is on its floor, when the chooser can say (signnav reads it
             # from the numbering here, floors sharing a plan): stairs or a lift near
-            # there saves the walk upstairs; else the middle of the floor.
+            # there saves the walk upstairs; else the middle of the floor, where cores
+            # are more often than at its edges; each until it has been in view; then the
+            # nearest frontier (frontier exploration: every link is found at last).
             places = self._places(target)
-            found = _toward_core(np.asarray(known), here, frontiers,
-                                 centre=self._unvisited(level, places[0][0])
-                                 if places else None)
+            centre = self._unvisited(level, places[0][0]) if places else None
+            pull = CORE_PULL
+            if centre is None:
+                rows, cols = memory.shape
+                centre = self._unvisited(level, ((rows - 1) // 2, (cols - 1) // 2))
+                if centre is None:
+                    pull = 0.0
+            found = _toward_core(np.asarray(known), here, frontiers, centre=centre, pull=pull)
         if found is None or len(found) < 2:
             self.levels.exhausted[target] = True  # no way there from here is known
             return None
@@ -336,14 +345,14 @@ class LevelByLevel:
         return first_action(found)
 
     def _unvisited(self, level: int, place: Cell) -> Cell | None:
-        """``place``, until the agent has come within a window's width of it on
-        ``level`` (then ``None``: it looked there, and looks near the middle next)."""
+        """``place``, until it has been in view on ``level`` (the agent within the view
+        radius of it along both axes; then ``None``: it looked there)."""
         assert self.task is not None
         memory = self.levels.memories[level]
         looked = self._looked.setdefault(level, set())
         if memory is not None and place not in looked:
-            here = memory.position
-            if abs(here[0] - place[0]) + abs(here[1] - place[1]) <= self.task.view:
+            here, reach = memory.position, self.task.view // 2
+            if abs(here[0] - place[0]) <= reach and abs(here[1] - place[1]) <= reach:
                 looked.add(place)
         return None if place in looked else place
 
@@ -418,10 +427,10 @@ CORE_PULL = 1.0
 
 
 def _toward_core(known: NDArray[np.bool_], here: Cell, frontiers: NDArray[np.bool_],
-                 centre: Cell | None = None) -> list[Cell] | None:
+                 centre: Cell | None = None, pull: float = CORE_PULL) -> list[Cell] | None:
     """A path to the frontier that is near and near ``centre`` (default the middle of
-    the floor; its cost: the path's length plus :data:`CORE_PULL` times its straight-line
-    distance to ``centre``)."""
+    the floor; its cost: the path's length plus ``pull`` times its straight-line
+    distance to ``centre``; with ``pull`` 0, the nearest frontier)."""
     dist = bfs_distances(known, [here])
     reach = frontiers & (dist >= 0)
     if not reach.any():
@@ -429,7 +438,7 @@ def _toward_core(known: NDArray[np.bool_], here: Cell, frontiers: NDArray[np.boo
     rows, cols = known.shape
     r, c = np.nonzero(reach)
     mr, mc = centre if centre is not None else ((rows - 1) / 2, (cols - 1) / 2)
-    cost = dist[r, c] + CORE_PULL * np.hypot(r - mr, c - mc)
+    cost = dist[r, c] + pull * np.hypot(r - mr, c - mc)
     k = int(np.argmin(cost))
     goal = np.zeros_like(frontiers)
     goal[r[k], c[k]] = True
