@@ -65,6 +65,29 @@ def test_the_env_reads_noisy_labels_and_keeps_the_true_goal() -> None:
     assert texts != [(lab["room"], lab["sign"]) for lab in other["labels"]]
 
 
+def test_a_noisy_reading_carries_its_characters_reliability_whatever_its_length() -> None:
+    """The confidence of a reading is what an OCR engine of that error rate reports (the
+    mean of its characters' probabilities, 1 - Q), not the chance that all of a long
+    sign's characters come through (0.9 ** 40 is 0.01: a sign read rightly would weigh as
+    hardly read)."""
+    from signnav.agent.memory import AgentMemory
+    from signnav.world.env import _misread
+
+    rng = np.random.default_rng(0)
+    item = {"cell": np.array([2, 3]), "room": "", "sign": SIGN}
+    short = {"cell": np.array([2, 4]), "room": "12", "sign": ""}
+    for rate in (0.1, 0.3):
+        assert _misread(item, rate, rng)["confidence"] == pytest.approx(1.0 - rate)
+        assert _misread(short, rate, rng)["confidence"] == pytest.approx(1.0 - rate)
+    # one reading of a sign at Q = 0.1 is a sign the agent is 0.9 sure of
+    memory = AgentMemory((8, 8))
+    obs = {"position": np.array([2, 2]), "occupancy": np.zeros((3, 3), dtype=np.int8),
+           "kinds": np.zeros((3, 3), dtype=np.int8),
+           "labels": ({**item, "confidence": 0.9},)}
+    memory.update(obs)
+    assert memory.confidence[(2, 3)] == pytest.approx(0.9)
+
+
 def test_bench_records_the_text_noise_and_a_folder_keeps_one(
         tmp_path: Path, capsys: pytest.CaptureFixture[str]) -> None:
     out = tmp_path / "b"

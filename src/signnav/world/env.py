@@ -411,12 +411,14 @@ class FramesSpace(spaces.Space[tuple[Any, ...]]):
 
 
 def _misread(item: dict[str, Any], rate: float, rng: np.random.Generator) -> dict[str, Any]:
-    """One reading of a label through OCR-like noise, with how sure a reader of that
-    error rate can be of it: the chance that text of its length comes through whole."""
+    """One reading of a label through OCR-like noise, with the confidence an OCR engine
+    of that error rate reports for it: its characters' mean reliability, ``1 - rate``
+    (engines report the mean of their characters' probabilities, as the camera reader
+    does), not the chance that the whole text comes through exact, which would make a
+    long sign read rightly count as hardly read."""
     room, sign = corrupt(item["room"], rate, rng), corrupt(item["sign"], rate, rng)
-    sure = (1.0 - rate) ** (len(item["room"]) + len(item["sign"]))
     return {**item, "room": room, "sign": sign,
-            "confidence": float(min(max(sure, 1e-3), 1.0 - 1e-3))}
+            "confidence": float(min(max(1.0 - rate, 1e-3), 1.0 - 1e-3))}
 
 
 def link_items(building: MultiLevelMap) -> list[dict[Cell, dict[str, Any]]]:
