@@ -331,13 +331,10 @@ class LevelByLevel:
             # nearest frontier (frontier exploration: every link is found at last).
             places = self._places(target)
             centre = self._unvisited(level, places[0][0]) if places else None
-            pull = CORE_PULL
             if centre is None:
                 rows, cols = memory.shape
                 centre = self._unvisited(level, ((rows - 1) // 2, (cols - 1) // 2))
-                if centre is None:
-                    pull = 0.0
-            found = _toward_core(np.asarray(known), here, frontiers, centre=centre, pull=pull)
+            found = _toward_core(np.asarray(known), here, frontiers, centre)
         if found is None or len(found) < 2:
             self.levels.exhausted[target] = True  # no way there from here is known
             return None
@@ -427,18 +424,17 @@ CORE_PULL = 1.0
 
 
 def _toward_core(known: NDArray[np.bool_], here: Cell, frontiers: NDArray[np.bool_],
-                 centre: Cell | None = None, pull: float = CORE_PULL) -> list[Cell] | None:
-    """A path to the frontier that is near and near ``centre`` (default the middle of
-    the floor; its cost: the path's length plus ``pull`` times its straight-line
-    distance to ``centre``; with ``pull`` 0, the nearest frontier)."""
+                 centre: Cell | None) -> list[Cell] | None:
+    """A path to the frontier that is near and near ``centre`` (its cost: the path's
+    length plus :data:`CORE_PULL` times its straight-line distance to ``centre``); with
+    no ``centre`` (every place to look at has been in view), the nearest frontier."""
     dist = bfs_distances(known, [here])
     reach = frontiers & (dist >= 0)
     if not reach.any():
         return None
-    rows, cols = known.shape
     r, c = np.nonzero(reach)
-    mr, mc = centre if centre is not None else ((rows - 1) / 2, (cols - 1) / 2)
-    cost = dist[r, c] + pull * np.hypot(r - mr, c - mc)
+    cost = dist[r, c] if centre is None else \
+        dist[r, c] + CORE_PULL * np.hypot(r - centre[0], c - centre[1])
     k = int(np.argmin(cost))
     goal = np.zeros_like(frontiers)
     goal[r[k], c[k]] = True
