@@ -437,9 +437,10 @@ def _key(where: Placement, cand: Candidate) -> _Key:
     return where.cell, where.face, round(cand.z_m / HEIGHT_BAND_M)
 
 
-def _band(placement: Placement) -> tuple[int, int]:
-    return (int(placement.distance_m // DISTANCE_BAND_M),
-            int(placement.angle_deg // ANGLE_BAND_DEG))
+def _band(at: Placement | PlateView) -> tuple[int, int]:
+    """The (distance, angle) band a plate is seen from, as :data:`DISTANCE_BAND_M` and
+    :data:`ANGLE_BAND_DEG` count them: a reading's placement, or a frame's view of it."""
+    return (int(at.distance_m // DISTANCE_BAND_M), int(at.angle_deg // ANGLE_BAND_DEG))
 
 
 def frame_problem(frame: CameraFrame) -> str:
@@ -627,7 +628,7 @@ class PlateReader:
         keys = self._plate_keys.get(view.plate)
         if not keys:
             return True  # never read: it came into view
-        band = (int(view.distance_m // DISTANCE_BAND_M), int(view.angle_deg // ANGLE_BAND_DEG))
+        band = _band(view)
         for key in keys:
             entry = self._best.get(key)
             if key in self._small:
