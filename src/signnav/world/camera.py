@@ -154,7 +154,7 @@ class CameraFrame:
     @property
     def focal(self) -> float:
         """Focal length in full-resolution pixels."""
-        return float((self.width / 2) / math.tan(math.radians(self.fov) / 2))
+        return _focal_length(self.width, self.fov)
 
     @property
     def scale(self) -> float:
@@ -282,6 +282,12 @@ def _clip(box: tuple[int, int, int, int], w: int, h: int) -> tuple[int, int, int
 
 
 # -- the rig ----------------------------------------------------------------------------
+def _focal_length(width: float, fov: float) -> float:
+    """The focal length (pixels) of a pinhole camera ``width`` pixels wide with a
+    horizontal field of view of ``fov`` degrees."""
+    return float((width / 2) / math.tan(math.radians(fov) / 2))
+
+
 def _directions(yaw: float, width: float, focal: float, c0: int, c1: int
                 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """The grid directions of the columns ``c0..c1`` of a camera at ``yaw`` whose picture
@@ -359,7 +365,7 @@ class CameraRig:
         scale, wp, _ = self._preview_shape()
         # Every camera's rays cast together (one pass of the grid for all of them: the
         # same sums for each ray as one camera at a time, in fewer numpy calls).
-        f = self.width / 2 / math.tan(math.radians(self.fov) / 2) * scale
+        f = _focal_length(self.width, self.fov) * scale
         rays = [_directions(yaw, self.width * scale, f, 0, wp) for yaw in yaws]
         hits = self._trace(c + 0.5, r + 0.5, np.concatenate([d for d, _ in rays]),
                            np.concatenate([e for _, e in rays]))
