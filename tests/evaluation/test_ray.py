@@ -6,7 +6,6 @@ from __future__ import annotations
 
 import importlib.util
 import os
-import tempfile
 from collections.abc import Iterator
 from pathlib import Path
 
@@ -84,28 +83,38 @@ def test_ray_address_joins_a_running_cluster(local_ray: None, buildings: list[En
         read_results(tmp_path / "serial" / RESULTS_FILE).records)
 
 
-def test_a_local_cluster_that_cannot_start_is_one_line_and_leaves_nothing() -> None:
+def test_a_local_cluster_that_cannot_start_is_one_line_and_leaves_nothing(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
     """``ray start`` fails after it has started some of its processes; the watchdog
     takes those down too, and says why in one line."""
     from signnav.errors import ConfigError
+    from signnav.evaluation import ray_cluster
     from signnav.evaluation.ray_cluster import LocalRayCluster
 
-    before = set(os.listdir(tempfile.gettempdir()))
+    # Only this start's folder counts: other Ray runs on a shared machine make their own.
+    made: list[str] = []
+    make = ray_cluster._short_temp_dir
+
+    def recorded() -> str:
+        made.append(make())
+        return made[-1]
+
+    monkeypatch.setattr(ray_cluster, "_short_temp_dir", recorded)
     with pytest.raises(ConfigError) as info:
         LocalRayCluster.start(-1)  # no executor asks for this; ray start refuses it late
     message = str(info.value)
     assert "\n" not in message and "cannot start a local Ray cluster" in message
     assert "nonnegative" in message  # Ray's own reason
-    assert not [p for p in os.listdir("/proc") if p.isdigit() and _runs_in(int(p), before)]
-    assert not {d for d in set(os.listdir(tempfile.gettempdir())) - before
-                if d.startswith("signnav-ray-")}
+    assert made, "the start made no folder of its own"
+    assert not [p for p in os.listdir("/proc") if p.isdigit() and _runs_in(int(p), made[0])]
+    assert not os.path.exists(made[0])
 
 
-def _runs_in(pid: int, before: set[str]) -> bool:
-    """A live process whose command line names a signnav-ray-* folder made since."""
+def _runs_in(pid: int, folder: str) -> bool:
+    """A live process whose command line names ``folder``."""
     try:
         args = Path(f"/proc/{pid}/cmdline").read_bytes().decode(errors="replace")
     except OSError:
         return False
-    return any(part.startswith("signnav-ray-") and part not in before
-               for part in args.replace("\0", "/").split("/"))
+    return os.path.basename(folder) in args.replace("\0", "/").split("/")
