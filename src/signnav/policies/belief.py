@@ -47,7 +47,7 @@ from signnav.options import check_fields, option
 from signnav.planning.bfs import lengths_to
 from signnav.planning.frontier import frontier_cells
 from signnav.reasoning.base import Region, RegionPrediction
-from signnav.vocabulary import Seen
+from signnav.vocabulary import STEPS, Direction, Seen
 from signnav.world.cells import Cell, in_cone
 
 #: The most blocks :func:`rank_frontiers` weighs the belief in (256 x 256): a building
@@ -74,6 +74,7 @@ __all__ = [
     "rank_frontiers",
     "reading_evidence",
     "search_left",
+    "turns_to",
     "view_radius",
 ]
 
@@ -612,6 +613,21 @@ def search_left(coarse: NDArray[np.float64], counts: NDArray[np.float64] | NDArr
     return params.search_weight * float(np.exp(entropy)) / max(view, 1)
 
 
+def turns_to(facing: Direction | None, dr: NDArray[np.int64], dc: NDArray[np.int64]
+             ) -> NDArray[np.int64]:
+    """The fewest turns an agent facing ``facing`` makes to travel ``(dr, dc)`` cells
+    (each entry, on an open floor: each leg of a Manhattan path is one heading): one
+    between the two legs of a Manhattan path, and one more when neither leg is ahead."""
+    legs = (dr != 0).astype(np.int64) + (dc != 0)
+    out: NDArray[np.int64] = np.maximum(legs - 1, 0)
+    if facing is None:
+        return out
+    sr, sc = STEPS[facing]
+    ahead = (dr * sr > 0) | (dc * sc > 0)
+    out = out + ((legs > 0) & ~ahead)
+    return out
+
+
 def rank_frontiers(
     occupancy: NDArray[np.int8],
     evidence: Evidence,
@@ -622,6 +638,8 @@ def rank_frontiers(
     rule: Rule = "search",
     params: BeliefParams = DEFAULT,
     memory: AgentMemory | None = None,
+    facing: Direction | None = None,
+    turning: bool = False,
 ) -> list[Candidate]:
     """The ``count`` best frontier cells, best first; empty when no frontier sees any
     belief. ``rule`` ``search``: the shortest expected remaining search, travel plus,
@@ -637,7 +655,11 @@ def rank_frontiers(
 
     ``memory``: the memory ``occupancy`` is of, when there is one: its frontier cells and
     its unknown cells counted in blocks are kept up to date as it sees, and read here
-    instead of a pass over every cell (the same numbers)."""
+    instead of a pass over every cell (the same numbers).
+
+    ``turning``: each turn costs a step (a sensor that sees only ahead); the travel then
+    counts the fewest turns an agent facing ``facing`` makes on the way
+    (:func:`turns_to`)."""
     rows, cols = occupancy.shape
     if memory is not None:
         flat = memory.frontier_cells()
@@ -685,6 +707,8 @@ def rank_frontiers(
     r0, r1 = at[r0], at[r1]
     mass = ii[r1, c1] - ii[r0, c1] - ii[r1, c0] + ii[r0, c0]
     manhattan = np.abs(fr - position[0]) + np.abs(fc - position[1])
+    if turning:
+        manhattan = manhattan + turns_to(facing, fr - position[0], fc - position[1])
     total = float(coarse.sum())
     live = np.flatnonzero(mass > 0)
     if not len(live) or total <= 0:
@@ -713,7 +737,8 @@ def rank_frontiers(
 
 def best_frontier(occupancy: NDArray[np.int8], evidence: Evidence, position: Cell, view: int,
                   *, exclude: Collection[Cell] = (), params: BeliefParams = DEFAULT,
-                  rule: Rule = "search", memory: AgentMemory | None = None) -> Cell | None:
+                  rule: Rule = "search", memory: AgentMemory | None = None,
+                  facing: Direction | None = None, turning: bool = False) -> Cell | None:
     """The frontier worth heading for: the best ones by ``rule`` (:func:`rank_frontiers`),
     re-ranked with the length of the path to them through known free space (walls make
     Manhattan distance optimistic in a building): ``search`` and ``path``, that length
@@ -728,12 +753,18 @@ def best_frontier(occupancy: NDArray[np.int8], evidence: Evidence, position: Cel
     its path length from below), so it costs what lies round the agent out to the best
     candidate, not out to the farthest."""
     cands = rank_frontiers(occupancy, evidence, position, view or 3, exclude=exclude,
-                           rule=rule, params=params, memory=memory)
+                           rule=rule, params=params, memory=memory, facing=facing,
+                           turning=turning)
     choice = cands[0].cell if cands else None
     if len(cands) > 1:
         radius = view_radius(view, params)
         manhattan = np.array([abs(c.cell[0] - position[0]) + abs(c.cell[1] - position[1])
                               for c in cands], dtype=np.int64)
+        # the fewest turns to each (a path is at least that many steps longer), 0 when
+        # turns cost nothing
+        turns = turns_to(facing, np.array([c.cell[0] - position[0] for c in cands]),
+                         np.array([c.cell[1] - position[1] for c in cands])) \
+            if turning else np.zeros(len(cands), dtype=np.int64)
         far = int(manhattan.max())
         reach = int(params.search_reach * far) + 2
         mass = np.array([c.mass for c in cands])
@@ -741,9 +772,10 @@ def best_frontier(occupancy: NDArray[np.int8], evidence: Evidence, position: Cel
         share = np.array([c.share for c in cands])
 
         def scores(d: NDArray[np.float64]) -> NDArray[np.float64]:
-            """Each candidate's score at path lengths ``d``: ``search`` and ``path``,
-            travel and then the expected way on, saved where the goal is in sight;
-            ``ratio``, belief per step."""
+            """Each candidate's score at path lengths ``d`` (and its turns): ``search``
+            and ``path``, travel and then the expected way on, saved where the goal is
+            in sight; ``ratio``, belief per step."""
+            d = d + turns
             if rule != "ratio":
                 out: NDArray[np.float64] = -(d + (1.0 - share) * beyond)
             else:

@@ -23,7 +23,7 @@ from numpy.typing import NDArray
 from signnav.agent.memory import AgentMemory, SeenAs
 from signnav.planning.astar import astar
 from signnav.planning.bfs import nearest_path
-from signnav.vocabulary import STEPS, Seen
+from signnav.vocabulary import DIRECTIONS, OPPOSITE, STEPS, Direction, Seen
 from signnav.world.cells import ACTION_DELTAS, Action, Cell, action_between
 from signnav.world.env import Observation
 from signnav.world.grid import CellSet
@@ -166,6 +166,10 @@ class Pilot:
         self._last: Action | None = None
         self._fell_back = False  # the explorer decided the last step
         self.decisions = 0  # steps decided this episode
+        #: Whether the sensor sees only ahead (learned from what it shows, see
+        #: :meth:`_sense`): then a turn costs a step, and ``facing`` is the way it faces.
+        self.directional = False
+        self.facing: Direction | None = None
 
     def reset(self, task: Task) -> None:
         self.memory = AgentMemory(task.shape)
@@ -175,6 +179,8 @@ class Pilot:
         self._last = None
         self._fell_back = False
         self.decisions = 0
+        self.directional = False
+        self.facing = None
 
     def step(self, obs: Observation,
              explore: Callable[[], Action | None] | None = None) -> Action | None:
@@ -193,11 +199,36 @@ class Pilot:
             rows, cols = memory.shape
             if 0 <= cell[0] < rows and 0 <= cell[1] < cols:
                 memory.mark_occupied(cell)  # if it was unknown
+        self._sense(obs)
         action = self.goal.step(memory, self._goal_id)
         if action is None:
             action = explore() if explore is not None else self.fall_back()
         self._last = action
         return action
+
+    def _sense(self, obs: Observation) -> None:
+        """What the observation shows of the sensor. A window sensor always sees the
+        agent's four neighbours (nothing lies between them and the agent); one that does
+        not, sees only ahead, and then turning costs a step (the simulator's directional
+        sensors: :mod:`signnav.world.observation`). The agent faces the way of its last
+        move or turn; before its first, the way of the one neighbour it sees whose
+        opposite it does not."""
+        occupancy = np.asarray(obs["occupancy"])
+        k = occupancy.shape[0]
+        h = k // 2
+        rows, cols = self.memory.shape
+        r, c = self.memory.position
+        seen = {d: bool(occupancy[h + dr, h + dc] != Seen.UNKNOWN)
+                for d, (dr, dc) in STEPS.items()
+                if 0 <= h + dr < k and 0 <= h + dc < k
+                and 0 <= r + dr < rows and 0 <= c + dc < cols}
+        if seen and not all(seen.values()):
+            self.directional = True
+        if self._last is not None and int(self._last) < len(DIRECTIONS):
+            self.facing = DIRECTIONS[int(self._last)]
+        elif self.facing is None and self.directional:
+            ahead = [d for d, yes in seen.items() if yes and not seen.get(OPPOSITE[d], True)]
+            self.facing = ahead[0] if len(ahead) == 1 else None
 
     def fall_back(self) -> Action | None:
         """This step is the frontier explorer's."""

@@ -36,6 +36,7 @@ from signnav.agent.memory import AgentMemory
 from signnav.errors import ReasonerError
 from signnav.options import check_fields, option
 from signnav.planning.astar import astar
+from signnav.planning.turns import turn_path
 from signnav.policies.base import (
     POLICIES,
     BeliefView,
@@ -318,7 +319,9 @@ class SignnavPolicy:
         assert self.task is not None
         self._choice = best_frontier(self.memory.occupancy, self.evidence, self.memory.position,
                                      self.task.view, exclude=self._spent, params=self.params,
-                                     rule=self._rule, memory=self.memory)
+                                     rule=self._rule, memory=self.memory,
+                                     facing=self.pilot.facing,
+                                     turning=self.pilot.directional)
 
     def _toward(self, target: Cell) -> Action | None:
         """A step along a path through known free space to the frontier ``target``
@@ -332,7 +335,12 @@ class SignnavPolicy:
             if len(path) >= 2:
                 self._plan = path
                 return first_action(path)
-        path_or_none = astar(passable_known(memory.occupancy), memory.position, target)
+        if self.pilot.directional:
+            # Each turn costs a step: the path with the fewest steps, turns counted.
+            path_or_none = turn_path(passable_known(memory.occupancy), memory.position,
+                                     self.pilot.facing, target)
+        else:
+            path_or_none = astar(passable_known(memory.occupancy), memory.position, target)
         if path_or_none is None or len(path_or_none) < 2:
             self._target, self._plan = None, []
             return None
