@@ -5,8 +5,9 @@ direction other than the heading turns the agent in place, costing a step. The s
 path in cells then need not be the quickest: of two paths of 20 cells, the one that
 turns once is 21 steps and the staircase that turns at every cell 39. :func:`turn_path`
 is the breadth-first search over (cell, heading) states, a move ahead and a turn one
-step each, so the path it returns takes the fewest steps, turns counted. The waves are numpy shifts of four masks (one a heading), on the
-box round the two ends that the path can use (widened until a path is found).
+step each, so the path it returns takes the fewest steps, turns counted. The waves are
+numpy shifts of four masks (one a heading), on the box round the two ends that the path
+can use (widened until a path is found).
 """
 
 from __future__ import annotations
