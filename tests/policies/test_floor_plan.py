@@ -212,3 +212,39 @@ def test_the_middle_is_looked_at_once_then_the_nearest_frontier() -> None:
 
     assert step((2, 47), None) == Action.LEFT  # toward the middle first
     assert step((2, 47), (2, 40)) == Action.RIGHT  # the middle seen: the nearest frontier
+
+
+def _corridor_search(position: tuple[int, int], came_from: tuple[int, int] | None,
+                     level: int = 0) -> object:
+    """One step of an agent looking for stairs along a corridor on row 2, known from
+    column 20 to 70, the middle (column 40) already in view; it came to ``position`` from
+    ``came_from`` (on ``level``), if anywhere."""
+    from signnav.policies.base import Task
+    from signnav.policies.floors import ExploreLevels
+
+    policy = LevelByLevel(lambda: None, ExploreLevels())  # type: ignore[arg-type,return-value]
+    policy.reset(Task(goal="209", command="Go to room 209", shape=(5, 81), view=5,
+                      horizon=99, seed=0, floors=(1, 2)))
+    memory = AgentMemory((5, 81))
+    memory._occ[1:4, 20:71] = 1  # walls either side (the test writes the seen grid)
+    memory._occ[2, 20:71] = 0
+    policy.levels.attach(0, memory)
+    memory.position = (2, 40)
+    policy._unvisited(0, (2, 40))  # the middle has been in view
+    if came_from is not None:
+        policy._step_taken(level, came_from)
+    memory.position = position
+    return policy._toward_level(memory, 0, 1)
+
+
+def test_looking_for_stairs_the_agent_goes_straight_on_to_the_corridors_end() -> None:
+    from signnav.world.cells import Action
+
+    # At column 47 the corridor's right-hand end (70) is the nearer frontier; walking
+    # left, the agent keeps on to the left-hand end (20) rather than turning back.
+    assert _corridor_search((2, 47), (2, 48)) == Action.LEFT
+    assert _corridor_search((2, 47), (2, 46)) == Action.RIGHT  # walking right: on right
+    assert _corridor_search((2, 43), (2, 42)) == Action.RIGHT  # ahead though farther
+    # with no way yet (its first step here, or the last one on another floor): the nearest
+    assert _corridor_search((2, 47), None) == Action.RIGHT
+    assert _corridor_search((2, 47), (2, 48), level=1) == Action.RIGHT

@@ -22,7 +22,8 @@ The choosers:
 
 Heading for another level with no stairs or lift in sight, the agent follows a sign read
 on this level that points to them, else takes the frontier near and near the middle of
-the floor until the middle has been in view, then the nearest. A chooser that can say
+the floor until the middle has been in view, then the nearest frontier ahead the way it
+last stepped (straight on, to a corridor's end), else the nearest. A chooser that can say
 where on its floor the goal probably is (:class:`PlacesGoal`: signnav's, from the
 numbering of the floors seen, as floors share a plan) first aims at the goal's place
 (until it has been in view), follows the way of a sign's toward it first, picks among
@@ -162,6 +163,9 @@ class LevelByLevel:
         self._path: list[Cell] = []
         self._aim: int | None = None  # the level the agent is heading for
         self._looked: dict[int, set[Cell]] = {}  # goal places looked at, a level
+        # where the agent was at its last step looking for a link, and the way it moved
+        self._was: tuple[int, Cell] | None = None
+        self._heading: Direction | None = None
         self.rides = 0
         self.stats = PolicyStats()
         self._signs: dict[tuple[str, Direction | None], tuple[SignClause, ...]] = {}
@@ -210,6 +214,8 @@ class LevelByLevel:
         self._path = []
         self._aim = None
         self._looked = {}
+        self._was = None
+        self._heading = None
         self.rides = 0
         self.chooser.reset(task)
         self.stats = PolicyStats()
@@ -259,6 +265,17 @@ class LevelByLevel:
             memory.update(obs)
         return self._toward_level(memory, level, target)
 
+    def _step_taken(self, level: int, here: Cell) -> None:
+        """Keep the way of the last step taken looking for stairs or a lift (a move of one
+        cell; anything else on the level keeps the last way; on another level there is
+        none yet)."""
+        if self._was is not None and self._was[0] == level:
+            step = (here[0] - self._was[1][0], here[1] - self._was[1][1])
+            self._heading = next((d for d, s in STEPS.items() if s == step), self._heading)
+        else:
+            self._heading = None
+        self._was = (level, here)
+
     def _places(self, level: int) -> list[tuple[Cell, float]]:
         """Where the chooser puts the goal on ``level`` (none when it does not say)."""
         if not isinstance(self.chooser, PlacesGoal) or self.task is None:
@@ -303,6 +320,7 @@ class LevelByLevel:
             self._aim, self._path = target, []
         links = self.levels.links_toward(level, target)
         here = memory.position
+        self._step_taken(level, here)
         if here in links:
             self._path = []
             self.rides += 1
@@ -327,14 +345,22 @@ class LevelByLevel:
             # Where the goal is on its floor, when the chooser can say (signnav reads it
             # from the numbering here, floors sharing a plan): stairs or a lift near
             # there saves the walk upstairs; else the middle of the floor, where cores
-            # are more often than at its edges; each until it has been in view; then the
-            # nearest frontier (frontier exploration: every link is found at last).
+            # are more often than at its edges; each until it has been in view; then
+            # straight on, the nearest frontier ahead the way the agent last stepped
+            # (stairs stand at a corridor's end: it follows one to its end, not every
+            # side turn on the way), else the nearest frontier (frontier exploration:
+            # every link is found at last).
             places = self._places(target)
             centre = self._unvisited(level, places[0][0]) if places else None
             if centre is None:
                 rows, cols = memory.shape
                 centre = self._unvisited(level, ((rows - 1) // 2, (cols - 1) // 2))
-            found = _toward_core(np.asarray(known), here, frontiers, centre)
+            if centre is None and self._heading is not None:
+                straight = _ahead_of(frontiers, [(here, self._heading)])
+                if straight is not None:
+                    found = nearest_path(known, here, straight)
+            if found is None:
+                found = _toward_core(np.asarray(known), here, frontiers, centre)
         if found is None or len(found) < 2:
             self.levels.exhausted[target] = True  # no way there from here is known
             return None
@@ -397,9 +423,9 @@ TOWARD = 60.0
 
 def _ahead_of(frontiers: NDArray[np.bool_], ways: list[tuple[Cell, Direction]]
               ) -> NDArray[np.bool_] | None:
-    """The frontier cells ahead of a sign the way it points: within a right angle of
-    its way (further ahead than aside), else anywhere beyond it that way; of the first
-    sign with any, or ``None``."""
+    """The frontier cells ahead of a cell (a sign's, or the agent's) the way given: within
+    a right angle of that way (further ahead than aside), else anywhere beyond it that
+    way; of the first cell with any, or ``None``."""
     if not ways or not frontiers.any():
         return None
     rows = np.arange(frontiers.shape[0])[:, None]
