@@ -47,7 +47,7 @@ def test_every_room_of_a_building_gets_a_plate_on_its_corridor_side() -> None:
     assert len(faces) == len(set(faces))  # one plate a face
     for p in plates:
         (r, c), d = p.face
-        assert m.kinds[r, c] != CellKind.FREE
+        assert m.kinds[r, c] != CellKind.FREE or p.hanging  # (or it hangs in the open)
         front = (r + (d == Action.DOWN) - (d == Action.UP), c + (d == Action.RIGHT)
                  - (d == Action.LEFT))
         assert m.free[front]  # the plate looks into a free cell
@@ -165,11 +165,18 @@ def test_no_sign_is_wider_than_the_faces_it_hangs_on_nor_buried_along_a_side_wal
                   Action.RIGHT: (0, 1)}[Action(p.along)]
         faces = [((r + k * dr, c + k * dc), d) for k in range(cells)]
         assert p.u0 >= 0 and p.width_m <= (cells - p.u0) * 0.5 + 1e-9
-        for f in faces:  # every face it covers is a wall looking into a free cell ...
+        for f in faces:
+            if p.hanging:  # hung from the ceiling: over free cells on both sides
+                assert m.free[f[0]] and m.free[_front(f)], (p.text, f)
+                continue
+            # every face it covers is a wall looking into a free cell ...
             assert m.kinds[f[0]] == CellKind.WALL and m.free[_front(f)], (p.text, f)
             # ... that is read from as far in front as the face it is centred on
             assert _sight(m, f) >= min(_sight(m, p.face), 3), (p.text, f)
-        assert p.z_m + p.height_m / 2 <= 2.05 + 1e-9  # seen whole from a few metres
+        if p.hanging:
+            assert p.z_m - p.height_m / 2 >= 2.03 and p.z_m + p.height_m / 2 < 2.6
+        else:
+            assert p.z_m + p.height_m / 2 <= 2.05 + 1e-9  # seen whole from a few metres
 
 
 def test_hallways_signs_hang_on_the_corridors_end_walls_set_to_fit() -> None:
@@ -191,7 +198,7 @@ def test_a_door_at_a_corridors_end_has_its_plate_where_the_corridor_sees_it() ->
     # goes on the leaf, square to the corridor.
     m = load_env("small-hallways")
     every = mount_plates(m)
-    plates = {p.label_cell: p for p in every if p.kind == "room"}
+    plates = {p.label_cell: p for p in every if p.kind == "room" and not p.hanging}
     assert plates[(0, 1)].face == ((0, 1), Action.DOWN)
     taken = {p.face for p in every}
     for p in plates.values():  # no free option on the door's open side is read from farther
@@ -219,3 +226,130 @@ def test_a_camera_down_the_corridor_from_the_hallways_start_reads_its_sign() -> 
              if r.sign]
     assert [r.cell for r in signs] == [(5, 1)]
     assert "upwards" in signs[0].sign and "right" in signs[0].sign  # type: ignore[operator]
+
+
+def _side_door_corridor() -> object:
+    """A corridor one cell (0.5 m) wide, row 1, with door 607 in its lower wall."""
+    from signnav.world.grid import GridMap, Label
+
+    kinds = np.full((3, 21), CellKind.WALL, dtype=np.int8)
+    kinds[1, 1:20] = CellKind.FREE
+    kinds[2, 10] = CellKind.DOOR
+    return GridMap(name="test-side-door", kinds=kinds, labels={(2, 10): Label(room="607")})
+
+
+def test_a_door_in_a_narrow_corridors_side_wall_also_has_a_flag_plate_both_ways() -> None:
+    m = _side_door_corridor()
+    plates = [p for p in mount_plates(m) if p.label_cell == (2, 10)]
+    flags = [p for p in plates if p.hanging]
+    assert len(plates) == 3 and len(flags) == 2  # its plate beside the door, and a flag
+    assert {f.face[1] for f in flags} == {Action.LEFT, Action.RIGHT}  # read either way
+    for f in flags:
+        assert m.free[f.face[0]] and m.free[_front(f.face)]  # it hangs in the corridor
+        assert f.z_m - f.height_m / 2 >= 2.03 and f.width_m <= 0.3 + 1e-9  # head room
+    # Seen down the corridor from both ends: the flag, in the rows it hangs in, is
+    # nearer than the wall behind it, and the truth hands its label over.
+    rig = CameraRig(m, fov=90, range_cells=24, size=(640, 360), cameras=1)
+    for x, yaw in ((4.5, 0.0), (16.5, math.pi)):
+        frame = rig.frame_at(x, 1.5, yaw)
+        assert frame.pixel_depth is not None
+        nearer = frame.pixel_depth < frame.depth[None, :] - 0.1
+        rows = np.flatnonzero(nearer.any(axis=1))
+        assert len(rows) and rows.max() < frame.pixel_depth.shape[0] / 2  # above the eye
+        assert any(item["room"] == "607" for item in rig.labels_seen([frame]))
+    # No map without plates in the open gets a pixel depth: its frames are as before.
+    assert rig.frame_at(4.5, 1.5, 0.0).pixel_depth is not None
+    assert CameraRig(corridor_map(), fov=90, range_cells=16, size=(320, 180),
+                     cameras=1).frames((2, 10), Action.RIGHT)[0].pixel_depth is None
+
+
+class _Reads:
+    """A stand-in engine (unit tests only): every crop reads as ``text``."""
+
+    def __init__(self, text: str) -> None:
+        self.text, self.crops = text, 0
+
+    def read(self, crops: list[np.ndarray]) -> list[list[object]]:
+        from signnav.perception.engines import TextLine
+
+        self.crops += len(crops)
+        return [[TextLine((0, 0, c.shape[1], c.shape[0]), self.text, 0.95)] for c in crops]
+
+
+def test_a_plate_in_the_open_has_a_plate_view_where_it_shows_so_the_gate_looks_at_it(
+        ) -> None:
+    from signnav.perception.reader import MAX_ANGLE_DEG, PlateReader
+
+    m = _side_door_corridor()
+    rig = CameraRig(m, fov=90, range_cells=24, size=(1280, 720), cameras=1)
+    flags = {i for i, p in enumerate(rig.plates) if p.hanging}
+    for x, yaw in ((4.5, 0.0), (16.5, math.pi)):
+        frame = rig.frame_at(x, 1.5, yaw)
+        views = [v for v in frame.plate_views if v.plate in flags]
+        assert len(views) == 1  # the side facing the camera, not the blank back
+        view = views[0]
+        assert view.angle_deg < 1 and 2.5 < view.distance_m < 3.5  # square, 5-7 cells off
+        # Its box holds the pixels where the flag hangs in front of the far wall.
+        assert frame.pixel_depth is not None
+        rows, cols = np.nonzero(frame.pixel_depth < frame.depth[None, :] - 0.1)
+        s = frame.scale
+        assert view.box[0] <= cols.min() / s + 1 and (cols.max() + 1) / s <= view.box[2] + 1
+        assert view.box[1] <= rows.min() / s + 1 and (rows.max() + 1) / s <= view.box[3] + 1
+        # The door's own plate, on the wall beside it, is seen edge-on from down the
+        # corridor: without the flag's view the gate would not look at this frame.
+        assert all(v.angle_deg > MAX_ANGLE_DEG + 1 for v in frame.plate_views
+                   if v.plate not in flags)
+        engine = _Reads("607")
+        reader = PlateReader(engine)  # type: ignore[arg-type]
+        got = reader.read([frame], m.kinds)
+        assert [(r.room, r.cell) for r in got] == [("607", (2, 10))] and engine.crops == 1
+        # Read confidently: the next frame, a little nearer, is not looked at.
+        nearer = rig.frame_at(x + (0.3 if yaw == 0.0 else -0.3), 1.5, yaw)
+        assert reader.read([nearer], m.kinds) == [] and engine.crops == 1
+        assert reader.stats.idle_frames == 1 and "preview" not in nearer.__dict__
+
+
+def test_plaza_signs_hang_beside_its_corridors_mouths_or_from_the_ceiling() -> None:
+    m = load_env("small-plaza")
+    signs = {p.label_cell: p for p in mount_plates(m) if p.kind == "sign"}
+    assert set(signs) == {c for c, lab in m.labels.items() if lab.sign}  # all of them
+    # The signs where a corridor opens onto the plaza: on the wall beside its mouth,
+    # facing the plaza (one cell off their own, read from across the plaza) ...
+    assert signs[(4, 3)].face[1] == Action.DOWN and signs[(4, 3)].face[0] in {(3, 2), (3, 4)}
+    assert signs[(8, 3)].face[1] == Action.UP and signs[(8, 3)].face[0] in {(9, 2), (9, 4)}
+    assert not signs[(4, 3)].hanging and not signs[(8, 3)].hanging
+    # ... and the one in the plaza's middle, with no wall near it, from the ceiling,
+    # above head room, on its cell's edge, read facing the way its label says (up).
+    p = signs[(6, 3)]
+    assert p.hanging and p.z_m - p.height_m / 2 >= 2.03
+    (r, c), d = p.face
+    assert d == Action.DOWN and r == 5  # the edge between rows 5 and 6, read from below
+    dr, dc = {Action.UP: (-1, 0), Action.DOWN: (1, 0), Action.LEFT: (0, -1),
+              Action.RIGHT: (0, 1)}[Action(p.along)]
+    run = math.ceil(p.u0 + p.width_m / 0.5 - 1e-9)
+    # A reader placing it in front of the face it sees: its cell's, among them.
+    assert (6, 3) in {_front(((r + k * dr, c + k * dc), d)) for k in range(run)}
+    # From below it is handed over; from above, only its blank back shows.
+    rig = CameraRig(m, fov=90, range_cells=16, size=(640, 360), cameras=1)
+    below = rig.frame_at(3.5, 11.5, -math.pi / 2)
+    above = rig.frame_at(3.5, 2.5, math.pi / 2)
+    def sign_cells(frame: object) -> set[tuple[int, int]]:
+        return {(int(i["cell"][0]), int(i["cell"][1])) for i in rig.labels_seen([frame])
+                if i["sign"]}
+    assert (6, 3) in sign_cells(below) and (6, 3) not in sign_cells(above)
+
+
+@pytest.mark.slow
+def test_a_flag_plate_is_read_from_either_end_of_the_corridor_and_placed_at_its_door() -> None:
+    pytest.importorskip("rapidocr_onnxruntime")
+    from signnav.perception.engines import make_engine
+    from signnav.perception.reader import PlateReader
+
+    m = _side_door_corridor()
+    rig = CameraRig(m, fov=90, range_cells=24, size=(1280, 720), cameras=1)
+    engine = make_engine("rapidocr")
+    for x, yaw in ((4.5, 0.0), (16.5, math.pi)):
+        rooms = [r for r in PlateReader(engine).read([rig.frame_at(x, 1.5, yaw)], m.kinds)
+                 if r.room]
+        assert [(r.room, r.cell) for r in rooms] == [("607", (2, 10))], (x, rooms)
+        assert m.free[rooms[0].hung_on]  # it hung in the corridor

@@ -26,7 +26,7 @@ from numpy.typing import NDArray
 
 from signnav.world.camera import CameraFrame
 
-__all__ = ["PLATE_Z_M", "Candidate", "find_candidates", "text_mask"]
+__all__ = ["PLATE_Z_M", "Candidate", "depth_at", "find_candidates", "isolate", "text_mask"]
 
 #: Heights (metres above the floor) a plate's centre may have: door plates hang at
 #: 1.2-1.7 m, directional signs up to about 2.4 m.
@@ -59,6 +59,9 @@ class Candidate:
         height_px: Its height in full-resolution pixels (without the margin).
         cut: Whether it runs off the frame (part of the plate is not in the picture).
         z_m: The height of its centre above the floor (metres).
+        text_depths: Where the frame knows each pixel's depth: the depth of its text's
+            pixels in each of its preview columns from ``text_x0`` (the nearest column
+            with text where one has none); empty where the column's depth is its depth.
     """
 
     box: tuple[int, int, int, int]
@@ -67,23 +70,32 @@ class Candidate:
     height_px: float
     cut: bool = False
     z_m: float = 0.0
+    text_depths: tuple[float, ...] = ()
+    text_x0: int = 0
 
 
 Box = tuple[int, int, int, int]
 
 
-def _merge(boxes: list[Box], depth: NDArray[np.float32] | None = None) -> list[Box]:
+def _merge(boxes: list[Box], depth: NDArray[np.float32] | None = None,
+           pixels: NDArray[np.float32] | None = None, mask: NDArray[np.bool_] | None = None
+           ) -> list[Box]:
     """Blobs of one plate joined: the words of a line (side by side, overlapping in
     height, closer than 1.5 line heights) and the lines of a sign (one above the other,
     overlapping in width, closer than a line height), on one surface (with ``depth``,
     the columns' depths, no jump in depth across the columns of the two: plates on two
-    walls, or one seen past the edge of another wall, stay apart)."""
+    walls, or one seen past the edge of another wall, stay apart; with ``pixels``, each
+    pixel's depth, the same of the two boxes' own rows, and where both span a column
+    their depths agree: a plate hanging in the open and one on the wall behind it stay
+    apart)."""
     jumps = np.zeros(1, dtype=np.int64)
-    if depth is not None and len(depth) > 1:
+    if depth is not None and len(depth) > 1 and pixels is None:
         jumps = np.concatenate([[0], np.cumsum(_jumps(depth))])
 
     def one_surface(a: Box, b: Box) -> bool:
         lo, hi = min(a[0], b[0]), max(a[2], b[2]) - 1  # jumps between columns lo..hi
+        if pixels is not None and mask is not None:
+            return _one_surface(pixels, mask, a, b)
         if depth is None or hi <= lo:
             return True
         hi = min(hi, len(jumps) - 1)
@@ -105,6 +117,135 @@ def _merge(boxes: list[Box], depth: NDArray[np.float32] | None = None) -> list[B
                 out.append(box)
         items = out
     return items
+
+
+def _profile(pixels: NDArray[np.float32], box: Box) -> NDArray[np.float64]:
+    """The depth of each column of ``box`` over the box's own rows (their median)."""
+    x0, y0, x1, y1 = box
+    block = pixels[max(0, y0):max(y0 + 1, y1), max(0, x0):x1].astype(np.float64)
+    out: NDArray[np.float64] = np.median(np.where(np.isfinite(block), block, 1e9), axis=0)
+    return np.where(out >= 1e9, np.inf, out)
+
+
+def _one_surface(pixels: NDArray[np.float32], mask: NDArray[np.bool_], a: Box, b: Box
+                 ) -> bool:
+    """Whether boxes ``a`` and ``b`` are on one surface, by the depths of their text
+    pixels (:func:`_ink`): where both span a column they agree, and across the columns
+    of the two the depth does not jump."""
+    pa, pb = _ink(pixels, mask, a), _ink(pixels, mask, b)
+    lo, hi = max(a[0], b[0]), min(a[2], b[2])
+    if hi > lo:  # columns both span: one surface there
+        da, db = pa[lo - a[0]:hi - a[0]], pb[lo - b[0]:hi - b[0]]
+        both = np.isfinite(da) & np.isfinite(db)
+        if bool(np.any(np.abs(da[both] - db[both])
+                       > DEPTH_AGREE * np.minimum(da[both], db[both]))):
+            return False
+    x0, x1 = min(a[0], b[0]), max(a[2], b[2])
+    cols = np.full(x1 - x0, np.inf)
+    cols[b[0] - x0:b[2] - x0] = pb
+    cols[a[0] - x0:a[2] - x0] = np.where(np.isfinite(pa), pa, cols[a[0] - x0:a[2] - x0])
+    cols = cols[np.isfinite(cols)]
+    return len(cols) < 2 or not bool(np.any(_jumps(cols)))
+
+
+def isolate(frame: CameraFrame, cand: Candidate, crop: NDArray[np.uint8]) -> NDArray[np.uint8]:
+    """``crop`` (``cand``'s full-resolution pixels) with what is not at the depth of its
+    text (a plate hanging in front of it or behind it, or the wall behind a hanging
+    plate, where the frame knows each pixel's depth) painted out in the colour of what
+    is, as a camera with a depth image segments a plate from what is round it."""
+    pixels = frame.pixel_depth
+    if pixels is None or not cand.text_depths or crop.size == 0:
+        return crop
+    s = frame.scale
+    x0, y0 = max(0, cand.box[0]), max(0, cand.box[1])
+    h, w = crop.shape[:2]
+    rows = np.clip(((np.arange(h) + y0 + 0.5) * s).astype(np.int64), 0, pixels.shape[0] - 1)
+    cols = np.clip(((np.arange(w) + x0 + 0.5) * s).astype(np.int64), 0, pixels.shape[1] - 1)
+    ink = np.asarray(cand.text_depths, dtype=np.float64)
+    want = ink[np.clip(cols - cand.text_x0, 0, len(ink) - 1)]
+    d = pixels[rows[:, None], cols[None, :]].astype(np.float64)
+    keep = np.abs(d - want[None, :]) <= DEPTH_AGREE * np.minimum(d, want[None, :])
+    if keep.all() or not keep.any():
+        return crop
+    out = crop.copy()
+    out[~keep] = np.median(crop[keep], axis=0).astype(np.uint8)
+    return out
+
+
+def _ink(pixels: NDArray[np.float32], mask: NDArray[np.bool_], box: Box
+         ) -> NDArray[np.float64]:
+    """The depth of the text pixels (``mask``) of each column of ``box``, their median
+    (``inf`` for a column with none)."""
+    x0, y0, x1, y1 = box
+    block = np.where(mask[y0:y1, x0:x1] & np.isfinite(pixels[y0:y1, x0:x1]),
+                     pixels[y0:y1, x0:x1], np.nan).astype(np.float64)
+    out = np.full(block.shape[1], np.inf)
+    has = ~np.all(np.isnan(block), axis=0)
+    if has.any():
+        out[has] = np.nanmedian(block[:, has], axis=0)
+    return out
+
+
+def _ink_depths(pixels: NDArray[np.float32], mask: NDArray[np.bool_], box: Box
+                ) -> tuple[float, ...]:
+    """The depth of the surface the text of ``box`` is on, in each of its columns: from
+    the median depth of the text pixels of its middle columns, followed out column by
+    column to the text pixels nearest in depth (a surface seen obliquely changes depth
+    smoothly; text of another surface in the box, nearer or farther, is not followed);
+    a column without text near that depth keeps its neighbour's. Empty for no text."""
+    x0, y0, x1, y1 = box
+    block = np.where(mask[y0:y1, x0:x1] & np.isfinite(pixels[y0:y1, x0:x1]),
+                     pixels[y0:y1, x0:x1], np.nan).astype(np.float64)
+    n = block.shape[1]
+    mid = n // 2
+    seed = block[:, max(0, mid - 2):mid + 3]
+    if np.all(np.isnan(seed)):
+        seed = block
+    if np.all(np.isnan(seed)):
+        return ()
+    start = float(np.nanmedian(seed))
+    out = np.full(n, start)
+    for order in (range(mid, n), range(mid - 1, -1, -1)):
+        prev = start
+        for k in order:
+            col = block[:, k]
+            col = col[~np.isnan(col)]
+            if len(col):
+                near = col[np.argmin(np.abs(col - prev))]
+                if abs(near - prev) <= DEPTH_AGREE * min(near, prev):
+                    prev = float(near)
+            out[k] = prev
+    return tuple(float(v) for v in out)
+
+
+def _depth_edges(pixels: NDArray[np.float32]) -> NDArray[np.bool_]:
+    """The pixels beside a jump in depth (:data:`DEPTH_AGREE`) to a neighbour."""
+    p = np.where(np.isfinite(pixels), pixels, 1e9).astype(np.float64)
+    across = np.abs(np.diff(p, axis=1)) > DEPTH_AGREE * np.minimum(p[:, 1:], p[:, :-1])
+    down = np.abs(np.diff(p, axis=0)) > DEPTH_AGREE * np.minimum(p[1:], p[:-1])
+    out = np.zeros(p.shape, dtype=bool)
+    out[:, 1:] |= across
+    out[:, :-1] |= across
+    out[1:] |= down
+    out[:-1] |= down
+    return out
+
+
+def depth_at(frame: CameraFrame, cand: Candidate, preview_column: int) -> float:
+    """The depth (metres) of what ``cand`` shows in ``preview_column``: the column's,
+    or, where the frame knows each pixel's depth, its text's at its middle
+    (:attr:`Candidate.text_depths`), elsewhere the median over the candidate's rows
+    (a plate hanging in the open is nearer than the wall the column's depth sees)."""
+    pixels = frame.pixel_depth
+    if pixels is None:
+        return float(frame.depth[preview_column])
+    k = preview_column - cand.text_x0
+    if 0 <= k < len(cand.text_depths):
+        return cand.text_depths[k]  # its text's own pixels
+    s = frame.scale
+    y0 = max(0, min(pixels.shape[0] - 1, math.floor(cand.box[1] * s)))
+    y1 = max(y0 + 1, min(pixels.shape[0], math.ceil(cand.box[3] * s)))
+    return float(np.median(pixels[y0:y1, preview_column]))
 
 
 def _jumps(cols: NDArray[np.floating]) -> NDArray[np.bool_]:
@@ -129,7 +270,7 @@ def _near(a: Box, b: Box) -> bool:
     return side_by_side or stacked
 
 
-def _occluded(depth: NDArray[np.float32], x0: int, x1: int, plate_m: float) -> bool:
+def _occluded(depth: NDArray[np.floating], x0: int, x1: int, plate_m: float) -> bool:
     """Whether a nearer surface's edge stands in or just beside the columns ``x0..x1``
     of a candidate at ``plate_m`` (its median depth): a jump in depth (:func:`_jumps`)
     whose near side is nearer than the plate. The plate may go on behind that surface."""
@@ -168,10 +309,14 @@ def find_candidates(frame: CameraFrame) -> list[Candidate]:
     if img.ndim != 3 or img.shape[0] < 8 or img.shape[1] < 8:
         return []
     depth = frame.depth
-    mask = text_mask(img) & np.isfinite(depth)[None, :]
+    pixels = frame.pixel_depth
+    mask = text_mask(img) & (np.isfinite(depth)[None, :] if pixels is None
+                             else np.isfinite(pixels))
     if not mask.any():
         return []
     mask = ndimage.binary_closing(mask, structure=np.ones((3, 5), dtype=bool))
+    if pixels is not None:  # blobs end where the depth jumps: a hanging plate's edge
+        mask &= ~_depth_edges(pixels)
     labels, _ = ndimage.label(mask)
     scale = frame.scale
     f = frame.focal * scale
@@ -179,7 +324,8 @@ def find_candidates(frame: CameraFrame) -> list[Candidate]:
 
     def measure(box: Box) -> tuple[float, float, float, float, float] | None:
         """(median depth, nearest, farthest (metres), height, width (preview pixels))."""
-        cols = depth[box[0]:box[2]]
+        cols = depth[box[0]:box[2]] if pixels is None else \
+            np.asarray(_ink_depths(pixels, mask, box), dtype=np.float64)
         cols = cols[np.isfinite(cols)]
         if not len(cols):
             return None
@@ -204,7 +350,7 @@ def find_candidates(frame: CameraFrame) -> list[Candidate]:
             continue  # too tall for a plate, or wholly above or below where plates hang
         parts.append(box)
     out = []
-    for box in _merge(parts, depth):
+    for box in _merge(parts, depth, pixels, mask):
         x0, y0, x1, y1 = box
         bw, bh = x1 - x0, y1 - y0
         if bw < 3 or bh < 2:
@@ -227,7 +373,11 @@ def find_candidates(frame: CameraFrame) -> list[Candidate]:
         # Within the filters' reach of the edge, the text may go on beyond it; beside
         # a nearer surface (a wall's corner in front of it), it may go on behind that.
         cut = x0 <= EDGE_PX or y0 <= EDGE_PX or x1 >= img.shape[1] - EDGE_PX \
-            or y1 >= h - EDGE_PX or _occluded(depth, x0, x1, d)
+            or y1 >= h - EDGE_PX or _occluded(
+                depth if pixels is None else _profile(pixels, (0, y0, len(depth), y1)),
+                x0, x1, d)
         out.append(Candidate(box=full, column=(x0 + x1) / 2 / scale, depth_m=d,
-                             height_px=bh / scale, cut=cut, z_m=z))
+                             height_px=bh / scale, cut=cut, z_m=z,
+                             text_depths=() if pixels is None else _ink_depths(
+                                 pixels, mask, box), text_x0=x0))
     return out

@@ -45,7 +45,7 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 from numpy.typing import NDArray
 
-from signnav.perception.candidates import Candidate, find_candidates
+from signnav.perception.candidates import Candidate, depth_at, find_candidates, isolate
 from signnav.perception.engines import OcrEngine, TextLine
 from signnav.perception.glyphs import GLYPH_TOKENS, find_glyphs, mask_glyphs, merge_glyphs
 from signnav.text.rooms import DASHES, ID_PATTERN
@@ -526,7 +526,7 @@ class PlateReader:
             for cand in found:
                 col = min(len(frame.depth) - 1, max(0, int(cand.column * frame.scale)))
                 # The ray through the middle of the preview column whose depth is used.
-                where = place(frame, (col + 0.5) / frame.scale, float(frame.depth[col]))
+                where = place(frame, (col + 0.5) / frame.scale, depth_at(frame, cand, col))
                 if where is not None and views:
                     placed.append((views, cand, where))
                 if where is None or not self._worth(where, cand) or \
@@ -543,7 +543,7 @@ class PlateReader:
             self.stats.readings += len(settled)
             return settled
         t0 = time.perf_counter()
-        crops = [frame.crop(cand.box) for frame, cand, _ in todo]
+        crops = [isolate(frame, cand, frame.crop(cand.box)) for frame, cand, _ in todo]
         t1 = time.perf_counter()
         results = self.engine.read(crops)
         t2 = time.perf_counter()
@@ -700,7 +700,7 @@ def _door_plates(frame: CameraFrame, cand: Candidate, lines: Sequence[TextLine]
             continue
         column = x0 + (line.box[0] + line.box[2]) / 2
         col = min(len(frame.depth) - 1, max(0, int(column * frame.scale)))
-        where = place(frame, (col + 0.5) / frame.scale, float(frame.depth[col]))
+        where = place(frame, (col + 0.5) / frame.scale, depth_at(frame, cand, col))
         if where is not None:
             out.append((where, room, line.confidence, line.text))
     return out
@@ -713,7 +713,10 @@ def _attach(where: Placement, is_room: bool, kinds: NDArray[np.int8]) -> Cell | 
     beside it on the face, is not seen yet (read from afar, beyond what the lidar has
     seen): the door it names may be either, so the reader keeps it on the cell it hangs
     on for now and places it again at its door once that is seen (the policies head
-    for a seen goal but no longer for a cell found not to be the goal's)."""
+    for a seen goal but no longer for a cell found not to be the goal's). A room id
+    seen on the face of a free cell hangs in the open (a flag plate projecting from the
+    wall at a door's jamb, square to the corridor): its door is beside the line it hangs
+    on, at the end of it nearer the plate, on either side of the line."""
     r, c = where.cell
     dr, dc = (int(v) for v in DELTAS[where.face])
     rows, cols = kinds.shape
@@ -725,6 +728,14 @@ def _attach(where: Placement, is_room: bool, kinds: NDArray[np.int8]) -> Cell | 
     along = face_along(where.face)
     sides = [opposite(along), along] if where.u < 0.5 else [along, opposite(along)]
     unseen = 0 <= r < rows and 0 <= c < cols and kinds[r, c] < 0
+    if 0 <= r < rows and 0 <= c < cols and kinds[r, c] == CellKind.FREE:
+        for cell in ((r, c), (r + dr, c + dc)):  # the line's two sides, at its near end
+            sr, sc = cell[0] + int(DELTAS[sides[0], 0]), cell[1] + int(DELTAS[sides[0], 1])
+            if 0 <= sr < rows and 0 <= sc < cols:
+                if kinds[sr, sc] == CellKind.DOOR:
+                    return (sr, sc)
+                unseen = unseen or kinds[sr, sc] < 0
+        return None if unseen else where.cell
     for side in sides:
         sr, sc = r + int(DELTAS[side, 0]), c + int(DELTAS[side, 1])
         if 0 <= sr < rows and 0 <= sc < cols:

@@ -4,7 +4,12 @@ The simulator's camera (``--sensor camera``, :class:`CameraRig`) casts one ray a
 column through the grid (a vectorised DDA, Amanatides & Woo 1987, as in the
 ray-casting renderers of the 1990s): walls and doors are the occupied cells, each
 column shows ceiling, the face it hits and floor, and the plates of
-:mod:`signnav.world.plates` are drawn on their faces from their textures. What a real
+:mod:`signnav.world.plates` are drawn on their faces from their textures. A plate that
+hangs in the open (a door's flag plate, a sign hung from the ceiling) is met where a ray
+crosses the grid line it hangs on, and drawn over what lies behind it in the rows it
+covers (its back blank); a frame in which one shows also carries each preview pixel's
+depth (:attr:`CameraFrame.pixel_depth`, computed when first asked for), as a depth camera
+gives. What a real
 camera adds is modelled too, each depending on distance and viewing angle:
 
 * **resolution and blur**: a pixel shows the mean of the plate over its footprint, as a
@@ -22,8 +27,9 @@ depth camera or a lidar gives, cast at once), a preview (:data:`PREVIEW_WIDTH` p
 wide) and the full-resolution image or any crop of it, each rendered when first asked
 for (a camera that reads out a region of interest; a frame no one looks at costs only
 its rays). A simulated frame also says where the map's plates show in it
-(:class:`PlateView`, from their known geometry), so a reader can tell a frame with
-nothing it could read newly without drawing it; a real camera's frame knows no plates.
+(:class:`PlateView`, from their known geometry, plates in the open among them), so a
+reader can tell a frame with nothing it could read newly without drawing it; a real
+camera's frame knows no plates.
 Rigs are built once per process and map (:func:`shared_rig`). The noise of a frame is
 seeded by the view itself, so the same view always gives the same picture. ``range``
 (cells) is how far the camera sees: beyond it a column shows nothing. Occupancy still
@@ -142,6 +148,13 @@ class CameraFrame:
         """(height * s, width * s, 3) uint8 at the preview scale ``s``
         (:data:`PREVIEW_WIDTH` pixels wide)."""
         raise NotImplementedError
+
+    @property
+    def pixel_depth(self) -> NDArray[np.float32] | None:
+        """(height * s, width * s) float32, the depth of each preview pixel, where it
+        differs from its column's (a plate hanging in the open, above the wall the
+        column's depth sees); ``None`` where the column's depth is every pixel's."""
+        return None
 
     @property
     def plate_views(self) -> tuple[PlateView, ...] | None:
@@ -267,6 +280,12 @@ class RenderedFrame(CameraFrame):
         wp, hp = self.preview_size
         return self.rig.render(self, self.preview_scale, (0, 0, wp, hp), hits=self.hits)
 
+    @cached_property
+    def pixel_depth(self) -> NDArray[np.float32] | None:
+        if self.hits is None or self.hits.hang is None:
+            return None
+        return self.rig.pixel_depth(self, self.hits)
+
     def crop(self, box: tuple[int, int, int, int]) -> NDArray[np.uint8]:
         x0, y0, x1, y1 = _clip(box, self.width, self.height)
         if "image" in self.__dict__:
@@ -305,11 +324,24 @@ class _Hits:
     face: NDArray[np.int64]  # the Action the face looks towards (-1: nothing)
     u: NDArray[np.float64]  # left-to-right position on the face, 0-1
     cos: NDArray[np.float64]  # cosine between the ray and the face's normal
+    #: The plates hanging in the open in front of that face, nearest first, up to
+    #: :data:`HANG_LAYERS` (rows: layers; -1: none), where across each (0-1), whether
+    #: its blank back, its depth (inf: none) and cosine.
+    hang: NDArray[np.int64] | None = None
+    hang_u: NDArray[np.float64] | None = None
+    hang_back: NDArray[np.bool_] | None = None
+    hang_depth: NDArray[np.float64] | None = None
+    hang_cos: NDArray[np.float64] | None = None
 
     def part(self, a: int, b: int) -> _Hits:
         """The hits of rays ``a..b``."""
+        def cut(v: NDArray[Any] | None) -> NDArray[Any] | None:
+            return None if v is None else v[:, a:b]
         return _Hits(depth=self.depth[a:b], row=self.row[a:b], col=self.col[a:b],
-                     face=self.face[a:b], u=self.u[a:b], cos=self.cos[a:b])
+                     face=self.face[a:b], u=self.u[a:b], cos=self.cos[a:b],
+                     hang=cut(self.hang), hang_u=cut(self.hang_u),
+                     hang_back=cut(self.hang_back), hang_depth=cut(self.hang_depth),
+                     hang_cos=cut(self.hang_cos))
 
 
 class CameraRig:
@@ -341,6 +373,8 @@ class CameraRig:
         self._face_plate = np.full((rows, cols, 4), -1, dtype=np.int32)
         self._face_offset = np.zeros((rows, cols, 4), dtype=np.int32)
         for i, plate in enumerate(self.plates):
+            if plate.hanging:
+                continue
             run = math.ceil(plate.u0 + plate.width_m / self.cell_m - 1e-9)
             for k in range(max(1, run)):
                 (r, c), d = plate.face
@@ -349,6 +383,37 @@ class CameraRig:
                 if 0 <= r < rows and 0 <= c < cols:
                     self._face_plate[r, c, d] = i
                     self._face_offset[r, c, d] = k
+        # Plates hanging in the open are on faces of free cells: their own table, each
+        # face's plate, the face's place in its run, and whether it is the blank back
+        # (backs first, so a double-sided plate's other side, a plate of its own, wins).
+        self._hang_plate = np.full((rows, cols, 4), -1, dtype=np.int32)
+        self._hang_offset = np.zeros((rows, cols, 4), dtype=np.int32)
+        self._hang_back = np.zeros((rows, cols, 4), dtype=bool)
+        hanging = [(i, p) for i, p in enumerate(self.plates) if p.hanging]
+        for back in (True, False):
+            for i, plate in hanging:
+                run = max(1, math.ceil(plate.u0 + plate.width_m / self.cell_m - 1e-9))
+                (r0, c0), d = plate.face
+                for k in range(run):
+                    r = r0 + k * int(DELTAS[plate.along, 0])
+                    c = c0 + k * int(DELTAS[plate.along, 1])
+                    face, offset = d, k
+                    if back:  # the same line seen from the cell in front of it
+                        r, c = r + int(DELTAS[d, 0]), c + int(DELTAS[d, 1])
+                        face, offset = int(Action(d) ^ 1), run - 1 - k
+                    if 0 <= r < rows and 0 <= c < cols:
+                        self._hang_plate[r, c, face] = i
+                        self._hang_offset[r, c, face] = offset
+                        self._hang_back[r, c, face] = back
+        # Per plate (by index), for the rays: its run of faces, left edge and width
+        # (cells), top and height (metres).
+        self._run = np.array([max(1, math.ceil(p.u0 + p.width_m / self.cell_m - 1e-9))
+                              for p in self.plates] or [1], dtype=np.float64)
+        self._u0 = np.array([p.u0 for p in self.plates] or [0.0])
+        self._wide = np.array([p.width_m / self.cell_m for p in self.plates] or [1.0])
+        self._top = np.array([p.z_m + p.height_m / 2 for p in self.plates] or [0.0])
+        self._tall = np.array([p.height_m for p in self.plates] or [0.0])
+        self._any_hanging = bool(hanging)
         self._textures = [_mips(plate_texture(p.lines, p.kind, p.style)) for p in self.plates]
 
     # -- frames --------------------------------------------------------------------------
@@ -445,7 +510,55 @@ class CameraRig:
                     height_px=float(f * plate.height_m / d),
                     distance_m=float((depth * np.sqrt(1 + s * s)).min()),
                     angle_deg=math.degrees(math.acos(min(1.0, float(hits.cos[on].max()))))))
+        if hits.hang is not None:
+            views.extend(self._hanging_views(frame, hits, scale))
+            views.sort(key=lambda v: v.plate)
         return tuple(views)
+
+    def _hanging_views(self, frame: CameraFrame, hits: _Hits, scale: float
+                       ) -> list[PlateView]:
+        """The views of the plates hanging in the open that ``hits`` show: a plate shows
+        where some of its rows are in the picture, its face (not its blank back) is
+        towards the camera, and not all of those rows are behind a nearer plate in the
+        open (a sign's blank back hides what is behind it)."""
+        assert hits.hang is not None and hits.hang_depth is not None
+        assert hits.hang_back is not None and hits.hang_cos is not None
+        f = frame.focal
+        half = frame.width * scale / 2
+        hang, dist = hits.hang, hits.hang_depth
+        there = (hang >= 0) & (dist < hits.depth[None, :])
+        safe = np.where(there, dist, 1.0)
+        which = np.maximum(hang, 0)
+        top = np.where(there, self.height / 2 - f * (self._top[which] - CAMERA_Z_M) / safe,
+                       np.inf)
+        bottom = np.where(there, self.height / 2 - f * (
+            self._top[which] - self._tall[which] - CAMERA_Z_M) / safe, -np.inf)
+        shown = there & ~hits.hang_back & (bottom > 0) & (top < self.height)
+        for k in range(1, hang.shape[0]):
+            hidden = np.zeros(hang.shape[1], dtype=bool)
+            for j in range(k):
+                hidden |= there[j] & (top[j] <= np.maximum(top[k], 0)) \
+                    & (bottom[j] >= np.minimum(bottom[k], self.height))
+            shown[k] &= ~hidden
+        views = []
+        for i in np.unique(hang[shown]):
+            plate = self.plates[int(i)]
+            layer, on = np.nonzero(shown & (hang == i))
+            depth = dist[layer, on]
+            d = float(depth.min())
+            top_i = self.height / 2 - f * (plate.z_m + plate.height_m / 2 - CAMERA_Z_M) / d
+            bottom_i = self.height / 2 - f * (plate.z_m - plate.height_m / 2 - CAMERA_Z_M) / d
+            s = (on + 0.5 - half) / (f * scale)  # the columns' rays, off the axis
+            views.append(PlateView(
+                plate=int(i),
+                box=(math.floor(on.min() / scale), max(0, math.floor(top_i)),
+                     min(self.width, math.ceil((on.max() + 1) / scale)),
+                     min(self.height, math.ceil(bottom_i))),
+                height_px=float(f * plate.height_m / d),
+                distance_m=float((depth * np.sqrt(1 + s * s)).min()),
+                angle_deg=math.degrees(math.acos(min(1.0, float(
+                    hits.hang_cos[layer, on].max()))))))
+        return views
 
     # -- ray casting ---------------------------------------------------------------------
     def _cast(self, frame: CameraFrame, scale: float, c0: int, c1: int) -> _Hits:
@@ -473,6 +586,12 @@ class CameraRig:
         active = np.ones(n, dtype=bool)
         norm = np.hypot(dx, dy)
         limit = self.range_cells
+        hanging = self._any_hanging
+        hang = np.full((HANG_LAYERS, n), -1, dtype=np.int64)
+        hang_t = np.full((HANG_LAYERS, n), np.inf)
+        hang_u = np.zeros((HANG_LAYERS, n))
+        hang_back = np.zeros((HANG_LAYERS, n), dtype=bool)
+        hang_x = np.zeros((HANG_LAYERS, n), dtype=bool)
         for _ in range(int(2 * limit + 4)):
             if not active.any():
                 break
@@ -489,6 +608,11 @@ class CameraRig:
             hit = active & blocked
             t = np.where(hit, tt, t)
             xside = np.where(hit, step_x, xside)
+            if hanging:  # crossing into a free cell through a face a plate hangs on
+                into = np.flatnonzero(active & ~blocked & (hang[-1] < 0))
+                if len(into):
+                    self._hang_hits(into, mx, my, step_x, sx, sy, tt, px, py, dx, dy,
+                                    hang, hang_t, hang_u, hang_back, hang_x)
             active &= ~blocked
         found = np.isfinite(t)
         hx, hy = px + np.where(found, t, 0) * dx, py + np.where(found, t, 0) * dy
@@ -500,9 +624,55 @@ class CameraRig:
                       [fracy, 1 - fracy, 1 - fracx], fracx)
         inside = (mx >= 0) & (mx < cols) & (my >= 0) & (my < rows) & found
         cos = np.where(xside, np.abs(dx), np.abs(dy)) / norm
+        if not hanging:
+            return _Hits(depth=np.where(found, t * self.cell_m, np.inf),
+                         row=np.where(inside, my, 0), col=np.where(inside, mx, 0),
+                         face=np.where(inside, face, -1), u=u, cos=cos)
         return _Hits(depth=np.where(found, t * self.cell_m, np.inf),
                      row=np.where(inside, my, 0), col=np.where(inside, mx, 0),
-                     face=np.where(inside, face, -1), u=u, cos=cos)
+                     face=np.where(inside, face, -1), u=u, cos=cos, hang=hang,
+                     hang_u=hang_u, hang_back=hang_back,
+                     hang_depth=np.where(hang >= 0, hang_t * self.cell_m, np.inf),
+                     hang_cos=np.where(hang_x, np.abs(dx)[None, :], np.abs(dy)[None, :])
+                     / norm[None, :])
+
+    def _hang_hits(self, into: NDArray[np.int64], mx: NDArray[np.int64], my: NDArray[np.int64],
+                   step_x: NDArray[np.bool_], sx: NDArray[np.int64], sy: NDArray[np.int64],
+                   tt: NDArray[np.float64], px: float, py: float, dx: NDArray[np.float64],
+                   dy: NDArray[np.float64], hang: NDArray[np.int64],
+                   hang_t: NDArray[np.float64], hang_u: NDArray[np.float64],
+                   hang_back: NDArray[np.bool_], hang_x: NDArray[np.bool_]) -> None:
+        """Record, for the rays ``into`` that have just crossed into cell (``my``, ``mx``)
+        at ``tt``, a plate hanging on the face they crossed, where they meet it."""
+        rows, cols = self._occupied.shape
+        r, c = my[into], mx[into]
+        ok = (r >= 0) & (r < rows) & (c >= 0) & (c < cols)
+        into, r, c = into[ok], r[ok], c[ok]
+        xs = step_x[into]
+        face = np.where(xs, np.where(sx[into] > 0, int(Action.LEFT), int(Action.RIGHT)),
+                        np.where(sy[into] > 0, int(Action.UP), int(Action.DOWN)))
+        idx = self._hang_plate[r, c, face]
+        sel = idx >= 0
+        if not sel.any():
+            return
+        into, r, c, face, idx, xs = into[sel], r[sel], c[sel], face[sel], idx[sel], xs[sel]
+        t = tt[into]
+        hx, hy = px + t * dx[into], py + t * dy[into]
+        fx, fy = hx - np.floor(hx), hy - np.floor(hy)
+        u = np.select([face == Action.LEFT, face == Action.RIGHT, face == Action.UP],
+                      [fy, 1 - fy, 1 - fx], fx)
+        back = self._hang_back[r, c, face]
+        s = self._hang_offset[r, c, face] + u
+        s = np.where(back, self._run[idx] - s, s)  # the back's place, on the front's axis
+        pu = (s - self._u0[idx]) / self._wide[idx]
+        on = (pu >= 0) & (pu < 1)
+        into = into[on]
+        layer = np.argmax(hang[:, into] < 0, axis=0)  # the first free layer
+        hang[layer, into] = idx[on]
+        hang_t[layer, into] = t[on]
+        hang_u[layer, into] = pu[on]
+        hang_back[layer, into] = back[on]
+        hang_x[layer, into] = xs[on]
 
     def _plate_u(self, hits: _Hits, cols: NDArray[np.int64], plate: Plate,
                  offset: NDArray[np.int32]) -> NDArray[np.float64]:
@@ -563,6 +733,8 @@ class CameraRig:
         img = palette[idx]
         z = CAMERA_Z_M + (h / 2 - rr) * dd[None, :] / f
         self._draw_plates(img, hits, z, light, f, scale, frame)
+        if hits.hang is not None:
+            self._draw_hanging(img, hits, rows, h, f, scale)
         rng = np.random.default_rng([frame_seed(frame), x0, y0, x1, y1, int(scale * 1000)])
         grey = img[:, :, 1]
         sigma = NOISE_FLOOR + NOISE_DARK * (1.0 - np.clip(grey * (1 / 200.0), 0, 1))
@@ -595,6 +767,64 @@ class CameraRig:
             shade = light[cols][kk][:, None]
             g = glare[kk][:, None]
             img[jj, cols[kk]] = rgb * shade * (1 - g) + 250.0 * g
+
+
+    def _draw_hanging(self, img: NDArray[np.float32], hits: _Hits, rows: NDArray[np.float64],
+                      h: float, f: float, scale: float) -> None:
+        """Draw the plates hanging in the open in front of what each column shows, the
+        farthest first, so that a nearer one covers it where they overlap."""
+        assert hits.hang is not None and hits.hang_depth is not None
+        assert hits.hang_u is not None and hits.hang_back is not None
+        assert hits.hang_cos is not None
+        for layer in range(hits.hang.shape[0] - 1, -1, -1):
+            hang = hits.hang[layer]
+            for i in np.unique(hang[hang >= 0]):
+                plate = self.plates[int(i)]
+                cols = np.flatnonzero((hang == i) & (hits.hang_depth[layer] < hits.depth))
+                if not len(cols):
+                    continue
+                d = hits.hang_depth[layer, cols]
+                zc = CAMERA_Z_M + (h / 2 - rows[:, None]) * d[None, :] / f
+                pv = (plate.z_m + plate.height_m / 2 - zc) / plate.height_m
+                on = (pv >= 0) & (pv < 1)
+                if not on.any():
+                    continue
+                cos = np.maximum(hits.hang_cos[layer, cols], 0.05)
+                light = (1.0 / (1.0 + (d / 12.0) ** 2)) * (0.72 + 0.28 * cos)
+                jj, kk = np.nonzero(on)
+                back = hits.hang_back[layer, cols]
+                rgb = np.empty((len(jj), 3), dtype=np.float32)
+                front = ~back[kk]
+                if front.any():
+                    rgb[front] = _sample_plate(self._textures[int(i)], hits.hang_u[layer, cols],
+                                               pv, on & ~back[None, :], d, cos, f, scale)
+                rgb[~front] = np.asarray(plate.style.plate, dtype=np.float32)
+                img[jj, cols[kk]] = rgb * light[kk][:, None]
+
+    def pixel_depth(self, frame: CameraFrame, hits: _Hits) -> NDArray[np.float32] | None:
+        """The depth of each preview pixel of ``frame`` (whose columns see ``hits``):
+        the column's, but a hanging plate's where one shows in front of it; ``None``
+        where none does (every pixel's depth is its column's)."""
+        assert hits.hang is not None and hits.hang_depth is not None
+        scale, _, rows = self._preview_shape()
+        f, h = frame.focal * scale, frame.height * scale
+        out = np.repeat(hits.depth[None, :], rows, axis=0)
+        centre = np.arange(rows, dtype=np.float64)[:, None] + 0.5
+        changed = False
+        for layer in range(hits.hang.shape[0] - 1, -1, -1):
+            hang, d = hits.hang[layer], hits.hang_depth[layer]
+            ok = np.flatnonzero((hang >= 0) & (d < hits.depth))
+            if not len(ok):
+                continue
+            top, tall = self._top[hang[ok]], self._tall[hang[ok]]
+            z = CAMERA_Z_M + (h / 2 - centre) * d[ok][None, :] / f
+            on = (z <= top[None, :]) & (z > (top - tall)[None, :])
+            jj, kk = np.nonzero(on)
+            out[jj, ok[kk]] = d[ok][kk]
+            changed = changed or len(jj) > 0
+        if not changed:
+            return None
+        return out.astype(np.float32)
 
 
 #: Rigs built this process, newest last: (the map, its settings, the rig).
@@ -644,6 +874,8 @@ def _noise_tile(rng: np.random.Generator, ny: int, nx: int) -> NDArray[np.float3
     return tile[oy:oy + ny, ox:ox + nx]
 
 
+#: At most this many plates hanging in the open are drawn one behind another in a column.
+HANG_LAYERS = 4
 #: At most this many samples across a pixel's footprint on a plate.
 MAX_TAPS = 8
 

@@ -8,15 +8,21 @@ the way the camera (:mod:`signnav.world.camera`) draws it:
   1.5 m, but on whichever of them is read from farthest in front: a door a corridor runs
   into has its plate on the leaf, square to the corridor, not on the wall beside it,
   which looks along a side corridor and is seen only edge-on;
-* a **sign** on a free cell goes on a wall face that looks into that cell, or, failing
-  that, on the nearest wall straight ahead in one of the four directions: of those, the
+* a **sign** on a free cell goes on a wall face that looks into that cell or into a free
+  cell beside it (the wall beside a corridor's mouth, facing the plaza it opens onto),
+  or on the nearest wall straight ahead in one of the four directions: of those, the
   face read from farthest in front (a corridor's end wall, not its side wall), then the
   nearer, then the wall ahead of its reader (``facing``, where the map has it). It spans
   only faces of that wall read from as far (never a side wall round the corner, where
   the camera would see it buried), and it is set to fit them: its clauses wrapped onto
   shorter lines, and set smaller only where no wrapping fits (:func:`sign_layout`).
   Signs are hung before door plates: they need the walls read from afar, and a door
-  plate has its leaf to fall back on.
+  plate has its leaf to fall back on;
+* where no wall is read from :data:`READ_M` in front, a plate **hangs in the open**,
+  above head room (:data:`HEAD_ROOM_M`): a door in the side wall of a narrow corridor
+  also gets a double-sided flag plate projecting from the wall at its jamb, square to
+  the corridor, and a sign with no such wall near its cell hangs from the ceiling on
+  its cell's edge, square to the longest free line through the cell (``hanging``).
 
 A building has a style (:class:`PlateStyle`): one font of :data:`FONT_FILES`, plate and
 text colours, plate sizes, the room plate's wording, door-leaf or beside-the-door
@@ -43,7 +49,7 @@ from typing import Literal
 import numpy as np
 from numpy.typing import NDArray
 
-from signnav.world.cells import DELTAS, Action, Cell, CellKind, opposite
+from signnav.world.cells import ACTIONS, DELTAS, Action, Cell, CellKind, opposite
 from signnav.world.grid import GridMap
 
 __all__ = [
@@ -79,6 +85,8 @@ SIGN_LINE_CHARS = 26
 #: A sign is set narrower (its lines wrapped shorter, down to this many characters)
 #: and, if it must, smaller, so that it fits the wall it hangs on.
 SIGN_MIN_LINE_CHARS = 8
+#: ... or wrapped longer (up to this many characters) where it is too tall.
+SIGN_MAX_LINE_CHARS = 60
 #: A sign is at most this tall (metres), and its top at most this high: a sign maker
 #: hangs it where a standing reader (and a robot's camera) sees it whole from a few
 #: metres.
@@ -89,6 +97,16 @@ SIGN_TOP_M = 2.05
 #: Faces with fewer (a side wall of a corridor one cell wide) are read only at a
 #: grazing angle, if at all.
 READ_M = 1.5
+#: A plate that hangs in the open, where no wall near its door or its cell is read from
+#: :data:`READ_M` in front (a corridor one cell wide, a plaza's middle), keeps its
+#: lower edge this high: head room, as building codes ask of anything that projects
+#: into a corridor (2.03 m). A door's plate then also projects from the wall beside the
+#: door, printed on both sides, standing out :data:`PROJECTING_M` (a flag sign), read from
+#: down the corridor; a sign hangs from the ceiling, at most :data:`HANGING_MAX_HEIGHT_M`
+#: tall, square to the longest free line through its cell.
+HEAD_ROOM_M = 2.05
+PROJECTING_M = 0.3
+HANGING_MAX_HEIGHT_M = 0.45
 
 #: The font files of the built-in building styles (matplotlib's own copies).
 FONT_FILES: dict[str, str] = {
@@ -189,6 +207,10 @@ class Plate:
         u0: Left edge, in cells from the left edge of ``face`` (0-1).
         width_m / height_m: Its size; ``z_m`` the height of its centre.
         style: The building's style.
+        hanging: Whether it hangs in the open (a door's flag plate, a sign hung from
+            the ceiling) rather than on a wall: ``face`` is then a face of a free cell,
+            the grid line between it and the free cell it looks into, and its back is
+            blank (a double-sided plate is two plates, one each way).
     """
 
     label_cell: Cell
@@ -202,6 +224,7 @@ class Plate:
     height_m: float
     z_m: float
     style: PlateStyle
+    hanging: bool = False
 
 
 def face_along(direction: int) -> int:
@@ -369,12 +392,16 @@ def _readable_run(grid_map: GridMap, face: Face, cells: int, used: set[Face]) ->
     return [(c, direction) for c in run]
 
 
-def _sign_faces(grid_map: GridMap, cell: Cell, facing: int | None) -> list[Face]:
-    """The wall faces a sign on the free ``cell`` may hang on, best first: a face that
-    looks into the cell (or, failing that, the nearest wall straight ahead within three
-    cells), the faces read from farthest in front first (:func:`_sight`: a
-    corridor's end wall, not its side wall), then the nearer, then the wall ahead of the
-    sign's reader (``facing``), else the wall a longest free line looks at."""
+def _sign_faces(grid_map: GridMap, cell: Cell, facing: int | None
+                ) -> list[tuple[Face, int]]:
+    """The wall faces a sign on the free ``cell`` may hang on, with how many cells off
+    the cell a reader placing it in front of its face puts it: a face that looks into
+    the cell (0), one that looks into a free cell beside it from a wall diagonal to it
+    (1: the wall beside a corridor's mouth, facing the plaza it opens onto), and the
+    nearest wall straight ahead within three cells (1-2). Best first: read from farthest
+    in front (:func:`_sight`: a corridor's end wall, not its side wall), then the nearer,
+    then the wall ahead of the sign's reader (``facing``), else the wall a longest free
+    line looks at."""
     order: list[int]
     if facing is not None:
         order = [facing] + [d for d in range(4) if d != facing]
@@ -386,6 +413,9 @@ def _sign_faces(grid_map: GridMap, cell: Cell, facing: int | None) -> list[Face]
                 c, n = _step(c, back), n + 1
             return n
         order = sorted(range(4), key=lambda d: (-line(d), d))
+
+    def wall_face(wall: Cell, looks: int) -> bool:
+        return _exposed(grid_map, wall, looks) and grid_map.kinds[wall] == CellKind.WALL
     found: list[tuple[float, int, int, Face]] = []
     for reach in range(1, 4):
         for rank, d in enumerate(order):
@@ -393,26 +423,31 @@ def _sign_faces(grid_map: GridMap, cell: Cell, facing: int | None) -> list[Face]
             if not all(grid_map.is_free(_step(cell, d, i)) for i in range(reach)):
                 continue
             looks = int(opposite(d))  # the face looks back at the reader
-            if _exposed(grid_map, wall, looks) and grid_map.kinds[wall] == CellKind.WALL:
-                face = (wall, looks)
-                found.append((-_sight(grid_map, face), reach, rank, face))
-    return [f for *_, f in sorted(found)]
+            if wall_face(wall, looks):
+                found.append((-_sight(grid_map, (wall, looks)), reach - 1, rank, (wall, looks)))
+            if reach == 1 and grid_map.in_bounds(wall) and _free(grid_map, wall):
+                for e in range(4):  # the walls beside the free cell next to ``cell``
+                    if e in (d, int(opposite(d))):
+                        continue
+                    side = _step(wall, e)
+                    if wall_face(side, int(opposite(e))):
+                        face = (side, int(opposite(e)))
+                        found.append((-_sight(grid_map, face), 1, rank, face))
+    best: dict[Face, tuple[float, int, int]] = {}
+    for sight, off, rank, face in found:
+        best[face] = min(best.get(face, (sight, off, rank)), (sight, off, rank))
+    ranked = sorted(best.items(), key=lambda kv: (kv[1][0], kv[1][1], kv[1][2]))
+    return [(face, off) for face, (_, off, _) in ranked]
 
 
-def sign_layout(text: str, style: PlateStyle, width_m: float
-                ) -> tuple[tuple[str, ...], float, float]:
-    """How a sign maker sets ``text`` on a wall ``width_m`` wide: (lines, width, height
-    in metres). Its clauses are wrapped at :data:`SIGN_LINE_CHARS`, or shorter lines
-    where that is too wide (down to :data:`SIGN_MIN_LINE_CHARS`), and set smaller only
-    where no wrapping fits the width and :data:`SIGN_MAX_HEIGHT_M`: the layout whose
-    letters come out largest."""
+def _fit(layouts: list[tuple[str, ...]], kind: str, style: PlateStyle, width_m: float,
+         height_m: float) -> tuple[tuple[str, ...], float, float]:
+    """Of ``layouts`` (lines), the one whose letters come out largest set within
+    ``width_m`` x ``height_m`` (the first of equals): (lines, width, height)."""
     best: tuple[float, tuple[str, ...], float, float] | None = None
-    for chars in range(SIGN_LINE_CHARS, SIGN_MIN_LINE_CHARS - 1, -1):
-        lines = plate_lines(text, "sign", style, chars)
-        if best is not None and lines == best[1]:
-            continue
-        w, h = _plate_size(lines, "sign", style)
-        scale = min(1.0, width_m / w, SIGN_MAX_HEIGHT_M / h)
+    for lines in layouts:
+        w, h = _plate_size(lines, kind, style)
+        scale = min(1.0, width_m / w, height_m / h)
         if best is None or scale > best[0] + 1e-9:
             best = (scale, lines, w * scale, h * scale)
         if scale >= 1.0:
@@ -421,21 +456,77 @@ def sign_layout(text: str, style: PlateStyle, width_m: float
     return best[1], best[2], best[3]
 
 
+def sign_layout(text: str, style: PlateStyle, width_m: float,
+                height_m: float = SIGN_MAX_HEIGHT_M) -> tuple[tuple[str, ...], float, float]:
+    """How a sign maker sets ``text`` within ``width_m`` x ``height_m``: (lines, width,
+    height in metres). Its clauses are wrapped at :data:`SIGN_LINE_CHARS`, or at shorter
+    lines where that is too wide (down to :data:`SIGN_MIN_LINE_CHARS`), or longer where
+    it is too tall (up to :data:`SIGN_MAX_LINE_CHARS`), and set smaller only where no
+    wrapping fits: the layout whose letters come out largest."""
+    layouts: list[tuple[str, ...]] = []
+    for chars in [SIGN_LINE_CHARS, *range(SIGN_LINE_CHARS + 1, SIGN_MAX_LINE_CHARS + 1),
+                  *range(SIGN_LINE_CHARS - 1, SIGN_MIN_LINE_CHARS - 1, -1)]:
+        lines = plate_lines(text, "sign", style, chars)
+        if not layouts or lines != layouts[-1]:
+            layouts.append(lines)
+    return _fit(layouts, "sign", style, width_m, height_m)
+
+
+def _open_run(grid_map: GridMap, face: Face, cells: int) -> list[Face]:
+    """Up to ``cells`` faces of free cells along one grid line round ``face`` (a face
+    of a free cell, looking into a free cell), each with free cells on both sides of the
+    line: where a sign can hang from the ceiling. Left to right."""
+    cell, direction = face
+    along = face_along(direction)
+
+    def ok(c: Cell) -> bool:
+        front = _step(c, direction)
+        return grid_map.in_bounds(c) and grid_map.in_bounds(front) and _free(grid_map, c) \
+            and _free(grid_map, front)
+    run = [cell]
+    right, left, grow_right = True, True, True
+    while len(run) < cells and (right or left):
+        if grow_right and right:
+            nxt = _step(run[-1], along)
+            right = ok(nxt)
+            if right:
+                run.append(nxt)
+        elif left:
+            nxt = _step(run[0], int(opposite(along)))
+            left = ok(nxt)
+            if left:
+                run.insert(0, nxt)
+        grow_right = not grow_right
+    return [(c, direction) for c in run]
+
+
+def _line(grid_map: GridMap, cell: Cell, direction: int, limit: int = 64) -> int:
+    """Free cells in a straight line from ``cell`` towards ``direction`` (it excluded)."""
+    n, c = 0, cell
+    while n < limit and grid_map.in_bounds(_step(c, direction)) \
+            and _free(grid_map, _step(c, direction)):
+        c, n = _step(c, direction), n + 1
+    return n
+
+
 def mount_plates(grid_map: GridMap, facing: Mapping[Cell, int] | None = None
                  ) -> tuple[Plate, ...]:
     """Every plate of ``grid_map``: where each label hangs (see the module docstring).
 
-    ``facing`` gives, for sign cells that have one, the direction their reader faces.
-    Signs are hung first (they need the walls read from afar, a corridor's end wall;
-    a door's plate has the door leaf to fall back on). A label that has nowhere to hang
-    (a room id on a free cell, a sign with no wall within three cells) gets no plate:
-    the camera cannot see it.
+    ``facing`` gives, for sign cells that have one, the direction their reader faces
+    (default: the labels' own ``facing``, where the map has it). Signs are hung first
+    (they need the walls read from afar, a corridor's end wall; a door's plate has the
+    door leaf to fall back on). A label that has nowhere to hang
+    (a room id on a free cell, a sign with no wall within three cells and no free line
+    to hang across) gets no plate: the camera cannot see it.
     """
     style = building_style(grid_map.name)
     cell_m = cell_metres(grid_map)
     used: set[Face] = set()
     plates: list[Plate] = []
-    facing = facing or {}
+    if facing is None:
+        facing = {cell: int(ACTIONS[label.facing]) for cell, label in grid_map.labels.items()
+                  if label.facing is not None}
     doors = _door_counts(grid_map)
     for cell, label in grid_map.labels.items():
         if label.sign:
@@ -445,25 +536,27 @@ def mount_plates(grid_map: GridMap, facing: Mapping[Cell, int] | None = None
                 plates.append(plate)
     for cell, label in grid_map.labels.items():
         if label.room:
-            plate = _room_plate(grid_map, cell, label.room, style, cell_m, used, doors)
-            if plate is not None:
-                plates.append(plate)
+            plates.extend(_room_plates(grid_map, cell, label.room, style, cell_m, used,
+                                       doors))
     return tuple(plates)
 
 
-def _room_plate(grid_map: GridMap, cell: Cell, room: str, style: PlateStyle, cell_m: float,
-                used: set[Face], doors: tuple[NDArray[np.int32], NDArray[np.int64]]
-                ) -> Plate | None:
+def _room_plates(grid_map: GridMap, cell: Cell, room: str, style: PlateStyle, cell_m: float,
+                 used: set[Face], doors: tuple[NDArray[np.int32], NDArray[np.int64]]
+                 ) -> list[Plate]:
     """A door's plate on the door's corridor side: on the wall beside the latch (the
     reader's right of the door), else beside the other jamb, or on the leaf, in the
     building style's order, but on whichever of them is read from farthest in front
     (:func:`_sight`): a door at a corridor's end, whose walls beside look along a side
-    corridor, has its plate on the leaf, seen square from down the corridor."""
+    corridor, has its plate on the leaf, seen square from down the corridor. Where none
+    is read from :data:`READ_M` in front (a door in the side wall of a corridor narrower
+    than that), a flag plate projects from the wall beside the door as well
+    (:func:`_flag_plates`)."""
     if grid_map.kinds[cell] == CellKind.FREE:
-        return None
+        return []
     sides = [d for d in range(4) if _exposed(grid_map, cell, d)]
     if not sides:
-        return None
+        return []
     regions, counts = doors
     score = {d: int(counts[regions[_step(cell, d)]]) for d in sides}
     direction = max(sides, key=lambda d: (score[d], -d))
@@ -480,38 +573,90 @@ def _room_plate(grid_map: GridMap, cell: Cell, room: str, style: PlateStyle, cel
         options = walls + options if style.mount == "beside" else options + walls
     options = [o for o in options if o[0] not in used]
     if not options:
-        return None
+        return []
     face, u0 = max(options, key=lambda o: _sight(grid_map, o[0]))  # the first of the best
     used.add(face)
-    return Plate(label_cell=cell, kind="room", text=room, lines=lines, face=face,
+    out = [Plate(label_cell=cell, kind="room", text=room, lines=lines, face=face,
                  along=along, u0=u0, width_m=width_m, height_m=height_m,
-                 z_m=ROOM_PLATE_Z_M, style=style)
+                 z_m=ROOM_PLATE_Z_M, style=style)]
+    if grid_map.kinds[cell] == CellKind.DOOR and _sight(grid_map, face) < READ_M:
+        out.extend(_flag_plates(grid_map, cell, direction, room, style, cell_m, used))
+    return out
+
+
+def _flag_plates(grid_map: GridMap, door: Cell, direction: int, room: str,
+                 style: PlateStyle, cell_m: float, used: set[Face]) -> list[Plate]:
+    """A flag plate for ``door``: it projects :data:`PROJECTING_M` from the wall at the
+    door's jamb (the latch side first) into the corridor, square to the corridor and
+    above head room (:data:`HEAD_ROOM_M`), printed on both sides, so that it is read
+    from down the corridor either way. Its text is set in one line or its words one a
+    line, whichever is larger. Two plates (one each way), or none where the corridor
+    does not go on past the jamb."""
+    words = plate_lines(room, "room", style)
+    split = tuple(w for line in words for w in line.split())
+    layouts = [words] if split == words else [words, split]
+    lines, w, h = _fit(layouts, "room", style, PROJECTING_M, SIGN_MAX_HEIGHT_M / 2)
+    gap = 0.02 / cell_m  # the bracket: it stands off the wall
+    span = w / cell_m
+    n = max(1, math.ceil(gap + span - 1e-9))
+    front = _step(door, direction)
+    toward_wall = int(opposite(direction))
+    for side in (face_along(direction), int(opposite(face_along(direction)))):
+        near = [_step(front, direction, k) for k in range(n)]  # from the wall out
+        far = [_step(c, side) for c in near]
+        if not all(grid_map.in_bounds(c) and _free(grid_map, c) for c in near + far):
+            continue
+        faces = [((c, int(opposite(side))), c) for c in far] + [((c, side), c) for c in near]
+        if any(f in used for f, _ in faces):
+            continue
+        out = []
+        for cells, looks in ((far, int(opposite(side))), (near, side)):
+            along = face_along(looks)
+            if along == toward_wall:  # left to right runs in to the wall
+                first, u0 = cells[-1], n - gap - span
+            else:
+                first, u0 = cells[0], gap
+            used.update((c, looks) for c in cells)
+            out.append(Plate(label_cell=door, kind="room", text=room, lines=lines,
+                             face=(first, looks), along=along, u0=u0, width_m=w,
+                             height_m=h, z_m=HEAD_ROOM_M + h / 2, style=style,
+                             hanging=True))
+        return out
+    return []
 
 
 def _sign_plate(grid_map: GridMap, cell: Cell, sign: str, style: PlateStyle, cell_m: float,
                 used: set[Face], facing: int | None) -> Plate | None:
     """A sign on the face of :func:`_sign_faces` read from farthest in front, spanning
     the cells of that wall read from as far (:func:`_readable_run`), set to fit them
-    (:func:`sign_layout`); among faces read as well, the one where its letters come out
-    largest. Never wider than the faces it hangs on."""
+    (:func:`sign_layout`); among faces read as well, the one that puts it nearest its
+    cell, then the one where its letters come out largest. Never wider than the faces it
+    hangs on. Where no such wall is read from
+    :data:`READ_M` in front, the sign hangs from the ceiling at its cell instead
+    (:func:`_hanging_sign`), if it can."""
     width_m, _ = _plate_size(plate_lines(sign, "sign", style), "sign", style)
     span = max(1, math.ceil(width_m / cell_m + 0.2))
+    faces: list[tuple[Face, int]]
     if grid_map.kinds[cell] != CellKind.FREE:  # a sign on a wall cell: on its free side
-        faces = [(cell, d) for d in range(4) if _exposed(grid_map, cell, d)]
+        faces = [((cell, d), 0) for d in range(4) if _exposed(grid_map, cell, d)]
     else:
         faces = _sign_faces(grid_map, cell, facing)
-    best: tuple[tuple[float, float, int], list[Face], tuple[str, ...], float, float] | None \
-        = None
-    for rank, face in enumerate(faces):
+    best: tuple[tuple[float, int, float, int], list[Face], tuple[str, ...], float, float] \
+        | None = None
+    for rank, (face, off) in enumerate(faces):
         if face in used:
             continue
         run = _readable_run(grid_map, face, span, used) \
             if grid_map.kinds[face[0]] == CellKind.WALL else [face]
         lines, w, h = sign_layout(sign, style, (len(run) - 0.1) * cell_m)
         letters = round(h / _plate_size(lines, "sign", style)[1], 2)
-        key = (_sight(grid_map, face), letters, -rank)
+        key = (_sight(grid_map, face), -off, letters, -rank)
         if best is None or key > best[0]:
             best = (key, run, lines, w, h)
+    if (best is None or best[0][0] < READ_M) and grid_map.kinds[cell] == CellKind.FREE:
+        hanging = _hanging_sign(grid_map, cell, sign, style, cell_m, used, facing, span)
+        if hanging is not None:
+            return hanging
     if best is None:
         return None
     _, run, lines, w, h = best
@@ -520,3 +665,35 @@ def _sign_plate(grid_map: GridMap, cell: Cell, sign: str, style: PlateStyle, cel
     return Plate(label_cell=cell, kind="sign", text=sign, lines=lines, face=run[0],
                  along=face_along(run[0][1]), u0=(len(run) - width_cells) / 2,
                  width_m=w, height_m=h, z_m=min(SIGN_Z_M, SIGN_TOP_M - h / 2), style=style)
+
+
+def _hanging_sign(grid_map: GridMap, cell: Cell, sign: str, style: PlateStyle,
+                  cell_m: float, used: set[Face], facing: int | None, span: int
+                  ) -> Plate | None:
+    """A sign hung from the ceiling at the free ``cell``, on the cell's edge away from
+    its readers, square to the longest free line through the cell that they come
+    along (the one ahead of its reader, ``facing``, among equals), above head room,
+    across the free cells of that edge, set to fit them. Single-sided."""
+    limit = max(1, math.ceil(2 * READ_M / cell_m))
+    best: tuple[tuple[int, int], Face] | None = None
+    for d in range(4):  # the readers stand towards d and look back at it
+        behind = _step(cell, int(opposite(d)))
+        if not (grid_map.in_bounds(behind) and _free(grid_map, behind)):
+            continue
+        face = (behind, d)
+        if face in used:
+            continue
+        key = (_line(grid_map, cell, d, limit), int(facing is not None
+                                                     and d == int(opposite(facing))))
+        if best is None or key > best[0]:
+            best = (key, face)
+    if best is None:
+        return None
+    run = [f for f in _open_run(grid_map, best[1], span) if f not in used]
+    if best[1] not in run:
+        return None
+    lines, w, h = sign_layout(sign, style, (len(run) - 0.1) * cell_m, HANGING_MAX_HEIGHT_M)
+    used.update(run)
+    return Plate(label_cell=cell, kind="sign", text=sign, lines=lines, face=run[0],
+                 along=face_along(run[0][1]), u0=(len(run) - w / cell_m) / 2,
+                 width_m=w, height_m=h, z_m=HEAD_ROOM_M + h / 2, style=style, hanging=True)
