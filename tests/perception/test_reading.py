@@ -378,3 +378,77 @@ def test_a_crop_read_plainly_as_a_room_is_not_searched_for_arrows(
     sign = PlateReader(_Reads("Rooms 1801-1850 left"))  # type: ignore[arg-type]
     sign.read([rig.frame_at(*_pose(rig, 2.0, 0.0))], m.kinds)
     assert len(searched) == 1  # a sign's crop is
+
+
+# -- plates that meet, stand one behind another or beside a sign ----------------------
+def _frame(env: str, cell: tuple[int, int], yaw: float) -> object:
+    from signnav.buildings.catalog import load_env
+
+    m = load_env(env)
+    rig = CameraRig(m, fov=90, range_cells=16, size=(1280, 720), cameras=1)
+    return m, rig.frame_at(cell[1] + 0.5, cell[0] + 0.5, yaw)
+
+
+def test_two_flags_one_behind_the_other_are_two_candidates_at_their_own_depths() -> None:
+    # small-h-shape's left corridor, looking up from (7, 1): the flags of rooms 3 and 2
+    # project from its left wall at two grid lines; the nearer one's foot is below the
+    # farther one's head in the picture, and the wall joins them with no jump in depth.
+    _, frame = _frame("small-h-shape", (7, 1), -math.pi / 2)
+    flags = [c for c in find_candidates(frame) if c.z_m > 2.0 and not c.cut
+             and c.box[0] > 540 and c.box[2] < 720]
+    depths = sorted(round(c.depth_m, 2) for c in flags)
+    assert 2.25 in depths and 2.75 in depths  # one each, not one of both
+    near = next(c for c in flags if round(c.depth_m, 2) == 2.25)
+    far = next(c for c in flags if round(c.depth_m, 2) == 2.75)
+    assert near.box[1] < far.box[1]
+
+
+def test_plates_on_two_walls_that_meet_at_a_corner_are_two_candidates() -> None:
+    # small-plaza from (7, 1), looking up: room 12's plate on the left wall, seen at
+    # 79 degrees, runs into the corner where the top wall with room 3's door begins (no
+    # jump in depth, a bend); they are two candidates, and room 3's is not cut.
+    _, frame = _frame("small-plaza", (7, 1), -math.pi / 2)
+    found = find_candidates(frame)
+    three = [c for c in found if c.box[0] < 640 < c.box[2] and abs(c.depth_m - 1.75) < 0.05]
+    assert len(three) == 1 and not three[0].cut  # (before: one cut candidate of both)
+
+
+def test_a_door_plate_beside_a_sign_read_with_it_is_a_reading_of_its_own() -> None:
+    from signnav.perception.reader import _plates_beside
+
+    sign = [TextLine((200, 10 + 30 * i, 330, 34 + 30 * i), text, 0.98) for i, text in
+            enumerate(["Rooms 1, 2", "up.", "Rooms 3, 12", "left."])]
+    plate = TextLine((20, 80, 160, 125), "ROOM3", 0.94)
+    rest, beside = _plates_beside([*sign, plate])
+    assert beside == [plate] and rest == sign
+    assert interpret(plate_text(rest)[0])[1] is not None  # the sign, without the plate
+    # A line of the sign's own size, or one above or below it, stays with it.
+    same = TextLine((20, 40, 160, 64), "Room 4", 0.95)
+    assert _plates_beside([*sign, same]) == ([*sign, same], [])
+    under = TextLine((200, 140, 330, 185), "ROOM 3", 0.95)
+    assert _plates_beside([*sign, under]) == ([*sign, under], [])
+
+
+def test_lines_read_as_plates_of_their_own_need_a_whole_room_word() -> None:
+    from signnav.perception.reader import _strict_room
+
+    assert _strict_room("ROOM3") == "3" and _strict_room("Room 607") == "607"
+    assert _strict_room("Roo1") is None and _strict_room("Ro01") is None
+    assert _strict_room("B156") == "B156"
+    assert interpret("Rom218")[0] == "218"  # a whole plate's text is still repaired
+
+
+def test_a_plate_on_a_wall_between_two_doors_goes_to_the_one_without_a_plate_of_its_own(
+        ) -> None:
+    from signnav.perception.reader import Placement, _attach
+
+    kinds = np.full((3, 5), CellKind.WALL, dtype=np.int8)
+    kinds[1, :] = CellKind.FREE
+    kinds[2, 1] = kinds[2, 3] = CellKind.DOOR  # wall (2, 2) between two doors
+    where = Placement(cell=(2, 2), face=int(Action.UP), u=0.55, distance_m=1.5,
+                      angle_deg=10.0)
+    nearer = _attach(where, True, kinds, "11")
+    other = (2, 1) if nearer == (2, 3) else (2, 3)
+    assert _attach(where, True, kinds, "11", {nearer: "12"}) == other
+    assert _attach(where, True, kinds, "11", {nearer: "11"}) == nearer
+    assert _attach(where, True, kinds, "11", {other: "12"}) == nearer

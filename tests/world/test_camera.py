@@ -353,3 +353,23 @@ def test_a_flag_plate_is_read_from_either_end_of_the_corridor_and_placed_at_its_
                  if r.room]
         assert [(r.room, r.cell) for r in rooms] == [("607", (2, 10))], (x, rooms)
         assert m.free[rooms[0].hung_on]  # it hung in the corridor
+
+
+@pytest.mark.parametrize("env", ["small-h-shape", "small-hallways", "small-plaza"])
+def test_a_door_plate_is_not_hung_against_a_sign_where_its_leaf_reads_as_well(env: str
+                                                                                ) -> None:
+    m = load_env(env)
+    plates = mount_plates(m)
+    signs = {p.face for p in plates if p.kind == "sign" and not p.hanging}
+    taken = {p.face for p in plates}
+    for p in plates:
+        if p.kind != "room" or p.hanging or p.face[0] == p.label_cell:
+            continue  # on the leaf
+        (r, c), d = p.face
+        beside = {((r + dr, c + dc), d) for dr, dc in ((0, 1), (0, -1), (1, 0), (-1, 0))}
+        leaf = (p.label_cell, d)
+        if beside & signs:  # against a sign: only where its leaf is taken or reads less far
+            assert leaf in taken or _sight(m, leaf) < _sight(m, p.face), (p.text, p.face)
+    if env == "small-h-shape":  # room 3's wall is beside the start corridor's end sign
+        three = next(p for p in plates if p.text == "3" and not p.hanging)
+        assert three.face == ((3, 0), Action.RIGHT)  # its leaf, not (4, 0) beside the sign

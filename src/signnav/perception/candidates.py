@@ -42,6 +42,17 @@ COHERENCE = 0.7
 #: A change of depth from one preview column to the next larger than this fraction is
 #: the edge of a surface (along one flat face, however oblique, it changes smoothly).
 DEPTH_AGREE = 0.12
+#: Where each pixel's depth is known: a bend in a row's inverse depth (its second
+#: difference across columns) larger than this fraction of it is a crease, where two
+#: surfaces meet (a flag plate and the wall it projects from; a corridor's side wall and
+#: its end wall): along one flat vertical face the inverse depth changes linearly.
+CREASE = 0.01
+#: Two blobs are on one flat face where the inverse depths of one's text keep, at their
+#: median, within this fraction of the line (over columns) that the other's fit.
+PLANE_AGREE = 0.03
+#: ... and a row of columns is one flat face where no more than this share of them is off
+#: the line their inverse depths fit.
+FLAT_OUTLIERS = 0.1
 #: A blob this close (preview pixels) to the frame's edge may run off it.
 EDGE_PX = 3
 #: Margin added round a candidate before it is read (a fraction of its size).
@@ -83,8 +94,9 @@ def _merge(boxes: list[Box], depth: NDArray[np.float32] | None = None,
     """Blobs of one plate joined: the words of a line (side by side, overlapping in
     height, closer than 1.5 line heights) and the lines of a sign (one above the other,
     overlapping in width, closer than a line height), on one surface (with ``depth``,
-    the columns' depths, no jump in depth across the columns of the two: plates on two
-    walls, or one seen past the edge of another wall, stay apart; with ``pixels``, each
+    the columns' depths, no jump in depth across the columns of the two and one flat
+    face (:func:`_on_plane`): plates on two walls, or one seen past the edge of another
+    wall, stay apart; with ``pixels``, each
     pixel's depth, the same of the two boxes' own rows, and where both span a column
     their depths agree: a plate hanging in the open and one on the wall behind it stay
     apart)."""
@@ -99,7 +111,11 @@ def _merge(boxes: list[Box], depth: NDArray[np.float32] | None = None,
         if depth is None or hi <= lo:
             return True
         hi = min(hi, len(jumps) - 1)
-        return bool(jumps[hi] - jumps[min(lo, hi)] == 0)
+        if jumps[hi] - jumps[min(lo, hi)] != 0:
+            return False
+        # One flat face, not two that meet at a corner with no jump in depth (a plate
+        # on a side wall and one on the wall that closes it off).
+        return _flat(np.asarray(depth[lo:hi + 1], dtype=np.float64))
 
     items = sorted(boxes)
     changed = True
@@ -145,7 +161,45 @@ def _one_surface(pixels: NDArray[np.float32], mask: NDArray[np.bool_], a: Box, b
     cols[b[0] - x0:b[2] - x0] = pb
     cols[a[0] - x0:a[2] - x0] = np.where(np.isfinite(pa), pa, cols[a[0] - x0:a[2] - x0])
     cols = cols[np.isfinite(cols)]
-    return len(cols) < 2 or not bool(np.any(_jumps(cols)))
+    if len(cols) >= 2 and bool(np.any(_jumps(cols))):
+        return False
+    # One flat face: the smaller's text on the plane of the larger's (a flag plate that
+    # meets the wall behind at its edge is on no plane of that wall's).
+    big, small = (a, b) if (a[2] - a[0]) >= (b[2] - b[0]) else (b, a)
+    pbig, psmall = (pa, pb) if big is a else (pb, pa)
+    return _on_plane(np.arange(big[0], big[2]), pbig, np.arange(small[0], small[2]), psmall)
+
+
+def _flat(cols: NDArray[np.float64]) -> bool:
+    """Whether the columns' depths ``cols`` (side by side) are of one flat vertical face:
+    their inverse depths on one line, but for :data:`FLAT_OUTLIERS` of them, within
+    :data:`PLANE_AGREE`."""
+    x = np.flatnonzero(np.isfinite(cols) & (cols > 0))
+    if len(x) < 3:
+        return True
+    inv = 1.0 / cols[x]
+    slope, icpt = (float(v) for v in np.polyfit(x.astype(np.float64), inv, 1))
+    line = slope * x + icpt
+    off = np.abs(inv - line) > PLANE_AGREE * np.maximum(line, 1e-9)
+    return bool(off.mean() <= FLAT_OUTLIERS)
+
+
+def _on_plane(x_fit: NDArray[np.int64], d_fit: NDArray[np.float64], x: NDArray[np.int64],
+              d: NDArray[np.float64]) -> bool:
+    """Whether depths ``d`` at columns ``x`` lie, at their median, on the vertical plane
+    that depths ``d_fit`` at columns ``x_fit`` fit (its inverse depth is linear in the
+    column), within :data:`PLANE_AGREE`; true where either has too few columns to tell."""
+    ok_fit, ok = np.isfinite(d_fit) & (d_fit > 0), np.isfinite(d) & (d > 0)
+    if ok_fit.sum() < 2 or not ok.any():
+        return True
+    xf, inv_f = x_fit[ok_fit].astype(np.float64), 1.0 / d_fit[ok_fit]
+    if np.ptp(xf) < 2:
+        slope, icpt = 0.0, float(np.median(inv_f))
+    else:
+        slope, icpt = (float(v) for v in np.polyfit(xf, inv_f, 1))
+    inv = 1.0 / d[ok]
+    line = slope * x[ok].astype(np.float64) + icpt
+    return bool(np.median(np.abs(inv - line) / np.maximum(line, 1e-9)) <= PLANE_AGREE)
 
 
 def isolate(frame: CameraFrame, cand: Candidate, crop: NDArray[np.uint8]) -> NDArray[np.uint8]:
@@ -218,16 +272,23 @@ def _ink_depths(pixels: NDArray[np.float32], mask: NDArray[np.bool_], box: Box
     return tuple(float(v) for v in out)
 
 
-def _depth_edges(pixels: NDArray[np.float32]) -> NDArray[np.bool_]:
-    """The pixels beside a jump in depth (:data:`DEPTH_AGREE`) to a neighbour."""
+def _depth_edges(pixels: NDArray[np.float32], jumps: bool = True) -> NDArray[np.bool_]:
+    """The pixels beside a jump in depth (:data:`DEPTH_AGREE`) to a neighbour (unless not
+    ``jumps``), and those on a crease (:data:`CREASE`), where two surfaces meet at an
+    angle with no jump."""
     p = np.where(np.isfinite(pixels), pixels, 1e9).astype(np.float64)
-    across = np.abs(np.diff(p, axis=1)) > DEPTH_AGREE * np.minimum(p[:, 1:], p[:, :-1])
-    down = np.abs(np.diff(p, axis=0)) > DEPTH_AGREE * np.minimum(p[1:], p[:-1])
     out = np.zeros(p.shape, dtype=bool)
-    out[:, 1:] |= across
-    out[:, :-1] |= across
-    out[1:] |= down
-    out[:-1] |= down
+    if jumps:
+        across = np.abs(np.diff(p, axis=1)) > DEPTH_AGREE * np.minimum(p[:, 1:], p[:, :-1])
+        down = np.abs(np.diff(p, axis=0)) > DEPTH_AGREE * np.minimum(p[1:], p[:-1])
+        out[:, 1:] |= across
+        out[:, :-1] |= across
+        out[1:] |= down
+        out[:-1] |= down
+    if p.shape[1] >= 3:
+        inv = 1.0 / p
+        bend = np.abs(inv[:, 2:] - 2 * inv[:, 1:-1] + inv[:, :-2]) > CREASE * inv[:, 1:-1]
+        out[:, 1:-1] |= bend
     return out
 
 
@@ -317,6 +378,8 @@ def find_candidates(frame: CameraFrame) -> list[Candidate]:
     mask = ndimage.binary_closing(mask, structure=np.ones((3, 5), dtype=bool))
     if pixels is not None:  # blobs end where the depth jumps: a hanging plate's edge
         mask &= ~_depth_edges(pixels)
+    elif len(depth) >= 3:  # ... and at a crease, where two walls meet at a corner
+        mask &= ~_depth_edges(np.asarray(depth, dtype=np.float32)[None, :], jumps=False)
     labels, _ = ndimage.label(mask)
     scale = frame.scale
     f = frame.focal * scale

@@ -39,7 +39,7 @@ import itertools
 import math
 import re
 import time
-from collections.abc import Sequence
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field, replace
 
 import numpy as np
@@ -476,6 +476,8 @@ class PlateReader:
         #: the height its view must reach where one was read too small.
         self._plate_keys: dict[int, list[_Key]] = {}
         self._view_need: dict[tuple[int, _Key], float] = {}
+        #: The room id first read on each door's leaf (a door has one plate).
+        self._leaves: dict[Cell, str] = {}
 
     def reset(self) -> None:
         """Forget what was read (a new episode)."""
@@ -484,6 +486,7 @@ class PlateReader:
         self._small = {}
         self._plate_keys = {}
         self._view_need = {}
+        self._leaves = {}
         self.stats = ReaderStats()
 
     def _settle(self, kinds: NDArray[np.int8]) -> list[Reading]:
@@ -492,7 +495,7 @@ class PlateReader:
         out: list[Reading] = []
         held: list[tuple[Placement, Reading]] = []
         for where, reading in self._pending:
-            cell = _attach(where, True, kinds)
+            cell = _attach(where, True, kinds, reading.room, self._leaves)
             if cell is None:
                 held.append((where, reading))
             elif cell != reading.cell:
@@ -569,6 +572,7 @@ class PlateReader:
         readings: list[Reading] = list(settled)
         held: list[tuple[Placement, Reading]] = []
         grow: dict[_Key, float] = {}
+        step: list[tuple[Placement, Reading]] = []
         for (frame, cand, where), lines in zip(todo, results, strict=True):
             key = _key(where, cand)
             small = [line.box[3] - line.box[1] for line in lines
@@ -579,6 +583,7 @@ class PlateReader:
                 self._small[key] = cand.height_px * grow[key]
                 continue
             self._small.pop(key, None)
+            lines, beside = _plates_beside(lines)
             text, conf = plate_text(lines)
             room, sign = interpret(text)
             old = self._best.get(key)
@@ -589,16 +594,26 @@ class PlateReader:
             plates = _door_plates(frame, cand, lines) if sign is not None else []
             found_plates: list[tuple[Placement, str | None, float, str]] = \
                 list(plates) or [(where, room, conf, text)]
+            found_plates += _placed_lines(frame, cand, beside)
             for w, r, c, t in found_plates:  # (the plates of doors side by side, read
-                is_room = r is not None      # in one crop, are one reading each)
-                reading = Reading(cell=w.cell, room=r, sign=None if plates else sign,
-                                  confidence=c, text=t, hung_on=w.cell, face=w.face,
-                                  distance_m=w.distance_m, angle_deg=w.angle_deg,
-                                  camera=frame.camera, box=cand.box)
-                cell = _attach(w, is_room, kinds)
-                if cell is None:  # on its wall for now, and at its door once that is seen
-                    held.append((w, reading))
-                readings.append(replace(reading, cell=cell or w.cell))
+                # in one crop, are one reading each)
+                step.append((w, Reading(cell=w.cell, room=r, sign=None if plates else sign,
+                                        confidence=c, text=t, hung_on=w.cell, face=w.face,
+                                        distance_m=w.distance_m, angle_deg=w.angle_deg,
+                                        camera=frame.camera, box=cand.box)))
+        # The ids read on door leaves first: a plate on the wall beside goes to a door
+        # whose leaf has none of its own (:func:`_attach`).
+        rows, cols = kinds.shape
+        for w, reading in step:
+            (r0, c0), room = w.cell, reading.room
+            if room is not None and 0 <= r0 < rows and 0 <= c0 < cols \
+                    and kinds[r0, c0] == CellKind.DOOR:
+                self._leaves.setdefault(w.cell, room)
+        for w, reading in step:
+            cell = _attach(w, reading.room is not None, kinds, reading.room, self._leaves)
+            if cell is None:  # on its wall for now, and at its door once that is seen
+                held.append((w, reading))
+            readings.append(replace(reading, cell=cell or w.cell))
         self._pending.extend(held)
         self._attribute(placed, grow)
         self.stats.readings += len(readings)
@@ -682,20 +697,53 @@ def _directed(lines: Sequence[TextLine]) -> int:
     return sum(1 for clause in parse_sign(sign) if clause.direction) if sign else 0
 
 
-def _door_plates(frame: CameraFrame, cand: Candidate, lines: Sequence[TextLine]
-                 ) -> list[tuple[Placement, str, float, str]]:
-    """The room plates of doors side by side that one candidate took in together
-    ("ROOM 7" and "ROOM 8" of two neighbouring doors read as "ROOM 7; ROOM 8"): when
-    the text points nowhere (no clause of a sign) and some of its lines each name one
-    room, each of those is a reading of its own, placed by the column of its line.
-    (placement, room, confidence, text) for each; empty when the text is a sign."""
-    text = plate_text(lines)[0]
-    if parse_sign(restore_spaces(text)):
-        return []
+#: Lines of one plate are set in one size: a line this many times taller or shorter
+#: than the rest is set on another plate.
+SIZE_APART = 1.3
+
+
+_LEAD = re.compile(r"^([A-Z]+)(?=\d)")
+
+
+def _strict_room(text: str) -> str | None:
+    """The room a line names as it stands: an id, or a room word and an id (no room
+    word with letters lost: "Roo1" is the start of a sign's "Rooms 1, 2" cut off, not
+    room ROO1 nor room 1)."""
+    room = _room_of(" ".join(text.translate(DASHES).split()))
+    lead = _LEAD.match(room or "")
+    if lead and len(lead.group(1)) >= 2 and any(lead.group(1).lower() in w
+                                                 for w in _ROOM_WORDS):
+        return None
+    return room
+
+
+def _plates_beside(lines: Sequence[TextLine]) -> tuple[list[TextLine], list[TextLine]]:
+    """(the lines of the plate a crop shows, those of a room plate beside it): a line
+    that names a room (:func:`_strict_room`), set in another size than the rest
+    (:data:`SIZE_APART`) and wholly to their left or right, is a door's plate hung
+    beside a sign and taken in with it (a sign on the wall next to a door), read on
+    its own; the rest are the sign."""
+    rooms = [t for t in lines if t.confidence >= MIN_CONFIDENCE and t.text not in GLYPH_TOKENS
+             and _strict_room(t.text) is not None]
+    rest = [t for t in lines if t not in rooms]
+    sized = [t.box[3] - t.box[1] for t in rest if t.text not in GLYPH_TOKENS]
+    if not rooms or not sized:
+        return list(lines), []
+    size = float(np.median(sized))
+    x0, x1 = min(t.box[0] for t in rest), max(t.box[2] for t in rest)
+    beside = [t for t in rooms if (t.box[2] <= x0 or t.box[0] >= x1) and not (
+        size / SIZE_APART <= t.box[3] - t.box[1] <= size * SIZE_APART)]
+    return [t for t in lines if t not in beside], beside
+
+
+def _placed_lines(frame: CameraFrame, cand: Candidate, lines: Sequence[TextLine]
+                  ) -> list[tuple[Placement, str, float, str]]:
+    """Each of ``lines`` (of ``cand``'s crop) a room plate of its own, placed by the
+    column of its middle: (placement, room, confidence, text)."""
     x0 = max(0, cand.box[0])
     out = []
     for line in lines:
-        room, _ = interpret(line.text)
+        room = _strict_room(line.text)
         if room is None or line.confidence < MIN_CONFIDENCE:
             continue
         column = x0 + (line.box[0] + line.box[2]) / 2
@@ -706,7 +754,21 @@ def _door_plates(frame: CameraFrame, cand: Candidate, lines: Sequence[TextLine]
     return out
 
 
-def _attach(where: Placement, is_room: bool, kinds: NDArray[np.int8]) -> Cell | None:
+def _door_plates(frame: CameraFrame, cand: Candidate, lines: Sequence[TextLine]
+                 ) -> list[tuple[Placement, str, float, str]]:
+    """The room plates of doors side by side that one candidate took in together
+    ("ROOM 7" and "ROOM 8" of two neighbouring doors read as "ROOM 7; ROOM 8"): when
+    the text points nowhere (no clause of a sign) and some of its lines each name one
+    room, each of those is a reading of its own, placed by the column of its line.
+    (placement, room, confidence, text) for each; empty when the text is a sign."""
+    text = plate_text(lines)[0]
+    if parse_sign(restore_spaces(text)):
+        return []
+    return _placed_lines(frame, cand, lines)
+
+
+def _attach(where: Placement, is_room: bool, kinds: NDArray[np.int8],
+            room: str | None = None, leaves: Mapping[Cell, str] | None = None) -> Cell | None:
     """The cell a reading belongs to: a room id on a door stays there, one on a wall
     goes to the door beside it on the same face (the nearer side first); a sign goes
     to the free cell in front of its face. ``None`` for a room id whose cell, or a cell
@@ -716,7 +778,12 @@ def _attach(where: Placement, is_room: bool, kinds: NDArray[np.int8]) -> Cell | 
     for a seen goal but no longer for a cell found not to be the goal's). A room id
     seen on the face of a free cell hangs in the open (a flag plate projecting from the
     wall at a door's jamb, square to the corridor): its door is beside the line it hangs
-    on, at the end of it nearer the plate, on either side of the line."""
+    on, at the end of it nearer the plate, on either side of the line.
+
+    A door has one plate: where ``leaves`` (the room ids read on door leaves so far)
+    has another id on the leaf of the door on one side of a wall plate, and there is a
+    door on the other side, the plate is that other door's (a plate on a wall between
+    two doors, as wide as the wall, tells its side by little else)."""
     r, c = where.cell
     dr, dc = (int(v) for v in DELTAS[where.face])
     rows, cols = kinds.shape
@@ -736,10 +803,18 @@ def _attach(where: Placement, is_room: bool, kinds: NDArray[np.int8]) -> Cell | 
                     return (sr, sc)
                 unseen = unseen or kinds[sr, sc] < 0
         return None if unseen else where.cell
+    doors = []
     for side in sides:
         sr, sc = r + int(DELTAS[side, 0]), c + int(DELTAS[side, 1])
         if 0 <= sr < rows and 0 <= sc < cols:
             if kinds[sr, sc] == CellKind.DOOR:
-                return (sr, sc)
-            unseen = unseen or kinds[sr, sc] < 0
+                doors.append((sr, sc))
+            elif not doors:
+                unseen = unseen or kinds[sr, sc] < 0
+    if doors and room is not None and leaves:
+        free = [d for d in doors if leaves.get(d, room) == room]
+        if free and free[0] != doors[0]:
+            return free[0]  # the nearer door has a plate of its own, on its leaf
+    if doors:
+        return doors[0]
     return None if unseen else where.cell

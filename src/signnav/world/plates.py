@@ -7,7 +7,8 @@ the way the camera (:mod:`signnav.world.camera`) draws it:
   the door or on the door leaf (the building's style decides which it prefers), at about
   1.5 m, but on whichever of them is read from farthest in front: a door a corridor runs
   into has its plate on the leaf, square to the corridor, not on the wall beside it,
-  which looks along a side corridor and is seen only edge-on;
+  which looks along a side corridor and is seen only edge-on (of those read as far, one
+  with no sign on the face beside it: a plate against a sign is read as part of it);
 * a **sign** on a free cell goes on a wall face that looks into that cell or into a free
   cell beside it (the wall beside a corridor's mouth, facing the plaza it opens onto),
   or on the nearest wall straight ahead in one of the four directions: of those, the
@@ -534,21 +535,24 @@ def mount_plates(grid_map: GridMap, facing: Mapping[Cell, int] | None = None
                                 facing.get(cell))
             if plate is not None:
                 plates.append(plate)
+    signs = frozenset(used)
     for cell, label in grid_map.labels.items():
         if label.room:
             plates.extend(_room_plates(grid_map, cell, label.room, style, cell_m, used,
-                                       doors))
+                                       doors, signs))
     return tuple(plates)
 
 
 def _room_plates(grid_map: GridMap, cell: Cell, room: str, style: PlateStyle, cell_m: float,
-                 used: set[Face], doors: tuple[NDArray[np.int32], NDArray[np.int64]]
-                 ) -> list[Plate]:
+                 used: set[Face], doors: tuple[NDArray[np.int32], NDArray[np.int64]],
+                 signs: frozenset[Face] = frozenset()) -> list[Plate]:
     """A door's plate on the door's corridor side: on the wall beside the latch (the
     reader's right of the door), else beside the other jamb, or on the leaf, in the
     building style's order, but on whichever of them is read from farthest in front
     (:func:`_sight`): a door at a corridor's end, whose walls beside look along a side
-    corridor, has its plate on the leaf, seen square from down the corridor. Where none
+    corridor, has its plate on the leaf, seen square from down the corridor; of those
+    read as far, one not on the face beside a sign (``signs``, the faces signs hang
+    on). Where none
     is read from :data:`READ_M` in front (a door in the side wall of a corridor narrower
     than that), a flag plate projects from the wall beside the door as well
     (:func:`_flag_plates`)."""
@@ -574,7 +578,13 @@ def _room_plates(grid_map: GridMap, cell: Cell, room: str, style: PlateStyle, ce
     options = [o for o in options if o[0] not in used]
     if not options:
         return []
-    face, u0 = max(options, key=lambda o: _sight(grid_map, o[0]))  # the first of the best
+
+    def clear(face: Face) -> bool:  # no sign on the face beside it, along the wall
+        (c0, d0) = face
+        return not any((_step(c0, a), d0) in signs for a in (along, back))
+    # The first of the best: read from farthest, then clear of a sign (a sign maker
+    # leaves a sign its space: a plate beside it would be read as one with it).
+    face, u0 = max(options, key=lambda o: (_sight(grid_map, o[0]), clear(o[0])))
     used.add(face)
     out = [Plate(label_cell=cell, kind="room", text=room, lines=lines, face=face,
                  along=along, u0=u0, width_m=width_m, height_m=height_m,
