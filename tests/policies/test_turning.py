@@ -75,3 +75,18 @@ def test_signnav_plans_the_path_with_the_fewest_turns_when_turns_cost_a_step() -
     ways = [next(d for d, s in STEPS.items() if (a[0] + s[0], a[1] + s[1]) == b)
             for a, b in itertools.pairwise(policy._plan)]
     assert len(policy._plan) == 46 and sum(a != b for a, b in itertools.pairwise(ways)) == 1
+
+
+def test_knowing_no_cell_but_its_own_it_turns_the_way_the_sign_sends_the_goal() -> None:
+    # small-h-shape, episode 3: the agent starts on the sign "Rooms 9-15 right" facing a
+    # door, and its cone shows no free cell; it turns right and walks on, where the
+    # nearest-frontier fallback turned down and left first.
+    from signnav.buildings.catalog import load_env_episodes
+    from signnav.evaluation.runner import run_episode
+
+    grid_map = load_env("small-h-shape")
+    episode = load_env_episodes("small-h-shape")[3]
+    rec = run_episode(grid_map, episode, method="signnav", index=3,
+                      sensor="cone:fov=120:range=15")
+    assert rec.success and rec.path is not None
+    assert rec.path[:3] == [(5, 3), (5, 3), (5, 4)] and rec.steps <= 6

@@ -66,8 +66,8 @@ from signnav.policies.parts import (
     passable_known,
 )
 from signnav.reasoning.base import Reasoner, RegionPrediction, answers_are_readings
-from signnav.vocabulary import Seen
-from signnav.world.cells import Action, Cell
+from signnav.vocabulary import STEPS, Seen
+from signnav.world.cells import ACTIONS, Action, Cell, in_cone
 from signnav.world.env import Observation
 
 if TYPE_CHECKING:
@@ -246,12 +246,41 @@ class SignnavPolicy:
                 return action
             # Reached without seeing the goal, or cannot be reached: never again.
             self._spent.add(target)
+        if self.pilot.directional:
+            # A sensor that sees only ahead may leave the agent knowing no cell but its
+            # own (at the start, facing a wall): face the unknown way the goal most
+            # probably lies.
+            action = self._face_belief()
+            if action is not None:
+                self._stale = True
+                return action
         # Nothing to head for this step: explore the nearest frontier, and rank again
         # next step (an earlier version kept the spent aim until new labels were seen,
         # and explored nearest-first for hundreds of steps on scanned maps).
         self._stale = True
         self.stats.fallback_steps += 1
         return self.pilot.fall_back()
+
+    def _face_belief(self) -> Action | None:
+        """A turn toward the unknown neighbour of the agent's cell in whose quarter of
+        the plane (:func:`~signnav.world.cells.in_cone`) the belief holds most, when it
+        has one and the agent does not face it already; ``None`` otherwise."""
+        memory = self.memory
+        r, c = memory.position
+        rows, cols = memory.shape
+        ways = [d for d, (dr, dc) in STEPS.items()
+                if 0 <= r + dr < rows and 0 <= c + dc < cols
+                and memory.occupancy[r + dr, c + dc] == Seen.UNKNOWN]
+        if not ways:
+            return None
+        belief = self.belief()
+        d_row = np.broadcast_to((np.arange(rows) - r)[:, None], belief.shape)
+        d_col = np.broadcast_to((np.arange(cols) - c)[None, :], belief.shape)
+        mass = {d: float(belief[in_cone(d, d_row, d_col)].sum()) for d in ways}
+        best = max(ways, key=lambda d: mass[d])  # the first of the best
+        if best == self.pilot.facing or mass[best] <= 0:
+            return None
+        return ACTIONS[best]
 
     def _pick(self) -> Cell | None:
         """The frontier to head for; re-ranked when labels changed or the last one was
