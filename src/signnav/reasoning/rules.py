@@ -41,7 +41,7 @@ from signnav.reasoning.numbering import NumberingFit, fit_numbering
 from signnav.reasoning.signs import read_for, superseded
 from signnav.text.goals import extract_goal
 from signnav.text.rooms import RoomId, parse_room
-from signnav.text.signs import Heading, RoomSpec, SignClause, SignWay, parse_sign
+from signnav.text.signs import Heading, RoomSpec, SignClause, SignWay, parse_sign, repairs
 from signnav.vocabulary import STEPS, Direction, Seen
 from signnav.world.cells import ACTION_DELTAS, ACTIONS, Action, Cell, action_between, in_cone
 from signnav.world.grid import Label, reach_mask
@@ -94,6 +94,7 @@ def _index(labels: Snapshot, goal: RoomId) -> _Seen:
             signs.append(SignReading(
                 cell=cell, direction=cast("Region", likeliest.heading), then=likeliest.then,
                 rooms=label.sign, other_blocks=mixes, ways=() if sure else ways))
+    numbered = _uncontradicted(numbered, labels)
     # A later sure sign on a sure sign's way supersedes it (an unsure one spreads the
     # belief and supersedes nothing).
     done = iter(superseded([s for s in signs if s.sure]))
@@ -126,8 +127,43 @@ def _index(labels: Snapshot, goal: RoomId) -> _Seen:
     )
 
 
-#: Of the texts read on a sign with doubt, the latest this many are weighed.
-_READINGS = 8
+def _place(room: RoomId) -> tuple[str, int, int]:
+    """What the rooms of one run along a corridor share: block, the number's width and
+    its hundred (``B-214`` and ``B-231``; not ``B-21`` or ``B-2140``)."""
+    assert room.number is not None
+    return (room.block, len(str(room.number)), room.number // 100)
+
+
+def _uncontradicted(numbered: list[tuple[Cell, RoomId]], labels: Snapshot
+                    ) -> list[tuple[Cell, RoomId]]:
+    """``numbered`` without the rooms read with doubt that their neighbours contradict:
+    a number OCR damaged (a digit dropped or doubled, a block's dash lost: ``45-8006``
+    among 800A ... 800F) reads as another block, width or hundred than every room within
+    a view of it, while two or more of those agree with each other. Such a reading is
+    doubted, not believed: it would say the goal is not near here, or bend the
+    numbering. A room read without doubt, or with no such neighbours, stands (a run of
+    numbers may really turn from 6xx to 7xx at a corner)."""
+    doubted = [i for i, (cell, _) in enumerate(numbered) if cell in labels.readings]
+    if not doubted or len(numbered) < 3:
+        return numbered
+    cells = np.array([c for c, _ in numbered], dtype=np.int64)
+    places = [_place(r) for _, r in numbered]
+    radius = max(labels.view, 3)
+    drop: set[int] = set()
+    for i in doubted:
+        near = np.flatnonzero(np.abs(cells - cells[i]).max(axis=1) <= radius)
+        others = [places[j] for j in near if j != i]
+        if len(others) >= 2 and places[i] not in others and \
+                max(others.count(p) for p in set(others)) >= 2:
+            drop.add(i)
+    return [x for i, x in enumerate(numbered) if i not in drop]
+
+
+#: Of the texts read on a sign with doubt, the latest this many are weighed: all of them
+#: but on a sign the agent lingers by (each view is read afresh, and every reading that
+#: names the goal is a vote; eight, as before, left out the many good readings of a sign
+#: seen from a corridor the agent walked up and down).
+_READINGS = 32
 
 
 def _read_sign(labels: Snapshot, cell: Cell, label: Label, goal: RoomId
@@ -141,8 +177,12 @@ def _read_sign(labels: Snapshot, cell: Cell, label: Label, goal: RoomId
     them (at most 1), so a sign read once and unsurely is an unsure sign whose belief
     keeps the rest as it was, and only readings as good as certain make it sure."""
     assert label.sign is not None
-    texts = [(t, v) for (kind, t), v in labels.readings.get(cell, {}).items()
-             if kind == "sign"][-_READINGS:] or [(label.sign, 1.0)]
+    doubted = [(t, v) for (kind, t), v in labels.readings.get(cell, {}).items()
+               if kind == "sign"][-_READINGS:]
+    # a text read with doubt may have said what its repairs say (a range that lost its
+    # dash), each as likely as the text layer says; a sure one says what it says
+    texts = [(t, v * p) for text, v in doubted for t, p in repairs(text)] \
+        or [(label.sign, 1.0)]
     votes: dict[tuple[Heading, Direction | None], float] = {}
     total = 0.0
     mixes = False

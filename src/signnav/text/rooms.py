@@ -95,8 +95,11 @@ def _fold_run(run: str) -> str:
             last = i == len(run) - 1 and i > 0 and run[i - 1] in _DIGITISH and ch in "ol|"
             if ch in "OoIl|SBZG" and (between or last):
                 out[i] = ch.translate(_AS_DIGIT)
-    if digits and run[0] in "ol|" and len(run) > 1 and run[1] in _DIGITISH:
-        # and a first one before a digit ("l2" is 12, "7-l0" is 7-10)
+    if digits and len(run) > 1 and run[1] in _DIGITISH and (
+            run[0] in "ol|" or (run[0] in "IO" and run[1:].isdigit())):
+        # and a first one before a digit ("l2" is 12, "7-l0" is 7-10), or a capital I or
+        # O before digits only ("101-I06": buildings leave I and O out of their blocks'
+        # letters, for they read as 1 and 0)
         out[0] = run[0].translate(_AS_DIGIT)
     elif digits >= 2:
         pass
@@ -112,12 +115,31 @@ def _fold_run(run: str) -> str:
     return "".join(out)
 
 
+#: A lone letter that looks like a digit at one end of a range of numbers ("1-G", "I-6").
+_RANGE_END = re.compile(r"(?<=\d-)[OoIl|SBZG](?![\w-])|(?<![\w-])[OoIl|](?=-\d)")
+#: A range whose high end carries a letter that looks like a digit ("7-1S"): read as its
+#: digit when only that makes the range run upward (a suite's letter is on both ends).
+_RANGE_SUITE = re.compile(r"(?<![\w-])(\d+)-(\d+)([OISBZG])(?![\w-])")
+
+
+def _range_suite(m: re.Match[str]) -> str:
+    low, high, letter = m.group(1), m.group(2), m.group(3)
+    folded = high + letter.translate(_AS_DIGIT)
+    if int(low) >= int(high) and int(low) < int(folded):
+        return f"{low}-{folded}"
+    return m.group()
+
+
 def fold_ocr(text: str) -> str:
     """``text`` with the characters OCR confuses put back where their neighbours tell:
     a letter between digits (or a lower-case o or l last after one) is the digit it looks like
-    ("6O1-62l" -> "601-621"), and a digit inside a word of three or more letters the
-    letter ("1eft" -> "left"). Text that OCR did not touch is left as it is."""
-    return _RUN.sub(lambda m: _fold_run(m.group()), text)
+    ("6O1-62l" -> "601-621"), as is a lone one at a range's end ("1-G", "I-6") or last
+    on a range's high end when only the digit makes it run upward ("7-1S"), and a digit
+    inside a word of three or more letters the letter ("1eft" -> "left"). Text that OCR
+    did not touch is left as it is."""
+    text = _RUN.sub(lambda m: _fold_run(m.group()), text)
+    text = _RANGE_END.sub(lambda m: m.group().translate(_AS_DIGIT), text)
+    return _RANGE_SUITE.sub(_range_suite, text)
 
 
 def normalise_room(room: str) -> str:

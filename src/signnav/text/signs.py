@@ -69,6 +69,7 @@ import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from functools import lru_cache
+from itertools import combinations
 from typing import Literal, get_args
 
 from signnav.text.rooms import (
@@ -101,6 +102,7 @@ __all__ = [
     "parse_sign",
     "prefix_rooms",
     "read_sign",
+    "repairs",
     "resolve_heading",
     "rooms_named",
 ]
@@ -558,12 +560,51 @@ def _dropped_short() -> dict[str, Heading]:
 _DROPPED_SHORT = _dropped_short()
 
 
+def _vowelless(word: str) -> bool:
+    return not any(ch in "aeiouyäöüéèàáíóú" for ch in word)
+
+
+def _dropped_two() -> dict[str, Heading]:
+    """Direction words of five or more letters with two letters dropped, where what is
+    left has no vowel ("rht", "rgt", "upwds", "dwnwrds"): no word of any language the
+    grammar reads, so OCR damage, and only one direction word could have been read so.
+    (What keeps a vowel may be a word: "bind", "node", "wards".)"""
+    out: dict[str, set[Heading]] = {}
+    for known, heading in _KNOWN.items():
+        if len(known) < 5:
+            continue
+        for i, j in combinations(range(len(known)), 2):
+            w = _single(known[:i] + known[i + 1:j] + known[j + 1:])
+            if len(w) >= 3 and _vowelless(w):
+                out.setdefault(w, set()).add(heading)
+    return {w: next(iter(h)) for w, h in out.items()
+            if len(h) == 1 and w not in _KNOWN and w not in _DROPPED_SHORT}
+
+
+_DROPPED_TWO = _dropped_two()
+#: Letters OCR reads for one another inside a word ("lcft", "Ieft", "rlght").
+_LOOKALIKE = {"c": "e", "i": "l", "l": "i"}
+
+
+def _lookalikes(word: str) -> tuple[str, ...]:
+    """``word``, ``word`` with every c read as e, then ``word`` with one letter OCR
+    confuses read as the other."""
+    out = [word, word.replace("c", "e")]
+    for i, ch in enumerate(word):
+        if ch in _LOOKALIKE:
+            out.append(word[:i] + _LOOKALIKE[ch] + word[i + 1:])
+    return tuple(out)
+
+
+@lru_cache(maxsize=4096)
 def _misread_direction(word: str) -> Heading | None:
     """The direction word OCR misread as ``word`` (a name otherwise), or ``None``: a
     letter dropped from one of five or more letters, or from one of four that no other
-    direction word gives so ("dow", "lft"; not "est"), a letter doubled, c for e, or
-    joining words run into it ("totheleft")."""
-    for w in {_single(word), _single(word.replace("c", "e"))}:
+    direction word gives so ("dow", "lft"; not "est"), two dropped where no vowel is left
+    ("rht"), a letter doubled, c for e or i for l (and back), or joining words run into
+    it ("totheleft")."""
+    variants = _lookalikes(word)
+    for w in dict.fromkeys(_single(v) for v in variants[:2]):
         if w in _KNOWN:
             return _KNOWN[w]
         if w != word and w in _WORD_DIRS and " " not in w:  # a short one doubled: "upp"
@@ -576,6 +617,11 @@ def _misread_direction(word: str) -> Heading | None:
                 return heading
         if w in _DROPPED_SHORT:
             return _DROPPED_SHORT[w]
+        if w in _DROPPED_TWO:
+            return _DROPPED_TWO[w]
+    for v in variants[2:]:  # a lookalike only as the whole word: "lift" is no "lft"
+        if _single(v) in _KNOWN:
+            return _KNOWN[_single(v)]
     return None
 
 
@@ -682,11 +728,50 @@ def _items(run: list[_Subject], clause: str) -> list[list[_Subject]]:
     return items
 
 
+#: A run of letters (two or more) that may have lost the space to a number beside it.
+_LETTERS = re.compile(r"[^\W\d_]{2,}")
+#: A dash or comma OCR doubled between the parts of a list or range ("9--15", "13,, 14").
+_DOUBLED = re.compile(r"(?<=\w)(?:(-)-|(,)\s*,)(?=\s*\w)")
+
+
+def _joiner(word: str) -> bool:
+    """Whether ``word`` (lower case) is one a sign writes next to a number: a filler
+    ("Rooms", "to"), a direction word or one OCR misread ("rght"), or such words run
+    together ("tothe")."""
+    if word in _FILLERS or word in _DIRECTION_WORDS or _misread_direction(word) is not None:
+        return True
+    return any(word[:i] in _FILLERS and _joiner(word[i:]) for i in range(2, len(word) - 1))
+
+
+def _respace(text: str) -> str:
+    """``text`` with the spaces OCR lost between a number and a word put back ("Rooms9-15",
+    "9-15right", "114to the left") and its doubled dashes and commas read once: only
+    where the word is one a sign writes next to a number (:func:`_joiner`) or has three
+    or more letters, a lower-case one among them ("Roms7-15": an id's letters are
+    capitals), and is not in capitals (a block's letters, "AB12") unless a long word
+    ("ROOMS101"), so ids, floors ("2nd", "L2") and series ("3xx") are read as they
+    are."""
+    def space(m: re.Match[str]) -> str:
+        word = m.group()
+        before = m.start() > 0 and text[m.start() - 1].isdigit()
+        after = m.end() < len(text) and text[m.end()].isdigit()
+        if before and len(word) > 2 and word[0].isupper() and word[1:].islower() \
+                and _joiner(word[1:]):
+            return word[0] + " " + word[1:]  # an id's suite, then a word: "800Kto"
+        if not (before or after) or (word.isupper() and len(word) < 4) or not (
+                _joiner(word.lower()) or (len(word) >= 3 and not word.isupper()
+                                          and word.strip("xX"))):
+            return word
+        return (" " if before else "") + word + (" " if after else "")
+
+    return _DOUBLED.sub(lambda m: m.group(1) or m.group(2), _LETTERS.sub(space, text))
+
+
 @lru_cache(maxsize=8192)
 def parse_sign(text: str) -> tuple[SignClause, ...]:
     """The clauses of a sign's text that name rooms or floors, with their readings as
     written (headings ``ahead``/``behind`` unresolved; see :func:`read_sign`); cached."""
-    text = _ABBREVIATIONS.sub(r"\1 ", fold_ocr(text.translate(DASHES)))
+    text = _ABBREVIATIONS.sub(r"\1 ", fold_ocr(_respace(text.translate(DASHES))))
     text = _ELLIPSIS.sub(" to ", _NUMBER_SIGN.sub("", text))
     out: list[SignClause] = []
     for piece in _CLAUSE_SPLIT.split(text):
@@ -699,6 +784,112 @@ def parse_sign(text: str) -> tuple[SignClause, ...]:
         else:
             out += _clauses(piece)
     return tuple(out)
+
+
+#: A number standing alone in sign text (no letter, dash or dot joined to it).
+_NUMBER = re.compile(r"(?<![\w.-])\d+(?![\w.]|-\d)")
+#: A range of plain numbers, or a dash and a number with nothing before ("Rooms -15").
+_DASHED = re.compile(r"(?<![\w.-])(\d+)?-(\d+)(?![\w.-])")
+#: The share of belief a repair takes from the text as read: a damaged or implausible
+#: part of a reading is as likely what its repair says as what was read.
+_REPAIR_SHARE = 0.5
+#: At most this many texts for one reading (the repairs of several parts multiply).
+_MAX_REPAIRS = 8
+
+
+def _lost_dash(folded: str) -> list[tuple[int, int, list[str]]]:
+    """Numbers of ``folded`` that may be ranges whose dash was lost (see :func:`repairs`):
+    (start, end, the ranges each may be)."""
+    options: list[tuple[int, int, list[str]]] = []
+    for m in _NUMBER.finditer(folded):
+        n = m.group()
+        splits = [f"{n[:i]}-{n[i:]}" for i in range(1, len(n))
+                  if n[i] != "0" and int(n[:i]) < int(n[i:]) and len(n) - 2 * i in (0, 1)]
+        if splits:
+            options.append((m.start(), m.end(), splits))
+    # the widths of the numbers that could not have lost a dash
+    maybe = {start for start, _, _ in options}
+    widths = {len(m.group()) for m in re.finditer(r"\d+", folded) if m.start() not in maybe}
+    out = []
+    for start, end, splits in options:
+        fits = [t for t in splits if t.index("-") in widths]
+        if fits and end - start not in widths:
+            out.append((start, end, fits))
+    return out
+
+
+def _damaged_ranges(folded: str) -> list[tuple[int, int, list[str]]]:
+    """Ranges of ``folded`` that no sign writes, and what each may have been (see
+    :func:`repairs`): (start, end, the ranges)."""
+    out: list[tuple[int, int, list[str]]] = []
+    for m in _DASHED.finditer(folded):
+        low, high = m.group(1), m.group(2)
+        others = [int(o.group()) for o in re.finditer(r"\d+", folded)
+                  if not m.start() <= o.start() < m.end()]
+        b = int(high)
+        fixed: str | None = None
+        if low is None:  # the low end lost: above the sign's numbers below the high one
+            if folded[:m.start()].rstrip()[-1:] not in ("", ",", ":") and \
+                    not folded[:m.start()].endswith(" "):
+                continue
+            below = [o for o in others if o < b]
+            if below:
+                fixed = f"{max(below) + 1}-{high}"
+        elif int(low) > b:  # falling: a digit doubled in the low end, or lost from the high
+            a = int(low)
+            undoubled = [low[:i] + low[i + 1:] for i in range(len(low) - 1)
+                         if low[i] == low[i + 1] and int(low[:i] + low[i + 1:]) < b]
+            above = [o for o in others if o > a]
+            if undoubled:
+                fixed = f"{undoubled[0]}-{high}"
+            elif above:
+                fixed = f"{low}-{min(above) - 1}"
+            elif b * 10 + 9 > a:
+                fixed = f"{low}-{b * 10 + 9}"
+        if fixed is not None:
+            out.append((m.start(), m.end(), [fixed]))
+    return out
+
+
+@lru_cache(maxsize=4096)
+def repairs(text: str) -> tuple[tuple[str, float], ...]:
+    """The texts a sign read with doubt (OCR) may have said, each with its probability
+    (summing to 1; the text as read first). Each part that OCR damaged in a way no sign
+    is written, or made implausible, may have been what its repair says (share
+    :data:`_REPAIR_SHARE`, split evenly over the repairs of that part):
+
+    * a range whose dash was lost reads as one number ("Rooms 9-15" as "Rooms 915",
+      "101-106" as "101106"): a number whose width no other number of the text has, that
+      splits into a rising pair, the first of a width the others have and the second as
+      wide or a digit wider;
+    * a range that falls ("7-1", "1088-110", "101-16"): a digit the low end doubled
+      (1088 for 108), else one the high end lost, so the range runs up to just below the
+      next number the sign names above its low end (a sign parts its rooms among its
+      clauses), else to the high end with a digit more;
+    * a range whose low end was lost ("Rooms -15"): from just above the highest number
+      the sign names below the high end.
+
+    Text read without doubt is never repaired: a sign may well name room 915 beside
+    rooms 1-6."""
+    folded = fold_ocr(_respace(text.translate(DASHES)))
+    options = sorted(_lost_dash(folded) + _damaged_ranges(folded))
+    out: list[tuple[str, float]] = [(folded, 1.0)]
+    taken = 0
+    for start, end, fixes in options:
+        if start < taken:
+            continue  # overlaps a part already repaired
+        taken = end
+        grown: list[tuple[str, float]] = []
+        for t, p in out:
+            shift = len(t) - len(folded)  # what the earlier repairs added
+            grown.append((t, p * (1.0 - _REPAIR_SHARE)))
+            for fix in fixes:
+                grown.append((t[:start + shift] + fix + t[end + shift:],
+                              p * _REPAIR_SHARE / len(fixes)))
+        out = grown
+        if len(out) >= _MAX_REPAIRS:
+            break
+    return tuple(out) if len(out) > 1 else ((text, 1.0),)
 
 
 def _complete(block: str) -> bool:
