@@ -82,13 +82,53 @@ def test_a_range_no_sign_writes_is_repaired_from_the_signs_other_numbers() -> No
     # the low end lost: from just above the sign's highest number below the high end
     assert dict(repairs("Rooms 1-8 left. Rooms -11 up. Rooms 13-15 down."))[
         "Rooms 1-8 left. Rooms 9-11 up. Rooms 13-15 down."] == 0.5
-    # falling: a digit the low end doubled; else the high end lost one
+    # falling: a digit the low end doubled; else the high end lost one (put back)
     assert dict(repairs("Rooms 1088-110 left"))["Rooms 108-110 left"] == 0.5
     assert dict(repairs("Rooms 101-16 up; Rooms 108-110 left"))[
-        "Rooms 101-107 up; Rooms 108-110 left"] == 0.5
+        "Rooms 101-106 up; Rooms 108-110 left"] == 0.5
     assert dict(repairs("Rooms 1-3 up. Rooms 7-1 right."))["Rooms 1-3 up. Rooms 7-19 right."] \
         == 0.5
     # an id with a block is no range
-    assert repairs("Rooms 45-621, 4-108 left") == (("Rooms 45-621, 4-108 left", 1.0),)
+    assert repairs("Rooms 45-601 to 45-621 left; Rooms 45-701-45-710 up") == (
+        ("Rooms 45-601 to 45-621 left; Rooms 45-701-45-710 up", 1.0),)
     for text in ("Rooms 1-6 left. Rooms 915 right.", "Rooms 1088-110 left"):
         assert sum(p for _, p in repairs(text)) == pytest.approx(1.0)
+
+
+@pytest.mark.parametrize(("word", "want"), [
+    ("dowwards", "down"),  # a letter dropped and one doubled
+    ("downwrs", "down"),  # two dropped from a long word, six or more left
+    ("thleft", "left"),  # joining words OCR garbled, run into it
+])
+def test_a_long_direction_word_damaged_twice_still_gives_its_way(word: str, want: str) -> None:
+    assert [w.heading for c in read_sign(f"Rooms 9, 10 {word}.") for w in c.ways] == [want]
+
+
+@pytest.mark.parametrize("word", ["onwards", "outward", "cleft", "bright"])
+def test_words_of_their_own_near_a_direction_word_give_no_way(word: str) -> None:
+    assert not [w for c in read_sign(f"Rooms 9, 10 {word}") for w in c.ways]
+
+
+@pytest.mark.parametrize(("text", "want"), [
+    # a comma read as a full stop between numbers, digits read as letters in a list
+    ("Rooms 7. 8 right.", "Rooms 7, 8 right."),
+    ("Rooms 9, IO left.", "Rooms 9, 10 left."),
+    ("Rooms 1, 2 up. Rooms 3, 1Z left.", "Rooms 1, 2 up. Rooms 3, 12 left."),
+    # what is left of a direction word cut short after the rooms
+    ("Rooms 1-5, 12 u. Room 6 right.", "Rooms 1-5, 12 up. Room 6 right."),
+    # a range OCR damaged: its high end lost, a doubled digit, a block it never had
+    ("Rooms 1- up. Rooms 4-6 down.", "Rooms 1-3 up. Rooms 4-6 down."),
+    ("Rooms 101-1088 left; Rooms 109-114 down", "Rooms 101-108 left; Rooms 109-114 down"),
+    ("Rooms 301-315 up; Rooms 37-329 down", "Rooms 301-315 up; Rooms 317-329 down"),
+])
+def test_more_damage_no_sign_is_written_with_is_repaired(text: str, want: str) -> None:
+    assert dict(repairs(text)).get(want) == 0.5
+
+
+@pytest.mark.parametrize("text", [
+    "Rooms 641A, 1Z left",  # a suite where another id has one
+    "Rooms 45-601, 45-621 left; Rooms 4-108, 4-120 up",  # ids with a block
+    "Rooms 102-110 -> 112-118",  # an arrow is no lost high end
+])
+def test_what_signs_are_written_with_is_not_repaired(text: str) -> None:
+    assert repairs(text) == ((text, 1.0),)

@@ -34,6 +34,7 @@ __all__ = [
     "DASHES",
     "ID_PATTERN",
     "RoomId",
+    "as_digits",
     "bare_id",
     "fold_ocr",
     "normalise_room",
@@ -75,6 +76,12 @@ _LAST = 1 << 30  # sort position of ids without a number
 #: Letters OCR reads in a digit's place, and the digit ("6O1" is 601, "62l" is 621).
 _AS_DIGIT = str.maketrans({"O": "0", "o": "0", "I": "1", "l": "1", "|": "1", "S": "5",
                            "B": "8", "Z": "2", "G": "6"})
+def as_digits(text: str) -> str:
+    """``text`` with every letter OCR reads in a digit's place read as that digit
+    ("IO" -> "10", "1Z" -> "12")."""
+    return text.translate(_AS_DIGIT)
+
+
 #: Digits OCR reads in a letter's place ("1eft" is left, "Ro0ms" is Rooms).
 _AS_LETTER = str.maketrans({"0": "o", "1": "l", "5": "s", "8": "b", "2": "z", "6": "g"})
 _RUN = re.compile(r"[0-9A-Za-z|]+")

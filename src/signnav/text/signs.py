@@ -76,6 +76,7 @@ from signnav.text.rooms import (
     DASHES,
     ID_PATTERN,
     RoomId,
+    as_digits,
     bare_id,
     fold_ocr,
     parse_room,
@@ -564,21 +565,29 @@ def _vowelless(word: str) -> bool:
     return not any(ch in "aeiouyäöüéèàáíóú" for ch in word)
 
 
+#: Words two letters short of a direction word that are words of their own.
+_NOT_MISREAD = frozenset({"onward", "onwards", "outward", "outwards", "strait", "delate"})
+
+
 def _dropped_two() -> dict[str, Heading]:
     """Direction words of five or more letters with two letters dropped, where what is
     left has no vowel ("rht", "rgt", "upwds", "dwnwrds"): no word of any language the
-    grammar reads, so OCR damage, and only one direction word could have been read so.
-    (What keeps a vowel may be a word: "bind", "node", "wards".)"""
+    grammar reads, so OCR damage; or of seven or more, where six or more are left
+    ("downwrs", "dowwards"; not "onwards", a word of its own); and only one direction
+    word could have been read so. (Short ones that keep a vowel may be words: "bind",
+    "node", "wards".)"""
     out: dict[str, set[Heading]] = {}
     for known, heading in _KNOWN.items():
         if len(known) < 5:
             continue
         for i, j in combinations(range(len(known)), 2):
-            w = _single(known[:i] + known[i + 1:j] + known[j + 1:])
-            if len(w) >= 3 and _vowelless(w):
-                out.setdefault(w, set()).add(heading)
+            left = known[:i] + known[i + 1:j] + known[j + 1:]
+            for w in {left, _single(left)}:
+                if (len(w) >= 3 and _vowelless(w)) or (len(known) >= 7 and len(w) >= 6):
+                    out.setdefault(w, set()).add(heading)
     return {w: next(iter(h)) for w, h in out.items()
-            if len(h) == 1 and w not in _KNOWN and w not in _DROPPED_SHORT}
+            if len(h) == 1 and w not in _KNOWN and w not in _DROPPED_SHORT
+            and w not in _NOT_MISREAD}
 
 
 _DROPPED_TWO = _dropped_two()
@@ -601,10 +610,10 @@ def _misread_direction(word: str) -> Heading | None:
     """The direction word OCR misread as ``word`` (a name otherwise), or ``None``: a
     letter dropped from one of five or more letters, or from one of four that no other
     direction word gives so ("dow", "lft"; not "est"), two dropped where no vowel is left
-    ("rht"), a letter doubled, c for e or i for l (and back), or joining words run into
-    it ("totheleft")."""
+    ("rht"; "downwrs"), a letter doubled, c for e or i for l (and back), or joining
+    words run into it ("totheleft", "thleft")."""
     variants = _lookalikes(word)
-    for w in dict.fromkeys(_single(v) for v in variants[:2]):
+    for w in dict.fromkeys(x for v in variants[:2] for x in (_single(v), v)):
         if w in _KNOWN:
             return _KNOWN[w]
         if w != word and w in _WORD_DIRS and " " not in w:  # a short one doubled: "upp"
@@ -613,8 +622,10 @@ def _misread_direction(word: str) -> Heading | None:
             if len(known) >= 5 and len(w) == len(known) - 1 and any(
                     known[:i] + known[i + 1:] == w for i in range(len(known))):
                 return heading
-            if w.endswith(known) and w[:-len(known)] in _RUN_INTO:
-                return heading
+            if w.endswith(known) and (w[:-len(known)] in _RUN_INTO or (
+                    len(known) >= 4 and word.endswith(known)
+                    and _subsequence(word[:-len(known)], "tothe"))):
+                return heading  # "totheleft", or joining words OCR garbled: "thleft"
         if w in _DROPPED_SHORT:
             return _DROPPED_SHORT[w]
         if w in _DROPPED_TWO:
@@ -728,10 +739,14 @@ def _items(run: list[_Subject], clause: str) -> list[list[_Subject]]:
     return items
 
 
-#: A run of letters (two or more) that may have lost the space to a number beside it.
-_LETTERS = re.compile(r"[^\W\d_]{2,}")
+#: A run of letters (two or more; a digit OCR read for a letter may sit inside it,
+#: "Ro0ms") that may have lost the space to a number beside it.
+_LETTERS = re.compile(r"[^\W\d_]+(?:\d[^\W\d_]+)*")
 #: A dash or comma OCR doubled between the parts of a list or range ("9--15", "13,, 14").
 _DOUBLED = re.compile(r"(?<=\w)(?:(-)-|(,)\s*,)(?=\s*\w)")
+
+
+_NOUN_DASH = re.compile(r"\b(rooms?|rms?|nos?)-(?=\d)", re.IGNORECASE)
 
 
 def _joiner(word: str) -> bool:
@@ -752,19 +767,24 @@ def _respace(text: str) -> str:
     ("ROOMS101"), so ids, floors ("2nd", "L2") and series ("3xx") are read as they
     are."""
     def space(m: re.Match[str]) -> str:
-        word = m.group()
+        word = fold_ocr(m.group())  # "Ro0ms" is Rooms
+        if len(word) < 2:
+            return m.group()
         before = m.start() > 0 and text[m.start() - 1].isdigit()
         after = m.end() < len(text) and text[m.end()].isdigit()
         if before and len(word) > 2 and word[0].isupper() and word[1:].islower() \
                 and _joiner(word[1:]):
             return word[0] + " " + word[1:]  # an id's suite, then a word: "800Kto"
-        if not (before or after) or (word.isupper() and len(word) < 4) or not (
+        if not (before or after) or (word.isupper() and len(word) < 4) or \
+                not word.isalpha() or not (
                 _joiner(word.lower()) or (len(word) >= 3 and not word.isupper()
                                           and word.strip("xX"))):
-            return word
+            return m.group()
         return (" " if before else "") + word + (" " if after else "")
 
-    return _DOUBLED.sub(lambda m: m.group(1) or m.group(2), _LETTERS.sub(space, text))
+    text = _DOUBLED.sub(lambda m: m.group(1) or m.group(2), _LETTERS.sub(space, text))
+    # a room noun run into the dash of a range whose low end OCR lost: "Rooms-8 left"
+    return _NOUN_DASH.sub(r"\1 -", text)
 
 
 @lru_cache(maxsize=8192)
@@ -794,7 +814,7 @@ _DASHED = re.compile(r"(?<![\w.-])(\d+)?-(\d+)(?![\w.-])")
 #: part of a reading is as likely what its repair says as what was read.
 _REPAIR_SHARE = 0.5
 #: At most this many texts for one reading (the repairs of several parts multiply).
-_MAX_REPAIRS = 8
+_MAX_REPAIRS = 16
 
 
 def _lost_dash(folded: str) -> list[tuple[int, int, list[str]]]:
@@ -813,42 +833,134 @@ def _lost_dash(folded: str) -> list[tuple[int, int, list[str]]]:
     out = []
     for start, end, splits in options:
         fits = [t for t in splits if t.index("-") in widths]
-        if fits and end - start not in widths:
+        if fits and end - start >= max(widths, default=end - start) + 2:
             out.append((start, end, fits))
     return out
+
+
+#: A number and a dash with nothing after them ("Rooms 1- up"), not an arrow ("1->").
+_OPEN_RANGE = re.compile(r"(?<![\w.-])(\d+)-(?![\w>=-])")
+
+
+def _undoubled(number: str) -> list[str]:
+    """``number`` with one of the digits OCR doubled read once."""
+    return list(dict.fromkeys(number[:i] + number[i + 1:] for i in range(len(number) - 1)
+                              if number[i] == number[i + 1]))
+
+
+def _with_a_digit(number: str) -> set[int]:
+    """The numbers ``number`` is with one digit put in (no leading zero)."""
+    return {int(number[:i] + d + number[i:]) for i in range(len(number) + 1)
+            for d in "0123456789" if not (i == 0 and d == "0")}
 
 
 def _damaged_ranges(folded: str) -> list[tuple[int, int, list[str]]]:
     """Ranges of ``folded`` that no sign writes, and what each may have been (see
     :func:`repairs`): (start, end, the ranges)."""
     out: list[tuple[int, int, list[str]]] = []
-    for m in _DASHED.finditer(folded):
-        low, high = m.group(1), m.group(2)
-        others = [int(o.group()) for o in re.finditer(r"\d+", folded)
-                  if not m.start() <= o.start() < m.end()]
-        b = int(high)
+    numbers = [(o.start(), int(o.group()), len(o.group())) for o in re.finditer(r"\d+", folded)]
+    for m in [*_DASHED.finditer(folded), *_OPEN_RANGE.finditer(folded)]:
+        others = [n for at, n, _ in numbers if not m.start() <= at < m.end()]
+        widths = {w for at, _, w in numbers if not m.start() <= at < m.end()}
+        low, high = m.group(1), m.group(2) if m.re is _DASHED else None
         fixed: str | None = None
-        if low is None:  # the low end lost: above the sign's numbers below the high one
+        if high is None:  # the high end lost: below the sign's next number above
+            above = [o for o in others if o > int(low)]
+            if above:
+                fixed = f"{low}-{min(above) - 1}"
+        elif low is None:  # the low end lost: above the sign's numbers below the high one
             if folded[:m.start()].rstrip()[-1:] not in ("", ",", ":") and \
                     not folded[:m.start()].endswith(" "):
                 continue
-            below = [o for o in others if o < b]
+            below = [o for o in others if o < int(high)]
             if below:
                 fixed = f"{max(below) + 1}-{high}"
-        elif int(low) > b:  # falling: a digit doubled in the low end, or lost from the high
+        elif int(low) > int(high):  # falling: a digit doubled in the low end, or lost
             a = int(low)
-            undoubled = [low[:i] + low[i + 1:] for i in range(len(low) - 1)
-                         if low[i] == low[i + 1] and int(low[:i] + low[i + 1:]) < b]
+            undoubled = [u for u in _undoubled(low) if int(u) < int(high)]
+            # the high end one digit short: the least number above the low end it can be
+            # with a digit put in ("101-16" for 101-106)
+            longer = sorted(n for n in _with_a_digit(high) if n > a) \
+                if len(high) + 1 == len(low) else []
             above = [o for o in others if o > a]
             if undoubled:
                 fixed = f"{undoubled[0]}-{high}"
+            elif longer:
+                fixed = f"{low}-{longer[0]}"
             elif above:
                 fixed = f"{low}-{min(above) - 1}"
-            elif b * 10 + 9 > a:
-                fixed = f"{low}-{b * 10 + 9}"
+            elif int(high) * 10 + 9 > a:
+                fixed = f"{low}-{int(high) * 10 + 9}"
+        elif widths and len(high) not in widths:  # rising, but a digit too wide
+            fits = [u for u in _undoubled(high) if int(u) > int(low)
+                    and (len(u) in widths or len(u) <= len(low) + 1)]
+            if fits:
+                fixed = f"{low}-{fits[0]}"
+        if fixed is None and low is not None and high is not None \
+                and len(low) + 1 == len(high) >= 3 and int(low) < int(high) \
+                and " " not in m.group():
+            # read as an id with a block ("37-329") on a sign with a range of plain
+            # numbers as wide as its high end, and no other id of that block: or the
+            # low end lost a digit, the
+            # least number it can be with one put in between the sign's numbers below
+            # the high end and the high end (317-329, after 301-315)
+            pairs = [(o.group(1) or "", o.group(2)) for o in _DASHED.finditer(folded)
+                     if o.start() != m.start()]
+            plain = any(len(a) == len(b) == len(high) for a, b in pairs) and \
+                not any(a == low for a, _ in pairs)  # a block repeats: "4-108, 4-120"
+            below = [o for o in others if o < int(high) and len(str(o)) == len(high)]
+            longer = sorted(n for n in _with_a_digit(low)
+                            if plain and below and max(below) < n < int(high))
+            if longer:
+                fixed = f"{longer[0]}-{high}"
         if fixed is not None:
             out.append((m.start(), m.end(), [fixed]))
     return out
+
+
+#: A full stop between two numbers ("Rooms 7. 8 right"): OCR reads a comma as one.
+_STOP_IN_LIST = re.compile(r"(?<=\d)\.(?=\s*\d)")
+#: Letters that look like digits standing alone in a list of numbers ("9, IO left").
+_LETTERS_IN_LIST = re.compile(r"(?<=\d[,&]\s)[OoIl|]{1,3}(?![\w-])|(?<=\d[,&])[OoIl|]{1,3}"
+                              r"(?![\w-])|(?<![\w-])[OoIl|]{1,3}(?=\s?[,&]\s?\d)")
+#: A number's last capital that looks like a digit ("Rooms 1Z left").
+_DIGIT_SUITE = re.compile(r"(?<![\w.-])(\d+)([OISBZG])(?![\w-])")
+#: What is left of a direction word OCR cut short after the rooms it sends ("12 u.").
+_FRAGMENT = re.compile(r"(?:(?<=\d)|(?<=\d-))\s?([a-z]{1,2})(?=\s*(?:[.;,|]|$))")
+#: The plain direction words a fragment may be left of.
+_PLAIN = ("up", "down", "left", "right")
+
+
+def _misread_punctuation(folded: str) -> list[tuple[int, int, list[str]]]:
+    """Commas OCR read as full stops between numbers, and letters standing for digits in
+    a list of numbers (see :func:`repairs`)."""
+    out = [(m.start(), m.end(), [","]) for m in _STOP_IN_LIST.finditer(folded)]
+    out += [(m.start(), m.end(), [as_digits(m.group())])
+            for m in _LETTERS_IN_LIST.finditer(folded)]
+    if not re.search(r"\d[A-Z](?![\w-])", _DIGIT_SUITE.sub("", folded)):
+        # a capital after a number, where no other id of the sign has a suite
+        out += [(m.start(), m.end(), [m.group(1) + as_digits(m.group(2))])
+                for m in _DIGIT_SUITE.finditer(folded)]
+    return out
+
+
+def _fragments(folded: str) -> list[tuple[int, int, list[str]]]:
+    """Direction words cut to a letter or two after a clause's rooms ("Rooms 1-5, 12 u."):
+    the plain word the letters are left of, when only one is (see :func:`repairs`)."""
+    out = []
+    for m in _FRAGMENT.finditer(folded):
+        frag = m.group(1)
+        if frag in _FILLERS or frag in _WORD_DIRS:
+            continue
+        words = [w for w in _PLAIN if _subsequence(frag, w)]
+        if len(words) == 1:
+            out.append((m.start(1), m.end(1), words))
+    return out
+
+
+def _subsequence(part: str, word: str) -> bool:
+    letters = iter(word)
+    return all(ch in letters for ch in part)
 
 
 @lru_cache(maxsize=4096)
@@ -859,20 +971,30 @@ def repairs(text: str) -> tuple[tuple[str, float], ...]:
     :data:`_REPAIR_SHARE`, split evenly over the repairs of that part):
 
     * a range whose dash was lost reads as one number ("Rooms 9-15" as "Rooms 915",
-      "101-106" as "101106"): a number whose width no other number of the text has, that
-      splits into a rising pair, the first of a width the others have and the second as
-      wide or a digit wider;
+      "101-106" as "101106"): a number two or more digits wider than every other number
+      of the text, that splits into a rising pair, the first of a width the others have
+      and the second as wide or a digit wider;
     * a range that falls ("7-1", "1088-110", "101-16"): a digit the low end doubled
-      (1088 for 108), else one the high end lost, so the range runs up to just below the
-      next number the sign names above its low end (a sign parts its rooms among its
-      clauses), else to the high end with a digit more;
+      (1088 for 108), else one the high end lost (the least number above the low end it
+      can be with a digit put in, when it is a digit short: 106 for "16"; else up to
+      just below the next number the sign names above its low end, for a sign parts
+      its rooms among its clauses; else to the high end with a digit more);
+    * a range whose high end is of a width no other number of the sign has, and read
+      once a digit it doubled ("101-1088"), as wide as others are;
     * a range whose low end was lost ("Rooms -15"): from just above the highest number
-      the sign names below the high end.
+      the sign names below the high end; whose high end was lost ("Rooms 1- up"): up
+      to just below the next number it names above the low end;
+    * a full stop between two numbers ("Rooms 7. 8 right") may be a comma, letters that
+      look like digits alone in a list ("9, IO") digits, and a capital after a number
+      ("1Z") a digit where no other id of the sign has a suite;
+    * a letter or two after a clause's rooms ("Rooms 1-5, 12 u."), what is left of the
+      one plain direction word (up, down, left, right) they can be left of.
 
     Text read without doubt is never repaired: a sign may well name room 915 beside
     rooms 1-6."""
     folded = fold_ocr(_respace(text.translate(DASHES)))
-    options = sorted(_lost_dash(folded) + _damaged_ranges(folded))
+    options = sorted(_lost_dash(folded) + _damaged_ranges(folded)
+                     + _misread_punctuation(folded) + _fragments(folded))
     out: list[tuple[str, float]] = [(folded, 1.0)]
     taken = 0
     for start, end, fixes in options:
