@@ -8,8 +8,9 @@ with probability ``Q``; and with probability ``Q / 2`` the line is cut short (a 
 all of it kept). Every reading is drawn anew (the environment draws them from ``S`` and
 the episode's seed: the same seed gives the same run), as a camera reads a plate afresh
 from each place, and carries the confidence an OCR engine of that error rate would give
-it: the chance that text of its length comes through whole. ``Q = 0`` reads every label
-as it is.
+it: ``1 - Q``, the mean reliability of its characters, whatever its length (what an
+engine reports for a line; the environment sets it). ``Q = 0`` reads every label as it
+is.
 """
 
 from __future__ import annotations
