@@ -76,6 +76,8 @@ _LAST = 1 << 30  # sort position of ids without a number
 #: Letters OCR reads in a digit's place, and the digit ("6O1" is 601, "62l" is 621).
 _AS_DIGIT = str.maketrans({"O": "0", "o": "0", "I": "1", "l": "1", "|": "1", "S": "5",
                            "B": "8", "Z": "2", "G": "6"})
+
+
 def as_digits(text: str) -> str:
     """``text`` with every letter OCR reads in a digit's place read as that digit
     ("IO" -> "10", "1Z" -> "12")."""
