@@ -485,8 +485,6 @@ class CameraRig:
         ok = np.isfinite(hits.depth)
         idx = self._face_plate[hits.row[ok], hits.col[ok], hits.face[ok]]
         views = []
-        f = frame.focal
-        half = frame.width * scale / 2
         for i in np.unique(idx[idx >= 0]):
             plate = self.plates[int(i)]
             cols = np.flatnonzero(ok)[idx == i]
@@ -496,20 +494,9 @@ class CameraRig:
             if not inside.any():
                 continue
             on = cols[inside]
-            depth = hits.depth[on]
-            d = depth.min()
-            top = self.height / 2 - f * (plate.z_m + plate.height_m / 2 - CAMERA_Z_M) / d
-            bottom = self.height / 2 - f * (plate.z_m - plate.height_m / 2 - CAMERA_Z_M) / d
-            if bottom > 0 and top < self.height:
-                s = (on + 0.5 - half) / (f * scale)  # the columns' rays, off the axis
-                views.append(PlateView(
-                    plate=int(i),
-                    box=(math.floor(on.min() / scale), max(0, math.floor(top)),
-                         min(self.width, math.ceil((on.max() + 1) / scale)),
-                         min(self.height, math.ceil(bottom))),
-                    height_px=float(f * plate.height_m / d),
-                    distance_m=float((depth * np.sqrt(1 + s * s)).min()),
-                    angle_deg=math.degrees(math.acos(min(1.0, float(hits.cos[on].max()))))))
+            view = self._view(frame, scale, int(i), on, hits.depth[on], hits.cos[on])
+            if view is not None:
+                views.append(view)
         if hits.hang is not None:
             views.extend(self._hanging_views(frame, hits, scale))
             views.sort(key=lambda v: v.plate)
@@ -524,7 +511,6 @@ class CameraRig:
         assert hits.hang is not None and hits.hang_depth is not None
         assert hits.hang_back is not None and hits.hang_cos is not None
         f = frame.focal
-        half = frame.width * scale / 2
         hang, dist = hits.hang, hits.hang_depth
         there = (hang >= 0) & (dist < hits.depth[None, :])
         safe = np.where(there, dist, 1.0)
@@ -542,23 +528,36 @@ class CameraRig:
             shown[k] &= ~hidden
         views = []
         for i in np.unique(hang[shown]):
-            plate = self.plates[int(i)]
             layer, on = np.nonzero(shown & (hang == i))
-            depth = dist[layer, on]
-            d = float(depth.min())
-            top_i = self.height / 2 - f * (plate.z_m + plate.height_m / 2 - CAMERA_Z_M) / d
-            bottom_i = self.height / 2 - f * (plate.z_m - plate.height_m / 2 - CAMERA_Z_M) / d
-            s = (on + 0.5 - half) / (f * scale)  # the columns' rays, off the axis
-            views.append(PlateView(
-                plate=int(i),
-                box=(math.floor(on.min() / scale), max(0, math.floor(top_i)),
-                     min(self.width, math.ceil((on.max() + 1) / scale)),
-                     min(self.height, math.ceil(bottom_i))),
-                height_px=float(f * plate.height_m / d),
-                distance_m=float((depth * np.sqrt(1 + s * s)).min()),
-                angle_deg=math.degrees(math.acos(min(1.0, float(
-                    hits.hang_cos[layer, on].max()))))))
+            # (its nearest column is one shown, so the view is in the picture)
+            view = self._view(frame, scale, int(i), on, dist[layer, on],
+                              hits.hang_cos[layer, on])
+            if view is not None:
+                views.append(view)
         return views
+
+    def _view(self, frame: CameraFrame, scale: float, i: int, on: NDArray[np.int64],
+              depth: NDArray[np.float64], cos: NDArray[np.float64]) -> PlateView | None:
+        """Where plate ``i`` shows in ``frame`` (at ``scale``), seen in columns ``on`` at
+        ``depth`` along the axis and at ``cos`` to its face's normal; ``None`` where none
+        of it is in the picture's rows (seen from its nearest column, where it shows
+        tallest)."""
+        plate = self.plates[i]
+        f = frame.focal
+        d = float(depth.min())
+        top = self.height / 2 - f * (plate.z_m + plate.height_m / 2 - CAMERA_Z_M) / d
+        bottom = self.height / 2 - f * (plate.z_m - plate.height_m / 2 - CAMERA_Z_M) / d
+        if not (bottom > 0 and top < self.height):
+            return None
+        s = (on + 0.5 - frame.width * scale / 2) / (f * scale)  # the rays, off the axis
+        return PlateView(
+            plate=i,
+            box=(math.floor(on.min() / scale), max(0, math.floor(top)),
+                 min(self.width, math.ceil((on.max() + 1) / scale)),
+                 min(self.height, math.ceil(bottom))),
+            height_px=float(f * plate.height_m / d),
+            distance_m=float((depth * np.sqrt(1 + s * s)).min()),
+            angle_deg=math.degrees(math.acos(min(1.0, float(cos.max())))))
 
     # -- ray casting ---------------------------------------------------------------------
     def _cast(self, frame: CameraFrame, scale: float, c0: int, c1: int) -> _Hits:
