@@ -188,37 +188,12 @@ def test_of_a_signs_ways_to_stairs_and_lifts_the_one_toward_the_goals_place_firs
     assert [way for _, way in ways] == [first, "up" if first == "right" else "right"]
 
 
-def test_the_middle_is_looked_at_once_then_the_nearest_frontier() -> None:
-    # A corridor along row 2, known from column 20 to 70 (the middle of the floor is at
-    # column 40); the agent at column 47 looks for stairs with no sign to them. The
-    # frontier at 20 is nearer the middle, the one at 70 nearer the agent.
-    from signnav.policies.base import Task
-    from signnav.policies.floors import ExploreLevels
-    from signnav.world.cells import Action
-
-    def step(position: tuple[int, int], looked_from: tuple[int, int] | None) -> object:
-        policy = LevelByLevel(lambda: None, ExploreLevels())  # type: ignore[arg-type,return-value]
-        policy.reset(Task(goal="209", command="Go to room 209", shape=(5, 81), view=5,
-                          horizon=99, seed=0, floors=(1, 2)))
-        memory = AgentMemory((5, 81))
-        memory._occ[1:4, 20:71] = 1  # walls either side (the test writes the seen grid)
-        memory._occ[2, 20:71] = 0
-        policy.levels.attach(0, memory)
-        if looked_from is not None:  # the agent has had the middle in view
-            memory.position = looked_from
-            policy._unvisited(0, (2, 40))
-        memory.position = position
-        return policy._toward_level(memory, 0, 1)
-
-    assert step((2, 47), None) == Action.LEFT  # toward the middle first
-    assert step((2, 47), (2, 40)) == Action.RIGHT  # the middle seen: the nearest frontier
-
-
-def _corridor_search(position: tuple[int, int], came_from: tuple[int, int] | None,
-                     level: int = 0) -> object:
-    """One step of an agent looking for stairs along a corridor on row 2, known from
-    column 20 to 70, the middle (column 40) already in view; it came to ``position`` from
-    ``came_from`` (on ``level``), if anywhere."""
+def _corridor(position: tuple[int, int], middle_seen_from: tuple[int, int] | None,
+              came_from: tuple[int, int] | None = None, level: int = 0) -> object:
+    """One step of an agent looking for stairs with no sign to them, along a corridor on
+    row 2 known from column 20 to 70 (the middle of the floor is at column 40): it had
+    the middle in view from ``middle_seen_from``, if anywhere, and came to ``position``
+    from ``came_from`` (on ``level``), if anywhere."""
     from signnav.policies.base import Task
     from signnav.policies.floors import ExploreLevels
 
@@ -229,12 +204,28 @@ def _corridor_search(position: tuple[int, int], came_from: tuple[int, int] | Non
     memory._occ[1:4, 20:71] = 1  # walls either side (the test writes the seen grid)
     memory._occ[2, 20:71] = 0
     policy.levels.attach(0, memory)
-    memory.position = (2, 40)
-    policy._unvisited(0, (2, 40))  # the middle has been in view
+    if middle_seen_from is not None:
+        memory.position = middle_seen_from
+        policy._unvisited(0, (2, 40))
     if came_from is not None:
         policy._step_taken(level, came_from)
     memory.position = position
     return policy._toward_level(memory, 0, 1)
+
+
+def test_the_middle_is_looked_at_once_then_the_nearest_frontier() -> None:
+    # The agent at column 47: the frontier at 20 is nearer the middle, the one at 70
+    # nearer the agent.
+    from signnav.world.cells import Action
+
+    assert _corridor((2, 47), None) == Action.LEFT  # toward the middle first
+    assert _corridor((2, 47), (2, 40)) == Action.RIGHT  # the middle seen: the nearest frontier
+
+
+def _corridor_search(position: tuple[int, int], came_from: tuple[int, int] | None,
+                     level: int = 0) -> object:
+    """:func:`_corridor`, the middle already in view."""
+    return _corridor(position, (2, 40), came_from, level)
 
 
 def test_looking_for_stairs_the_agent_goes_straight_on_to_the_corridors_end() -> None:
