@@ -121,7 +121,7 @@ def test_a_sign_read_without_spaces_points_the_way_it_says() -> None:
 
 @pytest.mark.parametrize(("text", "room"), [
     ("Ro0m260", "260"), ("Rom218", "218"), ("Ro45-621", "45-621"), ("Ste 200", "200"),
-    ("Roon 132", "132"), ("Rcom 7", "7"),  # one letter of the room word misread
+    ("Roon 132", "132"), ("loom 124", "124"), ("Rcom 7", "7"),  # a letter misread
     ("Roan 12", None), ("Rooms 132", None),  # two misread; a word of signs
     ("R00M103", "103"), ("B10C", "B10C"),  # digits for letters of a word, not of an id
     ("N101", "N101"), ("45-621", "45-621"),

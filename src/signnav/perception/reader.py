@@ -263,18 +263,16 @@ _NUMBER_PAIR = re.compile(r"^(\d+)-(\d+)$")
 def _lost_room_word(word: str) -> bool:
     """Whether ``word`` is a room word with letters lost or one letter misread: its
     first letter, then the rest in order ("ro", "rom", "rm" of "room"), or all its
-    letters with one but the first read as another ("Roon", the "m" read as "n")."""
+    letters with one read as another ("Roon", the "m" read as "n"; "loom")."""
     low = word.lower()
     for full in _ROOM_WORDS:
-        if low[0] != full[0]:
-            continue
-        if len(low) < len(full):
+        if len(low) == len(full) and sum(a != b for a, b in zip(low, full,
+                                                               strict=True)) == 1:
+            return True
+        if low[0] == full[0] and len(low) < len(full):
             it = iter(full[1:])
             if all(ch in it for ch in low[1:]):
                 return True
-        elif len(low) == len(full) and sum(a != b for a, b in zip(low, full,
-                                                                  strict=True)) == 1:
-            return True
     return False
 
 
@@ -295,8 +293,8 @@ def _room_of(clean: str) -> str | None:
 
 def interpret(text: str) -> tuple[str | None, str | None]:
     """(room id, sign) of a plate's text: a door plate names one room ("607",
-    "Room 607", "Rom 607" with the room word's letters lost, "Roon 607" with one
-    misread; "805-818" is a range, as
+    "Room 607", "Rom 607" with the room word's letters lost, "Roon 607" or "loom 607"
+    with one misread; "805-818" is a range, as
     signs read it, not a room); anything longer with a number in it is a sign, its lost
     spaces restored (:func:`restore_spaces`); the rest is nothing."""
     clean = " ".join(text.translate(DASHES).split())
