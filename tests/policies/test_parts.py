@@ -141,3 +141,80 @@ def test_no_method_subclasses_another_or_reads_anothers_private_state() -> None:
     for name in POLICIES.names():  # and each registered method really is a policy
         setup = PolicySetup(reasoner=make_reasoner("rules"), ground_truth=_corridor())
         assert hasattr(make_policy(name, setup), "act")
+
+
+class _ReaderFromAfar:
+    """A unit test's stand-in for a camera reader: a door's plate is read only from
+    ``band`` cells straight out in front of it (and says so in ``read_from``)."""
+
+    def __init__(self, grid_map: GridMap, band: tuple[int, int], *, says: bool = True,
+                 misses: str = "") -> None:
+        from signnav.perception import PerceptionSpec
+
+        self.spec = PerceptionSpec()
+        self.map, self.band, self.says, self.misses = grid_map, band, says, misses
+        self.read_at: list[tuple[int, int]] = []
+
+    def reset(self, shape: tuple[int, int]) -> None:
+        self.read_at = []
+
+    def perceive(self, obs: dict[str, object]) -> dict[str, object]:
+        r, c = (int(v) for v in np.asarray(obs["position"]))
+        labels = []
+        for (lr, lc), label in self.map.labels.items():
+            if lc == c and self.band[0] <= abs(lr - r) <= self.band[1] and \
+                    label.room != self.misses:
+                labels.append({"cell": (lr, lc), "room": label.room or "", "sign": "",
+                               "facing": ""})
+                self.read_at.append((r, c))
+        out = {**obs, "labels": tuple(labels)}
+        if self.says:
+            out["read_from"] = (float(self.band[0]), float(self.band[1]))
+        return out
+
+    def stats(self) -> dict[str, object]:
+        return {}
+
+
+def _hall_with_doors() -> GridMap:
+    kinds = np.ones((10, 9), dtype=np.int8)
+    kinds[1:9, 1:8] = 0
+    kinds[0, 4] = kinds[9, 2] = 2  # doors in the top and the bottom wall
+    return GridMap(name="hall", kinds=kinds,
+                   labels={(0, 4): Label(room="9"), (9, 2): Label(room="8")})
+
+
+def test_a_search_that_ends_without_the_goal_read_goes_to_read_the_unread_doors() -> None:
+    from signnav.evaluation.runner import run_episode
+    from signnav.world.episodes import Episode
+
+    grid_map = _hall_with_doors()
+    episode = Episode(start=(8, 2), goal="9", command="Go to room 9", view=21, horizon=200)
+    for method in ("frontier", "signnav"):
+        # The whole hall is in view at once: the search has nothing left at its first
+        # steps, and neither plate is read from the start (too near the one, aside the
+        # other). Without a reading distance the method gives up there, as before.
+        blind = _ReaderFromAfar(grid_map, (4, 6), says=False)
+        record = run_episode(grid_map, episode, method=method, perception=blind)
+        assert (record.success, record.reason) == (False, "exhausted")
+        assert not blind.read_at
+        # Told from how far plates are read, it goes to stand in front of the doors
+        # whose id it has not read, reads room 9's plate there and goes to it.
+        eyes = _ReaderFromAfar(grid_map, (4, 6))
+        record = run_episode(grid_map, episode, method=method, perception=eyes)
+        assert record.success and record.reason == "reached", method
+        assert any(c == 4 and 4 <= r <= 6 for r, c in eyes.read_at)
+        assert record.path[-1] == (1, 4)
+
+
+def test_the_door_lookout_gives_up_when_every_unread_door_was_looked_at() -> None:
+    from signnav.evaluation.runner import run_episode
+    from signnav.world.episodes import Episode
+
+    grid_map = _hall_with_doors()
+    episode = Episode(start=(8, 2), goal="9", command="Go to room 9", view=21, horizon=200)
+    eyes = _ReaderFromAfar(grid_map, (4, 6), misses="9")  # it never reads the goal's plate
+    record = run_episode(grid_map, episode, method="frontier", perception=eyes)
+    # Room 8 read, room 9's door stood in front of and nothing read: it gives up.
+    assert (record.success, record.reason) == (False, "exhausted")
+    assert record.steps < 30 and any(c == 2 for _, c in eyes.read_at)

@@ -9,12 +9,17 @@
 
 A :class:`Perception` sits between the sensor (the simulator or a robot) and the
 policy: ``reset`` once an episode, then ``perceive(obs)`` each step returns the
-observation the policy sees.
+observation the policy sees. ``ocr`` also says from how far it reads a plate:
+``read_from``, (nearest, farthest) in cells (:func:`reading_band`), so that a method
+whose search ends without the goal read can go and stand where a door's plate is read
+(:class:`~signnav.policies.parts.DoorLookout`); ``truth`` reads whatever is in view and
+says nothing.
 """
 
 from __future__ import annotations
 
 import logging
+import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any, Literal, Protocol
@@ -22,9 +27,11 @@ from typing import Any, Literal, Protocol
 from signnav.agent.memory import AgentMemory
 from signnav.errors import ConfigError
 from signnav.options import option
+from signnav.perception.candidates import PLATE_Z_M
 from signnav.perception.engines import ENGINES, make_engine
-from signnav.perception.reader import PlateReader, Reading
+from signnav.perception.reader import MIN_LINE_PX, PlateReader, Reading
 from signnav.registry import Registry
+from signnav.world.camera import CameraFrame
 
 __all__ = [
     "PERCEPTIONS",
@@ -35,9 +42,30 @@ __all__ = [
     "TruthPerception",
     "make_perception",
     "parse_perception",
+    "reading_band",
 ]
 
 LOG = logging.getLogger(__name__)
+
+#: The smallest text a door plate is set in that the reader is meant to read (metres,
+#: a glyph's height): the simulator's styles set 7-9 cm, as signage guidance asks for
+#: text read from a few metres.
+PLATE_TEXT_M = 0.07
+
+
+def reading_band(frame: CameraFrame) -> tuple[float, float]:
+    """(nearest, farthest) distance, in cells, from which a camera like ``frame``'s reads
+    a plate square in front of it: near enough that text :data:`PLATE_TEXT_M` tall shows
+    :data:`~signnav.perception.reader.MIN_LINE_PX` tall, far enough that a plate hanging
+    as high as plates hang (:data:`~signnav.perception.candidates.PLATE_Z_M`) shows whole
+    in the picture's height (no nearer than a cell)."""
+    half = math.tan(math.radians(float(frame.fov)) / 2)
+    focal = float(frame.width) / 2 / half
+    vertical = half * float(frame.height) / float(frame.width)
+    near_m = max(0.0, PLATE_Z_M[1] - float(frame.z_m)) / vertical
+    far_m = min(float(frame.range_m), focal * PLATE_TEXT_M / MIN_LINE_PX)
+    cell = float(frame.cell_m)
+    return max(1.0, near_m / cell), far_m / cell
 
 
 @dataclass(frozen=True, slots=True, kw_only=True)
@@ -151,6 +179,7 @@ class OcrPerception:
             LOG.warning("skipped a reading: %s", why)
         self.readings.extend(self.last)
         out["labels"] = tuple(r.as_label() for r in self.last)
+        out["read_from"] = reading_band(frames[0])
         return out
 
     def stats(self) -> dict[str, Any]:

@@ -7,12 +7,16 @@
 * :class:`FrontierExplorer`: nearest-frontier exploration (Yamauchi 1997), the fallback a
   method holds; :class:`SampledFrontierExplorer`: the paper's seeded variant.
 * :class:`QuestionSchedule`: when a method that asks a reasoner asks again.
+* :class:`DoorLookout`: when the search has nothing left and the goal was not read, with
+  a perception that reads plates only from some distances (``read_from``): stand where
+  the plate of each door whose id was not read can be read, nearest first.
 
 Paths are lists of cells from the agent's cell; the helpers below follow and check them.
 """
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
@@ -24,7 +28,7 @@ from signnav.agent.memory import AgentMemory, SeenAs
 from signnav.planning.astar import astar
 from signnav.planning.bfs import nearest_path
 from signnav.vocabulary import DIRECTIONS, OPPOSITE, STEPS, Direction, Seen
-from signnav.world.cells import ACTION_DELTAS, Action, Cell, action_between
+from signnav.world.cells import ACTION_DELTAS, Action, Cell, CellKind, action_between
 from signnav.world.env import Observation
 from signnav.world.grid import CellSet
 
@@ -32,6 +36,7 @@ if TYPE_CHECKING:
     from signnav.policies.base import Task
 
 __all__ = [
+    "DoorLookout",
     "FrontierExplorer",
     "GoalFollower",
     "Pilot",
@@ -166,6 +171,11 @@ class Pilot:
         self._last: Action | None = None
         self._fell_back = False  # the explorer decided the last step
         self.decisions = 0  # steps decided this episode
+        self.lookout = DoorLookout()
+        #: From how far (cells: nearest, farthest) the perception reads a plate, when it
+        #: says (``read_from``: a reader of camera frames); ``None`` while it reads
+        #: whatever is in view.
+        self.read_from: tuple[float, float] | None = None
         #: Whether the sensor sees only ahead (learned from what it shows, see
         #: :meth:`_sense`): then a turn costs a step, and ``facing`` is the way it faces.
         self.directional = False
@@ -175,6 +185,8 @@ class Pilot:
         self.memory = AgentMemory(task.shape)
         self.goal.reset()
         self.explorer.reset(task.seed)
+        self.lookout.reset()
+        self.read_from = None
         self._goal_id = task.goal
         self._last = None
         self._fell_back = False
@@ -200,6 +212,9 @@ class Pilot:
             if 0 <= cell[0] < rows and 0 <= cell[1] < cols:
                 memory.mark_occupied(cell)  # if it was unknown
         self._sense(obs)
+        band = obs.get("read_from")
+        if band is not None:
+            self.read_from = (float(band[0]), float(band[1]))
         action = self.goal.step(memory, self._goal_id)
         if action is None:
             action = explore() if explore is not None else self.fall_back()
@@ -231,15 +246,22 @@ class Pilot:
             self.facing = ahead[0] if len(ahead) == 1 else None
 
     def fall_back(self) -> Action | None:
-        """This step is the frontier explorer's."""
+        """This step is the frontier explorer's; when it has nothing left and the
+        perception reads plates only from some distances, the door lookout's (``None``
+        when neither has anything left)."""
         self._fell_back = True
-        return self.explorer.step(self.memory)
+        action = self.explorer.step(self.memory)
+        if action is None and self.read_from is not None:
+            action = self.lookout.step(self.memory, self.read_from)
+        return action
 
     def heading(self, aim: Cell | None = None) -> Cell | None:
         """Where the last step headed: the seen goal, the explorer's frontier when it
         decided, else the method's own ``aim``."""
         if self.goal.active:
             return self.goal.target
+        if self._fell_back and self.lookout.target is not None:
+            return self.lookout.target
         return self.explorer.target if self._fell_back else aim
 
 
@@ -354,3 +376,117 @@ class QuestionSchedule:
         """Note a question asked now."""
         self._signs, self._rooms = memory.signs_seen, memory.rooms_seen
         self.asked += 1
+
+
+class DoorLookout:
+    """After the search: go and look at the doors whose id was not read.
+
+    A reader of camera frames reads a plate only from some distances (``band``: nearest
+    and farthest, cells) and squarely enough, so a search that has seen every cell may
+    still not have read the goal's plate. Then, as a robot would, the agent stands in
+    front of each door of its own map (its seen cell kinds) with no room id read on the
+    door or on the wall beside it, at a reading distance: the nearest distance of the
+    band, straight out from the door through known free cells (a plate on the leaf or
+    beside the door is square to it); where a corridor is too narrow for that, along
+    the corridor from the cell in front of the door (a flag plate hangs square to it).
+    Doors are visited nearest first by path through known free space; a door is looked
+    at once the agent has stood on one of its reading cells, whatever it read; a door
+    with no reading cell known is not looked at. Nothing of the world is used but what
+    the agent has seen.
+    """
+
+    def __init__(self) -> None:
+        self.reset()
+
+    def reset(self) -> None:
+        self.path: list[Cell] = []
+        self.looked: set[Cell] = set()
+        self._memory: AgentMemory | None = None
+
+    @property
+    def target(self) -> Cell | None:
+        """The reading cell the lookout heads for, if any."""
+        return self.path[-1] if len(self.path) > 1 else None
+
+    def step(self, memory: AgentMemory, band: tuple[float, float]) -> Action | None:
+        """A step toward the nearest reading cell of a door not yet looked at; ``None``
+        when none is left."""
+        if memory is not self._memory:  # another level's memory: its doors are others
+            self._memory, self.looked, self.path = memory, set(), []
+        self.path = follow(self.path, memory.position)
+        if len(self.path) >= 2 and not blocked(self.path, memory.occupancy):
+            return first_action(self.path)
+        while True:
+            cells = self.reading_cells(memory, band)
+            here = [door for door, at in cells.items() if memory.position in at]
+            if not here:
+                break
+            self.looked.update(here)
+        targets = sorted({c for at in cells.values() for c in at})
+        if not targets:
+            self.path = []
+            return None
+        found = nearest_path(passable_known(memory.occupancy), memory.position,
+                             CellSet(memory.shape, targets))
+        self.path = found or []
+        return first_action(self.path)
+
+    def unread_doors(self, memory: AgentMemory) -> list[Cell]:
+        """Seen door cells with no room id read on them or on a wall cell beside them,
+        not looked at yet."""
+        kinds = memory.kinds
+        rows, cols = memory.shape
+        out: list[Cell] = []
+        for r, c in np.argwhere(kinds == CellKind.DOOR).tolist():
+            door = (int(r), int(c))
+            if door in self.looked:
+                continue
+            near = [door] + [(r + dr, c + dc) for dr, dc in STEPS.values()
+                             if 0 <= r + dr < rows and 0 <= c + dc < cols
+                             and kinds[r + dr, c + dc] == CellKind.WALL]
+            if not any((label := memory.labels.get(cell)) is not None and label.room
+                       for cell in near):
+                out.append(door)
+        return out
+
+    def reading_cells(self, memory: AgentMemory, band: tuple[float, float]
+                      ) -> dict[Cell, list[Cell]]:
+        """Each unread door's cells to read its plate from (see the class)."""
+        occupancy = memory.occupancy
+        rows, cols = memory.shape
+        near = max(1, math.ceil(band[0] - 1e-9))
+        far = max(near, math.floor(band[1] + 1e-9))
+
+        def free(cell: Cell) -> bool:
+            return 0 <= cell[0] < rows and 0 <= cell[1] < cols and \
+                occupancy[cell] == Seen.FREE
+
+        def out_to(start: Cell, dr: int, dc: int, first: int) -> Cell | None:
+            """The cell ``near`` steps out from ``start`` (counting ``first`` for the
+            first), every cell on the way known free; ``None`` where one is not."""
+            for k in range(first, far + 1):
+                cell = (start[0] + dr * k, start[1] + dc * k)
+                if not free(cell):
+                    return None
+                if k >= near:
+                    return cell
+            return None
+
+        cells: dict[Cell, list[Cell]] = {}
+        for door in self.unread_doors(memory):
+            at: list[Cell] = []
+            for dr, dc in STEPS.values():
+                front = (door[0] + dr, door[1] + dc)
+                if not free(front):
+                    continue
+                ahead = out_to(door, dr, dc, 1)
+                if ahead is not None:
+                    at.append(ahead)
+                    continue
+                for sr, sc in ((dc, dr), (-dc, -dr)):  # along the corridor
+                    along = out_to(front, sr, sc, 1)
+                    if along is not None:
+                        at.append(along)
+            if at:
+                cells[door] = at
+        return cells
