@@ -148,11 +148,12 @@ class _ReaderFromAfar:
     ``band`` cells straight out in front of it (and says so in ``read_from``)."""
 
     def __init__(self, grid_map: GridMap, band: tuple[int, int], *, says: bool = True,
-                 misses: str = "") -> None:
+                 misses: str = "", rival: tuple[str, str] = ("", "")) -> None:
         from signnav.perception import PerceptionSpec
 
         self.spec = PerceptionSpec()
         self.map, self.band, self.says, self.misses = grid_map, band, says, misses
+        self.rival = rival  # (id, another id read of it more surely)
         self.read_at: list[tuple[int, int]] = []
 
     def reset(self, shape: tuple[int, int]) -> None:
@@ -166,6 +167,10 @@ class _ReaderFromAfar:
                     label.room != self.misses:
                 labels.append({"cell": (lr, lc), "room": label.room or "", "sign": "",
                                "facing": ""})
+                if label.room == self.rival[0]:
+                    labels[-1]["confidence"] = 0.5
+                    labels.append({"cell": (lr, lc), "room": self.rival[1], "sign": "",
+                                   "facing": "", "confidence": 0.95})
                 self.read_at.append((r, c))
         out = {**obs, "labels": tuple(labels)}
         if self.says:
@@ -218,3 +223,16 @@ def test_the_door_lookout_gives_up_when_every_unread_door_was_looked_at() -> Non
     # Room 8 read, room 9's door stood in front of and nothing read: it gives up.
     assert (record.success, record.reason) == (False, "exhausted")
     assert record.steps < 30 and any(c == 2 for _, c in eyes.read_at)
+
+
+def test_a_plate_once_read_as_the_goal_is_checked_before_giving_up() -> None:
+    from signnav.evaluation.runner import run_episode
+    from signnav.world.episodes import Episode
+
+    grid_map = _hall_with_doors()
+    episode = Episode(start=(8, 2), goal="9", command="Go to room 9", view=21, horizon=200)
+    # Room 9's plate is read as "9" (0.5) and as "6" (0.95): its door is room 6 to the
+    # agent, a door whose id was read; but one reading named the goal, so it goes there.
+    eyes = _ReaderFromAfar(grid_map, (4, 6), rival=("9", "6"))
+    record = run_episode(grid_map, episode, method="frontier", perception=eyes)
+    assert record.success and record.path[-1] == (1, 4)

@@ -252,7 +252,7 @@ class Pilot:
         self._fell_back = True
         action = self.explorer.step(self.memory)
         if action is None and self.read_from is not None:
-            action = self.lookout.step(self.memory, self.read_from)
+            action = self.lookout.step(self.memory, self.read_from, self._goal_id)
         return action
 
     def heading(self, aim: Cell | None = None) -> Cell | None:
@@ -391,8 +391,10 @@ class DoorLookout:
     the corridor from the cell in front of the door (a flag plate hangs square to it).
     Doors are visited nearest first by path through known free space; a door is looked
     at once the agent has stood on one of its reading cells, whatever it read; a door
-    with no reading cell known is not looked at. Nothing of the world is used but what
-    the agent has seen.
+    with no reading cell known is not looked at. Before them, a plate once read as the
+    goal's id whose readings fused into another ("185" over "105") is gone to, as if
+    it were the goal's (it is, if standing there reaches the goal). Nothing of the world
+    is used but what the agent has seen.
     """
 
     def __init__(self) -> None:
@@ -401,6 +403,7 @@ class DoorLookout:
     def reset(self) -> None:
         self.path: list[Cell] = []
         self.looked: set[Cell] = set()
+        self.checked: set[Cell] = set()
         self._memory: AgentMemory | None = None
 
     @property
@@ -408,14 +411,28 @@ class DoorLookout:
         """The reading cell the lookout heads for, if any."""
         return self.path[-1] if len(self.path) > 1 else None
 
-    def step(self, memory: AgentMemory, band: tuple[float, float]) -> Action | None:
-        """A step toward the nearest reading cell of a door not yet looked at; ``None``
-        when none is left."""
+    def step(self, memory: AgentMemory, band: tuple[float, float], goal: str = ""
+             ) -> Action | None:
+        """A step toward the nearest cell in front of a plate once read as the goal's id
+        but fused into another (a rival reading, checked before anything else), else
+        toward the nearest reading cell of a door not yet looked at; ``None`` when none
+        is left."""
         if memory is not self._memory:  # another level's memory: its doors are others
             self._memory, self.looked, self.path = memory, set(), []
+            self.checked = set()
         self.path = follow(self.path, memory.position)
         if len(self.path) >= 2 and not blocked(self.path, memory.occupancy):
             return first_action(self.path)
+        rivals = self.rival_cells(memory, goal)
+        self.checked.update(cell for cell, at in rivals.items() if memory.position in at)
+        rivals = {cell: at for cell, at in rivals.items() if cell not in self.checked}
+        if rivals:
+            found = nearest_path(passable_known(memory.occupancy), memory.position,
+                                 CellSet(memory.shape, sorted({c for at in rivals.values()
+                                                               for c in at})))
+            if found:
+                self.path = found
+                return first_action(found)
         while True:
             cells = self.reading_cells(memory, band)
             here = [door for door, at in cells.items() if memory.position in at]
@@ -430,6 +447,26 @@ class DoorLookout:
                              CellSet(memory.shape, targets))
         self.path = found or []
         return first_action(self.path)
+
+    def rival_cells(self, memory: AgentMemory, goal: str) -> dict[Cell, list[Cell]]:
+        """Cells whose label is not the goal's though one of their readings named it
+        (doubtful readings fused into another id, a digit misread), each with the known
+        free cells that reach it (the cell itself, or its free 4-neighbours)."""
+        if not goal:
+            return {}
+        rows, cols = memory.shape
+        out: dict[Cell, list[Cell]] = {}
+        for cell, readings in memory.evidence.items():
+            label = memory.labels.get(cell)
+            if ("room", goal) not in readings or (label is not None and label.room == goal):
+                continue
+            r, c = cell
+            at = [(r + dr, c + dc) for dr, dc in ((0, 0), *STEPS.values())
+                  if 0 <= r + dr < rows and 0 <= c + dc < cols
+                  and memory.occupancy[r + dr, c + dc] == Seen.FREE]
+            if at:
+                out[cell] = at
+        return out
 
     def unread_doors(self, memory: AgentMemory) -> list[Cell]:
         """Seen door cells with no room id read on them or on a wall cell beside them,
