@@ -172,7 +172,8 @@ def test_the_reading_band_is_where_a_plate_shows_whole_and_its_text_big_enough()
 
     # 90 degrees, 1280 x 720, at 1.3 m: a plate up to 2.45 m shows whole from 2.04 m
     # (1.15 m / tan 29.4 deg); 7 cm text is 9 px tall out to 4.98 m (640 px focal).
-    cam = SimpleNamespace(fov=90.0, width=1280, height=720, z_m=1.3, range_m=8.0, cell_m=0.5)
+    cam = SimpleNamespace(fov=90.0, width=1280, height=720, z_m=1.3, range_m=8.0, cell_m=0.5,
+                          focal=640.0)
     near, far = reading_band(cam)  # type: ignore[arg-type]
     assert abs(near - 2.0444 / 0.5) < 1e-3 and abs(far - 4.9778 / 0.5) < 1e-3
     near, far = reading_band(SimpleNamespace(**{**vars(cam), "range_m": 3.0}))  # type: ignore[arg-type]

@@ -19,7 +19,6 @@ says nothing.
 from __future__ import annotations
 
 import logging
-import math
 from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Any, Literal, Protocol
@@ -59,9 +58,8 @@ def reading_band(frame: CameraFrame) -> tuple[float, float]:
     :data:`~signnav.perception.reader.MIN_LINE_PX` tall, far enough that a plate hanging
     as high as plates hang (:data:`~signnav.perception.candidates.PLATE_Z_M`) shows whole
     in the picture's height (no nearer than a cell)."""
-    half = math.tan(math.radians(float(frame.fov)) / 2)
-    focal = float(frame.width) / 2 / half
-    vertical = half * float(frame.height) / float(frame.width)
+    focal = frame.focal
+    vertical = float(frame.height) / 2 / focal  # the tangent of half the vertical field
     near_m = max(0.0, PLATE_Z_M[1] - float(frame.z_m)) / vertical
     far_m = min(float(frame.range_m), focal * PLATE_TEXT_M / MIN_LINE_PX)
     cell = float(frame.cell_m)
