@@ -406,14 +406,8 @@ def _sign_faces(grid_map: GridMap, cell: Cell, facing: int | None
     order: list[int]
     if facing is not None:
         order = [facing] + [d for d in range(4) if d != facing]
-    else:
-        def line(d: int) -> int:
-            back = Action(int(opposite(d)))
-            n, c = 0, cell
-            while grid_map.is_free(_step(c, back)) and n < 64:
-                c, n = _step(c, back), n + 1
-            return n
-        order = sorted(range(4), key=lambda d: (-line(d), d))
+    else:  # the longest free line behind the face first
+        order = sorted(range(4), key=lambda d: (-_line(grid_map, cell, int(opposite(d))), d))
 
     def wall_face(wall: Cell, looks: int) -> bool:
         return _exposed(grid_map, wall, looks) and grid_map.kinds[wall] == CellKind.WALL
@@ -504,8 +498,7 @@ def _open_run(grid_map: GridMap, face: Face, cells: int) -> list[Face]:
 def _line(grid_map: GridMap, cell: Cell, direction: int, limit: int = 64) -> int:
     """Free cells in a straight line from ``cell`` towards ``direction`` (it excluded)."""
     n, c = 0, cell
-    while n < limit and grid_map.in_bounds(_step(c, direction)) \
-            and _free(grid_map, _step(c, direction)):
+    while n < limit and _free(grid_map, _step(c, direction)):
         c, n = _step(c, direction), n + 1
     return n
 
