@@ -758,13 +758,12 @@ def best_frontier(occupancy: NDArray[np.int8], evidence: Evidence, position: Cel
     choice = cands[0].cell if cands else None
     if len(cands) > 1:
         radius = view_radius(view, params)
-        manhattan = np.array([abs(c.cell[0] - position[0]) + abs(c.cell[1] - position[1])
-                              for c in cands], dtype=np.int64)
+        dr = np.array([c.cell[0] - position[0] for c in cands], dtype=np.int64)
+        dc = np.array([c.cell[1] - position[1] for c in cands], dtype=np.int64)
+        manhattan = np.abs(dr) + np.abs(dc)
         # the fewest turns to each (a path is at least that many steps longer), 0 when
         # turns cost nothing
-        turns = turns_to(facing, np.array([c.cell[0] - position[0] for c in cands]),
-                         np.array([c.cell[1] - position[1] for c in cands])) \
-            if turning else np.zeros(len(cands), dtype=np.int64)
+        turns = turns_to(facing, dr, dc) if turning else np.zeros(len(cands), dtype=np.int64)
         far = int(manhattan.max())
         reach = int(params.search_reach * far) + 2
         mass = np.array([c.mass for c in cands])
