@@ -372,11 +372,12 @@ class CameraRig:
         self._door = grid_map.kinds == CellKind.DOOR
         self._face_plate = np.full((rows, cols, 4), -1, dtype=np.int32)
         self._face_offset = np.zeros((rows, cols, 4), dtype=np.int32)
+        # Each plate's run: the faces along its line it covers, at least one.
+        runs = [max(1, math.ceil(p.u0 + p.width_m / self.cell_m - 1e-9)) for p in self.plates]
         for i, plate in enumerate(self.plates):
             if plate.hanging:
                 continue
-            run = math.ceil(plate.u0 + plate.width_m / self.cell_m - 1e-9)
-            for k in range(max(1, run)):
+            for k in range(runs[i]):
                 (r, c), d = plate.face
                 r += k * int(DELTAS[plate.along, 0])
                 c += k * int(DELTAS[plate.along, 1])
@@ -392,7 +393,7 @@ class CameraRig:
         hanging = [(i, p) for i, p in enumerate(self.plates) if p.hanging]
         for back in (True, False):
             for i, plate in hanging:
-                run = max(1, math.ceil(plate.u0 + plate.width_m / self.cell_m - 1e-9))
+                run = runs[i]
                 (r0, c0), d = plate.face
                 for k in range(run):
                     r = r0 + k * int(DELTAS[plate.along, 0])
@@ -407,8 +408,7 @@ class CameraRig:
                         self._hang_back[r, c, face] = back
         # Per plate (by index), for the rays: its run of faces, left edge and width
         # (cells), top and height (metres).
-        self._run = np.array([max(1, math.ceil(p.u0 + p.width_m / self.cell_m - 1e-9))
-                              for p in self.plates] or [1], dtype=np.float64)
+        self._run = np.array(runs or [1], dtype=np.float64)
         self._u0 = np.array([p.u0 for p in self.plates] or [0.0])
         self._wide = np.array([p.width_m / self.cell_m for p in self.plates] or [1.0])
         self._top = np.array([p.z_m + p.height_m / 2 for p in self.plates] or [0.0])
